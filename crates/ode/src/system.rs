@@ -1,0 +1,31 @@
+//! The right-hand side of `y' = f(t, y)`.
+
+/// A first-order system `y' = f(t, y)` with a state of `N` components.
+///
+/// The state is a plain `[f64; N]`: it is `Copy`, needs no allocation, and the compiler unrolls
+/// the per-component loops of the steppers for small `N` (the quarter car has `N = 4`). Callers
+/// that work in nalgebra convert with `SVector::from(y)` / `.into()` at no cost.
+///
+/// Any closure `Fn(f64, &[f64; N], &mut [f64; N])` is a `System`.
+///
+/// ```
+/// use roadchaos_ode::System;
+/// let decay = |_t: f64, y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = -y[0];
+/// let mut dy = [0.0];
+/// decay.rhs(0.0, &[2.0], &mut dy);
+/// assert_eq!(dy, [-2.0]);
+/// ```
+pub trait System<const N: usize> {
+    /// Writes `f(t, y)` into `dy`. Called many times per step: it should not allocate.
+    fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]);
+}
+
+impl<F, const N: usize> System<N> for F
+where
+    F: Fn(f64, &[f64; N], &mut [f64; N]),
+{
+    #[inline(always)]
+    fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        self(t, y, dy)
+    }
+}

@@ -1,0 +1,125 @@
+//! The simulation equations (Eqs 7-8 with ε = 1), as printed and as derived from Eqs 1-2.
+
+use nalgebra::SMatrix;
+use roadchaos_ode::System;
+
+use crate::error::ModelError;
+use crate::{DimensionlessParams, RoadProfile};
+
+/// Which form of the unsprung-mass equation (Eq. 8) to integrate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Variant {
+    /// Eqs 7-8 exactly as printed (ε = 1):
+    /// `ẍ2 = −C2 ẋ2 − A2 M x2 + M (C1 v + y + A3 y³ − C2 ω a sin ωt + A2 a cos ωt)`,
+    /// `v̇ = −C1 v − y − A3 y³ − ẍ2`. A1 does not appear (the paper has A1 = 1).
+    AsPrinted,
+    /// What Eqs 1-2 give in the time `τ = A1 t`:
+    /// `ẍ2 = −C2 A1 M ẋ2 − A2 M x2 + M (C1 A1 v + y + A3 y³) + M (A2 x0 + C2 A1 ẋ0)`,
+    /// `v̇ = −C1 A1 v − y − A3 y³ − ẍ2`. It differs from the printed Eq. 8 by the factor M on the
+    /// tyre damping `C2 ẋ2` (and by A1 factors, which are 1 in the paper).
+    Derived,
+}
+
+/// The dimensionless quarter car, state `[y, v, x2, ẋ2]` with `y = x1 − x2` the suspension
+/// deflection, `v = dy/dτ`, and `x2` the unsprung displacement, in the time `τ = A1 t`.
+///
+/// The sprung-mass displacement of Figs 5-7 is `x1 = y + x2` ([`sprung_mass`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuarterCar<R> {
+    /// Parameter groups.
+    pub params: DimensionlessParams,
+    /// Road profile in dimensionless time.
+    pub road: R,
+    /// Which Eq. 8.
+    pub variant: Variant,
+}
+
+impl<R: RoadProfile> QuarterCar<R> {
+    /// The model, with validated parameters.
+    ///
+    /// ```
+    /// use roadchaos_model::{QuarterCar, Variant, presets};
+    /// use roadchaos_ode::System;
+    /// let car = QuarterCar::new(presets::PAPER, presets::POINT_1, Variant::Derived).unwrap();
+    /// let mut ds = [0.0; 4];
+    /// car.rhs(0.0, &[0.0; 4], &mut ds);
+    /// // at rest on the road crest the tyre spring pushes the wheel up: M A2 a = 5 · 0.08
+    /// assert!((ds[3] - 0.4).abs() < 1e-15);
+    /// ```
+    pub fn new(params: DimensionlessParams, road: R, variant: Variant) -> Result<Self, ModelError> {
+        params.validate()?;
+        Ok(Self {
+            params,
+            road,
+            variant,
+        })
+    }
+
+    /// Damping factors `(C1 · k, C2 · k)` and the tyre-damping factor of the variant.
+    #[inline(always)]
+    fn coefficients(&self) -> (f64, f64, f64) {
+        let p = &self.params;
+        match self.variant {
+            // c1 v, c2 x2', c2 x0'
+            Variant::AsPrinted => (p.c1, p.c2, p.c2),
+            Variant::Derived => (p.c1 * p.a1, p.c2 * p.a1 * p.m_ratio, p.c2 * p.a1),
+        }
+    }
+
+    /// Jacobian `∂f/∂s` of the right-hand side at `(t, s)` (for variational equations,
+    /// Lyapunov exponents and monodromy matrices).
+    pub fn jacobian(&self, _t: f64, s: &[f64; 4]) -> SMatrix<f64, 4, 4> {
+        let p = &self.params;
+        let m = p.m_ratio;
+        let (k1, k2, _) = self.coefficients();
+        let y = s[0];
+        let dspring = 1.0 + 3.0 * p.a3 * y * y;
+        // row of ẍ2 = −k2 x2' − A2 M x2 + M (k1 v + y + A3 y³) + forcing(t)
+        let r3 = [m * dspring, m * k1, -p.a2 * m, -k2];
+        // row of v̇ = −k1 v − (y + A3 y³) − ẍ2
+        let r1 = [-dspring - r3[0], -k1 - r3[1], -r3[2], -r3[3]];
+        SMatrix::<f64, 4, 4>::from_row_slice(&[
+            0.0, 1.0, 0.0, 0.0, //
+            r1[0], r1[1], r1[2], r1[3], //
+            0.0, 0.0, 0.0, 1.0, //
+            r3[0], r3[1], r3[2], r3[3],
+        ])
+    }
+}
+
+impl<R: RoadProfile> System<4> for QuarterCar<R> {
+    #[inline]
+    fn rhs(&self, t: f64, s: &[f64; 4], ds: &mut [f64; 4]) {
+        let p = &self.params;
+        let m = p.m_ratio;
+        let (k1, k2, k0) = self.coefficients();
+        let [y, v, x2, w] = *s;
+        let spring = y + p.a3 * y * y * y;
+        let forcing = m * (p.a2 * self.road.x0(t) + k0 * self.road.dx0(t));
+        let x2dd = -k2 * w - p.a2 * m * x2 + m * (k1 * v + spring) + forcing;
+        ds[0] = v;
+        ds[1] = -k1 * v - spring - x2dd;
+        ds[2] = w;
+        ds[3] = x2dd;
+    }
+}
+
+/// Converts a physical state `[x1, ẋ1, x2, ẋ2]` to the dimensionless `[y, v, x2, dx2/dτ]`
+/// (velocities divide by `A1`, since `d/dτ = (1/A1) d/dt`).
+pub fn state_to_dimensionless(physical: &[f64; 4], a1: f64) -> [f64; 4] {
+    let [x1, v1, x2, v2] = *physical;
+    [x1 - x2, (v1 - v2) / a1, x2, v2 / a1]
+}
+
+/// Converts a dimensionless state `[y, v, x2, dx2/dτ]` to the physical `[x1, ẋ1, x2, ẋ2]`.
+pub fn state_to_physical(s: &[f64; 4], a1: f64) -> [f64; 4] {
+    let [y, v, x2, w] = *s;
+    [y + x2, (v + w) * a1, x2, w * a1]
+}
+
+/// Sprung-mass displacement and velocity `(x1, dx1/dτ) = (y + x2, v + ẋ2)` from a state
+/// `[y, v, x2, ẋ2]` (what Figs 5-7 of the paper plot).
+#[inline]
+pub fn sprung_mass(state: &[f64; 4]) -> (f64, f64) {
+    (state[0] + state[2], state[1] + state[3])
+}

@@ -1,1 +1,85 @@
-fn main() {}
+//! `cargo xtask`: the project's task runner. `cargo xtask reproduce` regenerates the paper's
+//! figures and tables as data files; `cargo xtask help` lists the options.
+//!
+//! This is the only place where the crates are stitched together into experiments and files:
+//! the numerical work is done by library calls.
+
+mod output;
+mod reproduce;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+const HELP: &str = "\
+cargo xtask <command> [options]
+
+Commands:
+  reproduce    regenerate the paper's figures and tables as CSV files (with JSON sidecars)
+  verify DIR   check that every file in DIR/manifest.json exists and parses
+  help         print this text
+
+Options of `reproduce`:
+  --quick          reduced sizes (seconds; what CI runs)
+  --out DIR        where to write (default: results/)
+  --only A,B,...   only these items (names as listed by --list)
+  --list           list the items and exit
+";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(args: &[String]) -> Result<(), String> {
+    let Some((command, rest)) = args.split_first() else {
+        print!("{HELP}");
+        return Ok(());
+    };
+    match command.as_str() {
+        "reproduce" => {
+            let mut opts = reproduce::Config {
+                quick: false,
+                out: PathBuf::from("results"),
+                only: None,
+            };
+            let mut it = rest.iter();
+            while let Some(arg) = it.next() {
+                match arg.as_str() {
+                    "--quick" => opts.quick = true,
+                    "--out" => {
+                        opts.out = PathBuf::from(it.next().ok_or("--out needs a directory")?)
+                    }
+                    "--only" => {
+                        let list = it.next().ok_or("--only needs a comma-separated list")?;
+                        opts.only = Some(list.split(',').map(str::to_owned).collect());
+                    }
+                    "--list" => {
+                        for item in reproduce::ITEMS {
+                            println!("{:<8} {}", item.name, item.what);
+                        }
+                        return Ok(());
+                    }
+                    other => return Err(format!("unknown option {other:?}\n\n{HELP}")),
+                }
+            }
+            reproduce::run(&opts)
+        }
+        "verify" => {
+            let [dir] = rest else {
+                return Err("usage: cargo xtask verify DIR".into());
+            };
+            reproduce::verify(std::path::Path::new(dir))
+        }
+        "help" | "--help" | "-h" => {
+            print!("{HELP}");
+            Ok(())
+        }
+        other => Err(format!("unknown command {other:?}\n\n{HELP}")),
+    }
+}

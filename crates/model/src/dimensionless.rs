@@ -95,7 +95,8 @@ impl<R: RoadProfile> System<4> for QuarterCar<R> {
         let (k1, k2, k0) = self.coefficients();
         let [y, v, x2, w] = *s;
         let spring = y + p.a3 * y * y * y;
-        let forcing = m * (p.a2 * self.road.x0(t) + k0 * self.road.dx0(t));
+        let (x0, dx0) = self.road.x0_dx0(t);
+        let forcing = m * (p.a2 * x0 + k0 * dx0);
         let x2dd = -k2 * w - p.a2 * m * x2 + m * (k1 * v + spring) + forcing;
         ds[0] = v;
         ds[1] = -k1 * v - spring - x2dd;

@@ -2,6 +2,7 @@
 //! estimator and 7th-order dense output.
 
 use crate::System;
+use crate::method::explicit_stages;
 use crate::method::{Controller, Method, combine, hermite_head, horner_alternating, stage, weight};
 
 // Coefficients as in Hairer's `dop853.f` (Dormand & Prince 1980 / Hairer, Nørsett & Wanner,
@@ -480,10 +481,7 @@ impl<const N: usize> Method<N> for Dop853<N> {
         y_new: &mut [f64; N],
     ) -> f64 {
         self.k[0] = *f0;
-        for s in 1..12 {
-            stage(y, h, &self.k, &A[s], s, &mut self.ys);
-            sys.rhs(t + C[s] * h, &self.ys, &mut self.k[s]);
-        }
+        explicit_stages!(self, sys, t, y, h; 1 2 3 4 5 6 7 8 9 10 11);
         stage(y, h, &self.k, &A[12], 12, y_new);
         let mut s5 = 0.0;
         let mut s3 = 0.0;
@@ -517,10 +515,7 @@ impl<const N: usize> Method<N> for Dop853<N> {
         if !dense {
             return 1;
         }
-        for s in 13..16 {
-            stage(y, h, &self.k, &A[s], s, &mut self.ys);
-            sys.rhs(t + C[s] * h, &self.ys, &mut self.k[s]);
-        }
+        explicit_stages!(self, sys, t, y, h; 13 14 15);
         self.y0 = *y;
         hermite_head(y, y_new, &self.k[0], &self.k[12], h, &mut self.dense);
         for (r, d) in D.iter().enumerate() {

@@ -1,6 +1,7 @@
 //! Dormand-Prince 5(4) with FSAL, Hairer's PI controller and 4th-order dense output.
 
 use crate::System;
+use crate::method::explicit_stages;
 use crate::method::{Controller, Method, combine, hermite_head, horner_alternating, stage, weight};
 
 /// Nodes `c_i` of DOPRI5 (Dormand & Prince 1980; HNW I, Table II.5.2).
@@ -128,10 +129,7 @@ impl<const N: usize> Method<N> for Dopri5<N> {
         y_new: &mut [f64; N],
     ) -> f64 {
         self.k[0] = *f0;
-        for s in 1..6 {
-            stage(y, h, &self.k, &A[s], s, &mut self.ys);
-            sys.rhs(t + C[s] * h, &self.ys, &mut self.k[s]);
-        }
+        explicit_stages!(self, sys, t, y, h; 1 2 3 4 5);
         stage(y, h, &self.k, &A[6], 6, y_new);
         sys.rhs(t + h, y_new, &mut self.k[6]);
         let mut sum = 0.0;

@@ -208,7 +208,11 @@ impl<M: Method<N>, const N: usize> Integrator<M, N> {
                     }
                 };
                 let (facc1, facc2) = (1.0 / ctl.fac_min, 1.0 / ctl.fac_max);
-                let mut facold: f64 = 1e-4;
+                // ln of Hairer's `facold` (the previous accepted error, at least 1e-4): the PI
+                // factor err^expo1 / facold^beta is then one exp of a difference of logs, not two
+                // powf calls.
+                let ln_facold_min = 1e-4f64.ln();
+                let mut ln_facold = ln_facold_min;
                 let mut reject = false;
                 let mut steps: u64 = 0;
                 loop {
@@ -238,11 +242,12 @@ impl<M: Method<N>, const N: usize> Integrator<M, N> {
                         h *= 0.1;
                         continue;
                     }
-                    let fac11 = err.powf(ctl.expo1);
+                    let ln_err = err.ln();
                     if err <= 1.0 {
-                        let fac = (fac11 / facold.powf(ctl.beta) / ctl.safety).clamp(facc2, facc1);
+                        let fac = ((ctl.expo1 * ln_err - ctl.beta * ln_facold).exp() / ctl.safety)
+                            .clamp(facc2, facc1);
                         let mut h_new = h / fac;
-                        facold = err.max(1e-4);
+                        ln_facold = ln_err.max(ln_facold_min);
                         stats.accepted += 1;
                         stats.rhs_evals +=
                             self.method.accept(sys, t, &y, &y_new, h, &mut f_new, dense);
@@ -275,7 +280,7 @@ impl<M: Method<N>, const N: usize> Integrator<M, N> {
                         reject = false;
                         h = h_new;
                     } else {
-                        h /= facc1.min(fac11 / ctl.safety);
+                        h /= facc1.min((ctl.expo1 * ln_err).exp() / ctl.safety);
                         reject = true;
                         stats.rejected += 1;
                     }

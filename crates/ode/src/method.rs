@@ -71,6 +71,20 @@ pub trait Method<const N: usize> {
     fn interpolate(&self, theta: f64, out: &mut [f64; N]);
 }
 
+/// Computes stages `s = s1, s2, …` in order: `ys = y + h Σ_j A[s][j] k[j]`, then
+/// `k[s] = f(t + C[s] h, ys)`. Written out per stage with literal indices so that every
+/// coefficient is a compile-time constant (a loop over `s` is not unrolled by LLVM, and the
+/// zero coefficients would then cost a multiply-add and a branch each).
+macro_rules! explicit_stages {
+    ($self:ident, $sys:ident, $t:ident, $y:ident, $h:ident; $($s:literal)+) => {
+        $(
+            $crate::method::stage($y, $h, &$self.k, &A[$s], $s, &mut $self.ys);
+            $sys.rhs($t + C[$s] * $h, &$self.ys, &mut $self.k[$s]);
+        )+
+    };
+}
+pub(crate) use explicit_stages;
+
 /// `out = y + h * sum_{j < s} row[j] * k[j]`. Zero coefficients are skipped; with a constant
 /// `row` and after inlining the test folds away, so the stage costs only its non-zero terms.
 #[inline(always)]

@@ -1,0 +1,76 @@
+//! Files: atomic writes (a temporary file in the same folder, then a rename) and CSV text in a
+//! fixed float format, so that a run is byte-for-byte reproducible.
+
+use std::fmt::Write as _;
+use std::fs;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Writes `contents` to `path` atomically: readers see the old file or the new one, never a
+/// half-written one, and an interrupted run leaves at most a `.tmp` file behind.
+pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), String> {
+    let dir = path.parent().unwrap_or(Path::new("."));
+    fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let name = path
+        .file_name()
+        .ok_or_else(|| format!("not a file path: {}", path.display()))?;
+    let tmp: PathBuf = dir.join(format!(
+        ".{}.{}.tmp",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
+    let result = (|| {
+        let mut f = fs::File::create(&tmp)?;
+        f.write_all(contents)?;
+        f.sync_all()?;
+        fs::rename(&tmp, path)
+    })();
+    result.map_err(|e| {
+        let _ = fs::remove_file(&tmp);
+        format!("cannot write {}: {e}", path.display())
+    })
+}
+
+/// A CSV table built in memory: a header of column names with units, then rows of numbers in
+/// `{:.10e}` format.
+pub struct Csv {
+    text: String,
+    columns: usize,
+    rows: usize,
+}
+
+impl Csv {
+    /// A table with these column headers.
+    pub fn new(header: &[&str]) -> Self {
+        let mut text = header.join(",");
+        text.push('\n');
+        Self {
+            text,
+            columns: header.len(),
+            rows: 0,
+        }
+    }
+
+    /// Appends one row; its length must match the header.
+    pub fn row(&mut self, values: &[f64]) {
+        assert_eq!(values.len(), self.columns, "CSV row length");
+        for (i, v) in values.iter().enumerate() {
+            if i > 0 {
+                self.text.push(',');
+            }
+            let _ = write!(self.text, "{v:.10e}");
+        }
+        self.text.push('\n');
+        self.rows += 1;
+    }
+
+    /// Number of data rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Writes the table atomically.
+    pub fn write(&self, path: &Path) -> Result<(), String> {
+        write_atomic(path, self.text.as_bytes())
+    }
+}

@@ -1,0 +1,409 @@
+//! `cargo xtask reproduce`: each item regenerates one figure or table of the paper as CSV files
+//! with JSON sidecars (parameters, solver, initial conditions, git revision, wall time).
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use roadchaos_model::{Harmonic, QuarterCar, Variant, escape_event, presets, sprung_mass};
+use roadchaos_ode::{Dop853, Integrator, Options, Output, Termination};
+use serde_json::{Value, json};
+
+use crate::output::{Csv, write_atomic};
+
+/// What `reproduce` was asked to do.
+pub struct Config {
+    /// Reduced sizes.
+    pub quick: bool,
+    /// Output folder.
+    pub out: PathBuf,
+    /// Only these items.
+    pub only: Option<Vec<String>>,
+}
+
+/// One reproducible item of the paper.
+pub struct Item {
+    /// Name used by `--only`.
+    pub name: &'static str,
+    /// One line on what it makes.
+    pub what: &'static str,
+    run: fn(&Context) -> Result<Vec<PathBuf>, String>,
+}
+
+/// Every item, in the paper's order.
+pub const ITEMS: &[Item] = &[
+    Item {
+        name: "fig5",
+        what: "time series of the sprung-mass displacement x1 for points '1' and '2', δt = 0.00418",
+        run: fig5,
+    },
+    Item {
+        name: "fig6",
+        what: "phase portraits (x1, dx1/dτ) for points '1' and '2'",
+        run: fig6,
+    },
+];
+
+/// Settings shared by the items of one run.
+struct Context {
+    out: PathBuf,
+    quick: bool,
+    revision: String,
+}
+
+pub fn run(cfg: &Config) -> Result<(), String> {
+    if let Some(only) = &cfg.only {
+        for name in only {
+            if !ITEMS.iter().any(|i| i.name == name) {
+                let known: Vec<_> = ITEMS.iter().map(|i| i.name).collect();
+                return Err(format!(
+                    "unknown item {name:?}; known: {}",
+                    known.join(", ")
+                ));
+            }
+        }
+    }
+    let ctx = Context {
+        out: cfg.out.clone(),
+        quick: cfg.quick,
+        revision: git_revision(),
+    };
+    let start = Instant::now();
+    let mut summary = Vec::new();
+    for item in ITEMS {
+        if cfg
+            .only
+            .as_ref()
+            .is_some_and(|o| !o.iter().any(|n| n == item.name))
+        {
+            continue;
+        }
+        let t = Instant::now();
+        eprintln!("{:<6} {} ...", item.name, item.what);
+        let files = (item.run)(&ctx)?;
+        summary.push((item.name, t.elapsed().as_secs_f64(), files));
+    }
+    let out = ctx.out.as_path();
+    let manifest: Vec<Value> = summary
+        .iter()
+        .flat_map(|(name, _, files)| {
+            files.iter().map(move |f| {
+                json!({ "item": name, "file": f.strip_prefix(out).unwrap_or(f).to_string_lossy() })
+            })
+        })
+        .collect();
+    write_json(
+        &ctx.out.join("manifest.json"),
+        &json!({ "generated_by": "cargo xtask reproduce", "files": manifest }),
+    )?;
+    println!("\nwrote to {}:", ctx.out.display());
+    for (name, secs, files) in &summary {
+        println!("  {name:<6} {secs:>7.2} s");
+        for f in files {
+            println!("         {}", f.display());
+        }
+    }
+    println!(
+        "total {:.2} s{}",
+        start.elapsed().as_secs_f64(),
+        if cfg.quick { " (--quick)" } else { "" }
+    );
+    Ok(())
+}
+
+fn git_revision() -> String {
+    std::process::Command::new("git")
+        .args(["rev-parse", "HEAD"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_owned())
+        .unwrap_or_else(|| "unknown".into())
+}
+
+/// The paper's two points of Fig. 4 with their file labels.
+const POINTS: [(&str, Harmonic); 2] = [("point1", presets::POINT_1), ("point2", presets::POINT_2)];
+const VARIANTS: [(&str, Variant); 2] = [
+    ("as_printed", Variant::AsPrinted),
+    ("derived", Variant::Derived),
+];
+
+/// Tolerances of the reproduction runs (DOP853).
+const RTOL: f64 = 1e-10;
+const ATOL: f64 = 1e-12;
+
+/// The simulated windows of Figs 5-6: from rest, transient discarded, then sampled every δt.
+struct Window {
+    discard: f64,
+    record: f64,
+}
+
+impl Context {
+    fn window(&self) -> Window {
+        if self.quick {
+            Window {
+                discard: 100.0,
+                record: 50.0,
+            }
+        } else {
+            Window {
+                discard: 100.0,
+                record: 200.0,
+            }
+        }
+    }
+}
+
+/// A sampled run of the quarter car: `[τ, state]` rows on the δt grid inside the window, and
+/// whether and when it escaped.
+struct Sampled {
+    rows: Vec<(f64, [f64; 4])>,
+    escaped_at: Option<f64>,
+    steps: u64,
+}
+
+fn simulate(road: Harmonic, variant: Variant, window: &Window) -> Result<Sampled, String> {
+    let car = QuarterCar::new(presets::PAPER, road, variant).map_err(|e| e.to_string())?;
+    let escape = [escape_event(presets::PAPER.a3, 2.0).map_err(|e| e.to_string())?];
+    let mut rows = Vec::new();
+    let discard = window.discard;
+    let sol = Integrator::new(Dop853::new(), Options::default().rtol(RTOL).atol(ATOL))
+        .solve_with_events(
+            &car,
+            0.0,
+            [0.0; 4],
+            window.discard + window.record,
+            Output::Grid {
+                dt: presets::SAMPLING_DT,
+            },
+            &escape,
+            &mut |t: f64, s: &[f64; 4]| {
+                if t >= discard {
+                    rows.push((t, *s));
+                }
+            },
+        )
+        .map_err(|e| format!("{variant:?}, a = {}: {e}", road.a))?;
+    Ok(Sampled {
+        rows,
+        escaped_at: matches!(sol.termination, Termination::Event { .. }).then_some(sol.t),
+        steps: sol.stats.accepted,
+    })
+}
+
+fn sidecar(
+    ctx: &Context,
+    item: &str,
+    road: Harmonic,
+    variant: Variant,
+    run: &Sampled,
+    wall: f64,
+    columns: Value,
+) -> Value {
+    let p = presets::PAPER;
+    let w = ctx.window();
+    json!({
+        "generated_by": "cargo xtask reproduce",
+        "item": item,
+        "git_revision": ctx.revision,
+        "wall_time_s": wall,
+        "quick": ctx.quick,
+        "model": {
+            "equations": "Eqs 7-8 with epsilon = 1, state [y, v, x2, dx2/dtau], time tau = A1 t",
+            "variant": format!("{variant:?}"),
+            "C1": p.c1, "C2": p.c2, "A1": p.a1, "A2": p.a2, "A3": p.a3, "M": p.m_ratio,
+            "road": { "profile": "x0 = a cos(omega tau)", "a": road.a, "omega": road.omega },
+        },
+        "initial_condition": { "tau0": 0.0, "state": [0.0, 0.0, 0.0, 0.0], "note": "at rest at the well bottom; the paper gives none" },
+        "window": { "discarded_transient": w.discard, "recorded": w.record, "sampling_dt": presets::SAMPLING_DT },
+        "solver": { "method": "DOP853", "rtol": RTOL, "atol": ATOL, "accepted_steps": run.steps, "output": "dense output on the sampling grid" },
+        "escape": { "event": "|y| rises through 2 y_s, y_s = 1/sqrt(-A3)", "escaped_at_tau": run.escaped_at },
+        "samples": run.rows.len(),
+        "columns": columns,
+    })
+}
+
+fn write_json(path: &Path, value: &Value) -> Result<(), String> {
+    let mut text = serde_json::to_string_pretty(value).map_err(|e| e.to_string())?;
+    text.push('\n');
+    write_atomic(path, text.as_bytes())
+}
+
+/// Shared body of Figs 5 and 6: one CSV per point and variant with the columns `columns`,
+/// filled by `row` from `(τ, state)`.
+fn sampled_figure(
+    ctx: &Context,
+    item: &str,
+    header: &[&str],
+    columns: Value,
+    row: fn(f64, &[f64; 4]) -> Vec<f64>,
+) -> Result<Vec<PathBuf>, String> {
+    let mut files = Vec::new();
+    for (label, road) in POINTS {
+        for (vlabel, variant) in VARIANTS {
+            let t = Instant::now();
+            let run = simulate(road, variant, &ctx.window())?;
+            let mut csv = Csv::new(header);
+            for (tau, s) in &run.rows {
+                csv.row(&row(*tau, s));
+            }
+            let base = ctx.out.join(item).join(format!("{item}_{label}_{vlabel}"));
+            let csv_path = base.with_extension("csv");
+            csv.write(&csv_path)?;
+            let json_path = base.with_extension("json");
+            write_json(
+                &json_path,
+                &sidecar(
+                    ctx,
+                    item,
+                    road,
+                    variant,
+                    &run,
+                    t.elapsed().as_secs_f64(),
+                    columns.clone(),
+                ),
+            )?;
+            if let Some(te) = run.escaped_at {
+                eprintln!(
+                    "       {label} {vlabel}: escaped at τ = {te:.2} ({} samples)",
+                    csv.rows()
+                );
+            }
+            files.push(csv_path);
+            files.push(json_path);
+        }
+    }
+    Ok(files)
+}
+
+fn fig5(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    sampled_figure(
+        ctx,
+        "fig5",
+        &["tau [A1 t]", "x1 [units of a]"],
+        json!({ "tau [A1 t]": "dimensionless time", "x1 [units of a]": "sprung-mass displacement x1 = y + x2, in the length unit of the road amplitude a" }),
+        |tau, s| vec![tau, sprung_mass(s).0],
+    )
+}
+
+fn fig6(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    sampled_figure(
+        ctx,
+        "fig6",
+        &["x1 [units of a]", "dx1/dtau [units of a]"],
+        json!({ "x1 [units of a]": "sprung-mass displacement", "dx1/dtau [units of a]": "sprung-mass velocity dx1/dtau = v + dx2/dtau" }),
+        |_, s| {
+            let (x1, v1) = sprung_mass(s);
+            vec![x1, v1]
+        },
+    )
+}
+
+/// Checks a reproduction folder: every file named in `manifest.json` exists; each CSV has a
+/// header and at least one row, every row with the header's number of fields, all numbers;
+/// each JSON file parses.
+pub fn verify(dir: &Path) -> Result<(), String> {
+    let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()));
+    let manifest: Value = serde_json::from_str(&read(&dir.join("manifest.json"))?)
+        .map_err(|e| format!("manifest.json: {e}"))?;
+    let files = manifest["files"]
+        .as_array()
+        .ok_or("manifest.json has no file list")?;
+    if files.is_empty() {
+        return Err("manifest.json lists no files".into());
+    }
+    for entry in files {
+        let rel = entry["file"]
+            .as_str()
+            .ok_or("manifest entry without a file")?;
+        let path = dir.join(rel);
+        let text = read(&path)?;
+        match path.extension().and_then(|e| e.to_str()) {
+            Some("csv") => {
+                let mut lines = text.lines();
+                let header = lines.next().ok_or_else(|| format!("{rel}: empty"))?;
+                let width = header.split(',').count();
+                let mut rows = 0usize;
+                for (i, line) in lines.enumerate() {
+                    let fields: Vec<&str> = line.split(',').collect();
+                    if fields.len() != width {
+                        return Err(format!(
+                            "{rel}: row {} has {} fields, header {width}",
+                            i + 1,
+                            fields.len()
+                        ));
+                    }
+                    if let Some(bad) = fields.iter().find(|f| f.parse::<f64>().is_err()) {
+                        return Err(format!("{rel}: row {}: {bad:?} is not a number", i + 1));
+                    }
+                    rows += 1;
+                }
+                if rows == 0 {
+                    return Err(format!("{rel}: no data rows"));
+                }
+            }
+            Some("json") => {
+                serde_json::from_str::<Value>(&text).map_err(|e| format!("{rel}: {e}"))?;
+            }
+            _ => {}
+        }
+    }
+    println!("{}: {} files verified", dir.display(), files.len());
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tmp(name: &str) -> PathBuf {
+        let dir =
+            std::env::temp_dir().join(format!("roadchaos-xtask-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        dir
+    }
+
+    /// Two quick runs write byte-identical CSV files, and the folder verifies.
+    #[test]
+    fn quick_reproduction_is_deterministic_and_verifies() {
+        let (a, b) = (tmp("a"), tmp("b"));
+        for out in [&a, &b] {
+            run(&Config {
+                quick: true,
+                out: out.clone(),
+                only: None,
+            })
+            .unwrap();
+        }
+        verify(&a).unwrap();
+        let manifest: Value =
+            serde_json::from_str(&std::fs::read_to_string(a.join("manifest.json")).unwrap())
+                .unwrap();
+        let mut csvs = 0;
+        for entry in manifest["files"].as_array().unwrap() {
+            let rel = entry["file"].as_str().unwrap();
+            if rel.ends_with(".csv") {
+                assert_eq!(
+                    std::fs::read(a.join(rel)).unwrap(),
+                    std::fs::read(b.join(rel)).unwrap(),
+                    "{rel}"
+                );
+                csvs += 1;
+            }
+        }
+        assert_eq!(csvs, 8);
+        for d in [a, b] {
+            let _ = std::fs::remove_dir_all(d);
+        }
+    }
+
+    #[test]
+    fn unknown_items_are_refused() {
+        let err = run(&Config {
+            quick: true,
+            out: tmp("c"),
+            only: Some(vec!["fig99".into()]),
+        })
+        .unwrap_err();
+        assert!(err.contains("fig99") && err.contains("fig5"), "{err}");
+    }
+}

@@ -40,8 +40,13 @@ pub struct Csv {
 }
 
 impl Csv {
-    /// A table with these column headers.
+    /// A table with these column headers (which must not contain commas).
+    #[track_caller]
     pub fn new(header: &[&str]) -> Self {
+        assert!(
+            header.iter().all(|h| !h.contains(',')),
+            "CSV header with a comma: {header:?}"
+        );
         let mut text = header.join(",");
         text.push('\n');
         Self {

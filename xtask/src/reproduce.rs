@@ -32,6 +32,21 @@ pub struct Item {
 /// Every item, in the paper's order.
 pub const ITEMS: &[Item] = &[
     Item {
+        name: "fig2",
+        what: "potential V(y) for several A3 and the heteroclinic orbits (derived and as printed)",
+        run: crate::melnikov_items::fig2,
+    },
+    Item {
+        name: "fig3",
+        what: "computed stable/unstable manifolds and their splitting vs the Melnikov prediction",
+        run: crate::melnikov_items::fig3,
+    },
+    Item {
+        name: "fig4",
+        what: "critical amplitude curves: Eq. 18 as printed and corrected, omega in (0, 5], zoom",
+        run: crate::melnikov_items::fig4,
+    },
+    Item {
         name: "fig5",
         what: "time series of the sprung-mass displacement x1 for points '1' and '2', δt = 0.00418",
         run: fig5,
@@ -44,10 +59,41 @@ pub const ITEMS: &[Item] = &[
 ];
 
 /// Settings shared by the items of one run.
-struct Context {
-    out: PathBuf,
-    quick: bool,
+pub struct Context {
+    /// Output folder.
+    pub out: PathBuf,
+    /// Reduced sizes.
+    pub quick: bool,
     revision: String,
+}
+
+impl Context {
+    /// Writes `csv` as `<out>/<item>/<name>.csv` with a sidecar holding the common provenance
+    /// fields and `details`; returns both paths.
+    pub fn write_table(
+        &self,
+        item: &str,
+        name: &str,
+        csv: &Csv,
+        started: Instant,
+        details: Value,
+    ) -> Result<Vec<PathBuf>, String> {
+        let base = self.out.join(item).join(name);
+        let csv_path = base.with_extension("csv");
+        csv.write(&csv_path)?;
+        let json_path = base.with_extension("json");
+        let sidecar = json!({
+            "generated_by": "cargo xtask reproduce",
+            "item": item,
+            "git_revision": self.revision,
+            "wall_time_s": started.elapsed().as_secs_f64(),
+            "quick": self.quick,
+            "rows": csv.rows(),
+            "details": details,
+        });
+        write_json(&json_path, &sidecar)?;
+        Ok(vec![csv_path, json_path])
+    }
 }
 
 pub fn run(cfg: &Config) -> Result<(), String> {
@@ -390,7 +436,7 @@ mod tests {
                 csvs += 1;
             }
         }
-        assert_eq!(csvs, 8);
+        assert_eq!(csvs, 8 + 3 + 4 + 3);
         for d in [a, b] {
             let _ = std::fs::remove_dir_all(d);
         }

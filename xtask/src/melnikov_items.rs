@@ -1,0 +1,238 @@
+//! Figs 2-4: the potential and orbits, the computed manifolds, the critical curves.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use roadchaos_melnikov::{
+    Heteroclinic, QuarterCarMelnikov, ReducedOscillator, corrected, eq18_as_printed, extrema,
+};
+use roadchaos_model::{Variant, potential, presets};
+use serde_json::{Value, json};
+
+use crate::output::Csv;
+use crate::reproduce::Context;
+
+/// The A3 values of Fig. 2 (the paper's −16 among them).
+const A3_SET: [f64; 4] = [-4.0, -9.0, -16.0, -25.0];
+
+fn err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+/// Fig. 2a: V(y) for several A3; Fig. 2b: both heteroclinic orbits for each A3, and the paper's
+/// printed orbit for A3 = −16.
+pub fn fig2(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let t = Instant::now();
+    let mut files = Vec::new();
+    let header: Vec<String> = std::iter::once("y [units of a]".to_string())
+        .chain(A3_SET.iter().map(|a3| format!("V(y; A3={a3})")))
+        .collect();
+    let mut csv = Csv::new(&header.iter().map(String::as_str).collect::<Vec<_>>());
+    let n = 700;
+    for i in 0..=n {
+        let y = -0.7 + 1.4 * i as f64 / n as f64;
+        let mut row = vec![y];
+        row.extend(A3_SET.iter().map(|&a3| potential(y, a3)));
+        csv.row(&row);
+    }
+    files.extend(ctx.write_table(
+        "fig2",
+        "fig2a_potential",
+        &csv,
+        t,
+        json!({
+            "formula": "V(y) = y^2/2 + A3 y^4/4 (Eq. 12)", "A3": A3_SET,
+        }),
+    )?);
+
+    let t = Instant::now();
+    let mut csv = Csv::new(&["A3", "branch (+1: -ys to +ys)", "t", "y*", "v*"]);
+    for &a3 in &A3_SET {
+        let o = Heteroclinic::quarter_car(a3).map_err(err)?;
+        for branch in [1.0, -1.0] {
+            for i in 0..=400 {
+                let s = -10.0 + 20.0 * i as f64 / 400.0;
+                csv.row(&[a3, branch, s, branch * o.y(s), branch * o.v(s)]);
+            }
+        }
+    }
+    files.extend(ctx.write_table("fig2", "fig2b_orbits", &csv, t, json!({
+        "formula": "y* = ±ys tanh(t/√2), v* = ±(ys/√2) sech²(t/√2), ys = 1/√(−A3) (derived; see docs/melnikov.md)",
+    }))?);
+
+    let t = Instant::now();
+    let mut csv = Csv::new(&[
+        "t",
+        "y (as printed)",
+        "v (as printed)",
+        "y* (derived)",
+        "v* (derived)",
+    ]);
+    let o = Heteroclinic::quarter_car(-16.0).map_err(err)?;
+    for i in 0..=400 {
+        let s = -10.0 + 20.0 * i as f64 / 400.0;
+        let (yp, vp) = Heteroclinic::as_printed(-16.0, s);
+        // the printed orbit runs from +ys to −ys: compare with the derived lower branch
+        csv.row(&[s, yp, vp, -o.y(s), -o.v(s)]);
+    }
+    files.extend(ctx.write_table("fig2", "fig2b_printed_vs_derived", &csv, t, json!({
+        "A3": -16.0,
+        "printed": "y = −√(1/|A3|) tanh(t √(2|A3|)/2), v = −(√2/2) sech²(t √(2|A3|)/2) (after Eq. 12, |A3| under the roots)",
+        "note": "the printed orbit solves ÿ + y + A3 y³ = 0 only for A3 = −1; errata #8",
+    }))?);
+    Ok(files)
+}
+
+/// Fig. 3: manifolds of the reduced equation at the paper's C1, A3, ω, for two forcing
+/// amplitudes (below and above the corrected critical amplitude), and the splitting distance
+/// over the forcing phase against the first-order Melnikov prediction.
+pub fn fig3(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let p = presets::PAPER;
+    let omega = presets::POINT_1.omega;
+    let a_c = corrected(&p, Variant::AsPrinted, omega).map_err(err)?;
+    let (points, segments, phases) = if ctx.quick { (60, 3, 8) } else { (400, 4, 48) };
+    let mut files = Vec::new();
+    for (label, factor) in [("below", 0.5), ("above", 3.0)] {
+        let t = Instant::now();
+        let a = factor * a_c;
+        let m = QuarterCarMelnikov::new(&p, Variant::AsPrinted, a, omega).map_err(err)?;
+        let osc = ReducedOscillator {
+            damping: m.damping,
+            a3: p.a3,
+            force: m.force,
+            omega,
+            phase: m.phase,
+        };
+        let mut csv = Csv::new(&[
+            "saddle (-1 left; +1 right)",
+            "manifold (1 unstable; 0 stable)",
+            "y",
+            "v",
+        ]);
+        for sign in [-1.0, 1.0] {
+            let orbit = osc.saddle_orbit(sign, 0.0).map_err(err)?;
+            for unstable in [true, false] {
+                for pt in osc
+                    .manifold(&orbit, unstable, 1e-7, points, segments, 0.45)
+                    .map_err(err)?
+                {
+                    csv.row(&[sign, if unstable { 1.0 } else { 0.0 }, pt[0], pt[1]]);
+                }
+            }
+        }
+        files.extend(ctx.write_table("fig3", &format!("fig3_manifolds_{label}"), &csv, t, json!({
+            "system": "reduced equation y'' + C1 y' + y + A3 y^3 = A ω² cos(ω t + φ − ψ)",
+            "C1": m.damping, "A3": p.a3, "omega": omega, "road_a": a, "a_over_a_c": factor,
+            "a_c": a_c, "forcing_A_omega2": m.force, "phase": m.phase,
+            "section": "Poincaré section at t0 = 0 (mod 2π/ω)",
+            "construction": "fundamental segment p + s e, s geometric in [1e-7, 1e-7 λ], iterated by the period map",
+            "points_per_segment": points, "segments": segments, "bound_|y|": 0.45,
+        }))?);
+
+        let t = Instant::now();
+        let mut csv = Csv::new(&[
+            "t0",
+            "d = v_u - v_s (measured)",
+            "M(t0)/v*(0) (first order)",
+            "M(t0)",
+        ]);
+        for k in 0..phases {
+            let t0 = k as f64 * osc.period() / phases as f64;
+            let s = osc.splitting(t0).map_err(err)?;
+            csv.row(&[t0, s.distance, s.predicted(), s.melnikov]);
+        }
+        files.extend(ctx.write_table("fig3", &format!("fig3_splitting_{label}"), &csv, t, json!({
+            "measured_on": "the line y = 0 at time t0; upper connection, left saddle (unstable) to right saddle (stable)",
+            "road_a": a, "a_over_a_c": factor,
+        }))?);
+    }
+    Ok(files)
+}
+
+/// Fig. 4a: the critical curves over ω ∈ (0, 5]; Fig. 4b: the zoom around ω = 1.5 with the two
+/// points; the extrema and the values at ω = 1.5 in the sidecar.
+pub fn fig4(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let p = presets::PAPER;
+    let p15 = presets::FIG4_CAPTION;
+    let header = [
+        "omega",
+        "eta Eq18 as printed (A2=1)",
+        "eta Eq18 as printed (A2=1.5)",
+        "a_c corrected (printed Eq8)",
+        "a_c corrected (derived Eq8)",
+        "C1*eta (A2=1)",
+    ];
+    let row = |w: f64| -> Result<Vec<f64>, String> {
+        let eta = eq18_as_printed(&p, w).map_err(err)?;
+        Ok(vec![
+            w,
+            eta,
+            eq18_as_printed(&p15, w).map_err(err)?,
+            corrected(&p, Variant::AsPrinted, w).map_err(err)?,
+            corrected(&p, Variant::Derived, w).map_err(err)?,
+            p.c1 * eta,
+        ])
+    };
+    let mut files = Vec::new();
+    let t = Instant::now();
+    let mut csv = Csv::new(&header);
+    let n = if ctx.quick { 100 } else { 1000 };
+    for i in 1..=n {
+        csv.row(&row(5.0 * i as f64 / n as f64)?);
+    }
+    let ex = |f: &dyn Fn(f64) -> Result<f64, roadchaos_melnikov::MelnikovError>| -> Result<Value, String> {
+        Ok(extrema(f, 0.1, 5.0, 500)
+            .map_err(err)?
+            .iter()
+            .map(|e| json!({ "omega": e.omega, "value": e.value, "kind": if e.maximum { "max" } else { "min" } }))
+            .collect())
+    };
+    let at = row(1.5)?;
+    let details = json!({
+        "columns": {
+            "eta Eq18 as printed": "Eq. 18 exactly as printed; Fig. 4 plots it on the a axis (errata #9)",
+            "a_c corrected": "a_c = c 2 sinh(πω/√2)/(3π√(−A3) ω³) / gain(ω) (docs/melnikov.md)",
+            "C1*eta": "the caption's reading a = η C1",
+        },
+        "parameters_A2_1": { "C1": p.c1, "C2": p.c2, "A1": p.a1, "A2": p.a2, "A3": p.a3, "M": p.m_ratio },
+        "at_omega_1.5": {
+            "eta_printed_A2_1": at[1], "eta_printed_A2_1.5": at[2],
+            "a_c_corrected_printed_eq8": at[3], "a_c_corrected_derived_eq8": at[4], "C1_eta": at[5],
+            "point_1_a": presets::POINT_1.a, "point_2_a": presets::POINT_2.a,
+        },
+        "extrema_in_[0.1,5]": {
+            "eta_printed_A2_1": ex(&|w| eq18_as_printed(&p, w))?,
+            "eta_printed_A2_1.5": ex(&|w| eq18_as_printed(&p15, w))?,
+            "a_c_corrected_printed_eq8": ex(&|w| corrected(&p, Variant::AsPrinted, w))?,
+            "a_c_corrected_derived_eq8": ex(&|w| corrected(&p, Variant::Derived, w))?,
+            "paper": "maximum near ω ≈ 3.1, minimum near ω ≈ 2.2 (Sec. 4)",
+        },
+    });
+    files.extend(ctx.write_table("fig4", "fig4a_critical_curves", &csv, t, details)?);
+
+    let t = Instant::now();
+    let mut csv = Csv::new(&header);
+    for i in 0..=200 {
+        csv.row(&row(1.3 + 0.4 * i as f64 / 200.0)?);
+    }
+    files.extend(ctx.write_table(
+        "fig4",
+        "fig4b_zoom",
+        &csv,
+        t,
+        json!({ "omega_range": [1.3, 1.7] }),
+    )?);
+
+    let t = Instant::now();
+    let mut csv = Csv::new(&["point", "omega", "a"]);
+    csv.row(&[1.0, presets::POINT_1.omega, presets::POINT_1.a]);
+    csv.row(&[2.0, presets::POINT_2.omega, presets::POINT_2.a]);
+    files.extend(ctx.write_table(
+        "fig4",
+        "fig4b_points",
+        &csv,
+        t,
+        json!({ "source": "caption of Fig. 4" }),
+    )?);
+    Ok(files)
+}

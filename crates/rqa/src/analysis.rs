@@ -1,0 +1,183 @@
+//! The entry points: auto-, cross- and joint-recurrence analyses, recurrence matrices, ε.
+
+use crate::distances::{diameter, epsilon_for_recurrence_rate};
+use crate::engine::{DiagonalCounts, Engine, RecurrenceMatrix, streaming};
+use crate::kernel::{JointSource, Source, with_source};
+use crate::{Conventions, Histograms, Measures, Points, RqaError, Settings, Threshold};
+
+/// The result of one analysis: ε, the counts behind RR, the histograms and every measure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Analysis {
+    /// The threshold used (resolved from the [`Threshold`] rule).
+    pub epsilon: f64,
+    /// Rows of the recurrence matrix (points of the first series).
+    pub rows: usize,
+    /// Columns.
+    pub cols: usize,
+    /// Recurrences outside the RR Theiler window (`C_w`).
+    pub recurrences: u64,
+    /// Cells outside the RR Theiler window (`A_w`).
+    pub cells: u64,
+    /// Line histograms.
+    pub histograms: Histograms,
+    /// The measures.
+    pub measures: Measures,
+}
+
+fn check_conventions(c: &Conventions) -> Result<(), RqaError> {
+    for (name, value) in [("l_min", c.l_min), ("v_min", c.v_min), ("w_min", c.w_min)] {
+        if value == 0 {
+            return Err(RqaError::BadMinLength { name, value });
+        }
+    }
+    Ok(())
+}
+
+fn positive(name: &'static str, value: f64) -> Result<f64, RqaError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(RqaError::BadThreshold { name, value })
+    }
+}
+
+/// The ε of `settings` for the auto-recurrence of `x`.
+pub fn resolve_epsilon(x: &Points, settings: &Settings) -> Result<f64, RqaError> {
+    let eps = match settings.threshold {
+        Threshold::Fixed(e) => positive("epsilon", e)?,
+        Threshold::FractionOfStd(f) => positive("fraction of std", f)? * x.source_std(),
+        Threshold::FractionOfDiameter(f) => {
+            positive("fraction of diameter", f)? * diameter(x, settings.norm)
+        }
+        Threshold::RecurrenceRate(rr) => {
+            epsilon_for_recurrence_rate(x, settings.norm, rr, &settings.conventions)?
+        }
+    };
+    positive("epsilon", eps)
+}
+
+fn finish(src: &dyn Source, eps: f64, conv: &Conventions, engine: Engine) -> Analysis {
+    let (histograms, counts): (Histograms, DiagonalCounts) = match engine {
+        Engine::MatrixFree => streaming(src, conv),
+        Engine::Dense => RecurrenceMatrix::build(src).statistics(conv, src.symmetric()),
+    };
+    let (recurrences, cells) = counts.outside(conv.theiler_rr);
+    Analysis {
+        epsilon: eps,
+        rows: src.rows(),
+        cols: src.cols(),
+        recurrences,
+        cells,
+        measures: Measures::from_histograms(&histograms, recurrences, cells, conv),
+        histograms,
+    }
+}
+
+/// Recurrence quantification analysis of one series (auto-recurrence).
+///
+/// ```
+/// use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, rqa};
+/// // a period-4 signal: every recurrence lies on a full diagonal
+/// let x: Vec<f64> = (0..200).map(|i| (i % 4) as f64).collect();
+/// let p = Points::from_columns(vec![x]).unwrap();
+/// let a = rqa(&p, &Settings::new(Norm::Euclidean, 0.1, Profile::Paper), Engine::MatrixFree).unwrap();
+/// assert_eq!(a.measures.det, 1.0);
+/// assert_eq!(a.measures.l_max, 196); // diagonal k = ±4 (the LOI, 200, is left out)
+/// ```
+pub fn rqa(x: &Points, settings: &Settings, engine: Engine) -> Result<Analysis, RqaError> {
+    check_conventions(&settings.conventions)?;
+    let eps = resolve_epsilon(x, settings)?;
+    let c = settings.conventions;
+    Ok(with_source(
+        x,
+        None,
+        settings.norm,
+        eps,
+        c.comparison,
+        |src| finish(src, eps, &c, engine),
+    ))
+}
+
+/// Cross-recurrence analysis `R_ij = [|x_i − y_j| ≤ ε]` of two series in the same space (any
+/// lengths). The matrix is not symmetric and the LOI is not special: set the Theiler windows to
+/// 0 unless the series are time-aligned. A [`Threshold`] relative to the data is taken from `x`.
+pub fn cross_rqa(
+    x: &Points,
+    y: &Points,
+    settings: &Settings,
+    engine: Engine,
+) -> Result<Analysis, RqaError> {
+    check_conventions(&settings.conventions)?;
+    if x.dims() != y.dims() {
+        return Err(RqaError::DimensionsDiffer {
+            a: x.dims(),
+            b: y.dims(),
+        });
+    }
+    let eps = resolve_epsilon(x, settings)?;
+    let c = settings.conventions;
+    Ok(with_source(
+        x,
+        Some(y),
+        settings.norm,
+        eps,
+        c.comparison,
+        |src| finish(src, eps, &c, engine),
+    ))
+}
+
+/// Joint-recurrence analysis `R_ij = R^x_ij ∧ R^y_ij` of two equally long series, each with its
+/// own norm and threshold; the conventions are those of `sx`. `epsilon` in the result is `x`'s.
+pub fn joint_rqa(
+    x: &Points,
+    sx: &Settings,
+    y: &Points,
+    sy: &Settings,
+    engine: Engine,
+) -> Result<Analysis, RqaError> {
+    check_conventions(&sx.conventions)?;
+    if x.len() != y.len() {
+        return Err(RqaError::LengthMismatch {
+            a: x.len(),
+            b: y.len(),
+        });
+    }
+    let (ex, ey) = (resolve_epsilon(x, sx)?, resolve_epsilon(y, sy)?);
+    let c = sx.conventions;
+    Ok(with_source(x, None, sx.norm, ex, c.comparison, |a| {
+        with_source(y, None, sy.norm, ey, c.comparison, |b| {
+            finish(&JointSource { a, b }, ex, &c, engine)
+        })
+    }))
+}
+
+/// The bit-packed recurrence matrix of `x` (for plots and the recurrent pairs), and its ε.
+/// Needs `N²/8` bytes.
+pub fn recurrence_matrix(
+    x: &Points,
+    settings: &Settings,
+) -> Result<(RecurrenceMatrix, f64), RqaError> {
+    let eps = resolve_epsilon(x, settings)?;
+    Ok((
+        with_source(
+            x,
+            None,
+            settings.norm,
+            eps,
+            settings.conventions.comparison,
+            RecurrenceMatrix::build,
+        ),
+        eps,
+    ))
+}
+
+/// Bytes of working memory an engine needs for `n` points (besides the points themselves).
+pub fn memory_estimate(n: usize, engine: Engine) -> u64 {
+    let n = n as u64;
+    let hist = 8 * (n + 1);
+    match engine {
+        Engine::Dense => n * n.div_ceil(64) * 8 + 3 * hist + 16 * n,
+        // per task: three histograms; the diagonal counts
+        Engine::MatrixFree => 3 * hist * 2 * 8 + 16 * n,
+    }
+}

@@ -1,0 +1,335 @@
+//! The two engines: a bit-packed dense recurrence matrix, and a matrix-free pass that streams the
+//! diagonals and the columns. Both produce the same [`Histograms`] and diagonal counts.
+
+use crate::kernel::{BLOCK_WORDS, Source};
+use crate::lines::{Histograms, Rules, Tracker};
+use crate::{Border, Conventions};
+
+/// Which engine computes the line statistics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Engine {
+    /// Build the bit-packed `N × N` matrix (`N²/8` bytes) and read lines from it: the reference,
+    /// and what a recurrence plot needs. Lines are read one bit at a time.
+    Dense,
+    /// Never store the matrix: stream each diagonal and each column in blocks of 4096 entries,
+    /// 64 tests per word, and decode runs with bit tricks. `O(N)` memory; parallel over diagonals
+    /// and columns with the `rayon` feature; the upper triangle only for auto-recurrence.
+    MatrixFree,
+}
+
+/// Recurrence counts per diagonal `k = j − i`, indexed by `k + rows − 1`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct DiagonalCounts {
+    pub(crate) rows: usize,
+    pub(crate) cols: usize,
+    pub(crate) counts: Vec<u64>,
+}
+
+impl DiagonalCounts {
+    /// Length of diagonal `k`.
+    pub(crate) fn len_of(&self, k: isize) -> usize {
+        if k >= 0 {
+            self.cols.saturating_sub(k as usize).min(self.rows)
+        } else {
+            self.rows.saturating_sub((-k) as usize).min(self.cols)
+        }
+    }
+
+    /// (recurrences, cells) with `|k| >= w`.
+    pub(crate) fn outside(&self, w: usize) -> (u64, u64) {
+        let (mut c, mut a) = (0u64, 0u64);
+        for (idx, &n) in self.counts.iter().enumerate() {
+            let k = idx as isize - (self.rows as isize - 1);
+            if k.unsigned_abs() >= w {
+                c += n;
+                a += self.len_of(k) as u64;
+            }
+        }
+        (c, a)
+    }
+}
+
+fn rules(c: &Conventions, white: bool) -> Rules {
+    Rules {
+        black: c.border,
+        white: white.then_some(c.white_border),
+    }
+}
+
+#[cfg(feature = "rayon")]
+use rayon::prelude::*;
+
+/// Runs `f` over `range` in parallel (with the `rayon` feature) folding into per-task states,
+/// then merges them.
+fn fold_range<S: Send>(
+    range: std::ops::Range<usize>,
+    init: impl Fn() -> S + Sync + Send,
+    f: impl Fn(S, usize) -> S + Sync + Send,
+    merge: impl Fn(S, S) -> S + Sync + Send,
+) -> S {
+    #[cfg(feature = "rayon")]
+    {
+        range.into_par_iter().fold(&init, &f).reduce(&init, &merge)
+    }
+    #[cfg(not(feature = "rayon"))]
+    {
+        let _ = &merge;
+        range.fold(init(), f)
+    }
+}
+
+/// Matrix-free statistics of `src`.
+pub(crate) fn streaming(src: &dyn Source, conv: &Conventions) -> (Histograms, DiagonalCounts) {
+    let (rows, cols) = (src.rows(), src.cols());
+    let max_len = rows.max(cols);
+    let sym = src.symmetric();
+    let wd = conv.theiler_diagonal;
+    // diagonals: k = j − i; symmetric matrices need only k >= 1 (mirrored) and the LOI
+    let first = if sym { rows } else { 0 }; // index k + rows − 1: k = 1 for symmetric, all otherwise
+    let n_diag = rows + cols - 1;
+    type DiagState = (Vec<u64>, Vec<(usize, u64)>);
+    let (mut diag_hist, per_k) = fold_range(
+        first..n_diag,
+        || -> DiagState { (vec![0; max_len + 1], Vec::new()) },
+        |(mut hist, mut counts), idx| {
+            let k = idx as isize - (rows as isize - 1);
+            let (i0, j0) = if k >= 0 {
+                (0, k as usize)
+            } else {
+                ((-k) as usize, 0)
+            };
+            let len = (rows - i0).min(cols - j0);
+            let lines = k.unsigned_abs() >= wd;
+            let mut tracker = Tracker::new(rules(conv, false));
+            let mut buf = [0u64; BLOCK_WORDS];
+            let mut none: [u64; 0] = [];
+            let mut count = 0u64;
+            let mut off = 0;
+            while off < len {
+                let blen = (len - off).min(BLOCK_WORDS * 64);
+                let words = blen.div_ceil(64);
+                src.diagonal(i0 + off, j0 + off, blen, &mut buf[..words]);
+                for (w, &word) in buf[..words].iter().enumerate() {
+                    count += u64::from(word.count_ones());
+                    if lines {
+                        let nbits = (blen - w * 64).min(64);
+                        tracker.feed(word, nbits, &mut hist, &mut none);
+                    }
+                }
+                off += blen;
+            }
+            if lines {
+                tracker.finish(&mut hist, &mut none);
+            }
+            counts.push((idx, count));
+            (hist, counts)
+        },
+        |(mut h1, mut c1), (h2, c2)| {
+            for (a, b) in h1.iter_mut().zip(&h2) {
+                *a += b;
+            }
+            c1.extend(c2);
+            (h1, c1)
+        },
+    );
+    let mut counts = vec![0u64; n_diag];
+    for (idx, c) in per_k {
+        counts[idx] = c;
+    }
+    let mut loi_line = false;
+    if sym {
+        // mirror the upper triangle, then the LOI: all recurrent (|x_i − x_i| = 0)
+        for k in 1..rows {
+            counts[rows - 1 - k] = counts[rows - 1 + k];
+        }
+        counts[rows - 1] = rows as u64;
+        for h in diag_hist.iter_mut() {
+            *h *= 2;
+        }
+        if wd == 0 {
+            // the LOI touches both borders
+            if conv.border == Border::Include {
+                diag_hist[rows] += 1;
+            }
+            loi_line = true;
+        }
+    }
+    let wv = conv.theiler_vertical;
+    let (vertical, white) = fold_range(
+        0..cols,
+        || (vec![0u64; max_len + 1], vec![0u64; max_len + 1]),
+        |(mut vh, mut wh), j| {
+            let mut tracker = Tracker::new(rules(conv, true));
+            let mut buf = [0u64; BLOCK_WORDS];
+            let mut off = 0;
+            while off < rows {
+                let blen = (rows - off).min(BLOCK_WORDS * 64);
+                let words = blen.div_ceil(64);
+                src.column(off, j, blen, &mut buf[..words]);
+                if wv > 0 {
+                    // cells with |i − j| < w_vertical are not recurrent for vertical lines
+                    let lo = (j + 1).saturating_sub(wv).max(off);
+                    let hi = (j + wv).min(off + blen);
+                    for i in lo..hi {
+                        let b = i - off;
+                        buf[b / 64] &= !(1u64 << (b % 64));
+                    }
+                }
+                for (w, &word) in buf[..words].iter().enumerate() {
+                    let nbits = (blen - w * 64).min(64);
+                    tracker.feed(word, nbits, &mut vh, &mut wh);
+                }
+                off += blen;
+            }
+            tracker.finish(&mut vh, &mut wh);
+            (vh, wh)
+        },
+        |(mut v1, mut w1), (v2, w2)| {
+            for (a, b) in v1.iter_mut().zip(&v2) {
+                *a += b;
+            }
+            for (a, b) in w1.iter_mut().zip(&w2) {
+                *a += b;
+            }
+            (v1, w1)
+        },
+    );
+    (
+        Histograms {
+            diagonal: diag_hist,
+            vertical,
+            white,
+            loi_line,
+        },
+        DiagonalCounts { rows, cols, counts },
+    )
+}
+
+/// A bit-packed recurrence matrix, column-major: column `j` is `⌈rows/64⌉` words, bit `i % 64` of
+/// word `i / 64` is `R_ij`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RecurrenceMatrix {
+    rows: usize,
+    cols: usize,
+    words_per_col: usize,
+    bits: Vec<u64>,
+}
+
+impl RecurrenceMatrix {
+    pub(crate) fn build(src: &dyn Source) -> Self {
+        let (rows, cols) = (src.rows(), src.cols());
+        let wpc = rows.div_ceil(64);
+        let mut bits = vec![0u64; wpc * cols];
+        let fill = |(j, col): (usize, &mut [u64])| {
+            let mut off = 0;
+            while off < rows {
+                let blen = (rows - off).min(BLOCK_WORDS * 64);
+                let w0 = off / 64;
+                src.column(off, j, blen, &mut col[w0..w0 + blen.div_ceil(64)]);
+                off += blen;
+            }
+        };
+        #[cfg(feature = "rayon")]
+        bits.par_chunks_mut(wpc.max(1)).enumerate().for_each(fill);
+        #[cfg(not(feature = "rayon"))]
+        bits.chunks_mut(wpc.max(1)).enumerate().for_each(fill);
+        Self {
+            rows,
+            cols,
+            words_per_col: wpc,
+            bits,
+        }
+    }
+
+    /// Rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Columns.
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
+    /// `R_ij`.
+    #[inline]
+    pub fn get(&self, i: usize, j: usize) -> bool {
+        (self.bits[j * self.words_per_col + i / 64] >> (i % 64)) & 1 == 1
+    }
+
+    /// Number of recurrent cells.
+    pub fn count(&self) -> u64 {
+        self.bits.iter().map(|w| u64::from(w.count_ones())).sum()
+    }
+
+    /// Reads every line bit by bit (the reference for the matrix-free engine).
+    pub(crate) fn statistics(
+        &self,
+        conv: &Conventions,
+        symmetric: bool,
+    ) -> (Histograms, DiagonalCounts) {
+        let (rows, cols) = (self.rows, self.cols);
+        let mut h = Histograms::new(rows.max(cols));
+        let mut counts = vec![0u64; rows + cols - 1];
+        let record = |hist: &mut Vec<u64>, len: usize, touches: bool, rule: Border| {
+            if len > 0 && !(touches && rule == Border::Exclude) {
+                hist[len] += 1;
+            }
+        };
+        for (idx, count) in counts.iter_mut().enumerate() {
+            let k = idx as isize - (rows as isize - 1);
+            let (i0, j0) = if k >= 0 {
+                (0, k as usize)
+            } else {
+                ((-k) as usize, 0)
+            };
+            let len = (rows - i0).min(cols - j0);
+            let lines = k.unsigned_abs() >= conv.theiler_diagonal;
+            let mut run = 0;
+            let mut start = 0;
+            for t in 0..len {
+                if self.get(i0 + t, j0 + t) {
+                    *count += 1;
+                    if run == 0 {
+                        start = t;
+                    }
+                    run += 1;
+                } else {
+                    if lines {
+                        record(&mut h.diagonal, run, start == 0, conv.border);
+                    }
+                    run = 0;
+                }
+            }
+            if lines {
+                record(&mut h.diagonal, run, true, conv.border);
+            }
+        }
+        h.loi_line = symmetric && conv.theiler_diagonal == 0;
+        let wv = conv.theiler_vertical;
+        for j in 0..cols {
+            let (mut run, mut start, mut gap, mut gap_start) = (0, 0, 0, 0);
+            for i in 0..rows {
+                let r = self.get(i, j) && i.abs_diff(j) >= wv;
+                if r {
+                    record(&mut h.white, gap, gap_start == 0, conv.white_border);
+                    gap = 0;
+                    if run == 0 {
+                        start = i;
+                    }
+                    run += 1;
+                } else {
+                    record(&mut h.vertical, run, start == 0, conv.border);
+                    run = 0;
+                    if gap == 0 {
+                        gap_start = i;
+                    }
+                    gap += 1;
+                }
+            }
+            record(&mut h.vertical, run, true, conv.border);
+            record(&mut h.white, gap, true, conv.white_border);
+        }
+        (h, DiagonalCounts { rows, cols, counts })
+    }
+}

@@ -1,0 +1,110 @@
+//! The one error type of this crate.
+
+/// Why an analysis could not be carried out. Every variant carries the offending value.
+#[non_exhaustive]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RqaError {
+    /// The series has no points.
+    #[error("empty series")]
+    EmptySeries,
+    /// A value of the series is NaN or infinite.
+    #[error("non-finite value {value} at point {index}, dimension {dim}")]
+    NonFinite {
+        /// Point index.
+        index: usize,
+        /// Dimension index.
+        dim: usize,
+        /// The value.
+        value: f64,
+    },
+    /// Columns of a multivariate series differ in length.
+    #[error("dimension {dim} has {found} points, dimension 0 has {expected}")]
+    DimMismatch {
+        /// Length of the first column.
+        expected: usize,
+        /// Length found.
+        found: usize,
+        /// Which column.
+        dim: usize,
+    },
+    /// The series is too short for the embedding: it needs `(m − 1) τ + 1` samples.
+    #[error(
+        "series of {n} samples is too short for embedding dimension {m} and delay {tau} (needs {needed})"
+    )]
+    TooShort {
+        /// Samples given.
+        n: usize,
+        /// Embedding dimension.
+        m: usize,
+        /// Delay.
+        tau: usize,
+        /// Samples needed.
+        needed: usize,
+    },
+    /// The embedding dimension or the delay is zero.
+    #[error("embedding dimension m = {m} and delay tau = {tau} must be >= 1")]
+    BadEmbedding {
+        /// Embedding dimension.
+        m: usize,
+        /// Delay.
+        tau: usize,
+    },
+    /// The threshold ε (or the factor that defines it) is not finite and positive.
+    #[error("threshold {name} = {value} must be finite and > 0")]
+    BadThreshold {
+        /// Which parameter (`epsilon`, `fraction of std`, …).
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A target recurrence rate outside (0, 1].
+    #[error("target recurrence rate {rr} must be in (0, 1]")]
+    BadRecurrenceRate {
+        /// The value given.
+        rr: f64,
+    },
+    /// A minimal line length of zero.
+    #[error("{name} = {value} must be >= 1")]
+    BadMinLength {
+        /// `l_min`, `v_min` or `w_min`.
+        name: &'static str,
+        /// The value given.
+        value: usize,
+    },
+    /// Two series of a cross- or joint-recurrence analysis do not fit together.
+    #[error("series lengths {a} and {b} do not match (joint recurrence needs equal lengths)")]
+    LengthMismatch {
+        /// First length.
+        a: usize,
+        /// Second length.
+        b: usize,
+    },
+    /// Cross recurrence needs the same number of dimensions in both series.
+    #[error("series have {a} and {b} dimensions")]
+    DimensionsDiffer {
+        /// First.
+        a: usize,
+        /// Second.
+        b: usize,
+    },
+    /// A window of a windowed analysis is empty or longer than the series.
+    #[error("window length {window} and step {step} do not fit a series of {n} points")]
+    BadWindow {
+        /// Window length.
+        window: usize,
+        /// Step.
+        step: usize,
+        /// Series length.
+        n: usize,
+    },
+    /// A scaling region of the correlation sum with fewer than two usable points.
+    #[error("scaling region [{lo}, {hi}] holds {points} usable points (need 2)")]
+    BadScalingRegion {
+        /// Lower ε.
+        lo: f64,
+        /// Upper ε.
+        hi: f64,
+        /// Points with C(ε) > 0 inside.
+        points: usize,
+    },
+}

@@ -1,0 +1,54 @@
+//! Recurrence quantification analysis (RQA) of time series, at sizes far beyond what an `N × N`
+//! matrix allows.
+//!
+//! - Data: [`Points`] (structure of arrays), multivariate or by time-delay embedding (`m`, `τ`).
+//! - [`Settings`]: the [`Norm`], the [`Threshold`] rule (fixed ε, fraction of σ or of the
+//!   diameter, or the exact ε of a target RR) and the [`Conventions`] — Theiler windows, `l_min`,
+//!   `v_min`, `≤` or `<`, entropy and border rules — with named [`Profile`]s reproducing AccRQA,
+//!   pyunicorn, RecurrenceAnalysis.jl/CRP, PyRQA and the paper.
+//! - [`rqa`], [`cross_rqa`], [`joint_rqa`] return an [`Analysis`]: every [`Measures`] value and the
+//!   [`Histograms`] `P(l)`, `P(v)`, `P(w)`. Two [`Engine`]s give identical results: `Dense` (a
+//!   bit-packed [`RecurrenceMatrix`], also for plots) and `MatrixFree` (streams diagonals and
+//!   columns; `O(N)` memory; parallel with the `rayon` feature).
+//! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
+//!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and
+//!   [`correlation_dimension`] (the paper's Eq. 21), [`windowed_rqa`].
+//!
+//! Errors are values: [`RqaError`] names the offending input.
+//!
+//! # Example
+//! ```
+//! use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, rqa};
+//! let x: Vec<f64> = (0..500).map(|i| (0.3 * i as f64).sin()).collect();
+//! let p = Points::delay_embedding(&x, 2, 3).unwrap();
+//! let a = rqa(&p, &Settings::new(Norm::Euclidean, 0.05, Profile::Paper), Engine::MatrixFree).unwrap();
+//! assert!(a.measures.det > 0.9 && a.measures.rr > 0.0);
+//! ```
+#![deny(missing_docs)]
+
+mod analysis;
+mod correlation;
+mod distances;
+mod engine;
+mod error;
+mod kernel;
+mod lines;
+mod measures;
+mod points;
+mod settings;
+mod windowed;
+
+pub use analysis::{
+    Analysis, cross_rqa, joint_rqa, memory_estimate, recurrence_matrix, resolve_epsilon, rqa,
+};
+pub use correlation::{ScalingFit, correlation_dimension, correlation_sum};
+pub use distances::{diameter, epsilon_for_recurrence_rate, recurrence_rates};
+pub use engine::{Engine, RecurrenceMatrix};
+pub use error::RqaError;
+pub use lines::Histograms;
+pub use measures::Measures;
+pub use points::Points;
+pub use settings::{
+    Border, Comparison, Conventions, EntropyLines, Norm, Profile, Settings, Threshold,
+};
+pub use windowed::{Window, windowed_rqa};

@@ -2,34 +2,9 @@
 //! fixed float format, so that a run is byte-for-byte reproducible.
 
 use std::fmt::Write as _;
-use std::fs;
-use std::io::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-/// Writes `contents` to `path` atomically: readers see the old file or the new one, never a
-/// half-written one, and an interrupted run leaves at most a `.tmp` file behind.
-pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), String> {
-    let dir = path.parent().unwrap_or(Path::new("."));
-    fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let name = path
-        .file_name()
-        .ok_or_else(|| format!("not a file path: {}", path.display()))?;
-    let tmp: PathBuf = dir.join(format!(
-        ".{}.{}.tmp",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| {
-        let mut f = fs::File::create(&tmp)?;
-        f.write_all(contents)?;
-        f.sync_all()?;
-        fs::rename(&tmp, path)
-    })();
-    result.map_err(|e| {
-        let _ = fs::remove_file(&tmp);
-        format!("cannot write {}: {e}", path.display())
-    })
-}
+pub use roadchaos_cli::io::write_atomic;
 
 /// A CSV table built in memory: a header of column names with units, then rows of numbers in
 /// `{:.10e}` format.

@@ -1,7 +1,7 @@
 //! The entry points: auto-, cross- and joint-recurrence analyses, recurrence matrices, ε.
 
 use crate::distances::{diameter, epsilon_for_recurrence_rate};
-use crate::engine::{DiagonalCounts, Engine, RecurrenceMatrix, streaming};
+use crate::engine::{DiagonalCounts, Engine, Progress, RecurrenceMatrix, streaming};
 use crate::kernel::{JointSource, Source, with_source};
 use crate::{Conventions, Histograms, Measures, Points, RqaError, Settings, Threshold};
 
@@ -56,10 +56,16 @@ pub fn resolve_epsilon(x: &Points, settings: &Settings) -> Result<f64, RqaError>
     positive("epsilon", eps)
 }
 
-fn finish(src: &dyn Source, eps: f64, conv: &Conventions, engine: Engine) -> Analysis {
+fn finish(
+    src: &dyn Source,
+    eps: f64,
+    conv: &Conventions,
+    engine: Engine,
+    progress: &Progress,
+) -> Analysis {
     let (histograms, counts): (Histograms, DiagonalCounts) = match engine {
-        Engine::MatrixFree => streaming(src, conv),
-        Engine::Dense => RecurrenceMatrix::build(src).statistics(conv, src.symmetric()),
+        Engine::MatrixFree => streaming(src, conv, progress),
+        Engine::Dense => RecurrenceMatrix::build(src, progress).statistics(conv, src.symmetric()),
     };
     let (recurrences, cells) = counts.outside(conv.theiler_rr);
     Analysis {
@@ -85,6 +91,16 @@ fn finish(src: &dyn Source, eps: f64, conv: &Conventions, engine: Engine) -> Ana
 /// assert_eq!(a.measures.l_max, 196); // diagonal k = ±4 (the LOI, 200, is left out)
 /// ```
 pub fn rqa(x: &Points, settings: &Settings, engine: Engine) -> Result<Analysis, RqaError> {
+    rqa_with_progress(x, settings, engine, &Progress::new())
+}
+
+/// [`rqa`], reporting its progress to `progress` (read it from another thread).
+pub fn rqa_with_progress(
+    x: &Points,
+    settings: &Settings,
+    engine: Engine,
+    progress: &Progress,
+) -> Result<Analysis, RqaError> {
     check_conventions(&settings.conventions)?;
     let eps = resolve_epsilon(x, settings)?;
     let c = settings.conventions;
@@ -94,7 +110,7 @@ pub fn rqa(x: &Points, settings: &Settings, engine: Engine) -> Result<Analysis, 
         settings.norm,
         eps,
         c.comparison,
-        |src| finish(src, eps, &c, engine),
+        |src| finish(src, eps, &c, engine, progress),
     ))
 }
 
@@ -122,7 +138,7 @@ pub fn cross_rqa(
         settings.norm,
         eps,
         c.comparison,
-        |src| finish(src, eps, &c, engine),
+        |src| finish(src, eps, &c, engine, &Progress::new()),
     ))
 }
 
@@ -146,7 +162,7 @@ pub fn joint_rqa(
     let c = sx.conventions;
     Ok(with_source(x, None, sx.norm, ex, c.comparison, |a| {
         with_source(y, None, sy.norm, ey, c.comparison, |b| {
-            finish(&JointSource { a, b }, ex, &c, engine)
+            finish(&JointSource { a, b }, ex, &c, engine, &Progress::new())
         })
     }))
 }
@@ -165,7 +181,7 @@ pub fn recurrence_matrix(
             settings.norm,
             eps,
             settings.conventions.comparison,
-            RecurrenceMatrix::build,
+            |src| RecurrenceMatrix::build(src, &Progress::new()),
         ),
         eps,
     ))

@@ -172,7 +172,8 @@ pub fn recurrence_rates(
 /// The smallest ε whose recurrence rate (as [`recurrence_rates`] defines it) is at least `target`,
 /// found exactly: a histogram pass over the pair distances brackets the rank, a second pass
 /// collects the distances in that bin (refining further if the bin is crowded), and selection
-/// picks the value. `O(N)` memory plus the bin's contents.
+/// picks the value. `O(N)` memory plus the bin's contents. If the line of identity alone reaches
+/// the target (`w_rr = 0` and `target <= 1/N`), the smallest pair distance is returned.
 pub fn epsilon_for_recurrence_rate(
     x: &Points,
     norm: Norm,

@@ -17,6 +17,33 @@ pub enum Engine {
     MatrixFree,
 }
 
+/// Progress of a running analysis, readable from another thread: `done` of `total` matrix
+/// entries tested so far (both relaxed atomics; the engines add to `done` per diagonal or column).
+#[derive(Debug, Default)]
+pub struct Progress {
+    done: std::sync::atomic::AtomicU64,
+    total: std::sync::atomic::AtomicU64,
+}
+
+impl Progress {
+    /// A fresh counter.
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// `(done, total)` entries.
+    pub fn get(&self) -> (u64, u64) {
+        use std::sync::atomic::Ordering::Relaxed;
+        (self.done.load(Relaxed), self.total.load(Relaxed))
+    }
+    pub(crate) fn add_total(&self, n: u64) {
+        self.total
+            .fetch_add(n, std::sync::atomic::Ordering::Relaxed);
+    }
+    pub(crate) fn advance(&self, n: u64) {
+        self.done.fetch_add(n, std::sync::atomic::Ordering::Relaxed);
+    }
+}
+
 /// Recurrence counts per diagonal `k = j − i`, indexed by `k + rows − 1`.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub(crate) struct DiagonalCounts {
@@ -79,8 +106,18 @@ fn fold_range<S: Send>(
 }
 
 /// Matrix-free statistics of `src`.
-pub(crate) fn streaming(src: &dyn Source, conv: &Conventions) -> (Histograms, DiagonalCounts) {
+pub(crate) fn streaming(
+    src: &dyn Source,
+    conv: &Conventions,
+    progress: &Progress,
+) -> (Histograms, DiagonalCounts) {
     let (rows, cols) = (src.rows(), src.cols());
+    let diag_cells = if src.symmetric() {
+        (rows as u64) * (rows as u64 - 1) / 2
+    } else {
+        (rows * cols) as u64
+    };
+    progress.add_total(diag_cells + (rows * cols) as u64);
     let max_len = rows.max(cols);
     let sym = src.symmetric();
     let wd = conv.theiler_diagonal;
@@ -121,6 +158,7 @@ pub(crate) fn streaming(src: &dyn Source, conv: &Conventions) -> (Histograms, Di
             if lines {
                 tracker.finish(&mut hist, &mut none);
             }
+            progress.advance(len as u64);
             counts.push((idx, count));
             (hist, counts)
         },
@@ -182,6 +220,7 @@ pub(crate) fn streaming(src: &dyn Source, conv: &Conventions) -> (Histograms, Di
                 off += blen;
             }
             tracker.finish(&mut vh, &mut wh);
+            progress.advance(rows as u64);
             (vh, wh)
         },
         |(mut v1, mut w1), (v2, w2)| {
@@ -216,8 +255,9 @@ pub struct RecurrenceMatrix {
 }
 
 impl RecurrenceMatrix {
-    pub(crate) fn build(src: &dyn Source) -> Self {
+    pub(crate) fn build(src: &dyn Source, progress: &Progress) -> Self {
         let (rows, cols) = (src.rows(), src.cols());
+        progress.add_total((rows * cols) as u64);
         let wpc = rows.div_ceil(64);
         let mut bits = vec![0u64; wpc * cols];
         let fill = |(j, col): (usize, &mut [u64])| {
@@ -228,6 +268,7 @@ impl RecurrenceMatrix {
                 src.column(off, j, blen, &mut col[w0..w0 + blen.div_ceil(64)]);
                 off += blen;
             }
+            progress.advance(rows as u64);
         };
         #[cfg(feature = "rayon")]
         bits.par_chunks_mut(wpc.max(1)).enumerate().for_each(fill);

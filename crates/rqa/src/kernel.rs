@@ -142,12 +142,11 @@ impl Test {
 
     #[inline(always)]
     fn pack<N: NormKernel>(&self, acc: &[f64; 64]) -> u64 {
-        let mut sure = 0u64;
-        let mut maybe = 0u64;
-        for t in 0..64 {
-            sure |= u64::from(acc[t] <= self.lo) << t;
-            maybe |= u64::from(acc[t] <= self.hi) << t;
+        let maybe = mask_le(acc, self.hi);
+        if maybe == 0 || self.lo.to_bits() == self.hi.to_bits() {
+            return maybe;
         }
+        let mut sure = mask_le(acc, self.lo);
         let mut undecided = maybe & !sure;
         while undecided != 0 {
             let t = undecided.trailing_zeros() as usize;
@@ -158,6 +157,23 @@ impl Test {
         }
         sure
     }
+}
+
+/// Bit `t` set where `acc[t] <= bound`: the comparisons are made into bytes (a vectorisable
+/// loop), then eight bytes at a time are gathered into bits by one multiplication.
+#[inline(always)]
+fn mask_le(acc: &[f64; 64], bound: f64) -> u64 {
+    let mut bytes = [0u8; 64];
+    for t in 0..64 {
+        bytes[t] = u8::from(acc[t] <= bound);
+    }
+    let mut mask = 0u64;
+    for (g, chunk) in bytes.chunks_exact(8).enumerate() {
+        let v = u64::from_le_bytes(chunk.try_into().expect("8 bytes"));
+        // bytes 0/1 → bit i of byte i collected into the top byte
+        mask |= (v.wrapping_mul(0x0102_0408_1020_4080) >> 56) << (8 * g);
+    }
+    mask
 }
 
 /// A recurrence matrix that can be produced 64 entries at a time along a diagonal or a column.
@@ -197,42 +213,62 @@ impl<'a, N: NormKernel> Pairwise<'a, N> {
 
     #[inline(always)]
     fn words(&self, i0: usize, j0: usize, len: usize, out: &mut [u64], column: bool) {
-        let dims = self.x.dims();
-        for (w, word) in out.iter_mut().enumerate() {
-            let base = w * 64;
-            let cnt = len.saturating_sub(base).min(64);
-            if cnt == 64 {
-                let mut acc = [0.0f64; 64];
-                for d in 0..dims {
-                    let a: &[f64; 64] = self.x.coord(d)[i0 + base..i0 + base + 64]
+        fill_words::<N>(self.x, self.y, self.test, i0, j0, len, out, column);
+    }
+}
+
+/// The hot loop of both engines, compiled for AVX2+FMA and AVX-512 besides the baseline and
+/// chosen at run time (the `multiversion` crate: safe dispatch on detected CPU features); the
+/// generic build of x86-64 has only SSE2, two lanes.
+#[multiversion::multiversion(targets(
+    "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma",
+    "x86_64+avx2+fma"
+))]
+fn fill_words<N: NormKernel>(
+    x: &Points,
+    y: &Points,
+    test: Test,
+    i0: usize,
+    j0: usize,
+    len: usize,
+    out: &mut [u64],
+    column: bool,
+) {
+    let dims = x.dims();
+    for (w, word) in out.iter_mut().enumerate() {
+        let base = w * 64;
+        let cnt = len.saturating_sub(base).min(64);
+        if cnt == 64 {
+            let mut acc = [0.0f64; 64];
+            for d in 0..dims {
+                let a: &[f64; 64] = x.coord(d)[i0 + base..i0 + base + 64]
+                    .try_into()
+                    .expect("64 lanes");
+                if column {
+                    N::accumulate_scalar(&mut acc, a, y.coord(d)[j0]);
+                } else {
+                    let b: &[f64; 64] = y.coord(d)[j0 + base..j0 + base + 64]
                         .try_into()
                         .expect("64 lanes");
-                    if column {
-                        N::accumulate_scalar(&mut acc, a, self.y.coord(d)[j0]);
-                    } else {
-                        let b: &[f64; 64] = self.y.coord(d)[j0 + base..j0 + base + 64]
-                            .try_into()
-                            .expect("64 lanes");
-                        N::accumulate(&mut acc, a, b);
-                    }
+                    N::accumulate(&mut acc, a, b);
                 }
-                *word = self.test.pack::<N>(&acc);
-            } else {
-                let mut bits = 0u64;
-                for t in 0..cnt {
-                    let mut acc = 0.0;
-                    for d in 0..dims {
-                        let b = if column {
-                            self.y.coord(d)[j0]
-                        } else {
-                            self.y.coord(d)[j0 + base + t]
-                        };
-                        acc = N::accumulate_one(acc, self.x.coord(d)[i0 + base + t] - b);
-                    }
-                    bits |= u64::from(self.test.exact(N::finish(acc))) << t;
-                }
-                *word = bits;
             }
+            *word = test.pack::<N>(&acc);
+        } else {
+            let mut bits = 0u64;
+            for t in 0..cnt {
+                let mut acc = 0.0;
+                for d in 0..dims {
+                    let b = if column {
+                        y.coord(d)[j0]
+                    } else {
+                        y.coord(d)[j0 + base + t]
+                    };
+                    acc = N::accumulate_one(acc, x.coord(d)[i0 + base + t] - b);
+                }
+                bits |= u64::from(test.exact(N::finish(acc))) << t;
+            }
+            *word = bits;
         }
     }
 }

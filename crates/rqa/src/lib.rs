@@ -40,10 +40,11 @@ mod windowed;
 
 pub use analysis::{
     Analysis, cross_rqa, joint_rqa, memory_estimate, recurrence_matrix, resolve_epsilon, rqa,
+    rqa_with_progress,
 };
 pub use correlation::{ScalingFit, correlation_dimension, correlation_sum};
 pub use distances::{diameter, epsilon_for_recurrence_rate, recurrence_rates};
-pub use engine::{Engine, RecurrenceMatrix};
+pub use engine::{Engine, Progress, RecurrenceMatrix};
 pub use error::RqaError;
 pub use lines::Histograms;
 pub use measures::Measures;

@@ -1,0 +1,44 @@
+//! One timed run per size of the full matrix-free RQA on the Rössler benchmark (m = 3, τ = 6,
+//! ε = 1.2, Euclidean, l_min = 2): N = 50 000 and N ≈ 475 000 (set `RQA_SCALE_MAX` to stop
+//! earlier). Prints wall times and measures. Run:
+//! `cargo bench -p roadchaos-benches --bench rqa_scale`.
+
+mod rossler;
+
+use std::time::Instant;
+
+use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, memory_estimate, rqa};
+
+fn main() {
+    let max: usize = std::env::var("RQA_SCALE_MAX")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(475_000);
+    let settings = Settings::new(Norm::Euclidean, 1.2, Profile::RecurrenceAnalysisJl);
+    let x = rossler::rossler_x(max + 12);
+    let sizes: Vec<usize> = std::env::var("RQA_SCALE_SIZES")
+        .ok()
+        .map(|v| v.split(',').filter_map(|s| s.parse().ok()).collect())
+        .unwrap_or_else(|| vec![50_000, 475_000]);
+    for n in sizes {
+        if n > max {
+            break;
+        }
+        let p = Points::delay_embedding(&x[..n + 12], 3, 6).unwrap();
+        let t = Instant::now();
+        let a = rqa(&p, &settings, Engine::MatrixFree).unwrap();
+        let secs = t.elapsed().as_secs_f64();
+        let m = a.measures;
+        println!(
+            "N = {n}: {secs:.2} s ({:.2} ns per matrix cell), memory estimate {:.1} MB; RR = {:.6}, DET = {:.6}, L = {:.4}, LAM = {:.6}, TT = {:.4}, ENTR = {:.4}",
+            secs * 1e9 / (n as f64 * n as f64),
+            memory_estimate(n, Engine::MatrixFree) as f64 / 1e6,
+            m.rr,
+            m.det,
+            m.l,
+            m.lam,
+            m.tt,
+            m.entr
+        );
+    }
+}

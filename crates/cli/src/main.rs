@@ -1,0 +1,57 @@
+//! `roadchaos`: the command line for a user's own data and runs.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use roadchaos_cli::rqa_cmd::{self, RqaArgs};
+
+/// roadchaos: recurrence analysis and simulation of the Borowiec-Litak quarter car, and of your
+/// own data.
+#[derive(Debug, Parser)]
+#[command(version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Recurrence quantification analysis of a CSV/whitespace table (all measures, any
+    /// convention profile, JSON or CSV output, histograms, recurrence plot).
+    ///
+    /// The input is a CSV or whitespace-separated file (a header line is detected and skipped,
+    /// lines starting with # are comments). Either several columns form the phase-space points
+    /// (--columns; all columns by default), or one column is embedded with delay coordinates
+    /// (--column, --dim, --delay). The threshold is fixed (--eps), relative to the standard
+    /// deviation (--eps-std) or to the phase-space diameter (--eps-diameter), or chosen exactly
+    /// for a recurrence rate (--rr).
+    ///
+    /// RQA tools differ in their conventions (Theiler window, whether the line of identity counts,
+    /// ≤ or <), which changes RR, DET and TT by several per cent. Pick a --profile to reproduce a
+    /// tool — paper, accrqa, pyunicorn, recurrenceanalysis (RecurrenceAnalysis.jl, CRP Toolbox),
+    /// pyrqa — then override single conventions. The JSON output records every convention used.
+    ///
+    /// The matrix-free engine needs O(N) memory; --plot and --engine dense need N²/8 bytes, checked
+    /// against --max-memory before any work starts. A progress bar is shown when stderr is a
+    /// terminal.
+    ///
+    /// Examples:
+    ///   roadchaos rqa series.csv --columns 2,3 --eps 0.01 --profile paper
+    ///   roadchaos rqa x.txt --column 1 --dim 3 --delay 6 --rr 0.05 --format csv --plot rp.png
+    #[command(verbatim_doc_comment)]
+    Rqa(Box<RqaArgs>),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Rqa(args) => rqa_cmd::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,180 @@
+//! The `roadchaos` binary end to end: a CSV in, the measures out, equal to the library's.
+
+use std::process::Command;
+
+use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, rqa};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("roadchaos-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn series() -> (Vec<f64>, Vec<f64>) {
+    let y: Vec<f64> = (0..800).map(|i| (0.07 * i as f64).sin()).collect();
+    let x2: Vec<f64> = (0..800)
+        .map(|i| 0.5 * (0.07 * i as f64 + 0.4).cos())
+        .collect();
+    (y, x2)
+}
+
+/// The paper's four Table-1 measures from a CSV with two columns, as JSON, equal to the library.
+#[test]
+fn table1_measures_from_csv() {
+    let dir = tmp("t1");
+    let (y, x2) = series();
+    let mut csv = String::from("t,y,x2\n");
+    for i in 0..y.len() {
+        csv.push_str(&format!("{},{},{}\n", i, y[i], x2[i]));
+    }
+    let input = dir.join("in.csv");
+    std::fs::write(&input, csv).unwrap();
+    let out = dir.join("out.json");
+    let hist = dir.join("hist.csv");
+    let plot = dir.join("rp.png");
+    let status = bin()
+        .args([
+            "rqa",
+            input.to_str().unwrap(),
+            "--columns",
+            "2,3",
+            "--eps",
+            "0.05",
+            "--profile",
+            "paper",
+        ])
+        .args([
+            "--output",
+            out.to_str().unwrap(),
+            "--histograms",
+            hist.to_str().unwrap(),
+            "--plot",
+            plot.to_str().unwrap(),
+        ])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let p = Points::from_columns(vec![y, x2]).unwrap();
+    let a = rqa(
+        &p,
+        &Settings::new(Norm::Euclidean, 0.05, Profile::Paper),
+        Engine::MatrixFree,
+    )
+    .unwrap();
+    for (name, want) in [
+        ("RR", a.measures.rr),
+        ("DET", a.measures.det),
+        ("LAM", a.measures.lam),
+        ("ENTR", a.measures.entr),
+    ] {
+        let got = v["measures"][name].as_f64().unwrap();
+        assert_eq!(got.to_bits(), want.to_bits(), "{name}");
+    }
+    assert_eq!(v["settings"]["theiler_diagonal"], 0);
+    assert!(
+        std::fs::read_to_string(&hist)
+            .unwrap()
+            .starts_with("length,diagonal,vertical,white\n")
+    );
+    let png = std::fs::read(&plot).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// Delay embedding of one column, CSV output, a profile override.
+#[test]
+fn embedding_and_csv_output() {
+    let (y, _) = series();
+    let text: String = y.iter().map(|v| format!("{v}\n")).collect();
+    let dir = tmp("emb");
+    let input = dir.join("x.txt");
+    std::fs::write(&input, text).unwrap();
+    let out = bin()
+        .args([
+            "rqa",
+            input.to_str().unwrap(),
+            "--column",
+            "1",
+            "--dim",
+            "3",
+            "--delay",
+            "4",
+            "--rr",
+            "0.05",
+        ])
+        .args([
+            "--profile",
+            "recurrenceanalysis",
+            "--format",
+            "csv",
+            "--norm",
+            "max",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let mut lines = text.lines();
+    assert!(lines.next().unwrap().starts_with("epsilon,RR,DET"));
+    let values: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(values[1] >= 0.05 && values[1] < 0.051, "RR {}", values[1]);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// Clear errors before any work: a memory limit, a missing threshold, a bad column.
+#[test]
+fn refusals() {
+    let dir = tmp("err");
+    let input = dir.join("x.txt");
+    std::fs::write(
+        &input,
+        (0..3000)
+            .map(|i| format!("{}\n", (i as f64).sin()))
+            .collect::<String>(),
+    )
+    .unwrap();
+    let run = |extra: &[&str]| {
+        let o = bin()
+            .args(["rqa", input.to_str().unwrap()])
+            .args(extra)
+            .output()
+            .unwrap();
+        (
+            o.status.success(),
+            String::from_utf8_lossy(&o.stderr).to_string(),
+        )
+    };
+    let (ok, err) = run(&["--eps", "0.1", "--engine", "dense", "--max-memory", "0"]);
+    assert!(!ok && err.contains("over the limit"), "{err}");
+    let (ok, err) = run(&[]);
+    assert!(!ok && err.contains("give a threshold"), "{err}");
+    let (ok, err) = run(&["--eps", "0.1", "--columns", "3"]);
+    assert!(!ok && err.contains("column 3 does not exist"), "{err}");
+    let (ok, err) = run(&["--eps", "-1"]);
+    assert!(!ok && err.contains("epsilon"), "{err}");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn help_reads_like_a_manual() {
+    let o = bin().args(["rqa", "--help"]).output().unwrap();
+    let text = String::from_utf8(o.stdout).unwrap();
+    for needle in ["--profile", "--theiler", "--rr", "--max-memory", "Example"] {
+        assert!(text.contains(needle), "{needle} missing from --help");
+    }
+}

@@ -1,0 +1,229 @@
+//! The matrix-free passes: RR(ε) in one pass, the exact ε of a target RR, the diameter, the
+//! correlation sum and D2, windowed RQA.
+
+use roadchaos_rqa::{
+    Comparison, Engine, Norm, Points, Profile, RqaError, Settings, Threshold,
+    correlation_dimension, correlation_sum, diameter, epsilon_for_recurrence_rate,
+    recurrence_rates, rqa, windowed_rqa,
+};
+
+fn logistic(n: usize, x0: f64) -> Vec<f64> {
+    let mut x = x0;
+    (0..n)
+        .map(|_| {
+            x = 4.0 * x * (1.0 - x);
+            x
+        })
+        .collect()
+}
+
+/// RR(ε) from the one-pass distance histogram equals RR of full analyses, for every profile.
+#[test]
+fn rr_curve_equals_full_analyses() {
+    let p = Points::delay_embedding(&logistic(700, 0.3), 2, 1).unwrap();
+    let eps = [0.3, 0.01, 0.05, 0.1, 0.02];
+    for profile in Profile::ALL {
+        for norm in [Norm::Euclidean, Norm::Maximum, Norm::Manhattan] {
+            let conv = profile.conventions();
+            let curve = recurrence_rates(&p, norm, &eps, &conv).unwrap();
+            for (&e, &rr) in eps.iter().zip(&curve) {
+                let a = rqa(
+                    &p,
+                    &Settings {
+                        norm,
+                        threshold: Threshold::Fixed(e),
+                        conventions: conv,
+                    },
+                    Engine::MatrixFree,
+                )
+                .unwrap();
+                assert_eq!(
+                    rr.to_bits(),
+                    a.measures.rr.to_bits(),
+                    "{profile:?} {norm:?} ε = {e}"
+                );
+            }
+        }
+    }
+}
+
+/// The selected ε is the smallest with RR ≥ target: a sort of all distances agrees, and RR just
+/// below it is under the target.
+#[test]
+fn epsilon_for_target_rr_is_exact() {
+    let p = Points::delay_embedding(&logistic(900, 0.17), 3, 2).unwrap();
+    let n = p.len();
+    for profile in [
+        Profile::Paper,
+        Profile::Pyunicorn,
+        Profile::RecurrenceAnalysisJl,
+    ] {
+        let conv = profile.conventions();
+        for target in [0.005, 0.01, 0.05, 0.2] {
+            let eps = epsilon_for_recurrence_rate(&p, Norm::Euclidean, target, &conv).unwrap();
+            let rr = recurrence_rates(&p, Norm::Euclidean, &[eps, eps.next_down()], &conv).unwrap();
+            assert!(
+                rr[0] >= target,
+                "{profile:?} {target}: RR({eps}) = {}",
+                rr[0]
+            );
+            if conv.comparison == Comparison::LessEqual {
+                assert!(rr[1] < target, "{profile:?} {target}: not the smallest ε");
+            }
+            // against a full sort of the pair distances
+            let mut d: Vec<f64> = (0..n)
+                .flat_map(|i| {
+                    let p = &p;
+                    ((i + conv.theiler_rr.max(1))..n).map(move |j| {
+                        let (a, b) = (p.point(i), p.point(j));
+                        a.iter()
+                            .zip(&b)
+                            .map(|(x, y)| (x - y).powi(2))
+                            .sum::<f64>()
+                            .sqrt()
+                    })
+                })
+                .collect();
+            d.sort_by(f64::total_cmp);
+            let cells = if conv.theiler_rr == 0 {
+                (n * n) as f64
+            } else {
+                ((n - 1) * n) as f64
+            };
+            let loi = if conv.theiler_rr == 0 { n as f64 } else { 0.0 };
+            let q = (((target * cells).ceil() - loi) / 2.0).ceil() as usize;
+            let want = d[q - 1];
+            let got = if conv.comparison == Comparison::Less {
+                eps.next_down()
+            } else {
+                eps
+            };
+            assert_eq!(got.to_bits(), want.to_bits(), "{profile:?} {target}");
+        }
+    }
+    let s = Settings {
+        threshold: Threshold::RecurrenceRate(0.05),
+        ..Settings::new(Norm::Euclidean, 1.0, Profile::Paper)
+    };
+    let a = rqa(&p, &s, Engine::MatrixFree).unwrap();
+    assert!(
+        a.measures.rr >= 0.05 && a.measures.rr < 0.0501,
+        "{}",
+        a.measures.rr
+    );
+}
+
+#[test]
+fn diameter_and_relative_thresholds() {
+    let p = Points::from_columns(vec![vec![0.0, 3.0, 1.0], vec![0.0, 4.0, 1.0]]).unwrap();
+    assert_eq!(diameter(&p, Norm::Euclidean).to_bits(), 5f64.to_bits());
+    assert_eq!(diameter(&p, Norm::Maximum).to_bits(), 4f64.to_bits());
+    assert_eq!(diameter(&p, Norm::Manhattan).to_bits(), 7f64.to_bits());
+    let s = Settings {
+        threshold: Threshold::FractionOfDiameter(0.5),
+        ..Settings::new(Norm::Euclidean, 1.0, Profile::Paper)
+    };
+    assert_eq!(
+        rqa(&p, &s, Engine::Dense).unwrap().epsilon.to_bits(),
+        2.5f64.to_bits()
+    );
+    // σ of all coordinates pooled: values 0,3,1,0,4,1 → mean 1.5, σ² = 13.5/6
+    let s = Settings {
+        threshold: Threshold::FractionOfStd(1.0),
+        ..s
+    };
+    let eps = rqa(&p, &s, Engine::Dense).unwrap().epsilon;
+    assert!((eps - (13.5f64 / 6.0).sqrt()).abs() < 1e-15);
+    let s = Settings {
+        threshold: Threshold::FractionOfStd(-1.0),
+        ..s
+    };
+    assert!(matches!(
+        rqa(&p, &s, Engine::Dense),
+        Err(RqaError::BadThreshold {
+            name: "fraction of std",
+            ..
+        })
+    ));
+}
+
+/// D2 of points filling a square is 2, of points on a circle 1 (Grassberger-Procaccia scaling).
+#[test]
+fn correlation_dimension_of_known_sets() {
+    let n = 3000;
+    // uniform pseudo-random points in the unit square (xorshift, fixed seed)
+    let mut s = 0x9E3779B97F4A7C15u64;
+    let mut uniform = || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let xs: Vec<f64> = (0..n).map(|_| uniform()).collect();
+    let ys: Vec<f64> = (0..n).map(|_| uniform()).collect();
+    let square = Points::from_columns(vec![xs, ys]).unwrap();
+    let circle = Points::from_columns(vec![
+        (0..n).map(|i| (i as f64 * 2.399963).cos()).collect(),
+        (0..n).map(|i| (i as f64 * 2.399963).sin()).collect(),
+    ])
+    .unwrap();
+    let eps: Vec<f64> = (0..12).map(|k| 0.01 * 1.3f64.powi(k)).collect();
+    for (set, want) in [(&square, 2.0), (&circle, 1.0)] {
+        let c = correlation_sum(set, Norm::Maximum, &eps, 1).unwrap();
+        let fit = correlation_dimension(&eps, &c, 0.02, 0.1).unwrap();
+        assert!(
+            (fit.slope - want).abs() < 0.1,
+            "D2 = {} (want {want})",
+            fit.slope
+        );
+        assert!(fit.r2 > 0.99);
+    }
+    assert!(matches!(
+        correlation_dimension(&eps, &[0.0; 12], 0.01, 0.1),
+        Err(RqaError::BadScalingRegion { points: 0, .. })
+    ));
+}
+
+/// Windowed RQA equals RQA of each window, and refuses windows that do not fit.
+#[test]
+fn windowed_equals_per_window() {
+    let p = Points::delay_embedding(&logistic(1200, 0.4), 2, 1).unwrap();
+    let s = Settings::new(Norm::Euclidean, 0.05, Profile::Paper);
+    let w = windowed_rqa(&p, &s, 400, 250, Engine::MatrixFree).unwrap();
+    assert_eq!(
+        w.iter().map(|x| x.start).collect::<Vec<_>>(),
+        vec![0, 250, 500, 750]
+    );
+    for win in &w {
+        let direct = rqa(&p.slice(win.start, 400), &s, Engine::Dense).unwrap();
+        assert_eq!(win.analysis, direct);
+    }
+    assert_eq!(
+        windowed_rqa(&p, &s, 0, 1, Engine::Dense),
+        Err(RqaError::BadWindow {
+            window: 0,
+            step: 1,
+            n: p.len()
+        })
+    );
+    assert!(windowed_rqa(&p, &s, 5000, 1, Engine::Dense).is_err());
+}
+
+/// The logistic map at r = 4 is chaotic: its DET lies clearly below a periodic series' 1.
+#[test]
+fn chaotic_series_has_lower_det() {
+    let chaos = Points::delay_embedding(&logistic(2000, 0.3), 2, 1).unwrap();
+    let periodic = Points::delay_embedding(
+        &(0..2000).map(|i| (i % 7) as f64 / 7.0).collect::<Vec<_>>(),
+        2,
+        1,
+    )
+    .unwrap();
+    let s = Settings::new(Norm::Euclidean, 0.02, Profile::RecurrenceAnalysisJl);
+    let (a, b) = (
+        rqa(&chaos, &s, Engine::MatrixFree).unwrap(),
+        rqa(&periodic, &s, Engine::MatrixFree).unwrap(),
+    );
+    assert_eq!(b.measures.det.to_bits(), 1f64.to_bits());
+    assert!(a.measures.det < 0.9, "{}", a.measures.det);
+}

@@ -105,6 +105,9 @@ fn fold_range<S: Send>(
     }
 }
 
+/// Diagonals or columns processed together per task (see [`streaming`]).
+const GROUP: usize = 16;
+
 /// Matrix-free statistics of `src`.
 pub(crate) fn streaming(
     src: &dyn Source,
@@ -125,41 +128,60 @@ pub(crate) fn streaming(
     let first = if sym { rows } else { 0 }; // index k + rows − 1: k = 1 for symmetric, all otherwise
     let n_diag = rows + cols - 1;
     type DiagState = (Vec<u64>, Vec<(usize, u64)>);
+    // Diagonals are processed in groups of GROUP neighbours, block by block: the blocks of
+    // neighbouring diagonals read overlapping stretches of the coordinates, which stay in cache
+    // (one diagonal at a time streams the whole series from memory for every diagonal).
+    let groups = (n_diag - first).div_ceil(GROUP);
     let (mut diag_hist, per_k) = fold_range(
-        first..n_diag,
+        0..groups,
         || -> DiagState { (vec![0; max_len + 1], Vec::new()) },
-        |(mut hist, mut counts), idx| {
-            let k = idx as isize - (rows as isize - 1);
-            let (i0, j0) = if k >= 0 {
-                (0, k as usize)
-            } else {
-                ((-k) as usize, 0)
+        |(mut hist, mut counts), g| {
+            let lo = first + g * GROUP;
+            let hi = (lo + GROUP).min(n_diag);
+            let geometry = |idx: usize| {
+                let k = idx as isize - (rows as isize - 1);
+                let (i0, j0) = if k >= 0 {
+                    (0, k as usize)
+                } else {
+                    ((-k) as usize, 0)
+                };
+                (k, i0, j0, (rows - i0).min(cols - j0))
             };
-            let len = (rows - i0).min(cols - j0);
-            let lines = k.unsigned_abs() >= wd;
-            let mut tracker = Tracker::new(rules(conv, false));
+            let mut trackers: Vec<Tracker> =
+                (lo..hi).map(|_| Tracker::new(rules(conv, false))).collect();
+            let mut cnt = vec![0u64; hi - lo];
+            let longest = (lo..hi).map(|idx| geometry(idx).3).max().unwrap_or(0);
             let mut buf = [0u64; BLOCK_WORDS];
             let mut none: [u64; 0] = [];
-            let mut count = 0u64;
             let mut off = 0;
-            while off < len {
-                let blen = (len - off).min(BLOCK_WORDS * 64);
-                let words = blen.div_ceil(64);
-                src.diagonal(i0 + off, j0 + off, blen, &mut buf[..words]);
-                for (w, &word) in buf[..words].iter().enumerate() {
-                    count += u64::from(word.count_ones());
-                    if lines {
-                        let nbits = (blen - w * 64).min(64);
-                        tracker.feed(word, nbits, &mut hist, &mut none);
+            while off < longest {
+                for (slot, idx) in (lo..hi).enumerate() {
+                    let (k, i0, j0, len) = geometry(idx);
+                    if off >= len {
+                        continue;
+                    }
+                    let lines = k.unsigned_abs() >= wd;
+                    let blen = (len - off).min(BLOCK_WORDS * 64);
+                    let words = blen.div_ceil(64);
+                    src.diagonal(i0 + off, j0 + off, blen, &mut buf[..words]);
+                    for (w, &word) in buf[..words].iter().enumerate() {
+                        cnt[slot] += u64::from(word.count_ones());
+                        if lines {
+                            let nbits = (blen - w * 64).min(64);
+                            trackers[slot].feed(word, nbits, &mut hist, &mut none);
+                        }
                     }
                 }
-                off += blen;
+                off += BLOCK_WORDS * 64;
             }
-            if lines {
-                tracker.finish(&mut hist, &mut none);
+            for (slot, idx) in (lo..hi).enumerate() {
+                let (k, _, _, len) = geometry(idx);
+                if k.unsigned_abs() >= wd {
+                    trackers[slot].finish(&mut hist, &mut none);
+                }
+                progress.advance(len as u64);
+                counts.push((idx, cnt[slot]));
             }
-            progress.advance(len as u64);
-            counts.push((idx, count));
             (hist, counts)
         },
         |(mut h1, mut c1), (h2, c2)| {
@@ -193,34 +215,41 @@ pub(crate) fn streaming(
         }
     }
     let wv = conv.theiler_vertical;
+    // Columns likewise in groups sharing each block of rows.
     let (vertical, white) = fold_range(
-        0..cols,
+        0..cols.div_ceil(GROUP),
         || (vec![0u64; max_len + 1], vec![0u64; max_len + 1]),
-        |(mut vh, mut wh), j| {
-            let mut tracker = Tracker::new(rules(conv, true));
+        |(mut vh, mut wh), g| {
+            let (lo, hi) = (g * GROUP, ((g + 1) * GROUP).min(cols));
+            let mut trackers: Vec<Tracker> =
+                (lo..hi).map(|_| Tracker::new(rules(conv, true))).collect();
             let mut buf = [0u64; BLOCK_WORDS];
             let mut off = 0;
             while off < rows {
                 let blen = (rows - off).min(BLOCK_WORDS * 64);
                 let words = blen.div_ceil(64);
-                src.column(off, j, blen, &mut buf[..words]);
-                if wv > 0 {
-                    // cells with |i − j| < w_vertical are not recurrent for vertical lines
-                    let lo = (j + 1).saturating_sub(wv).max(off);
-                    let hi = (j + wv).min(off + blen);
-                    for i in lo..hi {
-                        let b = i - off;
-                        buf[b / 64] &= !(1u64 << (b % 64));
+                for (slot, j) in (lo..hi).enumerate() {
+                    src.column(off, j, blen, &mut buf[..words]);
+                    if wv > 0 {
+                        // cells with |i − j| < w_vertical are not recurrent for vertical lines
+                        let a = (j + 1).saturating_sub(wv).max(off);
+                        let b = (j + wv).min(off + blen);
+                        for i in a..b {
+                            let bit = i - off;
+                            buf[bit / 64] &= !(1u64 << (bit % 64));
+                        }
                     }
-                }
-                for (w, &word) in buf[..words].iter().enumerate() {
-                    let nbits = (blen - w * 64).min(64);
-                    tracker.feed(word, nbits, &mut vh, &mut wh);
+                    for (w, &word) in buf[..words].iter().enumerate() {
+                        let nbits = (blen - w * 64).min(64);
+                        trackers[slot].feed(word, nbits, &mut vh, &mut wh);
+                    }
                 }
                 off += blen;
             }
-            tracker.finish(&mut vh, &mut wh);
-            progress.advance(rows as u64);
+            for t in &mut trackers {
+                t.finish(&mut vh, &mut wh);
+            }
+            progress.advance(((hi - lo) * rows) as u64);
             (vh, wh)
         },
         |(mut v1, mut w1), (v2, w2)| {

@@ -6,7 +6,9 @@
 
 mod melnikov_items;
 mod output;
+mod report;
 mod reproduce;
+mod rqa_items;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -56,6 +56,31 @@ pub const ITEMS: &[Item] = &[
         what: "phase portraits (x1, dx1/dτ) for points '1' and '2'",
         run: fig6,
     },
+    Item {
+        name: "fig7",
+        what: "the transient of point '2' up to escape, and escape times over initial conditions",
+        run: crate::rqa_items::fig7,
+    },
+    Item {
+        name: "fig8",
+        what: "the ε-neighbourhood of a reference point on the embedded trajectory [y, x2]",
+        run: crate::rqa_items::fig8,
+    },
+    Item {
+        name: "fig9",
+        what: "recurrence plots of '1' and '2' at ε = 0.01 (PNG and recurrent pairs)",
+        run: crate::rqa_items::fig9,
+    },
+    Item {
+        name: "fig10",
+        what: "recurrence rate versus ε for '1' and '2'",
+        run: crate::rqa_items::fig10,
+    },
+    Item {
+        name: "table1",
+        what: "RR, DET, LAM, L_ENTR of '1' and '2' beside the paper's, and their sensitivity",
+        run: crate::rqa_items::table1,
+    },
 ];
 
 /// Settings shared by the items of one run.
@@ -141,7 +166,12 @@ pub fn run(cfg: &Config) -> Result<(), String> {
         &ctx.out.join("manifest.json"),
         &json!({ "generated_by": "cargo xtask reproduce", "files": manifest }),
     )?;
-    println!("\nwrote to {}:", ctx.out.display());
+    crate::report::write(&ctx.out)?;
+    println!(
+        "\nwrote to {} (report: {}):",
+        ctx.out.display(),
+        ctx.out.join("REPORT.md").display()
+    );
     for (name, secs, files) in &summary {
         println!("  {name:<6} {secs:>7.2} s");
         for f in files {
@@ -167,20 +197,24 @@ fn git_revision() -> String {
 }
 
 /// The paper's two points of Fig. 4 with their file labels.
-const POINTS: [(&str, Harmonic); 2] = [("point1", presets::POINT_1), ("point2", presets::POINT_2)];
-const VARIANTS: [(&str, Variant); 2] = [
+pub const POINTS: [(&str, Harmonic); 2] =
+    [("point1", presets::POINT_1), ("point2", presets::POINT_2)];
+pub const VARIANTS: [(&str, Variant); 2] = [
     ("as_printed", Variant::AsPrinted),
     ("derived", Variant::Derived),
 ];
 
 /// Tolerances of the reproduction runs (DOP853).
-const RTOL: f64 = 1e-10;
-const ATOL: f64 = 1e-12;
+pub const RTOL: f64 = 1e-10;
+/// Absolute tolerance of the reproduction runs.
+pub const ATOL: f64 = 1e-12;
 
 /// The simulated windows of Figs 5-6: from rest, transient discarded, then sampled every δt.
-struct Window {
-    discard: f64,
-    record: f64,
+pub struct Window {
+    /// Transient left out (dimensionless time).
+    pub discard: f64,
+    /// Length recorded after it.
+    pub record: f64,
 }
 
 impl Context {
@@ -201,13 +235,27 @@ impl Context {
 
 /// A sampled run of the quarter car: `[τ, state]` rows on the δt grid inside the window, and
 /// whether and when it escaped.
-struct Sampled {
-    rows: Vec<(f64, [f64; 4])>,
-    escaped_at: Option<f64>,
-    steps: u64,
+pub struct Sampled {
+    /// `(τ, [y, v, x2, ẋ2])` on the δt grid inside the window.
+    pub rows: Vec<(f64, [f64; 4])>,
+    /// Escape time, if the run escaped.
+    pub escaped_at: Option<f64>,
+    /// Accepted steps.
+    pub steps: u64,
 }
 
-fn simulate(road: Harmonic, variant: Variant, window: &Window) -> Result<Sampled, String> {
+/// The paper's model from rest (`[0; 4]` at τ = 0), sampled every δt inside `window`.
+pub fn simulate(road: Harmonic, variant: Variant, window: &Window) -> Result<Sampled, String> {
+    simulate_from(road, variant, [0.0; 4], window)
+}
+
+/// As [`simulate`] from the state `initial` at τ = 0.
+pub fn simulate_from(
+    road: Harmonic,
+    variant: Variant,
+    initial: [f64; 4],
+    window: &Window,
+) -> Result<Sampled, String> {
     let car = QuarterCar::new(presets::PAPER, road, variant).map_err(|e| e.to_string())?;
     let escape = [escape_event(presets::PAPER.a3, 2.0).map_err(|e| e.to_string())?];
     let mut rows = Vec::new();
@@ -216,7 +264,7 @@ fn simulate(road: Harmonic, variant: Variant, window: &Window) -> Result<Sampled
         .solve_with_events(
             &car,
             0.0,
-            [0.0; 4],
+            initial,
             window.discard + window.record,
             Output::Grid {
                 dt: presets::SAMPLING_DT,
@@ -362,8 +410,13 @@ pub fn verify(dir: &Path) -> Result<(), String> {
             .as_str()
             .ok_or("manifest entry without a file")?;
         let path = dir.join(rel);
+        let ext = path.extension().and_then(|e| e.to_str());
+        if !matches!(ext, Some("csv") | Some("json")) {
+            std::fs::metadata(&path).map_err(|e| format!("{rel}: {e}"))?;
+            continue;
+        }
         let text = read(&path)?;
-        match path.extension().and_then(|e| e.to_str()) {
+        match ext {
             Some("csv") => {
                 let mut lines = text.lines();
                 let header = lines.next().ok_or_else(|| format!("{rel}: empty"))?;
@@ -436,7 +489,7 @@ mod tests {
                 csvs += 1;
             }
         }
-        assert_eq!(csvs, 8 + 3 + 4 + 3);
+        assert_eq!(csvs, 8 + 3 + 4 + 3 + 2 + 1 + 2 + 1 + 2);
         for d in [a, b] {
             let _ = std::fs::remove_dir_all(d);
         }

@@ -1,0 +1,425 @@
+//! Figs 7-10 and Table 1: the escape transient, the recurrence analysis of points '1' and '2'.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use roadchaos_cli::rqa_cmd::plot_png;
+use roadchaos_model::{Variant, presets, sprung_mass};
+use roadchaos_rqa::{
+    Engine, Norm, Points, Profile, Settings, recurrence_matrix, recurrence_rates, rqa,
+};
+use serde_json::{Value, json};
+
+use crate::output::{Csv, write_atomic};
+use crate::reproduce::{Context, POINTS, Sampled, Window, simulate_from};
+
+/// Table 1 of the paper: RR, DET, LAM, L_ENTR for '1' and '2'.
+pub const PAPER_TABLE1: [[f64; 4]; 2] = [
+    [0.0348, 1.0000, 0.6078, 1.3135],
+    [0.0080, 0.9578, 0.4743, 1.7928],
+];
+
+/// The paper's RQA settings: m = 2 with the embedding [y, x2], ε = 0.01, w = 0, l_min = v_min = 2.
+pub const EPS: f64 = 0.01;
+
+/// Transient discarded before the RQA series (dimensionless time).
+const TRANSIENT: f64 = 100.0;
+
+fn err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+/// `[y, x2]` points of the first `n` samples after the transient (fewer if the run escapes).
+fn series(
+    road: roadchaos_model::Harmonic,
+    variant: Variant,
+    initial: [f64; 4],
+    n: usize,
+) -> Result<(Points, Sampled), String> {
+    let w = Window {
+        discard: TRANSIENT,
+        record: n as f64 * presets::SAMPLING_DT,
+    };
+    let run = simulate_from(road, variant, initial, &w)?;
+    let rows = &run.rows[..run.rows.len().min(n)];
+    let p = Points::from_columns(vec![
+        rows.iter().map(|r| r.1[0]).collect(),
+        rows.iter().map(|r| r.1[2]).collect(),
+    ])
+    .map_err(err)?;
+    Ok((p, run))
+}
+
+/// As [`series`], `None` when the run escaped before the transient ended.
+fn series_if_any(
+    road: roadchaos_model::Harmonic,
+    variant: Variant,
+    initial: [f64; 4],
+    n: usize,
+) -> Result<Option<Points>, String> {
+    let w = Window {
+        discard: TRANSIENT,
+        record: n as f64 * presets::SAMPLING_DT,
+    };
+    let run = simulate_from(road, variant, initial, &w)?;
+    if run.rows.is_empty() {
+        return Ok(None);
+    }
+    let rows = &run.rows[..run.rows.len().min(n)];
+    Points::from_columns(vec![
+        rows.iter().map(|r| r.1[0]).collect(),
+        rows.iter().map(|r| r.1[2]).collect(),
+    ])
+    .map(Some)
+    .map_err(err)
+}
+
+fn measures(p: &Points, norm: Norm) -> Result<[f64; 4], String> {
+    let a = rqa(
+        p,
+        &Settings::new(norm, EPS, Profile::Paper),
+        Engine::MatrixFree,
+    )
+    .map_err(err)?;
+    Ok([
+        a.measures.rr,
+        a.measures.det,
+        a.measures.lam,
+        a.measures.entr,
+    ])
+}
+
+/// The headline settings of Table 1 (documented, not tuned): printed Eq. 8, from rest, N = 10⁴
+/// samples (41.8 time units, ten forcing periods), Euclidean norm.
+pub struct Headline {
+    /// Samples.
+    pub n: usize,
+    /// Model variant.
+    pub variant: Variant,
+    /// Norm.
+    pub norm: Norm,
+}
+
+/// The headline configuration (`--quick`: N = 3000).
+pub fn headline(ctx: &Context) -> Headline {
+    Headline {
+        n: if ctx.quick { 3000 } else { 10_000 },
+        variant: Variant::AsPrinted,
+        norm: Norm::Euclidean,
+    }
+}
+
+/// Table 1 and its sensitivity to the unstated N, norm, model variant and initial condition.
+pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let t = Instant::now();
+    let h = headline(ctx);
+    let mut files = Vec::new();
+    let mut csv = Csv::new(&[
+        "point",
+        "RR",
+        "DET",
+        "LAM",
+        "L_ENTR",
+        "RR paper",
+        "DET paper",
+        "LAM paper",
+        "L_ENTR paper",
+    ]);
+    let mut md =
+        String::from("| point | RR | DET | LAM | L_ENTR |\n| --- | --- | --- | --- | --- |\n");
+    let mut ours = Vec::new();
+    for (k, (label, road)) in POINTS.iter().enumerate() {
+        let (p, _) = series(*road, h.variant, [0.0; 4], h.n)?;
+        let m = measures(&p, h.norm)?;
+        let paper = PAPER_TABLE1[k];
+        csv.row(&[
+            (k + 1) as f64,
+            m[0],
+            m[1],
+            m[2],
+            m[3],
+            paper[0],
+            paper[1],
+            paper[2],
+            paper[3],
+        ]);
+        md.push_str(&format!(
+            "| '{}' ({label}) | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) |\n",
+            k + 1, m[0], paper[0], m[1], paper[1], m[2], paper[2], m[3], paper[3]
+        ));
+        ours.push(m);
+    }
+    let details = json!({
+        "settings": { "embedding": "[y, x2] (m = 2)", "epsilon": EPS, "norm": format!("{:?}", h.norm), "profile": "paper (w = 0, l_min = v_min = 2, RR = ΣR/N², ≤)" },
+        "series": { "variant": format!("{:?}", h.variant), "initial_condition": [0.0, 0.0, 0.0, 0.0], "transient": TRANSIENT, "samples": h.n, "sampling_dt": presets::SAMPLING_DT },
+        "why_these": "the paper states neither N, nor the transient, nor initial conditions, nor the norm; this is the documented headline choice, the sensitivity table shows the others",
+    });
+    files.extend(ctx.write_table("table1", "table1", &csv, t, details)?);
+    let md_path = ctx.out.join("table1").join("table1.md");
+    write_atomic(&md_path, md.as_bytes())?;
+    files.push(md_path);
+
+    // sensitivity: every combination, distance to the paper = max relative difference
+    let t = Instant::now();
+    let sizes: &[usize] = if ctx.quick {
+        &[1000]
+    } else {
+        &[1000, 3000, 10_000]
+    };
+    let strides: &[usize] = if ctx.quick { &[1, 10] } else { &[1, 10, 50] };
+    let ics: [(&str, [f64; 4]); 3] = [
+        ("rest", [0.0; 4]),
+        ("y0=+0.05", [0.05, 0.0, 0.0, 0.0]),
+        ("y0=-0.05", [-0.05, 0.0, 0.0, 0.0]),
+    ];
+    let mut csv = Csv::new(&[
+        "point",
+        "N",
+        "stride (samples)",
+        "z-scored (1 yes)",
+        "norm (0 euclidean; 1 max)",
+        "variant (0 printed; 1 derived)",
+        "initial (0 rest; 1 +0.05; 2 -0.05)",
+        "samples used",
+        "RR",
+        "DET",
+        "LAM",
+        "L_ENTR",
+        "max rel. diff to paper",
+    ]);
+    let mut best: Vec<Vec<(f64, String)>> = vec![Vec::new(), Vec::new()];
+    let max_n = sizes.iter().max().copied().unwrap_or(1000);
+    let max_stride = strides.iter().max().copied().unwrap_or(1);
+    for (k, (_, road)) in POINTS.iter().enumerate() {
+        for (vi, variant) in [Variant::AsPrinted, Variant::Derived]
+            .into_iter()
+            .enumerate()
+        {
+            for (ii, (ic_name, ic)) in ics.iter().enumerate() {
+                let Some(full) = series_if_any(*road, variant, *ic, max_n * max_stride)? else {
+                    continue; // escaped during the transient
+                };
+                for &stride in strides {
+                    for &n in sizes {
+                        let idx: Vec<usize> = (0..n)
+                            .map(|q| q * stride)
+                            .take_while(|&q| q < full.len())
+                            .collect();
+                        if idx.len() < 100 {
+                            continue; // escaped before the series was long enough
+                        }
+                        for z in [false, true] {
+                            let cols: Vec<Vec<f64>> = (0..2)
+                                .map(|d| {
+                                    let c: Vec<f64> =
+                                        idx.iter().map(|&q| full.coord(d)[q]).collect();
+                                    if !z {
+                                        return c;
+                                    }
+                                    let mean = c.iter().sum::<f64>() / c.len() as f64;
+                                    let sd = (c.iter().map(|v| (v - mean).powi(2)).sum::<f64>()
+                                        / c.len() as f64)
+                                        .sqrt();
+                                    c.iter().map(|v| (v - mean) / sd).collect()
+                                })
+                                .collect();
+                            let p = Points::from_columns(cols).map_err(err)?;
+                            for (ni, norm) in
+                                [Norm::Euclidean, Norm::Maximum].into_iter().enumerate()
+                            {
+                                let m = measures(&p, norm)?;
+                                let paper = PAPER_TABLE1[k];
+                                let dist = (0..4)
+                                    .map(|q| ((m[q] - paper[q]) / paper[q]).abs())
+                                    .fold(0.0, f64::max);
+                                csv.row(&[
+                                    (k + 1) as f64,
+                                    n as f64,
+                                    stride as f64,
+                                    f64::from(u8::from(z)),
+                                    ni as f64,
+                                    vi as f64,
+                                    ii as f64,
+                                    idx.len() as f64,
+                                    m[0],
+                                    m[1],
+                                    m[2],
+                                    m[3],
+                                    dist,
+                                ]);
+                                best[k].push((
+                                    dist,
+                                    format!(
+                                        "N = {n}, stride {stride}, {}, {norm:?}, {variant:?}, {ic_name}: RR {:.4}, DET {:.4}, LAM {:.4}, L_ENTR {:.4} (max rel. diff {:.1} %)",
+                                        if z { "z-scored" } else { "raw" }, m[0], m[1], m[2], m[3], 100.0 * dist
+                                    ),
+                                ));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    for b in &mut best {
+        b.sort_by(|x, y| x.0.total_cmp(&y.0));
+    }
+    let closest: Value = best
+        .iter()
+        .map(|b| b.iter().take(3).map(|x| x.1.clone()).collect::<Vec<_>>())
+        .collect::<Vec<_>>()
+        .into();
+    files.extend(ctx.write_table(
+        "table1",
+        "table1_sensitivity",
+        &csv,
+        t,
+        json!({ "closest_three_per_point": closest, "headline": ours }),
+    )?);
+    Ok(files)
+}
+
+/// Fig. 7: the long transient of point '2' that ends in escape, from rest, up to the escape event;
+/// and the distribution of escape times over a grid of initial conditions near the well bottom.
+pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let t = Instant::now();
+    let road = presets::POINT_2;
+    let horizon = if ctx.quick { 2000.0 } else { 20_000.0 };
+    let run = simulate_from(
+        road,
+        Variant::AsPrinted,
+        [0.0; 4],
+        &Window {
+            discard: 0.0,
+            record: horizon,
+        },
+    )?;
+    let mut ts = Csv::new(&["tau", "x1", "dx1/dtau"]);
+    for (tau, s) in &run.rows {
+        let (x1, v1) = sprung_mass(s);
+        ts.row(&[*tau, x1, v1]);
+    }
+    let mut files = ctx.write_table("fig7", "fig7_escape_series", &ts, t, json!({
+        "variant": "AsPrinted", "road": { "a": road.a, "omega": road.omega }, "initial_condition": [0.0, 0.0, 0.0, 0.0],
+        "escape_event": "|y| rises through 2 y_s", "escaped_at_tau": run.escaped_at, "paper_interval": 3844.25,
+        "note": "the paper's 3844.25 is one draw of the escape-time distribution (fig7_escape_times)",
+    }))?;
+    // escape times over initial displacements and velocities of the sprung mass
+    let t = Instant::now();
+    let k = if ctx.quick { 3 } else { 8 };
+    let grid: Vec<[f64; 4]> = (0..k)
+        .flat_map(|i| {
+            (0..k).map(move |j| {
+                [
+                    -0.1 + 0.2 * i as f64 / (k - 1) as f64,
+                    -0.1 + 0.2 * j as f64 / (k - 1) as f64,
+                    0.0,
+                    0.0,
+                ]
+            })
+        })
+        .collect();
+    let mut csv = Csv::new(&["y0", "v0", "escape tau (or -1 if none before the horizon)"]);
+    let mut escaped = Vec::new();
+    for ic in &grid {
+        let r = simulate_from(
+            road,
+            Variant::AsPrinted,
+            *ic,
+            &Window {
+                discard: horizon,
+                record: 0.0,
+            },
+        )?;
+        let te = r.escaped_at.unwrap_or(-1.0);
+        if te >= 0.0 {
+            escaped.push(te);
+        }
+        csv.row(&[ic[0], ic[1], te]);
+    }
+    escaped.sort_by(f64::total_cmp);
+    let median = escaped.get(escaped.len() / 2).copied();
+    files.extend(ctx.write_table("fig7", "fig7_escape_times", &csv, t, json!({
+        "grid": format!("{k}×{k} initial (y0, v0) in [-0.1, 0.1]², x2 = dx2 = 0"), "horizon": horizon,
+        "escaped": escaped.len(), "of": grid.len(), "median_escape_tau": median,
+        "min": escaped.first(), "max": escaped.last(), "paper_interval": 3844.25,
+    }))?);
+    Ok(files)
+}
+
+/// Fig. 8: the ε-neighbourhood of one reference point on the embedded trajectory of point '1'.
+pub fn fig8(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let t = Instant::now();
+    let n = 2000;
+    let (p, _) = series(presets::POINT_1, Variant::AsPrinted, [0.0; 4], n)?;
+    let r = n / 2;
+    let (yr, xr) = (p.coord(0)[r], p.coord(1)[r]);
+    let mut csv = Csv::new(&[
+        "i",
+        "y",
+        "x2",
+        "distance to the reference point",
+        "neighbour (1 if <= eps)",
+        "reference (1)",
+    ]);
+    let mut neighbours = 0;
+    for i in 0..p.len() {
+        let d = ((p.coord(0)[i] - yr).powi(2) + (p.coord(1)[i] - xr).powi(2)).sqrt();
+        let nb = d <= EPS;
+        neighbours += usize::from(nb && i != r);
+        csv.row(&[
+            i as f64,
+            p.coord(0)[i],
+            p.coord(1)[i],
+            d,
+            f64::from(u8::from(nb)),
+            f64::from(u8::from(i == r)),
+        ]);
+    }
+    ctx.write_table("fig8", "fig8_neighbourhood", &csv, t, json!({ "reference_index": r, "epsilon": EPS, "neighbours": neighbours, "embedding": "[y, x2]", "series": "point '1', printed Eq. 8, from rest, after the transient" }))
+}
+
+/// Fig. 9: recurrence plots of '1' and '2' at ε = 0.01 (PNG, and the recurrent pairs).
+pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let n = if ctx.quick { 1000 } else { 3000 };
+    let mut files = Vec::new();
+    for (label, road) in POINTS {
+        let t = Instant::now();
+        let (p, _) = series(road, Variant::AsPrinted, [0.0; 4], n)?;
+        let s = Settings::new(Norm::Euclidean, EPS, Profile::Paper);
+        let (m, _) = recurrence_matrix(&p, &s).map_err(err)?;
+        let png = ctx.out.join("fig9").join(format!("fig9_{label}.png"));
+        write_atomic(&png, &plot_png(&m, n)?)?;
+        files.push(png);
+        let mut csv = Csv::new(&["i", "j"]);
+        for j in 0..m.cols() {
+            for i in 0..m.rows() {
+                if m.get(i, j) {
+                    csv.row(&[i as f64, j as f64]);
+                }
+            }
+        }
+        files.extend(ctx.write_table("fig9", &format!("fig9_{label}_pairs"), &csv, t, json!({ "samples": n, "epsilon": EPS, "embedding": "[y, x2]", "recurrent_pairs": m.count() }))?);
+    }
+    Ok(files)
+}
+
+/// Fig. 10: RR versus ε for '1' and '2', one pass each over the pair distances.
+pub fn fig10(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let t = Instant::now();
+    let h = headline(ctx);
+    let eps: Vec<f64> = (0..=40)
+        .map(|k| 1e-4 * 10f64.powf(k as f64 / 20.0))
+        .collect();
+    let mut curves = Vec::new();
+    for (_, road) in POINTS {
+        let (p, _) = series(road, h.variant, [0.0; 4], h.n)?;
+        curves
+            .push(recurrence_rates(&p, h.norm, &eps, &Profile::Paper.conventions()).map_err(err)?);
+    }
+    let mut csv = Csv::new(&["epsilon", "RR point 1", "RR point 2"]);
+    for (i, e) in eps.iter().enumerate() {
+        csv.row(&[*e, curves[0][i], curves[1][i]]);
+    }
+    ctx.write_table("fig10", "fig10_rr_vs_eps", &csv, t, json!({ "samples": h.n, "norm": format!("{:?}", h.norm), "profile": "paper", "eps_range": [1e-4, 1e-2] }))
+}

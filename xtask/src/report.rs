@@ -150,13 +150,13 @@ fn robustness(dir: &Path) -> String {
         |f: &dyn Fn(&[f64; 4], &[f64; 4]) -> bool| both.iter().filter(|(a, b)| f(a, b)).count();
     let best = |point: f64| {
         rows.iter()
-            .filter(|r| r[0] == point)
+            .filter(|r| r[0].round() as i64 == point as i64)
             .map(|r| r[12])
             .fold(f64::INFINITY, f64::min)
     };
     let raw_lam: Vec<f64> = rows
         .iter()
-        .filter(|r| r[2] == 1.0 && r[3] == 0.0)
+        .filter(|r| r[2].round() as i64 == 1 && r[3].round() as i64 == 0)
         .map(|r| r[10])
         .collect();
     let min_lam = raw_lam.iter().copied().fold(f64::INFINITY, f64::min);

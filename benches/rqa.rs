@@ -22,8 +22,8 @@ fn engines(c: &mut Criterion) {
                 ("dense", Engine::Dense),
                 ("matrix_free", Engine::MatrixFree),
             ] {
-                if n == 50_000 && name == "dense" && m == 2 {
-                    continue; // 312 MB and slow; the m = 3 point suffices for the comparison
+                if n == 50_000 && name == "dense" {
+                    continue; // 312 MB and ~23 s per run: measured once in docs/benchmarks.md instead
                 }
                 g.bench_with_input(BenchmarkId::new(name, n), &p, |b, p| {
                     b.iter(|| black_box(rqa(p, &settings, engine).unwrap().measures.det))

@@ -41,3 +41,8 @@ pub use criterion::{
 pub use error::MelnikovError;
 pub use manifolds::{ReducedOscillator, SaddleOrbit, Splitting};
 pub use orbit::Heteroclinic;
+
+/// The README's example, compiled and run as a doctest.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

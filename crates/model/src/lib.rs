@@ -47,3 +47,8 @@ pub use params::{DimensionlessParams, PhysicalParams, presets};
 pub use physical::PhysicalQuarterCar;
 pub use potential::{barrier_energy, escape_event, potential, saddle};
 pub use road::{Harmonic, RoadProfile};
+
+/// The README's example, compiled and run as a doctest.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -6,6 +6,7 @@ use crate::{Event, Method, Observer, OdeError, Options, Output, StepControl, Sys
 
 /// Work done by one integration.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Stats {
     /// Right-hand-side evaluations (initial slope, step-size selection and dense output included;
     /// event-function evaluations are not counted).
@@ -18,6 +19,7 @@ pub struct Stats {
 
 /// Why an integration ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Termination {
     /// `t_end` was reached.
     Completed,

@@ -2,6 +2,7 @@
 
 /// Which sign changes of `g` trigger an event.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Direction {
     /// `g` goes from negative to non-negative.
     Rising,

@@ -9,6 +9,7 @@ use crate::System;
 /// `fac = clamp(err^expo1 / err_old^beta / safety, 1/fac_max, 1/fac_min)` and
 /// `expo1 = 1/q - beta * beta_weight`, where `q` is the order used for control.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Controller {
     /// Safety factor (Hairer: 0.9).
     pub safety: f64,

@@ -2,6 +2,7 @@
 
 /// How the step size is chosen.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum StepControl {
     /// Error-controlled steps (Hairer's PI controller) with the method's embedded estimate.
     Adaptive,
@@ -13,6 +14,7 @@ pub enum StepControl {
 
 /// Which states are handed to the observer.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Output {
     /// The initial state and the state after every accepted step.
     Steps,

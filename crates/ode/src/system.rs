@@ -3,7 +3,7 @@
 /// A first-order system `y' = f(t, y)` with a state of `N` components.
 ///
 /// The state is a plain `[f64; N]`: it is `Copy`, needs no allocation, and the compiler unrolls
-/// the per-component loops of the steppers for small `N` (the quarter car has `N = 4`). Callers
+/// the per-component loops of the steppers for small `N` (`N = 4`, say). Callers
 /// that work in nalgebra convert with `SVector::from(y)` / `.into()` at no cost.
 ///
 /// Any closure `Fn(f64, &[f64; N], &mut [f64; N])` is a `System`.

@@ -7,6 +7,7 @@ use crate::{Conventions, Histograms, Measures, Points, RqaError, Settings, Thres
 
 /// The result of one analysis: ε, the counts behind RR, the histograms and every measure.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Analysis {
     /// The threshold used (resolved from the [`Threshold`] rule).
     pub epsilon: f64,

@@ -1,5 +1,5 @@
-//! The correlation sum and a correlation-dimension estimate from its scaling region (the
-//! paper's Eq. 21: `D2 = log RR(ε) / log(ε/ε0) + const` for small ε).
+//! The correlation sum and a correlation-dimension estimate from its scaling region
+//! (Grassberger & Procaccia: `D2 = log C(ε) / log(ε/ε0) + const` for small ε).
 
 use crate::{Comparison, Conventions, Norm, Points, Profile, RqaError, recurrence_rates};
 

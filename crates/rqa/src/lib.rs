@@ -5,14 +5,14 @@
 //! - [`Settings`]: the [`Norm`], the [`Threshold`] rule (fixed ε, fraction of σ or of the
 //!   diameter, or the exact ε of a target RR) and the [`Conventions`] — Theiler windows, `l_min`,
 //!   `v_min`, `≤` or `<`, entropy and border rules — with named [`Profile`]s reproducing AccRQA,
-//!   pyunicorn, RecurrenceAnalysis.jl/CRP, PyRQA and the paper.
+//!   pyunicorn, RecurrenceAnalysis.jl/CRP, PyRQA, and the textbook `w = 0` definitions.
 //! - [`rqa`], [`cross_rqa`], [`joint_rqa`] return an [`Analysis`]: every [`Measures`] value and the
 //!   [`Histograms`] `P(l)`, `P(v)`, `P(w)`. Two [`Engine`]s give identical results: `Dense` (a
 //!   bit-packed [`RecurrenceMatrix`], also for plots) and `MatrixFree` (streams diagonals and
 //!   columns; `O(N)` memory; parallel with the `rayon` feature).
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
 //!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and
-//!   [`correlation_dimension`] (the paper's Eq. 21), [`windowed_rqa`].
+//!   [`correlation_dimension`] (Grassberger-Procaccia), [`windowed_rqa`].
 //!
 //! Errors are values: [`RqaError`] names the offending input.
 //!
@@ -53,3 +53,8 @@ pub use settings::{
     Border, Comparison, Conventions, EntropyLines, Norm, Profile, Settings, Threshold,
 };
 pub use windowed::{Window, windowed_rqa};
+
+/// The README's example, compiled and run as a doctest.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

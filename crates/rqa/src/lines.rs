@@ -7,6 +7,7 @@ use crate::Border;
 /// recurrence times). Lines are counted in the whole matrix (both triangles of a symmetric one),
 /// after the Theiler windows and border rules of the [`Conventions`](crate::Conventions).
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Histograms {
     /// Diagonal lines.
     pub diagonal: Vec<u64>,

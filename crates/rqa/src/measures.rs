@@ -23,6 +23,7 @@ use crate::{Conventions, EntropyLines, Histograms};
 /// A ratio whose denominator is zero (no recurrences, no lines) is reported as 0, and an entropy
 /// of an empty histogram as 0.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Measures {
     /// Recurrence rate.
     pub rr: f64,
@@ -34,7 +35,7 @@ pub struct Measures {
     pub l_max: usize,
     /// Divergence, `1 / l_max`.
     pub div: f64,
-    /// Diagonal line entropy (the paper's `L_ENTR`).
+    /// Diagonal line entropy (often written `L_ENTR`).
     pub entr: f64,
     /// Laminarity.
     pub lam: f64,

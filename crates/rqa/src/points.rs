@@ -22,7 +22,7 @@ pub struct Points {
 
 impl Points {
     /// A multivariate series given column by column (`columns[d][i]` is coordinate `d` of point
-    /// `i`), e.g. the paper's `[y, x2]`.
+    /// `i`), e.g. two simulated coordinates `[y, x2]`.
     pub fn from_columns(columns: Vec<Vec<f64>>) -> Result<Self, RqaError> {
         let n = columns.first().map(Vec::len).ok_or(RqaError::EmptySeries)?;
         if n == 0 {

@@ -2,6 +2,7 @@
 
 /// The norm of the distance `|x_i − x_j|` in phase space.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Norm {
     /// `√Σ (x_i,d − x_j,d)²` (compared as squares, with an exact check at the rounding boundary).
     Euclidean,
@@ -13,6 +14,7 @@ pub enum Norm {
 
 /// The recurrence test: `R_ij = 1` when `|x_i − x_j| ≤ ε` or `< ε`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Comparison {
     /// `d ≤ ε` (AccRQA, RecurrenceAnalysis.jl, the paper's Eq. 19 with Θ(0) = 1).
     LessEqual,
@@ -22,6 +24,7 @@ pub enum Comparison {
 
 /// How the threshold ε is chosen.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Threshold {
     /// This ε.
     Fixed(f64),
@@ -37,6 +40,7 @@ pub enum Threshold {
 
 /// Which lines enter the line-length entropies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum EntropyLines {
     /// Lines of length `>= l_min` (resp. `v_min`, `w_min`), normalised among themselves (all tools
     /// compared here).
@@ -47,6 +51,7 @@ pub enum EntropyLines {
 
 /// Whether lines that touch the border of the recurrence matrix are counted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Border {
     /// Counted like any other (all tools compared here, for black lines; pyunicorn for white ones).
     Include,
@@ -70,6 +75,7 @@ pub enum Border {
 ///   non-recurrent (they break lines); `LAM = Σ_{v≥v_min} v P(v) / Σ_{v≥1} v P(v)`;
 /// - white vertical lines (recurrence times) are the runs of non-recurrent cells in a column.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Conventions {
     /// `≤` or `<`.
     pub comparison: Comparison,
@@ -95,6 +101,7 @@ pub struct Conventions {
 
 /// Named sets of conventions, each reproducing one family of tools.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Profile {
     /// AccRQA: `≤`, no Theiler window anywhere; the LOI counts as a diagonal line (in DET, L,
     /// ENTR, not in `L_max`); `RR = ΣR/N²`.
@@ -107,8 +114,9 @@ pub enum Profile {
     RecurrenceAnalysisJl,
     /// PyRQA: `≤`, Theiler window on the diagonal lines only (1 here), RR over the whole matrix.
     PyRqa,
-    /// The paper (Borowiec & Litak, Table 1): `w = 0`, `l_min = v_min = 2`, RR as Eq. 20
-    /// (`ΣR/N²`), `≤` as Eq. 19's Θ; the LOI then counts as a diagonal line.
+    /// The textbook definitions with no Theiler window (Marwan et al. 2007, Eqs for RR, DET, LAM
+    /// with `w = 0`): `≤`, `RR = ΣR/N²`, `l_min = v_min = 2`; the LOI then counts as a diagonal
+    /// line. (The conventions of the RQA table of Borowiec & Litak, hence the name.)
     Paper,
 }
 
@@ -169,7 +177,7 @@ impl Profile {
 }
 
 impl Default for Conventions {
-    /// The paper's conventions ([`Profile::Paper`]).
+    /// The `w = 0` textbook conventions ([`Profile::Paper`]).
     fn default() -> Self {
         Profile::Paper.conventions()
     }
@@ -177,6 +185,7 @@ impl Default for Conventions {
 
 /// Everything an analysis needs besides the data.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Settings {
     /// The norm.
     pub norm: Norm,

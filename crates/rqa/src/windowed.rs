@@ -7,6 +7,7 @@ use rayon::prelude::*;
 
 /// One window's analysis.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Window {
     /// Index of the window's first point.
     pub start: usize,

@@ -6,6 +6,7 @@
 
 mod melnikov_items;
 mod output;
+mod plot;
 mod report;
 mod reproduce;
 mod rqa_items;
@@ -25,6 +26,7 @@ Options of `reproduce`:
   --quick          reduced sizes (seconds; what CI runs)
   --out DIR        where to write (default: results/)
   --only A,B,...   only these items (names as listed by --list)
+  --jobs N         worker threads (default: all cores); the files do not depend on it
   --list           list the items and exit
 ";
 
@@ -61,6 +63,17 @@ fn run(args: &[String]) -> Result<(), String> {
                     "--only" => {
                         let list = it.next().ok_or("--only needs a comma-separated list")?;
                         opts.only = Some(list.split(',').map(str::to_owned).collect());
+                    }
+                    "--jobs" => {
+                        let n: usize = it
+                            .next()
+                            .and_then(|v| v.parse().ok())
+                            .filter(|&n| n > 0)
+                            .ok_or("--jobs needs a positive number")?;
+                        rayon::ThreadPoolBuilder::new()
+                            .num_threads(n)
+                            .build_global()
+                            .map_err(|e| format!("--jobs: {e}"))?;
                     }
                     "--list" => {
                         for item in reproduce::ITEMS {

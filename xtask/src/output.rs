@@ -12,6 +12,8 @@ pub struct Csv {
     text: String,
     columns: usize,
     rows: usize,
+    /// The values, kept for plotting.
+    pub values: Vec<Vec<f64>>,
 }
 
 impl Csv {
@@ -28,6 +30,7 @@ impl Csv {
             text,
             columns: header.len(),
             rows: 0,
+            values: Vec::new(),
         }
     }
 
@@ -42,6 +45,7 @@ impl Csv {
         }
         self.text.push('\n');
         self.rows += 1;
+        self.values.push(values.to_vec());
     }
 
     /// Number of data rows.

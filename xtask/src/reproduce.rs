@@ -117,7 +117,9 @@ impl Context {
             "details": details,
         });
         write_json(&json_path, &sidecar)?;
-        Ok(vec![csv_path, json_path])
+        let mut files = vec![csv_path, json_path];
+        files.extend(crate::plot::draw(&self.out.join(item), name, &csv.values)?);
+        Ok(files)
     }
 }
 
@@ -149,8 +151,23 @@ pub fn run(cfg: &Config) -> Result<(), String> {
             continue;
         }
         let t = Instant::now();
-        eprintln!("{:<6} {} ...", item.name, item.what);
+        let spinner = std::io::IsTerminal::is_terminal(&std::io::stderr()).then(|| {
+            let s = indicatif::ProgressBar::new_spinner();
+            s.set_message(format!("{:<6} {}", item.name, item.what));
+            s.enable_steady_tick(std::time::Duration::from_millis(120));
+            s
+        });
+        if spinner.is_none() {
+            eprintln!("{:<6} {} ...", item.name, item.what);
+        }
         let files = (item.run)(&ctx)?;
+        if let Some(s) = spinner {
+            s.finish_with_message(format!(
+                "{:<6} done in {:.2} s",
+                item.name,
+                t.elapsed().as_secs_f64()
+            ));
+        }
         summary.push((item.name, t.elapsed().as_secs_f64(), files));
     }
     let out = ctx.out.as_path();
@@ -364,6 +381,8 @@ fn sampled_figure(
             }
             files.push(csv_path);
             files.push(json_path);
+            let name = format!("{item}_{label}_{vlabel}");
+            files.extend(crate::plot::draw(&ctx.out.join(item), &name, &csv.values)?);
         }
     }
     Ok(files)
@@ -493,6 +512,34 @@ mod tests {
         for d in [a, b] {
             let _ = std::fs::remove_dir_all(d);
         }
+    }
+
+    /// The README's Table 1 and the committed Fig. 4a are what the code computes now.
+    #[test]
+    fn committed_outputs_are_current() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+        let (_, md, _) =
+            crate::rqa_items::table1_headline(&crate::rqa_items::headline_for(false)).unwrap();
+        assert!(
+            readme.contains(&format!("<!-- table1 -->\n{md}<!-- /table1 -->")),
+            "README Table 1 is stale:\n{md}"
+        );
+        let out = tmp("fig4");
+        run(&Config {
+            quick: false,
+            out: out.clone(),
+            only: Some(vec!["fig4".into()]),
+        })
+        .unwrap();
+        let fresh = std::fs::read(out.join("fig4/fig4a_critical_curves.svg")).unwrap();
+        let committed = std::fs::read(root.join("docs/figures/fig4a_critical_curves.svg")).unwrap();
+        assert!(
+            fresh == committed,
+            "docs/figures/fig4a_critical_curves.svg is stale: copy it from {}",
+            out.display()
+        );
+        let _ = std::fs::remove_dir_all(out);
     }
 
     #[test]

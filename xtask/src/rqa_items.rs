@@ -102,18 +102,20 @@ pub struct Headline {
 
 /// The headline configuration (`--quick`: N = 3000).
 pub fn headline(ctx: &Context) -> Headline {
+    headline_for(ctx.quick)
+}
+
+/// The headline configuration for a full (`quick = false`) or quick run.
+pub fn headline_for(quick: bool) -> Headline {
     Headline {
-        n: if ctx.quick { 3000 } else { 10_000 },
+        n: if quick { 3000 } else { 10_000 },
         variant: Variant::AsPrinted,
         norm: Norm::Euclidean,
     }
 }
 
-/// Table 1 and its sensitivity to the unstated N, norm, model variant and initial condition.
-pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
-    let t = Instant::now();
-    let h = headline(ctx);
-    let mut files = Vec::new();
+/// The headline Table 1: the CSV, the Markdown (also shown in the README) and the numbers.
+pub fn table1_headline(h: &Headline) -> Result<(Csv, String, Vec<[f64; 4]>), String> {
     let mut csv = Csv::new(&[
         "point",
         "RR",
@@ -149,6 +151,15 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         ));
         ours.push(m);
     }
+    Ok((csv, md, ours))
+}
+
+/// Table 1 and its sensitivity to the unstated N, norm, model variant and initial condition.
+pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let t = Instant::now();
+    let h = headline(ctx);
+    let mut files = Vec::new();
+    let (csv, md, ours) = table1_headline(&h)?;
     let details = json!({
         "settings": { "embedding": "[y, x2] (m = 2)", "epsilon": EPS, "norm": format!("{:?}", h.norm), "profile": "paper (w = 0, l_min = v_min = 2, RR = ΣR/N², ≤)" },
         "series": { "variant": format!("{:?}", h.variant), "initial_condition": [0.0, 0.0, 0.0, 0.0], "transient": TRANSIENT, "samples": h.n, "sampling_dt": presets::SAMPLING_DT },

@@ -434,3 +434,64 @@ pub fn fig10(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     }
     ctx.write_table("fig10", "fig10_rr_vs_eps", &csv, t, json!({ "samples": h.n, "norm": format!("{:?}", h.norm), "profile": "paper", "eps_range": [1e-4, 1e-2] }))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The regular solution '1' has DET ≥ 0.99995 (the paper's 1.0000), and the report's Table 1
+    /// shows exactly what the RQA crate gives when called directly on the same series.
+    #[test]
+    fn table1_det_and_report_match_direct_rqa() {
+        let out = std::env::temp_dir().join(format!("roadchaos-table1-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&out);
+        crate::reproduce::run(&crate::reproduce::Config {
+            quick: true,
+            out: out.clone(),
+            only: Some(vec!["table1".into()]),
+        })
+        .unwrap();
+        let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
+        let h = headline_for(true);
+        for (k, (_, road)) in POINTS.iter().enumerate() {
+            let w = Window {
+                discard: TRANSIENT,
+                record: h.n as f64 * presets::SAMPLING_DT,
+            };
+            let run = simulate_from(*road, h.variant, [0.0; 4], &w).unwrap();
+            let rows = &run.rows[..run.rows.len().min(h.n)];
+            let p = Points::from_columns(vec![
+                rows.iter().map(|r| r.1[0]).collect(),
+                rows.iter().map(|r| r.1[2]).collect(),
+            ])
+            .unwrap();
+            let a = rqa(
+                &p,
+                &Settings::new(h.norm, EPS, Profile::Paper),
+                Engine::Dense,
+            )
+            .unwrap();
+            let m = a.measures;
+            for (q, (name, value)) in [
+                ("RR", m.rr),
+                ("DET", m.det),
+                ("LAM", m.lam),
+                ("L_ENTR", m.entr),
+            ]
+            .iter()
+            .enumerate()
+            {
+                let row = format!(
+                    "| '{}' | {name} | {:.4} | {value:.4} |",
+                    k + 1,
+                    PAPER_TABLE1[k][q]
+                );
+                assert!(report.contains(&row), "REPORT.md lacks {row}");
+            }
+        }
+        let _ = std::fs::remove_dir_all(out);
+        // the headline series (N = 10^4): DET('1') rounds to the paper's 1.0000
+        let (_, _, full) = table1_headline(&headline_for(false)).unwrap();
+        assert!(full[0][1] >= 0.99995, "DET('1') = {}", full[0][1]);
+    }
+}

@@ -1,7 +1,7 @@
 //! The simulation equations (Eqs 7-8 with ε = 1), as printed and as derived from Eqs 1-2.
 
 use nalgebra::SMatrix;
-use roadchaos_ode::System;
+use roadchaos_ode::{Jacobian, System};
 
 use crate::error::ModelError;
 use crate::{DimensionlessParams, RoadProfile};
@@ -39,7 +39,7 @@ impl<R: RoadProfile> QuarterCar<R> {
     ///
     /// ```
     /// use roadchaos_model::{QuarterCar, Variant, presets};
-    /// use roadchaos_ode::System;
+    /// use roadchaos_ode::{Jacobian, System};
     /// let car = QuarterCar::new(presets::PAPER, presets::POINT_1, Variant::Derived).unwrap();
     /// let mut ds = [0.0; 4];
     /// car.rhs(0.0, &[0.0; 4], &mut ds);
@@ -102,6 +102,17 @@ impl<R: RoadProfile> System<4> for QuarterCar<R> {
         ds[1] = -k1 * v - spring - x2dd;
         ds[2] = w;
         ds[3] = x2dd;
+    }
+}
+
+impl<R: RoadProfile> Jacobian<4> for QuarterCar<R> {
+    fn jacobian(&self, t: f64, y: &[f64; 4], jac: &mut [[f64; 4]; 4]) {
+        let m = QuarterCar::jacobian(self, t, y);
+        for (i, row) in jac.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = m[(i, j)];
+            }
+        }
     }
 }
 

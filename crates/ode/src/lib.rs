@@ -54,7 +54,7 @@ pub use method::{Controller, Method};
 pub use observer::{Observer, Trajectory};
 pub use options::{Options, Output, StepControl};
 pub use rk4::Rk4;
-pub use system::System;
+pub use system::{Jacobian, System};
 
 #[cfg(test)]
 mod tests;

@@ -29,3 +29,10 @@ where
         self(t, y, dy)
     }
 }
+
+/// A [`System`] that also knows its Jacobian `∂f/∂y` (for variational equations: Lyapunov
+/// exponents, monodromy matrices).
+pub trait Jacobian<const N: usize>: System<N> {
+    /// Writes `∂f_i/∂y_j` at `(t, y)` into `jac[i][j]`.
+    fn jacobian(&self, t: f64, y: &[f64; N], jac: &mut [[f64; N]; N]);
+}

@@ -1,0 +1,47 @@
+//! The one error type of this crate.
+
+use roadchaos_ode::OdeError;
+
+/// Why an indicator could not be computed. Variants carry the offending values.
+#[non_exhaustive]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ChaosError {
+    /// A time span or interval that must be positive is not.
+    #[error("{name} = {value} must be finite and > 0")]
+    NonPositive {
+        /// Which input.
+        name: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// The series is too short for the test.
+    #[error("series of {n} samples is too short (needs at least {needed})")]
+    TooShort {
+        /// Samples given.
+        n: usize,
+        /// Samples needed.
+        needed: usize,
+    },
+    /// A value is NaN or infinite.
+    #[error("non-finite value {value} at index {index}")]
+    NonFinite {
+        /// Where.
+        index: usize,
+        /// The value.
+        value: f64,
+    },
+    /// The initial tangent vector is zero.
+    #[error("the initial tangent vector has zero length")]
+    ZeroTangent,
+    /// Too few escapes beyond the tail start to estimate a rate.
+    #[error("{escapes} escapes after t = {t_min}: need at least 2")]
+    TooFewEscapes {
+        /// Escapes counted.
+        escapes: usize,
+        /// Tail start.
+        t_min: f64,
+    },
+    /// An integration failed (the trajectory escaped or blew up, say).
+    #[error(transparent)]
+    Ode(#[from] OdeError),
+}

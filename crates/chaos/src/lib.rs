@@ -1,0 +1,25 @@
+//! Chaos indicators for any ODE or time series.
+//!
+//! - [`largest_lyapunov`]: the largest Lyapunov exponent from the variational equations of a
+//!   [`Jacobian`](roadchaos_ode::Jacobian) system, Benettin's periodic renormalisation, DOP853.
+//! - [`zero_one_test`]: the Gottwald-Melbourne 0-1 test (`K ≈ 0` regular, `K ≈ 1` chaotic).
+//! - [`survival`] and [`escape_rate`]: escape-time statistics of transient chaos (survival
+//!   function with censoring, the exponential escape rate with a confidence interval).
+//!
+//! Errors are values: [`ChaosError`].
+#![deny(missing_docs)]
+
+mod error;
+mod escape;
+mod lyapunov;
+mod zero_one;
+
+pub use error::ChaosError;
+pub use escape::{EscapeRate, escape_rate, survival};
+pub use lyapunov::{LyapunovSettings, largest_lyapunov};
+pub use zero_one::zero_one_test;
+
+/// The README's example, compiled and run as a doctest.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -1,0 +1,124 @@
+//! Known answers: the Lorenz exponent, the 0-1 test on regular and chaotic signals, escape rates
+//! of exponential samples.
+
+use roadchaos_chaos::{
+    ChaosError, LyapunovSettings, escape_rate, largest_lyapunov, survival, zero_one_test,
+};
+use roadchaos_ode::{Jacobian, System};
+
+struct Lorenz;
+
+impl System<3> for Lorenz {
+    fn rhs(&self, _t: f64, s: &[f64; 3], d: &mut [f64; 3]) {
+        d[0] = 10.0 * (s[1] - s[0]);
+        d[1] = s[0] * (28.0 - s[2]) - s[1];
+        d[2] = s[0] * s[1] - 8.0 / 3.0 * s[2];
+    }
+}
+
+impl Jacobian<3> for Lorenz {
+    fn jacobian(&self, _t: f64, s: &[f64; 3], j: &mut [[f64; 3]; 3]) {
+        *j = [
+            [-10.0, 10.0, 0.0],
+            [28.0 - s[2], -1.0, -s[0]],
+            [s[1], s[0], -8.0 / 3.0],
+        ];
+    }
+}
+
+/// The Lorenz system's largest exponent is 0.9056 (Sprott's tabulated value); within 2 %.
+#[test]
+fn lorenz_exponent() {
+    let s = LyapunovSettings {
+        transient: 50.0,
+        duration: 2000.0,
+        renormalise_every: 1.0,
+        tolerance: 1e-10,
+    };
+    let (l, _) =
+        largest_lyapunov::<_, 3, 6>(&Lorenz, 0.0, [1.0, 1.0, 20.0], [1.0, 0.0, 0.0], &s).unwrap();
+    assert!((l - 0.9056).abs() < 0.02 * 0.9056, "λ = {l}");
+}
+
+/// A damped linear oscillator x'' + 0.2 x' + x = 0 has λ = −0.1 (the real part of its eigenvalues).
+#[test]
+fn damped_oscillator_exponent() {
+    struct Osc;
+    impl System<2> for Osc {
+        fn rhs(&self, _t: f64, s: &[f64; 2], d: &mut [f64; 2]) {
+            d[0] = s[1];
+            d[1] = -s[0] - 0.2 * s[1];
+        }
+    }
+    impl Jacobian<2> for Osc {
+        fn jacobian(&self, _t: f64, _s: &[f64; 2], j: &mut [[f64; 2]; 2]) {
+            *j = [[0.0, 1.0], [-1.0, -0.2]];
+        }
+    }
+    let s = LyapunovSettings {
+        transient: 0.0,
+        duration: 500.0,
+        renormalise_every: 2.0,
+        tolerance: 1e-11,
+    };
+    let (l, _) = largest_lyapunov::<_, 2, 4>(&Osc, 0.0, [1.0, 0.0], [1.0, 0.0], &s).unwrap();
+    assert!((l + 0.1).abs() < 2e-3, "λ = {l}");
+    assert_eq!(
+        largest_lyapunov::<_, 2, 4>(&Osc, 0.0, [1.0, 0.0], [0.0, 0.0], &s),
+        Err(ChaosError::ZeroTangent)
+    );
+}
+
+/// K ≈ 0 for periodic and quasi-periodic signals, K ≈ 1 for the logistic map at r = 4.
+#[test]
+fn zero_one_test_separates_regular_from_chaotic() {
+    let periodic: Vec<f64> = (0..3000).map(|n| (0.9 * n as f64).sin()).collect();
+    let quasi: Vec<f64> = (0..3000)
+        .map(|n| (0.9 * n as f64).sin() + 0.5 * (0.9 * 2f64.sqrt() * n as f64).cos())
+        .collect();
+    let mut x = 0.31;
+    let chaotic: Vec<f64> = (0..3000)
+        .map(|_| {
+            x = 4.0 * x * (1.0 - x);
+            x
+        })
+        .collect();
+    let (kp, kq, kc) = (
+        zero_one_test(&periodic, 100).unwrap(),
+        zero_one_test(&quasi, 100).unwrap(),
+        zero_one_test(&chaotic, 100).unwrap(),
+    );
+    assert!(kp < 0.1, "periodic K = {kp}");
+    assert!(kq < 0.15, "quasi-periodic K = {kq}");
+    assert!(kc > 0.9, "chaotic K = {kc}");
+    assert_eq!(
+        zero_one_test(&chaotic[..50], 10),
+        Err(ChaosError::TooShort { n: 50, needed: 100 })
+    );
+}
+
+/// Exponential escape times with κ = 0.01 (inverse transform of a fixed quasi-random sequence):
+/// the estimate's interval contains κ, also with censoring.
+#[test]
+fn escape_rate_of_exponential_times() {
+    let kappa = 0.01;
+    let golden = 0.5 * (5f64.sqrt() - 1.0);
+    let times: Vec<f64> = (0..2000)
+        .map(|k| -(1.0 - (0.5 + k as f64 * golden).fract()).ln() / kappa)
+        .collect();
+    let horizon = 200.0;
+    let censored: Vec<Option<f64>> = times.iter().map(|&t| (t <= horizon).then_some(t)).collect();
+    for t_min in [0.0, 20.0] {
+        let r = escape_rate(&censored, t_min, horizon).unwrap();
+        assert!(r.lower < kappa && kappa < r.upper, "{r:?}");
+        assert!((r.kappa - kappa).abs() < 0.1 * kappa, "{r:?}");
+    }
+    let s = survival(&censored, horizon);
+    // P(T > t) = e^{−κ t} at t = 100: 0.368
+    let at100 = s.iter().find(|(t, _)| *t >= 100.0).unwrap().1;
+    assert!((at100 - (-1.0f64).exp()).abs() < 0.01, "{at100}");
+    assert!(matches!(
+        escape_rate(&censored, 300.0, 200.0),
+        Err(ChaosError::NonPositive { .. })
+    ));
+}

@@ -58,12 +58,7 @@ impl<R: RoadProfile> QuarterCar<R> {
     /// Damping factors `(C1 · k, C2 · k)` and the tyre-damping factor of the variant.
     #[inline(always)]
     fn coefficients(&self) -> (f64, f64, f64) {
-        let p = &self.params;
-        match self.variant {
-            // c1 v, c2 x2', c2 x0'
-            Variant::AsPrinted => (p.c1, p.c2, p.c2),
-            Variant::Derived => (p.c1 * p.a1, p.c2 * p.a1 * p.m_ratio, p.c2 * p.a1),
-        }
+        variant_coefficients(&self.params, self.variant)
     }
 
     /// Jacobian `∂f/∂s` of the right-hand side at `(t, s)` (for variational equations,
@@ -116,6 +111,16 @@ impl<R: RoadProfile> Jacobian<4> for QuarterCar<R> {
     }
 }
 
+/// The damping coefficients of `v`, `ẋ2` and `ẋ0` in the variant's Eq. 8.
+#[inline(always)]
+fn variant_coefficients(p: &DimensionlessParams, variant: Variant) -> (f64, f64, f64) {
+    match variant {
+        // c1 v, c2 x2', c2 x0'
+        Variant::AsPrinted => (p.c1, p.c2, p.c2),
+        Variant::Derived => (p.c1 * p.a1, p.c2 * p.a1 * p.m_ratio, p.c2 * p.a1),
+    }
+}
+
 /// Converts a physical state `[x1, ẋ1, x2, ẋ2]` to the dimensionless `[y, v, x2, dx2/dτ]`
 /// (velocities divide by `A1`, since `d/dτ = (1/A1) d/dt`).
 pub fn state_to_dimensionless(physical: &[f64; 4], a1: f64) -> [f64; 4] {
@@ -134,4 +139,64 @@ pub fn state_to_physical(s: &[f64; 4], a1: f64) -> [f64; 4] {
 #[inline]
 pub fn sprung_mass(state: &[f64; 4]) -> (f64, f64) {
     (state[0] + state[2], state[1] + state[3])
+}
+
+/// `L` quarter cars on harmonic roads of one frequency and `L` amplitudes, as one batch system
+/// for [`rk4_batch`](roadchaos_ode::rk4_batch): the road's `sincos` is computed once per stage
+/// for all lanes (the forcing is linear in the amplitude), the rest lane by lane in structure of
+/// arrays. Lane `l` equals [`QuarterCar`] with `Harmonic { a: a[l], omega }` bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuarterCarBatch<const L: usize> {
+    /// Parameter groups (shared).
+    pub params: DimensionlessParams,
+    /// Road frequency (shared).
+    pub omega: f64,
+    /// Road amplitude per lane.
+    pub a: [f64; L],
+    /// Which Eq. 8.
+    pub variant: Variant,
+}
+
+impl<const L: usize> QuarterCarBatch<L> {
+    /// The batch, with validated parameters.
+    pub fn new(
+        params: DimensionlessParams,
+        omega: f64,
+        a: [f64; L],
+        variant: Variant,
+    ) -> Result<Self, ModelError> {
+        params.validate()?;
+        crate::error::finite("omega", omega)?;
+        for v in a {
+            crate::error::finite("a", v)?;
+        }
+        Ok(Self {
+            params,
+            omega,
+            a,
+            variant,
+        })
+    }
+}
+
+impl<const L: usize> roadchaos_ode::BatchSystem<4, L> for QuarterCarBatch<L> {
+    #[inline]
+    fn rhs(&self, t: f64, s: &[[f64; L]; 4], ds: &mut [[f64; L]; 4]) {
+        let p = &self.params;
+        let m = p.m_ratio;
+        let (k1, k2, k0) = variant_coefficients(p, self.variant);
+        let (sn, cs) = libm::sincos(self.omega * t);
+        for l in 0..L {
+            let (y, v, x2, w) = (s[0][l], s[1][l], s[2][l], s[3][l]);
+            let spring = y + p.a3 * y * y * y;
+            let x0 = self.a[l] * cs;
+            let dx0 = -self.a[l] * self.omega * sn;
+            let forcing = m * (p.a2 * x0 + k0 * dx0);
+            let x2dd = -k2 * w - p.a2 * m * x2 + m * (k1 * v + spring) + forcing;
+            ds[0][l] = v;
+            ds[1][l] = -k1 * v - spring - x2dd;
+            ds[2][l] = w;
+            ds[3][l] = x2dd;
+        }
+    }
 }

@@ -10,6 +10,8 @@
 //! - [`Event`]s `g(t, y) = 0` are located on the dense output; a terminal event stops the run
 //!   at the event time (escape from a potential well, say).
 //! - Failure is a value: [`OdeError`]. [`Stats`] count the work.
+//! - [`rk4_batch`]: fixed-step RK4 for `L` independent trajectories at once ([`BatchSystem`],
+//!   structure of arrays), with early exit of escaped lanes — for sweeps.
 //! - [`problems`]: reference problems with exact solutions.
 //!
 //! The crate knows nothing of any particular model. States are `[f64; N]`: see [`System`].
@@ -33,6 +35,7 @@
 //! ```
 #![deny(missing_docs)]
 
+mod batch;
 mod dop853;
 mod dopri5;
 mod driver;
@@ -45,6 +48,7 @@ pub mod problems;
 mod rk4;
 mod system;
 
+pub use batch::{BatchOutcome, BatchSystem, Lanes, rk4_batch};
 pub use dop853::Dop853;
 pub use dopri5::Dopri5;
 pub use driver::{Integrator, Solution, Stats, Termination};

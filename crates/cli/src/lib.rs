@@ -1,6 +1,7 @@
-//! The pieces of the `roadchaos` command line that other tools reuse: atomic file writes and a
-//! reader for numeric tables (CSV or whitespace separated).
+//! The pieces of the `roadchaos` command line: atomic file writes and a reader for numeric tables
+//! (reused by xtask), the `rqa` and `sweep` subcommands.
 #![deny(missing_docs)]
 
 pub mod io;
 pub mod rqa_cmd;
+pub mod sweep;

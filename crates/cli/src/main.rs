@@ -4,6 +4,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use roadchaos_cli::rqa_cmd::{self, RqaArgs};
+use roadchaos_cli::sweep::{self, SweepArgs};
 
 /// roadchaos: recurrence analysis and simulation of the Borowiec-Litak quarter car, and of your
 /// own data.
@@ -40,12 +41,39 @@ enum Command {
     ///   roadchaos rqa x.txt --column 1 --dim 3 --delay 6 --rr 0.05 --format csv --plot rp.png
     #[command(verbatim_doc_comment)]
     Rqa(Box<RqaArgs>),
+    /// Classify the quarter car over a grid of road frequencies ω and amplitudes a.
+    ///
+    /// Each grid point is integrated from rest for --time (DOP853, escape event at |y| = 2 y_s),
+    /// sampling y once per forcing period. An escaped point records its escape time; a bounded
+    /// one its largest Lyapunov exponent (variational equations over the second half) and the
+    /// 0-1 test's K on the samples, and a class from both (periodic, quasi-periodic, chaotic);
+    /// a failed integration is "undecided", never folded into another class.
+    ///
+    /// The grid is split into --tile i/n (rows of ω), one CSV per tile, so tiles can run on a
+    /// cluster (e.g. a Slurm array over i); a rerun skips tiles whose file is whole. Then
+    /// `roadchaos sweep-merge DIR n` checks that every tile is present once and writes sweep.csv.
+    ///
+    /// Example:
+    ///   roadchaos sweep --out sweep --omega 1:2:20 --a 0.01:0.2:20 --time 500 --tile 0/4
+    #[command(verbatim_doc_comment)]
+    Sweep(SweepArgs),
+    /// Merge the tiles of a sweep: `roadchaos sweep-merge DIR N`.
+    SweepMerge {
+        /// The sweep's output folder.
+        dir: std::path::PathBuf,
+        /// Number of tiles.
+        tiles: usize,
+    },
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Rqa(args) => rqa_cmd::run(args),
+        Command::Sweep(args) => sweep::run(args),
+        Command::SweepMerge { dir, tiles } => {
+            sweep::merge(dir, *tiles).map(|p| println!("{}", p.display()))
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

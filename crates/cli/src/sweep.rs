@@ -1,0 +1,283 @@
+//! `roadchaos sweep`: classify the quarter car's long-time behaviour over a grid of road
+//! frequencies and amplitudes, tile by tile, resumable, and merge the tiles.
+
+use std::path::{Path, PathBuf};
+
+use clap::{Args, ValueEnum};
+use roadchaos_chaos::{LyapunovSettings, largest_lyapunov, zero_one_test};
+use roadchaos_model::{Harmonic, QuarterCar, Variant, escape_event, presets};
+use roadchaos_ode::{Dop853, Integrator, Options, Output, Termination};
+
+use crate::io::{read_table, write_atomic};
+
+/// Model variants on the command line.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum VariantArg {
+    /// Eq. 8 exactly as printed.
+    Printed,
+    /// Eq. 8 as derived from Eqs 1-2.
+    Derived,
+}
+
+/// The options of `roadchaos sweep` (the manual is on the subcommand in `main.rs`).
+#[derive(Debug, Clone, Args)]
+pub struct SweepArgs {
+    /// Output folder (one CSV per tile, then `sweep.csv` from `roadchaos sweep-merge`).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Frequencies: `from:to:count` (linear).
+    #[arg(long, default_value = "0.5:4:200")]
+    pub omega: String,
+    /// Amplitudes: `from:to:count` (logarithmic).
+    #[arg(long, default_value = "1e-4:0.5:200")]
+    pub a: String,
+    /// Model variant.
+    #[arg(long, value_enum, default_value_t = VariantArg::Printed)]
+    pub variant: VariantArg,
+    /// Integration time per grid point.
+    #[arg(long, default_value_t = 1000.0)]
+    pub time: f64,
+    /// This tile of the grid, `i/n` (0-based): rows of frequencies split into n tiles.
+    #[arg(long, default_value = "0/1")]
+    pub tile: String,
+}
+
+/// A parsed grid axis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Axis {
+    /// First value.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of values.
+    pub count: usize,
+}
+
+impl Axis {
+    /// Parses `from:to:count`.
+    pub fn parse(s: &str) -> Result<Self, String> {
+        let parts: Vec<&str> = s.split(':').collect();
+        let bad = || format!("grid axis {s:?}: expected from:to:count");
+        if parts.len() != 3 {
+            return Err(bad());
+        }
+        let from: f64 = parts[0].parse().map_err(|_| bad())?;
+        let to: f64 = parts[1].parse().map_err(|_| bad())?;
+        let count: usize = parts[2].parse().map_err(|_| bad())?;
+        if count == 0 || !from.is_finite() || !to.is_finite() {
+            return Err(bad());
+        }
+        Ok(Self { from, to, count })
+    }
+    /// Value `k`, linear or logarithmic.
+    pub fn value(&self, k: usize, log: bool) -> f64 {
+        if self.count == 1 {
+            return self.from;
+        }
+        let f = k as f64 / (self.count - 1) as f64;
+        if log {
+            self.from * (self.to / self.from).powf(f)
+        } else {
+            self.from + f * (self.to - self.from)
+        }
+    }
+}
+
+/// The long-time behaviour at one grid point. Escape, a bounded class and "undecided" are
+/// distinct outcomes, never folded into one label.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Outcome {
+    /// Left the well (|y| through 2 y_s) at this time.
+    Escaped(f64),
+    /// Stayed in the well: the largest Lyapunov exponent and the 0-1 test's K on the
+    /// once-per-period samples of y.
+    Bounded {
+        /// Largest Lyapunov exponent.
+        lyapunov: f64,
+        /// 0-1 test K.
+        k: f64,
+    },
+    /// The integration failed (step limit or underflow) before a decision.
+    Undecided,
+}
+
+impl Outcome {
+    /// Class code: 0 periodic, 1 quasi-periodic, 2 chaotic, 3 escaped, 4 undecided.
+    /// Bounded points: chaotic if λ > 0.01 and K > 0.5; periodic if λ < −1e-3; quasi-periodic
+    /// otherwise (λ ≈ 0).
+    pub fn class(&self) -> u8 {
+        match *self {
+            Outcome::Escaped(_) => 3,
+            Outcome::Undecided => 4,
+            Outcome::Bounded { lyapunov, k } if lyapunov > 0.01 && k > 0.5 => 2,
+            Outcome::Bounded { lyapunov, .. } if lyapunov < -1e-3 => 0,
+            Outcome::Bounded { .. } => 1,
+        }
+    }
+}
+
+/// Classifies one grid point: integrate from rest with the escape event, sampling y once per
+/// forcing period; if bounded, the Lyapunov exponent over the second half of the time and the
+/// 0-1 test on the samples.
+pub fn classify(variant: Variant, omega: f64, a: f64, time: f64) -> Outcome {
+    let Ok(car) = QuarterCar::new(presets::PAPER, Harmonic { a, omega }, variant) else {
+        return Outcome::Undecided;
+    };
+    let Ok(escape) = escape_event(presets::PAPER.a3, 2.0) else {
+        return Outcome::Undecided;
+    };
+    let period = std::f64::consts::TAU / omega;
+    let mut samples = Vec::new();
+    let run = Integrator::new(Dop853::new(), Options::default().rtol(1e-9).atol(1e-11))
+        .solve_with_events(
+            &car,
+            0.0,
+            [0.0; 4],
+            time,
+            Output::Grid { dt: period },
+            &[escape],
+            &mut |_, s: &[f64; 4]| samples.push(s[0]),
+        );
+    let sol = match run {
+        Ok(s) => s,
+        Err(_) => return Outcome::Undecided,
+    };
+    if let Termination::Event { .. } = sol.termination {
+        return Outcome::Escaped(sol.t);
+    }
+    let settings = LyapunovSettings {
+        transient: 0.5 * time,
+        duration: 0.5 * time,
+        renormalise_every: period,
+        tolerance: 1e-9,
+    };
+    let lyapunov =
+        match largest_lyapunov::<_, 4, 8>(&car, 0.0, [0.0; 4], [1.0, 0.0, 0.0, 0.0], &settings) {
+            Ok((l, _)) => l,
+            Err(_) => return Outcome::Undecided,
+        };
+    let tail = &samples[samples.len() / 2..];
+    let k = zero_one_test(tail, 50).unwrap_or(f64::NAN);
+    Outcome::Bounded { lyapunov, k }
+}
+
+fn tile_of(s: &str) -> Result<(usize, usize), String> {
+    let (i, n) = s
+        .split_once('/')
+        .ok_or_else(|| format!("--tile {s:?}: expected i/n"))?;
+    let (i, n): (usize, usize) = (
+        i.parse().map_err(|_| format!("--tile {s:?}"))?,
+        n.parse().map_err(|_| format!("--tile {s:?}"))?,
+    );
+    if n == 0 || i >= n {
+        return Err(format!("--tile {s:?}: need 0 <= i < n"));
+    }
+    Ok((i, n))
+}
+
+/// The file of tile `i` of `n`.
+pub fn tile_path(out: &Path, i: usize, n: usize) -> PathBuf {
+    out.join(format!("tile-{i:04}-of-{n:04}.csv"))
+}
+
+const HEADER: &str = "# class: 0 periodic, 1 quasi-periodic, 2 chaotic, 3 escaped, 4 undecided; escape_time -1: none; lyapunov, K: NaN when not computed\nomega,a,class,escape_time,lyapunov,K";
+
+/// Runs one tile (skipped if its file exists and parses: the sweep is resumable).
+pub fn run(args: &SweepArgs) -> Result<(), String> {
+    let (wi, ai) = (Axis::parse(&args.omega)?, Axis::parse(&args.a)?);
+    if !(args.time.is_finite() && args.time > 0.0) {
+        return Err(format!("--time {} must be > 0", args.time));
+    }
+    let (i, n) = tile_of(&args.tile)?;
+    let variant = match args.variant {
+        VariantArg::Printed => Variant::AsPrinted,
+        VariantArg::Derived => Variant::Derived,
+    };
+    let path = tile_path(&args.out, i, n);
+    if let Ok(text) = std::fs::read_to_string(&path)
+        && read_table(&text)
+            .is_ok_and(|t| t.columns[0].len() == rows_of_tile(wi.count, i, n).len() * ai.count)
+    {
+        eprintln!("{} exists, skipped", path.display());
+        return Ok(());
+    }
+    let mut body = String::from(HEADER);
+    body.push('\n');
+    let points: Vec<(f64, f64)> = rows_of_tile(wi.count, i, n)
+        .flat_map(|r| (0..ai.count).map(move |c| (r, c)))
+        .map(|(r, c)| (wi.value(r, false), ai.value(c, true)))
+        .collect();
+    let outcomes = parallel_map(&points, |&(w, a)| classify(variant, w, a, args.time));
+    for (&(w, a), o) in points.iter().zip(&outcomes) {
+        let (te, l, k) = match *o {
+            Outcome::Escaped(t) => (t, f64::NAN, f64::NAN),
+            Outcome::Bounded { lyapunov, k } => (-1.0, lyapunov, k),
+            Outcome::Undecided => (-1.0, f64::NAN, f64::NAN),
+        };
+        body.push_str(&format!(
+            "{w:.10e},{a:.10e},{},{te:.10e},{l:.10e},{k:.10e}\n",
+            o.class()
+        ));
+    }
+    write_atomic(&path, body.as_bytes())
+}
+
+fn rows_of_tile(rows: usize, i: usize, n: usize) -> std::ops::Range<usize> {
+    (rows * i / n)..(rows * (i + 1) / n)
+}
+
+fn parallel_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(items.len().max(1));
+    let chunk = items.len().div_ceil(threads.max(1)).max(1);
+    std::thread::scope(|s| {
+        let handles: Vec<_> = items
+            .chunks(chunk)
+            .map(|c| s.spawn(|| c.iter().map(&f).collect::<Vec<R>>()))
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().expect("worker"))
+            .collect()
+    })
+}
+
+/// `roadchaos sweep-merge DIR N`: checks that every tile `0..N` is present exactly once and
+/// whole, and writes `sweep.csv` with the rows in grid order.
+pub fn merge(out: &Path, n: usize) -> Result<PathBuf, String> {
+    let mut body = String::from(HEADER);
+    body.push('\n');
+    for i in 0..n {
+        let p = tile_path(out, i, n);
+        let text = std::fs::read_to_string(&p)
+            .map_err(|e| format!("tile {i} of {n} missing ({}): {e}", p.display()))?;
+        read_table(&text).map_err(|e| format!("tile {i} of {n} damaged: {e}"))?;
+        for line in text.lines().skip(2) {
+            body.push_str(line);
+            body.push('\n');
+        }
+    }
+    let others = std::fs::read_dir(out)
+        .map_err(|e| e.to_string())?
+        .filter_map(|e| e.ok())
+        .filter(|e| {
+            let name = e.file_name().to_string_lossy().to_string();
+            name.starts_with("tile-")
+                && !(0..n).any(|i| {
+                    tile_path(out, i, n)
+                        .file_name()
+                        .is_some_and(|f| f.to_string_lossy() == name)
+                })
+        })
+        .count();
+    if others > 0 {
+        return Err(format!(
+            "{others} tile files of another tiling in {}",
+            out.display()
+        ));
+    }
+    let path = out.join("sweep.csv");
+    write_atomic(&path, body.as_bytes())?;
+    Ok(path)
+}

@@ -4,6 +4,7 @@
 //! This is the only place where the crates are stitched together into experiments and files:
 //! the numerical work is done by library calls.
 
+mod extended;
 mod melnikov_items;
 mod output;
 mod plot;
@@ -24,6 +25,8 @@ Commands:
 
 Options of `reproduce`:
   --quick          reduced sizes (seconds; what CI runs)
+  --extended       also the items beyond the paper (escape statistics, basins, windowed RQA,
+                   the simulated escape boundary)
   --out DIR        where to write (default: results/)
   --only A,B,...   only these items (names as listed by --list)
   --jobs N         worker threads (default: all cores); the files do not depend on it
@@ -52,11 +55,13 @@ fn run(args: &[String]) -> Result<(), String> {
                 quick: false,
                 out: PathBuf::from("results"),
                 only: None,
+                extended: false,
             };
             let mut it = rest.iter();
             while let Some(arg) = it.next() {
                 match arg.as_str() {
                     "--quick" => opts.quick = true,
+                    "--extended" => opts.extended = true,
                     "--out" => {
                         opts.out = PathBuf::from(it.next().ok_or("--out needs a directory")?)
                     }

@@ -113,6 +113,29 @@ pub fn write(dir: &Path) -> Result<(), String> {
         }
         r.push('\n');
     }
+    if let Some(e) = read(dir, "extended/escape_survival.json") {
+        let d = &e["details"];
+        r.push_str("## Beyond the paper\n\n");
+        r.push_str(&format!(
+            "- Escape of point '2' from {} initial states near the well bottom ({}): {} escaped before τ = {}; escape rate κ = {} (95 %: {}), mean escape time 1/κ = {} — the paper's 3844.25 is one draw of this distribution.\n",
+            d["of"], d["initial_states"].as_str().unwrap_or(""), d["escaped"], d["horizon"], d["kappa"], d["kappa_95"], d["mean_escape_time_1_over_kappa"]
+        ));
+        if let Ok(text) = std::fs::read_to_string(dir.join("extended/integrity.csv")) {
+            let pairs: Vec<String> = text
+                .lines()
+                .skip(1)
+                .filter_map(|l| {
+                    let v: Vec<f64> = l.split(',').filter_map(|x| x.parse().ok()).collect();
+                    (v.len() == 2).then(|| format!("a = {:.4}: {:.3}", v[0], v[1]))
+                })
+                .collect();
+            r.push_str(&format!(
+                "- Global integrity measure at ω = 1.5 (safe fraction of the well): {}.\n",
+                pairs.join(", ")
+            ));
+        }
+        r.push_str("- Windowed RQA along the escape transient: `extended/windowed_rqa.csv`; simulated escape boundary beside the Melnikov curves: `extended/escape_boundary.csv` (escape from rest happens far above the corrected critical amplitude, which marks the onset of the homoclinic tangle, not of escape from rest).\n\n");
+    }
     if let Some(m) = read(dir, "manifest.json") {
         r.push_str("## Files\n\n");
         for f in m["files"].as_array().into_iter().flatten() {

@@ -18,12 +18,16 @@ pub struct Config {
     pub out: PathBuf,
     /// Only these items.
     pub only: Option<Vec<String>>,
+    /// Also the items beyond the paper.
+    pub extended: bool,
 }
 
 /// One reproducible item of the paper.
 pub struct Item {
     /// Name used by `--only`.
     pub name: &'static str,
+    /// Beyond the paper: run with `--extended` (or when named in `--only`).
+    pub extended: bool,
     /// One line on what it makes.
     pub what: &'static str,
     run: fn(&Context) -> Result<Vec<PathBuf>, String>,
@@ -33,53 +37,87 @@ pub struct Item {
 pub const ITEMS: &[Item] = &[
     Item {
         name: "fig2",
+        extended: false,
         what: "potential V(y) for several A3 and the heteroclinic orbits (derived and as printed)",
         run: crate::melnikov_items::fig2,
     },
     Item {
         name: "fig3",
+        extended: false,
         what: "computed stable/unstable manifolds and their splitting vs the Melnikov prediction",
         run: crate::melnikov_items::fig3,
     },
     Item {
         name: "fig4",
+        extended: false,
         what: "critical amplitude curves: Eq. 18 as printed and corrected, omega in (0, 5], zoom",
         run: crate::melnikov_items::fig4,
     },
     Item {
         name: "fig5",
+        extended: false,
         what: "time series of the sprung-mass displacement x1 for points '1' and '2', δt = 0.00418",
         run: fig5,
     },
     Item {
         name: "fig6",
+        extended: false,
         what: "phase portraits (x1, dx1/dτ) for points '1' and '2'",
         run: fig6,
     },
     Item {
         name: "fig7",
+        extended: false,
         what: "the transient of point '2' up to escape, and escape times over initial conditions",
         run: crate::rqa_items::fig7,
     },
     Item {
         name: "fig8",
+        extended: false,
         what: "the ε-neighbourhood of a reference point on the embedded trajectory [y, x2]",
         run: crate::rqa_items::fig8,
     },
     Item {
         name: "fig9",
+        extended: false,
         what: "recurrence plots of '1' and '2' at ε = 0.01 (PNG and recurrent pairs)",
         run: crate::rqa_items::fig9,
     },
     Item {
         name: "fig10",
+        extended: false,
         what: "recurrence rate versus ε for '1' and '2'",
         run: crate::rqa_items::fig10,
     },
     Item {
         name: "table1",
+        extended: false,
         what: "RR, DET, LAM, L_ENTR of '1' and '2' beside the paper's, and their sensitivity",
         run: crate::rqa_items::table1,
+    },
+    Item {
+        name: "escape_stats",
+        extended: true,
+        what: "beyond: escape-time survival and escape rate of point '2' over initial states",
+        run: crate::extended::escape_stats,
+    },
+    Item {
+        name: "basin",
+        extended: true,
+        what: "beyond: basin erosion at omega = 1.5, the global integrity measure versus a",
+        run: crate::extended::basin,
+    },
+    Item {
+        name: "windowed",
+        extended: true,
+        what: "beyond: windowed RQA along the escape transient of point '2'",
+        run: crate::extended::windowed,
+    },
+    Item {
+        name: "boundary",
+        extended: true,
+        what: "beyond: simulated escape boundary beside the Melnikov curves",
+        run: crate::extended::boundary,
     },
 ];
 
@@ -143,6 +181,9 @@ pub fn run(cfg: &Config) -> Result<(), String> {
     let start = Instant::now();
     let mut summary = Vec::new();
     for item in ITEMS {
+        if cfg.only.is_none() && item.extended && !cfg.extended {
+            continue;
+        }
         if cfg
             .only
             .as_ref()
@@ -489,6 +530,7 @@ mod tests {
                 quick: true,
                 out: out.clone(),
                 only: None,
+                extended: false,
             })
             .unwrap();
         }
@@ -530,6 +572,7 @@ mod tests {
             quick: false,
             out: out.clone(),
             only: Some(vec!["fig4".into()]),
+            extended: false,
         })
         .unwrap();
         let fresh = std::fs::read(out.join("fig4/fig4a_critical_curves.svg")).unwrap();
@@ -548,6 +591,7 @@ mod tests {
             quick: true,
             out: tmp("c"),
             only: Some(vec!["fig99".into()]),
+            extended: false,
         })
         .unwrap_err();
         assert!(err.contains("fig99") && err.contains("fig5"), "{err}");

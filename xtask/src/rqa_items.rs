@@ -449,6 +449,7 @@ mod tests {
             quick: true,
             out: out.clone(),
             only: Some(vec!["table1".into()]),
+            extended: false,
         })
         .unwrap();
         let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();

@@ -180,7 +180,9 @@ impl<const L: usize> QuarterCarBatch<L> {
 }
 
 impl<const L: usize> roadchaos_ode::BatchSystem<4, L> for QuarterCarBatch<L> {
-    #[inline]
+    // always inlined, so that it is compiled inside the AVX builds of `rk4_batch` (measured: as a
+    // separate function it ran in the baseline SSE2 build and took a third of the time)
+    #[inline(always)]
     fn rhs(&self, t: f64, s: &[[f64; L]; 4], ds: &mut [[f64; L]; 4]) {
         let p = &self.params;
         let m = p.m_ratio;

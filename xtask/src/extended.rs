@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use rayon::prelude::*;
-use roadchaos_chaos::{escape_rate, survival};
+use roadchaos_chaos::{escape_rate, integrity, survival};
 use roadchaos_melnikov::{corrected, eq18_as_printed};
 use roadchaos_model::{QuarterCarBatch, Variant, barrier_energy, potential, presets, saddle};
 use roadchaos_ode::rk4_batch;
@@ -114,15 +114,35 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let n_inside = inside.iter().filter(|&&b| b).count();
     let mut files = Vec::new();
     let t = Instant::now();
-    let mut gim = Csv::new(&["a", "GIM (safe fraction of the well)"]);
+    let mut gim = Csv::new(&[
+        "a",
+        "GIM (safe fraction of the well)",
+        "LIM (local integrity at the origin)",
+        "IF (integrity factor)",
+    ]);
+    let ys_axis: Vec<f64> = (0..k)
+        .map(|i| -1.2 * ys + 2.4 * ys * i as f64 / (k - 1) as f64)
+        .collect();
+    let vs_axis: Vec<f64> = (0..k)
+        .map(|j| -0.3 + 0.6 * j as f64 / (k - 1) as f64)
+        .collect();
+    // the unforced reference: the whole well is safe
+    let reference = integrity(&ys_axis, &vs_axis, &inside, (0.0, 0.0));
     for &a in amps {
         let times = escape_times(1.5, a, Variant::AsPrinted, &grid, 0.01, horizon)?;
-        let safe = times
+        let safe_flags: Vec<bool> = times
             .iter()
             .zip(&inside)
-            .filter(|(t, inn)| **inn && t.is_none())
-            .count();
-        gim.row(&[a, safe as f64 / n_inside as f64]);
+            .map(|(t, inn)| *inn && t.is_none())
+            .collect();
+        let safe = safe_flags.iter().filter(|&&b| b).count();
+        let m = integrity(&ys_axis, &vs_axis, &safe_flags, (0.0, 0.0));
+        gim.row(&[
+            a,
+            safe as f64 / n_inside as f64,
+            m.local_radius / reference.local_radius,
+            m.factor_radius / reference.factor_radius,
+        ]);
         if (a - 0.08).abs() < 1e-12 {
             let mut b = Csv::new(&["y0", "v0", "escape time (-1 none)", "inside the well (1)"]);
             for ((&(y, v), t), &inn) in grid.iter().zip(&times).zip(&inside) {
@@ -140,7 +160,7 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     files.extend(ctx.write_table("extended", "integrity", &gim, t, json!({
         "omega": 1.5, "variant": "printed Eq. 8", "horizon": horizon, "grid": format!("{k}×{k} (y0, v0), x2 = dx2 = 0"), "well_states": n_inside,
         "measure": "global integrity measure: safe states / states of the well (H0 < barrier, |y| < ys)",
-        "not_computed": "local integrity measure and integrity factor (Soliman & Thompson): left for a later issue",
+        "LIM_IF": "radius of the largest safe disc around the origin (LIM) and anywhere (IF) in the (y0, v0) plane, over the same radii of the unforced well (Soliman & Thompson)",
     }))?);
     Ok(files)
 }

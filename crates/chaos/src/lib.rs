@@ -5,17 +5,21 @@
 //! - [`zero_one_test`]: the Gottwald-Melbourne 0-1 test (`K ≈ 0` regular, `K ≈ 1` chaotic).
 //! - [`survival`] and [`escape_rate`]: escape-time statistics of transient chaos (survival
 //!   function with censoring, the exponential escape rate with a confidence interval).
+//! - [`integrity`]: global and local integrity measures and the integrity factor of a safe
+//!   basin on a grid.
 //!
 //! Errors are values: [`ChaosError`].
 #![deny(missing_docs)]
 
 mod error;
 mod escape;
+mod integrity;
 mod lyapunov;
 mod zero_one;
 
 pub use error::ChaosError;
 pub use escape::{EscapeRate, escape_rate, survival};
+pub use integrity::{Integrity, integrity};
 pub use lyapunov::{LyapunovSettings, largest_lyapunov};
 pub use zero_one::zero_one_test;
 

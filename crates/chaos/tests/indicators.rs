@@ -122,3 +122,39 @@ fn escape_rate_of_exponential_times() {
         Err(ChaosError::NonPositive { .. })
     ));
 }
+
+/// A disc of radius 1 sampled on a grid: the area fraction is π/4 of the square [-1, 1]², the
+/// local radius at the centre and the integrity factor are the disc's radius (to the grid step);
+/// a hole at the centre zeroes the local measure but not the factor.
+#[test]
+fn integrity_of_a_disc() {
+    use roadchaos_chaos::integrity;
+    let n = 201;
+    let xs: Vec<f64> = (0..n)
+        .map(|i| -1.0 + 2.0 * i as f64 / (n - 1) as f64)
+        .collect();
+    let disc: Vec<bool> = xs
+        .iter()
+        .flat_map(|&x| xs.iter().map(move |&y| x * x + y * y <= 1.0))
+        .collect();
+    let m = integrity(&xs, &xs, &disc, (0.0, 0.0));
+    assert!(
+        (m.area_fraction - std::f64::consts::PI / 4.0).abs() < 0.01,
+        "{m:?}"
+    );
+    let step = 2.0 / (n - 1) as f64;
+    assert!(
+        (m.local_radius - 1.0).abs() <= step && (m.factor_radius - 1.0).abs() <= step,
+        "{m:?}"
+    );
+    let holed: Vec<bool> = xs
+        .iter()
+        .flat_map(|&x| {
+            xs.iter()
+                .map(move |&y| x * x + y * y <= 1.0 && x * x + y * y > 0.04)
+        })
+        .collect();
+    let h = integrity(&xs, &xs, &holed, (0.0, 0.0));
+    assert_eq!(h.local_radius.to_bits(), 0f64.to_bits());
+    assert!(h.factor_radius > 0.35 && h.factor_radius < 0.45, "{h:?}");
+}

@@ -127,7 +127,7 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         .map(|j| -0.3 + 0.6 * j as f64 / (k - 1) as f64)
         .collect();
     // the unforced reference: the whole well is safe
-    let reference = integrity(&ys_axis, &vs_axis, &inside, (0.0, 0.0));
+    let reference = integrity(&ys_axis, &vs_axis, &inside, (0.0, 0.0)).map_err(err)?;
     for &a in amps {
         let times = escape_times(1.5, a, Variant::AsPrinted, &grid, 0.01, horizon)?;
         let safe_flags: Vec<bool> = times
@@ -136,7 +136,7 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             .map(|(t, inn)| *inn && t.is_none())
             .collect();
         let safe = safe_flags.iter().filter(|&&b| b).count();
-        let m = integrity(&ys_axis, &vs_axis, &safe_flags, (0.0, 0.0));
+        let m = integrity(&ys_axis, &vs_axis, &safe_flags, (0.0, 0.0)).map_err(err)?;
         gim.row(&[
             a,
             safe as f64 / n_inside as f64,

@@ -41,6 +41,14 @@ pub enum ChaosError {
         /// Tail start.
         t_min: f64,
     },
+    /// A grid and its flags do not fit together.
+    #[error("{found} flags for a grid of {expected} points")]
+    GridMismatch {
+        /// Points of the grid (`xs.len() * ys.len()`).
+        expected: usize,
+        /// Flags given.
+        found: usize,
+    },
     /// An integration failed (the trajectory escaped or blew up, say).
     #[error(transparent)]
     Ode(#[from] OdeError),

@@ -1,6 +1,8 @@
 //! Integrity measures of a safe basin sampled on a grid (Soliman & Thompson, J. Sound Vib. 135,
 //! 1989; Lenci & Rega): how much of the initial-condition plane stays safe, and how deep.
 
+use crate::ChaosError;
+
 /// Integrity of a safe basin given on a rectangular grid of points `(x_i, y_j)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Integrity {
@@ -18,8 +20,18 @@ pub struct Integrity {
 /// from its centre grid point to the nearest unsafe grid point or to the grid's edge, in the
 /// plane's own units (normalise by the same measures of a reference basin, e.g. the unforced
 /// one, to get the GIM, LIM and IF of the literature).
-pub fn integrity(xs: &[f64], ys: &[f64], safe: &[bool], centre: (f64, f64)) -> Integrity {
-    assert_eq!(safe.len(), xs.len() * ys.len(), "one flag per grid point");
+pub fn integrity(
+    xs: &[f64],
+    ys: &[f64],
+    safe: &[bool],
+    centre: (f64, f64),
+) -> Result<Integrity, ChaosError> {
+    if safe.len() != xs.len() * ys.len() || safe.is_empty() {
+        return Err(ChaosError::GridMismatch {
+            expected: xs.len() * ys.len(),
+            found: safe.len(),
+        });
+    }
     let ny = ys.len();
     let at = |i: usize, j: usize| (xs[i], ys[j]);
     let unsafe_pts: Vec<(f64, f64)> = (0..xs.len())
@@ -66,9 +78,9 @@ pub fn integrity(xs: &[f64], ys: &[f64], safe: &[bool], centre: (f64, f64)) -> I
     } else {
         0.0
     };
-    Integrity {
+    Ok(Integrity {
         area_fraction: n_safe as f64 / safe.len() as f64,
         local_radius: local,
         factor_radius: factor,
-    }
+    })
 }

@@ -137,7 +137,7 @@ fn integrity_of_a_disc() {
         .iter()
         .flat_map(|&x| xs.iter().map(move |&y| x * x + y * y <= 1.0))
         .collect();
-    let m = integrity(&xs, &xs, &disc, (0.0, 0.0));
+    let m = integrity(&xs, &xs, &disc, (0.0, 0.0)).unwrap();
     assert!(
         (m.area_fraction - std::f64::consts::PI / 4.0).abs() < 0.01,
         "{m:?}"
@@ -154,7 +154,14 @@ fn integrity_of_a_disc() {
                 .map(move |&y| x * x + y * y <= 1.0 && x * x + y * y > 0.04)
         })
         .collect();
-    let h = integrity(&xs, &xs, &holed, (0.0, 0.0));
+    let h = integrity(&xs, &xs, &holed, (0.0, 0.0)).unwrap();
+    assert_eq!(
+        integrity(&xs, &xs, &holed[1..], (0.0, 0.0)),
+        Err(ChaosError::GridMismatch {
+            expected: n * n,
+            found: n * n - 1
+        })
+    );
     assert_eq!(h.local_radius.to_bits(), 0f64.to_bits());
     assert!(h.factor_radius > 0.35 && h.factor_radius < 0.45, "{h:?}");
 }

@@ -11,7 +11,7 @@ use roadchaos_rqa::{
 use serde_json::{Value, json};
 
 use crate::output::{Csv, write_atomic};
-use crate::reproduce::{Context, POINTS, Sampled, Window, simulate_from};
+use crate::reproduce::{Context, POINTS, Window, simulate_from};
 
 /// Table 1 of the paper: RR, DET, LAM, L_ENTR for '1' and '2'.
 pub const PAPER_TABLE1: [[f64; 4]; 2] = [
@@ -29,28 +29,8 @@ fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
 
-/// `[y, x2]` points of the first `n` samples after the transient (fewer if the run escapes).
-fn series(
-    road: roadchaos_model::Harmonic,
-    variant: Variant,
-    initial: [f64; 4],
-    n: usize,
-) -> Result<(Points, Sampled), String> {
-    let w = Window {
-        discard: TRANSIENT,
-        record: n as f64 * presets::SAMPLING_DT,
-    };
-    let run = simulate_from(road, variant, initial, &w)?;
-    let rows = &run.rows[..run.rows.len().min(n)];
-    let p = Points::from_columns(vec![
-        rows.iter().map(|r| r.1[0]).collect(),
-        rows.iter().map(|r| r.1[2]).collect(),
-    ])
-    .map_err(err)?;
-    Ok((p, run))
-}
-
-/// As [`series`], `None` when the run escaped before the transient ended.
+/// `[y, x2]` points of the first `n` samples after the transient (fewer if the run escapes);
+/// `None` when the run escaped before the transient ended.
 fn series_if_any(
     road: roadchaos_model::Harmonic,
     variant: Variant,
@@ -72,6 +52,21 @@ fn series_if_any(
     ])
     .map(Some)
     .map_err(err)
+}
+
+/// As [`series_if_any`], an error when the run escaped during the transient.
+fn series(
+    road: roadchaos_model::Harmonic,
+    variant: Variant,
+    initial: [f64; 4],
+    n: usize,
+) -> Result<Points, String> {
+    series_if_any(road, variant, initial, n)?.ok_or_else(|| {
+        format!(
+            "a = {}, {variant:?}: escaped before the transient of {TRANSIENT} ended",
+            road.a
+        )
+    })
 }
 
 fn measures(p: &Points, norm: Norm) -> Result<[f64; 4], String> {
@@ -131,7 +126,7 @@ pub fn table1_headline(h: &Headline) -> Result<(Csv, String, Vec<[f64; 4]>), Str
         String::from("| point | RR | DET | LAM | L_ENTR |\n| --- | --- | --- | --- | --- |\n");
     let mut ours = Vec::new();
     for (k, (label, road)) in POINTS.iter().enumerate() {
-        let (p, _) = series(*road, h.variant, [0.0; 4], h.n)?;
+        let p = series(*road, h.variant, [0.0; 4], h.n)?;
         let m = measures(&p, h.norm)?;
         let paper = PAPER_TABLE1[k];
         csv.row(&[
@@ -220,21 +215,13 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
                             continue; // escaped before the series was long enough
                         }
                         for z in [false, true] {
-                            let cols: Vec<Vec<f64>> = (0..2)
-                                .map(|d| {
-                                    let c: Vec<f64> =
-                                        idx.iter().map(|&q| full.coord(d)[q]).collect();
-                                    if !z {
-                                        return c;
-                                    }
-                                    let mean = c.iter().sum::<f64>() / c.len() as f64;
-                                    let sd = (c.iter().map(|v| (v - mean).powi(2)).sum::<f64>()
-                                        / c.len() as f64)
-                                        .sqrt();
-                                    c.iter().map(|v| (v - mean) / sd).collect()
-                                })
-                                .collect();
-                            let p = Points::from_columns(cols).map_err(err)?;
+                            let raw = Points::from_columns(
+                                (0..2)
+                                    .map(|d| idx.iter().map(|&q| full.coord(d)[q]).collect())
+                                    .collect(),
+                            )
+                            .map_err(err)?;
+                            let p = if z { raw.standardized() } else { raw };
                             for (ni, norm) in
                                 [Norm::Euclidean, Norm::Maximum].into_iter().enumerate()
                             {
@@ -362,7 +349,7 @@ pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 pub fn fig8(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
     let n = 2000;
-    let (p, _) = series(presets::POINT_1, Variant::AsPrinted, [0.0; 4], n)?;
+    let p = series(presets::POINT_1, Variant::AsPrinted, [0.0; 4], n)?;
     let r = n / 2;
     let (yr, xr) = (p.coord(0)[r], p.coord(1)[r]);
     let mut csv = Csv::new(&[
@@ -396,7 +383,7 @@ pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let mut files = Vec::new();
     for (label, road) in POINTS {
         let t = Instant::now();
-        let (p, _) = series(road, Variant::AsPrinted, [0.0; 4], n)?;
+        let p = series(road, Variant::AsPrinted, [0.0; 4], n)?;
         let s = Settings::new(Norm::Euclidean, EPS, Profile::Paper);
         let (m, _) = recurrence_matrix(&p, &s).map_err(err)?;
         let png = ctx.out.join("fig9").join(format!("fig9_{label}.png"));
@@ -424,7 +411,7 @@ pub fn fig10(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         .collect();
     let mut curves = Vec::new();
     for (_, road) in POINTS {
-        let (p, _) = series(road, h.variant, [0.0; 4], h.n)?;
+        let p = series(road, h.variant, [0.0; 4], h.n)?;
         curves
             .push(recurrence_rates(&p, h.norm, &eps, &Profile::Paper.conventions()).map_err(err)?);
     }

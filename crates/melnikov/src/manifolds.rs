@@ -268,10 +268,14 @@ impl ReducedOscillator {
         let v_u = self.crossing(&left, true)?;
         let v_s = self.crossing(&right, false)?;
         let orbit = Heteroclinic::quarter_car(self.a3)?;
-        let melnikov = self.force
-            * orbit.v_cosine_transform(self.omega)
-            * (self.omega * t0 + self.phase).cos()
-            - self.damping * orbit.v_squared_integral();
+        let melnikov = crate::QuarterCarMelnikov {
+            force: self.force,
+            phase: self.phase,
+            damping: self.damping,
+            omega: self.omega,
+            orbit,
+        }
+        .closed_form(t0);
         Ok(Splitting {
             t0,
             v_unstable: v_u,

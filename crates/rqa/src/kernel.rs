@@ -311,26 +311,24 @@ impl Source for JointSource<'_> {
     }
     fn diagonal(&self, i0: usize, j0: usize, len: usize, out: &mut [u64]) {
         self.a.diagonal(i0, j0, len, out);
-        let mut tmp = [0u64; BLOCK_WORDS];
-        for (chunk, o) in out.chunks_mut(BLOCK_WORDS).enumerate() {
-            let off = chunk * BLOCK_WORDS * 64;
-            let l = (len - off).min(BLOCK_WORDS * 64);
-            self.b.diagonal(i0 + off, j0 + off, l, &mut tmp[..o.len()]);
-            for (x, y) in o.iter_mut().zip(&tmp) {
-                *x &= y;
-            }
-        }
+        and_blocks(out, len, |off, l, tmp| {
+            self.b.diagonal(i0 + off, j0 + off, l, tmp)
+        });
     }
     fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]) {
         self.a.column(i0, j, len, out);
-        let mut tmp = [0u64; BLOCK_WORDS];
-        for (chunk, o) in out.chunks_mut(BLOCK_WORDS).enumerate() {
-            let off = chunk * BLOCK_WORDS * 64;
-            let l = (len - off).min(BLOCK_WORDS * 64);
-            self.b.column(i0 + off, j, l, &mut tmp[..o.len()]);
-            for (x, y) in o.iter_mut().zip(&tmp) {
-                *x &= y;
-            }
+        and_blocks(out, len, |off, l, tmp| self.b.column(i0 + off, j, l, tmp));
+    }
+}
+
+/// `out &= b`, with `b` produced block by block by `fill(offset, length, words)`.
+fn and_blocks(out: &mut [u64], len: usize, fill: impl Fn(usize, usize, &mut [u64])) {
+    let mut tmp = [0u64; BLOCK_WORDS];
+    for (chunk, o) in out.chunks_mut(BLOCK_WORDS).enumerate() {
+        let off = chunk * BLOCK_WORDS * 64;
+        fill(off, (len - off).min(BLOCK_WORDS * 64), &mut tmp[..o.len()]);
+        for (x, y) in o.iter_mut().zip(&tmp) {
+            *x &= y;
         }
     }
 }

@@ -121,6 +121,27 @@ impl Points {
         }
     }
 
+    /// The points with every coordinate z-scored (zero mean, unit population standard deviation;
+    /// a constant coordinate is only centred): the normalisation some RQA tools apply before
+    /// thresholding, which makes ε a fraction of each coordinate's spread.
+    pub fn standardized(&self) -> Points {
+        let coords: Vec<Vec<f64>> = self
+            .coords
+            .iter()
+            .map(|c| {
+                let sd = std_of(c.iter().copied());
+                let mean = c.iter().sum::<f64>() / c.len() as f64;
+                let scale = if sd > 0.0 { 1.0 / sd } else { 1.0 };
+                c.iter().map(|v| (v - mean) * scale).collect()
+            })
+            .collect();
+        Points {
+            n: self.n,
+            source_std: std_of(coords.iter().flatten().copied()),
+            coords,
+        }
+    }
+
     /// Population standard deviation of the source data: of the scalar series for a delay
     /// embedding, of all coordinates pooled for a multivariate series (pyunicorn's
     /// `threshold_std` convention).

@@ -227,3 +227,19 @@ fn chaotic_series_has_lower_det() {
     assert_eq!(b.measures.det.to_bits(), 1f64.to_bits());
     assert!(a.measures.det < 0.9, "{}", a.measures.det);
 }
+
+/// z-scoring gives every coordinate zero mean and unit spread, and a constant coordinate stays
+/// finite (only centred).
+#[test]
+fn standardized_points() {
+    let p = Points::from_columns(vec![vec![1.0, 2.0, 3.0, 6.0], vec![5.0; 4]]).unwrap();
+    let z = p.standardized();
+    let c = z.coord(0);
+    let mean = c.iter().sum::<f64>() / 4.0;
+    let var = c.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / 4.0;
+    assert!(
+        mean.abs() < 1e-15 && (var - 1.0).abs() < 1e-14,
+        "{mean} {var}"
+    );
+    assert!(z.coord(1).iter().all(|&v| v.to_bits() == 0f64.to_bits()));
+}

@@ -28,10 +28,10 @@ pub fn write(dir: &Path) -> Result<(), String> {
     if let Some(t) = read(dir, "table1/table1.json") {
         let h = &t["details"];
         r.push_str("## Table 1\n\n");
-        r.push_str(&format!("Settings: embedding {}, ε = {}, {} norm, profile {}; series: {} Eq. 8 from rest, transient {}, N = {} samples every δt = {}.\n\n",
+        r.push_str(&format!("Settings: embedding {}, ε = {}, {} norm, profile {}; series: {} Eq. 8 from rest, transient {}, up to N = {} samples (used: {}), every {}th sample of the δt = {} grid. Why: {}.\n\n",
             h["settings"]["embedding"].as_str().unwrap_or("?"), h["settings"]["epsilon"], h["settings"]["norm"].as_str().unwrap_or("?"),
             h["settings"]["profile"].as_str().unwrap_or("?"), h["series"]["variant"].as_str().unwrap_or("?"), h["series"]["transient"],
-            h["series"]["samples"], h["series"]["sampling_dt"]));
+            h["series"]["samples"], h["series"]["samples_used"], h["series"]["stride"], h["series"]["sampling_dt"], h["why_these"].as_str().unwrap_or("?")));
         r.push_str("| point | measure | paper | ours | relative difference |\n| --- | --- | --- | --- | --- |\n");
         if let Some(s) = read(dir, "table1/table1_sensitivity.json") {
             if let Some(head) = s["details"]["headline"].as_array() {
@@ -47,7 +47,7 @@ pub fn write(dir: &Path) -> Result<(), String> {
                     }
                 }
             }
-            r.push_str("\n### Sensitivity\n\nThe paper states neither N, nor the transient, the initial condition, the norm, a normalisation or a sampling stride for the RQA series. `table1/table1_sensitivity.csv` sweeps them (N, stride, z-scoring, norm, model variant, initial condition). Closest settings (max relative difference over the four measures):\n\n");
+            r.push_str("\n### Sensitivity\n\nThe paper states neither N, nor the transient, the initial condition, the norm, a normalisation or a sampling stride for the RQA series. `table1/table1_sensitivity.csv` sweeps them (N, stride, z-scoring, norm, model variant, initial condition, transient). Closest settings (max relative difference over the four measures):\n\n");
             if let Some(best) = s["details"]["closest_three_per_point"].as_array() {
                 for (k, list) in best.iter().enumerate() {
                     for line in list.as_array().into_iter().flatten() {
@@ -56,6 +56,16 @@ pub fn write(dir: &Path) -> Result<(), String> {
                 }
             }
             r.push_str(&robustness(dir));
+            if let Ok(text) = std::fs::read_to_string(dir.join("table1/table1_det_vs_stride.csv")) {
+                r.push_str("DET against the stride (transient and N as in the headline; `table1/table1_det_vs_stride.csv`):\n\n| stride | DET('1') | DET('2') | samples of '2' |\n| --- | --- | --- | --- |\n");
+                for line in text.lines().skip(1) {
+                    let v: Vec<f64> = line.split(',').filter_map(|x| x.parse().ok()).collect();
+                    if let [s, d1, d2, n2] = v[..] {
+                        r.push_str(&format!("| {s} | {d1:.5} | {d2:.5} | {n2} |\n"));
+                    }
+                }
+                r.push('\n');
+            }
         }
     }
     if let Some(f4) = read(dir, "fig4/fig4a_critical_curves.json") {
@@ -158,12 +168,12 @@ fn robustness(dir: &Path) -> String {
         .skip(1)
         .map(|l| l.split(',').filter_map(|v| v.parse().ok()).collect())
         .collect();
-    // key: N, stride, z, norm, variant, ic  → measures (RR, DET, LAM, L_ENTR) per point
+    // key: N, stride, z, norm, variant, ic, transient → measures (RR, DET, LAM, L_ENTR) per point
     let mut pairs = std::collections::BTreeMap::new();
     for r in &rows {
-        let key: Vec<u64> = r[1..7].iter().map(|v| v.to_bits()).collect();
+        let key: Vec<u64> = r[1..8].iter().map(|v| v.to_bits()).collect();
         pairs.entry(key).or_insert_with(|| [None, None])
-            [(r[0] as usize).saturating_sub(1).min(1)] = Some([r[8], r[9], r[10], r[11]]);
+            [(r[0] as usize).saturating_sub(1).min(1)] = Some([r[9], r[10], r[11], r[12]]);
     }
     let both: Vec<([f64; 4], [f64; 4])> = pairs
         .values()
@@ -174,13 +184,13 @@ fn robustness(dir: &Path) -> String {
     let best = |point: f64| {
         rows.iter()
             .filter(|r| r[0].round() as i64 == point as i64)
-            .map(|r| r[12])
+            .map(|r| r[13])
             .fold(f64::INFINITY, f64::min)
     };
     let raw_lam: Vec<f64> = rows
         .iter()
         .filter(|r| r[2].round() as i64 == 1 && r[3].round() as i64 == 0)
-        .map(|r| r[10])
+        .map(|r| r[11])
         .collect();
     let min_lam = raw_lam.iter().copied().fold(f64::INFINITY, f64::min);
     format!(

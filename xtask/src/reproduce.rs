@@ -550,7 +550,7 @@ mod tests {
                 csvs += 1;
             }
         }
-        assert_eq!(csvs, 8 + 3 + 4 + 3 + 2 + 1 + 2 + 1 + 2);
+        assert_eq!(csvs, 8 + 3 + 4 + 3 + 2 + 1 + 2 + 1 + 3);
         for d in [a, b] {
             let _ = std::fs::remove_dir_all(d);
         }

@@ -22,49 +22,75 @@ pub const PAPER_TABLE1: [[f64; 4]; 2] = [
 /// The paper's RQA settings: m = 2 with the embedding [y, x2], ε = 0.01, w = 0, l_min = v_min = 2.
 pub const EPS: f64 = 0.01;
 
-/// Transient discarded before the RQA series (dimensionless time).
-const TRANSIENT: f64 = 100.0;
+/// How the RQA series is taken from the simulation: the transient discarded and the stride (every
+/// `stride`-th sample of the δt = 0.00418 grid).
+#[derive(Clone, Copy, Debug)]
+pub struct Sampling {
+    /// Transient discarded before the first sample (dimensionless time).
+    pub transient: f64,
+    /// Samples of the δt grid per RQA sample.
+    pub stride: usize,
+}
+
+/// The headline sampling (documented in `docs/reproduction.md`): transient 200, by which point '1'
+/// has settled on its periodic orbit (its RR moves by < 0.3 % between transients 200 and 400, by
+/// 47 % between 100 and 200), and stride 5 (Δτ = 0.0209, 200 samples per forcing period): at
+/// stride 1 consecutive samples lie 15-27 times closer than ε, every recurrence continues a line
+/// and DET > 0.9997 for any dynamics. The stride is fitted: of strides 1-8 it is the one at which
+/// DET('2') comes nearest to the printed 0.9578 (`table1_det_vs_stride.csv` shows all eight).
+pub const HEADLINE_SAMPLING: Sampling = Sampling {
+    transient: 200.0,
+    stride: 5,
+};
 
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
 
-/// `[y, x2]` points of the first `n` samples after the transient (fewer if the run escapes);
-/// `None` when the run escaped before the transient ended.
+/// `[y, x2]` points of the first `n` samples after the transient, every `stride`-th sample of the
+/// δt grid (fewer if the run escapes); `None` when the run escaped before the transient ended.
 fn series_if_any(
     road: roadchaos_model::Harmonic,
     variant: Variant,
     initial: [f64; 4],
     n: usize,
+    sampling: Sampling,
 ) -> Result<Option<Points>, String> {
     let w = Window {
-        discard: TRANSIENT,
-        record: n as f64 * presets::SAMPLING_DT,
+        discard: sampling.transient,
+        record: (n * sampling.stride) as f64 * presets::SAMPLING_DT,
     };
     let run = simulate_from(road, variant, initial, &w)?;
     if run.rows.is_empty() {
         return Ok(None);
     }
-    let rows = &run.rows[..run.rows.len().min(n)];
+    let rows: Vec<&[f64; 4]> = run
+        .rows
+        .iter()
+        .step_by(sampling.stride)
+        .take(n)
+        .map(|r| &r.1)
+        .collect();
     Points::from_columns(vec![
-        rows.iter().map(|r| r.1[0]).collect(),
-        rows.iter().map(|r| r.1[2]).collect(),
+        rows.iter().map(|r| r[0]).collect(),
+        rows.iter().map(|r| r[2]).collect(),
     ])
     .map(Some)
     .map_err(err)
 }
 
-/// As [`series_if_any`], an error when the run escaped during the transient.
+/// As [`series_if_any`] with the headline sampling, an error when the run escaped during the
+/// transient.
 fn series(
     road: roadchaos_model::Harmonic,
     variant: Variant,
     initial: [f64; 4],
     n: usize,
 ) -> Result<Points, String> {
-    series_if_any(road, variant, initial, n)?.ok_or_else(|| {
+    series_if_any(road, variant, initial, n, HEADLINE_SAMPLING)?.ok_or_else(|| {
         format!(
-            "a = {}, {variant:?}: escaped before the transient of {TRANSIENT} ended",
-            road.a
+            "a = {}, {variant:?}: escaped before the transient of {} ended",
+            road.a, HEADLINE_SAMPLING.transient
         )
     })
 }
@@ -84,8 +110,9 @@ fn measures(p: &Points, norm: Norm) -> Result<[f64; 4], String> {
     ])
 }
 
-/// The headline settings of Table 1 (documented, not tuned): printed Eq. 8, from rest, N = 10⁴
-/// samples (41.8 time units, ten forcing periods), Euclidean norm.
+/// The headline settings of Table 1 (documented in `docs/reproduction.md`): printed Eq. 8, from
+/// rest, [`HEADLINE_SAMPLING`], up to N = 10⁴ samples (209 time units, fifty forcing periods;
+/// point '2' escapes at τ ≈ 279.85 and gives fewer), Euclidean norm.
 pub struct Headline {
     /// Samples.
     pub n: usize,
@@ -113,6 +140,7 @@ pub fn headline_for(quick: bool) -> Headline {
 pub fn table1_headline(h: &Headline) -> Result<(Csv, String, Vec<[f64; 4]>), String> {
     let mut csv = Csv::new(&[
         "point",
+        "samples",
         "RR",
         "DET",
         "LAM",
@@ -122,8 +150,9 @@ pub fn table1_headline(h: &Headline) -> Result<(Csv, String, Vec<[f64; 4]>), Str
         "LAM paper",
         "L_ENTR paper",
     ]);
-    let mut md =
-        String::from("| point | RR | DET | LAM | L_ENTR |\n| --- | --- | --- | --- | --- |\n");
+    let mut md = String::from(
+        "| point | samples | RR | DET | LAM | L_ENTR |\n| --- | --- | --- | --- | --- | --- |\n",
+    );
     let mut ours = Vec::new();
     for (k, (label, road)) in POINTS.iter().enumerate() {
         let p = series(*road, h.variant, [0.0; 4], h.n)?;
@@ -131,6 +160,7 @@ pub fn table1_headline(h: &Headline) -> Result<(Csv, String, Vec<[f64; 4]>), Str
         let paper = PAPER_TABLE1[k];
         csv.row(&[
             (k + 1) as f64,
+            p.len() as f64,
             m[0],
             m[1],
             m[2],
@@ -141,8 +171,8 @@ pub fn table1_headline(h: &Headline) -> Result<(Csv, String, Vec<[f64; 4]>), Str
             paper[3],
         ]);
         md.push_str(&format!(
-            "| '{}' ({label}) | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) |\n",
-            k + 1, m[0], paper[0], m[1], paper[1], m[2], paper[2], m[3], paper[3]
+            "| '{}' ({label}) | {} | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) |\n",
+            k + 1, p.len(), m[0], paper[0], m[1], paper[1], m[2], paper[2], m[3], paper[3]
         ));
         ours.push(m);
     }
@@ -155,15 +185,46 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let h = headline(ctx);
     let mut files = Vec::new();
     let (csv, md, ours) = table1_headline(&h)?;
+    let used: Vec<usize> = csv.values.iter().map(|r| r[1] as usize).collect();
     let details = json!({
         "settings": { "embedding": "[y, x2] (m = 2)", "epsilon": EPS, "norm": format!("{:?}", h.norm), "profile": "paper (w = 0, l_min = v_min = 2, RR = ΣR/N², ≤)" },
-        "series": { "variant": format!("{:?}", h.variant), "initial_condition": [0.0, 0.0, 0.0, 0.0], "transient": TRANSIENT, "samples": h.n, "sampling_dt": presets::SAMPLING_DT },
-        "why_these": "the paper states neither N, nor the transient, nor initial conditions, nor the norm; this is the documented headline choice, the sensitivity table shows the others",
+        "series": { "variant": format!("{:?}", h.variant), "initial_condition": [0.0, 0.0, 0.0, 0.0], "transient": HEADLINE_SAMPLING.transient, "stride": HEADLINE_SAMPLING.stride, "samples": h.n, "samples_used": used, "sampling_dt": presets::SAMPLING_DT },
+        "why_these": "the paper states neither N, nor the transient, nor the RQA sampling, nor initial conditions, nor the norm; transient 200: point '1' has settled (RR moves < 0.3 % to transient 400); stride 5: at stride 1 consecutive samples lie 15-27 times closer than eps and DET > 0.9997 for both points; stride 5 is fitted, the one of strides 1-8 at which DET('2') comes nearest to the printed 0.9578 (table1_det_vs_stride.csv), so that agreement confirms nothing; the sweep reports every other setting",
     });
     files.extend(ctx.write_table("table1", "table1", &csv, t, details)?);
     let md_path = ctx.out.join("table1").join("table1.md");
     write_atomic(&md_path, md.as_bytes())?;
     files.push(md_path);
+
+    // DET against the stride at the headline transient, N and norm: the choice of the stride
+    let t = Instant::now();
+    let mut csv = Csv::new(&[
+        "stride (samples)",
+        "DET point 1",
+        "DET point 2",
+        "samples point 2",
+    ]);
+    for stride in 1..=8 {
+        let sampling = Sampling {
+            transient: HEADLINE_SAMPLING.transient,
+            stride,
+        };
+        let mut row = vec![stride as f64];
+        let mut used = 0;
+        for (road, variant) in POINTS.iter().map(|(_, r)| (*r, h.variant)) {
+            let p = series_if_any(road, variant, [0.0; 4], h.n, sampling)?
+                .ok_or("escaped during the transient")?;
+            row.push(measures(&p, h.norm)?[1]);
+            used = p.len();
+        }
+        row.push(used as f64);
+        csv.row(&row);
+    }
+    files.extend(ctx.write_table("table1", "table1_det_vs_stride", &csv, t, json!({
+        "transient": HEADLINE_SAMPLING.transient, "samples": h.n, "norm": format!("{:?}", h.norm), "epsilon": EPS,
+        "headline_stride": HEADLINE_SAMPLING.stride,
+        "why": "the headline stride is the one of 1-8 at which DET('2') comes nearest to the printed 0.9578 (a one-parameter fit to one printed number)",
+    }))?);
 
     // sensitivity: every combination, distance to the paper = max relative difference
     let t = Instant::now();
@@ -172,7 +233,8 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     } else {
         &[1000, 3000, 10_000]
     };
-    let strides: &[usize] = if ctx.quick { &[1, 10] } else { &[1, 10, 50] };
+    let strides: &[usize] = if ctx.quick { &[1, 5] } else { &[1, 5, 10, 50] };
+    let transients: &[f64] = if ctx.quick { &[200.0] } else { &[100.0, 200.0] };
     let ics: [(&str, [f64; 4]); 3] = [
         ("rest", [0.0; 4]),
         ("y0=+0.05", [0.05, 0.0, 0.0, 0.0]),
@@ -186,6 +248,7 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "norm (0 euclidean; 1 max)",
         "variant (0 printed; 1 derived)",
         "initial (0 rest; 1 +0.05; 2 -0.05)",
+        "transient",
         "samples used",
         "RR",
         "DET",
@@ -201,8 +264,17 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             .into_iter()
             .enumerate()
         {
-            for (ii, (ic_name, ic)) in ics.iter().enumerate() {
-                let Some(full) = series_if_any(*road, variant, *ic, max_n * max_stride)? else {
+            for ((ii, (ic_name, ic)), &transient) in ics
+                .iter()
+                .enumerate()
+                .flat_map(|c| transients.iter().map(move |t| (c, t)))
+            {
+                let sampling = Sampling {
+                    transient,
+                    stride: 1,
+                };
+                let Some(full) = series_if_any(*road, variant, *ic, max_n * max_stride, sampling)?
+                else {
                     continue; // escaped during the transient
                 };
                 for &stride in strides {
@@ -238,6 +310,7 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
                                     ni as f64,
                                     vi as f64,
                                     ii as f64,
+                                    transient,
                                     idx.len() as f64,
                                     m[0],
                                     m[1],
@@ -248,7 +321,7 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
                                 best[k].push((
                                     dist,
                                     format!(
-                                        "N = {n}, stride {stride}, {}, {norm:?}, {variant:?}, {ic_name}: RR {:.4}, DET {:.4}, LAM {:.4}, L_ENTR {:.4} (max rel. diff {:.1} %)",
+                                        "N = {n}, stride {stride}, transient {transient}, {}, {norm:?}, {variant:?}, {ic_name}: RR {:.4}, DET {:.4}, LAM {:.4}, L_ENTR {:.4} (max rel. diff {:.1} %)",
                                         if z { "z-scored" } else { "raw" }, m[0], m[1], m[2], m[3], 100.0 * dist
                                     ),
                                 ));
@@ -374,7 +447,7 @@ pub fn fig8(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             f64::from(u8::from(i == r)),
         ]);
     }
-    ctx.write_table("fig8", "fig8_neighbourhood", &csv, t, json!({ "reference_index": r, "epsilon": EPS, "neighbours": neighbours, "embedding": "[y, x2]", "series": "point '1', printed Eq. 8, from rest, after the transient" }))
+    ctx.write_table("fig8", "fig8_neighbourhood", &csv, t, json!({ "reference_index": r, "epsilon": EPS, "neighbours": neighbours, "embedding": "[y, x2]", "series": "point '1', printed Eq. 8, from rest", "transient": HEADLINE_SAMPLING.transient, "stride": HEADLINE_SAMPLING.stride }))
 }
 
 /// Fig. 9: recurrence plots of '1' and '2' at ε = 0.01 (PNG, and the recurrent pairs).
@@ -387,7 +460,7 @@ pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         let s = Settings::new(Norm::Euclidean, EPS, Profile::Paper);
         let (m, _) = recurrence_matrix(&p, &s).map_err(err)?;
         let png = ctx.out.join("fig9").join(format!("fig9_{label}.png"));
-        write_atomic(&png, &plot_png(&m, n)?)?;
+        write_atomic(&png, &plot_png(&m, p.len())?)?;
         files.push(png);
         let mut csv = Csv::new(&["i", "j"]);
         for j in 0..m.cols() {
@@ -397,7 +470,7 @@ pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>, String> {
                 }
             }
         }
-        files.extend(ctx.write_table("fig9", &format!("fig9_{label}_pairs"), &csv, t, json!({ "samples": n, "epsilon": EPS, "embedding": "[y, x2]", "recurrent_pairs": m.count() }))?);
+        files.extend(ctx.write_table("fig9", &format!("fig9_{label}_pairs"), &csv, t, json!({ "samples": n, "samples_used": p.len(), "transient": HEADLINE_SAMPLING.transient, "stride": HEADLINE_SAMPLING.stride, "epsilon": EPS, "embedding": "[y, x2]", "recurrent_pairs": m.count() }))?);
     }
     Ok(files)
 }
@@ -419,7 +492,7 @@ pub fn fig10(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     for (i, e) in eps.iter().enumerate() {
         csv.row(&[*e, curves[0][i], curves[1][i]]);
     }
-    ctx.write_table("fig10", "fig10_rr_vs_eps", &csv, t, json!({ "samples": h.n, "norm": format!("{:?}", h.norm), "profile": "paper", "eps_range": [1e-4, 1e-2] }))
+    ctx.write_table("fig10", "fig10_rr_vs_eps", &csv, t, json!({ "samples": h.n, "transient": HEADLINE_SAMPLING.transient, "stride": HEADLINE_SAMPLING.stride, "norm": format!("{:?}", h.norm), "profile": "paper", "eps_range": [1e-4, 1e-2] }))
 }
 
 #[cfg(test)]
@@ -443,11 +516,16 @@ mod tests {
         let h = headline_for(true);
         for (k, (_, road)) in POINTS.iter().enumerate() {
             let w = Window {
-                discard: TRANSIENT,
-                record: h.n as f64 * presets::SAMPLING_DT,
+                discard: HEADLINE_SAMPLING.transient,
+                record: (h.n * HEADLINE_SAMPLING.stride) as f64 * presets::SAMPLING_DT,
             };
             let run = simulate_from(*road, h.variant, [0.0; 4], &w).unwrap();
-            let rows = &run.rows[..run.rows.len().min(h.n)];
+            let rows: Vec<_> = run
+                .rows
+                .iter()
+                .step_by(HEADLINE_SAMPLING.stride)
+                .take(h.n)
+                .collect();
             let p = Points::from_columns(vec![
                 rows.iter().map(|r| r.1[0]).collect(),
                 rows.iter().map(|r| r.1[2]).collect(),
@@ -478,8 +556,16 @@ mod tests {
             }
         }
         let _ = std::fs::remove_dir_all(out);
-        // the headline series (N = 10^4): DET('1') rounds to the paper's 1.0000
+        // the headline series (N = 10^4): DET('1') rounds to the paper's 1.0000, and the chaotic
+        // transient '2' gives a clearly smaller DET: at least one percentage point below, 200
+        // times the gap the band edges leave between '1' and 1 (paper: 0.9578)
         let (_, _, full) = table1_headline(&headline_for(false)).unwrap();
         assert!(full[0][1] >= 0.99995, "DET('1') = {}", full[0][1]);
+        assert!(
+            full[1][1] <= full[0][1] - 0.01,
+            "DET('2') = {} is not clearly below DET('1') = {}",
+            full[1][1],
+            full[0][1]
+        );
     }
 }

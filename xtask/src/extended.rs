@@ -5,48 +5,19 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use rayon::prelude::*;
-use roadchaos_chaos::{escape_rate, integrity, survival};
+use roadchaos_chaos::{escape_rate, survival};
+use roadchaos_cli::basin::{LANES, basin as safe_basin, escape_times};
+use roadchaos_cli::sweep::{Outcome, classify};
 use roadchaos_melnikov::{corrected, eq18_as_printed};
-use roadchaos_model::{QuarterCarBatch, Variant, barrier_energy, potential, presets, saddle};
-use roadchaos_ode::rk4_batch;
+use roadchaos_model::{Variant, presets, saddle};
 use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, windowed_rqa};
 use serde_json::json;
 
 use crate::output::Csv;
 use crate::reproduce::{Context, Window, simulate_from};
 
-const LANES: usize = 8;
-
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
-}
-
-/// Escape times of many initial states `[y0, v0, 0, 0]` at one (ω, a), by the batched RK4 with
-/// step `h` up to `horizon` (`None`: still inside).
-fn escape_times(
-    omega: f64,
-    a: f64,
-    variant: Variant,
-    ics: &[(f64, f64)],
-    h: f64,
-    horizon: f64,
-) -> Result<Vec<Option<f64>>, String> {
-    let ys = saddle(presets::PAPER.a3).map_err(err)?;
-    let sys = QuarterCarBatch::new(presets::PAPER, omega, [a; LANES], variant).map_err(err)?;
-    let steps = (horizon / h).round() as u64;
-    let out: Vec<Vec<Option<f64>>> = ics
-        .par_chunks(LANES)
-        .map(|chunk| {
-            let mut y = [[0.0; LANES]; 4];
-            for (l, &(y0, v0)) in chunk.iter().enumerate() {
-                y[0][l] = y0;
-                y[1][l] = v0;
-            }
-            let o = rk4_batch(&sys, 0.0, &mut y, h, steps, |_, s| s[0].abs() > 2.0 * ys);
-            o.stopped_at[..chunk.len()].to_vec()
-        })
-        .collect();
-    Ok(out.into_iter().flatten().collect())
 }
 
 /// Escape-time distribution of point '2' over initial states near the well bottom: survival
@@ -54,13 +25,15 @@ fn escape_times(
 pub fn escape_stats(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
     let (k, horizon) = if ctx.quick { (8, 500.0) } else { (32, 5000.0) };
-    let ics: Vec<(f64, f64)> = (0..k)
+    let ics: Vec<[f64; 4]> = (0..k)
         .flat_map(|i| {
             (0..k).map(move |j| {
-                (
+                [
                     -0.05 + 0.1 * i as f64 / (k - 1) as f64,
                     -0.05 + 0.1 * j as f64 / (k - 1) as f64,
-                )
+                    0.0,
+                    0.0,
+                ]
             })
         })
         .collect();
@@ -82,8 +55,9 @@ pub fn escape_stats(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     }))
 }
 
-/// Basin erosion at ω = 1.5: initial states (y0, v0) inside the well that have not escaped by
-/// the horizon, as a function of a (global integrity measure), and the basin at a = 0.08.
+/// Basin erosion at ω = 1.5: initial states (y0, v0) inside the well, the unsprung mass on its
+/// steady state, that have not escaped by the horizon, as a function of a (global and local
+/// integrity, integrity factor), and the basin at a = 0.08.
 pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let (k, horizon, amps): (usize, f64, &[f64]) = if ctx.quick {
         (16, 100.0, &[0.02, 0.08, 0.12115])
@@ -94,24 +68,13 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             &[0.005, 0.02, 0.05, 0.08, 0.1, 0.12115, 0.15, 0.2],
         )
     };
-    let a3 = presets::PAPER.a3;
-    let (ys, eb) = (saddle(a3).map_err(err)?, barrier_energy(a3).map_err(err)?);
-    let grid: Vec<(f64, f64)> = (0..k)
-        .flat_map(|i| {
-            (0..k).map(move |j| {
-                (
-                    -1.2 * ys + 2.4 * ys * i as f64 / (k - 1) as f64,
-                    -0.3 + 0.6 * j as f64 / (k - 1) as f64,
-                )
-            })
-        })
-        .collect();
-    // the well: energy below the barrier, between the saddles
-    let inside: Vec<bool> = grid
-        .iter()
-        .map(|&(y, v)| y.abs() < ys && 0.5 * v * v + potential(y, a3) < eb)
-        .collect();
-    let n_inside = inside.iter().filter(|&&b| b).count();
+    let ys = saddle(presets::PAPER.a3).map_err(err)?;
+    let axis = |lo: f64, hi: f64| -> Vec<f64> {
+        (0..k)
+            .map(|i| lo + (hi - lo) * i as f64 / (k - 1) as f64)
+            .collect()
+    };
+    let (y0, v0) = (axis(-1.2 * ys, 1.2 * ys), axis(-0.3, 0.3));
     let mut files = Vec::new();
     let t = Instant::now();
     let mut gim = Csv::new(&[
@@ -120,47 +83,36 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "LIM (local integrity at the origin)",
         "IF (integrity factor)",
     ]);
-    let ys_axis: Vec<f64> = (0..k)
-        .map(|i| -1.2 * ys + 2.4 * ys * i as f64 / (k - 1) as f64)
-        .collect();
-    let vs_axis: Vec<f64> = (0..k)
-        .map(|j| -0.3 + 0.6 * j as f64 / (k - 1) as f64)
-        .collect();
-    // the unforced reference: the whole well is safe
-    let reference = integrity(&ys_axis, &vs_axis, &inside, (0.0, 0.0)).map_err(err)?;
+    let mut well = 0;
     for &a in amps {
-        let times = escape_times(1.5, a, Variant::AsPrinted, &grid, 0.01, horizon)?;
-        let safe_flags: Vec<bool> = times
-            .iter()
-            .zip(&inside)
-            .map(|(t, inn)| *inn && t.is_none())
-            .collect();
-        let safe = safe_flags.iter().filter(|&&b| b).count();
-        let m = integrity(&ys_axis, &vs_axis, &safe_flags, (0.0, 0.0)).map_err(err)?;
-        gim.row(&[
-            a,
-            safe as f64 / n_inside as f64,
-            m.local_radius / reference.local_radius,
-            m.factor_radius / reference.factor_radius,
-        ]);
+        let b = safe_basin(1.5, a, Variant::AsPrinted, &y0, &v0, 0.01, horizon)?;
+        well = b.inside.iter().filter(|&&x| x).count();
+        gim.row(&[a, b.gim(), b.lim(), b.integrity_factor()]);
         if (a - 0.08).abs() < 1e-12 {
-            let mut b = Csv::new(&["y0", "v0", "escape time (-1 none)", "inside the well (1)"]);
-            for ((&(y, v), t), &inn) in grid.iter().zip(&times).zip(&inside) {
-                b.row(&[y, v, t.unwrap_or(-1.0), f64::from(u8::from(inn))]);
+            let mut c = Csv::new(&["y0", "v0", "escape time (-1 none)", "inside the well (1)"]);
+            for (q, (t, &inn)) in b.escape.iter().zip(&b.inside).enumerate() {
+                c.row(&[
+                    y0[q / k],
+                    v0[q % k],
+                    t.unwrap_or(-1.0),
+                    f64::from(u8::from(inn)),
+                ]);
             }
             files.extend(ctx.write_table(
                 "extended",
-                "basin_a0.08",
-                &b,
+                "basin_a0p08",
+                &c,
                 t,
-                json!({ "omega": 1.5, "a": 0.08, "horizon": horizon, "grid": format!("{k}×{k}") }),
+                json!({ "omega": 1.5, "a": 0.08, "horizon": horizon, "grid": format!("{k}×{k}"), "unsprung_initial": b.unsprung }),
             )?);
         }
     }
     files.extend(ctx.write_table("extended", "integrity", &gim, t, json!({
-        "omega": 1.5, "variant": "printed Eq. 8", "horizon": horizon, "grid": format!("{k}×{k} (y0, v0), x2 = dx2 = 0"), "well_states": n_inside,
+        "omega": 1.5, "variant": "printed Eq. 8", "horizon": horizon, "integrator": format!("RK4, h = 0.01, batches of {LANES}"),
+        "grid": format!("{k}×{k} (y0, v0), x2 and dx2 on the unsprung steady state x2 = A cos(phi - psi) of Eq. 9"), "well_states": well,
         "measure": "global integrity measure: safe states / states of the well (H0 < barrier, |y| < ys)",
         "LIM_IF": "radius of the largest safe disc around the origin (LIM) and anywhere (IF) in the (y0, v0) plane, over the same radii of the unforced well (Soliman & Thompson)",
+        "cli": "roadchaos basin --omega 1.5 --a A computes one amplitude",
     }))?);
     Ok(files)
 }
@@ -204,51 +156,94 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     }))
 }
 
-/// The simulated escape boundary along ω (smallest a on a log grid that escapes from rest within
-/// the horizon) beside Eq. 18 as printed and the corrected critical amplitude.
+/// The simulated chaos and escape boundaries along ω beside the Melnikov curves: every point of
+/// an (ω, a) grid classified from rest as `roadchaos sweep` does (escape, or Lyapunov exponent
+/// and 0-1 test), and per ω the smallest a that is chaotic or escapes, with its ratio to Eq. 18
+/// as printed and to the corrected critical amplitude.
 pub fn boundary(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
-    let (nw, na, horizon) = if ctx.quick {
-        (6, 16, 200.0)
+    let (nw, na, time) = if ctx.quick {
+        (4, 10, 300.0)
     } else {
-        (36, 48, 500.0)
+        (30, 40, 1000.0)
     };
-    let amps: Vec<f64> = (0..na)
-        .map(|i| 1e-3 * (0.5f64 / 1e-3).powf(i as f64 / (na - 1) as f64))
+    let (a_lo, a_hi) = (1e-3_f64, 0.5_f64);
+    let omegas: Vec<f64> = (0..nw)
+        .map(|i| 0.5 + 3.5 * i as f64 / (nw - 1) as f64)
         .collect();
-    let ys = saddle(presets::PAPER.a3).map_err(err)?;
+    let amps: Vec<f64> = (0..na)
+        .map(|i| a_lo * (a_hi / a_lo).powf(i as f64 / (na - 1) as f64))
+        .collect();
+    let grid: Vec<(f64, f64)> = omegas
+        .iter()
+        .flat_map(|&w| amps.iter().map(move |&a| (w, a)))
+        .collect();
+    let outcomes: Vec<Outcome> = grid
+        .par_iter()
+        .map(|&(w, a)| classify(Variant::AsPrinted, w, a, time))
+        .collect();
+    let mut map = Csv::new(&[
+        "omega",
+        "a",
+        "class (0 periodic; 1 quasi-periodic; 2 chaotic; 3 escaped; 4 undecided)",
+        "escape time (-1 none)",
+        "largest Lyapunov exponent",
+        "0-1 test K",
+    ]);
+    for (&(w, a), o) in grid.iter().zip(&outcomes) {
+        let (te, l, k) = match *o {
+            Outcome::Escaped(t) => (t, f64::NAN, f64::NAN),
+            Outcome::Bounded { lyapunov, k } => (-1.0, lyapunov, k),
+            Outcome::Undecided => (-1.0, f64::NAN, f64::NAN),
+        };
+        map.row(&[w, a, f64::from(o.class()), te, l, k]);
+    }
+    let sidecar = json!({
+        "variant": "printed Eq. 8", "initial_state": "rest", "time": time,
+        "grid": format!("{nw} omega in [0.5, 4] × {na} a log-spaced in [{a_lo}, {a_hi}]"),
+        "classification": "as roadchaos sweep: DOP853 with the escape event; bounded points: largest Lyapunov exponent over the second half (variational equations) and the 0-1 test on once-per-period samples; chaotic if lambda > 0.01 and K > 0.5, periodic if lambda < -1e-3, else quasi-periodic",
+    });
+    let mut files = ctx.write_table("extended", "chaos_map", &map, t, sidecar.clone())?;
     let mut csv = Csv::new(&[
         "omega",
-        "smallest escaping a (simulated; -1 none)",
+        "smallest chaotic or escaping a (-1 none)",
+        "smallest escaping a (-1 none)",
+        "smallest chaotic a (-1 none)",
         "eta Eq18 as printed",
         "a_c corrected",
+        "boundary / Eq18 as printed",
+        "boundary / corrected",
     ]);
-    for i in 0..nw {
-        let w = 0.5 + 3.5 * i as f64 / (nw - 1) as f64;
-        let mut first = None;
-        for chunk in amps.chunks(LANES) {
-            let mut a = [chunk[chunk.len() - 1]; LANES];
-            a[..chunk.len()].copy_from_slice(chunk);
-            let sys =
-                QuarterCarBatch::new(presets::PAPER, w, a, Variant::AsPrinted).map_err(err)?;
-            let mut y = [[0.0; LANES]; 4];
-            let o = rk4_batch(&sys, 0.0, &mut y, 0.01, (horizon / 0.01) as u64, |_, s| {
-                s[0].abs() > 2.0 * ys
-            });
-            if let Some(l) = (0..chunk.len()).find(|&l| o.stopped_at[l].is_some()) {
-                first = Some(chunk[l]);
-                break;
-            }
-        }
+    let mut above_printed = 0;
+    for (i, &w) in omegas.iter().enumerate() {
+        let row = &outcomes[i * na..(i + 1) * na];
+        let first = |f: &dyn Fn(u8) -> bool| {
+            row.iter()
+                .position(|o| f(o.class()))
+                .map_or(-1.0, |j| amps[j])
+        };
+        let either = first(&|c| c == 2 || c == 3);
+        let printed = eq18_as_printed(&presets::PAPER, w).map_err(err)?;
+        let corr = corrected(&presets::PAPER, Variant::AsPrinted, w).map_err(err)?;
+        let ratio = |x: f64| if either > 0.0 { either / x } else { f64::NAN };
+        above_printed += usize::from(either > printed);
         csv.row(&[
             w,
-            first.unwrap_or(-1.0),
-            eq18_as_printed(&presets::PAPER, w).map_err(err)?,
-            corrected(&presets::PAPER, Variant::AsPrinted, w).map_err(err)?,
+            either,
+            first(&|c| c == 3),
+            first(&|c| c == 2),
+            printed,
+            corr,
+            ratio(printed),
+            ratio(corr),
         ]);
     }
-    ctx.write_table("extended", "escape_boundary", &csv, t, json!({
-        "variant": "printed Eq. 8", "initial_state": "rest", "horizon": horizon, "a_grid": format!("{na} values, log-spaced in [1e-3, 0.5]"),
-        "integrator": "RK4, h = 0.01, batches of 8", "note": "escape from rest is a sufficient sign of lost integrity; the Melnikov curves bound the onset of a homoclinic tangle, which precedes it",
-    }))
+    let mut details = sidecar;
+    details["boundary_above_eq18_printed_at"] =
+        json!(format!("{above_printed} of {nw} frequencies"));
+    details["note"] = json!(
+        "the boundary is the smallest grid amplitude whose orbit from rest is chaotic or escapes; the Melnikov curves bound the onset of a homoclinic tangle (transient chaos, fractal basin boundaries), which precedes both"
+    );
+    files.extend(ctx.write_table("extended", "chaos_boundary", &csv, t, details)?);
+    Ok(files)
 }

@@ -290,6 +290,73 @@ pub const SPECS: &[Spec] = &[
         series: &[(0, 1, "point '1'", false), (0, 2, "point '2'", false)],
         group: None,
     },
+    Spec {
+        prefix: "escape_survival",
+        title: "Escape of point '2': survival function",
+        x: "t",
+        y: "P(T > t)",
+        log: (false, true),
+        series: &[(0, 1, "P(T > t)", false)],
+        group: None,
+    },
+    Spec {
+        prefix: "integrity",
+        title: "Basin erosion at omega = 1.5",
+        x: "a",
+        y: "integrity",
+        log: (true, false),
+        series: &[
+            (0, 1, "GIM", false),
+            (0, 2, "LIM", false),
+            (0, 3, "IF", false),
+        ],
+        group: None,
+    },
+    Spec {
+        prefix: "windowed_rqa",
+        title: "Windowed RQA along the escape transient of point '2'",
+        x: "window start tau",
+        y: "measure",
+        log: (false, false),
+        series: &[
+            (0, 1, "RR", false),
+            (0, 2, "DET", false),
+            (0, 3, "LAM", false),
+        ],
+        group: None,
+    },
+    Spec {
+        prefix: "chaos_map",
+        title: "Classes from rest, printed Eq. 8",
+        x: "omega",
+        y: "a",
+        log: (false, true),
+        series: &[(0, 1, "", true)],
+        group: Some((
+            2,
+            &[
+                (0.0, "periodic"),
+                (1.0, "quasi-periodic"),
+                (2.0, "chaotic"),
+                (3.0, "escaped"),
+                (4.0, "undecided"),
+            ],
+        )),
+    },
+    Spec {
+        prefix: "chaos_boundary",
+        title: "Simulated chaos/escape boundary and the Melnikov curves",
+        x: "omega",
+        y: "a",
+        log: (false, true),
+        series: &[
+            (0, 1, "chaotic or escaping (simulated)", true),
+            (0, 2, "escaping (simulated)", true),
+            (0, 4, "Eq. 18 as printed", false),
+            (0, 5, "corrected a_c", false),
+        ],
+        group: None,
+    },
 ];
 
 /// Draws `csv` if a spec matches `name`; returns the SVG's path.

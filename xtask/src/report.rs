@@ -127,24 +127,51 @@ pub fn write(dir: &Path) -> Result<(), String> {
         let d = &e["details"];
         r.push_str("## Beyond the paper\n\n");
         r.push_str(&format!(
-            "- Escape of point '2' from {} initial states near the well bottom ({}): {} escaped before τ = {}; escape rate κ = {} (95 %: {}), mean escape time 1/κ = {} — the paper's 3844.25 is one draw of this distribution.\n",
-            d["of"], d["initial_states"].as_str().unwrap_or(""), d["escaped"], d["horizon"], d["kappa"], d["kappa_95"], d["mean_escape_time_1_over_kappa"]
+            "- Escape of point '2' from {} initial states near the well bottom ({}): {} escaped before τ = {}; escape rate κ = {:.3e} (95 %: {:.3e} – {:.3e}), mean escape time 1/κ = {:.0} — the paper's 3844.25 is one draw of this distribution.\n",
+            d["of"], d["initial_states"].as_str().unwrap_or(""), d["escaped"], d["horizon"], d["kappa"].as_f64().unwrap_or(f64::NAN),
+            d["kappa_95"][0].as_f64().unwrap_or(f64::NAN), d["kappa_95"][1].as_f64().unwrap_or(f64::NAN), d["mean_escape_time_1_over_kappa"].as_f64().unwrap_or(f64::NAN)
         ));
         if let Ok(text) = std::fs::read_to_string(dir.join("extended/integrity.csv")) {
-            let pairs: Vec<String> = text
+            let rows: Vec<String> = text
                 .lines()
                 .skip(1)
                 .filter_map(|l| {
                     let v: Vec<f64> = l.split(',').filter_map(|x| x.parse().ok()).collect();
-                    (v.len() == 2).then(|| format!("a = {:.4}: {:.3}", v[0], v[1]))
+                    (v.len() == 4).then(|| {
+                        format!(
+                            "a = {:.4}: GIM {:.3}, LIM {:.3}, IF {:.3}",
+                            v[0], v[1], v[2], v[3]
+                        )
+                    })
                 })
                 .collect();
             r.push_str(&format!(
-                "- Global integrity measure at ω = 1.5 (safe fraction of the well): {}.\n",
-                pairs.join(", ")
+                "- Basin erosion at ω = 1.5 (`extended/integrity.csv`; GIM: safe fraction of the well, LIM / IF: largest safe disc around the origin / anywhere, over the unforced well's): {}.\n",
+                rows.join("; ")
             ));
         }
-        r.push_str("- Windowed RQA along the escape transient: `extended/windowed_rqa.csv`; simulated escape boundary beside the Melnikov curves: `extended/escape_boundary.csv` (escape from rest happens far above the corrected critical amplitude, which marks the onset of the homoclinic tangle, not of escape from rest).\n\n");
+        r.push_str("- Windowed RQA along the escape transient: `extended/windowed_rqa.csv`.\n\n");
+    }
+    if let Ok(text) = std::fs::read_to_string(dir.join("extended/chaos_boundary.csv")) {
+        r.push_str("### Chaos and escape boundary beside the Melnikov curves\n\nFrom `extended/chaos_map.csv` (every grid point classified from rest as `roadchaos sweep` does): per ω the smallest amplitude whose orbit is chaotic or escapes, and its ratio to each critical curve. A ratio above 1 means the simulation needs more than the curve predicts: the curves mark the onset of the homoclinic tangle, which precedes chaos and escape from rest.\n\n| ω | boundary a | escape a | Eq. 18 as printed | corrected a_c | boundary / printed | boundary / corrected |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+        let fmt = |v: f64| {
+            if v > 0.0 {
+                format!("{v:.3e}")
+            } else {
+                "none".into()
+            }
+        };
+        for line in text.lines().skip(1) {
+            let v: Vec<f64> = line.split(',').filter_map(|x| x.parse().ok()).collect();
+            if let [w, either, esc, _, printed, corr, rp, rc] = v[..] {
+                r.push_str(&format!(
+                    "| {w:.3} | {} | {} | {printed:.3e} | {corr:.3e} | {rp:.2} | {rc:.0} |\n",
+                    fmt(either),
+                    fmt(esc)
+                ));
+            }
+        }
+        r.push('\n');
     }
     if let Some(m) = read(dir, "manifest.json") {
         r.push_str("## Files\n\n");

@@ -116,7 +116,7 @@ pub const ITEMS: &[Item] = &[
     Item {
         name: "boundary",
         extended: true,
-        what: "beyond: simulated escape boundary beside the Melnikov curves",
+        what: "beyond: chaos map over (omega, a) and the simulated chaos/escape boundary beside the Melnikov curves",
         run: crate::extended::boundary,
     },
 ];

@@ -3,6 +3,7 @@
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
+use roadchaos_cli::basin::{self, BasinArgs};
 use roadchaos_cli::rqa_cmd::{self, RqaArgs};
 use roadchaos_cli::sweep::{self, SweepArgs};
 
@@ -57,6 +58,21 @@ enum Command {
     ///   roadchaos sweep --out sweep --omega 1:2:20 --a 0.01:0.2:20 --time 500 --tile 0/4
     #[command(verbatim_doc_comment)]
     Sweep(SweepArgs),
+    /// The safe basin at one road (ω, a) and its integrity measures (GIM, LIM, IF).
+    ///
+    /// A grid of initial sprung-mass states (y0, v0) — the unsprung mass starting on its steady
+    /// state x2 = A cos(φ − ψ) of the paper's Eq. 9, so it brings no transient of its own — is
+    /// integrated with the batched RK4 (8 states per SIMD batch, batches over the cores) up to
+    /// --time; each state is labelled by its escape time (|y| through 2 y_s) or -1 if it stayed.
+    /// The CSV lists the grid; stdout gets a JSON summary: the global integrity measure (safe
+    /// states over states of the unforced well), the local one (largest safe disc around the
+    /// origin) and the integrity factor (largest safe disc anywhere), both over the unforced
+    /// well's (Soliman & Thompson).
+    ///
+    /// Example:
+    ///   roadchaos basin --omega 1.5 --a 0.08 --y0 -0.3:0.3:64 --v0 -0.3:0.3:64 --out basin.csv
+    #[command(verbatim_doc_comment)]
+    Basin(BasinArgs),
     /// Merge the tiles of a sweep: `roadchaos sweep-merge DIR N`.
     SweepMerge {
         /// The sweep's output folder.
@@ -71,6 +87,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Rqa(args) => rqa_cmd::run(args),
         Command::Sweep(args) => sweep::run(args),
+        Command::Basin(args) => basin::run(args),
         Command::SweepMerge { dir, tiles } => {
             sweep::merge(dir, *tiles).map(|p| println!("{}", p.display()))
         }

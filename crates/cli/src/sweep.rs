@@ -19,6 +19,15 @@ pub enum VariantArg {
     Derived,
 }
 
+impl From<VariantArg> for Variant {
+    fn from(v: VariantArg) -> Self {
+        match v {
+            VariantArg::Printed => Variant::AsPrinted,
+            VariantArg::Derived => Variant::Derived,
+        }
+    }
+}
+
 /// The options of `roadchaos sweep` (the manual is on the subcommand in `main.rs`).
 #[derive(Debug, Clone, Args)]
 pub struct SweepArgs {
@@ -189,10 +198,7 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
         return Err(format!("--time {} must be > 0", args.time));
     }
     let (i, n) = tile_of(&args.tile)?;
-    let variant = match args.variant {
-        VariantArg::Printed => Variant::AsPrinted,
-        VariantArg::Derived => Variant::Derived,
-    };
+    let variant = args.variant.into();
     let path = tile_path(&args.out, i, n);
     if let Ok(text) = std::fs::read_to_string(&path)
         && read_table(&text)

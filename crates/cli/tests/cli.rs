@@ -178,3 +178,65 @@ fn help_reads_like_a_manual() {
         assert!(text.contains(needle), "{needle} missing from --help");
     }
 }
+
+/// `roadchaos basin`: the CSV lists the grid with the library's escape times, and the JSON
+/// summary carries the library's integrity measures.
+#[test]
+fn basin_subcommand_matches_the_library() {
+    let dir = tmp("basin");
+    let out = dir.join("basin.csv");
+    let run = bin()
+        .args([
+            "basin",
+            "--omega",
+            "1.5",
+            "--a",
+            "0.1",
+            "--y0",
+            "-0.3:0.3:9",
+        ])
+        .args(["--v0", "-0.2:0.2:7", "--time", "100", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+    let axis = |lo: f64, hi: f64, n: usize| -> Vec<f64> {
+        (0..n)
+            .map(|k| lo + (hi - lo) * k as f64 / (n - 1) as f64)
+            .collect()
+    };
+    let b = roadchaos_cli::basin::basin(
+        1.5,
+        0.1,
+        roadchaos_model::Variant::AsPrinted,
+        &axis(-0.3, 0.3, 9),
+        &axis(-0.2, 0.2, 7),
+        0.01,
+        100.0,
+    )
+    .unwrap();
+    assert_eq!(
+        summary["GIM"].as_f64().unwrap().to_bits(),
+        b.gim().to_bits()
+    );
+    assert_eq!(
+        summary["IF"].as_f64().unwrap().to_bits(),
+        b.integrity_factor().to_bits()
+    );
+    let text = std::fs::read_to_string(&out).unwrap();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(2)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 9 * 7);
+    for (r, t) in rows.iter().zip(&b.escape) {
+        assert!((r[2] - t.unwrap_or(-1.0)).abs() <= 1e-9 * r[2].abs().max(1.0));
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}

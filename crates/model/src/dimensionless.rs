@@ -182,12 +182,17 @@ impl<const L: usize> QuarterCarBatch<L> {
 impl<const L: usize> roadchaos_ode::BatchSystem<4, L> for QuarterCarBatch<L> {
     // always inlined, so that it is compiled inside the AVX builds of `rk4_batch` (measured: as a
     // separate function it ran in the baseline SSE2 build and took a third of the time)
+    /// `(sin ωt, cos ωt)` of the road, shared by the lanes.
+    type AtTime = (f64, f64);
     #[inline(always)]
-    fn rhs(&self, t: f64, s: &[[f64; L]; 4], ds: &mut [[f64; L]; 4]) {
+    fn at_time(&self, t: f64) -> (f64, f64) {
+        libm::sincos(self.omega * t)
+    }
+    #[inline(always)]
+    fn rhs(&self, &(sn, cs): &(f64, f64), s: &[[f64; L]; 4], ds: &mut [[f64; L]; 4]) {
         let p = &self.params;
         let m = p.m_ratio;
         let (k1, k2, k0) = variant_coefficients(p, self.variant);
-        let (sn, cs) = libm::sincos(self.omega * t);
         for l in 0..L {
             let (y, v, x2, w) = (s[0][l], s[1][l], s[2][l], s[3][l]);
             let spring = y + p.a3 * y * y * y;

@@ -18,7 +18,7 @@ fn batch_rhs_equals_scalar_rhs_bit_for_bit() {
             s[3][l] = -0.01;
         }
         let mut ds = [[0.0; 8]; 4];
-        batch.rhs(0.77, &s, &mut ds);
+        batch.rhs(&batch.at_time(0.77), &s, &mut ds);
         for l in 0..8 {
             let car = QuarterCar::new(
                 presets::PAPER,

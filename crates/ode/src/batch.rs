@@ -6,9 +6,18 @@
 /// A system evaluated for `L` trajectories at once: `dy[i][l] = f_i(t, y[·][l])` for each lane
 /// `l`. Implementations loop over lanes innermost (and may share lane-independent work, such as a
 /// forcing term, across the lanes).
+///
+/// What depends on the time alone (the sine and cosine of a forcing phase, say) is computed once
+/// per distinct stage time by [`at_time`](Self::at_time) and handed to every lane: RK4's two
+/// midpoint stages share one value, and a step's last stage is the next step's first, so each
+/// step needs two instead of four.
 pub trait BatchSystem<const N: usize, const L: usize> {
-    /// Writes the derivatives of all lanes.
-    fn rhs(&self, t: f64, y: &[[f64; L]; N], dy: &mut [[f64; L]; N]);
+    /// The lane-independent values at one time; the time itself (`f64`) when nothing is shared.
+    type AtTime: Copy;
+    /// The lane-independent values at time `t`.
+    fn at_time(&self, t: f64) -> Self::AtTime;
+    /// Writes the derivatives of all lanes at the time whose values are `at`.
+    fn rhs(&self, at: &Self::AtTime, y: &[[f64; L]; N], dy: &mut [[f64; L]; N]);
 }
 
 /// What happened to each lane of a batch.
@@ -26,8 +35,9 @@ pub struct BatchOutcome<const L: usize> {
 /// its stop time; the batch ends when all lanes have stopped. A lane whose state becomes
 /// non-finite is stopped at that step as well.
 ///
-/// Each step costs four evaluations of the batch right-hand side; compiled for AVX-512, AVX2+FMA
-/// and the baseline, chosen at run time.
+/// Each step costs four evaluations of the batch right-hand side and two of
+/// [`BatchSystem::at_time`] (at `t + h/2` and at `t0 + (k + 1) h`, the next step's start);
+/// compiled for AVX-512, AVX2+FMA and the baseline, chosen at run time.
 pub fn rk4_batch<S, const N: usize, const L: usize>(
     sys: &S,
     t0: f64,
@@ -69,34 +79,38 @@ where
     let mut steps = 0;
     let half = 0.5 * h;
     let sixth = h / 6.0;
+    let mut at_start = sys.at_time(t0);
     while steps < n_steps && running > 0 {
         let t = t0 + steps as f64 * h;
-        sys.rhs(t, y, &mut k1);
+        let t_new = t0 + (steps + 1) as f64 * h;
+        let at_half = sys.at_time(t + half);
+        let at_end = sys.at_time(t_new);
+        sys.rhs(&at_start, y, &mut k1);
         for i in 0..N {
             for l in 0..L {
                 ys[i][l] = y[i][l] + half * k1[i][l];
             }
         }
-        sys.rhs(t + half, &ys, &mut k2);
+        sys.rhs(&at_half, &ys, &mut k2);
         for i in 0..N {
             for l in 0..L {
                 ys[i][l] = y[i][l] + half * k2[i][l];
             }
         }
-        sys.rhs(t + half, &ys, &mut k3);
+        sys.rhs(&at_half, &ys, &mut k3);
         for i in 0..N {
             for l in 0..L {
                 ys[i][l] = y[i][l] + h * k3[i][l];
             }
         }
-        sys.rhs(t + h, &ys, &mut k4);
+        sys.rhs(&at_end, &ys, &mut k4);
         for i in 0..N {
             for l in 0..L {
                 y[i][l] += sixth * (k1[i][l] + 2.0 * (k2[i][l] + k3[i][l]) + k4[i][l]);
             }
         }
         steps += 1;
-        let t_new = t0 + steps as f64 * h;
+        at_start = at_end;
         for l in 0..L {
             if stopped[l].is_some() {
                 // keep a stopped lane at its frozen state (it never overflows)
@@ -129,7 +143,11 @@ where
 pub struct Lanes<'a, S>(pub &'a S);
 
 impl<S: crate::System<N>, const N: usize, const L: usize> BatchSystem<N, L> for Lanes<'_, S> {
-    fn rhs(&self, t: f64, y: &[[f64; L]; N], dy: &mut [[f64; L]; N]) {
+    type AtTime = f64;
+    fn at_time(&self, t: f64) -> f64 {
+        t
+    }
+    fn rhs(&self, &t: &f64, y: &[[f64; L]; N], dy: &mut [[f64; L]; N]) {
         for l in 0..L {
             let mut s = [0.0; N];
             for i in 0..N {

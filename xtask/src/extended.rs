@@ -7,7 +7,7 @@ use std::time::Instant;
 use rayon::prelude::*;
 use roadchaos_chaos::{escape_rate, survival};
 use roadchaos_cli::basin::{LANES, basin as safe_basin, escape_times};
-use roadchaos_cli::sweep::{Outcome, classify};
+use roadchaos_cli::sweep::{Outcome, classify_row};
 use roadchaos_melnikov::{corrected, eq18_as_printed};
 use roadchaos_model::{Variant, presets, saddle};
 use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, windowed_rqa};
@@ -178,9 +178,9 @@ pub fn boundary(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         .iter()
         .flat_map(|&w| amps.iter().map(move |&a| (w, a)))
         .collect();
-    let outcomes: Vec<Outcome> = grid
+    let outcomes: Vec<Outcome> = omegas
         .par_iter()
-        .map(|&(w, a)| classify(Variant::AsPrinted, w, a, time))
+        .flat_map_iter(|&w| classify_row(Variant::AsPrinted, w, &amps, time))
         .collect();
     let mut map = Csv::new(&[
         "omega",
@@ -201,7 +201,7 @@ pub fn boundary(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let sidecar = json!({
         "variant": "printed Eq. 8", "initial_state": "rest", "time": time,
         "grid": format!("{nw} omega in [0.5, 4] × {na} a log-spaced in [{a_lo}, {a_hi}]"),
-        "classification": "as roadchaos sweep: DOP853 with the escape event; bounded points: largest Lyapunov exponent over the second half (variational equations) and the 0-1 test on once-per-period samples; chaotic if lambda > 0.01 and K > 0.5, periodic if lambda < -1e-3, else quasi-periodic",
+        "classification": "as roadchaos sweep (classify_row): RK4 with the tangent dynamics, a whole number of steps per forcing period (h <= 0.025), 8 amplitudes per SIMD batch, stop at escape; bounded points: largest Lyapunov exponent over the second half (tangent renormalised once per period) and the 0-1 test on once-per-period samples of the second half; at least 200 periods; chaotic if lambda > 0.01 and K > 0.5, periodic if lambda < -1e-3, else quasi-periodic",
     });
     let mut files = ctx.write_table("extended", "chaos_map", &map, t, sidecar.clone())?;
     let mut csv = Csv::new(&[

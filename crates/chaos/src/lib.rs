@@ -2,6 +2,8 @@
 //!
 //! - [`largest_lyapunov`]: the largest Lyapunov exponent from the variational equations of a
 //!   [`Jacobian`](roadchaos_ode::Jacobian) system, Benettin's periodic renormalisation, DOP853.
+//! - [`largest_lyapunov_batch`]: the same for `L` trajectories at once on a batched tangent
+//!   system ([`BatchSystem`](roadchaos_ode::BatchSystem)), fixed-step RK4, for sweeps.
 //! - [`zero_one_test`]: the Gottwald-Melbourne 0-1 test (`K ≈ 0` regular, `K ≈ 1` chaotic).
 //! - [`survival`] and [`escape_rate`]: escape-time statistics of transient chaos (survival
 //!   function with censoring, the exponential escape rate with a confidence interval).
@@ -15,12 +17,14 @@ mod error;
 mod escape;
 mod integrity;
 mod lyapunov;
+mod lyapunov_batch;
 mod zero_one;
 
 pub use error::ChaosError;
 pub use escape::{EscapeRate, escape_rate, survival};
 pub use integrity::{Integrity, integrity};
 pub use lyapunov::{LyapunovSettings, largest_lyapunov};
+pub use lyapunov_batch::{BatchLyapunov, BatchLyapunovSettings, largest_lyapunov_batch};
 pub use zero_one::zero_one_test;
 
 /// The README's example, compiled and run as a doctest.

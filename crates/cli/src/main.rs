@@ -44,11 +44,15 @@ enum Command {
     Rqa(Box<RqaArgs>),
     /// Classify the quarter car over a grid of road frequencies ω and amplitudes a.
     ///
-    /// Each grid point is integrated from rest for --time (DOP853, escape event at |y| = 2 y_s),
-    /// sampling y once per forcing period. An escaped point records its escape time; a bounded
-    /// one its largest Lyapunov exponent (variational equations over the second half) and the
-    /// 0-1 test's K on the samples, and a class from both (periodic, quasi-periodic, chaotic);
-    /// a failed integration is "undecided", never folded into another class.
+    /// Each grid point is integrated from rest for --time (at least 200 forcing periods) with its
+    /// tangent dynamics: RK4 with a whole number of steps per forcing period (h ≤ 0.01), 8
+    /// amplitudes per SIMD batch, batches over the cores; a lane stops when |y| rises through
+    /// 2 y_s, and a batch ends when all its lanes have. An escaped point records its escape time;
+    /// a bounded one its largest Lyapunov exponent (Benettin, tangent renormalised once per period,
+    /// averaged over the second half) and the 0-1 test's K on the once-per-period samples of y of
+    /// the second half, and a class from both (chaotic if λ > 0.01 and K > 0.5, periodic if
+    /// λ < −0.001, else quasi-periodic); a failed integration is "undecided", never folded into
+    /// another class.
     ///
     /// The grid is split into --tile i/n (rows of ω), one CSV per tile, so tiles can run on a
     /// cluster (e.g. a Slurm array over i); a rerun skips tiles whose file is whole. Then

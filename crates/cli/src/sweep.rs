@@ -4,8 +4,15 @@
 use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
-use roadchaos_chaos::{LyapunovSettings, largest_lyapunov, zero_one_test};
-use roadchaos_model::{Harmonic, QuarterCar, Variant, escape_event, presets};
+use rayon::prelude::*;
+use roadchaos_chaos::{
+    BatchLyapunovSettings, LyapunovSettings, largest_lyapunov, largest_lyapunov_batch,
+    zero_one_test,
+};
+use roadchaos_model::{
+    Harmonic, QuarterCar, QuarterCarBatch, QuarterCarTangentBatch, Variant, escape_event, presets,
+    saddle,
+};
 use roadchaos_ode::{Dop853, Integrator, Options, Output, Termination};
 
 use crate::io::{read_table, write_atomic};
@@ -125,9 +132,89 @@ impl Outcome {
     }
 }
 
-/// Classifies one grid point: integrate from rest with the escape event, sampling y once per
-/// forcing period; if bounded, the Lyapunov exponent over the second half of the time and the
-/// 0-1 test on the samples.
+/// Grid points per SIMD batch of [`classify_row`].
+pub const LANES: usize = 8;
+
+/// The fewest forcing periods a classification integrates (more than `time` at low ω), so that
+/// the 0-1 test on the second half has the 100 samples it needs.
+pub const MIN_PERIODS: u64 = 200;
+
+/// The RK4 step of [`classify_row`]: the largest step ≤ this that divides the forcing period.
+pub const MAX_STEP: f64 = 0.025;
+
+/// Classifies the grid points `(omega, a)` for every `a` of `amps` in batches of [`LANES`]: each
+/// lane integrates the state and a tangent vector from rest with RK4 (a whole number of steps
+/// per forcing period, at most [`MAX_STEP`]) for the whole periods in `time` (at least
+/// [`MIN_PERIODS`]), stops at escape
+/// (|y| through 2 y_s), renormalises the tangent once per period and accumulates the largest
+/// Lyapunov exponent over the second half, and samples y once per period for the 0-1 test on the
+/// second half. A batch ends when all its lanes have escaped. The same classes as [`classify`]
+/// (the adaptive reference) at a fraction of the cost.
+pub fn classify_row(variant: Variant, omega: f64, amps: &[f64], time: f64) -> Vec<Outcome> {
+    amps.chunks(LANES)
+        .flat_map(|chunk| classify_batch(variant, omega, chunk, time))
+        .collect()
+}
+
+fn classify_batch(variant: Variant, omega: f64, chunk: &[f64], time: f64) -> Vec<Outcome> {
+    let undecided = vec![Outcome::Undecided; chunk.len()];
+    if chunk.is_empty() || !(omega.is_finite() && omega > 0.0 && time.is_finite()) {
+        return undecided;
+    }
+    let mut a = [chunk[chunk.len() - 1]; LANES];
+    a[..chunk.len()].copy_from_slice(chunk);
+    let (Ok(batch), Ok(ys)) = (
+        QuarterCarBatch::new(presets::PAPER, omega, a, variant),
+        saddle(presets::PAPER.a3),
+    ) else {
+        return undecided;
+    };
+    let period = std::f64::consts::TAU / omega;
+    let steps = (period / MAX_STEP).ceil() as u64;
+    let periods = ((time / period).floor() as u64).max(MIN_PERIODS);
+    let settings = BatchLyapunovSettings {
+        h: period / steps as f64,
+        steps_per_interval: steps,
+        transient_intervals: periods / 2,
+        intervals: periods,
+    };
+    let mut z = [[0.0; LANES]; 8];
+    z[4] = [1.0; LANES];
+    let mut samples: Vec<[f64; LANES]> = Vec::new();
+    let Ok(out) = largest_lyapunov_batch::<_, 4, 8, LANES>(
+        &QuarterCarTangentBatch(batch),
+        0.0,
+        &mut z,
+        &settings,
+        |_, s| s[0].abs() > 2.0 * ys,
+        |k, z| {
+            if k >= settings.transient_intervals {
+                samples.push(z[0]);
+            }
+        },
+    ) else {
+        return undecided;
+    };
+    (0..chunk.len())
+        .map(|l| match (out.stopped_at[l], out.exponent[l]) {
+            (Some(t), _) => Outcome::Escaped(t),
+            (None, Some(lyapunov)) => {
+                let series: Vec<f64> = samples.iter().map(|s| s[l]).collect();
+                Outcome::Bounded {
+                    lyapunov,
+                    k: zero_one_test(&series, 50).unwrap_or(f64::NAN),
+                }
+            }
+            (None, None) => Outcome::Undecided,
+        })
+        .collect()
+}
+
+/// Classifies one grid point with the adaptive solver, the reference for [`classify_row`]:
+/// integrate from rest with the escape event (DOP853, 1e-9) for `time` (at least
+/// [`MIN_PERIODS`] forcing periods), sampling y once per forcing period;
+/// if bounded, the Lyapunov exponent over the second half of the time (variational equations,
+/// DOP853) and the 0-1 test on the samples.
 pub fn classify(variant: Variant, omega: f64, a: f64, time: f64) -> Outcome {
     let Ok(car) = QuarterCar::new(presets::PAPER, Harmonic { a, omega }, variant) else {
         return Outcome::Undecided;
@@ -136,6 +223,7 @@ pub fn classify(variant: Variant, omega: f64, a: f64, time: f64) -> Outcome {
         return Outcome::Undecided;
     };
     let period = std::f64::consts::TAU / omega;
+    let time = time.max(MIN_PERIODS as f64 * period);
     let mut samples = Vec::new();
     let run = Integrator::new(Dop853::new(), Options::default().rtol(1e-9).atol(1e-11))
         .solve_with_events(
@@ -209,11 +297,21 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
     }
     let mut body = String::from(HEADER);
     body.push('\n');
+    let amps: Vec<f64> = (0..ai.count).map(|c| ai.value(c, true)).collect();
     let points: Vec<(f64, f64)> = rows_of_tile(wi.count, i, n)
-        .flat_map(|r| (0..ai.count).map(move |c| (r, c)))
-        .map(|(r, c)| (wi.value(r, false), ai.value(c, true)))
+        .flat_map(|r| amps.iter().map(move |&a| (wi.value(r, false), a)))
         .collect();
-    let outcomes = parallel_map(&points, |&(w, a)| classify(variant, w, a, args.time));
+    // one task per batch of amplitudes at one frequency, spread over the cores
+    let tasks: Vec<(f64, &[f64])> = rows_of_tile(wi.count, i, n)
+        .flat_map(|r| amps.chunks(LANES).map(move |c| (wi.value(r, false), c)))
+        .collect();
+    let outcomes: Vec<Outcome> = tasks
+        .par_iter()
+        .map(|&(w, chunk)| classify_row(variant, w, chunk, args.time))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .flatten()
+        .collect();
     for (&(w, a), o) in points.iter().zip(&outcomes) {
         let (te, l, k) = match *o {
             Outcome::Escaped(t) => (t, f64::NAN, f64::NAN),
@@ -230,23 +328,6 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
 
 fn rows_of_tile(rows: usize, i: usize, n: usize) -> std::ops::Range<usize> {
     (rows * i / n)..(rows * (i + 1) / n)
-}
-
-fn parallel_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    let threads = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(items.len().max(1));
-    let chunk = items.len().div_ceil(threads.max(1)).max(1);
-    std::thread::scope(|s| {
-        let handles: Vec<_> = items
-            .chunks(chunk)
-            .map(|c| s.spawn(|| c.iter().map(&f).collect::<Vec<R>>()))
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().expect("worker"))
-            .collect()
-    })
 }
 
 /// `roadchaos sweep-merge DIR N`: checks that every tile `0..N` is present exactly once and

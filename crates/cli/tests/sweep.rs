@@ -1,7 +1,9 @@
 //! The sweep: a tiled sweep merged equals the untiled one, reruns skip finished tiles, merges
 //! refuse missing tiles, and the classes make sense at the extremes.
 
-use roadchaos_cli::sweep::{Outcome, SweepArgs, VariantArg, classify, merge, run, tile_path};
+use roadchaos_cli::sweep::{
+    Outcome, SweepArgs, VariantArg, classify, classify_row, merge, run, tile_path,
+};
 use roadchaos_model::Variant;
 
 fn args(out: &std::path::Path, tile: &str) -> SweepArgs {
@@ -74,4 +76,43 @@ fn classes_at_the_extremes() {
         .unwrap_err()
         .contains("0 <= i < n")
     );
+}
+
+/// The batched classification (RK4 with tangents, 8 lanes) agrees with the adaptive reference
+/// (DOP853 at 1e-9, variational equations) point by point: the same class, escape within a
+/// forcing period where the escape is quick, and the Lyapunov exponents of bounded points within
+/// 2e-3 (the RK4 step error and the different renormalisation grids).
+#[test]
+fn batched_classification_equals_the_adaptive_reference() {
+    let amps = [1e-3, 0.01, 0.03, 0.05, 0.08, 0.3, 0.4, 0.5, 0.002];
+    for (variant, omega) in [(Variant::AsPrinted, 1.5), (Variant::Derived, 2.5)] {
+        let batch = classify_row(variant, omega, &amps, 600.0);
+        assert_eq!(batch.len(), amps.len());
+        let mut bounded = 0;
+        for (&a, b) in amps.iter().zip(&batch) {
+            let r = classify(variant, omega, a, 600.0);
+            assert_eq!(
+                b.class(),
+                r.class(),
+                "{variant:?} ω = {omega}, a = {a}: {b:?} vs {r:?}"
+            );
+            match (*b, r) {
+                (Outcome::Escaped(tb), Outcome::Escaped(tr)) if tr < 50.0 => {
+                    assert!(
+                        (tb - tr).abs() < std::f64::consts::TAU / omega,
+                        "{tb} vs {tr}"
+                    );
+                }
+                (Outcome::Bounded { lyapunov: lb, .. }, Outcome::Bounded { lyapunov: lr, .. }) => {
+                    assert!((lb - lr).abs() < 2e-3, "a = {a}: λ {lb} vs {lr}");
+                    bounded += 1;
+                }
+                _ => {}
+            }
+        }
+        assert!(
+            bounded >= 3,
+            "{variant:?}: only {bounded} bounded points compared"
+        );
+    }
 }

@@ -207,3 +207,39 @@ impl<const L: usize> roadchaos_ode::BatchSystem<4, L> for QuarterCarBatch<L> {
         }
     }
 }
+
+/// [`QuarterCarBatch`] with its tangent dynamics, for batched Lyapunov exponents
+/// (`roadchaos_chaos::largest_lyapunov_batch`): components 0-3 of each lane are the state
+/// `[y, v, x2, dx2/dτ]` (bit for bit as [`QuarterCarBatch`]), components 4-7 a tangent vector `δ`
+/// with `δ' = J δ`, `J` the Jacobian of [`QuarterCar::jacobian`] (the road drops out of it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuarterCarTangentBatch<const L: usize>(pub QuarterCarBatch<L>);
+
+impl<const L: usize> roadchaos_ode::BatchSystem<8, L> for QuarterCarTangentBatch<L> {
+    type AtTime = (f64, f64);
+    #[inline(always)]
+    fn at_time(&self, t: f64) -> (f64, f64) {
+        roadchaos_ode::BatchSystem::<4, L>::at_time(&self.0, t)
+    }
+    #[inline(always)]
+    fn rhs(&self, at: &(f64, f64), z: &[[f64; L]; 8], dz: &mut [[f64; L]; 8]) {
+        let (state, tangent) = z.split_at(4);
+        let (dstate, dtangent) = dz.split_at_mut(4);
+        let state: &[[f64; L]; 4] = state.try_into().expect("4 rows");
+        let dstate: &mut [[f64; L]; 4] = dstate.try_into().expect("4 rows");
+        roadchaos_ode::BatchSystem::<4, L>::rhs(&self.0, at, state, dstate);
+        let p = &self.0.params;
+        let m = p.m_ratio;
+        let (k1, k2, _) = variant_coefficients(p, self.0.variant);
+        for l in 0..L {
+            let y = state[0][l];
+            let (dy, dv, dx2, dw) = (tangent[0][l], tangent[1][l], tangent[2][l], tangent[3][l]);
+            let dspring = (1.0 + 3.0 * p.a3 * y * y) * dy;
+            let dx2dd = -k2 * dw - p.a2 * m * dx2 + m * (k1 * dv + dspring);
+            dtangent[0][l] = dv;
+            dtangent[1][l] = -k1 * dv - dspring - dx2dd;
+            dtangent[2][l] = dw;
+            dtangent[3][l] = dx2dd;
+        }
+    }
+}

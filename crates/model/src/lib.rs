@@ -40,7 +40,8 @@ mod potential;
 mod road;
 
 pub use dimensionless::{
-    QuarterCar, QuarterCarBatch, Variant, sprung_mass, state_to_dimensionless, state_to_physical,
+    QuarterCar, QuarterCarBatch, QuarterCarTangentBatch, Variant, sprung_mass,
+    state_to_dimensionless, state_to_physical,
 };
 pub use error::ModelError;
 pub use params::{DimensionlessParams, PhysicalParams, presets};

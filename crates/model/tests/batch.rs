@@ -135,3 +135,53 @@ fn escaped_lanes_stop() {
         sol.t
     );
 }
+
+/// The tangent batch: its state part is the batch model bit for bit, its tangent part the
+/// analytic Jacobian times the tangent vector (to rounding).
+#[test]
+fn tangent_batch_is_the_jacobian_times_the_tangent() {
+    use roadchaos_model::QuarterCarTangentBatch;
+    for variant in [Variant::AsPrinted, Variant::Derived] {
+        let batch = QuarterCarBatch::new(presets::PAPER, 1.5, A, variant).unwrap();
+        let tangent = QuarterCarTangentBatch(batch);
+        let mut z = [[0.0; 8]; 8];
+        for l in 0..8 {
+            let f = l as f64;
+            z[0][l] = 0.03 * f - 0.1;
+            z[1][l] = 0.02 - 0.01 * f;
+            z[2][l] = 0.004 * f;
+            z[3][l] = -0.01;
+            z[4][l] = 1.0 - 0.1 * f;
+            z[5][l] = 0.3;
+            z[6][l] = -0.2 + 0.05 * f;
+            z[7][l] = 0.7;
+        }
+        let mut dz = [[0.0; 8]; 8];
+        tangent.rhs(&tangent.at_time(0.77), &z, &mut dz);
+        let state: [[f64; 8]; 4] = [z[0], z[1], z[2], z[3]];
+        let mut ds = [[0.0; 8]; 4];
+        batch.rhs(&batch.at_time(0.77), &state, &mut ds);
+        for l in 0..8 {
+            let car = QuarterCar::new(
+                presets::PAPER,
+                Harmonic {
+                    a: A[l],
+                    omega: 1.5,
+                },
+                variant,
+            )
+            .unwrap();
+            let s = [z[0][l], z[1][l], z[2][l], z[3][l]];
+            let j = car.jacobian(0.77, &s);
+            for i in 0..4 {
+                assert_eq!(dz[i][l].to_bits(), ds[i][l].to_bits());
+                let jd: f64 = (0..4).map(|k| j[(i, k)] * z[4 + k][l]).sum();
+                assert!(
+                    (dz[4 + i][l] - jd).abs() <= 1e-14 * jd.abs().max(1.0),
+                    "{variant:?} lane {l} row {i}: {} vs {jd}",
+                    dz[4 + i][l]
+                );
+            }
+        }
+    }
+}

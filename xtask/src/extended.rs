@@ -161,6 +161,13 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 /// and 0-1 test), and per ω the smallest a that is chaotic or escapes, with its ratio to Eq. 18
 /// as printed and to the corrected critical amplitude.
 pub fn boundary(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let mut files = boundary_of(ctx, Variant::AsPrinted, "")?;
+    files.extend(boundary_of(ctx, Variant::Derived, "_derived")?);
+    Ok(files)
+}
+
+/// [`boundary`] for one model variant; file names end in `suffix`.
+fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
     let (nw, na, time) = if ctx.quick {
         (4, 10, 300.0)
@@ -180,7 +187,7 @@ pub fn boundary(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         .collect();
     let outcomes: Vec<Outcome> = omegas
         .par_iter()
-        .flat_map_iter(|&w| classify_row(Variant::AsPrinted, w, &amps, time))
+        .flat_map_iter(|&w| classify_row(variant, w, &amps, time))
         .collect();
     let mut map = Csv::new(&[
         "omega",
@@ -199,11 +206,17 @@ pub fn boundary(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         map.row(&[w, a, f64::from(o.class()), te, l, k]);
     }
     let sidecar = json!({
-        "variant": "printed Eq. 8", "initial_state": "rest", "time": time,
+        "variant": format!("{variant:?}"), "initial_state": "rest", "time": time,
         "grid": format!("{nw} omega in [0.5, 4] × {na} a log-spaced in [{a_lo}, {a_hi}]"),
         "classification": "as roadchaos sweep (classify_row): RK4 with the tangent dynamics, a whole number of steps per forcing period (h <= 0.025), 8 amplitudes per SIMD batch, stop at escape; bounded points: largest Lyapunov exponent over the second half (tangent renormalised once per period) and the 0-1 test on once-per-period samples of the second half; at least 200 periods; chaotic if lambda > 0.01 and K > 0.5, periodic if lambda < -1e-3, else quasi-periodic",
     });
-    let mut files = ctx.write_table("extended", "chaos_map", &map, t, sidecar.clone())?;
+    let mut files = ctx.write_table(
+        "extended",
+        &format!("chaos_map{suffix}"),
+        &map,
+        t,
+        sidecar.clone(),
+    )?;
     let mut csv = Csv::new(&[
         "omega",
         "smallest chaotic or escaping a (-1 none)",
@@ -224,7 +237,7 @@ pub fn boundary(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         };
         let either = first(&|c| c == 2 || c == 3);
         let printed = eq18_as_printed(&presets::PAPER, w).map_err(err)?;
-        let corr = corrected(&presets::PAPER, Variant::AsPrinted, w).map_err(err)?;
+        let corr = corrected(&presets::PAPER, variant, w).map_err(err)?;
         let ratio = |x: f64| if either > 0.0 { either / x } else { f64::NAN };
         above_printed += usize::from(either > printed);
         csv.row(&[
@@ -244,6 +257,12 @@ pub fn boundary(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     details["note"] = json!(
         "the boundary is the smallest grid amplitude whose orbit from rest is chaotic or escapes; the Melnikov curves bound the onset of a homoclinic tangle (transient chaos, fractal basin boundaries), which precedes both"
     );
-    files.extend(ctx.write_table("extended", "chaos_boundary", &csv, t, details)?);
+    files.extend(ctx.write_table(
+        "extended",
+        &format!("chaos_boundary{suffix}"),
+        &csv,
+        t,
+        details,
+    )?);
     Ok(files)
 }

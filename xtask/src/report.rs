@@ -152,8 +152,13 @@ pub fn write(dir: &Path) -> Result<(), String> {
         }
         r.push_str("- Windowed RQA along the escape transient: `extended/windowed_rqa.csv`.\n\n");
     }
-    if let Ok(text) = std::fs::read_to_string(dir.join("extended/chaos_boundary.csv")) {
-        r.push_str("### Chaos and escape boundary beside the Melnikov curves\n\nFrom `extended/chaos_map.csv` (every grid point classified from rest as `roadchaos sweep` does): per ω the smallest amplitude whose orbit is chaotic or escapes, and its ratio to each critical curve. A ratio above 1 means the simulation needs more than the curve predicts: the curves mark the onset of the homoclinic tangle, which precedes chaos and escape from rest.\n\n| ω | boundary a | escape a | Eq. 18 as printed | corrected a_c | boundary / printed | boundary / corrected |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+    for (suffix, label) in [("", "printed Eq. 8"), ("_derived", "derived Eq. 8")] {
+        let Ok(text) =
+            std::fs::read_to_string(dir.join(format!("extended/chaos_boundary{suffix}.csv")))
+        else {
+            continue;
+        };
+        r.push_str(&format!("### Chaos and escape boundary beside the Melnikov curves ({label})\n\nFrom `extended/chaos_map{suffix}.csv` (every grid point classified from rest as `roadchaos sweep` does): per ω the smallest amplitude whose orbit is chaotic or escapes, and its ratio to each critical curve (the corrected one for the same variant). A ratio above 1 means the simulation needs more than the curve predicts: the curves mark the onset of the homoclinic tangle, which precedes chaos and escape from rest.\n\n| ω | boundary a | escape a | Eq. 18 as printed | corrected a_c | boundary / printed | boundary / corrected |\n| --- | --- | --- | --- | --- | --- | --- |\n"));
         let fmt = |v: f64| {
             if v > 0.0 {
                 format!("{v:.3e}")

@@ -14,6 +14,9 @@ pub(crate) trait NormKernel: Copy + Send + Sync {
     fn accumulate_one(acc: f64, diff: f64) -> f64;
     /// Distance from the accumulated value (square root for the Euclidean norm).
     fn finish(acc: f64) -> f64;
+    /// The accumulated value of a distance (its square for the Euclidean norm): the inverse of
+    /// [`finish`](Self::finish), monotone, so that bounds are compared without square roots.
+    fn to_acc(d: f64) -> f64;
 }
 
 #[derive(Clone, Copy)]
@@ -46,6 +49,10 @@ impl NormKernel for Euclid {
     fn finish(acc: f64) -> f64 {
         acc.sqrt()
     }
+    #[inline(always)]
+    fn to_acc(d: f64) -> f64 {
+        d * d
+    }
 }
 
 impl NormKernel for Sup {
@@ -69,6 +76,10 @@ impl NormKernel for Sup {
     fn finish(acc: f64) -> f64 {
         acc
     }
+    #[inline(always)]
+    fn to_acc(d: f64) -> f64 {
+        d
+    }
 }
 
 impl NormKernel for Taxi {
@@ -91,6 +102,10 @@ impl NormKernel for Taxi {
     #[inline(always)]
     fn finish(acc: f64) -> f64 {
         acc
+    }
+    #[inline(always)]
+    fn to_acc(d: f64) -> f64 {
+        d
     }
 }
 
@@ -176,6 +191,92 @@ fn mask_le(acc: &[f64; 64], bound: f64) -> u64 {
     mask
 }
 
+/// Bit `t` set where `a[t] <= b[t]` (as [`mask_le`], with a bound per lane).
+#[inline(always)]
+fn mask_le_each(a: &[f64; 64], b: &[f64; 64]) -> u64 {
+    let mut mask = 0u64;
+    for t in 0..64 {
+        mask |= u64::from(a[t] <= b[t]) << t;
+    }
+    mask
+}
+
+/// Points per window of [`Balls`].
+const WINDOW: usize = 8;
+
+/// Relative safety margin of the ball test, far above its rounding errors (a few ulps).
+const MARGIN: f64 = 1e-9;
+
+/// A bounding ball (in the norm of the analysis) of every window of [`WINDOW`] consecutive
+/// points, stored by phase (`s mod 8`) so that the windows starting at `s, s + 8, …, s + 504` —
+/// the eight 8-lane groups of each of eight consecutive 64-entry words — are contiguous and are
+/// tested with the same 64-lane loops as the distances.
+///
+/// Consecutive points of a trajectory are close in phase space, so a window's ball is small. By
+/// the triangle inequality no pair of a group recurs when the centres are farther apart than the
+/// two radii plus ε; a word none of whose eight groups can recur is zero without a distance
+/// computed. The test keeps a relative margin of 1e-9 on both sides, so it discards only pairs
+/// whose distance exceeds ε by far more than rounding: the matrix is exactly the one computed
+/// without it.
+pub(crate) struct Balls {
+    centre: Vec<f64>,
+    radius: Vec<f64>,
+    /// Windows per phase.
+    per_phase: usize,
+    dims: usize,
+}
+
+impl Balls {
+    pub(crate) fn new<N: NormKernel>(p: &Points) -> Self {
+        let (n, dims) = (p.len(), p.dims());
+        let per_phase = n.div_ceil(WINDOW) + 1;
+        let mut centre = vec![0.0; WINDOW * dims * per_phase];
+        // windows that do not fit are never pruned
+        let mut radius = vec![f64::INFINITY; WINDOW * per_phase];
+        let mut c = vec![0.0; dims];
+        for s in 0..(n + 1).saturating_sub(WINDOW) {
+            let (phase, r) = (s % WINDOW, s / WINDOW);
+            for (d, cd) in c.iter_mut().enumerate() {
+                // the centre of the window's bounding box
+                let w = &p.coord(d)[s..s + WINDOW];
+                let lo = w.iter().copied().fold(f64::INFINITY, f64::min);
+                let hi = w.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                *cd = 0.5 * (lo + hi);
+                centre[(phase * dims + d) * per_phase + r] = *cd;
+            }
+            let mut rad: f64 = 0.0;
+            for t in s..s + WINDOW {
+                let mut acc = 0.0;
+                for (d, cd) in c.iter().enumerate() {
+                    acc = N::accumulate_one(acc, p.coord(d)[t] - cd);
+                }
+                rad = rad.max(N::finish(acc));
+            }
+            radius[phase * per_phase + r] = rad * (1.0 + MARGIN);
+        }
+        Self {
+            centre,
+            radius,
+            per_phase,
+            dims,
+        }
+    }
+
+    /// Coordinate `d` of the centres of the 64 windows starting at `s, s + 8, …, s + 504`.
+    #[inline(always)]
+    fn centres(&self, d: usize, s: usize) -> &[f64; 64] {
+        let at = ((s % WINDOW) * self.dims + d) * self.per_phase + s / WINDOW;
+        self.centre[at..at + 64].try_into().expect("64 windows")
+    }
+
+    /// The radii of the same windows.
+    #[inline(always)]
+    fn radii(&self, s: usize) -> &[f64; 64] {
+        let at = (s % WINDOW) * self.per_phase + s / WINDOW;
+        self.radius[at..at + 64].try_into().expect("64 windows")
+    }
+}
+
 /// A recurrence matrix that can be produced 64 entries at a time along a diagonal or a column.
 pub(crate) trait Source: Sync {
     /// Rows (points of the first series).
@@ -195,6 +296,9 @@ pub(crate) trait Source: Sync {
 pub(crate) struct Pairwise<'a, N> {
     x: &'a Points,
     y: &'a Points,
+    xb: Balls,
+    /// The balls of `y`; `None` for auto-recurrence (those of `x`).
+    yb: Option<Balls>,
     test: Test,
     auto: bool,
     _norm: N,
@@ -205,6 +309,8 @@ impl<'a, N: NormKernel> Pairwise<'a, N> {
         Self {
             x,
             y,
+            xb: Balls::new::<N>(x),
+            yb: (!auto).then(|| Balls::new::<N>(y)),
             test,
             auto,
             _norm: norm,
@@ -213,20 +319,68 @@ impl<'a, N: NormKernel> Pairwise<'a, N> {
 
     #[inline(always)]
     fn words(&self, i0: usize, j0: usize, len: usize, out: &mut [u64], column: bool) {
-        fill_words::<N>(self.x, self.y, self.test, i0, j0, len, out, column);
+        let sides = Sides {
+            x: self.x,
+            y: self.y,
+            xb: &self.xb,
+            yb: self.yb.as_ref().unwrap_or(&self.xb),
+        };
+        fill_words::<N>(&sides, self.test, i0, j0, len, out, column);
     }
+}
+
+/// The two point sets of a pairwise source and their window balls.
+struct Sides<'a> {
+    x: &'a Points,
+    y: &'a Points,
+    xb: &'a Balls,
+    yb: &'a Balls,
+}
+
+/// The 64 groups of 8 lanes of eight consecutive words starting at rows `i0` and columns `j0`
+/// (diagonal) or at column `j0` (column): bit `8w + q` clear when the balls prove that no pair of
+/// group `q` of word `w` recurs.
+#[inline(always)]
+fn groups_needed<N: NormKernel>(s: &Sides, test: Test, i0: usize, j0: usize, column: bool) -> u64 {
+    let mut acc = [0.0f64; 64];
+    for d in 0..s.x.dims() {
+        let cr = s.xb.centres(d, i0);
+        if column {
+            N::accumulate_scalar(&mut acc, cr, s.y.coord(d)[j0]);
+        } else {
+            N::accumulate(&mut acc, cr, s.yb.centres(d, j0));
+        }
+    }
+    let rr = s.xb.radii(i0);
+    let eps = test.eps * (1.0 + MARGIN);
+    let mut reach = [0.0f64; 64];
+    let mut dist = [0.0f64; 64];
+    if column {
+        for t in 0..64 {
+            reach[t] = rr[t] + eps;
+        }
+    } else {
+        let rc = s.yb.radii(j0);
+        for t in 0..64 {
+            reach[t] = (rr[t] + rc[t]) * (1.0 + MARGIN) + eps;
+        }
+    }
+    for t in 0..64 {
+        dist[t] = acc[t] * (1.0 - MARGIN);
+        reach[t] = N::to_acc(reach[t]);
+    }
+    mask_le_each(&dist, &reach)
 }
 
 /// The hot loop of both engines, compiled for AVX2+FMA and AVX-512 besides the baseline and
 /// chosen at run time (the `multiversion` crate: safe dispatch on detected CPU features); the
 /// generic build of x86-64 has only SSE2, two lanes.
 #[multiversion::multiversion(targets(
-    "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma",
-    "x86_64+avx2+fma"
+    "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
+    "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
 ))]
 fn fill_words<N: NormKernel>(
-    x: &Points,
-    y: &Points,
+    s: &Sides,
     test: Test,
     i0: usize,
     j0: usize,
@@ -234,11 +388,57 @@ fn fill_words<N: NormKernel>(
     out: &mut [u64],
     column: bool,
 ) {
+    let (x, y) = (s.x, s.y);
     let dims = x.dims();
-    for (w, word) in out.iter_mut().enumerate() {
+    let mut w = 0;
+    while w < out.len() {
         let base = w * 64;
+        if len >= base + 64 * WINDOW && dims <= COMPACT_DIMS {
+            // WINDOW whole words: screen their groups with the window balls, then compute only
+            // the groups that may recur, packed eight at a time into one 64-lane pass
+            let jb = if column { j0 } else { j0 + base };
+            let mut left = groups_needed::<N>(s, test, i0 + base, jb, column);
+            let words = &mut out[w..w + WINDOW];
+            words.fill(0);
+            while left != 0 {
+                let mut slots = [0usize; 64 / WINDOW];
+                let mut n = 0;
+                while left != 0 && n < slots.len() {
+                    slots[n] = left.trailing_zeros() as usize;
+                    left &= left - 1;
+                    n += 1;
+                }
+                let mut acc = [0.0f64; 64];
+                for d in 0..dims {
+                    let (xc, yc) = (x.coord(d), y.coord(d));
+                    let mut a = [0.0f64; 64];
+                    for (k, &g) in slots[..n].iter().enumerate() {
+                        let r = i0 + base + WINDOW * g;
+                        a[WINDOW * k..WINDOW * (k + 1)].copy_from_slice(&xc[r..r + WINDOW]);
+                    }
+                    if column {
+                        N::accumulate_scalar(&mut acc, &a, yc[j0]);
+                    } else {
+                        let mut b = [0.0f64; 64];
+                        for (k, &g) in slots[..n].iter().enumerate() {
+                            let c = jb + WINDOW * g;
+                            b[WINDOW * k..WINDOW * (k + 1)].copy_from_slice(&yc[c..c + WINDOW]);
+                        }
+                        N::accumulate(&mut acc, &a, &b);
+                    }
+                }
+                let bits = test.pack::<N>(&acc);
+                for (k, &g) in slots[..n].iter().enumerate() {
+                    let group = (bits >> (WINDOW * k)) & ((1u64 << WINDOW) - 1);
+                    let cell = WINDOW * g;
+                    words[cell / 64] |= group << (cell % 64);
+                }
+            }
+            w += WINDOW;
+            continue;
+        }
         let cnt = len.saturating_sub(base).min(64);
-        if cnt == 64 {
+        out[w] = if cnt == 64 {
             let mut acc = [0.0f64; 64];
             for d in 0..dims {
                 let a: &[f64; 64] = x.coord(d)[i0 + base..i0 + base + 64]
@@ -253,7 +453,7 @@ fn fill_words<N: NormKernel>(
                     N::accumulate(&mut acc, a, b);
                 }
             }
-            *word = test.pack::<N>(&acc);
+            test.pack::<N>(&acc)
         } else {
             let mut bits = 0u64;
             for t in 0..cnt {
@@ -268,10 +468,15 @@ fn fill_words<N: NormKernel>(
                 }
                 bits |= u64::from(test.exact(N::finish(acc))) << t;
             }
-            *word = bits;
-        }
+            bits
+        };
+        w += 1;
     }
 }
+
+/// Embedding dimensions up to which [`fill_words`] screens and packs groups (the per-dimension
+/// buffers live on the stack); higher dimensions compute whole words.
+const COMPACT_DIMS: usize = 16;
 
 impl<N: NormKernel> Source for Pairwise<'_, N> {
     fn rows(&self) -> usize {

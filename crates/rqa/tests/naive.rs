@@ -248,6 +248,44 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 10, ..ProptestConfig::default() })]
+
+    /// Long random walks (diagonals and columns of more than 512 entries, where the kernel
+    /// screens groups of 8 pairs by the bounding balls of 8-point windows and computes only the
+    /// groups that may recur): the matrix-free engine still equals the naive reference bit for
+    /// bit, for every norm, including exact ties at ε on a coarse grid, auto and cross.
+    #[test]
+    fn screened_kernel_equals_naive_reference(
+        n in 520usize..1400,
+        dims in 1usize..4,
+        seed in any::<u64>(),
+        eps in 0.05f64..1.5,
+        norm in norm_strategy(),
+        quantise in any::<bool>(),
+    ) {
+        let mut s = seed | 1;
+        let mut next = || { s ^= s << 13; s ^= s >> 7; s ^= s << 17; (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5 };
+        let mut walk = |len: usize| -> Vec<Vec<f64>> {
+            (0..dims).map(|_| {
+                let mut acc = 0.0;
+                (0..len).map(|_| { acc += next() * 0.6; if quantise { (acc * 10.0).round() / 10.0 } else { acc } }).collect()
+            }).collect()
+        };
+        let eps = if quantise { (eps * 10.0).round().max(1.0) / 10.0 } else { eps };
+        let p = Points::from_columns(walk(n)).unwrap();
+        let conv = Profile::Pyunicorn.conventions();
+        let settings = Settings { norm, threshold: Threshold::Fixed(eps), conventions: conv };
+        check_against_naive(&p, &settings);
+        let q = Points::from_columns(walk(n / 2 + 300)).unwrap();
+        let want = naive(&rows(&p), &rows(&q), eps, norm, &conv, false);
+        let a = cross_rqa(&p, &q, &settings, Engine::MatrixFree).unwrap();
+        prop_assert_eq!(&a.histograms.diagonal, &want.diag);
+        prop_assert_eq!(&a.histograms.vertical, &want.vert);
+        prop_assert_eq!(a.measures.rr.to_bits(), want.rr.to_bits());
+    }
+}
+
 /// Series longer than one streamed block (4096 entries) and not a multiple of 64: both engines
 /// equal the naive reference across block borders, for each profile.
 #[test]

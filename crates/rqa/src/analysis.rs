@@ -65,6 +65,7 @@ fn finish(
     progress: &Progress,
 ) -> Analysis {
     let (histograms, counts): (Histograms, DiagonalCounts) = match engine {
+        Engine::MatrixFree if src.symmetric() => crate::tiles::tiled(src, conv, progress),
         Engine::MatrixFree => streaming(src, conv, progress),
         Engine::Dense => RecurrenceMatrix::build(src, progress).statistics(conv, src.symmetric()),
     };

@@ -269,6 +269,20 @@ impl Balls {
         self.centre[at..at + 64].try_into().expect("64 windows")
     }
 
+    /// Coordinate `d` of the centres of the 8 windows starting at `s, s + 8, …, s + 56`.
+    #[inline(always)]
+    fn centres8(&self, d: usize, s: usize) -> &[f64; 8] {
+        let at = ((s % WINDOW) * self.dims + d) * self.per_phase + s / WINDOW;
+        self.centre[at..at + 8].try_into().expect("8 windows")
+    }
+
+    /// The radii of the 8 windows starting at `s, s + 8, …, s + 56`.
+    #[inline(always)]
+    fn radii8(&self, s: usize) -> &[f64; 8] {
+        let at = (s % WINDOW) * self.per_phase + s / WINDOW;
+        self.radius[at..at + 8].try_into().expect("8 windows")
+    }
+
     /// The radii of the same windows.
     #[inline(always)]
     fn radii(&self, s: usize) -> &[f64; 64] {
@@ -290,6 +304,14 @@ pub(crate) trait Source: Sync {
     fn diagonal(&self, i0: usize, j0: usize, len: usize, out: &mut [u64]);
     /// Bits of entries `(i0 + t, j)`, `t < len`.
     fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]);
+    /// A tile of at most 64 × 64 entries as column words: bit `r` of `out[c]` is entry
+    /// `(i0 + r, j0 + c)` for `r < rows`, `c < cols` (all other bits and words zero).
+    fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
+        *out = [0; 64];
+        for (c, word) in out.iter_mut().enumerate().take(cols) {
+            self.column(i0, j0 + c, rows, std::slice::from_mut(word));
+        }
+    }
 }
 
 /// `R_ij = [|x_i − y_j| ≤ ε]` for two point sets in the same space (`y = x`: auto-recurrence).
@@ -496,6 +518,90 @@ impl<N: NormKernel> Source for Pairwise<'_, N> {
     fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]) {
         self.words(i0, j, len, out, true)
     }
+    fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
+        if rows == 64 && cols == 64 && self.x.dims() <= COMPACT_DIMS {
+            let sides = Sides {
+                x: self.x,
+                y: self.y,
+                xb: &self.xb,
+                yb: self.yb.as_ref().unwrap_or(&self.xb),
+            };
+            fill_tile::<N>(&sides, self.test, i0, j0, out);
+        } else {
+            *out = [0; 64];
+            for (c, word) in out.iter_mut().enumerate().take(cols) {
+                self.words(i0, j0 + c, rows, std::slice::from_mut(word), true);
+            }
+        }
+    }
+}
+
+/// A whole 64 × 64 tile (rows `i0..i0 + 64`, columns `j0..j0 + 64`) as column words: the eight
+/// row windows' balls screen each column point (8 columns × 8 groups per 64-lane pass), then
+/// the groups that may recur are computed eight at a time, as in [`fill_words`].
+#[multiversion::multiversion(targets(
+    "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
+    "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
+))]
+fn fill_tile<N: NormKernel>(s: &Sides, test: Test, i0: usize, j0: usize, out: &mut [u64; 64]) {
+    let (x, y) = (s.x, s.y);
+    let dims = x.dims();
+    let eps = test.eps * (1.0 + MARGIN);
+    let radii = s.xb.radii8(i0);
+    *out = [0; 64];
+    for cb in 0..8 {
+        // lane 8c + q: row window q against column point j0 + 8 cb + c
+        let mut acc = [0.0f64; 64];
+        for d in 0..dims {
+            let centres = s.xb.centres8(d, i0);
+            let yc = &y.coord(d)[j0 + 8 * cb..j0 + 8 * cb + 8];
+            let mut a = [0.0f64; 64];
+            let mut b = [0.0f64; 64];
+            for c in 0..8 {
+                a[8 * c..8 * c + 8].copy_from_slice(centres);
+                b[8 * c..8 * c + 8].fill(yc[c]);
+            }
+            N::accumulate(&mut acc, &a, &b);
+        }
+        let mut dist = [0.0f64; 64];
+        let mut reach = [0.0f64; 64];
+        for c in 0..8 {
+            for q in 0..8 {
+                reach[8 * c + q] = N::to_acc(radii[q] + eps);
+            }
+        }
+        for t in 0..64 {
+            dist[t] = acc[t] * (1.0 - MARGIN);
+        }
+        let mut left = mask_le_each(&dist, &reach);
+        while left != 0 {
+            let mut slots = [0usize; 8];
+            let mut n = 0;
+            while left != 0 && n < 8 {
+                slots[n] = left.trailing_zeros() as usize;
+                left &= left - 1;
+                n += 1;
+            }
+            let mut acc = [0.0f64; 64];
+            for d in 0..dims {
+                let (xc, yc) = (x.coord(d), y.coord(d));
+                let mut a = [0.0f64; 64];
+                let mut b = [0.0f64; 64];
+                for (k, &g) in slots[..n].iter().enumerate() {
+                    let (c, q) = (g / 8, g % 8);
+                    let r = i0 + 8 * q;
+                    a[8 * k..8 * k + 8].copy_from_slice(&xc[r..r + 8]);
+                    b[8 * k..8 * k + 8].fill(yc[j0 + 8 * cb + c]);
+                }
+                N::accumulate(&mut acc, &a, &b);
+            }
+            let bits = test.pack::<N>(&acc);
+            for (k, &g) in slots[..n].iter().enumerate() {
+                let (c, q) = (g / 8, g % 8);
+                out[8 * cb + c] |= ((bits >> (8 * k)) & 0xff) << (8 * q);
+            }
+        }
+    }
 }
 
 /// `R_ij = R^a_ij ∧ R^b_ij`: joint recurrence of two auto-recurrence matrices.
@@ -523,6 +629,14 @@ impl Source for JointSource<'_> {
     fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]) {
         self.a.column(i0, j, len, out);
         and_blocks(out, len, |off, l, tmp| self.b.column(i0 + off, j, l, tmp));
+    }
+    fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
+        self.a.tile(i0, j0, rows, cols, out);
+        let mut other = [0u64; 64];
+        self.b.tile(i0, j0, rows, cols, &mut other);
+        for (x, y) in out.iter_mut().zip(&other) {
+            *x &= y;
+        }
     }
 }
 

@@ -8,8 +8,10 @@
 //!   pyunicorn, RecurrenceAnalysis.jl/CRP, PyRQA, and the textbook `w = 0` definitions.
 //! - [`rqa`], [`cross_rqa`], [`joint_rqa`] return an [`Analysis`]: every [`Measures`] value and the
 //!   [`Histograms`] `P(l)`, `P(v)`, `P(w)`. Two [`Engine`]s give identical results: `Dense` (a
-//!   bit-packed [`RecurrenceMatrix`], also for plots) and `MatrixFree` (streams diagonals and
-//!   columns; `O(N)` memory; parallel with the `rayon` feature).
+//!   bit-packed [`RecurrenceMatrix`], also for plots) and `MatrixFree` (each entry of the upper
+//!   triangle computed once in 64 × 64 tiles that feed diagonal, vertical and white lines at
+//!   once; streamed diagonals and columns for cross-recurrence; `O(N)` memory; parallel with the
+//!   `rayon` feature).
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
 //!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and
 //!   [`correlation_dimension`] (Grassberger-Procaccia), [`windowed_rqa`].
@@ -36,6 +38,7 @@ mod lines;
 mod measures;
 mod points;
 mod settings;
+mod tiles;
 mod windowed;
 
 pub use analysis::{

@@ -40,36 +40,40 @@ pub(crate) struct Rules {
 }
 
 /// Runs of ones (black) and zeros (white) along one line of the matrix, fed 64 entries at a time.
+/// 16 bytes: the engines keep one per column and per diagonal of an `N × N` matrix.
 pub(crate) struct Tracker {
-    pos: usize,
-    black: usize,
-    black_start: usize,
-    white: usize,
-    white_start: usize,
+    black: u32,
+    white: u32,
+    /// Whether the current black (white) run began at the line's first entry.
+    black_at_start: bool,
+    white_at_start: bool,
+    /// Whether nothing has been fed yet.
+    fresh: bool,
     rules: Rules,
 }
 
 impl Tracker {
     pub(crate) fn new(rules: Rules) -> Self {
         Self {
-            pos: 0,
             black: 0,
-            black_start: 0,
             white: 0,
-            white_start: 0,
+            black_at_start: false,
+            white_at_start: false,
+            fresh: true,
             rules,
         }
     }
 
     #[inline(always)]
-    fn emit(hist: &mut [u64], len: usize, touches: bool, rule: Border) {
+    fn emit(hist: &mut [u64], len: u32, touches: bool, rule: Border) {
         if !(touches && rule == Border::Exclude) {
-            hist[len] += 1;
+            hist[len as usize] += 1;
         }
     }
 
-    /// Feeds the low `nbits` bits of `word` (higher bits must be zero).
-    #[inline]
+    /// Feeds the low `nbits` bits of `word` (higher bits must be zero). Always inlined, so that
+    /// it is compiled into the engines' feature-specific builds.
+    #[inline(always)]
     pub(crate) fn feed(
         &mut self,
         mut word: u64,
@@ -77,35 +81,51 @@ impl Tracker {
         black: &mut [u64],
         white: &mut [u64],
     ) {
-        let mut rem = nbits;
+        if nbits == 0 {
+            return;
+        }
+        // most words of a sparse matrix are empty: extend (or start) the white run at once
+        if word == 0 {
+            if self.black > 0 {
+                Self::emit(black, self.black, self.black_at_start, self.rules.black);
+                self.black = 0;
+            }
+            if self.white == 0 {
+                self.white_at_start = self.fresh;
+            }
+            self.white += nbits as u32;
+            self.fresh = false;
+            return;
+        }
+        let mut rem = nbits as u32;
         while rem > 0 {
             let t;
             if word & 1 == 1 {
-                t = (word.trailing_ones() as usize).min(rem);
+                t = word.trailing_ones().min(rem);
                 if self.white > 0 {
                     if let Some(rule) = self.rules.white {
-                        Self::emit(white, self.white, self.white_start == 0, rule);
+                        Self::emit(white, self.white, self.white_at_start, rule);
                     }
                     self.white = 0;
                 }
                 if self.black == 0 {
-                    self.black_start = self.pos;
+                    self.black_at_start = self.fresh;
                 }
                 self.black += t;
             } else {
-                t = (word.trailing_zeros() as usize).min(rem);
+                t = word.trailing_zeros().min(rem);
                 if self.black > 0 {
-                    Self::emit(black, self.black, self.black_start == 0, self.rules.black);
+                    Self::emit(black, self.black, self.black_at_start, self.rules.black);
                     self.black = 0;
                 }
                 if self.white == 0 {
-                    self.white_start = self.pos;
+                    self.white_at_start = self.fresh;
                 }
                 self.white += t;
             }
             word = if t >= 64 { 0 } else { word >> t };
             rem -= t;
-            self.pos += t;
+            self.fresh = false;
         }
     }
 
@@ -113,16 +133,15 @@ impl Tracker {
     #[inline]
     pub(crate) fn finish(&mut self, black: &mut [u64], white: &mut [u64]) {
         if self.black > 0 {
-            let touches = true;
-            Self::emit(black, self.black, touches, self.rules.black);
+            Self::emit(black, self.black, true, self.rules.black);
         }
         if self.white > 0
             && let Some(rule) = self.rules.white
         {
             Self::emit(white, self.white, true, rule);
         }
-        self.pos = 0;
         self.black = 0;
         self.white = 0;
+        self.fresh = true;
     }
 }

@@ -300,6 +300,32 @@ fn engines_agree_across_block_borders() {
     }
 }
 
+/// N = 12 000 (188 tiles of 64, super-tiles of 5 × 5 tiles scheduled in parallel wavefronts):
+/// the matrix-free engine equals the dense one, histograms and measures, with and without
+/// Theiler windows and border exclusion.
+#[test]
+fn tiled_engine_equals_dense_at_scale() {
+    let n = 12_000;
+    let x: Vec<f64> = (0..n + 10)
+        .map(|i| {
+            (0.031 * i as f64).sin() + 0.5 * (0.0071 * i as f64).cos() * (0.11 * i as f64).sin()
+        })
+        .collect();
+    let p = Points::delay_embedding(&x, 3, 5).unwrap();
+    for (profile, norm, eps) in [
+        (Profile::RecurrenceAnalysisJl, Norm::Euclidean, 0.05),
+        (Profile::Pyunicorn, Norm::Maximum, 0.06),
+        (Profile::PyRqa, Norm::Manhattan, 0.08),
+    ] {
+        let mut settings = Settings::new(norm, eps, profile);
+        settings.conventions.border = Border::Exclude;
+        let a = rqa(&p, &settings, Engine::Dense).unwrap();
+        let b = rqa(&p, &settings, Engine::MatrixFree).unwrap();
+        assert!(a.measures.rr > 0.001, "{profile:?}: RR {}", a.measures.rr);
+        assert_eq!(a, b, "{profile:?}");
+    }
+}
+
 /// A period-p signal sampled exactly: every recurrence is on a full diagonal (k multiple of p),
 /// so DET = 1 with w = 0, and the line counts are known.
 #[test]

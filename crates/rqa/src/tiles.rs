@@ -1,0 +1,378 @@
+//! The matrix-free engine for auto-recurrence: every entry of the upper triangle is computed once,
+//! in 64 × 64 tiles, and each tile feeds the three kinds of line at once — its columns (the upper
+//! parts of columns), its rows (by symmetry the lower parts of the mirrored columns, through a
+//! 64 × 64 bit transpose) and its 127 diagonal segments (through a skew and a transpose).
+//!
+//! Lines run across tiles, so the run trackers persist (one per column and one per diagonal,
+//! `O(N)` memory) and must see their segments in order: a column's segments come from tiles
+//! `(0, J), …, (J, J)` (upper part and the diagonal tile) and then `(J, J + 1), …` (lower part),
+//! a diagonal's alternately from `(I, J)` and `(I, J + 1)` or `(I + 1, J)`. So tile `(I, J)` must
+//! follow `(I − 1, J)` and `(I, J − 1)`, and nothing else: tiles are processed by anti-diagonal
+//! wavefronts of super-tiles (`S × S` tiles, `P + Q = s`, row by row inside one). The
+//! super-tiles of one wavefront touch disjoint column blocks and disjoint diagonal blocks, so
+//! they run in parallel; the locks below are never contended and only make the disjointness
+//! checkable by the compiler.
+
+use std::sync::Mutex;
+
+use crate::engine::{DiagonalCounts, Progress};
+use crate::kernel::Source;
+use crate::lines::{Histograms, Rules, Tracker};
+use crate::{Border, Conventions};
+
+/// Transposes a 64 × 64 bit matrix in place: bit `c` of `a[r]` becomes bit `r` of `a[c]`
+/// (recursive block swaps, 6 rounds of 32 word pairs).
+#[inline(always)]
+pub(crate) fn transpose64(a: &mut [u64; 64]) {
+    let mut width = 32;
+    let mut mask: u64 = 0x0000_0000_FFFF_FFFF;
+    while width != 0 {
+        let mut k = 0;
+        while k < 64 {
+            for r in k..k + width {
+                // the high `width` bits of a[r] swap with the low ones of a[r + width]
+                let t = ((a[r] >> width) ^ a[r + width]) & mask;
+                a[r] ^= t << width;
+                a[r + width] ^= t;
+            }
+            k += 2 * width;
+        }
+        width /= 2;
+        mask ^= mask << width;
+    }
+}
+
+/// A block of 64 consecutive trackers (columns or diagonals) with their recurrence counts.
+struct Block {
+    trackers: Vec<Tracker>,
+    counts: Vec<u64>,
+}
+
+/// Histograms of one worker thread.
+struct Hists {
+    diagonal: Vec<u64>,
+    vertical: Vec<u64>,
+    white: Vec<u64>,
+    unused: Vec<u64>,
+}
+
+/// The statistics of a symmetric `src` (see the module documentation).
+pub(crate) fn tiled(
+    src: &dyn Source,
+    conv: &Conventions,
+    progress: &Progress,
+) -> (Histograms, DiagonalCounts) {
+    let n = src.rows();
+    let tiles = n.div_ceil(64);
+    progress.add_total((n as u64) * (n as u64 + 1) / 2);
+    let rules_d = Rules {
+        black: conv.border,
+        white: None,
+    };
+    let rules_v = Rules {
+        black: conv.border,
+        white: Some(conv.white_border),
+    };
+    let block = |rules: Rules| {
+        Mutex::new(Block {
+            trackers: (0..64).map(|_| Tracker::new(rules)).collect(),
+            counts: vec![0; 64],
+        })
+    };
+    // column blocks by j / 64; diagonal blocks by k / 64 (k = j − i >= 1 lives in block k / 64)
+    let columns: Vec<Mutex<Block>> = (0..tiles).map(|_| block(rules_v)).collect();
+    let diagonals: Vec<Mutex<Block>> = (0..tiles).map(|_| block(rules_d)).collect();
+    let workers = worker_count();
+    let hists: Vec<Mutex<Hists>> = (0..workers)
+        .map(|_| {
+            Mutex::new(Hists {
+                diagonal: vec![0; n + 1],
+                vertical: vec![0; n + 1],
+                white: vec![0; n + 1],
+                unused: Vec::new(),
+            })
+        })
+        .collect();
+    let ctx = Ctx {
+        src,
+        n,
+        wd: conv.theiler_diagonal,
+        wv: conv.theiler_vertical,
+        columns: &columns,
+        diagonals: &diagonals,
+        hists: &hists,
+        progress,
+    };
+    // wavefronts of super-tiles (S × S tiles, row by row inside): the same order constraints,
+    // and the coordinates and trackers of a super-tile stay in cache while it is processed
+    let sup = (tiles / 32).clamp(1, 16);
+    let supers = tiles.div_ceil(sup);
+    for s in 0..2 * supers - 1 {
+        // super-tiles (P, s − P) with P <= s − P < supers
+        let lo = s.saturating_sub(supers - 1);
+        for_each_in(lo..s / 2 + 1, |p| {
+            let q = s - p;
+            for bi in p * sup..((p + 1) * sup).min(tiles) {
+                for bj in bi.max(q * sup)..((q + 1) * sup).min(tiles) {
+                    tile(&ctx, bi, bj);
+                }
+            }
+        });
+    }
+    // every line ends at the matrix border
+    let mut h = Hists {
+        diagonal: vec![0; n + 1],
+        vertical: vec![0; n + 1],
+        white: vec![0; n + 1],
+        unused: Vec::new(),
+    };
+    for (b, col) in columns.into_iter().enumerate() {
+        let col = col.into_inner().expect("no panics while locked");
+        for (c, t) in col.trackers.into_iter().enumerate() {
+            if 64 * b + c < n {
+                let mut t = t;
+                t.finish(&mut h.vertical, &mut h.white);
+            }
+        }
+    }
+    let mut counts = vec![0u64; 2 * n - 1];
+    for (b, diag) in diagonals.into_iter().enumerate() {
+        let diag = diag.into_inner().expect("no panics while locked");
+        for (c, t) in diag.trackers.into_iter().enumerate() {
+            let k = 64 * b + c;
+            if k >= 1 && k < n {
+                counts[n - 1 + k] = diag.counts[c];
+                counts[n - 1 - k] = diag.counts[c];
+                if k >= conv.theiler_diagonal {
+                    let mut t = t;
+                    t.finish(&mut h.diagonal, &mut h.unused);
+                }
+            }
+        }
+    }
+    counts[n - 1] = n as u64;
+    for w in hists {
+        let w = w.into_inner().expect("no panics while locked");
+        for (a, b) in [
+            (&mut h.diagonal, &w.diagonal),
+            (&mut h.vertical, &w.vertical),
+            (&mut h.white, &w.white),
+        ] {
+            for (x, y) in a.iter_mut().zip(b) {
+                *x += y;
+            }
+        }
+    }
+    // the upper triangle's diagonal lines, mirrored, then the LOI
+    for x in h.diagonal.iter_mut() {
+        *x *= 2;
+    }
+    let mut loi_line = false;
+    if conv.theiler_diagonal == 0 {
+        if conv.border == Border::Include {
+            h.diagonal[n] += 1;
+        }
+        loi_line = true;
+    }
+    (
+        Histograms {
+            diagonal: h.diagonal,
+            vertical: h.vertical,
+            white: h.white,
+            loi_line,
+        },
+        DiagonalCounts {
+            rows: n,
+            cols: n,
+            counts,
+        },
+    )
+}
+
+#[cfg(feature = "rayon")]
+fn worker_count() -> usize {
+    rayon::current_num_threads().max(1)
+}
+
+#[cfg(not(feature = "rayon"))]
+fn worker_count() -> usize {
+    1
+}
+
+#[cfg(feature = "rayon")]
+fn worker_index() -> usize {
+    rayon::current_thread_index().unwrap_or(0)
+}
+
+#[cfg(not(feature = "rayon"))]
+fn worker_index() -> usize {
+    0
+}
+
+fn for_each_in(range: std::ops::Range<usize>, f: impl Fn(usize) + Sync + Send) {
+    #[cfg(feature = "rayon")]
+    {
+        use rayon::prelude::*;
+        if range.len() > 1 {
+            range.into_par_iter().for_each(f);
+            return;
+        }
+    }
+    range.for_each(f);
+}
+
+/// What every tile task shares.
+struct Ctx<'a> {
+    src: &'a dyn Source,
+    n: usize,
+    wd: usize,
+    wv: usize,
+    columns: &'a [Mutex<Block>],
+    diagonals: &'a [Mutex<Block>],
+    hists: &'a [Mutex<Hists>],
+    progress: &'a Progress,
+}
+
+fn lock(m: &Mutex<Block>) -> std::sync::MutexGuard<'_, Block> {
+    m.lock().expect("no panics while locked")
+}
+
+/// Low `len` bits set.
+#[inline(always)]
+fn low(len: usize) -> u64 {
+    if len >= 64 { !0 } else { (1u64 << len) - 1 }
+}
+
+/// Tile `(bi, bj)`, `bi <= bj`: rows `64 bi…`, columns `64 bj…`. Compiled for AVX-512 and
+/// AVX2 with `popcnt`/`bmi` besides the baseline (the run trackers and transposes are inlined
+/// here: in the baseline build, counting bits alone is a dozen instructions).
+#[multiversion::multiversion(targets(
+    "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
+    "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
+))]
+fn tile(ctx: &Ctx, bi: usize, bj: usize) {
+    ctx.tile_body(bi, bj);
+}
+
+impl Ctx<'_> {
+    #[inline(always)]
+    fn tile_body(&self, bi: usize, bj: usize) {
+        let (i0, j0) = (64 * bi, 64 * bj);
+        let rows = (self.n - i0).min(64);
+        let cols = (self.n - j0).min(64);
+        let mut c = [0u64; 64];
+        self.src.tile(i0, j0, rows, cols, &mut c);
+        let mut hist = self.hists[worker_index() % self.hists.len()]
+            .lock()
+            .expect("no panics while locked");
+        let h = &mut *hist;
+
+        // diagonals: skew (rotate column c by c), transpose: word p holds δ = −p in its low
+        // 64 − p bits and δ = 64 − p in its high p bits (δ = column − row within the tile)
+        let mut skew = [0u64; 64];
+        for (jj, w) in c.iter().enumerate() {
+            skew[jj] = w.rotate_right(jj as u32);
+        }
+        transpose64(&mut skew);
+        let q = bj - bi;
+        {
+            // k = 64 q + δ: δ >= 0 in diagonal block q, δ < 0 in block q − 1
+            let mut here = lock(&self.diagonals[q]);
+            let mut below = (q >= 1).then(|| lock(&self.diagonals[q - 1]));
+            for d in 0..64 {
+                // δ = d >= 0: cells (r, r + d), r < rows, r + d < cols
+                if cols <= d || (q == 0 && d == 0) {
+                    continue;
+                }
+                let len = rows.min(cols - d);
+                let word = if d == 0 { skew[0] } else { skew[64 - d] >> d } & low(len);
+                self.feed_diagonal(&mut here, d, 64 * q + d, word, len, h);
+            }
+            if let Some(below) = below.as_mut() {
+                for p in 1..64 {
+                    // δ = −p: cells (p + jj, jj), jj < cols, p + jj < rows
+                    if rows <= p {
+                        continue;
+                    }
+                    let len = cols.min(rows - p);
+                    let word = skew[p] & low(len);
+                    self.feed_diagonal(below, 64 - p, 64 * q - p, word, len, h);
+                }
+            }
+        }
+
+        // columns: Theiler band |i − j| < wv removed for vertical lines
+        if self.wv > 0 && (j0 + 64) > i0 && j0 < i0 + rows + self.wv {
+            for (jj, w) in c.iter_mut().enumerate().take(cols) {
+                let j = j0 + jj;
+                let from = (j + 1).saturating_sub(self.wv).max(i0);
+                let to = (j + self.wv).min(i0 + rows);
+                if from < to {
+                    *w &= !(low(to - i0) & !low(from - i0));
+                }
+            }
+        }
+        {
+            let mut col = lock(&self.columns[bj]);
+            for (jj, &w) in c.iter().enumerate().take(cols) {
+                col.trackers[jj].feed(w, rows, &mut h.vertical, &mut h.white);
+            }
+        }
+        if bi < bj {
+            // rows of this tile continue the mirrored columns i = i0 + r below the diagonal
+            transpose64(&mut c);
+            let mut col = lock(&self.columns[bi]);
+            for (r, &w) in c.iter().enumerate().take(rows) {
+                col.trackers[r].feed(w, cols, &mut h.vertical, &mut h.white);
+            }
+        }
+        // the diagonal tile's lower triangle is the mirror of its upper one
+        let cells = if bi == bj {
+            rows * (rows + 1) / 2
+        } else {
+            rows * cols
+        };
+        self.progress.advance(cells as u64);
+    }
+
+    /// One segment of diagonal `k` (slot `slot` of its block).
+    #[inline(always)]
+    fn feed_diagonal(
+        &self,
+        block: &mut Block,
+        slot: usize,
+        k: usize,
+        word: u64,
+        len: usize,
+        h: &mut Hists,
+    ) {
+        block.counts[slot] += u64::from(word.count_ones());
+        if k >= self.wd {
+            block.trackers[slot].feed(word, len, &mut h.diagonal, &mut h.unused);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn transpose_moves_bit_c_of_row_r_to_bit_r_of_row_c() {
+        let mut s = 0x9E37_79B9_7F4A_7C15u64;
+        let mut a = [0u64; 64];
+        for w in a.iter_mut() {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            *w = s;
+        }
+        let mut t = a;
+        transpose64(&mut t);
+        for r in 0..64 {
+            for c in 0..64 {
+                assert_eq!((a[r] >> c) & 1, (t[c] >> r) & 1, "r {r} c {c}");
+            }
+        }
+    }
+}

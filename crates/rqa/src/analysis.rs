@@ -189,7 +189,10 @@ pub fn recurrence_matrix(
     ))
 }
 
-/// Bytes of working memory an engine needs for `n` points (besides the points themselves).
+/// Bytes of working memory an engine needs for `n` points (besides the points themselves): an
+/// upper bound over auto- and cross-recurrence, used to refuse runs before they start.
+/// Auto-recurrence with the matrix-free engine needs about a third of it (measured: 67 MB peak
+/// resident for the whole process at N = 475 000, m = 3, where this gives 190 MB).
 pub fn memory_estimate(n: usize, engine: Engine) -> u64 {
     let n = n as u64;
     let hist = 8 * (n + 1);

@@ -340,14 +340,18 @@ impl<'a, N: NormKernel> Pairwise<'a, N> {
     }
 
     #[inline(always)]
-    fn words(&self, i0: usize, j0: usize, len: usize, out: &mut [u64], column: bool) {
-        let sides = Sides {
+    fn sides(&self) -> Sides<'_> {
+        Sides {
             x: self.x,
             y: self.y,
             xb: &self.xb,
             yb: self.yb.as_ref().unwrap_or(&self.xb),
-        };
-        fill_words::<N>(&sides, self.test, i0, j0, len, out, column);
+        }
+    }
+
+    #[inline(always)]
+    fn words(&self, i0: usize, j0: usize, len: usize, out: &mut [u64], column: bool) {
+        fill_words::<N>(&self.sides(), self.test, i0, j0, len, out, column);
     }
 }
 
@@ -520,13 +524,7 @@ impl<N: NormKernel> Source for Pairwise<'_, N> {
     }
     fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
         if rows == 64 && cols == 64 && self.x.dims() <= COMPACT_DIMS {
-            let sides = Sides {
-                x: self.x,
-                y: self.y,
-                xb: &self.xb,
-                yb: self.yb.as_ref().unwrap_or(&self.xb),
-            };
-            fill_tile::<N>(&sides, self.test, i0, j0, out);
+            fill_tile::<N>(&self.sides(), self.test, i0, j0, out);
         } else {
             *out = [0; 64];
             for (c, word) in out.iter_mut().enumerate().take(cols) {

@@ -53,7 +53,19 @@ struct Hists {
     diagonal: Vec<u64>,
     vertical: Vec<u64>,
     white: Vec<u64>,
+    /// The white histogram of diagonal trackers, which record none.
     unused: Vec<u64>,
+}
+
+impl Hists {
+    fn new(n: usize) -> Self {
+        Self {
+            diagonal: vec![0; n + 1],
+            vertical: vec![0; n + 1],
+            white: vec![0; n + 1],
+            unused: Vec::new(),
+        }
+    }
 }
 
 /// The statistics of a symmetric `src` (see the module documentation).
@@ -63,6 +75,7 @@ pub(crate) fn tiled(
     progress: &Progress,
 ) -> (Histograms, DiagonalCounts) {
     let n = src.rows();
+    debug_assert!(n >= 1, "points are never empty");
     let tiles = n.div_ceil(64);
     progress.add_total((n as u64) * (n as u64 + 1) / 2);
     let rules_d = Rules {
@@ -83,16 +96,7 @@ pub(crate) fn tiled(
     let columns: Vec<Mutex<Block>> = (0..tiles).map(|_| block(rules_v)).collect();
     let diagonals: Vec<Mutex<Block>> = (0..tiles).map(|_| block(rules_d)).collect();
     let workers = worker_count();
-    let hists: Vec<Mutex<Hists>> = (0..workers)
-        .map(|_| {
-            Mutex::new(Hists {
-                diagonal: vec![0; n + 1],
-                vertical: vec![0; n + 1],
-                white: vec![0; n + 1],
-                unused: Vec::new(),
-            })
-        })
-        .collect();
+    let hists: Vec<Mutex<Hists>> = (0..workers).map(|_| Mutex::new(Hists::new(n))).collect();
     let ctx = Ctx {
         src,
         n,
@@ -107,10 +111,12 @@ pub(crate) fn tiled(
     // and the coordinates and trackers of a super-tile stay in cache while it is processed
     let sup = (tiles / 32).clamp(1, 16);
     let supers = tiles.div_ceil(sup);
+    // below ~2000 points the whole triangle takes about a millisecond: one thread, no joins
+    let parallel = tiles >= SERIAL_BELOW_TILES;
     for s in 0..2 * supers - 1 {
         // super-tiles (P, s − P) with P <= s − P < supers
         let lo = s.saturating_sub(supers - 1);
-        for_each_in(lo..s / 2 + 1, |p| {
+        for_each_in(parallel, lo..s / 2 + 1, |p| {
             let q = s - p;
             for bi in p * sup..((p + 1) * sup).min(tiles) {
                 for bj in bi.max(q * sup)..((q + 1) * sup).min(tiles) {
@@ -120,12 +126,7 @@ pub(crate) fn tiled(
         });
     }
     // every line ends at the matrix border
-    let mut h = Hists {
-        diagonal: vec![0; n + 1],
-        vertical: vec![0; n + 1],
-        white: vec![0; n + 1],
-        unused: Vec::new(),
-    };
+    let mut h = Hists::new(n);
     for (b, col) in columns.into_iter().enumerate() {
         let col = col.into_inner().expect("no panics while locked");
         for (c, t) in col.trackers.into_iter().enumerate() {
@@ -209,15 +210,19 @@ fn worker_index() -> usize {
     0
 }
 
-fn for_each_in(range: std::ops::Range<usize>, f: impl Fn(usize) + Sync + Send) {
+/// Tiles per side below which [`tiled`] runs on the calling thread only.
+const SERIAL_BELOW_TILES: usize = 32;
+
+fn for_each_in(parallel: bool, range: std::ops::Range<usize>, f: impl Fn(usize) + Sync + Send) {
     #[cfg(feature = "rayon")]
     {
         use rayon::prelude::*;
-        if range.len() > 1 {
+        if parallel && range.len() > 1 {
             range.into_par_iter().for_each(f);
             return;
         }
     }
+    let _ = parallel;
     range.for_each(f);
 }
 

@@ -1,5 +1,6 @@
-//! The two engines: a bit-packed dense recurrence matrix, and a matrix-free pass that streams the
-//! diagonals and the columns. Both produce the same [`Histograms`] and diagonal counts.
+//! The two engines: a bit-packed dense recurrence matrix, and the matrix-free passes — tiles of
+//! the upper triangle for auto-recurrence (`tiles.rs`), streamed diagonals and columns for
+//! cross-recurrence (here). All produce the same [`Histograms`] and diagonal counts.
 
 use crate::kernel::{BLOCK_WORDS, Source};
 use crate::lines::{Histograms, Rules, Tracker};
@@ -11,9 +12,11 @@ pub enum Engine {
     /// Build the bit-packed `N × N` matrix (`N²/8` bytes) and read lines from it: the reference,
     /// and what a recurrence plot needs. Lines are read one bit at a time.
     Dense,
-    /// Never store the matrix: stream each diagonal and each column in blocks of 4096 entries,
-    /// 64 tests per word, and decode runs with bit tricks. `O(N)` memory; parallel over diagonals
-    /// and columns with the `rayon` feature; the upper triangle only for auto-recurrence.
+    /// Never store the matrix: `O(N)` memory, parallel with the `rayon` feature, 64 tests per
+    /// word, pairs that cannot recur skipped (exactly) by bounding balls of 8-point windows.
+    /// Auto-recurrence: each entry of the upper triangle once, in 64 × 64 tiles that feed the
+    /// diagonal, vertical and white lines at once. Cross-recurrence: each diagonal and each
+    /// column streamed in blocks of 4096 entries.
     MatrixFree,
 }
 

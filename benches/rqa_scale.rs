@@ -1,13 +1,15 @@
 //! One timed run per size of the full matrix-free RQA on the Rössler benchmark (m = 3, τ = 6,
 //! ε = 1.2, Euclidean, l_min = 2): N = 50 000 and N ≈ 475 000 (set `RQA_SCALE_MAX` to stop
-//! earlier). Prints wall times and measures. Run:
+//! earlier; `RQA_SCALE_SIZES=a,b` picks the sizes). Prints wall times and measures. With
+//! `RQA_SCALE_CROSS=1`, also the cross-recurrence of the series with the following stretch of
+//! the same trajectory (the streamed engine). Run:
 //! `cargo bench -p roadchaos-benches --bench rqa_scale`.
 
 mod rossler;
 
 use std::time::Instant;
 
-use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, memory_estimate, rqa};
+use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, cross_rqa, memory_estimate, rqa};
 
 fn main() {
     let max: usize = std::env::var("RQA_SCALE_MAX")
@@ -15,7 +17,8 @@ fn main() {
         .and_then(|v| v.parse().ok())
         .unwrap_or(475_000);
     let settings = Settings::new(Norm::Euclidean, 1.2, Profile::RecurrenceAnalysisJl);
-    let x = rossler::rossler_x(max + 12);
+    let cross = std::env::var("RQA_SCALE_CROSS").is_ok_and(|v| v == "1");
+    let x = rossler::rossler_x(if cross { 2 * max + 24 } else { max + 12 });
     let sizes: Vec<usize> = std::env::var("RQA_SCALE_SIZES")
         .ok()
         .map(|v| v.split(',').filter_map(|s| s.parse().ok()).collect())
@@ -40,5 +43,18 @@ fn main() {
             m.tt,
             m.entr
         );
+        if cross {
+            let q = Points::delay_embedding(&x[n + 12..2 * n + 24], 3, 6).unwrap();
+            let t = Instant::now();
+            let c = cross_rqa(&p, &q, &settings, Engine::MatrixFree).unwrap();
+            let secs = t.elapsed().as_secs_f64();
+            println!(
+                "cross N = {n}: {secs:.2} s ({:.2} ns per matrix cell); RR = {:.6}, DET = {:.6}, LAM = {:.6}",
+                secs * 1e9 / (n as f64 * n as f64),
+                c.measures.rr,
+                c.measures.det,
+                c.measures.lam
+            );
+        }
     }
 }

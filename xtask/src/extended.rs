@@ -14,7 +14,7 @@ use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, windowed_rqa};
 use serde_json::json;
 
 use crate::output::Csv;
-use crate::reproduce::{Context, Window, simulate_from};
+use crate::reproduce::{Context, Window, simulate_from, sprung_grid};
 
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
@@ -25,18 +25,7 @@ fn err(e: impl std::fmt::Display) -> String {
 pub fn escape_stats(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
     let (k, horizon) = if ctx.quick { (8, 500.0) } else { (32, 5000.0) };
-    let ics: Vec<[f64; 4]> = (0..k)
-        .flat_map(|i| {
-            (0..k).map(move |j| {
-                [
-                    -0.05 + 0.1 * i as f64 / (k - 1) as f64,
-                    -0.05 + 0.1 * j as f64 / (k - 1) as f64,
-                    0.0,
-                    0.0,
-                ]
-            })
-        })
-        .collect();
+    let ics = sprung_grid(k, 0.05);
     let road = presets::POINT_2;
     let h = 0.005;
     let times = escape_times(road.omega, road.a, Variant::AsPrinted, &ics, h, horizon)?;

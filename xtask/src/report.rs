@@ -11,6 +11,17 @@ fn read(dir: &Path, rel: &str) -> Option<Value> {
     serde_json::from_str(&std::fs::read_to_string(dir.join(rel)).ok()?).ok()
 }
 
+/// The numeric rows of a CSV file the items wrote (its header skipped); `None` if it is absent.
+fn rows(dir: &Path, rel: &str) -> Option<Vec<Vec<f64>>> {
+    let text = std::fs::read_to_string(dir.join(rel)).ok()?;
+    Some(
+        text.lines()
+            .skip(1)
+            .map(|l| l.split(',').filter_map(|v| v.parse().ok()).collect())
+            .collect(),
+    )
+}
+
 fn rel(ours: f64, paper: f64) -> String {
     if paper == 0.0 {
         "—".into()
@@ -56,10 +67,9 @@ pub fn write(dir: &Path) -> Result<(), String> {
                 }
             }
             r.push_str(&robustness(dir));
-            if let Ok(text) = std::fs::read_to_string(dir.join("table1/table1_det_vs_stride.csv")) {
+            if let Some(table) = rows(dir, "table1/table1_det_vs_stride.csv") {
                 r.push_str("DET against the stride (transient and N as in the headline; `table1/table1_det_vs_stride.csv`):\n\n| stride | DET('1') | DET('2') | samples of '2' |\n| --- | --- | --- | --- |\n");
-                for line in text.lines().skip(1) {
-                    let v: Vec<f64> = line.split(',').filter_map(|x| x.parse().ok()).collect();
+                for v in &table {
                     if let [s, d1, d2, n2] = v[..] {
                         r.push_str(&format!("| {s} | {d1:.5} | {d2:.5} | {n2} |\n"));
                     }
@@ -131,31 +141,25 @@ pub fn write(dir: &Path) -> Result<(), String> {
             d["of"], d["initial_states"].as_str().unwrap_or(""), d["escaped"], d["horizon"], d["kappa"].as_f64().unwrap_or(f64::NAN),
             d["kappa_95"][0].as_f64().unwrap_or(f64::NAN), d["kappa_95"][1].as_f64().unwrap_or(f64::NAN), d["mean_escape_time_1_over_kappa"].as_f64().unwrap_or(f64::NAN)
         ));
-        if let Ok(text) = std::fs::read_to_string(dir.join("extended/integrity.csv")) {
-            let rows: Vec<String> = text
-                .lines()
-                .skip(1)
-                .filter_map(|l| {
-                    let v: Vec<f64> = l.split(',').filter_map(|x| x.parse().ok()).collect();
-                    (v.len() == 4).then(|| {
-                        format!(
-                            "a = {:.4}: GIM {:.3}, LIM {:.3}, IF {:.3}",
-                            v[0], v[1], v[2], v[3]
-                        )
-                    })
+        if let Some(table) = rows(dir, "extended/integrity.csv") {
+            let lines: Vec<String> = table
+                .iter()
+                .filter_map(|v| match v[..] {
+                    [a, gim, lim, factor] => Some(format!(
+                        "a = {a:.4}: GIM {gim:.3}, LIM {lim:.3}, IF {factor:.3}"
+                    )),
+                    _ => None,
                 })
                 .collect();
             r.push_str(&format!(
                 "- Basin erosion at ω = 1.5 (`extended/integrity.csv`; GIM: safe fraction of the well, LIM / IF: largest safe disc around the origin / anywhere, over the unforced well's): {}.\n",
-                rows.join("; ")
+                lines.join("; ")
             ));
         }
         r.push_str("- Windowed RQA along the escape transient: `extended/windowed_rqa.csv`.\n\n");
     }
     for (suffix, label) in [("", "printed Eq. 8"), ("_derived", "derived Eq. 8")] {
-        let Ok(text) =
-            std::fs::read_to_string(dir.join(format!("extended/chaos_boundary{suffix}.csv")))
-        else {
+        let Some(table) = rows(dir, &format!("extended/chaos_boundary{suffix}.csv")) else {
             continue;
         };
         r.push_str(&format!("### Chaos and escape boundary beside the Melnikov curves ({label})\n\nFrom `extended/chaos_map{suffix}.csv` (every grid point classified from rest as `roadchaos sweep` does): per ω the smallest amplitude whose orbit is chaotic or escapes, and its ratio to each critical curve (the corrected one for the same variant). A ratio above 1 means the simulation needs more than the curve predicts: the curves mark the onset of the homoclinic tangle, which precedes chaos and escape from rest.\n\n| ω | boundary a | escape a | Eq. 18 as printed | corrected a_c | boundary / printed | boundary / corrected |\n| --- | --- | --- | --- | --- | --- | --- |\n"));
@@ -166,8 +170,7 @@ pub fn write(dir: &Path) -> Result<(), String> {
                 "none".into()
             }
         };
-        for line in text.lines().skip(1) {
-            let v: Vec<f64> = line.split(',').filter_map(|x| x.parse().ok()).collect();
+        for v in &table {
             if let [w, either, esc, _, printed, corr, rp, rc] = v[..] {
                 r.push_str(&format!(
                     "| {w:.3} | {} | {} | {printed:.3e} | {corr:.3e} | {rp:.2} | {rc:.0} |\n",
@@ -192,14 +195,9 @@ pub fn write(dir: &Path) -> Result<(), String> {
 /// (RR, DET, LAM smaller and L_ENTR larger for '2' than for '1'), and how LAM of the raw,
 /// unstrided series compares with the paper's.
 fn robustness(dir: &Path) -> String {
-    let Ok(text) = std::fs::read_to_string(dir.join("table1/table1_sensitivity.csv")) else {
+    let Some(rows) = rows(dir, "table1/table1_sensitivity.csv") else {
         return String::new();
     };
-    let rows: Vec<Vec<f64>> = text
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').filter_map(|v| v.parse().ok()).collect())
-        .collect();
     // key: N, stride, z, norm, variant, ic, transient → measures (RR, DET, LAM, L_ENTR) per point
     let mut pairs = std::collections::BTreeMap::new();
     for r in &rows {

@@ -307,6 +307,15 @@ pub fn simulate(road: Harmonic, variant: Variant, window: &Window) -> Result<Sam
     simulate_from(road, variant, [0.0; 4], window)
 }
 
+/// A `k × k` grid of initial sprung-mass states `(y0, v0)` in `[−half, half]²`, the unsprung mass
+/// at rest: `[y0, v0, 0, 0]`, `y0` outer.
+pub fn sprung_grid(k: usize, half: f64) -> Vec<[f64; 4]> {
+    let at = |i: usize| -half + 2.0 * half * i as f64 / (k - 1) as f64;
+    (0..k)
+        .flat_map(|i| (0..k).map(move |j| [at(i), at(j), 0.0, 0.0]))
+        .collect()
+}
+
 /// As [`simulate`] from the state `initial` at τ = 0.
 pub fn simulate_from(
     road: Harmonic,

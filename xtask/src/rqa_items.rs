@@ -11,7 +11,7 @@ use roadchaos_rqa::{
 use serde_json::{Value, json};
 
 use crate::output::{Csv, write_atomic};
-use crate::reproduce::{Context, POINTS, Window, simulate_from};
+use crate::reproduce::{Context, POINTS, Window, simulate_from, sprung_grid};
 
 /// Table 1 of the paper: RR, DET, LAM, L_ENTR for '1' and '2'.
 pub const PAPER_TABLE1: [[f64; 4]; 2] = [
@@ -378,18 +378,7 @@ pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     // escape times over initial displacements and velocities of the sprung mass
     let t = Instant::now();
     let k = if ctx.quick { 3 } else { 8 };
-    let grid: Vec<[f64; 4]> = (0..k)
-        .flat_map(|i| {
-            (0..k).map(move |j| {
-                [
-                    -0.1 + 0.2 * i as f64 / (k - 1) as f64,
-                    -0.1 + 0.2 * j as f64 / (k - 1) as f64,
-                    0.0,
-                    0.0,
-                ]
-            })
-        })
-        .collect();
+    let grid = sprung_grid(k, 0.1);
     let mut csv = Csv::new(&["y0", "v0", "escape tau (or -1 if none before the horizon)"]);
     let mut escaped = Vec::new();
     for ic in &grid {
@@ -424,7 +413,10 @@ pub fn fig8(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let n = 2000;
     let p = series(presets::POINT_1, Variant::AsPrinted, [0.0; 4], n)?;
     let r = n / 2;
-    let (yr, xr) = (p.coord(0)[r], p.coord(1)[r]);
+    let reference = p.point(r);
+    // neighbours as the RQA counts them: column r of the recurrence matrix
+    let (m, _) =
+        recurrence_matrix(&p, &Settings::new(Norm::Euclidean, EPS, Profile::Paper)).map_err(err)?;
     let mut csv = Csv::new(&[
         "i",
         "y",
@@ -435,8 +427,8 @@ pub fn fig8(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     ]);
     let mut neighbours = 0;
     for i in 0..p.len() {
-        let d = ((p.coord(0)[i] - yr).powi(2) + (p.coord(1)[i] - xr).powi(2)).sqrt();
-        let nb = d <= EPS;
+        let d = Norm::Euclidean.distance(&p.point(i), &reference);
+        let nb = m.get(i, r);
         neighbours += usize::from(nb && i != r);
         csv.row(&[
             i as f64,

@@ -6,6 +6,11 @@ use roadchaos_ode::{BatchSystem, Integrator, Lanes, Options, Output, Rk4, System
 
 const A: [f64; 8] = [0.02, 0.05, 0.08, 0.1, 0.12115, 0.2, 0.3, 0.5];
 
+/// The scalar model of one lane: road amplitude `a`, ω = 1.5.
+fn scalar(a: f64, variant: Variant) -> QuarterCar<Harmonic> {
+    QuarterCar::new(presets::PAPER, Harmonic { a, omega: 1.5 }, variant).unwrap()
+}
+
 #[test]
 fn batch_rhs_equals_scalar_rhs_bit_for_bit() {
     for variant in [Variant::AsPrinted, Variant::Derived] {
@@ -20,15 +25,7 @@ fn batch_rhs_equals_scalar_rhs_bit_for_bit() {
         let mut ds = [[0.0; 8]; 4];
         batch.rhs(&batch.at_time(0.77), &s, &mut ds);
         for l in 0..8 {
-            let car = QuarterCar::new(
-                presets::PAPER,
-                Harmonic {
-                    a: A[l],
-                    omega: 1.5,
-                },
-                variant,
-            )
-            .unwrap();
+            let car = scalar(A[l], variant);
             let mut d = [0.0; 4];
             car.rhs(0.77, &[s[0][l], s[1][l], s[2][l], s[3][l]], &mut d);
             for i in 0..4 {
@@ -51,15 +48,7 @@ fn batch_rk4_equals_scalar() {
     let mut y = [[0.0; 8]; 4];
     let out = rk4_batch(&batch, 0.0, &mut y, h, 2000, |_, _| false);
     for l in 0..8 {
-        let car = QuarterCar::new(
-            presets::PAPER,
-            Harmonic {
-                a: A[l],
-                omega: 1.5,
-            },
-            Variant::Derived,
-        )
-        .unwrap();
+        let car = scalar(A[l], Variant::Derived);
         let mut one = [[0.0; 1]; 4];
         rk4_batch(&Lanes(&car), 0.0, &mut one, h, 2000, |_, _| false);
         for i in 0..4 {
@@ -110,12 +99,7 @@ fn escaped_lanes_stop() {
     assert!(y.iter().flatten().all(|v| v.is_finite()));
     assert_eq!(out.steps, 20_000);
     // the escape time agrees with the scalar model's escape event to within a step
-    let car = QuarterCar::new(
-        presets::PAPER,
-        Harmonic { a: 0.5, omega: 1.5 },
-        Variant::Derived,
-    )
-    .unwrap();
+    let car = scalar(0.5, Variant::Derived);
     let ev = [roadchaos_model::escape_event(presets::PAPER.a3, 2.0).unwrap()];
     let sol = Integrator::new(Rk4::new(), Options::default().fixed_step(0.01))
         .solve_with_events(
@@ -162,15 +146,7 @@ fn tangent_batch_is_the_jacobian_times_the_tangent() {
         let mut ds = [[0.0; 8]; 4];
         batch.rhs(&batch.at_time(0.77), &state, &mut ds);
         for l in 0..8 {
-            let car = QuarterCar::new(
-                presets::PAPER,
-                Harmonic {
-                    a: A[l],
-                    omega: 1.5,
-                },
-                variant,
-            )
-            .unwrap();
+            let car = scalar(A[l], variant);
             let s = [z[0][l], z[1][l], z[2][l], z[3][l]];
             let j = car.jacobian(0.77, &s);
             for i in 0..4 {

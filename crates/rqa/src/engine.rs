@@ -111,35 +111,30 @@ fn fold_range<S: Send>(
 /// Diagonals or columns processed together per task (see [`streaming`]).
 const GROUP: usize = 16;
 
-/// Matrix-free statistics of `src`.
+/// Matrix-free statistics of a cross-recurrence `src` (not symmetric: every diagonal and every
+/// column is streamed; symmetric sources go to [`tiled`](crate::tiles::tiled)).
 pub(crate) fn streaming(
     src: &dyn Source,
     conv: &Conventions,
     progress: &Progress,
 ) -> (Histograms, DiagonalCounts) {
+    debug_assert!(!src.symmetric(), "auto-recurrence is tiled");
     let (rows, cols) = (src.rows(), src.cols());
-    let diag_cells = if src.symmetric() {
-        (rows as u64) * (rows as u64 - 1) / 2
-    } else {
-        (rows * cols) as u64
-    };
-    progress.add_total(diag_cells + (rows * cols) as u64);
+    progress.add_total(2 * (rows * cols) as u64);
     let max_len = rows.max(cols);
-    let sym = src.symmetric();
     let wd = conv.theiler_diagonal;
-    // diagonals: k = j − i; symmetric matrices need only k >= 1 (mirrored) and the LOI
-    let first = if sym { rows } else { 0 }; // index k + rows − 1: k = 1 for symmetric, all otherwise
+    // diagonals k = j − i, indexed k + rows − 1
     let n_diag = rows + cols - 1;
     type DiagState = (Vec<u64>, Vec<(usize, u64)>);
     // Diagonals are processed in groups of GROUP neighbours, block by block: the blocks of
     // neighbouring diagonals read overlapping stretches of the coordinates, which stay in cache
     // (one diagonal at a time streams the whole series from memory for every diagonal).
-    let groups = (n_diag - first).div_ceil(GROUP);
-    let (mut diag_hist, per_k) = fold_range(
+    let groups = n_diag.div_ceil(GROUP);
+    let (diag_hist, per_k) = fold_range(
         0..groups,
         || -> DiagState { (vec![0; max_len + 1], Vec::new()) },
         |(mut hist, mut counts), g| {
-            let lo = first + g * GROUP;
+            let lo = g * GROUP;
             let hi = (lo + GROUP).min(n_diag);
             let geometry = |idx: usize| {
                 let k = idx as isize - (rows as isize - 1);
@@ -199,24 +194,6 @@ pub(crate) fn streaming(
     for (idx, c) in per_k {
         counts[idx] = c;
     }
-    let mut loi_line = false;
-    if sym {
-        // mirror the upper triangle, then the LOI: all recurrent (|x_i − x_i| = 0)
-        for k in 1..rows {
-            counts[rows - 1 - k] = counts[rows - 1 + k];
-        }
-        counts[rows - 1] = rows as u64;
-        for h in diag_hist.iter_mut() {
-            *h *= 2;
-        }
-        if wd == 0 {
-            // the LOI touches both borders
-            if conv.border == Border::Include {
-                diag_hist[rows] += 1;
-            }
-            loi_line = true;
-        }
-    }
     let wv = conv.theiler_vertical;
     // Columns likewise in groups sharing each block of rows.
     let (vertical, white) = fold_range(
@@ -270,7 +247,7 @@ pub(crate) fn streaming(
             diagonal: diag_hist,
             vertical,
             white,
-            loi_line,
+            loi_line: false,
         },
         DiagonalCounts { rows, cols, counts },
     )

@@ -19,6 +19,15 @@ pub(crate) trait NormKernel: Copy + Send + Sync {
     fn to_acc(d: f64) -> f64;
 }
 
+/// The distance of two points in norm `N` (as the engines accumulate it, dimension by dimension).
+pub(crate) fn distance<N: NormKernel>(a: &[f64], b: &[f64]) -> f64 {
+    N::finish(
+        a.iter()
+            .zip(b)
+            .fold(0.0, |acc, (x, y)| N::accumulate_one(acc, x - y)),
+    )
+}
+
 #[derive(Clone, Copy)]
 pub(crate) struct Euclid;
 #[derive(Clone, Copy)]
@@ -306,12 +315,7 @@ pub(crate) trait Source: Sync {
     fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]);
     /// A tile of at most 64 × 64 entries as column words: bit `r` of `out[c]` is entry
     /// `(i0 + r, j0 + c)` for `r < rows`, `c < cols` (all other bits and words zero).
-    fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
-        *out = [0; 64];
-        for (c, word) in out.iter_mut().enumerate().take(cols) {
-            self.column(i0, j0 + c, rows, std::slice::from_mut(word));
-        }
-    }
+    fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]);
 }
 
 /// `R_ij = [|x_i − y_j| ≤ ε]` for two point sets in the same space (`y = x`: auto-recurrence).
@@ -427,13 +431,7 @@ fn fill_words<N: NormKernel>(
             let words = &mut out[w..w + WINDOW];
             words.fill(0);
             while left != 0 {
-                let mut slots = [0usize; 64 / WINDOW];
-                let mut n = 0;
-                while left != 0 && n < slots.len() {
-                    slots[n] = left.trailing_zeros() as usize;
-                    left &= left - 1;
-                    n += 1;
-                }
+                let (slots, n) = take_groups(&mut left);
                 let mut acc = [0.0f64; 64];
                 for d in 0..dims {
                     let (xc, yc) = (x.coord(d), y.coord(d));
@@ -498,6 +496,20 @@ fn fill_words<N: NormKernel>(
         };
         w += 1;
     }
+}
+
+/// The next (up to) eight groups still to compute: their indices (lowest set bits of `left`,
+/// which loses them) and how many; eight groups of [`WINDOW`] lanes fill one 64-lane pass.
+#[inline(always)]
+fn take_groups(left: &mut u64) -> ([usize; 64 / WINDOW], usize) {
+    let mut slots = [0usize; 64 / WINDOW];
+    let mut n = 0;
+    while *left != 0 && n < slots.len() {
+        slots[n] = left.trailing_zeros() as usize;
+        *left &= *left - 1;
+        n += 1;
+    }
+    (slots, n)
 }
 
 /// Embedding dimensions up to which [`fill_words`] screens and packs groups (the per-dimension
@@ -573,13 +585,7 @@ fn fill_tile<N: NormKernel>(s: &Sides, test: Test, i0: usize, j0: usize, out: &m
         }
         let mut left = mask_le_each(&dist, &reach);
         while left != 0 {
-            let mut slots = [0usize; 8];
-            let mut n = 0;
-            while left != 0 && n < 8 {
-                slots[n] = left.trailing_zeros() as usize;
-                left &= left - 1;
-                n += 1;
-            }
+            let (slots, n) = take_groups(&mut left);
             let mut acc = [0.0f64; 64];
             for d in 0..dims {
                 let (xc, yc) = (x.coord(d), y.coord(d));

@@ -4,17 +4,18 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use rayon::prelude::*;
 use roadchaos_chaos::{escape_rate, survival};
-use roadchaos_cli::basin::{LANES, basin as safe_basin, escape_times};
-use roadchaos_cli::sweep::{Outcome, classify_row};
+use roadchaos_escape::{
+    Class, LANES, RunLength, Settling, basin as safe_basin, escape_times, sweep,
+};
+use roadchaos_files::{basin_table, sweep_table};
 use roadchaos_melnikov::{corrected, eq18_as_printed};
-use roadchaos_model::{Variant, presets, saddle};
+use roadchaos_model::{QuarterCarOscillator, Variant, presets, saddle};
 use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, windowed_rqa};
 use serde_json::json;
 
-use crate::output::Csv;
-use crate::reproduce::{Context, Window, simulate_from, sprung_grid};
+use crate::context::{Context, Window, simulate_from, sprung_grid};
+use crate::output::{Cell, Csv};
 
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
@@ -28,7 +29,8 @@ pub fn escape_stats(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let ics = sprung_grid(k, 0.05);
     let road = presets::POINT_2;
     let h = 0.005;
-    let times = escape_times(road.omega, road.a, Variant::AsPrinted, &ics, h, horizon)?;
+    let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).map_err(err)?;
+    let times = escape_times(&car, road.omega, road.a, &ics, h, horizon).map_err(err)?;
     let mut csv = Csv::new(&["t", "P(T > t)"]);
     for (tt, p) in survival(&times, horizon) {
         csv.row(&[tt, p]);
@@ -73,26 +75,19 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "IF (integrity factor)",
     ]);
     let mut well = 0;
+    let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).map_err(err)?;
     for &a in amps {
-        let b = safe_basin(1.5, a, Variant::AsPrinted, &y0, &v0, 0.01, horizon)?;
-        well = b.inside.iter().filter(|&&x| x).count();
+        let b = safe_basin(&car, 1.5, a, &y0, &v0, 0.01, horizon).map_err(err)?;
+        well = b.well_points();
         gim.row(&[a, b.gim(), b.lim(), b.integrity_factor()]);
         if (a - 0.08).abs() < 1e-12 {
-            let mut c = Csv::new(&["y0", "v0", "escape time (-1 none)", "inside the well (1)"]);
-            for (q, (t, &inn)) in b.escape.iter().zip(&b.inside).enumerate() {
-                c.row(&[
-                    y0[q / k],
-                    v0[q % k],
-                    t.unwrap_or(-1.0),
-                    f64::from(u8::from(inn)),
-                ]);
-            }
             files.extend(ctx.write_table(
                 "extended",
                 "basin_a0p08",
-                &c,
+                &basin_table(&b, "y0", "v0"),
                 t,
-                json!({ "omega": 1.5, "a": 0.08, "horizon": horizon, "grid": format!("{k}×{k}"), "unsprung_initial": b.unsprung }),
+                json!({ "omega": 1.5, "a": 0.08, "horizon": horizon, "grid": format!("{k}×{k}"), "unsprung_initial": b.initial[0][2..],
+                    "columns": { "escape_time [time]": "empty if the state stayed to the horizon", "in_well": "inside the unforced well" } }),
             )?);
         }
     }
@@ -170,34 +165,19 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
     let amps: Vec<f64> = (0..na)
         .map(|i| a_lo * (a_hi / a_lo).powf(i as f64 / (na - 1) as f64))
         .collect();
-    let grid: Vec<(f64, f64)> = omegas
-        .iter()
-        .flat_map(|&w| amps.iter().map(move |&a| (w, a)))
-        .collect();
-    let outcomes: Vec<Outcome> = omegas
-        .par_iter()
-        .flat_map_iter(|&w| classify_row(variant, w, &amps, time))
-        .collect();
-    let mut map = Csv::new(&[
-        "omega",
-        "a",
-        "class (0 periodic; 1 quasi-periodic; 2 chaotic; 3 escaped; 4 undecided)",
-        "escape time (-1 none)",
-        "largest Lyapunov exponent",
-        "0-1 test K",
-    ]);
-    for (&(w, a), o) in grid.iter().zip(&outcomes) {
-        let (te, l, k) = match *o {
-            Outcome::Escaped(t) => (t, f64::NAN, f64::NAN),
-            Outcome::Bounded { lyapunov, k } => (-1.0, lyapunov, k),
-            Outcome::Undecided => (-1.0, f64::NAN, f64::NAN),
-        };
-        map.row(&[w, a, f64::from(o.class()), te, l, k]);
-    }
+    let car = QuarterCarOscillator::new(presets::PAPER, variant).map_err(err)?;
+    let length = if ctx.full_length {
+        RunLength::Full
+    } else {
+        RunLength::Settling(Settling::default())
+    };
+    let points = sweep(&car, &omegas, &amps, time, length).map_err(err)?;
+    let map = sweep_table(&points);
     let sidecar = json!({
         "variant": format!("{variant:?}"), "initial_state": "rest", "time": time,
         "grid": format!("{nw} omega in [0.5, 4] × {na} a log-spaced in [{a_lo}, {a_hi}]"),
-        "classification": "as roadchaos sweep (classify_row): RK4 with the tangent dynamics, a whole number of steps per forcing period (h <= 0.025), 8 amplitudes per SIMD batch, stop at escape; bounded points: largest Lyapunov exponent over the second half (tangent renormalised once per period) and the 0-1 test on once-per-period samples of the second half; at least 200 periods; chaotic if lambda > 0.01 and K > 0.5, periodic if lambda < -1e-3, else quasi-periodic",
+        "run_length": if ctx.full_length { "full length (--full-length)" } else { "early stopping: settled periodic orbits by Newton on the period map, Floquet exponent (roadchaos_escape::classify_row_settling, default Settling)" },
+        "classification": "as roadchaos sweep: RK4 with the tangent dynamics, a whole number of steps per forcing period (h <= 0.025), 8 amplitudes per SIMD batch, stop at escape; bounded points: largest Lyapunov exponent over the second half (tangent renormalised once per period) and the 0-1 test on once-per-period samples of the second half; at least 200 periods; chaotic if lambda > 0.01 and K > 0.5, periodic if lambda < -1e-3, else quasi-periodic",
     });
     let mut files = ctx.write_table(
         "extended",
@@ -208,9 +188,9 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
     )?;
     let mut csv = Csv::new(&[
         "omega",
-        "smallest chaotic or escaping a (-1 none)",
-        "smallest escaping a (-1 none)",
-        "smallest chaotic a (-1 none)",
+        "smallest chaotic or escaping a",
+        "smallest escaping a",
+        "smallest chaotic a",
         "eta Eq18 as printed",
         "a_c corrected",
         "boundary / Eq18 as printed",
@@ -218,26 +198,25 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
     ]);
     let mut above_printed = 0;
     for (i, &w) in omegas.iter().enumerate() {
-        let row = &outcomes[i * na..(i + 1) * na];
-        let first = |f: &dyn Fn(u8) -> bool| {
+        let row = &points[i * na..(i + 1) * na];
+        let first = |f: &dyn Fn(Class) -> bool| {
             row.iter()
-                .position(|o| f(o.class()))
-                .map_or(-1.0, |j| amps[j])
+                .position(|p| f(p.outcome.class()))
+                .map(|j| amps[j])
         };
-        let either = first(&|c| c == 2 || c == 3);
+        let either = first(&|c| c == Class::Chaotic || c == Class::Escaped);
         let printed = eq18_as_printed(&presets::PAPER, w).map_err(err)?;
         let corr = corrected(&presets::PAPER, variant, w).map_err(err)?;
-        let ratio = |x: f64| if either > 0.0 { either / x } else { f64::NAN };
-        above_printed += usize::from(either > printed);
-        csv.row(&[
-            w,
-            either,
-            first(&|c| c == 3),
-            first(&|c| c == 2),
-            printed,
-            corr,
-            ratio(printed),
-            ratio(corr),
+        above_printed += usize::from(either.is_some_and(|e| e > printed));
+        csv.cells(&[
+            Cell::Float(w),
+            either.into(),
+            first(&|c| c == Class::Escaped).into(),
+            first(&|c| c == Class::Chaotic).into(),
+            Cell::Float(printed),
+            Cell::Float(corr),
+            either.map(|e| e / printed).into(),
+            either.map(|e| e / corr).into(),
         ]);
     }
     let mut details = sidecar;

@@ -4,6 +4,7 @@
 //! This is the only place where the crates are stitched together into experiments and files:
 //! the numerical work is done by library calls.
 
+mod context;
 mod extended;
 mod melnikov_items;
 mod output;
@@ -11,6 +12,7 @@ mod plot;
 mod report;
 mod reproduce;
 mod rqa_items;
+mod series_items;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -27,6 +29,7 @@ Options of `reproduce`:
   --quick          reduced sizes (seconds; what CI runs)
   --extended       also the items beyond the paper (escape statistics, basins, windowed RQA,
                    the simulated escape boundary)
+  --full-length    classify every sweep point for the whole time (no early stopping)
   --out DIR        where to write (default: results/)
   --only A,B,...   only these items (names as listed by --list)
   --jobs N         worker threads (default: all cores); the files do not depend on it
@@ -53,6 +56,7 @@ fn run(args: &[String]) -> Result<(), String> {
         "reproduce" => {
             let mut opts = reproduce::Config {
                 quick: false,
+                full_length: false,
                 out: PathBuf::from("results"),
                 only: None,
                 extended: false,
@@ -62,6 +66,7 @@ fn run(args: &[String]) -> Result<(), String> {
                 match arg.as_str() {
                     "--quick" => opts.quick = true,
                     "--extended" => opts.extended = true,
+                    "--full-length" => opts.full_length = true,
                     "--out" => {
                         opts.out = PathBuf::from(it.next().ok_or("--out needs a directory")?)
                     }

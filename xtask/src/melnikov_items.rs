@@ -9,8 +9,8 @@ use roadchaos_melnikov::{
 use roadchaos_model::{Variant, potential, presets};
 use serde_json::{Value, json};
 
+use crate::context::Context;
 use crate::output::Csv;
-use crate::reproduce::Context;
 
 /// The A3 values of Fig. 2 (the paper's −16 among them).
 const A3_SET: [f64; 4] = [-4.0, -9.0, -16.0, -25.0];

@@ -333,7 +333,7 @@ pub const SPECS: &[Spec] = &[
         log: (false, true),
         series: &[(0, 1, "", true)],
         group: Some((
-            2,
+            3,
             &[
                 (0.0, "periodic"),
                 (1.0, "quasi-periodic"),

@@ -11,13 +11,18 @@ fn read(dir: &Path, rel: &str) -> Option<Value> {
     serde_json::from_str(&std::fs::read_to_string(dir.join(rel)).ok()?).ok()
 }
 
-/// The numeric rows of a CSV file the items wrote (its header skipped); `None` if it is absent.
+/// The rows of a CSV file the items wrote as numbers (its header skipped; labels and empty
+/// cells as NaN); `None` if it is absent.
 fn rows(dir: &Path, rel: &str) -> Option<Vec<Vec<f64>>> {
     let text = std::fs::read_to_string(dir.join(rel)).ok()?;
     Some(
         text.lines()
             .skip(1)
-            .map(|l| l.split(',').filter_map(|v| v.parse().ok()).collect())
+            .map(|l| {
+                l.split(',')
+                    .map(|v| v.parse().unwrap_or(f64::NAN))
+                    .collect()
+            })
             .collect(),
     )
 }

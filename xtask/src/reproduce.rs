@@ -4,16 +4,16 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use roadchaos_model::{Harmonic, QuarterCar, Variant, escape_event, presets, sprung_mass};
-use roadchaos_ode::{Dop853, Integrator, Options, Output, Termination};
 use serde_json::{Value, json};
 
-use crate::output::{Csv, write_atomic};
+use crate::context::{Context, write_json};
 
 /// What `reproduce` was asked to do.
 pub struct Config {
     /// Reduced sizes.
     pub quick: bool,
+    /// Sweeps without early stopping.
+    pub full_length: bool,
     /// Output folder.
     pub out: PathBuf,
     /// Only these items.
@@ -57,13 +57,13 @@ pub const ITEMS: &[Item] = &[
         name: "fig5",
         extended: false,
         what: "time series of the sprung-mass displacement x1 for points '1' and '2', δt = 0.00418",
-        run: fig5,
+        run: crate::series_items::fig5,
     },
     Item {
         name: "fig6",
         extended: false,
         what: "phase portraits (x1, dx1/dτ) for points '1' and '2'",
-        run: fig6,
+        run: crate::series_items::fig6,
     },
     Item {
         name: "fig7",
@@ -121,46 +121,6 @@ pub const ITEMS: &[Item] = &[
     },
 ];
 
-/// Settings shared by the items of one run.
-pub struct Context {
-    /// Output folder.
-    pub out: PathBuf,
-    /// Reduced sizes.
-    pub quick: bool,
-    revision: String,
-}
-
-impl Context {
-    /// Writes `csv` as `<out>/<item>/<name>.csv` with a sidecar holding the common provenance
-    /// fields and `details`; returns both paths.
-    pub fn write_table(
-        &self,
-        item: &str,
-        name: &str,
-        csv: &Csv,
-        started: Instant,
-        details: Value,
-    ) -> Result<Vec<PathBuf>, String> {
-        let base = self.out.join(item).join(name);
-        let csv_path = base.with_extension("csv");
-        csv.write(&csv_path)?;
-        let json_path = base.with_extension("json");
-        let sidecar = json!({
-            "generated_by": "cargo xtask reproduce",
-            "item": item,
-            "git_revision": self.revision,
-            "wall_time_s": started.elapsed().as_secs_f64(),
-            "quick": self.quick,
-            "rows": csv.rows(),
-            "details": details,
-        });
-        write_json(&json_path, &sidecar)?;
-        let mut files = vec![csv_path, json_path];
-        files.extend(crate::plot::draw(&self.out.join(item), name, &csv.values)?);
-        Ok(files)
-    }
-}
-
 pub fn run(cfg: &Config) -> Result<(), String> {
     if let Some(only) = &cfg.only {
         for name in only {
@@ -176,6 +136,7 @@ pub fn run(cfg: &Config) -> Result<(), String> {
     let ctx = Context {
         out: cfg.out.clone(),
         quick: cfg.quick,
+        full_length: cfg.full_length,
         revision: git_revision(),
     };
     let start = Instant::now();
@@ -254,213 +215,6 @@ fn git_revision() -> String {
         .unwrap_or_else(|| "unknown".into())
 }
 
-/// The paper's two points of Fig. 4 with their file labels.
-pub const POINTS: [(&str, Harmonic); 2] =
-    [("point1", presets::POINT_1), ("point2", presets::POINT_2)];
-pub const VARIANTS: [(&str, Variant); 2] = [
-    ("as_printed", Variant::AsPrinted),
-    ("derived", Variant::Derived),
-];
-
-/// Tolerances of the reproduction runs (DOP853).
-pub const RTOL: f64 = 1e-10;
-/// Absolute tolerance of the reproduction runs.
-pub const ATOL: f64 = 1e-12;
-
-/// The simulated windows of Figs 5-6: from rest, transient discarded, then sampled every δt.
-pub struct Window {
-    /// Transient left out (dimensionless time).
-    pub discard: f64,
-    /// Length recorded after it.
-    pub record: f64,
-}
-
-impl Context {
-    fn window(&self) -> Window {
-        if self.quick {
-            Window {
-                discard: 100.0,
-                record: 50.0,
-            }
-        } else {
-            Window {
-                discard: 100.0,
-                record: 200.0,
-            }
-        }
-    }
-}
-
-/// A sampled run of the quarter car: `[τ, state]` rows on the δt grid inside the window, and
-/// whether and when it escaped.
-pub struct Sampled {
-    /// `(τ, [y, v, x2, ẋ2])` on the δt grid inside the window.
-    pub rows: Vec<(f64, [f64; 4])>,
-    /// Escape time, if the run escaped.
-    pub escaped_at: Option<f64>,
-    /// Accepted steps.
-    pub steps: u64,
-}
-
-/// The paper's model from rest (`[0; 4]` at τ = 0), sampled every δt inside `window`.
-pub fn simulate(road: Harmonic, variant: Variant, window: &Window) -> Result<Sampled, String> {
-    simulate_from(road, variant, [0.0; 4], window)
-}
-
-/// A `k × k` grid of initial sprung-mass states `(y0, v0)` in `[−half, half]²`, the unsprung mass
-/// at rest: `[y0, v0, 0, 0]`, `y0` outer.
-pub fn sprung_grid(k: usize, half: f64) -> Vec<[f64; 4]> {
-    let at = |i: usize| -half + 2.0 * half * i as f64 / (k - 1) as f64;
-    (0..k)
-        .flat_map(|i| (0..k).map(move |j| [at(i), at(j), 0.0, 0.0]))
-        .collect()
-}
-
-/// As [`simulate`] from the state `initial` at τ = 0.
-pub fn simulate_from(
-    road: Harmonic,
-    variant: Variant,
-    initial: [f64; 4],
-    window: &Window,
-) -> Result<Sampled, String> {
-    let car = QuarterCar::new(presets::PAPER, road, variant).map_err(|e| e.to_string())?;
-    let escape = [escape_event(presets::PAPER.a3, 2.0).map_err(|e| e.to_string())?];
-    let mut rows = Vec::new();
-    let discard = window.discard;
-    let sol = Integrator::new(Dop853::new(), Options::default().rtol(RTOL).atol(ATOL))
-        .solve_with_events(
-            &car,
-            0.0,
-            initial,
-            window.discard + window.record,
-            Output::Grid {
-                dt: presets::SAMPLING_DT,
-            },
-            &escape,
-            &mut |t: f64, s: &[f64; 4]| {
-                if t >= discard {
-                    rows.push((t, *s));
-                }
-            },
-        )
-        .map_err(|e| format!("{variant:?}, a = {}: {e}", road.a))?;
-    Ok(Sampled {
-        rows,
-        escaped_at: matches!(sol.termination, Termination::Event { .. }).then_some(sol.t),
-        steps: sol.stats.accepted,
-    })
-}
-
-fn sidecar(
-    ctx: &Context,
-    item: &str,
-    road: Harmonic,
-    variant: Variant,
-    run: &Sampled,
-    wall: f64,
-    columns: Value,
-) -> Value {
-    let p = presets::PAPER;
-    let w = ctx.window();
-    json!({
-        "generated_by": "cargo xtask reproduce",
-        "item": item,
-        "git_revision": ctx.revision,
-        "wall_time_s": wall,
-        "quick": ctx.quick,
-        "model": {
-            "equations": "Eqs 7-8 with epsilon = 1, state [y, v, x2, dx2/dtau], time tau = A1 t",
-            "variant": format!("{variant:?}"),
-            "C1": p.c1, "C2": p.c2, "A1": p.a1, "A2": p.a2, "A3": p.a3, "M": p.m_ratio,
-            "road": { "profile": "x0 = a cos(omega tau)", "a": road.a, "omega": road.omega },
-        },
-        "initial_condition": { "tau0": 0.0, "state": [0.0, 0.0, 0.0, 0.0], "note": "at rest at the well bottom; the paper gives none" },
-        "window": { "discarded_transient": w.discard, "recorded": w.record, "sampling_dt": presets::SAMPLING_DT },
-        "solver": { "method": "DOP853", "rtol": RTOL, "atol": ATOL, "accepted_steps": run.steps, "output": "dense output on the sampling grid" },
-        "escape": { "event": "|y| rises through 2 y_s, y_s = 1/sqrt(-A3)", "escaped_at_tau": run.escaped_at },
-        "samples": run.rows.len(),
-        "columns": columns,
-    })
-}
-
-fn write_json(path: &Path, value: &Value) -> Result<(), String> {
-    let mut text = serde_json::to_string_pretty(value).map_err(|e| e.to_string())?;
-    text.push('\n');
-    write_atomic(path, text.as_bytes())
-}
-
-/// Shared body of Figs 5 and 6: one CSV per point and variant with the columns `columns`,
-/// filled by `row` from `(τ, state)`.
-fn sampled_figure(
-    ctx: &Context,
-    item: &str,
-    header: &[&str],
-    columns: Value,
-    row: fn(f64, &[f64; 4]) -> Vec<f64>,
-) -> Result<Vec<PathBuf>, String> {
-    let mut files = Vec::new();
-    for (label, road) in POINTS {
-        for (vlabel, variant) in VARIANTS {
-            let t = Instant::now();
-            let run = simulate(road, variant, &ctx.window())?;
-            let mut csv = Csv::new(header);
-            for (tau, s) in &run.rows {
-                csv.row(&row(*tau, s));
-            }
-            let base = ctx.out.join(item).join(format!("{item}_{label}_{vlabel}"));
-            let csv_path = base.with_extension("csv");
-            csv.write(&csv_path)?;
-            let json_path = base.with_extension("json");
-            write_json(
-                &json_path,
-                &sidecar(
-                    ctx,
-                    item,
-                    road,
-                    variant,
-                    &run,
-                    t.elapsed().as_secs_f64(),
-                    columns.clone(),
-                ),
-            )?;
-            if let Some(te) = run.escaped_at {
-                eprintln!(
-                    "       {label} {vlabel}: escaped at τ = {te:.2} ({} samples)",
-                    csv.rows()
-                );
-            }
-            files.push(csv_path);
-            files.push(json_path);
-            let name = format!("{item}_{label}_{vlabel}");
-            files.extend(crate::plot::draw(&ctx.out.join(item), &name, &csv.values)?);
-        }
-    }
-    Ok(files)
-}
-
-fn fig5(ctx: &Context) -> Result<Vec<PathBuf>, String> {
-    sampled_figure(
-        ctx,
-        "fig5",
-        &["tau [A1 t]", "x1 [units of a]"],
-        json!({ "tau [A1 t]": "dimensionless time", "x1 [units of a]": "sprung-mass displacement x1 = y + x2, in the length unit of the road amplitude a" }),
-        |tau, s| vec![tau, sprung_mass(s).0],
-    )
-}
-
-fn fig6(ctx: &Context) -> Result<Vec<PathBuf>, String> {
-    sampled_figure(
-        ctx,
-        "fig6",
-        &["x1 [units of a]", "dx1/dtau [units of a]"],
-        json!({ "x1 [units of a]": "sprung-mass displacement", "dx1/dtau [units of a]": "sprung-mass velocity dx1/dtau = v + dx2/dtau" }),
-        |_, s| {
-            let (x1, v1) = sprung_mass(s);
-            vec![x1, v1]
-        },
-    )
-}
-
 /// Checks a reproduction folder: every file named in `manifest.json` exists; each CSV has a
 /// header and at least one row, every row with the header's number of fields, all numbers;
 /// each JSON file parses.
@@ -537,6 +291,7 @@ mod tests {
         for out in [&a, &b] {
             run(&Config {
                 quick: true,
+                full_length: false,
                 out: out.clone(),
                 only: None,
                 extended: false,
@@ -579,6 +334,7 @@ mod tests {
         let out = tmp("fig4");
         run(&Config {
             quick: false,
+            full_length: false,
             out: out.clone(),
             only: Some(vec!["fig4".into()]),
             extended: false,
@@ -598,6 +354,7 @@ mod tests {
     fn unknown_items_are_refused() {
         let err = run(&Config {
             quick: true,
+            full_length: false,
             out: tmp("c"),
             only: Some(vec!["fig99".into()]),
             extended: false,

@@ -3,15 +3,15 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use roadchaos_cli::rqa_cmd::plot_png;
+use roadchaos_files::recurrence_png;
 use roadchaos_model::{Variant, presets, sprung_mass};
 use roadchaos_rqa::{
     Engine, Norm, Points, Profile, Settings, recurrence_matrix, recurrence_rates, rqa,
 };
 use serde_json::{Value, json};
 
-use crate::output::{Csv, write_atomic};
-use crate::reproduce::{Context, POINTS, Window, simulate_from, sprung_grid};
+use crate::context::{Context, POINTS, Window, simulate_from, sprung_grid};
+use crate::output::{Cell, Csv, write_atomic};
 
 /// Table 1 of the paper: RR, DET, LAM, L_ENTR for '1' and '2'.
 pub const PAPER_TABLE1: [[f64; 4]; 2] = [
@@ -379,7 +379,7 @@ pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
     let k = if ctx.quick { 3 } else { 8 };
     let grid = sprung_grid(k, 0.1);
-    let mut csv = Csv::new(&["y0", "v0", "escape tau (or -1 if none before the horizon)"]);
+    let mut csv = Csv::new(&["y0", "v0", "escape_time [tau]"]);
     let mut escaped = Vec::new();
     for ic in &grid {
         let r = simulate_from(
@@ -391,11 +391,8 @@ pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
                 record: 0.0,
             },
         )?;
-        let te = r.escaped_at.unwrap_or(-1.0);
-        if te >= 0.0 {
-            escaped.push(te);
-        }
-        csv.row(&[ic[0], ic[1], te]);
+        escaped.extend(r.escaped_at);
+        csv.cells(&[Cell::Float(ic[0]), Cell::Float(ic[1]), r.escaped_at.into()]);
     }
     escaped.sort_by(f64::total_cmp);
     let median = escaped.get(escaped.len() / 2).copied();
@@ -452,7 +449,7 @@ pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         let s = Settings::new(Norm::Euclidean, EPS, Profile::Paper);
         let (m, _) = recurrence_matrix(&p, &s).map_err(err)?;
         let png = ctx.out.join("fig9").join(format!("fig9_{label}.png"));
-        write_atomic(&png, &plot_png(&m, p.len())?)?;
+        write_atomic(&png, &recurrence_png(&m, p.len())?)?;
         files.push(png);
         let mut csv = Csv::new(&["i", "j"]);
         for j in 0..m.cols() {
@@ -499,6 +496,7 @@ mod tests {
         let _ = std::fs::remove_dir_all(&out);
         crate::reproduce::run(&crate::reproduce::Config {
             quick: true,
+            full_length: false,
             out: out.clone(),
             only: Some(vec!["table1".into()]),
             extended: false,

@@ -2,10 +2,17 @@
 
 use std::process::ExitCode;
 
+mod basin;
+mod models;
+mod rqa_cmd;
+mod simulate;
+mod sweep;
+
+use basin::BasinArgs;
 use clap::{Parser, Subcommand};
-use roadchaos_cli::basin::{self, BasinArgs};
-use roadchaos_cli::rqa_cmd::{self, RqaArgs};
-use roadchaos_cli::sweep::{self, SweepArgs};
+use rqa_cmd::RqaArgs;
+use simulate::SimulateArgs;
+use sweep::SweepArgs;
 
 /// roadchaos: recurrence analysis and simulation of the Borowiec-Litak quarter car, and of your
 /// own data.
@@ -42,33 +49,57 @@ enum Command {
     ///   roadchaos rqa x.txt --column 1 --dim 3 --delay 6 --rr 0.05 --format csv --plot rp.png
     #[command(verbatim_doc_comment)]
     Rqa(Box<RqaArgs>),
-    /// Classify the quarter car over a grid of road frequencies ω and amplitudes a.
+    /// One trajectory at a forcing (ω, a) from a chosen initial state, sampled every --dt.
+    ///
+    /// The oscillator (--model quarter-car with --variant, or helmholtz with --beta) starts at
+    /// rest, at --initial (comma-separated state), or (--steady, quarter car) with the unsprung
+    /// mass on its steady state of Eq. 9; DOP853 or DOPRI5 (--rtol, --atol) or RK4 (--step)
+    /// integrate it with the escape event (the model's escape rule). The CSV has the time and
+    /// every state component, from --transient for --duration; the JSON sidecar beside it
+    /// records the settings and the escape time, if the orbit escaped.
+    ///
+    /// Example:
+    ///   roadchaos simulate --omega 1.5 --a 0.12115 --duration 4000 --dt 0.1 --out p2.csv
+    #[command(verbatim_doc_comment)]
+    Simulate(Box<SimulateArgs>),
+    /// Classify an oscillator's orbit from rest over a grid of forcing frequencies ω and
+    /// amplitudes a.
     ///
     /// Each grid point is integrated from rest for --time (at least 200 forcing periods) with its
-    /// tangent dynamics: RK4 with a whole number of steps per forcing period (h ≤ 0.01), 8
-    /// amplitudes per SIMD batch, batches over the cores; a lane stops when |y| rises through
-    /// 2 y_s, and a batch ends when all its lanes have. An escaped point records its escape time;
-    /// a bounded one its largest Lyapunov exponent (Benettin, tangent renormalised once per period,
-    /// averaged over the second half) and the 0-1 test's K on the once-per-period samples of y of
-    /// the second half, and a class from both (chaotic if λ > 0.01 and K > 0.5, periodic if
-    /// λ < −0.001, else quasi-periodic); a failed integration is "undecided", never folded into
-    /// another class.
+    /// tangent dynamics: RK4 with a whole number of steps per forcing period (h ≤ 0.025), 8
+    /// amplitudes per SIMD batch, batches over the cores; a lane stops when the orbit escapes
+    /// (the model's escape rule: |y| through 2 y_s for the quarter car). An escaped point records
+    /// its escape time; a bounded one its largest Lyapunov exponent (Benettin, tangent
+    /// renormalised once per period, averaged over the second half) and the 0-1 test's K on the
+    /// once-per-period samples of the second half, and a class from both (chaotic if λ > 0.01
+    /// and K > 0.5, periodic if λ < −0.001, else quasi-periodic); a failed integration is
+    /// "undecided", never folded into another class.
+    ///
+    /// Early stopping (off with --full-length): a lane whose once-per-period samples repeat
+    /// (period k ≤ 8, to 1e-6, for at least 8 periods, shrinking) has settled on a periodic
+    /// orbit; its exponent is then the Floquet exponent ln|μmax|/(kT) of the orbit's monodromy
+    /// matrix, and the lane takes the next amplitude of its row.
+    ///
+    /// The CSV has the class as a label and as a code, and empty cells where a value does not
+    /// apply; the JSON sidecar beside each tile records the settings and the columns.
     ///
     /// The grid is split into --tile i/n (rows of ω), one CSV per tile, so tiles can run on a
     /// cluster (e.g. a Slurm array over i); a rerun skips tiles whose file is whole. Then
     /// `roadchaos sweep-merge DIR n` checks that every tile is present once and writes sweep.csv.
     ///
-    /// Example:
+    /// Examples:
     ///   roadchaos sweep --out sweep --omega 1:2:20 --a 0.01:0.2:20 --time 500 --tile 0/4
+    ///   roadchaos sweep --model helmholtz --beta 0.1 --omega 0.5:1.2:30 --a 0.01:0.3:30 --out ht
     #[command(verbatim_doc_comment)]
     Sweep(SweepArgs),
-    /// The safe basin at one road (ω, a) and its integrity measures (GIM, LIM, IF).
+    /// The safe basin at one forcing (ω, a) and its integrity measures (GIM, LIM, IF).
     ///
-    /// A grid of initial sprung-mass states (y0, v0) — the unsprung mass starting on its steady
-    /// state x2 = A cos(φ − ψ) of the paper's Eq. 9, so it brings no transient of its own — is
-    /// integrated with the batched RK4 (8 states per SIMD batch, batches over the cores) up to
-    /// --time; each state is labelled by its escape time (|y| through 2 y_s) or -1 if it stayed.
-    /// The CSV lists the grid; stdout gets a JSON summary: the global integrity measure (safe
+    /// A grid of initial well coordinates and rates (y0, v0 of the quarter car's sprung mass —
+    /// the unsprung mass starting on its steady state x2 = A cos(φ − ψ) of the paper's Eq. 9, so
+    /// it brings no transient of its own; x0, v0 of Helmholtz-Thompson) is integrated with the
+    /// batched RK4 (8 states per SIMD batch, batches over the cores) up to --time; each state
+    /// gets its escape time (the model's escape rule), empty if it stayed.
+    /// The CSV lists the grid (a JSON sidecar beside it the settings); stdout gets a JSON summary: the global integrity measure (safe
     /// states over states of the unforced well), the local one (largest safe disc around the
     /// origin) and the integrity factor (largest safe disc anywhere), both over the unforced
     /// well's (Soliman & Thompson).
@@ -90,6 +121,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Rqa(args) => rqa_cmd::run(args),
+        Command::Simulate(args) => simulate::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Basin(args) => basin::run(args),
         Command::SweepMerge { dir, tiles } => {

@@ -11,7 +11,7 @@ use roadchaos_rqa::{
 };
 use serde_json::{Value, json};
 
-use crate::io::{read_table, write_atomic};
+use roadchaos_files::{read_table, recurrence_png, write_atomic};
 
 /// Norms on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -327,7 +327,7 @@ pub fn run(args: &RqaArgs) -> Result<(), String> {
     }
     if let Some(p) = &args.plot {
         let (matrix, _) = recurrence_matrix(&points, &settings).map_err(|e| e.to_string())?;
-        write_atomic(p, &plot_png(&matrix, args.plot_size)?)?;
+        write_atomic(p, &recurrence_png(&matrix, args.plot_size)?)?;
     }
     Ok(())
 }
@@ -405,31 +405,4 @@ pub fn histograms_csv(a: &Analysis) -> String {
         }
     }
     s
-}
-
-/// The recurrence plot as an 8-bit grayscale PNG, row 0 at the bottom (the usual orientation),
-/// reduced to at most `size` pixels a side.
-pub fn plot_png(m: &roadchaos_rqa::RecurrenceMatrix, size: usize) -> Result<Vec<u8>, String> {
-    let (rows, cols) = (m.rows(), m.cols());
-    let f = rows.max(cols).div_ceil(size.max(1)).max(1);
-    let (h, w) = (rows.div_ceil(f), cols.div_ceil(f));
-    let mut pixels = vec![255u8; w * h];
-    for j in 0..cols {
-        for i in 0..rows {
-            if m.get(i, j) {
-                pixels[(h - 1 - i / f) * w + j / f] = 0;
-            }
-        }
-    }
-    let mut out = Vec::new();
-    {
-        let mut enc = png::Encoder::new(&mut out, w as u32, h as u32);
-        enc.set_color(png::ColorType::Grayscale);
-        enc.set_depth(png::BitDepth::Eight);
-        let mut writer = enc.write_header().map_err(|e| e.to_string())?;
-        writer
-            .write_image_data(&pixels)
-            .map_err(|e| e.to_string())?;
-    }
-    Ok(out)
 }

@@ -1,44 +1,20 @@
-//! `roadchaos sweep`: classify the quarter car's long-time behaviour over a grid of road
-//! frequencies and amplitudes, tile by tile, resumable, and merge the tiles.
+//! `roadchaos sweep`: classify an oscillator's orbit from rest over a grid of forcing
+//! frequencies and amplitudes, tile by tile, resumable; `roadchaos sweep-merge`: merge the
+//! tiles. Parsing, calls to `roadchaos_escape::sweep` and file writes only.
 
 use std::path::{Path, PathBuf};
 
-use clap::{Args, ValueEnum};
-use rayon::prelude::*;
-use roadchaos_chaos::{
-    BatchLyapunovSettings, LyapunovSettings, largest_lyapunov, largest_lyapunov_batch,
-    zero_one_test,
-};
-use roadchaos_model::{
-    Harmonic, QuarterCar, QuarterCarBatch, QuarterCarTangentBatch, Variant, escape_event, presets,
-    saddle,
-};
-use roadchaos_ode::{Dop853, Integrator, Options, Output, Termination};
+use clap::Args;
+use roadchaos_escape::{Axis, RunLength, Settling, Spacing, sweep};
+use roadchaos_files::{SWEEP_COLUMNS, sweep_table, write_atomic, write_json};
+use serde_json::json;
 
-use crate::io::{read_table, write_atomic};
-
-/// Model variants on the command line.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum VariantArg {
-    /// Eq. 8 exactly as printed.
-    Printed,
-    /// Eq. 8 as derived from Eqs 1-2.
-    Derived,
-}
-
-impl From<VariantArg> for Variant {
-    fn from(v: VariantArg) -> Self {
-        match v {
-            VariantArg::Printed => Variant::AsPrinted,
-            VariantArg::Derived => Variant::Derived,
-        }
-    }
-}
+use crate::models::{ModelArgs, with_model};
 
 /// The options of `roadchaos sweep` (the manual is on the subcommand in `main.rs`).
 #[derive(Debug, Clone, Args)]
 pub struct SweepArgs {
-    /// Output folder (one CSV per tile, then `sweep.csv` from `roadchaos sweep-merge`).
+    /// Output folder (one CSV and JSON per tile, then `sweep.csv` from `roadchaos sweep-merge`).
     #[arg(long)]
     pub out: PathBuf,
     /// Frequencies: `from:to:count` (linear).
@@ -47,215 +23,20 @@ pub struct SweepArgs {
     /// Amplitudes: `from:to:count` (logarithmic).
     #[arg(long, default_value = "1e-4:0.5:200")]
     pub a: String,
-    /// Model variant.
-    #[arg(long, value_enum, default_value_t = VariantArg::Printed)]
-    pub variant: VariantArg,
-    /// Integration time per grid point.
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Integration time per grid point (at least 200 forcing periods are integrated).
     #[arg(long, default_value_t = 1000.0)]
     pub time: f64,
+    /// Integrate every point for the whole time, without early stopping (the reference).
+    #[arg(long)]
+    pub full_length: bool,
+    /// Early stopping: the relative tolerance to which once-per-period samples must repeat.
+    #[arg(long, default_value_t = Settling::default().tolerance)]
+    pub settle_tolerance: f64,
     /// This tile of the grid, `i/n` (0-based): rows of frequencies split into n tiles.
     #[arg(long, default_value = "0/1")]
     pub tile: String,
-}
-
-/// A parsed grid axis.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Axis {
-    /// First value.
-    pub from: f64,
-    /// Last value.
-    pub to: f64,
-    /// Number of values.
-    pub count: usize,
-}
-
-impl Axis {
-    /// Parses `from:to:count`.
-    pub fn parse(s: &str) -> Result<Self, String> {
-        let parts: Vec<&str> = s.split(':').collect();
-        let bad = || format!("grid axis {s:?}: expected from:to:count");
-        if parts.len() != 3 {
-            return Err(bad());
-        }
-        let from: f64 = parts[0].parse().map_err(|_| bad())?;
-        let to: f64 = parts[1].parse().map_err(|_| bad())?;
-        let count: usize = parts[2].parse().map_err(|_| bad())?;
-        if count == 0 || !from.is_finite() || !to.is_finite() {
-            return Err(bad());
-        }
-        Ok(Self { from, to, count })
-    }
-    /// Value `k`, linear or logarithmic.
-    pub fn value(&self, k: usize, log: bool) -> f64 {
-        if self.count == 1 {
-            return self.from;
-        }
-        let f = k as f64 / (self.count - 1) as f64;
-        if log {
-            self.from * (self.to / self.from).powf(f)
-        } else {
-            self.from + f * (self.to - self.from)
-        }
-    }
-}
-
-/// The long-time behaviour at one grid point. Escape, a bounded class and "undecided" are
-/// distinct outcomes, never folded into one label.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Outcome {
-    /// Left the well (|y| through 2 y_s) at this time.
-    Escaped(f64),
-    /// Stayed in the well: the largest Lyapunov exponent and the 0-1 test's K on the
-    /// once-per-period samples of y.
-    Bounded {
-        /// Largest Lyapunov exponent.
-        lyapunov: f64,
-        /// 0-1 test K.
-        k: f64,
-    },
-    /// The integration failed (step limit or underflow) before a decision.
-    Undecided,
-}
-
-impl Outcome {
-    /// Class code: 0 periodic, 1 quasi-periodic, 2 chaotic, 3 escaped, 4 undecided.
-    /// Bounded points: chaotic if λ > 0.01 and K > 0.5; periodic if λ < −1e-3; quasi-periodic
-    /// otherwise (λ ≈ 0).
-    pub fn class(&self) -> u8 {
-        match *self {
-            Outcome::Escaped(_) => 3,
-            Outcome::Undecided => 4,
-            Outcome::Bounded { lyapunov, k } if lyapunov > 0.01 && k > 0.5 => 2,
-            Outcome::Bounded { lyapunov, .. } if lyapunov < -1e-3 => 0,
-            Outcome::Bounded { .. } => 1,
-        }
-    }
-}
-
-/// Grid points per SIMD batch of [`classify_row`].
-pub const LANES: usize = 8;
-
-/// The fewest forcing periods a classification integrates (more than `time` at low ω), so that
-/// the 0-1 test on the second half has the 100 samples it needs.
-pub const MIN_PERIODS: u64 = 200;
-
-/// The RK4 step of [`classify_row`]: the largest step ≤ this that divides the forcing period.
-pub const MAX_STEP: f64 = 0.025;
-
-/// Classifies the grid points `(omega, a)` for every `a` of `amps` in batches of [`LANES`]: each
-/// lane integrates the state and a tangent vector from rest with RK4 (a whole number of steps
-/// per forcing period, at most [`MAX_STEP`]) for the whole periods in `time` (at least
-/// [`MIN_PERIODS`]), stops at escape
-/// (|y| through 2 y_s), renormalises the tangent once per period and accumulates the largest
-/// Lyapunov exponent over the second half, and samples y once per period for the 0-1 test on the
-/// second half. A batch ends when all its lanes have escaped. The same classes as [`classify`]
-/// (the adaptive reference) at a fraction of the cost.
-pub fn classify_row(variant: Variant, omega: f64, amps: &[f64], time: f64) -> Vec<Outcome> {
-    amps.chunks(LANES)
-        .flat_map(|chunk| classify_batch(variant, omega, chunk, time))
-        .collect()
-}
-
-fn classify_batch(variant: Variant, omega: f64, chunk: &[f64], time: f64) -> Vec<Outcome> {
-    let undecided = vec![Outcome::Undecided; chunk.len()];
-    if chunk.is_empty() || !(omega.is_finite() && omega > 0.0 && time.is_finite()) {
-        return undecided;
-    }
-    let mut a = [chunk[chunk.len() - 1]; LANES];
-    a[..chunk.len()].copy_from_slice(chunk);
-    let (Ok(batch), Ok(ys)) = (
-        QuarterCarBatch::new(presets::PAPER, omega, a, variant),
-        saddle(presets::PAPER.a3),
-    ) else {
-        return undecided;
-    };
-    let period = std::f64::consts::TAU / omega;
-    let steps = (period / MAX_STEP).ceil() as u64;
-    let periods = ((time / period).floor() as u64).max(MIN_PERIODS);
-    let settings = BatchLyapunovSettings {
-        h: period / steps as f64,
-        steps_per_interval: steps,
-        transient_intervals: periods / 2,
-        intervals: periods,
-    };
-    let mut z = [[0.0; LANES]; 8];
-    z[4] = [1.0; LANES];
-    let mut samples: Vec<[f64; LANES]> = Vec::new();
-    let Ok(out) = largest_lyapunov_batch::<_, 4, 8, LANES>(
-        &QuarterCarTangentBatch(batch),
-        0.0,
-        &mut z,
-        &settings,
-        |_, s| s[0].abs() > 2.0 * ys,
-        |k, z| {
-            if k >= settings.transient_intervals {
-                samples.push(z[0]);
-            }
-        },
-    ) else {
-        return undecided;
-    };
-    (0..chunk.len())
-        .map(|l| match (out.stopped_at[l], out.exponent[l]) {
-            (Some(t), _) => Outcome::Escaped(t),
-            (None, Some(lyapunov)) => {
-                let series: Vec<f64> = samples.iter().map(|s| s[l]).collect();
-                Outcome::Bounded {
-                    lyapunov,
-                    k: zero_one_test(&series, 50).unwrap_or(f64::NAN),
-                }
-            }
-            (None, None) => Outcome::Undecided,
-        })
-        .collect()
-}
-
-/// Classifies one grid point with the adaptive solver, the reference for [`classify_row`]:
-/// integrate from rest with the escape event (DOP853, 1e-9) for `time` (at least
-/// [`MIN_PERIODS`] forcing periods), sampling y once per forcing period;
-/// if bounded, the Lyapunov exponent over the second half of the time (variational equations,
-/// DOP853) and the 0-1 test on the samples.
-pub fn classify(variant: Variant, omega: f64, a: f64, time: f64) -> Outcome {
-    let Ok(car) = QuarterCar::new(presets::PAPER, Harmonic { a, omega }, variant) else {
-        return Outcome::Undecided;
-    };
-    let Ok(escape) = escape_event(presets::PAPER.a3, 2.0) else {
-        return Outcome::Undecided;
-    };
-    let period = std::f64::consts::TAU / omega;
-    let time = time.max(MIN_PERIODS as f64 * period);
-    let mut samples = Vec::new();
-    let run = Integrator::new(Dop853::new(), Options::default().rtol(1e-9).atol(1e-11))
-        .solve_with_events(
-            &car,
-            0.0,
-            [0.0; 4],
-            time,
-            Output::Grid { dt: period },
-            &[escape],
-            &mut |_, s: &[f64; 4]| samples.push(s[0]),
-        );
-    let sol = match run {
-        Ok(s) => s,
-        Err(_) => return Outcome::Undecided,
-    };
-    if let Termination::Event { .. } = sol.termination {
-        return Outcome::Escaped(sol.t);
-    }
-    let settings = LyapunovSettings {
-        transient: 0.5 * time,
-        duration: 0.5 * time,
-        renormalise_every: period,
-        tolerance: 1e-9,
-    };
-    let lyapunov =
-        match largest_lyapunov::<_, 4, 8>(&car, 0.0, [0.0; 4], [1.0, 0.0, 0.0, 0.0], &settings) {
-            Ok((l, _)) => l,
-            Err(_) => return Outcome::Undecided,
-        };
-    let tail = &samples[samples.len() / 2..];
-    let k = zero_one_test(tail, 50).unwrap_or(f64::NAN);
-    Outcome::Bounded { lyapunov, k }
 }
 
 fn tile_of(s: &str) -> Result<(usize, usize), String> {
@@ -277,72 +58,123 @@ pub fn tile_path(out: &Path, i: usize, n: usize) -> PathBuf {
     out.join(format!("tile-{i:04}-of-{n:04}.csv"))
 }
 
-const HEADER: &str = "# class: 0 periodic, 1 quasi-periodic, 2 chaotic, 3 escaped, 4 undecided; escape_time -1: none; lyapunov, K: NaN when not computed\nomega,a,class,escape_time,lyapunov,K";
-
-/// Runs one tile (skipped if its file exists and parses: the sweep is resumable).
-pub fn run(args: &SweepArgs) -> Result<(), String> {
-    let (wi, ai) = (Axis::parse(&args.omega)?, Axis::parse(&args.a)?);
-    if !(args.time.is_finite() && args.time > 0.0) {
-        return Err(format!("--time {} must be > 0", args.time));
-    }
-    let (i, n) = tile_of(&args.tile)?;
-    let variant = args.variant.into();
-    let path = tile_path(&args.out, i, n);
-    if let Ok(text) = std::fs::read_to_string(&path)
-        && read_table(&text)
-            .is_ok_and(|t| t.columns[0].len() == rows_of_tile(wi.count, i, n).len() * ai.count)
-    {
-        eprintln!("{} exists, skipped", path.display());
-        return Ok(());
-    }
-    let mut body = String::from(HEADER);
-    body.push('\n');
-    let amps: Vec<f64> = (0..ai.count).map(|c| ai.value(c, true)).collect();
-    let points: Vec<(f64, f64)> = rows_of_tile(wi.count, i, n)
-        .flat_map(|r| amps.iter().map(move |&a| (wi.value(r, false), a)))
-        .collect();
-    // one task per batch of amplitudes at one frequency, spread over the cores
-    let tasks: Vec<(f64, &[f64])> = rows_of_tile(wi.count, i, n)
-        .flat_map(|r| amps.chunks(LANES).map(move |c| (wi.value(r, false), c)))
-        .collect();
-    let outcomes: Vec<Outcome> = tasks
-        .par_iter()
-        .map(|&(w, chunk)| classify_row(variant, w, chunk, args.time))
-        .collect::<Vec<_>>()
-        .into_iter()
-        .flatten()
-        .collect();
-    for (&(w, a), o) in points.iter().zip(&outcomes) {
-        let (te, l, k) = match *o {
-            Outcome::Escaped(t) => (t, f64::NAN, f64::NAN),
-            Outcome::Bounded { lyapunov, k } => (-1.0, lyapunov, k),
-            Outcome::Undecided => (-1.0, f64::NAN, f64::NAN),
-        };
-        body.push_str(&format!(
-            "{w:.10e},{a:.10e},{},{te:.10e},{l:.10e},{k:.10e}\n",
-            o.class()
-        ));
-    }
-    write_atomic(&path, body.as_bytes())
-}
-
 fn rows_of_tile(rows: usize, i: usize, n: usize) -> std::ops::Range<usize> {
     (rows * i / n)..(rows * (i + 1) / n)
 }
 
+fn header_line() -> String {
+    SWEEP_COLUMNS.join(",")
+}
+
+/// Whether `text` is a whole tile of `rows` data rows in the sweep format.
+fn whole_tile(text: &str, rows: usize) -> bool {
+    let mut lines = text.lines();
+    let width = SWEEP_COLUMNS.len();
+    lines.next() == Some(header_line().as_str())
+        && text.ends_with('\n')
+        && lines
+            .clone()
+            .all(|l| l.split(',').count() == width && !l.trim().is_empty())
+        && lines.count() == rows
+}
+
+/// Runs one tile (skipped if its file exists and is whole: the sweep is resumable).
+pub fn run(args: &SweepArgs) -> Result<(), String> {
+    let e =
+        |name: &'static str| move |x: roadchaos_escape::ExperimentError| format!("--{name}: {x}");
+    let wi: Axis = args.omega.parse().map_err(e("omega"))?;
+    let ai = args
+        .a
+        .parse::<Axis>()
+        .and_then(|a| a.with_spacing(Spacing::Logarithmic))
+        .map_err(e("a"))?;
+    if !(wi.from > 0.0 && wi.to > 0.0) {
+        return Err(format!("--omega {}: frequencies must be > 0", args.omega));
+    }
+    if !(args.time.is_finite() && args.time > 0.0) {
+        return Err(format!("--time {} must be finite and > 0", args.time));
+    }
+    let (i, n) = tile_of(&args.tile)?;
+    let model = args.model.build()?;
+    let path = tile_path(&args.out, i, n);
+    let rows = rows_of_tile(wi.count, i, n);
+    if let Ok(text) = std::fs::read_to_string(&path)
+        && whole_tile(&text, rows.len() * ai.count)
+    {
+        eprintln!("{} exists, skipped", path.display());
+        return Ok(());
+    }
+    let omegas: Vec<f64> = rows.clone().map(|r| wi.value(r)).collect();
+    let amps = ai.values();
+    let length = if args.full_length {
+        RunLength::Full
+    } else {
+        if !(args.settle_tolerance.is_finite() && args.settle_tolerance > 0.0) {
+            return Err(format!(
+                "--settle-tolerance {} must be finite and > 0",
+                args.settle_tolerance
+            ));
+        }
+        RunLength::Settling(Settling {
+            tolerance: args.settle_tolerance,
+            ..Settling::default()
+        })
+    };
+    let points = with_model!(model, osc => sweep(osc, &omegas, &amps, args.time, length))
+        .map_err(|x| x.to_string())?;
+    let sidecar = json!({
+        "generated_by": "roadchaos sweep",
+        "model": args.model.describe(),
+        "omega": { "from": wi.from, "to": wi.to, "count": wi.count, "spacing": "linear" },
+        "a": { "from": ai.from, "to": ai.to, "count": ai.count, "spacing": "logarithmic" },
+        "tile": { "index": i, "of": n, "omega_rows": [rows.start, rows.end] },
+        "time": args.time,
+        "run_length": match length {
+            RunLength::Full => json!("full"),
+            RunLength::Settling(s) => json!({ "settling": { "tolerance": s.tolerance, "max_period": s.max_period, "confirmations": s.confirmations, "min_periods": s.min_periods } }),
+        },
+        "columns": columns_doc(),
+    });
+    write_json(&path.with_extension("json"), &sidecar)?;
+    sweep_table(&points).write(&path)
+}
+
+/// What each column of a sweep table holds, for the sidecars.
+pub fn columns_doc() -> serde_json::Value {
+    json!({
+        "class": "periodic, quasi-periodic, chaotic, escaped or undecided: chaotic if lambda > 0.01 and K > 0.5, periodic if lambda < -1e-3, else quasi-periodic",
+        "class_code": "0 periodic, 1 quasi-periodic, 2 chaotic, 3 escaped, 4 undecided",
+        "escape_time [time]": "time of escape from rest; empty if the orbit stayed",
+        "lyapunov [1/time]": "largest Lyapunov exponent (Benettin over the second half, or the Floquet exponent of a settled periodic orbit); empty for escaped or undecided points",
+        "zero_one_K": "0-1 test K on once-per-period samples of the second half; empty where not computed (settled periodic orbits, escaped points)",
+        "period [forcing periods]": "period of an orbit found settled before the end of the run; empty otherwise",
+        "settled_at [time]": "time at which the orbit was found to repeat; empty otherwise",
+    })
+}
+
 /// `roadchaos sweep-merge DIR N`: checks that every tile `0..N` is present exactly once and
-/// whole, and writes `sweep.csv` with the rows in grid order.
+/// whole, and writes `sweep.csv` (rows in grid order) and `sweep.json`.
 pub fn merge(out: &Path, n: usize) -> Result<PathBuf, String> {
-    let mut body = String::from(HEADER);
+    if n == 0 {
+        return Err("sweep-merge: the number of tiles must be >= 1".into());
+    }
+    let mut body = header_line();
     body.push('\n');
+    let mut first_sidecar = None;
     for i in 0..n {
         let p = tile_path(out, i, n);
         let text = std::fs::read_to_string(&p)
             .map_err(|e| format!("tile {i} of {n} missing ({}): {e}", p.display()))?;
-        read_table(&text).map_err(|e| format!("tile {i} of {n} damaged: {e}"))?;
-        for line in text.lines().skip(2) {
+        let rows = text.lines().count().saturating_sub(1);
+        if !whole_tile(&text, rows) {
+            return Err(format!("tile {i} of {n} damaged: {}", p.display()));
+        }
+        for line in text.lines().skip(1) {
             body.push_str(line);
             body.push('\n');
+        }
+        if i == 0 {
+            first_sidecar = std::fs::read_to_string(p.with_extension("json")).ok();
         }
     }
     let others = std::fs::read_dir(out)
@@ -351,6 +183,7 @@ pub fn merge(out: &Path, n: usize) -> Result<PathBuf, String> {
         .filter(|e| {
             let name = e.file_name().to_string_lossy().to_string();
             name.starts_with("tile-")
+                && name.ends_with(".csv")
                 && !(0..n).any(|i| {
                     tile_path(out, i, n)
                         .file_name()
@@ -365,6 +198,13 @@ pub fn merge(out: &Path, n: usize) -> Result<PathBuf, String> {
         ));
     }
     let path = out.join("sweep.csv");
+    if let Some(text) = first_sidecar {
+        let mut v: serde_json::Value =
+            serde_json::from_str(&text).map_err(|e| format!("tile 0 sidecar: {e}"))?;
+        v["generated_by"] = json!("roadchaos sweep-merge");
+        v["tile"] = json!({ "merged": n });
+        write_json(&out.join("sweep.json"), &v)?;
+    }
     write_atomic(&path, body.as_bytes())?;
     Ok(path)
 }

@@ -205,17 +205,18 @@ fn basin_subcommand_matches_the_library() {
         String::from_utf8_lossy(&run.stderr)
     );
     let summary: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
-    let axis = |lo: f64, hi: f64, n: usize| -> Vec<f64> {
-        (0..n)
-            .map(|k| lo + (hi - lo) * k as f64 / (n - 1) as f64)
-            .collect()
-    };
-    let b = roadchaos_cli::basin::basin(
+    let axis = |s: &str| s.parse::<roadchaos_escape::Axis>().unwrap().values();
+    let car = roadchaos_model::QuarterCarOscillator::new(
+        roadchaos_model::presets::PAPER,
+        roadchaos_model::Variant::AsPrinted,
+    )
+    .unwrap();
+    let b = roadchaos_escape::basin(
+        &car,
         1.5,
         0.1,
-        roadchaos_model::Variant::AsPrinted,
-        &axis(-0.3, 0.3, 9),
-        &axis(-0.2, 0.2, 7),
+        &axis("-0.3:0.3:9"),
+        &axis("-0.2:0.2:7"),
         0.01,
         100.0,
     )
@@ -229,14 +230,25 @@ fn basin_subcommand_matches_the_library() {
         b.integrity_factor().to_bits()
     );
     let text = std::fs::read_to_string(&out).unwrap();
-    let rows: Vec<Vec<f64>> = text
-        .lines()
-        .skip(2)
-        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-        .collect();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("y0 [initial],v0 [initial],escape_time [time],in_well")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), 9 * 7);
-    for (r, t) in rows.iter().zip(&b.escape) {
-        assert!((r[2] - t.unwrap_or(-1.0)).abs() <= 1e-9 * r[2].abs().max(1.0));
+    let mut escaped = 0;
+    for ((r, t), inn) in rows.iter().zip(&b.escape).zip(&b.in_well) {
+        match t {
+            Some(t) => {
+                let v: f64 = r[2].parse().unwrap();
+                assert!((v - t).abs() <= 1e-9 * t.abs().max(1.0));
+                escaped += 1;
+            }
+            None => assert_eq!(r[2], "", "no sentinel for an orbit that stayed"),
+        }
+        assert_eq!(r[3], if *inn { "true" } else { "false" });
     }
+    assert!(escaped > 0 && escaped < rows.len(), "{escaped} escaped");
     let _ = std::fs::remove_dir_all(dir);
 }

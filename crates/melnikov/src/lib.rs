@@ -26,14 +26,12 @@
 //! ```
 #![deny(missing_docs)]
 
-mod amplitude;
 mod criterion;
 mod error;
 mod manifolds;
 mod orbit;
 pub mod quadrature;
 
-pub use amplitude::UnsprungResponse;
 pub use criterion::{
     Extremum, QuarterCarMelnikov, corrected, corrected_by_quadrature, critical_forcing,
     eq18_as_printed, extrema, melnikov_integral,
@@ -41,6 +39,8 @@ pub use criterion::{
 pub use error::MelnikovError;
 pub use manifolds::{ReducedOscillator, SaddleOrbit, Splitting};
 pub use orbit::Heteroclinic;
+/// Re-exported from `roadchaos-model`, where it moved (the basin experiments need it too).
+pub use roadchaos_model::UnsprungResponse;
 
 /// The README's example, compiled and run as a doctest.
 #[doc = include_str!("../README.md")]

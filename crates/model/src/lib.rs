@@ -14,6 +14,11 @@
 //! - [`RoadProfile`] with the paper's [`Harmonic`] corrugation `x0 = a cos ωt`.
 //! - [`potential`], [`saddle`], [`barrier_energy`] and the terminal [`escape_event`] for the
 //!   solvers of `roadchaos-ode`.
+//! - [`UnsprungResponse`]: the wheel's steady state with the suspension frozen (Eq. 9).
+//! - [`QuarterCarOscillator`]: the quarter car as an `Oscillator` of `roadchaos-escape`, so
+//!   that its simulations, sweeps and basins run through the generic experiments; the escape
+//!   rule ([`EscapeRule`]) exists once, here.
+//! - [`HelmholtzThompson`]: a second escape oscillator, `ẍ + β ẋ + x − x² = F sin ωt`.
 //! - [`presets`]: the paper's parameters and its points '1' and '2'.
 //!
 //! # Example
@@ -34,20 +39,29 @@
 
 mod dimensionless;
 mod error;
+mod helmholtz;
+mod oscillator;
 mod params;
 mod physical;
 mod potential;
 mod road;
+mod unsprung;
 
 pub use dimensionless::{
     QuarterCar, QuarterCarBatch, QuarterCarTangentBatch, Variant, sprung_mass,
     state_to_dimensionless, state_to_physical,
 };
 pub use error::ModelError;
+pub use helmholtz::{
+    HT_BARRIER, HT_ESCAPE_BOUND, HT_SADDLE, HelmholtzBatch, HelmholtzSingle, HelmholtzTangentBatch,
+    HelmholtzThompson,
+};
+pub use oscillator::QuarterCarOscillator;
 pub use params::{DimensionlessParams, PhysicalParams, presets};
 pub use physical::PhysicalQuarterCar;
-pub use potential::{barrier_energy, escape_event, potential, saddle};
+pub use potential::{ESCAPE_FACTOR, EscapeRule, barrier_energy, escape_event, potential, saddle};
 pub use road::{Harmonic, RoadProfile};
+pub use unsprung::UnsprungResponse;
 
 /// The README's example, compiled and run as a doctest.
 #[doc = include_str!("../README.md")]

@@ -1,9 +1,7 @@
 //! The steady-state response of the unsprung mass with the suspension frozen (the paper's Eq. 9).
 
-use roadchaos_model::{DimensionlessParams, Variant};
-
-use crate::MelnikovError;
-use crate::error::check_omega;
+use crate::error::{ModelError, positive};
+use crate::{DimensionlessParams, Variant};
 
 /// Steady-state oscillation `x2 = A cos(ω t + φ − ψ)` of Eq. 8 with `y` (and `v`) frozen, driven
 /// by the road `a cos ωt`. Writing Eq. 8 as `ẍ2 + k2 ẋ2 + A2 M x2 = M a (A2 cos ωt − k0 ω sin ωt)`
@@ -26,12 +24,8 @@ pub struct UnsprungResponse {
 
 impl UnsprungResponse {
     /// The response at frequency `omega` for the given parameters and variant of Eq. 8.
-    pub fn new(
-        p: &DimensionlessParams,
-        variant: Variant,
-        omega: f64,
-    ) -> Result<Self, MelnikovError> {
-        check_omega(omega)?;
+    pub fn new(p: &DimensionlessParams, variant: Variant, omega: f64) -> Result<Self, ModelError> {
+        positive("omega", omega)?;
         p.validate()?;
         let m = p.m_ratio;
         let (k2, k0) = match variant {
@@ -46,5 +40,16 @@ impl UnsprungResponse {
             phi: (k0 * omega).atan2(p.a2),
             psi: (k2 * omega).atan2(detune),
         })
+    }
+
+    /// The steady state `[x2, dx2/dτ]` at `τ = 0` for the road amplitude `a`:
+    /// `x2 = A cos(ωτ + φ − ψ)` with `A = gain · a` (the paper's Eq. 9 without the static
+    /// part), so that a run started there brings no transient of the unsprung mass.
+    pub fn state_at_zero(&self, omega: f64, a: f64) -> [f64; 2] {
+        let amp = self.gain * a;
+        [
+            amp * (self.phi - self.psi).cos(),
+            -amp * omega * (self.phi - self.psi).sin(),
+        ]
     }
 }

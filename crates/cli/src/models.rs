@@ -1,0 +1,115 @@
+//! `--model` and its parameters: which oscillator a subcommand runs, and the dispatch to the
+//! generic experiments.
+
+use clap::{Args, ValueEnum};
+use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets};
+use serde_json::{Value, json};
+
+/// The oscillators on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// The paper's quarter car (Eqs 7-8, ε = 1), state [y, v, x2, dx2/dτ], road a cos ωτ.
+    QuarterCar,
+    /// The Helmholtz-Thompson oscillator x'' + β x' + x − x² = a sin ωt, state [x, dx/dt].
+    Helmholtz,
+}
+
+/// Model variants on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum VariantArg {
+    /// Eq. 8 exactly as printed.
+    Printed,
+    /// Eq. 8 as derived from Eqs 1-2.
+    Derived,
+}
+
+impl From<VariantArg> for Variant {
+    fn from(v: VariantArg) -> Self {
+        match v {
+            VariantArg::Printed => Variant::AsPrinted,
+            VariantArg::Derived => Variant::Derived,
+        }
+    }
+}
+
+/// The options that choose the oscillator, shared by `simulate`, `sweep` and `basin`.
+#[derive(Debug, Clone, Args)]
+pub struct ModelArgs {
+    /// The oscillator.
+    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
+    pub model: ModelArg,
+    /// Quarter car: which Eq. 8.
+    #[arg(long, value_enum, default_value_t = VariantArg::Printed)]
+    pub variant: VariantArg,
+    /// Helmholtz-Thompson: the damping β.
+    #[arg(long, default_value_t = 0.1)]
+    pub beta: f64,
+}
+
+/// A built oscillator, one arm per model.
+pub enum Model {
+    /// The quarter car with the paper's parameters.
+    QuarterCar(QuarterCarOscillator),
+    /// The Helmholtz-Thompson oscillator.
+    Helmholtz(HelmholtzThompson),
+}
+
+impl ModelArgs {
+    /// Builds the oscillator, refusing bad parameters.
+    pub fn build(&self) -> Result<Model, String> {
+        match self.model {
+            ModelArg::QuarterCar => QuarterCarOscillator::new(presets::PAPER, self.variant.into())
+                .map(Model::QuarterCar)
+                .map_err(|e| e.to_string()),
+            ModelArg::Helmholtz => HelmholtzThompson::new(self.beta)
+                .map(Model::Helmholtz)
+                .map_err(|e| format!("--beta: {e}")),
+        }
+    }
+
+    /// The model's description for a JSON sidecar.
+    pub fn describe(&self) -> Value {
+        match self.model {
+            ModelArg::QuarterCar => {
+                let p = presets::PAPER;
+                let variant: Variant = self.variant.into();
+                json!({
+                    "model": "quarter-car",
+                    "equations": "Eqs 7-8 with epsilon = 1, state [y, v, x2, dx2/dtau], time tau = A1 t, road x0 = a cos(omega tau)",
+                    "variant": format!("{variant:?}"),
+                    "C1": p.c1, "C2": p.c2, "A1": p.a1, "A2": p.a2, "A3": p.a3, "M": p.m_ratio,
+                    "escape": "|y| rises through 2 y_s, y_s = 1/sqrt(-A3)",
+                    "well": "|y| < y_s and v^2/2 + V(y) < V(y_s)",
+                    "time_unit": "tau = A1 t",
+                })
+            }
+            ModelArg::Helmholtz => json!({
+                "model": "helmholtz",
+                "equations": "x'' + beta x' + x - x^2 = a sin(omega t), state [x, dx/dt]",
+                "beta": self.beta,
+                "escape": "x rises through 2 (twice the saddle x_s = 1)",
+                "well": "x < 1 and v^2/2 + x^2/2 - x^3/3 < 1/6",
+                "time_unit": "t",
+            }),
+        }
+    }
+
+    /// The names of the well coordinate and its rate in file headers (`y0`/`v0`, `x0`/`v0`).
+    pub fn basin_names(&self) -> (&'static str, &'static str) {
+        match self.model {
+            ModelArg::QuarterCar => ("y0", "v0"),
+            ModelArg::Helmholtz => ("x0", "v0"),
+        }
+    }
+}
+
+/// Runs `$body` with `$osc` bound to the built oscillator, whatever its state size.
+macro_rules! with_model {
+    ($model:expr, $osc:ident => $body:expr) => {
+        match $model {
+            $crate::models::Model::QuarterCar(ref $osc) => $body,
+            $crate::models::Model::Helmholtz(ref $osc) => $body,
+        }
+    };
+}
+pub(crate) use with_model;

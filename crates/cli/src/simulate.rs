@@ -1,0 +1,142 @@
+//! `roadchaos simulate`: one trajectory at a chosen forcing and initial state, sampled on a
+//! grid, with the escape event. Parsing, a call to `roadchaos_escape::simulate` and file
+//! writes only.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use roadchaos_escape::{Oscillator, Sampling, Solver, simulate};
+use roadchaos_files::{simulation_table, write_json};
+use serde_json::json;
+
+use crate::models::{ModelArgs, with_model};
+
+/// The solvers on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SolverArg {
+    /// Dormand-Prince 8(5,3), adaptive (--rtol, --atol).
+    Dop853,
+    /// Dormand-Prince 5(4), adaptive (--rtol, --atol).
+    Dopri5,
+    /// Classical RK4 with the fixed step --step.
+    Rk4,
+}
+
+/// The options of `roadchaos simulate` (the manual is on the subcommand in `main.rs`).
+#[derive(Debug, Clone, Args)]
+pub struct SimulateArgs {
+    /// Forcing frequency ω.
+    #[arg(long, default_value_t = 1.5)]
+    pub omega: f64,
+    /// Forcing amplitude a.
+    #[arg(long, default_value_t = 0.08)]
+    pub a: f64,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Initial state, comma-separated (4 components for the quarter car, 2 for
+    /// Helmholtz-Thompson); rest by default.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "steady")]
+    pub initial: Option<String>,
+    /// Quarter car: start with the sprung mass at rest and the unsprung mass on its steady
+    /// state of Eq. 9.
+    #[arg(long)]
+    pub steady: bool,
+    /// The solver.
+    #[arg(long, value_enum, default_value_t = SolverArg::Dop853)]
+    pub solver: SolverArg,
+    /// Relative tolerance of the adaptive solvers.
+    #[arg(long, default_value_t = 1e-10)]
+    pub rtol: f64,
+    /// Absolute tolerance of the adaptive solvers.
+    #[arg(long, default_value_t = 1e-12)]
+    pub atol: f64,
+    /// Step of RK4.
+    #[arg(long, default_value_t = 0.001)]
+    pub step: f64,
+    /// Sampling step of the output.
+    #[arg(long, default_value_t = 0.00418)]
+    pub dt: f64,
+    /// Transient left out before sampling.
+    #[arg(long, default_value_t = 0.0)]
+    pub transient: f64,
+    /// Time sampled after the transient.
+    #[arg(long, default_value_t = 100.0)]
+    pub duration: f64,
+    /// CSV file of the samples; a JSON sidecar (settings, escape event) is written beside it.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+fn initial_state<O: Oscillator<N, M>, const N: usize, const M: usize>(
+    osc: &O,
+    args: &SimulateArgs,
+) -> Result<[f64; N], String> {
+    if args.steady {
+        return Ok(osc.basin_state(args.omega, args.a, 0.0, 0.0));
+    }
+    let Some(text) = &args.initial else {
+        return Ok(osc.rest());
+    };
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|v| {
+            v.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("--initial {text:?}: {v:?} is not a number"))
+        })
+        .collect::<Result<_, _>>()?;
+    values.try_into().map_err(|v: Vec<f64>| {
+        format!(
+            "--initial {text:?}: {} components, the model has {N} ({})",
+            v.len(),
+            osc.component_names().join(", ")
+        )
+    })
+}
+
+/// Runs `roadchaos simulate`.
+pub fn run(args: &SimulateArgs) -> Result<(), String> {
+    let solver = match args.solver {
+        SolverArg::Dop853 => Solver::Dop853 {
+            rtol: args.rtol,
+            atol: args.atol,
+        },
+        SolverArg::Dopri5 => Solver::Dopri5 {
+            rtol: args.rtol,
+            atol: args.atol,
+        },
+        SolverArg::Rk4 => Solver::Rk4 { step: args.step },
+    };
+    let sampling = Sampling {
+        discard: args.transient,
+        record: args.duration,
+        dt: args.dt,
+    };
+    let model = args.model.build()?;
+    let (csv, details) = with_model!(model, osc => {
+        let initial = initial_state(osc, args)?;
+        let run = simulate(osc, args.omega, args.a, initial, &sampling, solver)
+            .map_err(|e| e.to_string())?;
+        (simulation_table(&run, "t [time]", &osc.component_names()), json!({
+            "initial_state": initial,
+            "escaped_at": run.escaped_at,
+            "accepted_steps": run.steps,
+            "samples": run.samples.len(),
+        }))
+    });
+    let sidecar = json!({
+        "generated_by": "roadchaos simulate",
+        "model": args.model.describe(),
+        "omega": args.omega, "a": args.a,
+        "solver": { "method": solver.name(), "rtol": args.rtol, "atol": args.atol, "step": args.step },
+        "sampling": { "transient": args.transient, "duration": args.duration, "dt": args.dt },
+        "run": details,
+    });
+    write_json(&args.out.with_extension("json"), &sidecar)?;
+    csv.write(&args.out)?;
+    match details["escaped_at"].as_f64() {
+        Some(t) => eprintln!("escaped at t = {t}"),
+        None => eprintln!("stayed in the well"),
+    }
+    Ok(())
+}

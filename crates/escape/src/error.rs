@@ -1,0 +1,78 @@
+//! The one error type of this crate.
+
+use roadchaos_chaos::ChaosError;
+use roadchaos_ode::OdeError;
+
+/// Why an experiment could not be carried out. Every variant names the offending value.
+#[non_exhaustive]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ExperimentError {
+    /// A number that must be finite and positive (a frequency, a step, a horizon) is not.
+    #[error("{name} must be finite and > 0, got {value}")]
+    NonPositive {
+        /// The argument's name (`omega`, `step`, `time`, …).
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A number that must be finite is not.
+    #[error("{name} must be finite, got {value}")]
+    NonFinite {
+        /// The argument's name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A grid axis has no points, or a logarithmic axis touches or crosses zero.
+    #[error("grid axis {name}: {why} (from {from}, to {to}, count {count})")]
+    BadAxis {
+        /// The axis' name.
+        name: &'static str,
+        /// What is wrong.
+        why: &'static str,
+        /// First value.
+        from: f64,
+        /// Last value.
+        to: f64,
+        /// Number of points.
+        count: usize,
+    },
+    /// A sampling window or a step that does not fit the run.
+    #[error("{name} = {value} does not fit: {why}")]
+    DoesNotFit {
+        /// The argument's name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// What it must satisfy.
+        why: &'static str,
+    },
+    /// No point of a basin grid lies inside the unforced potential well.
+    #[error("no point of the {points}-point grid lies inside the potential well")]
+    NoWellPoint {
+        /// Points on the grid.
+        points: usize,
+    },
+    /// The integration failed.
+    #[error(transparent)]
+    Ode(#[from] OdeError),
+    /// A chaos indicator could not be computed.
+    #[error(transparent)]
+    Chaos(#[from] ChaosError),
+}
+
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, ExperimentError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ExperimentError::NonPositive { name, value })
+    }
+}
+
+pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, ExperimentError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ExperimentError::NonFinite { name, value })
+    }
+}

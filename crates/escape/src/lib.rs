@@ -1,0 +1,57 @@
+//! Escape experiments for any periodically forced oscillator with a potential well: the
+//! experiments of the Borowiec-Litak paper and beyond, as library calls that return values.
+//!
+//! An oscillator tells the experiments what they need through the [`Oscillator`] trait: its
+//! batched state and tangent equations ([`LANES`] lanes of one forcing frequency), one
+//! trajectory for adaptive solvers, its escape rule and its well. The quarter car of
+//! `roadchaos-model` implements it, and so does any user's oscillator (ship roll, the
+//! Helmholtz-Thompson oscillator, a MEMS resonator): see `examples/own_oscillator.rs`.
+//!
+//! - [`simulate`]: one trajectory from an initial state, sampled on a grid ([`Sampling`]),
+//!   any [`Solver`], stopped by the escape event ([`Simulation`]).
+//! - [`classify_row`] (full length), [`classify_row_settling`] (early stopping and lane refill,
+//!   [`Settling`]) and [`sweep`] (a whole plane, [`SweepPoint`]s): escape time, largest
+//!   Lyapunov exponent, 0-1 test and [`Class`] of the orbit from rest ([`Outcome`]);
+//!   [`classify`] is the adaptive point-by-point reference.
+//! - [`escape_times`] and [`basin`]: escape times of many initial states, the safe basin on a
+//!   grid and its integrity ([`Basin`]).
+//! - [`Axis`]: grid axes, linear or logarithmic.
+//! - [`problems`]: a reference oscillator with closed-form answers.
+//!
+//! The crate does no I/O and knows no particular model. Errors are values:
+//! [`ExperimentError`].
+//!
+//! # Example
+//! ```
+//! use roadchaos_escape::{Class, RunLength, Settling, sweep};
+//! use roadchaos_escape::problems::ForcedLinear;
+//! // x'' + 0.2 x' + x = a cos ωt, "escaping" when |x| > 1: the response amplitude at ω = 1
+//! // is a / 0.2, so a = 0.1 stays (0.5) and a = 0.5 escapes (2.5)
+//! let osc = ForcedLinear { damping: 0.2, bound: 1.0 };
+//! let points = sweep(&osc, &[1.0], &[0.1, 0.5], 300.0, RunLength::Settling(Settling::default())).unwrap();
+//! assert_eq!(points[0].outcome.class(), Class::Periodic);
+//! assert!((points[0].outcome.lyapunov().unwrap() + 0.1).abs() < 1e-6); // −c/2
+//! assert_eq!(points[1].outcome.class(), Class::Escaped);
+//! ```
+#![deny(missing_docs)]
+
+mod basin;
+mod classify;
+mod error;
+mod grid;
+mod oscillator;
+mod outcome;
+pub mod problems;
+mod settle;
+mod simulate;
+mod sweep;
+
+pub use basin::{Basin, basin, escape_times};
+pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
+pub use error::ExperimentError;
+pub use grid::{Axis, Spacing};
+pub use oscillator::{LANES, Oscillator};
+pub use outcome::{CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV};
+pub use settle::{Settling, classify_row_settling};
+pub use simulate::{Sampling, Simulation, Solver, simulate};
+pub use sweep::{RunLength, SETTLING_SEGMENT, SweepPoint, sweep};

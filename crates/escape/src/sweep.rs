@@ -1,0 +1,76 @@
+//! A whole parameter plane: every `(ω, a)` of two axes classified, spread over the cores.
+
+use crate::{
+    ExperimentError, LANES, Oscillator, Outcome, Settling, classify_row, classify_row_settling,
+};
+
+/// How long each point of a sweep is integrated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RunLength {
+    /// Every point for the full time ([`classify_row`]): the reference.
+    Full,
+    /// Each point until its outcome is known ([`classify_row_settling`]).
+    Settling(Settling),
+}
+
+/// One classified point of the forcing plane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepPoint {
+    /// Forcing frequency ω.
+    pub omega: f64,
+    /// Forcing amplitude a.
+    pub a: f64,
+    /// What the orbit from rest did.
+    pub outcome: Outcome,
+}
+
+/// Amplitudes per work unit of a settling sweep: a queue long enough to keep the lanes busy
+/// (eight refills of each of the [`LANES`]), fixed so that the results do not depend on the
+/// number of threads.
+pub const SETTLING_SEGMENT: usize = 32 * LANES;
+
+/// Classifies every point of `omegas × amps` (row-major: `omegas` outer) for `time` each
+/// (see [`classify_row`] and [`classify_row_settling`]). Work units (a batch of [`LANES`]
+/// amplitudes, or a [`SETTLING_SEGMENT`] of them) run in parallel with the `rayon` feature;
+/// the result is the same bit for bit on any number of threads.
+pub fn sweep<O, const N: usize, const M: usize>(
+    osc: &O,
+    omegas: &[f64],
+    amps: &[f64],
+    time: f64,
+    length: RunLength,
+) -> Result<Vec<SweepPoint>, ExperimentError>
+where
+    O: Oscillator<N, M>,
+{
+    let unit = match length {
+        RunLength::Full => LANES,
+        RunLength::Settling(_) => SETTLING_SEGMENT,
+    };
+    let tasks: Vec<(f64, &[f64])> = omegas
+        .iter()
+        .flat_map(|&w| amps.chunks(unit).map(move |c| (w, c)))
+        .collect();
+    let run = |&(w, chunk): &(f64, &[f64])| match length {
+        RunLength::Full => classify_row(osc, w, chunk, time),
+        RunLength::Settling(s) => classify_row_settling(osc, w, chunk, time, &s),
+    };
+    #[cfg(feature = "rayon")]
+    let outcomes: Vec<Result<Vec<Outcome>, ExperimentError>> = {
+        use rayon::prelude::*;
+        tasks.par_iter().map(run).collect()
+    };
+    #[cfg(not(feature = "rayon"))]
+    let outcomes: Vec<Result<Vec<Outcome>, ExperimentError>> = tasks.iter().map(run).collect();
+    let mut points = Vec::with_capacity(omegas.len() * amps.len());
+    for ((w, chunk), outcome) in tasks.iter().zip(outcomes) {
+        for (&a, outcome) in chunk.iter().zip(outcome?) {
+            points.push(SweepPoint {
+                omega: *w,
+                a,
+                outcome,
+            });
+        }
+    }
+    Ok(points)
+}

@@ -61,7 +61,9 @@ impl Axis {
     /// The same ends and count with another spacing; a logarithmic axis needs both ends of one
     /// sign and neither zero.
     pub fn with_spacing(self, spacing: Spacing) -> Result<Self, ExperimentError> {
-        if spacing == Spacing::Logarithmic && !(self.from * self.to > 0.0) {
+        if spacing == Spacing::Logarithmic
+            && (self.from * self.to).partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater)
+        {
             return Err(ExperimentError::BadAxis {
                 name: "axis",
                 why: "a logarithmic axis cannot touch or cross zero",
@@ -125,7 +127,7 @@ mod tests {
             .unwrap()
             .with_spacing(Spacing::Logarithmic)
             .unwrap();
-        assert!((l.value(1) - 10.0).abs() < 1e-13 && l.value(2) == 100.0);
+        assert!((l.value(1) - 10.0).abs() < 1e-13 && (l.value(2) - 100.0).abs() < 1e-12);
         assert_eq!(Axis::linear(2.0, 3.0, 1).unwrap().values(), vec![2.0]);
     }
 

@@ -5,7 +5,8 @@
 //! batched state and tangent equations ([`LANES`] lanes of one forcing frequency), one
 //! trajectory for adaptive solvers, its escape rule and its well. The quarter car of
 //! `roadchaos-model` implements it, and so does any user's oscillator (ship roll, the
-//! Helmholtz-Thompson oscillator, a MEMS resonator): see `examples/own_oscillator.rs`.
+//! Helmholtz-Thompson oscillator, a MEMS resonator): `problems::ForcedLinear` is a complete
+//! implementation in a hundred lines.
 //!
 //! - [`simulate`]: one trajectory from an initial state, sampled on a grid ([`Sampling`]),
 //!   any [`Solver`], stopped by the escape event ([`Simulation`]).
@@ -55,3 +56,8 @@ pub use outcome::{CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV
 pub use settle::{Settling, classify_row_settling};
 pub use simulate::{Sampling, Simulation, Solver, simulate};
 pub use sweep::{RunLength, SETTLING_SEGMENT, SweepPoint, sweep};
+
+/// The README's example, compiled and run as a doctest.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

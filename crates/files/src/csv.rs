@@ -140,6 +140,6 @@ mod tests {
             "x [m],n,class,t [s]\n5.0000000000e-1,3,periodic,\n1.0000000000e0,2.0000000000e0,NaN,inf\n"
         );
         assert_eq!(c.rows(), 2);
-        assert!(c.values[0][2].is_nan() && c.values[0][1] == 3.0);
+        assert!(c.values[0][2].is_nan() && c.values[0][1].to_bits() == 3.0f64.to_bits());
     }
 }

@@ -9,6 +9,8 @@
 //!   [`quadrature`]).
 //! - Critical curves: [`eq18_as_printed`] (the paper's Eq. 18, as plotted in Fig. 4) and
 //!   [`corrected`] (the derivation with the correct orbit), and their [`extrema`].
+//! - [`helmholtz_critical_forcing`]: the Melnikov curve of the Helmholtz-Thompson oscillator
+//!   (closed form and by quadrature), the second escape oscillator of `roadchaos-escape`.
 //! - [`ReducedOscillator`]: the forced one-degree-of-freedom equation the analysis treats, its
 //!   hyperbolic periodic orbits ([`SaddleOrbit`], by Newton on the period map), their stable and
 //!   unstable manifolds, and the measured [`Splitting`] against the Melnikov prediction.
@@ -28,6 +30,7 @@
 
 mod criterion;
 mod error;
+mod helmholtz;
 mod manifolds;
 mod orbit;
 pub mod quadrature;
@@ -37,6 +40,9 @@ pub use criterion::{
     eq18_as_printed, extrema, melnikov_integral,
 };
 pub use error::MelnikovError;
+pub use helmholtz::{
+    helmholtz_critical_forcing, helmholtz_critical_forcing_by_quadrature, helmholtz_orbit,
+};
 pub use manifolds::{ReducedOscillator, SaddleOrbit, Splitting};
 pub use orbit::Heteroclinic;
 /// Re-exported from `roadchaos-model`, where it moved (the basin experiments need it too).

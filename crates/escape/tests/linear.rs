@@ -1,0 +1,81 @@
+//! The experiments on the forced linear oscillator, whose answers are closed forms.
+
+use roadchaos_escape::problems::ForcedLinear;
+use roadchaos_escape::{
+    Class, Outcome, RunLength, Settling, basin, classify, classify_row, classify_row_settling,
+    sweep,
+};
+
+const OSC: ForcedLinear = ForcedLinear {
+    damping: 0.2,
+    bound: 1.0,
+};
+
+/// Bounded orbits settle on the period-1 response, whose Floquet exponent is −c/2 exactly (up
+/// to RK4's error); the full-length Benettin estimate agrees; the response amplitude decides
+/// escape.
+#[test]
+fn settled_floquet_exponent_is_minus_half_the_damping() {
+    let amps = [0.01, 0.05, 0.1, 0.15, 0.3, 0.5];
+    for omega in [0.5, 1.0, 2.0] {
+        let early = classify_row_settling(&OSC, omega, &amps, 400.0, &Settling::default()).unwrap();
+        let full = classify_row(&OSC, omega, &amps, 400.0).unwrap();
+        for ((&a, e), f) in amps.iter().zip(&early).zip(&full) {
+            // from rest the transient at most doubles the response amplitude
+            let stays = OSC.response_amplitude(omega, a) < 0.45 * OSC.bound;
+            if stays {
+                match *e {
+                    Outcome::Periodic {
+                        lyapunov,
+                        period,
+                        settled_at,
+                    } => {
+                        assert!((lyapunov + 0.1).abs() < 1e-6, "ω {omega} a {a}: {lyapunov}");
+                        assert_eq!(period, 1);
+                        assert!(settled_at < 400.0);
+                    }
+                    other => panic!("ω {omega} a {a}: {other:?}"),
+                }
+                assert!((f.lyapunov().unwrap() + 0.1).abs() < 1e-3, "{f:?}");
+            }
+            assert_eq!(e.class(), f.class(), "ω {omega} a {a}");
+        }
+    }
+    let adaptive = classify(&OSC, 1.0, 0.1, 400.0).unwrap();
+    assert!((adaptive.lyapunov().unwrap() + 0.1).abs() < 1e-3);
+}
+
+/// A sweep's result does not depend on how the work is split: one row at a time equals the
+/// whole plane.
+#[test]
+fn sweep_is_the_rows_side_by_side() {
+    let amps: Vec<f64> = (0..70).map(|k| 0.01 + 0.01 * k as f64).collect();
+    let omegas = [0.7, 1.3];
+    let s = Settling::default();
+    let plane = sweep(&OSC, &omegas, &amps, 300.0, RunLength::Settling(s)).unwrap();
+    let mut k = 0;
+    for &w in &omegas {
+        let mut row = Vec::new();
+        for chunk in amps.chunks(roadchaos_escape::SETTLING_SEGMENT) {
+            row.extend(classify_row_settling(&OSC, w, chunk, 300.0, &s).unwrap());
+        }
+        for o in row {
+            assert_eq!(plane[k].outcome, o);
+            k += 1;
+        }
+    }
+    assert!(plane.iter().any(|p| p.outcome.class() == Class::Escaped));
+}
+
+#[test]
+fn bad_arguments_are_errors() {
+    assert!(classify_row(&OSC, -1.0, &[0.1], 100.0).is_err());
+    assert!(classify_row(&OSC, 1.0, &[0.1], f64::INFINITY).is_err());
+    let bad = Settling {
+        tolerance: 0.0,
+        ..Settling::default()
+    };
+    assert!(classify_row_settling(&OSC, 1.0, &[0.1], 100.0, &bad).is_err());
+    assert!(basin(&OSC, 1.0, 0.1, &[0.0], &[0.0], 1.0, 0.5).is_err());
+    assert!(basin(&OSC, 1.0, 0.1, &[5.0], &[5.0], 0.01, 10.0).is_err());
+}

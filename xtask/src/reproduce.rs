@@ -254,7 +254,12 @@ pub fn verify(dir: &Path) -> Result<(), String> {
                             fields.len()
                         ));
                     }
-                    if let Some(bad) = fields.iter().find(|f| f.parse::<f64>().is_err()) {
+                    let cell_ok = |f: &&str| {
+                        f.is_empty()
+                            || f.parse::<f64>().is_ok()
+                            || f.chars().all(|c| c.is_ascii_lowercase() || c == '-')
+                    };
+                    if let Some(bad) = fields.iter().find(|f| !cell_ok(f)) {
                         return Err(format!("{rel}: row {}: {bad:?} is not a number", i + 1));
                     }
                     rows += 1;

@@ -13,7 +13,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use roadchaos_escape::{Axis, RunLength, Settling, Spacing, classify, classify_row, sweep};
+use roadchaos_escape::{Axis, RunLength, Settling, classify, classify_row, sweep};
 use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 
 const AMPS: [f64; 8] = [1e-4, 1e-3, 0.01, 0.03, 0.05, 0.08, 0.12115, 0.3];
@@ -42,10 +42,7 @@ fn row_of_8(c: &mut Criterion) {
 fn plane(c: &mut Criterion) {
     let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).unwrap();
     let omegas = Axis::linear(0.5, 4.0, 20).unwrap().values();
-    let amps = Axis::linear(1e-4, 0.5, 50)
-        .and_then(|a| a.with_spacing(Spacing::Logarithmic))
-        .unwrap()
-        .values();
+    let amps = Axis::logarithmic(1e-4, 0.5, 50).unwrap().values();
     let mut g = c.benchmark_group("sweep/plane");
     g.throughput(Throughput::Elements((omegas.len() * amps.len()) as u64));
     for (name, length) in [

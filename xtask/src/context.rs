@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use roadchaos_escape::{Sampling, Solver, simulate};
+use roadchaos_escape::{Sampling, Simulation, Solver, simulate};
 use roadchaos_model::{Harmonic, QuarterCarOscillator, Variant, presets};
 use serde_json::{Value, json};
 
@@ -94,16 +94,9 @@ impl Context {
     }
 }
 
-/// A sampled run of the quarter car: `[τ, state]` rows on the δt grid inside the window, and
-/// whether and when it escaped.
-pub struct Sampled {
-    /// `(τ, [y, v, x2, ẋ2])` on the δt grid inside the window.
-    pub rows: Vec<(f64, [f64; 4])>,
-    /// Escape time, if the run escaped.
-    pub escaped_at: Option<f64>,
-    /// Accepted steps.
-    pub steps: u64,
-}
+/// A sampled run of the quarter car: `(τ, [y, v, x2, ẋ2])` on the δt grid inside the window,
+/// and whether and when it escaped.
+pub type Sampled = Simulation<4>;
 
 /// The paper's model from rest (`[0; 4]` at τ = 0), sampled every δt inside `window`.
 pub fn simulate_rest(road: Harmonic, variant: Variant, window: &Window) -> Result<Sampled, String> {
@@ -128,7 +121,7 @@ pub fn simulate_from(
     window: &Window,
 ) -> Result<Sampled, String> {
     let car = QuarterCarOscillator::new(presets::PAPER, variant).map_err(|e| e.to_string())?;
-    let run = simulate(
+    simulate(
         &car,
         road.omega,
         road.a,
@@ -143,10 +136,5 @@ pub fn simulate_from(
             atol: ATOL,
         },
     )
-    .map_err(|e| format!("{variant:?}, a = {}: {e}", road.a))?;
-    Ok(Sampled {
-        rows: run.samples,
-        escaped_at: run.escaped_at,
-        steps: run.steps,
-    })
+    .map_err(|e| format!("{variant:?}, a = {}: {e}", road.a))
 }

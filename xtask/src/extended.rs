@@ -114,7 +114,7 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         },
     )?;
     let stride = 10; // 0.0418 time units: the raw δt samples lie far inside ε (see Table 1)
-    let rows: Vec<&(f64, [f64; 4])> = run.rows.iter().step_by(stride).collect();
+    let rows: Vec<&(f64, [f64; 4])> = run.samples.iter().step_by(stride).collect();
     let p = Points::from_columns(vec![
         rows.iter().map(|r| r.1[0]).collect(),
         rows.iter().map(|r| r.1[2]).collect(),

@@ -61,11 +61,11 @@ fn series_if_any(
         record: (n * sampling.stride) as f64 * presets::SAMPLING_DT,
     };
     let run = simulate_from(road, variant, initial, &w)?;
-    if run.rows.is_empty() {
+    if run.samples.is_empty() {
         return Ok(None);
     }
     let rows: Vec<&[f64; 4]> = run
-        .rows
+        .samples
         .iter()
         .step_by(sampling.stride)
         .take(n)
@@ -366,7 +366,7 @@ pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         },
     )?;
     let mut ts = Csv::new(&["tau", "x1", "dx1/dtau"]);
-    for (tau, s) in &run.rows {
+    for (tau, s) in &run.samples {
         let (x1, v1) = sprung_mass(s);
         ts.row(&[*tau, x1, v1]);
     }
@@ -511,7 +511,7 @@ mod tests {
             };
             let run = simulate_from(*road, h.variant, [0.0; 4], &w).unwrap();
             let rows: Vec<_> = run
-                .rows
+                .samples
                 .iter()
                 .step_by(HEADLINE_SAMPLING.stride)
                 .take(h.n)

@@ -36,7 +36,7 @@ fn sidecar(
         "window": { "discarded_transient": w.discard, "recorded": w.record, "sampling_dt": presets::SAMPLING_DT },
         "solver": { "method": "DOP853", "rtol": RTOL, "atol": ATOL, "accepted_steps": run.steps, "output": "dense output on the sampling grid" },
         "escape": { "event": "|y| rises through 2 y_s, y_s = 1/sqrt(-A3)", "escaped_at_tau": run.escaped_at },
-        "samples": run.rows.len(),
+        "samples": run.samples.len(),
         "columns": columns,
     })
 }
@@ -56,7 +56,7 @@ fn sampled_figure(
             let t = Instant::now();
             let run = simulate_rest(road, variant, &ctx.window())?;
             let mut csv = Csv::new(header);
-            for (tau, s) in &run.rows {
+            for (tau, s) in &run.samples {
                 csv.row(&row(*tau, s));
             }
             let base = ctx.out.join(item).join(format!("{item}_{label}_{vlabel}"));

@@ -128,7 +128,12 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         "generated_by": "roadchaos simulate",
         "model": args.model.describe(),
         "omega": args.omega, "a": args.a,
-        "solver": { "method": solver.name(), "rtol": args.rtol, "atol": args.atol, "step": args.step },
+        "solver": match solver {
+            Solver::Rk4 { step } => json!({ "method": solver.name(), "step": step }),
+            Solver::Dop853 { rtol, atol } | Solver::Dopri5 { rtol, atol } => {
+                json!({ "method": solver.name(), "rtol": rtol, "atol": atol, "output": "dense output on the sampling grid" })
+            }
+        },
         "sampling": { "transient": args.transient, "duration": args.duration, "dt": args.dt },
         "run": details,
     });

@@ -109,12 +109,6 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
     let length = if args.full_length {
         RunLength::Full
     } else {
-        if !(args.settle_tolerance.is_finite() && args.settle_tolerance > 0.0) {
-            return Err(format!(
-                "--settle-tolerance {} must be finite and > 0",
-                args.settle_tolerance
-            ));
-        }
         RunLength::Settling(Settling {
             tolerance: args.settle_tolerance,
             ..Settling::default()
@@ -152,29 +146,75 @@ pub fn columns_doc() -> serde_json::Value {
     })
 }
 
-/// `roadchaos sweep-merge DIR N`: checks that every tile `0..N` is present exactly once and
-/// whole, and writes `sweep.csv` (rows in grid order) and `sweep.json`.
+/// What a tile's sidecar says about the tile itself, and the settings it shares with the other
+/// tiles of its sweep (the sidecar without `tile` and `generated_by`).
+fn tile_sidecar(path: &Path, i: usize, n: usize) -> Result<(usize, serde_json::Value), String> {
+    let side = path.with_extension("json");
+    let text = std::fs::read_to_string(&side)
+        .map_err(|e| format!("tile {i} of {n}: sidecar {} missing: {e}", side.display()))?;
+    let mut v: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| format!("tile {i} of {n}: sidecar {} damaged: {e}", side.display()))?;
+    let tile = v["tile"].clone();
+    let rows = match (
+        tile["index"].as_u64(),
+        tile["of"].as_u64(),
+        tile["omega_rows"][0].as_u64(),
+        tile["omega_rows"][1].as_u64(),
+        v["a"]["count"].as_u64(),
+    ) {
+        (Some(index), Some(of), Some(r0), Some(r1), Some(count))
+            if index == i as u64 && of == n as u64 && r1 >= r0 =>
+        {
+            usize::try_from((r1 - r0) * count).map_err(|e| e.to_string())?
+        }
+        _ => {
+            return Err(format!(
+                "tile {i} of {n}: sidecar {} is not this tile's",
+                side.display()
+            ));
+        }
+    };
+    if let Some(m) = v.as_object_mut() {
+        m.remove("tile");
+        m.remove("generated_by");
+    }
+    Ok((rows, v))
+}
+
+/// `roadchaos sweep-merge DIR N`: checks that every tile `0..N` is present exactly once, whole
+/// (the row count its sidecar implies) and made with the same settings as tile 0, and writes
+/// `sweep.csv` (rows in grid order) and `sweep.json`.
 pub fn merge(out: &Path, n: usize) -> Result<PathBuf, String> {
     if n == 0 {
         return Err("sweep-merge: the number of tiles must be >= 1".into());
     }
     let mut body = header_line();
     body.push('\n');
-    let mut first_sidecar = None;
+    let mut settings: Option<serde_json::Value> = None;
     for i in 0..n {
         let p = tile_path(out, i, n);
         let text = std::fs::read_to_string(&p)
             .map_err(|e| format!("tile {i} of {n} missing ({}): {e}", p.display()))?;
-        let rows = text.lines().count().saturating_sub(1);
+        let (rows, these) = tile_sidecar(&p, i, n)?;
         if !whole_tile(&text, rows) {
-            return Err(format!("tile {i} of {n} damaged: {}", p.display()));
+            return Err(format!(
+                "tile {i} of {n} damaged: {} is not {rows} rows of the sweep format",
+                p.display()
+            ));
+        }
+        match &settings {
+            Some(first) if *first != these => {
+                return Err(format!(
+                    "tile {i} of {n} was made with other settings than tile 0 ({})",
+                    p.display()
+                ));
+            }
+            Some(_) => {}
+            None => settings = Some(these),
         }
         for line in text.lines().skip(1) {
             body.push_str(line);
             body.push('\n');
-        }
-        if i == 0 {
-            first_sidecar = std::fs::read_to_string(p.with_extension("json")).ok();
         }
     }
     let others = std::fs::read_dir(out)
@@ -197,14 +237,11 @@ pub fn merge(out: &Path, n: usize) -> Result<PathBuf, String> {
             out.display()
         ));
     }
+    let mut sidecar = settings.unwrap_or_default();
+    sidecar["generated_by"] = json!("roadchaos sweep-merge");
+    sidecar["tiles"] = json!(n);
+    write_json(&out.join("sweep.json"), &sidecar)?;
     let path = out.join("sweep.csv");
-    if let Some(text) = first_sidecar {
-        let mut v: serde_json::Value =
-            serde_json::from_str(&text).map_err(|e| format!("tile 0 sidecar: {e}"))?;
-        v["generated_by"] = json!("roadchaos sweep-merge");
-        v["tile"] = json!({ "merged": n });
-        write_json(&out.join("sweep.json"), &v)?;
-    }
     write_atomic(&path, body.as_bytes())?;
     Ok(path)
 }

@@ -93,6 +93,30 @@ fn tiled_equals_untiled_and_reruns_resume() {
     let e = merge(&tiled, "3");
     assert!(!e.status.success());
     assert!(String::from_utf8_lossy(&e.stderr).contains("tile 1 of 3 missing"));
+    // a tile short of a row, or made with other settings, is refused
+    assert!(sweep(&tiled, "1/3", &[]).status.success());
+    let q = tiled.join("tile-0002-of-0003.csv");
+    let whole_text = std::fs::read_to_string(&q).unwrap();
+    let short: String = whole_text
+        .lines()
+        .take(2)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    std::fs::write(&q, short).unwrap();
+    let e = merge(&tiled, "3");
+    assert!(
+        String::from_utf8_lossy(&e.stderr).contains("tile 2 of 3 damaged"),
+        "{e:?}"
+    );
+    std::fs::write(&q, &whole_text).unwrap();
+    assert!(merge(&tiled, "3").status.success());
+    std::fs::remove_file(&q).unwrap();
+    assert!(sweep(&tiled, "2/3", &["--full-length"]).status.success());
+    let e = merge(&tiled, "3");
+    assert!(
+        String::from_utf8_lossy(&e.stderr).contains("other settings"),
+        "{e:?}"
+    );
     let bad = sweep(&tmp("bad"), "3/3", &[]);
     assert!(String::from_utf8_lossy(&bad.stderr).contains("0 <= i < n"));
     let bad = bin()

@@ -4,7 +4,8 @@
 use roadchaos_chaos::{Integrity, integrity};
 use roadchaos_ode::rk4_batch;
 
-use crate::error::{finite, positive};
+use crate::error::check_run;
+use crate::parallel::map_in_order;
 use crate::{ExperimentError, LANES, Oscillator};
 
 /// Escape times of the initial states `initial` at forcing `(omega, a)`, by the batched RK4 (step
@@ -23,13 +24,11 @@ pub fn escape_times<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
-    positive("omega", omega)?;
-    finite("a", a)?;
-    positive("step", h)?;
-    positive("horizon", horizon)?;
+    check_run(omega, a, h, horizon)?;
     let sys = osc.batch(omega, [a; LANES]);
     let steps = (horizon / h).round() as u64;
-    let batch = |chunk: &[[f64; N]]| {
+    let chunks: Vec<&[[f64; N]]> = initial.chunks(LANES).collect();
+    let out = map_in_order(&chunks, |chunk| {
         let mut y = [[0.0; LANES]; N];
         for (l, s) in chunk.iter().enumerate() {
             for i in 0..N {
@@ -38,14 +37,7 @@ where
         }
         let o = rk4_batch(&sys, 0.0, &mut y, h, steps, |_, s| osc.escaped(s));
         o.stopped_at[..chunk.len()].to_vec()
-    };
-    #[cfg(feature = "rayon")]
-    let out: Vec<Vec<Option<f64>>> = {
-        use rayon::prelude::*;
-        initial.par_chunks(LANES).map(batch).collect()
-    };
-    #[cfg(not(feature = "rayon"))]
-    let out: Vec<Vec<Option<f64>>> = initial.chunks(LANES).map(batch).collect();
+    });
     Ok(out.into_iter().flatten().collect())
 }
 
@@ -114,10 +106,7 @@ pub fn basin<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
-    positive("omega", omega)?;
-    finite("a", a)?;
-    positive("step", h)?;
-    positive("horizon", horizon)?;
+    check_run(omega, a, h, horizon)?;
     if h > horizon {
         return Err(ExperimentError::DoesNotFit {
             name: "step",

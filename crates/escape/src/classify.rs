@@ -9,7 +9,7 @@ use roadchaos_chaos::{
 };
 use roadchaos_ode::{Direction, Dop853, Event, Integrator, Options, Output, Termination};
 
-use crate::error::{finite, positive};
+use crate::error::check_row;
 use crate::{ExperimentError, LANES, Oscillator, Outcome};
 
 /// The fewest forcing periods a classification integrates (more than `time` at low ω), so that
@@ -36,12 +36,6 @@ pub fn periods_for(omega: f64, time: f64) -> u64 {
     ((time / (TAU / omega)).floor() as u64).max(MIN_PERIODS)
 }
 
-pub(crate) fn check_point(omega: f64, time: f64) -> Result<(), ExperimentError> {
-    positive("omega", omega)?;
-    positive("time", time)?;
-    Ok(())
-}
-
 /// Classifies the orbit from rest at `(omega, a)` for every `a` of `amps`, in batches of
 /// [`LANES`]: each lane integrates the state and a tangent vector with RK4 ([`rk4_step`]: a
 /// whole number of steps per forcing period, at most [`MAX_STEP`]) for [`periods_for`]`(omega,
@@ -62,10 +56,7 @@ pub fn classify_row<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
-    check_point(omega, time)?;
-    for &a in amps {
-        finite("a", a)?;
-    }
+    check_row(omega, amps, time)?;
     Ok(amps
         .chunks(LANES)
         .flat_map(|chunk| classify_batch(osc, omega, chunk, time))
@@ -145,8 +136,7 @@ pub fn classify<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
-    check_point(omega, time)?;
-    finite("a", a)?;
+    check_row(omega, &[a], time)?;
     let single = osc.single(omega, a);
     let escape = [Event::terminal(
         |_t: f64, s: &[f64; N]| osc.escape_margin(s),

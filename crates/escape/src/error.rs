@@ -76,3 +76,37 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, ExperimentEr
         Err(ExperimentError::NonFinite { name, value })
     }
 }
+
+/// The arguments of a row classification: `omega` and `time` finite and > 0, every amplitude
+/// finite.
+pub(crate) fn check_row(omega: f64, amps: &[f64], time: f64) -> Result<(), ExperimentError> {
+    positive("omega", omega)?;
+    positive("time", time)?;
+    for &a in amps {
+        finite("a", a)?;
+    }
+    Ok(())
+}
+
+/// The arguments of a fixed-step run at one forcing: `omega`, `step`, `horizon` finite and > 0,
+/// `a` finite.
+pub(crate) fn check_run(omega: f64, a: f64, h: f64, horizon: f64) -> Result<(), ExperimentError> {
+    positive("omega", omega)?;
+    finite("a", a)?;
+    positive("step", h)?;
+    positive("horizon", horizon)?;
+    Ok(())
+}
+
+/// The early-stopping settings: a tolerance finite and > 0, periods looked for from 1 on.
+pub(crate) fn check_settling(s: &crate::Settling) -> Result<(), ExperimentError> {
+    positive("tolerance", s.tolerance)?;
+    if s.max_period == 0 {
+        return Err(ExperimentError::DoesNotFit {
+            name: "max_period",
+            value: 0.0,
+            why: "periods are looked for from 1 forcing period on",
+        });
+    }
+    Ok(())
+}

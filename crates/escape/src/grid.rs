@@ -58,6 +58,11 @@ impl Axis {
         })
     }
 
+    /// A logarithmic axis, checked: finite ends of one sign, neither zero, at least one point.
+    pub fn logarithmic(from: f64, to: f64, count: usize) -> Result<Self, ExperimentError> {
+        Self::linear(from, to, count)?.with_spacing(Spacing::Logarithmic)
+    }
+
     /// The same ends and count with another spacing; a logarithmic axis needs both ends of one
     /// sign and neither zero.
     pub fn with_spacing(self, spacing: Spacing) -> Result<Self, ExperimentError> {
@@ -123,10 +128,7 @@ mod tests {
     fn ends_and_spacing() {
         let a = Axis::linear(-1.0, 1.0, 5).unwrap();
         assert_eq!(a.values(), vec![-1.0, -0.5, 0.0, 0.5, 1.0]);
-        let l = Axis::linear(1.0, 100.0, 3)
-            .unwrap()
-            .with_spacing(Spacing::Logarithmic)
-            .unwrap();
+        let l = Axis::logarithmic(1.0, 100.0, 3).unwrap();
         assert!((l.value(1) - 10.0).abs() < 1e-13 && (l.value(2) - 100.0).abs() < 1e-12);
         assert_eq!(Axis::linear(2.0, 3.0, 1).unwrap().values(), vec![2.0]);
     }
@@ -139,6 +141,9 @@ mod tests {
         assert!(through_zero.with_spacing(Spacing::Logarithmic).is_err());
         let at_zero = Axis::linear(0.0, 1.0, 3).unwrap();
         assert!(at_zero.with_spacing(Spacing::Logarithmic).is_err());
+        assert!(
+            Axis::logarithmic(-1.0, -0.1, 3).is_ok() && Axis::logarithmic(0.0, 1.0, 3).is_err()
+        );
         for s in ["1:2", "a:2:3", "1:2:-3", "1:2:3:4", ""] {
             assert!(s.parse::<Axis>().is_err(), "{s}");
         }

@@ -42,6 +42,7 @@ mod error;
 mod grid;
 mod oscillator;
 mod outcome;
+mod parallel;
 pub mod problems;
 mod settle;
 mod simulate;

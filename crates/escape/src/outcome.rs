@@ -126,6 +126,14 @@ impl Outcome {
         }
     }
 
+    /// When a settled periodic orbit was found to repeat.
+    pub fn settled_at(&self) -> Option<f64> {
+        match *self {
+            Outcome::Periodic { settled_at, .. } => Some(settled_at),
+            _ => None,
+        }
+    }
+
     /// The period in forcing periods of a settled periodic orbit.
     pub fn period(&self) -> Option<u32> {
         match *self {
@@ -158,6 +166,8 @@ mod tests {
             (p.class(), p.zero_one_k(), p.period()),
             (Class::Periodic, None, Some(1))
         );
+        assert_eq!(p.settled_at(), Some(10.0));
+        assert_eq!(Outcome::Escaped(3.0).settled_at(), None);
         assert_eq!(Outcome::Escaped(3.0).class().label(), "escaped");
         assert_eq!(Outcome::Escaped(3.0).escape_time(), Some(3.0));
         assert_eq!(Outcome::Undecided.lyapunov(), None);

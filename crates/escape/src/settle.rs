@@ -8,15 +8,16 @@ use nalgebra::DMatrix;
 use roadchaos_chaos::zero_one_test;
 use roadchaos_ode::rk4_batch;
 
-use crate::classify::{ZERO_ONE_FREQUENCIES, check_point, periods_for, rk4_step};
-use crate::error::{finite, positive};
+use crate::classify::{ZERO_ONE_FREQUENCIES, periods_for, rk4_step};
+use crate::error::{check_row, check_settling};
 use crate::{ExperimentError, LANES, Oscillator, Outcome};
 
 /// When a lane counts as settled on a periodic orbit (see [`classify_row_settling`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settling {
     /// Largest difference between two stroboscopic samples `k` periods apart, per component,
-    /// relative to `1 + |component|`, for them to count as a repetition.
+    /// relative to that component's largest size over the last `max_period + 1` samples, for
+    /// them to count as a repetition.
     pub tolerance: f64,
     /// Longest period looked for, in forcing periods.
     pub max_period: u32,
@@ -51,8 +52,8 @@ struct Lane<const N: usize> {
     strobe: VecDeque<[f64; N]>,
     /// Samples for the 0-1 test (second half).
     samples: Vec<f64>,
-    /// The period being confirmed, how often it held, and its last difference.
-    candidate: Option<(u32, u32, f64)>,
+    /// The period being confirmed and for how many consecutive periods it has held.
+    candidate: Option<(u32, u32)>,
     /// Failed searches for the orbit: each doubles the confirmations needed for the next.
     failures: u32,
 }
@@ -65,10 +66,11 @@ struct Lane<const N: usize> {
 ///   repeat with period `k ≤ max_period` to `tolerance` (relative to each component's size on
 ///   the orbit) for `max(confirmations, 2k)` consecutive periods, Newton's method on the
 ///   `k`-period map, with the monodromy matrix `Φ` over `k T` from `N` tangent lanes
-///   `e_1 … e_N`, finds the periodic orbit near the last sample. If it converges there and the
-///   orbit is stable (`|μ_max(Φ)| < 1`), the lane has settled: its largest Lyapunov exponent is
-///   the Floquet exponent `ln |μ_max(Φ)| / (k T)` ([`Outcome::Periodic`]; the 0-1 test is not
-///   needed). If not, the repetition must be confirmed anew before the next try.
+///   `e_1 … e_N`, finds the periodic orbit near the last sample. If it converges within 20 % of
+///   the sample (relative to its size) and the orbit is stable (`|μ_max(Φ)| < 1`), the lane has
+///   settled: its largest Lyapunov exponent is the Floquet exponent `ln |μ_max(Φ)| / (k T)`, its
+///   period the orbit's least period ([`Outcome::Periodic`]; the 0-1 test is not needed). If
+///   not, the repetition must be confirmed anew, for twice as many periods, before the next try.
 /// - Otherwise the lane runs the full [`periods_for`](crate::periods_for)`(omega, time)` periods
 ///   and ends as the full-length run does (Benettin average over the second half, 0-1 test).
 ///
@@ -85,18 +87,8 @@ pub fn classify_row_settling<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
-    check_point(omega, time)?;
-    for &a in amps {
-        finite("a", a)?;
-    }
-    positive("tolerance", settling.tolerance)?;
-    if settling.max_period == 0 {
-        return Err(ExperimentError::DoesNotFit {
-            name: "max_period",
-            value: 0.0,
-            why: "periods are looked for from 1 forcing period on",
-        });
-    }
+    check_row(omega, amps, time)?;
+    check_settling(settling)?;
     let mut outcomes = vec![Outcome::Undecided; amps.len()];
     let mut queue = 0..amps.len();
     let (h, steps) = rk4_step(omega);
@@ -227,12 +219,11 @@ fn settled<const N: usize>(
     };
     let found = (1..=s.max_period).find(|&k| difference(k as usize) <= s.tolerance);
     lane.candidate = match (found, lane.candidate) {
-        (Some(k), Some((c, held, _))) if k == c => Some((k, held + 1, difference(k as usize))),
-        (Some(k), _) => Some((k, 1, difference(k as usize))),
-        (None, _) => None,
+        (Some(k), Some((c, held))) if k == c => Some((k, held + 1)),
+        (found, _) => found.map(|k| (k, 1)),
     };
     match lane.candidate {
-        Some((k, held, _)) if held >= s.confirmations.max(2 * k) << lane.failures.min(8) => Some(k),
+        Some((k, held)) if held >= s.confirmations.max(2 * k) << lane.failures.min(8) => Some(k),
         _ => None,
     }
 }
@@ -240,16 +231,22 @@ fn settled<const N: usize>(
 /// Newton iterations of [`periodic_orbit`] at most.
 const NEWTON_ITERATIONS: usize = 5;
 
+/// How far (relative to the sample's size) the orbit Newton finds may lie from the sample for
+/// the lane to count as settled on it: well inside the linear neighbourhood of a stable orbit,
+/// and 4 times the default repetition tolerance.
 const NEAR: f64 = 0.2;
 
+/// Newton's stopping residual `|P(z) − z| ≤ RESIDUAL (1 + |z|)`: the Floquet exponent needs the
+/// monodromy matrix on the orbit to a few digits, not the orbit to rounding.
 const RESIDUAL: f64 = 1e-8;
 
 /// Finds the periodic orbit of `period` forcing periods near the stroboscopic sample `state`
 /// (at a whole number of forcing periods) by Newton's method on the period map `P`:
 /// `(Φ − I) Δ = −(P(z) − z)` with the monodromy matrix `Φ` of `P` (from `N` tangent lanes),
-/// until `|P(z) − z| ≤ 1e-10 (1 + |z|)`. Returns the largest Floquet exponent
-/// `ln |μ_max(Φ)| / (k T)` if the orbit is found, lies within `10 ×` the sample's last
-/// repetition difference of `state` (relative to the orbit's size), and is stable
+/// until `|P(z) − z| ≤` [`RESIDUAL`]` (1 + |z|)`; a residual that does not shrink ends the
+/// search. Returns the largest Floquet exponent `ln |μ_max(Φ)| / (k T)` and the orbit's least
+/// period (a divisor of `period`: the samples of a period-1 orbit also repeat every 3 periods)
+/// if the orbit lies within [`NEAR`] of `state` (relative to its size) and is stable
 /// (`|μ_max| < 1`): then the lane has settled on it. `None` otherwise.
 fn periodic_orbit<O, const N: usize, const M: usize>(
     osc: &O,
@@ -265,7 +262,8 @@ where
 {
     debug_assert!(N <= LANES, "one tangent lane per state component");
     let sys = osc.tangent_batch(omega, [a; LANES]);
-    let span = f64::from(period) * steps as f64 * h;
+    let span = steps as f64 * h;
+    let size = |x: &[f64; N]| x.iter().fold(f64::MIN_POSITIVE, |m, v| m.max(v.abs()));
     let mut x = state;
     let mut last_residual = f64::INFINITY;
     for _ in 0..NEWTON_ITERATIONS {
@@ -276,33 +274,43 @@ where
         for j in 0..N {
             z[N + j][j] = 1.0;
         }
-        let out = rk4_batch(&sys, 0.0, &mut z, h, steps * u64::from(period), |_, s| {
-            osc.escaped(s)
-        });
-        if out.stopped_at[..N].iter().any(Option::is_some) {
-            return None;
+        // period by period, keeping the samples, to find the least period of a converged orbit
+        let mut samples = Vec::with_capacity(period as usize);
+        for j in 0..u64::from(period) {
+            let out = rk4_batch(&sys, j as f64 * span, &mut z, h, steps, |_, s| {
+                osc.escaped(s)
+            });
+            if out.stopped_at[..N].iter().any(Option::is_some) {
+                return None;
+            }
+            samples.push(std::array::from_fn::<f64, N, _>(|i| z[i][0]));
         }
         let phi = DMatrix::from_fn(N, N, |i, j| z[N + i][j]);
         let residual: Vec<f64> = (0..N).map(|i| z[i][0] - x[i]).collect();
-        let size = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        if residual.iter().all(|r| r.abs() <= RESIDUAL * (1.0 + size)) {
+        let largest_residual = residual.iter().fold(0.0_f64, |m, r| m.max(r.abs()));
+        let tolerance = RESIDUAL * (1.0 + size(&x));
+        if largest_residual <= tolerance {
             let moved = (0..N).fold(0.0_f64, |m, i| m.max((x[i] - state[i]).abs()));
-            let scale = state.iter().fold(f64::MIN_POSITIVE, |m, v| m.max(v.abs()));
             let largest = phi
                 .complex_eigenvalues()
                 .iter()
                 .map(|m| m.norm())
                 .fold(0.0, f64::max);
-            let near = moved <= NEAR * scale.max(1e-300) || moved <= 1e-12;
-            return (near && largest.is_finite() && largest > 0.0 && largest < 1.0)
-                .then(|| (largest.ln() / span, period));
+            let least = (1..=period)
+                .find(|&d| {
+                    period.is_multiple_of(d)
+                        && (0..N).all(|i| (samples[d as usize - 1][i] - x[i]).abs() <= tolerance)
+                })
+                .unwrap_or(period);
+            let stable = largest.is_finite() && largest > 0.0 && largest < 1.0;
+            return (moved <= NEAR * size(&state) && stable)
+                .then(|| (largest.ln() / (f64::from(period) * span), least));
         }
         // Newton converges quadratically near an orbit: a residual that grows means there is none
-        let size_of_residual = residual.iter().fold(0.0_f64, |m, r| m.max(r.abs()));
-        if size_of_residual >= last_residual {
+        if largest_residual >= last_residual {
             return None;
         }
-        last_residual = size_of_residual;
+        last_residual = largest_residual;
         let jac = phi - DMatrix::<f64>::identity(N, N);
         let rhs = nalgebra::DVector::from_iterator(N, residual.iter().map(|r| -r));
         let delta = jac.lu().solve(&rhs)?;
@@ -314,4 +322,35 @@ where
         }
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::problems::ForcedLinear;
+
+    /// Newton on the 3-period map of the linear oscillator finds its period-1 response: the
+    /// least period is 1, and the Floquet exponent over 3 periods is still −c/2.
+    #[test]
+    fn least_period_of_a_multiple() {
+        let osc = ForcedLinear {
+            damping: 0.2,
+            bound: 10.0,
+        };
+        let omega = 1.3;
+        let (h, steps) = rk4_step(omega);
+        // near the response x = R cos(ωt − φ) at t = 0, 5 % off
+        let r = osc.response_amplitude(omega, 0.1);
+        let phi = (0.2 * omega).atan2(1.0 - omega * omega);
+        let near = [1.05 * r * phi.cos(), 0.95 * r * omega * phi.sin()];
+        let (lyapunov, least) = periodic_orbit(&osc, omega, 0.1, near, 3, h, steps).unwrap();
+        assert_eq!(least, 1);
+        assert!((lyapunov + 0.1).abs() < 1e-6, "{lyapunov}");
+        // an unstable "orbit" is not settled on: negative damping
+        let growing = ForcedLinear {
+            damping: -0.2,
+            bound: 10.0,
+        };
+        assert!(periodic_orbit(&growing, omega, 0.1, near, 1, h, steps).is_none());
+    }
 }

@@ -121,34 +121,33 @@ where
             why: "the sampling step must not exceed the run",
         });
     }
+    let adaptive = |rtol: f64, atol: f64| -> Result<Options<N>, ExperimentError> {
+        Ok(Options::default()
+            .rtol(positive("rtol", rtol)?)
+            .atol(positive("atol", atol)?))
+    };
     match solver {
-        Solver::Dop853 { rtol, atol } => {
-            let options = Options::default().rtol(positive("rtol", rtol)?);
-            run(
-                osc,
-                omega,
-                a,
-                initial,
-                sampling,
-                Dop853::new(),
-                options.atol(positive("atol", atol)?),
-            )
-        }
-        Solver::Dopri5 { rtol, atol } => {
-            let options = Options::default().rtol(positive("rtol", rtol)?);
-            run(
-                osc,
-                omega,
-                a,
-                initial,
-                sampling,
-                Dopri5::new(),
-                options.atol(positive("atol", atol)?),
-            )
-        }
+        Solver::Dop853 { rtol, atol } => run(
+            osc,
+            omega,
+            a,
+            initial,
+            sampling,
+            Dop853::new(),
+            adaptive(rtol, atol)?,
+        ),
+        Solver::Dopri5 { rtol, atol } => run(
+            osc,
+            omega,
+            a,
+            initial,
+            sampling,
+            Dopri5::new(),
+            adaptive(rtol, atol)?,
+        ),
         Solver::Rk4 { step } => {
-            let options = Options::default().fixed_step(positive("step", step)?);
-            run(osc, omega, a, initial, sampling, Rk4::new(), options)
+            let fixed = Options::default().fixed_step(positive("step", step)?);
+            run(osc, omega, a, initial, sampling, Rk4::new(), fixed)
         }
     }
 }

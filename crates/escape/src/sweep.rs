@@ -1,5 +1,7 @@
 //! A whole parameter plane: every `(ω, a)` of two axes classified, spread over the cores.
 
+use crate::error::{check_row, check_settling};
+use crate::parallel::map_in_order;
 use crate::{
     ExperimentError, LANES, Oscillator, Outcome, Settling, classify_row, classify_row_settling,
 };
@@ -25,12 +27,13 @@ pub struct SweepPoint {
 }
 
 /// Amplitudes per work unit of a settling sweep: a queue long enough to keep the lanes busy
-/// (eight refills of each of the [`LANES`]), fixed so that the results do not depend on the
+/// (32 points for each of the [`LANES`]), fixed so that the results do not depend on the
 /// number of threads.
 pub const SETTLING_SEGMENT: usize = 32 * LANES;
 
 /// Classifies every point of `omegas × amps` (row-major: `omegas` outer) for `time` each
-/// (see [`classify_row`] and [`classify_row_settling`]). Work units (a batch of [`LANES`]
+/// (see [`classify_row`] and [`classify_row_settling`]); every argument is checked before any
+/// work starts. Work units (a batch of [`LANES`]
 /// amplitudes, or a [`SETTLING_SEGMENT`] of them) run in parallel with the `rayon` feature;
 /// the result is the same bit for bit on any number of threads.
 pub fn sweep<O, const N: usize, const M: usize>(
@@ -43,6 +46,12 @@ pub fn sweep<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
+    for &w in omegas {
+        check_row(w, amps, time)?;
+    }
+    if let RunLength::Settling(s) = &length {
+        check_settling(s)?;
+    }
     let unit = match length {
         RunLength::Full => LANES,
         RunLength::Settling(_) => SETTLING_SEGMENT,
@@ -55,13 +64,7 @@ where
         RunLength::Full => classify_row(osc, w, chunk, time),
         RunLength::Settling(s) => classify_row_settling(osc, w, chunk, time, &s),
     };
-    #[cfg(feature = "rayon")]
-    let outcomes: Vec<Result<Vec<Outcome>, ExperimentError>> = {
-        use rayon::prelude::*;
-        tasks.par_iter().map(run).collect()
-    };
-    #[cfg(not(feature = "rayon"))]
-    let outcomes: Vec<Result<Vec<Outcome>, ExperimentError>> = tasks.iter().map(run).collect();
+    let outcomes = map_in_order(&tasks, run);
     let mut points = Vec::with_capacity(omegas.len() * amps.len());
     for ((w, chunk), outcome) in tasks.iter().zip(outcomes) {
         for (&a, outcome) in chunk.iter().zip(outcome?) {

@@ -27,10 +27,6 @@ pub fn sweep_table(points: &[SweepPoint]) -> Csv {
     for p in points {
         let o = p.outcome;
         let class = o.class();
-        let settled = match o {
-            roadchaos_escape::Outcome::Periodic { settled_at, .. } => Some(settled_at),
-            _ => None,
-        };
         csv.cells(&[
             Cell::Float(p.omega),
             Cell::Float(p.a),
@@ -41,7 +37,7 @@ pub fn sweep_table(points: &[SweepPoint]) -> Csv {
             o.zero_one_k().into(),
             o.period()
                 .map_or(Cell::Missing, |k| Cell::Int(i64::from(k))),
-            settled.into(),
+            o.settled_at().into(),
         ]);
     }
     csv

@@ -2,7 +2,7 @@
 //! curve (closed form = quadrature; the orbit is the homoclinic one), its sweep and basin, and
 //! escape from rest only above the Melnikov curve.
 
-use roadchaos_escape::{Axis, Class, RunLength, Settling, Spacing, basin, sweep};
+use roadchaos_escape::{Axis, Class, RunLength, Settling, basin, sweep};
 use roadchaos_melnikov::{
     helmholtz_critical_forcing, helmholtz_critical_forcing_by_quadrature, helmholtz_orbit,
 };
@@ -34,11 +34,7 @@ fn closed_form_equals_quadrature_and_the_orbit_is_homoclinic() {
 fn escape_from_rest_lies_above_the_melnikov_curve() {
     let ht = HelmholtzThompson::new(0.1).unwrap();
     let omegas = Axis::linear(0.4, 1.6, 13).unwrap().values();
-    let amps = Axis::linear(1e-3, 0.5, 30)
-        .unwrap()
-        .with_spacing(Spacing::Logarithmic)
-        .unwrap()
-        .values();
+    let amps = Axis::logarithmic(1e-3, 0.5, 30).unwrap().values();
     let points = sweep(
         &ht,
         &omegas,

@@ -3,15 +3,13 @@
 //!
 //! Run: `cargo run --example helmholtz -p roadchaos-model`
 
-use roadchaos_escape::{Axis, Class, RunLength, Settling, Spacing, sweep};
+use roadchaos_escape::{Axis, Class, RunLength, Settling, sweep};
 use roadchaos_model::HelmholtzThompson;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let ht = HelmholtzThompson::new(0.1)?;
     let omegas = Axis::linear(0.5, 1.2, 8)?.values();
-    let amps = Axis::linear(1e-3, 0.3, 40)?
-        .with_spacing(Spacing::Logarithmic)?
-        .values();
+    let amps = Axis::logarithmic(1e-3, 0.3, 40)?.values();
     let points = sweep(
         &ht,
         &omegas,

@@ -4,8 +4,7 @@
 //! and the basin's escape times against scalar RK4.
 
 use roadchaos_escape::{
-    Axis, Class, Outcome, RunLength, Settling, Spacing, basin, classify, classify_row,
-    escape_times, sweep,
+    Axis, Class, Outcome, RunLength, Settling, basin, classify, classify_row, escape_times, sweep,
 };
 use roadchaos_model::{
     EscapeRule, Harmonic, QuarterCar, QuarterCarOscillator, UnsprungResponse, Variant, presets,
@@ -41,11 +40,7 @@ fn full_length_sweep_equals_the_code_it_replaced() {
         (Variant::Derived, "sweep_derived_7x9_t300.csv"),
     ] {
         let omegas = Axis::linear(0.5, 4.0, 7).unwrap().values();
-        let amps = Axis::linear(1e-3, 0.5, 9)
-            .unwrap()
-            .with_spacing(Spacing::Logarithmic)
-            .unwrap()
-            .values();
+        let amps = Axis::logarithmic(1e-3, 0.5, 9).unwrap().values();
         let points = sweep(&car(variant), &omegas, &amps, 300.0, RunLength::Full).unwrap();
         let rows = golden(file);
         assert_eq!(points.len(), rows.len());
@@ -157,11 +152,7 @@ fn batched_classification_equals_the_adaptive_reference() {
 fn settling_agrees_with_the_full_length_run() {
     let osc = car(Variant::AsPrinted);
     let omegas = Axis::linear(0.5, 4.0, 40).unwrap().values();
-    let amps = Axis::linear(1e-4, 0.5, 40)
-        .unwrap()
-        .with_spacing(Spacing::Logarithmic)
-        .unwrap()
-        .values();
+    let amps = Axis::logarithmic(1e-4, 0.5, 40).unwrap().values();
     let full = sweep(&osc, &omegas, &amps, 1000.0, RunLength::Full).unwrap();
     let early = sweep(
         &osc,

@@ -18,8 +18,9 @@ use roadchaos_files::{read_table, recurrence_png, write_atomic};
 pub enum NormArg {
     /// √Σ d².
     Euclidean,
-    /// max |d| (supremum).
-    Max,
+    /// max |d| (supremum; `max` is accepted too).
+    #[value(alias = "max")]
+    Maximum,
     /// Σ |d| (taxicab).
     Manhattan,
 }
@@ -202,7 +203,7 @@ impl RqaArgs {
         }
         let norm = match self.norm {
             NormArg::Euclidean => Norm::Euclidean,
-            NormArg::Max => Norm::Maximum,
+            NormArg::Maximum => Norm::Maximum,
             NormArg::Manhattan => Norm::Manhattan,
         };
         Ok(Settings {

@@ -1,11 +1,9 @@
 //! Passes over all pair distances without storing them: the phase-space diameter, RR(ε) for many
 //! ε at once, and the exact ε of a target recurrence rate by selection.
 
-use crate::kernel::{Euclid, NormKernel, Sup, Taxi};
+use crate::kernel::{NormKernel, with_norm_kernel};
+use crate::parallel::fold_range;
 use crate::{Comparison, Conventions, Norm, Points, RqaError};
-
-#[cfg(feature = "rayon")]
-use rayon::prelude::*;
 
 /// Calls `visit(state, distances)` with every distance `|x_i − x_{i+k}|`, `k >= k_min`, in blocks of
 /// up to 64 along the diagonals (each unordered pair once), folding per-task states and merging.
@@ -58,22 +56,9 @@ fn pair_pass<S: Send>(
             }
             st
         };
-        let range = k_min.max(1)..n;
-        #[cfg(feature = "rayon")]
-        {
-            range.into_par_iter().fold(init, body).reduce(init, merge)
-        }
-        #[cfg(not(feature = "rayon"))]
-        {
-            let _ = merge;
-            range.fold(init(), body)
-        }
+        fold_range(k_min.max(1)..n, init, body, merge)
     }
-    match norm {
-        Norm::Euclidean => run::<Euclid, S>(x, k_min, &init, &visit, &merge),
-        Norm::Maximum => run::<Sup, S>(x, k_min, &init, &visit, &merge),
-        Norm::Manhattan => run::<Taxi, S>(x, k_min, &init, &visit, &merge),
-    }
+    with_norm_kernel!(norm, K => run::<K, S>(x, k_min, &init, &visit, &merge))
 }
 
 /// The phase-space diameter: the largest distance between two points (0 for one point).

@@ -86,27 +86,7 @@ fn rules(c: &Conventions, white: bool) -> Rules {
     }
 }
 
-#[cfg(feature = "rayon")]
-use rayon::prelude::*;
-
-/// Runs `f` over `range` in parallel (with the `rayon` feature) folding into per-task states,
-/// then merges them.
-fn fold_range<S: Send>(
-    range: std::ops::Range<usize>,
-    init: impl Fn() -> S + Sync + Send,
-    f: impl Fn(S, usize) -> S + Sync + Send,
-    merge: impl Fn(S, S) -> S + Sync + Send,
-) -> S {
-    #[cfg(feature = "rayon")]
-    {
-        range.into_par_iter().fold(&init, &f).reduce(&init, &merge)
-    }
-    #[cfg(not(feature = "rayon"))]
-    {
-        let _ = &merge;
-        range.fold(init(), f)
-    }
-}
+use crate::parallel::{fold_range, for_each_chunk_mut};
 
 /// Diagonals or columns processed together per task (see [`streaming`]).
 const GROUP: usize = 16;
@@ -279,10 +259,7 @@ impl RecurrenceMatrix {
             }
             progress.advance(rows as u64);
         };
-        #[cfg(feature = "rayon")]
-        bits.par_chunks_mut(wpc.max(1)).enumerate().for_each(fill);
-        #[cfg(not(feature = "rayon"))]
-        bits.chunks_mut(wpc.max(1)).enumerate().for_each(fill);
+        for_each_chunk_mut(&mut bits, wpc.max(1), fill);
         Self {
             rows,
             cols,

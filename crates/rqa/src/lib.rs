@@ -36,6 +36,7 @@ mod error;
 mod kernel;
 mod lines;
 mod measures;
+mod parallel;
 mod points;
 mod settings;
 mod tiles;

@@ -25,12 +25,7 @@ impl Norm {
     /// assert_eq!(Norm::Manhattan.distance(&a, &b), 7.0);
     /// ```
     pub fn distance(self, a: &[f64], b: &[f64]) -> f64 {
-        use crate::kernel::{Euclid, Sup, Taxi, distance};
-        match self {
-            Norm::Euclidean => distance::<Euclid>(a, b),
-            Norm::Maximum => distance::<Sup>(a, b),
-            Norm::Manhattan => distance::<Taxi>(a, b),
-        }
+        crate::kernel::with_norm_kernel!(self, K => crate::kernel::distance::<K>(a, b))
     }
 }
 

@@ -18,6 +18,7 @@ use std::sync::Mutex;
 use crate::engine::{DiagonalCounts, Progress};
 use crate::kernel::Source;
 use crate::lines::{Histograms, Rules, Tracker};
+use crate::parallel::{for_each_in, worker_count, worker_index};
 use crate::{Border, Conventions};
 
 /// Transposes a 64 × 64 bit matrix in place: bit `c` of `a[r]` becomes bit `r` of `a[c]`
@@ -43,13 +44,13 @@ pub(crate) fn transpose64(a: &mut [u64; 64]) {
 }
 
 /// A block of 64 consecutive trackers (columns or diagonals) with their recurrence counts.
-struct Block {
+struct TrackerBlock {
     trackers: Vec<Tracker>,
     counts: Vec<u64>,
 }
 
 /// Histograms of one worker thread.
-struct Hists {
+struct WorkerHistograms {
     diagonal: Vec<u64>,
     vertical: Vec<u64>,
     white: Vec<u64>,
@@ -57,7 +58,7 @@ struct Hists {
     unused: Vec<u64>,
 }
 
-impl Hists {
+impl WorkerHistograms {
     fn new(n: usize) -> Self {
         Self {
             diagonal: vec![0; n + 1],
@@ -87,17 +88,19 @@ pub(crate) fn tiled(
         white: Some(conv.white_border),
     };
     let block = |rules: Rules| {
-        Mutex::new(Block {
+        Mutex::new(TrackerBlock {
             trackers: (0..64).map(|_| Tracker::new(rules)).collect(),
             counts: vec![0; 64],
         })
     };
     // column blocks by j / 64; diagonal blocks by k / 64 (k = j − i >= 1 lives in block k / 64)
-    let columns: Vec<Mutex<Block>> = (0..tiles).map(|_| block(rules_v)).collect();
-    let diagonals: Vec<Mutex<Block>> = (0..tiles).map(|_| block(rules_d)).collect();
+    let columns: Vec<Mutex<TrackerBlock>> = (0..tiles).map(|_| block(rules_v)).collect();
+    let diagonals: Vec<Mutex<TrackerBlock>> = (0..tiles).map(|_| block(rules_d)).collect();
     let workers = worker_count();
-    let hists: Vec<Mutex<Hists>> = (0..workers).map(|_| Mutex::new(Hists::new(n))).collect();
-    let ctx = Ctx {
+    let hists: Vec<Mutex<WorkerHistograms>> = (0..workers)
+        .map(|_| Mutex::new(WorkerHistograms::new(n)))
+        .collect();
+    let run = TileRun {
         src,
         n,
         wd: conv.theiler_diagonal,
@@ -120,13 +123,13 @@ pub(crate) fn tiled(
             let q = s - p;
             for bi in p * sup..((p + 1) * sup).min(tiles) {
                 for bj in bi.max(q * sup)..((q + 1) * sup).min(tiles) {
-                    tile(&ctx, bi, bj);
+                    tile(&run, bi, bj);
                 }
             }
         });
     }
     // every line ends at the matrix border
-    let mut h = Hists::new(n);
+    let mut h = WorkerHistograms::new(n);
     for (b, col) in columns.into_iter().enumerate() {
         let col = col.into_inner().expect("no panics while locked");
         for (c, t) in col.trackers.into_iter().enumerate() {
@@ -190,55 +193,22 @@ pub(crate) fn tiled(
     )
 }
 
-#[cfg(feature = "rayon")]
-fn worker_count() -> usize {
-    rayon::current_num_threads().max(1)
-}
-
-#[cfg(not(feature = "rayon"))]
-fn worker_count() -> usize {
-    1
-}
-
-#[cfg(feature = "rayon")]
-fn worker_index() -> usize {
-    rayon::current_thread_index().unwrap_or(0)
-}
-
-#[cfg(not(feature = "rayon"))]
-fn worker_index() -> usize {
-    0
-}
-
 /// Tiles per side below which [`tiled`] runs on the calling thread only.
 const SERIAL_BELOW_TILES: usize = 32;
 
-fn for_each_in(parallel: bool, range: std::ops::Range<usize>, f: impl Fn(usize) + Sync + Send) {
-    #[cfg(feature = "rayon")]
-    {
-        use rayon::prelude::*;
-        if parallel && range.len() > 1 {
-            range.into_par_iter().for_each(f);
-            return;
-        }
-    }
-    let _ = parallel;
-    range.for_each(f);
-}
-
 /// What every tile task shares.
-struct Ctx<'a> {
+struct TileRun<'a> {
     src: &'a dyn Source,
     n: usize,
     wd: usize,
     wv: usize,
-    columns: &'a [Mutex<Block>],
-    diagonals: &'a [Mutex<Block>],
-    hists: &'a [Mutex<Hists>],
+    columns: &'a [Mutex<TrackerBlock>],
+    diagonals: &'a [Mutex<TrackerBlock>],
+    hists: &'a [Mutex<WorkerHistograms>],
     progress: &'a Progress,
 }
 
-fn lock(m: &Mutex<Block>) -> std::sync::MutexGuard<'_, Block> {
+fn lock(m: &Mutex<TrackerBlock>) -> std::sync::MutexGuard<'_, TrackerBlock> {
     m.lock().expect("no panics while locked")
 }
 
@@ -255,11 +225,11 @@ fn low(len: usize) -> u64 {
     "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
     "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
 ))]
-fn tile(ctx: &Ctx, bi: usize, bj: usize) {
-    ctx.tile_body(bi, bj);
+fn tile(run: &TileRun, bi: usize, bj: usize) {
+    run.tile_body(bi, bj);
 }
 
-impl Ctx<'_> {
+impl TileRun<'_> {
     #[inline(always)]
     fn tile_body(&self, bi: usize, bj: usize) {
         let (i0, j0) = (64 * bi, 64 * bj);
@@ -344,12 +314,12 @@ impl Ctx<'_> {
     #[inline(always)]
     fn feed_diagonal(
         &self,
-        block: &mut Block,
+        block: &mut TrackerBlock,
         slot: usize,
         k: usize,
         word: u64,
         len: usize,
-        h: &mut Hists,
+        h: &mut WorkerHistograms,
     ) {
         block.counts[slot] += u64::from(word.count_ones());
         if k >= self.wd {

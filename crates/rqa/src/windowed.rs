@@ -1,9 +1,7 @@
 //! Windowed RQA: the measures in sliding windows along the series.
 
+use crate::parallel::map_in_order;
 use crate::{Analysis, Engine, Points, RqaError, Settings, rqa};
-
-#[cfg(feature = "rayon")]
-use rayon::prelude::*;
 
 /// One window's analysis.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,9 +33,5 @@ pub fn windowed_rqa(
     let one = |&start: &usize| {
         rqa(&x.slice(start, window), settings, engine).map(|analysis| Window { start, analysis })
     };
-    #[cfg(feature = "rayon")]
-    let out = starts.par_iter().map(one).collect();
-    #[cfg(not(feature = "rayon"))]
-    let out = starts.iter().map(one).collect();
-    out
+    map_in_order(&starts, one).into_iter().collect()
 }

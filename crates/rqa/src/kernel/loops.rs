@@ -1,0 +1,237 @@
+//! The hot loops: 64 recurrence tests per pass along a diagonal, a column or a 64 × 64 tile,
+//! groups screened by the window balls, compiled for AVX-512 and AVX2 besides the baseline.
+
+use super::balls::{Balls, MARGIN, WINDOW};
+use super::norms::{NormKernel, RecurrenceTest, mask_le_each};
+use crate::Points;
+
+/// The two point sets of a pairwise source and their window balls.
+pub(super) struct PairSides<'a> {
+    pub(super) x: &'a Points,
+    pub(super) y: &'a Points,
+    pub(super) xb: &'a Balls,
+    pub(super) yb: &'a Balls,
+}
+
+/// The 64 groups of 8 lanes of eight consecutive words starting at rows `i0` and columns `j0`
+/// (diagonal) or at column `j0` (column): bit `8w + q` clear when the balls prove that no pair of
+/// group `q` of word `w` recurs.
+#[inline(always)]
+fn groups_needed<N: NormKernel>(
+    s: &PairSides,
+    test: RecurrenceTest,
+    i0: usize,
+    j0: usize,
+    column: bool,
+) -> u64 {
+    let mut acc = [0.0f64; 64];
+    for d in 0..s.x.dims() {
+        let cr = s.xb.centres(d, i0);
+        if column {
+            N::accumulate_scalar(&mut acc, cr, s.y.coord(d)[j0]);
+        } else {
+            N::accumulate(&mut acc, cr, s.yb.centres(d, j0));
+        }
+    }
+    let rr = s.xb.radii(i0);
+    let eps = test.eps * (1.0 + MARGIN);
+    let mut reach = [0.0f64; 64];
+    let mut dist = [0.0f64; 64];
+    if column {
+        for t in 0..64 {
+            reach[t] = rr[t] + eps;
+        }
+    } else {
+        let rc = s.yb.radii(j0);
+        for t in 0..64 {
+            reach[t] = (rr[t] + rc[t]) * (1.0 + MARGIN) + eps;
+        }
+    }
+    for t in 0..64 {
+        dist[t] = acc[t] * (1.0 - MARGIN);
+        reach[t] = N::to_acc(reach[t]);
+    }
+    mask_le_each(&dist, &reach)
+}
+
+/// The hot loop of both engines, compiled for AVX2+FMA and AVX-512 besides the baseline and
+/// chosen at run time (the `multiversion` crate: safe dispatch on detected CPU features); the
+/// generic build of x86-64 has only SSE2, two lanes.
+#[multiversion::multiversion(targets(
+    "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
+    "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
+))]
+pub(super) fn fill_words<N: NormKernel>(
+    s: &PairSides,
+    test: RecurrenceTest,
+    i0: usize,
+    j0: usize,
+    len: usize,
+    out: &mut [u64],
+    column: bool,
+) {
+    let (x, y) = (s.x, s.y);
+    let dims = x.dims();
+    let mut w = 0;
+    while w < out.len() {
+        let base = w * 64;
+        if len >= base + 64 * WINDOW && dims <= COMPACT_DIMS {
+            // WINDOW whole words: screen their groups with the window balls, then compute only
+            // the groups that may recur, packed eight at a time into one 64-lane pass
+            let jb = if column { j0 } else { j0 + base };
+            let mut left = groups_needed::<N>(s, test, i0 + base, jb, column);
+            let words = &mut out[w..w + WINDOW];
+            words.fill(0);
+            while left != 0 {
+                let (slots, n) = take_groups(&mut left);
+                let mut acc = [0.0f64; 64];
+                for d in 0..dims {
+                    let (xc, yc) = (x.coord(d), y.coord(d));
+                    let mut a = [0.0f64; 64];
+                    for (k, &g) in slots[..n].iter().enumerate() {
+                        let r = i0 + base + WINDOW * g;
+                        a[WINDOW * k..WINDOW * (k + 1)].copy_from_slice(&xc[r..r + WINDOW]);
+                    }
+                    if column {
+                        N::accumulate_scalar(&mut acc, &a, yc[j0]);
+                    } else {
+                        let mut b = [0.0f64; 64];
+                        for (k, &g) in slots[..n].iter().enumerate() {
+                            let c = jb + WINDOW * g;
+                            b[WINDOW * k..WINDOW * (k + 1)].copy_from_slice(&yc[c..c + WINDOW]);
+                        }
+                        N::accumulate(&mut acc, &a, &b);
+                    }
+                }
+                let bits = test.pack::<N>(&acc);
+                for (k, &g) in slots[..n].iter().enumerate() {
+                    let group = (bits >> (WINDOW * k)) & ((1u64 << WINDOW) - 1);
+                    let cell = WINDOW * g;
+                    words[cell / 64] |= group << (cell % 64);
+                }
+            }
+            w += WINDOW;
+            continue;
+        }
+        let cnt = len.saturating_sub(base).min(64);
+        out[w] = if cnt == 64 {
+            let mut acc = [0.0f64; 64];
+            for d in 0..dims {
+                let a: &[f64; 64] = x.coord(d)[i0 + base..i0 + base + 64]
+                    .try_into()
+                    .expect("64 lanes");
+                if column {
+                    N::accumulate_scalar(&mut acc, a, y.coord(d)[j0]);
+                } else {
+                    let b: &[f64; 64] = y.coord(d)[j0 + base..j0 + base + 64]
+                        .try_into()
+                        .expect("64 lanes");
+                    N::accumulate(&mut acc, a, b);
+                }
+            }
+            test.pack::<N>(&acc)
+        } else {
+            let mut bits = 0u64;
+            for t in 0..cnt {
+                let mut acc = 0.0;
+                for d in 0..dims {
+                    let b = if column {
+                        y.coord(d)[j0]
+                    } else {
+                        y.coord(d)[j0 + base + t]
+                    };
+                    acc = N::accumulate_one(acc, x.coord(d)[i0 + base + t] - b);
+                }
+                bits |= u64::from(test.exact(N::finish(acc))) << t;
+            }
+            bits
+        };
+        w += 1;
+    }
+}
+
+/// The next (up to) eight groups still to compute: their indices (lowest set bits of `left`,
+/// which loses them) and how many; eight groups of [`WINDOW`] lanes fill one 64-lane pass.
+#[inline(always)]
+fn take_groups(left: &mut u64) -> ([usize; 64 / WINDOW], usize) {
+    let mut slots = [0usize; 64 / WINDOW];
+    let mut n = 0;
+    while *left != 0 && n < slots.len() {
+        slots[n] = left.trailing_zeros() as usize;
+        *left &= *left - 1;
+        n += 1;
+    }
+    (slots, n)
+}
+
+/// Embedding dimensions up to which [`fill_words`] screens and packs groups (the per-dimension
+/// buffers live on the stack); higher dimensions compute whole words.
+pub(super) const COMPACT_DIMS: usize = 16;
+
+/// A whole 64 × 64 tile (rows `i0..i0 + 64`, columns `j0..j0 + 64`) as column words: the eight
+/// row windows' balls screen each column point (8 columns × 8 groups per 64-lane pass), then
+/// the groups that may recur are computed eight at a time, as in [`fill_words`].
+#[multiversion::multiversion(targets(
+    "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
+    "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
+))]
+pub(super) fn fill_tile<N: NormKernel>(
+    s: &PairSides,
+    test: RecurrenceTest,
+    i0: usize,
+    j0: usize,
+    out: &mut [u64; 64],
+) {
+    let (x, y) = (s.x, s.y);
+    let dims = x.dims();
+    let eps = test.eps * (1.0 + MARGIN);
+    let radii = s.xb.radii8(i0);
+    *out = [0; 64];
+    for cb in 0..8 {
+        // lane 8c + q: row window q against column point j0 + 8 cb + c
+        let mut acc = [0.0f64; 64];
+        for d in 0..dims {
+            let centres = s.xb.centres8(d, i0);
+            let yc = &y.coord(d)[j0 + 8 * cb..j0 + 8 * cb + 8];
+            let mut a = [0.0f64; 64];
+            let mut b = [0.0f64; 64];
+            for c in 0..8 {
+                a[8 * c..8 * c + 8].copy_from_slice(centres);
+                b[8 * c..8 * c + 8].fill(yc[c]);
+            }
+            N::accumulate(&mut acc, &a, &b);
+        }
+        let mut dist = [0.0f64; 64];
+        let mut reach = [0.0f64; 64];
+        for c in 0..8 {
+            for q in 0..8 {
+                reach[8 * c + q] = N::to_acc(radii[q] + eps);
+            }
+        }
+        for t in 0..64 {
+            dist[t] = acc[t] * (1.0 - MARGIN);
+        }
+        let mut left = mask_le_each(&dist, &reach);
+        while left != 0 {
+            let (slots, n) = take_groups(&mut left);
+            let mut acc = [0.0f64; 64];
+            for d in 0..dims {
+                let (xc, yc) = (x.coord(d), y.coord(d));
+                let mut a = [0.0f64; 64];
+                let mut b = [0.0f64; 64];
+                for (k, &g) in slots[..n].iter().enumerate() {
+                    let (c, q) = (g / 8, g % 8);
+                    let r = i0 + 8 * q;
+                    a[8 * k..8 * k + 8].copy_from_slice(&xc[r..r + 8]);
+                    b[8 * k..8 * k + 8].fill(yc[j0 + 8 * cb + c]);
+                }
+                N::accumulate(&mut acc, &a, &b);
+            }
+            let bits = test.pack::<N>(&acc);
+            for (k, &g) in slots[..n].iter().enumerate() {
+                let (c, q) = (g / 8, g % 8);
+                out[8 * cb + c] |= ((bits >> (8 * k)) & 0xff) << (8 * q);
+            }
+        }
+    }
+}

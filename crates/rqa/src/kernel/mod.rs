@@ -1,0 +1,17 @@
+//! Distance kernels behind the engines: 64 recurrence tests at a time, packed into a `u64`
+//! word. Coordinates are read as contiguous slices (structure of arrays), so the per-lane loops
+//! vectorise; the norm is a type parameter, so the inner loop has no branch on it.
+//!
+//! - `norms`: [`NormKernel`] and its three norms, [`RecurrenceTest`], and
+//!   [`with_norm_kernel!`], the one run-time-to-type dispatch on [`Norm`](crate::Norm).
+//! - `balls`: bounding balls of 8-point windows, the exact screen of the hot loops.
+//! - `loops`: the hot loops (diagonal and column words, 64 × 64 tiles), multiversioned.
+//! - `source`: the [`Source`] trait (auto, cross and joint recurrence) and [`with_source`].
+
+mod balls;
+mod loops;
+mod norms;
+mod source;
+
+pub(crate) use norms::{Euclidean, Manhattan, Maximum, NormKernel, distance, with_norm_kernel};
+pub(crate) use source::{BLOCK_WORDS, JointSource, Source, with_source};

@@ -1,0 +1,235 @@
+//! Norms as compile-time strategies and the recurrence test on 64 accumulated distances at a
+//! time, packed into a `u64` word (bit `t` is entry `t`).
+
+use crate::{Comparison, Norm};
+
+/// A norm as a compile-time strategy: accumulate one coordinate's differences into the lanes.
+pub(crate) trait NormKernel: Copy + Send + Sync {
+    /// `acc[t] ⊕= f(a[t] − b[t])` over the 64 lanes.
+    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]);
+    /// The same with `b` broadcast.
+    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64);
+    /// One lane, for tails.
+    fn accumulate_one(acc: f64, diff: f64) -> f64;
+    /// Distance from the accumulated value (square root for the Euclidean norm).
+    fn finish(acc: f64) -> f64;
+    /// The accumulated value of a distance (its square for the Euclidean norm): the inverse of
+    /// [`finish`](Self::finish), monotone, so that bounds are compared without square roots.
+    fn to_acc(d: f64) -> f64;
+}
+
+/// The distance of two points in norm `N` (as the engines accumulate it, dimension by dimension).
+pub(crate) fn distance<N: NormKernel>(a: &[f64], b: &[f64]) -> f64 {
+    N::finish(
+        a.iter()
+            .zip(b)
+            .fold(0.0, |acc, (x, y)| N::accumulate_one(acc, x - y)),
+    )
+}
+
+/// [`Norm::Euclidean`]: accumulates squares.
+#[derive(Clone, Copy)]
+pub(crate) struct Euclidean;
+/// [`Norm::Maximum`]: accumulates the largest difference.
+#[derive(Clone, Copy)]
+pub(crate) struct Maximum;
+/// [`Norm::Manhattan`]: accumulates absolute differences.
+#[derive(Clone, Copy)]
+pub(crate) struct Manhattan;
+
+/// Evaluates `$body` with the type `$kernel` bound to the [`NormKernel`] of `$norm`: the one
+/// place where a run-time [`Norm`] becomes a compile-time type, outside every loop.
+macro_rules! with_norm_kernel {
+    ($norm:expr, $kernel:ident => $body:expr) => {
+        match $norm {
+            $crate::Norm::Euclidean => {
+                type $kernel = $crate::kernel::Euclidean;
+                $body
+            }
+            $crate::Norm::Maximum => {
+                type $kernel = $crate::kernel::Maximum;
+                $body
+            }
+            $crate::Norm::Manhattan => {
+                type $kernel = $crate::kernel::Manhattan;
+                $body
+            }
+        }
+    };
+}
+pub(crate) use with_norm_kernel;
+
+impl NormKernel for Euclidean {
+    #[inline(always)]
+    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]) {
+        for t in 0..64 {
+            let d = a[t] - b[t];
+            acc[t] += d * d;
+        }
+    }
+    #[inline(always)]
+    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64) {
+        for t in 0..64 {
+            let d = a[t] - b;
+            acc[t] += d * d;
+        }
+    }
+    #[inline(always)]
+    fn accumulate_one(acc: f64, diff: f64) -> f64 {
+        acc + diff * diff
+    }
+    #[inline(always)]
+    fn finish(acc: f64) -> f64 {
+        acc.sqrt()
+    }
+    #[inline(always)]
+    fn to_acc(d: f64) -> f64 {
+        d * d
+    }
+}
+
+impl NormKernel for Maximum {
+    #[inline(always)]
+    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]) {
+        for t in 0..64 {
+            acc[t] = acc[t].max((a[t] - b[t]).abs());
+        }
+    }
+    #[inline(always)]
+    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64) {
+        for t in 0..64 {
+            acc[t] = acc[t].max((a[t] - b).abs());
+        }
+    }
+    #[inline(always)]
+    fn accumulate_one(acc: f64, diff: f64) -> f64 {
+        acc.max(diff.abs())
+    }
+    #[inline(always)]
+    fn finish(acc: f64) -> f64 {
+        acc
+    }
+    #[inline(always)]
+    fn to_acc(d: f64) -> f64 {
+        d
+    }
+}
+
+impl NormKernel for Manhattan {
+    #[inline(always)]
+    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]) {
+        for t in 0..64 {
+            acc[t] += (a[t] - b[t]).abs();
+        }
+    }
+    #[inline(always)]
+    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64) {
+        for t in 0..64 {
+            acc[t] += (a[t] - b).abs();
+        }
+    }
+    #[inline(always)]
+    fn accumulate_one(acc: f64, diff: f64) -> f64 {
+        acc + diff.abs()
+    }
+    #[inline(always)]
+    fn finish(acc: f64) -> f64 {
+        acc
+    }
+    #[inline(always)]
+    fn to_acc(d: f64) -> f64 {
+        d
+    }
+}
+
+/// The recurrence test on accumulated values: lanes `<= lo` are certainly recurrent, lanes
+/// `> hi` certainly not, lanes in between (only at the rounding boundary of `ε²`) are decided on
+/// the exact distance.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RecurrenceTest {
+    lo: f64,
+    hi: f64,
+    pub(super) eps: f64,
+    less: bool,
+}
+
+impl RecurrenceTest {
+    pub(crate) fn new(norm: Norm, eps: f64, cmp: Comparison) -> Self {
+        let less = cmp == Comparison::Less;
+        match norm {
+            Norm::Euclidean => {
+                let e2 = eps * eps;
+                Self {
+                    lo: e2 * (1.0 - 8.0 * f64::EPSILON),
+                    hi: e2 * (1.0 + 8.0 * f64::EPSILON),
+                    eps,
+                    less,
+                }
+            }
+            Norm::Maximum | Norm::Manhattan => {
+                let t = if less { eps.next_down() } else { eps };
+                Self {
+                    lo: t,
+                    hi: t,
+                    eps,
+                    less,
+                }
+            }
+        }
+    }
+
+    /// Whether a distance is recurrent.
+    #[inline(always)]
+    pub(crate) fn exact(&self, d: f64) -> bool {
+        if self.less {
+            d < self.eps
+        } else {
+            d <= self.eps
+        }
+    }
+
+    #[inline(always)]
+    pub(super) fn pack<N: NormKernel>(&self, acc: &[f64; 64]) -> u64 {
+        let maybe = mask_le(acc, self.hi);
+        if maybe == 0 || self.lo.to_bits() == self.hi.to_bits() {
+            return maybe;
+        }
+        let mut sure = mask_le(acc, self.lo);
+        let mut undecided = maybe & !sure;
+        while undecided != 0 {
+            let t = undecided.trailing_zeros() as usize;
+            if self.exact(N::finish(acc[t])) {
+                sure |= 1 << t;
+            }
+            undecided &= undecided - 1;
+        }
+        sure
+    }
+}
+
+/// Bit `t` set where `acc[t] <= bound`: the comparisons are made into bytes (a vectorisable
+/// loop), then eight bytes at a time are gathered into bits by one multiplication.
+#[inline(always)]
+pub(super) fn mask_le(acc: &[f64; 64], bound: f64) -> u64 {
+    let mut bytes = [0u8; 64];
+    for t in 0..64 {
+        bytes[t] = u8::from(acc[t] <= bound);
+    }
+    let mut mask = 0u64;
+    for (g, chunk) in bytes.chunks_exact(8).enumerate() {
+        let v = u64::from_le_bytes(chunk.try_into().expect("8 bytes"));
+        // bytes 0/1 → bit i of byte i collected into the top byte
+        mask |= (v.wrapping_mul(0x0102_0408_1020_4080) >> 56) << (8 * g);
+    }
+    mask
+}
+
+/// Bit `t` set where `a[t] <= b[t]` (as [`mask_le`], with a bound per lane).
+#[inline(always)]
+pub(super) fn mask_le_each(a: &[f64; 64], b: &[f64; 64]) -> u64 {
+    let mut mask = 0u64;
+    for t in 0..64 {
+        mask |= u64::from(a[t] <= b[t]) << t;
+    }
+    mask
+}

@@ -1,0 +1,165 @@
+//! Recurrence matrices produced 64 entries at a time: the [`Source`] trait, its pairwise
+//! (auto and cross) and joint implementations, and the one dispatch on the norm.
+
+use super::balls::Balls;
+use super::loops::{COMPACT_DIMS, PairSides, fill_tile, fill_words};
+use super::norms::{NormKernel, RecurrenceTest, with_norm_kernel};
+use crate::{Comparison, Norm, Points};
+
+/// A recurrence matrix that can be produced 64 entries at a time along a diagonal or a column.
+pub(crate) trait Source: Sync {
+    /// Rows (points of the first series).
+    fn rows(&self) -> usize;
+    /// Columns (points of the second series).
+    fn cols(&self) -> usize;
+    /// Auto-recurrence: symmetric with a recurrent LOI.
+    fn symmetric(&self) -> bool;
+    /// Bits of entries `(i0 + t, j0 + t)`, `t < len`, into `out` (`⌈len/64⌉` words; bits past
+    /// `len` are zero).
+    fn diagonal(&self, i0: usize, j0: usize, len: usize, out: &mut [u64]);
+    /// Bits of entries `(i0 + t, j)`, `t < len`.
+    fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]);
+    /// A tile of at most 64 × 64 entries as column words: bit `r` of `out[c]` is entry
+    /// `(i0 + r, j0 + c)` for `r < rows`, `c < cols` (all other bits and words zero).
+    fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]);
+}
+
+/// `R_ij = [|x_i − y_j| ≤ ε]` for two point sets in the same space (`y = x`: auto-recurrence).
+pub(crate) struct Pairwise<'a, N> {
+    x: &'a Points,
+    y: &'a Points,
+    xb: Balls,
+    /// The balls of `y`; `None` for auto-recurrence (those of `x`).
+    yb: Option<Balls>,
+    test: RecurrenceTest,
+    auto: bool,
+    _norm: std::marker::PhantomData<N>,
+}
+
+impl<'a, N: NormKernel> Pairwise<'a, N> {
+    pub(crate) fn new(x: &'a Points, y: &'a Points, test: RecurrenceTest, auto: bool) -> Self {
+        Self {
+            x,
+            y,
+            xb: Balls::new::<N>(x),
+            yb: (!auto).then(|| Balls::new::<N>(y)),
+            test,
+            auto,
+            _norm: std::marker::PhantomData,
+        }
+    }
+
+    #[inline(always)]
+    fn sides(&self) -> PairSides<'_> {
+        PairSides {
+            x: self.x,
+            y: self.y,
+            xb: &self.xb,
+            yb: self.yb.as_ref().unwrap_or(&self.xb),
+        }
+    }
+
+    #[inline(always)]
+    fn words(&self, i0: usize, j0: usize, len: usize, out: &mut [u64], column: bool) {
+        fill_words::<N>(&self.sides(), self.test, i0, j0, len, out, column);
+    }
+}
+
+impl<N: NormKernel> Source for Pairwise<'_, N> {
+    fn rows(&self) -> usize {
+        self.x.len()
+    }
+    fn cols(&self) -> usize {
+        self.y.len()
+    }
+    fn symmetric(&self) -> bool {
+        self.auto
+    }
+    #[inline]
+    fn diagonal(&self, i0: usize, j0: usize, len: usize, out: &mut [u64]) {
+        self.words(i0, j0, len, out, false)
+    }
+    #[inline]
+    fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]) {
+        self.words(i0, j, len, out, true)
+    }
+    fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
+        if rows == 64 && cols == 64 && self.x.dims() <= COMPACT_DIMS {
+            fill_tile::<N>(&self.sides(), self.test, i0, j0, out);
+        } else {
+            *out = [0; 64];
+            for (c, word) in out.iter_mut().enumerate().take(cols) {
+                self.words(i0, j0 + c, rows, std::slice::from_mut(word), true);
+            }
+        }
+    }
+}
+
+/// `R_ij = R^a_ij ∧ R^b_ij`: joint recurrence of two auto-recurrence matrices.
+pub(crate) struct JointSource<'a> {
+    pub(crate) a: &'a (dyn Source + 'a),
+    pub(crate) b: &'a (dyn Source + 'a),
+}
+
+impl Source for JointSource<'_> {
+    fn rows(&self) -> usize {
+        self.a.rows()
+    }
+    fn cols(&self) -> usize {
+        self.a.cols()
+    }
+    fn symmetric(&self) -> bool {
+        self.a.symmetric() && self.b.symmetric()
+    }
+    fn diagonal(&self, i0: usize, j0: usize, len: usize, out: &mut [u64]) {
+        self.a.diagonal(i0, j0, len, out);
+        and_blocks(out, len, |off, l, tmp| {
+            self.b.diagonal(i0 + off, j0 + off, l, tmp)
+        });
+    }
+    fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]) {
+        self.a.column(i0, j, len, out);
+        and_blocks(out, len, |off, l, tmp| self.b.column(i0 + off, j, l, tmp));
+    }
+    fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
+        self.a.tile(i0, j0, rows, cols, out);
+        let mut other = [0u64; 64];
+        self.b.tile(i0, j0, rows, cols, &mut other);
+        for (x, y) in out.iter_mut().zip(&other) {
+            *x &= y;
+        }
+    }
+}
+
+/// `out &= b`, with `b` produced block by block by `fill(offset, length, words)`.
+fn and_blocks(out: &mut [u64], len: usize, fill: impl Fn(usize, usize, &mut [u64])) {
+    let mut tmp = [0u64; BLOCK_WORDS];
+    for (chunk, o) in out.chunks_mut(BLOCK_WORDS).enumerate() {
+        let off = chunk * BLOCK_WORDS * 64;
+        fill(off, (len - off).min(BLOCK_WORDS * 64), &mut tmp[..o.len()]);
+        for (x, y) in o.iter_mut().zip(&tmp) {
+            *x &= y;
+        }
+    }
+}
+
+/// Words per streamed block (4096 entries): the unit of work of the engines.
+pub(crate) const BLOCK_WORDS: usize = 64;
+
+/// Calls `f` with a [`Source`] for auto- (`y = None`) or cross-recurrence of the given norm:
+/// the one dynamic dispatch on the norm, outside every loop.
+pub(crate) fn with_source<R>(
+    x: &Points,
+    y: Option<&Points>,
+    norm: Norm,
+    eps: f64,
+    cmp: Comparison,
+    f: impl FnOnce(&dyn Source) -> R,
+) -> R {
+    let test = RecurrenceTest::new(norm, eps, cmp);
+    let (yy, auto) = match y {
+        Some(y) => (y, false),
+        None => (x, true),
+    };
+    with_norm_kernel!(norm, K => f(&Pairwise::<K>::new(x, yy, test, auto)))
+}

@@ -159,7 +159,6 @@ impl<M: Method<N>, const N: usize> Integrator<M, N> {
         }
         let opts = &self.options;
         let mut y_new = [0.0; N];
-        let mut f_new = [0.0; N];
         match opts.step_control {
             StepControl::Fixed(h) => {
                 let n = fixed_step_count((t_end - t0).abs(), h);
@@ -182,21 +181,22 @@ impl<M: Method<N>, const N: usize> Integrator<M, N> {
                     if !all_finite(&y_new) {
                         return Err(OdeError::NonFiniteState { t });
                     }
-                    stats.accepted += 1;
-                    stats.rhs_evals += self
-                        .method
-                        .accept(sys, t, &y, &y_new, hk, &mut f_new, dense);
-                    if !all_finite(&f_new) {
-                        return Err(OdeError::NonFiniteState { t: t_new });
-                    }
-                    if let Some((ts, ys, index)) =
-                        run.finish_step(&self.method, t, hk, t_new, &y_new)
-                    {
+                    let step = Step {
+                        h: hk,
+                        t_new,
+                        y_new: &y_new,
+                    };
+                    if let Some((ts, ys, index)) = accept_step(
+                        &mut self.method,
+                        sys,
+                        &mut run,
+                        &mut stats,
+                        dense,
+                        (&mut t, &mut y, &mut f0),
+                        step,
+                    )? {
                         return Ok(run.into_solution(ts, ys, stats, Termination::Event { index }));
                     }
-                    t = t_new;
-                    y = y_new;
-                    f0 = f_new;
                 }
             }
             StepControl::Adaptive => {
@@ -250,16 +250,20 @@ impl<M: Method<N>, const N: usize> Integrator<M, N> {
                             .clamp(facc2, facc1);
                         let mut h_new = h / fac;
                         ln_facold = ln_err.max(ln_facold_min);
-                        stats.accepted += 1;
-                        stats.rhs_evals +=
-                            self.method.accept(sys, t, &y, &y_new, h, &mut f_new, dense);
-                        let t_new = if last { t_end } else { t + h };
-                        if !all_finite(&f_new) {
-                            return Err(OdeError::NonFiniteState { t: t_new });
-                        }
-                        if let Some((ts, ys, index)) =
-                            run.finish_step(&self.method, t, h, t_new, &y_new)
-                        {
+                        let step = Step {
+                            h,
+                            t_new: if last { t_end } else { t + h },
+                            y_new: &y_new,
+                        };
+                        if let Some((ts, ys, index)) = accept_step(
+                            &mut self.method,
+                            sys,
+                            &mut run,
+                            &mut stats,
+                            dense,
+                            (&mut t, &mut y, &mut f0),
+                            step,
+                        )? {
                             return Ok(run.into_solution(
                                 ts,
                                 ys,
@@ -267,9 +271,6 @@ impl<M: Method<N>, const N: usize> Integrator<M, N> {
                                 Termination::Event { index },
                             ));
                         }
-                        t = t_new;
-                        y = y_new;
-                        f0 = f_new;
                         if last {
                             break;
                         }
@@ -291,6 +292,47 @@ impl<M: Method<N>, const N: usize> Integrator<M, N> {
         }
         Ok(run.into_solution(t, y, stats, Termination::Completed))
     }
+}
+
+/// An accepted step: its size and where it ends.
+struct Step<'a, const N: usize> {
+    h: f64,
+    t_new: f64,
+    y_new: &'a [f64; N],
+}
+
+/// The one accepted-step path of both step controls: the method's `accept` (the slope at the
+/// step end, the dense output), the finiteness check of that slope, events and outputs
+/// ([`Run::finish_step`]), and the advance of the current `(t, y, f)`. Returns the stop of a
+/// terminal event, if one fired in the step.
+fn accept_step<M, S, G, O, const N: usize>(
+    method: &mut M,
+    sys: &S,
+    run: &mut Run<'_, G, O, N>,
+    stats: &mut Stats,
+    dense: bool,
+    (t, y, f): (&mut f64, &mut [f64; N], &mut [f64; N]),
+    step: Step<'_, N>,
+) -> Result<Option<(f64, [f64; N], usize)>, OdeError>
+where
+    M: Method<N>,
+    S: System<N>,
+    G: Fn(f64, &[f64; N]) -> f64,
+    O: Observer<N> + ?Sized,
+{
+    let mut f_new = [0.0; N];
+    stats.accepted += 1;
+    stats.rhs_evals += method.accept(sys, *t, y, step.y_new, step.h, &mut f_new, dense);
+    if !all_finite(&f_new) {
+        return Err(OdeError::NonFiniteState { t: step.t_new });
+    }
+    if let Some(stop) = run.finish_step(method, *t, step.h, step.t_new, step.y_new) {
+        return Ok(Some(stop));
+    }
+    *t = step.t_new;
+    *y = *step.y_new;
+    *f = f_new;
+    Ok(None)
 }
 
 /// Mutable bookkeeping of one integration: events, outputs, the observer.

@@ -327,7 +327,12 @@ pub fn run(args: &RqaArgs) -> Result<(), String> {
         write_atomic(p, histograms_csv(&analysis).as_bytes())?;
     }
     if let Some(p) = &args.plot {
-        let (matrix, _) = recurrence_matrix(&points, &settings).map_err(|e| e.to_string())?;
+        // ε was resolved once, by the analysis (a --rr search is O(N²)): the plot uses that ε
+        let resolved = Settings {
+            threshold: Threshold::Fixed(analysis.epsilon),
+            ..settings
+        };
+        let (matrix, _) = recurrence_matrix(&points, &resolved).map_err(|e| e.to_string())?;
         write_atomic(p, &recurrence_png(&matrix, args.plot_size)?)?;
     }
     Ok(())

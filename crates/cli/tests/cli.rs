@@ -252,3 +252,47 @@ fn basin_subcommand_matches_the_library() {
     assert!(escaped > 0 && escaped < rows.len(), "{escaped} escaped");
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// `--plot` with `--rr` draws the matrix at the ε the analysis resolved: the same image as
+/// `--eps` with that ε given directly.
+#[test]
+fn plot_with_rr_uses_the_resolved_epsilon() {
+    let dir = tmp("plot-rr");
+    let (y, x2) = series();
+    let mut csv = String::from("y,x2\n");
+    for (a, b) in y.iter().zip(&x2).take(300) {
+        csv.push_str(&format!("{a},{b}\n"));
+    }
+    let input = dir.join("in.csv");
+    std::fs::write(&input, csv).unwrap();
+    let run = |threshold: [&str; 2], png: &str| {
+        let out = bin()
+            .arg("rqa")
+            .arg(&input)
+            .args(threshold)
+            .arg("--plot")
+            .arg(dir.join(png))
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["epsilon"].as_f64().unwrap()
+    };
+    let eps = run(["--rr", "0.05"], "rr.png");
+    let eps_text = format!("{eps:?}");
+    assert_eq!(
+        run(["--eps", &eps_text], "eps.png").to_bits(),
+        eps.to_bits()
+    );
+    let (a, b) = (
+        std::fs::read(dir.join("rr.png")).unwrap(),
+        std::fs::read(dir.join("eps.png")).unwrap(),
+    );
+    assert!(a.len() > 100);
+    assert_eq!(a, b);
+    let _ = std::fs::remove_dir_all(dir);
+}

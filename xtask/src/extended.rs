@@ -6,11 +6,11 @@ use std::time::Instant;
 
 use roadchaos_chaos::{escape_rate, survival};
 use roadchaos_escape::{
-    Class, LANES, RunLength, Settling, basin as safe_basin, escape_times, sweep,
+    Axis, Class, LANES, RunLength, Settling, basin as safe_basin, escape_times, sweep,
 };
 use roadchaos_files::{basin_table, sweep_table};
-use roadchaos_melnikov::{corrected, eq18_as_printed};
-use roadchaos_model::{QuarterCarOscillator, Variant, presets, saddle};
+use roadchaos_melnikov::{corrected, eq18_as_printed, helmholtz_critical_forcing};
+use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets, saddle};
 use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, windowed_rqa};
 use serde_json::json;
 
@@ -232,5 +232,68 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
         t,
         details,
     )?);
+    Ok(files)
+}
+
+/// The Helmholtz-Thompson oscillator `x'' + β x' + x − x² = F sin ωt` (β = 0.1) through the same
+/// experiments: every point of an (ω, F) grid classified from rest, and per ω the smallest F that
+/// escapes beside the Melnikov curve `F_c = β sinh(πω) / (5πω²)` (Thompson 1989).
+pub fn helmholtz(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let t = Instant::now();
+    let beta = 0.1;
+    let (nw, nf, time) = if ctx.quick {
+        (6, 12, 300.0)
+    } else {
+        (36, 60, 1000.0)
+    };
+    let omegas = Axis::linear(0.4, 1.6, nw).map_err(err)?.values();
+    let forces = Axis::logarithmic(1e-3, 0.5, nf).map_err(err)?.values();
+    let ht = HelmholtzThompson::new(beta).map_err(err)?;
+    let length = if ctx.full_length {
+        RunLength::Full
+    } else {
+        RunLength::Settling(Settling::default())
+    };
+    let points = sweep(&ht, &omegas, &forces, time, length).map_err(err)?;
+    let model = json!({
+        "model": "helmholtz", "equations": "x'' + beta x' + x - x^2 = F sin(omega t)", "beta": beta,
+        "escape": "x rises through 2 (twice the saddle x_s = 1)", "initial_state": "rest", "time": time,
+        "grid": format!("{nw} omega in [0.4, 1.6] × {nf} F log-spaced in [1e-3, 0.5]"),
+    });
+    let mut files = ctx.write_table(
+        "extended",
+        "helmholtz_map",
+        &sweep_table(&points),
+        t,
+        model.clone(),
+    )?;
+    let mut csv = Csv::new(&[
+        "omega",
+        "smallest escaping F",
+        "smallest chaotic F",
+        "F_c Melnikov",
+        "escape / Melnikov",
+    ]);
+    let mut above = 0;
+    for (i, &w) in omegas.iter().enumerate() {
+        let row = &points[i * nf..(i + 1) * nf];
+        let first = |c: Class| row.iter().find(|p| p.outcome.class() == c).map(|p| p.a);
+        let escape = first(Class::Escaped);
+        let fc = helmholtz_critical_forcing(beta, w).map_err(err)?;
+        above += usize::from(escape.is_some_and(|e| e > fc));
+        csv.cells(&[
+            Cell::Float(w),
+            escape.into(),
+            first(Class::Chaotic).into(),
+            Cell::Float(fc),
+            escape.map(|e| e / fc).into(),
+        ]);
+    }
+    let mut details = model;
+    details["escape_above_melnikov_at"] = json!(format!("{above} of {nw} frequencies"));
+    details["note"] = json!(
+        "the Melnikov curve marks the homoclinic tangle (fractal basin boundaries), which precedes escape from the bottom of the well"
+    );
+    files.extend(ctx.write_table("extended", "helmholtz_boundary", &csv, t, details)?);
     Ok(files)
 }

@@ -344,6 +344,36 @@ pub const SPECS: &[Spec] = &[
         )),
     },
     Spec {
+        prefix: "helmholtz_map",
+        title: "Helmholtz-Thompson oscillator: classes from rest (beta = 0.1)",
+        x: "omega",
+        y: "F",
+        log: (false, true),
+        series: &[(0, 1, "", true)],
+        group: Some((
+            3,
+            &[
+                (0.0, "periodic"),
+                (1.0, "quasi-periodic"),
+                (2.0, "chaotic"),
+                (3.0, "escaped"),
+                (4.0, "undecided"),
+            ],
+        )),
+    },
+    Spec {
+        prefix: "helmholtz_boundary",
+        title: "Helmholtz-Thompson: escape from rest and the Melnikov curve",
+        x: "omega",
+        y: "F",
+        log: (false, true),
+        series: &[
+            (0, 1, "smallest escaping F (simulated)", true),
+            (0, 3, "Melnikov F_c", false),
+        ],
+        group: None,
+    },
+    Spec {
         prefix: "chaos_boundary",
         title: "Simulated chaos/escape boundary and the Melnikov curves",
         x: "omega",

@@ -186,6 +186,20 @@ pub fn write(dir: &Path) -> Result<(), String> {
         }
         r.push('\n');
     }
+    if let Some(table) = rows(dir, "extended/helmholtz_boundary.csv") {
+        r.push_str("### The Helmholtz-Thompson oscillator through the same code\n\nFrom `extended/helmholtz_map.csv` (x'' + 0.1 x' + x − x² = F sin ωt, every point classified from rest as `roadchaos sweep --model helmholtz` does): per ω the smallest forcing that escapes, beside the Melnikov curve F_c = β sinh(πω)/(5πω²).\n\n| ω | escaping F | Melnikov F_c | escape / F_c |\n| --- | --- | --- | --- |\n");
+        for v in &table {
+            if let [w, esc, _, fc, ratio] = v[..] {
+                let esc = if esc.is_nan() {
+                    "none".into()
+                } else {
+                    format!("{esc:.3e}")
+                };
+                r.push_str(&format!("| {w:.3} | {esc} | {fc:.3e} | {ratio:.2} |\n"));
+            }
+        }
+        r.push('\n');
+    }
     if let Some(m) = read(dir, "manifest.json") {
         r.push_str("## Files\n\n");
         for f in m["files"].as_array().into_iter().flatten() {

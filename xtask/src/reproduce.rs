@@ -119,6 +119,12 @@ pub const ITEMS: &[Item] = &[
         what: "beyond: chaos map over (omega, a) and the simulated chaos/escape boundary beside the Melnikov curves",
         run: crate::extended::boundary,
     },
+    Item {
+        name: "helmholtz",
+        extended: true,
+        what: "beyond: the Helmholtz-Thompson oscillator through the same experiments, its escape boundary beside its Melnikov curve",
+        run: crate::extended::helmholtz,
+    },
 ];
 
 pub fn run(cfg: &Config) -> Result<(), String> {

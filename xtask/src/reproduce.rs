@@ -287,6 +287,10 @@ pub fn verify(dir: &Path) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::context::{POINTS, Window, simulate_from};
+    use crate::rqa_items::{EPS, HEADLINE_SAMPLING, PAPER_TABLE1, headline_for, table1_headline};
+    use roadchaos_model::presets;
+    use roadchaos_rqa::{Engine, Points, Profile, Settings, rqa};
 
     fn tmp(name: &str) -> PathBuf {
         let dir =
@@ -372,5 +376,76 @@ mod tests {
         })
         .unwrap_err();
         assert!(err.contains("fig99") && err.contains("fig5"), "{err}");
+    }
+
+    /// The regular solution '1' has DET ≥ 0.99995 (the paper's 1.0000), and the report's Table 1
+    /// shows exactly what the RQA crate gives when called directly on the same series.
+    #[test]
+    fn table1_det_and_report_match_direct_rqa() {
+        let out = std::env::temp_dir().join(format!("roadchaos-table1-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&out);
+        run(&Config {
+            quick: true,
+            full_length: false,
+            out: out.clone(),
+            only: Some(vec!["table1".into()]),
+            extended: false,
+        })
+        .unwrap();
+        let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
+        let h = headline_for(true);
+        for (k, (_, road)) in POINTS.iter().enumerate() {
+            let w = Window {
+                discard: HEADLINE_SAMPLING.transient,
+                record: (h.n * HEADLINE_SAMPLING.stride) as f64 * presets::SAMPLING_DT,
+            };
+            let run = simulate_from(*road, h.variant, [0.0; 4], &w).unwrap();
+            let rows: Vec<_> = run
+                .samples
+                .iter()
+                .step_by(HEADLINE_SAMPLING.stride)
+                .take(h.n)
+                .collect();
+            let p = Points::from_columns(vec![
+                rows.iter().map(|r| r.1[0]).collect(),
+                rows.iter().map(|r| r.1[2]).collect(),
+            ])
+            .unwrap();
+            let a = rqa(
+                &p,
+                &Settings::new(h.norm, EPS, Profile::Paper),
+                Engine::Dense,
+            )
+            .unwrap();
+            let m = a.measures;
+            for (q, (name, value)) in [
+                ("RR", m.rr),
+                ("DET", m.det),
+                ("LAM", m.lam),
+                ("L_ENTR", m.entr),
+            ]
+            .iter()
+            .enumerate()
+            {
+                let row = format!(
+                    "| '{}' | {name} | {:.4} | {value:.4} |",
+                    k + 1,
+                    PAPER_TABLE1[k][q]
+                );
+                assert!(report.contains(&row), "REPORT.md lacks {row}");
+            }
+        }
+        let _ = std::fs::remove_dir_all(out);
+        // the headline series (N = 10^4): DET('1') rounds to the paper's 1.0000, and the chaotic
+        // transient '2' gives a clearly smaller DET: at least one percentage point below, 200
+        // times the gap the band edges leave between '1' and 1 (paper: 0.9578)
+        let (_, _, full) = table1_headline(&headline_for(false)).unwrap();
+        assert!(full[0][1] >= 0.99995, "DET('1') = {}", full[0][1]);
+        assert!(
+            full[1][1] <= full[0][1] - 0.01,
+            "DET('2') = {} is not clearly below DET('1') = {}",
+            full[1][1],
+            full[0][1]
+        );
     }
 }

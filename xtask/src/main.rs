@@ -6,6 +6,7 @@
 
 mod context;
 mod extended;
+mod manifest;
 mod melnikov_items;
 mod output;
 mod plot;
@@ -22,7 +23,8 @@ cargo xtask <command> [options]
 
 Commands:
   reproduce    regenerate the paper's figures and tables as CSV files (with JSON sidecars)
-  verify DIR   check that every file in DIR/manifest.json exists and parses
+  verify DIR   check DIR against its manifest.json: every file's size and SHA-256, every
+               table's header, rows and cells, every sidecar, SVG and PNG
   help         print this text
 
 Options of `reproduce`:
@@ -32,7 +34,8 @@ Options of `reproduce`:
   --full-length    classify every sweep point for the whole time (no early stopping)
   --out DIR        where to write (default: results/)
   --only A,B,...   only these items (names as listed by --list)
-  --jobs N         worker threads (default: all cores); the files do not depend on it
+  --jobs N         worker threads (default: all cores; at most 4 x the cores); the files do
+                   not depend on it
   --list           list the items and exit
 ";
 
@@ -75,11 +78,15 @@ fn run(args: &[String]) -> Result<(), String> {
                         opts.only = Some(list.split(',').map(str::to_owned).collect());
                     }
                     "--jobs" => {
+                        let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
+                        let max = 4 * cores;
                         let n: usize = it
                             .next()
                             .and_then(|v| v.parse().ok())
-                            .filter(|&n| n > 0)
-                            .ok_or("--jobs needs a positive number")?;
+                            .filter(|&n| n > 0 && n <= max)
+                            .ok_or(format!(
+                                "--jobs needs a number from 1 to {max} (4 x the {cores} cores)"
+                            ))?;
                         rayon::ThreadPoolBuilder::new()
                             .num_threads(n)
                             .build_global()

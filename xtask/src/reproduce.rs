@@ -4,9 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use serde_json::{Value, json};
-
-use crate::context::{Context, write_json};
+use crate::context::Context;
 
 /// What `reproduce` was asked to do.
 pub struct Config {
@@ -139,6 +137,23 @@ pub fn run(cfg: &Config) -> Result<(), String> {
             }
         }
     }
+    if cfg.out.as_os_str().is_empty() {
+        return Err("--out: the path is empty".into());
+    }
+    if cfg.out.exists() && !cfg.out.is_dir() {
+        return Err(format!("--out {}: is not a folder", cfg.out.display()));
+    }
+    // a rerun into a used folder invalidates the old manifest first: until this run writes its
+    // own at the very end, the folder cannot verify
+    match std::fs::remove_file(cfg.out.join(crate::manifest::MANIFEST)) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            return Err(format!(
+                "--out {}: cannot invalidate its old manifest: {e}",
+                cfg.out.display()
+            ));
+        }
+        _ => {}
+    }
     let ctx = Context {
         out: cfg.out.clone(),
         quick: cfg.quick,
@@ -178,20 +193,22 @@ pub fn run(cfg: &Config) -> Result<(), String> {
         }
         summary.push((item.name, t.elapsed().as_secs_f64(), files));
     }
-    let out = ctx.out.as_path();
-    let manifest: Vec<Value> = summary
+    let mut listed: Vec<(String, PathBuf)> = summary
         .iter()
-        .flat_map(|(name, _, files)| {
-            files.iter().map(move |f| {
-                json!({ "item": name, "file": f.strip_prefix(out).unwrap_or(f).to_string_lossy() })
-            })
+        .flat_map(|(name, _, files)| files.iter().map(move |f| (name.to_string(), f.clone())))
+        .collect();
+    let out = ctx.out.as_path();
+    let rels: Vec<String> = listed
+        .iter()
+        .map(|(_, f)| {
+            f.strip_prefix(out)
+                .unwrap_or(f)
+                .to_string_lossy()
+                .into_owned()
         })
         .collect();
-    write_json(
-        &ctx.out.join("manifest.json"),
-        &json!({ "generated_by": "cargo xtask reproduce", "files": manifest }),
-    )?;
-    crate::report::write(&ctx.out)?;
+    listed.push(("report".into(), crate::report::write(out, &rels)?));
+    crate::manifest::write(out, &listed)?;
     println!(
         "\nwrote to {} (report: {}):",
         ctx.out.display(),
@@ -221,66 +238,13 @@ fn git_revision() -> String {
         .unwrap_or_else(|| "unknown".into())
 }
 
-/// Checks a reproduction folder: every file named in `manifest.json` exists; each CSV has a
-/// header and at least one row, every row with the header's number of fields, all numbers;
-/// each JSON file parses.
+/// Checks a reproduction folder ([`crate::manifest::verify`]) and says how many files it holds.
 pub fn verify(dir: &Path) -> Result<(), String> {
-    let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()));
-    let manifest: Value = serde_json::from_str(&read(&dir.join("manifest.json"))?)
-        .map_err(|e| format!("manifest.json: {e}"))?;
-    let files = manifest["files"]
-        .as_array()
-        .ok_or("manifest.json has no file list")?;
-    if files.is_empty() {
-        return Err("manifest.json lists no files".into());
-    }
-    for entry in files {
-        let rel = entry["file"]
-            .as_str()
-            .ok_or("manifest entry without a file")?;
-        let path = dir.join(rel);
-        let ext = path.extension().and_then(|e| e.to_str());
-        if !matches!(ext, Some("csv") | Some("json")) {
-            std::fs::metadata(&path).map_err(|e| format!("{rel}: {e}"))?;
-            continue;
-        }
-        let text = read(&path)?;
-        match ext {
-            Some("csv") => {
-                let mut lines = text.lines();
-                let header = lines.next().ok_or_else(|| format!("{rel}: empty"))?;
-                let width = header.split(',').count();
-                let mut rows = 0usize;
-                for (i, line) in lines.enumerate() {
-                    let fields: Vec<&str> = line.split(',').collect();
-                    if fields.len() != width {
-                        return Err(format!(
-                            "{rel}: row {} has {} fields, header {width}",
-                            i + 1,
-                            fields.len()
-                        ));
-                    }
-                    let cell_ok = |f: &&str| {
-                        f.is_empty()
-                            || f.parse::<f64>().is_ok()
-                            || f.chars().all(|c| c.is_ascii_lowercase() || c == '-')
-                    };
-                    if let Some(bad) = fields.iter().find(|f| !cell_ok(f)) {
-                        return Err(format!("{rel}: row {}: {bad:?} is not a number", i + 1));
-                    }
-                    rows += 1;
-                }
-                if rows == 0 {
-                    return Err(format!("{rel}: no data rows"));
-                }
-            }
-            Some("json") => {
-                serde_json::from_str::<Value>(&text).map_err(|e| format!("{rel}: {e}"))?;
-            }
-            _ => {}
-        }
-    }
-    println!("{}: {} files verified", dir.display(), files.len());
+    let n = crate::manifest::verify(dir)?;
+    println!(
+        "{}: {n} files verified (sizes, SHA-256, tables, sidecars, images)",
+        dir.display()
+    );
     Ok(())
 }
 
@@ -291,6 +255,7 @@ mod tests {
     use crate::rqa_items::{EPS, HEADLINE_SAMPLING, PAPER_TABLE1, headline_for, table1_headline};
     use roadchaos_model::presets;
     use roadchaos_rqa::{Engine, Points, Profile, Settings, rqa};
+    use serde_json::Value;
 
     fn tmp(name: &str) -> PathBuf {
         let dir =

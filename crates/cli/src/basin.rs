@@ -3,12 +3,15 @@
 //! `roadchaos_escape::basin` and file writes only.
 
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
-use roadchaos_escape::{Axis, basin};
-use roadchaos_files::{basin_table, write_json};
+use roadchaos_escape::{Axis, Oscillator, basin_with_progress};
+use roadchaos_files::{Outputs, basin_table, json_text};
 use serde_json::json;
 
+use crate::error::CliError;
+use crate::limits::{check_memory, with_progress};
 use crate::models::{ModelArgs, with_model};
 
 /// The options of `roadchaos basin` (the manual is on the subcommand in `main.rs`).
@@ -39,19 +42,79 @@ pub struct BasinArgs {
     /// written beside it.
     #[arg(long)]
     pub out: PathBuf,
+    /// Refuse to start if the run would need more memory than this, in MB (default: half of
+    /// the memory available).
+    #[arg(long)]
+    pub max_memory: Option<u64>,
 }
 
-/// Runs `roadchaos basin`: writes the grid CSV and its sidecar, and prints the integrity
-/// measures as JSON.
-pub fn run(args: &BasinArgs) -> Result<(), String> {
-    let ya: Axis = args.y0.parse().map_err(|e| format!("--y0: {e}"))?;
-    let va: Axis = args.v0.parse().map_err(|e| format!("--v0: {e}"))?;
-    let (y0, v0) = (ya.values(), va.values());
+/// Bytes a basin of `points` grid points holds at its peak: the states, the escape times, the
+/// table's text and its values.
+fn basin_memory(points: usize, components: usize) -> u64 {
+    (points as u64) * (8 * components as u64 + 16 + 2 + 100 + 4 * 8)
+}
+
+/// Runs `roadchaos basin`: checks the arguments and the output paths, integrates the grid
+/// (with a progress bar on a terminal), writes the grid CSV and its sidecar, and prints the
+/// integrity measures as JSON.
+pub fn run(args: &BasinArgs) -> Result<(), CliError> {
+    let ya: Axis = args
+        .y0
+        .parse()
+        .map_err(|e| CliError::usage(format!("--y0 {}: {e}", args.y0)))?;
+    let va: Axis = args
+        .v0
+        .parse()
+        .map_err(|e| CliError::usage(format!("--v0 {}: {e}", args.v0)))?;
+    for (flag, v) in [
+        ("--omega", args.omega),
+        ("--time", args.time),
+        ("--step", args.step),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(CliError::usage(format!(
+                "{flag} {v}: must be finite and > 0"
+            )));
+        }
+    }
+    if !args.a.is_finite() {
+        return Err(CliError::usage(format!("--a {}: must be finite", args.a)));
+    }
+    if args.step > args.time {
+        return Err(CliError::usage(format!(
+            "--step {} is longer than --time {}: not one step would be taken",
+            args.step, args.time
+        )));
+    }
+    let points = ya
+        .count
+        .checked_mul(va.count)
+        .ok_or_else(|| CliError::usage("--y0 × --v0: the grid's size overflows"))?;
     let model = args.model.build()?;
+    let components = with_model!(model, osc => osc.rest().len());
+    check_memory(
+        &format!("a basin of {} x {} = {points} points", ya.count, va.count),
+        basin_memory(points, components),
+        args.max_memory,
+    )?;
+    let mut outputs = Outputs::new();
+    let csv_id = outputs.plan("--out", &args.out)?;
+    let json_id = outputs.plan("--out", &args.out.with_extension("json"))?;
+    eprintln!(
+        "basin: {} x {} = {points} points, about {} MB",
+        ya.count,
+        va.count,
+        basin_memory(points, components).div_ceil(1 << 20)
+    );
+    let (y0, v0) = (ya.values(), va.values());
     let (qn, pn) = args.model.basin_names();
+    let done = AtomicUsize::new(0);
     let (csv, summary) = with_model!(model, osc => {
-        let b = basin(osc, args.omega, args.a, &y0, &v0, args.step, args.time)
-            .map_err(|e| e.to_string())?;
+        let b = with_progress(
+            "basin",
+            || (done.load(Ordering::Relaxed) as u64, points as u64),
+            || basin_with_progress(osc, args.omega, args.a, &y0, &v0, args.step, args.time, &done),
+        )?;
         let fixed: Vec<f64> = b.initial[0][2..].to_vec();
         (basin_table(&b, qn, pn), json!({
             "omega": args.omega, "a": args.a, "model": args.model.describe(),
@@ -68,13 +131,11 @@ pub fn run(args: &BasinArgs) -> Result<(), String> {
         "escape_time [time]": "time of escape, resolved to one step; empty if the state stayed to the horizon",
         "in_well": "true if the initial (well coordinate, rate) lies inside the unforced well",
     });
-    write_json(&args.out.with_extension("json"), &sidecar)?;
-    csv.write(&args.out)?;
+    outputs.write(csv_id, csv.text().as_bytes())?;
+    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    outputs.commit()?;
     let mut summary = summary;
     summary["file"] = json!(args.out.display().to_string());
-    println!(
-        "{}",
-        serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?
-    );
+    print!("{}", json_text(&summary));
     Ok(())
 }

@@ -3,10 +3,13 @@
 use std::process::ExitCode;
 
 mod basin;
+mod error;
+mod limits;
 mod models;
 mod rqa_cmd;
 mod simulate;
 mod sweep;
+mod tiles;
 
 use basin::BasinArgs;
 use clap::{Parser, Subcommand};
@@ -17,8 +20,15 @@ use sweep::SweepArgs;
 /// roadchaos: recurrence analysis and simulation of the Borowiec-Litak quarter car, and of your
 /// own data.
 #[derive(Debug, Parser)]
+///
+/// Exit codes: 0 success, 1 a computation failed, 2 a wrong argument, 3 a bad input file,
+/// 4 an output cannot be written, 5 the output folder holds other results or a tile is in use
+/// (docs/reliability.md).
 #[command(version, about, long_about = None)]
 struct Cli {
+    /// Worker threads (default: all cores; at most 4 x the cores). Results do not depend on it.
+    #[arg(long, global = true)]
+    jobs: Option<usize>,
     #[command(subcommand)]
     command: Command,
 }
@@ -84,8 +94,11 @@ enum Command {
     /// apply; the JSON sidecar beside each tile records the settings and the columns.
     ///
     /// The grid is split into --tile i/n (rows of ω), one CSV per tile, so tiles can run on a
-    /// cluster (e.g. a Slurm array over i); a rerun skips tiles whose file is whole. Then
-    /// `roadchaos sweep-merge DIR n` checks that every tile is present once and writes sweep.csv.
+    /// cluster (e.g. a Slurm array over i). Each tile's sidecar records the settings that made
+    /// it and SHA-256 digests of them and of the CSV: a rerun skips a tile only if both match,
+    /// recomputes an unfinished or damaged one, and refuses one made with other settings
+    /// (--overwrite recomputes it); a lock keeps two processes off one tile. Then
+    /// `roadchaos sweep-merge DIR n` checks every tile and writes sweep.csv.
     ///
     /// Examples:
     ///   roadchaos sweep --out sweep --omega 1:2:20 --a 0.01:0.2:20 --time 500 --tile 0/4
@@ -109,6 +122,11 @@ enum Command {
     #[command(verbatim_doc_comment)]
     Basin(BasinArgs),
     /// Merge the tiles of a sweep: `roadchaos sweep-merge DIR N`.
+    ///
+    /// Checks that every tile 0..N is present once, whole (the CSV's SHA-256 and row count its
+    /// sidecar records), made with the same settings, with every row on its grid point in grid
+    /// order, and that no tile of another tiling is in DIR; then writes DIR/sweep.csv and
+    /// DIR/sweep.json.
     SweepMerge {
         /// The sweep's output folder.
         dir: std::path::PathBuf,
@@ -117,22 +135,26 @@ enum Command {
     },
 }
 
-fn main() -> ExitCode {
-    let cli = Cli::parse();
-    let result = match &cli.command {
+fn run(cli: &Cli) -> Result<(), error::CliError> {
+    limits::set_jobs(cli.jobs)?;
+    match &cli.command {
         Command::Rqa(args) => rqa_cmd::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Basin(args) => basin::run(args),
         Command::SweepMerge { dir, tiles } => {
-            sweep::merge(dir, *tiles).map(|p| println!("{}", p.display()))
+            tiles::merge(dir, *tiles).map(|p| println!("{}", p.display()))
         }
-    };
-    match result {
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(&cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");
-            ExitCode::FAILURE
+            ExitCode::from(e.kind as u8)
         }
     }
 }

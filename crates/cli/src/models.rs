@@ -5,6 +5,8 @@ use clap::{Args, ValueEnum};
 use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets};
 use serde_json::{Value, json};
 
+use crate::error::CliError;
+
 /// The oscillators on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum ModelArg {
@@ -56,14 +58,14 @@ pub enum Model {
 
 impl ModelArgs {
     /// Builds the oscillator, refusing bad parameters.
-    pub fn build(&self) -> Result<Model, String> {
+    pub fn build(&self) -> Result<Model, CliError> {
         match self.model {
             ModelArg::QuarterCar => QuarterCarOscillator::new(presets::PAPER, self.variant.into())
                 .map(Model::QuarterCar)
-                .map_err(|e| e.to_string()),
+                .map_err(CliError::usage),
             ModelArg::Helmholtz => HelmholtzThompson::new(self.beta)
                 .map(Model::Helmholtz)
-                .map_err(|e| format!("--beta: {e}")),
+                .map_err(|e| CliError::usage(format!("--beta {}: {e}", self.beta))),
         }
     }
 

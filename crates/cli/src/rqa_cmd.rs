@@ -1,17 +1,18 @@
 //! `roadchaos rqa`: recurrence quantification analysis of a user's own data.
 
-use std::io::IsTerminal;
+use std::io::Read as _;
 use std::path::PathBuf;
-use std::time::Duration;
 
 use clap::{Args, ValueEnum};
+use roadchaos_files::{Delimiter, Outputs, ReadOptions, json_text, read_table, recurrence_png};
 use roadchaos_rqa::{
-    Analysis, Border, Comparison, Engine, EntropyLines, Norm, Points, Profile, Progress, Settings,
-    Threshold, memory_estimate, recurrence_matrix, rqa_with_progress,
+    Analysis, Border, Comparison, Conventions, Engine, EntropyLines, Norm, Points, Profile,
+    Progress, Settings, Threshold, memory_estimate, recurrence_matrix, rqa_with_progress,
 };
 use serde_json::{Value, json};
 
-use roadchaos_files::{read_table, recurrence_png, write_atomic};
+use crate::error::{CliError, table_error};
+use crate::limits::{check_memory, with_progress};
 
 /// Norms on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -81,6 +82,13 @@ pub struct RqaArgs {
     /// Use at most this many data rows after --skip.
     #[arg(long)]
     pub limit: Option<usize>,
+    /// Field delimiter: comma, semicolon, tab or whitespace (default: detected on the first
+    /// line: a tab, else a semicolon, else a comma, else runs of spaces).
+    #[arg(long)]
+    pub delimiter: Option<Delimiter>,
+    /// Numbers are written with a decimal comma (`0,5`); the delimiter is then not a comma.
+    #[arg(long)]
+    pub decimal_comma: bool,
 
     /// Fixed threshold ε.
     #[arg(long, group = "threshold", allow_hyphen_values = true)]
@@ -145,7 +153,7 @@ pub struct RqaArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     pub format: Format,
-    /// Write the result here instead of standard output.
+    /// Write the result here instead of standard output ("-" is standard output).
     #[arg(long, short)]
     pub output: Option<PathBuf>,
     /// Write the line-length histograms P(l), P(v), P(w) as CSV here.
@@ -161,15 +169,39 @@ pub struct RqaArgs {
 }
 
 impl RqaArgs {
-    /// The analysis settings these options describe.
-    pub fn settings(&self) -> Result<Settings, String> {
+    /// The analysis settings these options describe (checked before any input is read).
+    pub fn settings(&self) -> Result<Settings, CliError> {
         let threshold = match (self.eps, self.eps_std, self.eps_diameter, self.rr) {
             (Some(e), ..) => Threshold::Fixed(e),
             (_, Some(f), ..) => Threshold::FractionOfStd(f),
             (_, _, Some(f), _) => Threshold::FractionOfDiameter(f),
             (.., Some(r)) => Threshold::RecurrenceRate(r),
-            _ => return Err("give a threshold: --eps, --eps-std, --eps-diameter or --rr".into()),
+            _ => {
+                return Err(CliError::usage(
+                    "give a threshold: --eps, --eps-std, --eps-diameter or --rr",
+                ));
+            }
         };
+        let (name, value) = match threshold {
+            Threshold::Fixed(e) => ("--eps", e),
+            Threshold::FractionOfStd(f) => ("--eps-std", f),
+            Threshold::FractionOfDiameter(f) => ("--eps-diameter", f),
+            Threshold::RecurrenceRate(r) => ("--rr", r),
+        };
+        let ok = match threshold {
+            Threshold::RecurrenceRate(r) => r > 0.0 && r <= 1.0,
+            _ => value.is_finite() && value > 0.0,
+        };
+        if !ok {
+            return Err(CliError::usage(format!(
+                "{name} {value}: must be {}",
+                if name == "--rr" {
+                    "in (0, 1]"
+                } else {
+                    "finite and > 0"
+                }
+            )));
+        }
         let profile = match self.profile {
             ProfileArg::Paper => Profile::Paper,
             ProfileArg::Accrqa => Profile::AccRqa,
@@ -189,6 +221,17 @@ impl RqaArgs {
         c.l_min = self.lmin.unwrap_or(c.l_min);
         c.v_min = self.vmin.unwrap_or(c.v_min);
         c.w_min = self.wmin.unwrap_or(c.w_min);
+        for (flag, v) in [
+            ("--lmin", c.l_min),
+            ("--vmin", c.v_min),
+            ("--wmin", c.w_min),
+        ] {
+            if v == 0 {
+                return Err(CliError::usage(format!(
+                    "{flag} 0: lines are at least 1 long"
+                )));
+            }
+        }
         if self.strict {
             c.comparison = Comparison::Less;
         }
@@ -200,6 +243,28 @@ impl RqaArgs {
         }
         if self.exclude_border_white {
             c.white_border = Border::Exclude;
+        }
+        if self.plot_size == 0 {
+            return Err(CliError::usage(
+                "--plot-size 0: the plot needs at least one pixel",
+            ));
+        }
+        if self.column.is_some() && (self.dim == 0 || self.delay == 0) {
+            return Err(CliError::usage(format!(
+                "--dim {} --delay {}: both must be >= 1",
+                self.dim, self.delay
+            )));
+        }
+        if self
+            .dim
+            .checked_sub(1)
+            .and_then(|m| m.checked_mul(self.delay))
+            .is_none()
+        {
+            return Err(CliError::usage(format!(
+                "--dim {} --delay {}: the embedding window (m - 1) tau overflows",
+                self.dim, self.delay
+            )));
         }
         let norm = match self.norm {
             NormArg::Euclidean => Norm::Euclidean,
@@ -213,130 +278,170 @@ impl RqaArgs {
         })
     }
 
-    /// The phase-space points from the input text.
-    pub fn points(&self, text: &str) -> Result<Points, String> {
-        let table = read_table(text)?;
-        let rows = table.columns[0].len();
-        let start = self.skip.min(rows);
-        let end = self.limit.map_or(rows, |l| (start + l).min(rows));
-        let pick = |c: usize| -> Result<Vec<f64>, String> {
-            if c == 0 || c > table.columns.len() {
-                return Err(format!(
-                    "column {c} does not exist (the file has {})",
-                    table.columns.len()
-                ));
+    /// The reader's options.
+    fn read_options(&self) -> ReadOptions {
+        ReadOptions {
+            delimiter: self.delimiter,
+            decimal_comma: self.decimal_comma,
+            skip: self.skip,
+            limit: self.limit,
+        }
+    }
+
+    /// The phase-space points from the input's bytes (`file` names it in messages).
+    pub fn points(&self, file: &str, bytes: &[u8]) -> Result<Points, CliError> {
+        let table = read_table(bytes, &self.read_options()).map_err(|e| table_error(file, &e))?;
+        let width = table.columns.len();
+        let pick = |c: usize| -> Result<Vec<f64>, CliError> {
+            if c == 0 || c > width {
+                return Err(CliError::usage(format!(
+                    "column {c} does not exist ({file} has {width} column{}; columns count from 1)",
+                    if width == 1 { "" } else { "s" }
+                )));
             }
-            Ok(table.columns[c - 1][start..end].to_vec())
+            Ok(table.columns[c - 1].clone())
         };
         let points = match (&self.columns, self.column) {
             (Some(cols), _) => {
                 Points::from_columns(cols.iter().map(|&c| pick(c)).collect::<Result<_, _>>()?)
             }
             (None, Some(c)) => Points::delay_embedding(&pick(c)?, self.dim, self.delay),
-            (None, None) => Points::from_columns(
-                (1..=table.columns.len())
-                    .map(pick)
-                    .collect::<Result<_, _>>()?,
-            ),
+            (None, None) => Points::from_columns((1..=width).map(pick).collect::<Result<_, _>>()?),
         };
-        points.map_err(|e| e.to_string())
+        Ok(points?)
     }
 }
 
-fn available_memory_mb() -> u64 {
-    std::fs::read_to_string("/proc/meminfo")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("MemAvailable:"))
-                .and_then(|l| l.split_whitespace().nth(1))
-                .and_then(|kb| kb.parse::<u64>().ok())
-        })
-        .map_or(4096, |kb| kb / 1024)
+/// Theiler windows that leave no cell of the matrix are refused, naming the option.
+fn check_windows(args: &RqaArgs, c: &Conventions, n: usize) -> Result<(), CliError> {
+    for (name, w) in [
+        ("recurrence rate", c.theiler_rr),
+        ("diagonal lines", c.theiler_diagonal),
+        ("vertical lines", c.theiler_vertical),
+    ] {
+        if w > 0 && w >= n {
+            return Err(CliError::usage(format!(
+                "the Theiler window of the {name} is {w}{}: it leaves no cell of the {n} x {n} matrix (it must be < N = {n})",
+                if args.theiler == Some(w) {
+                    " (--theiler)"
+                } else {
+                    ""
+                }
+            )));
+        }
+    }
+    Ok(())
 }
 
-/// Runs `roadchaos rqa`.
-pub fn run(args: &RqaArgs) -> Result<(), String> {
-    let text = if args.input.as_os_str() == "-" {
-        std::io::read_to_string(std::io::stdin()).map_err(|e| format!("stdin: {e}"))?
-    } else {
-        std::fs::read_to_string(&args.input)
-            .map_err(|e| format!("{}: {e}", args.input.display()))?
-    };
-    let points = args.points(&text)?;
+/// Runs `roadchaos rqa`: checks the arguments and the output paths, reads the input, refuses
+/// a run that would not fit in memory, analyses (with a progress bar on a terminal), and
+/// writes every output at the end.
+pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     let settings = args.settings()?;
+    let stdin = args.input.as_os_str() == "-";
+    let file = if stdin {
+        "standard input".to_string()
+    } else {
+        args.input.display().to_string()
+    };
+    let mut outputs = Outputs::new();
+    if !stdin {
+        outputs.input(&args.input);
+    }
+    let result = args
+        .output
+        .as_ref()
+        .map(|p| outputs.plan("--output", p))
+        .transpose()?;
+    let hist = args
+        .histograms
+        .as_ref()
+        .map(|p| outputs.plan("--histograms", p))
+        .transpose()?;
+    let plot = args
+        .plot
+        .as_ref()
+        .map(|p| outputs.plan("--plot", p))
+        .transpose()?;
+    let bytes = if stdin {
+        let mut b = Vec::new();
+        std::io::stdin()
+            .read_to_end(&mut b)
+            .map_err(|e| CliError::input(format!("standard input: {e}")))?;
+        b
+    } else {
+        std::fs::read(&args.input).map_err(|e| CliError::input(format!("{file}: {e}")))?
+    };
+    let points = args.points(&file, &bytes)?;
+    drop(bytes);
+    let n = points.len();
+    check_windows(args, &settings.conventions, n)?;
     let engine = match args.engine {
         EngineArg::MatrixFree => Engine::MatrixFree,
         EngineArg::Dense => Engine::Dense,
     };
-    let n = points.len();
-    let limit = args.max_memory.unwrap_or_else(|| available_memory_mb() / 2);
     let mut need = memory_estimate(n, engine);
     if args.plot.is_some() {
         need += memory_estimate(n, Engine::Dense);
     }
-    let need_mb = need.div_ceil(1 << 20);
-    if need_mb > limit {
-        return Err(format!(
-            "N = {n} with the {engine:?} engine{} needs about {need_mb} MB, over the limit of {limit} MB \
-             (--max-memory); use --engine matrix-free and no --plot, or raise the limit",
+    check_memory(
+        &format!(
+            "N = {n} with the {engine:?} engine{}",
             if args.plot.is_some() {
                 " and a plot"
             } else {
                 ""
             }
-        ));
+        ),
+        need,
+        args.max_memory,
+    )
+    .map_err(|e| CliError::usage(format!("{e}; use --engine matrix-free and no --plot")))?;
+    if n >= LARGE_N {
+        eprintln!(
+            "rqa: N = {n} points, {:.2e} pairs, about {} MB",
+            (n as f64) * (n as f64 - 1.0) / 2.0,
+            need.div_ceil(1 << 20)
+        );
     }
     let progress = Progress::new();
-    let analysis = std::thread::scope(|scope| {
-        let worker = scope.spawn(|| rqa_with_progress(&points, &settings, engine, &progress));
-        if std::io::stderr().is_terminal() {
-            let bar = indicatif::ProgressBar::new(1);
-            bar.set_style(
-                indicatif::ProgressStyle::with_template(
-                    "{spinner} RQA {percent:>3}% [{bar:40}] {elapsed} (eta {eta})",
-                )
-                .expect("template")
-                .progress_chars("=> "),
-            );
-            while !worker.is_finished() {
-                let (done, total) = progress.get();
-                bar.set_length(total.max(1));
-                bar.set_position(done);
-                std::thread::sleep(Duration::from_millis(100));
-            }
-            bar.finish_and_clear();
-        }
-        worker.join().expect("analysis thread")
-    })
-    .map_err(|e| e.to_string())?;
+    let analysis = with_progress(
+        "RQA",
+        || progress.get(),
+        || rqa_with_progress(&points, &settings, engine, &progress),
+    )?;
     let body = match args.format {
-        Format::Json => {
-            let mut s = serde_json::to_string_pretty(&to_json(&analysis, &settings, n))
-                .map_err(|e| e.to_string())?;
-            s.push('\n');
-            s
-        }
+        Format::Json => json_text(&to_json(&analysis, &settings, n)),
         Format::Csv => to_csv(&analysis),
     };
-    match &args.output {
-        Some(p) => write_atomic(p, body.as_bytes())?,
+    match result {
+        Some(id) => outputs.write(id, body.as_bytes())?,
         None => print!("{body}"),
     }
-    if let Some(p) = &args.histograms {
-        write_atomic(p, histograms_csv(&analysis).as_bytes())?;
+    if let Some(id) = hist {
+        outputs.write(id, histograms_csv(&analysis).as_bytes())?;
     }
-    if let Some(p) = &args.plot {
+    if let Some(id) = plot {
         // ε was resolved once, by the analysis (a --rr search is O(N²)): the plot uses that ε
-        let resolved = Settings {
-            threshold: Threshold::Fixed(analysis.epsilon),
-            ..settings
+        // (ε = 0, which only a --rr search gives, is searched again: no fixed ε can be 0)
+        let resolved = if analysis.epsilon > 0.0 {
+            Settings {
+                threshold: Threshold::Fixed(analysis.epsilon),
+                ..settings
+            }
+        } else {
+            settings
         };
-        let (matrix, _) = recurrence_matrix(&points, &resolved).map_err(|e| e.to_string())?;
-        write_atomic(p, &recurrence_png(&matrix, args.plot_size)?)?;
+        let (matrix, _) = recurrence_matrix(&points, &resolved)?;
+        let png = recurrence_png(&matrix, args.plot_size).map_err(CliError::compute)?;
+        outputs.write(id, &png)?;
     }
+    outputs.commit()?;
     Ok(())
 }
+
+/// Points from which `rqa` prints its up-front estimate of work and memory.
+const LARGE_N: usize = 50_000;
 
 /// Measures in a fixed order: `(name, value)`.
 pub fn measure_list(a: &Analysis) -> Vec<(&'static str, f64)> {

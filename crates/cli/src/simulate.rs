@@ -6,10 +6,14 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use roadchaos_escape::{Oscillator, Sampling, Solver, simulate};
-use roadchaos_files::{simulation_table, write_json};
+use roadchaos_files::{Outputs, json_text, simulation_table};
 use serde_json::json;
 
+use crate::error::CliError;
 use crate::models::{ModelArgs, with_model};
+
+/// The most samples `simulate` writes (about 2 GB of CSV).
+const MAX_SAMPLES: f64 = 2e7;
 
 /// The solvers on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -70,7 +74,7 @@ pub struct SimulateArgs {
 fn initial_state<O: Oscillator<N, M>, const N: usize, const M: usize>(
     osc: &O,
     args: &SimulateArgs,
-) -> Result<[f64; N], String> {
+) -> Result<[f64; N], CliError> {
     if args.steady {
         return Ok(osc.basin_state(args.omega, args.a, 0.0, 0.0));
     }
@@ -82,20 +86,58 @@ fn initial_state<O: Oscillator<N, M>, const N: usize, const M: usize>(
         .map(|v| {
             v.trim()
                 .parse::<f64>()
-                .map_err(|_| format!("--initial {text:?}: {v:?} is not a number"))
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| {
+                    CliError::usage(format!("--initial {text:?}: {v:?} is not a finite number"))
+                })
         })
         .collect::<Result<_, _>>()?;
     values.try_into().map_err(|v: Vec<f64>| {
-        format!(
+        CliError::usage(format!(
             "--initial {text:?}: {} components, the model has {N} ({})",
             v.len(),
             osc.component_names().join(", ")
-        )
+        ))
     })
 }
 
-/// Runs `roadchaos simulate`.
-pub fn run(args: &SimulateArgs) -> Result<(), String> {
+/// Runs `roadchaos simulate`: checks the arguments and the output paths, integrates, writes
+/// the samples and the sidecar.
+pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
+    for (flag, v) in [
+        ("--omega", args.omega),
+        ("--rtol", args.rtol),
+        ("--atol", args.atol),
+        ("--step", args.step),
+        ("--dt", args.dt),
+        ("--duration", args.duration),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(CliError::usage(format!(
+                "{flag} {v}: must be finite and > 0"
+            )));
+        }
+    }
+    for (flag, v) in [("--a", args.a), ("--transient", args.transient)] {
+        if !v.is_finite() || (flag == "--transient" && v < 0.0) {
+            return Err(CliError::usage(format!(
+                "{flag} {v}: must be finite{}",
+                if flag == "--transient" {
+                    " and >= 0"
+                } else {
+                    ""
+                }
+            )));
+        }
+    }
+    let samples = (args.duration / args.dt).floor() + 1.0;
+    if samples > MAX_SAMPLES {
+        return Err(CliError::usage(format!(
+            "--duration {} / --dt {} is {samples:.3e} samples, more than {MAX_SAMPLES:.0e}; sample less often",
+            args.duration, args.dt
+        )));
+    }
     let solver = match args.solver {
         SolverArg::Dop853 => Solver::Dop853 {
             rtol: args.rtol,
@@ -113,10 +155,12 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         dt: args.dt,
     };
     let model = args.model.build()?;
+    let mut outputs = Outputs::new();
+    let csv_id = outputs.plan("--out", &args.out)?;
+    let json_id = outputs.plan("--out", &args.out.with_extension("json"))?;
     let (csv, details) = with_model!(model, osc => {
         let initial = initial_state(osc, args)?;
-        let run = simulate(osc, args.omega, args.a, initial, &sampling, solver)
-            .map_err(|e| e.to_string())?;
+        let run = simulate(osc, args.omega, args.a, initial, &sampling, solver)?;
         (simulation_table(&run, "t [time]", &osc.component_names()), json!({
             "initial_state": initial,
             "escaped_at": run.escaped_at,
@@ -137,8 +181,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         "sampling": { "transient": args.transient, "duration": args.duration, "dt": args.dt },
         "run": details,
     });
-    write_json(&args.out.with_extension("json"), &sidecar)?;
-    csv.write(&args.out)?;
+    outputs.write(csv_id, csv.text().as_bytes())?;
+    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    outputs.commit()?;
     match details["escaped_at"].as_f64() {
         Some(t) => eprintln!("escaped at t = {t}"),
         None => eprintln!("stayed in the well"),

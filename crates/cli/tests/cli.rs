@@ -166,7 +166,10 @@ fn refusals() {
     let (ok, err) = run(&["--eps", "0.1", "--columns", "3"]);
     assert!(!ok && err.contains("column 3 does not exist"), "{err}");
     let (ok, err) = run(&["--eps", "-1"]);
-    assert!(!ok && err.contains("epsilon"), "{err}");
+    assert!(
+        !ok && err.contains("--eps -1: must be finite and > 0"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(dir);
 }
 

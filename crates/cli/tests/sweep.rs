@@ -75,7 +75,7 @@ fn tiled_equals_untiled_and_reruns_resume() {
     }
     let sidecar: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(tiled.join("sweep.json")).unwrap()).unwrap();
-    assert_eq!(sidecar["model"]["model"], "quarter-car");
+    assert_eq!(sidecar["settings"]["model"]["model"], "quarter-car");
     // a rerun leaves a whole tile alone; a damaged one is recomputed
     let p = tiled.join("tile-0001-of-0003.csv");
     let before = std::fs::metadata(&p).unwrap().modified().unwrap();
@@ -104,14 +104,27 @@ fn tiled_equals_untiled_and_reruns_resume() {
         .collect();
     std::fs::write(&q, short).unwrap();
     let e = merge(&tiled, "3");
+    let err = String::from_utf8_lossy(&e.stderr);
     assert!(
-        String::from_utf8_lossy(&e.stderr).contains("tile 2 of 3 damaged"),
+        err.contains("tile 2 of 3") && err.contains("damaged"),
         "{e:?}"
     );
+    assert_eq!(e.status.code(), Some(3));
     std::fs::write(&q, &whole_text).unwrap();
     assert!(merge(&tiled, "3").status.success());
-    std::fs::remove_file(&q).unwrap();
-    assert!(sweep(&tiled, "2/3", &["--full-length"]).status.success());
+    // a rerun with other settings into the folder is refused (exit 5) naming the difference,
+    // and with --overwrite makes a tile that the merge refuses
+    let e = sweep(&tiled, "2/3", &["--full-length"]);
+    assert_eq!(e.status.code(), Some(5));
+    assert!(
+        String::from_utf8_lossy(&e.stderr).contains("run_length: {\"settling\""),
+        "{e:?}"
+    );
+    assert!(
+        sweep(&tiled, "2/3", &["--full-length", "--overwrite"])
+            .status
+            .success()
+    );
     let e = merge(&tiled, "3");
     assert!(
         String::from_utf8_lossy(&e.stderr).contains("other settings"),

@@ -47,6 +47,16 @@ pub enum ExperimentError {
         /// What it must satisfy.
         why: &'static str,
     },
+    /// A fixed RK4 step beyond the method's linear stability limit for the oscillator at rest.
+    #[error(
+        "step {step} is beyond the RK4 stability limit {limit:.6} of this oscillator at rest (every orbit would blow up and read as escaping); use a step below it"
+    )]
+    UnstableStep {
+        /// The step given.
+        step: f64,
+        /// The largest stable step.
+        limit: f64,
+    },
     /// No point of a basin grid lies inside the unforced potential well.
     #[error("no point of the {points}-point grid lies inside the potential well")]
     NoWellPoint {

@@ -15,7 +15,9 @@
 //!   Lyapunov exponent, 0-1 test and [`Class`] of the orbit from rest ([`Outcome`]);
 //!   [`classify`] is the adaptive point-by-point reference.
 //! - [`escape_times`] and [`basin`]: escape times of many initial states, the safe basin on a
-//!   grid and its integrity ([`Basin`]).
+//!   grid and its integrity ([`Basin`]); a fixed step beyond RK4's stability limit at rest is
+//!   refused.
+//! - `*_with_progress`: the same, counting finished points for a progress bar.
 //! - [`Axis`]: grid axes, linear or logarithmic.
 //! - [`problems`]: a reference oscillator with closed-form answers.
 //!
@@ -48,7 +50,7 @@ mod settle;
 mod simulate;
 mod sweep;
 
-pub use basin::{Basin, basin, escape_times};
+pub use basin::{Basin, basin, basin_with_progress, escape_times, escape_times_with_progress};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
 pub use error::ExperimentError;
 pub use grid::{Axis, Spacing};
@@ -56,7 +58,7 @@ pub use oscillator::{LANES, Oscillator};
 pub use outcome::{CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV};
 pub use settle::{Settling, classify_row_settling};
 pub use simulate::{Sampling, Simulation, Solver, simulate};
-pub use sweep::{RunLength, SETTLING_SEGMENT, SweepPoint, sweep};
+pub use sweep::{RunLength, SETTLING_SEGMENT, SweepPoint, sweep, sweep_with_progress};
 
 /// The README's example, compiled and run as a doctest.
 #[doc = include_str!("../README.md")]

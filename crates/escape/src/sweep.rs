@@ -1,5 +1,7 @@
 //! A whole parameter plane: every `(ω, a)` of two axes classified, spread over the cores.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+
 use crate::error::{check_row, check_settling};
 use crate::parallel::map_in_order;
 use crate::{
@@ -46,6 +48,22 @@ pub fn sweep<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
+    sweep_with_progress(osc, omegas, amps, time, length, &AtomicUsize::new(0))
+}
+
+/// [`sweep`], adding to `done` the number of points of each work unit as it finishes (read it
+/// from another thread for a progress bar; the total is `omegas.len() * amps.len()`).
+pub fn sweep_with_progress<O, const N: usize, const M: usize>(
+    osc: &O,
+    omegas: &[f64],
+    amps: &[f64],
+    time: f64,
+    length: RunLength,
+    done: &AtomicUsize,
+) -> Result<Vec<SweepPoint>, ExperimentError>
+where
+    O: Oscillator<N, M>,
+{
     for &w in omegas {
         check_row(w, amps, time)?;
     }
@@ -60,9 +78,13 @@ where
         .iter()
         .flat_map(|&w| amps.chunks(unit).map(move |c| (w, c)))
         .collect();
-    let run = |&(w, chunk): &(f64, &[f64])| match length {
-        RunLength::Full => classify_row(osc, w, chunk, time),
-        RunLength::Settling(s) => classify_row_settling(osc, w, chunk, time, &s),
+    let run = |&(w, chunk): &(f64, &[f64])| {
+        let outcomes = match length {
+            RunLength::Full => classify_row(osc, w, chunk, time),
+            RunLength::Settling(s) => classify_row_settling(osc, w, chunk, time, &s),
+        };
+        done.fetch_add(chunk.len(), Ordering::Relaxed);
+        outcomes
     };
     let outcomes = map_in_order(&tasks, run);
     let mut points = Vec::with_capacity(omegas.len() * amps.len());

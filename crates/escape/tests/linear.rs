@@ -79,3 +79,41 @@ fn bad_arguments_are_errors() {
     assert!(basin(&OSC, 1.0, 0.1, &[0.0], &[0.0], 1.0, 0.5).is_err());
     assert!(basin(&OSC, 1.0, 0.1, &[5.0], &[5.0], 0.01, 10.0).is_err());
 }
+
+/// A basin step beyond RK4's stability limit at rest is refused with the limit, which is the
+/// step where |R(hλ)| crosses 1 for λ = −c/2 ± i√(1 − c²/4); steps just below it run.
+#[test]
+fn unstable_rk4_steps_are_refused() {
+    let osc = ForcedLinear {
+        damping: 0.2,
+        bound: 1.0,
+    };
+    let g = [-0.5, 0.0, 0.5];
+    let e = basin(&osc, 1.0, 0.1, &g, &g, 3.0, 30.0).unwrap_err();
+    let roadchaos_escape::ExperimentError::UnstableStep { step, limit } = e else {
+        panic!("{e}")
+    };
+    assert_eq!(step.to_bits(), 3.0f64.to_bits());
+    let growth = rk4_growth;
+    assert!(
+        growth(limit * 0.999) <= 1.0 && growth(limit * 1.001) > 1.0,
+        "limit {limit}"
+    );
+    assert!(basin(&osc, 1.0, 0.1, &g, &g, limit * 0.99, 30.0).is_ok());
+}
+
+/// |R(hλ)| of RK4 for λ = −0.1 ± 0.99499 i, written out in real arithmetic.
+fn rk4_growth(h: f64) -> f64 {
+    let (re, im) = (-0.1 * h, (1.0f64 - 0.01).sqrt() * h);
+    // powers of z = re + i im
+    let mul = |(a, b): (f64, f64), (c, d): (f64, f64)| (a * c - b * d, a * d + b * c);
+    let z = (re, im);
+    let z2 = mul(z, z);
+    let z3 = mul(z2, z);
+    let z4 = mul(z3, z);
+    let r = (
+        1.0 + z.0 + z2.0 / 2.0 + z3.0 / 6.0 + z4.0 / 24.0,
+        z.1 + z2.1 / 2.0 + z3.1 / 6.0 + z4.1 / 24.0,
+    );
+    r.0.hypot(r.1)
+}

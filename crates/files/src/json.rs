@@ -6,9 +6,14 @@ use serde_json::Value;
 
 use crate::write_atomic;
 
-/// Writes `value` as pretty-printed JSON with a final newline, atomically.
-pub fn write_json(path: &Path, value: &Value) -> Result<(), String> {
-    let mut text = serde_json::to_string_pretty(value).map_err(|e| e.to_string())?;
+/// `value` as pretty-printed JSON with a final newline: the text of every sidecar.
+pub fn json_text(value: &Value) -> String {
+    let mut text = serde_json::to_string_pretty(value).expect("a JSON value always serialises");
     text.push('\n');
-    write_atomic(path, text.as_bytes())
+    text
+}
+
+/// Writes `value` as [`json_text`], atomically.
+pub fn write_json(path: &Path, value: &Value) -> Result<(), String> {
+    write_atomic(path, json_text(value).as_bytes())
 }

@@ -1,23 +1,33 @@
 //! The file formats of the roadchaos shells (`roadchaos` and `cargo xtask`), written once:
 //!
-//! - [`write_atomic`]: a temporary file in the same folder, then a rename; [`read_table`]: the
-//!   numeric tables users hand to `roadchaos rqa`.
+//! - [`Outputs`]: every output of a run planned and checked before the work, staged, and made
+//!   visible together ([`write_atomic`] for one file); links followed, FIFOs and devices
+//!   written through.
+//! - [`read_table`] and [`read_records`]: the one table reader (on the `csv` crate), which
+//!   never guesses in silence and names the file's own line and column in every error.
 //! - [`Csv`] and [`Cell`]: tables with typed cells in one fixed format.
 //! - [`sweep_table`], [`basin_table`], [`simulation_table`]: one formatter per kind of row of
 //!   the experiments of `roadchaos-escape`.
-//! - [`write_json`]: the JSON sidecars; [`recurrence_png`]: recurrence plots.
+//! - [`write_json`]: the JSON sidecars; [`recurrence_png`]: recurrence plots; [`sha256_hex`]:
+//!   the digests of manifests and tiles.
 //!
 //! Only the shells depend on this crate; the libraries do no I/O.
 #![deny(missing_docs)]
 
 mod csv;
-mod io;
+mod digest;
 mod json;
+mod output;
 mod png;
+mod table;
 mod tables;
 
 pub use csv::{Cell, Csv};
-pub use io::{Table, read_table, write_atomic};
-pub use json::write_json;
+pub use digest::sha256_hex;
+pub use json::{json_text, write_json};
+pub use output::{OutputError, OutputId, Outputs, write_atomic};
 pub use png::recurrence_png;
+pub use table::{
+    Delimiter, ReadOptions, Record, Records, Table, TableError, read_records, read_table,
+};
 pub use tables::{SWEEP_COLUMNS, basin_table, simulation_table, sweep_table};

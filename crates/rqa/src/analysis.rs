@@ -42,16 +42,48 @@ fn positive(name: &'static str, value: f64) -> Result<f64, RqaError> {
     }
 }
 
-/// The ε of `settings` for the auto-recurrence of `x`.
+fn scaled(
+    threshold: &'static str,
+    fraction: f64,
+    scale: &'static str,
+    value: f64,
+) -> Result<f64, RqaError> {
+    let fraction = positive(threshold, fraction)?;
+    if !(value.is_finite() && value > 0.0) {
+        return Err(RqaError::DegenerateScale {
+            threshold,
+            scale,
+            value,
+            why: if value == 0.0 {
+                " (all points are equal); give a fixed epsilon"
+            } else {
+                " (the data's range overflows a double)"
+            },
+        });
+    }
+    Ok(fraction * value)
+}
+
+/// The ε of `settings` for the auto-recurrence of `x`: positive, except that a target
+/// recurrence rate the line of identity alone reaches gives ε = 0 (see
+/// [`epsilon_for_recurrence_rate`]).
 pub fn resolve_epsilon(x: &Points, settings: &Settings) -> Result<f64, RqaError> {
     let eps = match settings.threshold {
-        Threshold::Fixed(e) => positive("epsilon", e)?,
-        Threshold::FractionOfStd(f) => positive("fraction of std", f)? * x.source_std(),
+        Threshold::Fixed(e) => e,
+        Threshold::FractionOfStd(f) => {
+            scaled("fraction of std", f, "standard deviation", x.source_std())?
+        }
         Threshold::FractionOfDiameter(f) => {
-            positive("fraction of diameter", f)? * diameter(x, settings.norm)
+            positive("fraction of diameter", f)?;
+            scaled(
+                "fraction of diameter",
+                f,
+                "diameter",
+                diameter(x, settings.norm),
+            )?
         }
         Threshold::RecurrenceRate(rr) => {
-            epsilon_for_recurrence_rate(x, settings.norm, rr, &settings.conventions)?
+            return epsilon_for_recurrence_rate(x, settings.norm, rr, &settings.conventions);
         }
     };
     positive("epsilon", eps)

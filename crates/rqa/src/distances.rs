@@ -73,6 +73,15 @@ pub fn diameter(x: &Points, norm: Norm) -> f64 {
     )
 }
 
+/// A Theiler window that leaves no cell of an `N × N` matrix (`w ≥ N`, `w ≥ 1`): no ε reaches
+/// any recurrence rate there (the measures of such a matrix are 0 by the 0/0 = 0 convention).
+fn check_theiler(name: &'static str, window: usize, n: usize) -> Result<(), RqaError> {
+    if window > 0 && window >= n {
+        return Err(RqaError::TheilerTooWide { name, window, n });
+    }
+    Ok(())
+}
+
 /// Number of cells with `|i − j| >= w` in an `N × N` matrix: `(N − w)(N − w + 1)` for `w >= 1`.
 fn cells_outside(n: usize, w: usize) -> u64 {
     if w == 0 {
@@ -157,8 +166,23 @@ pub fn recurrence_rates(
 /// The smallest ε whose recurrence rate (as [`recurrence_rates`] defines it) is at least `target`,
 /// found exactly: a histogram pass over the pair distances brackets the rank, a second pass
 /// collects the distances in that bin (refining further if the bin is crowded), and selection
-/// picks the value. `O(N)` memory plus the bin's contents. If the line of identity alone reaches
-/// the target (`w_rr = 0` and `target <= 1/N`), the smallest pair distance is returned.
+/// picks the value. `O(N)` memory plus the bin's contents.
+///
+/// The rank is exact: `q`, the fewest pairs whose recurrence rate `(LOI + 2q) / cells` (in the
+/// floating point in which [`rqa`](crate::rqa) computes RR) reaches the target, so that ε is the
+/// `q`-th smallest pair distance (ties included) with `≤`, and the next double above it with
+/// `<`. If the line of identity alone reaches the target (`w_rr = 0`, `target ≤ 1/N`), the
+/// answer is `ε = 0` with `≤` (and the smallest positive double with `<`, under which `ε = 0`
+/// makes nothing recurrent).
+///
+/// ```
+/// use roadchaos_rqa::{Conventions, Norm, Points, Profile, epsilon_for_recurrence_rate};
+/// // pair distances 1, 2, 3, 4, 6, 7, 8, 12, 14, 15; RR(ε = 1) = (5 + 2) / 25 = 0.28
+/// let p = Points::from_columns(vec![vec![0.0, 1.0, 3.0, 7.0, 15.0]]).unwrap();
+/// let c = Profile::Paper.conventions();
+/// assert_eq!(epsilon_for_recurrence_rate(&p, Norm::Euclidean, 0.28, &c).unwrap(), 1.0);
+/// assert_eq!(epsilon_for_recurrence_rate(&p, Norm::Euclidean, 0.2, &c).unwrap(), 0.0);
+/// ```
 pub fn epsilon_for_recurrence_rate(
     x: &Points,
     norm: Norm,
@@ -170,25 +194,27 @@ pub fn epsilon_for_recurrence_rate(
     }
     let n = x.len();
     let w = conv.theiler_rr;
+    check_theiler("theiler_rr", w, n)?;
     let cells = cells_outside(n, w);
     let loi = if w == 0 { n as u64 } else { 0 };
-    let needed = (target * cells as f64).ceil() as u64;
     let pairs: u64 = (w.max(1)..n).map(|k| (n - k) as u64).sum();
-    let q = needed
-        .saturating_sub(loi)
-        .div_ceil(2)
-        .clamp(1, pairs.max(1));
+    let rate = |q: u64| (loi + 2 * q) as f64 / cells as f64;
     let less = conv.comparison == Comparison::Less;
-    let finish = |d: f64| {
-        if less {
-            d.next_up()
-        } else {
-            d.max(f64::MIN_POSITIVE)
-        }
-    };
-    if pairs == 0 {
-        return Ok(f64::MIN_POSITIVE);
+    if rate(0) >= target {
+        return Ok(if less { 0.0f64.next_up() } else { 0.0 });
     }
+    // the smallest q with rate(q) >= target: rate(lo) < target <= rate(hi) (rate(pairs) = 1)
+    let (mut lo, mut hi) = (0u64, pairs);
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if rate(mid) >= target {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let q = hi;
+    let finish = |d: f64| if less { d.next_up() } else { d };
     // bracket [lo, hi) refined until the rank's bin is small enough to collect
     const BINS: usize = 1 << 14;
     const CAP: u64 = 1 << 22;

@@ -41,6 +41,40 @@ pub enum RqaError {
         /// Samples needed.
         needed: usize,
     },
+    /// `(m − 1) τ` does not fit in a `usize`.
+    #[error("embedding dimension m = {m} and delay tau = {tau}: (m - 1) tau overflows")]
+    EmbeddingOverflow {
+        /// Embedding dimension.
+        m: usize,
+        /// Delay.
+        tau: usize,
+    },
+    /// A Theiler window as wide as the matrix: no cell is left.
+    #[error(
+        "{name} = {window} leaves no cell of the {n} x {n} recurrence matrix (it must be < {n})"
+    )]
+    TheilerTooWide {
+        /// `theiler_rr`, `theiler_diagonal` or `theiler_vertical`.
+        name: &'static str,
+        /// The window.
+        window: usize,
+        /// Points.
+        n: usize,
+    },
+    /// A threshold relative to a scale of the data that is zero or not finite.
+    #[error(
+        "{threshold}: the {scale} of the data is {value}, so no threshold can be taken relative to it{why}"
+    )]
+    DegenerateScale {
+        /// `fraction of std` or `fraction of diameter`.
+        threshold: &'static str,
+        /// `standard deviation` or `diameter`.
+        scale: &'static str,
+        /// The scale.
+        value: f64,
+        /// Why, or empty.
+        why: &'static str,
+    },
     /// The embedding dimension or the delay is zero.
     #[error("embedding dimension m = {m} and delay tau = {tau} must be >= 1")]
     BadEmbedding {

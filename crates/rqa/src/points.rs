@@ -57,7 +57,10 @@ impl Points {
         if x.is_empty() {
             return Err(RqaError::EmptySeries);
         }
-        let needed = (m - 1) * tau + 1;
+        let needed = (m - 1)
+            .checked_mul(tau)
+            .and_then(|s| s.checked_add(1))
+            .ok_or(RqaError::EmbeddingOverflow { m, tau })?;
         if x.len() < needed {
             return Err(RqaError::TooShort {
                 n: x.len(),

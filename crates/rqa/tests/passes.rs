@@ -243,3 +243,131 @@ fn standardized_points() {
     );
     assert!(z.coord(1).iter().all(|&v| v.to_bits() == 0f64.to_bits()));
 }
+
+/// The exact ε for a target RR on series with many ties, against a brute-force scan of the
+/// sorted pair distances, for every target the matrix can reach and the ones between: the
+/// smallest ε whose RR (computed as `rqa` computes it) reaches the target, ε = 0 when the line
+/// of identity alone does; both engines give the same analysis at that ε.
+#[test]
+fn epsilon_for_target_rr_with_ties_is_the_brute_force_one() {
+    let series: [Vec<f64>; 3] = [
+        vec![0.0, 1.0, 3.0, 7.0, 15.0],
+        (0..40).map(|i| ((i * 7) % 5) as f64).collect(),
+        (0..33).map(|i| ((i * i) % 4) as f64 * 0.5).collect(),
+    ];
+    for x in &series {
+        let p = Points::from_columns(vec![x.clone()]).unwrap();
+        let n = p.len();
+        for profile in [
+            Profile::Paper,
+            Profile::Pyunicorn,
+            Profile::RecurrenceAnalysisJl,
+        ] {
+            let conv = profile.conventions();
+            let w = conv.theiler_rr;
+            let less = conv.comparison == Comparison::Less;
+            let mut d: Vec<f64> = (0..n)
+                .flat_map(|i| ((i + w.max(1))..n).map(move |j| (x[i] - x[j]).abs()))
+                .collect();
+            d.sort_by(f64::total_cmp);
+            let loi = if w == 0 { n as u64 } else { 0 };
+            let cells = if w == 0 {
+                (n * n) as u64
+            } else {
+                ((n - w) * (n - w + 1)) as u64
+            };
+            let rate = |count: u64| count as f64 / cells as f64;
+            // recurrent pairs at ε under the profile's comparison
+            let pairs_at =
+                |eps: f64| d.partition_point(|&v| if less { v < eps } else { v <= eps }) as u64;
+            // every reachable RR, and a target just below each
+            let reachable = (0..=d.len() as u64).map(|q| rate(loi + 2 * q));
+            let mut targets: Vec<f64> = reachable
+                .flat_map(|r| [r, r - 0.5 / cells as f64])
+                .filter(|&t| t > 0.0 && t <= 1.0)
+                .collect();
+            targets.dedup();
+            // about a hundred of them per series and profile, spread over (0, 1]
+            let stride = targets.len().div_ceil(100);
+            let targets: Vec<f64> = targets.into_iter().step_by(stride).collect();
+            for &target in &targets {
+                // brute force: the candidates are 0 and every distance (the next double above
+                // them with <), the smallest whose RR reaches the target
+                let candidates = std::iter::once(0.0)
+                    .chain(d.iter().copied())
+                    .map(|v| if less { v.next_up() } else { v });
+                let want = candidates
+                    .filter(|&e| rate(loi + 2 * pairs_at(e)) >= target)
+                    .fold(f64::INFINITY, f64::min);
+                let got = epsilon_for_recurrence_rate(&p, Norm::Euclidean, target, &conv).unwrap();
+                assert_eq!(
+                    got.to_bits(),
+                    want.to_bits(),
+                    "{profile:?} {x:?} target {target}"
+                );
+                let s = Settings {
+                    threshold: Threshold::RecurrenceRate(target),
+                    ..Settings::new(Norm::Euclidean, 1.0, profile)
+                };
+                let dense = rqa(&p, &s, Engine::Dense).unwrap();
+                let free = rqa(&p, &s, Engine::MatrixFree).unwrap();
+                assert_eq!(dense, free, "{profile:?} target {target}");
+                assert!(dense.measures.rr >= target, "{profile:?} target {target}");
+            }
+        }
+    }
+    // the example: 0, 1, 3, 7, 15 at RR 0.28 is ε = 1 (not 2), and 0.2 = 5/25 is ε = 0
+    let p = Points::from_columns(vec![series[0].clone()]).unwrap();
+    let c = Profile::Paper.conventions();
+    let eps = |rr: f64| epsilon_for_recurrence_rate(&p, Norm::Euclidean, rr, &c).unwrap();
+    assert_eq!(eps(0.28).to_bits(), 1.0f64.to_bits());
+    assert_eq!(eps(0.2).to_bits(), 0.0f64.to_bits());
+}
+
+/// Scales of the data that no threshold can be relative to, and windows that leave no cell,
+/// are errors that say so.
+#[test]
+fn degenerate_scales_and_windows_are_named() {
+    let flat = Points::from_columns(vec![vec![2.0; 10]]).unwrap();
+    for t in [
+        Threshold::FractionOfStd(0.1),
+        Threshold::FractionOfDiameter(0.1),
+    ] {
+        let s = Settings {
+            threshold: t,
+            ..Settings::new(Norm::Euclidean, 1.0, Profile::Paper)
+        };
+        let e = rqa(&flat, &s, Engine::MatrixFree).unwrap_err();
+        assert!(
+            matches!(e, RqaError::DegenerateScale { value, .. } if value == 0.0),
+            "{e}"
+        );
+        assert!(e.to_string().contains("all points are equal"), "{e}");
+    }
+    let huge = Points::from_columns(vec![vec![-1.7e308, 1.7e308, 0.0]]).unwrap();
+    let s = Settings {
+        threshold: Threshold::FractionOfDiameter(0.1),
+        ..Settings::new(Norm::Euclidean, 1.0, Profile::Paper)
+    };
+    let e = rqa(&huge, &s, Engine::MatrixFree).unwrap_err();
+    assert!(e.to_string().contains("overflows"), "{e}");
+    let mut c = Profile::Paper.conventions();
+    c.theiler_rr = 10;
+    let e = epsilon_for_recurrence_rate(&flat, Norm::Euclidean, 0.5, &c).unwrap_err();
+    assert_eq!(
+        e,
+        RqaError::TheilerTooWide {
+            name: "theiler_rr",
+            window: 10,
+            n: 10
+        }
+    );
+    let e = Points::delay_embedding(&[1.0; 4], usize::MAX, 3).unwrap_err();
+    assert_eq!(
+        e,
+        RqaError::EmbeddingOverflow {
+            m: usize::MAX,
+            tau: 3
+        }
+    );
+}

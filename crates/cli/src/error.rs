@@ -1,0 +1,104 @@
+//! What went wrong, as the exit code tells it: every failure of a subcommand is a [`CliError`]
+//! of one [`Failure`] kind (docs/reliability.md lists them).
+
+use std::fmt;
+
+use roadchaos_escape::ExperimentError;
+use roadchaos_files::{OutputError, TableError};
+use roadchaos_rqa::RqaError;
+
+/// The kinds of failure, each with its exit code.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Failure {
+    /// The computation itself failed (an integration that did not converge): exit 1.
+    Compute = 1,
+    /// An argument is wrong (clap's own usage errors exit 2 as well): exit 2.
+    Usage = 2,
+    /// An input file cannot be read or is not a valid table: exit 3.
+    Input = 3,
+    /// An output cannot be written, checked before the work or failing while writing: exit 4.
+    Output = 4,
+    /// The output folder holds results of other settings, or another process is writing the
+    /// same tile: exit 5.
+    Conflict = 5,
+}
+
+/// A failure with its message (the message names the option, the value, the file's line).
+#[derive(Debug)]
+pub struct CliError {
+    /// The kind, hence the exit code.
+    pub kind: Failure,
+    /// What to tell the user.
+    pub message: String,
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl CliError {
+    fn of(kind: Failure, message: impl fmt::Display) -> Self {
+        Self {
+            kind,
+            message: message.to_string(),
+        }
+    }
+    /// A wrong argument.
+    pub fn usage(message: impl fmt::Display) -> Self {
+        Self::of(Failure::Usage, message)
+    }
+    /// A bad input file.
+    pub fn input(message: impl fmt::Display) -> Self {
+        Self::of(Failure::Input, message)
+    }
+    /// An output that cannot be written.
+    pub fn output(message: impl fmt::Display) -> Self {
+        Self::of(Failure::Output, message)
+    }
+    /// Results of other settings, or a tile in use.
+    pub fn conflict(message: impl fmt::Display) -> Self {
+        Self::of(Failure::Conflict, message)
+    }
+    /// A failed computation.
+    pub fn compute(message: impl fmt::Display) -> Self {
+        Self::of(Failure::Compute, message)
+    }
+}
+
+impl From<OutputError> for CliError {
+    fn from(e: OutputError) -> Self {
+        Self::output(e)
+    }
+}
+
+/// An input table's error, prefixed with the file's name.
+pub fn table_error(file: &str, e: &TableError) -> CliError {
+    CliError::input(format!("{file}: {e}"))
+}
+
+impl From<ExperimentError> for CliError {
+    fn from(e: ExperimentError) -> Self {
+        match e {
+            ExperimentError::Ode(_) | ExperimentError::Chaos(_) => Self::compute(e),
+            _ => Self::usage(e),
+        }
+    }
+}
+
+impl From<RqaError> for CliError {
+    fn from(e: RqaError) -> Self {
+        match e {
+            RqaError::BadThreshold { .. }
+            | RqaError::BadRecurrenceRate { .. }
+            | RqaError::BadMinLength { .. }
+            | RqaError::BadEmbedding { .. }
+            | RqaError::EmbeddingOverflow { .. }
+            | RqaError::TheilerTooWide { .. }
+            | RqaError::BadWindow { .. }
+            | RqaError::BadScalingRegion { .. } => Self::usage(e),
+            _ => Self::input(e),
+        }
+    }
+}

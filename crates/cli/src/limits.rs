@@ -1,0 +1,90 @@
+//! What a run may use and how it shows its progress: the thread count (`--jobs`), the memory
+//! a run would need against what is available (`sysinfo`), and a progress bar with an ETA on a
+//! terminal.
+
+use std::io::IsTerminal;
+use std::time::Duration;
+
+use crate::error::CliError;
+
+/// Threads allowed per core: `--jobs` above this many times the cores is refused.
+pub const JOBS_PER_CORE: usize = 4;
+
+/// Sets the number of worker threads for the whole run, refusing 0 and more than
+/// [`JOBS_PER_CORE`] × the cores.
+pub fn set_jobs(jobs: Option<usize>) -> Result<(), CliError> {
+    let Some(n) = jobs else { return Ok(()) };
+    let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
+    let max = JOBS_PER_CORE * cores;
+    if n == 0 || n > max {
+        return Err(CliError::usage(format!(
+            "--jobs {n}: must be between 1 and {max} ({JOBS_PER_CORE} x the {cores} cores)"
+        )));
+    }
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build_global()
+        .map_err(|e| CliError::usage(format!("--jobs {n}: {e}")))
+}
+
+/// What [`available_memory_mb`] assumes where the system does not say.
+const FALLBACK_MB: u64 = 4096;
+
+/// Memory available to this process in MB: the system's available memory, or the cgroup's
+/// free memory when that is less (a container, a Slurm job).
+pub fn available_memory_mb() -> u64 {
+    let Ok(mut sys) = sysinfo::System::new() else {
+        return FALLBACK_MB;
+    };
+    sys.refresh_memory();
+    let mut bytes = sys.available_memory();
+    if let Some(c) = sys.cgroup_limits() {
+        bytes = bytes.min(c.free_memory);
+    }
+    bytes / (1 << 20)
+}
+
+/// Refuses a run that would need more than `limit_mb` (default: half of what is available).
+pub fn check_memory(what: &str, need_bytes: u64, limit_mb: Option<u64>) -> Result<(), CliError> {
+    let limit = limit_mb.unwrap_or_else(|| available_memory_mb() / 2);
+    let need_mb = need_bytes.div_ceil(1 << 20);
+    if need_mb > limit {
+        return Err(CliError::usage(format!(
+            "{what} needs about {need_mb} MB, over the limit of {limit} MB (--max-memory; default half of the available memory)"
+        )));
+    }
+    Ok(())
+}
+
+/// Runs `work` on a worker thread while a progress bar (on a terminal only) shows
+/// `poll() = (done, total)` with the elapsed time and an ETA.
+pub fn with_progress<R: Send>(
+    label: &str,
+    poll: impl Fn() -> (u64, u64) + Sync,
+    work: impl FnOnce() -> R + Send,
+) -> R {
+    std::thread::scope(|scope| {
+        let worker = scope.spawn(work);
+        if std::io::stderr().is_terminal() {
+            let bar = indicatif::ProgressBar::new(1);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template(&format!(
+                    "{{spinner}} {label} {{percent:>3}}% [{{bar:40}}] {{pos}}/{{len}} {{elapsed}} (eta {{eta}})"
+                ))
+                .expect("a fixed template")
+                .progress_chars("=> "),
+            );
+            while !worker.is_finished() {
+                let (done, total) = poll();
+                bar.set_length(total.max(1));
+                bar.set_position(done);
+                std::thread::sleep(Duration::from_millis(100));
+            }
+            bar.finish_and_clear();
+        }
+        match worker.join() {
+            Ok(r) => r,
+            Err(panic) => std::panic::resume_unwind(panic),
+        }
+    })
+}

@@ -1,0 +1,452 @@
+//! Sweep tiles: what a tile records (the settings that made it, their SHA-256, the SHA-256 and
+//! row count of its CSV, a format version), the lock that keeps two processes off one tile,
+//! and `roadchaos sweep-merge`, which checks every tile before it writes the merged table.
+//!
+//! A tile is `tile-IIII-of-NNNN.csv` with its sidecar `tile-IIII-of-NNNN.json`. The CSV is made
+//! visible first and the sidecar last, so a sidecar whose digest matches its CSV marks a whole
+//! tile; anything else is an unfinished or damaged tile, recomputed by a rerun.
+
+use std::fs;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use roadchaos_escape::{Axis, Class, RunLength};
+use roadchaos_files::{
+    Delimiter, Outputs, ReadOptions, SWEEP_COLUMNS, json_text, read_records, sha256_hex,
+};
+use serde_json::{Value, json};
+
+use crate::error::CliError;
+
+/// The version of the tile format: a tile of another version is never skipped or merged.
+pub const FORMAT_VERSION: u64 = 2;
+
+/// The rows of ω of tile `i` of `n`.
+pub fn rows_of_tile(rows: usize, i: usize, n: usize) -> Range<usize> {
+    (rows * i / n)..(rows * (i + 1) / n)
+}
+
+/// The file of tile `i` of `n`.
+pub fn tile_path(out: &Path, i: usize, n: usize) -> PathBuf {
+    out.join(format!("tile-{i:04}-of-{n:04}.csv"))
+}
+
+fn axis_json(a: &Axis, spacing: &str) -> Value {
+    json!({ "from": a.from, "to": a.to, "count": a.count, "spacing": spacing })
+}
+
+/// One tile of a sweep: where it goes and the settings that make it.
+pub struct Tile {
+    out: PathBuf,
+    index: usize,
+    of: usize,
+    /// Its rows of ω.
+    pub rows: Range<usize>,
+    /// Everything that determines its numbers (and the tiling).
+    settings: Value,
+}
+
+/// What the folder holds of a tile.
+pub enum Existing {
+    /// Nothing, or an unfinished or damaged tile: compute it.
+    Missing,
+    /// A whole tile made with these settings: skip it.
+    Whole,
+    /// A tile made with other settings: which ones differ.
+    OtherSettings(String),
+}
+
+impl Tile {
+    /// Tile `index` of `of` of the sweep over `omega × a`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        out: &Path,
+        index: usize,
+        of: usize,
+        omega: &Axis,
+        a: &Axis,
+        model: &Value,
+        time: f64,
+        length: RunLength,
+    ) -> Self {
+        let settings = json!({
+            "format_version": FORMAT_VERSION,
+            "model": model,
+            "omega": axis_json(omega, "linear"),
+            "a": axis_json(a, "logarithmic"),
+            "time": time,
+            "run_length": match length {
+                RunLength::Full => json!("full"),
+                RunLength::Settling(s) => json!({ "settling": {
+                    "tolerance": s.tolerance, "max_period": s.max_period,
+                    "confirmations": s.confirmations, "min_periods": s.min_periods,
+                } }),
+            },
+            "tiles": of,
+        });
+        Self {
+            out: out.to_path_buf(),
+            index,
+            of,
+            rows: rows_of_tile(omega.count, index, of),
+            settings,
+        }
+    }
+
+    /// The tile's CSV.
+    pub fn csv_path(&self) -> PathBuf {
+        tile_path(&self.out, self.index, self.of)
+    }
+
+    /// The tile's sidecar.
+    pub fn sidecar_path(&self) -> PathBuf {
+        self.csv_path().with_extension("json")
+    }
+
+    fn lock_path(&self) -> PathBuf {
+        self.out
+            .join(format!(".tile-{:04}-of-{:04}.lock", self.index, self.of))
+    }
+
+    /// The SHA-256 of the settings (serde_json writes object keys sorted: the same settings
+    /// give the same text).
+    fn settings_sha256(&self) -> String {
+        sha256_hex(self.settings.to_string().as_bytes())
+    }
+
+    /// The sidecar of this tile with `csv` as its table of `rows` rows.
+    pub fn sidecar(&self, csv: &[u8], rows: usize) -> Value {
+        json!({
+            "generated_by": "roadchaos sweep",
+            "format_version": FORMAT_VERSION,
+            "settings": self.settings,
+            "settings_sha256": self.settings_sha256(),
+            "tile": { "index": self.index, "of": self.of, "omega_rows": [self.rows.start, self.rows.end] },
+            "rows": rows,
+            "csv_sha256": sha256_hex(csv),
+            "columns": columns_doc(),
+        })
+    }
+
+    /// What the folder holds of this tile.
+    pub fn existing(&self) -> Existing {
+        let Ok(text) = fs::read_to_string(self.sidecar_path()) else {
+            return Existing::Missing;
+        };
+        let Ok(side) = serde_json::from_str::<Value>(&text) else {
+            return Existing::Missing;
+        };
+        if side["settings_sha256"].as_str() != Some(self.settings_sha256().as_str()) {
+            return match side.get("settings") {
+                Some(theirs) => Existing::OtherSettings(differences(theirs, &self.settings)),
+                None => Existing::OtherSettings("an older tile format".into()),
+            };
+        }
+        match fs::read(self.csv_path()) {
+            Ok(csv) if side["csv_sha256"].as_str() == Some(sha256_hex(&csv).as_str()) => {
+                Existing::Whole
+            }
+            _ => Existing::Missing,
+        }
+    }
+}
+
+/// The keys (dotted paths) in which two settings differ, with both values.
+fn differences(theirs: &Value, ours: &Value) -> String {
+    fn walk(prefix: &str, a: &Value, b: &Value, out: &mut Vec<String>) {
+        match (a, b) {
+            (Value::Object(x), Value::Object(y)) => {
+                let keys: std::collections::BTreeSet<&String> = x.keys().chain(y.keys()).collect();
+                for k in keys {
+                    let p = if prefix.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{prefix}.{k}")
+                    };
+                    walk(
+                        &p,
+                        x.get(k).unwrap_or(&Value::Null),
+                        y.get(k).unwrap_or(&Value::Null),
+                        out,
+                    );
+                }
+            }
+            _ if a != b => out.push(format!("{prefix}: {a} there, {b} here")),
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    walk("", theirs, ours, &mut out);
+    out.join("; ")
+}
+
+/// An exclusive lock on a tile (an OS file lock on a hidden lock file, released when the
+/// process ends, however it ends).
+pub struct TileLock(#[allow(dead_code)] fs::File);
+
+impl TileLock {
+    /// Takes the tile's lock, or says which process-visible file holds it.
+    pub fn acquire(tile: &Tile) -> Result<Self, CliError> {
+        let path = tile.lock_path();
+        fs::create_dir_all(&tile.out)
+            .map_err(|e| CliError::output(format!("--out {}: {e}", tile.out.display())))?;
+        let f = fs::OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&path)
+            .map_err(|e| CliError::output(format!("{}: {e}", path.display())))?;
+        match f.try_lock() {
+            Ok(()) => Ok(Self(f)),
+            Err(fs::TryLockError::WouldBlock) => Err(CliError::conflict(format!(
+                "tile {} of {} is being computed by another process (it holds {})",
+                tile.index,
+                tile.of,
+                path.display()
+            ))),
+            Err(fs::TryLockError::Error(e)) => Err(CliError::output(format!(
+                "{}: cannot lock: {e}",
+                path.display()
+            ))),
+        }
+    }
+}
+
+/// What each column of a sweep table holds, for the sidecars.
+pub fn columns_doc() -> Value {
+    json!({
+        "class": "periodic, quasi-periodic, chaotic, escaped or undecided: chaotic if lambda > 0.01 and K > 0.5, periodic if lambda < -1e-3, else quasi-periodic",
+        "class_code": "0 periodic, 1 quasi-periodic, 2 chaotic, 3 escaped, 4 undecided",
+        "escape_time [time]": "time of escape from rest; empty if the orbit stayed",
+        "lyapunov [1/time]": "largest Lyapunov exponent (Benettin over the second half, or the Floquet exponent of a settled periodic orbit); empty for escaped or undecided points",
+        "zero_one_K": "0-1 test K on once-per-period samples of the second half; empty where not computed (settled periodic orbits, escaped points)",
+        "period [forcing periods]": "period of an orbit found settled before the end of the run; empty otherwise",
+        "settled_at [time]": "time at which the orbit was found to repeat; empty otherwise",
+    })
+}
+
+/// An axis from a sidecar's settings.
+fn axis_of(v: &Value, name: &str) -> Option<Axis> {
+    let a = &v[name];
+    let axis = Axis::linear(
+        a["from"].as_f64()?,
+        a["to"].as_f64()?,
+        a["count"].as_u64()? as usize,
+    )
+    .ok()?;
+    match a["spacing"].as_str()? {
+        "linear" => Some(axis),
+        "logarithmic" => axis
+            .with_spacing(roadchaos_escape::Spacing::Logarithmic)
+            .ok(),
+        _ => None,
+    }
+}
+
+/// A tile's sidecar, checked against its place in the tiling: `(settings, rows, csv digest)`.
+fn read_sidecar(out: &Path, i: usize, n: usize) -> Result<(Value, usize, String), CliError> {
+    let side = tile_path(out, i, n).with_extension("json");
+    let what = || format!("tile {i} of {n} ({})", side.display());
+    let text = fs::read_to_string(&side)
+        .map_err(|e| CliError::input(format!("{}: sidecar missing: {e}", what())))?;
+    let v: Value = serde_json::from_str(&text)
+        .map_err(|e| CliError::input(format!("{}: sidecar damaged: {e}", what())))?;
+    if v["format_version"].as_u64() != Some(FORMAT_VERSION) {
+        return Err(CliError::input(format!(
+            "{}: not a tile of format version {FORMAT_VERSION}; rerun the sweep",
+            what()
+        )));
+    }
+    let settings = v["settings"].clone();
+    let sha = v["settings_sha256"].as_str().unwrap_or_default();
+    if sha != sha256_hex(settings.to_string().as_bytes()) {
+        return Err(CliError::input(format!(
+            "{}: its settings do not match their digest (edited?)",
+            what()
+        )));
+    }
+    let count = axis_of(&settings, "omega").map(|a| a.count);
+    let expect = count.map(|c| rows_of_tile(c, i, n));
+    let t = &v["tile"];
+    let ok = t["index"].as_u64() == Some(i as u64)
+        && t["of"].as_u64() == Some(n as u64)
+        && settings["tiles"].as_u64() == Some(n as u64)
+        && expect.as_ref().is_some_and(|r| {
+            t["omega_rows"][0].as_u64() == Some(r.start as u64)
+                && t["omega_rows"][1].as_u64() == Some(r.end as u64)
+        });
+    if !ok {
+        return Err(CliError::input(format!(
+            "{}: its sidecar is not this tile's",
+            what()
+        )));
+    }
+    let rows = v["rows"].as_u64().unwrap_or(u64::MAX) as usize;
+    let csv_sha = v["csv_sha256"].as_str().unwrap_or_default().to_owned();
+    Ok((settings, rows, csv_sha))
+}
+
+/// Checks one tile's table cell by cell: the header, `rows` rows, ω and a equal to the axes'
+/// values in grid order, the class label and code consistent.
+fn check_table(
+    what: &str,
+    bytes: &[u8],
+    rows: Range<usize>,
+    omega: &Axis,
+    a: &Axis,
+) -> Result<(), CliError> {
+    let opts = ReadOptions {
+        delimiter: Some(Delimiter::Comma),
+        ..ReadOptions::default()
+    };
+    let damaged = |why: String| CliError::input(format!("{what} damaged: {why}"));
+    let records = read_records(bytes, &opts, Some(true)).map_err(|e| damaged(e.to_string()))?;
+    let header: Vec<&str> = records
+        .header
+        .iter()
+        .flatten()
+        .map(String::as_str)
+        .collect();
+    if header != SWEEP_COLUMNS {
+        return Err(damaged(format!(
+            "line 1 is not the sweep header ({header:?})"
+        )));
+    }
+    let want = rows.len() * a.count;
+    if records.rows.len() != want {
+        return Err(damaged(format!(
+            "{} rows, the tile has {want} ({} omega x {} a)",
+            records.rows.len(),
+            rows.len(),
+            a.count
+        )));
+    }
+    let fmt = |v: f64| format!("{v:.10e}");
+    for (k, r) in records.rows.iter().enumerate() {
+        let (w, amp) = (omega.value(rows.start + k / a.count), a.value(k % a.count));
+        let c = &r.cells;
+        if c[0] != fmt(w) || c[1] != fmt(amp) {
+            return Err(damaged(format!(
+                "line {}: (omega, a) = ({}, {}) where the grid has ({}, {}): a missing, extra, duplicated or reordered row",
+                r.line,
+                c[0],
+                c[1],
+                fmt(w),
+                fmt(amp)
+            )));
+        }
+        let class = Class::ALL.iter().find(|cl| cl.label() == c[2]);
+        if class.is_none_or(|cl| c[3] != cl.code().to_string()) {
+            return Err(damaged(format!(
+                "line {}: class {:?} with code {:?}",
+                r.line, c[2], c[3]
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// `roadchaos sweep-merge DIR N`: checks that every tile `0..N` is present exactly once, whole
+/// (its CSV's digest and row count as its sidecar says), made with the same settings as tile 0,
+/// every row on its grid point in grid order; that no tile of another tiling is in the folder;
+/// then writes `sweep.csv` (rows in grid order) and `sweep.json`.
+pub fn merge(out: &Path, n: usize) -> Result<PathBuf, CliError> {
+    if n == 0 {
+        return Err(CliError::usage(
+            "sweep-merge: the number of tiles must be >= 1",
+        ));
+    }
+    let mut outputs = Outputs::new();
+    let csv_id = outputs.plan("sweep-merge", &out.join("sweep.csv"))?;
+    let json_id = outputs.plan("sweep-merge", &out.join("sweep.json"))?;
+    let mut body = SWEEP_COLUMNS.join(",");
+    body.push('\n');
+    let mut first: Option<Value> = None;
+    for i in 0..n {
+        let p = tile_path(out, i, n);
+        let what = format!("tile {i} of {n} ({})", p.display());
+        let bytes = fs::read(&p).map_err(|e| {
+            CliError::input(format!("tile {i} of {n} missing ({}): {e}", p.display()))
+        })?;
+        let (settings, rows, csv_sha) = read_sidecar(out, i, n)?;
+        match &first {
+            Some(f) if *f != settings => {
+                return Err(CliError::input(format!(
+                    "{what} was made with other settings than tile 0 ({})",
+                    differences(f, &settings)
+                )));
+            }
+            Some(_) => {}
+            None => first = Some(settings.clone()),
+        }
+        if sha256_hex(&bytes) != csv_sha {
+            return Err(CliError::input(format!(
+                "{what} damaged: its CSV is not the one its sidecar records (SHA-256 differs)"
+            )));
+        }
+        let (omega, a) = match (axis_of(&settings, "omega"), axis_of(&settings, "a")) {
+            (Some(w), Some(a)) => (w, a),
+            _ => {
+                return Err(CliError::input(format!(
+                    "{what}: its sidecar has no valid axes"
+                )));
+            }
+        };
+        if n > omega.count {
+            return Err(CliError::usage(format!(
+                "sweep-merge: {n} tiles of {} rows of omega",
+                omega.count
+            )));
+        }
+        let range = rows_of_tile(omega.count, i, n);
+        if rows != range.len() * a.count {
+            return Err(CliError::input(format!(
+                "{what}: its sidecar says {rows} rows, the tile has {}",
+                range.len() * a.count
+            )));
+        }
+        check_table(&what, &bytes, range, &omega, &a)?;
+        let text =
+            String::from_utf8(bytes).map_err(|_| CliError::input(format!("{what}: not UTF-8")))?;
+        for line in text.lines().skip(1) {
+            body.push_str(line);
+            body.push('\n');
+        }
+    }
+    let others: Vec<String> = fs::read_dir(out)
+        .map_err(|e| CliError::input(format!("{}: {e}", out.display())))?
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|name| {
+            name.starts_with("tile-")
+                && (name.ends_with(".csv") || name.ends_with(".json"))
+                && !(0..n).any(|i| {
+                    let p = tile_path(out, i, n);
+                    let stem = p.file_stem().map(|s| s.to_string_lossy().into_owned());
+                    stem.is_some_and(|s| {
+                        *name == format!("{s}.csv") || *name == format!("{s}.json")
+                    })
+                })
+        })
+        .collect();
+    if !others.is_empty() {
+        return Err(CliError::input(format!(
+            "{}: files of another tiling ({}); move them away before merging {n} tiles",
+            out.display(),
+            others.join(", ")
+        )));
+    }
+    let mut sidecar = json!({
+        "generated_by": "roadchaos sweep-merge",
+        "settings": first.unwrap_or_default(),
+        "tiles": n,
+        "csv_sha256": sha256_hex(body.as_bytes()),
+        "columns": columns_doc(),
+    });
+    sidecar["rows"] = json!(body.lines().count() - 1);
+    let path = out.join("sweep.csv");
+    outputs.write(csv_id, body.as_bytes())?;
+    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    outputs.commit()?;
+    Ok(path)
+}

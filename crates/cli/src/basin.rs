@@ -18,10 +18,10 @@ use crate::models::{ModelArgs, with_model};
 #[derive(Debug, Clone, Args)]
 pub struct BasinArgs {
     /// Forcing frequency ω.
-    #[arg(long, default_value_t = 1.5)]
+    #[arg(long, default_value_t = 1.5, allow_hyphen_values = true)]
     pub omega: f64,
     /// Forcing amplitude a.
-    #[arg(long, default_value_t = 0.08)]
+    #[arg(long, default_value_t = 0.08, allow_hyphen_values = true)]
     pub a: f64,
     /// Initial well coordinates (y0 of the quarter car, x0 of Helmholtz-Thompson):
     /// `from:to:count`.
@@ -33,10 +33,10 @@ pub struct BasinArgs {
     #[command(flatten)]
     pub model: ModelArgs,
     /// Integration time per initial state.
-    #[arg(long, default_value_t = 200.0)]
+    #[arg(long, default_value_t = 200.0, allow_hyphen_values = true)]
     pub time: f64,
     /// RK4 step.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
     pub step: f64,
     /// CSV file for the grid (initial state, escape time, in the well); a JSON sidecar is
     /// written beside it.

@@ -158,3 +158,55 @@ fn main() -> ExitCode {
         }
     }
 }
+
+#[cfg(test)]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn value() -> impl Strategy<Value = String> {
+        prop_oneof![
+            any::<f64>().prop_map(|v| v.to_string()),
+            any::<i64>().prop_map(|v| v.to_string()),
+            any::<u64>().prop_map(|v| v.to_string()),
+            "[-0-9.e:/,a-z]{0,12}",
+            Just("inf".to_string()),
+            Just("-0".to_string()),
+            Just("1:2:0".to_string()),
+            Just("18446744073709551615".to_string()),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(1500))]
+
+        /// Random values for every numeric option of `rqa`, `sweep` and `basin`: parsing and the
+        /// checks that run before any work never panic.
+        #[test]
+        fn argument_checks_never_panic(
+            flag in prop::sample::select(vec![
+                "--eps", "--eps-std", "--eps-diameter", "--rr", "--theiler", "--lmin", "--dim",
+                "--delay", "--skip", "--limit", "--plot-size", "--max-memory", "--column",
+            ]),
+            v in value(),
+            sflag in prop::sample::select(vec!["--omega", "--a", "--time", "--tile", "--settle-tolerance", "--beta"]),
+            sv in value(),
+        ) {
+            if let Ok(Cli { command: Command::Rqa(args), .. }) =
+                Cli::try_parse_from(["roadchaos", "rqa", "in.csv", "--eps", "0.1", flag, &v])
+                    .or_else(|_| Cli::try_parse_from(["roadchaos", "rqa", "in.csv", flag, &v]))
+            {
+                let _ = args.settings();
+            }
+            if let Ok(Cli { command: Command::Sweep(args), .. }) =
+                Cli::try_parse_from(["roadchaos", "sweep", "--out", "x", sflag, &sv])
+            {
+                let _ = sweep::axes(&args);
+                let _ = sweep::tile_of(&args.tile);
+                let _ = args.model.build();
+            }
+            let _ = sweep::tile_of(&sv);
+            let _ = sv.parse::<roadchaos_escape::Axis>();
+        }
+    }
+}

@@ -44,7 +44,7 @@ pub struct ModelArgs {
     #[arg(long, value_enum, default_value_t = VariantArg::Printed)]
     pub variant: VariantArg,
     /// Helmholtz-Thompson: the damping β.
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
     pub beta: f64,
 }
 

@@ -244,6 +244,11 @@ impl RqaArgs {
         if self.exclude_border_white {
             c.white_border = Border::Exclude;
         }
+        if self.decimal_comma && self.delimiter == Some(Delimiter::Comma) {
+            return Err(CliError::usage(
+                "--decimal-comma with --delimiter comma: the comma cannot be both",
+            ));
+        }
         if self.plot_size == 0 {
             return Err(CliError::usage(
                 "--plot-size 0: the plot needs at least one pixel",

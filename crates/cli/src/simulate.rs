@@ -30,10 +30,10 @@ pub enum SolverArg {
 #[derive(Debug, Clone, Args)]
 pub struct SimulateArgs {
     /// Forcing frequency ω.
-    #[arg(long, default_value_t = 1.5)]
+    #[arg(long, default_value_t = 1.5, allow_hyphen_values = true)]
     pub omega: f64,
     /// Forcing amplitude a.
-    #[arg(long, default_value_t = 0.08)]
+    #[arg(long, default_value_t = 0.08, allow_hyphen_values = true)]
     pub a: f64,
     #[command(flatten)]
     pub model: ModelArgs,
@@ -49,22 +49,22 @@ pub struct SimulateArgs {
     #[arg(long, value_enum, default_value_t = SolverArg::Dop853)]
     pub solver: SolverArg,
     /// Relative tolerance of the adaptive solvers.
-    #[arg(long, default_value_t = 1e-10)]
+    #[arg(long, default_value_t = 1e-10, allow_hyphen_values = true)]
     pub rtol: f64,
     /// Absolute tolerance of the adaptive solvers.
-    #[arg(long, default_value_t = 1e-12)]
+    #[arg(long, default_value_t = 1e-12, allow_hyphen_values = true)]
     pub atol: f64,
     /// Step of RK4.
-    #[arg(long, default_value_t = 0.001)]
+    #[arg(long, default_value_t = 0.001, allow_hyphen_values = true)]
     pub step: f64,
     /// Sampling step of the output.
-    #[arg(long, default_value_t = 0.00418)]
+    #[arg(long, default_value_t = 0.00418, allow_hyphen_values = true)]
     pub dt: f64,
     /// Transient left out before sampling.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub transient: f64,
     /// Time sampled after the transient.
-    #[arg(long, default_value_t = 100.0)]
+    #[arg(long, default_value_t = 100.0, allow_hyphen_values = true)]
     pub duration: f64,
     /// CSV file of the samples; a JSON sidecar (settings, escape event) is written beside it.
     #[arg(long)]

@@ -22,10 +22,10 @@ pub struct SweepArgs {
     #[arg(long)]
     pub out: PathBuf,
     /// Frequencies: `from:to:count` (linear).
-    #[arg(long, default_value = "0.5:4:200")]
+    #[arg(long, default_value = "0.5:4:200", allow_hyphen_values = true)]
     pub omega: String,
     /// Amplitudes: `from:to:count` (logarithmic).
-    #[arg(long, default_value = "1e-4:0.5:200")]
+    #[arg(long, default_value = "1e-4:0.5:200", allow_hyphen_values = true)]
     pub a: String,
     #[command(flatten)]
     pub model: ModelArgs,

@@ -181,13 +181,19 @@ fn differences(theirs: &Value, ours: &Value) -> String {
 }
 
 /// An exclusive lock on a tile (an OS file lock on a hidden lock file, released when the
-/// process ends, however it ends).
-pub struct TileLock(#[allow(dead_code)] fs::File);
+/// process ends, however it ends). Dropping it removes the lock file, and the output folder if
+/// taking the lock created it and nothing else was put there.
+pub struct TileLock {
+    _file: fs::File,
+    path: PathBuf,
+    created: Option<PathBuf>,
+}
 
 impl TileLock {
-    /// Takes the tile's lock, or says which process-visible file holds it.
+    /// Takes the tile's lock, or says which file another process holds.
     pub fn acquire(tile: &Tile) -> Result<Self, CliError> {
         let path = tile.lock_path();
+        let created = (!tile.out.exists()).then(|| tile.out.clone());
         fs::create_dir_all(&tile.out)
             .map_err(|e| CliError::output(format!("--out {}: {e}", tile.out.display())))?;
         let f = fs::OpenOptions::new()
@@ -197,7 +203,11 @@ impl TileLock {
             .open(&path)
             .map_err(|e| CliError::output(format!("{}: {e}", path.display())))?;
         match f.try_lock() {
-            Ok(()) => Ok(Self(f)),
+            Ok(()) => Ok(Self {
+                _file: f,
+                path,
+                created,
+            }),
             Err(fs::TryLockError::WouldBlock) => Err(CliError::conflict(format!(
                 "tile {} of {} is being computed by another process (it holds {})",
                 tile.index,
@@ -208,6 +218,15 @@ impl TileLock {
                 "{}: cannot lock: {e}",
                 path.display()
             ))),
+        }
+    }
+}
+
+impl Drop for TileLock {
+    fn drop(&mut self) {
+        let _ = fs::remove_file(&self.path);
+        if let Some(dir) = &self.created {
+            let _ = fs::remove_dir(dir);
         }
     }
 }

@@ -656,3 +656,61 @@ mod tests {
         ));
     }
 }
+
+#[cfg(test)]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn options() -> impl Strategy<Value = ReadOptions> {
+        (
+            prop::option::of(prop_oneof![
+                Just(Delimiter::Comma),
+                Just(Delimiter::Semicolon),
+                Just(Delimiter::Tab),
+                Just(Delimiter::Whitespace)
+            ]),
+            any::<bool>(),
+            any::<usize>(),
+            prop::option::of(any::<usize>()),
+        )
+            .prop_map(|(delimiter, decimal_comma, skip, limit)| ReadOptions {
+                delimiter,
+                decimal_comma,
+                skip: skip % 8,
+                limit: limit.map(|l| if l % 3 == 0 { l } else { l % 8 }),
+            })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2000))]
+
+        /// Random bytes never panic the reader, and what it accepts is a rectangle of finite
+        /// numbers with a line number per row, increasing.
+        #[test]
+        fn random_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..200), opts in options()) {
+            if let Ok(t) = read_table(&bytes, &opts) {
+                let rows = t.lines.len();
+                prop_assert!(rows > 0);
+                prop_assert!(t.columns.iter().all(|c| c.len() == rows && c.iter().all(|v| v.is_finite())));
+                prop_assert!(t.lines.windows(2).all(|w| w[0] < w[1]));
+            }
+        }
+
+        /// Table-like text (digits, separators, quotes, line breaks, tokens) never panics it.
+        #[test]
+        fn table_like_text_never_panics(
+            parts in prop::collection::vec(prop_oneof![
+                Just("0".to_string()), Just("1.5".to_string()), Just("-2e3".to_string()),
+                Just(",".to_string()), Just(";".to_string()), Just("\t".to_string()), Just(" ".to_string()),
+                Just("\n".to_string()), Just("\r".to_string()), Just("\r\n".to_string()), Just("\"".to_string()),
+                Just("NA".to_string()), Just("nan".to_string()), Just("inf".to_string()), Just("#".to_string()),
+                Just("x".to_string()), Just("\u{feff}".to_string()), Just("0,5".to_string()),
+            ], 0..60),
+            opts in options(),
+        ) {
+            let text: String = parts.concat();
+            let _ = read_table(text.as_bytes(), &opts);
+        }
+    }
+}

@@ -1,0 +1,160 @@
+//! Fault injection: `roadchaos sweep` killed with SIGKILL at random points (a few fixed seeds)
+//! and rerun, and written onto a full disk (a tiny tmpfs, when this process may mount one) and
+//! rerun with space: every time the folder ends byte for byte equal to an uninterrupted run's,
+//! and a failed run leaves nothing a merge would take.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::Duration;
+
+const GRID: [&str; 8] = [
+    "--omega",
+    "1:2:20",
+    "--a",
+    "0.01:0.3:64",
+    "--time",
+    "1500",
+    "--tile",
+    "0/2",
+];
+
+fn sweep(out: &Path, tile: &str) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_roadchaos"));
+    let mut args = GRID.to_vec();
+    args[7] = tile;
+    c.arg("sweep")
+        .args(args)
+        .arg("--full-length")
+        .arg("--out")
+        .arg(out);
+    c.stdout(Stdio::null()).stderr(Stdio::piped());
+    c
+}
+
+/// Every file under `dir` (names and bytes), sorted.
+fn contents(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut v: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let p = e.unwrap().path();
+            let bytes = std::fs::read(&p).unwrap();
+            (p.strip_prefix(dir).unwrap().to_path_buf(), bytes)
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+fn complete(out: &Path) {
+    for tile in ["0/2", "1/2"] {
+        let o = sweep(out, tile).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let o = Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+        .arg("sweep-merge")
+        .arg(out)
+        .arg("2")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+/// A small deterministic generator for the kill times.
+fn lcg(seed: u64) -> impl FnMut() -> u64 {
+    let mut s = seed;
+    move || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        s >> 33
+    }
+}
+
+#[test]
+fn killed_sweeps_resume_to_the_same_bytes() {
+    let root = tempfile::tempdir().unwrap();
+    let reference = root.path().join("reference");
+    complete(&reference);
+    let want = contents(&reference);
+    for seed in [1u64, 2, 3] {
+        let out = root.path().join(format!("killed-{seed}"));
+        let mut next = lcg(seed);
+        for tile in ["0/2", "1/2"] {
+            // kill somewhere between the start and the end of a tile's work (~0.5-1 s)
+            let delay = Duration::from_millis(next() % 900);
+            let mut child = sweep(&out, tile).spawn().unwrap();
+            std::thread::sleep(delay);
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+        // whatever the kill left, a merge never takes a partial folder...
+        let merged = Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+            .arg("sweep-merge")
+            .arg(&out)
+            .arg("2")
+            .output()
+            .unwrap();
+        let tiles_whole = out.join("tile-0000-of-0002.json").exists()
+            && out.join("tile-0001-of-0002.json").exists();
+        assert_eq!(
+            merged.status.success(),
+            tiles_whole,
+            "seed {seed}: {merged:?}"
+        );
+        // ...and the rerun finishes it, byte for byte the uninterrupted run
+        complete(&out);
+        assert_eq!(contents(&out), want, "seed {seed}");
+    }
+}
+
+/// Mounts a tmpfs of `kib` KiB at `dir`; false when this process may not.
+fn mount_tmpfs(dir: &Path, kib: u64, remount: bool) -> bool {
+    let mut c = Command::new("mount");
+    c.args(["-t", "tmpfs", "-o"]);
+    c.arg(if remount {
+        format!("remount,size={kib}k")
+    } else {
+        format!("size={kib}k")
+    });
+    c.arg("tmpfs").arg(dir);
+    c.stderr(Stdio::null()).status().is_ok_and(|s| s.success())
+}
+
+#[test]
+fn a_full_disk_fails_cleanly_and_the_rerun_matches() {
+    let root = tempfile::tempdir().unwrap();
+    let disk = root.path().join("disk");
+    std::fs::create_dir(&disk).unwrap();
+    if !mount_tmpfs(&disk, 64, false) {
+        println!(
+            "skipped: cannot mount a tmpfs here (needs root / CAP_SYS_ADMIN); the writer's failure path is tested in roadchaos-files"
+        );
+        return;
+    }
+    struct Unmount<'a>(&'a Path);
+    impl Drop for Unmount<'_> {
+        fn drop(&mut self) {
+            let _ = Command::new("umount").arg(self.0).status();
+        }
+    }
+    let _guard = Unmount(&disk);
+    // fill the disk but for a few KiB: the tile's 90 KB CSV cannot fit
+    std::fs::write(disk.join("filler"), vec![0u8; 40 * 1024]).unwrap();
+    let out = disk.join("sweep");
+    let o = sweep(&out, "0/2").output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(4), "{err}");
+    assert!(err.contains("No space left on device"), "{err}");
+    // nothing left: no tile, no temporary file, no lock, no folder
+    assert!(
+        !out.exists(),
+        "{:?}",
+        std::fs::read_dir(&out).map(|d| d.count())
+    );
+    // with space again, the rerun is the uninterrupted run
+    assert!(mount_tmpfs(&disk, 8192, true));
+    complete(&out);
+    let reference = root.path().join("reference");
+    complete(&reference);
+    assert_eq!(contents(&out), contents(&reference));
+}

@@ -562,6 +562,19 @@ mod tests {
         // a character device is written through, not replaced
         write_atomic(Path::new("/dev/null"), b"discarded").unwrap();
         assert!(!fs::metadata("/dev/null").unwrap().is_file());
+        // a FIFO is written through (a reader on the other end gets the bytes) and stays a FIFO
+        let fifo = dir.path().join("pipe");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        if made.is_ok_and(|s| s.success()) {
+            let reader = {
+                let fifo = fifo.clone();
+                std::thread::spawn(move || fs::read(fifo).unwrap())
+            };
+            write_atomic(&fifo, b"through the pipe").unwrap();
+            assert_eq!(reader.join().unwrap(), b"through the pipe");
+            use std::os::unix::fs::FileTypeExt;
+            assert!(fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
+        }
         // a loop of links is an error
         let (a, b) = (dir.path().join("a"), dir.path().join("b"));
         std::os::unix::fs::symlink(&b, &a).unwrap();

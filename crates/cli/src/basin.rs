@@ -51,7 +51,7 @@ pub struct BasinArgs {
 /// Bytes a basin of `points` grid points holds at its peak: the states, the escape times, the
 /// table's text and its values.
 fn basin_memory(points: usize, components: usize) -> u64 {
-    (points as u64) * (8 * components as u64 + 16 + 2 + 100 + 4 * 8)
+    (points as u64).saturating_mul(8 * components as u64 + 16 + 2 + 100 + 4 * 8)
 }
 
 /// Runs `roadchaos basin`: checks the arguments and the output paths, integrates the grid
@@ -86,10 +86,12 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
             args.step, args.time
         )));
     }
-    let points = ya
-        .count
-        .checked_mul(va.count)
-        .ok_or_else(|| CliError::usage("--y0 × --v0: the grid's size overflows"))?;
+    let points = ya.count.checked_mul(va.count).ok_or_else(|| {
+        CliError::usage(format!(
+            "--y0 {} --v0 {}: the grid's size overflows",
+            args.y0, args.v0
+        ))
+    })?;
     let model = args.model.build()?;
     let components = with_model!(model, osc => osc.rest().len());
     check_memory(

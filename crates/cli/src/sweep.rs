@@ -109,7 +109,7 @@ pub fn axes(args: &SweepArgs) -> Result<(Axis, Axis, RunLength), CliError> {
 /// Bytes a sweep of `points` grid points holds at its peak: the points, the table's text and
 /// its values.
 fn sweep_memory(points: usize) -> u64 {
-    (points as u64) * (std::mem::size_of::<SweepPoint>() as u64 + 160 + 9 * 8)
+    (points as u64).saturating_mul(std::mem::size_of::<SweepPoint>() as u64 + 160 + 9 * 8)
 }
 
 /// Runs one tile: skipped if the folder holds it whole and made with these settings,
@@ -136,7 +136,12 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         length,
     );
     let rows = tile.rows.clone();
-    let points_total = rows.len() * ai.count;
+    let points_total = rows.len().checked_mul(ai.count).ok_or_else(|| {
+        CliError::usage(format!(
+            "--omega {} --a {}: the grid's size overflows",
+            args.omega, args.a
+        ))
+    })?;
     check_memory(
         &format!("tile {i} of {n} ({points_total} points)"),
         sweep_memory(points_total),

@@ -23,7 +23,9 @@ pub const FORMAT_VERSION: u64 = 2;
 
 /// The rows of ω of tile `i` of `n`.
 pub fn rows_of_tile(rows: usize, i: usize, n: usize) -> Range<usize> {
-    (rows * i / n)..(rows * (i + 1) / n)
+    // in u128: rows × (i + 1) cannot overflow, and the quotient is at most rows
+    let at = |k: usize| (rows as u128 * k as u128 / n as u128) as usize;
+    at(i)..at(i + 1)
 }
 
 /// The file of tile `i` of `n`.

@@ -4,6 +4,8 @@
 //!   [`Jacobian`](roadchaos_ode::Jacobian) system, Benettin's periodic renormalisation, DOP853.
 //! - [`largest_lyapunov_batch`]: the same for `L` trajectories at once on a batched tangent
 //!   system ([`BatchSystem`](roadchaos_ode::BatchSystem)), fixed-step RK4, for sweeps.
+//! - [`lyapunov_spectrum`]: every exponent by QR re-orthonormalisation of the fundamental
+//!   matrix (`faer`'s QR), with the [`kaplan_yorke`] dimension ([`Spectrum`]).
 //! - [`zero_one_test`]: the Gottwald-Melbourne 0-1 test (`K ≈ 0` regular, `K ≈ 1` chaotic).
 //! - [`survival`] and [`escape_rate`]: escape-time statistics of transient chaos (survival
 //!   function with censoring, the exponential escape rate with a confidence interval).
@@ -18,6 +20,7 @@ mod escape;
 mod integrity;
 mod lyapunov;
 mod lyapunov_batch;
+mod spectrum;
 mod zero_one;
 
 pub use error::ChaosError;
@@ -25,6 +28,7 @@ pub use escape::{EscapeRate, escape_rate, survival};
 pub use integrity::{Integrity, integrity};
 pub use lyapunov::{LyapunovSettings, largest_lyapunov};
 pub use lyapunov_batch::{BatchLyapunov, BatchLyapunovSettings, largest_lyapunov_batch};
+pub use spectrum::{Spectrum, kaplan_yorke, lyapunov_spectrum};
 pub use zero_one::zero_one_test;
 
 /// The README's example, compiled and run as a doctest.

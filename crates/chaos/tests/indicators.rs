@@ -2,7 +2,8 @@
 //! of exponential samples.
 
 use roadchaos_chaos::{
-    ChaosError, LyapunovSettings, escape_rate, largest_lyapunov, survival, zero_one_test,
+    ChaosError, LyapunovSettings, escape_rate, kaplan_yorke, largest_lyapunov, lyapunov_spectrum,
+    survival, zero_one_test,
 };
 use roadchaos_ode::{Jacobian, System};
 
@@ -38,6 +39,39 @@ fn lorenz_exponent() {
     let (l, _) =
         largest_lyapunov::<_, 3, 6>(&Lorenz, 0.0, [1.0, 1.0, 20.0], [1.0, 0.0, 0.0], &s).unwrap();
     assert!((l - 0.9056).abs() < 0.02 * 0.9056, "λ = {l}");
+}
+
+/// The Lorenz spectrum is (0.9056, 0, −14.5723) (Sprott), its sum −(σ + 1 + β) exactly (the
+/// trace of the Jacobian is constant), its Kaplan-Yorke dimension 2.062; the largest exponent
+/// equals the single-vector estimate of the same run length.
+#[test]
+fn lorenz_spectrum() {
+    let s = LyapunovSettings {
+        transient: 50.0,
+        duration: 2000.0,
+        renormalise_every: 0.5,
+        tolerance: 1e-10,
+    };
+    let sp = lyapunov_spectrum::<_, 3, 12>(&Lorenz, 0.0, [1.0, 1.0, 20.0], &s).unwrap();
+    let l = &sp.exponents;
+    assert!((l[0] - 0.9056).abs() < 0.02 * 0.9056, "{l:?}");
+    assert!(l[1].abs() < 0.01, "{l:?}");
+    assert!((l[2] + 14.5723).abs() < 0.02, "{l:?}");
+    assert!(
+        (sp.sum() + (10.0 + 1.0 + 8.0 / 3.0)).abs() < 1e-6,
+        "sum {}",
+        sp.sum()
+    );
+    assert!(
+        (sp.kaplan_yorke - 2.062).abs() < 0.005,
+        "D_KY = {}",
+        sp.kaplan_yorke
+    );
+    assert!((sp.time - 2000.0).abs() < 1e-9);
+    // Kaplan-Yorke of simple spectra
+    assert_eq!(kaplan_yorke(&[-1.0, -2.0]).to_bits(), 0.0f64.to_bits());
+    assert_eq!(kaplan_yorke(&[1.0, 0.5]).to_bits(), 2.0f64.to_bits());
+    assert!((kaplan_yorke(&[1.0, -2.0]) - 1.5).abs() < 1e-15);
 }
 
 /// A damped linear oscillator x'' + 0.2 x' + x = 0 has λ = −0.1 (the real part of its eigenvalues).

@@ -12,6 +12,8 @@
 //! - Failure is a value: [`OdeError`]. [`Stats`] count the work.
 //! - [`rk4_batch`]: fixed-step RK4 for `L` independent trajectories at once ([`BatchSystem`],
 //!   structure of arrays), with early exit of escaped lanes — for sweeps.
+//! - [`Variational`]: a system with its fundamental matrix, for monodromy matrices and
+//!   Lyapunov spectra.
 //! - [`problems`]: reference problems with exact solutions.
 //!
 //! The crate knows nothing of any particular model. States are `[f64; N]`: see [`System`].
@@ -47,6 +49,7 @@ mod options;
 pub mod problems;
 mod rk4;
 mod system;
+mod variational;
 
 pub use batch::{BatchOutcome, BatchSystem, Lanes, rk4_batch};
 pub use dop853::Dop853;
@@ -59,6 +62,7 @@ pub use observer::{Observer, Trajectory};
 pub use options::{Options, Output, StepControl};
 pub use rk4::Rk4;
 pub use system::{Jacobian, System};
+pub use variational::Variational;
 
 #[cfg(test)]
 mod tests;

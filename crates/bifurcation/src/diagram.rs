@@ -1,0 +1,147 @@
+//! Brute-force stroboscopic bifurcation diagrams: the companion of continuation, showing what
+//! a trajectory actually does.
+//!
+//! For each parameter value in turn, the state left by the previous value is integrated for a
+//! transient and then sampled once per forcing period (the stroboscopic, or Poincaré, section
+//! at phase 0). The sweep runs up the parameter values and, separately, down them, so that
+//! coexisting attractors and their hysteresis show: at a fold the two sweeps jump at different
+//! values. An escaped state restarts the next value from the initial state.
+
+use roadchaos_ode::{Integrator, Options, Output, Rk4};
+
+use crate::{BifurcationError, Family};
+
+/// The sampling of a diagram.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DiagramSettings {
+    /// Forcing periods integrated before sampling, at each parameter value.
+    pub transient_periods: usize,
+    /// Points sampled (one per forcing period) at each parameter value.
+    pub strobe_points: usize,
+    /// RK4 steps per forcing period (a whole number, so that samples fall on the section).
+    pub steps_per_period: usize,
+}
+
+impl Default for DiagramSettings {
+    fn default() -> Self {
+        Self {
+            transient_periods: 200,
+            strobe_points: 100,
+            steps_per_period: 256,
+        }
+    }
+}
+
+/// One sweep: the parameter values in the order visited and, for each, the section points
+/// (`None` where the state escaped).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sweep<const N: usize> {
+    /// The parameter values, in the order of the sweep.
+    pub lambda: Vec<f64>,
+    /// The section points at each value, or `None` if the state escaped there.
+    pub strobe: Vec<Option<Vec<[f64; N]>>>,
+}
+
+/// A diagram: the sweep up the parameter values and the sweep down them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Diagram<const N: usize> {
+    /// Up the values (in the order given).
+    pub up: Sweep<N>,
+    /// Down the values (in reverse order).
+    pub down: Sweep<N>,
+}
+
+fn sweep<F: Family<N>, const N: usize>(
+    family: &F,
+    lambdas: &[f64],
+    initial: [f64; N],
+    s: &DiagramSettings,
+    escaped: &(dyn Fn(&[f64; N]) -> bool + Sync),
+) -> Result<Sweep<N>, BifurcationError> {
+    let mut y = initial;
+    let mut strobe = Vec::with_capacity(lambdas.len());
+    for &lambda in lambdas {
+        let period = family
+            .forcing_period(lambda)
+            .ok_or(BifurcationError::BadArgument {
+                name: "lambda",
+                value: lambda,
+                why: "a stroboscopic diagram needs a periodically forced family",
+            })?;
+        crate::error::positive("forcing period", period)?;
+        let sys = family.system(lambda);
+        let mut integrator = Integrator::new(
+            Rk4::new(),
+            Options::default().fixed_step(period / s.steps_per_period as f64),
+        );
+        let mut points = Vec::with_capacity(s.strobe_points);
+        let mut out = false;
+        for k in 0..s.transient_periods + s.strobe_points {
+            let t0 = k as f64 * period;
+            y = integrator
+                .solve(
+                    &sys,
+                    t0,
+                    y,
+                    t0 + period,
+                    Output::None,
+                    &mut |_, _: &[f64; N]| {},
+                )?
+                .y;
+            if escaped(&y) || y.iter().any(|v| !v.is_finite()) {
+                out = true;
+                break;
+            }
+            if k >= s.transient_periods {
+                points.push(y);
+            }
+        }
+        if out {
+            strobe.push(None);
+            y = initial;
+        } else {
+            strobe.push(Some(points));
+        }
+    }
+    Ok(Sweep {
+        lambda: lambdas.to_vec(),
+        strobe,
+    })
+}
+
+/// The stroboscopic diagram of `family` over `lambdas`, from `initial`, up and down (on two
+/// threads with the `rayon` feature; the same result either way). `escaped` says when a state
+/// has left for good.
+pub fn stroboscopic<F: Family<N>, const N: usize>(
+    family: &F,
+    lambdas: &[f64],
+    initial: [f64; N],
+    settings: &DiagramSettings,
+    escaped: &(dyn Fn(&[f64; N]) -> bool + Sync),
+) -> Result<Diagram<N>, BifurcationError> {
+    if settings.steps_per_period == 0 || settings.strobe_points == 0 {
+        return Err(BifurcationError::BadArgument {
+            name: "steps_per_period",
+            value: settings.steps_per_period as f64,
+            why: "a diagram needs steps and strobe points",
+        });
+    }
+    if let Some(&bad) = lambdas.iter().find(|l| !l.is_finite()) {
+        return Err(BifurcationError::BadArgument {
+            name: "lambda",
+            value: bad,
+            why: "parameter values must be finite",
+        });
+    }
+    let reversed: Vec<f64> = lambdas.iter().rev().copied().collect();
+    let run_up = || sweep(family, lambdas, initial, settings, escaped);
+    let run_down = || sweep(family, &reversed, initial, settings, escaped);
+    #[cfg(feature = "rayon")]
+    let (up, down) = rayon::join(run_up, run_down);
+    #[cfg(not(feature = "rayon"))]
+    let (up, down) = (run_up(), run_down());
+    Ok(Diagram {
+        up: up?,
+        down: down?,
+    })
+}

@@ -1,0 +1,62 @@
+//! Bifurcations of periodic orbits: where a forced or autonomous oscillator's orbits fold,
+//! double their period or lose stability, as branches in a parameter — the tools of AUTO-07p,
+//! MatCont and BifurcationKit.jl, for any ODE family with a Jacobian and for maps.
+//!
+//! - [`Family`] (with [`Forced`] and [`Autonomous`]) and [`MapFamily`]: what is varied.
+//! - [`ZeroProblem`]: what continuation solves. [`PeriodicOrbits`]: periodic orbits by multiple
+//!   shooting with `M` segments (forced: period fixed by the forcing; autonomous: period an
+//!   unknown with a phase condition), their monodromy matrices and Floquet multipliers.
+//!   [`PeriodicPoints`]: points of period `k` of a map.
+//! - [`correct`] (Newton at fixed parameter), [`continuation`] (pseudo-arclength, adaptive
+//!   steps, [`Settings`]) and [`continuation_from`]: [`Branch`]es of [`Point`]s, with
+//!   [`Special`] points ([`Kind`]: fold, period doubling, Neimark-Sacker, branch point)
+//!   detected and located by bisection; [`switch_at_period_doubling`] onto the doubled branch.
+//! - [`stroboscopic`]: brute-force bifurcation diagrams, up and down the parameter
+//!   ([`Diagram`]).
+//!
+//! The linear algebra (dense LU of the bordered systems, eigenvalues, SVD) is `faer`'s; the
+//! orbits are integrated by `roadchaos-ode` (DOP853 with the variational equations,
+//! [`roadchaos_ode::Variational`]). The crate does no I/O and knows no particular model.
+//! Errors are values: [`BifurcationError`].
+//!
+//! # Example
+//! ```
+//! use roadchaos_bifurcation::{Kind, MapFamily, PeriodicPoints, Settings, continuation, switch_at_period_doubling};
+//! // the logistic map: its fixed point doubles its period at r = 3, the 2-cycle at r = 1 + √6
+//! struct Logistic;
+//! impl MapFamily<1> for Logistic {
+//!     fn map(&self, y: &[f64; 1], r: f64) -> [f64; 1] { [r * y[0] * (1.0 - y[0])] }
+//!     fn jacobian(&self, y: &[f64; 1], r: f64) -> [[f64; 1]; 1] { [[r * (1.0 - 2.0 * y[0])]] }
+//! }
+//! let fixed = PeriodicPoints::new(&Logistic, 1).unwrap();
+//! let settings = Settings { lambda_max: 3.5, ..Settings::default() };
+//! let branch = continuation(&fixed, &[0.6], 2.5, 1.0, &settings).unwrap();
+//! let pd = &branch.special[0];
+//! assert_eq!(pd.kind, Kind::PeriodDoubling);
+//! assert!((pd.point.lambda - 3.0).abs() < 1e-8);
+//! let (_, doubled) = switch_at_period_doubling(&fixed, pd, 1e-3, &settings).unwrap();
+//! let pd2 = doubled.special.iter().find(|s| s.kind == Kind::PeriodDoubling).unwrap();
+//! assert!((pd2.point.lambda - (1.0 + 6f64.sqrt())).abs() < 1e-8);
+//! ```
+#![deny(missing_docs)]
+
+mod continuation;
+mod detect;
+mod diagram;
+mod error;
+mod family;
+mod maps;
+mod problem;
+mod shooting;
+
+pub use continuation::{Branch, Point, Settings, continuation, continuation_from, correct};
+pub use detect::{Kind, Special, switch_at_period_doubling};
+pub use diagram::{Diagram, DiagramSettings, Sweep, stroboscopic};
+pub use error::BifurcationError;
+pub use family::{Autonomous, Family, Forced, MapFamily};
+pub use maps::PeriodicPoints;
+pub use problem::{Doubling, ZeroProblem};
+pub use shooting::PeriodicOrbits;
+
+/// The complex numbers of multipliers (`faer`'s).
+pub use faer::c64;

@@ -387,6 +387,33 @@ pub const SPECS: &[Spec] = &[
         ],
         group: None,
     },
+    Spec {
+        prefix: "bifurcation_branch_a",
+        title: "The resonant orbit at ω = 1.5 continued in a",
+        x: "road amplitude a",
+        y: "max |y| on the orbit [a units]",
+        log: (false, false),
+        series: &[(0, 2, "orbit,", true)],
+        group: Some((5, &[(0.0, " stable"), (1.0, " unstable")])),
+    },
+    Spec {
+        prefix: "bifurcation_response",
+        title: "Frequency response at a = 0.08",
+        x: "forcing frequency ω",
+        y: "max |y| on the orbit [a units]",
+        log: (false, false),
+        series: &[(0, 2, "orbit,", true)],
+        group: Some((5, &[(0.0, " stable"), (1.0, " unstable")])),
+    },
+    Spec {
+        prefix: "bifurcation_diagram",
+        title: "Stroboscopic diagram at ω = 1.5, up and down a",
+        x: "road amplitude a",
+        y: "y at phase 0 [a units]",
+        log: (false, false),
+        series: &[(2, 4, "sweep", true)],
+        group: Some((1, &[(0.0, " up"), (1.0, " down")])),
+    },
 ];
 
 /// Draws `csv` if a spec matches `name`; returns the SVG's path.

@@ -123,6 +123,12 @@ pub const ITEMS: &[Item] = &[
         what: "beyond: the Helmholtz-Thompson oscillator through the same experiments, its escape boundary beside its Melnikov curve",
         run: crate::extended::helmholtz,
     },
+    Item {
+        name: "bifurcation",
+        extended: true,
+        what: "beyond: the resonant orbit at omega = 1.5 continued in a (where it loses stability), the frequency response at a = 0.08, the stroboscopic diagram up and down a, the Lyapunov spectra of '1' and '2'",
+        run: crate::bifurcation_items::bifurcation,
+    },
 ];
 
 pub fn run(cfg: &Config) -> Result<(), String> {

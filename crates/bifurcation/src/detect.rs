@@ -97,13 +97,18 @@ pub(crate) fn locate_between<P: ZeroProblem>(
             .zip(&a.tangent)
             .map(|(z, t)| z + mid * t)
             .collect();
-        let (z, _, t) = corrector(p, &predicted, &a.tangent, &a.x, settings)?;
+        // a correction that fails inside the step ends the bisection with what it has
+        let Ok((z, _, t)) = corrector(p, &predicted, &a.tangent, &a.x, settings) else {
+            break;
+        };
         let t = if dot(w, &t, &a.tangent) < 0.0 && !matches!(test, Test::Fold) {
             t.iter().map(|v| -v).collect()
         } else {
             t
         };
-        let q = point(p, z, t, a.arclength + mid)?;
+        let Ok(q) = point(p, z, t, a.arclength + mid) else {
+            break;
+        };
         if side_a(&q) {
             lo = mid;
         } else {

@@ -5,7 +5,8 @@
 //! transient and then sampled once per forcing period (the stroboscopic, or Poincaré, section
 //! at phase 0). The sweep runs up the parameter values and, separately, down them, so that
 //! coexisting attractors and their hysteresis show: at a fold the two sweeps jump at different
-//! values. An escaped state restarts the next value from the initial state.
+//! values. An escaped state (by the caller's rule, or an integration that fails within a period
+//! because the state blew up) restarts the next value from the initial state.
 
 use roadchaos_ode::{Integrator, Options, Output, Rk4};
 
@@ -78,16 +79,21 @@ fn sweep<F: Family<N>, const N: usize>(
         let mut out = false;
         for k in 0..s.transient_periods + s.strobe_points {
             let t0 = k as f64 * period;
-            y = integrator
-                .solve(
-                    &sys,
-                    t0,
-                    y,
-                    t0 + period,
-                    Output::None,
-                    &mut |_, _: &[f64; N]| {},
-                )?
-                .y;
+            // an orbit that escapes may blow up within the period (a softening spring does, in
+            // finite time): a failed period counts as an escape
+            let end = integrator.solve(
+                &sys,
+                t0,
+                y,
+                t0 + period,
+                Output::None,
+                &mut |_, _: &[f64; N]| {},
+            );
+            let Ok(end) = end else {
+                out = true;
+                break;
+            };
+            y = end.y;
             if escaped(&y) || y.iter().any(|v| !v.is_finite()) {
                 out = true;
                 break;

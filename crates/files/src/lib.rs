@@ -7,7 +7,8 @@
 //!   never guesses in silence and names the file's own line and column in every error.
 //! - [`Csv`] and [`Cell`]: tables with typed cells in one fixed format.
 //! - [`sweep_table`], [`basin_table`], [`simulation_table`]: one formatter per kind of row of
-//!   the experiments of `roadchaos-escape`.
+//!   the experiments of `roadchaos-escape`; [`branch_table`] and [`diagram_table`]: the
+//!   branches and diagrams of `roadchaos-bifurcation`.
 //! - [`write_json`]: the JSON sidecars; [`recurrence_png`]: recurrence plots; [`sha256_hex`]:
 //!   the digests of manifests and tiles.
 //!
@@ -30,4 +31,6 @@ pub use png::recurrence_png;
 pub use table::{
     Delimiter, ReadOptions, Record, Records, Table, TableError, read_records, read_table,
 };
-pub use tables::{SWEEP_COLUMNS, basin_table, simulation_table, sweep_table};
+pub use tables::{
+    SWEEP_COLUMNS, basin_table, branch_table, diagram_table, simulation_table, sweep_table,
+};

@@ -1,0 +1,271 @@
+//! `--extended` item `bifurcation`: the transition the paper's title names, through the periodic
+//! orbits — the resonant orbit at ω = 1.5 followed in the road amplitude a from a = 0 (where it
+//! loses stability, against the escape threshold from rest and both Melnikov curves), the
+//! frequency response at a = 0.08 (the softening bend and its folds), the brute-force
+//! stroboscopic diagram up and down a, and the Lyapunov spectra of points '1' and '2'.
+
+use std::f64::consts::TAU;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use roadchaos_bifurcation::{
+    Branch, DiagramSettings, Forced, PeriodicOrbits, Settings, continuation, stroboscopic,
+};
+use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
+use roadchaos_escape::{Oscillator, escape_times};
+use roadchaos_melnikov::{corrected, eq18_as_printed};
+use roadchaos_files::diagram_table;
+use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
+use serde_json::{Value, json};
+
+use crate::context::Context;
+use crate::output::{Cell, Csv};
+
+fn err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+const OMEGA: f64 = 1.5;
+const VARIANT: Variant = Variant::AsPrinted;
+/// Shooting segments per forcing period.
+const SEGMENTS: usize = 4;
+
+fn car(a: f64, omega: f64) -> QuarterCar<Harmonic> {
+    QuarterCar::new(presets::PAPER, Harmonic { a, omega }, VARIANT).expect("the paper's parameters")
+}
+
+/// The branch as the files' branch table, with each point's (and special point's) largest |y|.
+fn branch_table<F: roadchaos_bifurcation::Family<4>>(
+    name: &str,
+    orbits: &PeriodicOrbits<'_, F, 4, 20>,
+    branch: &Branch,
+) -> Result<Csv, String> {
+    let amp = |p: &roadchaos_bifurcation::Point| orbits.amplitude(&p.x, p.lambda, 0).map_err(err);
+    let points: Vec<f64> = branch.points.iter().map(amp).collect::<Result<_, _>>()?;
+    let special: Vec<f64> = branch.special.iter().map(|s| amp(&s.point)).collect::<Result<_, _>>()?;
+    Ok(roadchaos_files::branch_table(
+        branch,
+        name,
+        "max_abs_y [a units]",
+        &points,
+        &special,
+    ))
+}
+
+/// What the columns of a branch table hold, for the sidecars.
+fn branch_columns() -> Value {
+    json!({
+        "point": "branch for a point of the continuation; fold, period-doubling, neimark-sacker or branch-point for a located special point",
+        "max_abs_y [a units]": "largest |y| on the orbit (64 samples per segment of the dense output)",
+        "max_abs_multiplier": "largest Floquet multiplier modulus; stable below 1",
+        "stability_code": "0 stable, 1 unstable",
+        "multiplier_k_re, multiplier_k_im": "the Floquet multipliers",
+    })
+}
+
+/// The special points of a branch as JSON (kind, parameter, the critical multiplier).
+fn specials(branch: &Branch) -> Value {
+    let list: Vec<Value> = branch
+        .special
+        .iter()
+        .map(|s| {
+            let m = s
+                .point
+                .multipliers
+                .iter()
+                .min_by(|x, y| (x.norm() - 1.0).abs().total_cmp(&(y.norm() - 1.0).abs()))
+                .copied()
+                .unwrap_or_default();
+            json!({
+                "kind": s.kind.label(), "parameter": s.point.lambda,
+                "critical_multiplier": { "re": m.re, "im": m.im, "modulus": m.norm(), "angle_rad": m.im.atan2(m.re) },
+            })
+        })
+        .collect();
+    json!(list)
+}
+
+/// The smallest a at ω = 1.5 whose orbit from rest escapes within `horizon`, by bisection
+/// between `lo` (stays) and `hi` (escapes), batched RK4 with the sweep's step.
+fn escape_threshold(lo: f64, hi: f64, horizon: f64) -> Result<f64, String> {
+    let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT).map_err(err)?;
+    let (h, _) = roadchaos_escape::rk4_step(OMEGA);
+    let escapes = |a: f64| -> Result<bool, String> {
+        Ok(escape_times(&osc, OMEGA, a, &[osc.rest()], h, horizon).map_err(err)?[0].is_some())
+    };
+    let (mut lo, mut hi) = (lo, hi);
+    if escapes(lo)? || !escapes(hi)? {
+        return Err(format!("escape threshold not bracketed by [{lo}, {hi}]"));
+    }
+    while hi - lo > 1e-7 {
+        let mid = 0.5 * (lo + hi);
+        if escapes(mid)? {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok(0.5 * (lo + hi))
+}
+
+/// The item: four tables and their sidecars (see the module's documentation).
+pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let t = Instant::now();
+    let mut files = Vec::new();
+
+    // 1. the resonant orbit at ω = 1.5, continued in a from a = 0.005
+    let family_a = Forced {
+        system: |a: f64| car(a, OMEGA),
+        period: |_a: f64| TAU / OMEGA,
+    };
+    let a0 = 0.005;
+    let orbits = PeriodicOrbits::<_, 4, 20>::new(&family_a, SEGMENTS, a0).map_err(err)?;
+    let guess = orbits.guess([0.0; 4], a0, None).map_err(err)?;
+    let settings = Settings {
+        lambda_max: 0.125,
+        ds: 0.005,
+        ds_max: if ctx.quick { 0.02 } else { 0.005 },
+        ..Settings::default()
+    };
+    let branch = continuation(&orbits, &guess, a0, 1.0, &settings).map_err(err)?;
+    // the first special point is where the orbit from a = 0 stops being the stable attractor
+    let loss = branch
+        .special
+        .first()
+        .map(|s| (s.kind.label(), s.point.lambda));
+    let horizon = if ctx.quick { 1000.0 } else { 4000.0 };
+    let threshold = escape_threshold(0.10, 0.125, horizon)?;
+    let p = presets::PAPER;
+    let eq18 = eq18_as_printed(&p, OMEGA).map_err(err)?;
+    let melnikov = corrected(&p, VARIANT, OMEGA).map_err(err)?;
+    let details = json!({
+        "model": "quarter car, Eqs 7-8 as printed, the paper's parameters, road a cos(1.5 tau)",
+        "method": format!("multiple shooting ({SEGMENTS} segments, DOP853 with the variational equations, tolerance 1e-11), pseudo-arclength continuation in a from a = {a0}, special points located by bisection in arclength to 1e-10"),
+        "special_points": specials(&branch),
+        "stability_lost": loss.map(|(k, a)| json!({ "kind": k, "a": a })),
+        "escape_threshold_from_rest": { "a": threshold, "horizon": horizon, "method": "bisection to 1e-7 on escape of the orbit from rest (batched RK4, the sweep's step)" },
+        "point_2_a": presets::POINT_2.a,
+        "eq18_as_printed_a": eq18,
+        "corrected_melnikov_a": melnikov,
+        "columns": branch_columns(),
+    });
+    files.extend(ctx.write_table(
+        "bifurcation",
+        "bifurcation_branch_a",
+        &branch_table("a [forcing amplitude]", &orbits, &branch)?,
+        t,
+        details,
+    )?);
+
+    // 2. the frequency response at a = 0.08, continued down ω from 2.5
+    let a_fr = presets::POINT_1.a;
+    let family_w = Forced {
+        system: move |omega: f64| car(a_fr, omega),
+        period: |omega: f64| TAU / omega,
+    };
+    let w0 = 2.5;
+    let orbits_w = PeriodicOrbits::<_, 4, 20>::new(&family_w, SEGMENTS, w0).map_err(err)?;
+    let guess = orbits_w.guess([0.0; 4], w0, None).map_err(err)?;
+    let settings_w = Settings {
+        lambda_min: 0.5,
+        ds: 0.01,
+        ds_max: if ctx.quick { 0.05 } else { 0.02 },
+        max_points: 3000,
+        ..Settings::default()
+    };
+    let response = continuation(&orbits_w, &guess, w0, -1.0, &settings_w).map_err(err)?;
+    files.extend(ctx.write_table(
+        "bifurcation",
+        "bifurcation_response_a0p08",
+        &branch_table("omega [rad/time]", &orbits_w, &response)?,
+        t,
+        json!({
+            "model": "quarter car, Eqs 7-8 as printed, the paper's parameters, road 0.08 cos(omega tau)",
+            "method": "the orbit through the state one forcing period after rest at omega = 2.5, continued down omega to 0.5",
+            "special_points": specials(&response),
+            "columns": branch_columns(),
+        }),
+    )?);
+
+    // 3. the brute-force stroboscopic diagram up and down a at ω = 1.5
+    let (count, ds) = if ctx.quick {
+        (40, DiagramSettings { transient_periods: 50, strobe_points: 10, steps_per_period: 256 })
+    } else {
+        (400, DiagramSettings { transient_periods: 200, strobe_points: 100, steps_per_period: 256 })
+    };
+    let amps: Vec<f64> = (0..count)
+        .map(|i| 0.10 + 0.0225 * i as f64 / (count - 1) as f64)
+        .collect();
+    let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT).map_err(err)?;
+    let diagram = stroboscopic(&family_a, &amps, [0.0; 4], &ds, &|y| osc.escaped(y)).map_err(err)?;
+    let escaped = (
+        diagram.up.strobe.iter().filter(|s| s.is_none()).count(),
+        diagram.down.strobe.iter().filter(|s| s.is_none()).count(),
+    );
+    let csv = diagram_table(&diagram, "a [forcing amplitude]", &osc.component_names());
+    files.extend(ctx.write_table(
+        "bifurcation",
+        "bifurcation_diagram_omega1p5",
+        &csv,
+        t,
+        json!({
+            "method": "RK4 with a whole number of steps per forcing period; at each a the state left by the previous a integrated for the transient, then sampled once per period (phase 0); up and down the a values; an escaped state restarts the next a from rest",
+            "settings": { "values": count, "transient_periods": ds.transient_periods, "strobe_points": ds.strobe_points, "steps_per_period": ds.steps_per_period },
+            "escaped_values": { "up": escaped.0, "down": escaped.1 },
+        }),
+    )?);
+
+    // 4. Lyapunov spectra of points '1' and '2'
+    let mut csv = Csv::new(&[
+        "point",
+        "lambda_1 [1/time]",
+        "lambda_2 [1/time]",
+        "lambda_3 [1/time]",
+        "lambda_4 [1/time]",
+        "sum [1/time]",
+        "jacobian_trace [1/time]",
+        "kaplan_yorke",
+        "time [time]",
+    ]);
+    let longest = if ctx.quick { 300.0 } else { 3000.0 };
+    let (h, _) = roadchaos_escape::rk4_step(OMEGA);
+    let mut windows = Vec::new();
+    for (k, road) in [presets::POINT_1, presets::POINT_2].iter().enumerate() {
+        // the spectrum of the transient before an escape: up to 100 time units before it
+        let escape = escape_times(&osc, road.omega, road.a, &[osc.rest()], h, longest + 100.0)
+            .map_err(err)?[0];
+        let duration = escape.map_or(longest, |te| (te - 100.0).min(longest));
+        windows.push(json!({ "point": k + 1, "escape_from_rest": escape, "time": duration }));
+        let sys = car(road.a, road.omega);
+        let s = LyapunovSettings {
+            transient: 0.0,
+            duration,
+            renormalise_every: 1.0,
+            tolerance: 1e-10,
+        };
+        let sp = lyapunov_spectrum::<_, 4, 20>(&sys, 0.0, [0.0; 4], &s).map_err(err)?;
+        let j = sys.jacobian(0.0, &[0.0; 4]);
+        let trace = (0..4).map(|i| j[(i, i)]).sum::<f64>();
+        let mut row = vec![Cell::Int(k as i64 + 1)];
+        row.extend(sp.exponents.iter().map(|&l| Cell::Float(l)));
+        row.extend([
+            Cell::Float(sp.sum()),
+            Cell::Float(trace),
+            Cell::Float(sp.kaplan_yorke),
+            Cell::Float(sp.time),
+        ]);
+        csv.cells(&row);
+    }
+    files.extend(ctx.write_table(
+        "bifurcation",
+        "bifurcation_spectrum",
+        &csv,
+        t,
+        json!({
+            "method": "QR re-orthonormalisation of the fundamental matrix every time unit (faer), DOP853 1e-10, from rest over [0, time], time ending 100 time units before an escape from rest (batched RK4)",
+            "windows": windows,
+            "check": "the sum of the exponents equals the Jacobian's trace, which is constant for this model (linear damping)",
+        }),
+    )?);
+    Ok(files)
+}

@@ -13,8 +13,8 @@ use roadchaos_bifurcation::{
 };
 use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
 use roadchaos_escape::{Oscillator, escape_times};
-use roadchaos_melnikov::{corrected, eq18_as_printed};
 use roadchaos_files::diagram_table;
+use roadchaos_melnikov::{corrected, eq18_as_printed};
 use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
 use serde_json::{Value, json};
 
@@ -42,7 +42,11 @@ fn branch_table<F: roadchaos_bifurcation::Family<4>>(
 ) -> Result<Csv, String> {
     let amp = |p: &roadchaos_bifurcation::Point| orbits.amplitude(&p.x, p.lambda, 0).map_err(err);
     let points: Vec<f64> = branch.points.iter().map(amp).collect::<Result<_, _>>()?;
-    let special: Vec<f64> = branch.special.iter().map(|s| amp(&s.point)).collect::<Result<_, _>>()?;
+    let special: Vec<f64> = branch
+        .special
+        .iter()
+        .map(|s| amp(&s.point))
+        .collect::<Result<_, _>>()?;
     Ok(roadchaos_files::branch_table(
         branch,
         name,
@@ -189,15 +193,30 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 
     // 3. the brute-force stroboscopic diagram up and down a at ω = 1.5
     let (count, ds) = if ctx.quick {
-        (40, DiagramSettings { transient_periods: 50, strobe_points: 10, steps_per_period: 256 })
+        (
+            40,
+            DiagramSettings {
+                transient_periods: 50,
+                strobe_points: 10,
+                steps_per_period: 256,
+            },
+        )
     } else {
-        (400, DiagramSettings { transient_periods: 200, strobe_points: 100, steps_per_period: 256 })
+        (
+            400,
+            DiagramSettings {
+                transient_periods: 200,
+                strobe_points: 100,
+                steps_per_period: 256,
+            },
+        )
     };
     let amps: Vec<f64> = (0..count)
         .map(|i| 0.10 + 0.0225 * i as f64 / (count - 1) as f64)
         .collect();
     let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT).map_err(err)?;
-    let diagram = stroboscopic(&family_a, &amps, [0.0; 4], &ds, &|y| osc.escaped(y)).map_err(err)?;
+    let diagram =
+        stroboscopic(&family_a, &amps, [0.0; 4], &ds, &|y| osc.escaped(y)).map_err(err)?;
     let escaped = (
         diagram.up.strobe.iter().filter(|s| s.is_none()).count(),
         diagram.down.strobe.iter().filter(|s| s.is_none()).count(),

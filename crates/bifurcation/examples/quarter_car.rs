@@ -51,12 +51,24 @@ fn main() {
             .iter()
             .map(|m| format!("{:.5}{:+.5}i", m.re, m.im))
             .collect();
-        println!("{:<16} a = {:.8}  multipliers {}", s.kind.label(), s.point.lambda, mu.join(" "));
+        println!(
+            "{:<16} a = {:.8}  multipliers {}",
+            s.kind.label(),
+            s.point.lambda,
+            mu.join(" ")
+        );
     }
-    for p in branch.points.iter().step_by((branch.points.len() / 12).max(1)) {
+    for p in branch
+        .points
+        .iter()
+        .step_by((branch.points.len() / 12).max(1))
+    {
         let amp = orbits.amplitude(&p.x, p.lambda, 0).unwrap_or(f64::NAN);
         let max_mu = p.multipliers.iter().map(|m| m.norm()).fold(0.0, f64::max);
-        println!("a = {:.6}  max|y| = {:.5}  max|mu| = {:.6}  stable {}", p.lambda, amp, max_mu, p.stable);
+        println!(
+            "a = {:.6}  max|y| = {:.5}  max|mu| = {:.6}  stable {}",
+            p.lambda, amp, max_mu, p.stable
+        );
     }
 }
 
@@ -85,13 +97,21 @@ fn response() {
     let branch = continuation(&orbits, &guess, w0, -1.0, &settings);
     match &branch {
         Ok(b) => {
-            println!("{} points in {:.3} s, to ω = {}", b.points.len(), started.elapsed().as_secs_f64(), b.points.last().unwrap().lambda);
+            println!(
+                "{} points in {:.3} s, to ω = {}",
+                b.points.len(),
+                started.elapsed().as_secs_f64(),
+                b.points.last().unwrap().lambda
+            );
             for s in &b.special {
                 println!("{:<16} ω = {:.8}", s.kind.label(), s.point.lambda);
             }
             for p in b.points.iter().step_by((b.points.len() / 30).max(1)) {
                 let amp = orbits.amplitude(&p.x, p.lambda, 0).unwrap_or(f64::NAN);
-                println!("ω = {:.6}  max|y| = {:.5} stable {}", p.lambda, amp, p.stable);
+                println!(
+                    "ω = {:.6}  max|y| = {:.5} stable {}",
+                    p.lambda, amp, p.stable
+                );
             }
         }
         Err(e) => println!("{e}"),

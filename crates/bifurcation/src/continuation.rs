@@ -343,13 +343,26 @@ pub fn continuation<P: ZeroProblem>(
     direction: f64,
     settings: &Settings,
 ) -> Result<Branch, BifurcationError> {
+    continuation_observed(p, x0, lambda0, direction, settings, &|_| {})
+}
+
+/// [`continuation`], calling `observe` with every point as it is added (for a progress bar:
+/// the observer may run on another thread than the one that reads what it records).
+pub fn continuation_observed<P: ZeroProblem>(
+    p: &P,
+    x0: &[f64],
+    lambda0: f64,
+    direction: f64,
+    settings: &Settings,
+    observe: &(dyn Fn(&Point) + Sync),
+) -> Result<Branch, BifurcationError> {
     settings.check()?;
     let x = correct(p, x0, lambda0, settings)?;
     let t = first_tangent(p, &x, lambda0, direction)?;
     let mut z = x;
     z.push(lambda0);
     let start = point(p, z, t, 0.0)?;
-    follow(p, start, settings)
+    follow(p, start, settings, observe)
 }
 
 /// Continues a branch from a point that is only near it, `(x, λ)`, moving along `tangent`
@@ -382,14 +395,16 @@ pub fn continuation_from<P: ZeroProblem>(
         t1
     };
     let start = point(p, z, t1, 0.0)?;
-    follow(p, start, settings)
+    follow(p, start, settings, &|_| {})
 }
 
 fn follow<P: ZeroProblem>(
     p: &P,
     start: Point,
     settings: &Settings,
+    observe: &(dyn Fn(&Point) + Sync),
 ) -> Result<Branch, BifurcationError> {
+    observe(&start);
     let w = p.weight();
     let mut branch = Branch {
         points: vec![start],
@@ -424,6 +439,7 @@ fn follow<P: ZeroProblem>(
                             branch.special.push(s);
                         }
                     }
+                    observe(&next);
                     branch.points.push(next);
                     if iterations <= 3 {
                         ds = (ds * 1.5).min(settings.ds_max);

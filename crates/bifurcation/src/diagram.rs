@@ -8,6 +8,8 @@
 //! values. An escaped state (by the caller's rule, or an integration that fails within a period
 //! because the state blew up) restarts the next value from the initial state.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+
 use roadchaos_ode::{Integrator, Options, Output, Rk4};
 
 use crate::{BifurcationError, Family};
@@ -58,6 +60,7 @@ fn sweep<F: Family<N>, const N: usize>(
     initial: [f64; N],
     s: &DiagramSettings,
     escaped: &(dyn Fn(&[f64; N]) -> bool + Sync),
+    done: &AtomicUsize,
 ) -> Result<Sweep<N>, BifurcationError> {
     let mut y = initial;
     let mut strobe = Vec::with_capacity(lambdas.len());
@@ -102,6 +105,7 @@ fn sweep<F: Family<N>, const N: usize>(
                 points.push(y);
             }
         }
+        done.fetch_add(1, Ordering::Relaxed);
         if out {
             strobe.push(None);
             y = initial;
@@ -125,6 +129,26 @@ pub fn stroboscopic<F: Family<N>, const N: usize>(
     settings: &DiagramSettings,
     escaped: &(dyn Fn(&[f64; N]) -> bool + Sync),
 ) -> Result<Diagram<N>, BifurcationError> {
+    stroboscopic_with_progress(
+        family,
+        lambdas,
+        initial,
+        settings,
+        escaped,
+        &AtomicUsize::new(0),
+    )
+}
+
+/// [`stroboscopic`], adding 1 to `done` for every parameter value finished by either sweep
+/// (the total is `2 · lambdas.len()`).
+pub fn stroboscopic_with_progress<F: Family<N>, const N: usize>(
+    family: &F,
+    lambdas: &[f64],
+    initial: [f64; N],
+    settings: &DiagramSettings,
+    escaped: &(dyn Fn(&[f64; N]) -> bool + Sync),
+    done: &AtomicUsize,
+) -> Result<Diagram<N>, BifurcationError> {
     if settings.steps_per_period == 0 || settings.strobe_points == 0 {
         return Err(BifurcationError::BadArgument {
             name: "steps_per_period",
@@ -140,8 +164,8 @@ pub fn stroboscopic<F: Family<N>, const N: usize>(
         });
     }
     let reversed: Vec<f64> = lambdas.iter().rev().copied().collect();
-    let run_up = || sweep(family, lambdas, initial, settings, escaped);
-    let run_down = || sweep(family, &reversed, initial, settings, escaped);
+    let run_up = || sweep(family, lambdas, initial, settings, escaped, done);
+    let run_down = || sweep(family, &reversed, initial, settings, escaped, done);
     #[cfg(feature = "rayon")]
     let (up, down) = rayon::join(run_up, run_down);
     #[cfg(not(feature = "rayon"))]

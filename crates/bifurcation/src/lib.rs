@@ -49,9 +49,11 @@ mod maps;
 mod problem;
 mod shooting;
 
-pub use continuation::{Branch, Point, Settings, continuation, continuation_from, correct};
+pub use continuation::{
+    Branch, Point, Settings, continuation, continuation_from, continuation_observed, correct,
+};
 pub use detect::{Kind, Special, switch_at_period_doubling};
-pub use diagram::{Diagram, DiagramSettings, Sweep, stroboscopic};
+pub use diagram::{Diagram, DiagramSettings, Sweep, stroboscopic, stroboscopic_with_progress};
 pub use error::BifurcationError;
 pub use family::{Autonomous, Family, Forced, MapFamily};
 pub use maps::PeriodicPoints;

@@ -3,6 +3,7 @@
 use std::process::ExitCode;
 
 mod basin;
+mod bifurcation_cmd;
 mod error;
 mod limits;
 mod models;
@@ -12,6 +13,7 @@ mod sweep;
 mod tiles;
 
 use basin::BasinArgs;
+use bifurcation_cmd::{ContinueArgs, DiagramArgs};
 use clap::{Parser, Subcommand};
 use rqa_cmd::RqaArgs;
 use simulate::SimulateArgs;
@@ -121,6 +123,34 @@ enum Command {
     ///   roadchaos basin --omega 1.5 --a 0.08 --y0 -0.3:0.3:64 --v0 -0.3:0.3:64 --out basin.csv
     #[command(verbatim_doc_comment)]
     Basin(BasinArgs),
+    /// Continue a branch of periodic orbits in one parameter (a or ω): amplitude, Floquet
+    /// multipliers, stability, and special points located on it.
+    ///
+    /// The orbit through the state one forcing period after rest at --from is corrected by
+    /// multiple shooting (--segments per forcing period, DOP853 with the variational
+    /// equations) and followed by pseudo-arclength continuation (adaptive steps, --ds,
+    /// --ds-max) until the parameter leaves [--from, --to], through folds. Folds, period
+    /// doublings (a multiplier through −1), Neimark-Sacker points (a complex pair through the
+    /// unit circle) and branch points are located by bisection and written as rows labelled
+    /// by their kind. The JSON sidecar lists them with the settings.
+    ///
+    /// Examples:
+    ///   roadchaos continue --parameter a --omega 1.5 --from 0.005 --to 0.125 --out branch.csv
+    ///   roadchaos continue --parameter omega --a 0.08 --from 2.5 --to 0.5 --out response.csv
+    #[command(verbatim_doc_comment)]
+    Continue(Box<ContinueArgs>),
+    /// A brute-force stroboscopic bifurcation diagram, up and down the parameter (a or ω).
+    ///
+    /// At each value in turn the state left by the previous one is integrated (RK4, a whole
+    /// number of --steps-per-period) for --transient-periods and sampled once per forcing
+    /// period (--strobe-points): the sweep up the values and, separately, the sweep down them,
+    /// both from rest, so that coexisting attractors and hysteresis show. An escaped state
+    /// restarts the next value from rest. The CSV has one row per section point.
+    ///
+    /// Example:
+    ///   roadchaos bifurcation --parameter a --omega 1.5 --values 0.10:0.1225:400 --out diagram.csv
+    #[command(verbatim_doc_comment)]
+    Bifurcation(Box<DiagramArgs>),
     /// Merge the tiles of a sweep: `roadchaos sweep-merge DIR N`.
     ///
     /// Checks that every tile 0..N is present once, whole (the CSV's SHA-256 and row count its
@@ -142,6 +172,8 @@ fn run(cli: &Cli) -> Result<(), error::CliError> {
         Command::Simulate(args) => simulate::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Basin(args) => basin::run(args),
+        Command::Continue(args) => bifurcation_cmd::run_continue_cmd(args),
+        Command::Bifurcation(args) => bifurcation_cmd::run_diagram_cmd(args),
         Command::SweepMerge { dir, tiles } => {
             tiles::merge(dir, *tiles).map(|p| println!("{}", p.display()))
         }

@@ -208,6 +208,7 @@ pub fn write(dir: &Path, files: &[String]) -> Result<std::path::PathBuf, String>
         }
         r.push('\n');
     }
+    r.push_str(&bifurcations(dir));
     r.push_str("## Files\n\n");
     for file in files {
         r.push_str(&format!("- [{file}]({file})\n"));
@@ -260,4 +261,62 @@ fn robustness(dir: &Path) -> String {
         100.0 * best(1.0),
         100.0 * best(2.0)
     )
+}
+
+/// The bifurcation section (item `bifurcation` of `--extended`), empty if the item did not run.
+fn bifurcations(dir: &Path) -> String {
+    let Some(b) = read(dir, "bifurcation/bifurcation_branch_a.json") else {
+        return String::new();
+    };
+    let d = &b["details"];
+    let mut r = String::from("## Bifurcations of the periodic orbits (beyond the paper)\n\n");
+    let f = |v: &Value| v.as_f64().map_or("—".to_string(), |x| format!("{x:.7}"));
+    r.push_str(&format!(
+        "The resonant orbit at ω = 1.5, continued in a from a = 0.005 (multiple shooting, pseudo-arclength continuation, `bifurcation/bifurcation_branch_a.csv`), loses stability at a **{}** point, a = {} (critical multiplier modulus {}, angle {} rad). Beside it: the orbit from rest escapes from a = {} (bisection, horizon {}); the paper's point '2' is a = {}; Eq. 18 as printed gives a_c = {} and the corrected Melnikov curve {} at ω = 1.5.\n\n",
+        d["stability_lost"]["kind"].as_str().unwrap_or("—"),
+        f(&d["stability_lost"]["a"]),
+        f(&d["special_points"][0]["critical_multiplier"]["modulus"]),
+        f(&d["special_points"][0]["critical_multiplier"]["angle_rad"]),
+        f(&d["escape_threshold_from_rest"]["a"]),
+        d["escape_threshold_from_rest"]["horizon"],
+        f(&d["point_2_a"]),
+        f(&d["eq18_as_printed_a"]),
+        f(&d["corrected_melnikov_a"]),
+    ));
+    if let Some(resp) = read(dir, "bifurcation/bifurcation_response_a0p08.json") {
+        let list: Vec<String> = resp["details"]["special_points"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(|s| {
+                format!(
+                    "{} at ω = {:.5}",
+                    s["kind"].as_str().unwrap_or("?"),
+                    s["parameter"].as_f64().unwrap_or(f64::NAN)
+                )
+            })
+            .collect();
+        r.push_str(&format!(
+            "The frequency response at a = 0.08 (`bifurcation/bifurcation_response_a0p08.csv`), continued down ω from 2.5: {}.\n\n",
+            list.join(", ")
+        ));
+    }
+    if let Some(dg) = read(dir, "bifurcation/bifurcation_diagram_omega1p5.json") {
+        let e = &dg["details"]["escaped_values"];
+        r.push_str(&format!(
+            "The stroboscopic diagram up and down a at ω = 1.5 (`bifurcation/bifurcation_diagram_omega1p5.csv`): the state escaped at {} of the values going up and {} going down.\n\n",
+            e["up"], e["down"]
+        ));
+    }
+    if let Some(rows) = rows(dir, "bifurcation/bifurcation_spectrum.csv") {
+        r.push_str("Lyapunov spectra from rest (`bifurcation/bifurcation_spectrum.csv`):\n\n| point | λ1 | λ2 | λ3 | λ4 | sum | trace of the Jacobian | D_KY | time |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+        for row in rows {
+            r.push_str(&format!(
+                "| '{}' | {:.5} | {:.5} | {:.5} | {:.5} | {:.6} | {:.6} | {:.3} | {:.1} |\n",
+                row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7], row[8]
+            ));
+        }
+        r.push('\n');
+    }
+    r
 }

@@ -89,13 +89,19 @@ fn specials(branch: &Branch) -> Value {
     json!(list)
 }
 
-/// The smallest a at ω = 1.5 whose orbit from rest escapes within `horizon`, by bisection
-/// between `lo` (stays) and `hi` (escapes), batched RK4 with the sweep's step.
+/// The smallest a at ω = 1.5 whose orbit from rest escapes within `horizon` (see
+/// [`escape_threshold_at`]).
 fn escape_threshold(lo: f64, hi: f64, horizon: f64) -> Result<f64, String> {
+    escape_threshold_at(OMEGA, lo, hi, horizon)
+}
+
+/// The smallest a at `omega` whose orbit from rest escapes within `horizon`, by bisection
+/// between `lo` (stays) and `hi` (escapes), batched RK4 with the sweep's step.
+fn escape_threshold_at(omega: f64, lo: f64, hi: f64, horizon: f64) -> Result<f64, String> {
     let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT).map_err(err)?;
-    let (h, _) = roadchaos_escape::rk4_step(OMEGA);
+    let (h, _) = roadchaos_escape::rk4_step(omega);
     let escapes = |a: f64| -> Result<bool, String> {
-        Ok(escape_times(&osc, OMEGA, a, &[osc.rest()], h, horizon).map_err(err)?[0].is_some())
+        Ok(escape_times(&osc, omega, a, &[osc.rest()], h, horizon).map_err(err)?[0].is_some())
     };
     let (mut lo, mut hi) = (lo, hi);
     if escapes(lo)? || !escapes(hi)? {
@@ -234,7 +240,79 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         }),
     )?);
 
-    // 4. Lyapunov spectra of points '1' and '2'
+    // 4. where the resonant orbit first bifurcates, over ω, beside the escape from rest and
+    //    both Melnikov curves
+    let omegas = roadchaos_escape::Axis::linear(0.5, 4.0, if ctx.quick { 6 } else { 36 })
+        .map_err(err)?
+        .values();
+    let mut csv = Csv::new(&[
+        "omega [rad/time]",
+        "first_bifurcation",
+        "a_first_bifurcation [forcing amplitude]",
+        "a_escape_from_rest [forcing amplitude]",
+        "a_eq18_as_printed [forcing amplitude]",
+        "a_corrected_melnikov [forcing amplitude]",
+    ]);
+    let mut failed = Vec::new();
+    for &w in &omegas {
+        let fam = Forced {
+            system: move |a: f64| car(a, w),
+            period: move |_a: f64| TAU / w,
+        };
+        let orb = PeriodicOrbits::<_, 4, 20>::new(&fam, SEGMENTS, a0).map_err(err)?;
+        let first = orb
+            .guess([0.0; 4], a0, None)
+            .and_then(|g| {
+                continuation(
+                    &orb,
+                    &g,
+                    a0,
+                    1.0,
+                    &Settings {
+                        lambda_max: 0.5,
+                        ds: 0.005,
+                        ds_max: if ctx.quick { 0.02 } else { 0.01 },
+                        max_points: 400,
+                        stop_at_special: true,
+                        ..Settings::default()
+                    },
+                )
+            })
+            .map(|b| b.special.first().map(|s| (s.kind.label(), s.point.lambda)));
+        let first = match first {
+            Ok(f) => f,
+            Err(e) => {
+                failed.push(json!({ "omega": w, "error": e.to_string() }));
+                None
+            }
+        };
+        let escape = escape_threshold_at(w, 1e-4, 0.5, horizon).ok();
+        csv.cells(&[
+            Cell::Float(w),
+            first.map_or(Cell::Missing, |(k, _)| Cell::Label(k)),
+            first.map(|(_, a)| a).into(),
+            escape.into(),
+            Cell::Float(eq18_as_printed(&p, w).map_err(err)?),
+            Cell::Float(corrected(&p, VARIANT, w).map_err(err)?),
+        ]);
+    }
+    files.extend(ctx.write_table(
+        "bifurcation",
+        "bifurcation_stability_boundary",
+        &csv,
+        t,
+        json!({
+            "method": "at each omega the orbit through the state one period after rest at a = 0.005, continued in a up to 0.5 until its first special point; the escape threshold from rest by bisection (batched RK4, the sweep's step); both Melnikov curves",
+            "horizon": horizon,
+            "failed_continuations": failed,
+            "columns": {
+                "first_bifurcation": "fold, period-doubling, neimark-sacker or branch-point; empty if the orbit stays stable up to a = 0.5",
+                "a_escape_from_rest [forcing amplitude]": "smallest a whose orbit from rest escapes within the horizon; empty if not bracketed by [1e-4, 0.5]",
+            },
+        }),
+    )?);
+
+    // 5. Lyapunov spectra of points '1' and '2'
     let mut csv = Csv::new(&[
         "point",
         "lambda_1 [1/time]",

@@ -406,6 +406,20 @@ pub const SPECS: &[Spec] = &[
         group: Some((5, &[(0.0, " stable"), (1.0, " unstable")])),
     },
     Spec {
+        prefix: "bifurcation_stability_boundary",
+        title: "Where the resonant orbit first bifurcates, beside escape from rest",
+        x: "forcing frequency ω",
+        y: "road amplitude a",
+        log: (false, true),
+        series: &[
+            (0, 2, "first bifurcation of the orbit (continuation)", true),
+            (0, 3, "escape from rest (simulated)", true),
+            (0, 4, "Eq. 18 as printed", false),
+            (0, 5, "corrected a_c", false),
+        ],
+        group: None,
+    },
+    Spec {
         prefix: "bifurcation_diagram",
         title: "Stroboscopic diagram at ω = 1.5, up and down a",
         x: "road amplitude a",

@@ -308,6 +308,24 @@ fn bifurcations(dir: &Path) -> String {
             e["up"], e["down"]
         ));
     }
+    if let Some(rows) = rows(dir, "bifurcation/bifurcation_stability_boundary.csv") {
+        let both: Vec<&Vec<f64>> = rows
+            .iter()
+            .filter(|r| r[2].is_finite() && r[3].is_finite())
+            .collect();
+        let close = both
+            .iter()
+            .filter(|r| (r[2] - r[3]).abs() <= 0.1 * r[3])
+            .count();
+        let earlier = both.iter().filter(|r| r[3] < r[2]).count();
+        r.push_str(&format!(
+            "Over ω (`bifurcation/bifurcation_stability_boundary.csv`, {} frequencies in [0.5, 4]): the orbit from rest escapes before the resonant orbit first bifurcates at {} of the {} frequencies where both are found, and within 10 % of it at {}: where they agree, escape follows the loss of stability of the orbit (a fold or a Neimark-Sacker point); where escape comes far earlier, the transient from rest leaves the basin while a stable orbit still exists.\n\n",
+            rows.len(),
+            earlier,
+            both.len(),
+            close
+        ));
+    }
     if let Some(rows) = rows(dir, "bifurcation/bifurcation_spectrum.csv") {
         r.push_str("Lyapunov spectra from rest (`bifurcation/bifurcation_spectrum.csv`):\n\n| point | λ1 | λ2 | λ3 | λ4 | sum | trace of the Jacobian | D_KY | time |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
         for row in rows {

@@ -39,6 +39,8 @@ pub struct Settings {
     pub locate_tolerance: f64,
     /// Whether to detect and locate special points.
     pub detect: bool,
+    /// End the branch at its first special point (where the orbit first bifurcates).
+    pub stop_at_special: bool,
 }
 
 impl Default for Settings {
@@ -54,6 +56,7 @@ impl Default for Settings {
             lambda_max: f64::INFINITY,
             locate_tolerance: 1e-10,
             detect: true,
+            stop_at_special: false,
         }
     }
 }
@@ -141,7 +144,7 @@ pub(crate) fn residual<P: ZeroProblem>(
 }
 
 /// `G`, and the bordered Jacobian `[G_x  G_λ; row]` (`G_λ` by a central difference).
-fn bordered<P: ZeroProblem>(
+pub(crate) fn bordered<P: ZeroProblem>(
     p: &P,
     x: &[f64],
     lambda: f64,
@@ -441,6 +444,9 @@ fn follow<P: ZeroProblem>(
                     }
                     observe(&next);
                     branch.points.push(next);
+                    if settings.stop_at_special && !branch.special.is_empty() {
+                        break;
+                    }
                     if iterations <= 3 {
                         ds = (ds * 1.5).min(settings.ds_max);
                     } else if iterations >= 6 {

@@ -10,7 +10,8 @@
 //! - [`correct`] (Newton at fixed parameter), [`continuation`] (pseudo-arclength, adaptive
 //!   steps, [`Settings`]) and [`continuation_from`]: [`Branch`]es of [`Point`]s, with
 //!   [`Special`] points ([`Kind`]: fold, period doubling, Neimark-Sacker, branch point)
-//!   detected and located by bisection; [`switch_at_period_doubling`] onto the doubled branch.
+//!   detected and located by bisection; [`switch_at_period_doubling`] onto the doubled branch,
+//!   [`switch_at_branch_point`] onto the crossing one.
 //! - [`stroboscopic`]: brute-force bifurcation diagrams, up and down the parameter
 //!   ([`Diagram`]).
 //!
@@ -52,7 +53,7 @@ mod shooting;
 pub use continuation::{
     Branch, Point, Settings, continuation, continuation_from, continuation_observed, correct,
 };
-pub use detect::{Kind, Special, switch_at_period_doubling};
+pub use detect::{Kind, Special, switch_at_branch_point, switch_at_period_doubling};
 pub use diagram::{Diagram, DiagramSettings, Sweep, stroboscopic, stroboscopic_with_progress};
 pub use error::BifurcationError;
 pub use family::{Autonomous, Family, Forced, MapFamily};

@@ -419,3 +419,52 @@ fn failures_are_typed_errors_with_the_last_good_point() {
     ));
     let _ = PI;
 }
+
+/// The pitchfork map x ↦ λx − x³: the fixed point 0 has the multiplier λ, through +1 at λ = 1
+/// without a turn (a branch point); the branch that crosses there is x² = λ − 1, whose
+/// multiplier 3 − 2λ passes −1 at λ = 2 (a period doubling).
+struct Pitchfork;
+impl MapFamily<1> for Pitchfork {
+    fn map(&self, y: &[f64; 1], l: f64) -> [f64; 1] {
+        [l * y[0] - y[0].powi(3)]
+    }
+    fn jacobian(&self, y: &[f64; 1], l: f64) -> [[f64; 1]; 1] {
+        [[l - 3.0 * y[0] * y[0]]]
+    }
+}
+
+#[test]
+fn branch_point_located_and_switched() {
+    let settings = Settings {
+        lambda_max: 2.2,
+        ds: 0.05,
+        ..Settings::default()
+    };
+    let fixed = PeriodicPoints::new(&Pitchfork, 1).unwrap();
+    let trivial = continuation(&fixed, &[0.0], 0.5, 1.0, &settings).unwrap();
+    let bp = trivial
+        .special
+        .iter()
+        .find(|s| s.kind == Kind::BranchPoint)
+        .unwrap();
+    assert!((bp.point.lambda - 1.0).abs() < 1e-8, "{}", bp.point.lambda);
+    for h in [0.01, -0.01] {
+        let side = roadchaos_bifurcation::switch_at_branch_point(&fixed, bp, h, &settings).unwrap();
+        assert!(side.points.len() > 5);
+        for p in &side.points {
+            assert!(
+                (p.x[0] * p.x[0] - (p.lambda - 1.0)).abs() < 1e-9,
+                "x = {}, λ = {}",
+                p.x[0],
+                p.lambda
+            );
+            assert!(p.x[0] * h.signum() > 0.0 || p.x[0].abs() < 1e-6);
+        }
+        let pd = side
+            .special
+            .iter()
+            .find(|s| s.kind == Kind::PeriodDoubling)
+            .unwrap();
+        assert!((pd.point.lambda - 2.0).abs() < 1e-8);
+    }
+}

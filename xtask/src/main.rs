@@ -11,6 +11,7 @@ mod manifest;
 mod melnikov_items;
 mod output;
 mod plot;
+mod quasi_periodic;
 mod report;
 mod reproduce;
 mod rqa_items;

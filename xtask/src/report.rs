@@ -209,6 +209,12 @@ pub fn write(dir: &Path, files: &[String]) -> Result<std::path::PathBuf, String>
         r.push('\n');
     }
     r.push_str(&bifurcations(dir));
+    if let Some(q) = read(dir, "quasi_periodic/quasi_periodic_evidence.json") {
+        r.push_str(&format!(
+            "### The sweep's quasi-periodic points\n\n{} (`quasi_periodic/quasi_periodic_evidence.csv`: each point's λ at T = 10³, 10⁴ and 10⁵, the resonant orbit's multipliers and first bifurcation there.)\n\n",
+            q["details"]["finding"].as_str().unwrap_or("—")
+        ));
+    }
     r.push_str("## Files\n\n");
     for file in files {
         r.push_str(&format!("- [{file}]({file})\n"));

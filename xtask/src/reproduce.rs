@@ -129,6 +129,12 @@ pub const ITEMS: &[Item] = &[
         what: "beyond: the resonant orbit at omega = 1.5 continued in a (where it loses stability), the frequency response at a = 0.08, the stroboscopic diagram up and down a, the Lyapunov spectra of '1' and '2'",
         run: crate::bifurcation_items::bifurcation,
     },
+    Item {
+        name: "quasi_periodic",
+        extended: true,
+        what: "beyond: the sweep's quasi-periodic points against the resonant orbit's multipliers and lambda at T up to 1e5",
+        run: crate::quasi_periodic::quasi_periodic,
+    },
 ];
 
 pub fn run(cfg: &Config) -> Result<(), String> {

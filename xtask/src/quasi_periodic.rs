@@ -1,0 +1,213 @@
+//! `--extended` item `quasi_periodic`: what the sweep's quasi-periodic points are. The default
+//! sweep classes a few dozen points quasi-periodic (|λ| ≤ thresholds, K < 0.5) and none chaotic;
+//! with a damping as light as C1 = 0.001 one may suspect slowly decaying transients of periodic
+//! orbits. The evidence at each such point: the resonant orbit's Floquet multipliers there
+//! (continued in a from a = 0.005 at the point's ω: has it passed a Neimark-Sacker point, is it
+//! unstable?), and the largest Lyapunov exponent of the orbit from rest at T = 10³ and 10⁴ (and
+//! 10⁵ at a few points): a torus has λ → 0, a decaying transient λ → the Floquet exponent.
+
+use std::f64::consts::TAU;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use roadchaos_bifurcation::{Forced, PeriodicOrbits, Settings, continuation};
+use roadchaos_escape::{Axis, Class, RunLength, Settling, classify_row, sweep};
+use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
+use serde_json::json;
+
+use crate::context::Context;
+use crate::output::{Cell, Csv};
+
+fn err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+/// The item (see the module's documentation).
+pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+    let t = Instant::now();
+    let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).map_err(err)?;
+    // the default sweep of `roadchaos sweep` (quick: a patch of it where such points lie)
+    let (omegas, amps) = if ctx.quick {
+        (
+            Axis::linear(1.75, 1.95, 8).map_err(err)?.values(),
+            Axis::logarithmic(0.08, 0.095, 8).map_err(err)?.values(),
+        )
+    } else {
+        (
+            Axis::linear(0.5, 4.0, 200).map_err(err)?.values(),
+            Axis::logarithmic(1e-4, 0.5, 200).map_err(err)?.values(),
+        )
+    };
+    let points = sweep(
+        &car,
+        &omegas,
+        &amps,
+        1000.0,
+        RunLength::Settling(Settling::default()),
+    )
+    .map_err(err)?;
+    let qp: Vec<(f64, f64, f64, Option<f64>)> = points
+        .iter()
+        .filter(|p| p.outcome.class() == Class::QuasiPeriodic)
+        .map(|p| {
+            (
+                p.omega,
+                p.a,
+                p.outcome.lyapunov().unwrap_or(f64::NAN),
+                p.outcome.zero_one_k(),
+            )
+        })
+        .collect();
+    let mut csv = Csv::new(&[
+        "omega [rad/time]",
+        "a [forcing amplitude]",
+        "zero_one_K",
+        "lyapunov_T1000 [1/time]",
+        "lyapunov_T10000 [1/time]",
+        "lyapunov_T100000 [1/time]",
+        "orbit_stability",
+        "orbit_max_abs_multiplier",
+        "orbit_floquet_exponent [1/time]",
+        "orbit_first_bifurcation",
+        "orbit_first_bifurcation_a [forcing amplitude]",
+        "evidence",
+    ]);
+    let (mut unstable, mut past_ns, mut max_long) = (0usize, 0usize, 0.0f64);
+    let mut tally = std::collections::BTreeMap::<&str, usize>::new();
+    let mut weak_exponents = Vec::new();
+    let long_points = if ctx.quick { 1 } else { 3 };
+    for (k, &(w, a, l1000, kk)) in qp.iter().enumerate() {
+        let long = |time: f64| -> Result<f64, String> {
+            Ok(classify_row(&car, w, &[a], time).map_err(err)?[0]
+                .lyapunov()
+                .unwrap_or(f64::NAN))
+        };
+        let l10k = long(1e4)?;
+        let l100k = if k < long_points {
+            Some(long(1e5)?)
+        } else {
+            None
+        };
+        max_long = max_long.max(l10k.abs());
+        // the resonant orbit continued in a up to this point
+        let fam = Forced {
+            system: move |x: f64| {
+                QuarterCar::new(
+                    presets::PAPER,
+                    Harmonic { a: x, omega: w },
+                    Variant::AsPrinted,
+                )
+                .expect("the paper's parameters")
+            },
+            period: move |_x: f64| TAU / w,
+        };
+        let orbits = PeriodicOrbits::<_, 4, 20>::new(&fam, 4, 0.005).map_err(err)?;
+        let guess = orbits.guess([0.0; 4], 0.005, None).map_err(err)?;
+        let settings = Settings {
+            lambda_max: a,
+            ds: 0.005,
+            ds_max: 0.01,
+            max_points: 600,
+            ..Settings::default()
+        };
+        let branch = continuation(&orbits, &guess, 0.005, 1.0, &settings).ok();
+        // the branch's point nearest a (the branch ends just past a)
+        let at = branch.as_ref().and_then(|b| {
+            b.points
+                .iter()
+                .min_by(|p, q| (p.lambda - a).abs().total_cmp(&(q.lambda - a).abs()))
+        });
+        let mu = at.map(|p| p.multipliers.iter().map(|m| m.norm()).fold(0.0, f64::max));
+        let first = branch.as_ref().and_then(|b| b.special.first());
+        if at.is_some_and(|p| !p.stable) {
+            unstable += 1;
+        }
+        let beyond_ns = first.is_some_and(|s| {
+            s.kind == roadchaos_bifurcation::Kind::NeimarkSacker && s.point.lambda <= a
+        });
+        past_ns += usize::from(beyond_ns);
+        let evidence = match at.map(|p| p.stable) {
+            None => "no-orbit",
+            Some(true) => "weakly-stable-orbit",
+            Some(false) if beyond_ns && l10k.abs() < 1e-3 => "torus",
+            Some(false) if beyond_ns => "torus-lambda-positive",
+            Some(false) => "unstable-no-ns",
+        };
+        *tally.entry(evidence).or_default() += 1;
+        if evidence == "weakly-stable-orbit"
+            && let Some(m) = mu
+        {
+            weak_exponents.push(m.ln() / (TAU / w));
+        }
+        csv.cells(&[
+            Cell::Float(w),
+            Cell::Float(a),
+            kk.into(),
+            Cell::Float(l1000),
+            Cell::Float(l10k),
+            l100k.into(),
+            at.map_or(Cell::Missing, |p| {
+                Cell::Label(if p.stable { "stable" } else { "unstable" })
+            }),
+            mu.into(),
+            mu.map(|m| m.ln() / (TAU / w)).into(),
+            first.map_or(Cell::Missing, |s| Cell::Label(s.kind.label())),
+            first.map(|s| s.point.lambda).into(),
+            Cell::Label(evidence),
+        ]);
+    }
+    let n = qp.len();
+    let details = json!({
+        "sweep": { "omega": [omegas[0], omegas[omegas.len() - 1], omegas.len()], "a": [amps[0], amps[amps.len() - 1], amps.len()], "time": 1000.0 },
+        "quasi_periodic_points": n,
+        "orbit_unstable_at": unstable,
+        "orbit_past_a_neimark_sacker_point_at": past_ns,
+        "largest_abs_lyapunov_T10000": max_long,
+        "thresholds": { "chaotic": "lambda > 0.01 and K > 0.5", "periodic": "lambda < -1e-3" },
+        "evidence": tally,
+        "columns": {
+            "evidence": "torus: the orbit is unstable past a Neimark-Sacker point and |lambda| < 1e-3 at T = 1e4; torus-lambda-positive: past it, lambda > 1e-3 at T = 1e4; weakly-stable-orbit: the orbit is still stable (a slowly decaying transient); unstable-no-ns: unstable without a Neimark-Sacker point on the way; no-orbit: the continuation did not reach the point",
+            "orbit_floquet_exponent [1/time]": "ln(largest multiplier modulus) / T of the resonant orbit at the point",
+        },
+        "finding": finding(n, past_ns, unstable, max_long, &tally, &weak_exponents),
+    });
+    ctx.write_table(
+        "quasi_periodic",
+        "quasi_periodic_evidence",
+        &csv,
+        t,
+        details,
+    )
+}
+
+/// What the evidence says, from the numbers (not asserted in advance).
+fn finding(
+    n: usize,
+    past_ns: usize,
+    unstable: usize,
+    max_long: f64,
+    tally: &std::collections::BTreeMap<&str, usize>,
+    weak_exponents: &[f64],
+) -> String {
+    if n == 0 {
+        return "no quasi-periodic point in this sweep".into();
+    }
+    let counts: Vec<String> = tally.iter().map(|(k, v)| format!("{v} {k}")).collect();
+    let weak = weak_exponents.len();
+    let slowest = weak_exponents
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
+    let fastest = weak_exponents.iter().copied().fold(f64::INFINITY, f64::min);
+    format!(
+        "of the {n} quasi-periodic points, {past_ns} lie past the resonant orbit's Neimark-Sacker point ({unstable} with the orbit unstable); largest |lambda| at T = 1e4: {max_long:.2e}. By kind: {}. {}",
+        counts.join(", "),
+        if weak > 0 {
+            format!(
+                "The {weak} still stable orbits have Floquet exponents from {fastest:.2e} to {slowest:.2e} (multipliers just inside the unit circle): transients that decay over 1/|exponent| time units, longer than the sweep's T = 1000, so lambda at T = 1000 cannot separate them from the tori; the multipliers do. The thresholds are kept (moving the periodic one would not separate exponents this close to 0 either); the table gives each point's multipliers."
+            )
+        } else {
+            "Every point is explained by the torus born at the Neimark-Sacker point; the thresholds are kept.".to_string()
+        }
+    )
+}

@@ -40,13 +40,7 @@ fn branch_table<F: roadchaos_bifurcation::Family<4>>(
     orbits: &PeriodicOrbits<'_, F, 4, 20>,
     branch: &Branch,
 ) -> Result<Csv, String> {
-    let amp = |p: &roadchaos_bifurcation::Point| orbits.amplitude(&p.x, p.lambda, 0).map_err(err);
-    let points: Vec<f64> = branch.points.iter().map(amp).collect::<Result<_, _>>()?;
-    let special: Vec<f64> = branch
-        .special
-        .iter()
-        .map(|s| amp(&s.point))
-        .collect::<Result<_, _>>()?;
+    let (points, special) = orbits.branch_amplitudes(branch, 0).map_err(err)?;
     Ok(roadchaos_files::branch_table(
         branch,
         name,

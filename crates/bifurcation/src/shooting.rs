@@ -249,6 +249,24 @@ impl<'a, F: Family<N>, const N: usize, const A: usize> PeriodicOrbits<'a, F, N, 
         }
         Ok(max)
     }
+
+    /// [`amplitude`](Self::amplitude) of every point of a branch of these orbits, and of every
+    /// special point: `(points, special points)`, in the branch's order.
+    pub fn branch_amplitudes(
+        &self,
+        branch: &crate::Branch,
+        component: usize,
+    ) -> Result<(Vec<f64>, Vec<f64>), BifurcationError> {
+        let amp = |p: &crate::Point| self.amplitude(&p.x, p.lambda, component);
+        Ok((
+            branch.points.iter().map(amp).collect::<Result<_, _>>()?,
+            branch
+                .special
+                .iter()
+                .map(|s| amp(&s.point))
+                .collect::<Result<_, _>>()?,
+        ))
+    }
 }
 
 impl<F: Family<N>, const N: usize, const A: usize> ZeroProblem for PeriodicOrbits<'_, F, N, A> {

@@ -37,6 +37,22 @@ pub struct LyapunovSettings {
     pub tolerance: f64,
 }
 
+impl LyapunovSettings {
+    /// Refuses a duration, interval or tolerance that is not finite and positive.
+    pub(crate) fn check(&self) -> Result<(), ChaosError> {
+        for (name, v) in [
+            ("duration", self.duration),
+            ("renormalise_every", self.renormalise_every),
+            ("tolerance", self.tolerance),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(ChaosError::NonPositive { name, value: v });
+            }
+        }
+        Ok(())
+    }
+}
+
 impl Default for LyapunovSettings {
     fn default() -> Self {
         Self {
@@ -71,15 +87,7 @@ pub fn largest_lyapunov<S: Jacobian<N>, const N: usize, const M: usize>(
     settings: &LyapunovSettings,
 ) -> Result<(f64, [f64; N]), ChaosError> {
     const { assert!(M == 2 * N, "M must be 2 N") };
-    for (name, v) in [
-        ("duration", settings.duration),
-        ("renormalise_every", settings.renormalise_every),
-        ("tolerance", settings.tolerance),
-    ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(ChaosError::NonPositive { name, value: v });
-        }
-    }
+    settings.check()?;
     let norm0 = tangent0.iter().map(|v| v * v).sum::<f64>().sqrt();
     if norm0 == 0.0 || !norm0.is_finite() {
         return Err(ChaosError::ZeroTangent);

@@ -68,15 +68,7 @@ pub fn lyapunov_spectrum<S: Jacobian<N>, const N: usize, const A: usize>(
     y0: [f64; N],
     settings: &LyapunovSettings,
 ) -> Result<Spectrum, ChaosError> {
-    for (name, v) in [
-        ("duration", settings.duration),
-        ("renormalise_every", settings.renormalise_every),
-        ("tolerance", settings.tolerance),
-    ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(ChaosError::NonPositive { name, value: v });
-        }
-    }
+    settings.check()?;
     let var = Variational::<S, N, A>::new(sys);
     let mut integrator = Integrator::new(
         Dop853::new(),

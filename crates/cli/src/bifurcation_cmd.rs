@@ -222,17 +222,9 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
         },
     )
     .map_err(CliError::compute)?;
-    let amp = |p: &roadchaos_bifurcation::Point| {
-        orbits
-            .amplitude(&p.x, p.lambda, 0)
-            .map_err(CliError::compute)
-    };
-    let points: Vec<f64> = branch.points.iter().map(amp).collect::<Result<_, _>>()?;
-    let special: Vec<f64> = branch
-        .special
-        .iter()
-        .map(|s| amp(&s.point))
-        .collect::<Result<_, _>>()?;
+    let (points, special) = orbits
+        .branch_amplitudes(&branch, 0)
+        .map_err(CliError::compute)?;
     let name = osc.component_names()[0];
     let amplitude = format!("max_abs_{name}");
     let csv = branch_table(&branch, args.family.column(), &amplitude, &points, &special);

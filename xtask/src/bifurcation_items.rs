@@ -161,35 +161,53 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         details,
     )?);
 
-    // 2. the frequency response at a = 0.08, continued down ω from 2.5
-    let a_fr = presets::POINT_1.a;
-    let family_w = Forced {
-        system: move |omega: f64| car(a_fr, omega),
-        period: |omega: f64| TAU / omega,
+    // 2. the frequency responses at a = 0.04, 0.08 (point '1') and 0.12115 (point '2'),
+    //    continued down ω from 4 (quick: 0.08 only)
+    let response_amps: &[(f64, &str)] = if ctx.quick {
+        &[(0.08, "0p08")]
+    } else {
+        &[(0.04, "0p04"), (0.08, "0p08"), (0.12115, "0p12115")]
     };
-    let w0 = 2.5;
-    let orbits_w = PeriodicOrbits::<_, 4, 20>::new(&family_w, SEGMENTS, w0).map_err(err)?;
-    let guess = orbits_w.guess([0.0; 4], w0, None).map_err(err)?;
-    let settings_w = Settings {
-        lambda_min: 0.5,
-        ds: 0.01,
-        ds_max: if ctx.quick { 0.05 } else { 0.02 },
-        max_points: 3000,
-        ..Settings::default()
-    };
-    let response = continuation(&orbits_w, &guess, w0, -1.0, &settings_w).map_err(err)?;
-    files.extend(ctx.write_table(
-        "bifurcation",
-        "bifurcation_response_a0p08",
-        &branch_table("omega [rad/time]", &orbits_w, &response)?,
-        t,
-        json!({
-            "model": "quarter car, Eqs 7-8 as printed, the paper's parameters, road 0.08 cos(omega tau)",
-            "method": "the orbit through the state one forcing period after rest at omega = 2.5, continued down omega to 0.5",
-            "special_points": specials(&response),
-            "columns": branch_columns(),
-        }),
-    )?);
+    for &(a_fr, tag) in response_amps {
+        let family_w = Forced {
+            system: move |omega: f64| car(a_fr, omega),
+            period: |omega: f64| TAU / omega,
+        };
+        let w0 = 4.0;
+        let orbits_w = PeriodicOrbits::<_, 4, 20>::new(&family_w, SEGMENTS, w0).map_err(err)?;
+        let guess = orbits_w.guess([0.0; 4], w0, None).map_err(err)?;
+        let settings_w = Settings {
+            lambda_min: 0.5,
+            ds: 0.01,
+            ds_max: if ctx.quick { 0.05 } else { 0.02 },
+            max_points: 3000,
+            ..Settings::default()
+        };
+        // a branch that runs into orbits that blow up ends there: keep what was found
+        let (response, ended) = match continuation(&orbits_w, &guess, w0, -1.0, &settings_w) {
+            Ok(b) => (b, None),
+            Err(roadchaos_bifurcation::BifurcationError::StepUnderflow {
+                branch,
+                last_lambda,
+                ..
+            }) => (*branch, Some(last_lambda)),
+            Err(e) => return Err(err(e)),
+        };
+        files.extend(ctx.write_table(
+            "bifurcation",
+            &format!("bifurcation_response_a{tag}"),
+            &branch_table("omega [rad/time]", &orbits_w, &response)?,
+            t,
+            json!({
+                "model": format!("quarter car, Eqs 7-8 as printed, the paper's parameters, road {a_fr} cos(omega tau)"),
+                "a": a_fr,
+                "method": "the orbit through the state one forcing period after rest at omega = 4, continued down omega to 0.5",
+                "special_points": specials(&response),
+                "ended_early_at_omega": ended,
+                "columns": branch_columns(),
+            }),
+        )?);
+    }
 
     // 3. the brute-force stroboscopic diagram up and down a at ω = 1.5
     let (count, ds) = if ctx.quick {

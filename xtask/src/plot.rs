@@ -398,7 +398,7 @@ pub const SPECS: &[Spec] = &[
     },
     Spec {
         prefix: "bifurcation_response",
-        title: "Frequency response at a = 0.08",
+        title: "Frequency response of the quarter car (a in the file name)",
         x: "forcing frequency ω",
         y: "max |y| on the orbit [a units]",
         log: (false, false),

@@ -289,7 +289,13 @@ fn bifurcations(dir: &Path) -> String {
         f(&d["eq18_as_printed_a"]),
         f(&d["corrected_melnikov_a"]),
     ));
-    if let Some(resp) = read(dir, "bifurcation/bifurcation_response_a0p08.json") {
+    for tag in ["0p04", "0p08", "0p12115"] {
+        let Some(resp) = read(
+            dir,
+            &format!("bifurcation/bifurcation_response_a{tag}.json"),
+        ) else {
+            continue;
+        };
         let list: Vec<String> = resp["details"]["special_points"]
             .as_array()
             .into_iter()
@@ -303,7 +309,8 @@ fn bifurcations(dir: &Path) -> String {
             })
             .collect();
         r.push_str(&format!(
-            "The frequency response at a = 0.08 (`bifurcation/bifurcation_response_a0p08.csv`), continued down ω from 2.5: {}.\n\n",
+            "The frequency response at a = {} (`bifurcation/bifurcation_response_a{tag}.csv`), continued down ω from 4: {}.\n\n",
+            resp["details"]["a"],
             list.join(", ")
         ));
     }

@@ -432,8 +432,7 @@ fn follow<P: ZeroProblem>(
                 let d: Vec<f64> = z.iter().zip(&z0).map(|(a, b)| a - b).collect();
                 if dot(w, &d, &d).sqrt() > 2.0 * ds {
                     ds *= 0.5;
-                } else {
-                    let next = point(p, z, t, last.arclength + ds)?;
+                } else if let Ok(next) = point(p, z, t, last.arclength + ds) {
                     if settings.detect {
                         let after = branch.points.len() - 1;
                         if let Some(s) =
@@ -453,6 +452,9 @@ fn follow<P: ZeroProblem>(
                         ds = (ds * 0.7).max(settings.ds_min);
                     }
                     continue;
+                } else {
+                    // the multipliers could not be computed there (an orbit that blows up)
+                    ds *= 0.5;
                 }
             }
             Err(

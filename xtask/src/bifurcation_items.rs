@@ -240,6 +240,22 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         diagram.down.strobe.iter().filter(|s| s.is_none()).count(),
     );
     let csv = diagram_table(&diagram, "a [forcing amplitude]", &osc.component_names());
+    // the largest a the up-sweep survives on its attractor, and the spread of its section there
+    // (an invariant curve grows from a Neimark-Sacker point; a fixed point has none)
+    let survived: Vec<(f64, f64)> = diagram
+        .up
+        .lambda
+        .iter()
+        .zip(&diagram.up.strobe)
+        .take_while(|(_, s)| s.is_some())
+        .map(|(a, s)| {
+            let ys: Vec<f64> = s.iter().flatten().map(|y| y[0]).collect();
+            let spread = ys.iter().fold(f64::NEG_INFINITY, |m, &v| m.max(v))
+                - ys.iter().fold(f64::INFINITY, |m, &v| m.min(v));
+            (*a, spread)
+        })
+        .collect();
+    let up_last = survived.last().copied();
     files.extend(ctx.write_table(
         "bifurcation",
         "bifurcation_diagram_omega1p5",
@@ -249,6 +265,8 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             "method": "RK4 with a whole number of steps per forcing period; at each a the state left by the previous a integrated for the transient, then sampled once per period (phase 0); up and down the a values; an escaped state restarts the next a from rest",
             "settings": { "values": count, "transient_periods": ds.transient_periods, "strobe_points": ds.strobe_points, "steps_per_period": ds.steps_per_period },
             "escaped_values": { "up": escaped.0, "down": escaped.1 },
+            "up_sweep_last_bounded": up_last.map(|(a, spread)| json!({ "a": a, "section_spread_y": spread })),
+            "up_sweep_section_spread_y": survived.iter().rev().take(8).rev().map(|(a, s)| json!([a, s])).collect::<Vec<_>>(),
         }),
     )?);
 

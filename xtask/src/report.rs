@@ -317,8 +317,10 @@ fn bifurcations(dir: &Path) -> String {
     if let Some(dg) = read(dir, "bifurcation/bifurcation_diagram_omega1p5.json") {
         let e = &dg["details"]["escaped_values"];
         r.push_str(&format!(
-            "The stroboscopic diagram up and down a at ω = 1.5 (`bifurcation/bifurcation_diagram_omega1p5.csv`): the state escaped at {} of the values going up and {} going down.\n\n",
-            e["up"], e["down"]
+            "The stroboscopic diagram up and down a at ω = 1.5 (`bifurcation/bifurcation_diagram_omega1p5.csv`): the state escaped at {} of the values going up and {} going down. Going up, each value starting from the attractor the previous one left, the state stays bounded up to a = {} (its section's spread in y there {}: the invariant curve born at the Neimark-Sacker point), beyond the escape threshold from rest.\n\n",
+            e["up"], e["down"],
+            dg["details"]["up_sweep_last_bounded"]["a"].as_f64().map_or("—".into(), |a| format!("{a:.5}")),
+            dg["details"]["up_sweep_last_bounded"]["section_spread_y"].as_f64().map_or("—".into(), |s| format!("{s:.2e}")),
         ));
     }
     if let Some(rows) = rows(dir, "bifurcation/bifurcation_stability_boundary.csv") {

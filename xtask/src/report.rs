@@ -316,11 +316,20 @@ fn bifurcations(dir: &Path) -> String {
     }
     if let Some(dg) = read(dir, "bifurcation/bifurcation_diagram_omega1p5.json") {
         let e = &dg["details"]["escaped_values"];
+        let last = dg["details"]["up_sweep_last_bounded"]["a"].as_f64();
+        let spread = dg["details"]["up_sweep_last_bounded"]["section_spread_y"].as_f64();
         r.push_str(&format!(
-            "The stroboscopic diagram up and down a at ω = 1.5 (`bifurcation/bifurcation_diagram_omega1p5.csv`): the state escaped at {} of the values going up and {} going down. Going up, each value starting from the attractor the previous one left, the state stays bounded up to a = {} (its section's spread in y there {}: the invariant curve born at the Neimark-Sacker point), beyond the escape threshold from rest.\n\n",
-            e["up"], e["down"],
-            dg["details"]["up_sweep_last_bounded"]["a"].as_f64().map_or("—".into(), |a| format!("{a:.5}")),
-            dg["details"]["up_sweep_last_bounded"]["section_spread_y"].as_f64().map_or("—".into(), |s| format!("{s:.2e}")),
+            "The stroboscopic diagram up and down a at ω = 1.5 (`bifurcation/bifurcation_diagram_omega1p5.csv`): the state escaped at {} of the values going up and {} going down. Going up, each value starting from the attractor the previous one left, the state stays bounded up to a = {} (its section's spread in y there {}){}.\n\n",
+            e["up"],
+            e["down"],
+            last.map_or("—".into(), |a| format!("{a:.5}")),
+            spread.map_or("—".into(), |s| format!("{s:.2e}")),
+            match (last, spread, d["stability_lost"]["a"].as_f64(), d["escape_threshold_from_rest"]["a"].as_f64()) {
+                (Some(l), Some(sp), Some(ns), Some(esc)) if l > ns && sp > 1e-4 && ns > esc =>
+                    ", past the Neimark-Sacker point and the escape threshold from rest: the section spreads on the invariant curve born at the Neimark-Sacker point",
+                (Some(l), _, _, Some(esc)) if l > esc => ", past the escape threshold from rest",
+                _ => "",
+            }
         ));
     }
     if let Some(rows) = rows(dir, "bifurcation/bifurcation_stability_boundary.csv") {

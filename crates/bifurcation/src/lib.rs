@@ -63,3 +63,8 @@ pub use shooting::PeriodicOrbits;
 
 /// The complex numbers of multipliers (`faer`'s).
 pub use faer::c64;
+
+/// The README's example, compiled and run as a doctest.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

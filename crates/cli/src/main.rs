@@ -40,8 +40,13 @@ enum Command {
     /// Recurrence quantification analysis of a CSV/whitespace table (all measures, any
     /// convention profile, JSON or CSV output, histograms, recurrence plot).
     ///
-    /// The input is a CSV or whitespace-separated file (a header line is detected and skipped,
-    /// lines starting with # are comments). Either several columns form the phase-space points
+    /// The input is a CSV, semicolon-, tab- or whitespace-separated file (the delimiter is
+    /// detected on the first line, or --delimiter; a UTF-8 BOM is stripped; \n, \r\n and \r end
+    /// lines; lines starting with # are comments). The first row is a header only when none of
+    /// its cells is a number. A missing value (NA, nan, an empty cell) or a non-finite number
+    /// is an error naming the file's line and column, never a dropped row; comma-separated
+    /// integers with no header are refused as ambiguous (give --decimal-comma for numbers like
+    /// 0,5, or --delimiter comma). Either several columns form the phase-space points
     /// (--columns; all columns by default), or one column is embedded with delay coordinates
     /// (--column, --dim, --delay). The threshold is fixed (--eps), relative to the standard
     /// deviation (--eps-std) or to the phase-space diameter (--eps-diameter), or chosen exactly

@@ -9,7 +9,8 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    Branch, DiagramSettings, Forced, PeriodicOrbits, Settings, continuation, stroboscopic,
+    Branch, Diagram, DiagramSettings, Forced, PeriodicOrbits, Settings, ZeroProblem, continuation,
+    correct, stroboscopic,
 };
 use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
 use roadchaos_escape::{Oscillator, escape_times};
@@ -270,6 +271,9 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         }),
     )?);
 
+    // 3b. what each value's attractor is, beside the branch
+    files.extend(attractors(ctx, &family_a, &diagram, t)?);
+
     // 4. where the resonant orbit first bifurcates, over ω, beside the escape from rest and
     //    both Melnikov curves
     let omegas = roadchaos_escape::Axis::linear(0.5, 4.0, if ctx.quick { 6 } else { 36 })
@@ -395,4 +399,92 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         }),
     )?);
     Ok(files)
+}
+
+/// Distance (max norm) below which a sweep's last section point lies on the periodic orbit.
+const ON_ORBIT: f64 = 1e-4;
+
+/// What the sweeps' attractors are, value by value, beside the branch: the periodic orbit
+/// (the section's last point within [`ON_ORBIT`] of the orbit corrected at that a from it, by
+/// shooting with one segment, and the orbit stable), something else (an invariant curve, a
+/// locked or a chaotic set: off the orbit, or the orbit unstable), or an escape.
+fn attractors<F: roadchaos_bifurcation::Family<4>>(
+    ctx: &Context,
+    family: &F,
+    diagram: &Diagram<4>,
+    t: Instant,
+) -> Result<Vec<PathBuf>, String> {
+    let orbits = PeriodicOrbits::<_, 4, 20>::new(family, 1, 0.1).map_err(err)?;
+    let mut csv = Csv::new(&[
+        "direction",
+        "a [forcing amplitude]",
+        "attractor",
+        "section_spread_y [a units]",
+        "distance_to_orbit [a units]",
+        "orbit_max_abs_multiplier",
+    ]);
+    let mut counts = std::collections::BTreeMap::<String, usize>::new();
+    let mut other_range = (f64::INFINITY, f64::NEG_INFINITY);
+    for (label, sweep) in [("up", &diagram.up), ("down", &diagram.down)] {
+        for (&a, strobe) in sweep.lambda.iter().zip(&sweep.strobe) {
+            let Some(points) = strobe else {
+                *counts.entry(format!("{label} escaped")).or_default() += 1;
+                csv.cells(&[
+                    Cell::Label(label),
+                    Cell::Float(a),
+                    Cell::Label("escaped"),
+                    Cell::Missing,
+                    Cell::Missing,
+                    Cell::Missing,
+                ]);
+                continue;
+            };
+            let ys: Vec<f64> = points.iter().map(|y| y[0]).collect();
+            let spread = ys.iter().fold(f64::NEG_INFINITY, |m, &v| m.max(v))
+                - ys.iter().fold(f64::INFINITY, |m, &v| m.min(v));
+            let last = points.last().expect("strobe points");
+            let orbit = correct(&orbits, last, a, &Settings::default()).ok();
+            let distance = orbit.as_ref().map(|x| {
+                x.iter()
+                    .zip(last)
+                    .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()))
+            });
+            let mu = orbit.as_ref().and_then(|x| {
+                orbits
+                    .multipliers(x, a)
+                    .ok()
+                    .map(|m| m.iter().map(|z| z.norm()).fold(0.0, f64::max))
+            });
+            let on = distance.is_some_and(|d| d < ON_ORBIT) && mu.is_some_and(|m| m < 1.0);
+            let kind = if on { "periodic-orbit" } else { "other" };
+            // the last run of values off the orbit on the way up (where the attractor changes)
+            if label == "up" {
+                if on {
+                    other_range = (f64::INFINITY, f64::NEG_INFINITY);
+                } else {
+                    other_range = (other_range.0.min(a), other_range.1.max(a));
+                }
+            }
+            *counts.entry(format!("{label} {kind}")).or_default() += 1;
+            csv.cells(&[
+                Cell::Label(label),
+                Cell::Float(a),
+                Cell::Label(kind),
+                Cell::Float(spread),
+                distance.into(),
+                mu.into(),
+            ]);
+        }
+    }
+    ctx.write_table(
+        "bifurcation",
+        "bifurcation_attractors_omega1p5",
+        &csv,
+        t,
+        json!({
+            "method": format!("each value's last section point corrected to a periodic orbit at that a (shooting, one segment, Newton); periodic-orbit when the point lies within {ON_ORBIT:e} of it (max norm) and the orbit is stable, other otherwise (an invariant curve, a locked or a chaotic set), escaped where the sweep escaped"),
+            "counts": counts,
+            "up_sweep_last_run_off_the_orbit": if other_range.0.is_finite() { json!([other_range.0, other_range.1]) } else { json!(null) },
+        }),
+    )
 }

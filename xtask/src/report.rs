@@ -332,6 +332,27 @@ fn bifurcations(dir: &Path) -> String {
             }
         ));
     }
+    if let Some(at) = read(dir, "bifurcation/bifurcation_attractors_omega1p5.json") {
+        let d = &at["details"];
+        let counts: Vec<String> = d["counts"]
+            .as_object()
+            .into_iter()
+            .flatten()
+            .map(|(k, v)| format!("{k}: {v}"))
+            .collect();
+        r.push_str(&format!(
+            "Each value's attractor beside the branch (`bifurcation/bifurcation_attractors_omega1p5.csv`: the periodic orbit, or another set, or an escape): {}; going up, the last run of values off the periodic orbit is a in {}.\n\n",
+            counts.join(", "),
+            match d["up_sweep_last_run_off_the_orbit"].as_array() {
+                Some(r) if r.len() == 2 => format!(
+                    "[{:.6}, {:.6}]",
+                    r[0].as_f64().unwrap_or(f64::NAN),
+                    r[1].as_f64().unwrap_or(f64::NAN)
+                ),
+                _ => "no value".into(),
+            }
+        ));
+    }
     if let Some(rows) = rows(dir, "bifurcation/bifurcation_stability_boundary.csv") {
         let both: Vec<&Vec<f64>> = rows
             .iter()

@@ -5,6 +5,7 @@
 //! the numerical work is done by library calls.
 
 mod bifurcation_items;
+mod bifurcation_maps;
 mod context;
 mod extended;
 mod manifest;

@@ -1,0 +1,222 @@
+//! The maps of the item `bifurcation`: where the resonant orbit first bifurcates over ω beside
+//! the escape from rest and both Melnikov curves, the escape threshold from rest by bisection,
+//! and what each value of a stroboscopic diagram's sweeps settles on, beside the branch.
+
+use std::f64::consts::TAU;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use roadchaos_bifurcation::{
+    Diagram, Family, Forced, PeriodicOrbits, Settings, ZeroProblem, continuation, correct,
+};
+use roadchaos_escape::{Oscillator, escape_times};
+use roadchaos_melnikov::{corrected, eq18_as_printed};
+use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
+use serde_json::json;
+
+use crate::context::Context;
+use crate::output::{Cell, Csv};
+
+fn err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+const VARIANT: Variant = Variant::AsPrinted;
+/// Shooting segments per forcing period.
+const SEGMENTS: usize = 4;
+
+fn car(a: f64, omega: f64) -> QuarterCar<Harmonic> {
+    QuarterCar::new(presets::PAPER, Harmonic { a, omega }, VARIANT).expect("the paper's parameters")
+}
+
+/// At 36 ω ∈ [0.5, 4] (6 with `--quick`): the first special point of the resonant orbit
+/// continued in a from `a0`, the escape threshold from rest within `horizon`, and both
+/// Melnikov curves.
+pub fn stability_boundary(
+    ctx: &Context,
+    a0: f64,
+    horizon: f64,
+    t: Instant,
+) -> Result<Vec<PathBuf>, String> {
+    let p = presets::PAPER;
+    let omegas = roadchaos_escape::Axis::linear(0.5, 4.0, if ctx.quick { 6 } else { 36 })
+        .map_err(err)?
+        .values();
+    let mut csv = Csv::new(&[
+        "omega [rad/time]",
+        "first_bifurcation",
+        "a_first_bifurcation [forcing amplitude]",
+        "a_escape_from_rest [forcing amplitude]",
+        "a_eq18_as_printed [forcing amplitude]",
+        "a_corrected_melnikov [forcing amplitude]",
+    ]);
+    let mut failed = Vec::new();
+    for &w in &omegas {
+        let fam = Forced {
+            system: move |a: f64| car(a, w),
+            period: move |_a: f64| TAU / w,
+        };
+        let orb = PeriodicOrbits::<_, 4, 20>::new(&fam, SEGMENTS, a0).map_err(err)?;
+        let first = orb
+            .guess([0.0; 4], a0, None)
+            .and_then(|g| {
+                continuation(
+                    &orb,
+                    &g,
+                    a0,
+                    1.0,
+                    &Settings {
+                        lambda_max: 0.5,
+                        ds: 0.005,
+                        ds_max: if ctx.quick { 0.02 } else { 0.01 },
+                        max_points: 400,
+                        stop_at_special: true,
+                        ..Settings::default()
+                    },
+                )
+            })
+            .map(|b| b.special.first().map(|s| (s.kind.label(), s.point.lambda)));
+        let first = match first {
+            Ok(f) => f,
+            Err(e) => {
+                failed.push(json!({ "omega": w, "error": e.to_string() }));
+                None
+            }
+        };
+        let escape = escape_threshold_at(w, 1e-4, 0.5, horizon).ok();
+        csv.cells(&[
+            Cell::Float(w),
+            first.map_or(Cell::Missing, |(k, _)| Cell::Label(k)),
+            first.map(|(_, a)| a).into(),
+            escape.into(),
+            Cell::Float(eq18_as_printed(&p, w).map_err(err)?),
+            Cell::Float(corrected(&p, VARIANT, w).map_err(err)?),
+        ]);
+    }
+    ctx.write_table(
+        "bifurcation",
+        "bifurcation_stability_boundary",
+        &csv,
+        t,
+        json!({
+            "method": "at each omega the orbit through the state one period after rest at a = 0.005, continued in a up to 0.5 until its first special point; the escape threshold from rest by bisection (batched RK4, the sweep's step); both Melnikov curves",
+            "horizon": horizon,
+            "failed_continuations": failed,
+            "columns": {
+                "first_bifurcation": "fold, period-doubling, neimark-sacker or branch-point; empty if the orbit stays stable up to a = 0.5",
+                "a_escape_from_rest [forcing amplitude]": "smallest a whose orbit from rest escapes within the horizon; empty if not bracketed by [1e-4, 0.5]",
+            },
+        }),
+    )
+}
+
+/// The smallest a at `omega` whose orbit from rest escapes within `horizon`, by bisection
+/// between `lo` (stays) and `hi` (escapes), batched RK4 with the sweep's step.
+pub fn escape_threshold_at(omega: f64, lo: f64, hi: f64, horizon: f64) -> Result<f64, String> {
+    let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT).map_err(err)?;
+    let (h, _) = roadchaos_escape::rk4_step(omega);
+    let escapes = |a: f64| -> Result<bool, String> {
+        Ok(escape_times(&osc, omega, a, &[osc.rest()], h, horizon).map_err(err)?[0].is_some())
+    };
+    let (mut lo, mut hi) = (lo, hi);
+    if escapes(lo)? || !escapes(hi)? {
+        return Err(format!("escape threshold not bracketed by [{lo}, {hi}]"));
+    }
+    while hi - lo > 1e-7 {
+        let mid = 0.5 * (lo + hi);
+        if escapes(mid)? {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok(0.5 * (lo + hi))
+}
+
+/// Distance (max norm) below which a sweep's last section point lies on the periodic orbit.
+const ON_ORBIT: f64 = 1e-4;
+
+/// What the sweeps' attractors are, value by value, beside the branch: the periodic orbit
+/// (the section's last point within [`ON_ORBIT`] of the orbit corrected at that a from it, by
+/// shooting with one segment, and the orbit stable), something else (an invariant curve, a
+/// locked or a chaotic set: off the orbit, or the orbit unstable), or an escape.
+pub fn attractors<F: Family<4>>(
+    ctx: &Context,
+    family: &F,
+    diagram: &Diagram<4>,
+    t: Instant,
+) -> Result<Vec<PathBuf>, String> {
+    let orbits = PeriodicOrbits::<_, 4, 20>::new(family, 1, 0.1).map_err(err)?;
+    let mut csv = Csv::new(&[
+        "direction",
+        "a [forcing amplitude]",
+        "attractor",
+        "section_spread_y [a units]",
+        "distance_to_orbit [a units]",
+        "orbit_max_abs_multiplier",
+    ]);
+    let mut counts = std::collections::BTreeMap::<String, usize>::new();
+    let mut other_range = (f64::INFINITY, f64::NEG_INFINITY);
+    for (label, sweep) in [("up", &diagram.up), ("down", &diagram.down)] {
+        for (&a, strobe) in sweep.lambda.iter().zip(&sweep.strobe) {
+            let Some(points) = strobe else {
+                *counts.entry(format!("{label} escaped")).or_default() += 1;
+                csv.cells(&[
+                    Cell::Label(label),
+                    Cell::Float(a),
+                    Cell::Label("escaped"),
+                    Cell::Missing,
+                    Cell::Missing,
+                    Cell::Missing,
+                ]);
+                continue;
+            };
+            let ys: Vec<f64> = points.iter().map(|y| y[0]).collect();
+            let spread = ys.iter().fold(f64::NEG_INFINITY, |m, &v| m.max(v))
+                - ys.iter().fold(f64::INFINITY, |m, &v| m.min(v));
+            let last = points.last().expect("strobe points");
+            let orbit = correct(&orbits, last, a, &Settings::default()).ok();
+            let distance = orbit.as_ref().map(|x| {
+                x.iter()
+                    .zip(last)
+                    .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()))
+            });
+            let mu = orbit.as_ref().and_then(|x| {
+                orbits
+                    .multipliers(x, a)
+                    .ok()
+                    .map(|m| m.iter().map(|z| z.norm()).fold(0.0, f64::max))
+            });
+            let on = distance.is_some_and(|d| d < ON_ORBIT) && mu.is_some_and(|m| m < 1.0);
+            let kind = if on { "periodic-orbit" } else { "other" };
+            // the last run of values off the orbit on the way up (where the attractor changes)
+            if label == "up" {
+                if on {
+                    other_range = (f64::INFINITY, f64::NEG_INFINITY);
+                } else {
+                    other_range = (other_range.0.min(a), other_range.1.max(a));
+                }
+            }
+            *counts.entry(format!("{label} {kind}")).or_default() += 1;
+            csv.cells(&[
+                Cell::Label(label),
+                Cell::Float(a),
+                Cell::Label(kind),
+                Cell::Float(spread),
+                distance.into(),
+                mu.into(),
+            ]);
+        }
+    }
+    ctx.write_table(
+        "bifurcation",
+        "bifurcation_attractors_omega1p5",
+        &csv,
+        t,
+        json!({
+            "method": format!("each value's last section point corrected to a periodic orbit at that a (shooting, one segment, Newton); periodic-orbit when the point lies within {ON_ORBIT:e} of it (max norm) and the orbit is stable, other otherwise (an invariant curve, a locked or a chaotic set), escaped where the sweep escaped"),
+            "counts": counts,
+            "up_sweep_last_run_off_the_orbit": if other_range.0.is_finite() { json!([other_range.0, other_range.1]) } else { json!(null) },
+        }),
+    )
+}

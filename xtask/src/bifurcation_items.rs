@@ -16,10 +16,10 @@ use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
 use roadchaos_escape::{Oscillator, escape_times};
 use roadchaos_files::diagram_table;
 use roadchaos_melnikov::{corrected, eq18_as_printed};
-use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
+use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::{Value, json};
 
-use crate::context::Context;
+use crate::context::{Context, SHOOTING_SEGMENTS as SEGMENTS, quarter_car as car};
 use crate::output::{Cell, Csv};
 
 fn err(e: impl std::fmt::Display) -> String {
@@ -28,13 +28,6 @@ fn err(e: impl std::fmt::Display) -> String {
 
 const OMEGA: f64 = 1.5;
 const VARIANT: Variant = Variant::AsPrinted;
-/// Shooting segments per forcing period.
-const SEGMENTS: usize = 4;
-
-fn car(a: f64, omega: f64) -> QuarterCar<Harmonic> {
-    QuarterCar::new(presets::PAPER, Harmonic { a, omega }, VARIANT).expect("the paper's parameters")
-}
-
 /// The branch as the files' branch table, with each point's (and special point's) largest |y|.
 fn branch_table<F: roadchaos_bifurcation::Family<4>>(
     name: &str,

@@ -11,10 +11,10 @@ use roadchaos_bifurcation::{
 };
 use roadchaos_escape::{Oscillator, escape_times};
 use roadchaos_melnikov::{corrected, eq18_as_printed};
-use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
+use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
-use crate::context::Context;
+use crate::context::{Context, SHOOTING_SEGMENTS as SEGMENTS, quarter_car as car};
 use crate::output::{Cell, Csv};
 
 fn err(e: impl std::fmt::Display) -> String {
@@ -22,13 +22,6 @@ fn err(e: impl std::fmt::Display) -> String {
 }
 
 const VARIANT: Variant = Variant::AsPrinted;
-/// Shooting segments per forcing period.
-const SEGMENTS: usize = 4;
-
-fn car(a: f64, omega: f64) -> QuarterCar<Harmonic> {
-    QuarterCar::new(presets::PAPER, Harmonic { a, omega }, VARIANT).expect("the paper's parameters")
-}
-
 /// At 36 ω ∈ [0.5, 4] (6 with `--quick`): the first special point of the resonant orbit
 /// continued in a from `a0`, the escape threshold from rest within `horizon`, and both
 /// Melnikov curves.

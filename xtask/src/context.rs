@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_escape::{Sampling, Simulation, Solver, simulate};
-use roadchaos_model::{Harmonic, QuarterCarOscillator, Variant, presets};
+use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
 use serde_json::{Value, json};
 
 pub use roadchaos_files::write_json;
@@ -137,4 +137,15 @@ pub fn simulate_from(
         },
     )
     .map_err(|e| format!("{variant:?}, a = {}: {e}", road.a))
+}
+
+/// Shooting segments per forcing period of the quarter car's periodic orbits (the items
+/// `bifurcation` and `quasi_periodic`).
+pub const SHOOTING_SEGMENTS: usize = 4;
+
+/// The quarter car, Eq. 8 as printed, on the road `a cos(ω τ)`: the system the continuations
+/// of the items follow.
+pub fn quarter_car(a: f64, omega: f64) -> QuarterCar<Harmonic> {
+    QuarterCar::new(presets::PAPER, Harmonic { a, omega }, Variant::AsPrinted)
+        .expect("the paper's parameters")
 }

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::{Component, Path};
 
-use roadchaos_files::{Delimiter, ReadOptions, json_text, read_records, sha256_hex, write_atomic};
+use roadchaos_files::{Records, json_text, read_written, sha256_hex, write_atomic};
 use serde_json::{Value, json};
 
 /// The name of the manifest in a reproduction folder.
@@ -26,13 +26,8 @@ fn column_kind(cells: &[&str]) -> &'static str {
 }
 
 /// A CSV's shape: its header, row count, and per column its kind and whether cells are empty.
-fn table_shape(rel: &str, bytes: &[u8]) -> Result<Value, String> {
-    let opts = ReadOptions {
-        delimiter: Some(Delimiter::Comma),
-        ..ReadOptions::default()
-    };
-    let rec = read_records(bytes, &opts, Some(true)).map_err(|e| format!("{rel}: {e}"))?;
-    let header = rec.header.unwrap_or_default();
+fn table_shape(rec: &Records) -> Value {
+    let header = rec.header.clone().unwrap_or_default();
     let mut columns = Vec::new();
     for (k, name) in header.iter().enumerate() {
         let cells: Vec<&str> = rec.rows.iter().map(|r| r.cells[k].as_str()).collect();
@@ -42,7 +37,7 @@ fn table_shape(rel: &str, bytes: &[u8]) -> Result<Value, String> {
             "missing": cells.iter().any(|c| c.is_empty()),
         }));
     }
-    Ok(json!({ "rows": rec.rows.len(), "columns": columns }))
+    json!({ "rows": rec.rows.len(), "columns": columns })
 }
 
 /// Writes `dir/manifest.json` listing `files` (`(item, path)`, paths inside `dir`): size,
@@ -64,8 +59,9 @@ pub fn write(dir: &Path, files: &[(String, std::path::PathBuf)]) -> Result<(), S
             "sha256": sha256_hex(&bytes),
         });
         if rel.ends_with(".csv") {
-            let shape = table_shape(&rel, &bytes)?;
-            check_cells(&rel, &bytes, &shape)?;
+            let rec = read_written(&bytes).map_err(|e| format!("{rel}: {e}"))?;
+            let shape = table_shape(&rec);
+            check_cells(&rel, &rec, &shape)?;
             entry["table"] = shape;
         }
         list.push(entry);
@@ -76,12 +72,7 @@ pub fn write(dir: &Path, files: &[(String, std::path::PathBuf)]) -> Result<(), S
 
 /// Every cell of a table against its column's kind: finite floats, integers, `true`/`false`,
 /// labels; empty only where the column may be.
-fn check_cells(rel: &str, bytes: &[u8], shape: &Value) -> Result<(), String> {
-    let opts = ReadOptions {
-        delimiter: Some(Delimiter::Comma),
-        ..ReadOptions::default()
-    };
-    let rec = read_records(bytes, &opts, Some(true)).map_err(|e| format!("{rel}: {e}"))?;
+fn check_cells(rel: &str, rec: &Records, shape: &Value) -> Result<(), String> {
     let cols = shape["columns"]
         .as_array()
         .ok_or(format!("{rel}: no columns"))?;
@@ -222,7 +213,8 @@ pub fn verify(dir: &Path) -> Result<usize, String> {
         }
         match Path::new(rel).extension().and_then(|e| e.to_str()) {
             Some("csv") => {
-                check_cells(rel, &bytes, &entry["table"])?;
+                let rec = read_written(&bytes).map_err(|e| format!("{rel}: {e}"))?;
+                check_cells(rel, &rec, &entry["table"])?;
                 rows_of.insert(
                     rel.trim_end_matches(".csv").to_owned(),
                     entry["table"]["rows"].as_u64(),

@@ -10,12 +10,14 @@ use std::f64::consts::TAU;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use roadchaos_bifurcation::{Forced, PeriodicOrbits, Settings, continuation};
+use roadchaos_bifurcation::{
+    Branch, Forced, PeriodicOrbits, Settings, ZeroProblem, continuation, correct,
+};
 use roadchaos_escape::{Axis, Class, RunLength, Settling, classify_row, sweep};
 use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
-use crate::context::Context;
+use crate::context::{Context, SHOOTING_SEGMENTS, quarter_car};
 use crate::output::{Cell, Csv};
 
 fn err(e: impl std::fmt::Display) -> String {
@@ -76,6 +78,31 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let mut tally = std::collections::BTreeMap::<&str, usize>::new();
     let mut weak_exponents = Vec::new();
     let long_points = if ctx.quick { 1 } else { 3 };
+    // one branch per frequency: the resonant orbit continued in a from 0.005 to the largest a
+    // of that frequency's points
+    let mut branches: Vec<(f64, Option<Branch>)> = Vec::new();
+    for &(w, ..) in &qp {
+        if branches.iter().any(|(bw, _)| bw.to_bits() == w.to_bits()) {
+            continue;
+        }
+        let a_max = qp
+            .iter()
+            .filter(|q| q.0.to_bits() == w.to_bits())
+            .map(|q| q.1)
+            .fold(0.0, f64::max);
+        let fam = family(w);
+        let orbits =
+            PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, 0.005).map_err(err)?;
+        let guess = orbits.guess([0.0; 4], 0.005, None).map_err(err)?;
+        let settings = Settings {
+            lambda_max: a_max,
+            ds: 0.005,
+            ds_max: 0.01,
+            max_points: 600,
+            ..Settings::default()
+        };
+        branches.push((w, continuation(&orbits, &guess, 0.005, 1.0, &settings).ok()));
+    }
     for (k, &(w, a, l1000, kk)) in qp.iter().enumerate() {
         let long = |time: f64| -> Result<f64, String> {
             Ok(classify_row(&car, w, &[a], time).map_err(err)?[0]
@@ -89,44 +116,29 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             None
         };
         max_long = max_long.max(l10k.abs());
-        // the resonant orbit continued in a up to this point
-        let fam = Forced {
-            system: move |x: f64| {
-                QuarterCar::new(
-                    presets::PAPER,
-                    Harmonic { a: x, omega: w },
-                    Variant::AsPrinted,
-                )
-                .expect("the paper's parameters")
-            },
-            period: move |_x: f64| TAU / w,
-        };
-        let orbits = PeriodicOrbits::<_, 4, 20>::new(&fam, 4, 0.005).map_err(err)?;
-        let guess = orbits.guess([0.0; 4], 0.005, None).map_err(err)?;
-        let settings = Settings {
-            lambda_max: a,
-            ds: 0.005,
-            ds_max: 0.01,
-            max_points: 600,
-            ..Settings::default()
-        };
-        let branch = continuation(&orbits, &guess, 0.005, 1.0, &settings).ok();
-        // the branch's point nearest a (the branch ends just past a)
-        let at = branch.as_ref().and_then(|b| {
-            b.points
-                .iter()
-                .min_by(|p, q| (p.lambda - a).abs().total_cmp(&(q.lambda - a).abs()))
-        });
-        let mu = at.map(|p| p.multipliers.iter().map(|m| m.norm()).fold(0.0, f64::max));
-        let first = branch.as_ref().and_then(|b| b.special.first());
-        if at.is_some_and(|p| !p.stable) {
+        // the resonant orbit at a, corrected from the last point of its ω's branch below a
+        let fam = family(w);
+        let orbits = PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, a).map_err(err)?;
+        let branch = branches
+            .iter()
+            .find(|(bw, _)| bw.to_bits() == w.to_bits())
+            .and_then(|(_, b)| b.as_ref());
+        let below = branch.and_then(|b| b.points.iter().take_while(|p| p.lambda <= a).last());
+        let orbit = below.and_then(|p| correct(&orbits, &p.x, a, &Settings::default()).ok());
+        let multipliers = orbit.as_ref().and_then(|x| orbits.multipliers(x, a).ok());
+        let mu = multipliers
+            .as_ref()
+            .map(|m| m.iter().map(|z| z.norm()).fold(0.0, f64::max));
+        let stable = mu.map(|m| m < 1.0);
+        let first = branch.and_then(|b| b.special.first());
+        if stable == Some(false) {
             unstable += 1;
         }
         let beyond_ns = first.is_some_and(|s| {
             s.kind == roadchaos_bifurcation::Kind::NeimarkSacker && s.point.lambda <= a
         });
         past_ns += usize::from(beyond_ns);
-        let evidence = match at.map(|p| p.stable) {
+        let evidence = match stable {
             None => "no-orbit",
             Some(true) => "weakly-stable-orbit",
             Some(false) if beyond_ns && l10k.abs() < 1e-3 => "torus",
@@ -146,8 +158,8 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             Cell::Float(l1000),
             Cell::Float(l10k),
             l100k.into(),
-            at.map_or(Cell::Missing, |p| {
-                Cell::Label(if p.stable { "stable" } else { "unstable" })
+            stable.map_or(Cell::Missing, |st| {
+                Cell::Label(if st { "stable" } else { "unstable" })
             }),
             mu.into(),
             mu.map(|m| m.ln() / (TAU / w)).into(),
@@ -210,4 +222,14 @@ fn finding(
             "Every point is explained by the torus born at the Neimark-Sacker point; the thresholds are kept.".to_string()
         }
     )
+}
+
+/// The quarter car continued in the road amplitude at the frequency `w`.
+fn family(
+    w: f64,
+) -> Forced<impl Fn(f64) -> QuarterCar<Harmonic> + Sync, impl Fn(f64) -> f64 + Sync> {
+    Forced {
+        system: move |a: f64| quarter_car(a, w),
+        period: move |_a: f64| TAU / w,
+    }
 }

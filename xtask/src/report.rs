@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use roadchaos_files::{Delimiter, ReadOptions, read_records};
+use roadchaos_files::read_written;
 use serde_json::Value;
 
 use crate::output::write_atomic;
@@ -16,11 +16,7 @@ fn read(dir: &Path, rel: &str) -> Option<Value> {
 /// skipped; labels and empty cells as NaN); `None` if it is absent or not a table.
 fn rows(dir: &Path, rel: &str) -> Option<Vec<Vec<f64>>> {
     let bytes = std::fs::read(dir.join(rel)).ok()?;
-    let opts = ReadOptions {
-        delimiter: Some(Delimiter::Comma),
-        ..ReadOptions::default()
-    };
-    let records = read_records(&bytes, &opts, Some(true)).ok()?;
+    let records = read_written(&bytes).ok()?;
     Some(
         records
             .rows

@@ -11,9 +11,7 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 
 use roadchaos_escape::{Axis, Class, RunLength};
-use roadchaos_files::{
-    Delimiter, Outputs, ReadOptions, SWEEP_COLUMNS, json_text, read_records, sha256_hex,
-};
+use roadchaos_files::{Outputs, SWEEP_COLUMNS, json_text, read_written, sha256_hex};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
@@ -316,12 +314,8 @@ fn check_table(
     omega: &Axis,
     a: &Axis,
 ) -> Result<(), CliError> {
-    let opts = ReadOptions {
-        delimiter: Some(Delimiter::Comma),
-        ..ReadOptions::default()
-    };
     let damaged = |why: String| CliError::input(format!("{what} damaged: {why}"));
-    let records = read_records(bytes, &opts, Some(true)).map_err(|e| damaged(e.to_string()))?;
+    let records = read_written(bytes).map_err(|e| damaged(e.to_string()))?;
     let header: Vec<&str> = records
         .header
         .iter()

@@ -30,6 +30,7 @@ pub use output::{OutputError, OutputId, Outputs, write_atomic};
 pub use png::recurrence_png;
 pub use table::{
     Delimiter, ReadOptions, Record, Records, Table, TableError, read_records, read_table,
+    read_written,
 };
 pub use tables::{
     SWEEP_COLUMNS, basin_table, branch_table, diagram_table, simulation_table, sweep_table,

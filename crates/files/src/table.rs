@@ -453,6 +453,16 @@ pub fn read_records(
     })
 }
 
+/// Reads back a table the shells wrote ([`Csv`](crate::Csv)): comma-separated, with a header,
+/// cells as text (labels and empty cells kept).
+pub fn read_written(bytes: &[u8]) -> Result<Records, TableError> {
+    let opts = ReadOptions {
+        delimiter: Some(Delimiter::Comma),
+        ..ReadOptions::default()
+    };
+    read_records(bytes, &opts, Some(true))
+}
+
 /// Reads a numeric table (every rule of this module): the columns as `f64`, the names from a
 /// header, each row's line number.
 ///

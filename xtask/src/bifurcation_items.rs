@@ -31,7 +31,7 @@ const VARIANT: Variant = Variant::AsPrinted;
 /// The branch as the files' branch table, with each point's (and special point's) largest |y|.
 fn branch_table<F: roadchaos_bifurcation::Family<4>>(
     name: &str,
-    orbits: &PeriodicOrbits<'_, F, 4, 20>,
+    orbits: &PeriodicOrbits<F, 4, 20>,
     branch: &Branch,
 ) -> Result<Csv, String> {
     let (points, special) = orbits.branch_amplitudes(branch, 0).map_err(err)?;
@@ -247,9 +247,10 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 
     // 4. where the resonant orbit first bifurcates, over ω, beside the escape from rest and
     //    both Melnikov curves
-    files.extend(crate::bifurcation_maps::stability_boundary(
-        ctx, a0, horizon, t,
-    )?);
+    let (boundary, frequencies) = crate::bifurcation_maps::stability_boundary(ctx, a0, horizon, t)?;
+    files.extend(boundary);
+    // 4b. the curves of those bifurcations in (ω, a), continued from them
+    files.extend(crate::bifurcation_curves::curves(ctx, &frequencies, t)?);
 
     // 5. Lyapunov spectra of points '1' and '2'
     let mut csv = Csv::new(&[

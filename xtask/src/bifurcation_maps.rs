@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    Diagram, Family, Forced, PeriodicOrbits, Settings, ZeroProblem, continuation, correct,
+    Diagram, Family, Forced, Kind, PeriodicOrbits, Settings, ZeroProblem, continuation, correct,
 };
 use roadchaos_escape::{Oscillator, escape_times};
 use roadchaos_melnikov::{corrected, eq18_as_printed};
@@ -22,15 +22,31 @@ fn err(e: impl std::fmt::Display) -> String {
 }
 
 const VARIANT: Variant = Variant::AsPrinted;
+/// One frequency of the stability boundary: where the resonant orbit first bifurcates (its
+/// kind, a, and the orbit's start state there), where the orbit from rest escapes, and both
+/// Melnikov curves.
+pub struct Frequency {
+    /// ω.
+    pub omega: f64,
+    /// The first special point of the branch in a: kind, a, the orbit's state at phase 0.
+    pub first: Option<(Kind, f64, [f64; 4])>,
+    /// The escape threshold from rest.
+    pub escape: Option<f64>,
+    /// Eq. 18 as printed.
+    pub eq18: f64,
+    /// The corrected Melnikov curve.
+    pub corrected: f64,
+}
+
 /// At 36 ω ∈ [0.5, 4] (6 with `--quick`): the first special point of the resonant orbit
 /// continued in a from `a0`, the escape threshold from rest within `horizon`, and both
-/// Melnikov curves.
+/// Melnikov curves; the files and the frequencies.
 pub fn stability_boundary(
     ctx: &Context,
     a0: f64,
     horizon: f64,
     t: Instant,
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<(Vec<PathBuf>, Vec<Frequency>), String> {
     let p = presets::PAPER;
     let omegas = roadchaos_escape::Axis::linear(0.5, 4.0, if ctx.quick { 6 } else { 36 })
         .map_err(err)?
@@ -44,6 +60,7 @@ pub fn stability_boundary(
         "a_corrected_melnikov [forcing amplitude]",
     ]);
     let mut failed = Vec::new();
+    let mut frequencies = Vec::new();
     for &w in &omegas {
         let fam = Forced {
             system: move |a: f64| car(a, w),
@@ -68,7 +85,13 @@ pub fn stability_boundary(
                     },
                 )
             })
-            .map(|b| b.special.first().map(|s| (s.kind.label(), s.point.lambda)));
+            .map(|b| {
+                b.special.first().map(|s| {
+                    let mut y = [0.0; 4];
+                    y.copy_from_slice(&s.point.x[..4]);
+                    (s.kind, s.point.lambda, y)
+                })
+            });
         let first = match first {
             Ok(f) => f,
             Err(e) => {
@@ -77,16 +100,25 @@ pub fn stability_boundary(
             }
         };
         let escape = escape_threshold_at(w, 1e-4, 0.5, horizon).ok();
+        let f = Frequency {
+            omega: w,
+            first,
+            escape,
+            eq18: eq18_as_printed(&p, w).map_err(err)?,
+            corrected: corrected(&p, VARIANT, w).map_err(err)?,
+        };
         csv.cells(&[
             Cell::Float(w),
-            first.map_or(Cell::Missing, |(k, _)| Cell::Label(k)),
-            first.map(|(_, a)| a).into(),
-            escape.into(),
-            Cell::Float(eq18_as_printed(&p, w).map_err(err)?),
-            Cell::Float(corrected(&p, VARIANT, w).map_err(err)?),
+            f.first
+                .map_or(Cell::Missing, |(k, _, _)| Cell::Label(k.label())),
+            f.first.map(|(_, a, _)| a).into(),
+            f.escape.into(),
+            Cell::Float(f.eq18),
+            Cell::Float(f.corrected),
         ]);
+        frequencies.push(f);
     }
-    ctx.write_table(
+    let files = ctx.write_table(
         "bifurcation",
         "bifurcation_stability_boundary",
         &csv,
@@ -100,7 +132,8 @@ pub fn stability_boundary(
                 "a_escape_from_rest [forcing amplitude]": "smallest a whose orbit from rest escapes within the horizon; empty if not bracketed by [1e-4, 0.5]",
             },
         }),
-    )
+    )?;
+    Ok((files, frequencies))
 }
 
 /// The smallest a at `omega` whose orbit from rest escapes within `horizon`, by bisection

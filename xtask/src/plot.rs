@@ -29,13 +29,15 @@ pub struct Axes<'a> {
     pub log_y: bool,
 }
 
-const COLOURS: [RGBColor; 6] = [
+const COLOURS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
     RGBColor(0, 0, 0),
+    RGBColor(140, 86, 75),
+    RGBColor(127, 127, 127),
 ];
 
 /// Keeps at most `max` points, evenly spaced (plots need no more than a few thousand).
@@ -404,20 +406,6 @@ pub const SPECS: &[Spec] = &[
         log: (false, false),
         series: &[(0, 2, "orbit,", true)],
         group: Some((5, &[(0.0, " stable"), (1.0, " unstable")])),
-    },
-    Spec {
-        prefix: "bifurcation_stability_boundary",
-        title: "Where the resonant orbit first bifurcates, beside escape from rest",
-        x: "forcing frequency ω",
-        y: "road amplitude a",
-        log: (false, true),
-        series: &[
-            (0, 2, "first bifurcation of the orbit (continuation)", true),
-            (0, 3, "escape from rest (simulated)", true),
-            (0, 4, "Eq. 18 as printed", false),
-            (0, 5, "corrected a_c", false),
-        ],
-        group: None,
     },
     Spec {
         prefix: "bifurcation_diagram",

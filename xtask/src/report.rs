@@ -367,6 +367,51 @@ fn bifurcations(dir: &Path) -> String {
             close
         ));
     }
+    if let Some(c) = read(dir, "bifurcation/bifurcation_curves.json") {
+        let d = &c["details"];
+        let curves: Vec<String> = d["curves"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter_map(|c| {
+                let range = c["omega_range"].as_array()?;
+                Some(format!(
+                    "{} curve {} over ω in [{:.3}, {:.3}] ({} points)",
+                    c["kind"].as_str()?,
+                    c["curve"],
+                    range.first()?.as_f64()?,
+                    range.get(1)?.as_f64()?,
+                    c["points"]
+                ))
+            })
+            .collect();
+        let checks = d["checks_against_the_branches_in_a"].as_array();
+        let compared = checks.map_or(0, |c| c.iter().filter(|x| x["difference"].is_f64()).count());
+        let unmatched = checks.map_or(0, |c| {
+            c.iter().filter(|x| !x["difference"].is_f64()).count()
+        });
+        let failed = d["curves"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter(|c| c["points"] == 0)
+            .filter_map(|c| {
+                Some(format!(
+                    "{} at ω = {}",
+                    c["kind"].as_str()?,
+                    c["seed_omega"]
+                ))
+            })
+            .collect::<Vec<_>>();
+        r.push_str(&format!(
+            "The curves of those bifurcations in (ω, a) (`bifurcation/bifurcation_curves.csv`, continued from them with the test function of the monodromy matrix as one more equation): {}. At the {} frequencies where a curve crosses a first bifurcation of its kind, Newton on the extended system at that ω and the bisection along the branch in a agree to {:.1e} in a{}{}.\n\n",
+            curves.join("; "),
+            compared,
+            d["largest_difference"].as_f64().unwrap_or(f64::NAN),
+            if unmatched > 0 { format!(" ({unmatched} more in a curve's ω range are not on it but on another curve of the kind)") } else { String::new() },
+            if failed.is_empty() { String::new() } else { format!("; not continued: {}", failed.join(", ")) },
+        ));
+    }
     if let Some(rows) = rows(dir, "bifurcation/bifurcation_spectrum.csv") {
         r.push_str("Lyapunov spectra from rest (`bifurcation/bifurcation_spectrum.csv`):\n\n| point | λ1 | λ2 | λ3 | λ4 | sum | trace of the Jacobian | D_KY | time |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
         for row in rows {

@@ -15,6 +15,17 @@ pub trait Family<const N: usize>: Sync {
     fn forcing_period(&self, lambda: f64) -> Option<f64>;
 }
 
+/// A borrowed family is a family: problems may own their family or borrow it.
+impl<T: Family<N>, const N: usize> Family<N> for &T {
+    type System = T::System;
+    fn system(&self, lambda: f64) -> T::System {
+        (**self).system(lambda)
+    }
+    fn forcing_period(&self, lambda: f64) -> Option<f64> {
+        (**self).forcing_period(lambda)
+    }
+}
+
 /// A periodically forced family from two closures: the system at `λ`, and the forcing period at
 /// `λ` (constant when `λ` is an amplitude, `2π/λ` when it is the frequency).
 ///
@@ -85,4 +96,14 @@ pub trait MapFamily<const N: usize>: Sync {
     fn map(&self, y: &[f64; N], lambda: f64) -> [f64; N];
     /// `∂F/∂y` at `(y, λ)`, row-major.
     fn jacobian(&self, y: &[f64; N], lambda: f64) -> [[f64; N]; N];
+}
+
+/// A borrowed map family is a map family.
+impl<T: MapFamily<N>, const N: usize> MapFamily<N> for &T {
+    fn map(&self, y: &[f64; N], lambda: f64) -> [f64; N] {
+        (**self).map(y, lambda)
+    }
+    fn jacobian(&self, y: &[f64; N], lambda: f64) -> [[f64; N]; N] {
+        (**self).jacobian(y, lambda)
+    }
 }

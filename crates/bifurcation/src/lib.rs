@@ -12,6 +12,9 @@
 //!   [`Special`] points ([`Kind`]: fold, period doubling, Neimark-Sacker, branch point)
 //!   detected and located by bisection; [`switch_at_period_doubling`] onto the doubled branch,
 //!   [`switch_at_branch_point`] onto the crossing one.
+//! - [`Curve`] and [`curve_continuation`]: curves of folds, period doublings and
+//!   Neimark-Sacker points in two parameters, continued as one more zero problem whose last
+//!   equation is a test function of the [`Stability`] matrix.
 //! - [`stroboscopic`]: brute-force bifurcation diagrams, up and down the parameter
 //!   ([`Diagram`]).
 //!
@@ -42,6 +45,7 @@
 #![deny(missing_docs)]
 
 mod continuation;
+mod curves;
 mod detect;
 mod diagram;
 mod error;
@@ -53,12 +57,13 @@ mod shooting;
 pub use continuation::{
     Branch, Point, Settings, continuation, continuation_from, continuation_observed, correct,
 };
+pub use curves::{Curve, curve_continuation};
 pub use detect::{Kind, Special, switch_at_branch_point, switch_at_period_doubling};
 pub use diagram::{Diagram, DiagramSettings, Sweep, stroboscopic, stroboscopic_with_progress};
 pub use error::BifurcationError;
 pub use family::{Autonomous, Family, Forced, MapFamily};
 pub use maps::PeriodicPoints;
-pub use problem::{Doubling, ZeroProblem};
+pub use problem::{Doubling, Stability, ZeroProblem};
 pub use shooting::PeriodicOrbits;
 
 /// The complex numbers of multipliers (`faer`'s).

@@ -2,7 +2,7 @@
 
 use faer::{Mat, c64};
 
-use crate::problem::{Doubling, ZeroProblem, eigenvalues, null_vector};
+use crate::problem::{Doubling, Stability, ZeroProblem, eigenvalues, null_vector};
 use crate::{BifurcationError, MapFamily};
 
 /// Points of period `k` of a [`MapFamily`]: `G(y, λ) = F^k(y; λ) − y`, with Jacobian
@@ -22,14 +22,14 @@ use crate::{BifurcationError, MapFamily};
 /// assert!((points.multipliers(&x, 2.5).unwrap()[0].re + 0.5).abs() < 1e-12);
 /// ```
 #[derive(Debug, Clone, Copy)]
-pub struct PeriodicPoints<'a, F, const N: usize> {
-    family: &'a F,
+pub struct PeriodicPoints<F, const N: usize> {
+    family: F,
     period: usize,
 }
 
-impl<'a, F: MapFamily<N>, const N: usize> PeriodicPoints<'a, F, N> {
+impl<F: MapFamily<N>, const N: usize> PeriodicPoints<F, N> {
     /// Points of period `period` (`≥ 1`) of `family`.
-    pub fn new(family: &'a F, period: usize) -> Result<Self, BifurcationError> {
+    pub fn new(family: F, period: usize) -> Result<Self, BifurcationError> {
         if period == 0 {
             return Err(BifurcationError::BadArgument {
                 name: "period",
@@ -59,7 +59,7 @@ impl<'a, F: MapFamily<N>, const N: usize> PeriodicPoints<'a, F, N> {
     }
 }
 
-impl<F: MapFamily<N>, const N: usize> ZeroProblem for PeriodicPoints<'_, F, N> {
+impl<F: MapFamily<N>, const N: usize> ZeroProblem for PeriodicPoints<F, N> {
     fn unknowns(&self) -> usize {
         N
     }
@@ -91,13 +91,19 @@ impl<F: MapFamily<N>, const N: usize> ZeroProblem for PeriodicPoints<'_, F, N> {
     }
 }
 
-impl<F: MapFamily<N>, const N: usize> Doubling for PeriodicPoints<'_, F, N> {
+impl<F: MapFamily<N>, const N: usize> Stability for PeriodicPoints<F, N> {
+    fn stability_matrix(&self, x: &[f64], lambda: f64) -> Result<Mat<f64>, BifurcationError> {
+        Ok(self.iterate(x, lambda).1)
+    }
+}
+
+impl<F: MapFamily<N> + Clone, const N: usize> Doubling for PeriodicPoints<F, N> {
     type Doubled = Self;
 
     fn doubled(&self) -> Self {
         Self {
+            family: self.family.clone(),
             period: 2 * self.period,
-            ..*self
         }
     }
 

@@ -54,6 +54,15 @@ pub trait Doubling: ZeroProblem {
     ) -> Result<(Vec<f64>, Vec<f64>), BifurcationError>;
 }
 
+/// A zero problem whose solutions have a stability matrix whose eigenvalues are the
+/// multipliers: the monodromy matrix of a forced periodic orbit, `DF^k` of a map's periodic
+/// point. What the test functions of bifurcation curves ([`Curve`](crate::Curve)) are made of.
+pub trait Stability: ZeroProblem {
+    /// The stability matrix (`n × n`, for an `n`-dimensional state) of the solution `x` at
+    /// `lambda`.
+    fn stability_matrix(&self, x: &[f64], lambda: f64) -> Result<Mat<f64>, BifurcationError>;
+}
+
 /// Eigenvalues of a square matrix (row-major `m[r][c]` as a faer matrix).
 pub(crate) fn eigenvalues(m: &Mat<f64>, lambda: f64) -> Result<Vec<c64>, BifurcationError> {
     m.eigenvalues().map_err(|_| BifurcationError::Singular {

@@ -12,7 +12,7 @@
 use faer::{Mat, c64};
 use roadchaos_ode::{Dop853, Integrator, Options, Output, System, Variational};
 
-use crate::problem::{Doubling, ZeroProblem, eigenvalues, null_vector};
+use crate::problem::{Doubling, Stability, ZeroProblem, eigenvalues, null_vector};
 use crate::{BifurcationError, Family};
 
 /// Periodic orbits of a [`Family`] by multiple shooting (see the module's documentation). `A`
@@ -43,19 +43,19 @@ use crate::{BifurcationError, Family};
 /// assert!(mu.iter().all(|m| (m.norm() - (-0.2 * std::f64::consts::PI).exp()).abs() < 1e-9));
 /// ```
 #[derive(Debug, Clone, Copy)]
-pub struct PeriodicOrbits<'a, F, const N: usize, const A: usize> {
-    family: &'a F,
+pub struct PeriodicOrbits<F, const N: usize, const A: usize> {
+    family: F,
     segments: usize,
     periods: usize,
     autonomous: bool,
     tolerance: f64,
 }
 
-impl<'a, F: Family<N>, const N: usize, const A: usize> PeriodicOrbits<'a, F, N, A> {
+impl<F: Family<N>, const N: usize, const A: usize> PeriodicOrbits<F, N, A> {
     /// Orbits of `family` with `segments` shooting segments, one forcing period long (forced) or
     /// of a period of their own (autonomous: as `family.forcing_period(lambda)` says at
     /// `lambda`), integrated by DOP853 to a tolerance of `1e-11`.
-    pub fn new(family: &'a F, segments: usize, lambda: f64) -> Result<Self, BifurcationError> {
+    pub fn new(family: F, segments: usize, lambda: f64) -> Result<Self, BifurcationError> {
         const { assert!(A == N * (N + 1), "A must be N (N + 1)") };
         if segments == 0 {
             return Err(BifurcationError::BadArgument {
@@ -64,11 +64,12 @@ impl<'a, F: Family<N>, const N: usize, const A: usize> PeriodicOrbits<'a, F, N, 
                 why: "at least one shooting segment",
             });
         }
+        let autonomous = family.forcing_period(lambda).is_none();
         Ok(Self {
             family,
             segments,
             periods: 1,
-            autonomous: family.forcing_period(lambda).is_none(),
+            autonomous,
             tolerance: 1e-11,
         })
     }
@@ -269,7 +270,7 @@ impl<'a, F: Family<N>, const N: usize, const A: usize> PeriodicOrbits<'a, F, N, 
     }
 }
 
-impl<F: Family<N>, const N: usize, const A: usize> ZeroProblem for PeriodicOrbits<'_, F, N, A> {
+impl<F: Family<N>, const N: usize, const A: usize> ZeroProblem for PeriodicOrbits<F, N, A> {
     fn unknowns(&self) -> usize {
         N * self.segments + usize::from(self.autonomous)
     }
@@ -355,11 +356,29 @@ impl<F: Family<N>, const N: usize, const A: usize> ZeroProblem for PeriodicOrbit
     }
 }
 
-impl<F: Family<N>, const N: usize, const A: usize> Doubling for PeriodicOrbits<'_, F, N, A> {
+/// The monodromy matrix of a forced orbit. An autonomous orbit's monodromy matrix has the
+/// trivial multiplier `+1` at every point, so `det(M − I)` vanishes identically there: its
+/// bifurcation curves would need the multiplier deflated, which this crate does not do, and
+/// asking is an error.
+impl<F: Family<N>, const N: usize, const A: usize> Stability for PeriodicOrbits<F, N, A> {
+    fn stability_matrix(&self, x: &[f64], lambda: f64) -> Result<Mat<f64>, BifurcationError> {
+        if self.autonomous {
+            return Err(BifurcationError::BadArgument {
+                name: "autonomous",
+                value: lambda,
+                why: "bifurcation curves of autonomous orbits (trivial multiplier +1) are not supported",
+            });
+        }
+        self.monodromy(x, lambda)
+    }
+}
+
+impl<F: Family<N> + Clone, const N: usize, const A: usize> Doubling for PeriodicOrbits<F, N, A> {
     type Doubled = Self;
 
     fn doubled(&self) -> Self {
         Self {
+            family: self.family.clone(),
             segments: 2 * self.segments,
             periods: if self.autonomous {
                 self.periods

@@ -1,0 +1,314 @@
+//! The curves of the item `bifurcation`: where in (ω, a) the resonant orbit folds or loses
+//! stability to a torus, continued from the first bifurcations the branches in a found
+//! (`roadchaos_bifurcation::Curve`), checked against them, and drawn beside the escape from rest
+//! and both Melnikov curves.
+
+use std::f64::consts::TAU;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use roadchaos_bifurcation::{
+    BifurcationError, Branch, Curve, Forced, Kind, PeriodicOrbits, Point, Settings, correct,
+    curve_continuation,
+};
+use serde_json::json;
+
+use crate::bifurcation_maps::Frequency;
+use crate::context::{Context, quarter_car as car};
+use crate::output::{Cell, Csv};
+use crate::plot::{Axes, Series, plot};
+
+fn err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+/// The largest a the curves are followed to (the branches in a stop there too).
+const A_MAX: f64 = 0.5;
+
+/// The multiplier that crosses the unit circle on a curve of `kind`: the one nearest `+1`
+/// (fold), `−1` (period doubling), or the circle in the upper half plane (Neimark-Sacker).
+fn critical(kind: Kind, point: &Point) -> Option<roadchaos_bifurcation::c64> {
+    let distance = |m: &roadchaos_bifurcation::c64| match kind {
+        Kind::Fold | Kind::BranchPoint => (*m - 1.0).norm(),
+        Kind::PeriodDoubling => (*m + 1.0).norm(),
+        Kind::NeimarkSacker if m.im > 0.0 => (m.norm() - 1.0).abs(),
+        Kind::NeimarkSacker => f64::INFINITY,
+    };
+    point
+        .multipliers
+        .iter()
+        .copied()
+        .min_by(|a, b| distance(a).total_cmp(&distance(b)))
+}
+
+/// The points of one continuation, also of one that stopped early (its branch so far).
+fn points_of(result: Result<Branch, BifurcationError>, notes: &mut Vec<String>) -> Vec<Point> {
+    match result {
+        Ok(b) => b.points,
+        Err(BifurcationError::StepUnderflow { branch, .. }) => {
+            notes.push(format!(
+                "stopped by step underflow after {} points",
+                branch.points.len()
+            ));
+            branch.points
+        }
+        Err(e) => {
+            notes.push(e.to_string());
+            Vec::new()
+        }
+    }
+}
+
+/// The curve's a at `omega` nearest `a`: Newton on the extended system at `omega` from each
+/// point of `points` after which the curve crosses `omega`; `None` if it never does there.
+fn a_on_curve<S, P>(
+    curve: &Curve<S>,
+    points: &[Point],
+    omega: f64,
+    a: f64,
+    settings: &Settings,
+) -> Option<f64>
+where
+    S: Fn(f64) -> Result<P, BifurcationError> + Sync,
+    P: roadchaos_bifurcation::Stability,
+{
+    points
+        .windows(2)
+        .filter(|w| (w[0].lambda - omega) * (w[1].lambda - omega) <= 0.0)
+        .filter_map(|w| correct(curve, &w[0].x, omega, settings).ok())
+        .map(|z| z[z.len() - 1])
+        .min_by(|x, y| (x - a).abs().total_cmp(&(y - a).abs()))
+}
+
+/// For each run of consecutive frequencies whose first bifurcation is of one kind, the curve of
+/// that kind through the run's middle frequency, continued both ways in ω over [0.5, 4] while
+/// 0 < a ≤ 0.5; each frequency's located point compared with the curve's a at that ω (Newton on
+/// the extended system from the curve's nearest point). Writes `bifurcation_curves` and the
+/// stability boundary's plot.
+pub fn curves(
+    ctx: &Context,
+    frequencies: &[Frequency],
+    t: Instant,
+) -> Result<Vec<PathBuf>, String> {
+    let slices = |a: f64| {
+        PeriodicOrbits::<_, 4, 20>::new(
+            Forced {
+                system: move |w: f64| car(a, w),
+                period: |w: f64| TAU / w,
+            },
+            1,
+            1.0,
+        )
+    };
+    let settings = Settings {
+        lambda_min: 0.5,
+        lambda_max: 4.0,
+        ds: 0.01,
+        ds_min: 1e-5,
+        ds_max: if ctx.quick { 0.1 } else { 0.05 },
+        max_points: if ctx.quick { 120 } else { 300 },
+        tolerance: 1e-9,
+        ..Settings::default()
+    };
+    let mut csv = Csv::new(&[
+        "curve",
+        "kind",
+        "omega [rad/time]",
+        "a [forcing amplitude]",
+        "critical_multiplier_modulus",
+        "critical_multiplier_angle [rad]",
+    ]);
+    let mut traced: Vec<(Kind, Vec<Point>)> = Vec::new();
+    let mut summary = Vec::new();
+    let mut checks = Vec::new();
+    let mut start = 0;
+    while start < frequencies.len() {
+        let Some((kind, ..)) = frequencies[start].first else {
+            start += 1;
+            continue;
+        };
+        let end = (start..frequencies.len())
+            .find(|&i| frequencies[i].first.map(|f| f.0) != Some(kind))
+            .unwrap_or(frequencies.len());
+        let seed = &frequencies[(start + end - 1) / 2];
+        let (_, a0, y0) = seed.first.expect("in the run");
+        start = end;
+        let curve = Curve::new(kind, slices, a0).map_err(err)?;
+        if let Some((id, _)) = traced.iter().enumerate().find(|(_, (k, pts))| {
+            *k == kind
+                && a_on_curve(&curve, pts, seed.omega, a0, &settings)
+                    .is_some_and(|c| (c - a0).abs() < 1e-8)
+        }) {
+            summary.push(json!({ "kind": kind.label(), "seed_omega": seed.omega, "seed_a": a0, "on_curve": id + 1 }));
+            continue;
+        }
+        let mut notes = Vec::new();
+        let mut down = points_of(
+            curve_continuation(&curve, &y0, seed.omega, a0, -1.0, &settings),
+            &mut notes,
+        );
+        let up = points_of(
+            curve_continuation(&curve, &y0, seed.omega, a0, 1.0, &settings),
+            &mut notes,
+        );
+        down.reverse();
+        let seed_index = down.len().saturating_sub(1);
+        let skip = usize::from(!down.is_empty());
+        let mut points: Vec<Point> = down;
+        points.extend(up.into_iter().skip(skip));
+        // the stretch through the seed with 0 < a <= A_MAX
+        let inside = |p: &Point| {
+            let a = curve.second_parameter(p);
+            a > 0.0 && a <= A_MAX
+        };
+        let points = match points.get(seed_index) {
+            Some(p) if inside(p) => {
+                let (mut lo, mut hi) = (seed_index, seed_index);
+                while lo > 0 && inside(&points[lo - 1]) {
+                    lo -= 1;
+                }
+                while hi + 1 < points.len() && inside(&points[hi + 1]) {
+                    hi += 1;
+                }
+                &points[lo..=hi]
+            }
+            _ => &[][..],
+        };
+        if points.is_empty() {
+            summary.push(json!({ "kind": kind.label(), "seed_omega": seed.omega, "points": 0, "notes": notes }));
+            continue;
+        }
+        let id = traced.len() as i64 + 1;
+        for p in points {
+            let mu = critical(kind, p);
+            csv.cells(&[
+                Cell::Int(id),
+                Cell::Label(kind.label()),
+                Cell::Float(p.lambda),
+                Cell::Float(curve.second_parameter(p)),
+                mu.map(|m| m.norm()).into(),
+                mu.map(|m| m.im.atan2(m.re).abs()).into(),
+            ]);
+        }
+        // every located point of this kind within the curve's ω range, against the curve there
+        let (w_lo, w_hi) = points
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                (l.min(p.lambda), h.max(p.lambda))
+            });
+        for f in frequencies {
+            let Some((k, a, _)) = f.first else { continue };
+            if k != kind || f.omega < w_lo || f.omega > w_hi {
+                continue;
+            }
+            let on_curve = a_on_curve(&curve, points, f.omega, a, &settings);
+            checks.push(json!({
+                "curve": id,
+                "omega": f.omega,
+                "a_branch": a,
+                "a_curve": on_curve,
+                "difference": on_curve.map(|c| (c - a).abs()),
+            }));
+        }
+        summary.push(json!({
+            "curve": id,
+            "kind": kind.label(),
+            "seed_omega": seed.omega,
+            "seed_a": a0,
+            "points": points.len(),
+            "omega_range": [w_lo, w_hi],
+            "notes": notes,
+        }));
+        traced.push((kind, points.to_vec()));
+    }
+    let worst = checks
+        .iter()
+        .filter_map(|c| c["difference"].as_f64())
+        .fold(0.0f64, f64::max);
+    let mut files = ctx.write_table(
+        "bifurcation",
+        "bifurcation_curves",
+        &csv,
+        t,
+        json!({
+            "method": "each run of frequencies with the same first bifurcation seeds the curve of that kind through its middle frequency: the orbit (single shooting) with the test function det(M - I) (fold, branch point), det(M + I) (period doubling) or det(M (.) M - I) (Neimark-Sacker, bialternate product) as one more equation in the unknown a, continued in omega both ways over [0.5, 4] while 0 < a <= 0.5",
+            "curves": summary,
+            "checks_against_the_branches_in_a": checks,
+            "largest_difference": worst,
+            "columns": {
+                "curve": "the curve's number (1, 2, ...); rows of one curve in continuation order",
+                "critical_multiplier_angle [rad]": "|arg| of the multiplier on the unit circle: 0 at a fold, pi at a period doubling, the torus's rotation angle per forcing period at a Neimark-Sacker point",
+            },
+        }),
+    )?;
+    files.push(boundary_plot(ctx, frequencies, &traced)?);
+    Ok(files)
+}
+
+/// The stability boundary's plot: the continued curves, each frequency's first bifurcation,
+/// the escape from rest, and both Melnikov curves.
+fn boundary_plot(
+    ctx: &Context,
+    frequencies: &[Frequency],
+    traced: &[(Kind, Vec<Point>)],
+) -> Result<PathBuf, String> {
+    let labels: Vec<String> = traced
+        .iter()
+        .enumerate()
+        .map(|(i, (k, _))| format!("{} curve {} (continued)", k.label(), i + 1))
+        .collect();
+    let mut series: Vec<Series> = traced
+        .iter()
+        .zip(&labels)
+        .map(|((_, pts), label)| Series {
+            label,
+            // the curve's unknowns end with a
+            points: pts.iter().map(|p| (p.lambda, p.x[p.x.len() - 1])).collect(),
+            dots: false,
+        })
+        .collect();
+    let column = |f: &dyn Fn(&Frequency) -> Option<f64>| -> Vec<(f64, f64)> {
+        frequencies
+            .iter()
+            .filter_map(|q| f(q).map(|v| (q.omega, v)))
+            .collect()
+    };
+    series.extend([
+        Series {
+            label: "first bifurcation on the branch in a",
+            points: column(&|f| f.first.map(|x| x.1)),
+            dots: true,
+        },
+        Series {
+            label: "escape from rest (simulated)",
+            points: column(&|f| f.escape),
+            dots: true,
+        },
+        Series {
+            label: "Eq. 18 as printed",
+            points: column(&|f| Some(f.eq18)),
+            dots: false,
+        },
+        Series {
+            label: "corrected a_c",
+            points: column(&|f| Some(f.corrected)),
+            dots: false,
+        },
+    ]);
+    let path = ctx
+        .out
+        .join("bifurcation")
+        .join("bifurcation_stability_boundary.svg");
+    plot(
+        &path,
+        &Axes {
+            title: "Bifurcation curves of the resonant orbit beside escape from rest",
+            x: "forcing frequency ω",
+            y: "road amplitude a",
+            log_x: false,
+            log_y: true,
+        },
+        &series,
+    )?;
+    Ok(path)
+}

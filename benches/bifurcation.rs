@@ -9,6 +9,10 @@
 //!   [0.10, 0.1225], 200 transient periods and 100 strobe points each, up and down (two
 //!   threads), at the sweeps' RK4 step (168 steps per period) and at 256.
 //!
+//! - `bifurcation/linear_solver`: Newton's correction of the orbit at ω = 1.5, a = 0.08 from its
+//!   guess with `M` = 8, 16, 32, 128 shooting segments (`4 M` unknowns), dense against sparse
+//!   LU (the crossover sets `SPARSE_FROM`).
+//!
 //! Run: `cargo bench -p roadchaos-benches --bench bifurcation`.
 
 use std::f64::consts::TAU;
@@ -16,7 +20,8 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use roadchaos_bifurcation::{
-    DiagramSettings, Forced, PeriodicOrbits, Settings, continuation, stroboscopic,
+    DiagramSettings, Forced, LinearSolver, PeriodicOrbits, Settings, continuation, correct,
+    stroboscopic,
 };
 use roadchaos_model::{Harmonic, QuarterCar, Variant, presets};
 
@@ -52,6 +57,32 @@ fn branch(c: &mut Criterion) {
     g.finish();
 }
 
+fn linear_solver(c: &mut Criterion) {
+    let family = Forced {
+        system: |a: f64| car(a, 1.5),
+        period: |_a: f64| TAU / 1.5,
+    };
+    let mut g = c.benchmark_group("bifurcation/linear_solver");
+    g.sample_size(10);
+    for segments in [8, 16, 32, 128] {
+        let orbits = PeriodicOrbits::<_, 4, 20>::new(&family, segments, 0.08).unwrap();
+        let guess = orbits.guess([0.0; 4], 0.08, None).unwrap();
+        for (name, solver) in [
+            ("dense", LinearSolver::Dense),
+            ("sparse", LinearSolver::Sparse),
+        ] {
+            let settings = Settings {
+                linear_solver: solver,
+                ..Settings::default()
+            };
+            g.bench_function(format!("correct/segments_{segments}/{name}"), |b| {
+                b.iter(|| correct(&orbits, black_box(&guess), 0.08, &settings).unwrap())
+            });
+        }
+    }
+    g.finish();
+}
+
 fn diagram(c: &mut Criterion) {
     let family = Forced {
         system: |a: f64| car(a, 1.5),
@@ -81,5 +112,5 @@ fn diagram(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, branch, diagram);
+criterion_group!(benches, branch, linear_solver, diagram);
 criterion_main!(benches);

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    Branch, DiagramSettings, Forced, PeriodicOrbits, Settings, continuation, stroboscopic,
+    Branch, DiagramSettings, Forced, Kind, PeriodicOrbits, Settings, continuation, stroboscopic,
 };
 use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
 use roadchaos_escape::{Oscillator, escape_times};
@@ -244,6 +244,23 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     files.extend(crate::bifurcation_maps::attractors(
         ctx, &family_a, &diagram, t,
     )?);
+
+    // 3c. the trajectory near escape: from rest around its threshold, and the attractor
+    //     followed past the Neimark-Sacker point to where it is lost, resolved to 1e-8
+    if let Some(ns) = branch
+        .special
+        .iter()
+        .find(|s| s.kind == Kind::NeimarkSacker)
+    {
+        let y = [ns.point.x[0], ns.point.x[1], ns.point.x[2], ns.point.x[3]];
+        files.extend(crate::bifurcation_attractor::near_escape(
+            ctx,
+            (ns.point.lambda, y),
+            threshold,
+            horizon,
+            t,
+        )?);
+    }
 
     // 4. where the resonant orbit first bifurcates, over ω, beside the escape from rest and
     //    both Melnikov curves

@@ -4,6 +4,7 @@
 //! This is the only place where the crates are stitched together into experiments and files:
 //! the numerical work is done by library calls.
 
+mod bifurcation_attractor;
 mod bifurcation_curves;
 mod bifurcation_items;
 mod bifurcation_maps;

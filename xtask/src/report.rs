@@ -349,6 +349,46 @@ fn bifurcations(dir: &Path) -> String {
             }
         ));
     }
+    if let Some(e) = read(
+        dir,
+        "bifurcation/bifurcation_escape_from_rest_omega1p5.json",
+    ) {
+        let d = &e["details"];
+        r.push_str(&format!(
+            "From rest, around the escape threshold a = {:.8} (`bifurcation/bifurcation_escape_from_rest_omega1p5.csv`, {} values 2·10⁻⁸ apart): the outcome changes {} times — {}.\n\n",
+            d["threshold"].as_f64().unwrap_or(f64::NAN),
+            e["rows"],
+            d["outcome_changes"],
+            if d["outcome_changes"].as_u64().unwrap_or(0) > 1 {
+                "the threshold is not a single crossing: windows of bounded motion far narrower than any sweep's grid lie beside it"
+            } else {
+                "a single crossing at this resolution"
+            }
+        ));
+    }
+    if let Some(at) = read(dir, "bifurcation/bifurcation_attractor_omega1p5.json") {
+        let d = &at["details"];
+        let f = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
+        let onset = &d["invariant_curve_onset"];
+        let counts: Vec<String> = d["counts"]
+            .as_object()
+            .into_iter()
+            .flatten()
+            .map(|(k, v)| format!("{v} {k}"))
+            .collect();
+        r.push_str(&format!(
+            "The attractor followed up a from the periodic orbit just below the Neimark-Sacker point (`bifurcation/bifurcation_attractor_omega1p5.csv`: each value's section classified, with its rotation number and Lyapunov spectrum): {}; the largest λ1 of a bounded value {:.1e} /time. An invariant curve first at a = {:.7}, with rotation number {:.6} where the orbit's critical multipliers give {:.6} (|arg μ|/2π); the followed state is last bounded at a = {:.10} and lost at {:.10} (bisection, {} trials).\n\n",
+            counts.join(", "),
+            rows(dir, "bifurcation/bifurcation_attractor_omega1p5.csv")
+                .map_or(f64::NAN, |r| r.iter().map(|x| x[9]).filter(|v| v.is_finite()).fold(f64::NEG_INFINITY, f64::max)),
+            f(&onset["a"]),
+            f(&onset["rotation_number"]),
+            f(&onset["orbit_rotation_number"]),
+            f(&d["last_bounded_a"]),
+            f(&d["first_lost_a"]),
+            d["bisection_trials"],
+        ));
+    }
     if let Some(rows) = rows(dir, "bifurcation/bifurcation_stability_boundary.csv") {
         let both: Vec<&Vec<f64>> = rows
             .iter()

@@ -9,11 +9,12 @@
 //! difference. The step grows after easy corrections and shrinks after hard ones; a failed
 //! correction halves it, down to `ds_min`.
 
-use faer::linalg::solvers::Solve;
-use faer::{Mat, c64};
+use faer::c64;
 
 use crate::BifurcationError;
 use crate::detect::{Special, locate_between};
+pub(crate) use crate::linear::bordered;
+use crate::linear::{LinearSolver, jacobian};
 use crate::problem::ZeroProblem;
 
 /// Settings of a continuation.
@@ -41,6 +42,8 @@ pub struct Settings {
     pub detect: bool,
     /// End the branch at its first special point (where the orbit first bifurcates).
     pub stop_at_special: bool,
+    /// Dense or sparse LU for the Newton and tangent systems ([`LinearSolver`]).
+    pub linear_solver: LinearSolver,
 }
 
 impl Default for Settings {
@@ -57,6 +60,7 @@ impl Default for Settings {
             locate_tolerance: 1e-10,
             detect: true,
             stop_at_special: false,
+            linear_solver: LinearSolver::Auto,
         }
     }
 }
@@ -131,65 +135,6 @@ pub struct Branch {
     pub special: Vec<Special>,
 }
 
-/// `G(x, λ)`.
-pub(crate) fn residual<P: ZeroProblem>(
-    p: &P,
-    x: &[f64],
-    lambda: f64,
-    reference: &[f64],
-) -> Result<Vec<f64>, BifurcationError> {
-    let mut g = vec![0.0; p.unknowns()];
-    p.evaluate(x, lambda, reference, &mut g, None)?;
-    Ok(g)
-}
-
-/// `G`, and the bordered Jacobian `[G_x  G_λ; row]` (`G_λ` by a central difference).
-pub(crate) fn bordered<P: ZeroProblem>(
-    p: &P,
-    x: &[f64],
-    lambda: f64,
-    reference: &[f64],
-    row: &[f64],
-) -> Result<(Vec<f64>, Mat<f64>), BifurcationError> {
-    let k = p.unknowns();
-    let mut jx = Mat::<f64>::zeros(k, k);
-    let mut g = vec![0.0; k];
-    p.evaluate(x, lambda, reference, &mut g, Some(&mut jx))?;
-    let d = 1e-6 * lambda.abs().max(1.0);
-    let (gp, gm) = (
-        residual(p, x, lambda + d, reference)?,
-        residual(p, x, lambda - d, reference)?,
-    );
-    let mut j = Mat::<f64>::zeros(k + 1, k + 1);
-    for r in 0..k {
-        for c in 0..k {
-            j[(r, c)] = jx[(r, c)];
-        }
-        j[(r, k)] = (gp[r] - gm[r]) / (2.0 * d);
-    }
-    for (c, &v) in row.iter().enumerate() {
-        j[(k, c)] = v;
-    }
-    Ok((g, j))
-}
-
-/// Solves `a z = b`, refusing a non-finite answer (a singular `a`).
-fn solve(
-    a: &Mat<f64>,
-    b: &[f64],
-    what: &'static str,
-    lambda: f64,
-) -> Result<Vec<f64>, BifurcationError> {
-    let rhs = Mat::<f64>::from_fn(b.len(), 1, |r, _| b[r]);
-    let z = a.partial_piv_lu().solve(&rhs);
-    let out: Vec<f64> = (0..b.len()).map(|r| z[(r, 0)]).collect();
-    if out.iter().all(|v| v.is_finite()) {
-        Ok(out)
-    } else {
-        Err(BifurcationError::Singular { what, lambda })
-    }
-}
-
 fn max_abs(v: &[f64]) -> f64 {
     v.iter().fold(0.0, |m, x| m.max(x.abs()))
 }
@@ -224,11 +169,9 @@ pub fn correct<P: ZeroProblem>(
     let mut x = x0.to_vec();
     let mut last = f64::INFINITY;
     for _ in 0..settings.max_iterations.max(1) * 2 {
-        let mut g = vec![0.0; k];
-        let mut j = Mat::<f64>::zeros(k, k);
-        p.evaluate(&x, lambda, &reference, &mut g, Some(&mut j))?;
+        let (g, j) = jacobian(p, &x, lambda, &reference, settings.linear_solver)?;
         let neg: Vec<f64> = g.iter().map(|v| -v).collect();
-        let dx = solve(&j, &neg, "Jacobian", lambda)?;
+        let dx = j.solve(&neg, "Jacobian", lambda)?;
         x.iter_mut().zip(&dx).for_each(|(a, d)| *a += d);
         last = max_abs(&g);
         if max_abs(&dx) <= settings.tolerance * (1.0 + max_abs(&x))
@@ -260,7 +203,7 @@ pub(crate) fn corrector<P: ZeroProblem>(
         .collect();
     let mut z = predicted.to_vec();
     for it in 1..=settings.max_iterations {
-        let (g, j) = bordered(p, &z[..k], z[k], reference, &row)?;
+        let (g, j) = bordered(p, &z[..k], z[k], reference, &row, settings.linear_solver)?;
         let mut rhs: Vec<f64> = g.iter().map(|v| -v).collect();
         rhs.push(-dot(
             w,
@@ -270,16 +213,16 @@ pub(crate) fn corrector<P: ZeroProblem>(
                 .map(|(a, b)| a - b)
                 .collect::<Vec<_>>(),
         ));
-        let dz = solve(&j, &rhs, "bordered Jacobian", z[k])?;
+        let dz = j.solve(&rhs, "bordered Jacobian", z[k])?;
         z.iter_mut().zip(&dz).for_each(|(a, d)| *a += d);
         if max_abs(&dz) <= settings.tolerance * (1.0 + max_abs(&z)) {
-            let (g, j) = bordered(p, &z[..k], z[k], reference, &row)?;
+            let (g, j) = bordered(p, &z[..k], z[k], reference, &row, settings.linear_solver)?;
             if max_abs(&g) > settings.tolerance.sqrt() {
                 break;
             }
             let mut e = vec![0.0; k + 1];
             e[k] = 1.0;
-            let mut tangent = solve(&j, &e, "tangent system", z[k])?;
+            let mut tangent = j.solve(&e, "tangent system", z[k])?;
             normalise(w, &mut tangent);
             return Ok((z, it, tangent));
         }
@@ -297,12 +240,13 @@ fn first_tangent<P: ZeroProblem>(
     x: &[f64],
     lambda: f64,
     direction: f64,
+    solver: LinearSolver,
 ) -> Result<Vec<f64>, BifurcationError> {
     let k = p.unknowns();
     let mut e = vec![0.0; k + 1];
     e[k] = 1.0;
-    let (_, j) = bordered(p, x, lambda, x, &e)?;
-    let mut t = solve(&j, &e, "tangent system", lambda)?;
+    let (_, j) = bordered(p, x, lambda, x, &e, solver)?;
+    let mut t = j.solve(&e, "tangent system", lambda)?;
     normalise(p.weight(), &mut t);
     if t[k] * direction < 0.0 {
         t.iter_mut().for_each(|v| *v = -*v);
@@ -361,7 +305,7 @@ pub fn continuation_observed<P: ZeroProblem>(
 ) -> Result<Branch, BifurcationError> {
     settings.check()?;
     let x = correct(p, x0, lambda0, settings)?;
-    let t = first_tangent(p, &x, lambda0, direction)?;
+    let t = first_tangent(p, &x, lambda0, direction, settings.linear_solver)?;
     let mut z = x;
     z.push(lambda0);
     let start = point(p, z, t, 0.0)?;

@@ -22,7 +22,7 @@
 
 use faer::{Mat, c64};
 
-use crate::continuation::residual;
+use crate::linear::residual;
 use crate::problem::{Stability, ZeroProblem};
 use crate::{BifurcationError, Branch, Kind, Settings};
 

@@ -204,7 +204,15 @@ pub fn switch_at_branch_point<P: ZeroProblem>(
     }
     let k = p.unknowns();
     let pt = &special.point;
-    let (_, j) = bordered(p, &pt.x, pt.lambda, &pt.x, &pt.tangent)?;
+    let (_, j) = bordered(
+        p,
+        &pt.x,
+        pt.lambda,
+        &pt.x,
+        &pt.tangent,
+        settings.linear_solver,
+    )?;
+    let j = j.to_dense();
     let a = Mat::<f64>::from_fn(k, k + 1, |r, c| j[(r, c)]);
     let svd = a.svd().map_err(|_| BifurcationError::Singular {
         what: "singular value decomposition",

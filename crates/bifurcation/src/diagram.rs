@@ -119,6 +119,115 @@ fn sweep<F: Family<N>, const N: usize>(
     })
 }
 
+fn check_settings(settings: &DiagramSettings, lambdas: &[f64]) -> Result<(), BifurcationError> {
+    if settings.steps_per_period == 0 || settings.strobe_points == 0 {
+        return Err(BifurcationError::BadArgument {
+            name: "steps_per_period",
+            value: settings.steps_per_period as f64,
+            why: "a diagram needs steps and strobe points",
+        });
+    }
+    if let Some(&bad) = lambdas.iter().find(|l| !l.is_finite()) {
+        return Err(BifurcationError::BadArgument {
+            name: "lambda",
+            value: bad,
+            why: "parameter values must be finite",
+        });
+    }
+    Ok(())
+}
+
+/// The attractor followed over `lambdas` in the order given: each value started from the state
+/// the previous one left (its last section point), from `initial` at the first value and after
+/// an escape. One sweep of [`stroboscopic`].
+pub fn follow<F: Family<N>, const N: usize>(
+    family: &F,
+    lambdas: &[f64],
+    initial: [f64; N],
+    settings: &DiagramSettings,
+    escaped: &(dyn Fn(&[f64; N]) -> bool + Sync),
+) -> Result<Sweep<N>, BifurcationError> {
+    check_settings(settings, lambdas)?;
+    sweep(
+        family,
+        lambdas,
+        initial,
+        settings,
+        escaped,
+        &AtomicUsize::new(0),
+    )
+}
+
+/// Where an attractor followed up the parameter is lost ([`attractor_lost`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Loss<const N: usize> {
+    /// The last value at which the followed state stayed bounded.
+    pub last_bounded: f64,
+    /// The first value above it at which it escaped (within the bisection's tolerance).
+    pub first_lost: f64,
+    /// Every trial in the order run, with its section points (`None` where it escaped): a slow
+    /// sweep up the parameter whose steps shrink towards the loss.
+    pub trials: Sweep<N>,
+}
+
+/// Where the attractor followed up the parameter is lost: the bisection between `lo`, where
+/// `state` lies on the attractor (a section point there), and `hi`, where the state from it
+/// escapes, down to an interval of `tolerance`. Each trial value starts from the last section
+/// point of the highest value found bounded so far (from `state` until one is), as a sweep that
+/// slows down towards the loss would; an escaped trial leaves the state as it was. Bounded means
+/// the state stays so for the settings' transient and strobe periods: near a crisis, where
+/// long-lived transients decide, the answer depends on that time and on the path (and need not
+/// be monotone: the bisection finds one crossing). Refuses an `hi` at which the state stays
+/// bounded (no loss bracketed).
+pub fn attractor_lost<F: Family<N>, const N: usize>(
+    family: &F,
+    lo: f64,
+    state: [f64; N],
+    hi: f64,
+    tolerance: f64,
+    settings: &DiagramSettings,
+    escaped: &(dyn Fn(&[f64; N]) -> bool + Sync),
+) -> Result<Loss<N>, BifurcationError> {
+    check_settings(settings, &[lo, hi])?;
+    crate::error::positive("tolerance", tolerance)?;
+    let done = AtomicUsize::new(0);
+    let mut trials = Sweep {
+        lambda: Vec::new(),
+        strobe: Vec::new(),
+    };
+    let mut trial = |lambda: f64, y: [f64; N]| -> Result<Option<[f64; N]>, BifurcationError> {
+        let s = sweep(family, &[lambda], y, settings, escaped, &done)?;
+        let points = s.strobe.into_iter().next().flatten();
+        let last = points.as_ref().and_then(|p| p.last().copied());
+        trials.lambda.push(lambda);
+        trials.strobe.push(points);
+        Ok(last)
+    };
+    if trial(hi, state)?.is_some() {
+        return Err(BifurcationError::BadArgument {
+            name: "hi",
+            value: hi,
+            why: "the state from lo's attractor stays bounded there: no loss bracketed",
+        });
+    }
+    let (mut lo, mut hi, mut state) = (lo, hi, state);
+    while (hi - lo).abs() > tolerance {
+        let mid = 0.5 * (lo + hi);
+        match trial(mid, state)? {
+            Some(y) => {
+                lo = mid;
+                state = y;
+            }
+            None => hi = mid,
+        }
+    }
+    Ok(Loss {
+        last_bounded: lo,
+        first_lost: hi,
+        trials,
+    })
+}
+
 /// The stroboscopic diagram of `family` over `lambdas`, from `initial`, up and down (on two
 /// threads with the `rayon` feature; the same result either way). `escaped` says when a state
 /// has left for good.
@@ -149,20 +258,7 @@ pub fn stroboscopic_with_progress<F: Family<N>, const N: usize>(
     escaped: &(dyn Fn(&[f64; N]) -> bool + Sync),
     done: &AtomicUsize,
 ) -> Result<Diagram<N>, BifurcationError> {
-    if settings.steps_per_period == 0 || settings.strobe_points == 0 {
-        return Err(BifurcationError::BadArgument {
-            name: "steps_per_period",
-            value: settings.steps_per_period as f64,
-            why: "a diagram needs steps and strobe points",
-        });
-    }
-    if let Some(&bad) = lambdas.iter().find(|l| !l.is_finite()) {
-        return Err(BifurcationError::BadArgument {
-            name: "lambda",
-            value: bad,
-            why: "parameter values must be finite",
-        });
-    }
+    check_settings(settings, lambdas)?;
     let reversed: Vec<f64> = lambdas.iter().rev().copied().collect();
     let run_up = || sweep(family, lambdas, initial, settings, escaped, done);
     let run_down = || sweep(family, &reversed, initial, settings, escaped, done);

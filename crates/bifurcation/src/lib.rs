@@ -16,9 +16,11 @@
 //!   Neimark-Sacker points in two parameters, continued as one more zero problem whose last
 //!   equation is a test function of the [`Stability`] matrix.
 //! - [`stroboscopic`]: brute-force bifurcation diagrams, up and down the parameter
-//!   ([`Diagram`]).
+//!   ([`Diagram`]); [`follow`] one way, and [`attractor_lost`]: where the attractor followed up
+//!   the parameter is lost, by bisection.
 //!
-//! The linear algebra (dense LU of the bordered systems, eigenvalues, SVD) is `faer`'s; the
+//! The linear algebra (dense or sparse LU of the bordered systems, [`LinearSolver`];
+//! eigenvalues, SVD) is `faer`'s; the
 //! orbits are integrated by `roadchaos-ode` (DOP853 with the variational equations,
 //! [`roadchaos_ode::Variational`]). The crate does no I/O and knows no particular model.
 //! Errors are values: [`BifurcationError`].
@@ -50,6 +52,7 @@ mod detect;
 mod diagram;
 mod error;
 mod family;
+mod linear;
 mod maps;
 mod problem;
 mod shooting;
@@ -59,9 +62,13 @@ pub use continuation::{
 };
 pub use curves::{Curve, curve_continuation};
 pub use detect::{Kind, Special, switch_at_branch_point, switch_at_period_doubling};
-pub use diagram::{Diagram, DiagramSettings, Sweep, stroboscopic, stroboscopic_with_progress};
+pub use diagram::{
+    Diagram, DiagramSettings, Loss, Sweep, attractor_lost, follow, stroboscopic,
+    stroboscopic_with_progress,
+};
 pub use error::BifurcationError;
 pub use family::{Autonomous, Family, Forced, MapFamily};
+pub use linear::{LinearSolver, SPARSE_FROM};
 pub use maps::PeriodicPoints;
 pub use problem::{Doubling, Stability, ZeroProblem};
 pub use shooting::PeriodicOrbits;

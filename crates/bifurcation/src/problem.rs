@@ -5,6 +5,7 @@
 //! [`PeriodicOrbits`]: crate::PeriodicOrbits
 //! [`PeriodicPoints`]: crate::PeriodicPoints
 
+use faer::sparse::Triplet;
 use faer::{Mat, c64};
 
 use crate::BifurcationError;
@@ -24,6 +25,31 @@ pub trait ZeroProblem: Sync {
         g: &mut [f64],
         jacobian: Option<&mut Mat<f64>>,
     ) -> Result<(), BifurcationError>;
+
+    /// As [`evaluate`](Self::evaluate) with the Jacobian, but pushing its non-zero entries onto
+    /// `jacobian` as `(row, column, value)` triplets (repeated positions add up): what the
+    /// sparse LU is built from. The default fills the dense Jacobian and keeps its non-zeros;
+    /// problems with a sparse structure (multiple shooting) push their blocks directly.
+    fn evaluate_triplets(
+        &self,
+        x: &[f64],
+        lambda: f64,
+        reference: &[f64],
+        g: &mut [f64],
+        jacobian: &mut Vec<Triplet<usize, usize, f64>>,
+    ) -> Result<(), BifurcationError> {
+        let k = self.unknowns();
+        let mut j = Mat::<f64>::zeros(k, k);
+        self.evaluate(x, lambda, reference, g, Some(&mut j))?;
+        for c in 0..k {
+            for r in 0..k {
+                if j[(r, c)].abs() > 0.0 {
+                    jacobian.push(Triplet::new(r, c, j[(r, c)]));
+                }
+            }
+        }
+        Ok(())
+    }
 
     /// The multipliers that decide stability at a solution: Floquet multipliers of a periodic
     /// orbit (without the trivial `+1` of an autonomous orbit), eigenvalues of the Jacobian of a

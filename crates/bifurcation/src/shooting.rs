@@ -9,6 +9,7 @@
 //! Poincaré phase condition `f(y_0*) · (y_0 − y_0*) = 0` against the previous point `y_0*`.
 //! The monodromy matrix is `Φ_{M−1} ⋯ Φ_0`; its eigenvalues are the Floquet multipliers.
 
+use faer::sparse::Triplet;
 use faer::{Mat, c64};
 use roadchaos_ode::{Dop853, Integrator, Options, Output, System, Variational};
 
@@ -270,18 +271,17 @@ impl<F: Family<N>, const N: usize, const A: usize> PeriodicOrbits<F, N, A> {
     }
 }
 
-impl<F: Family<N>, const N: usize, const A: usize> ZeroProblem for PeriodicOrbits<F, N, A> {
-    fn unknowns(&self) -> usize {
-        N * self.segments + usize::from(self.autonomous)
-    }
-
-    fn evaluate(
+impl<F: Family<N>, const N: usize, const A: usize> PeriodicOrbits<F, N, A> {
+    /// `G(x, λ)` into `g`, and, when `put` is given, each entry of the Jacobian to it as
+    /// `(row, column, value)` (repeated positions add up: the `−I` of a single segment lands on
+    /// its own block).
+    fn assemble(
         &self,
         x: &[f64],
         lambda: f64,
         reference: &[f64],
         g: &mut [f64],
-        mut jacobian: Option<&mut Mat<f64>>,
+        mut put: Option<&mut dyn FnMut(usize, usize, f64)>,
     ) -> Result<(), BifurcationError> {
         let sys = self.family.system(lambda);
         let ms = self.segments;
@@ -294,27 +294,24 @@ impl<F: Family<N>, const N: usize, const A: usize> ZeroProblem for PeriodicOrbit
             });
         }
         let h = period / ms as f64;
-        if let Some(j) = jacobian.as_deref_mut() {
-            j.fill(0.0);
-        }
         for m in 0..ms {
             let t0 = m as f64 * h;
             let y = Self::segment(x, m);
             let next = (m + 1) % ms;
-            let end = match jacobian.as_deref_mut() {
-                Some(j) => {
+            let end = match put.as_deref_mut() {
+                Some(put) => {
                     let (end, phi) = self.flow_jacobian(&sys, t0, y, h)?;
                     for r in 0..N {
                         for c in 0..N {
-                            j[(m * N + r, m * N + c)] += phi[r][c];
+                            put(m * N + r, m * N + c, phi[r][c]);
                         }
-                        j[(m * N + r, next * N + r)] -= 1.0;
+                        put(m * N + r, next * N + r, -1.0);
                     }
                     if self.autonomous {
                         let mut f = [0.0; N];
                         sys.rhs(t0 + h, &end, &mut f);
                         for r in 0..N {
-                            j[(m * N + r, N * ms)] = f[r] / ms as f64;
+                            put(m * N + r, N * ms, f[r] / ms as f64);
                         }
                     }
                     end
@@ -330,13 +327,54 @@ impl<F: Family<N>, const N: usize, const A: usize> ZeroProblem for PeriodicOrbit
             let mut f = [0.0; N];
             sys.rhs(0.0, &y_ref, &mut f);
             g[N * ms] = (0..N).map(|r| f[r] * (x[r] - y_ref[r])).sum();
-            if let Some(j) = jacobian {
+            if let Some(put) = put {
                 for r in 0..N {
-                    j[(N * ms, r)] = f[r];
+                    put(N * ms, r, f[r]);
                 }
             }
         }
         Ok(())
+    }
+}
+
+impl<F: Family<N>, const N: usize, const A: usize> ZeroProblem for PeriodicOrbits<F, N, A> {
+    fn unknowns(&self) -> usize {
+        N * self.segments + usize::from(self.autonomous)
+    }
+
+    fn evaluate(
+        &self,
+        x: &[f64],
+        lambda: f64,
+        reference: &[f64],
+        g: &mut [f64],
+        jacobian: Option<&mut Mat<f64>>,
+    ) -> Result<(), BifurcationError> {
+        match jacobian {
+            Some(j) => {
+                j.fill(0.0);
+                self.assemble(x, lambda, reference, g, Some(&mut |r, c, v| j[(r, c)] += v))
+            }
+            None => self.assemble(x, lambda, reference, g, None),
+        }
+    }
+
+    fn evaluate_triplets(
+        &self,
+        x: &[f64],
+        lambda: f64,
+        reference: &[f64],
+        g: &mut [f64],
+        jacobian: &mut Vec<Triplet<usize, usize, f64>>,
+    ) -> Result<(), BifurcationError> {
+        jacobian.reserve(self.segments * (N * N + N) + N + 1);
+        self.assemble(
+            x,
+            lambda,
+            reference,
+            g,
+            Some(&mut |r, c, v| jacobian.push(Triplet::new(r, c, v))),
+        )
     }
 
     fn multipliers(&self, x: &[f64], lambda: f64) -> Result<Vec<c64>, BifurcationError> {

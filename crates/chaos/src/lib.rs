@@ -7,6 +7,8 @@
 //! - [`lyapunov_spectrum`]: every exponent by QR re-orthonormalisation of the fundamental
 //!   matrix (`faer`'s QR), with the [`kaplan_yorke`] dimension ([`Spectrum`]).
 //! - [`zero_one_test`]: the Gottwald-Melbourne 0-1 test (`K ≈ 0` regular, `K ≈ 1` chaotic).
+//! - [`section_period`] and [`rotation_number`]: what Poincaré-section points are — a cycle of
+//!   some period, or an invariant curve and the mean angle its points advance by.
 //! - [`survival`] and [`escape_rate`]: escape-time statistics of transient chaos (survival
 //!   function with censoring, the exponential escape rate with a confidence interval).
 //! - [`integrity`]: global and local integrity measures and the integrity factor of a safe
@@ -20,6 +22,7 @@ mod escape;
 mod integrity;
 mod lyapunov;
 mod lyapunov_batch;
+mod section;
 mod spectrum;
 mod zero_one;
 
@@ -28,6 +31,7 @@ pub use escape::{EscapeRate, escape_rate, survival};
 pub use integrity::{Integrity, integrity};
 pub use lyapunov::{LyapunovSettings, largest_lyapunov};
 pub use lyapunov_batch::{BatchLyapunov, BatchLyapunovSettings, largest_lyapunov_batch};
+pub use section::{rotation_number, section_period};
 pub use spectrum::{Spectrum, kaplan_yorke, lyapunov_spectrum};
 pub use zero_one::zero_one_test;
 

@@ -8,8 +8,8 @@ use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 
 use clap::{Args, ValueEnum};
 use roadchaos_bifurcation::{
-    DiagramSettings, Forced, PeriodicOrbits, Settings, continuation_observed,
-    stroboscopic_with_progress,
+    Branch, DiagramSettings, Family, Forced, Kind, PeriodicOrbits, Settings, continuation_observed,
+    stroboscopic_with_progress, switch_at_branch_point, switch_at_period_doubling,
 };
 use roadchaos_escape::{Axis, Oscillator};
 use roadchaos_files::{Outputs, branch_table, diagram_table, json_text};
@@ -26,6 +26,24 @@ pub enum ParameterArg {
     A,
     /// The forcing frequency ω, at the fixed --a.
     Omega,
+}
+
+/// The special points a branch can be switched at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SwitchArg {
+    /// Onto the orbit of twice the period, born where a multiplier passes −1.
+    PeriodDoubling,
+    /// Onto the branch that crosses where a multiplier passes +1 without a fold.
+    BranchPoint,
+}
+
+impl SwitchArg {
+    fn kind(self) -> Kind {
+        match self {
+            SwitchArg::PeriodDoubling => Kind::PeriodDoubling,
+            SwitchArg::BranchPoint => Kind::BranchPoint,
+        }
+    }
 }
 
 /// What is varied and what is fixed, shared by both subcommands.
@@ -127,6 +145,20 @@ pub struct ContinueArgs {
     /// CSV file of the branch; a JSON sidecar (settings, special points) is written beside it.
     #[arg(long)]
     pub out: PathBuf,
+    /// Also continue the branch that bifurcates at a special point of this kind (the first
+    /// one, or the one --switch-index names), within the same range, into --switch-out.
+    #[arg(long, value_enum, requires = "switch_out")]
+    pub switch: Option<SwitchArg>,
+    /// Which special point of the --switch kind, counted along the branch from 1.
+    #[arg(long, default_value_t = 1, requires = "switch")]
+    pub switch_index: usize,
+    /// How far from the special point the switched branch starts (in state units, along the
+    /// direction in which it leaves).
+    #[arg(long, default_value_t = 1e-3, requires = "switch")]
+    pub switch_offset: f64,
+    /// CSV file of the switched branch (with its JSON sidecar).
+    #[arg(long, requires = "switch")]
+    pub switch_out: Option<PathBuf>,
 }
 
 /// The options of `roadchaos bifurcation` (the manual is on the subcommand in `main.rs`).
@@ -200,6 +232,13 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
     let mut outputs = Outputs::new();
     let csv_id = outputs.plan("--out", &args.out)?;
     let json_id = outputs.plan("--out", &args.out.with_extension("json"))?;
+    let switch_ids = match &args.switch_out {
+        Some(path) => Some((
+            outputs.plan("--switch-out", path)?,
+            outputs.plan("--switch-out", &path.with_extension("json"))?,
+        )),
+        None => None,
+    };
     let guess = orbits
         .guess(osc.rest(), args.from, None)
         .map_err(CliError::compute)?;
@@ -222,12 +261,63 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
         },
     )
     .map_err(CliError::compute)?;
-    let (points, special) = orbits
-        .branch_amplitudes(&branch, 0)
-        .map_err(CliError::compute)?;
     let name = osc.component_names()[0];
+    let (csv, mut sidecar) = branch_files(&orbits, &branch, args, name)?;
+    if let (Some(switch), Some((csv_s, json_s))) = (args.switch, switch_ids) {
+        let kind = switch.kind();
+        let found: Vec<_> = branch.special.iter().filter(|s| s.kind == kind).collect();
+        let Some(at) = found.get(args.switch_index - 1) else {
+            return Err(CliError::compute(format!(
+                "--switch {} --switch-index {}: the branch has {} {} point(s)",
+                kind.label(),
+                args.switch_index,
+                found.len(),
+                kind.label()
+            )));
+        };
+        let (switched, mut side) = match kind {
+            Kind::PeriodDoubling => {
+                let (doubled, b) =
+                    switch_at_period_doubling(&orbits, at, args.switch_offset, &settings)
+                        .map_err(CliError::compute)?;
+                let (csv, mut side) = branch_files(&doubled, &b, args, name)?;
+                side["periods"] = json!(2);
+                side["segments"] = json!(doubled.segments());
+                (csv, side)
+            }
+            _ => {
+                let b = switch_at_branch_point(&orbits, at, args.switch_offset, &settings)
+                    .map_err(CliError::compute)?;
+                branch_files(&orbits, &b, args, name)?
+            }
+        };
+        side["switched_at"] = json!({ "kind": kind.label(), "parameter": at.point.lambda, "index": args.switch_index, "offset": args.switch_offset });
+        sidecar["switched_branch"] = json!(args.switch_out);
+        outputs.write(csv_s, switched.text().as_bytes())?;
+        outputs.write(json_s, json_text(&side).as_bytes())?;
+    }
+    outputs.write(csv_id, csv.text().as_bytes())?;
+    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    outputs.commit()?;
+    for s in &branch.special {
+        eprintln!("{:<16} at {}", s.kind.label(), s.point.lambda);
+    }
+    eprintln!("{} points", branch.points.len());
+    Ok(())
+}
+
+/// A branch's table and sidecar (the settings, its special points, the columns).
+fn branch_files<F: Family<N>, const N: usize, const A: usize>(
+    orbits: &PeriodicOrbits<F, N, A>,
+    branch: &Branch,
+    args: &ContinueArgs,
+    name: &str,
+) -> Result<(roadchaos_files::Csv, Value), CliError> {
+    let (points, special) = orbits
+        .branch_amplitudes(branch, 0)
+        .map_err(CliError::compute)?;
     let amplitude = format!("max_abs_{name}");
-    let csv = branch_table(&branch, args.family.column(), &amplitude, &points, &special);
+    let csv = branch_table(branch, args.family.column(), &amplitude, &points, &special);
     let mut sidecar = args.family.describe();
     sidecar["generated_by"] = json!("roadchaos continue");
     sidecar["method"] = json!(format!(
@@ -247,14 +337,7 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
         "stability_code": "0 stable (every multiplier inside the unit circle), 1 unstable",
         "multiplier_k_re, multiplier_k_im": "the Floquet multipliers",
     });
-    outputs.write(csv_id, csv.text().as_bytes())?;
-    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
-    outputs.commit()?;
-    for s in &branch.special {
-        eprintln!("{:<16} at {}", s.kind.label(), s.point.lambda);
-    }
-    eprintln!("{} points", branch.points.len());
-    Ok(())
+    Ok((csv, sidecar))
 }
 
 /// Runs `roadchaos continue`.
@@ -285,6 +368,17 @@ pub fn run_continue_cmd(args: &ContinueArgs) -> Result<(), CliError> {
         return Err(CliError::usage(format!(
             "--ds {} is larger than --ds-max {}",
             args.ds, args.ds_max
+        )));
+    }
+    if args.switch_index == 0 {
+        return Err(CliError::usage(
+            "--switch-index 0: special points are counted from 1",
+        ));
+    }
+    if !(args.switch_offset.is_finite() && args.switch_offset > 0.0) {
+        return Err(CliError::usage(format!(
+            "--switch-offset {}: must be finite and > 0",
+            args.switch_offset
         )));
     }
     if args.max_points < 2 {

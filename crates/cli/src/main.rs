@@ -139,9 +139,17 @@ enum Command {
     /// unit circle) and branch points are located by bisection and written as rows labelled
     /// by their kind. The JSON sidecar lists them with the settings.
     ///
+    /// --switch period-doubling|branch-point also continues the branch born at the first such
+    /// point (or the --switch-index-th) into --switch-out: the orbit of twice the period,
+    /// started --switch-offset along the eigenvector of the multiplier −1, or the crossing
+    /// branch, started along the second null direction. A branch without such a point is an
+    /// error, and no file is written.
+    ///
     /// Examples:
     ///   roadchaos continue --parameter a --omega 1.5 --from 0.005 --to 0.125 --out branch.csv
     ///   roadchaos continue --parameter omega --a 0.08 --from 2.5 --to 0.5 --out response.csv
+    ///   roadchaos continue --model helmholtz --omega 0.8 --from 0.01 --to 0.11 --out p1.csv \
+    ///       --switch period-doubling --switch-out p2.csv
     #[command(verbatim_doc_comment)]
     Continue(Box<ContinueArgs>),
     /// A brute-force stroboscopic bifurcation diagram, up and down the parameter (a or ω).

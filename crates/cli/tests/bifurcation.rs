@@ -123,3 +123,143 @@ fn bifurcation_diagram_is_deterministic() {
     let rows = String::from_utf8(one).unwrap().lines().count() - 1;
     assert_eq!(rows as u64, (24 - escaped) * 5);
 }
+
+/// `--switch period-doubling`: the Helmholtz-Thompson oscillator's period-1 orbit at ω = 0.8
+/// doubles its period; the switched file is the library's doubled branch (its own period
+/// doubling, the cascade's second, bit for bit), started at the first.
+#[test]
+fn continue_switches_onto_the_period_doubled_branch() {
+    use roadchaos_bifurcation::switch_at_period_doubling;
+    use roadchaos_escape::Oscillator;
+    use roadchaos_model::HelmholtzThompson;
+    let dir = tempfile::tempdir().unwrap();
+    let (out, switched) = (dir.path().join("p1.csv"), dir.path().join("p2.csv"));
+    let o = bin()
+        .args([
+            "continue",
+            "--model",
+            "helmholtz",
+            "--parameter",
+            "a",
+            "--omega",
+            "0.8",
+            "--from",
+            "0.01",
+            "--to",
+            "0.11",
+            "--switch",
+            "period-doubling",
+            "--out",
+        ])
+        .arg(&out)
+        .arg("--switch-out")
+        .arg(&switched)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let osc = HelmholtzThompson::new(0.1).unwrap();
+    let family = Forced {
+        system: |a: f64| osc.single(0.8, a),
+        period: |_a: f64| TAU / 0.8,
+    };
+    let orbits = PeriodicOrbits::<_, 2, 6>::new(&family, 4, 0.01).unwrap();
+    let guess = orbits.guess(osc.rest(), 0.01, None).unwrap();
+    let settings = Settings {
+        ds: 0.005,
+        ds_max: 0.02,
+        ds_min: 1e-9,
+        max_points: 2000,
+        lambda_min: 0.01,
+        lambda_max: 0.11,
+        ..Settings::default()
+    };
+    let branch = continuation(&orbits, &guess, 0.01, 1.0, &settings).unwrap();
+    let pd = branch
+        .special
+        .iter()
+        .find(|s| s.kind == Kind::PeriodDoubling)
+        .unwrap();
+    let (_, doubled) = switch_at_period_doubling(&orbits, pd, 1e-3, &settings).unwrap();
+    let second = doubled
+        .special
+        .iter()
+        .find(|s| s.kind == Kind::PeriodDoubling)
+        .expect("the cascade's second period doubling");
+    assert!(second.point.lambda > pd.point.lambda);
+    let side: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("p2.json")).unwrap())
+            .unwrap();
+    assert_eq!(side["periods"], 2);
+    assert_eq!(side["switched_at"]["kind"], "period-doubling");
+    assert_eq!(
+        side["switched_at"]["parameter"].as_f64().unwrap().to_bits(),
+        pd.point.lambda.to_bits()
+    );
+    let listed = side["special_points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["kind"] == "period-doubling")
+        .unwrap();
+    assert_eq!(
+        listed["parameter"].as_f64().unwrap().to_bits(),
+        second.point.lambda.to_bits()
+    );
+    let text = std::fs::read_to_string(&switched).unwrap();
+    assert_eq!(
+        text.lines().filter(|l| l.contains(",branch,")).count(),
+        doubled.points.len()
+    );
+}
+
+/// A switch the branch cannot make is an error naming what it has, and leaves no file; a
+/// switch without its output is a usage error.
+#[test]
+fn continue_refuses_a_switch_it_cannot_make() {
+    let dir = tempfile::tempdir().unwrap();
+    let (out, switched) = (dir.path().join("b.csv"), dir.path().join("s.csv"));
+    let o = bin()
+        .args([
+            "continue",
+            "--omega",
+            "1.5",
+            "--from",
+            "0.005",
+            "--to",
+            "0.1",
+            "--switch",
+            "period-doubling",
+            "--out",
+        ])
+        .arg(&out)
+        .arg("--switch-out")
+        .arg(&switched)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("the branch has 0 period-doubling point(s)"),
+        "{err}"
+    );
+    assert!(
+        std::fs::read_dir(dir.path()).unwrap().next().is_none(),
+        "no file left"
+    );
+    let o = bin()
+        .args([
+            "continue",
+            "--from",
+            "0.005",
+            "--to",
+            "0.1",
+            "--switch",
+            "branch-point",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--switch-out"));
+}

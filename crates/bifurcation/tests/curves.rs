@@ -9,7 +9,10 @@ use roadchaos_bifurcation::{
     BifurcationError, Curve, Forced, Kind, MapFamily, PeriodicOrbits, PeriodicPoints, Settings,
     Stability, continuation, correct, curve_continuation,
 };
-use roadchaos_model::{Harmonic, QuarterCar, Variant, presets};
+use roadchaos_model::{Harmonic, QuarterCar};
+
+mod common;
+use common::car;
 
 /// x' = 1 − a x² + y, y' = b x, in the parameter a at fixed b.
 #[derive(Clone, Copy)]
@@ -146,10 +149,6 @@ fn autonomous_orbits_have_no_curves() {
         ),
         "{err}"
     );
-}
-
-fn car(a: f64, omega: f64) -> QuarterCar<Harmonic> {
-    QuarterCar::new(presets::PAPER, Harmonic { a, omega }, Variant::AsPrinted).unwrap()
 }
 
 type CarFamily =

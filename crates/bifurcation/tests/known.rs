@@ -9,6 +9,9 @@ use roadchaos_bifurcation::{
     switch_at_period_doubling,
 };
 use roadchaos_ode::{Jacobian, System};
+
+mod common;
+use common::{Logistic, VanDerPol};
 use std::f64::consts::{PI, TAU};
 
 /// The Hopf normal form `z' = (μ + iω) z − (1 + i b)|z|² z`: a limit cycle of radius √μ and
@@ -73,24 +76,6 @@ fn hopf_normal_form_cycle_along_its_branch() {
 
 /// van der Pol, x'' − μ (1 − x²) x' + x = 0 at μ = 1: period 6.6632868593, amplitude
 /// 2.0086198 (Strogatz; Andersen & Geer 1982), the trivial multiplier 1 to 1e-8.
-#[derive(Clone, Copy)]
-struct VanDerPol(f64);
-impl System<2> for VanDerPol {
-    fn rhs(&self, _t: f64, y: &[f64; 2], d: &mut [f64; 2]) {
-        d[0] = y[1];
-        d[1] = self.0 * (1.0 - y[0] * y[0]) * y[1] - y[0];
-    }
-}
-impl Jacobian<2> for VanDerPol {
-    fn jacobian(&self, _t: f64, y: &[f64; 2], j: &mut [[f64; 2]; 2]) {
-        j[0] = [0.0, 1.0];
-        j[1] = [
-            -2.0 * self.0 * y[0] * y[1] - 1.0,
-            self.0 * (1.0 - y[0] * y[0]),
-        ];
-    }
-}
-
 #[test]
 fn van_der_pol_period_amplitude_and_trivial_multiplier() {
     let family = Autonomous(VanDerPol);
@@ -257,16 +242,6 @@ fn softening_duffing_folds_backbone_and_jumps() {
 }
 
 /// The logistic map's first three period doublings: r = 3, 1 + √6 = 3.449490, 3.544090.
-struct Logistic;
-impl MapFamily<1> for Logistic {
-    fn map(&self, y: &[f64; 1], r: f64) -> [f64; 1] {
-        [r * y[0] * (1.0 - y[0])]
-    }
-    fn jacobian(&self, y: &[f64; 1], r: f64) -> [[f64; 1]; 1] {
-        [[r * (1.0 - 2.0 * y[0])]]
-    }
-}
-
 #[test]
 fn logistic_cascade_located_to_1e6() {
     let settings = Settings {

@@ -5,11 +5,12 @@
 use std::f64::consts::TAU;
 
 use roadchaos_bifurcation::{
-    Autonomous, Branch, Forced, Kind, LinearSolver, MapFamily, PeriodicOrbits, PeriodicPoints,
-    SPARSE_FROM, Settings, ZeroProblem, continuation,
+    Autonomous, Branch, Forced, Kind, LinearSolver, PeriodicOrbits, PeriodicPoints, SPARSE_FROM,
+    Settings, ZeroProblem, continuation,
 };
-use roadchaos_model::{Harmonic, QuarterCar, Variant, presets};
-use roadchaos_ode::{Jacobian, System};
+
+mod common;
+use common::{Logistic, VanDerPol, car};
 
 fn with(solver: LinearSolver, s: Settings) -> Settings {
     Settings {
@@ -41,14 +42,7 @@ fn assert_same(dense: &Branch, sparse: &Branch, tol: f64) {
 #[test]
 fn quarter_car_branch_is_the_same_dense_and_sparse() {
     let family = Forced {
-        system: |a: f64| {
-            QuarterCar::new(
-                presets::PAPER,
-                Harmonic { a, omega: 1.5 },
-                Variant::AsPrinted,
-            )
-            .unwrap()
-        },
+        system: |a: f64| car(a, 1.5),
         period: |_a: f64| TAU / 1.5,
     };
     // 4 · 32 = 128 unknowns: Auto solves these sparse
@@ -84,23 +78,6 @@ fn quarter_car_branch_is_the_same_dense_and_sparse() {
     assert!((dense.special[0].point.lambda - 0.1211337).abs() < 1e-6);
 }
 
-struct VanDerPol(f64);
-impl System<2> for VanDerPol {
-    fn rhs(&self, _t: f64, y: &[f64; 2], d: &mut [f64; 2]) {
-        d[0] = y[1];
-        d[1] = self.0 * (1.0 - y[0] * y[0]) * y[1] - y[0];
-    }
-}
-impl Jacobian<2> for VanDerPol {
-    fn jacobian(&self, _t: f64, y: &[f64; 2], j: &mut [[f64; 2]; 2]) {
-        j[0] = [0.0, 1.0];
-        j[1] = [
-            -2.0 * self.0 * y[0] * y[1] - 1.0,
-            self.0 * (1.0 - y[0] * y[0]),
-        ];
-    }
-}
-
 #[test]
 fn autonomous_branch_is_the_same_dense_and_sparse() {
     let family = Autonomous(VanDerPol);
@@ -133,16 +110,6 @@ fn autonomous_branch_is_the_same_dense_and_sparse() {
     assert_same(&dense, &sparse, 1e-9);
     // the van der Pol period at μ = 1
     assert!((orbits.period(&dense.points[0].x, 1.0) - 6.663286859323).abs() < 1e-8);
-}
-
-struct Logistic;
-impl MapFamily<1> for Logistic {
-    fn map(&self, y: &[f64; 1], r: f64) -> [f64; 1] {
-        [r * y[0] * (1.0 - y[0])]
-    }
-    fn jacobian(&self, y: &[f64; 1], r: f64) -> [[f64; 1]; 1] {
-        [[r * (1.0 - 2.0 * y[0])]]
-    }
 }
 
 #[test]

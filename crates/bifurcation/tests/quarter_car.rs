@@ -11,16 +11,11 @@ use roadchaos_bifurcation::{
 use roadchaos_escape::{Outcome, Settling, classify_row_settling};
 use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
 
+mod common;
+
 fn family() -> Forced<impl Fn(f64) -> QuarterCar<Harmonic> + Sync, impl Fn(f64) -> f64 + Sync> {
     Forced {
-        system: |a: f64| {
-            QuarterCar::new(
-                presets::PAPER,
-                Harmonic { a, omega: 1.5 },
-                Variant::AsPrinted,
-            )
-            .unwrap()
-        },
+        system: |a: f64| common::car(a, 1.5),
         period: |_a: f64| TAU / 1.5,
     }
 }

@@ -16,6 +16,7 @@ use serde_json::json;
 
 use crate::context::{Context, Window, simulate_from, sprung_grid};
 use crate::output::{Cell, Csv};
+use crate::plot::{Axes, Series};
 
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
@@ -81,6 +82,18 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         well = b.well_points();
         gim.row(&[a, b.gim(), b.lim(), b.integrity_factor()]);
         if (a - 0.08).abs() < 1e-12 {
+            files.push(crate::maps::basin_map(
+                &ctx.out.join("extended"),
+                "basin_a0p08",
+                &Axes {
+                    title: "Safe basin at ω = 1.5, a = 0.08",
+                    x: "initial y [units of a]",
+                    y: "initial v = dy/dτ [units of a]",
+                    log_x: false,
+                    log_y: false,
+                },
+                &b,
+            )?);
             files.extend(ctx.write_table(
                 "extended",
                 "basin_a0p08",
@@ -186,6 +199,46 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
         t,
         sidecar.clone(),
     )?;
+    // the map as a raster, both critical curves on top (where they fall inside it)
+    let curve = |f: &dyn Fn(f64) -> Result<f64, String>| -> Result<Vec<(f64, f64)>, String> {
+        let mut pts = Vec::new();
+        for i in 0..=200 {
+            let w = 0.5 + 3.5 * i as f64 / 200.0;
+            let a = f(w)?;
+            if (0.8 * a_lo..=1.25 * a_hi).contains(&a) {
+                pts.push((w, a));
+            }
+        }
+        Ok(pts)
+    };
+    files.push(crate::maps::class_map(
+        &ctx.out.join("extended"),
+        &format!("chaos_map{suffix}"),
+        &Axes {
+            title: if suffix.is_empty() {
+                "Classes from rest, Eq. 8 as printed"
+            } else {
+                "Classes from rest, Eq. 8 derived"
+            },
+            x: "forcing frequency ω",
+            y: "road amplitude a",
+            log_x: false,
+            log_y: true,
+        },
+        &points,
+        &[
+            Series {
+                label: "Eq. 18 as printed",
+                points: curve(&|w| eq18_as_printed(&presets::PAPER, w).map_err(err))?,
+                dots: false,
+            },
+            Series {
+                label: "corrected a_c",
+                points: curve(&|w| corrected(&presets::PAPER, variant, w).map_err(err))?,
+                dots: false,
+            },
+        ],
+    )?);
     let mut csv = Csv::new(&[
         "omega",
         "smallest chaotic or escaping a",
@@ -267,6 +320,32 @@ pub fn helmholtz(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         t,
         model.clone(),
     )?;
+    let melnikov: Vec<(f64, f64)> = (0..=200)
+        .map(|i| 0.4 + 1.2 * i as f64 / 200.0)
+        .filter_map(|w| {
+            helmholtz_critical_forcing(beta, w)
+                .ok()
+                .filter(|f| (8e-4..=0.625).contains(f))
+                .map(|f| (w, f))
+        })
+        .collect();
+    files.push(crate::maps::class_map(
+        &ctx.out.join("extended"),
+        "helmholtz_map",
+        &Axes {
+            title: "Helmholtz-Thompson: classes from rest (β = 0.1)",
+            x: "forcing frequency ω",
+            y: "forcing amplitude F",
+            log_x: false,
+            log_y: true,
+        },
+        &points,
+        &[Series {
+            label: "Melnikov F_c",
+            points: melnikov,
+            dots: false,
+        }],
+    )?);
     let mut csv = Csv::new(&[
         "omega",
         "smallest escaping F",

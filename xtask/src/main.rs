@@ -11,14 +11,17 @@ mod bifurcation_maps;
 mod context;
 mod extended;
 mod manifest;
+mod maps;
 mod melnikov_items;
 mod output;
 mod plot;
 mod quasi_periodic;
 mod report;
+mod report_html;
 mod reproduce;
 mod rqa_items;
 mod series_items;
+mod svg_check;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

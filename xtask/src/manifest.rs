@@ -168,7 +168,7 @@ fn check_sidecar(rel: &str, v: &Value, folder: &str, rows: Option<u64>) -> Resul
 /// REPORT.md, every path stays inside the folder, every file has the recorded size and
 /// SHA-256, every CSV parses with the recorded header, rows and cell kinds (no NaN), every JSON
 /// sidecar has the provenance fields and its table's row count, every SVG is an XML document
-/// with an `svg` root and every PNG decodes.
+/// with an `svg` root drawn for a slide (`svg_check`) and every PNG decodes.
 pub fn verify(dir: &Path) -> Result<usize, String> {
     let text = std::fs::read_to_string(dir.join(MANIFEST)).map_err(|e| {
         format!(
@@ -226,6 +226,7 @@ pub fn verify(dir: &Path) -> Result<usize, String> {
                 if doc.root_element().tag_name().name() != "svg" {
                     return Err(format!("{rel}: the root element is not <svg>"));
                 }
+                crate::svg_check::check(rel, &doc)?;
             }
             Some("png") => {
                 let mut reader = png::Decoder::new(std::io::Cursor::new(&bytes))
@@ -241,7 +242,7 @@ pub fn verify(dir: &Path) -> Result<usize, String> {
                     .next_frame(&mut buf)
                     .map_err(|e| format!("{rel}: {e}"))?;
             }
-            Some("md") => {
+            Some("md" | "html") => {
                 std::str::from_utf8(&bytes).map_err(|_| format!("{rel}: not UTF-8"))?;
             }
             _ => {}

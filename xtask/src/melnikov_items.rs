@@ -10,7 +10,8 @@ use roadchaos_model::{Variant, potential, presets};
 use serde_json::{Value, json};
 
 use crate::context::Context;
-use crate::output::Csv;
+use crate::output::{Cell, Csv};
+use crate::plot::{Axes, Series, plot};
 
 /// The A3 values of Fig. 2 (the paper's −16 among them).
 const A3_SET: [f64; 4] = [-4.0, -9.0, -16.0, -25.0];
@@ -224,15 +225,51 @@ pub fn fig4(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     )?);
 
     let t = Instant::now();
-    let mut csv = Csv::new(&["point", "omega", "a"]);
-    csv.row(&[1.0, presets::POINT_1.omega, presets::POINT_1.a]);
-    csv.row(&[2.0, presets::POINT_2.omega, presets::POINT_2.a]);
+    let mut points = Csv::new(&["point", "omega [rad/time]", "a [forcing amplitude]"]);
+    for (label, road) in crate::context::POINTS {
+        points.cells(&[
+            Cell::Label(label),
+            Cell::Float(road.omega),
+            Cell::Float(road.a),
+        ]);
+    }
     files.extend(ctx.write_table(
         "fig4",
         "fig4b_points",
-        &csv,
+        &points,
         t,
         json!({ "source": "caption of Fig. 4" }),
     )?);
+    // Fig. 4b as the paper draws it: the curve near ω = 1.5 and the two points against it
+    let curve: Vec<(f64, f64)> = csv.values.iter().map(|r| (r[0], r[1])).collect();
+    let path = ctx.out.join("fig4").join("fig4b_zoom.svg");
+    plot(
+        &path,
+        &Axes {
+            title: "Fig. 4b: Eq. 18 as printed near ω = 1.5",
+            x: "forcing frequency ω",
+            y: "critical amplitude a_c",
+            log_x: false,
+            log_y: false,
+        },
+        &[
+            Series {
+                label: "Eq. 18 as printed (A₂ = 1)",
+                points: curve,
+                dots: false,
+            },
+            Series {
+                label: "point '1' (a = 0.08)",
+                points: vec![(presets::POINT_1.omega, presets::POINT_1.a)],
+                dots: true,
+            },
+            Series {
+                label: "point '2' (a = 0.12115)",
+                points: vec![(presets::POINT_2.omega, presets::POINT_2.a)],
+                dots: true,
+            },
+        ],
+    )?;
+    files.push(path);
     Ok(files)
 }

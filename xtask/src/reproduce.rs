@@ -137,6 +137,32 @@ pub const ITEMS: &[Item] = &[
     },
 ];
 
+/// Removes the hidden temporary files a killed run left in `out` and its item folders (the
+/// writer's `.<name>.<random>.tmp` and `.roadchaos-probe*`: a SIGKILL gives it no chance to),
+/// so that a rerun leaves the folder as an uninterrupted run does.
+fn remove_leftovers(out: &std::path::Path) -> Result<(), String> {
+    let Ok(top) = std::fs::read_dir(out) else {
+        return Ok(());
+    };
+    let mut folders = vec![out.to_path_buf()];
+    folders.extend(top.flatten().map(|e| e.path()).filter(|p| p.is_dir()));
+    for folder in folders {
+        let Ok(entries) = std::fs::read_dir(&folder) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let name = e.file_name().to_string_lossy().into_owned();
+            let ours = name.starts_with('.')
+                && (name.ends_with(".tmp") || name.starts_with(".roadchaos-probe"));
+            if ours && e.path().is_file() {
+                std::fs::remove_file(e.path())
+                    .map_err(|err| format!("{}: {err}", e.path().display()))?;
+            }
+        }
+    }
+    Ok(())
+}
+
 pub fn run(cfg: &Config) -> Result<(), String> {
     if let Some(only) = &cfg.only {
         for name in only {
@@ -166,6 +192,7 @@ pub fn run(cfg: &Config) -> Result<(), String> {
         }
         _ => {}
     }
+    remove_leftovers(&cfg.out)?;
     let ctx = Context {
         out: cfg.out.clone(),
         quick: cfg.quick,
@@ -219,7 +246,11 @@ pub fn run(cfg: &Config) -> Result<(), String> {
                 .into_owned()
         })
         .collect();
-    listed.push(("report".into(), crate::report::write(out, &rels)?));
+    listed.extend(
+        crate::report::write(out, &rels)?
+            .into_iter()
+            .map(|p| ("report".to_string(), p)),
+    );
     crate::manifest::write(out, &listed)?;
     println!(
         "\nwrote to {} (report: {}):",

@@ -12,6 +12,7 @@ use serde_json::{Value, json};
 
 use crate::context::{Context, POINTS, Window, simulate_from, sprung_grid};
 use crate::output::{Cell, Csv, write_atomic};
+use crate::plot::{Axes, Series, plot};
 
 /// Table 1 of the paper: RR, DET, LAM, L_ENTR for '1' and '2'.
 pub const PAPER_TABLE1: [[f64; 4]; 2] = [
@@ -365,16 +366,36 @@ pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             record: horizon,
         },
     )?;
-    let mut ts = Csv::new(&["tau", "x1", "dx1/dtau"]);
+    let mut ts = Csv::new(&["tau [A1 t]", "x1 [units of a]", "dx1/dtau [units of a]"]);
+    let mut portrait = Vec::with_capacity(run.samples.len());
     for (tau, s) in &run.samples {
         let (x1, v1) = sprung_mass(s);
         ts.row(&[*tau, x1, v1]);
+        portrait.push((x1, v1));
     }
     let mut files = ctx.write_table("fig7", "fig7_escape_series", &ts, t, json!({
         "variant": "AsPrinted", "road": { "a": road.a, "omega": road.omega }, "initial_condition": [0.0, 0.0, 0.0, 0.0],
         "escape_event": "|y| rises through 2 y_s", "escaped_at_tau": run.escaped_at, "paper_interval": 3844.25,
         "note": "the paper's 3844.25 is one draw of the escape-time distribution (fig7_escape_times)",
     }))?;
+    // Fig. 7b: the phase portrait of the same transient
+    let path = ctx.out.join("fig7").join("fig7_escape_phase.svg");
+    plot(
+        &path,
+        &Axes {
+            title: "Fig. 7b: phase portrait of point '2' up to escape",
+            x: "x₁ [units of a]",
+            y: "dx₁/dτ [units of a]",
+            log_x: false,
+            log_y: false,
+        },
+        &[Series {
+            label: "",
+            points: crate::plot::thin(portrait, 20_000),
+            dots: false,
+        }],
+    )?;
+    files.push(path);
     // escape times over initial displacements and velocities of the sprung mass
     let t = Instant::now();
     let k = if ctx.quick { 3 } else { 8 };
@@ -396,6 +417,36 @@ pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     }
     escaped.sort_by(f64::total_cmp);
     let median = escaped.get(escaped.len() / 2).copied();
+    // their distribution: the fraction of the grid escaped by each time
+    let path = ctx.out.join("fig7").join("fig7_escape_times.svg");
+    let cdf: Vec<(f64, f64)> = escaped
+        .iter()
+        .enumerate()
+        .map(|(i, &te)| (te, (i + 1) as f64 / grid.len() as f64))
+        .collect();
+    plot(
+        &path,
+        &Axes {
+            title: "Escape times of point '2' from a grid of initial states",
+            x: "escape time τ",
+            y: "fraction escaped",
+            log_x: false,
+            log_y: false,
+        },
+        &[
+            Series {
+                label: "fraction of the grid escaped by τ",
+                points: cdf,
+                dots: true,
+            },
+            Series {
+                label: "the paper's interval 3844.25",
+                points: vec![(3844.25, 0.0), (3844.25, 1.0)],
+                dots: false,
+            },
+        ],
+    )?;
+    files.push(path);
     files.extend(ctx.write_table("fig7", "fig7_escape_times", &csv, t, json!({
         "grid": format!("{k}×{k} initial (y0, v0) in [-0.1, 0.1]², x2 = dx2 = 0"), "horizon": horizon,
         "escaped": escaped.len(), "of": grid.len(), "median_escape_tau": median,
@@ -416,27 +467,76 @@ pub fn fig8(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         recurrence_matrix(&p, &Settings::new(Norm::Euclidean, EPS, Profile::Paper)).map_err(err)?;
     let mut csv = Csv::new(&[
         "i",
-        "y",
-        "x2",
-        "distance to the reference point",
-        "neighbour (1 if <= eps)",
-        "reference (1)",
+        "y [units of a]",
+        "x2 [units of a]",
+        "distance_to_reference [units of a]",
+        "point",
     ]);
     let mut neighbours = 0;
+    let mut groups: [Vec<(f64, f64)>; 3] = Default::default();
     for i in 0..p.len() {
         let d = Norm::Euclidean.distance(&p.point(i), &reference);
         let nb = m.get(i, r);
         neighbours += usize::from(nb && i != r);
-        csv.row(&[
-            i as f64,
-            p.coord(0)[i],
-            p.coord(1)[i],
-            d,
-            f64::from(u8::from(nb)),
-            f64::from(u8::from(i == r)),
+        let (kind, group) = match (i == r, nb) {
+            (true, _) => ("reference", 2),
+            (false, true) => ("neighbour", 1),
+            (false, false) => ("trajectory", 0),
+        };
+        groups[group].push((p.coord(0)[i], p.coord(1)[i]));
+        csv.cells(&[
+            Cell::Int(i as i64),
+            Cell::Float(p.coord(0)[i]),
+            Cell::Float(p.coord(1)[i]),
+            Cell::Float(d),
+            Cell::Label(kind),
         ]);
     }
-    ctx.write_table("fig8", "fig8_neighbourhood", &csv, t, json!({ "reference_index": r, "epsilon": EPS, "neighbours": neighbours, "embedding": "[y, x2]", "series": "point '1', printed Eq. 8, from rest", "transient": HEADLINE_SAMPLING.transient, "stride": HEADLINE_SAMPLING.stride }))
+    let mut files = ctx.write_table("fig8", "fig8_neighbourhood", &csv, t, json!({ "reference_index": r, "epsilon": EPS, "neighbours": neighbours, "embedding": "[y, x2]", "series": "point '1', printed Eq. 8, from rest", "transient": HEADLINE_SAMPLING.transient, "stride": HEADLINE_SAMPLING.stride, "columns": { "point": "reference (the point whose neighbourhood is drawn), neighbour (within eps of it: column reference_index of the recurrence matrix), trajectory (the rest)" } }))?;
+    // the ε circle around the reference point
+    let (cy, cx2) = (p.coord(0)[r], p.coord(1)[r]);
+    let circle: Vec<(f64, f64)> = (0..=256)
+        .map(|k| {
+            let th = std::f64::consts::TAU * k as f64 / 256.0;
+            (cy + EPS * th.cos(), cx2 + EPS * th.sin())
+        })
+        .collect();
+    let path = ctx.out.join("fig8").join("fig8_neighbourhood.svg");
+    let [trajectory, near, centre] = groups;
+    plot(
+        &path,
+        &Axes {
+            title: "Fig. 8: ε-neighbourhood on the embedded trajectory",
+            x: "y [units of a]",
+            y: "x₂ [units of a]",
+            log_x: false,
+            log_y: false,
+        },
+        &[
+            Series {
+                label: "trajectory of point '1'",
+                points: trajectory,
+                dots: true,
+            },
+            Series {
+                label: "within ε of the reference",
+                points: near,
+                dots: true,
+            },
+            Series {
+                label: "reference point",
+                points: centre,
+                dots: true,
+            },
+            Series {
+                label: &format!("ε = {EPS} around it"),
+                points: circle,
+                dots: false,
+            },
+        ],
+    )?;
+    files.push(path);
+    Ok(files)
 }
 
 /// Fig. 9: recurrence plots of '1' and '2' at ε = 0.01 (PNG, and the recurrent pairs).

@@ -122,3 +122,34 @@ fn a_full_disk_fails_and_the_rerun_verifies() {
     assert!(reproduce(&reference).status().unwrap().success());
     assert_eq!(outputs(&out), outputs(&reference));
 }
+
+/// The hidden temporary files a SIGKILL leaves (the writer's `.<name>.<random>.tmp` and its
+/// probe files) are removed by the rerun; other hidden files are the user's and stay.
+#[test]
+fn a_rerun_removes_what_a_killed_run_left() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("out");
+    std::fs::create_dir_all(out.join("fig2")).unwrap();
+    for planted in [
+        "fig2/.fig2a_potential.csv.Ab12Cd.tmp",
+        "fig2/.roadchaos-probe9XyZ",
+        ".REPORT.html.q1w2e3.tmp",
+    ] {
+        std::fs::write(out.join(planted), b"half").unwrap();
+    }
+    std::fs::write(out.join("fig2/.keep"), b"mine").unwrap();
+    let o = xtask()
+        .args(["reproduce", "--quick", "--only", "fig2", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(verifies(&out));
+    let hidden: Vec<String> = ["", "fig2"]
+        .iter()
+        .flat_map(|d| std::fs::read_dir(out.join(d)).unwrap())
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with('.'))
+        .collect();
+    assert_eq!(hidden, vec![".keep".to_string()]);
+}

@@ -181,6 +181,46 @@ fn damaged_folders_never_verify() {
             "fig2a_potential.svg",
         ),
         (
+            "an SVG whose text is too small for a slide",
+            Box::new(|d| {
+                replace(
+                    d,
+                    SVG,
+                    "font-size=\"64.51612903225806\"",
+                    "font-size=\"40\"",
+                );
+                reseal(d, SVG);
+            }),
+            "px high as shown",
+        ),
+        (
+            "an SVG whose title runs off the canvas",
+            Box::new(|d| {
+                replace(
+                    d,
+                    SVG,
+                    "Fig. 2a: potential V(y)",
+                    &"Fig. 2a: potential V(y) ".repeat(4),
+                );
+                reseal(d, SVG);
+            }),
+            "does not fit in the canvas",
+        ),
+        (
+            "an SVG that draws no data",
+            Box::new(|d| {
+                let p = d.join(SVG);
+                let text = std::fs::read_to_string(&p).unwrap();
+                let kept: Vec<&str> = text
+                    .lines()
+                    .filter(|l| !l.starts_with("<polyline") || l.matches(',').count() <= 2)
+                    .collect();
+                std::fs::write(&p, kept.join("\n")).unwrap();
+                reseal(d, SVG);
+            }),
+            "draws no curve and no point",
+        ),
+        (
             "a PNG cut short",
             Box::new(|d| {
                 let b = std::fs::read(d.join(PNG)).unwrap();

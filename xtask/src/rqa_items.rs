@@ -430,7 +430,7 @@ pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             title: "Escape times of point '2' from a grid of initial states",
             x: "escape time τ",
             y: "fraction escaped",
-            log_x: false,
+            log_x: true,
             log_y: false,
         },
         &[

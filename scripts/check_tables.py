@@ -4,7 +4,8 @@
 For each table, read with Python's csv module: no comment lines; every column is of one kind
 (integers, reals, or labels; empty cells are missing values, anything else a label); a real
 column's header names its unit in brackets ("a [forcing amplitude]", "RR [1]"); a real column
-whose every value is a whole number is an integer written as a real (a count, an index, a code);
+without a unit whose every value is a whole number is an integer written as a real (a count, an
+index, a code);
 a label never looks like a number. Prints every violation with the file, column and line, and
 exits 1 if there is one.
 """
@@ -48,12 +49,12 @@ def check(path, rel):
         if "label" in kinds and len(kinds) > 1:
             problems.append(f"{rel}: column {name!r} mixes labels and numbers (line {kinds['label']})")
             continue
-        if "real" in kinds:
-            if not re.search(r"\[[^\]]+\]$", name):
-                problems.append(f"{rel}: real column {name!r} has no [unit]")
+        if "real" in kinds and not re.search(r"\[[^\]]+\]$", name):
             values = [float(r[c]) for r in body if c < len(r) and r[c] != ""]
-            if values and all(v == int(v) for v in values if abs(v) < 2**53):
+            if values and all(abs(v) < 2**53 and v == int(v) for v in values):
                 problems.append(f"{rel}: column {name!r} holds whole numbers written as reals")
+            else:
+                problems.append(f"{rel}: real column {name!r} has no [unit]")
     return problems
 
 

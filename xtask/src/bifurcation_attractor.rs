@@ -147,7 +147,7 @@ pub fn near_escape(
         "section_period",
         "rotation_number [turns per period]",
         "orbit_rotation_number [turns per period]",
-        "orbit_max_abs_multiplier",
+        "orbit_max_abs_multiplier [1]",
         "lambda_1 [1/time]",
         "lambda_2 [1/time]",
         "lambda_3 [1/time]",

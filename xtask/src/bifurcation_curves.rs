@@ -115,7 +115,7 @@ pub fn curves(
         "kind",
         "omega [rad/time]",
         "a [forcing amplitude]",
-        "critical_multiplier_modulus",
+        "critical_multiplier_modulus [1]",
         "critical_multiplier_angle [rad]",
     ]);
     let mut traced: Vec<(Kind, Vec<Point>)> = Vec::new();

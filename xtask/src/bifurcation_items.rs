@@ -49,7 +49,7 @@ fn branch_columns() -> Value {
     json!({
         "point": "branch for a point of the continuation; fold, period-doubling, neimark-sacker or branch-point for a located special point",
         "max_abs_y [a units]": "largest |y| on the orbit (64 samples per segment of the dense output)",
-        "max_abs_multiplier": "largest Floquet multiplier modulus; stable below 1",
+        "max_abs_multiplier [1]": "largest Floquet multiplier modulus; stable below 1",
         "stability_code": "0 stable, 1 unstable",
         "multiplier_k_re, multiplier_k_im": "the Floquet multipliers",
     })
@@ -278,7 +278,7 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "lambda_4 [1/time]",
         "sum [1/time]",
         "jacobian_trace [1/time]",
-        "kaplan_yorke",
+        "kaplan_yorke [1]",
         "time [time]",
     ]);
     let longest = if ctx.quick { 300.0 } else { 3000.0 };

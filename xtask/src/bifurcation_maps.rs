@@ -179,7 +179,7 @@ pub fn attractors<F: Family<4>>(
         "attractor",
         "section_spread_y [a units]",
         "distance_to_orbit [a units]",
-        "orbit_max_abs_multiplier",
+        "orbit_max_abs_multiplier [1]",
     ]);
     let mut counts = std::collections::BTreeMap::<String, usize>::new();
     let mut other_range = (f64::INFINITY, f64::NEG_INFINITY);

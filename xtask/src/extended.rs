@@ -32,7 +32,7 @@ pub fn escape_stats(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let h = 0.005;
     let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).map_err(err)?;
     let times = escape_times(&car, road.omega, road.a, &ics, h, horizon).map_err(err)?;
-    let mut csv = Csv::new(&["t", "P(T > t)"]);
+    let mut csv = Csv::new(&["t [A1 t]", "P(T > t) [1]"]);
     for (tt, p) in survival(&times, horizon) {
         csv.row(&[tt, p]);
     }
@@ -69,12 +69,7 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let (y0, v0) = (axis(-1.2 * ys, 1.2 * ys), axis(-0.3, 0.3));
     let mut files = Vec::new();
     let t = Instant::now();
-    let mut gim = Csv::new(&[
-        "a",
-        "GIM (safe fraction of the well)",
-        "LIM (local integrity at the origin)",
-        "IF (integrity factor)",
-    ]);
+    let mut gim = Csv::new(&["a [forcing amplitude]", "GIM [1]", "LIM [1]", "IF [1]"]);
     let mut well = 0;
     let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).map_err(err)?;
     for &a in amps {
@@ -110,6 +105,7 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "measure": "global integrity measure: safe states / states of the well (H0 < barrier, |y| < ys)",
         "LIM_IF": "radius of the largest safe disc around the origin (LIM) and anywhere (IF) in the (y0, v0) plane, over the same radii of the unforced well (Soliman & Thompson)",
         "cli": "roadchaos basin --omega 1.5 --a A computes one amplitude",
+        "columns": { "GIM [1]": "global integrity measure: the safe fraction of the well", "LIM [1]": "local integrity measure at the origin", "IF [1]": "integrity factor" },
     }))?);
     Ok(files)
 }
@@ -142,7 +138,13 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         Engine::MatrixFree,
     )
     .map_err(err)?;
-    let mut csv = Csv::new(&["window start tau", "RR", "DET", "LAM", "L_ENTR"]);
+    let mut csv = Csv::new(&[
+        "window_start [A1 t]",
+        "RR [1]",
+        "DET [1]",
+        "LAM [1]",
+        "L_ENTR [1]",
+    ]);
     for x in &w {
         let m = x.analysis.measures;
         csv.row(&[rows[x.start].0, m.rr, m.det, m.lam, m.entr]);
@@ -240,14 +242,14 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
         ],
     )?);
     let mut csv = Csv::new(&[
-        "omega",
-        "smallest chaotic or escaping a",
-        "smallest escaping a",
-        "smallest chaotic a",
-        "eta Eq18 as printed",
-        "a_c corrected",
-        "boundary / Eq18 as printed",
-        "boundary / corrected",
+        "omega [rad/time]",
+        "a_chaotic_or_escaping [forcing amplitude]",
+        "a_escaping [forcing amplitude]",
+        "a_chaotic [forcing amplitude]",
+        "eta_eq18_as_printed [forcing amplitude]",
+        "a_c_corrected [forcing amplitude]",
+        "boundary_over_eq18_as_printed [1]",
+        "boundary_over_corrected [1]",
     ]);
     let mut above_printed = 0;
     for (i, &w) in omegas.iter().enumerate() {
@@ -347,11 +349,11 @@ pub fn helmholtz(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         }],
     )?);
     let mut csv = Csv::new(&[
-        "omega",
-        "smallest escaping F",
-        "smallest chaotic F",
-        "F_c Melnikov",
-        "escape / Melnikov",
+        "omega [rad/time]",
+        "F_escaping [forcing amplitude]",
+        "F_chaotic [forcing amplitude]",
+        "F_c_melnikov [forcing amplitude]",
+        "escape_over_melnikov [1]",
     ]);
     let mut above = 0;
     for (i, &w) in omegas.iter().enumerate() {

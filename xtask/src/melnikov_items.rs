@@ -26,7 +26,7 @@ pub fn fig2(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
     let mut files = Vec::new();
     let header: Vec<String> = std::iter::once("y [units of a]".to_string())
-        .chain(A3_SET.iter().map(|a3| format!("V(y; A3={a3})")))
+        .chain(A3_SET.iter().map(|a3| format!("V(y; A3={a3}) [1]")))
         .collect();
     let mut csv = Csv::new(&header.iter().map(String::as_str).collect::<Vec<_>>());
     let n = 700;
@@ -47,27 +47,40 @@ pub fn fig2(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     )?);
 
     let t = Instant::now();
-    let mut csv = Csv::new(&["A3", "branch (+1: -ys to +ys)", "t", "y*", "v*"]);
+    let mut csv = Csv::new(&[
+        "A3",
+        "branch",
+        "t [time]",
+        "y* [units of a]",
+        "v* [units of a]",
+    ]);
     for &a3 in &A3_SET {
         let o = Heteroclinic::quarter_car(a3).map_err(err)?;
-        for branch in [1.0, -1.0] {
+        for (label, branch) in [("rising", 1.0), ("falling", -1.0)] {
             for i in 0..=400 {
                 let s = -10.0 + 20.0 * i as f64 / 400.0;
-                csv.row(&[a3, branch, s, branch * o.y(s), branch * o.v(s)]);
+                csv.cells(&[
+                    Cell::Int(a3 as i64),
+                    Cell::Label(label),
+                    Cell::Float(s),
+                    Cell::Float(branch * o.y(s)),
+                    Cell::Float(branch * o.v(s)),
+                ]);
             }
         }
     }
     files.extend(ctx.write_table("fig2", "fig2b_orbits", &csv, t, json!({
         "formula": "y* = ±ys tanh(t/√2), v* = ±(ys/√2) sech²(t/√2), ys = 1/√(−A3) (derived; see docs/melnikov.md)",
+        "columns": { "branch": "rising: from -ys to +ys (the + sign); falling: from +ys to -ys" },
     }))?);
 
     let t = Instant::now();
     let mut csv = Csv::new(&[
-        "t",
-        "y (as printed)",
-        "v (as printed)",
-        "y* (derived)",
-        "v* (derived)",
+        "t [time]",
+        "y_as_printed [units of a]",
+        "v_as_printed [units of a]",
+        "y*_derived [units of a]",
+        "v*_derived [units of a]",
     ]);
     let o = Heteroclinic::quarter_car(-16.0).map_err(err)?;
     for i in 0..=400 {
@@ -105,19 +118,26 @@ pub fn fig3(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             phase: m.phase,
         };
         let mut csv = Csv::new(&[
-            "saddle (-1 left; +1 right)",
-            "manifold (1 unstable; 0 stable)",
-            "y",
-            "v",
+            "saddle",
+            "manifold",
+            "manifold_code",
+            "y [units of a]",
+            "v [units of a]",
         ]);
-        for sign in [-1.0, 1.0] {
+        for (side, sign) in [("left", -1.0), ("right", 1.0)] {
             let orbit = osc.saddle_orbit(sign, 0.0).map_err(err)?;
             for unstable in [true, false] {
                 for pt in osc
                     .manifold(&orbit, unstable, 1e-7, points, segments, 0.45)
                     .map_err(err)?
                 {
-                    csv.row(&[sign, if unstable { 1.0 } else { 0.0 }, pt[0], pt[1]]);
+                    csv.cells(&[
+                        Cell::Label(side),
+                        Cell::Label(if unstable { "unstable" } else { "stable" }),
+                        Cell::Int(i64::from(unstable)),
+                        Cell::Float(pt[0]),
+                        Cell::Float(pt[1]),
+                    ]);
                 }
             }
         }
@@ -128,14 +148,15 @@ pub fn fig3(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             "section": "Poincaré section at t0 = 0 (mod 2π/ω)",
             "construction": "fundamental segment p + s e, s geometric in [1e-7, 1e-7 λ], iterated by the period map",
             "points_per_segment": points, "segments": segments, "bound_|y|": 0.45,
+            "columns": { "manifold_code": "1 unstable, 0 stable (the manifold column as a number, for plots)" },
         }))?);
 
         let t = Instant::now();
         let mut csv = Csv::new(&[
-            "t0",
-            "d = v_u - v_s (measured)",
-            "M(t0)/v*(0) (first order)",
-            "M(t0)",
+            "t0 [time]",
+            "d_measured [units of a]",
+            "d_first_order [units of a]",
+            "M(t0) [1]",
         ]);
         for k in 0..phases {
             let t0 = k as f64 * osc.period() / phases as f64;
@@ -144,6 +165,7 @@ pub fn fig3(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         }
         files.extend(ctx.write_table("fig3", &format!("fig3_splitting_{label}"), &csv, t, json!({
             "measured_on": "the line y = 0 at time t0; upper connection, left saddle (unstable) to right saddle (stable)",
+        "columns": { "d_measured [units of a]": "d = v_u - v_s, the unstable manifold's v minus the stable one's on y = 0", "d_first_order [units of a]": "M(t0) / v*(0), the first-order Melnikov prediction" },
             "road_a": a, "a_over_a_c": factor,
         }))?);
     }
@@ -156,12 +178,12 @@ pub fn fig4(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let p = presets::PAPER;
     let p15 = presets::FIG4_CAPTION;
     let header = [
-        "omega",
-        "eta Eq18 as printed (A2=1)",
-        "eta Eq18 as printed (A2=1.5)",
-        "a_c corrected (printed Eq8)",
-        "a_c corrected (derived Eq8)",
-        "C1*eta (A2=1)",
+        "omega [rad/time]",
+        "eta_eq18_as_printed_A2=1 [forcing amplitude]",
+        "eta_eq18_as_printed_A2=1.5 [forcing amplitude]",
+        "a_c_corrected_printed_eq8 [forcing amplitude]",
+        "a_c_corrected_derived_eq8 [forcing amplitude]",
+        "C1*eta_A2=1 [forcing amplitude]",
     ];
     let row = |w: f64| -> Result<Vec<f64>, String> {
         let eta = eq18_as_printed(&p, w).map_err(err)?;

@@ -463,8 +463,8 @@ pub const SPECS: &[Spec] = &[
         x: "y",
         y: "v = dy/dτ",
         log: (false, false),
-        series: &[(2, 3, "", true)],
-        group: Some((1, &[(1.0, "unstable"), (0.0, "stable")])),
+        series: &[(3, 4, "", true)],
+        group: Some((2, &[(1.0, "unstable"), (0.0, "stable")])),
     },
     Spec {
         prefix: "fig3_splitting",

@@ -31,6 +31,13 @@ fn rows(dir: &Path, rel: &str) -> Option<Vec<Vec<f64>>> {
     )
 }
 
+/// The cells of a CSV file the items wrote, as text (labels kept), its header skipped.
+fn cells(dir: &Path, rel: &str) -> Option<Vec<Vec<String>>> {
+    let bytes = std::fs::read(dir.join(rel)).ok()?;
+    let records = read_written(&bytes).ok()?;
+    Some(records.rows.iter().map(|r| r.cells.clone()).collect())
+}
+
 fn rel(ours: f64, paper: f64) -> String {
     if paper == 0.0 {
         "—".into()
@@ -228,15 +235,17 @@ pub fn write(dir: &Path, files: &[String]) -> Result<Vec<std::path::PathBuf>, St
 /// (RR, DET, LAM smaller and L_ENTR larger for '2' than for '1'), and how LAM of the raw,
 /// unstrided series compares with the paper's.
 fn robustness(dir: &Path) -> String {
-    let Some(rows) = rows(dir, "table1/table1_sensitivity.csv") else {
+    let Some(rows) = cells(dir, "table1/table1_sensitivity.csv") else {
         return String::new();
     };
-    // key: N, stride, z, norm, variant, ic, transient → measures (RR, DET, LAM, L_ENTR) per point
+    let num = |r: &[String], c: usize| r[c].parse::<f64>().unwrap_or(f64::NAN);
+    // key: N, stride, scaling, norm, variant, initial, transient → (RR, DET, LAM, L_ENTR) per point
     let mut pairs = std::collections::BTreeMap::new();
     for r in &rows {
-        let key: Vec<u64> = r[1..8].iter().map(|v| v.to_bits()).collect();
-        pairs.entry(key).or_insert_with(|| [None, None])
-            [(r[0] as usize).saturating_sub(1).min(1)] = Some([r[9], r[10], r[11], r[12]]);
+        let key: Vec<String> = r[1..8].to_vec();
+        let point = usize::from(r[0] == "point2");
+        pairs.entry(key).or_insert_with(|| [None, None])[point] =
+            Some([num(r, 9), num(r, 10), num(r, 11), num(r, 12)]);
     }
     let both: Vec<([f64; 4], [f64; 4])> = pairs
         .values()
@@ -244,16 +253,16 @@ fn robustness(dir: &Path) -> String {
         .collect();
     let count =
         |f: &dyn Fn(&[f64; 4], &[f64; 4]) -> bool| both.iter().filter(|(a, b)| f(a, b)).count();
-    let best = |point: f64| {
+    let best = |point: &str| {
         rows.iter()
-            .filter(|r| r[0].round() as i64 == point as i64)
-            .map(|r| r[13])
+            .filter(|r| r[0] == point)
+            .map(|r| num(r, 13))
             .fold(f64::INFINITY, f64::min)
     };
     let raw_lam: Vec<f64> = rows
         .iter()
-        .filter(|r| r[2].round() as i64 == 1 && r[3].round() as i64 == 0)
-        .map(|r| r[11])
+        .filter(|r| r[2] == "1" && r[3] == "raw")
+        .map(|r| num(r, 11))
         .collect();
     let min_lam = raw_lam.iter().copied().fold(f64::INFINITY, f64::min);
     format!(
@@ -264,8 +273,8 @@ fn robustness(dir: &Path) -> String {
         count(&|a, b| b[2] < a[2]),
         count(&|a, b| b[3] > a[3]),
         min_lam,
-        100.0 * best(1.0),
-        100.0 * best(2.0)
+        100.0 * best("point1"),
+        100.0 * best("point2")
     )
 }
 

@@ -142,14 +142,14 @@ pub fn table1_headline(h: &Headline) -> Result<(Csv, String, Vec<[f64; 4]>), Str
     let mut csv = Csv::new(&[
         "point",
         "samples",
-        "RR",
-        "DET",
-        "LAM",
-        "L_ENTR",
-        "RR paper",
-        "DET paper",
-        "LAM paper",
-        "L_ENTR paper",
+        "RR [1]",
+        "DET [1]",
+        "LAM [1]",
+        "L_ENTR [1]",
+        "RR_paper [1]",
+        "DET_paper [1]",
+        "LAM_paper [1]",
+        "L_ENTR_paper [1]",
     ]);
     let mut md = String::from(
         "| point | samples | RR | DET | LAM | L_ENTR |\n| --- | --- | --- | --- | --- | --- |\n",
@@ -159,17 +159,17 @@ pub fn table1_headline(h: &Headline) -> Result<(Csv, String, Vec<[f64; 4]>), Str
         let p = series(*road, h.variant, [0.0; 4], h.n)?;
         let m = measures(&p, h.norm)?;
         let paper = PAPER_TABLE1[k];
-        csv.row(&[
-            (k + 1) as f64,
-            p.len() as f64,
-            m[0],
-            m[1],
-            m[2],
-            m[3],
-            paper[0],
-            paper[1],
-            paper[2],
-            paper[3],
+        csv.cells(&[
+            Cell::Label(label),
+            Cell::Int(p.len() as i64),
+            Cell::Float(m[0]),
+            Cell::Float(m[1]),
+            Cell::Float(m[2]),
+            Cell::Float(m[3]),
+            Cell::Float(paper[0]),
+            Cell::Float(paper[1]),
+            Cell::Float(paper[2]),
+            Cell::Float(paper[3]),
         ]);
         md.push_str(&format!(
             "| '{}' ({label}) | {} | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) | {:.4} (paper {:.4}) |\n",
@@ -200,26 +200,26 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     // DET against the stride at the headline transient, N and norm: the choice of the stride
     let t = Instant::now();
     let mut csv = Csv::new(&[
-        "stride (samples)",
-        "DET point 1",
-        "DET point 2",
-        "samples point 2",
+        "stride [samples]",
+        "DET_point1 [1]",
+        "DET_point2 [1]",
+        "samples_point2",
     ]);
     for stride in 1..=8 {
         let sampling = Sampling {
             transient: HEADLINE_SAMPLING.transient,
             stride,
         };
-        let mut row = vec![stride as f64];
+        let mut row = vec![Cell::Int(stride as i64)];
         let mut used = 0;
         for (road, variant) in POINTS.iter().map(|(_, r)| (*r, h.variant)) {
             let p = series_if_any(road, variant, [0.0; 4], h.n, sampling)?
                 .ok_or("escaped during the transient")?;
-            row.push(measures(&p, h.norm)?[1]);
+            row.push(Cell::Float(measures(&p, h.norm)?[1]));
             used = p.len();
         }
-        row.push(used as f64);
-        csv.row(&row);
+        row.push(Cell::Int(used as i64));
+        csv.cells(&row);
     }
     files.extend(ctx.write_table("table1", "table1_det_vs_stride", &csv, t, json!({
         "transient": HEADLINE_SAMPLING.transient, "samples": h.n, "norm": format!("{:?}", h.norm), "epsilon": EPS,
@@ -244,28 +244,28 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let mut csv = Csv::new(&[
         "point",
         "N",
-        "stride (samples)",
-        "z-scored (1 yes)",
-        "norm (0 euclidean; 1 max)",
-        "variant (0 printed; 1 derived)",
-        "initial (0 rest; 1 +0.05; 2 -0.05)",
-        "transient",
-        "samples used",
-        "RR",
-        "DET",
-        "LAM",
-        "L_ENTR",
-        "max rel. diff to paper",
+        "stride [samples]",
+        "scaling",
+        "norm",
+        "variant",
+        "initial",
+        "transient [A1 t]",
+        "samples_used",
+        "RR [1]",
+        "DET [1]",
+        "LAM [1]",
+        "L_ENTR [1]",
+        "max_relative_difference_to_paper [1]",
     ]);
     let mut best: Vec<Vec<(f64, String)>> = vec![Vec::new(), Vec::new()];
     let max_n = sizes.iter().max().copied().unwrap_or(1000);
     let max_stride = strides.iter().max().copied().unwrap_or(1);
-    for (k, (_, road)) in POINTS.iter().enumerate() {
-        for (vi, variant) in [Variant::AsPrinted, Variant::Derived]
-            .into_iter()
-            .enumerate()
-        {
-            for ((ii, (ic_name, ic)), &transient) in ics
+    for (k, (point, road)) in POINTS.iter().enumerate() {
+        for (variant_label, variant) in [
+            ("as-printed", Variant::AsPrinted),
+            ("derived", Variant::Derived),
+        ] {
+            for ((_, (ic_name, ic)), &transient) in ics
                 .iter()
                 .enumerate()
                 .flat_map(|c| transients.iter().map(move |t| (c, t)))
@@ -295,29 +295,29 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
                             )
                             .map_err(err)?;
                             let p = if z { raw.standardized() } else { raw };
-                            for (ni, norm) in
-                                [Norm::Euclidean, Norm::Maximum].into_iter().enumerate()
+                            for (norm_label, norm) in
+                                [("euclidean", Norm::Euclidean), ("maximum", Norm::Maximum)]
                             {
                                 let m = measures(&p, norm)?;
                                 let paper = PAPER_TABLE1[k];
                                 let dist = (0..4)
                                     .map(|q| ((m[q] - paper[q]) / paper[q]).abs())
                                     .fold(0.0, f64::max);
-                                csv.row(&[
-                                    (k + 1) as f64,
-                                    n as f64,
-                                    stride as f64,
-                                    f64::from(u8::from(z)),
-                                    ni as f64,
-                                    vi as f64,
-                                    ii as f64,
-                                    transient,
-                                    idx.len() as f64,
-                                    m[0],
-                                    m[1],
-                                    m[2],
-                                    m[3],
-                                    dist,
+                                csv.cells(&[
+                                    Cell::Label(point),
+                                    Cell::Int(n as i64),
+                                    Cell::Int(stride as i64),
+                                    Cell::Label(if z { "z-scored" } else { "raw" }),
+                                    Cell::Label(norm_label),
+                                    Cell::Label(variant_label),
+                                    Cell::Label(ic_name),
+                                    Cell::Float(transient),
+                                    Cell::Int(idx.len() as i64),
+                                    Cell::Float(m[0]),
+                                    Cell::Float(m[1]),
+                                    Cell::Float(m[2]),
+                                    Cell::Float(m[3]),
+                                    Cell::Float(dist),
                                 ]);
                                 best[k].push((
                                     dist,
@@ -400,7 +400,7 @@ pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
     let k = if ctx.quick { 3 } else { 8 };
     let grid = sprung_grid(k, 0.1);
-    let mut csv = Csv::new(&["y0", "v0", "escape_time [tau]"]);
+    let mut csv = Csv::new(&["y0 [units of a]", "v0 [units of a]", "escape_time [A1 t]"]);
     let mut escaped = Vec::new();
     for ic in &grid {
         let r = simulate_from(
@@ -555,7 +555,7 @@ pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         for j in 0..m.cols() {
             for i in 0..m.rows() {
                 if m.get(i, j) {
-                    csv.row(&[i as f64, j as f64]);
+                    csv.cells(&[Cell::Int(i as i64), Cell::Int(j as i64)]);
                 }
             }
         }
@@ -577,7 +577,7 @@ pub fn fig10(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         curves
             .push(recurrence_rates(&p, h.norm, &eps, &Profile::Paper.conventions()).map_err(err)?);
     }
-    let mut csv = Csv::new(&["epsilon", "RR point 1", "RR point 2"]);
+    let mut csv = Csv::new(&["epsilon [units of a]", "RR_point1 [1]", "RR_point2 [1]"]);
     for (i, e) in eps.iter().enumerate() {
         csv.row(&[*e, curves[0][i], curves[1][i]]);
     }

@@ -238,7 +238,7 @@ pub fn columns_doc() -> Value {
         "class_code": "0 periodic, 1 quasi-periodic, 2 chaotic, 3 escaped, 4 undecided",
         "escape_time [time]": "time of escape from rest; empty if the orbit stayed",
         "lyapunov [1/time]": "largest Lyapunov exponent (Benettin over the second half, or the Floquet exponent of a settled periodic orbit); empty for escaped or undecided points",
-        "zero_one_K": "0-1 test K on once-per-period samples of the second half; empty where not computed (settled periodic orbits, escaped points)",
+        "zero_one_K [1]": "0-1 test K on once-per-period samples of the second half; empty where not computed (settled periodic orbits, escaped points)",
         "period [forcing periods]": "period of an orbit found settled before the end of the run; empty otherwise",
         "settled_at [time]": "time at which the orbit was found to repeat; empty otherwise",
     })

@@ -75,7 +75,7 @@ fn continue_writes_the_librarys_branch() {
         text.lines().filter(|l| l.contains(",branch,")).count(),
         branch.points.len()
     );
-    assert!(text.starts_with("a [forcing amplitude],point,max_abs_y [a units],max_abs_multiplier,stability,stability_code,multiplier_1_re"));
+    assert!(text.starts_with("a [forcing amplitude],point,max_abs_y [a units],max_abs_multiplier [1],stability,stability_code,multiplier_1_re [1]"));
     let side: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("branch.json")).unwrap())
             .unwrap();

@@ -14,7 +14,7 @@ pub const SWEEP_COLUMNS: [&str; 9] = [
     "class_code",
     "escape_time [time]",
     "lyapunov [1/time]",
-    "zero_one_K",
+    "zero_one_K [1]",
     "period [forcing periods]",
     "settled_at [time]",
 ];
@@ -102,13 +102,13 @@ pub fn branch_table(
         parameter.into(),
         "point".into(),
         amplitude.into(),
-        "max_abs_multiplier".into(),
+        "max_abs_multiplier [1]".into(),
         "stability".into(),
         "stability_code".into(),
     ];
     for k in 1..=width {
-        header.push(format!("multiplier_{k}_re"));
-        header.push(format!("multiplier_{k}_im"));
+        header.push(format!("multiplier_{k}_re [1]"));
+        header.push(format!("multiplier_{k}_im [1]"));
     }
     let names: Vec<&str> = header.iter().map(String::as_str).collect();
     let mut csv = Csv::new(&names);

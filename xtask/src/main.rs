@@ -1,5 +1,6 @@
 //! `cargo xtask`: the project's task runner. `cargo xtask reproduce` regenerates the paper's
-//! figures and tables as data files; `cargo xtask help` lists the options.
+//! figures and tables as data files; `cargo xtask --help` and `cargo xtask reproduce --help`
+//! list the options (clap).
 //!
 //! This is the only place where the crates are stitched together into experiments and files:
 //! the numerical work is done by library calls.
@@ -26,30 +27,58 @@ mod svg_check;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-const HELP: &str = "\
-cargo xtask <command> [options]
+use clap::{Args, Parser, Subcommand};
 
-Commands:
-  reproduce    regenerate the paper's figures and tables as CSV files (with JSON sidecars)
-  verify DIR   check DIR against its manifest.json: every file's size and SHA-256, every
-               table's header, rows and cells, every sidecar, SVG and PNG
-  help         print this text
+/// cargo xtask: regenerate the paper's figures and tables as data files, and check them.
+#[derive(Debug, Parser)]
+#[command(name = "cargo xtask", bin_name = "cargo xtask", version, about, long_about = None)]
+struct Xtask {
+    #[command(subcommand)]
+    command: Task,
+}
 
-Options of `reproduce`:
-  --quick          reduced sizes (seconds; what CI runs)
-  --extended       also the items beyond the paper (escape statistics, basins, windowed RQA,
-                   the simulated escape boundary)
-  --full-length    classify every sweep point for the whole time (no early stopping)
-  --out DIR        where to write (default: results/)
-  --only A,B,...   only these items (names as listed by --list)
-  --jobs N         worker threads (default: all cores; at most 4 x the cores); the files do
-                   not depend on it
-  --list           list the items and exit
-";
+#[derive(Debug, Subcommand)]
+enum Task {
+    /// Regenerate the paper's figures and tables as CSV files with JSON sidecars, SVG plots,
+    /// REPORT.md, REPORT.html and manifest.json.
+    Reproduce(ReproduceArgs),
+    /// Check DIR against its manifest.json: every file's size and SHA-256, every table's header,
+    /// rows and cells, every sidecar, SVG (drawn for a slide) and PNG.
+    Verify {
+        /// The folder a reproduction wrote.
+        dir: PathBuf,
+    },
+}
+
+#[derive(Debug, Args)]
+struct ReproduceArgs {
+    /// Reduced sizes (seconds; what CI runs).
+    #[arg(long)]
+    quick: bool,
+    /// Also the items beyond the paper (escape statistics, basins, windowed RQA, the chaos map,
+    /// the Helmholtz-Thompson oscillator, bifurcations).
+    #[arg(long)]
+    extended: bool,
+    /// Classify every sweep point for the whole time (no early stopping).
+    #[arg(long)]
+    full_length: bool,
+    /// Where to write.
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+    /// Only these items (names as --list shows them), comma-separated.
+    #[arg(long, value_delimiter = ',')]
+    only: Option<Vec<String>>,
+    /// Worker threads (default: all cores; at most 4 x the cores); the files do not depend on it.
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// List the items and exit.
+    #[arg(long)]
+    list: bool,
+}
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match run(&args) {
+    let cli = Xtask::parse();
+    match run(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");
@@ -58,69 +87,46 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(args: &[String]) -> Result<(), String> {
-    let Some((command, rest)) = args.split_first() else {
-        print!("{HELP}");
-        return Ok(());
-    };
-    match command.as_str() {
-        "reproduce" => {
-            let mut opts = reproduce::Config {
-                quick: false,
-                full_length: false,
-                out: PathBuf::from("results"),
-                only: None,
-                extended: false,
-            };
-            let mut it = rest.iter();
-            while let Some(arg) = it.next() {
-                match arg.as_str() {
-                    "--quick" => opts.quick = true,
-                    "--extended" => opts.extended = true,
-                    "--full-length" => opts.full_length = true,
-                    "--out" => {
-                        opts.out = PathBuf::from(it.next().ok_or("--out needs a directory")?)
+fn run(task: Task) -> Result<(), String> {
+    match task {
+        Task::Reproduce(a) => {
+            if a.list {
+                use std::io::Write as _;
+                let width = reproduce::ITEMS
+                    .iter()
+                    .map(|i| i.name.len())
+                    .max()
+                    .unwrap_or(0);
+                let mut out = std::io::stdout().lock();
+                for item in reproduce::ITEMS {
+                    // a reader that stops early (`| head`) is not an error
+                    if writeln!(out, "{:<width$}  {}", item.name, item.what).is_err() {
+                        break;
                     }
-                    "--only" => {
-                        let list = it.next().ok_or("--only needs a comma-separated list")?;
-                        opts.only = Some(list.split(',').map(str::to_owned).collect());
-                    }
-                    "--jobs" => {
-                        let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
-                        let max = 4 * cores;
-                        let n: usize = it
-                            .next()
-                            .and_then(|v| v.parse().ok())
-                            .filter(|&n| n > 0 && n <= max)
-                            .ok_or(format!(
-                                "--jobs needs a number from 1 to {max} (4 x the {cores} cores)"
-                            ))?;
-                        rayon::ThreadPoolBuilder::new()
-                            .num_threads(n)
-                            .build_global()
-                            .map_err(|e| format!("--jobs: {e}"))?;
-                    }
-                    "--list" => {
-                        for item in reproduce::ITEMS {
-                            println!("{:<8} {}", item.name, item.what);
-                        }
-                        return Ok(());
-                    }
-                    other => return Err(format!("unknown option {other:?}\n\n{HELP}")),
                 }
+                return Ok(());
             }
-            reproduce::run(&opts)
+            if let Some(n) = a.jobs {
+                let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
+                let max = 4 * cores;
+                if n == 0 || n > max {
+                    return Err(format!(
+                        "--jobs {n}: needs a number from 1 to {max} (4 x the {cores} cores)"
+                    ));
+                }
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(n)
+                    .build_global()
+                    .map_err(|e| format!("--jobs: {e}"))?;
+            }
+            reproduce::run(&reproduce::Config {
+                quick: a.quick,
+                full_length: a.full_length,
+                out: a.out,
+                only: a.only,
+                extended: a.extended,
+            })
         }
-        "verify" => {
-            let [dir] = rest else {
-                return Err("usage: cargo xtask verify DIR".into());
-            };
-            reproduce::verify(std::path::Path::new(dir))
-        }
-        "help" | "--help" | "-h" => {
-            print!("{HELP}");
-            Ok(())
-        }
-        other => Err(format!("unknown command {other:?}\n\n{HELP}")),
+        Task::Verify { dir } => reproduce::verify(&dir),
     }
 }

@@ -252,22 +252,24 @@ pub fn run(cfg: &Config) -> Result<(), String> {
             .map(|p| ("report".to_string(), p)),
     );
     crate::manifest::write(out, &listed)?;
-    println!(
-        "\nwrote to {} (report: {}):",
+    // the summary: a reader that stops early (`| head`) is not an error, the files are written
+    let mut text = format!(
+        "\nwrote to {} (report: {}):\n",
         ctx.out.display(),
         ctx.out.join("REPORT.md").display()
     );
     for (name, secs, files) in &summary {
-        println!("  {name:<6} {secs:>7.2} s");
+        text.push_str(&format!("  {name:<6} {secs:>7.2} s\n"));
         for f in files {
-            println!("         {}", f.display());
+            text.push_str(&format!("         {}\n", f.display()));
         }
     }
-    println!(
-        "total {:.2} s{}",
+    text.push_str(&format!(
+        "total {:.2} s{}\n",
         start.elapsed().as_secs_f64(),
         if cfg.quick { " (--quick)" } else { "" }
-    );
+    ));
+    let _ = std::io::Write::write_all(&mut std::io::stdout().lock(), text.as_bytes());
     Ok(())
 }
 
@@ -284,9 +286,13 @@ fn git_revision() -> String {
 /// Checks a reproduction folder ([`crate::manifest::verify`]) and says how many files it holds.
 pub fn verify(dir: &Path) -> Result<(), String> {
     let n = crate::manifest::verify(dir)?;
-    println!(
-        "{}: {n} files verified (sizes, SHA-256, tables, sidecars, images)",
-        dir.display()
+    let _ = std::io::Write::write_all(
+        &mut std::io::stdout().lock(),
+        format!(
+            "{}: {n} files verified (sizes, SHA-256, tables, sidecars, images)\n",
+            dir.display()
+        )
+        .as_bytes(),
     );
     Ok(())
 }

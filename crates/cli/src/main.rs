@@ -14,10 +14,19 @@ mod tiles;
 
 use basin::BasinArgs;
 use bifurcation_cmd::{ContinueArgs, DiagramArgs};
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use rqa_cmd::RqaArgs;
 use simulate::SimulateArgs;
 use sweep::SweepArgs;
+
+/// The version with the git revision it was built from (`build.rs`; "unknown" outside a
+/// checkout, e.g. from a published package).
+const VERSION: &str = concat!(
+    env!("CARGO_PKG_VERSION"),
+    " (git ",
+    env!("ROADCHAOS_GIT_REVISION"),
+    ")"
+);
 
 /// roadchaos: recurrence analysis and simulation of the Borowiec-Litak quarter car, and of your
 /// own data.
@@ -26,7 +35,7 @@ use sweep::SweepArgs;
 /// Exit codes: 0 success, 1 a computation failed, 2 a wrong argument, 3 a bad input file,
 /// 4 an output cannot be written, 5 the output folder holds other results or a tile is in use
 /// (docs/reliability.md).
-#[command(version, about, long_about = None)]
+#[command(name = "roadchaos", version = VERSION, about, long_about = None)]
 struct Cli {
     /// Worker threads (default: all cores; at most 4 x the cores). Results do not depend on it.
     #[arg(long, global = true)]
@@ -176,6 +185,23 @@ enum Command {
         /// Number of tiles.
         tiles: usize,
     },
+    /// Print a shell completion script: `roadchaos completions bash > /etc/bash_completion.d/roadchaos`
+    /// (or zsh, fish, elvish, powershell).
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
+    /// Print a manual page (roff): `roadchaos man > roadchaos.1; man ./roadchaos.1`, or one
+    /// subcommand's, `roadchaos man continue > roadchaos-continue.1`.
+    Man {
+        /// The subcommand whose page to print (its options in full); the overview if none.
+        subcommand: Option<String>,
+    },
+}
+
+/// Writes `bytes` to standard output; a reader that stops early (`| head`) is not an error.
+fn print(bytes: &[u8]) {
+    let _ = std::io::Write::write_all(&mut std::io::stdout().lock(), bytes);
 }
 
 fn run(cli: &Cli) -> Result<(), error::CliError> {
@@ -188,7 +214,40 @@ fn run(cli: &Cli) -> Result<(), error::CliError> {
         Command::Continue(args) => bifurcation_cmd::run_continue_cmd(args),
         Command::Bifurcation(args) => bifurcation_cmd::run_diagram_cmd(args),
         Command::SweepMerge { dir, tiles } => {
-            tiles::merge(dir, *tiles).map(|p| println!("{}", p.display()))
+            tiles::merge(dir, *tiles).map(|p| print(format!("{}\n", p.display()).as_bytes()))
+        }
+        Command::Completions { shell } => {
+            let mut out = Vec::new();
+            clap_complete::generate(*shell, &mut Cli::command(), "roadchaos", &mut out);
+            print(&out);
+            Ok(())
+        }
+        Command::Man { subcommand } => {
+            let root = Cli::command();
+            let page = match subcommand {
+                None => root,
+                Some(name) => {
+                    let names: Vec<String> = root
+                        .get_subcommands()
+                        .map(|c| c.get_name().to_owned())
+                        .collect();
+                    let Some(sub) = root.find_subcommand(name) else {
+                        return Err(error::CliError::usage(format!(
+                            "man {name}: no such subcommand (one of {})",
+                            names.join(", ")
+                        )));
+                    };
+                    sub.clone()
+                        .name(format!("roadchaos-{name}"))
+                        .version(VERSION)
+                }
+            };
+            let mut out = Vec::new();
+            clap_mangen::Man::new(page)
+                .render(&mut out)
+                .map_err(|e| error::CliError::output(format!("the manual page: {e}")))?;
+            print(&out);
+            Ok(())
         }
     }
 }

@@ -129,6 +129,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     });
     let mut sidecar = summary.clone();
     sidecar["generated_by"] = json!("roadchaos basin");
+    sidecar["program"] = crate::provenance::program();
     sidecar["columns"] = json!({
         "escape_time [time]": "time of escape, resolved to one step; empty if the state stayed to the horizon",
         "in_well": "true if the initial (well coordinate, rate) lies inside the unforced well",

@@ -320,6 +320,7 @@ fn branch_files<F: Family<N>, const N: usize, const A: usize>(
     let csv = branch_table(branch, args.family.column(), &amplitude, &points, &special);
     let mut sidecar = args.family.describe();
     sidecar["generated_by"] = json!("roadchaos continue");
+    sidecar["program"] = crate::provenance::program();
     sidecar["method"] = json!(format!(
         "multiple shooting ({} segments per forcing period, DOP853 with the variational equations, tolerance 1e-11), pseudo-arclength continuation from {} towards {}, special points located by bisection in arclength to 1e-10",
         args.segments, args.from, args.to
@@ -435,6 +436,7 @@ fn run_diagram<O: Oscillator<N, M>, const N: usize, const M: usize, const A: usi
     let csv = diagram_table(&diagram, args.family.column(), &osc.component_names());
     let mut sidecar = args.family.describe();
     sidecar["generated_by"] = json!("roadchaos bifurcation");
+    sidecar["program"] = crate::provenance::program();
     sidecar["method"] = json!(
         "RK4 with a whole number of steps per forcing period; at each value the state left by the previous value integrated for the transient, then sampled once per period (phase 0); up the values, and separately down them, from rest; an escaped state restarts the next value from rest"
     );

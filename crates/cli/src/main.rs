@@ -7,6 +7,7 @@ mod bifurcation_cmd;
 mod error;
 mod limits;
 mod models;
+mod provenance;
 mod rqa_cmd;
 mod simulate;
 mod sweep;

@@ -378,6 +378,11 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         std::fs::read(&args.input).map_err(|e| CliError::input(format!("{file}: {e}")))?
     };
     let points = args.points(&file, &bytes)?;
+    let input = json!({
+        "path": if stdin { "-".to_string() } else { args.input.display().to_string() },
+        "bytes": bytes.len(),
+        "sha256": roadchaos_files::sha256_hex(&bytes),
+    });
     drop(bytes);
     let n = points.len();
     check_windows(args, &settings.conventions, n)?;
@@ -416,7 +421,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         || rqa_with_progress(&points, &settings, engine, &progress),
     )?;
     let body = match args.format {
-        Format::Json => json_text(&to_json(&analysis, &settings, n)),
+        Format::Json => json_text(&to_json(&analysis, &settings, n, input)),
         Format::Csv => to_csv(&analysis),
     };
     match result {
@@ -448,33 +453,88 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
 /// Points from which `rqa` prints its up-front estimate of work and memory.
 const LARGE_N: usize = 50_000;
 
+/// One measure's value: a real, or a count (the longest lines), written as an integer.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum MeasureValue {
+    /// A real number.
+    Real(f64),
+    /// A whole number of points.
+    Count(usize),
+}
+
+impl MeasureValue {
+    fn json(self) -> Value {
+        match self {
+            MeasureValue::Real(v) => json!(v),
+            MeasureValue::Count(c) => json!(c),
+        }
+    }
+
+    fn text(self) -> String {
+        match self {
+            MeasureValue::Real(v) => format!("{v}"),
+            MeasureValue::Count(c) => format!("{c}"),
+        }
+    }
+}
+
 /// Measures in a fixed order: `(name, value)`.
-pub fn measure_list(a: &Analysis) -> Vec<(&'static str, f64)> {
+fn measure_list(a: &Analysis) -> Vec<(&'static str, MeasureValue)> {
+    use MeasureValue::{Count, Real};
     let m = a.measures;
     vec![
-        ("RR", m.rr),
-        ("DET", m.det),
-        ("L", m.l),
-        ("Lmax", m.l_max as f64),
-        ("DIV", m.div),
-        ("ENTR", m.entr),
-        ("LAM", m.lam),
-        ("TT", m.tt),
-        ("Vmax", m.v_max as f64),
-        ("VENTR", m.v_entr),
-        ("DET/RR", m.det_over_rr),
-        ("LAM/DET", m.lam_over_det),
-        ("MRT", m.mrt),
-        ("RTE", m.rte),
-        ("Wmax", m.w_max as f64),
+        ("RR", Real(m.rr)),
+        ("DET", Real(m.det)),
+        ("L", Real(m.l)),
+        ("Lmax", Count(m.l_max)),
+        ("DIV", Real(m.div)),
+        ("ENTR", Real(m.entr)),
+        ("LAM", Real(m.lam)),
+        ("TT", Real(m.tt)),
+        ("Vmax", Count(m.v_max)),
+        ("VENTR", Real(m.v_entr)),
+        ("DET/RR", Real(m.det_over_rr)),
+        ("LAM/DET", Real(m.lam_over_det)),
+        ("MRT", Real(m.mrt)),
+        ("RTE", Real(m.rte)),
+        ("Wmax", Count(m.w_max)),
     ]
 }
 
-fn to_json(a: &Analysis, s: &Settings, n: usize) -> Value {
+/// A Rust name (`LessEqual`) as the label the options use (`less-equal`).
+fn label(debug: impl std::fmt::Debug) -> String {
+    let name = format!("{debug:?}");
+    let mut out = String::new();
+    for (i, ch) in name.chars().enumerate() {
+        if ch.is_uppercase() && i > 0 {
+            out.push('-');
+        }
+        out.extend(ch.to_lowercase());
+    }
+    out
+}
+
+/// The threshold as the user gave it, with the ε it resolved to.
+fn threshold_json(t: Threshold, epsilon: f64) -> Value {
+    match t {
+        Threshold::Fixed(e) => json!({ "kind": "fixed", "epsilon": e }),
+        Threshold::FractionOfStd(f) => {
+            json!({ "kind": "fraction-of-std", "fraction": f, "epsilon": epsilon })
+        }
+        Threshold::FractionOfDiameter(f) => {
+            json!({ "kind": "fraction-of-diameter", "fraction": f, "epsilon": epsilon })
+        }
+        Threshold::RecurrenceRate(r) => {
+            json!({ "kind": "recurrence-rate", "target": r, "epsilon": epsilon })
+        }
+    }
+}
+
+fn to_json(a: &Analysis, s: &Settings, n: usize, input: Value) -> Value {
     let c = s.conventions;
     let measures: serde_json::Map<String, Value> = measure_list(a)
         .into_iter()
-        .map(|(k, v)| (k.to_string(), json!(v)))
+        .map(|(k, v)| (k.to_string(), v.json()))
         .collect();
     json!({
         "measures": measures,
@@ -482,17 +542,19 @@ fn to_json(a: &Analysis, s: &Settings, n: usize) -> Value {
         "points": n,
         "recurrences": a.recurrences,
         "cells": a.cells,
+        "input": input,
+        "program": crate::provenance::program(),
         "settings": {
-            "norm": format!("{:?}", s.norm),
-            "threshold": format!("{:?}", s.threshold),
-            "comparison": format!("{:?}", c.comparison),
+            "norm": label(s.norm),
+            "threshold": threshold_json(s.threshold, a.epsilon),
+            "comparison": label(c.comparison),
             "theiler_rr": c.theiler_rr,
             "theiler_diagonal": c.theiler_diagonal,
             "theiler_vertical": c.theiler_vertical,
             "l_min": c.l_min, "v_min": c.v_min, "w_min": c.w_min,
-            "entropy": format!("{:?}", c.entropy),
-            "border": format!("{:?}", c.border),
-            "white_border": format!("{:?}", c.white_border),
+            "entropy": label(c.entropy),
+            "border": label(c.border),
+            "white_border": label(c.white_border),
             "loi_counted_as_diagonal_line": a.histograms.loi_line,
         },
     })
@@ -503,9 +565,8 @@ fn to_csv(a: &Analysis) -> String {
     let header: Vec<&str> = std::iter::once("epsilon")
         .chain(list.iter().map(|(k, _)| *k))
         .collect();
-    let values: Vec<String> = std::iter::once(a.epsilon)
-        .chain(list.iter().map(|(_, v)| *v))
-        .map(|v| format!("{v}"))
+    let values: Vec<String> = std::iter::once(format!("{}", a.epsilon))
+        .chain(list.iter().map(|(_, v)| v.text()))
         .collect();
     format!("{}\n{}\n", header.join(","), values.join(","))
 }

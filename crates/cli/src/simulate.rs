@@ -170,6 +170,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     });
     let sidecar = json!({
         "generated_by": "roadchaos simulate",
+        "program": crate::provenance::program(),
         "model": args.model.describe(),
         "omega": args.omega, "a": args.a,
         "solver": match solver {

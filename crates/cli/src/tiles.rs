@@ -118,6 +118,7 @@ impl Tile {
     pub fn sidecar(&self, csv: &[u8], rows: usize) -> Value {
         json!({
             "generated_by": "roadchaos sweep",
+            "program": crate::provenance::program(),
             "format_version": FORMAT_VERSION,
             "settings": self.settings,
             "settings_sha256": self.settings_sha256(),
@@ -453,6 +454,7 @@ pub fn merge(out: &Path, n: usize) -> Result<PathBuf, CliError> {
     }
     let mut sidecar = json!({
         "generated_by": "roadchaos sweep-merge",
+        "program": crate::provenance::program(),
         "settings": first.unwrap_or_default(),
         "tiles": n,
         "csv_sha256": sha256_hex(body.as_bytes()),

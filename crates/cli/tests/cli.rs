@@ -299,3 +299,56 @@ fn plot_with_rr_uses_the_resolved_epsilon() {
     assert_eq!(a, b);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// The JSON says what made it, structured: the input's path and SHA-256, the program's version
+/// and git revision, the threshold as the user gave it with the ε it resolved to, labels (not
+/// Rust names) for the conventions, counts as integers, no negative zero.
+#[test]
+fn json_records_input_program_and_settings_structured() {
+    let dir = tmp("prov");
+    let input = dir.join("one.csv");
+    // at ε = 0.5 its only diagonal line outside the line of identity has length 2: ENTR = 0
+    let text = "1.0,2.0\n1.5,2.5\n0.3,0.1\n1.2,2.2\n0.9,1.1\n".to_string();
+    std::fs::write(&input, &text).unwrap();
+    let run = |threshold: &[&str]| -> (String, serde_json::Value) {
+        let o = bin()
+            .arg("rqa")
+            .arg(&input)
+            .args(threshold)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let body = String::from_utf8(o.stdout).unwrap();
+        let v = serde_json::from_str(&body).unwrap();
+        (body, v)
+    };
+    let (body, v) = run(&["--eps", "0.5"]);
+    assert_eq!(v["input"]["path"], input.display().to_string());
+    assert_eq!(v["input"]["bytes"], text.len());
+    assert_eq!(
+        v["input"]["sha256"],
+        roadchaos_files::sha256_hex(text.as_bytes())
+    );
+    assert_eq!(v["program"]["name"], "roadchaos");
+    assert_eq!(v["program"]["version"], env!("CARGO_PKG_VERSION"));
+    assert!(v["program"]["git_revision"].is_string());
+    assert_eq!(v["settings"]["threshold"]["kind"], "fixed");
+    assert_eq!(v["settings"]["threshold"]["epsilon"], 0.5);
+    assert_eq!(v["settings"]["norm"], "euclidean");
+    assert_eq!(v["settings"]["comparison"], "less-equal");
+    for count in ["Lmax", "Vmax", "Wmax"] {
+        assert!(
+            v["measures"][count].is_u64(),
+            "{count}: {}",
+            v["measures"][count]
+        );
+    }
+    assert_eq!(v["measures"]["ENTR"].as_f64().unwrap().to_bits(), 0);
+    assert!(!body.contains("-0.0"), "{body}");
+    let (_, v) = run(&["--rr", "0.2"]);
+    let t = &v["settings"]["threshold"];
+    assert_eq!(t["kind"], "recurrence-rate");
+    assert_eq!(t["target"], 0.2);
+    assert_eq!(t["epsilon"], v["epsilon"]);
+    let _ = std::fs::remove_dir_all(dir);
+}

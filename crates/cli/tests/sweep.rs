@@ -76,6 +76,10 @@ fn tiled_equals_untiled_and_reruns_resume() {
     let sidecar: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(tiled.join("sweep.json")).unwrap()).unwrap();
     assert_eq!(sidecar["settings"]["model"]["model"], "quarter-car");
+    // what made it, outside the settings (tiles of one sweep merge across builds' sidecars)
+    assert_eq!(sidecar["program"]["name"], "roadchaos");
+    assert_eq!(sidecar["program"]["version"], env!("CARGO_PKG_VERSION"));
+    assert!(sidecar["settings"].get("program").is_none());
     // a rerun leaves a whole tile alone; a damaged one is recomputed
     let p = tiled.join("tile-0001-of-0003.csv");
     let before = std::fs::metadata(&p).unwrap().modified().unwrap();

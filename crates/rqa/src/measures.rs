@@ -84,7 +84,9 @@ fn entropy(h: &[u64], min: usize, which: EntropyLines) -> f64 {
     if total <= 0.0 {
         return 0.0;
     }
-    -h.iter()
+    // 0 − Σ rather than −Σ: one length alone gives +0, not −0 (the same value elsewhere)
+    0.0 - h
+        .iter()
         .skip(from)
         .filter(|&&c| c > 0)
         .map(|&c| {
@@ -130,5 +132,20 @@ impl Measures {
             rte: entropy(&h.white, c.w_min, c.entropy),
             w_max: longest(&h.white),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn entropy_of_one_length_is_positive_zero() {
+        // every line of length 3: p = 1, −p ln p = 0, and written as 0, never −0
+        let h = [0u64, 0, 0, 7];
+        assert_eq!(entropy(&h, 2, EntropyLines::AtLeastMin).to_bits(), 0);
+        // two lengths equally often: ln 2
+        let h = [0u64, 0, 5, 5];
+        assert!((entropy(&h, 2, EntropyLines::AtLeastMin) - 2f64.ln()).abs() < 1e-15);
     }
 }

@@ -19,6 +19,17 @@ fn with(solver: LinearSolver, s: Settings) -> Settings {
     }
 }
 
+/// The branch of `p` from `guess` at `lambda0` (λ increasing), solved dense and sparse.
+fn dense_and_sparse<P: ZeroProblem>(
+    p: &P,
+    guess: &[f64],
+    lambda0: f64,
+    settings: Settings,
+) -> (Branch, Branch) {
+    let run = |solver| continuation(p, guess, lambda0, 1.0, &with(solver, settings)).unwrap();
+    (run(LinearSolver::Dense), run(LinearSolver::Sparse))
+}
+
 fn assert_same(dense: &Branch, sparse: &Branch, tol: f64) {
     assert_eq!(dense.points.len(), sparse.points.len());
     for (d, s) in dense.points.iter().zip(&sparse.points) {
@@ -55,22 +66,7 @@ fn quarter_car_branch_is_the_same_dense_and_sparse() {
         ds_max: 0.02,
         ..Settings::default()
     };
-    let dense = continuation(
-        &orbits,
-        &guess,
-        0.005,
-        1.0,
-        &with(LinearSolver::Dense, settings),
-    )
-    .unwrap();
-    let sparse = continuation(
-        &orbits,
-        &guess,
-        0.005,
-        1.0,
-        &with(LinearSolver::Sparse, settings),
-    )
-    .unwrap();
+    let (dense, sparse) = dense_and_sparse(&orbits, &guess, 0.005, settings);
     let auto = continuation(&orbits, &guess, 0.005, 1.0, &settings).unwrap();
     assert_same(&dense, &sparse, 1e-9);
     assert_eq!(auto, sparse, "Auto is sparse at this size, bit for bit");
@@ -91,22 +87,7 @@ fn autonomous_branch_is_the_same_dense_and_sparse() {
         max_points: 12,
         ..Settings::default()
     };
-    let dense = continuation(
-        &orbits,
-        &guess,
-        1.0,
-        1.0,
-        &with(LinearSolver::Dense, settings),
-    )
-    .unwrap();
-    let sparse = continuation(
-        &orbits,
-        &guess,
-        1.0,
-        1.0,
-        &with(LinearSolver::Sparse, settings),
-    )
-    .unwrap();
+    let (dense, sparse) = dense_and_sparse(&orbits, &guess, 1.0, settings);
     assert_same(&dense, &sparse, 1e-9);
     // the van der Pol period at μ = 1
     assert!((orbits.period(&dense.points[0].x, 1.0) - 6.663286859323).abs() < 1e-8);

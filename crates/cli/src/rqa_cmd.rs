@@ -162,8 +162,8 @@ pub struct RqaArgs {
     /// Write the recurrence plot as PNG here (needs the N×N matrix).
     #[arg(long)]
     pub plot: Option<PathBuf>,
-    /// Largest side of the PNG in pixels; larger plots are reduced (a pixel is black if any of
-    /// its cells is recurrent).
+    /// Largest side of the PNG in pixels; larger plots are reduced by density (a pixel's grey
+    /// level is the fraction of its cells that recur: black all, white none).
     #[arg(long, default_value_t = 2000)]
     pub plot_size: usize,
 }

@@ -9,13 +9,15 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    DiagramSettings, Forced, PeriodicOrbits, Settings, ZeroProblem, attractor_lost, correct, follow,
+    DiagramSettings, Forced, PeriodicOrbits, Point, Settings, attractor_lost, correct,
+    correct_point, follow,
 };
 use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum, rotation_number, section_period};
 use roadchaos_escape::{Oscillator, escape_times};
 use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
+use crate::bifurcation_maps::ON_ORBIT;
 use crate::context::{Context, quarter_car as car};
 use crate::output::{Cell, Csv};
 
@@ -28,9 +30,6 @@ const OMEGA: f64 = 1.5;
 const MAX_PERIOD: usize = 60;
 /// Section points closer than this (max norm, a units) count as the same point of a cycle.
 const CYCLE_TOLERANCE: f64 = 1e-7;
-/// A section point within this distance (max norm, a units) of the stable periodic orbit lies
-/// on it.
-const ON_ORBIT: f64 = 1e-4;
 /// A largest Lyapunov exponent above this (1/time), and above 4 / T for the spectrum's time T
 /// (the finite-time error of an exponent that is 0), is chaotic.
 const CHAOTIC_LAMBDA: f64 = 2e-3;
@@ -159,16 +158,10 @@ pub fn near_escape(
     let mut onset = None;
     for (step, (&(path, a), strobe)) in values.iter().zip(&strobes).enumerate() {
         // the periodic orbit at this a (stable below the Neimark-Sacker point, unstable past it)
-        let fixed = correct(&orbits, &orbit, a, &Settings::default()).ok();
-        let critical = fixed.as_ref().and_then(|x| {
-            orbits.multipliers(x, a).ok().and_then(|mu| {
-                mu.into_iter()
-                    .filter(|m| m.im > 0.0)
-                    .max_by(|p, q| p.norm().total_cmp(&q.norm()))
-            })
-        });
-        if let Some(x) = fixed {
-            orbit = x;
+        let fixed = correct_point(&orbits, &orbit, a, &Settings::default()).ok();
+        let critical = fixed.as_ref().and_then(Point::critical_multiplier);
+        if let Some(p) = &fixed {
+            orbit.clone_from(&p.x);
         }
         let orbit_rotation = critical.map(|m| m.im.atan2(m.re).abs() / TAU);
         let Some(points) = strobe.as_ref() else {
@@ -191,11 +184,7 @@ pub fn near_escape(
         let last = *points.last().expect("strobe points");
         // on the periodic orbit: it is stable and the section has come within ON_ORBIT of it
         // (a lightly damped orbit is approached slowly, spiralling)
-        let on_orbit = critical.is_some_and(|m| m.norm() < 1.0)
-            && orbit
-                .iter()
-                .zip(&last)
-                .all(|(p, q)| (p - q).abs() < ON_ORBIT);
+        let on_orbit = fixed.as_ref().is_some_and(|x| x.attracts(&last, ON_ORBIT));
         let period = if on_orbit {
             Some(1)
         } else {

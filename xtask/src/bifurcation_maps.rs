@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    Diagram, Family, Forced, Kind, PeriodicOrbits, Settings, ZeroProblem, continuation, correct,
+    Diagram, Family, Forced, Kind, PeriodicOrbits, Settings, continuation, correct_point,
 };
 use roadchaos_escape::{Oscillator, escape_times};
 use roadchaos_melnikov::{corrected, eq18_as_printed};
@@ -159,8 +159,9 @@ pub fn escape_threshold_at(omega: f64, lo: f64, hi: f64, horizon: f64) -> Result
     Ok(0.5 * (lo + hi))
 }
 
-/// Distance (max norm) below which a sweep's last section point lies on the periodic orbit.
-const ON_ORBIT: f64 = 1e-4;
+/// Distance (max norm, a units) below which a sweep's last section point lies on the periodic
+/// orbit ([`roadchaos_bifurcation::Point::attracts`]).
+pub const ON_ORBIT: f64 = 1e-4;
 
 /// What the sweeps' attractors are, value by value, beside the branch: the periodic orbit
 /// (the section's last point within [`ON_ORBIT`] of the orbit corrected at that a from it, by
@@ -201,19 +202,12 @@ pub fn attractors<F: Family<4>>(
             let spread = ys.iter().fold(f64::NEG_INFINITY, |m, &v| m.max(v))
                 - ys.iter().fold(f64::INFINITY, |m, &v| m.min(v));
             let last = points.last().expect("strobe points");
-            let orbit = correct(&orbits, last, a, &Settings::default()).ok();
-            let distance = orbit.as_ref().map(|x| {
-                x.iter()
-                    .zip(last)
-                    .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()))
-            });
-            let mu = orbit.as_ref().and_then(|x| {
-                orbits
-                    .multipliers(x, a)
-                    .ok()
-                    .map(|m| m.iter().map(|z| z.norm()).fold(0.0, f64::max))
-            });
-            let on = distance.is_some_and(|d| d < ON_ORBIT) && mu.is_some_and(|m| m < 1.0);
+            let orbit = correct_point(&orbits, last, a, &Settings::default()).ok();
+            let distance = orbit.as_ref().map(|x| x.distance(last));
+            let mu = orbit
+                .as_ref()
+                .and_then(|x| x.critical_multiplier().map(|m| m.norm()));
+            let on = orbit.as_ref().is_some_and(|x| x.attracts(last, ON_ORBIT));
             let kind = if on { "periodic-orbit" } else { "other" };
             // the last run of values off the orbit on the way up (where the attractor changes)
             if label == "up" {

@@ -123,6 +123,32 @@ impl Point {
     pub fn unstable_multipliers(&self) -> usize {
         self.multipliers.iter().filter(|m| m.norm() > 1.0).count()
     }
+
+    /// The multiplier of largest modulus (of a complex pair, the one with `im ≥ 0`): the one
+    /// that leaves the unit circle first. `None` when there are none.
+    pub fn critical_multiplier(&self) -> Option<c64> {
+        self.multipliers
+            .iter()
+            .map(|m| if m.im < 0.0 { m.conj() } else { *m })
+            .max_by(|p, q| p.norm().total_cmp(&q.norm()))
+    }
+
+    /// The distance (max norm) from `state` to the solution's first `state.len()` unknowns: a
+    /// shooting orbit's state at phase 0, or a periodic point of a map.
+    pub fn distance(&self, state: &[f64]) -> f64 {
+        state
+            .iter()
+            .zip(&self.x)
+            .fold(0.0, |m, (p, q)| m.max((p - q).abs()))
+    }
+
+    /// Whether `state` has settled onto this solution as onto an attractor: the solution is
+    /// stable and `state` lies within `tolerance` of it ([`Point::distance`]). A section point
+    /// of a simulation that passes this test is on the periodic orbit, not on an invariant
+    /// curve, a locked or a chaotic set near it.
+    pub fn attracts(&self, state: &[f64], tolerance: f64) -> bool {
+        self.stable && self.distance(state) < tolerance
+    }
 }
 
 /// A continued branch: its points in order, and the special points found between them.
@@ -185,6 +211,35 @@ pub fn correct<P: ZeroProblem>(
         iterations: settings.max_iterations * 2,
         residual: last,
     })
+}
+
+/// The solution at fixed `λ` nearest `x0` ([`correct`]) with its multipliers and stability, as
+/// a [`Point`] of no branch (arclength 0, no tangent): what a simulation's attractor is checked
+/// against ([`Point::attracts`]).
+///
+/// ```
+/// use roadchaos_bifurcation::{MapFamily, PeriodicPoints, correct_point};
+/// struct Logistic;
+/// impl MapFamily<1> for Logistic {
+///     fn map(&self, y: &[f64; 1], r: f64) -> [f64; 1] { [r * y[0] * (1.0 - y[0])] }
+///     fn jacobian(&self, y: &[f64; 1], r: f64) -> [[f64; 1]; 1] { [[r * (1.0 - 2.0 * y[0])]] }
+/// }
+/// let points = PeriodicPoints::new(&Logistic, 1).unwrap();
+/// // the fixed point 1 − 1/r attracts at r = 2.5 (multiplier −0.5), not at r = 3.2 (−1.2)
+/// let p = correct_point(&points, &[0.5], 2.5, &Default::default()).unwrap();
+/// assert!(p.attracts(&[0.6 + 1e-6], 1e-4) && !p.attracts(&[0.61], 1e-4));
+/// let q = correct_point(&points, &[0.7], 3.2, &Default::default()).unwrap();
+/// assert!(!q.attracts(&[1.0 - 1.0 / 3.2], 1e-4));
+/// ```
+pub fn correct_point<P: ZeroProblem>(
+    p: &P,
+    x0: &[f64],
+    lambda: f64,
+    settings: &Settings,
+) -> Result<Point, BifurcationError> {
+    let mut z = correct(p, x0, lambda, settings)?;
+    z.push(lambda);
+    point(p, z, Vec::new(), 0.0)
 }
 
 /// A corrected point on the plane `t · (X − X_pred) = 0`, the number of Newton iterations, and

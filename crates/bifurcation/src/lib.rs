@@ -7,7 +7,8 @@
 //!   shooting with `M` segments (forced: period fixed by the forcing; autonomous: period an
 //!   unknown with a phase condition), their monodromy matrices and Floquet multipliers.
 //!   [`PeriodicPoints`]: points of period `k` of a map.
-//! - [`correct`] (Newton at fixed parameter), [`continuation`] (pseudo-arclength, adaptive
+//! - [`correct`] (Newton at fixed parameter; [`correct_point`] with its stability, and
+//!   [`Point::attracts`]: has a simulation settled on it), [`continuation`] (pseudo-arclength, adaptive
 //!   steps, [`Settings`]) and [`continuation_from`]: [`Branch`]es of [`Point`]s, with
 //!   [`Special`] points ([`Kind`]: fold, period doubling, Neimark-Sacker, branch point)
 //!   detected and located by bisection; [`switch_at_period_doubling`] onto the doubled branch,
@@ -59,6 +60,7 @@ mod shooting;
 
 pub use continuation::{
     Branch, Point, Settings, continuation, continuation_from, continuation_observed, correct,
+    correct_point,
 };
 pub use curves::{Curve, curve_continuation};
 pub use detect::{Kind, Special, switch_at_branch_point, switch_at_period_doubling};

@@ -18,6 +18,7 @@ mod output;
 mod plot;
 mod quasi_periodic;
 mod report;
+mod report_figures;
 mod report_html;
 mod reproduce;
 mod rqa_items;

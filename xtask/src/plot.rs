@@ -619,7 +619,7 @@ pub const SPECS: &[Spec] = &[
 ];
 
 /// The spec's title, completed by what the file name says: the point and the model variant of
-/// Figs 5-6, the amplitude of a frequency response.
+/// Figs 5-6, the side of a_c of Fig. 3, the amplitude of a frequency response.
 fn title(spec: &Spec, name: &str) -> String {
     let mut t = spec.title.to_string();
     for (tag, text) in [("point1", ", point '1'"), ("point2", ", point '2'")] {
@@ -627,10 +627,17 @@ fn title(spec: &Spec, name: &str) -> String {
             t.push_str(text);
         }
     }
-    if name.ends_with("_as_printed") {
+    // the model variant of a point's run (not the orbit comparison of Fig. 2b)
+    if name.contains("point") && name.ends_with("_as_printed") {
         t.push_str(", Eq. 8 as printed");
-    } else if name.ends_with("_derived") {
+    } else if name.contains("point") && name.ends_with("_derived") {
         t.push_str(", Eq. 8 derived");
+    }
+    // the two forcings of Fig. 3, either side of the critical amplitude
+    if name.starts_with("fig3_") && name.ends_with("_below") {
+        t.push_str(", a below a_c");
+    } else if name.starts_with("fig3_") && name.ends_with("_above") {
+        t.push_str(", a above a_c");
     }
     if let Some(tag) = name.strip_prefix("bifurcation_response_a") {
         t.push_str(&format!(" at a = {}", tag.replace('p', ".")));

@@ -8,13 +8,13 @@ use serde_json::Value;
 use crate::output::write_atomic;
 use crate::rqa_items::PAPER_TABLE1;
 
-fn read(dir: &Path, rel: &str) -> Option<Value> {
+pub(crate) fn read(dir: &Path, rel: &str) -> Option<Value> {
     serde_json::from_str(&std::fs::read_to_string(dir.join(rel)).ok()?).ok()
 }
 
 /// The rows of a CSV file the items wrote as numbers (read by the one table reader, its header
 /// skipped; labels and empty cells as NaN); `None` if it is absent or not a table.
-fn rows(dir: &Path, rel: &str) -> Option<Vec<Vec<f64>>> {
+pub(crate) fn rows(dir: &Path, rel: &str) -> Option<Vec<Vec<f64>>> {
     let bytes = std::fs::read(dir.join(rel)).ok()?;
     let records = read_written(&bytes).ok()?;
     Some(
@@ -38,7 +38,7 @@ fn cells(dir: &Path, rel: &str) -> Option<Vec<Vec<String>>> {
     Some(records.rows.iter().map(|r| r.cells.clone()).collect())
 }
 
-fn rel(ours: f64, paper: f64) -> String {
+pub(crate) fn rel(ours: f64, paper: f64) -> String {
     if paper == 0.0 {
         "—".into()
     } else {

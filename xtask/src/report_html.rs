@@ -1,9 +1,10 @@
 //! The report's figures and its HTML form: a section per plot in `REPORT.md` (the plot
 //! embedded under its own title), and `REPORT.html`, the same report as one self-contained page
-//! (every SVG inline, a table of contents) for people who would rather look than read.
+//! (every SVG inline, every PNG as a data URI, a table of contents) for people who would rather look than read.
 
 use std::path::Path;
 
+use base64::prelude::{BASE64_STANDARD, Engine as _};
 use pulldown_cmark::{Options, Parser, html};
 
 /// The title a plot draws at its top (its first text), or its file name.
@@ -24,14 +25,22 @@ fn title(dir: &Path, rel: &str) -> String {
 /// The `## Figures` section: every SVG among `files`, in the order the items wrote them, under
 /// its title.
 pub fn figures(dir: &Path, files: &[String]) -> String {
-    let plots: Vec<&String> = files.iter().filter(|f| f.ends_with(".svg")).collect();
+    let plots: Vec<&String> = files
+        .iter()
+        .filter(|f| f.ends_with(".svg") || f.ends_with(".png"))
+        .collect();
     if plots.is_empty() {
         return String::new();
     }
-    let mut r = String::from("## Figures\n\n");
+    let mut r = String::from(
+        "## Figures\n\nEach figure with what the paper shows or claims there and what our files give, side by side.\n\n",
+    );
     for rel in plots {
-        let t = title(dir, rel);
+        let t = crate::report_figures::title(rel).unwrap_or_else(|| title(dir, rel));
         r.push_str(&format!("### {t}\n\n![{t}]({rel})\n\n`{rel}`\n\n"));
+        if let Some(c) = crate::report_figures::commentary(dir, rel) {
+            r.push_str(&c);
+        }
     }
     r
 }
@@ -90,12 +99,29 @@ pub fn html(dir: &Path, markdown: &str) -> Result<String, String> {
                     svg.replacen("<svg ", "<svg role=\"img\" ", 1)
                 ));
             }
-            _ => return Err(format!("REPORT.html: {src} is not an SVG of the folder")),
+            _ if src.ends_with(".png") => {
+                let png =
+                    std::fs::read(dir.join(src)).map_err(|e| format!("REPORT.html: {src}: {e}"))?;
+                page.push_str(&format!(
+                    "<figure data-src=\"{}\"><img src=\"data:image/png;base64,{}\" alt=\"{}\"></figure>",
+                    escape(src),
+                    BASE64_STANDARD.encode(png),
+                    escape(src)
+                ));
+            }
+            _ => {
+                return Err(format!(
+                    "REPORT.html: {src} is not an SVG or PNG of the folder"
+                ));
+            }
         }
         rest = &rest[tag_end..];
     }
     page.push_str(rest);
+    // the contents after the title and its introduction, before the first section
+    let first = page.find("<h2").unwrap_or(page.len());
+    page.insert_str(first, &toc);
     Ok(format!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Reproduction report</title>\n<style>\nbody {{ font-family: sans-serif; max-width: 1000px; margin: 2em auto; padding: 0 1em; line-height: 1.5; }}\nfigure {{ margin: 1em 0; }}\nfigure svg {{ max-width: 100%; height: auto; }}\ntable {{ border-collapse: collapse; }}\ntd, th {{ border: 1px solid #ccc; padding: 0.2em 0.5em; }}\nnav li.sub {{ margin-left: 1.5em; }}\ncode {{ background: #f4f4f4; }}\n</style>\n</head>\n<body>\n{toc}{page}</body>\n</html>\n"
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Reproduction report</title>\n<style>\nbody {{ font-family: sans-serif; max-width: 1000px; margin: 2em auto; padding: 0 1em; line-height: 1.5; }}\nfigure {{ margin: 1em 0; }}\nfigure svg, figure img {{ max-width: 100%; height: auto; }}\nfigure img {{ image-rendering: pixelated; }}\ntable {{ border-collapse: collapse; }}\ntd, th {{ border: 1px solid #ccc; padding: 0.2em 0.5em; }}\nnav li.sub {{ margin-left: 1.5em; }}\ncode {{ background: #f4f4f4; }}\n</style>\n</head>\n<body>\n{page}</body>\n</html>\n"
     ))
 }

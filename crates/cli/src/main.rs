@@ -9,6 +9,7 @@ mod limits;
 mod models;
 mod provenance;
 mod rqa_cmd;
+mod rqa_output;
 mod simulate;
 mod sweep;
 mod tiles;
@@ -60,7 +61,10 @@ enum Command {
     /// (--columns; all columns by default), or one column is embedded with delay coordinates
     /// (--column, --dim, --delay). The threshold is fixed (--eps), relative to the standard
     /// deviation (--eps-std) or to the phase-space diameter (--eps-diameter), or chosen exactly
-    /// for a recurrence rate (--rr).
+    /// for a recurrence rate (--rr). --cross FILE2 and --joint FILE2 analyse the cross and the
+    /// joint recurrence with a second table read the same way; --window W --step S gives the
+    /// measures in sliding windows, one row each; --rr-curve EPS,... the recurrence rate at
+    /// many thresholds from one pass over the pairs.
     ///
     /// RQA tools differ in their conventions (Theiler window, whether the line of identity counts,
     /// ≤ or <), which changes RR, DET and TT by several per cent. Pick a --profile to reproduce a
@@ -74,6 +78,9 @@ enum Command {
     /// Examples:
     ///   roadchaos rqa series.csv --columns 2,3 --eps 0.01 --profile paper
     ///   roadchaos rqa x.txt --column 1 --dim 3 --delay 6 --rr 0.05 --format csv --plot rp.png
+    ///   roadchaos rqa x.csv --cross y.csv --eps 0.05 --theiler 0
+    ///   roadchaos rqa x.csv --eps-std 0.1 --window 1000 --step 250 --format csv
+    ///   roadchaos rqa x.csv --rr-curve 0.001,0.003,0.01,0.03 --format csv
     #[command(verbatim_doc_comment)]
     Rqa(Box<RqaArgs>),
     /// One trajectory at a forcing (ω, a) from a chosen initial state, sampled every --dt.

@@ -6,13 +6,17 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 use roadchaos_files::{Delimiter, Outputs, ReadOptions, json_text, read_table, recurrence_png};
 use roadchaos_rqa::{
-    Analysis, Border, Comparison, Conventions, Engine, EntropyLines, Norm, Points, Profile,
-    Progress, Settings, Threshold, memory_estimate, recurrence_matrix, rqa_with_progress,
+    Border, Comparison, Conventions, Engine, EntropyLines, Norm, Points, Profile, Progress,
+    Settings, Threshold, cross_rqa, joint_rqa, memory_estimate, recurrence_matrix,
+    recurrence_rates, resolve_epsilon, rqa_with_progress, windowed_rqa,
 };
 use serde_json::{Value, json};
 
 use crate::error::{CliError, table_error};
 use crate::limits::{check_memory, with_progress};
+use crate::rqa_output::{
+    Inputs, histograms_csv, rr_curve_csv, rr_curve_json, to_csv, to_json, windows_csv, windows_json,
+};
 
 /// Norms on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -166,19 +170,95 @@ pub struct RqaArgs {
     /// level is the fraction of its cells that recur: black all, white none).
     #[arg(long, default_value_t = 2000)]
     pub plot_size: usize,
+    /// Cross recurrence of the input (x, rows i) against this second table (y, columns j), read
+    /// with the same options: R_ij = [|x_i − y_j| ≤ ε]. A relative threshold is taken from the
+    /// input. Set --theiler 0 unless the two are time-aligned.
+    #[arg(long, value_name = "FILE2", conflicts_with_all = ["joint", "window", "rr_curve", "plot"])]
+    pub cross: Option<PathBuf>,
+    /// Joint recurrence of the input and this second table (as long, read with the same
+    /// options): R_ij = R^x_ij ∧ R^y_ij, each series with its own ε by the same threshold rule.
+    #[arg(long, value_name = "FILE2", conflicts_with_all = ["window", "rr_curve", "plot"])]
+    pub joint: Option<PathBuf>,
+    /// Windowed RQA: every measure in windows of W points, one row (CSV) or entry (JSON) per
+    /// window; a relative threshold is resolved in each window.
+    #[arg(long, value_name = "W", requires = "step", conflicts_with_all = ["rr_curve", "plot", "histograms"])]
+    pub window: Option<usize>,
+    /// The step S between the starts of consecutive windows (with --window).
+    #[arg(long, value_name = "S", requires = "window")]
+    pub step: Option<usize>,
+    /// Instead of the measures, the recurrence rate at each of these thresholds, from one pass
+    /// over the pairs (comma-separated; the norm, the comparison and the Theiler window of the
+    /// RR apply).
+    #[arg(long, value_name = "EPS,...", value_delimiter = ',', allow_hyphen_values = true,
+          conflicts_with_all = ["threshold", "plot", "histograms"])]
+    pub rr_curve: Option<Vec<f64>>,
+}
+
+/// What one run of `rqa` computes.
+#[derive(Debug, Clone, PartialEq)]
+enum Mode {
+    /// The measures of the input's recurrence.
+    Auto,
+    /// The measures of the cross recurrence with a second table.
+    Cross(PathBuf),
+    /// The measures of the joint recurrence with a second table.
+    Joint(PathBuf),
+    /// The measures in windows of `len` points, `step` apart.
+    Windows { len: usize, step: usize },
+    /// The recurrence rate at each threshold.
+    RrCurve(Vec<f64>),
 }
 
 impl RqaArgs {
-    /// The analysis settings these options describe (checked before any input is read).
+    /// What to compute, checked before any input is read.
+    fn mode(&self) -> Result<Mode, CliError> {
+        if let Some(eps) = &self.rr_curve {
+            if let Some(e) = eps.iter().find(|e| !(e.is_finite() && **e > 0.0)) {
+                return Err(CliError::usage(format!(
+                    "--rr-curve {e}: every threshold must be finite and > 0"
+                )));
+            }
+            return Ok(Mode::RrCurve(eps.clone()));
+        }
+        if let (Some(len), Some(step)) = (self.window, self.step) {
+            if len < 2 || step == 0 {
+                return Err(CliError::usage(format!(
+                    "--window {len} --step {step}: a window holds at least 2 points and the step is >= 1"
+                )));
+            }
+            return Ok(Mode::Windows { len, step });
+        }
+        let stdin = self.input.as_os_str() == "-";
+        for (flag, second) in [("--cross", &self.cross), ("--joint", &self.joint)] {
+            if let Some(p) = second {
+                if stdin && p.as_os_str() == "-" {
+                    return Err(CliError::usage(format!(
+                        "{flag} -: the input is standard input already; give the second table as a file"
+                    )));
+                }
+                return Ok(if flag == "--cross" {
+                    Mode::Cross(p.clone())
+                } else {
+                    Mode::Joint(p.clone())
+                });
+            }
+        }
+        Ok(Mode::Auto)
+    }
+
+    /// The analysis settings these options describe (checked before any input is read). An
+    /// RR(ε) curve has its thresholds in `--rr-curve`, and these settings the first of them.
     pub fn settings(&self) -> Result<Settings, CliError> {
-        let threshold = match (self.eps, self.eps_std, self.eps_diameter, self.rr) {
+        let curve = self.rr_curve.as_ref().and_then(|e| e.first().copied());
+        let threshold = match (self.eps, self.eps_std, self.eps_diameter, self.rr, curve) {
             (Some(e), ..) => Threshold::Fixed(e),
             (_, Some(f), ..) => Threshold::FractionOfStd(f),
-            (_, _, Some(f), _) => Threshold::FractionOfDiameter(f),
-            (.., Some(r)) => Threshold::RecurrenceRate(r),
+            (_, _, Some(f), ..) => Threshold::FractionOfDiameter(f),
+            (_, _, _, Some(r), _) => Threshold::RecurrenceRate(r),
+            (.., Some(e)) => Threshold::Fixed(e),
             _ => {
                 return Err(CliError::usage(
-                    "give a threshold: --eps, --eps-std, --eps-diameter or --rr",
+                    "give a threshold: --eps, --eps-std, --eps-diameter or --rr (or the thresholds of an --rr-curve)",
                 ));
             }
         };
@@ -338,20 +418,43 @@ fn check_windows(args: &RqaArgs, c: &Conventions, n: usize) -> Result<(), CliErr
     Ok(())
 }
 
-/// Runs `roadchaos rqa`: checks the arguments and the output paths, reads the input, refuses
-/// a run that would not fit in memory, analyses (with a progress bar on a terminal), and
-/// writes every output at the end.
+/// The bytes of an input (`-`: standard input), and its name for messages.
+fn read_input(path: &std::path::Path) -> Result<(Vec<u8>, String), CliError> {
+    if path.as_os_str() == "-" {
+        let mut b = Vec::new();
+        std::io::stdin()
+            .read_to_end(&mut b)
+            .map_err(|e| CliError::input(format!("standard input: {e}")))?;
+        return Ok((b, "standard input".into()));
+    }
+    let file = path.display().to_string();
+    let b = std::fs::read(path).map_err(|e| CliError::input(format!("{file}: {e}")))?;
+    Ok((b, file))
+}
+
+/// What a result records of an input: its path, size and SHA-256.
+fn input_json(path: &std::path::Path, bytes: &[u8]) -> Value {
+    json!({
+        "path": path.display().to_string(),
+        "bytes": bytes.len(),
+        "sha256": roadchaos_files::sha256_hex(bytes),
+    })
+}
+
+/// Runs `roadchaos rqa`: checks the arguments and the output paths, reads the input (and a
+/// second one for cross and joint recurrence), refuses a run that would not fit in memory,
+/// analyses (with a progress bar on a terminal), and writes every output at the end.
 pub fn run(args: &RqaArgs) -> Result<(), CliError> {
+    let mode = args.mode()?;
     let settings = args.settings()?;
-    let stdin = args.input.as_os_str() == "-";
-    let file = if stdin {
-        "standard input".to_string()
-    } else {
-        args.input.display().to_string()
-    };
     let mut outputs = Outputs::new();
-    if !stdin {
-        outputs.input(&args.input);
+    for p in [Some(&args.input), args.cross.as_ref(), args.joint.as_ref()]
+        .into_iter()
+        .flatten()
+    {
+        if p.as_os_str() != "-" {
+            outputs.input(p);
+        }
     }
     let result = args
         .output
@@ -368,35 +471,36 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         .as_ref()
         .map(|p| outputs.plan("--plot", p))
         .transpose()?;
-    let bytes = if stdin {
-        let mut b = Vec::new();
-        std::io::stdin()
-            .read_to_end(&mut b)
-            .map_err(|e| CliError::input(format!("standard input: {e}")))?;
-        b
-    } else {
-        std::fs::read(&args.input).map_err(|e| CliError::input(format!("{file}: {e}")))?
-    };
+    let (bytes, file) = read_input(&args.input)?;
     let points = args.points(&file, &bytes)?;
-    let input = json!({
-        "path": if stdin { "-".to_string() } else { args.input.display().to_string() },
-        "bytes": bytes.len(),
-        "sha256": roadchaos_files::sha256_hex(&bytes),
-    });
+    let input = input_json(&args.input, &bytes);
     drop(bytes);
+    let second = match &mode {
+        Mode::Cross(p) | Mode::Joint(p) => {
+            let (bytes, file) = read_input(p)?;
+            Some((args.points(&file, &bytes)?, input_json(p, &bytes)))
+        }
+        _ => None,
+    };
     let n = points.len();
     check_windows(args, &settings.conventions, n)?;
     let engine = match args.engine {
         EngineArg::MatrixFree => Engine::MatrixFree,
         EngineArg::Dense => Engine::Dense,
     };
-    let mut need = memory_estimate(n, engine);
+    // the largest matrix one analysis holds: N x M for cross recurrence, one window's
+    let (rows, columns) = match (&mode, &second) {
+        (Mode::Windows { len, .. }, _) => ((*len).min(n), (*len).min(n)),
+        (_, Some((y, _))) => (n, y.len()),
+        _ => (n, n),
+    };
+    let mut need = memory_estimate(rows.max(columns), engine);
     if args.plot.is_some() {
         need += memory_estimate(n, Engine::Dense);
     }
     check_memory(
         &format!(
-            "N = {n} with the {engine:?} engine{}",
+            "N = {rows} x {columns} with the {engine:?} engine{}",
             if args.plot.is_some() {
                 " and a plot"
             } else {
@@ -407,36 +511,93 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         args.max_memory,
     )
     .map_err(|e| CliError::usage(format!("{e}; use --engine matrix-free and no --plot")))?;
-    if n >= LARGE_N {
+    if rows.max(columns) >= LARGE_N {
         eprintln!(
-            "rqa: N = {n} points, {:.2e} pairs, about {} MB",
-            (n as f64) * (n as f64 - 1.0) / 2.0,
+            "rqa: N = {rows} x {columns} points, about {} MB",
             need.div_ceil(1 << 20)
         );
     }
-    let progress = Progress::new();
-    let analysis = with_progress(
-        "RQA",
-        || progress.get(),
-        || rqa_with_progress(&points, &settings, engine, &progress),
-    )?;
-    let body = match args.format {
-        Format::Json => json_text(&to_json(&analysis, &settings, n, input)),
-        Format::Csv => to_csv(&analysis),
+    let inputs = |recurrence, second: Option<(Value, usize, Option<f64>)>| Inputs {
+        recurrence,
+        input: input.clone(),
+        points: n,
+        second,
+    };
+    // the analysis behind the histograms and the plot, where there is one
+    let (body, analysis) = match &mode {
+        Mode::Auto => {
+            let progress = Progress::new();
+            let a = with_progress(
+                "RQA",
+                || progress.get(),
+                || rqa_with_progress(&points, &settings, engine, &progress),
+            )?;
+            let body = match args.format {
+                Format::Json => json_text(&to_json(&a, &settings, inputs("auto", None))),
+                Format::Csv => to_csv(&a),
+            };
+            (body, Some(a))
+        }
+        Mode::Cross(_) | Mode::Joint(_) => {
+            let (y, second_input) = second.expect("a second table was read");
+            let (a, kind, second_epsilon) = if matches!(mode, Mode::Cross(_)) {
+                (cross_rqa(&points, &y, &settings, engine)?, "cross", None)
+            } else {
+                let ey = resolve_epsilon(&y, &settings)?;
+                (
+                    joint_rqa(&points, &settings, &y, &settings, engine)?,
+                    "joint",
+                    Some(ey),
+                )
+            };
+            let body = match args.format {
+                Format::Json => json_text(&to_json(
+                    &a,
+                    &settings,
+                    inputs(kind, Some((second_input, y.len(), second_epsilon))),
+                )),
+                Format::Csv => to_csv(&a),
+            };
+            (body, Some(a))
+        }
+        Mode::Windows { len, step } => {
+            let w = windowed_rqa(&points, &settings, *len, *step, engine)?;
+            let body = match args.format {
+                Format::Json => json_text(&windows_json(
+                    &w,
+                    *len,
+                    *step,
+                    &settings,
+                    inputs("auto", None),
+                )),
+                Format::Csv => windows_csv(&w, *len),
+            };
+            (body, None)
+        }
+        Mode::RrCurve(eps) => {
+            let rr = recurrence_rates(&points, settings.norm, eps, &settings.conventions)?;
+            let body = match args.format {
+                Format::Json => {
+                    json_text(&rr_curve_json(eps, &rr, &settings, inputs("auto", None)))
+                }
+                Format::Csv => rr_curve_csv(eps, &rr),
+            };
+            (body, None)
+        }
     };
     match result {
         Some(id) => outputs.write(id, body.as_bytes())?,
         None => print!("{body}"),
     }
-    if let Some(id) = hist {
-        outputs.write(id, histograms_csv(&analysis).as_bytes())?;
+    if let (Some(id), Some(a)) = (hist, &analysis) {
+        outputs.write(id, histograms_csv(a).as_bytes())?;
     }
-    if let Some(id) = plot {
+    if let (Some(id), Some(a)) = (plot, &analysis) {
         // ε was resolved once, by the analysis (a --rr search is O(N²)): the plot uses that ε
         // (ε = 0, which only a --rr search gives, is searched again: no fixed ε can be 0)
-        let resolved = if analysis.epsilon > 0.0 {
+        let resolved = if a.epsilon > 0.0 {
             Settings {
-                threshold: Threshold::Fixed(analysis.epsilon),
+                threshold: Threshold::Fixed(a.epsilon),
                 ..settings
             }
         } else {
@@ -452,134 +613,3 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
 
 /// Points from which `rqa` prints its up-front estimate of work and memory.
 const LARGE_N: usize = 50_000;
-
-/// One measure's value: a real, or a count (the longest lines), written as an integer.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum MeasureValue {
-    /// A real number.
-    Real(f64),
-    /// A whole number of points.
-    Count(usize),
-}
-
-impl MeasureValue {
-    fn json(self) -> Value {
-        match self {
-            MeasureValue::Real(v) => json!(v),
-            MeasureValue::Count(c) => json!(c),
-        }
-    }
-
-    fn text(self) -> String {
-        match self {
-            MeasureValue::Real(v) => format!("{v}"),
-            MeasureValue::Count(c) => format!("{c}"),
-        }
-    }
-}
-
-/// Measures in a fixed order: `(name, value)`.
-fn measure_list(a: &Analysis) -> Vec<(&'static str, MeasureValue)> {
-    use MeasureValue::{Count, Real};
-    let m = a.measures;
-    vec![
-        ("RR", Real(m.rr)),
-        ("DET", Real(m.det)),
-        ("L", Real(m.l)),
-        ("Lmax", Count(m.l_max)),
-        ("DIV", Real(m.div)),
-        ("ENTR", Real(m.entr)),
-        ("LAM", Real(m.lam)),
-        ("TT", Real(m.tt)),
-        ("Vmax", Count(m.v_max)),
-        ("VENTR", Real(m.v_entr)),
-        ("DET/RR", Real(m.det_over_rr)),
-        ("LAM/DET", Real(m.lam_over_det)),
-        ("MRT", Real(m.mrt)),
-        ("RTE", Real(m.rte)),
-        ("Wmax", Count(m.w_max)),
-    ]
-}
-
-/// A Rust name (`LessEqual`) as the label the options use (`less-equal`).
-fn label(debug: impl std::fmt::Debug) -> String {
-    let name = format!("{debug:?}");
-    let mut out = String::new();
-    for (i, ch) in name.chars().enumerate() {
-        if ch.is_uppercase() && i > 0 {
-            out.push('-');
-        }
-        out.extend(ch.to_lowercase());
-    }
-    out
-}
-
-/// The threshold as the user gave it, with the ε it resolved to.
-fn threshold_json(t: Threshold, epsilon: f64) -> Value {
-    match t {
-        Threshold::Fixed(e) => json!({ "kind": "fixed", "epsilon": e }),
-        Threshold::FractionOfStd(f) => {
-            json!({ "kind": "fraction-of-std", "fraction": f, "epsilon": epsilon })
-        }
-        Threshold::FractionOfDiameter(f) => {
-            json!({ "kind": "fraction-of-diameter", "fraction": f, "epsilon": epsilon })
-        }
-        Threshold::RecurrenceRate(r) => {
-            json!({ "kind": "recurrence-rate", "target": r, "epsilon": epsilon })
-        }
-    }
-}
-
-fn to_json(a: &Analysis, s: &Settings, n: usize, input: Value) -> Value {
-    let c = s.conventions;
-    let measures: serde_json::Map<String, Value> = measure_list(a)
-        .into_iter()
-        .map(|(k, v)| (k.to_string(), v.json()))
-        .collect();
-    json!({
-        "measures": measures,
-        "epsilon": a.epsilon,
-        "points": n,
-        "recurrences": a.recurrences,
-        "cells": a.cells,
-        "input": input,
-        "program": crate::provenance::program(),
-        "settings": {
-            "norm": label(s.norm),
-            "threshold": threshold_json(s.threshold, a.epsilon),
-            "comparison": label(c.comparison),
-            "theiler_rr": c.theiler_rr,
-            "theiler_diagonal": c.theiler_diagonal,
-            "theiler_vertical": c.theiler_vertical,
-            "l_min": c.l_min, "v_min": c.v_min, "w_min": c.w_min,
-            "entropy": label(c.entropy),
-            "border": label(c.border),
-            "white_border": label(c.white_border),
-            "loi_counted_as_diagonal_line": a.histograms.loi_line,
-        },
-    })
-}
-
-fn to_csv(a: &Analysis) -> String {
-    let list = measure_list(a);
-    let header: Vec<&str> = std::iter::once("epsilon")
-        .chain(list.iter().map(|(k, _)| *k))
-        .collect();
-    let values: Vec<String> = std::iter::once(format!("{}", a.epsilon))
-        .chain(list.iter().map(|(_, v)| v.text()))
-        .collect();
-    format!("{}\n{}\n", header.join(","), values.join(","))
-}
-
-/// `length,diagonal,vertical,white` rows for every length with a non-zero count.
-pub fn histograms_csv(a: &Analysis) -> String {
-    let h = &a.histograms;
-    let mut s = String::from("length,diagonal,vertical,white\n");
-    for l in 1..h.diagonal.len() {
-        let (d, v, w) = (h.diagonal[l], h.vertical[l], h.white[l]);
-        if d + v + w > 0 {
-            s.push_str(&format!("{l},{d},{v},{w}\n"));
-        }
-    }
-    s
-}

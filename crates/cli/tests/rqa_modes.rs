@@ -1,0 +1,291 @@
+//! `roadchaos rqa --cross`, `--joint`, `--window --step` and `--rr-curve` end to end: each equal
+//! to the library call it wraps, bit for bit, and their refusals.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use roadchaos_rqa::{
+    Engine, Norm, Points, Profile, Settings, cross_rqa, joint_rqa, recurrence_rates, rqa,
+    windowed_rqa,
+};
+use serde_json::Value;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("roadchaos-rqa-modes-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A two-column table of `n` rows: a sine and a phase-shifted cosine of frequency `f`.
+fn table(dir: &Path, name: &str, n: usize, f: f64) -> (PathBuf, Points) {
+    let a: Vec<f64> = (0..n).map(|i| (f * i as f64).sin()).collect();
+    let b: Vec<f64> = (0..n).map(|i| 0.5 * (f * i as f64 + 0.4).cos()).collect();
+    let mut csv = String::from("a,b\n");
+    for i in 0..n {
+        csv.push_str(&format!("{},{}\n", a[i], b[i]));
+    }
+    let path = dir.join(name);
+    std::fs::write(&path, csv).unwrap();
+    (path, Points::from_columns(vec![a, b]).unwrap())
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().unwrap()
+}
+
+fn json(out: &Output) -> Value {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// A real read back from the JSON equals the library's (serde_json's parser may round the last
+/// bit; the CSV tests compare bits).
+fn same(json: &Value, value: f64) {
+    let got = json.as_f64().unwrap();
+    assert!(
+        (got - value).abs() <= 1e-15 * value.abs(),
+        "{got} against {value}"
+    );
+}
+
+fn settings(eps: f64) -> Settings {
+    Settings::new(Norm::Euclidean, eps, Profile::Paper)
+}
+
+#[test]
+fn cross_and_joint_equal_the_library() {
+    let dir = tmp("cj");
+    let (x_path, x) = table(&dir, "x.csv", 600, 0.07);
+    let (y_path, y) = table(&dir, "y.csv", 450, 0.071);
+    let cross = json(&run(&[
+        "rqa",
+        s(&x_path),
+        "--eps",
+        "0.08",
+        "--cross",
+        s(&y_path),
+    ]));
+    let lib = cross_rqa(&x, &y, &settings(0.08), Engine::MatrixFree).unwrap();
+    assert_eq!(cross["recurrence"], "cross");
+    assert_eq!(cross["points"], 600);
+    assert_eq!(cross["second_points"], 450);
+    assert_eq!(cross["recurrences"].as_u64().unwrap(), lib.recurrences);
+    assert_eq!(cross["cells"].as_u64().unwrap(), lib.cells);
+    same(&cross["measures"]["DET"], lib.measures.det);
+    assert_eq!(
+        cross["measures"]["Lmax"].as_u64().unwrap() as usize,
+        lib.measures.l_max
+    );
+    assert_eq!(
+        cross["second_input"]["bytes"].as_u64().unwrap(),
+        std::fs::metadata(&y_path).unwrap().len()
+    );
+    // not the auto recurrence of x
+    let auto = rqa(&x, &settings(0.08), Engine::MatrixFree).unwrap();
+    assert_ne!(auto.recurrences, lib.recurrences);
+
+    // joint recurrence needs equal lengths: the second table's first 600 rows of a 700-row one
+    let (z_path, _) = table(&dir, "z.csv", 700, 0.05);
+    let joint = json(&run(&[
+        "rqa",
+        s(&x_path),
+        "--rr",
+        "0.05",
+        "--joint",
+        s(&z_path),
+        "--limit",
+        "600",
+    ]));
+    let z = {
+        let a: Vec<f64> = (0..600).map(|i| (0.05 * i as f64).sin()).collect();
+        let b: Vec<f64> = (0..600)
+            .map(|i| 0.5 * (0.05 * i as f64 + 0.4).cos())
+            .collect();
+        Points::from_columns(vec![a, b]).unwrap()
+    };
+    let rr = Settings {
+        threshold: roadchaos_rqa::Threshold::RecurrenceRate(0.05),
+        ..settings(1.0)
+    };
+    let lib = joint_rqa(&x, &rr, &z, &rr, Engine::MatrixFree).unwrap();
+    assert_eq!(joint["recurrence"], "joint");
+    assert_eq!(joint["recurrences"].as_u64().unwrap(), lib.recurrences);
+    same(&joint["measures"]["LAM"], lib.measures.lam);
+    let ez = roadchaos_rqa::resolve_epsilon(&z, &rr).unwrap();
+    same(&joint["second_epsilon"], ez);
+    // each series at its own RR of 5 %: the joint rate is below both
+    assert!(joint["measures"]["RR"].as_f64().unwrap() < 0.05);
+
+    // unequal lengths are refused with both counts named
+    let bad = run(&["rqa", s(&x_path), "--eps", "0.08", "--joint", s(&y_path)]);
+    assert!(!bad.status.success());
+    let msg = String::from_utf8_lossy(&bad.stderr);
+    assert!(msg.contains("600") && msg.contains("450"), "{msg}");
+}
+
+#[test]
+fn windows_and_rr_curve_equal_the_library() {
+    let dir = tmp("wr");
+    let (x_path, x) = table(&dir, "x.csv", 500, 0.07);
+    let out = run(&[
+        "rqa",
+        s(&x_path),
+        "--eps-std",
+        "0.1",
+        "--window",
+        "200",
+        "--step",
+        "75",
+        "--format",
+        "csv",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(
+        lines[0].starts_with("start,end,epsilon,RR,DET,"),
+        "{}",
+        lines[0]
+    );
+    let settings = Settings {
+        threshold: roadchaos_rqa::Threshold::FractionOfStd(0.1),
+        ..settings(1.0)
+    };
+    let lib = windowed_rqa(&x, &settings, 200, 75, Engine::MatrixFree).unwrap();
+    // windows at 0, 75, 150, 225, 300 (300 + 200 = 500 fits)
+    assert_eq!(lib.len(), 5);
+    assert_eq!(lines.len(), 1 + lib.len());
+    for (line, w) in lines[1..].iter().zip(&lib) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells[0], w.start.to_string());
+        assert_eq!(cells[1], (w.start + 200).to_string());
+        assert_eq!(
+            cells[2].parse::<f64>().unwrap().to_bits(),
+            w.analysis.epsilon.to_bits()
+        );
+        assert_eq!(
+            cells[4].parse::<f64>().unwrap().to_bits(),
+            w.analysis.measures.det.to_bits()
+        );
+        // Lmax as an integer
+        assert_eq!(cells[6], w.analysis.measures.l_max.to_string());
+    }
+    let j = json(&run(&[
+        "rqa",
+        s(&x_path),
+        "--eps",
+        "0.1",
+        "--window",
+        "200",
+        "--step",
+        "75",
+    ]));
+    assert_eq!(j["windows"].as_array().unwrap().len(), 5);
+    assert_eq!(j["windows"][4]["start"], 300);
+    assert_eq!(j["settings"]["threshold"]["kind"], "fixed");
+
+    let eps = [0.02, 0.05, 0.1, 0.3];
+    let curve = json(&run(&[
+        "rqa",
+        s(&x_path),
+        "--rr-curve",
+        "0.02,0.05,0.1,0.3",
+        "--theiler",
+        "3",
+    ]));
+    let mut conventions = Profile::Paper.conventions();
+    conventions.theiler_rr = 3;
+    conventions.theiler_diagonal = 3;
+    conventions.theiler_vertical = 3;
+    let lib = recurrence_rates(&x, Norm::Euclidean, &eps, &conventions).unwrap();
+    let got: Vec<f64> = curve["rr_curve"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["RR"].as_f64().unwrap())
+        .collect();
+    assert_eq!(got.len(), 4);
+    for (g, l) in got.iter().zip(&lib) {
+        assert!((g - l).abs() <= 1e-15 * l.abs(), "{g} against {l}");
+    }
+    assert!(
+        got.windows(2).all(|w| w[0] < w[1]),
+        "RR grows with ε: {got:?}"
+    );
+    assert!(curve["settings"].get("threshold").is_none());
+    assert_eq!(curve["settings"]["theiler_rr"], 3);
+}
+
+#[test]
+fn refusals_name_the_values() {
+    let dir = tmp("ref");
+    let (x_path, _) = table(&dir, "x.csv", 100, 0.07);
+    let x = s(&x_path);
+    for (args, expect) in [
+        (
+            vec!["--eps", "0.1", "--window", "1", "--step", "1"],
+            "--window 1",
+        ),
+        (
+            vec!["--eps", "0.1", "--window", "10", "--step", "0"],
+            "--step 0",
+        ),
+        (vec!["--eps", "0.1", "--window", "10"], "--step"),
+        (vec!["--rr-curve", "0.1,-2"], "--rr-curve -2"),
+        (vec!["--rr-curve", "0.1,nan"], "--rr-curve NaN"),
+        (vec!["--eps", "0.1", "--rr-curve", "0.1"], "--rr-curve"),
+        (vec!["--eps", "0.1", "--cross", x, "--joint", x], "--joint"),
+        (
+            vec!["--eps", "0.1", "--cross", x, "--plot", "p.png"],
+            "--plot",
+        ),
+        (
+            vec![
+                "--eps",
+                "0.1",
+                "--window",
+                "10",
+                "--step",
+                "5",
+                "--histograms",
+                "h.csv",
+            ],
+            "--histograms",
+        ),
+        (
+            vec!["--eps", "0.1", "--cross", "/nonexistent/y.csv"],
+            "/nonexistent/y.csv",
+        ),
+    ] {
+        let out = run(&[&["rqa", x][..], &args].concat());
+        // a usage error (2), or an input that cannot be read (3)
+        let code = if expect.starts_with('/') { 3 } else { 2 };
+        assert_eq!(out.status.code(), Some(code), "{args:?}");
+        let msg = String::from_utf8_lossy(&out.stderr);
+        assert!(msg.contains(expect), "{args:?}: {msg}");
+    }
+    // both tables from standard input cannot be
+    let out = run(&["rqa", "-", "--eps", "0.1", "--cross", "-"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--cross -"));
+    // the window larger than the series, named by the library
+    let out = run(&["rqa", x, "--eps", "0.1", "--window", "101", "--step", "1"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("101"));
+}

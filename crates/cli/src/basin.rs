@@ -7,6 +7,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
 use roadchaos_escape::{Axis, Oscillator, basin_with_progress};
+use roadchaos_files::plot::{Axes, basin_raster, svg_layers};
 use roadchaos_files::{Outputs, basin_table, json_text};
 use serde_json::json;
 
@@ -46,6 +47,10 @@ pub struct BasinArgs {
     /// the memory available).
     #[arg(long)]
     pub max_memory: Option<u64>,
+    /// Also draw the basin as an SVG map here (one filled cell per initial state: stays to the
+    /// horizon or escapes), sized for a slide.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
 }
 
 /// Bytes a basin of `points` grid points holds at its peak: the states, the escape times, the
@@ -102,6 +107,11 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     let mut outputs = Outputs::new();
     let csv_id = outputs.plan("--out", &args.out)?;
     let json_id = outputs.plan("--out", &args.out.with_extension("json"))?;
+    let plot_id = args
+        .plot
+        .as_ref()
+        .map(|p| outputs.plan("--plot", p))
+        .transpose()?;
     eprintln!(
         "basin: {} x {} = {points} points, about {} MB",
         ya.count,
@@ -111,14 +121,33 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     let (y0, v0) = (ya.values(), va.values());
     let (qn, pn) = args.model.basin_names();
     let done = AtomicUsize::new(0);
-    let (csv, summary) = with_model!(model, osc => {
+    let (_, q_label, p_label) = args.model.plot_labels();
+    let title = format!(
+        "Safe basin at ω = {}, {} = {} ({})",
+        args.omega,
+        if qn == "y0" { "a" } else { "F" },
+        args.a,
+        args.model.short_name()
+    );
+    let axes = Axes {
+        title: &title,
+        x: q_label,
+        y: p_label,
+        log_x: false,
+        log_y: false,
+    };
+    let (csv, svg, summary) = with_model!(model, osc => {
         let b = with_progress(
             "basin",
             || (done.load(Ordering::Relaxed) as u64, points as u64),
             || basin_with_progress(osc, args.omega, args.a, &y0, &v0, args.step, args.time, &done),
         )?;
         let fixed: Vec<f64> = b.initial[0][2..].to_vec();
-        (basin_table(&b, qn, pn), json!({
+        let svg = match plot_id {
+            Some(_) => Some(svg_layers(&axes, Some(&basin_raster(&b)), &[]).map_err(CliError::compute)?),
+            None => None,
+        };
+        (basin_table(&b, qn, pn), svg, json!({
             "omega": args.omega, "a": args.a, "model": args.model.describe(),
             "initial_other_components": fixed,
             "grid": [ya.count, va.count], "horizon": args.time, "step": args.step,
@@ -136,6 +165,9 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     });
     outputs.write(csv_id, csv.text().as_bytes())?;
     outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    if let (Some(id), Some(svg)) = (plot_id, svg) {
+        outputs.write(id, svg.as_bytes())?;
+    }
     outputs.commit()?;
     let mut summary = summary;
     summary["file"] = json!(args.out.display().to_string());

@@ -97,6 +97,30 @@ impl ModelArgs {
     }
 
     /// The names of the well coordinate and its rate in file headers (`y0`/`v0`, `x0`/`v0`).
+    /// The model in a few words, for a plot's title.
+    pub fn short_name(&self) -> String {
+        match self.model {
+            ModelArg::QuarterCar => match Variant::from(self.variant) {
+                Variant::AsPrinted => "quarter car, Eq. 8 as printed".into(),
+                Variant::Derived => "quarter car, Eq. 8 derived".into(),
+            },
+            ModelArg::Helmholtz => format!("Helmholtz-Thompson, β = {}", self.beta),
+        }
+    }
+
+    /// The axis labels of this model's plots: the forcing amplitude, and the basin's two
+    /// initial coordinates.
+    pub fn plot_labels(&self) -> (&'static str, &'static str, &'static str) {
+        match self.model {
+            ModelArg::QuarterCar => (
+                "road amplitude a",
+                "initial y [units of a]",
+                "initial v = dy/dτ [units of a]",
+            ),
+            ModelArg::Helmholtz => ("forcing amplitude F", "initial x", "initial v = dx/dt"),
+        }
+    }
+
     pub fn basin_names(&self) -> (&'static str, &'static str) {
         match self.model {
             ModelArg::QuarterCar => ("y0", "v0"),

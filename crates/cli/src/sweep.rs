@@ -8,6 +8,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
 use roadchaos_escape::{Axis, RunLength, Settling, Spacing, SweepPoint, sweep_with_progress};
+use roadchaos_files::plot::{Axes, class_raster, svg_layers};
 use roadchaos_files::{Outputs, json_text, sweep_table};
 
 use crate::error::CliError;
@@ -48,6 +49,10 @@ pub struct SweepArgs {
     /// the memory available).
     #[arg(long)]
     pub max_memory: Option<u64>,
+    /// Also draw the tile's classes over (ω, a) as an SVG map here (one filled cell per grid
+    /// point, a class legend; the amplitude on a log axis), sized for a slide.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
 }
 
 /// `i/n` with `0 <= i < n`.
@@ -150,6 +155,11 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let mut outputs = Outputs::new();
     let csv_id = outputs.plan("--out", &tile.csv_path())?;
     let json_id = outputs.plan("--out", &tile.sidecar_path())?;
+    let plot_id = args
+        .plot
+        .as_ref()
+        .map(|p| outputs.plan("--plot", p))
+        .transpose()?;
     let _lock = TileLock::acquire(&tile)?;
     match tile.existing() {
         Existing::Whole => {
@@ -185,6 +195,22 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let sidecar = tile.sidecar(table.text().as_bytes(), table.rows());
     outputs.write(csv_id, table.text().as_bytes())?;
     outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    if let Some(id) = plot_id {
+        let title = format!(
+            "Classes from rest, tile {i} of {n} ({})",
+            args.model.short_name()
+        );
+        let axes = Axes {
+            title: &title,
+            x: "forcing frequency ω",
+            y: args.model.plot_labels().0,
+            log_x: false,
+            log_y: true,
+        };
+        let raster = class_raster(&points).map_err(CliError::compute)?;
+        let svg = svg_layers(&axes, Some(&raster), &[]).map_err(CliError::compute)?;
+        outputs.write(id, svg.as_bytes())?;
+    }
     outputs.commit()?;
     Ok(())
 }

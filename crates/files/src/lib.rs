@@ -9,6 +9,7 @@
 //! - [`sweep_table`], [`basin_table`], [`simulation_table`]: one formatter per kind of row of
 //!   the experiments of `roadchaos-escape`; [`branch_table`] and [`diagram_table`]: the
 //!   branches and diagrams of `roadchaos-bifurcation`.
+//! - [`plot`]: SVG plots sized for a slide (series, rasters of classes, the experiments' maps).
 //! - [`write_json`]: the JSON sidecars; [`recurrence_png`]: recurrence plots; [`sha256_hex`]:
 //!   the digests of manifests and tiles.
 //!
@@ -19,6 +20,7 @@ mod csv;
 mod digest;
 mod json;
 mod output;
+pub mod plot;
 mod png;
 mod table;
 mod tables;

@@ -11,7 +11,7 @@ use roadchaos_bifurcation::{
 use roadchaos_escape::{Outcome, Settling, classify_row_settling};
 use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
 
-mod common;
+use crate::common;
 
 fn family() -> Forced<impl Fn(f64) -> QuarterCar<Harmonic> + Sync, impl Fn(f64) -> f64 + Sync> {
     Forced {

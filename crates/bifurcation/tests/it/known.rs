@@ -10,7 +10,7 @@ use roadchaos_bifurcation::{
 };
 use roadchaos_ode::{Jacobian, System};
 
-mod common;
+use crate::common;
 use common::{Logistic, VanDerPol};
 use std::f64::consts::{PI, TAU};
 

@@ -1,8 +1,6 @@
 //! Event location: accuracy, interior crossings, roots on step ends, events zero at t0, the state
 //! returned at a terminal event, and output times around it.
 
-mod common;
-
 use roadchaos_ode::{
     Direction, Dop853, Dopri5, Event, Integrator, Options, Output, Rk4, Termination, Trajectory,
 };

@@ -1,7 +1,7 @@
 //! Reference problems: the Arenstorf orbit, linear systems against nalgebra's matrix
 //! exponential (proptest), backward integration, grid sampling and pinned work counts.
 
-mod common;
+use crate::common;
 
 use common::dist;
 use nalgebra::{SMatrix, SVector};

@@ -9,7 +9,7 @@ use roadchaos_bifurcation::{
     Settings, ZeroProblem, continuation,
 };
 
-mod common;
+use crate::common;
 use common::{Logistic, VanDerPol, car};
 
 fn with(solver: LinearSolver, s: Settings) -> Settings {

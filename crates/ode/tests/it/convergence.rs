@@ -1,7 +1,7 @@
 //! Observed orders of the propagated solutions and of the dense outputs, and exactness on
 //! polynomials (which a wrong node c_i breaks on non-autonomous problems).
 
-mod common;
+use crate::common;
 
 use common::{dist, fitted_order, fixed};
 use roadchaos_ode::problems::{ForcedOscillator, Monomial};

@@ -11,7 +11,7 @@ use roadchaos_bifurcation::{
 };
 use roadchaos_model::{Harmonic, QuarterCar};
 
-mod common;
+use crate::common;
 use common::car;
 
 /// x' = 1 − a x² + y, y' = b x, in the parameter a at fixed b.

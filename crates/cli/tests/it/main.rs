@@ -1,0 +1,11 @@
+//! The integration tests of `cli`, one binary (one link of the crate and its dependencies
+//! instead of one per file): each module is one file of tests.
+
+mod bifurcation;
+mod cli;
+mod corpus;
+mod faults;
+mod plots;
+mod rqa_modes;
+mod shell;
+mod sweep;

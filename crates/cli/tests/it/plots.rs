@@ -1,0 +1,152 @@
+//! `roadchaos sweep --plot` and `basin --plot`: an SVG map beside the table, one filled cell per
+//! grid point in the colour of its class, the legend naming exactly the classes present, the
+//! plot path checked before the work starts.
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use roadchaos_files::plot::{BASIN_KINDS, RGBColor, SWEEP_CLASSES};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("roadchaos-plots-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(args: &[&str], extra: &[&Path]) -> Output {
+    let out = bin().args(args).args(extra).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+/// The fill colour plotters writes for a class.
+fn fill(c: RGBColor) -> String {
+    format!("fill=\"#{:02X}{:02X}{:02X}\"", c.0, c.1, c.2)
+}
+
+/// The texts of an SVG, and whether it is a slide-sized drawing.
+fn texts(svg: &str) -> Vec<String> {
+    assert!(svg.starts_with("<svg") && svg.contains("width=\"960\" height=\"640\""));
+    svg.split("<text")
+        .skip(1)
+        .map(|t| {
+            let body = &t[t.find('>').unwrap() + 1..];
+            body[..body.find("</text>").unwrap()].trim().to_string()
+        })
+        .collect()
+}
+
+#[test]
+fn sweep_plot_shows_the_tables_classes() {
+    let dir = tmp("sweep");
+    let plot = dir.join("map.svg");
+    run(
+        &[
+            "sweep",
+            "--omega",
+            "1:2:5",
+            "--a",
+            "0.01:0.2:6",
+            "--time",
+            "200",
+            "--plot",
+        ],
+        &[&plot, Path::new("--out"), &dir.join("s")],
+    );
+    let csv = std::fs::read_to_string(dir.join("s/tile-0000-of-0001.csv")).unwrap();
+    let classes: BTreeSet<String> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(2).unwrap().to_string())
+        .collect();
+    assert_eq!(csv.lines().count(), 1 + 5 * 6);
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    let t = texts(&svg);
+    assert!(
+        t.iter().any(|s| s.starts_with("Classes from rest")),
+        "{t:?}"
+    );
+    assert!(
+        t.iter().any(|s| s == "forcing frequency ω") && t.iter().any(|s| s == "road amplitude a")
+    );
+    for (label, colour) in SWEEP_CLASSES {
+        let present = classes.contains(label);
+        assert_eq!(
+            t.iter().any(|s| s == label),
+            present,
+            "legend entry {label}"
+        );
+        assert_eq!(svg.contains(&fill(colour)), present, "cells of {label}");
+    }
+}
+
+#[test]
+fn basin_plot_and_its_refusal() {
+    let dir = tmp("basin");
+    let (csv, plot) = (dir.join("b.csv"), dir.join("b.svg"));
+    let args = [
+        "basin",
+        "--omega",
+        "1.5",
+        "--a",
+        "0.08",
+        "--y0",
+        "-0.3:0.3:12",
+        "--v0",
+        "-0.3:0.3:12",
+        "--time",
+        "50",
+        "--out",
+    ];
+    run(&args, &[&csv, Path::new("--plot"), &plot]);
+    let table = std::fs::read_to_string(&csv).unwrap();
+    // the escape time is the third column, empty where the state stayed
+    let escaped = table
+        .lines()
+        .skip(1)
+        .filter(|l| !l.split(',').nth(2).unwrap().is_empty())
+        .count();
+    let stayed = 144 - escaped;
+    assert!(escaped > 0 && stayed > 0, "{escaped} escaped");
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    let t = texts(&svg);
+    assert!(
+        t.iter()
+            .any(|s| s.starts_with("Safe basin at ω = 1.5, a = 0.08")),
+        "{t:?}"
+    );
+    for (label, colour) in BASIN_KINDS {
+        assert!(
+            t.iter().any(|s| s == label) && svg.contains(&fill(colour)),
+            "{label}"
+        );
+    }
+
+    // a plot under a regular file (the first table): refused before the work, no table left behind
+    let csv2 = dir.join("c.csv");
+    let out = bin()
+        .args(args)
+        .arg(&csv2)
+        .arg("--plot")
+        .arg(csv.join("b.svg"))
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(4),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--plot"));
+    assert!(!csv2.exists());
+}

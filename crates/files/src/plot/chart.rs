@@ -1,0 +1,175 @@
+//! The one drawing routine: axes, an optional raster of classes, line and point series, the
+//! legend; the SVG scaled to its shown size.
+
+use plotters::prelude::*;
+
+use super::legend::legend_place;
+use super::scale::{range, tick};
+use super::{Axes, FINE, LABEL_PX, PlotError, Raster, SIZE, Series, TICK_PX, TITLE_PX};
+
+const COLOURS: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(0, 0, 0),
+    RGBColor(140, 86, 75),
+    RGBColor(127, 127, 127),
+];
+
+/// plotters' font size for a text at least `px` high at the shown size (its SVG backend
+/// writes `font-size` = the whole size / 1.24).
+fn font(px: f64) -> f64 {
+    (px * FINE as f64 * 1.24).ceil()
+}
+
+/// A pixel length at the shown size in the drawing's coordinates.
+fn px(v: u32) -> u32 {
+    v * FINE
+}
+
+/// The plot as SVG text: shown at [`SIZE`], text at least [`TICK_PX`] high, the legend where it
+/// covers no data, point series with their marker in the legend.
+///
+/// ```
+/// use roadchaos_files::plot::{Axes, Series, svg};
+/// let axes = Axes { title: "A parabola", x: "x [m]", y: "y [m²]", log_x: false, log_y: false };
+/// let parabola = Series { label: "y = x²", points: (0..50).map(|i| (i as f64, (i * i) as f64)).collect(), dots: false };
+/// let text = svg(&axes, &[parabola]).unwrap();
+/// assert!(text.starts_with("<svg") && text.contains("A parabola") && text.contains("y = x²"));
+/// ```
+pub fn svg(axes: &Axes, series: &[Series]) -> Result<String, PlotError> {
+    svg_layers(axes, None, series)
+}
+
+/// [`svg`] over a filled raster of classes (one cell per grid point, a legend entry per class).
+pub fn svg_layers(
+    axes: &Axes,
+    raster: Option<&Raster>,
+    series: &[Series],
+) -> Result<String, PlotError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (px(SIZE.0), px(SIZE.1))).into_drawing_area();
+        let e = |e: &dyn std::fmt::Display| PlotError::Draw(e.to_string());
+        root.fill(&WHITE).map_err(|x| e(&x))?;
+        let ((x0, x1), (y0, y1)) = match raster {
+            // a raster fills the axes edge to edge
+            Some(r) => (r.span(true, axes.log_x), r.span(false, axes.log_y)),
+            None => (
+                range(
+                    series.iter().flat_map(|s| s.points.iter().map(|p| p.0)),
+                    axes.log_x,
+                ),
+                range(
+                    series.iter().flat_map(|s| s.points.iter().map(|p| p.1)),
+                    axes.log_y,
+                ),
+            ),
+        };
+        let (position, (y0, y1)) = legend_place(series, raster, (x0, x1), (y0, y1), axes);
+        let mut builder = ChartBuilder::on(&root);
+        builder
+            .caption(axes.title, ("sans-serif", font(TITLE_PX)))
+            .margin(px(16))
+            .x_label_area_size(px(64))
+            .y_label_area_size(px(96));
+        let formatter = |v: &f64| tick(*v);
+        macro_rules! draw {
+            ($chart:expr) => {{
+                let mut chart = $chart.map_err(|x| e(&x))?;
+                chart
+                    .configure_mesh()
+                    .x_desc(axes.x)
+                    .y_desc(axes.y)
+                    .axis_desc_style(("sans-serif", font(LABEL_PX)))
+                    .label_style(("sans-serif", font(TICK_PX)))
+                    .x_label_formatter(&formatter)
+                    .y_label_formatter(&formatter)
+                    .x_labels(8)
+                    .y_labels(8)
+                    .draw()
+                    .map_err(|x| e(&x))?;
+                if let Some(r) = raster {
+                    for (class, &(label, colour)) in r.classes.iter().enumerate() {
+                        let cells = r.rectangles(class, axes.log_x, axes.log_y);
+                        if cells.is_empty() {
+                            continue;
+                        }
+                        chart
+                            .draw_series(
+                                cells
+                                    .into_iter()
+                                    .map(|c| Rectangle::new(c, colour.filled())),
+                            )
+                            .map_err(|x| e(&x))?
+                            .label(label)
+                            .legend(move |(x, y)| {
+                                Rectangle::new(
+                                    [(x, y - px(7) as i32), (x + px(18) as i32, y + px(7) as i32)],
+                                    colour.filled(),
+                                )
+                            });
+                    }
+                }
+                for (k, s) in series.iter().enumerate() {
+                    let colour = COLOURS[k % COLOURS.len()];
+                    let pts = s
+                        .points
+                        .iter()
+                        .copied()
+                        .filter(|p| (!axes.log_x || p.0 > 0.0) && (!axes.log_y || p.1 > 0.0));
+                    let marker = px(3) as i32;
+                    if s.dots {
+                        let anno = chart
+                            .draw_series(pts.map(|p| Circle::new(p, marker, colour.filled())))
+                            .map_err(|x| e(&x))?;
+                        if !s.label.is_empty() {
+                            anno.label(s.label).legend(move |(x, y)| {
+                                Circle::new((x + px(10) as i32, y), marker, colour.filled())
+                            });
+                        }
+                    } else {
+                        let anno = chart
+                            .draw_series(LineSeries::new(pts, colour.stroke_width(px(2))))
+                            .map_err(|x| e(&x))?;
+                        if !s.label.is_empty() {
+                            anno.label(s.label).legend(move |(x, y)| {
+                                PathElement::new(
+                                    vec![(x, y), (x + px(20) as i32, y)],
+                                    colour.stroke_width(px(2)),
+                                )
+                            });
+                        }
+                    }
+                }
+                if raster.is_some() || series.iter().any(|s| !s.label.is_empty()) {
+                    chart
+                        .configure_series_labels()
+                        .position(position)
+                        .label_font(("sans-serif", font(TICK_PX)))
+                        .legend_area_size(px(28))
+                        .margin(px(12))
+                        .background_style(WHITE.mix(0.9))
+                        .border_style(BLACK)
+                        .draw()
+                        .map_err(|x| e(&x))?;
+                }
+            }};
+        }
+        match (axes.log_x, axes.log_y) {
+            (false, false) => draw!(builder.build_cartesian_2d(x0..x1, y0..y1)),
+            (true, false) => draw!(builder.build_cartesian_2d((x0..x1).log_scale(), y0..y1)),
+            (false, true) => draw!(builder.build_cartesian_2d(x0..x1, (y0..y1).log_scale())),
+            (true, true) => {
+                draw!(builder.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale()))
+            }
+        }
+        root.present().map_err(|x| e(&x))?;
+    }
+    // shown at SIZE: the drawing's coordinates stay FINE times finer through the viewBox
+    let fine = format!("width=\"{}\" height=\"{}\" viewBox", px(SIZE.0), px(SIZE.1));
+    let shown = format!("width=\"{}\" height=\"{}\" viewBox", SIZE.0, SIZE.1);
+    Ok(svg.replacen(&fine, &shown, 1))
+}

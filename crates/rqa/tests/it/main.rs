@@ -1,0 +1,6 @@
+//! The integration tests of `rqa`, one binary (one link of the crate and its dependencies
+//! instead of one per file): each module is one file of tests.
+
+mod naive;
+mod passes;
+mod serde;

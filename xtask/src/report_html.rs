@@ -25,9 +25,15 @@ fn title(dir: &Path, rel: &str) -> String {
 /// The `## Figures` section: every SVG among `files`, in the order the items wrote them, under
 /// its title.
 pub fn figures(dir: &Path, files: &[String]) -> String {
+    // a PNG that has an SVG of the same name (the recurrence plots) is shown as the SVG
+    let has_svg = |png: &str| {
+        files
+            .iter()
+            .any(|f| f.strip_suffix(".svg") == png.strip_suffix(".png"))
+    };
     let plots: Vec<&String> = files
         .iter()
-        .filter(|f| f.ends_with(".svg") || f.ends_with(".png"))
+        .filter(|f| f.ends_with(".svg") || (f.ends_with(".png") && !has_svg(f)))
         .collect();
     if plots.is_empty() {
         return String::new();

@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
+use roadchaos_files::plot::recurrence_svg;
 use roadchaos_files::recurrence_png;
 use roadchaos_model::{Variant, presets, sprung_mass};
 use roadchaos_rqa::{
@@ -539,7 +540,8 @@ pub fn fig8(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     Ok(files)
 }
 
-/// Fig. 9: recurrence plots of '1' and '2' at ε = 0.01 (PNG, and the recurrent pairs).
+/// Fig. 9: recurrence plots of '1' and '2' at ε = 0.01 (PNG at one pixel per cell, SVG with
+/// axes, and the recurrent pairs).
 pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let n = if ctx.quick { 1000 } else { 3000 };
     let mut files = Vec::new();
@@ -551,6 +553,25 @@ pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         let png = ctx.out.join("fig9").join(format!("fig9_{label}.png"));
         write_atomic(&png, &recurrence_png(&m, p.len())?)?;
         files.push(png);
+        // the same plot with axes and title, reduced by density to at most 600 pixels a side
+        let title = format!(
+            "Fig. 9: point '{}', ε = {EPS}, N = {}",
+            &label[label.len() - 1..],
+            p.len()
+        );
+        let axes = Axes {
+            title: &title,
+            x: "sample j (every 5th of δt = 0.00418)",
+            y: "sample i",
+            log_x: false,
+            log_y: false,
+        };
+        let svg = ctx.out.join("fig9").join(format!("fig9_{label}.svg"));
+        write_atomic(
+            &svg,
+            recurrence_svg(&m, 600, &axes).map_err(err)?.as_bytes(),
+        )?;
+        files.push(svg);
         let mut csv = Csv::new(&["i", "j"]);
         for j in 0..m.cols() {
             for i in 0..m.rows() {

@@ -43,7 +43,8 @@ pub fn check(rel: &str, doc: &roxmltree::Document) -> Result<(), String> {
             {
                 data += 1
             }
-            "circle" => data += 1,
+            // a marker, or the image of a recurrence plot
+            "circle" | "image" => data += 1,
             "rect"
                 if node
                     .attribute("fill")

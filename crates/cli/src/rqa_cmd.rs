@@ -4,6 +4,7 @@ use std::io::Read as _;
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
+use roadchaos_files::plot::{Axes, recurrence_svg};
 use roadchaos_files::{Delimiter, Outputs, ReadOptions, json_text, read_table, recurrence_png};
 use roadchaos_rqa::{
     Border, Comparison, Conventions, Engine, EntropyLines, Norm, Points, Profile, Progress,
@@ -163,7 +164,8 @@ pub struct RqaArgs {
     /// Write the line-length histograms P(l), P(v), P(w) as CSV here.
     #[arg(long)]
     pub histograms: Option<PathBuf>,
-    /// Write the recurrence plot as PNG here (needs the N×N matrix).
+    /// Write the recurrence plot here (needs the N×N matrix): a file ending in .svg gets axes,
+    /// a title and ε around the image; any other a bare PNG.
     #[arg(long)]
     pub plot: Option<PathBuf>,
     /// Largest side of the PNG in pixels; larger plots are reduced by density (a pixel's grey
@@ -603,9 +605,36 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         } else {
             settings
         };
-        let (matrix, _) = recurrence_matrix(&points, &resolved)?;
-        let png = recurrence_png(&matrix, args.plot_size).map_err(CliError::compute)?;
-        outputs.write(id, &png)?;
+        let (matrix, epsilon) = recurrence_matrix(&points, &resolved)?;
+        let svg = args
+            .plot
+            .as_ref()
+            .is_some_and(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")));
+        if svg {
+            let name = args.input.file_name().map_or_else(
+                || "standard input".into(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+            // a title that fits the square canvas: a long file name is cut
+            let name: String = if name.chars().count() > 20 {
+                name.chars().take(19).chain(std::iter::once('…')).collect()
+            } else {
+                name
+            };
+            let title = format!("{name}: ε = {epsilon:.3e}, N = {n}");
+            let axes = Axes {
+                title: &title,
+                x: "point j",
+                y: "point i",
+                log_x: false,
+                log_y: false,
+            };
+            let text = recurrence_svg(&matrix, args.plot_size, &axes).map_err(CliError::compute)?;
+            outputs.write(id, text.as_bytes())?;
+        } else {
+            let png = recurrence_png(&matrix, args.plot_size).map_err(CliError::compute)?;
+            outputs.write(id, &png)?;
+        }
     }
     outputs.commit()?;
     Ok(())

@@ -34,9 +34,9 @@ fn fill(c: RGBColor) -> String {
     format!("fill=\"#{:02X}{:02X}{:02X}\"", c.0, c.1, c.2)
 }
 
-/// The texts of an SVG, and whether it is a slide-sized drawing.
+/// The texts of an SVG.
 fn texts(svg: &str) -> Vec<String> {
-    assert!(svg.starts_with("<svg") && svg.contains("width=\"960\" height=\"640\""));
+    assert!(svg.starts_with("<svg"));
     svg.split("<text")
         .skip(1)
         .map(|t| {
@@ -71,6 +71,10 @@ fn sweep_plot_shows_the_tables_classes() {
         .collect();
     assert_eq!(csv.lines().count(), 1 + 5 * 6);
     let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(
+        svg.contains("width=\"960\" height=\"640\""),
+        "a slide-sized drawing"
+    );
     let t = texts(&svg);
     assert!(
         t.iter().any(|s| s.starts_with("Classes from rest")),
@@ -119,6 +123,10 @@ fn basin_plot_and_its_refusal() {
     let stayed = 144 - escaped;
     assert!(escaped > 0 && stayed > 0, "{escaped} escaped");
     let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(
+        svg.contains("width=\"960\" height=\"640\""),
+        "a slide-sized drawing"
+    );
     let t = texts(&svg);
     assert!(
         t.iter()
@@ -149,4 +157,53 @@ fn basin_plot_and_its_refusal() {
     );
     assert!(String::from_utf8_lossy(&out.stderr).contains("--plot"));
     assert!(!csv2.exists());
+}
+
+#[test]
+fn rqa_plot_as_svg_has_axes_and_the_image() {
+    let dir = tmp("rqa");
+    let input = dir.join("sine.csv");
+    let mut csv = String::from("x\n");
+    for i in 0..500 {
+        csv.push_str(&format!("{}\n", (0.2 * i as f64).sin()));
+    }
+    std::fs::write(&input, csv).unwrap();
+    let (svg, png) = (dir.join("rp.svg"), dir.join("rp.png"));
+    for plot in [&svg, &png] {
+        run(
+            &[
+                "rqa",
+                "--column",
+                "1",
+                "--dim",
+                "2",
+                "--delay",
+                "5",
+                "--eps",
+                "0.1",
+                "--plot-size",
+                "100",
+                "--plot",
+            ],
+            &[plot, Path::new("--output"), &dir.join("out.json"), &input],
+        );
+    }
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let t = texts(&text);
+    assert!(
+        t.iter().any(|s| s == "sine.csv: ε = 1.000e-1, N = 495"),
+        "{t:?}"
+    );
+    assert!(t.iter().any(|s| s == "point i") && t.iter().any(|s| s == "point j"));
+    // the image inside is the PNG that --plot rp.png writes, byte for byte
+    let b64 = text.split("data:image/png;base64,").nth(1).unwrap();
+    let b64 = &b64[..b64.find('"').unwrap()];
+    let png_bytes = std::fs::read(&png).unwrap();
+    assert!(png_bytes.starts_with(b"\x89PNG"));
+    use base64::prelude::{BASE64_STANDARD, Engine as _};
+    assert_eq!(BASE64_STANDARD.decode(b64).unwrap(), png_bytes);
+    assert!(
+        text.contains("width=\"760\" height=\"760\""),
+        "a square drawing"
+    );
 }

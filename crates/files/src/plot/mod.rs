@@ -8,6 +8,7 @@
 //!   classes (one filled cell per grid point, a legend entry per class).
 //! - [`class_raster`] and [`basin_raster`]: the rasters of `roadchaos-escape`'s sweeps over
 //!   (ω, a) and safe basins.
+//! - [`recurrence_svg`]: a recurrence plot with axes and title, its image reduced by density.
 //! - [`tick`] (tick labels, never "-0") and [`thin`] (long series cut to a few thousand
 //!   points).
 
@@ -15,12 +16,14 @@ mod chart;
 mod legend;
 mod maps;
 mod raster;
+mod recurrence;
 mod scale;
 
 pub use chart::{svg, svg_layers};
 pub use maps::{BASIN_KINDS, SWEEP_CLASSES, basin_raster, class_raster};
 pub use plotters::style::RGBColor;
 pub use raster::Raster;
+pub use recurrence::{RECURRENCE_SIZE, recurrence_svg};
 pub use scale::{thin, tick};
 
 /// One curve or point set.

@@ -192,6 +192,9 @@ enum Command {
         dir: std::path::PathBuf,
         /// Number of tiles.
         tiles: usize,
+        /// Also draw the merged sweep's classes over (ω, a) as an SVG map here.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<std::path::PathBuf>,
     },
     /// Print a shell completion script: `roadchaos completions bash > /etc/bash_completion.d/roadchaos`
     /// (or zsh, fish, elvish, powershell).
@@ -221,9 +224,8 @@ fn run(cli: &Cli) -> Result<(), error::CliError> {
         Command::Basin(args) => basin::run(args),
         Command::Continue(args) => bifurcation_cmd::run_continue_cmd(args),
         Command::Bifurcation(args) => bifurcation_cmd::run_diagram_cmd(args),
-        Command::SweepMerge { dir, tiles } => {
-            tiles::merge(dir, *tiles).map(|p| print(format!("{}\n", p.display()).as_bytes()))
-        }
+        Command::SweepMerge { dir, tiles, plot } => tiles::merge(dir, *tiles, plot.as_deref())
+            .map(|p| print(format!("{}\n", p.display()).as_bytes())),
         Command::Completions { shell } => {
             let mut out = Vec::new();
             clap_complete::generate(*shell, &mut Cli::command(), "roadchaos", &mut out);

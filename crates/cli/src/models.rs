@@ -113,11 +113,15 @@ impl ModelArgs {
     pub fn plot_labels(&self) -> (&'static str, &'static str, &'static str) {
         match self.model {
             ModelArg::QuarterCar => (
-                "road amplitude a",
+                amplitude_label("quarter-car"),
                 "initial y [units of a]",
                 "initial v = dy/dτ [units of a]",
             ),
-            ModelArg::Helmholtz => ("forcing amplitude F", "initial x", "initial v = dx/dt"),
+            ModelArg::Helmholtz => (
+                amplitude_label("helmholtz"),
+                "initial x",
+                "initial v = dx/dt",
+            ),
         }
     }
 
@@ -126,6 +130,16 @@ impl ModelArgs {
             ModelArg::QuarterCar => ("y0", "v0"),
             ModelArg::Helmholtz => ("x0", "v0"),
         }
+    }
+}
+
+/// The forcing amplitude's axis label for a model, by the name its description records
+/// (`"model"`: `quarter-car` or `helmholtz`).
+pub fn amplitude_label(model: &str) -> &'static str {
+    if model == "helmholtz" {
+        "forcing amplitude F"
+    } else {
+        "road amplitude a"
     }
 }
 

@@ -11,6 +11,7 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 
 use roadchaos_escape::{Axis, Class, RunLength};
+use roadchaos_files::plot::{Axes, class_raster_of_rows, svg_layers};
 use roadchaos_files::{Outputs, SWEEP_COLUMNS, json_text, read_written, sha256_hex};
 use serde_json::{Value, json};
 
@@ -365,8 +366,9 @@ fn check_table(
 /// `roadchaos sweep-merge DIR N`: checks that every tile `0..N` is present exactly once, whole
 /// (its CSV's digest and row count as its sidecar says), made with the same settings as tile 0,
 /// every row on its grid point in grid order; that no tile of another tiling is in the folder;
-/// then writes `sweep.csv` (rows in grid order) and `sweep.json`.
-pub fn merge(out: &Path, n: usize) -> Result<PathBuf, CliError> {
+/// then writes `sweep.csv` (rows in grid order) and `sweep.json`, and with `plot` the merged
+/// classes as an SVG map there.
+pub fn merge(out: &Path, n: usize, plot: Option<&Path>) -> Result<PathBuf, CliError> {
     if n == 0 {
         return Err(CliError::usage(
             "sweep-merge: the number of tiles must be >= 1",
@@ -375,6 +377,7 @@ pub fn merge(out: &Path, n: usize) -> Result<PathBuf, CliError> {
     let mut outputs = Outputs::new();
     let csv_id = outputs.plan("sweep-merge", &out.join("sweep.csv"))?;
     let json_id = outputs.plan("sweep-merge", &out.join("sweep.json"))?;
+    let plot_id = plot.map(|p| outputs.plan("--plot", p)).transpose()?;
     let mut body = SWEEP_COLUMNS.join(",");
     body.push('\n');
     let mut first: Option<Value> = None;
@@ -464,6 +467,40 @@ pub fn merge(out: &Path, n: usize) -> Result<PathBuf, CliError> {
     let path = out.join("sweep.csv");
     outputs.write(csv_id, body.as_bytes())?;
     outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    if let Some(id) = plot_id {
+        let settings = sidecar["settings"].clone();
+        outputs.write(id, merged_map(&body, n, &settings)?.as_bytes())?;
+    }
     outputs.commit()?;
     Ok(path)
+}
+
+/// The merged table's classes as an SVG map (the rows were checked to lie on the grid), its
+/// amplitude named as `sweep --plot` names it for the model the tiles' settings record.
+fn merged_map(body: &str, n: usize, settings: &Value) -> Result<String, CliError> {
+    let rows: Vec<(f64, f64, &str)> = body
+        .lines()
+        .skip(1)
+        .map(|line| {
+            let mut cells = line.split(',');
+            let mut number = || cells.next().and_then(|c| c.parse::<f64>().ok());
+            let (w, a) = (number(), number());
+            match (w, a, cells.next()) {
+                (Some(w), Some(a), Some(class)) => Ok((w, a, class)),
+                _ => Err(CliError::input(format!(
+                    "sweep.csv: a row without ω, a and class: {line}"
+                ))),
+            }
+        })
+        .collect::<Result<_, _>>()?;
+    let raster = class_raster_of_rows(&rows).map_err(CliError::compute)?;
+    let title = format!("Classes from rest, {n} tiles merged");
+    let axes = Axes {
+        title: &title,
+        x: "forcing frequency ω",
+        y: crate::models::amplitude_label(settings["model"]["model"].as_str().unwrap_or_default()),
+        log_x: false,
+        log_y: true,
+    };
+    svg_layers(&axes, Some(&raster), &[]).map_err(CliError::compute)
 }

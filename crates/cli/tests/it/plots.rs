@@ -207,3 +207,41 @@ fn rqa_plot_as_svg_has_axes_and_the_image() {
         "a square drawing"
     );
 }
+
+#[test]
+fn merged_map_equals_the_untiled_one() {
+    let dir = tmp("merge");
+    let grid = ["--omega", "1:2:6", "--a", "0.01:0.2:5", "--time", "200"];
+    let whole = dir.join("whole.svg");
+    run(
+        &[&["sweep"][..], &grid, &["--plot"]].concat(),
+        &[&whole, Path::new("--out"), &dir.join("w")],
+    );
+    for tile in ["0/3", "1/3", "2/3"] {
+        run(
+            &[&["sweep"][..], &grid, &["--tile", tile, "--out"]].concat(),
+            &[&dir.join("t")],
+        );
+    }
+    let merged = dir.join("merged.svg");
+    run(
+        &["sweep-merge"],
+        &[&dir.join("t"), Path::new("3"), Path::new("--plot"), &merged],
+    );
+    let (a, b) = (
+        std::fs::read_to_string(&whole).unwrap(),
+        std::fs::read_to_string(&merged).unwrap(),
+    );
+    // the same cells, legend and axes; only the title and the y label differ
+    let strip = |s: &str| {
+        s.replace(
+            "Classes from rest, tile 0 of 1 (quarter car, Eq. 8 as printed)",
+            "TITLE",
+        )
+        .replace("Classes from rest, 3 tiles merged", "TITLE")
+        .replace("road amplitude a", "Y")
+        .replace("forcing amplitude a", "Y")
+    };
+    assert_eq!(strip(&a), strip(&b));
+    assert!(a.contains(&fill(SWEEP_CLASSES[0].1)));
+}

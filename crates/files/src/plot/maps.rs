@@ -31,15 +31,15 @@ fn unique(values: impl Iterator<Item = f64>) -> Vec<f64> {
     out
 }
 
-/// The classes of a sweep over (ω, a) — points ω-major, as `escape::sweep` returns them — as a
-/// raster (x = ω, y = a); an error if the points are not a full grid.
-pub fn class_raster(points: &[SweepPoint]) -> Result<Raster<'static>, PlotError> {
-    let xs = unique(points.iter().map(|p| p.omega));
-    let ys = unique(points.iter().map(|p| p.a));
+/// A raster from grid points `(x, y, class)` given x-major (every y of the first x, then the
+/// next x); an error if they are not a full grid in that order.
+fn grid_raster(points: &[(f64, f64, usize)]) -> Result<Raster<'static>, PlotError> {
+    let xs = unique(points.iter().map(|p| p.0));
+    let ys = unique(points.iter().map(|p| p.1));
     let grid = xs.len() * ys.len() == points.len()
         && points.iter().enumerate().all(|(k, p)| {
-            p.omega.to_bits() == xs[k / ys.len()].to_bits()
-                && p.a.to_bits() == ys[k % ys.len()].to_bits()
+            p.0.to_bits() == xs[k / ys.len()].to_bits()
+                && p.1.to_bits() == ys[k % ys.len()].to_bits()
         });
     if !grid {
         return Err(PlotError::NotAGrid {
@@ -51,12 +51,35 @@ pub fn class_raster(points: &[SweepPoint]) -> Result<Raster<'static>, PlotError>
     Ok(Raster {
         xs,
         ys,
-        class: points
-            .iter()
-            .map(|p| Some(usize::from(p.outcome.class().code())))
-            .collect(),
+        class: points.iter().map(|p| Some(p.2)).collect(),
         classes: &SWEEP_CLASSES,
     })
+}
+
+/// The classes of a sweep over (ω, a) — points ω-major, as `escape::sweep` returns them — as a
+/// raster (x = ω, y = a); an error if the points are not a full grid.
+pub fn class_raster(points: &[SweepPoint]) -> Result<Raster<'static>, PlotError> {
+    let cells: Vec<(f64, f64, usize)> = points
+        .iter()
+        .map(|p| (p.omega, p.a, usize::from(p.outcome.class().code())))
+        .collect();
+    grid_raster(&cells)
+}
+
+/// The same raster from a sweep table's rows as `sweep_table` writes them and `sweep-merge`
+/// joins them: `(ω, a, class label)`, ω-major; an error names a label that is no class.
+pub fn class_raster_of_rows(rows: &[(f64, f64, &str)]) -> Result<Raster<'static>, PlotError> {
+    let cells = rows
+        .iter()
+        .map(|&(w, a, label)| {
+            SWEEP_CLASSES
+                .iter()
+                .position(|(name, _)| *name == label)
+                .map(|c| (w, a, c))
+                .ok_or_else(|| PlotError::UnknownClass(label.to_string()))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    grid_raster(&cells)
 }
 
 /// A safe basin over the initial (well coordinate, rate): the states that stay to the horizon,
@@ -71,5 +94,53 @@ pub fn basin_raster<const N: usize>(basin: &Basin<N>) -> Raster<'static> {
             .map(|t| Some(usize::from(t.is_some())))
             .collect(),
         classes: &BASIN_KINDS,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use roadchaos_escape::Class;
+
+    #[test]
+    fn class_colours_follow_the_codes_and_labels() {
+        for c in Class::ALL {
+            assert_eq!(SWEEP_CLASSES[usize::from(c.code())].0, c.label());
+        }
+    }
+
+    #[test]
+    fn rows_make_the_same_raster_and_refuse_what_is_no_grid() {
+        let rows = [
+            (1.0, 0.1, "periodic"),
+            (1.0, 0.2, "escaped"),
+            (2.0, 0.1, "chaotic"),
+            (2.0, 0.2, "quasi-periodic"),
+        ];
+        let r = class_raster_of_rows(&rows).unwrap();
+        assert_eq!(
+            (r.xs.clone(), r.ys.clone()),
+            (vec![1.0, 2.0], vec![0.1, 0.2])
+        );
+        assert_eq!(r.class, vec![Some(0), Some(3), Some(2), Some(1)]);
+        assert_eq!(
+            class_raster_of_rows(&rows[..3]).err(),
+            Some(PlotError::NotAGrid {
+                points: 3,
+                xs: 2,
+                ys: 2
+            })
+        );
+        // y-major order is not the table's order
+        let swapped = [rows[0], rows[2], rows[1], rows[3]];
+        assert!(matches!(
+            class_raster_of_rows(&swapped),
+            Err(PlotError::NotAGrid { .. })
+        ));
+        let bad = [(1.0, 0.1, "strange")];
+        assert_eq!(
+            class_raster_of_rows(&bad).err(),
+            Some(PlotError::UnknownClass("strange".into()))
+        );
     }
 }

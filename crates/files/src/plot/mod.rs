@@ -6,8 +6,8 @@
 //!
 //! - [`svg`]: line and point [`Series`] on [`Axes`]; [`svg_layers`]: over a [`Raster`] of
 //!   classes (one filled cell per grid point, a legend entry per class).
-//! - [`class_raster`] and [`basin_raster`]: the rasters of `roadchaos-escape`'s sweeps over
-//!   (ω, a) and safe basins.
+//! - [`class_raster`] (and [`class_raster_of_rows`] from a sweep table) and [`basin_raster`]:
+//!   the rasters of `roadchaos-escape`'s sweeps over (ω, a) and safe basins.
 //! - [`recurrence_svg`]: a recurrence plot with axes and title, its image reduced by density.
 //! - [`tick`] (tick labels, never "-0") and [`thin`] (long series cut to a few thousand
 //!   points).
@@ -20,7 +20,7 @@ mod recurrence;
 mod scale;
 
 pub use chart::{svg, svg_layers};
-pub use maps::{BASIN_KINDS, SWEEP_CLASSES, basin_raster, class_raster};
+pub use maps::{BASIN_KINDS, SWEEP_CLASSES, basin_raster, class_raster, class_raster_of_rows};
 pub use plotters::style::RGBColor;
 pub use raster::Raster;
 pub use recurrence::{RECURRENCE_SIZE, recurrence_svg};
@@ -80,4 +80,7 @@ pub enum PlotError {
         /// Distinct y values among them.
         ys: usize,
     },
+    /// A sweep table names a class there is none of.
+    #[error("{0:?} is no class of a sweep ({classes})", classes = SWEEP_CLASSES.map(|c| c.0).join(", "))]
+    UnknownClass(String),
 }

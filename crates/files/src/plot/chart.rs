@@ -20,12 +20,12 @@ const COLOURS: [RGBColor; 8] = [
 
 /// plotters' font size for a text at least `px` high at the shown size (its SVG backend
 /// writes `font-size` = the whole size / 1.24).
-fn font(px: f64) -> f64 {
+pub(super) fn font(px: f64) -> f64 {
     (px * FINE as f64 * 1.24).ceil()
 }
 
 /// A pixel length at the shown size in the drawing's coordinates.
-fn px(v: u32) -> u32 {
+pub(super) fn px(v: u32) -> u32 {
     v * FINE
 }
 

@@ -5,8 +5,9 @@ use base64::prelude::{BASE64_STANDARD, Engine as _};
 use plotters::prelude::*;
 use roadchaos_rqa::RecurrenceMatrix;
 
+use super::chart::{font, px};
 use super::scale::tick;
-use super::{Axes, FINE, LABEL_PX, PlotError, TICK_PX, TITLE_PX};
+use super::{Axes, LABEL_PX, PlotError, TICK_PX, TITLE_PX};
 
 /// The size a recurrence plot is shown at (px): square, as the matrix is.
 pub const RECURRENCE_SIZE: (u32, u32) = (760, 760);
@@ -33,8 +34,7 @@ pub fn recurrence_svg(
 ) -> Result<String, PlotError> {
     let png = crate::recurrence_png(m, pixels).map_err(PlotError::Draw)?;
     let e = |e: &dyn std::fmt::Display| PlotError::Draw(e.to_string());
-    let font = |px: f64| (px * FINE as f64 * 1.24).ceil();
-    let (w, h) = (RECURRENCE_SIZE.0 * FINE, RECURRENCE_SIZE.1 * FINE);
+    let (w, h) = (px(RECURRENCE_SIZE.0), px(RECURRENCE_SIZE.1));
     let mut svg = String::new();
     let area;
     {
@@ -43,12 +43,12 @@ pub fn recurrence_svg(
         let (cols, rows) = (m.cols() as f64, m.rows() as f64);
         let mut chart = ChartBuilder::on(&root)
             .caption(axes.title, ("sans-serif", font(TITLE_PX)))
-            .margin(16 * FINE)
+            .margin(px(16))
             // room for the last tick label, centred on the right edge, and under the title
-            .margin_right(40 * FINE)
-            .margin_top(24 * FINE)
-            .x_label_area_size(64 * FINE)
-            .y_label_area_size(96 * FINE)
+            .margin_right(px(40))
+            .margin_top(px(24))
+            .x_label_area_size(px(64))
+            .y_label_area_size(px(96))
             .build_cartesian_2d(0.0..cols, 0.0..rows)
             .map_err(|x| e(&x))?;
         let formatter = |v: &f64| tick(*v);

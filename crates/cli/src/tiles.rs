@@ -478,17 +478,19 @@ pub fn merge(out: &Path, n: usize, plot: Option<&Path>) -> Result<PathBuf, CliEr
 /// The merged table's classes as an SVG map (the rows were checked to lie on the grid), its
 /// amplitude named as `sweep --plot` names it for the model the tiles' settings record.
 fn merged_map(body: &str, n: usize, settings: &Value) -> Result<String, CliError> {
-    let rows: Vec<(f64, f64, &str)> = body
-        .lines()
-        .skip(1)
-        .map(|line| {
-            let mut cells = line.split(',');
-            let mut number = || cells.next().and_then(|c| c.parse::<f64>().ok());
-            let (w, a) = (number(), number());
-            match (w, a, cells.next()) {
-                (Some(w), Some(a), Some(class)) => Ok((w, a, class)),
+    // the one reader of the tables the shells wrote, not a second splitter
+    let records =
+        read_written(body.as_bytes()).map_err(|e| CliError::input(format!("sweep.csv: {e}")))?;
+    let rows: Vec<(f64, f64, &str)> = records
+        .rows
+        .iter()
+        .map(|r| {
+            let number = |k: usize| r.cells.get(k).and_then(|c| c.parse::<f64>().ok());
+            match (number(0), number(1), r.cells.get(2)) {
+                (Some(w), Some(a), Some(class)) => Ok((w, a, class.as_str())),
                 _ => Err(CliError::input(format!(
-                    "sweep.csv: a row without ω, a and class: {line}"
+                    "sweep.csv, line {}: a row without ω, a and class",
+                    r.line
                 ))),
             }
         })

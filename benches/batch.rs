@@ -6,7 +6,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use roadchaos_model::{Harmonic, QuarterCar, QuarterCarBatch, Variant, presets};
-use roadchaos_ode::{Integrator, Options, Output, Rk4, rk4_batch};
+use roadchaos_ode::{Discard, Integrator, Options, Output, Rk4, rk4_batch};
 
 const STEPS: u64 = 10_000;
 const H: f64 = 0.01;
@@ -45,7 +45,7 @@ fn steppers(c: &mut Criterion) {
                     [0.0; 4],
                     STEPS as f64 * H,
                     Output::None,
-                    &mut |_, _: &[f64; 4]| {},
+                    &mut Discard,
                 )
                 .unwrap()
                 .y

@@ -11,7 +11,7 @@ use std::hint::black_box;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use differential_equations::prelude::{ExplicitRungeKutta, IVP, ODE};
 use roadchaos_model::{QuarterCar, Variant, presets};
-use roadchaos_ode::{Dop853, Dopri5, Integrator, Method, Options, Output, Rk4, System};
+use roadchaos_ode::{Discard, Dop853, Dopri5, Integrator, Method, Options, Output, Rk4, System};
 
 const T_END: f64 = 200.0;
 const Y0: [f64; 4] = [0.0; 4];
@@ -47,14 +47,7 @@ struct Run {
 
 fn ours<M: Method<4>>(method: M, opts: Options<4>) -> Run {
     let sol = Integrator::new(method, opts)
-        .solve(
-            &car(),
-            0.0,
-            Y0,
-            T_END,
-            Output::None,
-            &mut |_, _: &[f64; 4]| {},
-        )
+        .solve(&car(), 0.0, Y0, T_END, Output::None, &mut Discard)
         .unwrap();
     Run {
         y: sol.y,

@@ -10,7 +10,7 @@
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use roadchaos_ode::{Integrator, Options, Output, Rk4};
+use roadchaos_ode::{Discard, Integrator, Options, Output, Rk4};
 
 use crate::{BifurcationError, Family};
 
@@ -84,14 +84,7 @@ fn sweep<F: Family<N>, const N: usize>(
             let t0 = k as f64 * period;
             // an orbit that escapes may blow up within the period (a softening spring does, in
             // finite time): a failed period counts as an escape
-            let end = integrator.solve(
-                &sys,
-                t0,
-                y,
-                t0 + period,
-                Output::None,
-                &mut |_, _: &[f64; N]| {},
-            );
+            let end = integrator.solve(&sys, t0, y, t0 + period, Output::None, &mut Discard);
             let Ok(end) = end else {
                 out = true;
                 break;

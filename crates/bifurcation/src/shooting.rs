@@ -11,7 +11,7 @@
 
 use faer::sparse::Triplet;
 use faer::{Mat, c64};
-use roadchaos_ode::{Dop853, Integrator, Options, Output, System, Variational};
+use roadchaos_ode::{Discard, Dop853, Integrator, Options, Output, System, Variational};
 
 use crate::problem::{Doubling, Stability, ZeroProblem, eigenvalues, null_vector};
 use crate::{BifurcationError, Family};
@@ -165,7 +165,7 @@ impl<F: Family<N>, const N: usize, const A: usize> PeriodicOrbits<F, N, A> {
     ) -> Result<[f64; N], BifurcationError> {
         Ok(self
             .integrator::<N>()
-            .solve(sys, t0, y, t0 + h, Output::None, &mut |_, _: &[f64; N]| {})?
+            .solve(sys, t0, y, t0 + h, Output::None, &mut Discard)?
             .y)
     }
 
@@ -180,14 +180,7 @@ impl<F: Family<N>, const N: usize, const A: usize> PeriodicOrbits<F, N, A> {
         let v = Variational::<F::System, N, A>::new(sys);
         let z = self
             .integrator::<A>()
-            .solve(
-                &v,
-                t0,
-                v.start(&y),
-                t0 + h,
-                Output::None,
-                &mut |_, _: &[f64; A]| {},
-            )?
+            .solve(&v, t0, v.start(&y), t0 + h, Output::None, &mut Discard)?
             .y;
         Ok((
             Variational::<F::System, N, A>::state(&z),

@@ -1,7 +1,7 @@
 //! The largest Lyapunov exponent by the variational equations with periodic renormalisation
 //! (Benettin et al. 1980).
 
-use roadchaos_ode::{Dop853, Integrator, Jacobian, Options, Output, System};
+use roadchaos_ode::{Discard, Dop853, Integrator, Jacobian, Options, Output, System};
 
 use crate::ChaosError;
 
@@ -111,7 +111,7 @@ pub fn largest_lyapunov<S: Jacobian<N>, const N: usize, const M: usize>(
     while t < end - 1e-12 {
         let t1 = (t + settings.renormalise_every).min(end);
         z = integrator
-            .solve(&tangent, t, z, t1, Output::None, &mut |_, _: &[f64; M]| {})?
+            .solve(&tangent, t, z, t1, Output::None, &mut Discard)?
             .y;
         let norm = z[N..].iter().map(|v| v * v).sum::<f64>().sqrt();
         if t >= t0 + settings.transient.max(0.0) - 1e-12 {

@@ -2,7 +2,7 @@
 //! Nagashima 1979), and the Kaplan-Yorke dimension.
 
 use faer::Mat;
-use roadchaos_ode::{Dop853, Integrator, Jacobian, Options, Output, Variational};
+use roadchaos_ode::{Discard, Dop853, Integrator, Jacobian, Options, Output, Variational};
 
 use crate::{ChaosError, LyapunovSettings};
 
@@ -86,7 +86,7 @@ pub fn lyapunov_spectrum<S: Jacobian<N>, const N: usize, const A: usize>(
     while t < end - 1e-12 {
         let t1 = (t + settings.renormalise_every).min(end);
         z = integrator
-            .solve(&var, t, z, t1, Output::None, &mut |_, _: &[f64; A]| {})?
+            .solve(&var, t, z, t1, Output::None, &mut Discard)?
             .y;
         let phi = Variational::<S, N, A>::matrix(&z);
         let m = Mat::<f64>::from_fn(N, N, |r, c| phi[r][c]);

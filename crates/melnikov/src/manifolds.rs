@@ -2,7 +2,7 @@
 //! distance between them: the numerical check of the Melnikov prediction.
 
 use nalgebra::{Matrix2, Vector2};
-use roadchaos_ode::{Dop853, Integrator, Options, Output, System};
+use roadchaos_ode::{Discard, Dop853, Integrator, Options, Output, System};
 
 use crate::error::{check_a3, check_omega, finite};
 use crate::{Heteroclinic, MelnikovError};
@@ -95,7 +95,7 @@ impl ReducedOscillator {
     /// State at `t1` of the trajectory through `s` at `t0`.
     pub fn flow(&self, t0: f64, s: [f64; 2], t1: f64) -> Result<[f64; 2], MelnikovError> {
         Ok(Integrator::new(Dop853::new(), opts())
-            .solve(self, t0, s, t1, Output::None, &mut |_, _: &[f64; 2]| {})?
+            .solve(self, t0, s, t1, Output::None, &mut Discard)?
             .y)
     }
 
@@ -108,7 +108,7 @@ impl ReducedOscillator {
                 [s[0], s[1], 1.0, 0.0, 0.0, 1.0],
                 t0 + self.period(),
                 Output::None,
-                &mut |_, _: &[f64; 6]| {},
+                &mut Discard,
             )?
             .y;
         Ok(([z[0], z[1]], Matrix2::new(z[2], z[4], z[3], z[5])))

@@ -5,7 +5,7 @@
 //!
 //! `cargo run --example bouncing_ball -p roadchaos-ode [-- BOUNCES]`
 
-use roadchaos_ode::{Direction, Dopri5, Event, Integrator, Options, Output, Termination};
+use roadchaos_ode::{Direction, Discard, Dopri5, Event, Integrator, Options, Output, Termination};
 
 fn main() {
     let bounces: usize = std::env::args()
@@ -40,7 +40,7 @@ fn main() {
                 t + 100.0,
                 Output::None,
                 &ground,
-                &mut |_, _: &[f64; 2]| {},
+                &mut Discard,
             )
             .expect("flight");
         assert_eq!(sol.termination, Termination::Event { index: 0 });

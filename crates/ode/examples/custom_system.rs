@@ -4,7 +4,7 @@
 //!
 //! `cargo run --example custom_system -p roadchaos-ode`
 
-use roadchaos_ode::{Dopri5, Integrator, Options, Output, System};
+use roadchaos_ode::{Discard, Dopri5, Integrator, Options, Output, System};
 
 /// Five unit masses between two walls, unit springs.
 struct Chain;
@@ -37,14 +37,7 @@ fn main() {
         [[1e-12; 5], [1e-10; 5]].concat().try_into().expect("10"),
     );
     let sol = Integrator::new(Dopri5::new(), opts)
-        .solve(
-            &Chain,
-            0.0,
-            y0,
-            100.0,
-            Output::None,
-            &mut |_, _: &[f64; 10]| {},
-        )
+        .solve(&Chain, 0.0, y0, 100.0, Output::None, &mut Discard)
         .expect("chain");
     let (e0, e1) = (energy(&y0), energy(&sol.y));
     println!("positions at t = 100: {:?}", &sol.y[..5]);

@@ -15,9 +15,14 @@ pub struct Stats {
     pub accepted: u64,
     /// Rejected steps (error too large, or a non-finite trial state).
     pub rejected: u64,
+    /// Jacobian evaluations (scipy's `njev`): the explicit methods never ask for one, so this is
+    /// nonzero only for systems that evaluate their Jacobian inside the right-hand side
+    /// ([`System::JACOBIAN_EVALS_PER_RHS`], 1 for [`Variational`](crate::Variational)).
+    pub jac_evals: u64,
 }
 
-/// Why an integration ended.
+/// Why an integration ended. A failed integration is not a termination but an
+/// [`OdeError`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Termination {
@@ -30,7 +35,46 @@ pub enum Termination {
     },
 }
 
-/// The result of an integration: the final state, why it ended, events and statistics.
+impl Termination {
+    /// scipy's `status` of `solve_ivp`: 0 when `t_end` was reached, 1 at a terminal event (the
+    /// failure status −1 of scipy is an `Err(OdeError)` here, so never a `Termination`).
+    pub fn status(self) -> i32 {
+        match self {
+            Termination::Completed => 0,
+            Termination::Event { .. } => 1,
+        }
+    }
+
+    /// A human-readable reason, as scipy's `message`.
+    pub fn message(self) -> &'static str {
+        match self {
+            Termination::Completed => {
+                "The solver successfully reached the end of the integration interval."
+            }
+            Termination::Event { .. } => "A termination event occurred.",
+        }
+    }
+}
+
+/// The result of an integration: the final state, why it ended, events and statistics — the
+/// fields of scipy's `OdeResult` that do not concern stored output (the states go to the
+/// [`Observer`]): `status` and `message` through [`Termination`], `nfev` and `njev` in
+/// [`Stats`], `t_events` and `y_events` per event function.
+///
+/// ```
+/// use roadchaos_ode::{Direction, Discard, Dopri5, Event, Integrator, Options, Output};
+/// // x' = 1 from 0 to 3: the event sin(π x) crosses zero at x = 1 and x = 2.
+/// let clock = |_t: f64, _y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = 1.0;
+/// let events = [Event::recorded(|_t: f64, y: &[f64; 1]| (std::f64::consts::PI * y[0]).sin(), Direction::Both)];
+/// let sol = Integrator::new(Dopri5::new(), Options::default().rtol(1e-10))
+///     .solve_with_events(&clock, 0.0, [0.0], 3.0, Output::None, &events, &mut Discard)
+///     .unwrap();
+/// assert_eq!(sol.termination.status(), 0);
+/// assert_eq!(sol.t_events[0].len(), 2);
+/// assert!((sol.t_events[0][1] - 2.0).abs() < 1e-9);
+/// assert!((sol.y_events[0][0][0] - 1.0).abs() < 1e-9);
+/// assert_eq!(sol.stats.jac_evals, 0);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solution<const N: usize> {
     /// Final time: `t_end`, or the time of the terminal event.
@@ -41,6 +85,11 @@ pub struct Solution<const N: usize> {
     pub termination: Termination,
     /// Every event located, in time order (the terminal one last).
     pub events: Vec<EventHit<N>>,
+    /// The times of the zeros of each event function: `t_events[i]` for `events[i]` of the call,
+    /// in time order (scipy's `t_events`; empty vectors for a run without events).
+    pub t_events: Vec<Vec<f64>>,
+    /// The states at those times (scipy's `y_events`): `y_events[i][k]` at `t_events[i][k]`.
+    pub y_events: Vec<Vec<[f64; N]>>,
     /// Work done.
     pub stats: Stats,
 }
@@ -95,7 +144,7 @@ impl<M: Method<N>, const N: usize> Integrator<M, N> {
         t0: f64,
         y0: [f64; N],
         t_end: f64,
-        output: Output,
+        output: Output<'_>,
         observer: &mut O,
     ) -> Result<Solution<N>, OdeError>
     where
@@ -114,7 +163,7 @@ impl<M: Method<N>, const N: usize> Integrator<M, N> {
         t0: f64,
         y0: [f64; N],
         t_end: f64,
-        output: Output,
+        output: Output<'_>,
         events: &[Event<G>],
         observer: &mut O,
     ) -> Result<Solution<N>, OdeError>
@@ -149,9 +198,10 @@ impl<M: Method<N>, const N: usize> Integrator<M, N> {
             out: OutputState::new(output, t0, t_end),
             subdivisions: self.options.event_subdivisions.max(1),
             observer,
+            jac_evals_per_rhs: S::JACOBIAN_EVALS_PER_RHS,
         };
         run.out.initial(t0, &y0, run.observer);
-        let dense = matches!(output, Output::Grid { .. }) || !events.is_empty();
+        let dense = matches!(output, Output::Grid { .. } | Output::At(_)) || !events.is_empty();
         let mut t = t0;
         let mut y = y0;
         if t_end.to_bits() == t0.to_bits() {
@@ -342,9 +392,10 @@ struct Run<'a, G, O: ?Sized, const N: usize> {
     g_prev: Vec<f64>,
     candidates: Vec<(f64, usize, bool)>,
     hits: Vec<EventHit<N>>,
-    out: OutputState,
+    out: OutputState<'a>,
     subdivisions: usize,
     observer: &'a mut O,
+    jac_evals_per_rhs: u64,
 }
 
 impl<G, O, const N: usize> Run<'_, G, O, N>
@@ -356,14 +407,23 @@ where
         self,
         t: f64,
         y: [f64; N],
-        stats: Stats,
+        mut stats: Stats,
         termination: Termination,
     ) -> Solution<N> {
+        stats.jac_evals = stats.rhs_evals * self.jac_evals_per_rhs;
+        let mut t_events = vec![Vec::new(); self.events.len()];
+        let mut y_events = vec![Vec::new(); self.events.len()];
+        for hit in &self.hits {
+            t_events[hit.index].push(hit.t);
+            y_events[hit.index].push(hit.y);
+        }
         Solution {
             t,
             y,
             termination,
             events: self.hits,
+            t_events,
+            y_events,
             stats,
         }
     }
@@ -471,13 +531,29 @@ where
                     *next += 1;
                 }
             }
+            OutputState::At { times, next } => {
+                let dir = if h >= 0.0 { 1.0 } else { -1.0 };
+                while let Some(&tk) = times.get(*next) {
+                    if (tk - t_stop) * dir > 0.0 {
+                        break;
+                    }
+                    if tk.to_bits() == t_stop.to_bits() {
+                        self.observer.observe(tk, &y_stop);
+                    } else {
+                        let (_, yk) = state_at((tk - t) / h);
+                        self.observer.observe(tk, &yk);
+                    }
+                    *next += 1;
+                }
+            }
         }
         stop
     }
 }
 
-/// Output bookkeeping: for a grid, the index of the next grid point and the last one.
-enum OutputState {
+/// Output bookkeeping: for a grid, the index of the next grid point and the last one; for
+/// given times, the index of the next one.
+enum OutputState<'a> {
     None,
     Steps,
     Grid {
@@ -487,11 +563,16 @@ enum OutputState {
         last: u64,
         t_end: f64,
     },
+    At {
+        times: &'a [f64],
+        next: usize,
+    },
 }
 
-impl OutputState {
-    fn new(output: Output, t0: f64, t_end: f64) -> Self {
+impl<'a> OutputState<'a> {
+    fn new(output: Output<'a>, t0: f64, t_end: f64) -> Self {
         match output {
+            Output::At(times) => OutputState::At { times, next: 0 },
             Output::None => OutputState::None,
             Output::Steps => OutputState::Steps,
             Output::Grid { dt } => OutputState::Grid {
@@ -516,6 +597,12 @@ impl OutputState {
             OutputState::Grid { next, .. } => {
                 observer.observe(t0, y0);
                 *next = 1;
+            }
+            OutputState::At { times, next } => {
+                if times.first().is_some_and(|t| t.to_bits() == t0.to_bits()) {
+                    observer.observe(t0, y0);
+                    *next = 1;
+                }
             }
         }
     }
@@ -543,7 +630,7 @@ fn validate<const N: usize>(
     t0: f64,
     y0: &[f64; N],
     t_end: f64,
-    output: Output,
+    output: Output<'_>,
     adaptive_capable: bool,
     name: &'static str,
 ) -> Result<(), OdeError> {
@@ -603,6 +690,37 @@ fn validate<const N: usize>(
         && (!dt.is_finite() || dt == 0.0 || dt * (t_end - t0) < 0.0)
     {
         return Err(OdeError::InvalidGrid { dt, t0, t_end });
+    }
+    if let Output::At(times) = output {
+        validate_times(times, t0, t_end)?;
+    }
+    Ok(())
+}
+
+/// The times of [`Output::At`]: finite, in `[t0, t_end]`, strictly monotone towards `t_end`.
+fn validate_times(times: &[f64], t0: f64, t_end: f64) -> Result<(), OdeError> {
+    let dir = if t_end >= t0 { 1.0 } else { -1.0 };
+    let mut previous = None;
+    for (index, &value) in times.iter().enumerate() {
+        let reason = if !value.is_finite() {
+            Some("not finite")
+        } else if (value - t0) * dir < 0.0 || (value - t_end) * dir > 0.0 {
+            Some("outside the interval of integration")
+        } else if previous.is_some_and(|p: f64| (value - p) * dir <= 0.0) {
+            Some("not strictly after the previous time in the direction of integration")
+        } else {
+            None
+        };
+        if let Some(reason) = reason {
+            return Err(OdeError::InvalidOutputTime {
+                index,
+                value,
+                reason,
+                t0,
+                t_end,
+            });
+        }
+        previous = Some(value);
     }
     Ok(())
 }

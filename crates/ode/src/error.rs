@@ -45,6 +45,23 @@ pub enum OdeError {
         /// End of the integration.
         t_end: f64,
     },
+    /// A time of [`Output::At`](crate::Output::At) is not finite, lies outside `[t0, t_end]`, or
+    /// does not follow the previous one in the direction of integration.
+    #[error(
+        "invalid output time times[{index}] = {value}: {reason} (integration from {t0} to {t_end})"
+    )]
+    InvalidOutputTime {
+        /// Position in the slice.
+        index: usize,
+        /// The time given.
+        value: f64,
+        /// What is wrong with it.
+        reason: &'static str,
+        /// Start of the integration.
+        t0: f64,
+        /// End of the integration.
+        t_end: f64,
+    },
     /// Adaptive stepping was asked of a method without an embedded error estimate (RK4).
     #[error("method {method} has no error estimate: use StepControl::Fixed")]
     NoErrorEstimate {

@@ -18,6 +18,26 @@ where
     }
 }
 
+/// An observer that ignores what it is given: for [`Output::None`](crate::Output::None) runs, or
+/// runs that need only the [`Solution`](crate::Solution) and its events. `&mut Discard` reads
+/// better than `&mut |_: f64, _: &[f64; N]| {}`, and needs no annotation of the state size.
+///
+/// ```
+/// use roadchaos_ode::{Discard, Dopri5, Integrator, Options, Output};
+/// let decay = |_t: f64, y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = -y[0];
+/// let sol = Integrator::new(Dopri5::new(), Options::default().rtol(1e-10))
+///     .solve(&decay, 0.0, [1.0], 1.0, Output::None, &mut Discard)
+///     .unwrap();
+/// assert!((sol.y[0] - (-1.0f64).exp()).abs() < 1e-9);
+/// ```
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Discard;
+
+impl<const N: usize> Observer<N> for Discard {
+    #[inline(always)]
+    fn observe(&mut self, _t: f64, _y: &[f64; N]) {}
+}
+
 /// An observer that keeps every output: times in `t`, states in `y` (`y[k]` at `t[k]`).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Trajectory<const N: usize> {

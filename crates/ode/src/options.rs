@@ -13,9 +13,24 @@ pub enum StepControl {
 }
 
 /// Which states are handed to the observer.
+///
+/// `Output::At(&times)` is scipy's `solve_ivp(..., t_eval=times)`: the states at the given times,
+/// from the dense output, without constraining the step size.
+///
+/// ```
+/// use roadchaos_ode::{Dop853, Integrator, Options, Output, Trajectory};
+/// let decay = |_t: f64, y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = -y[0];
+/// let times = [0.0, 0.3, 1.7, 2.0];
+/// let mut samples = Trajectory::new();
+/// Integrator::new(Dop853::new(), Options::default().rtol(1e-12).atol(1e-14))
+///     .solve(&decay, 0.0, [1.0], 2.0, Output::At(&times), &mut samples)
+///     .unwrap();
+/// assert_eq!(samples.t, times);
+/// assert!((samples.y[2][0] - (-1.7f64).exp()).abs() < 1e-12);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub enum Output {
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub enum Output<'a> {
     /// The initial state and the state after every accepted step.
     Steps,
     /// The states at `t0 + k dt`, `k = 0, 1, …`, up to `t_end` (included when it is a grid point
@@ -24,6 +39,12 @@ pub enum Output {
         /// Grid spacing, with the sign of `t_end - t0`.
         dt: f64,
     },
+    /// The states at exactly these times, from the dense output (scipy's `t_eval`). The times
+    /// lie between `t0` and `t_end` (both included) and are strictly monotone in the direction
+    /// of integration; otherwise the run is refused with
+    /// [`OdeError::InvalidOutputTime`](crate::OdeError::InvalidOutputTime) before any step. A
+    /// run stopped by a terminal event emits the times up to the event.
+    At(&'a [f64]),
     /// Nothing: only the final state (in the returned [`Solution`](crate::Solution)) and events.
     None,
 }

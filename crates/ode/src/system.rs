@@ -18,6 +18,11 @@
 pub trait System<const N: usize> {
     /// Writes `f(t, y)` into `dy`. Called many times per step: it should not allocate.
     fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]);
+
+    /// How many Jacobian evaluations one [`System::rhs`] call makes (0 for a plain system; 1 for
+    /// [`Variational`](crate::Variational), whose right-hand side is the tangent flow). The
+    /// driver reports `rhs_evals × this` as [`Stats::jac_evals`](crate::Stats::jac_evals).
+    const JACOBIAN_EVALS_PER_RHS: u64 = 0;
 }
 
 impl<F, const N: usize> System<N> for F

@@ -12,14 +12,14 @@ use crate::{Jacobian, System};
 /// checks it at compile time.
 ///
 /// ```
-/// use roadchaos_ode::{Dop853, Integrator, Jacobian, Options, Output, System, Variational};
+/// use roadchaos_ode::{Discard, Dop853, Integrator, Jacobian, Options, Output, System, Variational};
 /// // y' = a y: the flow's Jacobian over [0, t] is e^{a t}
 /// struct Growth;
 /// impl System<1> for Growth { fn rhs(&self, _t: f64, y: &[f64; 1], d: &mut [f64; 1]) { d[0] = 0.5 * y[0]; } }
 /// impl Jacobian<1> for Growth { fn jacobian(&self, _t: f64, _y: &[f64; 1], j: &mut [[f64; 1]; 1]) { j[0][0] = 0.5; } }
 /// let v = Variational::<_, 1, 2>::new(&Growth);
 /// let z = Integrator::new(Dop853::new(), Options::default().rtol(1e-12).atol(1e-12))
-///     .solve(&v, 0.0, v.start(&[1.0]), 2.0, Output::None, &mut |_, _: &[f64; 2]| {})
+///     .solve(&v, 0.0, v.start(&[1.0]), 2.0, Output::None, &mut Discard)
 ///     .unwrap()
 ///     .y;
 /// assert!((Variational::<Growth, 1, 2>::matrix(&z)[0][0] - 1f64.exp()).abs() < 1e-10);
@@ -74,6 +74,8 @@ impl<'a, S: Jacobian<N>, const N: usize, const A: usize> Variational<'a, S, N, A
 }
 
 impl<S: Jacobian<N>, const N: usize, const A: usize> System<A> for Variational<'_, S, N, A> {
+    const JACOBIAN_EVALS_PER_RHS: u64 = 1;
+
     #[inline]
     fn rhs(&self, t: f64, z: &[f64; A], dz: &mut [f64; A]) {
         let mut y = [0.0; N];

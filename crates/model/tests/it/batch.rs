@@ -2,7 +2,9 @@
 //! by the batch RK4 to the scalar RK4's result; escaped lanes stop.
 
 use roadchaos_model::{Harmonic, QuarterCar, QuarterCarBatch, Variant, presets, saddle};
-use roadchaos_ode::{BatchSystem, Integrator, Lanes, Options, Output, Rk4, System, rk4_batch};
+use roadchaos_ode::{
+    BatchSystem, Discard, Integrator, Lanes, Options, Output, Rk4, System, rk4_batch,
+};
 
 const A: [f64; 8] = [0.02, 0.05, 0.08, 0.1, 0.12115, 0.2, 0.3, 0.5];
 
@@ -60,14 +62,7 @@ fn batch_rk4_equals_scalar() {
             continue;
         }
         let sol = Integrator::new(Rk4::new(), Options::default().fixed_step(h))
-            .solve(
-                &car,
-                0.0,
-                [0.0; 4],
-                20.0,
-                Output::None,
-                &mut |_, _: &[f64; 4]| {},
-            )
+            .solve(&car, 0.0, [0.0; 4], 20.0, Output::None, &mut Discard)
             .unwrap();
         for i in 0..4 {
             assert!(
@@ -102,15 +97,7 @@ fn escaped_lanes_stop() {
     let car = scalar(0.5, Variant::Derived);
     let ev = [roadchaos_model::escape_event(presets::PAPER.a3, 2.0).unwrap()];
     let sol = Integrator::new(Rk4::new(), Options::default().fixed_step(0.01))
-        .solve_with_events(
-            &car,
-            0.0,
-            [0.0; 4],
-            50.0,
-            Output::None,
-            &ev,
-            &mut |_, _: &[f64; 4]| {},
-        )
+        .solve_with_events(&car, 0.0, [0.0; 4], 50.0, Output::None, &ev, &mut Discard)
         .unwrap();
     let tb = out.stopped_at[7].unwrap();
     assert!(

@@ -9,7 +9,7 @@ use roadchaos_escape::{
 use roadchaos_model::{
     EscapeRule, Harmonic, QuarterCar, QuarterCarOscillator, UnsprungResponse, Variant, presets,
 };
-use roadchaos_ode::{Integrator, Options, Output, Rk4, Termination};
+use roadchaos_ode::{Discard, Integrator, Options, Output, Rk4, Termination};
 
 fn car(variant: Variant) -> QuarterCarOscillator {
     QuarterCarOscillator::new(presets::PAPER, variant).unwrap()
@@ -224,15 +224,7 @@ fn batched_escape_times_match_scalar_rk4() {
     let mut escaped = 0;
     for (s, b) in states.iter().zip(&batch) {
         let sol = Integrator::new(Rk4::new(), Options::default().fixed_step(h))
-            .solve_with_events(
-                &single,
-                0.0,
-                *s,
-                300.0,
-                Output::None,
-                &event,
-                &mut |_: f64, _: &[f64; 4]| {},
-            )
+            .solve_with_events(&single, 0.0, *s, 300.0, Output::None, &event, &mut Discard)
             .unwrap();
         match (sol.termination, b) {
             (Termination::Event { .. }, Some(tb)) => {

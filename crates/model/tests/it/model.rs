@@ -9,7 +9,7 @@ use roadchaos_model::{
     state_to_physical,
 };
 use roadchaos_ode::{
-    Dop853, Integrator, OdeError, Options, Output, System, Termination, Trajectory,
+    Discard, Dop853, Integrator, OdeError, Options, Output, System, Termination, Trajectory,
 };
 
 /// A physical car whose dimensionless groups are the paper's but with A1 = 2 (so that every
@@ -153,20 +153,13 @@ fn escape_event_stops_before_blow_up() {
             100.0,
             Output::None,
             &escape,
-            &mut |_, _: &[f64; 4]| {},
+            &mut Discard,
         )
         .unwrap();
     assert_eq!(sol.termination, Termination::Event { index: 0 });
     assert_relative_eq!(sol.y[0].abs(), 2.0 * ys, max_relative = 1e-9);
     let err = Integrator::new(Dop853::new(), opts)
-        .solve(
-            &car,
-            0.0,
-            [0.0; 4],
-            100.0,
-            Output::None,
-            &mut |_, _: &[f64; 4]| {},
-        )
+        .solve(&car, 0.0, [0.0; 4], 100.0, Output::None, &mut Discard)
         .unwrap_err();
     match err {
         OdeError::StepUnderflow { t, .. } | OdeError::NonFiniteState { t } => {

@@ -1,6 +1,6 @@
 //! Failure is a value: every bad input and every breakdown gives its `OdeError`.
 
-use roadchaos_ode::{Dop853, Dopri5, Integrator, OdeError, Options, Output, Rk4};
+use roadchaos_ode::{Discard, Dop853, Dopri5, Integrator, OdeError, Options, Output, Rk4};
 
 fn decay(_t: f64, y: &[f64; 1], dy: &mut [f64; 1]) {
     dy[0] = -y[0];
@@ -8,7 +8,7 @@ fn decay(_t: f64, y: &[f64; 1], dy: &mut [f64; 1]) {
 
 fn run(opts: Options<1>, y0: f64, t1: f64, output: Output) -> Result<f64, OdeError> {
     Integrator::new(Dopri5::new(), opts)
-        .solve(&decay, 0.0, [y0], t1, output, &mut |_, _: &[f64; 1]| {})
+        .solve(&decay, 0.0, [y0], t1, output, &mut Discard)
         .map(|s| s.y[0])
 }
 
@@ -80,14 +80,7 @@ fn bad_steps_and_grids() {
 #[test]
 fn rk4_cannot_adapt() {
     let e = Integrator::new(Rk4::new(), Options::default())
-        .solve(
-            &decay,
-            0.0,
-            [1.0],
-            1.0,
-            Output::None,
-            &mut |_, _: &[f64; 1]| {},
-        )
+        .solve(&decay, 0.0, [1.0], 1.0, Output::None, &mut Discard)
         .unwrap_err();
     assert_eq!(e, OdeError::NoErrorEstimate { method: "RK4" });
 }
@@ -99,24 +92,10 @@ fn blow_up_is_reported() {
     let blow = |_t: f64, y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = y[0] * y[0];
     for e in [
         Integrator::new(Dopri5::new(), Options::default())
-            .solve(
-                &blow,
-                0.0,
-                [1.0],
-                2.0,
-                Output::None,
-                &mut |_, _: &[f64; 1]| {},
-            )
+            .solve(&blow, 0.0, [1.0], 2.0, Output::None, &mut Discard)
             .unwrap_err(),
         Integrator::new(Dop853::new(), Options::default())
-            .solve(
-                &blow,
-                0.0,
-                [1.0],
-                2.0,
-                Output::None,
-                &mut |_, _: &[f64; 1]| {},
-            )
+            .solve(&blow, 0.0, [1.0], 2.0, Output::None, &mut Discard)
             .unwrap_err(),
     ] {
         match e {
@@ -130,14 +109,7 @@ fn blow_up_is_reported() {
         }
     }
     let e = Integrator::new(Rk4::new(), Options::default().fixed_step(0.01))
-        .solve(
-            &blow,
-            0.0,
-            [1.0],
-            2.0,
-            Output::None,
-            &mut |_, _: &[f64; 1]| {},
-        )
+        .solve(&blow, 0.0, [1.0], 2.0, Output::None, &mut Discard)
         .unwrap_err();
     assert!(
         matches!(e, OdeError::NonFiniteState { t } if (0.9..1.1).contains(&t)),
@@ -149,14 +121,7 @@ fn blow_up_is_reported() {
 fn nan_from_the_right_hand_side() {
     let nan = |_t: f64, _y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = f64::NAN;
     let e = Integrator::new(Dopri5::new(), Options::default())
-        .solve(
-            &nan,
-            0.0,
-            [1.0],
-            1.0,
-            Output::None,
-            &mut |_, _: &[f64; 1]| {},
-        )
+        .solve(&nan, 0.0, [1.0], 1.0, Output::None, &mut Discard)
         .unwrap_err();
     assert_eq!(e, OdeError::NonFiniteState { t: 0.0 });
 }
@@ -175,14 +140,7 @@ fn step_limit() {
         Rk4::new(),
         Options::default().fixed_step(1e-3).max_steps(10),
     )
-    .solve(
-        &decay,
-        0.0,
-        [1.0],
-        1.0,
-        Output::None,
-        &mut |_, _: &[f64; 1]| {},
-    )
+    .solve(&decay, 0.0, [1.0], 1.0, Output::None, &mut Discard)
     .unwrap_err();
     assert_eq!(
         e,

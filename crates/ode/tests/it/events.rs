@@ -2,7 +2,8 @@
 //! returned at a terminal event, and output times around it.
 
 use roadchaos_ode::{
-    Direction, Dop853, Dopri5, Event, Integrator, Options, Output, Rk4, Termination, Trajectory,
+    Direction, Discard, Dop853, Dopri5, Event, Integrator, Options, Output, Rk4, Termination,
+    Trajectory,
 };
 
 const G: f64 = 9.81;
@@ -94,15 +95,7 @@ fn recorded_events_match_exact_zeros() {
         Direction::Both,
     )];
     let sol = Integrator::new(Dop853::new(), Options::default().rtol(1e-12).atol(1e-14))
-        .solve_with_events(
-            &sys,
-            0.0,
-            y0,
-            20.0,
-            Output::None,
-            &events,
-            &mut |_, _: &[f64; 2]| {},
-        )
+        .solve_with_events(&sys, 0.0, y0, 20.0, Output::None, &events, &mut Discard)
         .unwrap();
     assert!(sol.events.len() >= 5, "{} crossings", sol.events.len());
     for hit in &sol.events {
@@ -143,15 +136,7 @@ fn two_crossings_in_one_step() {
     )];
     let opts = Options::default().h_initial(10.0);
     let sol = Integrator::new(Dopri5::new(), opts.clone())
-        .solve_with_events(
-            &line,
-            0.0,
-            [0.0],
-            10.0,
-            Output::None,
-            &events,
-            &mut |_, _: &[f64; 1]| {},
-        )
+        .solve_with_events(&line, 0.0, [0.0], 10.0, Output::None, &events, &mut Discard)
         .unwrap();
     assert_eq!(sol.stats.accepted, 1, "the test needs a single step");
     let times: Vec<f64> = sol.events.iter().map(|e| e.t).collect();
@@ -162,15 +147,7 @@ fn two_crossings_in_one_step() {
     );
     assert!(!sol.events[0].rising && sol.events[1].rising);
     let sol = Integrator::new(Dopri5::new(), opts.event_subdivisions(1))
-        .solve_with_events(
-            &line,
-            0.0,
-            [0.0],
-            10.0,
-            Output::None,
-            &events,
-            &mut |_, _: &[f64; 1]| {},
-        )
+        .solve_with_events(&line, 0.0, [0.0], 10.0, Output::None, &events, &mut Discard)
         .unwrap();
     assert!(sol.events.is_empty());
 }
@@ -186,15 +163,7 @@ fn root_on_step_end_fires_once() {
         Direction::Both,
     )];
     let sol = Integrator::new(Rk4::new(), Options::default().fixed_step(0.5))
-        .solve_with_events(
-            &line,
-            0.0,
-            [0.0],
-            3.0,
-            Output::None,
-            &rec,
-            &mut |_, _: &[f64; 1]| {},
-        )
+        .solve_with_events(&line, 0.0, [0.0], 3.0, Output::None, &rec, &mut Discard)
         .unwrap();
     assert_eq!(sol.events.len(), 1, "{:?}", sol.events);
     assert_eq!(sol.events[0].t.to_bits(), 1f64.to_bits());
@@ -252,7 +221,7 @@ fn event_zero_at_start_does_not_fire() {
             7.0,
             Output::None,
             &events,
-            &mut |_, _: &[f64; 2]| {},
+            &mut Discard,
         )
         .unwrap();
     let times: Vec<f64> = sol.events.iter().map(|e| e.t).collect();
@@ -281,7 +250,7 @@ fn direction_filter() {
             20.0,
             Output::None,
             &events,
-            &mut |_, _: &[f64; 2]| {},
+            &mut Discard,
         )
         .unwrap();
     let tau = 2.0 * std::f64::consts::PI;
@@ -304,15 +273,7 @@ fn heterogeneous_events_earliest_terminal_wins() {
         Event::terminal(Box::new(|_t, y: &[f64; 1]| y[0] - 2.0), Direction::Rising),
     ];
     let sol = Integrator::new(Dopri5::new(), Options::default().h_initial(10.0))
-        .solve_with_events(
-            &line,
-            0.0,
-            [0.0],
-            10.0,
-            Output::None,
-            &events,
-            &mut |_, _: &[f64; 1]| {},
-        )
+        .solve_with_events(&line, 0.0, [0.0], 10.0, Output::None, &events, &mut Discard)
         .unwrap();
     assert_eq!(sol.termination, Termination::Event { index: 2 });
     let idx: Vec<usize> = sol.events.iter().map(|e| e.index).collect();

@@ -6,3 +6,4 @@ mod convergence;
 mod errors;
 mod events;
 mod reference;
+mod solve_ivp;

@@ -7,7 +7,7 @@ use common::dist;
 use nalgebra::{SMatrix, SVector};
 use proptest::prelude::*;
 use roadchaos_ode::problems::{Arenstorf, ForcedOscillator, Linear};
-use roadchaos_ode::{Dop853, Dopri5, Integrator, Method, Options, Output, Trajectory};
+use roadchaos_ode::{Discard, Dop853, Dopri5, Integrator, Method, Options, Output, Trajectory};
 
 fn final_state<M: Method<N>, S: roadchaos_ode::System<N>, const N: usize>(
     method: M,
@@ -18,7 +18,7 @@ fn final_state<M: Method<N>, S: roadchaos_ode::System<N>, const N: usize>(
     t1: f64,
 ) -> roadchaos_ode::Solution<N> {
     Integrator::new(method, opts)
-        .solve(sys, t0, y0, t1, Output::None, &mut |_, _: &[f64; N]| {})
+        .solve(sys, t0, y0, t1, Output::None, &mut Discard)
         .unwrap()
 }
 
@@ -143,7 +143,7 @@ fn work_counts_are_pinned() {
             Arenstorf::Y0,
             Arenstorf::PERIOD,
             Output::Grid { dt: 0.1 },
-            &mut |_, _: &[f64; 4]| {},
+            &mut Discard,
         )
         .unwrap()
         .stats;

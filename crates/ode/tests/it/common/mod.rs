@@ -1,7 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use roadchaos_ode::{Integrator, Method, OdeError, Options, Output, Solution, System};
+use roadchaos_ode::{Discard, Integrator, Method, OdeError, Options, Output, Solution, System};
 
 /// Least-squares slope of log(err) against log(h).
 pub fn fitted_order(h: &[f64], err: &[f64]) -> f64 {
@@ -30,7 +30,7 @@ pub fn fixed<M: Method<N>, S: System<N>, const N: usize>(
         y0,
         t1,
         Output::None,
-        &mut |_, _: &[f64; N]| {},
+        &mut Discard,
     )
 }
 

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use roadchaos_files::plot::{Axes, recurrence_svg};
-use roadchaos_files::{Delimiter, Outputs, ReadOptions, json_text, read_table, recurrence_png};
+use roadchaos_files::{Delimiter, Outputs, ReadOptions, json_text, read_data, recurrence_png};
 use roadchaos_rqa::{
     Border, Comparison, Conventions, Engine, EntropyLines, Norm, Points, Profile, Progress,
     Settings, Threshold, cross_rqa, joint_rqa, memory_estimate, recurrence_matrix,
@@ -67,7 +67,9 @@ pub enum Format {
 /// The options of `roadchaos rqa` (the manual is on the subcommand in `main.rs`).
 #[derive(Debug, Args)]
 pub struct RqaArgs {
-    /// Input file ("-" reads standard input).
+    /// Input file ("-" reads standard input): a text table (CSV, semicolons, tabs or spaces), a
+    /// NumPy .npy array (1-D, or 2-D with one point per row), or either gzip-compressed;
+    /// recognised by its bytes, not its name.
     pub input: PathBuf,
     /// Columns (1-based, comma-separated) that form the phase-space points.
     #[arg(long, value_delimiter = ',', conflicts_with = "column")]
@@ -377,7 +379,7 @@ impl RqaArgs {
 
     /// The phase-space points from the input's bytes (`file` names it in messages).
     pub fn points(&self, file: &str, bytes: &[u8]) -> Result<Points, CliError> {
-        let table = read_table(bytes, &self.read_options()).map_err(|e| table_error(file, &e))?;
+        let table = read_data(bytes, &self.read_options()).map_err(|e| table_error(file, &e))?;
         let width = table.columns.len();
         let pick = |c: usize| -> Result<Vec<f64>, CliError> {
             if c == 0 || c > width {

@@ -4,7 +4,8 @@
 //!   visible together ([`write_atomic`] for one file); links followed, FIFOs and devices
 //!   written through.
 //! - [`read_table`] and [`read_records`]: the one table reader (on the `csv` crate), which
-//!   never guesses in silence and names the file's own line and column in every error.
+//!   never guesses in silence and names the file's own line and column in every error;
+//!   [`read_data`] also reads NumPy `.npy` arrays and gzip-compressed input.
 //! - [`Csv`] and [`Cell`]: tables with typed cells in one fixed format.
 //! - [`sweep_table`], [`basin_table`], [`simulation_table`]: one formatter per kind of row of
 //!   the experiments of `roadchaos-escape`; [`branch_table`] and [`diagram_table`]: the
@@ -17,6 +18,7 @@
 #![deny(missing_docs)]
 
 mod csv;
+mod data;
 mod digest;
 mod json;
 mod output;
@@ -26,6 +28,7 @@ mod table;
 mod tables;
 
 pub use csv::{Cell, Csv};
+pub use data::read_data;
 pub use digest::sha256_hex;
 pub use json::{json_text, write_json};
 pub use output::{OutputError, OutputId, Outputs, write_atomic};

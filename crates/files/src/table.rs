@@ -172,6 +172,54 @@ pub enum TableError {
         /// ` after skipping N` or empty.
         after: String,
     },
+    /// Gzip-compressed bytes that do not inflate (truncated or damaged).
+    #[error("the gzip data is damaged or truncated: {message}")]
+    Gzip {
+        /// What the decoder said.
+        message: String,
+    },
+    /// A `.npy` file whose header or data cannot be read.
+    #[error("not a readable NumPy .npy array: {message}")]
+    Npy {
+        /// What the reader said.
+        message: String,
+    },
+    /// An array of more than two dimensions, or with no columns.
+    #[error(
+        "a NumPy array of shape {shape:?}: give a 1-D array (one column) or a 2-D array (n, k) of n points"
+    )]
+    ArrayShape {
+        /// The array's shape.
+        shape: Vec<u64>,
+    },
+    /// An array of a non-numeric dtype (strings, complex numbers, dates, records, objects).
+    #[error("a NumPy array of dtype {dtype}: give floats or integers")]
+    ArrayDtype {
+        /// NumPy's description of the dtype.
+        dtype: String,
+    },
+    /// An element that is NaN or infinite.
+    #[error("array element {index} = {value} is not a finite number")]
+    ArrayNonFinite {
+        /// The element's NumPy index, `[i]` or `[i, j]`, counted from 0.
+        index: String,
+        /// The value.
+        value: String,
+    },
+    /// A 64-bit integer element beyond ±2^53, which has no exact `f64`.
+    #[error("array element {index} = {value} has no exact 64-bit float (|value| > 2^53)")]
+    ArrayInexactInteger {
+        /// The element's NumPy index, `[i]` or `[i, j]`, counted from 0.
+        index: String,
+        /// The value.
+        value: String,
+    },
+    /// A text-table option (delimiter, decimal comma) given for a binary array.
+    #[error("{option} was given, but the input is a NumPy array, not a text table")]
+    TextOption {
+        /// The option, in words.
+        option: &'static str,
+    },
 }
 
 /// The rows of a table as text, with their line numbers: what every reader builds on.

@@ -6,6 +6,7 @@ mod cli;
 mod corpus;
 mod faults;
 mod plots;
+mod rqa_inputs;
 mod rqa_modes;
 mod shell;
 mod sweep;

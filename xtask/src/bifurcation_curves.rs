@@ -11,9 +11,10 @@ use roadchaos_bifurcation::{
     BifurcationError, Branch, Curve, Forced, Kind, PeriodicOrbits, Point, Settings, correct,
     curve_continuation,
 };
+use roadchaos_escape::SweepPoint;
 use serde_json::json;
 
-use crate::bifurcation_maps::Frequency;
+use crate::bifurcation_maps::{Frequency, VARIANT};
 use crate::context::{Context, quarter_car as car};
 use crate::output::{Cell, Csv};
 use crate::plot::{Axes, Series, plot};
@@ -242,7 +243,58 @@ pub fn curves(
         }),
     )?;
     files.push(boundary_plot(ctx, frequencies, &traced)?);
+    if let Some(points) = ctx.classes_from_rest.get() {
+        files.push(curves_over_classes(ctx, &traced, points)?);
+    }
     Ok(files)
+}
+
+/// The continued curves and both Melnikov curves over the classes from rest of the item
+/// `boundary` (when it ran in the same reproduction): where the resonant orbit loses stability
+/// against where the orbit from rest turns chaotic or escapes, on one raster.
+fn curves_over_classes(
+    ctx: &Context,
+    traced: &[(Kind, Vec<Point>)],
+    points: &[SweepPoint],
+) -> Result<PathBuf, String> {
+    let (a_lo, a_hi) = points.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), p| {
+        (lo.min(p.a), hi.max(p.a))
+    });
+    // keep what falls on the map (with the margin of its outer cells): the raster fixes the
+    // axes and clips the lines, and points off it would only mislead the legend's placement
+    let inside = |a: f64| (0.8 * a_lo..=1.25 * a_hi).contains(&a);
+    let labels: Vec<String> = traced
+        .iter()
+        .enumerate()
+        .map(|(i, (k, _))| format!("{} curve {}", k.label(), i + 1))
+        .collect();
+    let mut overlay: Vec<Series> = traced
+        .iter()
+        .zip(&labels)
+        .map(|((_, pts), label)| Series {
+            label,
+            points: pts
+                .iter()
+                .map(|p| (p.lambda, p.x[p.x.len() - 1]))
+                .filter(|&(_, a)| inside(a))
+                .collect(),
+            dots: false,
+        })
+        .collect();
+    overlay.extend(crate::maps::melnikov_overlay(VARIANT, points)?);
+    crate::maps::class_map(
+        &ctx.out.join("bifurcation"),
+        "bifurcation_curves_over_classes",
+        &Axes {
+            title: "Bifurcation curves over the classes from rest",
+            x: "forcing frequency ω",
+            y: "road amplitude a",
+            log_x: false,
+            log_y: true,
+        },
+        points,
+        &overlay,
+    )
 }
 
 /// The stability boundary's plot: the continued curves, each frequency's first bifurcation,
@@ -311,4 +363,73 @@ fn boundary_plot(
         &series,
     )?;
     Ok(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use roadchaos_escape::Outcome;
+
+    use super::*;
+
+    fn point(omega: f64, a: f64) -> Point {
+        Point {
+            lambda: omega,
+            x: vec![0.0, 0.0, 0.0, 0.0, a],
+            multipliers: Vec::new(),
+            stable: true,
+            arclength: 0.0,
+            tangent: Vec::new(),
+        }
+    }
+
+    /// The map over the classes draws each continued curve (labelled by kind and number) and
+    /// both Melnikov curves over the classes the sweep found.
+    #[test]
+    fn curves_are_drawn_over_the_classes_and_cut_to_the_map() {
+        let out = std::env::temp_dir().join(format!("xtask-over-classes-{}", std::process::id()));
+        std::fs::create_dir_all(out.join("bifurcation")).unwrap();
+        let ctx = Context {
+            out: out.clone(),
+            quick: true,
+            full_length: false,
+            revision: "test".into(),
+            classes_from_rest: std::cell::OnceCell::new(),
+        };
+        let mut points = Vec::new();
+        for omega in [1.0, 2.0, 3.0] {
+            for a in [0.01, 0.05, 0.2] {
+                let outcome = if a > 0.1 {
+                    Outcome::Escaped(10.0)
+                } else {
+                    Outcome::Periodic {
+                        period: 1,
+                        lyapunov: -0.1,
+                        settled_at: 5.0,
+                    }
+                };
+                points.push(SweepPoint { omega, a, outcome });
+            }
+        }
+        let traced = vec![
+            (Kind::Fold, vec![point(1.2, 0.03), point(1.6, 0.04)]),
+            (
+                Kind::NeimarkSacker,
+                vec![point(2.0, 0.1), point(2.5, 0.12), point(2.6, 0.15)],
+            ),
+        ];
+        let path = curves_over_classes(&ctx, &traced, &points).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        for label in [
+            "fold curve 1",
+            "neimark-sacker curve 2",
+            "Eq. 18 as printed",
+            "corrected a_c",
+            "periodic",
+            "escaped",
+        ] {
+            assert!(svg.contains(label), "{label} missing");
+        }
+        assert!(!svg.contains("quasi-periodic"), "a class the map lacks");
+        let _ = std::fs::remove_dir_all(out);
+    }
 }

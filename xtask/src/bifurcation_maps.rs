@@ -21,7 +21,8 @@ fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
 
-const VARIANT: Variant = Variant::AsPrinted;
+/// The model variant of the branches, curves and maps of the item (Eq. 8 as printed).
+pub const VARIANT: Variant = Variant::AsPrinted;
 /// One frequency of the stability boundary: where the resonant orbit first bifurcates (its
 /// kind, a, and the orbit's start state there), where the orbit from rest escapes, and both
 /// Melnikov curves.

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use roadchaos_escape::{Sampling, Simulation, Solver, simulate};
+use roadchaos_escape::{Sampling, Simulation, Solver, SweepPoint, simulate};
 use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
 use serde_json::{Value, json};
 
@@ -23,6 +23,9 @@ pub struct Context {
     pub full_length: bool,
     /// The git revision, for the sidecars.
     pub revision: String,
+    /// The classes from rest over (ω, a) of the printed model, once the item `boundary` has
+    /// swept them: the item `bifurcation` draws its curves over them.
+    pub classes_from_rest: std::cell::OnceCell<Vec<SweepPoint>>,
 }
 
 impl Context {

@@ -187,6 +187,10 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
         RunLength::Settling(Settling::default())
     };
     let points = sweep(&car, &omegas, &amps, time, length).map_err(err)?;
+    if variant == Variant::AsPrinted {
+        // set once per run: the item runs once
+        let _ = ctx.classes_from_rest.set(points.clone());
+    }
     let map = sweep_table(&points);
     let sidecar = json!({
         "variant": format!("{variant:?}"), "initial_state": "rest", "time": time,
@@ -202,17 +206,6 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
         sidecar.clone(),
     )?;
     // the map as a raster, both critical curves on top (where they fall inside it)
-    let curve = |f: &dyn Fn(f64) -> Result<f64, String>| -> Result<Vec<(f64, f64)>, String> {
-        let mut pts = Vec::new();
-        for i in 0..=200 {
-            let w = 0.5 + 3.5 * i as f64 / 200.0;
-            let a = f(w)?;
-            if (0.8 * a_lo..=1.25 * a_hi).contains(&a) {
-                pts.push((w, a));
-            }
-        }
-        Ok(pts)
-    };
     files.push(crate::maps::class_map(
         &ctx.out.join("extended"),
         &format!("chaos_map{suffix}"),
@@ -228,18 +221,7 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
             log_y: true,
         },
         &points,
-        &[
-            Series {
-                label: "Eq. 18 as printed",
-                points: curve(&|w| eq18_as_printed(&presets::PAPER, w).map_err(err))?,
-                dots: false,
-            },
-            Series {
-                label: "corrected a_c",
-                points: curve(&|w| corrected(&presets::PAPER, variant, w).map_err(err))?,
-                dots: false,
-            },
-        ],
+        &crate::maps::melnikov_overlay(variant, &points)?,
     )?);
     let mut csv = Csv::new(&[
         "omega [rad/time]",

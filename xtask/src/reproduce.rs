@@ -198,6 +198,7 @@ pub fn run(cfg: &Config) -> Result<(), String> {
         quick: cfg.quick,
         full_length: cfg.full_length,
         revision: git_revision(),
+        classes_from_rest: std::cell::OnceCell::new(),
     };
     let start = Instant::now();
     let mut summary = Vec::new();

@@ -8,8 +8,9 @@ use roadchaos_files::plot::{Axes, recurrence_svg};
 use roadchaos_files::{Delimiter, Outputs, ReadOptions, json_text, read_data, recurrence_png};
 use roadchaos_rqa::{
     Border, Comparison, Conventions, Engine, EntropyLines, Norm, Points, Profile, Progress,
-    Settings, Threshold, cross_rqa, joint_rqa, memory_estimate, recurrence_matrix,
-    recurrence_rates, resolve_epsilon, rqa_with_progress, windowed_rqa,
+    Settings, Threshold, cross_recurrence_matrix, cross_rqa_with_progress, joint_recurrence_matrix,
+    joint_rqa_with_progress, memory_estimate, recurrence_matrix, recurrence_rates, resolve_epsilon,
+    rqa_with_progress, windowed_rqa_with_progress,
 };
 use serde_json::{Value, json};
 
@@ -166,7 +167,8 @@ pub struct RqaArgs {
     /// Write the line-length histograms P(l), P(v), P(w) as CSV here.
     #[arg(long)]
     pub histograms: Option<PathBuf>,
-    /// Write the recurrence plot here (needs the N×N matrix): a file ending in .svg gets axes,
+    /// Write the recurrence plot here (needs the N×N matrix; N×M with --cross, the joint matrix
+    /// with --joint): a file ending in .svg gets axes,
     /// a title and ε around the image; any other a bare PNG.
     #[arg(long)]
     pub plot: Option<PathBuf>,
@@ -177,11 +179,11 @@ pub struct RqaArgs {
     /// Cross recurrence of the input (x, rows i) against this second table (y, columns j), read
     /// with the same options: R_ij = [|x_i − y_j| ≤ ε]. A relative threshold is taken from the
     /// input. Set --theiler 0 unless the two are time-aligned.
-    #[arg(long, value_name = "FILE2", conflicts_with_all = ["joint", "window", "rr_curve", "plot"])]
+    #[arg(long, value_name = "FILE2", conflicts_with_all = ["joint", "window", "rr_curve"])]
     pub cross: Option<PathBuf>,
     /// Joint recurrence of the input and this second table (as long, read with the same
     /// options): R_ij = R^x_ij ∧ R^y_ij, each series with its own ε by the same threshold rule.
-    #[arg(long, value_name = "FILE2", conflicts_with_all = ["window", "rr_curve", "plot"])]
+    #[arg(long, value_name = "FILE2", conflicts_with_all = ["window", "rr_curve"])]
     pub joint: Option<PathBuf>,
     /// Windowed RQA: every measure in windows of W points, one row (CSV) or entry (JSON) per
     /// window; a relative threshold is resolved in each window.
@@ -500,7 +502,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     };
     let mut need = memory_estimate(rows.max(columns), engine);
     if args.plot.is_some() {
-        need += memory_estimate(n, Engine::Dense);
+        need += memory_estimate(rows.max(columns), Engine::Dense);
     }
     check_memory(
         &format!(
@@ -527,7 +529,9 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         points: n,
         second,
     };
-    // the analysis behind the histograms and the plot, where there is one
+    // the analysis behind the histograms and the plot, where there is one (and for a joint
+    // analysis the second series' ε)
+    let mut joint_epsilon = None;
     let (body, analysis) = match &mode {
         Mode::Auto => {
             let progress = Progress::new();
@@ -543,29 +547,42 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
             (body, Some(a))
         }
         Mode::Cross(_) | Mode::Joint(_) => {
-            let (y, second_input) = second.expect("a second table was read");
+            let (y, second_input) = second.as_ref().expect("a second table was read");
+            let progress = Progress::new();
             let (a, kind, second_epsilon) = if matches!(mode, Mode::Cross(_)) {
-                (cross_rqa(&points, &y, &settings, engine)?, "cross", None)
+                let a = with_progress(
+                    "cross RQA",
+                    || progress.get(),
+                    || cross_rqa_with_progress(&points, y, &settings, engine, &progress),
+                )?;
+                (a, "cross", None)
             } else {
-                let ey = resolve_epsilon(&y, &settings)?;
-                (
-                    joint_rqa(&points, &settings, &y, &settings, engine)?,
-                    "joint",
-                    Some(ey),
-                )
+                let ey = resolve_epsilon(y, &settings)?;
+                let a = with_progress(
+                    "joint RQA",
+                    || progress.get(),
+                    || joint_rqa_with_progress(&points, &settings, y, &settings, engine, &progress),
+                )?;
+                (a, "joint", Some(ey))
             };
             let body = match args.format {
                 Format::Json => json_text(&to_json(
                     &a,
                     &settings,
-                    inputs(kind, Some((second_input, y.len(), second_epsilon))),
+                    inputs(kind, Some((second_input.clone(), y.len(), second_epsilon))),
                 )),
                 Format::Csv => to_csv(&a),
             };
+            joint_epsilon = second_epsilon;
             (body, Some(a))
         }
         Mode::Windows { len, step } => {
-            let w = windowed_rqa(&points, &settings, *len, *step, engine)?;
+            let progress = Progress::new();
+            let w = with_progress(
+                "windows",
+                || progress.get(),
+                || windowed_rqa_with_progress(&points, &settings, *len, *step, engine, &progress),
+            )?;
             let body = match args.format {
                 Format::Json => json_text(&windows_json(
                     &w,
@@ -607,27 +624,67 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         } else {
             settings
         };
-        let (matrix, epsilon) = recurrence_matrix(&points, &resolved)?;
+        let y = second.as_ref().map(|(y, _)| y);
+        let (matrix, epsilon) = match (&mode, y) {
+            (Mode::Cross(_), Some(y)) => cross_recurrence_matrix(&points, y, &resolved)?,
+            (Mode::Joint(_), Some(y)) => {
+                let sy = match joint_epsilon {
+                    Some(ey) if ey > 0.0 => Settings {
+                        threshold: Threshold::Fixed(ey),
+                        ..settings
+                    },
+                    _ => settings,
+                };
+                joint_recurrence_matrix(&points, &resolved, y, &sy)?
+            }
+            _ => recurrence_matrix(&points, &resolved)?,
+        };
         let svg = args
             .plot
             .as_ref()
             .is_some_and(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")));
         if svg {
-            let name = args.input.file_name().map_or_else(
-                || "standard input".into(),
-                |n| n.to_string_lossy().into_owned(),
-            );
-            // a title that fits the square canvas: a long file name is cut
-            let name: String = if name.chars().count() > 20 {
-                name.chars().take(19).chain(std::iter::once('…')).collect()
-            } else {
-                name
+            // names that fit the square canvas: a long file name is cut
+            let short = |path: &std::path::Path| -> String {
+                let name = path.file_name().map_or_else(
+                    || "standard input".into(),
+                    |n| n.to_string_lossy().into_owned(),
+                );
+                if name.chars().count() > 20 {
+                    name.chars().take(19).chain(std::iter::once('…')).collect()
+                } else {
+                    name
+                }
             };
-            let title = format!("{name}: ε = {epsilon:.3e}, N = {n}");
+            let name = short(&args.input);
+            let (title, x, y) = match (&mode, &joint_epsilon) {
+                (Mode::Cross(p), _) => (
+                    format!(
+                        "cross: ε = {epsilon:.3e}, {} × {}",
+                        matrix.rows(),
+                        matrix.cols()
+                    ),
+                    format!("point j of {}", short(p)),
+                    format!("point i of {name}"),
+                ),
+                (Mode::Joint(p), ey) => (
+                    format!(
+                        "joint: ε = {epsilon:.3e}, {:.3e}, N = {n}",
+                        ey.unwrap_or(f64::NAN)
+                    ),
+                    "point j".to_owned(),
+                    format!("point i of {name} and {}", short(p)),
+                ),
+                _ => (
+                    format!("{name}: ε = {epsilon:.3e}, N = {n}"),
+                    "point j".to_owned(),
+                    "point i".to_owned(),
+                ),
+            };
             let axes = Axes {
                 title: &title,
-                x: "point j",
-                y: "point i",
+                x: &x,
+                y: &y,
                 log_x: false,
                 log_y: false,
             };

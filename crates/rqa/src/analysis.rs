@@ -157,6 +157,17 @@ pub fn cross_rqa(
     settings: &Settings,
     engine: Engine,
 ) -> Result<Analysis, RqaError> {
+    cross_rqa_with_progress(x, y, settings, engine, &Progress::new())
+}
+
+/// [`cross_rqa`], reporting its progress to `progress` (read it from another thread).
+pub fn cross_rqa_with_progress(
+    x: &Points,
+    y: &Points,
+    settings: &Settings,
+    engine: Engine,
+    progress: &Progress,
+) -> Result<Analysis, RqaError> {
     check_conventions(&settings.conventions)?;
     if x.dims() != y.dims() {
         return Err(RqaError::DimensionsDiffer {
@@ -172,7 +183,7 @@ pub fn cross_rqa(
         settings.norm,
         eps,
         c.comparison,
-        |src| finish(src, eps, &c, engine, &Progress::new()),
+        |src| finish(src, eps, &c, engine, progress),
     ))
 }
 
@@ -185,6 +196,18 @@ pub fn joint_rqa(
     sy: &Settings,
     engine: Engine,
 ) -> Result<Analysis, RqaError> {
+    joint_rqa_with_progress(x, sx, y, sy, engine, &Progress::new())
+}
+
+/// [`joint_rqa`], reporting its progress to `progress` (read it from another thread).
+pub fn joint_rqa_with_progress(
+    x: &Points,
+    sx: &Settings,
+    y: &Points,
+    sy: &Settings,
+    engine: Engine,
+    progress: &Progress,
+) -> Result<Analysis, RqaError> {
     check_conventions(&sx.conventions)?;
     if x.len() != y.len() {
         return Err(RqaError::LengthMismatch {
@@ -196,7 +219,7 @@ pub fn joint_rqa(
     let c = sx.conventions;
     Ok(with_source(x, None, sx.norm, ex, c.comparison, |a| {
         with_source(y, None, sy.norm, ey, c.comparison, |b| {
-            finish(&JointSource { a, b }, ex, &c, engine, &Progress::new())
+            finish(&JointSource { a, b }, ex, &c, engine, progress)
         })
     }))
 }
@@ -219,6 +242,57 @@ pub fn recurrence_matrix(
         ),
         eps,
     ))
+}
+
+/// The bit-packed cross-recurrence matrix `R_ij = [|x_i − y_j| ≤ ε]` (`x.len()` rows,
+/// `y.len()` columns), and its ε: the matrix [`cross_rqa`] analyses. Needs `N M / 8` bytes.
+pub fn cross_recurrence_matrix(
+    x: &Points,
+    y: &Points,
+    settings: &Settings,
+) -> Result<(RecurrenceMatrix, f64), RqaError> {
+    if x.dims() != y.dims() {
+        return Err(RqaError::DimensionsDiffer {
+            a: x.dims(),
+            b: y.dims(),
+        });
+    }
+    let eps = resolve_epsilon(x, settings)?;
+    Ok((
+        with_source(
+            x,
+            Some(y),
+            settings.norm,
+            eps,
+            settings.conventions.comparison,
+            |src| RecurrenceMatrix::build(src, &Progress::new()),
+        ),
+        eps,
+    ))
+}
+
+/// The bit-packed joint-recurrence matrix `R^x_ij ∧ R^y_ij` of two equally long series, and the
+/// ε of `x`: the matrix [`joint_rqa`] analyses (the comparison is that of `sx`).
+pub fn joint_recurrence_matrix(
+    x: &Points,
+    sx: &Settings,
+    y: &Points,
+    sy: &Settings,
+) -> Result<(RecurrenceMatrix, f64), RqaError> {
+    if x.len() != y.len() {
+        return Err(RqaError::LengthMismatch {
+            a: x.len(),
+            b: y.len(),
+        });
+    }
+    let (ex, ey) = (resolve_epsilon(x, sx)?, resolve_epsilon(y, sy)?);
+    let comparison = sx.conventions.comparison;
+    let matrix = with_source(x, None, sx.norm, ex, comparison, |a| {
+        with_source(y, None, sy.norm, ey, comparison, |b| {
+            RecurrenceMatrix::build(&JointSource { a, b }, &Progress::new())
+        })
+    });
+    Ok((matrix, ex))
 }
 
 /// Bytes of working memory an engine needs for `n` points (besides the points themselves): an

@@ -20,8 +20,10 @@ pub enum Engine {
     MatrixFree,
 }
 
-/// Progress of a running analysis, readable from another thread: `done` of `total` matrix
-/// entries tested so far (both relaxed atomics; the engines add to `done` per diagonal or column).
+/// Progress of a running analysis, readable from another thread: `done` of `total` units of
+/// work, matrix entries tested for one analysis (the engines add to `done` per tile, diagonal
+/// or column), windows for [`windowed_rqa_with_progress`](crate::windowed_rqa_with_progress).
+/// Both are relaxed atomics.
 #[derive(Debug, Default)]
 pub struct Progress {
     done: std::sync::atomic::AtomicU64,

@@ -8,13 +8,17 @@
 //!   pyunicorn, RecurrenceAnalysis.jl/CRP, PyRQA, and the textbook `w = 0` definitions.
 //! - [`rqa`], [`cross_rqa`], [`joint_rqa`] return an [`Analysis`]: every [`Measures`] value and the
 //!   [`Histograms`] `P(l)`, `P(v)`, `P(w)`. Two [`Engine`]s give identical results: `Dense` (a
-//!   bit-packed [`RecurrenceMatrix`], also for plots) and `MatrixFree` (each entry of the upper
+//!   bit-packed [`RecurrenceMatrix`], also for plots: [`recurrence_matrix`],
+//!   [`cross_recurrence_matrix`], [`joint_recurrence_matrix`]) and `MatrixFree` (each entry of the upper
 //!   triangle computed once in 64 × 64 tiles that feed diagonal, vertical and white lines at
 //!   once; streamed diagonals and columns for cross-recurrence; `O(N)` memory; parallel with the
 //!   `rayon` feature).
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
 //!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and
 //!   [`correlation_dimension`] (Grassberger-Procaccia), [`windowed_rqa`].
+//! - Long runs report to a [`Progress`] read from another thread (a progress bar):
+//!   [`rqa_with_progress`], [`cross_rqa_with_progress`], [`joint_rqa_with_progress`],
+//!   [`windowed_rqa_with_progress`].
 //!
 //! Errors are values: [`RqaError`] names the offending input.
 //!
@@ -43,7 +47,8 @@ mod tiles;
 mod windowed;
 
 pub use analysis::{
-    Analysis, cross_rqa, joint_rqa, memory_estimate, recurrence_matrix, resolve_epsilon, rqa,
+    Analysis, cross_recurrence_matrix, cross_rqa, cross_rqa_with_progress, joint_recurrence_matrix,
+    joint_rqa, joint_rqa_with_progress, memory_estimate, recurrence_matrix, resolve_epsilon, rqa,
     rqa_with_progress,
 };
 pub use correlation::{ScalingFit, correlation_dimension, correlation_sum};
@@ -56,7 +61,7 @@ pub use points::Points;
 pub use settings::{
     Border, Comparison, Conventions, EntropyLines, Norm, Profile, Settings, Threshold,
 };
-pub use windowed::{Window, windowed_rqa};
+pub use windowed::{Window, windowed_rqa, windowed_rqa_with_progress};
 
 /// The README's example, compiled and run as a doctest.
 #[doc = include_str!("../README.md")]

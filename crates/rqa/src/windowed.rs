@@ -1,7 +1,7 @@
 //! Windowed RQA: the measures in sliding windows along the series.
 
 use crate::parallel::map_in_order;
-use crate::{Analysis, Engine, Points, RqaError, Settings, rqa};
+use crate::{Analysis, Engine, Points, Progress, RqaError, Settings, rqa};
 
 /// One window's analysis.
 #[derive(Debug, Clone, PartialEq)]
@@ -22,6 +22,19 @@ pub fn windowed_rqa(
     step: usize,
     engine: Engine,
 ) -> Result<Vec<Window>, RqaError> {
+    windowed_rqa_with_progress(x, settings, window, step, engine, &Progress::new())
+}
+
+/// [`windowed_rqa`], reporting its progress to `progress` in windows: the total is the number
+/// of windows, set before the first starts, and each finished window adds one.
+pub fn windowed_rqa_with_progress(
+    x: &Points,
+    settings: &Settings,
+    window: usize,
+    step: usize,
+    engine: Engine,
+    progress: &Progress,
+) -> Result<Vec<Window>, RqaError> {
     if window == 0 || step == 0 || window > x.len() {
         return Err(RqaError::BadWindow {
             window,
@@ -30,8 +43,12 @@ pub fn windowed_rqa(
         });
     }
     let starts: Vec<usize> = (0..=x.len() - window).step_by(step).collect();
+    progress.add_total(starts.len() as u64);
     let one = |&start: &usize| {
-        rqa(&x.slice(start, window), settings, engine).map(|analysis| Window { start, analysis })
+        let w = rqa(&x.slice(start, window), settings, engine)
+            .map(|analysis| Window { start, analysis });
+        progress.advance(1);
+        w
     };
     map_in_order(&starts, one).into_iter().collect()
 }

@@ -208,6 +208,69 @@ fn rqa_plot_as_svg_has_axes_and_the_image() {
     );
 }
 
+/// `--cross` and `--joint` with `--plot`: the N × M (or N × N joint) matrix of the library,
+/// drawn as `roadchaos_files::recurrence_png` draws it, byte for byte, and titled by its kind.
+#[test]
+fn cross_and_joint_plots_are_the_librarys_matrices() {
+    use roadchaos_rqa::{
+        Norm, Points, Profile, Settings, cross_recurrence_matrix, joint_recurrence_matrix,
+    };
+    let dir = tmp("cross-plot");
+    let series = |name: &str, n: usize, f: f64| {
+        let v: Vec<f64> = (0..n).map(|i| (f * i as f64).sin()).collect();
+        let mut csv = String::from("x\n");
+        for x in &v {
+            csv.push_str(&format!("{x}\n"));
+        }
+        let path = dir.join(name);
+        std::fs::write(&path, csv).unwrap();
+        (path, Points::from_columns(vec![v]).unwrap())
+    };
+    let (x_path, x) = series("x.csv", 300, 0.2);
+    let (y_path, y) = series("y.csv", 170, 0.21);
+    let (z_path, z) = series("z.csv", 300, 0.13);
+    let settings = Settings::new(Norm::Euclidean, 0.1, Profile::Paper);
+    let plot = |mode: &str, second: &Path, name: &str| {
+        let path = dir.join(name);
+        run(
+            &["rqa", "--eps", "0.1", "--plot-size", "100", mode],
+            &[
+                second,
+                Path::new("--plot"),
+                &path,
+                Path::new("--output"),
+                &dir.join("out.json"),
+                &x_path,
+            ],
+        );
+        path
+    };
+    let png = std::fs::read(plot("--cross", &y_path, "cross.png")).unwrap();
+    let (m, _) = cross_recurrence_matrix(&x, &y, &settings).unwrap();
+    assert_eq!((m.rows(), m.cols()), (300, 170));
+    assert_eq!(png, roadchaos_files::recurrence_png(&m, 100).unwrap());
+    let text = std::fs::read_to_string(plot("--cross", &y_path, "cross.svg")).unwrap();
+    let t = texts(&text);
+    assert!(
+        t.iter().any(|s| s == "cross: ε = 1.000e-1, 300 × 170"),
+        "{t:?}"
+    );
+    assert!(t.iter().any(|s| s == "point j of y.csv") && t.iter().any(|s| s == "point i of x.csv"));
+
+    let png = std::fs::read(plot("--joint", &z_path, "joint.png")).unwrap();
+    let (j, _) = joint_recurrence_matrix(&x, &settings, &z, &settings).unwrap();
+    assert_eq!(png, roadchaos_files::recurrence_png(&j, 100).unwrap());
+    // not the auto recurrence plot of the input
+    let (auto, _) = roadchaos_rqa::recurrence_matrix(&x, &settings).unwrap();
+    assert_ne!(png, roadchaos_files::recurrence_png(&auto, 100).unwrap());
+    let t = texts(&std::fs::read_to_string(plot("--joint", &z_path, "joint.svg")).unwrap());
+    assert!(
+        t.iter()
+            .any(|s| s == "joint: ε = 1.000e-1, 1.000e-1, N = 300"),
+        "{t:?}"
+    );
+}
+
 #[test]
 fn merged_map_equals_the_untiled_one() {
     let dir = tmp("merge");

@@ -252,7 +252,9 @@ fn refusals_name_the_values() {
         (vec!["--eps", "0.1", "--rr-curve", "0.1"], "--rr-curve"),
         (vec!["--eps", "0.1", "--cross", x, "--joint", x], "--joint"),
         (
-            vec!["--eps", "0.1", "--cross", x, "--plot", "p.png"],
+            vec![
+                "--eps", "0.1", "--window", "10", "--step", "5", "--plot", "p.png",
+            ],
             "--plot",
         ),
         (

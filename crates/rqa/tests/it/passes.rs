@@ -371,3 +371,86 @@ fn degenerate_scales_and_windows_are_named() {
         }
     );
 }
+
+/// The `_with_progress` twins give the same analysis and end with `done == total`: the entries
+/// of the matrix a cross or joint analysis tests, the windows of a windowed one.
+#[test]
+fn progress_twins_agree_and_finish() {
+    use roadchaos_rqa::{
+        Progress, cross_rqa, cross_rqa_with_progress, joint_rqa, joint_rqa_with_progress,
+        windowed_rqa_with_progress,
+    };
+    let x = Points::delay_embedding(&logistic(500, 0.3), 2, 1).unwrap();
+    let y = Points::delay_embedding(&logistic(420, 0.7), 2, 1).unwrap();
+    let z = Points::delay_embedding(&logistic(500, 0.6), 2, 1).unwrap();
+    let s = Settings::new(Norm::Euclidean, 0.1, Profile::Paper);
+    for engine in [Engine::MatrixFree, Engine::Dense] {
+        let p = Progress::new();
+        let a = cross_rqa_with_progress(&x, &y, &s, engine, &p).unwrap();
+        assert_eq!(a, cross_rqa(&x, &y, &s, engine).unwrap());
+        let (done, total) = p.get();
+        assert!(total >= 499 * 419, "{engine:?}: {total}");
+        assert_eq!(done, total, "{engine:?}");
+        let p = Progress::new();
+        let a = joint_rqa_with_progress(&x, &s, &z, &s, engine, &p).unwrap();
+        assert_eq!(a, joint_rqa(&x, &s, &z, &s, engine).unwrap());
+        let (done, total) = p.get();
+        assert!(total > 0, "{engine:?}");
+        assert_eq!(done, total, "{engine:?}");
+    }
+    let p = Progress::new();
+    let w = windowed_rqa_with_progress(&x, &s, 100, 30, Engine::MatrixFree, &p).unwrap();
+    assert_eq!(
+        w,
+        windowed_rqa(&x, &s, 100, 30, Engine::MatrixFree).unwrap()
+    );
+    // starts 0, 30, …, 390: 14 windows of 100 in 499 points
+    assert_eq!(w.len(), 14);
+    assert_eq!(p.get(), (14, 14));
+}
+
+/// The cross matrix is `|x_i − y_j| ≤ ε` cell by cell (the definition, evaluated here), and the
+/// joint matrix the cells where both auto-recurrence matrices recur.
+#[test]
+fn cross_and_joint_matrices_follow_their_definitions() {
+    use roadchaos_rqa::{cross_recurrence_matrix, joint_recurrence_matrix, recurrence_matrix};
+    let xs = logistic(150, 0.3);
+    let ys = logistic(97, 0.8);
+    let x = Points::delay_embedding(&xs, 2, 1).unwrap();
+    let y = Points::delay_embedding(&ys, 2, 1).unwrap();
+    let s = Settings::new(Norm::Euclidean, 0.15, Profile::Paper);
+    let (m, eps) = cross_recurrence_matrix(&x, &y, &s).unwrap();
+    assert_eq!(eps.to_bits(), 0.15f64.to_bits());
+    assert_eq!((m.rows(), m.cols()), (149, 96));
+    let mut recurrent = 0;
+    for i in 0..149 {
+        for j in 0..96 {
+            let d = ((xs[i] - ys[j]).powi(2) + (xs[i + 1] - ys[j + 1]).powi(2)).sqrt();
+            assert_eq!(m.get(i, j), d <= 0.15, "({i}, {j}): d = {d}");
+            recurrent += usize::from(d <= 0.15);
+        }
+    }
+    assert!(recurrent > 100, "a matrix with recurrences: {recurrent}");
+    assert!(matches!(
+        cross_recurrence_matrix(&x, &Points::delay_embedding(&ys, 3, 1).unwrap(), &s),
+        Err(RqaError::DimensionsDiffer { a: 2, b: 3 })
+    ));
+    let z = Points::delay_embedding(&logistic(150, 0.6), 2, 1).unwrap();
+    let sz = Settings::new(Norm::Maximum, 0.3, Profile::Paper);
+    let (joint, ex) = joint_recurrence_matrix(&x, &s, &z, &sz).unwrap();
+    assert_eq!(ex.to_bits(), 0.15f64.to_bits());
+    let (ax, _) = recurrence_matrix(&x, &s).unwrap();
+    let (az, _) = recurrence_matrix(&z, &sz).unwrap();
+    let mut both = 0;
+    for i in 0..149 {
+        for j in 0..149 {
+            assert_eq!(joint.get(i, j), ax.get(i, j) && az.get(i, j), "({i}, {j})");
+            both += usize::from(joint.get(i, j));
+        }
+    }
+    assert!(both > 149, "more than the line of identity: {both}");
+    assert!(matches!(
+        joint_recurrence_matrix(&x, &s, &y, &s),
+        Err(RqaError::LengthMismatch { a: 149, b: 96 })
+    ));
+}

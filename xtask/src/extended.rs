@@ -88,6 +88,7 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
                     log_y: false,
                 },
                 &b,
+                1.5,
             )?);
             files.extend(ctx.write_table(
                 "extended",

@@ -68,15 +68,18 @@ pub fn melnikov_overlay(
     ])
 }
 
-/// A safe basin over the initial (well coordinate, rate), written to `dir/name.svg`.
+/// A safe basin at forcing frequency `omega` over the initial (well coordinate, rate), its
+/// escapes banded by time, written to `dir/name.svg`.
 pub fn basin_map<const N: usize>(
     dir: &Path,
     name: &str,
     axes: &Axes,
     basin: &Basin<N>,
+    omega: f64,
 ) -> Result<PathBuf, String> {
     let path = dir.join(format!("{name}.svg"));
-    let svg = svg_layers(axes, Some(&basin_raster(basin)), &[]).map_err(|e| e.to_string())?;
+    let svg =
+        svg_layers(axes, Some(&basin_raster(basin, omega)), &[]).map_err(|e| e.to_string())?;
     write_atomic(&path, svg.as_bytes())?;
     Ok(path)
 }

@@ -48,7 +48,8 @@ pub struct BasinArgs {
     #[arg(long)]
     pub max_memory: Option<u64>,
     /// Also draw the basin as an SVG map here (one filled cell per initial state: stays to the
-    /// horizon or escapes), sized for a slide.
+    /// horizon, or escapes after ≥ 100, 10-100, 1-10 or under 1 forcing period), sized for a
+    /// slide.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
 }
@@ -144,7 +145,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         )?;
         let fixed: Vec<f64> = b.initial[0][2..].to_vec();
         let svg = match plot_id {
-            Some(_) => Some(svg_layers(&axes, Some(&basin_raster(&b)), &[]).map_err(CliError::compute)?),
+            Some(_) => Some(svg_layers(&axes, Some(&basin_raster(&b, args.omega)), &[]).map_err(CliError::compute)?),
             None => None,
         };
         (basin_table(&b, qn, pn), svg, json!({

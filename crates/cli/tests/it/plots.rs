@@ -114,14 +114,23 @@ fn basin_plot_and_its_refusal() {
     ];
     run(&args, &[&csv, Path::new("--plot"), &plot]);
     let table = std::fs::read_to_string(&csv).unwrap();
-    // the escape time is the third column, empty where the state stayed
-    let escaped = table
+    // the escape time is the third column, empty where the state stayed; its band in forcing
+    // periods T = 2π/1.5, counted here from the table
+    let period = std::f64::consts::TAU / 1.5;
+    let bands: BTreeSet<usize> = table
         .lines()
         .skip(1)
-        .filter(|l| !l.split(',').nth(2).unwrap().is_empty())
-        .count();
-    let stayed = 144 - escaped;
-    assert!(escaped > 0 && stayed > 0, "{escaped} escaped");
+        .map(|l| match l.split(',').nth(2).unwrap() {
+            "" => 0,
+            t => match t.parse::<f64>().unwrap() / period {
+                n if n >= 100.0 => 1,
+                n if n >= 10.0 => 2,
+                n if n >= 1.0 => 3,
+                _ => 4,
+            },
+        })
+        .collect();
+    assert!(bands.contains(&0) && bands.len() >= 3, "{bands:?}");
     let svg = std::fs::read_to_string(&plot).unwrap();
     assert!(
         svg.contains("width=\"960\" height=\"640\""),
@@ -133,9 +142,11 @@ fn basin_plot_and_its_refusal() {
             .any(|s| s.starts_with("Safe basin at ω = 1.5, a = 0.08")),
         "{t:?}"
     );
-    for (label, colour) in BASIN_KINDS {
-        assert!(
-            t.iter().any(|s| s == label) && svg.contains(&fill(colour)),
+    // the legend names exactly the bands the table holds, each drawn in its colour
+    for (band, (label, colour)) in BASIN_KINDS.iter().enumerate() {
+        assert_eq!(
+            t.iter().any(|s| s == label) && svg.contains(&fill(*colour)),
+            bands.contains(&band),
             "{label}"
         );
     }

@@ -14,11 +14,35 @@ pub const SWEEP_CLASSES: [(&str, RGBColor); 5] = [
     ("undecided", RGBColor(253, 191, 111)),
 ];
 
-/// A basin's two kinds of initial state and their colours.
-pub const BASIN_KINDS: [(&str, RGBColor); 2] = [
+/// A basin's initial states by when they escape, counted in forcing periods `T = 2π/ω`, and
+/// their colours: those that stay to the horizon, then the escapes after ever fewer periods in
+/// ever darker oranges. The bands are `[100 T, ∞)`, `[10 T, 100 T)`, `[T, 10 T)`, `[0, T)`.
+pub const BASIN_KINDS: [(&str, RGBColor); 5] = [
     ("stays to the horizon", RGBColor(166, 206, 227)),
-    ("escapes", RGBColor(90, 90, 90)),
+    (
+        "escapes after ≥ 100 forcing periods",
+        RGBColor(253, 190, 133),
+    ),
+    ("escapes in 10-100 periods", RGBColor(253, 141, 60)),
+    ("escapes in 1-10 periods", RGBColor(230, 85, 13)),
+    ("escapes within 1 period", RGBColor(140, 45, 4)),
 ];
+
+/// The [`BASIN_KINDS`] index of an escape time `t` (`None`: stayed) at forcing frequency
+/// `omega`.
+pub fn basin_kind(t: Option<f64>, omega: f64) -> usize {
+    let Some(t) = t else { return 0 };
+    let periods = t * omega / std::f64::consts::TAU;
+    if periods >= 100.0 {
+        1
+    } else if periods >= 10.0 {
+        2
+    } else if periods >= 1.0 {
+        3
+    } else {
+        4
+    }
+}
 
 /// The grid's values, in order of first appearance.
 fn unique(values: impl Iterator<Item = f64>) -> Vec<f64> {
@@ -82,16 +106,17 @@ pub fn class_raster_of_rows(rows: &[(f64, f64, &str)]) -> Result<Raster<'static>
     grid_raster(&cells)
 }
 
-/// A safe basin over the initial (well coordinate, rate): the states that stay to the horizon,
-/// those that escape.
-pub fn basin_raster<const N: usize>(basin: &Basin<N>) -> Raster<'static> {
+/// A safe basin at forcing frequency `omega` over the initial (well coordinate, rate): the
+/// states that stay to the horizon, and those that escape banded by how many forcing periods
+/// they take ([`BASIN_KINDS`]): the basin and its escape times in one map.
+pub fn basin_raster<const N: usize>(basin: &Basin<N>, omega: f64) -> Raster<'static> {
     Raster {
         xs: basin.q0.clone(),
         ys: basin.p0.clone(),
         class: basin
             .escape
             .iter()
-            .map(|t| Some(usize::from(t.is_some())))
+            .map(|&t| Some(basin_kind(t, omega)))
             .collect(),
         classes: &BASIN_KINDS,
     }
@@ -101,6 +126,25 @@ pub fn basin_raster<const N: usize>(basin: &Basin<N>) -> Raster<'static> {
 mod tests {
     use super::*;
     use roadchaos_escape::Class;
+
+    #[test]
+    fn escape_times_fall_in_their_bands() {
+        let omega = 2.0;
+        let t = std::f64::consts::TAU / omega;
+        assert_eq!(basin_kind(None, omega), 0);
+        for (periods, kind) in [
+            (1e4, 1),
+            (100.0, 1),
+            (99.9, 2),
+            (10.0, 2),
+            (9.99, 3),
+            (1.0, 3),
+            (0.999, 4),
+            (0.0, 4),
+        ] {
+            assert_eq!(basin_kind(Some(periods * t), omega), kind, "{periods} T");
+        }
+    }
 
     #[test]
     fn class_colours_follow_the_codes_and_labels() {

@@ -20,7 +20,9 @@ mod recurrence;
 mod scale;
 
 pub use chart::{svg, svg_layers};
-pub use maps::{BASIN_KINDS, SWEEP_CLASSES, basin_raster, class_raster, class_raster_of_rows};
+pub use maps::{
+    BASIN_KINDS, SWEEP_CLASSES, basin_kind, basin_raster, class_raster, class_raster_of_rows,
+};
 pub use plotters::style::RGBColor;
 pub use raster::Raster;
 pub use recurrence::{RECURRENCE_SIZE, recurrence_svg};

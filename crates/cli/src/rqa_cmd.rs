@@ -39,7 +39,9 @@ pub enum ProfileArg {
     Paper,
     /// AccRQA: ≤, no Theiler window, the LOI counted as a diagonal line.
     Accrqa,
-    /// pyunicorn: <, RR with the LOI, LOI excluded from diagonal lines.
+    /// pyunicorn: <, RR with the LOI, LOI excluded from diagonal lines. (pyunicorn itself
+    /// casts its input to float32 and adds 1e-8 to the denominators of its ratios: on sparse
+    /// plots its DET, LAM, L, TT differ from these by up to ~5e-9; see docs/rqa.md.)
     Pyunicorn,
     /// RecurrenceAnalysis.jl / CRP Toolbox: ≤, Theiler window 1 everywhere.
     Recurrenceanalysis,

@@ -503,49 +503,22 @@ where
             Some((ts, ys, _)) => (ts, ys),
             None => (t_new, *y_new),
         };
-        match &mut self.out {
-            OutputState::None => {}
-            OutputState::Steps => self.observer.observe(t_stop, &y_stop),
-            OutputState::Grid {
-                t0,
-                dt,
-                next,
-                last,
-                t_end,
-            } => {
-                let dir = dt.signum();
-                while *next <= *last {
-                    let mut tk = *t0 + *next as f64 * *dt;
-                    if (tk - *t_end) * dir > 0.0 {
-                        tk = *t_end;
-                    }
-                    if (tk - t_stop) * dir > 0.0 {
-                        break;
-                    }
-                    if tk.to_bits() == t_stop.to_bits() {
-                        self.observer.observe(tk, &y_stop);
-                    } else {
-                        let (_, yk) = state_at((tk - t) / h);
-                        self.observer.observe(tk, &yk);
-                    }
-                    *next += 1;
-                }
+        if matches!(self.out, OutputState::Steps) {
+            self.observer.observe(t_stop, &y_stop);
+        }
+        // the grid points or given times up to the step's end (or the terminal event)
+        let dir = if h >= 0.0 { 1.0 } else { -1.0 };
+        while let Some(tk) = self.out.next_time() {
+            if (tk - t_stop) * dir > 0.0 {
+                break;
             }
-            OutputState::At { times, next } => {
-                let dir = if h >= 0.0 { 1.0 } else { -1.0 };
-                while let Some(&tk) = times.get(*next) {
-                    if (tk - t_stop) * dir > 0.0 {
-                        break;
-                    }
-                    if tk.to_bits() == t_stop.to_bits() {
-                        self.observer.observe(tk, &y_stop);
-                    } else {
-                        let (_, yk) = state_at((tk - t) / h);
-                        self.observer.observe(tk, &yk);
-                    }
-                    *next += 1;
-                }
+            if tk.to_bits() == t_stop.to_bits() {
+                self.observer.observe(tk, &y_stop);
+            } else {
+                let (_, yk) = state_at((tk - t) / h);
+                self.observer.observe(tk, &yk);
             }
+            self.out.advance();
         }
         stop
     }
@@ -582,6 +555,38 @@ impl<'a> OutputState<'a> {
                 last: ((t_end - t0) / dt + 1e-9).floor().max(0.0) as u64,
                 t_end,
             },
+        }
+    }
+
+    /// The next output time of a grid or of given times (`None` when they are done, and for
+    /// the other outputs): a grid point `t0 + k dt`, the last one clamped to `t_end`.
+    fn next_time(&self) -> Option<f64> {
+        match *self {
+            OutputState::Grid {
+                t0,
+                dt,
+                next,
+                last,
+                t_end,
+            } if next <= last => {
+                let tk = t0 + next as f64 * dt;
+                Some(if (tk - t_end) * dt.signum() > 0.0 {
+                    t_end
+                } else {
+                    tk
+                })
+            }
+            OutputState::At { times, next } => times.get(next).copied(),
+            _ => None,
+        }
+    }
+
+    /// Moves past the time [`OutputState::next_time`] gave.
+    fn advance(&mut self) {
+        match self {
+            OutputState::Grid { next, .. } => *next += 1,
+            OutputState::At { next, .. } => *next += 1,
+            OutputState::None | OutputState::Steps => {}
         }
     }
 

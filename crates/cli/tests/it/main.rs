@@ -9,4 +9,5 @@ mod plots;
 mod rqa_inputs;
 mod rqa_modes;
 mod shell;
+mod slurm;
 mod sweep;

@@ -29,6 +29,11 @@ fn unsign_zeros(value: &mut Value) {
     }
 }
 
+/// Writes `value` as [`json_text`], atomically.
+pub fn write_json(path: &Path, value: &Value) -> Result<(), String> {
+    write_atomic(path, json_text(value).as_bytes())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -45,9 +50,4 @@ mod tests {
                 && text.contains("\"z\": 0")
         );
     }
-}
-
-/// Writes `value` as [`json_text`], atomically.
-pub fn write_json(path: &Path, value: &Value) -> Result<(), String> {
-    write_atomic(path, json_text(value).as_bytes())
 }

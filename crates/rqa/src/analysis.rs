@@ -25,7 +25,7 @@ pub struct Analysis {
     pub measures: Measures,
 }
 
-fn check_conventions(c: &Conventions) -> Result<(), RqaError> {
+pub(crate) fn check_conventions(c: &Conventions) -> Result<(), RqaError> {
     for (name, value) in [("l_min", c.l_min), ("v_min", c.v_min), ("w_min", c.w_min)] {
         if value == 0 {
             return Err(RqaError::BadMinLength { name, value });

@@ -113,6 +113,40 @@ pub enum RqaError {
         /// Second length.
         b: usize,
     },
+    /// A part of a split analysis that does not exist: `part ≥ parts`, no parts, or more parts
+    /// than columns.
+    #[error("part {part} of {parts}: need 0 <= part < parts <= {cols} (the matrix's columns)")]
+    BadPart {
+        /// The part asked for.
+        part: usize,
+        /// The number of parts.
+        parts: usize,
+        /// Columns of the matrix.
+        cols: usize,
+    },
+    /// Parts of a split analysis that belong to different analyses (matrix, norm, ε,
+    /// conventions or number of parts differ from the first part's).
+    #[error(
+        "part {part} belongs to another analysis (its matrix size, norm, epsilon, conventions or number of parts differ)"
+    )]
+    PartsDiffer {
+        /// The part that differs.
+        part: usize,
+    },
+    /// A part given twice, or with an index beyond the number of parts.
+    #[error("part {part} is given twice or does not exist")]
+    DuplicatePart {
+        /// The part.
+        part: usize,
+    },
+    /// A part missing from a merge.
+    #[error("part {part} of {parts} is missing")]
+    MissingPart {
+        /// The first missing part.
+        part: usize,
+        /// The number of parts.
+        parts: usize,
+    },
     /// Cross recurrence needs the same number of dimensions in both series.
     #[error("series have {a} and {b} dimensions")]
     DimensionsDiffer {

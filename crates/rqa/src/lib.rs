@@ -16,6 +16,9 @@
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
 //!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and
 //!   [`correlation_dimension`] (Grassberger-Procaccia), [`windowed_rqa`].
+//! - Split runs: [`partial_rqa`] and [`partial_cross_rqa`] compute one band of columns of the
+//!   matrix as a [`Partial`] (array tasks on a cluster); [`merge_partials`] joins them into the
+//!   single run's [`Analysis`], bit for bit.
 //! - Long runs report to a [`Progress`] read from another thread (a progress bar):
 //!   [`rqa_with_progress`], [`cross_rqa_with_progress`], [`joint_rqa_with_progress`],
 //!   [`windowed_rqa_with_progress`].
@@ -41,6 +44,7 @@ mod kernel;
 mod lines;
 mod measures;
 mod parallel;
+mod partial;
 mod points;
 mod settings;
 mod tiles;
@@ -57,6 +61,7 @@ pub use engine::{Engine, Progress, RecurrenceMatrix};
 pub use error::RqaError;
 pub use lines::Histograms;
 pub use measures::Measures;
+pub use partial::{Partial, Segment, merge_partials, part_columns, partial_cross_rqa, partial_rqa};
 pub use points::Points;
 pub use settings::{
     Border, Comparison, Conventions, EntropyLines, Norm, Profile, Settings, Threshold,

@@ -2,5 +2,6 @@
 //! instead of one per file): each module is one file of tests.
 
 mod naive;
+mod partial;
 mod passes;
 mod serde;

@@ -1,0 +1,146 @@
+//! A split analysis merges into the single run's, bit for bit: every profile (Theiler windows,
+//! LOI, border rules, white lines), auto and cross recurrence, any number of parts, parts in
+//! any order; and merges of parts that do not fit together are refused.
+
+use roadchaos_rqa::{
+    Border, Engine, Norm, Points, Profile, RqaError, Settings, cross_rqa, merge_partials,
+    partial_cross_rqa, partial_rqa, rqa,
+};
+
+fn logistic(n: usize, x0: f64) -> Vec<f64> {
+    let mut x = x0;
+    (0..n)
+        .map(|_| {
+            x = 4.0 * x * (1.0 - x);
+            x
+        })
+        .collect()
+}
+
+/// A series with long diagonal lines (a period-7 cycle with noise-free repeats) and stretches
+/// of chaos, so that lines cross every band border.
+fn mixed(n: usize) -> Vec<f64> {
+    let chaos = logistic(n, 0.37);
+    (0..n)
+        .map(|i| {
+            if (i / 90) % 2 == 0 {
+                f64::from((i % 7) as u32) / 7.0
+            } else {
+                chaos[i]
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn merged_parts_equal_the_single_run_for_every_profile() {
+    let x = Points::delay_embedding(&mixed(611), 2, 1).unwrap();
+    for profile in Profile::ALL {
+        for eps in [0.05, 0.3] {
+            let mut s = Settings::new(Norm::Euclidean, eps, profile);
+            for border in [Border::Include, Border::Exclude] {
+                s.conventions.border = border;
+                let whole = rqa(&x, &s, Engine::MatrixFree).unwrap();
+                assert_eq!(whole, rqa(&x, &s, Engine::Dense).unwrap());
+                for parts in [1, 2, 3, 7, 64] {
+                    let mut split: Vec<_> = (0..parts)
+                        .map(|p| partial_rqa(&x, &s, p, parts).unwrap())
+                        .collect();
+                    split.reverse();
+                    let merged = merge_partials(&split).unwrap();
+                    assert_eq!(
+                        merged, whole,
+                        "{profile:?} ε = {eps} {border:?}, {parts} parts"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn merged_cross_parts_equal_the_single_run() {
+    let x = Points::delay_embedding(&mixed(400), 2, 1).unwrap();
+    let y = Points::delay_embedding(&mixed(530)[60..], 2, 1).unwrap();
+    for profile in [
+        Profile::Paper,
+        Profile::RecurrenceAnalysisJl,
+        Profile::Pyunicorn,
+    ] {
+        let mut s = Settings::new(Norm::Maximum, 0.1, profile);
+        s.conventions.theiler_diagonal = 0;
+        let whole = cross_rqa(&x, &y, &s, Engine::Dense).unwrap();
+        assert_eq!(whole, cross_rqa(&x, &y, &s, Engine::MatrixFree).unwrap());
+        for parts in [1, 4, 5, 33] {
+            let split: Vec<_> = (0..parts)
+                .map(|p| partial_cross_rqa(&x, &y, &s, p, parts).unwrap())
+                .collect();
+            assert_eq!(
+                merge_partials(&split).unwrap(),
+                whole,
+                "{profile:?}, {parts} parts"
+            );
+        }
+    }
+}
+
+#[test]
+fn lines_crossing_every_border_are_joined() {
+    // a constant series: every cell recurs, every diagonal is one line through all parts
+    let x = Points::from_columns(vec![vec![1.0; 150]]).unwrap();
+    let s = Settings::new(Norm::Euclidean, 0.1, Profile::Paper);
+    let split: Vec<_> = (0..10)
+        .map(|p| partial_rqa(&x, &s, p, 10).unwrap())
+        .collect();
+    let merged = merge_partials(&split).unwrap();
+    assert_eq!(merged, rqa(&x, &s, Engine::Dense).unwrap());
+    // one line of each length 1..149 on each side of the LOI, and the LOI
+    for l in 1..150 {
+        assert_eq!(merged.histograms.diagonal[l], 2, "length {l}");
+    }
+    assert_eq!(merged.histograms.diagonal[150], 1);
+}
+
+#[test]
+fn merges_that_do_not_fit_are_refused() {
+    let x = Points::delay_embedding(&logistic(300, 0.3), 2, 1).unwrap();
+    let s = Settings::new(Norm::Euclidean, 0.1, Profile::Paper);
+    let parts: Vec<_> = (0..3).map(|p| partial_rqa(&x, &s, p, 3).unwrap()).collect();
+    assert_eq!(
+        merge_partials(&parts[..2]).unwrap_err(),
+        RqaError::MissingPart { part: 2, parts: 3 }
+    );
+    let twice = [parts[0].clone(), parts[1].clone(), parts[1].clone()];
+    assert_eq!(
+        merge_partials(&twice).unwrap_err(),
+        RqaError::DuplicatePart { part: 1 }
+    );
+    let other = partial_rqa(
+        &x,
+        &Settings::new(Norm::Euclidean, 0.2, Profile::Paper),
+        2,
+        3,
+    )
+    .unwrap();
+    assert_eq!(
+        merge_partials(&[parts[0].clone(), parts[1].clone(), other]).unwrap_err(),
+        RqaError::PartsDiffer { part: 2 }
+    );
+    assert!(matches!(
+        partial_rqa(&x, &s, 3, 3),
+        Err(RqaError::BadPart {
+            part: 3,
+            parts: 3,
+            ..
+        })
+    ));
+    assert!(matches!(
+        partial_rqa(&x, &s, 0, 0),
+        Err(RqaError::BadPart { .. })
+    ));
+    assert!(matches!(
+        partial_rqa(&x, &s, 0, 300),
+        Err(RqaError::BadPart { .. })
+    ));
+    assert!(merge_partials(&[]).is_err());
+}

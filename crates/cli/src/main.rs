@@ -10,6 +10,7 @@ mod models;
 mod provenance;
 mod rqa_cmd;
 mod rqa_output;
+mod rqa_parts;
 mod simulate;
 mod sweep;
 mod tiles;
@@ -181,6 +182,18 @@ enum Command {
     ///   roadchaos bifurcation --parameter a --omega 1.5 --values 0.10:0.1225:400 --out diagram.csv
     #[command(verbatim_doc_comment)]
     Bifurcation(Box<DiagramArgs>),
+    /// Merge the parts of a split RQA: `roadchaos rqa-merge DIR`.
+    ///
+    /// Reads every rqa-part-IIII-of-NNNN.json that `roadchaos rqa … --tile i/n --partial DIR`
+    /// wrote, checks that they are the parts 0..n of one analysis (the same settings, the same
+    /// inputs by path, size and SHA-256, each part once), joins the diagonal lines that cross
+    /// the parts' borders, and prints the JSON (or CSV) of the single run, byte for byte.
+    ///
+    /// Example:
+    ///   for i in 0 1 2 3; do roadchaos rqa x.csv --eps 0.1 --tile $i/4 --partial parts; done
+    ///   roadchaos rqa-merge parts
+    #[command(verbatim_doc_comment)]
+    RqaMerge(rqa_parts::RqaMergeArgs),
     /// Merge the tiles of a sweep: `roadchaos sweep-merge DIR N`.
     ///
     /// Checks that every tile 0..N is present once, whole (the CSV's SHA-256 and row count its
@@ -219,6 +232,7 @@ fn run(cli: &Cli) -> Result<(), error::CliError> {
     limits::set_jobs(cli.jobs)?;
     match &cli.command {
         Command::Rqa(args) => rqa_cmd::run(args),
+        Command::RqaMerge(args) => rqa_parts::merge(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Basin(args) => basin::run(args),

@@ -200,6 +200,18 @@ pub struct RqaArgs {
     #[arg(long, value_name = "EPS,...", value_delimiter = ',', allow_hyphen_values = true,
           conflicts_with_all = ["threshold", "plot", "histograms"])]
     pub rr_curve: Option<Vec<f64>>,
+    /// Compute only part i of n (0-based: a band of the matrix's columns, n bands of equal
+    /// width) and write it to --partial DIR; `roadchaos rqa-merge DIR` then prints what the
+    /// whole run prints, byte for byte. For array tasks on a cluster (docs/cluster.md). Auto
+    /// and cross recurrence; give a fixed ε (or resolve --rr once): each part resolves the
+    /// threshold rule itself.
+    #[arg(long, value_name = "i/n", requires = "partial",
+          conflicts_with_all = ["joint", "window", "rr_curve", "plot", "histograms", "output"])]
+    pub tile: Option<String>,
+    /// The folder for the parts of --tile (created if missing; one rqa-part-IIII-of-NNNN.json
+    /// per part).
+    #[arg(long, value_name = "DIR", requires = "tile")]
+    pub partial: Option<PathBuf>,
 }
 
 /// What one run of `rqa` computes.
@@ -531,6 +543,24 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         points: n,
         second,
     };
+    if let (Some(tile), Some(dir)) = (&args.tile, &args.partial) {
+        let (part, parts) = crate::sweep::tile_of(tile)?;
+        let y = second.as_ref().map(|(y, _)| y);
+        let second_input = second
+            .as_ref()
+            .map(|(y, input)| (input.clone(), y.len(), None));
+        let kind = if y.is_some() { "cross" } else { "auto" };
+        let path = crate::rqa_parts::write_part(
+            dir,
+            (part, parts),
+            &points,
+            y,
+            &settings,
+            &inputs(kind, second_input),
+        )?;
+        println!("{}", path.display());
+        return Ok(());
+    }
     // the analysis behind the histograms and the plot, where there is one (and for a joint
     // analysis the second series' ε)
     let mut joint_epsilon = None;

@@ -8,6 +8,7 @@ mod faults;
 mod plots;
 mod rqa_inputs;
 mod rqa_modes;
+mod rqa_parts;
 mod shell;
 mod slurm;
 mod sweep;

@@ -1,7 +1,7 @@
-//! A sweep as a Slurm job array on a real (local, one-node) cluster: the scripts a user copies
-//! (`scripts/slurm/sweep-array.sh`, `merge.sh`) submitted with `sbatch --array`, a merge job
-//! that depends on the array, a failed index resubmitted, and the merged table equal byte for
-//! byte to the single-process run. Runs when `ROADCHAOS_SLURM=1` (`.ci/run` sets it after
+//! A sweep and an exact RQA as Slurm job arrays on a real (local, one-node) cluster: the scripts
+//! a user copies (`scripts/slurm/`) submitted with `sbatch --array`, merge jobs that depend on
+//! the arrays, a failed index resubmitted, and the merged results equal byte for byte to the
+//! single-process runs. Runs when `ROADCHAOS_SLURM=1` (`.ci/run` sets it after
 //! `scripts/slurm-local.sh start` succeeded); otherwise says SKIPPED and why.
 
 use std::path::{Path, PathBuf};
@@ -27,12 +27,20 @@ fn sbatch(dir: &Path, args: &[&str]) -> Option<String> {
     out.status.success().then_some(id)
 }
 
+/// Whether the test has a cluster to run on; says SKIPPED when it has not.
+fn cluster() -> bool {
+    let on = std::env::var("ROADCHAOS_SLURM").as_deref() == Ok("1");
+    if !on {
+        eprintln!(
+            "SKIPPED: the Slurm job-array tests need a running cluster and ROADCHAOS_SLURM=1 (scripts/slurm-local.sh start, as .ci/run does)"
+        );
+    }
+    on
+}
+
 #[test]
 fn sweep_tiles_as_a_job_array_merge_to_the_single_process_table() {
-    if std::env::var("ROADCHAOS_SLURM").as_deref() != Ok("1") {
-        eprintln!(
-            "SKIPPED: the Slurm job-array test needs a running cluster and ROADCHAOS_SLURM=1 (scripts/slurm-local.sh start, as .ci/run does)"
-        );
+    if !cluster() {
         return;
     }
     let dir = std::env::temp_dir().join(format!("roadchaos-slurm-{}", std::process::id()));
@@ -93,6 +101,82 @@ fn sweep_tiles_as_a_job_array_merge_to_the_single_process_table() {
         String::from_utf8(one).unwrap().lines().count(),
         1 + 5 * 4,
         "a header and one row per grid point"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn rqa_parts_as_a_job_array_merge_to_the_single_process_result() {
+    if !cluster() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("roadchaos-slurm-rqa-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    // a sine with a slow drift and a logistic stretch: lines of many lengths across the parts
+    let mut x = 0.3;
+    let mut csv = String::from("t,x\n");
+    for i in 0..1500 {
+        x = 4.0 * x * (1.0 - x);
+        let v = if (i / 300) % 2 == 0 {
+            (0.21 * i as f64).sin()
+        } else {
+            x
+        };
+        csv.push_str(&format!("{i},{v}\n"));
+    }
+    let input = dir.join("series.csv");
+    std::fs::write(&input, csv).unwrap();
+    let options = [
+        "--column", "2", "--dim", "2", "--delay", "3", "--eps", "0.15",
+    ];
+    let single = Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+        .current_dir(&dir)
+        .args([&["rqa", "series.csv"][..], &options].concat())
+        .output()
+        .unwrap();
+    assert!(
+        single.status.success(),
+        "{}",
+        String::from_utf8_lossy(&single.stderr)
+    );
+    let array = scripts().join("rqa-array.sh");
+    let merge = scripts().join("rqa-merge.sh");
+    let (array_s, merge_s) = (array.to_str().unwrap(), merge.to_str().unwrap());
+    // six parts, part 4 first left out (a failed task), then resubmitted, then the merge
+    sbatch(
+        &dir,
+        &[
+            &["--array=0-3,5", array_s, "6", "parts", "series.csv"][..],
+            &options,
+        ]
+        .concat(),
+    )
+    .expect("the array's tasks succeed");
+    assert!(
+        sbatch(&dir, &[merge_s, "parts", "early.json"]).is_none(),
+        "a merge with a part missing must fail"
+    );
+    assert!(
+        !dir.join("early.json").exists(),
+        "a failed merge leaves no result"
+    );
+    let again = sbatch(
+        &dir,
+        &[
+            &["--array=4", array_s, "6", "parts", "series.csv"][..],
+            &options,
+        ]
+        .concat(),
+    )
+    .expect("the resubmitted task succeeds");
+    let dependency = format!("--dependency=afterok:{again}");
+    sbatch(&dir, &[&dependency, merge_s, "parts", "result.json"]).expect("the merge succeeds");
+    let merged = std::fs::read(dir.join("result.json")).unwrap();
+    assert!(
+        merged == single.stdout,
+        "the merged result differs from the single run:\n{}",
+        String::from_utf8_lossy(&merged)
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

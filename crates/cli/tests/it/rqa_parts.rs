@@ -1,0 +1,157 @@
+//! `roadchaos rqa … --tile i/n --partial DIR` then `roadchaos rqa-merge DIR`: the merged result
+//! is the single run's output byte for byte (JSON and CSV, auto and cross, Theiler windows, an
+//! RR target), and parts that do not make one analysis are refused, naming the file.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("roadchaos-rqa-parts-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn ok(out: &Output) -> String {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout.clone()).unwrap()
+}
+
+/// A series with stretches of a cycle (long diagonal lines across the parts' borders) and of
+/// chaos.
+fn write_series(dir: &Path, name: &str, n: usize, x0: f64) {
+    let mut x = x0;
+    let mut csv = String::from("x\n");
+    for i in 0..n {
+        x = 4.0 * x * (1.0 - x);
+        let v = if (i / 80) % 2 == 0 {
+            (i % 9) as f64 / 9.0
+        } else {
+            x
+        };
+        csv.push_str(&format!("{v}\n"));
+    }
+    std::fs::write(dir.join(name), csv).unwrap();
+}
+
+#[test]
+fn merged_parts_print_the_single_run() {
+    let dir = tmp("same");
+    write_series(&dir, "x.csv", 700, 0.3);
+    write_series(&dir, "y.csv", 450, 0.6);
+    let embed = ["--column", "1", "--dim", "2", "--delay", "1"];
+    for (name, extra) in [
+        ("auto", vec!["--eps", "0.1"]),
+        (
+            "theiler",
+            vec!["--eps", "0.2", "--profile", "accrqa", "--theiler", "3"],
+        ),
+        ("rr", vec!["--rr", "0.05", "--profile", "pyunicorn"]),
+        (
+            "cross",
+            vec!["--eps", "0.1", "--cross", "y.csv", "--theiler", "0"],
+        ),
+    ] {
+        let base: Vec<&str> = [&["rqa", "x.csv"][..], &embed, &extra].concat();
+        for format in ["json", "csv"] {
+            let whole = ok(&run(&dir, &[&base[..], &["--format", format]].concat()));
+            for parts in [1usize, 3, 8] {
+                let folder = format!("parts-{name}-{format}-{parts}");
+                // the parts in reverse order, as an array's tasks may finish
+                for i in (0..parts).rev() {
+                    let tile = format!("{i}/{parts}");
+                    let out = ok(&run(
+                        &dir,
+                        &[&base[..], &["--tile", &tile, "--partial", &folder]].concat(),
+                    ));
+                    assert!(
+                        out.trim_end()
+                            .ends_with(&format!("rqa-part-{i:04}-of-{parts:04}.json"))
+                    );
+                }
+                let merged = ok(&run(&dir, &["rqa-merge", &folder, "--format", format]));
+                assert_eq!(merged, whole, "{name}, {format}, {parts} parts");
+            }
+        }
+    }
+}
+
+#[test]
+fn parts_of_different_analyses_are_refused() {
+    let dir = tmp("refused");
+    write_series(&dir, "x.csv", 300, 0.3);
+    let part = |i: usize, n: usize, folder: &str, eps: &str| {
+        run(
+            &dir,
+            &[
+                "rqa",
+                "x.csv",
+                "--eps",
+                eps,
+                "--tile",
+                &format!("{i}/{n}"),
+                "--partial",
+                folder,
+            ],
+        )
+    };
+    for i in [0, 1, 3] {
+        ok(&part(i, 4, "p", "0.1"));
+    }
+    let refusal = |out: Output, code: i32, text: &str| {
+        let err = String::from_utf8_lossy(&out.stderr).to_string();
+        assert_eq!(out.status.code(), Some(code), "{err}");
+        assert!(err.contains(text), "{err}");
+        assert!(out.stdout.is_empty());
+    };
+    refusal(run(&dir, &["rqa-merge", "p"]), 3, "part 2 of 4 is missing");
+    // another ε in the folder
+    ok(&part(2, 4, "q", "0.2"));
+    std::fs::copy(
+        dir.join("q/rqa-part-0002-of-0004.json"),
+        dir.join("p/rqa-part-0002-of-0004.json"),
+    )
+    .unwrap();
+    refusal(run(&dir, &["rqa-merge", "p"]), 3, "settings differ");
+    // the same path with other contents: the digests differ
+    write_series(&dir, "x.csv", 300, 0.31);
+    ok(&part(2, 4, "p", "0.1"));
+    refusal(
+        run(&dir, &["rqa-merge", "p"]),
+        3,
+        "inputs (paths, sizes or SHA-256 digests) differ",
+    );
+    // a part under another part's name
+    write_series(&dir, "x.csv", 300, 0.3);
+    ok(&part(2, 4, "p", "0.1"));
+    std::fs::copy(
+        dir.join("p/rqa-part-0001-of-0004.json"),
+        dir.join("p/rqa-part-0003-of-0004.json"),
+    )
+    .unwrap();
+    refusal(
+        run(&dir, &["rqa-merge", "p"]),
+        3,
+        "which belongs in rqa-part-0001-of-0004.json",
+    );
+    refusal(
+        run(&dir, &["rqa-merge", "empty-folder-missing"]),
+        3,
+        "empty-folder-missing",
+    );
+    refusal(part(4, 4, "p", "0.1"), 2, "--tile \"4/4\"");
+    let out = run(&dir, &["rqa", "x.csv", "--eps", "0.1", "--tile", "0/2"]);
+    assert_eq!(out.status.code(), Some(2), "--tile needs --partial");
+}

@@ -2,14 +2,19 @@
 //! ε = 1.2, Euclidean, l_min = 2): N = 50 000 and N ≈ 475 000 (set `RQA_SCALE_MAX` to stop
 //! earlier; `RQA_SCALE_SIZES=a,b` picks the sizes). Prints wall times and measures. With
 //! `RQA_SCALE_CROSS=1`, also the cross-recurrence of the series with the following stretch of
-//! the same trajectory (the streamed engine). Run:
+//! the same trajectory (the streamed engine). With `RQA_SCALE_PARTS=k`, also the split
+//! analysis: the k parts of `partial_rqa` one after the other (each on all threads) and their
+//! merge, checked equal to the single run. Run:
 //! `cargo bench -p roadchaos-benches --bench rqa_scale`.
 
 mod rossler;
 
 use std::time::Instant;
 
-use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, cross_rqa, memory_estimate, rqa};
+use roadchaos_rqa::{
+    Engine, Norm, Points, Profile, Settings, cross_rqa, memory_estimate, merge_partials,
+    partial_rqa, rqa,
+};
 
 fn main() {
     let max: usize = std::env::var("RQA_SCALE_MAX")
@@ -43,6 +48,27 @@ fn main() {
             m.tt,
             m.entr
         );
+        let parts: usize = std::env::var("RQA_SCALE_PARTS")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(0);
+        if parts > 0 {
+            let t = Instant::now();
+            let split: Vec<_> = (0..parts)
+                .map(|k| partial_rqa(&p, &settings, k, parts).unwrap())
+                .collect();
+            let computed = t.elapsed().as_secs_f64();
+            let segments: usize = split.iter().map(|s| s.segments.len()).sum();
+            let t = Instant::now();
+            let merged = merge_partials(&split).unwrap();
+            let merging = t.elapsed().as_secs_f64();
+            assert!(merged == a, "the merged parts differ from the single run");
+            println!(
+                "split N = {n} into {parts} parts: {computed:.2} s for all parts ({:.2}x the single run), merge {:.3} s, {segments} open segments; equal to the single run",
+                computed / secs,
+                merging
+            );
+        }
         if cross {
             let q = Points::delay_embedding(&x[n + 12..2 * n + 24], 3, 6).unwrap();
             let t = Instant::now();

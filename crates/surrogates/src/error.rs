@@ -1,0 +1,38 @@
+//! Why a surrogate could not be made.
+
+/// A bad input or setting, named with its value.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SurrogateError {
+    /// Fewer than two values: nothing to reorder.
+    #[error("a series of {len} values: a surrogate needs at least 2")]
+    TooShort {
+        /// The series' length.
+        len: usize,
+    },
+    /// A value that is NaN or infinite.
+    #[error("value {index} of the series is {value}: surrogates need finite values")]
+    NonFinite {
+        /// Its position.
+        index: usize,
+        /// The value.
+        value: f64,
+    },
+    /// A block length of 0 or longer than the series.
+    #[error("block length {len}: need 1 <= len <= {n} (the series' length)")]
+    BadBlock {
+        /// The block length given.
+        len: usize,
+        /// The series' length.
+        n: usize,
+    },
+    /// An IAAFT tolerance that is negative or not finite, or no iterations.
+    #[error(
+        "IAAFT tolerance {tolerance} and {max_iterations} iterations: need a finite tolerance >= 0 and at least 1 iteration"
+    )]
+    BadIteration {
+        /// The tolerance given.
+        tolerance: f64,
+        /// The iteration limit given.
+        max_iterations: usize,
+    },
+}

@@ -467,6 +467,11 @@ fn input_json(path: &std::path::Path, bytes: &[u8]) -> Value {
 pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     let mode = args.mode()?;
     let settings = args.settings()?;
+    let tile = args
+        .tile
+        .as_deref()
+        .map(crate::sweep::tile_of)
+        .transpose()?;
     let mut outputs = Outputs::new();
     for p in [Some(&args.input), args.cross.as_ref(), args.joint.as_ref()]
         .into_iter()
@@ -543,8 +548,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         points: n,
         second,
     };
-    if let (Some(tile), Some(dir)) = (&args.tile, &args.partial) {
-        let (part, parts) = crate::sweep::tile_of(tile)?;
+    if let (Some((part, parts)), Some(dir)) = (tile, &args.partial) {
         let y = second.as_ref().map(|(y, _)| y);
         let second_input = second
             .as_ref()

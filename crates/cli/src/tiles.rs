@@ -205,11 +205,16 @@ impl TileLock {
             .open(&path)
             .map_err(|e| CliError::output(format!("{}: {e}", path.display())))?;
         match f.try_lock() {
-            Ok(()) => Ok(Self {
-                _file: f,
-                path,
-                created,
-            }),
+            Ok(()) => {
+                // a holder killed while staging its files left them behind: only a holder of
+                // this lock writes them, so they are stale now
+                remove_staged(&tile.out, &[tile.csv_path(), tile.sidecar_path()]);
+                Ok(Self {
+                    _file: f,
+                    path,
+                    created,
+                })
+            }
             Err(fs::TryLockError::WouldBlock) => Err(CliError::conflict(format!(
                 "tile {} of {} is being computed by another process (it holds {})",
                 tile.index,
@@ -220,6 +225,26 @@ impl TileLock {
                 "{}: cannot lock: {e}",
                 path.display()
             ))),
+        }
+    }
+}
+
+/// Removes the hidden staged copies (`.NAME.*.tmp`, see `roadchaos_files::Outputs`) of
+/// `targets` from `dir`.
+fn remove_staged(dir: &Path, targets: &[PathBuf]) {
+    let Ok(entries) = fs::read_dir(dir) else {
+        return;
+    };
+    let prefixes: Vec<String> = targets
+        .iter()
+        .filter_map(|t| t.file_name())
+        .map(|n| format!(".{}.", n.to_string_lossy()))
+        .collect();
+    for e in entries.flatten() {
+        let name = e.file_name();
+        let name = name.to_string_lossy();
+        if name.ends_with(".tmp") && prefixes.iter().any(|p| name.starts_with(p.as_str())) {
+            let _ = fs::remove_file(e.path());
         }
     }
 }

@@ -107,6 +107,31 @@ fn killed_sweeps_resume_to_the_same_bytes() {
     }
 }
 
+/// A tile killed while its files were staged leaves hidden `.NAME.*.tmp` files: the rerun of
+/// that tile (holding its lock) removes them, and the folder ends as an uninterrupted run's.
+#[test]
+fn staged_files_of_a_killed_tile_are_removed_by_its_rerun() {
+    let root = tempfile::tempdir().unwrap();
+    let reference = root.path().join("reference");
+    complete(&reference);
+    let out = root.path().join("killed");
+    std::fs::create_dir_all(&out).unwrap();
+    let stale = [
+        ".tile-0000-of-0002.csv.Xk3a9Q.tmp",
+        ".tile-0001-of-0002.json.P0q2rT.tmp",
+    ];
+    for name in stale {
+        std::fs::write(out.join(name), b"half a table").unwrap();
+    }
+    // a user's own hidden file is not ours to remove
+    std::fs::write(out.join(".notes.tmp"), b"mine").unwrap();
+    complete(&out);
+    let mut got = contents(&out);
+    got.retain(|(p, _)| p != Path::new(".notes.tmp"));
+    assert_eq!(got, contents(&reference));
+    assert!(out.join(".notes.tmp").exists());
+}
+
 /// Mounts a tmpfs of `kib` KiB at `dir`; false when this process may not.
 fn mount_tmpfs(dir: &Path, kib: u64, remount: bool) -> bool {
     let mut c = Command::new("mount");

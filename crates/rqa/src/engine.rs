@@ -118,15 +118,7 @@ pub(crate) fn streaming(
         |(mut hist, mut counts), g| {
             let lo = g * GROUP;
             let hi = (lo + GROUP).min(n_diag);
-            let geometry = |idx: usize| {
-                let k = idx as isize - (rows as isize - 1);
-                let (i0, j0) = if k >= 0 {
-                    (0, k as usize)
-                } else {
-                    ((-k) as usize, 0)
-                };
-                (k, i0, j0, (rows - i0).min(cols - j0))
-            };
+            let geometry = |idx: usize| diagonal_at(idx, rows, cols);
             let mut trackers: Vec<Tracker> =
                 (lo..hi).map(|_| Tracker::new(rules(conv, false))).collect();
             let mut cnt = vec![0u64; hi - lo];
@@ -176,13 +168,36 @@ pub(crate) fn streaming(
     for (idx, c) in per_k {
         counts[idx] = c;
     }
+    let (vertical, white) = column_lines(src, conv, 0..cols, progress);
+    (
+        Histograms {
+            diagonal: diag_hist,
+            vertical,
+            white,
+            loi_line: false,
+        },
+        DiagonalCounts { rows, cols, counts },
+    )
+}
+
+/// The vertical and white lines of the columns `columns` of `src`, each column whole (every
+/// row; the cells with `|i − j| < w_vertical` not recurrent), in groups of [`GROUP`] columns
+/// sharing each block of rows: the streaming engine's column pass, and a split part's.
+pub(crate) fn column_lines(
+    src: &dyn Source,
+    conv: &Conventions,
+    columns: std::ops::Range<usize>,
+    progress: &Progress,
+) -> (Vec<u64>, Vec<u64>) {
+    let rows = src.rows();
+    let max_len = rows.max(src.cols());
     let wv = conv.theiler_vertical;
-    // Columns likewise in groups sharing each block of rows.
-    let (vertical, white) = fold_range(
-        0..cols.div_ceil(GROUP),
+    let (c0, c1) = (columns.start, columns.end);
+    fold_range(
+        0..(c1 - c0).div_ceil(GROUP),
         || (vec![0u64; max_len + 1], vec![0u64; max_len + 1]),
         |(mut vh, mut wh), g| {
-            let (lo, hi) = (g * GROUP, ((g + 1) * GROUP).min(cols));
+            let (lo, hi) = (c0 + g * GROUP, (c0 + (g + 1) * GROUP).min(c1));
             let mut trackers: Vec<Tracker> =
                 (lo..hi).map(|_| Tracker::new(rules(conv, true))).collect();
             let mut buf = [0u64; BLOCK_WORDS];
@@ -223,16 +238,19 @@ pub(crate) fn streaming(
             }
             (v1, w1)
         },
-    );
-    (
-        Histograms {
-            diagonal: diag_hist,
-            vertical,
-            white,
-            loi_line: false,
-        },
-        DiagonalCounts { rows, cols, counts },
     )
+}
+
+/// Diagonal `idx` of a `rows × cols` matrix (`k = j − i = idx − (rows − 1)`): `k`, its first
+/// entry `(i0, j0)` and its length.
+pub(crate) fn diagonal_at(idx: usize, rows: usize, cols: usize) -> (isize, usize, usize, usize) {
+    let k = idx as isize - (rows as isize - 1);
+    let (i0, j0) = if k >= 0 {
+        (0, k as usize)
+    } else {
+        ((-k) as usize, 0)
+    };
+    (k, i0, j0, (rows - i0).min(cols - j0))
 }
 
 /// A bit-packed recurrence matrix, column-major: column `j` is `⌈rows/64⌉` words, bit `i % 64` of
@@ -306,13 +324,7 @@ impl RecurrenceMatrix {
             }
         };
         for (idx, count) in counts.iter_mut().enumerate() {
-            let k = idx as isize - (rows as isize - 1);
-            let (i0, j0) = if k >= 0 {
-                (0, k as usize)
-            } else {
-                ((-k) as usize, 0)
-            };
-            let len = (rows - i0).min(cols - j0);
+            let (k, i0, j0, len) = diagonal_at(idx, rows, cols);
             let lines = k.unsigned_abs() >= conv.theiler_diagonal;
             let mut run = 0;
             let mut start = 0;

@@ -16,7 +16,7 @@
 //! the work of the tiled single-process engine, which tests each cell of the upper triangle
 //! once. Parts buy nodes, not efficiency.
 
-use crate::engine::DiagonalCounts;
+use crate::engine::{DiagonalCounts, Progress, column_lines, diagonal_at};
 use crate::kernel::{BLOCK_WORDS, Source, with_source};
 use crate::lines::{Histograms, Rules, Tracker};
 use crate::measures::Measures;
@@ -157,13 +157,7 @@ fn band(
     let n_diag = rows + cols - 1;
     // the diagonals that meet the band: j0 = k (k ≥ 0) or 0, and j runs over [j0, j0 + len)
     let stretch = |idx: usize| -> Option<(usize, usize, usize, usize)> {
-        let k = idx as isize - (rows as isize - 1);
-        let (i0, j0) = if k >= 0 {
-            (0, k as usize)
-        } else {
-            ((-k) as usize, 0)
-        };
-        let len = (rows - i0).min(cols - j0);
+        let (_, i0, j0, len) = diagonal_at(idx, rows, cols);
         let (a, b) = (c0.max(j0), c1.min(j0 + len));
         (a < b).then(|| (i0 + (a - j0), a, a - j0, b - a))
     };
@@ -232,48 +226,7 @@ fn band(
         counts[idx] = c;
     }
     // whole columns: vertical and white lines as the streaming engine finds them
-    let wv = conv.theiler_vertical;
-    let lines = Rules {
-        black: conv.border,
-        white: Some(conv.white_border),
-    };
-    let (vertical, white) = fold_range(
-        c0..c1,
-        || (vec![0u64; max_len + 1], vec![0u64; max_len + 1]),
-        |(mut vh, mut wh), j| {
-            let mut tracker = Tracker::new(lines);
-            let mut buf = [0u64; BLOCK_WORDS];
-            let mut off = 0;
-            while off < rows {
-                let blen = (rows - off).min(BLOCK_WORDS * 64);
-                let words = blen.div_ceil(64);
-                src.column(off, j, blen, &mut buf[..words]);
-                if wv > 0 {
-                    // cells with |i − j| < w_vertical are not recurrent for vertical lines
-                    let a = (j + 1).saturating_sub(wv).max(off);
-                    let b = (j + wv).min(off + blen);
-                    if a < b {
-                        clear(&mut buf[..words], a - off, b - off);
-                    }
-                }
-                for (w, &word) in buf[..words].iter().enumerate() {
-                    tracker.feed(word, (blen - w * 64).min(64), &mut vh, &mut wh);
-                }
-                off += blen;
-            }
-            tracker.finish(&mut vh, &mut wh);
-            (vh, wh)
-        },
-        |(mut v1, mut w1), (v2, w2)| {
-            for (a, b) in v1.iter_mut().zip(&v2) {
-                *a += b;
-            }
-            for (a, b) in w1.iter_mut().zip(&w2) {
-                *a += b;
-            }
-            (v1, w1)
-        },
-    );
+    let (vertical, white) = column_lines(src, conv, c0..c1, &Progress::new());
     (
         Histograms {
             diagonal,
@@ -380,14 +333,7 @@ pub fn merge_partials(parts: &[Partial]) -> Result<Analysis, RqaError> {
         }
     };
     for diagonal in segments.chunk_by(|a, b| a.diagonal == b.diagonal) {
-        let idx = diagonal[0].diagonal;
-        let k = idx as isize - (rows as isize - 1);
-        let (i0, j0) = if k >= 0 {
-            (0, k as usize)
-        } else {
-            ((-k) as usize, 0)
-        };
-        let diagonal_len = (rows - i0).min(cols - j0);
+        let (_, _, _, diagonal_len) = diagonal_at(diagonal[0].diagonal, rows, cols);
         // the run being joined: its start and end positions along the diagonal
         let mut run: Option<(usize, usize)> = None;
         for s in diagonal {

@@ -7,15 +7,7 @@ use roadchaos_rqa::{
     partial_cross_rqa, partial_rqa, rqa,
 };
 
-fn logistic(n: usize, x0: f64) -> Vec<f64> {
-    let mut x = x0;
-    (0..n)
-        .map(|_| {
-            x = 4.0 * x * (1.0 - x);
-            x
-        })
-        .collect()
-}
+use super::passes::logistic;
 
 /// A series with long diagonal lines (a period-7 cycle with noise-free repeats) and stretches
 /// of chaos, so that lines cross every band border.

@@ -7,7 +7,8 @@ use roadchaos_rqa::{
     recurrence_rates, rqa, windowed_rqa,
 };
 
-fn logistic(n: usize, x0: f64) -> Vec<f64> {
+/// `n` iterates of the logistic map at r = 4 from `x0` (also the other test files' series).
+pub(crate) fn logistic(n: usize, x0: f64) -> Vec<f64> {
     let mut x = x0;
     (0..n)
         .map(|_| {

@@ -263,24 +263,8 @@ fn curves_over_classes(
     // keep what falls on the map (with the margin of its outer cells): the raster fixes the
     // axes and clips the lines, and points off it would only mislead the legend's placement
     let inside = |a: f64| (0.8 * a_lo..=1.25 * a_hi).contains(&a);
-    let labels: Vec<String> = traced
-        .iter()
-        .enumerate()
-        .map(|(i, (k, _))| format!("{} curve {}", k.label(), i + 1))
-        .collect();
-    let mut overlay: Vec<Series> = traced
-        .iter()
-        .zip(&labels)
-        .map(|((_, pts), label)| Series {
-            label,
-            points: pts
-                .iter()
-                .map(|p| (p.lambda, p.x[p.x.len() - 1]))
-                .filter(|&(_, a)| inside(a))
-                .collect(),
-            dots: false,
-        })
-        .collect();
+    let labels = curve_labels(traced, "");
+    let mut overlay = curve_series(traced, &labels, inside);
     overlay.extend(crate::maps::melnikov_overlay(VARIANT, points)?);
     crate::maps::class_map(
         &ctx.out.join("bifurcation"),
@@ -297,6 +281,37 @@ fn curves_over_classes(
     )
 }
 
+/// The legend labels of the continued curves: kind, number, then `suffix`.
+fn curve_labels(traced: &[(Kind, Vec<Point>)], suffix: &str) -> Vec<String> {
+    traced
+        .iter()
+        .enumerate()
+        .map(|(i, (k, _))| format!("{} curve {}{suffix}", k.label(), i + 1))
+        .collect()
+}
+
+/// The continued curves as (ω, a) lines, keeping the points whose a passes `keep`.
+fn curve_series<'a>(
+    traced: &[(Kind, Vec<Point>)],
+    labels: &'a [String],
+    keep: impl Fn(f64) -> bool,
+) -> Vec<Series<'a>> {
+    traced
+        .iter()
+        .zip(labels)
+        .map(|((_, pts), label)| Series {
+            label,
+            // the curve's unknowns end with a
+            points: pts
+                .iter()
+                .map(|p| (p.lambda, p.x[p.x.len() - 1]))
+                .filter(|&(_, a)| keep(a))
+                .collect(),
+            dots: false,
+        })
+        .collect()
+}
+
 /// The stability boundary's plot: the continued curves, each frequency's first bifurcation,
 /// the escape from rest, and both Melnikov curves.
 fn boundary_plot(
@@ -304,21 +319,8 @@ fn boundary_plot(
     frequencies: &[Frequency],
     traced: &[(Kind, Vec<Point>)],
 ) -> Result<PathBuf, String> {
-    let labels: Vec<String> = traced
-        .iter()
-        .enumerate()
-        .map(|(i, (k, _))| format!("{} curve {} (continued)", k.label(), i + 1))
-        .collect();
-    let mut series: Vec<Series> = traced
-        .iter()
-        .zip(&labels)
-        .map(|((_, pts), label)| Series {
-            label,
-            // the curve's unknowns end with a
-            points: pts.iter().map(|p| (p.lambda, p.x[p.x.len() - 1])).collect(),
-            dots: false,
-        })
-        .collect();
+    let labels = curve_labels(traced, " (continued)");
+    let mut series = curve_series(traced, &labels, |_| true);
     let column = |f: &dyn Fn(&Frequency) -> Option<f64>| -> Vec<(f64, f64)> {
         frequencies
             .iter()

@@ -25,6 +25,30 @@ pub struct Analysis {
     pub measures: Measures,
 }
 
+/// Cross recurrence compares points of two series in one space.
+pub(crate) fn same_dims(x: &Points, y: &Points) -> Result<(), RqaError> {
+    if x.dims() == y.dims() {
+        Ok(())
+    } else {
+        Err(RqaError::DimensionsDiffer {
+            a: x.dims(),
+            b: y.dims(),
+        })
+    }
+}
+
+/// Joint recurrence pairs the points of two series one by one.
+fn same_len(x: &Points, y: &Points) -> Result<(), RqaError> {
+    if x.len() == y.len() {
+        Ok(())
+    } else {
+        Err(RqaError::LengthMismatch {
+            a: x.len(),
+            b: y.len(),
+        })
+    }
+}
+
 pub(crate) fn check_conventions(c: &Conventions) -> Result<(), RqaError> {
     for (name, value) in [("l_min", c.l_min), ("v_min", c.v_min), ("w_min", c.w_min)] {
         if value == 0 {
@@ -169,12 +193,7 @@ pub fn cross_rqa_with_progress(
     progress: &Progress,
 ) -> Result<Analysis, RqaError> {
     check_conventions(&settings.conventions)?;
-    if x.dims() != y.dims() {
-        return Err(RqaError::DimensionsDiffer {
-            a: x.dims(),
-            b: y.dims(),
-        });
-    }
+    same_dims(x, y)?;
     let eps = resolve_epsilon(x, settings)?;
     let c = settings.conventions;
     Ok(with_source(
@@ -209,12 +228,7 @@ pub fn joint_rqa_with_progress(
     progress: &Progress,
 ) -> Result<Analysis, RqaError> {
     check_conventions(&sx.conventions)?;
-    if x.len() != y.len() {
-        return Err(RqaError::LengthMismatch {
-            a: x.len(),
-            b: y.len(),
-        });
-    }
+    same_len(x, y)?;
     let (ex, ey) = (resolve_epsilon(x, sx)?, resolve_epsilon(y, sy)?);
     let c = sx.conventions;
     Ok(with_source(x, None, sx.norm, ex, c.comparison, |a| {
@@ -251,12 +265,7 @@ pub fn cross_recurrence_matrix(
     y: &Points,
     settings: &Settings,
 ) -> Result<(RecurrenceMatrix, f64), RqaError> {
-    if x.dims() != y.dims() {
-        return Err(RqaError::DimensionsDiffer {
-            a: x.dims(),
-            b: y.dims(),
-        });
-    }
+    same_dims(x, y)?;
     let eps = resolve_epsilon(x, settings)?;
     Ok((
         with_source(
@@ -279,12 +288,7 @@ pub fn joint_recurrence_matrix(
     y: &Points,
     sy: &Settings,
 ) -> Result<(RecurrenceMatrix, f64), RqaError> {
-    if x.len() != y.len() {
-        return Err(RqaError::LengthMismatch {
-            a: x.len(),
-            b: y.len(),
-        });
-    }
+    same_len(x, y)?;
     let (ex, ey) = (resolve_epsilon(x, sx)?, resolve_epsilon(y, sy)?);
     let comparison = sx.conventions.comparison;
     let matrix = with_source(x, None, sx.norm, ex, comparison, |a| {

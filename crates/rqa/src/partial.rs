@@ -100,12 +100,7 @@ pub fn partial_cross_rqa(
     part: usize,
     parts: usize,
 ) -> Result<Partial, RqaError> {
-    if x.dims() != y.dims() {
-        return Err(RqaError::DimensionsDiffer {
-            a: x.dims(),
-            b: y.dims(),
-        });
-    }
+    crate::analysis::same_dims(x, y)?;
     partial_of(x, Some(y), settings, part, parts)
 }
 

@@ -11,6 +11,7 @@ mod provenance;
 mod rqa_cmd;
 mod rqa_output;
 mod rqa_parts;
+mod rqa_surrogates;
 mod simulate;
 mod sweep;
 mod tiles;
@@ -65,7 +66,9 @@ enum Command {
     /// for a recurrence rate (--rr). --cross FILE2 and --joint FILE2 analyse the cross and the
     /// joint recurrence with a second table read the same way; --window W --step S gives the
     /// measures in sliding windows, one row each; --rr-curve EPS,... the recurrence rate at
-    /// many thresholds from one pass over the pairs.
+    /// many thresholds from one pass over the pairs. --surrogates N tests every measure against
+    /// N surrogates (--surrogate-kind iaaft, aaft, phase, shuffle, block-shuffle or twin; --seed):
+    /// the surrogates' mean, std and quantiles, rank p-values (k + 1)/(N + 1) and the z-score.
     ///
     /// RQA tools differ in their conventions (Theiler window, whether the line of identity counts,
     /// ≤ or <), which changes RR, DET and TT by several per cent. Pick a --profile to reproduce a
@@ -82,6 +85,7 @@ enum Command {
     ///   roadchaos rqa x.csv --cross y.csv --eps 0.05 --theiler 0
     ///   roadchaos rqa x.csv --eps-std 0.1 --window 1000 --step 250 --format csv
     ///   roadchaos rqa x.csv --rr-curve 0.001,0.003,0.01,0.03 --format csv
+    ///   roadchaos rqa x.csv --column 1 --dim 3 --delay 6 --eps-std 0.2 --surrogates 199 --seed 1
     #[command(verbatim_doc_comment)]
     Rqa(Box<RqaArgs>),
     /// One trajectory at a forcing (ω, a) from a chosen initial state, sampled every --dt.
@@ -308,8 +312,8 @@ mod properties {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(1500))]
 
-        /// Random values for every numeric option of `rqa`, `sweep` and `basin`: parsing and the
-        /// checks that run before any work never panic.
+        /// Random values for every numeric option of `rqa` (its surrogate test too), `sweep` and
+        /// `basin`: parsing and the checks that run before any work never panic.
         #[test]
         fn argument_checks_never_panic(
             flag in prop::sample::select(vec![
@@ -317,6 +321,11 @@ mod properties {
                 "--delay", "--skip", "--limit", "--plot-size", "--max-memory", "--column",
             ]),
             v in value(),
+            tflag in prop::sample::select(vec![
+                "--surrogates", "--block-len", "--iaaft-tolerance", "--iaaft-iterations",
+                "--twin-separation", "--seed",
+            ]),
+            kind in prop::sample::select(vec!["iaaft", "block-shuffle", "twin"]),
             sflag in prop::sample::select(vec!["--omega", "--a", "--time", "--tile", "--settle-tolerance", "--beta"]),
             sv in value(),
         ) {
@@ -325,6 +334,12 @@ mod properties {
                     .or_else(|_| Cli::try_parse_from(["roadchaos", "rqa", "in.csv", flag, &v]))
             {
                 let _ = args.settings();
+            }
+            if let Ok(Cli { command: Command::Rqa(args), .. }) = Cli::try_parse_from([
+                "roadchaos", "rqa", "in.csv", "--eps", "0.1", "--surrogates", "9",
+                "--surrogate-kind", kind, tflag, &v,
+            ]) {
+                let _ = args.surrogate.plan();
             }
             if let Ok(Cli { command: Command::Sweep(args), .. }) =
                 Cli::try_parse_from(["roadchaos", "sweep", "--out", "x", sflag, &sv])

@@ -19,6 +19,7 @@ use crate::limits::{check_memory, with_progress};
 use crate::rqa_output::{
     Inputs, histograms_csv, rr_curve_csv, rr_curve_json, to_csv, to_json, windows_csv, windows_json,
 };
+use crate::rqa_surrogates::{self, Series, SurrogateArgs};
 
 /// Norms on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -212,6 +213,9 @@ pub struct RqaArgs {
     /// per part).
     #[arg(long, value_name = "DIR", requires = "tile")]
     pub partial: Option<PathBuf>,
+    /// A surrogate test of every measure.
+    #[command(flatten)]
+    pub surrogate: SurrogateArgs,
 }
 
 /// What one run of `rqa` computes.
@@ -395,6 +399,16 @@ impl RqaArgs {
 
     /// The phase-space points from the input's bytes (`file` names it in messages).
     pub fn points(&self, file: &str, bytes: &[u8]) -> Result<Points, CliError> {
+        Ok(self.series_and_points(file, bytes)?.1)
+    }
+
+    /// The scalar series behind the points, where there is one (the --column embedded, or a
+    /// one-column input taken as it is: `m = 1`, `τ = 1`), and the points.
+    pub fn series_and_points(
+        &self,
+        file: &str,
+        bytes: &[u8],
+    ) -> Result<(Option<Series>, Points), CliError> {
         let table = read_data(bytes, &self.read_options()).map_err(|e| table_error(file, &e))?;
         let width = table.columns.len();
         let pick = |c: usize| -> Result<Vec<f64>, CliError> {
@@ -406,14 +420,27 @@ impl RqaArgs {
             }
             Ok(table.columns[c - 1].clone())
         };
-        let points = match (&self.columns, self.column) {
+        let series = match (&self.columns, self.column) {
+            (None, Some(c)) => Some(Series {
+                values: pick(c)?,
+                dim: self.dim,
+                delay: self.delay,
+            }),
+            (None, None) if width == 1 => Some(Series {
+                values: pick(1)?,
+                dim: 1,
+                delay: 1,
+            }),
+            _ => None,
+        };
+        let points = match (&self.columns, &series) {
             (Some(cols), _) => {
                 Points::from_columns(cols.iter().map(|&c| pick(c)).collect::<Result<_, _>>()?)
             }
-            (None, Some(c)) => Points::delay_embedding(&pick(c)?, self.dim, self.delay),
+            (None, Some(x)) => Points::delay_embedding(&x.values, x.dim, x.delay),
             (None, None) => Points::from_columns((1..=width).map(pick).collect::<Result<_, _>>()?),
         };
-        Ok(points?)
+        Ok((series, points?))
     }
 }
 
@@ -467,6 +494,7 @@ fn input_json(path: &std::path::Path, bytes: &[u8]) -> Value {
 pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     let mode = args.mode()?;
     let settings = args.settings()?;
+    let test = args.surrogate.plan()?;
     let tile = args
         .tile
         .as_deref()
@@ -496,8 +524,14 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         .as_ref()
         .map(|p| outputs.plan("--plot", p))
         .transpose()?;
+    let surrogate_values = args
+        .surrogate
+        .surrogate_values
+        .as_ref()
+        .map(|p| outputs.plan("--surrogate-values", p))
+        .transpose()?;
     let (bytes, file) = read_input(&args.input)?;
-    let points = args.points(&file, &bytes)?;
+    let (series, points) = args.series_and_points(&file, &bytes)?;
     let input = input_json(&args.input, &bytes);
     drop(bytes);
     let second = match &mode {
@@ -520,6 +554,11 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         _ => (n, n),
     };
     let mut need = memory_estimate(rows.max(columns), engine);
+    if test.is_some() {
+        // the surrogates are analysed side by side, one per thread, each with its own series
+        need = (need + 16 * (n as u64) * points.dims() as u64)
+            * (rayon::current_num_threads() as u64 + 1);
+    }
     if args.plot.is_some() {
         need += memory_estimate(rows.max(columns), Engine::Dense);
     }
@@ -569,6 +608,22 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     // analysis the second series' ε)
     let mut joint_epsilon = None;
     let (body, analysis) = match &mode {
+        Mode::Auto if test.is_some() => {
+            let plan = test.as_ref().expect("matched on is_some");
+            let t = rqa_surrogates::run(plan, series.as_ref(), &points, &settings, engine)?;
+            let body = match args.format {
+                Format::Json => {
+                    let mut v = to_json(&t.observed, &settings, inputs("auto", None));
+                    v["surrogates"] = rqa_surrogates::to_json(plan, &t);
+                    json_text(&v)
+                }
+                Format::Csv => rqa_surrogates::to_csv(&t),
+            };
+            if let Some(id) = surrogate_values {
+                outputs.write(id, rqa_surrogates::values_csv(plan, &t).as_bytes())?;
+            }
+            (body, Some(t.observed))
+        }
         Mode::Auto => {
             let progress = Progress::new();
             let a = with_progress(

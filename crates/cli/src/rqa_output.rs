@@ -2,7 +2,7 @@
 //! JSON (with the settings, the input and the program) or CSV (pandas-ready: one header line,
 //! counts as integers); the line-length histograms.
 
-use roadchaos_rqa::{Analysis, Settings, Threshold, Window};
+use roadchaos_rqa::{Analysis, Measures, Settings, Threshold, Window};
 use serde_json::{Map, Value, json};
 
 /// One measure's value: a real, or a count (the longest lines), written as an integer.
@@ -30,16 +30,9 @@ impl MeasureValue {
     }
 }
 
-/// The measures' names, in the order of every output.
-const MEASURES: [&str; 15] = [
-    "RR", "DET", "L", "Lmax", "DIV", "ENTR", "LAM", "TT", "Vmax", "VENTR", "DET/RR", "LAM/DET",
-    "MRT", "RTE", "Wmax",
-];
-
-/// Measures in the order of [`MEASURES`]: `(name, value)`.
-fn measure_list(a: &Analysis) -> Vec<(&'static str, MeasureValue)> {
+/// Measures in the order of [`Measures::NAMES`]: `(name, value)`.
+fn measure_list(m: &Measures) -> Vec<(&'static str, MeasureValue)> {
     use MeasureValue::{Count, Real};
-    let m = a.measures;
     let values = [
         Real(m.rr),
         Real(m.det),
@@ -57,7 +50,13 @@ fn measure_list(a: &Analysis) -> Vec<(&'static str, MeasureValue)> {
         Real(m.rte),
         Count(m.w_max),
     ];
-    MEASURES.into_iter().zip(values).collect()
+    Measures::NAMES.into_iter().zip(values).collect()
+}
+
+/// The measures as CSV cells, in the order of [`Measures::NAMES`] (the longest lines as
+/// integers).
+pub(crate) fn measure_cells(m: &Measures) -> impl Iterator<Item = String> {
+    measure_list(m).into_iter().map(|(_, v)| v.text())
 }
 
 /// A Rust name (`LessEqual`) as the label the options use (`less-equal`).
@@ -114,8 +113,9 @@ fn settings_json(s: &Settings, threshold: Option<Value>, loi_line: Option<bool>)
     v
 }
 
-fn measures_json(a: &Analysis) -> Map<String, Value> {
-    measure_list(a)
+/// Every measure of an analysis by name, the longest lines as integers.
+pub(crate) fn measures_json(a: &Analysis) -> Map<String, Value> {
+    measure_list(&a.measures)
         .into_iter()
         .map(|(k, v)| (k.to_string(), v.json()))
         .collect()
@@ -167,7 +167,7 @@ fn header(lead: &[&str]) -> String {
     lead.iter()
         .copied()
         .chain(std::iter::once("epsilon"))
-        .chain(MEASURES)
+        .chain(Measures::NAMES)
         .collect::<Vec<_>>()
         .join(",")
 }
@@ -177,7 +177,7 @@ fn row(lead: &[String], a: &Analysis) -> String {
     lead.iter()
         .cloned()
         .chain(std::iter::once(format!("{}", a.epsilon)))
-        .chain(measure_list(a).into_iter().map(|(_, v)| v.text()))
+        .chain(measure_cells(&a.measures))
         .collect::<Vec<_>>()
         .join(",")
 }

@@ -19,6 +19,9 @@
 //! - Split runs: [`partial_rqa`] and [`partial_cross_rqa`] compute one band of columns of the
 //!   matrix as a [`Partial`] (array tasks on a cluster); [`merge_partials`] joins them into the
 //!   single run's [`Analysis`], bit for bit.
+//! - Significance (feature `surrogates`): [`surrogate_test`] analyses a series and `n` of its
+//!   surrogates (shuffles, Fourier, AAFT, IAAFT, twin surrogates from [`recurrence_twins`]) as a
+//!   [`SurrogateTest`], with each measure's rank p-values, z-score and quantiles.
 //! - Long runs report to a [`Progress`] read from another thread (a progress bar):
 //!   [`rqa_with_progress`], [`cross_rqa_with_progress`], [`joint_rqa_with_progress`],
 //!   [`windowed_rqa_with_progress`].
@@ -47,6 +50,8 @@ mod parallel;
 mod partial;
 mod points;
 mod settings;
+#[cfg(feature = "surrogates")]
+mod significance;
 mod tiles;
 mod windowed;
 
@@ -63,8 +68,16 @@ pub use lines::Histograms;
 pub use measures::Measures;
 pub use partial::{Partial, Segment, merge_partials, part_columns, partial_cross_rqa, partial_rqa};
 pub use points::Points;
+/// The surrogate generators and the [`Significance`](surrogates::Significance) of a statistic
+/// (feature `surrogates`): the crate `roadchaos-surrogates`, re-exported.
+#[cfg(feature = "surrogates")]
+pub use roadchaos_surrogates as surrogates;
 pub use settings::{
     Border, Comparison, Conventions, EntropyLines, Norm, Profile, Settings, Threshold,
+};
+#[cfg(feature = "surrogates")]
+pub use significance::{
+    SurrogateInput, SurrogateMethod, SurrogateRun, SurrogateTest, recurrence_twins, surrogate_test,
 };
 pub use windowed::{Window, windowed_rqa, windowed_rqa_with_progress};
 

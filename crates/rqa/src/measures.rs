@@ -101,6 +101,33 @@ fn longest(h: &[u64]) -> usize {
 }
 
 impl Measures {
+    /// The measures' names, in the order of [`values`](Self::values) and of every output.
+    pub const NAMES: [&'static str; 15] = [
+        "RR", "DET", "L", "Lmax", "DIV", "ENTR", "LAM", "TT", "Vmax", "VENTR", "DET/RR", "LAM/DET",
+        "MRT", "RTE", "Wmax",
+    ];
+
+    /// The measures in the order of [`NAMES`](Self::NAMES), the longest lines as reals.
+    pub fn values(&self) -> [f64; 15] {
+        [
+            self.rr,
+            self.det,
+            self.l,
+            self.l_max as f64,
+            self.div,
+            self.entr,
+            self.lam,
+            self.tt,
+            self.v_max as f64,
+            self.v_entr,
+            self.det_over_rr,
+            self.lam_over_det,
+            self.mrt,
+            self.rte,
+            self.w_max as f64,
+        ]
+    }
+
     /// The measures from histograms and the recurrence rate's numerator and denominator.
     pub fn from_histograms(h: &Histograms, recurrences: u64, cells: u64, c: &Conventions) -> Self {
         let rr = ratio(recurrences as f64, cells as f64);

@@ -124,6 +124,21 @@ impl Points {
         }
     }
 
+    /// The points at `indices`, in that order (repeats allowed): a twin surrogate's trajectory.
+    /// Panics on an index out of range.
+    pub fn select(&self, indices: &[usize]) -> Points {
+        let coords: Vec<Vec<f64>> = self
+            .coords
+            .iter()
+            .map(|c| indices.iter().map(|&i| c[i]).collect())
+            .collect();
+        Points {
+            n: indices.len(),
+            source_std: std_of(coords.iter().flatten().copied()),
+            coords,
+        }
+    }
+
     /// The points with every coordinate z-scored (zero mean, unit population standard deviation;
     /// a constant coordinate is only centred): the normalisation some RQA tools apply before
     /// thresholding, which makes ε a fraction of each coordinate's spread.

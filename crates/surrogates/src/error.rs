@@ -2,6 +2,7 @@
 
 /// A bad input or setting, named with its value.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SurrogateError {
     /// Fewer than two values: nothing to reorder.
     #[error("a series of {len} values: a surrogate needs at least 2")]
@@ -34,5 +35,19 @@ pub enum SurrogateError {
         tolerance: f64,
         /// The iteration limit given.
         max_iterations: usize,
+    },
+    /// A significance test with no surrogate values.
+    #[error("no surrogate values: a significance test needs at least 1 surrogate")]
+    NoSurrogates,
+    /// A statistic that is NaN or infinite.
+    #[error("{}: a significance test needs finite statistics", match surrogate {
+        Some(i) => format!("the statistic of surrogate {i} is {value}"),
+        None => format!("the observed statistic is {value}"),
+    })]
+    NonFiniteStatistic {
+        /// Which surrogate's (`None`: the original's).
+        surrogate: Option<usize>,
+        /// The value.
+        value: f64,
     },
 }

@@ -13,18 +13,29 @@
 //!   spectrum to a tolerance, iterated until the ordering no longer changes; [`Surrogate`]
 //!   reports the iterations and the remaining spectral error.
 //!
+//! - [`Twins`]: twin surrogates (Thiel et al. 2006) of a trajectory in any dimension, from its
+//!   recurrence — new walks through the trajectory's own points that keep its attractor.
+//!
 //! [`surrogate`] makes one, from a seed; [`surrogates`] makes `count` with seeds derived from one
 //! (surrogate `i` is the same whatever else is made). The generator is ChaCha8 (`rand_chacha`),
-//! so the numbers are the same on every machine. The crate knows no model and does no I/O.
+//! so the numbers are the same on every machine.
+//!
+//! [`significance`] places a statistic of the original among the same statistic of its
+//! surrogates: rank p-values (one- and two-sided, the `(k + 1) / (n + 1)` rule), the z-score and
+//! quantiles, as a [`Significance`]. The crate knows no model and no measure, and does no I/O.
 #![deny(missing_docs)]
 
 mod error;
 mod fourier;
 mod random;
 mod shuffle;
+mod significance;
+mod twin;
 
 pub use error::SurrogateError;
 pub use fourier::spectrum;
+pub use significance::{QUANTILE_LEVELS, Significance, significance};
+pub use twin::Twins;
 
 use random::Stream;
 
@@ -98,8 +109,8 @@ pub fn surrogate(x: &[f64], kind: Kind, seed: u64) -> Result<Surrogate, Surrogat
     })
 }
 
-/// `count` surrogates of `x`, surrogate `i` drawn from a seed derived from `(seed, i)`: the same
-/// list whatever `count` (its first entries) and wherever it is made.
+/// `count` surrogates of `x`, surrogate `i` drawn from [`seed_of`]`(seed, i)`: the same list
+/// whatever `count` (its first entries) and wherever it is made.
 pub fn surrogates(
     x: &[f64],
     kind: Kind,
@@ -107,8 +118,15 @@ pub fn surrogates(
     seed: u64,
 ) -> Result<Vec<Surrogate>, SurrogateError> {
     (0..count)
-        .map(|i| surrogate(x, kind, random::derive(seed, i as u64)))
+        .map(|i| surrogate(x, kind, seed_of(seed, i)))
         .collect()
+}
+
+/// The seed of surrogate `i` of a set drawn from `seed` (SplitMix64 of the pair): what
+/// [`surrogates`] and [`Twins::surrogates`] use, for making surrogate `i` alone (in parallel, or
+/// again).
+pub fn seed_of(seed: u64, i: usize) -> u64 {
+    random::derive(seed, i as u64)
 }
 
 fn check(x: &[f64], kind: Kind) -> Result<(), SurrogateError> {

@@ -1,6 +1,8 @@
 //! What each surrogate keeps, exactly or to its stated tolerance, and that a seed fixes it.
 
-use roadchaos_surrogates::{Kind, SurrogateError, spectrum, surrogate, surrogates};
+use roadchaos_surrogates::{
+    Kind, SurrogateError, Twins, significance, spectrum, surrogate, surrogates,
+};
 
 /// A noisy oscillation with a skewed distribution (a logistic map added to a sine): its values
 /// are not Gaussian, its spectrum is not flat.
@@ -196,4 +198,112 @@ fn bad_inputs_are_refused_by_value() {
         ),
         Err(SurrogateError::BadIteration { .. })
     ));
+}
+
+#[test]
+fn rank_p_values_count_the_observation_and_the_ties() {
+    let nine: Vec<f64> = (1..=9).map(f64::from).collect();
+    // in the middle: 5 values at or above 5, 5 at or below
+    let s = significance(5.0, &nine).unwrap();
+    assert_eq!((s.p_greater, s.p_less, s.p_two_sided), (0.6, 0.6, 1.0));
+    assert_eq!((s.count, s.mean, s.std), (9, 5.0, 7.5f64.sqrt()));
+    assert_eq!(s.z, Some(0.0));
+    // numpy.quantile(range(1, 10), [0.025, 0.05, 0.5, 0.95, 0.975]) = [1.2, 1.4, 5, 8.6, 8.8]
+    for (got, want) in s.quantiles.iter().zip([1.2, 1.4, 5.0, 8.6, 8.8]) {
+        assert!((got - want).abs() < 1e-12, "{:?}", s.quantiles);
+    }
+    // above every surrogate: the smallest p-value 9 surrogates give
+    let s = significance(10.0, &nine).unwrap();
+    assert_eq!((s.p_greater, s.p_less, s.p_two_sided), (0.1, 1.0, 0.2));
+    assert!((s.z.unwrap() - 5.0 / 7.5f64.sqrt()).abs() < 1e-15);
+    // surrogates that all agree: no z-score, and no rounding noise (a plain mean of nine 0.05
+    // is 0.049999999999999996, with a "std" of 7e-18)
+    let s = significance(1.0, &[0.05; 9]).unwrap();
+    assert_eq!((s.mean, s.std, s.z, s.p_greater), (0.05, 0.0, None, 0.1));
+}
+
+#[test]
+fn rank_p_values_are_uniform_over_exchangeable_orders() {
+    // Under the null hypothesis the observation is equally likely to hold any of the n + 1
+    // ranks; placing it at each rank in turn gives each p-value k / (n + 1) exactly once.
+    let values = [0.3, 0.1, 0.4, 0.15, 0.9];
+    let mut p: Vec<f64> = (0..values.len())
+        .map(|i| {
+            let mut rest = values.to_vec();
+            let observed = rest.remove(i);
+            significance(observed, &rest).unwrap().p_greater
+        })
+        .collect();
+    p.sort_by(f64::total_cmp);
+    assert_eq!(p, [0.2, 0.4, 0.6, 0.8, 1.0]);
+}
+
+#[test]
+fn bad_statistics_are_refused_by_value() {
+    assert_eq!(significance(1.0, &[]), Err(SurrogateError::NoSurrogates));
+    assert!(matches!(
+        significance(f64::NAN, &[1.0]),
+        Err(SurrogateError::NonFiniteStatistic {
+            surrogate: None,
+            ..
+        })
+    ));
+    assert_eq!(
+        significance(1.0, &[1.0, f64::INFINITY]),
+        Err(SurrogateError::NonFiniteStatistic {
+            surrogate: Some(1),
+            value: f64::INFINITY
+        })
+    );
+}
+
+/// A period-3 orbit of 12 points: points 0, 3, 6, 9 are one state, and so on.
+fn orbit() -> Twins {
+    let x: Vec<f64> = (0..12).map(|i| (i % 3) as f64).collect();
+    Twins::find(x.len(), 1, |i, j| (x[i] - x[j]).abs() <= 0.5)
+}
+
+#[test]
+fn twins_are_the_points_of_one_state() {
+    let t = orbit();
+    assert_eq!(t.len(), 12);
+    assert_eq!(t.twins_of(4), [1, 7, 10]);
+    assert_eq!(t.points_with_twins(), 12);
+    // twins closer than 4 in time are not used: point 4 keeps 10 only
+    let x: Vec<f64> = (0..12).map(|i| (i % 3) as f64).collect();
+    let far = Twins::find(12, 4, |i, j| (x[i] - x[j]).abs() <= 0.5);
+    assert_eq!(far.twins_of(4), [10]);
+    assert_eq!(far.twins_of(0), [6, 9]);
+    // no twins where every point is its own state: a walk runs along the trajectory
+    let alone = Twins::find(12, 1, |i, j| i == j);
+    assert_eq!(alone.points_with_twins(), 0);
+    let walk = alone.surrogate(5);
+    assert!(walk.windows(2).all(|w| w[1] == w[0] + 1 || w[0] == 11));
+}
+
+#[test]
+fn twin_walks_choose_uniformly_among_the_twins() {
+    // from a point of state 0 the walk goes on from 0, 3, 6 or 9 with probability 1/4 each
+    // (unless it restarts after the last point, 11, which is in state 2)
+    let t = orbit();
+    let mut next = [0usize; 12];
+    for walk in t.surrogates(4000, 9) {
+        for w in walk.windows(2) {
+            if w[0] % 3 == 0 {
+                next[w[1]] += 1;
+            }
+        }
+    }
+    let total: usize = next.iter().sum();
+    for (k, &c) in next.iter().enumerate() {
+        if k % 3 == 1 {
+            let sd = (total as f64 * 0.25 * 0.75).sqrt();
+            assert!((c as f64 - total as f64 / 4.0).abs() < 4.0 * sd, "{next:?}");
+        } else {
+            assert_eq!(c, 0, "{next:?}");
+        }
+    }
+    // and the walks are fixed by their seed
+    assert_eq!(t.surrogates(3, 9), t.surrogates(3, 9));
+    assert_ne!(t.surrogate(1), t.surrogate(2));
 }

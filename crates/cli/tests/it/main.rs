@@ -9,6 +9,7 @@ mod plots;
 mod rqa_inputs;
 mod rqa_modes;
 mod rqa_parts;
+mod rqa_surrogates;
 mod shell;
 mod slurm;
 mod sweep;

@@ -13,5 +13,7 @@ mod loops;
 mod norms;
 mod source;
 
+#[cfg(feature = "surrogates")]
+pub(crate) use norms::RecurrenceTest;
 pub(crate) use norms::{Euclidean, Manhattan, Maximum, NormKernel, distance, with_norm_kernel};
 pub(crate) use source::{BLOCK_WORDS, JointSource, Source, with_source};

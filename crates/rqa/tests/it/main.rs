@@ -5,3 +5,5 @@ mod naive;
 mod partial;
 mod passes;
 mod serde;
+#[cfg(feature = "surrogates")]
+mod significance;

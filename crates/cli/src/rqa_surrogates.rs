@@ -1,0 +1,336 @@
+//! `roadchaos rqa … --surrogates N`: every measure against its distribution over surrogates,
+//! with rank p-values and z-scores (the numbers come from `roadchaos_rqa::surrogate_test`).
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use roadchaos_rqa::surrogates::{Kind, QUANTILE_LEVELS};
+use roadchaos_rqa::{
+    Engine, Measures, Points, Progress, Settings, SurrogateInput, SurrogateMethod, SurrogateTest,
+    surrogate_test,
+};
+use serde_json::{Map, Value, json};
+
+use crate::error::CliError;
+use crate::limits::with_progress;
+use crate::rqa_output::{measure_cells, measures_json};
+
+/// Surrogate kinds on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum KindArg {
+    /// A random permutation: keeps the values, destroys all temporal structure.
+    Shuffle,
+    /// Blocks of --block-len values in random order.
+    BlockShuffle,
+    /// Random Fourier phases: keeps the power spectrum (a Gaussian linear process).
+    Phase,
+    /// Amplitude-adjusted Fourier transform: the values, the spectrum approximately.
+    Aaft,
+    /// Iterated AAFT: the values exactly, the spectrum to --iaaft-tolerance.
+    Iaaft,
+    /// Twin surrogates: walks through the trajectory's own points that jump between points
+    /// with identical neighbourhoods (the same dynamics; any number of columns).
+    Twin,
+}
+
+impl KindArg {
+    /// The label the option takes (`block-shuffle`).
+    fn label(self) -> String {
+        self.to_possible_value()
+            .expect("no variant is skipped")
+            .get_name()
+            .to_owned()
+    }
+}
+
+/// The options of a surrogate test (part of `roadchaos rqa`).
+#[derive(Debug, Args)]
+pub struct SurrogateArgs {
+    /// Test every measure against N surrogates of the input: the JSON gains a `surrogates`
+    /// section (each measure's surrogate mean, std and quantiles, rank p-values
+    /// (k + 1)/(N + 1), one- and two-sided, and the z-score); the CSV becomes one row per
+    /// measure. Each surrogate is analysed with the same settings (a relative threshold is
+    /// resolved on each one).
+    #[arg(long, value_name = "N",
+          conflicts_with_all = ["cross", "joint", "window", "rr_curve", "tile"])]
+    pub surrogates: Option<usize>,
+    /// How the surrogates are made. All but twin need one scalar series: a one-column input or
+    /// --column (embedded with --dim and --delay after the surrogate is made).
+    #[arg(long, value_enum, default_value_t = KindArg::Iaaft, requires = "surrogates")]
+    pub surrogate_kind: KindArg,
+    /// Values per block of --surrogate-kind block-shuffle.
+    #[arg(long, value_name = "L", requires = "surrogates")]
+    pub block_len: Option<usize>,
+    /// IAAFT stops when its spectral error changes by less than this fraction between two
+    /// iterations (or when the ranks stop changing).
+    #[arg(
+        long,
+        default_value_t = 1e-8,
+        requires = "surrogates",
+        allow_hyphen_values = true
+    )]
+    pub iaaft_tolerance: f64,
+    /// IAAFT's most iterations.
+    #[arg(long, default_value_t = 1000, requires = "surrogates")]
+    pub iaaft_iterations: usize,
+    /// Twin surrogates jump only between twins at least this many samples apart.
+    #[arg(
+        long,
+        value_name = "SAMPLES",
+        default_value_t = 1,
+        requires = "surrogates"
+    )]
+    pub twin_separation: usize,
+    /// The seed of the surrogates: surrogate i is drawn from a seed derived from (seed, i), the
+    /// same on any machine and thread count.
+    #[arg(long, default_value_t = 1, requires = "surrogates")]
+    pub seed: u64,
+    /// Write every surrogate's ε and measures here as CSV (one row per surrogate, with its
+    /// seed).
+    #[arg(long, value_name = "FILE", requires = "surrogates")]
+    pub surrogate_values: Option<PathBuf>,
+}
+
+/// A test to run: how many surrogates, how they are made, and from which seed.
+#[derive(Debug, Clone, Copy)]
+pub struct Plan {
+    count: usize,
+    kind: KindArg,
+    method: SurrogateMethod,
+    seed: u64,
+}
+
+impl SurrogateArgs {
+    /// The test these options ask for (`None` without --surrogates), checked before any input
+    /// is read.
+    pub fn plan(&self) -> Result<Option<Plan>, CliError> {
+        let Some(count) = self.surrogates else {
+            return Ok(None);
+        };
+        if count == 0 {
+            return Err(CliError::usage(
+                "--surrogates 0: a test needs at least 1 surrogate (199 give p-values down to 0.005)",
+            ));
+        }
+        if self.block_len.is_some() && self.surrogate_kind != KindArg::BlockShuffle {
+            return Err(CliError::usage(format!(
+                "--block-len is for --surrogate-kind block-shuffle, not {}",
+                self.surrogate_kind.label()
+            )));
+        }
+        let kind = match self.surrogate_kind {
+            KindArg::Shuffle => Kind::Shuffle,
+            KindArg::BlockShuffle => match self.block_len {
+                Some(len) if len >= 1 => Kind::BlockShuffle { len },
+                Some(len) => {
+                    return Err(CliError::usage(format!(
+                        "--block-len {len}: a block holds at least 1 value"
+                    )));
+                }
+                None => {
+                    return Err(CliError::usage(
+                        "--surrogate-kind block-shuffle needs --block-len L",
+                    ));
+                }
+            },
+            KindArg::Phase => Kind::PhaseRandomised,
+            KindArg::Aaft => Kind::Aaft,
+            KindArg::Iaaft => {
+                let (tolerance, max_iterations) = (self.iaaft_tolerance, self.iaaft_iterations);
+                if !(tolerance.is_finite() && tolerance >= 0.0) || max_iterations == 0 {
+                    return Err(CliError::usage(format!(
+                        "--iaaft-tolerance {tolerance} --iaaft-iterations {max_iterations}: need a finite tolerance >= 0 and at least 1 iteration"
+                    )));
+                }
+                Kind::Iaaft {
+                    tolerance,
+                    max_iterations,
+                }
+            }
+            KindArg::Twin => {
+                return Ok(Some(Plan {
+                    count,
+                    kind: self.surrogate_kind,
+                    method: SurrogateMethod::Twin {
+                        min_separation: self.twin_separation,
+                    },
+                    seed: self.seed,
+                }));
+            }
+        };
+        Ok(Some(Plan {
+            count,
+            kind: self.surrogate_kind,
+            method: SurrogateMethod::Series(kind),
+            seed: self.seed,
+        }))
+    }
+}
+
+/// The scalar series behind the points, where there is one (a one-column input, or --column
+/// with its embedding).
+pub struct Series {
+    /// The samples.
+    pub values: Vec<f64>,
+    /// Embedding dimension.
+    pub dim: usize,
+    /// Delay, in samples.
+    pub delay: usize,
+}
+
+/// Runs the test on the series (kinds of a series) or the points (twin surrogates) with a
+/// progress bar (analyses done of N + 1).
+pub fn run(
+    plan: &Plan,
+    series: Option<&Series>,
+    points: &Points,
+    settings: &Settings,
+    engine: Engine,
+) -> Result<SurrogateTest, CliError> {
+    let input = match (plan.method, series) {
+        (SurrogateMethod::Series(_), Some(s)) => SurrogateInput::Series {
+            x: &s.values,
+            dim: s.dim,
+            delay: s.delay,
+        },
+        (SurrogateMethod::Series(_), None) => {
+            return Err(CliError::usage(format!(
+                "--surrogate-kind {} makes surrogates of one scalar series, and the input gives {} columns: choose one with --column C (and --dim, --delay), or use --surrogate-kind twin",
+                plan.kind.label(),
+                points.dims()
+            )));
+        }
+        (SurrogateMethod::Twin { .. }, _) => SurrogateInput::Points(points),
+    };
+    let progress = Progress::new();
+    Ok(with_progress(
+        "surrogates",
+        || progress.get(),
+        || {
+            surrogate_test(
+                input,
+                plan.method,
+                plan.count,
+                plan.seed,
+                settings,
+                engine,
+                &progress,
+            )
+        },
+    )?)
+}
+
+/// The `surrogates` section of the JSON: the test's settings and, per measure, the observed
+/// value against the surrogates.
+pub fn to_json(plan: &Plan, test: &SurrogateTest) -> Value {
+    let observed = measures_json(&test.observed);
+    let measures: Map<String, Value> = test
+        .significance()
+        .into_iter()
+        .map(|(name, s)| {
+            (
+                name.to_owned(),
+                json!({
+                    "observed": observed[name],
+                    "mean": s.mean,
+                    "std": s.std,
+                    "quantiles": s.quantiles,
+                    "p_greater": s.p_greater,
+                    "p_less": s.p_less,
+                    "p_two_sided": s.p_two_sided,
+                    "z": s.z,
+                }),
+            )
+        })
+        .collect();
+    let mut v = json!({
+        "kind": plan.kind.label(),
+        "count": plan.count,
+        "seed": plan.seed,
+        "quantile_levels": QUANTILE_LEVELS,
+        "measures": measures,
+    });
+    let runs = &test.surrogates;
+    match plan.method {
+        SurrogateMethod::Series(Kind::BlockShuffle { len }) => v["block_len"] = json!(len),
+        SurrogateMethod::Series(Kind::Iaaft {
+            tolerance,
+            max_iterations,
+        }) => {
+            v["iaaft_tolerance"] = json!(tolerance);
+            v["iaaft_max_iterations"] = json!(max_iterations);
+            let iterations = runs.iter().map(|r| r.iterations);
+            v["iaaft_iterations_max"] = json!(iterations.clone().max());
+            v["iaaft_iterations_mean"] =
+                json!(iterations.sum::<usize>() as f64 / runs.len() as f64);
+        }
+        SurrogateMethod::Twin { min_separation } => {
+            v["twin_separation"] = json!(min_separation);
+            v["points_with_twins"] = json!(test.points_with_twins);
+        }
+        SurrogateMethod::Series(_) => {}
+    }
+    if let SurrogateMethod::Series(_) = plan.method {
+        let worst = runs
+            .iter()
+            .filter_map(|r| r.spectral_error)
+            .fold(0.0, f64::max);
+        v["spectral_error_max"] = json!(worst);
+    }
+    v
+}
+
+/// The header of the per-measure table.
+const SIGNIFICANCE_HEADER: &str =
+    "measure,observed,mean,std,q0.025,q0.05,q0.5,q0.95,q0.975,p_greater,p_less,p_two_sided,z";
+
+/// One row per measure: the observed value, the surrogates' mean, std and quantiles, the
+/// p-values and the z-score (an empty cell where the surrogates all agree).
+pub fn to_csv(test: &SurrogateTest) -> String {
+    let mut out = format!("{SIGNIFICANCE_HEADER}\n");
+    let observed = measure_cells(&test.observed.measures);
+    for ((name, s), observed) in test.significance().into_iter().zip(observed) {
+        let q: Vec<String> = s.quantiles.iter().map(|q| format!("{q}")).collect();
+        out.push_str(&format!(
+            "{name},{observed},{},{},{},{},{},{},{}\n",
+            s.mean,
+            s.std,
+            q.join(","),
+            s.p_greater,
+            s.p_less,
+            s.p_two_sided,
+            s.z.map_or_else(String::new, |z| format!("{z}"))
+        ));
+    }
+    out
+}
+
+/// Every surrogate as a row: its index, seed, ε, the IAAFT iterations and the spectral error
+/// where the kind has them, and every measure (the longest lines as integers).
+pub fn values_csv(plan: &Plan, test: &SurrogateTest) -> String {
+    let iaaft = matches!(plan.method, SurrogateMethod::Series(Kind::Iaaft { .. }));
+    let series = matches!(plan.method, SurrogateMethod::Series(_));
+    let mut head = vec!["surrogate", "seed", "epsilon"];
+    if iaaft {
+        head.push("iterations");
+    }
+    if series {
+        head.push("spectral_error");
+    }
+    head.extend(Measures::NAMES);
+    let mut out = head.join(",");
+    out.push('\n');
+    for (i, r) in test.surrogates.iter().enumerate() {
+        let mut cells = vec![i.to_string(), r.seed.to_string(), format!("{}", r.epsilon)];
+        if iaaft {
+            cells.push(r.iterations.to_string());
+        }
+        if let (true, Some(e)) = (series, r.spectral_error) {
+            cells.push(format!("{e}"));
+        }
+        cells.extend(measure_cells(&r.measures));
+        out.push_str(&cells.join(","));
+        out.push('\n');
+    }
+    out
+}

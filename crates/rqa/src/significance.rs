@@ -1,0 +1,200 @@
+//! Surrogate tests of the RQA measures: the measures of a series against their distribution
+//! over surrogates that keep only some of its properties (feature `surrogates`).
+
+use roadchaos_surrogates::{Kind, Significance, Twins, seed_of, significance, surrogate};
+
+use crate::kernel::{RecurrenceTest, distance, with_norm_kernel};
+use crate::parallel::map_in_order;
+use crate::{
+    Analysis, Engine, Measures, Points, Progress, RqaError, Settings, resolve_epsilon,
+    rqa_with_progress,
+};
+
+/// What the surrogates of a test are made from.
+#[derive(Debug, Clone, Copy)]
+pub enum SurrogateInput<'a> {
+    /// A scalar series, embedded with dimension `dim` and delay `delay` (as
+    /// [`Points::delay_embedding`]) before the analysis; each surrogate is a new series, embedded
+    /// the same way.
+    Series {
+        /// The samples.
+        x: &'a [f64],
+        /// Embedding dimension `m`.
+        dim: usize,
+        /// Delay `τ`, in samples.
+        delay: usize,
+    },
+    /// Phase-space points (a multivariate series, or an embedding already made): only twin
+    /// surrogates, which walk through the points themselves, can be made of them.
+    Points(&'a Points),
+}
+
+/// How the surrogates are made.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SurrogateMethod {
+    /// A surrogate of the scalar series of an [`SurrogateInput::Series`]: shuffles, Fourier phase
+    /// randomisation, AAFT, IAAFT.
+    Series(Kind),
+    /// Twin surrogates of the points (Thiel et al. 2006), twins from the original's recurrence
+    /// matrix at its resolved ε, twins closer in time than `min_separation` not used.
+    Twin {
+        /// The smallest time separation of twins a walk jumps between (1: any other point).
+        min_separation: usize,
+    },
+}
+
+/// One surrogate's analysis.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SurrogateRun {
+    /// The seed it was drawn from (`seed_of(seed, i)` for surrogate `i`): the surrogate alone is
+    /// made again from it.
+    pub seed: u64,
+    /// The ε its analysis used (the threshold rule applied to the surrogate).
+    pub epsilon: f64,
+    /// Its measures.
+    pub measures: Measures,
+    /// IAAFT iterations (0 for the other kinds).
+    pub iterations: usize,
+    /// The relative distance of its Fourier amplitudes from the original's (`None` for twin
+    /// surrogates, which are no series).
+    pub spectral_error: Option<f64>,
+}
+
+/// A surrogate test: the original's analysis and one analysis per surrogate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurrogateTest {
+    /// The analysis of the original.
+    pub observed: Analysis,
+    /// The surrogates' analyses, in the order of their index.
+    pub surrogates: Vec<SurrogateRun>,
+    /// For twin surrogates, the points with at least one usable twin.
+    pub points_with_twins: Option<usize>,
+}
+
+impl SurrogateTest {
+    /// Every measure ([`Measures::NAMES`]) of the original against its surrogate distribution.
+    pub fn significance(&self) -> Vec<(&'static str, Significance)> {
+        let observed = self.observed.measures.values();
+        Measures::NAMES
+            .iter()
+            .enumerate()
+            .map(|(k, &name)| {
+                let values: Vec<f64> = self
+                    .surrogates
+                    .iter()
+                    .map(|s| s.measures.values()[k])
+                    .collect();
+                let s = significance(observed[k], &values)
+                    .expect("a test has surrogates and measures are finite");
+                (name, s)
+            })
+            .collect()
+    }
+}
+
+/// The RQA of `original` and of `count` surrogates of it, surrogate `i` drawn from
+/// `seed_of(seed, i)` and analysed with the same `settings` (a relative threshold is resolved
+/// on each surrogate, so an `RecurrenceRate` target compares at equal recurrence rate).
+///
+/// Surrogates run in parallel (feature `rayon`); the result is the same on any number of
+/// threads. `progress` counts analyses: `count + 1` in all.
+///
+/// ```
+/// use roadchaos_rqa::surrogates::Kind;
+/// use roadchaos_rqa::{Engine, Norm, Profile, Progress, Settings, SurrogateInput, SurrogateMethod, surrogate_test};
+/// // a logistic map: deterministic, and white to second order
+/// let mut z = 0.4;
+/// let x: Vec<f64> = (0..400).map(|_| { z = 4.0 * z * (1.0 - z); z }).collect();
+/// let settings = Settings::new(Norm::Euclidean, 0.1, Profile::Paper);
+/// let test = surrogate_test(SurrogateInput::Series { x: &x, dim: 2, delay: 1 },
+///     SurrogateMethod::Series(Kind::Shuffle), 19, 1, &settings, Engine::MatrixFree, &Progress::new()).unwrap();
+/// let (name, det) = test.significance()[1];
+/// assert_eq!(name, "DET");
+/// assert_eq!(det.p_greater, 1.0 / 20.0); // more determinism than any shuffle
+/// ```
+pub fn surrogate_test(
+    original: SurrogateInput<'_>,
+    method: SurrogateMethod,
+    count: usize,
+    seed: u64,
+    settings: &Settings,
+    engine: Engine,
+    progress: &Progress,
+) -> Result<SurrogateTest, RqaError> {
+    if count == 0 {
+        return Err(RqaError::NoSurrogates);
+    }
+    let embedded;
+    let points = match original {
+        SurrogateInput::Series { x, dim, delay } => {
+            embedded = Points::delay_embedding(x, dim, delay)?;
+            &embedded
+        }
+        SurrogateInput::Points(p) => p,
+    };
+    progress.add_total(count as u64 + 1);
+    let observed = rqa_with_progress(points, settings, engine, &Progress::new())?;
+    progress.advance(1);
+    let analyse = |p: &Points, seed: u64, iterations: usize, spectral_error: Option<f64>| {
+        let a = rqa_with_progress(p, settings, engine, &Progress::new());
+        progress.advance(1);
+        a.map(|a| SurrogateRun {
+            seed,
+            epsilon: a.epsilon,
+            measures: a.measures,
+            iterations,
+            spectral_error,
+        })
+    };
+    let seeds: Vec<u64> = (0..count).map(|i| seed_of(seed, i)).collect();
+    let (runs, points_with_twins) = match (method, original) {
+        (SurrogateMethod::Series(kind), SurrogateInput::Series { x, dim, delay }) => {
+            let runs = map_in_order(&seeds, |&s| {
+                let made = surrogate(x, kind, s)?;
+                let p = Points::delay_embedding(&made.values, dim, delay)?;
+                analyse(&p, s, made.iterations, Some(made.spectral_error))
+            });
+            (runs, None)
+        }
+        (SurrogateMethod::Series(kind), SurrogateInput::Points(_)) => {
+            return Err(RqaError::SurrogateNeedsSeries {
+                kind: format!("{kind:?}"),
+            });
+        }
+        (SurrogateMethod::Twin { min_separation }, _) => {
+            let twins = recurrence_twins(points, settings, min_separation)?;
+            let runs = map_in_order(&seeds, |&s| {
+                analyse(&points.select(&twins.surrogate(s)), s, 0, None)
+            });
+            (runs, Some(twins.points_with_twins()))
+        }
+    };
+    Ok(SurrogateTest {
+        observed,
+        surrogates: runs.into_iter().collect::<Result<_, _>>()?,
+        points_with_twins,
+    })
+}
+
+/// The twins of `points` in their recurrence matrix at the ε `settings` resolve to, with the
+/// engines' own recurrence test (the same matrix, cell for cell).
+pub fn recurrence_twins(
+    points: &Points,
+    settings: &Settings,
+    min_separation: usize,
+) -> Result<Twins, RqaError> {
+    let eps = resolve_epsilon(points, settings)?;
+    let test = RecurrenceTest::new(settings.norm, eps, settings.conventions.comparison);
+    let (n, m) = (points.len(), points.dims());
+    // points as rows (array of structures): each pair's distance reads two contiguous slices
+    let rows: Vec<f64> = (0..n)
+        .flat_map(|i| (0..m).map(move |d| points.coord(d)[i]))
+        .collect();
+    let row = |i: usize| &rows[i * m..(i + 1) * m];
+    Ok(
+        with_norm_kernel!(settings.norm, K => Twins::find(n, min_separation, |i, j| {
+            test.exact(distance::<K>(row(i), row(j)))
+        })),
+    )
+}

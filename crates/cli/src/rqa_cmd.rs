@@ -614,7 +614,8 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
             let body = match args.format {
                 Format::Json => {
                     let mut v = to_json(&t.observed, &settings, inputs("auto", None));
-                    v["surrogates"] = rqa_surrogates::to_json(plan, &t);
+                    let channels = if series.is_some() { 1 } else { points.dims() };
+                    v["surrogates"] = rqa_surrogates::to_json(plan, &t, channels);
                     json_text(&v)
                 }
                 Format::Csv => rqa_surrogates::to_csv(&t),

@@ -54,8 +54,10 @@ pub struct SurrogateArgs {
     #[arg(long, value_name = "N",
           conflicts_with_all = ["cross", "joint", "window", "rr_curve", "tile"])]
     pub surrogates: Option<usize>,
-    /// How the surrogates are made. All but twin need one scalar series: a one-column input or
-    /// --column (embedded with --dim and --delay after the surrogate is made).
+    /// How the surrogates are made. Of one column (a one-column input, or --column, embedded
+    /// with --dim and --delay after the surrogate is made) or of several (--columns: the
+    /// columns kept together, so that their cross-correlations survive); twin surrogates walk
+    /// through the points themselves.
     #[arg(long, value_enum, default_value_t = KindArg::Iaaft, requires = "surrogates")]
     pub surrogate_kind: KindArg,
     /// Values per block of --surrogate-kind block-shuffle.
@@ -178,8 +180,7 @@ pub struct Series {
     pub delay: usize,
 }
 
-/// Runs the test on the series (kinds of a series) or the points (twin surrogates) with a
-/// progress bar (analyses done of N + 1).
+/// Runs the test on the series or the points with a progress bar (analyses done of N + 1).
 pub fn run(
     plan: &Plan,
     series: Option<&Series>,
@@ -187,20 +188,15 @@ pub fn run(
     settings: &Settings,
     engine: Engine,
 ) -> Result<SurrogateTest, CliError> {
+    // a scalar series is surrogated and then embedded; other points (several columns) get
+    // multivariate surrogates of their coordinates, or twin surrogates
     let input = match (plan.method, series) {
         (SurrogateMethod::Series(_), Some(s)) => SurrogateInput::Series {
             x: &s.values,
             dim: s.dim,
             delay: s.delay,
         },
-        (SurrogateMethod::Series(_), None) => {
-            return Err(CliError::usage(format!(
-                "--surrogate-kind {} makes surrogates of one scalar series, and the input gives {} columns: choose one with --column C (and --dim, --delay), or use --surrogate-kind twin",
-                plan.kind.label(),
-                points.dims()
-            )));
-        }
-        (SurrogateMethod::Twin { .. }, _) => SurrogateInput::Points(points),
+        _ => SurrogateInput::Points(points),
     };
     let progress = Progress::new();
     Ok(with_progress(
@@ -222,7 +218,7 @@ pub fn run(
 
 /// The `surrogates` section of the JSON: the test's settings and, per measure, the observed
 /// value against the surrogates.
-pub fn to_json(plan: &Plan, test: &SurrogateTest) -> Value {
+pub fn to_json(plan: &Plan, test: &SurrogateTest, channels: usize) -> Value {
     let observed = measures_json(&test.observed);
     let measures: Map<String, Value> = test
         .significance()
@@ -271,6 +267,7 @@ pub fn to_json(plan: &Plan, test: &SurrogateTest) -> Value {
         SurrogateMethod::Series(_) => {}
     }
     if let SurrogateMethod::Series(_) = plan.method {
+        v["channels"] = json!(channels);
         let worst = runs
             .iter()
             .filter_map(|r| r.spectral_error)

@@ -178,14 +178,6 @@ pub enum RqaError {
     /// A surrogate test asked for no surrogates.
     #[error("a surrogate test needs at least 1 surrogate")]
     NoSurrogates,
-    /// A surrogate of a series asked for points that are not one scalar series.
-    #[error(
-        "{kind} surrogates are made of one scalar series: give the series with its embedding (or use twin surrogates, which walk through the points)"
-    )]
-    SurrogateNeedsSeries {
-        /// The kind asked for.
-        kind: String,
-    },
     /// A surrogate that could not be made.
     #[cfg(feature = "surrogates")]
     #[error(transparent)]

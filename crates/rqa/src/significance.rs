@@ -1,7 +1,9 @@
 //! Surrogate tests of the RQA measures: the measures of a series against their distribution
 //! over surrogates that keep only some of its properties (feature `surrogates`).
 
-use roadchaos_surrogates::{Kind, Significance, Twins, seed_of, significance, surrogate};
+use roadchaos_surrogates::{
+    Kind, Significance, Twins, multivariate_surrogate, seed_of, significance, surrogate,
+};
 
 use crate::kernel::{RecurrenceTest, distance, with_norm_kernel};
 use crate::parallel::map_in_order;
@@ -24,16 +26,19 @@ pub enum SurrogateInput<'a> {
         /// Delay `τ`, in samples.
         delay: usize,
     },
-    /// Phase-space points (a multivariate series, or an embedding already made): only twin
-    /// surrogates, which walk through the points themselves, can be made of them.
+    /// Phase-space points: a measured multivariate series, whose coordinates a series kind
+    /// turns into a multivariate surrogate (the channels kept together, their cross-spectra
+    /// kept: [`multivariate_surrogate`]), or any points for twin surrogates. (For a delay
+    /// embedding give the [`Series`](Self::Series): its coordinates are one series shifted.)
     Points(&'a Points),
 }
 
 /// How the surrogates are made.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SurrogateMethod {
-    /// A surrogate of the scalar series of an [`SurrogateInput::Series`]: shuffles, Fourier phase
-    /// randomisation, AAFT, IAAFT.
+    /// A surrogate of the series (shuffles, Fourier phase randomisation, AAFT, IAAFT): of the
+    /// scalar series of a [`SurrogateInput::Series`], of the coordinates of
+    /// [`SurrogateInput::Points`].
     Series(Kind),
     /// Twin surrogates of the points (Thiel et al. 2006), twins from the original's recurrence
     /// matrix at its resolved ε, twins closer in time than `min_separation` not used.
@@ -157,10 +162,14 @@ pub fn surrogate_test(
             });
             (runs, None)
         }
-        (SurrogateMethod::Series(kind), SurrogateInput::Points(_)) => {
-            return Err(RqaError::SurrogateNeedsSeries {
-                kind: format!("{kind:?}"),
+        (SurrogateMethod::Series(kind), SurrogateInput::Points(p)) => {
+            let coords: Vec<&[f64]> = (0..p.dims()).map(|d| p.coord(d)).collect();
+            let runs = map_in_order(&seeds, |&s| {
+                let made = multivariate_surrogate(&coords, kind, s)?;
+                let q = Points::from_columns(made.channels)?;
+                analyse(&q, s, made.iterations, Some(made.spectral_error))
             });
+            (runs, None)
         }
         (SurrogateMethod::Twin { min_separation }, _) => {
             let twins = recurrence_twins(points, settings, min_separation)?;

@@ -11,12 +11,27 @@ pub enum SurrogateError {
         len: usize,
     },
     /// A value that is NaN or infinite.
-    #[error("value {index} of the series is {value}: surrogates need finite values")]
+    #[error("value {index} of channel {channel} is {value}: surrogates need finite values")]
     NonFinite {
+        /// Its channel (0 for a single series).
+        channel: usize,
         /// Its position.
         index: usize,
         /// The value.
         value: f64,
+    },
+    /// No channel at all.
+    #[error("no channel: a multivariate surrogate needs at least one series")]
+    NoChannels,
+    /// Channels of different lengths.
+    #[error("channel {channel} has {len} values, channel 0 has {first}: channels are equally long")]
+    ChannelLengths {
+        /// The channel that differs.
+        channel: usize,
+        /// Its length.
+        len: usize,
+        /// The first channel's length.
+        first: usize,
     },
     /// A block length of 0 or longer than the series.
     #[error("block length {len}: need 1 <= len <= {n} (the series' length)")]

@@ -1,9 +1,9 @@
-//! Surrogates through the Fourier transform: phase randomisation, AAFT, IAAFT.
+//! MultivariateSurrogate through the Fourier transform: phase randomisation, AAFT, IAAFT.
 
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 
-use crate::Surrogate;
+use crate::MultivariateSurrogate;
 use crate::random::Stream;
 use crate::shuffle::shuffle;
 
@@ -31,35 +31,42 @@ pub fn spectrum(x: &[f64]) -> Vec<f64> {
     forward(x).iter().map(|c| c.norm()).collect()
 }
 
-/// `‖|S| − |X|‖₂ / ‖|X|‖₂` over all frequencies.
-pub(crate) fn spectral_error(x: &[f64], s: &[f64]) -> f64 {
-    let (a, b) = (spectrum(x), spectrum(s));
-    let norm: f64 = a.iter().map(|v| v * v).sum::<f64>().sqrt();
-    let diff: f64 = a
-        .iter()
-        .zip(&b)
-        .map(|(p, q)| (p - q) * (p - q))
-        .sum::<f64>()
-        .sqrt();
+/// `‖|S| − |X|‖₂ / ‖|X|‖₂` over all frequencies and channels.
+pub(crate) fn spectral_error(x: &[&[f64]], s: &[Vec<f64>]) -> f64 {
+    let (mut norm, mut diff) = (0.0, 0.0);
+    for (x, s) in x.iter().zip(s) {
+        let (a, b) = (spectrum(x), spectrum(s));
+        norm += a.iter().map(|v| v * v).sum::<f64>();
+        diff += a
+            .iter()
+            .zip(&b)
+            .map(|(p, q)| (p - q) * (p - q))
+            .sum::<f64>();
+    }
+    let (norm, diff) = (norm.sqrt(), diff.sqrt());
     if norm > 0.0 { diff / norm } else { diff }
 }
 
-/// Random phases on the frequencies `1 … ⌈N/2⌉ − 1`, their mirrors conjugate (a real inverse);
-/// the mean (k = 0) and the Nyquist term of an even length kept.
-fn randomise_phases(spec: &mut [Complex<f64>], rng: &mut Stream) {
-    let n = spec.len();
+/// The same random phase `ψ_k` added to the Fourier coefficients of every channel on the
+/// frequencies `1 … ⌈N/2⌉ − 1`, their mirrors conjugate (a real inverse); the mean (k = 0) and the
+/// Nyquist term of an even length kept. Adding one phase to all channels keeps each channel's
+/// amplitudes and every cross-spectrum `X_a X_b*` (Prichard & Theiler 1994).
+fn randomise_phases(specs: &mut [Vec<Complex<f64>>], rng: &mut Stream) {
+    let n = specs[0].len();
     for k in 1..n.div_ceil(2) {
-        let phase = std::f64::consts::TAU * rng.uniform();
-        let c = Complex::from_polar(spec[k].norm(), phase);
-        spec[k] = c;
-        spec[n - k] = c.conj();
+        let turn = Complex::from_polar(1.0, std::f64::consts::TAU * rng.uniform());
+        for spec in specs.iter_mut() {
+            let c = spec[k] * turn;
+            spec[k] = c;
+            spec[n - k] = c.conj();
+        }
     }
 }
 
-pub(crate) fn phase_randomised(x: &[f64], rng: &mut Stream) -> Vec<f64> {
-    let mut spec = forward(x);
-    randomise_phases(&mut spec, rng);
-    inverse(spec)
+pub(crate) fn phase_randomised(x: &[&[f64]], rng: &mut Stream) -> Vec<Vec<f64>> {
+    let mut specs: Vec<_> = x.iter().map(|c| forward(c)).collect();
+    randomise_phases(&mut specs, rng);
+    specs.into_iter().map(inverse).collect()
 }
 
 /// The order that sorts `v` (ties by position, so deterministic).
@@ -85,44 +92,70 @@ fn sorted(x: &[f64]) -> Vec<f64> {
     s
 }
 
-pub(crate) fn aaft(x: &[f64], rng: &mut Stream) -> Vec<f64> {
-    let mut gauss: Vec<f64> = (0..x.len()).map(|_| rng.normal()).collect();
-    gauss.sort_by(f64::total_cmp);
-    let y = rank_match(&gauss, x);
-    let y = phase_randomised(&y, rng);
-    rank_match(&sorted(x), &y)
+/// AAFT per channel: Gaussian values in the channel's ranks (channel by channel), one phase
+/// randomisation for all, the channel's values put back in the ranks of the result.
+pub(crate) fn aaft(x: &[&[f64]], rng: &mut Stream) -> Vec<Vec<f64>> {
+    let gaussian: Vec<Vec<f64>> = x
+        .iter()
+        .map(|c| {
+            let mut g: Vec<f64> = (0..c.len()).map(|_| rng.normal()).collect();
+            g.sort_by(f64::total_cmp);
+            rank_match(&g, c)
+        })
+        .collect();
+    let refs: Vec<&[f64]> = gaussian.iter().map(Vec::as_slice).collect();
+    phase_randomised(&refs, rng)
+        .iter()
+        .zip(x)
+        .map(|(y, c)| rank_match(&sorted(c), y))
+        .collect()
 }
 
+/// Multivariate IAAFT (Schreiber & Schmitz 2000, Sec. 6.2): from one shuffle of the time
+/// indices, alternately impose the amplitudes — each channel's coefficients `X_m(k) e^{iα_k}`,
+/// one rotation `α_k = arg Σ_m C_m(k) X_m(k)*` for all channels, the closest to the current
+/// coefficients `C_m(k)` that keeps every cross-spectrum (for one channel, the current phases
+/// with the original amplitudes) — and the values, channel by channel by rank.
 pub(crate) fn iaaft(
-    x: &[f64],
+    x: &[&[f64]],
     tolerance: f64,
     max_iterations: usize,
     rng: &mut Stream,
-) -> Surrogate {
-    let amplitudes = spectrum(x);
-    let values = sorted(x);
+) -> MultivariateSurrogate {
+    let originals: Vec<Vec<Complex<f64>>> = x.iter().map(|c| forward(c)).collect();
+    let values: Vec<Vec<f64>> = x.iter().map(|c| sorted(c)).collect();
     let mut s = shuffle(x, rng);
-    let mut ranks = order(&s);
+    let mut ranks: Vec<Vec<usize>> = s.iter().map(|c| order(c)).collect();
     let mut error = spectral_error(x, &s);
     let mut iterations = 0;
+    let n = x[0].len();
     while iterations < max_iterations {
         iterations += 1;
-        // impose the amplitudes, keep the phases
-        let spec: Vec<Complex<f64>> = forward(&s)
-            .iter()
-            .zip(&amplitudes)
-            .map(|(c, &a)| {
-                let r = c.norm();
+        let current: Vec<Vec<Complex<f64>>> = s.iter().map(|c| forward(c)).collect();
+        let turn: Vec<Complex<f64>> = (0..n)
+            .map(|k| {
+                let dot: Complex<f64> = current
+                    .iter()
+                    .zip(&originals)
+                    .map(|(c, o)| c[k] * o[k].conj())
+                    .sum();
+                let r = dot.norm();
                 if r > 0.0 {
-                    c * (a / r)
+                    dot / r
                 } else {
-                    Complex::new(a, 0.0)
+                    Complex::new(1.0, 0.0)
                 }
             })
             .collect();
-        // impose the values, by rank
-        s = rank_match(&values, &inverse(spec));
-        let new_ranks = order(&s);
+        s = originals
+            .iter()
+            .zip(&values)
+            .map(|(o, v)| {
+                let spec: Vec<Complex<f64>> = o.iter().zip(&turn).map(|(o, t)| o * t).collect();
+                rank_match(v, &inverse(spec))
+            })
+            .collect();
+        let new_ranks: Vec<Vec<usize>> = s.iter().map(|c| order(c)).collect();
         let new_error = spectral_error(x, &s);
         let settled = new_ranks == ranks;
         let small_change = (error - new_error).abs() <= tolerance * error.max(f64::MIN_POSITIVE);
@@ -132,8 +165,8 @@ pub(crate) fn iaaft(
             break;
         }
     }
-    Surrogate {
-        values: s,
+    MultivariateSurrogate {
+        channels: s,
         iterations,
         spectral_error: error,
     }

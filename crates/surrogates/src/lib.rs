@@ -16,7 +16,8 @@
 //! - [`Twins`]: twin surrogates (Thiel et al. 2006) of a trajectory in any dimension, from its
 //!   recurrence — new walks through the trajectory's own points that keep its attractor.
 //!
-//! [`surrogate`] makes one, from a seed; [`surrogates`] makes `count` with seeds derived from one
+//! [`surrogate`] makes one, from a seed; [`multivariate_surrogate`] one of several channels,
+//! kept together (the same reordering, the same random phases: the cross-correlations survive); [`surrogates`] makes `count` with seeds derived from one
 //! (surrogate `i` is the same whatever else is made). The generator is ChaCha8 (`rand_chacha`),
 //! so the numbers are the same on every machine.
 //!
@@ -78,6 +79,18 @@ pub struct Surrogate {
     pub spectral_error: f64,
 }
 
+/// A surrogate of a multivariate series: its channels, and what it cost.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MultivariateSurrogate {
+    /// The surrogate channels, in the order given, each as long as the original.
+    pub channels: Vec<Vec<f64>>,
+    /// Iterations made (IAAFT; 0 for the other kinds).
+    pub iterations: usize,
+    /// The relative distance of the Fourier amplitudes from the original's over all channels,
+    /// `(Σ_m ‖|S_m| − |X_m|‖₂²)^½ / (Σ_m ‖|X_m|‖₂²)^½`.
+    pub spectral_error: f64,
+}
+
 /// A surrogate of `x` of the given kind, drawn from `seed`.
 ///
 /// ```
@@ -90,22 +103,54 @@ pub struct Surrogate {
 /// assert_eq!(sorted, [1.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 9.0]);
 /// ```
 pub fn surrogate(x: &[f64], kind: Kind, seed: u64) -> Result<Surrogate, SurrogateError> {
-    check(x, kind)?;
+    let mut m = multivariate_surrogate(&[x], kind, seed)?;
+    Ok(Surrogate {
+        values: m.channels.swap_remove(0),
+        iterations: m.iterations,
+        spectral_error: m.spectral_error,
+    })
+}
+
+/// A surrogate of the multivariate series whose channels (equally long) are `channels`, drawn
+/// from `seed`; one channel gives [`surrogate`]'s series, bit for bit.
+///
+/// The channels are kept together: the shuffles reorder the time indices of all channels alike
+/// (each time's vector of values stays whole); phase randomisation and AAFT add the same random
+/// phase to every channel's Fourier coefficient, and IAAFT rotates all channels' coefficients by
+/// one angle per frequency, so that the cross-spectra (the linear cross-correlations) are kept
+/// along with each channel's spectrum (Prichard & Theiler 1994; Schreiber & Schmitz 2000).
+///
+/// ```
+/// use roadchaos_surrogates::{Kind, multivariate_surrogate};
+/// let a: Vec<f64> = (0..64).map(|i| (0.3 * i as f64).sin()).collect();
+/// let b: Vec<f64> = a.iter().map(|v| 2.0 * v + 1.0).collect();
+/// let s = multivariate_surrogate(&[&a, &b], Kind::PhaseRandomised, 3).unwrap();
+/// // a linear relation between the channels survives
+/// for (p, q) in s.channels[0].iter().zip(&s.channels[1]) {
+///     assert!((q - (2.0 * p + 1.0)).abs() < 1e-12);
+/// }
+/// ```
+pub fn multivariate_surrogate(
+    channels: &[&[f64]],
+    kind: Kind,
+    seed: u64,
+) -> Result<MultivariateSurrogate, SurrogateError> {
+    check(channels, kind)?;
     let mut rng = Stream::new(seed);
-    let plain = |values: Vec<f64>| Surrogate {
-        spectral_error: fourier::spectral_error(x, &values),
-        values,
+    let plain = |made: Vec<Vec<f64>>| MultivariateSurrogate {
+        spectral_error: fourier::spectral_error(channels, &made),
+        channels: made,
         iterations: 0,
     };
     Ok(match kind {
-        Kind::Shuffle => plain(shuffle::shuffle(x, &mut rng)),
-        Kind::BlockShuffle { len } => plain(shuffle::block_shuffle(x, len, &mut rng)),
-        Kind::PhaseRandomised => plain(fourier::phase_randomised(x, &mut rng)),
-        Kind::Aaft => plain(fourier::aaft(x, &mut rng)),
+        Kind::Shuffle => plain(shuffle::shuffle(channels, &mut rng)),
+        Kind::BlockShuffle { len } => plain(shuffle::block_shuffle(channels, len, &mut rng)),
+        Kind::PhaseRandomised => plain(fourier::phase_randomised(channels, &mut rng)),
+        Kind::Aaft => plain(fourier::aaft(channels, &mut rng)),
         Kind::Iaaft {
             tolerance,
             max_iterations,
-        } => fourier::iaaft(x, tolerance, max_iterations, &mut rng),
+        } => fourier::iaaft(channels, tolerance, max_iterations, &mut rng),
     })
 }
 
@@ -129,16 +174,33 @@ pub fn seed_of(seed: u64, i: usize) -> u64 {
     random::derive(seed, i as u64)
 }
 
-fn check(x: &[f64], kind: Kind) -> Result<(), SurrogateError> {
-    if x.len() < 2 {
-        return Err(SurrogateError::TooShort { len: x.len() });
+fn check(channels: &[&[f64]], kind: Kind) -> Result<(), SurrogateError> {
+    let Some(first) = channels.first() else {
+        return Err(SurrogateError::NoChannels);
+    };
+    let n = first.len();
+    if let Some((channel, c)) = channels.iter().enumerate().find(|(_, c)| c.len() != n) {
+        return Err(SurrogateError::ChannelLengths {
+            channel,
+            len: c.len(),
+            first: n,
+        });
     }
-    if let Some((index, &value)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-        return Err(SurrogateError::NonFinite { index, value });
+    if n < 2 {
+        return Err(SurrogateError::TooShort { len: n });
+    }
+    for (channel, c) in channels.iter().enumerate() {
+        if let Some((index, &value)) = c.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(SurrogateError::NonFinite {
+                channel,
+                index,
+                value,
+            });
+        }
     }
     match kind {
-        Kind::BlockShuffle { len } if len == 0 || len > x.len() => {
-            Err(SurrogateError::BadBlock { len, n: x.len() })
+        Kind::BlockShuffle { len } if len == 0 || len > n => {
+            Err(SurrogateError::BadBlock { len, n })
         }
         Kind::Iaaft {
             tolerance,

@@ -1,4 +1,5 @@
-//! Surrogates by reordering: a random permutation, and blocks in random order.
+//! Surrogates by reordering: a random permutation, and blocks in random order, of the time
+//! indices (the same for every channel, so each time's values stay together).
 
 use crate::random::Stream;
 
@@ -9,14 +10,22 @@ pub(crate) fn permute<T>(v: &mut [T], rng: &mut Stream) {
     }
 }
 
-pub(crate) fn shuffle(x: &[f64], rng: &mut Stream) -> Vec<f64> {
-    let mut v = x.to_vec();
-    permute(&mut v, rng);
-    v
+/// Every channel read at `order`.
+fn reorder(x: &[&[f64]], order: &[usize]) -> Vec<Vec<f64>> {
+    x.iter()
+        .map(|c| order.iter().map(|&i| c[i]).collect())
+        .collect()
 }
 
-pub(crate) fn block_shuffle(x: &[f64], len: usize, rng: &mut Stream) -> Vec<f64> {
-    let mut blocks: Vec<&[f64]> = x.chunks(len).collect();
+pub(crate) fn shuffle(x: &[&[f64]], rng: &mut Stream) -> Vec<Vec<f64>> {
+    let mut order: Vec<usize> = (0..x[0].len()).collect();
+    permute(&mut order, rng);
+    reorder(x, &order)
+}
+
+pub(crate) fn block_shuffle(x: &[&[f64]], len: usize, rng: &mut Stream) -> Vec<Vec<f64>> {
+    let times: Vec<usize> = (0..x[0].len()).collect();
+    let mut blocks: Vec<&[usize]> = times.chunks(len).collect();
     permute(&mut blocks, rng);
-    blocks.concat()
+    reorder(x, &blocks.concat())
 }

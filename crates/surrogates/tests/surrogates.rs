@@ -1,7 +1,8 @@
 //! What each surrogate keeps, exactly or to its stated tolerance, and that a seed fixes it.
 
 use roadchaos_surrogates::{
-    Kind, SurrogateError, Twins, significance, spectrum, surrogate, surrogates,
+    Kind, SurrogateError, Twins, multivariate_surrogate, significance, spectrum, surrogate,
+    surrogates,
 };
 
 /// A noisy oscillation with a skewed distribution (a logistic map added to a sine): its values
@@ -170,7 +171,11 @@ fn bad_inputs_are_refused_by_value() {
     );
     assert!(matches!(
         surrogate(&[1.0, f64::NAN, 2.0], Kind::Aaft, 0),
-        Err(SurrogateError::NonFinite { index: 1, .. })
+        Err(SurrogateError::NonFinite {
+            channel: 0,
+            index: 1,
+            ..
+        })
     ));
     assert_eq!(
         surrogate(&[1.0, 2.0], Kind::BlockShuffle { len: 3 }, 0).unwrap_err(),
@@ -306,4 +311,92 @@ fn twin_walks_choose_uniformly_among_the_twins() {
     // and the walks are fixed by their seed
     assert_eq!(t.surrogates(3, 9), t.surrogates(3, 9));
     assert_ne!(t.surrogate(1), t.surrogate(2));
+}
+
+/// Two channels that move together: the series and a lagged, skewed copy plus its own tone.
+fn channels(n: usize) -> (Vec<f64>, Vec<f64>) {
+    let a = series(n + 3);
+    let b: Vec<f64> = (0..n)
+        .map(|i| 0.8 * a[i + 3] + 0.2 * a[i + 3].powi(3) + 0.3 * (0.05 * i as f64).cos())
+        .collect();
+    (a[..n].to_vec(), b)
+}
+
+fn correlation(a: &[f64], b: &[f64]) -> f64 {
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let (ma, mb) = (mean(a), mean(b));
+    let cov: f64 = a.iter().zip(b).map(|(x, y)| (x - ma) * (y - mb)).sum();
+    let var = |v: &[f64], m: f64| v.iter().map(|x| (x - m) * (x - m)).sum::<f64>();
+    cov / (var(a, ma) * var(b, mb)).sqrt()
+}
+
+#[test]
+fn multivariate_surrogates_keep_the_channels_together() {
+    let (a, b) = channels(600);
+    let x: [&[f64]; 2] = [&a, &b];
+    // shuffles move whole time points: the multiset of (a_t, b_t) pairs is kept
+    for kind in [Kind::Shuffle, Kind::BlockShuffle { len: 40 }] {
+        let s = multivariate_surrogate(&x, kind, 4).unwrap();
+        let pairs = |p: &[f64], q: &[f64]| {
+            let mut v: Vec<(u64, u64)> = p
+                .iter()
+                .zip(q)
+                .map(|(p, q)| (p.to_bits(), q.to_bits()))
+                .collect();
+            v.sort_unstable();
+            v
+        };
+        assert_eq!(
+            pairs(&s.channels[0], &s.channels[1]),
+            pairs(&a, &b),
+            "{kind:?}"
+        );
+    }
+    // one random phase for both channels: the spectrum of every linear combination is kept, so
+    // the cross-spectrum is (independent phases would keep only each channel's)
+    let s = multivariate_surrogate(&x, Kind::PhaseRandomised, 4).unwrap();
+    for (wa, wb) in [(1.0, 0.0), (0.0, 1.0), (1.0, 1.0), (1.0, -2.0)] {
+        let mix = |p: &[f64], q: &[f64]| -> Vec<f64> {
+            p.iter().zip(q).map(|(p, q)| wa * p + wb * q).collect()
+        };
+        let (want, got) = (
+            spectrum(&mix(&a, &b)),
+            spectrum(&mix(&s.channels[0], &s.channels[1])),
+        );
+        let top = want.iter().copied().fold(0.0, f64::max);
+        for (p, q) in want.iter().zip(&got) {
+            assert!((p - q).abs() <= 1e-11 * top, "{wa} a + {wb} b: {p} vs {q}");
+        }
+    }
+    // IAAFT: each channel's values exactly, the spectra to the reported error, and the
+    // correlation between the channels (0.9 here) near the original's
+    let s = multivariate_surrogate(&x, IAAFT, 4).unwrap();
+    assert_eq!(sorted(&s.channels[0]), sorted(&a));
+    assert_eq!(sorted(&s.channels[1]), sorted(&b));
+    assert!(s.spectral_error < 0.05, "{}", s.spectral_error);
+    let (want, got) = (
+        correlation(&a, &b),
+        correlation(&s.channels[0], &s.channels[1]),
+    );
+    assert!(
+        want.abs() > 0.5 && (want - got).abs() < 0.05,
+        "correlation {want} vs {got}"
+    );
+    // one channel of a multivariate call is the univariate surrogate
+    let one = multivariate_surrogate(&[&a], IAAFT, 4).unwrap();
+    let single = surrogate(&a, IAAFT, 4).unwrap();
+    assert_eq!(one.channels[0], single.values);
+    // refusals
+    assert_eq!(
+        multivariate_surrogate(&[], Kind::Shuffle, 0),
+        Err(SurrogateError::NoChannels)
+    );
+    assert_eq!(
+        multivariate_surrogate(&[&a, &b[..10]], Kind::Shuffle, 0),
+        Err(SurrogateError::ChannelLengths {
+            channel: 1,
+            len: 10,
+            first: 600
+        })
+    );
 }

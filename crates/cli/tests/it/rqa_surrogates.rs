@@ -287,6 +287,36 @@ fn twin_surrogates_take_every_column() {
 }
 
 #[test]
+fn several_columns_get_multivariate_surrogates() {
+    let dir = tmp("multi");
+    let (path, x, y) = table(&dir, 300);
+    let out = ok(&run(&[
+        "rqa",
+        s(&path),
+        "--eps-std",
+        "0.2",
+        "--surrogates",
+        "5",
+        "--surrogate-kind",
+        "aaft",
+    ]));
+    let v: Value = serde_json::from_str(&out).unwrap();
+    let p = Points::from_columns(vec![x, y]).unwrap();
+    let lib = library(
+        SurrogateInput::Points(&p),
+        SurrogateMethod::Series(Kind::Aaft),
+        5,
+        1,
+    );
+    let sur = &v["surrogates"];
+    assert_eq!(sur["channels"], 2);
+    for (name, sig) in lib.significance() {
+        let got = sur["measures"][name]["mean"].as_f64().unwrap();
+        assert_eq!(got.to_bits(), sig.mean.to_bits(), "{name}");
+    }
+}
+
+#[test]
 fn bad_tests_are_refused_before_any_work() {
     let dir = tmp("bad");
     let (path, _, _) = table(&dir, 100);
@@ -299,8 +329,8 @@ fn bad_tests_are_refused_before_any_work() {
     let cases: [(&[&str], &str); 7] = [
         (&["--surrogates", "0"], "--surrogates 0"),
         (
-            &["--surrogates", "9"],
-            "--surrogate-kind iaaft makes surrogates of one scalar series, and the input gives 2 columns",
+            &["--surrogates", "9", "--iaaft-iterations", "0"],
+            "at least 1 iteration",
         ),
         (
             &[

@@ -252,11 +252,6 @@ fn bad_tests_are_refused_by_value() {
     };
     let shuffle = SurrogateMethod::Series(Kind::Shuffle);
     assert_eq!(run(input, shuffle, 0), Err(RqaError::NoSurrogates));
-    let p = Points::delay_embedding(&x, 2, 1).unwrap();
-    assert!(matches!(
-        run(SurrogateInput::Points(&p), shuffle, 5),
-        Err(RqaError::SurrogateNeedsSeries { .. })
-    ));
     assert_eq!(
         run(
             input,
@@ -281,4 +276,36 @@ fn bad_tests_are_refused_by_value() {
         ),
         Err(RqaError::TooShort { .. })
     ));
+}
+
+#[test]
+fn points_get_multivariate_surrogates() {
+    // the coordinates of measured points are channels of one multivariate surrogate: a shuffle
+    // moves whole points, so the analysis sees the same points in another order
+    let x = lorenz_x(300);
+    let y: Vec<f64> = x.iter().map(|v| v * v).collect();
+    let p = Points::from_columns(vec![x.clone(), y.clone()]).unwrap();
+    let t = surrogate_test(
+        SurrogateInput::Points(&p),
+        SurrogateMethod::Series(Kind::Shuffle),
+        5,
+        2,
+        &settings(0.3),
+        Engine::MatrixFree,
+        &Progress::new(),
+    )
+    .unwrap();
+    for run in &t.surrogates {
+        let made =
+            roadchaos_rqa::surrogates::multivariate_surrogate(&[&x, &y], Kind::Shuffle, run.seed)
+                .unwrap();
+        for (a, b) in made.channels[0].iter().zip(&made.channels[1]) {
+            assert_eq!((a * a).to_bits(), b.to_bits(), "a point was split");
+        }
+        let q = Points::from_columns(made.channels).unwrap();
+        let a = roadchaos_rqa::rqa(&q, &settings(0.3), Engine::Dense).unwrap();
+        assert_eq!(a.measures, run.measures);
+        // the same points in another order: the same recurrences
+        assert_eq!(a.recurrences, t.observed.recurrences);
+    }
 }

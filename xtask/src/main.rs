@@ -23,6 +23,7 @@ mod report_html;
 mod reproduce;
 mod rqa_items;
 mod series_items;
+mod significance_item;
 mod svg_check;
 
 use std::path::PathBuf;

@@ -212,6 +212,7 @@ pub fn write(dir: &Path, files: &[String]) -> Result<Vec<std::path::PathBuf>, St
         }
         r.push('\n');
     }
+    r.push_str(&significance(dir));
     r.push_str(&bifurcations(dir));
     if let Some(q) = read(dir, "quasi_periodic/quasi_periodic_evidence.json") {
         r.push_str(&format!(
@@ -475,5 +476,58 @@ fn bifurcations(dir: &Path) -> String {
         }
         r.push('\n');
     }
+    r
+}
+
+/// Table 1 against surrogates: per point and measure the observed value, where it lies among
+/// the IAAFT surrogates (more than a linear process gives?) and among the twin surrogates (is it
+/// typical of the same dynamics?).
+fn significance(dir: &Path) -> String {
+    let (Some(table), Some(meta)) = (
+        cells(dir, "significance/significance_table1.csv"),
+        read(dir, "significance/significance_table1.json"),
+    ) else {
+        return String::new();
+    };
+    let d = &meta["details"];
+    let count = &d["surrogates"]["count"];
+    let mut r = format!(
+        "### Are Table 1's numbers significant?\n\nThe headline series of Table 1 ({} samples of [y, x2], ε = {}) against {count} multivariate IAAFT surrogates (the same values and spectra, the two coordinates kept together: a linear Gaussian process seen through a static function) and {count} twin surrogates (other walks through the same attractor), seed {}. `p_greater` is the rank p-value (k + 1)/({count} + 1) of a measure at least as large among the surrogates; the smallest possible is {:.3}. A small IAAFT p-value says the measure exceeds what linear correlations give; a twin p-value near 1/2 says the value is typical of the dynamics (`significance/significance_table1.csv`).\n\n| point | measure | observed | IAAFT mean ± std | IAAFT p_greater | IAAFT z | twin mean ± std | twin p_two_sided |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n",
+        d["series"]["samples"],
+        d["settings"]["epsilon"],
+        d["surrogates"]["seed"],
+        1.0 / (count.as_f64().unwrap_or(f64::NAN) + 1.0)
+    );
+    let num = |c: &str| c.parse::<f64>().unwrap_or(f64::NAN);
+    let find = |point: &str, kind: &str, measure: &str| {
+        table
+            .iter()
+            .find(|row| row.len() == 12 && row[0] == point && row[1] == kind && row[2] == measure)
+    };
+    for point in ["point1", "point2"] {
+        for measure in ["RR", "DET", "LAM", "L_ENTR"] {
+            let (Some(i), Some(t)) = (find(point, "iaaft", measure), find(point, "twin", measure))
+            else {
+                continue;
+            };
+            let z = if i[11].is_empty() {
+                "—".to_owned()
+            } else {
+                format!("{:.1}", num(&i[11]))
+            };
+            r.push_str(&format!(
+                "| '{}' | {measure} | {:.4} | {:.4} ± {:.1e} | {:.3} | {z} | {:.4} ± {:.1e} | {:.3} |\n",
+                &point[5..],
+                num(&i[3]),
+                num(&i[4]),
+                num(&i[5]),
+                num(&i[8]),
+                num(&t[4]),
+                num(&t[5]),
+                num(&t[10]),
+            ));
+        }
+    }
+    r.push('\n');
     r
 }

@@ -130,6 +130,12 @@ pub const ITEMS: &[Item] = &[
         run: crate::bifurcation_items::bifurcation,
     },
     Item {
+        name: "significance",
+        extended: true,
+        what: "beyond: Table 1's RR, DET, LAM, L_ENTR of '1' and '2' against IAAFT and twin surrogates (rank p-values, z-scores)",
+        run: crate::significance_item::significance,
+    },
+    Item {
         name: "quasi_periodic",
         extended: true,
         what: "beyond: the sweep's quasi-periodic points against the resonant orbit's multipliers and lambda at T up to 1e5",

@@ -83,7 +83,7 @@ fn series_if_any(
 
 /// As [`series_if_any`] with the headline sampling, an error when the run escaped during the
 /// transient.
-fn series(
+pub(crate) fn series(
     road: roadchaos_model::Harmonic,
     variant: Variant,
     initial: [f64; 4],

@@ -20,6 +20,18 @@ pub enum SurrogateError {
         /// The value.
         value: f64,
     },
+    /// A value so large that the squares of its Fourier coefficients could overflow.
+    #[error(
+        "value {index} of channel {channel} is {value}: surrogates take values up to 1e100 in magnitude (rescale the series)"
+    )]
+    TooLarge {
+        /// Its channel.
+        channel: usize,
+        /// Its position.
+        index: usize,
+        /// The value.
+        value: f64,
+    },
     /// No channel at all.
     #[error("no channel: a multivariate surrogate needs at least one series")]
     NoChannels,

@@ -197,6 +197,17 @@ fn check(channels: &[&[f64]], kind: Kind) -> Result<(), SurrogateError> {
                 value,
             });
         }
+        let huge = c
+            .iter()
+            .enumerate()
+            .find(|(_, v)| v.abs() > fourier::MAX_MAGNITUDE);
+        if let Some((index, &value)) = huge {
+            return Err(SurrogateError::TooLarge {
+                channel,
+                index,
+                value,
+            });
+        }
     }
     match kind {
         Kind::BlockShuffle { len } if len == 0 || len > n => {

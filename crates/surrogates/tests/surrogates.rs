@@ -178,6 +178,14 @@ fn bad_inputs_are_refused_by_value() {
         })
     ));
     assert_eq!(
+        surrogate(&[1.0, -3e100, 2.0], Kind::Shuffle, 0).unwrap_err(),
+        SurrogateError::TooLarge {
+            channel: 0,
+            index: 1,
+            value: -3e100
+        }
+    );
+    assert_eq!(
         surrogate(&[1.0, 2.0], Kind::BlockShuffle { len: 3 }, 0).unwrap_err(),
         SurrogateError::BadBlock { len: 3, n: 2 }
     );

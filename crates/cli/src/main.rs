@@ -9,6 +9,7 @@ mod limits;
 mod models;
 mod provenance;
 mod rqa_cmd;
+mod rqa_embedding;
 mod rqa_output;
 mod rqa_parts;
 mod rqa_surrogates;
@@ -61,9 +62,10 @@ enum Command {
     /// integers with no header are refused as ambiguous (give --decimal-comma for numbers like
     /// 0,5, or --delimiter comma). Either several columns form the phase-space points
     /// (--columns; all columns by default), or one column is embedded with delay coordinates
-    /// (--column, --dim, --delay). The threshold is fixed (--eps), relative to the standard
-    /// deviation (--eps-std) or to the phase-space diameter (--eps-diameter), or chosen exactly
-    /// for a recurrence rate (--rr). --cross FILE2 and --joint FILE2 analyse the cross and the
+    /// (--column, --dim, --delay; either `auto`: the delay at the first minimum of the mutual
+    /// information, the dimension by false nearest neighbours). The threshold is fixed (--eps),
+    /// relative to the standard deviation (--eps-std) or to the phase-space diameter
+    /// (--eps-diameter), or chosen exactly for a recurrence rate (--rr). --cross FILE2 and --joint FILE2 analyse the cross and the
     /// joint recurrence with a second table read the same way; --window W --step S gives the
     /// measures in sliding windows, one row each; --rr-curve EPS,... the recurrence rate at
     /// many thresholds from one pass over the pairs. --surrogates N tests every measure against
@@ -86,6 +88,7 @@ enum Command {
     ///   roadchaos rqa x.csv --eps-std 0.1 --window 1000 --step 250 --format csv
     ///   roadchaos rqa x.csv --rr-curve 0.001,0.003,0.01,0.03 --format csv
     ///   roadchaos rqa x.csv --column 1 --dim 3 --delay 6 --eps-std 0.2 --surrogates 199 --seed 1
+    ///   roadchaos rqa x.csv --column 1 --dim auto --delay auto --rr 0.05
     #[command(verbatim_doc_comment)]
     Rqa(Box<RqaArgs>),
     /// One trajectory at a forcing (ω, a) from a chosen initial state, sampled every --dt.

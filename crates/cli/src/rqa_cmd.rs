@@ -16,10 +16,11 @@ use serde_json::{Value, json};
 
 use crate::error::{CliError, table_error};
 use crate::limits::{check_memory, with_progress};
+use crate::rqa_embedding::{Choice, Series, embed};
 use crate::rqa_output::{
     Inputs, histograms_csv, rr_curve_csv, rr_curve_json, to_csv, to_json, windows_csv, windows_json,
 };
-use crate::rqa_surrogates::{self, Series, SurrogateArgs};
+use crate::rqa_surrogates::{self, SurrogateArgs};
 
 /// Norms on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -81,12 +82,16 @@ pub struct RqaArgs {
     /// One column (1-based) to embed with time-delay coordinates.
     #[arg(long)]
     pub column: Option<usize>,
-    /// Embedding dimension m (with --column).
-    #[arg(long, default_value_t = 1, requires = "column")]
-    pub dim: usize,
-    /// Embedding delay τ in samples (with --column).
-    #[arg(long, default_value_t = 1, requires = "column")]
-    pub delay: usize,
+    /// Embedding dimension m (with --column), or `auto`: the first dimension with at most 1 %
+    /// false nearest neighbours (Kennel et al. 1992) up to 10, searched on the first 4000
+    /// samples. The JSON records the fractions.
+    #[arg(long, default_value_t = Choice::Value(1), requires = "column")]
+    pub dim: Choice,
+    /// Embedding delay τ in samples (with --column), or `auto`: the first minimum of the auto
+    /// mutual information (16 bins, lags up to a tenth of the series, at most 200), else the
+    /// first lag where the autocorrelation falls to 1/e. The JSON records both curves.
+    #[arg(long, default_value_t = Choice::Value(1), requires = "column")]
+    pub delay: Choice,
     /// Skip this many data rows (a transient).
     #[arg(long, default_value_t = 0)]
     pub skip: usize,
@@ -358,16 +363,20 @@ impl RqaArgs {
                 "--plot-size 0: the plot needs at least one pixel",
             ));
         }
-        if self.column.is_some() && (self.dim == 0 || self.delay == 0) {
+        let given = |c: Choice| match c {
+            Choice::Value(v) => v,
+            Choice::Auto => 1,
+        };
+        let (dim, delay) = (given(self.dim), given(self.delay));
+        if self.column.is_some() && (dim == 0 || delay == 0) {
             return Err(CliError::usage(format!(
-                "--dim {} --delay {}: both must be >= 1",
+                "--dim {} --delay {}: both must be >= 1 (or auto)",
                 self.dim, self.delay
             )));
         }
-        if self
-            .dim
+        if dim
             .checked_sub(1)
-            .and_then(|m| m.checked_mul(self.delay))
+            .and_then(|m| m.checked_mul(delay))
             .is_none()
         {
             return Err(CliError::usage(format!(
@@ -403,12 +412,13 @@ impl RqaArgs {
     }
 
     /// The scalar series behind the points, where there is one (the --column embedded, or a
-    /// one-column input taken as it is: `m = 1`, `τ = 1`), and the points.
+    /// one-column input taken as it is: `m = 1`, `τ = 1`), the points, and for --column the
+    /// record of the embedding (chosen with `auto`).
     pub fn series_and_points(
         &self,
         file: &str,
         bytes: &[u8],
-    ) -> Result<(Option<Series>, Points), CliError> {
+    ) -> Result<(Option<Series>, Points, Option<Value>), CliError> {
         let table = read_data(bytes, &self.read_options()).map_err(|e| table_error(file, &e))?;
         let width = table.columns.len();
         let pick = |c: usize| -> Result<Vec<f64>, CliError> {
@@ -420,12 +430,13 @@ impl RqaArgs {
             }
             Ok(table.columns[c - 1].clone())
         };
+        let mut record = None;
         let series = match (&self.columns, self.column) {
-            (None, Some(c)) => Some(Series {
-                values: pick(c)?,
-                dim: self.dim,
-                delay: self.delay,
-            }),
+            (None, Some(c)) => {
+                let (series, chosen) = embed(pick(c)?, c, self.dim, self.delay)?;
+                record = Some(chosen);
+                Some(series)
+            }
             (None, None) if width == 1 => Some(Series {
                 values: pick(1)?,
                 dim: 1,
@@ -440,7 +451,7 @@ impl RqaArgs {
             (None, Some(x)) => Points::delay_embedding(&x.values, x.dim, x.delay),
             (None, None) => Points::from_columns((1..=width).map(pick).collect::<Result<_, _>>()?),
         };
-        Ok((series, points?))
+        Ok((series, points?, record))
     }
 }
 
@@ -531,7 +542,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         .map(|p| outputs.plan("--surrogate-values", p))
         .transpose()?;
     let (bytes, file) = read_input(&args.input)?;
-    let (series, points) = args.series_and_points(&file, &bytes)?;
+    let (series, points, embedding) = args.series_and_points(&file, &bytes)?;
     let input = input_json(&args.input, &bytes);
     drop(bytes);
     let second = match &mode {
@@ -585,6 +596,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         recurrence,
         input: input.clone(),
         points: n,
+        embedding: embedding.clone(),
         second,
     };
     if let (Some((part, parts)), Some(dir)) = (tile, &args.partial) {

@@ -130,6 +130,8 @@ pub(crate) struct Inputs {
     pub input: Value,
     /// Its number of points.
     pub points: usize,
+    /// How the --column was embedded (and, chosen with `auto`, from which curves).
+    pub embedding: Option<Value>,
     /// The second input of a cross or joint analysis, its points and (joint) its own ε.
     pub second: Option<(Value, usize, Option<f64>)>,
 }
@@ -139,6 +141,9 @@ impl Inputs {
         v["recurrence"] = json!(self.recurrence);
         v["points"] = json!(self.points);
         v["input"] = self.input;
+        if let Some(e) = self.embedding {
+            v["embedding"] = e;
+        }
         if let Some((input, points, epsilon)) = self.second {
             v["second_input"] = input;
             v["second_points"] = json!(points);

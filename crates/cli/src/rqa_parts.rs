@@ -59,6 +59,7 @@ fn inputs_json(i: &Inputs) -> Value {
         "recurrence": i.recurrence,
         "input": i.input,
         "points": i.points,
+        "embedding": i.embedding,
         "second": i.second.as_ref().map(|(input, points, _)| json!({"input": input, "points": points})),
     })
 }
@@ -83,6 +84,10 @@ fn inputs_of(v: &Value, file: &str) -> Result<Inputs, CliError> {
         recurrence,
         input: v["input"].clone(),
         points,
+        embedding: match &v["embedding"] {
+            Value::Null => None,
+            e => Some(e.clone()),
+        },
         second,
     })
 }

@@ -13,6 +13,7 @@ use serde_json::{Map, Value, json};
 
 use crate::error::CliError;
 use crate::limits::with_progress;
+use crate::rqa_embedding::Series;
 use crate::rqa_output::{measure_cells, measures_json};
 
 /// Surrogate kinds on the command line.
@@ -167,17 +168,6 @@ impl SurrogateArgs {
             seed: self.seed,
         }))
     }
-}
-
-/// The scalar series behind the points, where there is one (a one-column input, or --column
-/// with its embedding).
-pub struct Series {
-    /// The samples.
-    pub values: Vec<f64>,
-    /// Embedding dimension.
-    pub dim: usize,
-    /// Delay, in samples.
-    pub delay: usize,
 }
 
 /// Runs the test on the series or the points with a progress bar (analyses done of N + 1).

@@ -175,6 +175,45 @@ pub enum RqaError {
         /// Points with C(ε) > 0 inside.
         points: usize,
     },
+    /// A series too short for what was asked of it (lags, dimensions, a Theiler window).
+    #[error("a series of {n} samples: this needs at least {needed}")]
+    SeriesTooShortFor {
+        /// Samples given.
+        n: usize,
+        /// Samples needed.
+        needed: usize,
+    },
+    /// A series whose values are all equal: no autocorrelation, mutual information or
+    /// neighbours.
+    #[error("all values of the series are equal: it has no structure to choose an embedding from")]
+    ConstantSeries,
+    /// Fewer than two bins for the mutual information.
+    #[error("{bins} bins: the mutual information needs at least 2")]
+    BadBins {
+        /// The bins asked for.
+        bins: usize,
+    },
+    /// Neither the mutual information has a minimum nor the autocorrelation falls to 1/e
+    /// within the lags searched.
+    #[error(
+        "no delay found within {max_lag} lags (the mutual information has no minimum and the autocorrelation stays above 1/e): give the delay"
+    )]
+    NoDelay {
+        /// The largest lag searched.
+        max_lag: usize,
+    },
+    /// No dimension up to the largest searched has few enough false nearest neighbours.
+    #[error(
+        "no dimension up to {max_dim} has at most {threshold} false nearest neighbours (the fewest: {smallest}): the series may be noise, or give the dimension"
+    )]
+    NoDimension {
+        /// The largest dimension searched.
+        max_dim: usize,
+        /// The smallest fraction found.
+        smallest: f64,
+        /// The fraction asked for.
+        threshold: f64,
+    },
     /// A surrogate test asked for no surrogates.
     #[error("a surrogate test needs at least 1 surrogate")]
     NoSurrogates,

@@ -16,6 +16,10 @@
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
 //!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and
 //!   [`correlation_dimension`] (Grassberger-Procaccia), [`windowed_rqa`].
+//! - Choosing the embedding: [`autocorrelation`] and [`mutual_information`] (delay at
+//!   [`first_at_or_below`] a level, or at the [`first_minimum`]), [`false_nearest_neighbours`]
+//!   and [`cao`] (dimension by [`dimension_by_false_neighbours`], [`dimension_by_cao`]);
+//!   [`choose_delay`] and [`choose_dimension`] apply the customary rules.
 //! - Split runs: [`partial_rqa`] and [`partial_cross_rqa`] compute one band of columns of the
 //!   matrix as a [`Partial`] (array tasks on a cluster); [`merge_partials`] joins them into the
 //!   single run's [`Analysis`], bit for bit.
@@ -41,6 +45,7 @@
 mod analysis;
 mod correlation;
 mod distances;
+mod embedding;
 mod engine;
 mod error;
 mod kernel;
@@ -62,6 +67,11 @@ pub use analysis::{
 };
 pub use correlation::{ScalingFit, correlation_dimension, correlation_sum};
 pub use distances::{diameter, epsilon_for_recurrence_rate, recurrence_rates};
+pub use embedding::{
+    Cao, DelayChoice, DelayRule, DimensionChoice, FalseNeighbourSettings, autocorrelation, cao,
+    choose_delay, choose_dimension, dimension_by_cao, dimension_by_false_neighbours,
+    false_nearest_neighbours, first_at_or_below, first_minimum, mutual_information,
+};
 pub use engine::{Engine, Progress, RecurrenceMatrix};
 pub use error::RqaError;
 pub use lines::Histograms;

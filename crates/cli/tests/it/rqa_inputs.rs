@@ -179,3 +179,89 @@ fn bad_arrays_are_refused_naming_the_element() {
         "gzip data is damaged or truncated",
     );
 }
+
+/// The x-coordinate of the Hénon map after 100 iterations from (0.1, 0.1).
+fn henon_x(n: usize) -> Vec<f64> {
+    let (mut x, mut y) = (0.1f64, 0.1f64);
+    (0..n + 100)
+        .map(|_| {
+            let next = 1.0 - 1.4 * x * x + y;
+            y = 0.3 * x;
+            x = next;
+            x
+        })
+        .skip(100)
+        .collect()
+}
+
+#[test]
+fn dim_and_delay_auto_are_the_librarys_choice_and_recorded() {
+    let dir = tmp("auto");
+    let x = henon_x(1500);
+    let path = dir.join("henon.csv");
+    let text: String = x.iter().map(|v| format!("{v}\n")).collect();
+    std::fs::write(&path, text).unwrap();
+    let json = |extra: &[&str]| -> serde_json::Value {
+        let out = Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+            .arg("rqa")
+            .arg(&path)
+            .args(["--eps", "0.2", "--column", "1"])
+            .args(extra)
+            .output()
+            .unwrap();
+        serde_json::from_str(&stdout(&out)).unwrap()
+    };
+    // the delay of the mutual information (the dimension as given: 1)
+    let auto_delay = json(&["--delay", "auto"]);
+    let e = &auto_delay["embedding"];
+    let delay = roadchaos_rqa::choose_delay(&x, 150, 16).unwrap();
+    assert_eq!(e["delay"], delay.delay);
+    assert_eq!(e["dim"], 1);
+    assert!(e.get("dim_rule").is_none());
+    let mutual: Vec<f64> = serde_json::from_value(e["mutual_information"].clone()).unwrap();
+    assert_eq!(mutual, delay.mutual_information);
+    assert!(e["delay_rule"].as_str().unwrap().contains("lags up to 150"));
+    // the dimension by false neighbours at delay 1: the Hénon map needs two coordinates
+    let auto_dim = json(&["--delay", "1", "--dim", "auto"]);
+    let e = &auto_dim["embedding"];
+    let dim = roadchaos_rqa::choose_dimension(
+        &x,
+        1,
+        10,
+        0.01,
+        4000,
+        &roadchaos_rqa::FalseNeighbourSettings::default(),
+    )
+    .unwrap();
+    assert_eq!((e["dim"].clone(), dim.dim), (serde_json::json!(2), 2));
+    let fractions: Vec<f64> = serde_json::from_value(e["false_neighbours"].clone()).unwrap();
+    assert_eq!(fractions, dim.false_neighbours);
+    // the measures are those of the same embedding given by hand, which records no rule
+    let given = json(&["--dim", "2", "--delay", "1"]);
+    assert_eq!(given["measures"], auto_dim["measures"]);
+    assert_eq!(
+        given["embedding"],
+        serde_json::json!({"column": 1, "dim": 2, "delay": 1})
+    );
+    // refusals: a word that is not auto, and noise, which no dimension up to 10 embeds
+    let out = rqa(&path, &["--column", "1", "--dim", "three"], None);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("a whole number, or auto"));
+    let mut s = 7u64;
+    let noise: String = (0..800)
+        .map(|_| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            format!("{}\n", (s >> 11) as f64 / (1u64 << 53) as f64)
+        })
+        .collect();
+    let noisy = dir.join("noise.csv");
+    std::fs::write(&noisy, noise).unwrap();
+    let out = rqa(&noisy, &["--column", "1", "--dim", "auto"], None);
+    assert!(!out.status.success());
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("no dimension up to 10"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -1,9 +1,11 @@
 //! The integration tests of `rqa`, one binary (one link of the crate and its dependencies
 //! instead of one per file): each module is one file of tests.
 
+mod embedding;
 mod naive;
 mod partial;
 mod passes;
 mod serde;
+mod series;
 #[cfg(feature = "surrogates")]
 mod significance;

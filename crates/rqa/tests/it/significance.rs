@@ -2,53 +2,12 @@
 //! in a chaotic flow, twin surrogates against the dense matrix, the same numbers on any number
 //! of threads.
 
-use roadchaos_ode::{Dop853, Integrator, Options, Output};
+use crate::series::{lorenz_x, white_noise};
 use roadchaos_rqa::surrogates::{Kind, SurrogateError};
 use roadchaos_rqa::{
     Engine, Norm, Points, Profile, Progress, RqaError, Settings, SurrogateInput, SurrogateMethod,
     SurrogateTest, Threshold, recurrence_matrix, recurrence_twins, surrogate_test,
 };
-
-/// `n` uniform numbers in [0, 1) from a 64-bit xorshift started at `seed` (the test's own
-/// generator: the series do not depend on the crate under test).
-fn white_noise(n: usize, seed: u64) -> Vec<f64> {
-    let mut s = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
-    (0..n)
-        .map(|_| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        })
-        .collect()
-}
-
-/// The x-component of the Lorenz system (σ = 10, ρ = 28, β = 8/3), sampled every 0.03 after a
-/// transient of 20 time units.
-fn lorenz_x(n: usize) -> Vec<f64> {
-    let f = |_t: f64, s: &[f64; 3], ds: &mut [f64; 3]| {
-        ds[0] = 10.0 * (s[1] - s[0]);
-        ds[1] = s[0] * (28.0 - s[2]) - s[1];
-        ds[2] = s[0] * s[1] - 8.0 / 3.0 * s[2];
-    };
-    let (dt, t0) = (0.03, 20.0);
-    let mut x = Vec::with_capacity(n);
-    Integrator::new(Dop853::new(), Options::default().rtol(1e-10).atol(1e-10))
-        .solve(
-            &f,
-            0.0,
-            [1.0, 1.0, 20.0],
-            t0 + dt * (n as f64 - 0.5),
-            Output::Grid { dt },
-            &mut |t: f64, s: &[f64; 3]| {
-                if t >= t0 - 1e-9 && x.len() < n {
-                    x.push(s[0]);
-                }
-            },
-        )
-        .unwrap();
-    x
-}
 
 fn settings(fraction_of_std: f64) -> Settings {
     Settings {

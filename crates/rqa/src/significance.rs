@@ -100,7 +100,8 @@ impl SurrogateTest {
 
 /// The RQA of `original` and of `count` surrogates of it, surrogate `i` drawn from
 /// `seed_of(seed, i)` and analysed with the same `settings` (a relative threshold is resolved
-/// on each surrogate, so an `RecurrenceRate` target compares at equal recurrence rate).
+/// on each surrogate, so a [`Threshold::RecurrenceRate`](crate::Threshold::RecurrenceRate)
+/// target compares at equal recurrence rate).
 ///
 /// Surrogates run in parallel (feature `rayon`); the result is the same on any number of
 /// threads. `progress` counts analyses: `count + 1` in all.
@@ -172,7 +173,8 @@ pub fn surrogate_test(
             (runs, None)
         }
         (SurrogateMethod::Twin { min_separation }, _) => {
-            let twins = recurrence_twins(points, settings, min_separation)?;
+            // the observed analysis resolved ε already (an exact-RR search is O(N²))
+            let twins = twins_at(points, observed.epsilon, settings, min_separation);
             let runs = map_in_order(&seeds, |&s| {
                 analyse(&points.select(&twins.surrogate(s)), s, 0, None)
             });
@@ -194,6 +196,11 @@ pub fn recurrence_twins(
     min_separation: usize,
 ) -> Result<Twins, RqaError> {
     let eps = resolve_epsilon(points, settings)?;
+    Ok(twins_at(points, eps, settings, min_separation))
+}
+
+/// [`recurrence_twins`] at a resolved ε.
+fn twins_at(points: &Points, eps: f64, settings: &Settings, min_separation: usize) -> Twins {
     let test = RecurrenceTest::new(settings.norm, eps, settings.conventions.comparison);
     let (n, m) = (points.len(), points.dims());
     // points as rows (array of structures): each pair's distance reads two contiguous slices
@@ -201,9 +208,7 @@ pub fn recurrence_twins(
         .flat_map(|i| (0..m).map(move |d| points.coord(d)[i]))
         .collect();
     let row = |i: usize| &rows[i * m..(i + 1) * m];
-    Ok(
-        with_norm_kernel!(settings.norm, K => Twins::find(n, min_separation, |i, j| {
-            test.exact(distance::<K>(row(i), row(j)))
-        })),
-    )
+    with_norm_kernel!(settings.norm, K => Twins::find(n, min_separation, |i, j| {
+        test.exact(distance::<K>(row(i), row(j)))
+    }))
 }

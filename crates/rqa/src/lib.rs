@@ -23,9 +23,9 @@
 //! - Split runs: [`partial_rqa`] and [`partial_cross_rqa`] compute one band of columns of the
 //!   matrix as a [`Partial`] (array tasks on a cluster); [`merge_partials`] joins them into the
 //!   single run's [`Analysis`], bit for bit.
-//! - Significance (feature `surrogates`): [`surrogate_test`] analyses a series and `n` of its
-//!   surrogates (shuffles, Fourier, AAFT, IAAFT, twin surrogates from [`recurrence_twins`]) as a
-//!   [`SurrogateTest`], with each measure's rank p-values, z-score and quantiles.
+//! - Significance (feature `surrogates`): `surrogate_test` analyses a series and `n` of its
+//!   surrogates (shuffles, Fourier, AAFT, IAAFT, twin surrogates from `recurrence_twins`) as a
+//!   `SurrogateTest`, with each measure's rank p-values, z-score and quantiles.
 //! - Long runs report to a [`Progress`] read from another thread (a progress bar):
 //!   [`rqa_with_progress`], [`cross_rqa_with_progress`], [`joint_rqa_with_progress`],
 //!   [`windowed_rqa_with_progress`].

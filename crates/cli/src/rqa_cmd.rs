@@ -406,9 +406,19 @@ impl RqaArgs {
         }
     }
 
-    /// The phase-space points from the input's bytes (`file` names it in messages).
-    pub fn points(&self, file: &str, bytes: &[u8]) -> Result<Points, CliError> {
-        Ok(self.series_and_points(file, bytes)?.1)
+    /// The points of a second table (--cross, --joint), read with the same options and embedded
+    /// as the first was (with the dimension and delay `auto` chose for the first).
+    fn second_points(
+        &self,
+        file: &str,
+        bytes: &[u8],
+        first: Option<&Series>,
+    ) -> Result<Points, CliError> {
+        let (dim, delay) = match (self.column, first) {
+            (Some(_), Some(s)) => (Choice::Value(s.dim), Choice::Value(s.delay)),
+            _ => (self.dim, self.delay),
+        };
+        Ok(self.embedded(file, bytes, dim, delay)?.1)
     }
 
     /// The scalar series behind the points, where there is one (the --column embedded, or a
@@ -418,6 +428,17 @@ impl RqaArgs {
         &self,
         file: &str,
         bytes: &[u8],
+    ) -> Result<(Option<Series>, Points, Option<Value>), CliError> {
+        self.embedded(file, bytes, self.dim, self.delay)
+    }
+
+    /// [`series_and_points`](Self::series_and_points) with this dimension and delay.
+    fn embedded(
+        &self,
+        file: &str,
+        bytes: &[u8],
+        dim: Choice,
+        delay: Choice,
     ) -> Result<(Option<Series>, Points, Option<Value>), CliError> {
         let table = read_data(bytes, &self.read_options()).map_err(|e| table_error(file, &e))?;
         let width = table.columns.len();
@@ -433,7 +454,7 @@ impl RqaArgs {
         let mut record = None;
         let series = match (&self.columns, self.column) {
             (None, Some(c)) => {
-                let (series, chosen) = embed(pick(c)?, c, self.dim, self.delay)?;
+                let (series, chosen) = embed(pick(c)?, c, dim, delay)?;
                 record = Some(chosen);
                 Some(series)
             }
@@ -548,7 +569,8 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     let second = match &mode {
         Mode::Cross(p) | Mode::Joint(p) => {
             let (bytes, file) = read_input(p)?;
-            Some((args.points(&file, &bytes)?, input_json(p, &bytes)))
+            let y = args.second_points(&file, &bytes, series.as_ref())?;
+            Some((y, input_json(p, &bytes)))
         }
         _ => None,
     };

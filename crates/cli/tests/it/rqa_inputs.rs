@@ -265,3 +265,40 @@ fn dim_and_delay_auto_are_the_librarys_choice_and_recorded() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+#[test]
+fn a_second_table_is_embedded_as_the_first() {
+    // --cross with auto: the second series takes the first's chosen dimension and delay, so the
+    // two live in one space; the second here is noise, which no dimension of its own embeds
+    let dir = tmp("auto-cross");
+    let mut s = 11u64;
+    let y: Vec<f64> = (0..900)
+        .map(|_| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            2.0 * ((s >> 11) as f64 / (1u64 << 53) as f64) - 1.0
+        })
+        .collect();
+    let x = henon_x(1200);
+    let (px, py) = (dir.join("x.csv"), dir.join("y.csv"));
+    for (p, v) in [(&px, &x), (&py, &y)] {
+        std::fs::write(p, v.iter().map(|v| format!("{v}\n")).collect::<String>()).unwrap();
+    }
+    let run = |extra: &[&str]| -> serde_json::Value {
+        let out = Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+            .arg("rqa")
+            .arg(&px)
+            .args(["--eps", "0.2", "--column", "1", "--cross"])
+            .arg(&py)
+            .args(extra)
+            .output()
+            .unwrap();
+        serde_json::from_str(&stdout(&out)).unwrap()
+    };
+    let auto = run(&["--delay", "1", "--dim", "auto"]);
+    let dim = auto["embedding"]["dim"].as_u64().unwrap().to_string();
+    let given = run(&["--delay", "1", "--dim", &dim]);
+    assert_eq!(auto["measures"], given["measures"]);
+    assert_eq!(auto["second_points"], given["second_points"]);
+}

@@ -279,6 +279,15 @@ pub struct Cao {
 /// [`Cao`]'s `E1` and `E2` at delay `delay` for `d = 1 … max_dim` (`O(N²)` per dimension).
 pub fn cao(x: &[f64], delay: usize, max_dim: usize, theiler: usize) -> Result<Cao, RqaError> {
     check_embedding_search(x, delay, max_dim + 1, 1, theiler)?;
+    let (lo, hi) = x
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+            (l.min(v), h.max(v))
+        });
+    if hi <= lo {
+        // no neighbour at a distance > 0: E(d) would be 0/0
+        return Err(RqaError::ConstantSeries);
+    }
     let search = Neighbours { x, delay, theiler };
     // E(d) and E*(d) for d = 1 … max_dim + 1
     let stats: Vec<(f64, f64)> = (1..=max_dim + 1)

@@ -152,6 +152,7 @@ fn bad_series_are_refused_by_value() {
         ),
         Err(RqaError::NonFinite { index: 1, .. })
     ));
+    assert_eq!(cao(&[0.5; 40], 1, 3, 0), Err(RqaError::ConstantSeries));
     assert_eq!(
         cao(&henon_x(50), 0, 3, 0),
         Err(RqaError::BadEmbedding { m: 4, tau: 0 })

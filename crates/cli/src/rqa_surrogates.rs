@@ -151,22 +151,24 @@ impl SurrogateArgs {
                 }
             }
             KindArg::Twin => {
-                return Ok(Some(Plan {
+                return Ok(Some(self.plan_of(
                     count,
-                    kind: self.surrogate_kind,
-                    method: SurrogateMethod::Twin {
+                    SurrogateMethod::Twin {
                         min_separation: self.twin_separation,
                     },
-                    seed: self.seed,
-                }));
+                )));
             }
         };
-        Ok(Some(Plan {
+        Ok(Some(self.plan_of(count, SurrogateMethod::Series(kind))))
+    }
+
+    fn plan_of(&self, count: usize, method: SurrogateMethod) -> Plan {
+        Plan {
             count,
             kind: self.surrogate_kind,
-            method: SurrogateMethod::Series(kind),
+            method,
             seed: self.seed,
-        }))
+        }
     }
 }
 

@@ -19,6 +19,19 @@ fn check_series(x: &[f64], needed: usize) -> Result<(), RqaError> {
     Ok(())
 }
 
+/// The smallest and the largest value; a constant series is an error.
+fn range(x: &[f64]) -> Result<(f64, f64), RqaError> {
+    let (lo, hi) = x
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+            (l.min(v), h.max(v))
+        });
+    if hi <= lo {
+        return Err(RqaError::ConstantSeries);
+    }
+    Ok((lo, hi))
+}
+
 fn mean(x: &[f64]) -> f64 {
     x.iter().sum::<f64>() / x.len() as f64
 }
@@ -67,14 +80,7 @@ pub fn mutual_information(x: &[f64], max_lag: usize, bins: usize) -> Result<Vec<
     if bins < 2 {
         return Err(RqaError::BadBins { bins });
     }
-    let (lo, hi) = x
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
-            (l.min(v), h.max(v))
-        });
-    if hi <= lo {
-        return Err(RqaError::ConstantSeries);
-    }
+    let (lo, hi) = range(x)?;
     let scale = bins as f64 / (hi - lo);
     let bin: Vec<usize> = x
         .iter()
@@ -279,15 +285,8 @@ pub struct Cao {
 /// [`Cao`]'s `E1` and `E2` at delay `delay` for `d = 1 … max_dim` (`O(N²)` per dimension).
 pub fn cao(x: &[f64], delay: usize, max_dim: usize, theiler: usize) -> Result<Cao, RqaError> {
     check_embedding_search(x, delay, max_dim + 1, 1, theiler)?;
-    let (lo, hi) = x
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
-            (l.min(v), h.max(v))
-        });
-    if hi <= lo {
-        // no neighbour at a distance > 0: E(d) would be 0/0
-        return Err(RqaError::ConstantSeries);
-    }
+    // a constant series has no neighbour at a distance > 0: E(d) would be 0/0
+    range(x)?;
     let search = Neighbours { x, delay, theiler };
     // E(d) and E*(d) for d = 1 … max_dim + 1
     let stats: Vec<(f64, f64)> = (1..=max_dim + 1)

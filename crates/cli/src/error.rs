@@ -97,7 +97,8 @@ impl From<RqaError> for CliError {
             | RqaError::EmbeddingOverflow { .. }
             | RqaError::TheilerTooWide { .. }
             | RqaError::BadWindow { .. }
-            | RqaError::BadScalingRegion { .. } => Self::usage(e),
+            | RqaError::BadScalingRegion { .. }
+            | RqaError::NetworkTooLarge { .. } => Self::usage(e),
             _ => Self::input(e),
         }
     }

@@ -44,9 +44,20 @@ pub fn available_memory_mb() -> u64 {
     bytes / (1 << 20)
 }
 
+/// The memory a run may use in MB: `limit_mb` (`--max-memory`), by default half of what is
+/// available.
+fn memory_limit_mb(limit_mb: Option<u64>) -> u64 {
+    limit_mb.unwrap_or_else(|| available_memory_mb() / 2)
+}
+
+/// [`memory_limit_mb`] in bytes.
+pub fn memory_limit_bytes(limit_mb: Option<u64>) -> u64 {
+    memory_limit_mb(limit_mb).saturating_mul(1 << 20)
+}
+
 /// Refuses a run that would need more than `limit_mb` (default: half of what is available).
 pub fn check_memory(what: &str, need_bytes: u64, limit_mb: Option<u64>) -> Result<(), CliError> {
-    let limit = limit_mb.unwrap_or_else(|| available_memory_mb() / 2);
+    let limit = memory_limit_mb(limit_mb);
     let need_mb = need_bytes.div_ceil(1 << 20);
     if need_mb > limit {
         return Err(CliError::usage(format!(

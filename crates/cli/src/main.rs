@@ -10,6 +10,7 @@ mod models;
 mod provenance;
 mod rqa_cmd;
 mod rqa_embedding;
+mod rqa_network;
 mod rqa_output;
 mod rqa_parts;
 mod rqa_surrogates;

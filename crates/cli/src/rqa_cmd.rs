@@ -15,8 +15,9 @@ use roadchaos_rqa::{
 use serde_json::{Value, json};
 
 use crate::error::{CliError, table_error};
-use crate::limits::{check_memory, with_progress};
+use crate::limits::{check_memory, memory_limit_bytes, with_progress};
 use crate::rqa_embedding::{Choice, Series, embed};
+use crate::rqa_network::{self, NetworkArgs};
 use crate::rqa_output::{
     Inputs, histograms_csv, rr_curve_csv, rr_curve_json, to_csv, to_json, windows_csv, windows_json,
 };
@@ -221,6 +222,9 @@ pub struct RqaArgs {
     /// A surrogate test of every measure.
     #[command(flatten)]
     pub surrogate: SurrogateArgs,
+    /// The recurrence network.
+    #[command(flatten)]
+    pub network: NetworkArgs,
 }
 
 /// What one run of `rqa` computes.
@@ -562,6 +566,12 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         .as_ref()
         .map(|p| outputs.plan("--surrogate-values", p))
         .transpose()?;
+    let network_nodes = args
+        .network
+        .network_nodes
+        .as_ref()
+        .map(|p| outputs.plan("--network-nodes", p))
+        .transpose()?;
     let (bytes, file) = read_input(&args.input)?;
     let (series, points, embedding) = args.series_and_points(&file, &bytes)?;
     let input = input_json(&args.input, &bytes);
@@ -594,6 +604,9 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     }
     if args.plot.is_some() {
         need += memory_estimate(rows.max(columns), Engine::Dense);
+    }
+    if args.network.network {
+        need += rqa_network::scratch_bytes(n, args.network.network_paths);
     }
     check_memory(
         &format!(
@@ -666,9 +679,27 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
                 || progress.get(),
                 || rqa_with_progress(&points, &settings, engine, &progress),
             )?;
-            let body = match args.format {
-                Format::Json => json_text(&to_json(&a, &settings, inputs("auto", None))),
-                Format::Csv => to_csv(&a),
+            let network = if args.network.network {
+                // the links may use what the analysis and the measures leave
+                let max_bytes = memory_limit_bytes(args.max_memory).saturating_sub(need);
+                let net =
+                    rqa_network::run(&args.network, &points, &settings, a.epsilon, max_bytes)?;
+                if let Some(id) = network_nodes {
+                    outputs.write(id, net.nodes_csv().as_bytes())?;
+                }
+                Some(net)
+            } else {
+                None
+            };
+            let body = match (args.format, &network) {
+                (Format::Json, None) => json_text(&to_json(&a, &settings, inputs("auto", None))),
+                (Format::Json, Some(net)) => {
+                    let mut v = to_json(&a, &settings, inputs("auto", None));
+                    v["network"] = net.to_json();
+                    json_text(&v)
+                }
+                (Format::Csv, None) => to_csv(&a),
+                (Format::Csv, Some(net)) => net.append_to_csv(&to_csv(&a)),
             };
             (body, Some(a))
         }

@@ -217,6 +217,21 @@ pub enum RqaError {
     /// A surrogate test asked for no surrogates.
     #[error("a surrogate test needs at least 1 surrogate")]
     NoSurrogates,
+    /// A recurrence network whose neighbour lists would not fit the memory allowed.
+    #[error(
+        "the recurrence network has {links} links: its neighbour lists need {bytes} bytes, more than the {max_bytes} allowed (lower the threshold or raise the limit)"
+    )]
+    NetworkTooLarge {
+        /// Links counted in the first pass.
+        links: u64,
+        /// Bytes the lists need.
+        bytes: u64,
+        /// Bytes allowed.
+        max_bytes: u64,
+    },
+    /// A network that could not be built.
+    #[error(transparent)]
+    Network(#[from] roadchaos_network::NetworkError),
     /// A surrogate that could not be made.
     #[cfg(feature = "surrogates")]
     #[error(transparent)]

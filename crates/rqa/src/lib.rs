@@ -23,6 +23,10 @@
 //! - Split runs: [`partial_rqa`] and [`partial_cross_rqa`] compute one band of columns of the
 //!   matrix as a [`Partial`] (array tasks on a cluster); [`merge_partials`] joins them into the
 //!   single run's [`Analysis`], bit for bit.
+//! - Recurrence networks: [`recurrence_network`] links recurrent points (from neighbour lists
+//!   built column by column, `O(links)` memory, checked against a limit before they are stored)
+//!   into a [`network::Graph`] with its clustering, transitivity, assortativity, path lengths and
+//!   betweenness; [`transitivity_dimension`] (Donner et al. 2011).
 //! - Significance (feature `surrogates`): `surrogate_test` analyses a series and `n` of its
 //!   surrogates (shuffles, Fourier, AAFT, IAAFT, twin surrogates from `recurrence_twins`) as a
 //!   `SurrogateTest`, with each measure's rank p-values, z-score and quantiles.
@@ -54,6 +58,7 @@ mod measures;
 mod parallel;
 mod partial;
 mod points;
+mod recurrence_network;
 mod settings;
 #[cfg(feature = "surrogates")]
 mod significance;
@@ -78,6 +83,12 @@ pub use lines::Histograms;
 pub use measures::Measures;
 pub use partial::{Partial, Segment, merge_partials, part_columns, partial_cross_rqa, partial_rqa};
 pub use points::Points;
+pub use recurrence_network::{
+    RecurrenceNetwork, recurrence_network, recurrence_network_with_progress, transitivity_dimension,
+};
+/// The measures of networks ([`Graph`](network::Graph): clustering, transitivity, paths): the
+/// crate `roadchaos-network`, re-exported.
+pub use roadchaos_network as network;
 /// The surrogate generators and the [`Significance`](surrogates::Significance) of a statistic
 /// (feature `surrogates`): the crate `roadchaos-surrogates`, re-exported.
 #[cfg(feature = "surrogates")]

@@ -94,3 +94,16 @@ pub(crate) fn worker_index() -> usize {
         0
     }
 }
+
+/// `f(item)` for every item of `items`, in parallel with the feature.
+pub(crate) fn for_each_mut<T: Send>(items: &mut [T], f: impl Fn(&mut T) + Sync + Send) {
+    #[cfg(feature = "rayon")]
+    {
+        use rayon::prelude::*;
+        items.par_iter_mut().for_each(f);
+    }
+    #[cfg(not(feature = "rayon"))]
+    {
+        items.iter_mut().for_each(f);
+    }
+}

@@ -3,11 +3,13 @@
 
 mod bifurcation;
 mod cli;
+mod common;
 mod corpus;
 mod faults;
 mod plots;
 mod rqa_inputs;
 mod rqa_modes;
+mod rqa_network;
 mod rqa_parts;
 mod rqa_surrogates;
 mod shell;

@@ -2,7 +2,6 @@
 //! bit for bit, on any number of threads; the refusals name the option.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use roadchaos_rqa::surrogates::{Kind, seed_of};
 use roadchaos_rqa::{
@@ -11,17 +10,10 @@ use roadchaos_rqa::{
 };
 use serde_json::Value;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_roadchaos"))
-}
+use crate::common::{bin, ok, refused, run, s};
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!(
-        "roadchaos-rqa-surrogates-{}-{name}",
-        std::process::id()
-    ));
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    crate::common::tmp("rqa-surrogates", name)
 }
 
 /// A noisy two-tone series (column `x`) and a second column `y`; returns the path and `x`.
@@ -40,29 +32,6 @@ fn table(dir: &Path, n: usize) -> (PathBuf, Vec<f64>, Vec<f64>) {
     let path = dir.join("xy.csv");
     std::fs::write(&path, csv).unwrap();
     (path, x, y)
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().unwrap()
-}
-
-fn ok(out: &Output) -> String {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout.clone()).unwrap()
-}
-
-fn refused(args: &[&str]) -> String {
-    let out = run(args);
-    assert!(!out.status.success(), "{args:?} was accepted");
-    String::from_utf8(out.stderr).unwrap()
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 fn settings() -> Settings {

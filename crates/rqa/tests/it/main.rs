@@ -3,6 +3,7 @@
 
 mod embedding;
 mod naive;
+mod network;
 mod partial;
 mod passes;
 mod serde;

@@ -65,7 +65,7 @@ impl Graph {
 
     /// The network from its neighbour lists: node `i`'s neighbours are
     /// `neighbours[offsets[i]..offsets[i + 1]]`, strictly increasing, without `i`, and each link
-    /// in both lists. Every condition is checked (`O(links · log degree)`).
+    /// in both lists. Every condition is checked (`O(links)`).
     pub fn from_neighbour_lists(
         offsets: Vec<usize>,
         neighbours: Vec<u32>,
@@ -93,6 +93,9 @@ impl Graph {
             offsets,
             neighbours,
         };
+        // node j's list must be, in order, the nodes i whose lists hold j: read every list
+        // in increasing i and advance a cursor in each j's list (O(links), 4 bytes per node)
+        let mut cursor = vec![0u32; nodes];
         for i in 0..nodes {
             let list = g.neighbours(i);
             if let Some(w) = list.windows(2).find(|w| w[1] <= w[0]) {
@@ -110,10 +113,23 @@ impl Graph {
                 if j == i {
                     return Err(NetworkError::SelfLoop { i });
                 }
-                if g.neighbours(j).binary_search(&(i as u32)).is_err() {
-                    return Err(NetworkError::Asymmetric { i: j, j: i });
+                let at = cursor[j] as usize;
+                match g.neighbours(j).get(at) {
+                    Some(&k) if k as usize == i => cursor[j] += 1,
+                    // j's next neighbour is past i, or j has no more: j does not list i
+                    Some(&k) if k as usize > i => {
+                        return Err(NetworkError::Asymmetric { i: j, j: i });
+                    }
+                    None => return Err(NetworkError::Asymmetric { i: j, j: i }),
+                    // j lists a node k < i whose list (read already) does not hold j
+                    Some(&k) => return Err(NetworkError::Asymmetric { i: k as usize, j }),
                 }
             }
+        }
+        // a neighbour of j left over lists j nowhere
+        if let Some(j) = (0..nodes).find(|&j| (cursor[j] as usize) < g.degree(j)) {
+            let k = g.neighbours(j)[cursor[j] as usize] as usize;
+            return Err(NetworkError::Asymmetric { i: k, j });
         }
         Ok(g)
     }

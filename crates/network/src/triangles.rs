@@ -4,13 +4,20 @@ use crate::Graph;
 use crate::parallel::map_nodes;
 
 impl Graph {
-    /// Triangles through each node, `T_i = ½ Σ_{j ∈ N(i)} |N(i) ∩ N(j)|`.
+    /// Triangles through each node: `T_i`, the links among node `i`'s neighbours.
     ///
-    /// Node by node (in parallel), node `i`'s neighbours marked in a bitmap of `N` bits and
-    /// every neighbour's list read against it: `O(Σ_j k_j²)` work, `N / 8` bytes per thread,
-    /// integer counts (exact, on any thread count).
+    /// Node by node (in parallel), node `i`'s neighbours marked in a bitmap of `N` bits; for each
+    /// neighbour `j`, its neighbours `k > j` are read against it (each link `j–k` among them
+    /// once): `O(Σ_j k_j² / 2)` work, `N / 8` bytes per thread and 4 per node, integer counts (exact, on any
+    /// thread count).
     pub fn triangles(&self) -> Vec<u64> {
         let n = self.len();
+        // where each list passes its own node: the neighbours k > j start there
+        let upper: Vec<u32> = map_nodes(
+            n,
+            || (),
+            |_, j| self.neighbours(j).partition_point(|&k| (k as usize) < j) as u32,
+        );
         map_nodes(
             n,
             || vec![0u64; n.div_ceil(64)],
@@ -19,18 +26,18 @@ impl Graph {
                 for &j in own {
                     marked[j as usize / 64] |= 1 << (j % 64);
                 }
-                let mut twice = 0u64;
+                let mut links = 0u64;
                 for &j in own {
-                    twice += self
-                        .neighbours(j as usize)
+                    let theirs = &self.neighbours(j as usize)[upper[j as usize] as usize..];
+                    links += theirs
                         .iter()
-                        .map(|&k| (marked[k as usize / 64] >> (k % 64)) & 1)
+                        .map(|&k| (marked[(k >> 6) as usize] >> (k & 63)) & 1)
                         .sum::<u64>();
                 }
                 for &j in own {
                     marked[j as usize / 64] = 0;
                 }
-                twice / 2
+                links
             },
         )
     }

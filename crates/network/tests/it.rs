@@ -282,3 +282,33 @@ fn the_same_numbers_on_one_and_two_threads() {
     );
     assert!(one.1.betweenness.iter().any(|&b| b > 0.0));
 }
+
+proptest! {
+    /// Neighbour lists are accepted exactly when they are symmetric: a network's own lists pass,
+    /// and the same lists with one entry dropped are refused, naming the missing link.
+    #[test]
+    fn neighbour_lists_are_checked_for_symmetry(n in 2usize..30, bits in proptest::collection::vec(any::<bool>(), 435), drop in any::<proptest::sample::Index>()) {
+        let mut b = bits.iter();
+        let links: Vec<(usize, usize)> = (0..n)
+            .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+            .filter(|_| *b.next().unwrap())
+            .collect();
+        let g = Graph::from_links(n, &links).unwrap();
+        let offsets: Vec<usize> = std::iter::once(0)
+            .chain((0..n).scan(0, |t, i| { *t += g.degree(i); Some(*t) }))
+            .collect();
+        let lists: Vec<u32> = (0..n).flat_map(|i| g.neighbours(i).to_vec()).collect();
+        prop_assert_eq!(Graph::from_neighbour_lists(offsets.clone(), lists.clone()), Ok(g.clone()));
+        if !lists.is_empty() {
+            let at = drop.index(lists.len());
+            let owner = offsets.partition_point(|&o| o <= at) - 1;
+            let (mut o, mut l) = (offsets, lists);
+            let gone = l.remove(at) as usize;
+            for x in &mut o[owner + 1..] { *x -= 1; }
+            prop_assert_eq!(
+                Graph::from_neighbour_lists(o, l),
+                Err(NetworkError::Asymmetric { i: owner, j: gone })
+            );
+        }
+    }
+}

@@ -1,13 +1,15 @@
 //! Beyond the paper: which of Table 1's numbers say more than linear correlations do. The
 //! measures of '1' and '2' against IAAFT surrogates of the `[y, x2]` series (multivariate: the
-//! two coordinates kept together) and against twin surrogates.
+//! two coordinates kept together) and against twin surrogates, with the transitivity of their
+//! recurrence networks.
 
 use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_rqa::surrogates::Kind;
 use roadchaos_rqa::{
-    Engine, Profile, Progress, Settings, SurrogateInput, SurrogateMethod, surrogate_test,
+    Engine, NETWORK_STATISTICS, Points, Profile, Progress, Settings, Statistics, SurrogateInput,
+    SurrogateMethod, network_statistics, surrogate_test_with,
 };
 use serde_json::json;
 
@@ -22,6 +24,9 @@ const MEASURES: [(&str, &str); 4] = [
     ("LAM", "LAM"),
     ("ENTR", "L_ENTR"),
 ];
+
+/// The recurrence network's statistics in the table (of [`NETWORK_STATISTICS`]).
+const NETWORK: [&str; 1] = ["transitivity"];
 
 /// The seed of every surrogate set (surrogate `i` from `seed_of(SEED, i)`).
 const SEED: u64 = 1;
@@ -57,26 +62,41 @@ pub fn significance(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "p_two_sided [1]",
         "z [1]",
     ]);
+    let network = |p: &Points, s: &Settings| network_statistics(p, s, None);
+    let statistics = Statistics {
+        names: &NETWORK_STATISTICS,
+        of: &network,
+    };
     let mut runs = Vec::new();
     for (label, road) in POINTS {
         let p = series(road, h.variant, [0.0; 4], h.n)?;
         for (kind, method) in methods {
-            let test = surrogate_test(
+            let test = surrogate_test_with(
                 SurrogateInput::Points(&p),
                 method,
                 count,
                 SEED,
                 &settings,
                 Engine::MatrixFree,
+                Some(statistics),
                 &Progress::new(),
             )
             .map_err(|e| format!("{label}, {kind} surrogates: {e}"))?;
             let all = test.significance();
-            for (name, printed) in MEASURES {
-                let (_, s) = all
+            let network_rows = test.statistic_significance();
+            let measure_rows = MEASURES.iter().map(|(name, printed)| {
+                let s = all.iter().find(|(n, _)| n == name).map(|(_, s)| *s);
+                (*printed, s)
+            });
+            let network_rows = NETWORK.iter().map(|name| {
+                let s = network_rows
                     .iter()
-                    .find(|(n, _)| *n == name)
-                    .ok_or_else(|| format!("no measure {name}"))?;
+                    .find(|(n, _)| n == name)
+                    .and_then(|(_, s)| *s);
+                (*name, s)
+            });
+            for (printed, s) in measure_rows.chain(network_rows) {
+                let s = s.ok_or_else(|| format!("{label}, {kind}: {printed} is undefined"))?;
                 csv.cells(&[
                     Cell::Label(label),
                     Cell::Label(kind),
@@ -110,6 +130,7 @@ pub fn significance(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "settings": { "epsilon": EPS, "norm": format!("{:?}", h.norm), "profile": "paper" },
         "surrogates": { "count": count, "seed": SEED, "iaaft": "multivariate (the two coordinates kept together), tolerance 1e-6, at most 1000 iterations", "twin": "twins from the recurrence matrix at the same epsilon, any separation" },
         "p_values": "rank-based, (k + 1) / (count + 1); the smallest possible is 1 / (count + 1)",
+        "network": "transitivity of the recurrence network (the recurrence matrix at the same epsilon without its main diagonal as adjacency matrix), of the original and of each surrogate",
         "runs": runs,
     }))
 }

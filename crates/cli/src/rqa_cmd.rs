@@ -651,16 +651,40 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         println!("{}", path.display());
         return Ok(());
     }
+    // the links may use what the analysis and the measures leave; the network (at the ε the
+    // analysis resolved) and its rows per point
+    let network_room = memory_limit_bytes(args.max_memory).saturating_sub(need);
+    let network_of = |epsilon: f64| -> Result<_, CliError> {
+        args.network
+            .network
+            .then(|| rqa_network::run(&args.network, &points, &settings, epsilon, network_room))
+            .transpose()
+    };
     // the analysis behind the histograms and the plot, where there is one (and for a joint
     // analysis the second series' ε)
     let mut joint_epsilon = None;
-    let (body, analysis) = match &mode {
+    let (body, analysis, network) = match &mode {
         Mode::Auto if test.is_some() => {
             let plan = test.as_ref().expect("matched on is_some");
-            let t = rqa_surrogates::run(plan, series.as_ref(), &points, &settings, engine)?;
+            // the surrogates' networks are built side by side, one per thread, beside the
+            // original's
+            let threads = rayon::current_num_threads() as u64;
+            let network_bytes = args.network.network.then(|| network_room / (threads + 1));
+            let t = rqa_surrogates::run(
+                plan,
+                series.as_ref(),
+                &points,
+                &settings,
+                engine,
+                network_bytes,
+            )?;
+            let network = network_of(t.observed.epsilon)?;
             let body = match args.format {
                 Format::Json => {
                     let mut v = to_json(&t.observed, &settings, inputs("auto", None));
+                    if let Some(net) = &network {
+                        v["network"] = net.to_json();
+                    }
                     let channels = if series.is_some() { 1 } else { points.dims() };
                     v["surrogates"] = rqa_surrogates::to_json(plan, &t, channels);
                     json_text(&v)
@@ -670,7 +694,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
             if let Some(id) = surrogate_values {
                 outputs.write(id, rqa_surrogates::values_csv(plan, &t).as_bytes())?;
             }
-            (body, Some(t.observed))
+            (body, Some(t.observed), network)
         }
         Mode::Auto => {
             let progress = Progress::new();
@@ -679,18 +703,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
                 || progress.get(),
                 || rqa_with_progress(&points, &settings, engine, &progress),
             )?;
-            let network = if args.network.network {
-                // the links may use what the analysis and the measures leave
-                let max_bytes = memory_limit_bytes(args.max_memory).saturating_sub(need);
-                let net =
-                    rqa_network::run(&args.network, &points, &settings, a.epsilon, max_bytes)?;
-                if let Some(id) = network_nodes {
-                    outputs.write(id, net.nodes_csv().as_bytes())?;
-                }
-                Some(net)
-            } else {
-                None
-            };
+            let network = network_of(a.epsilon)?;
             let body = match (args.format, &network) {
                 (Format::Json, None) => json_text(&to_json(&a, &settings, inputs("auto", None))),
                 (Format::Json, Some(net)) => {
@@ -701,7 +714,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
                 (Format::Csv, None) => to_csv(&a),
                 (Format::Csv, Some(net)) => net.append_to_csv(&to_csv(&a)),
             };
-            (body, Some(a))
+            (body, Some(a), network)
         }
         Mode::Cross(_) | Mode::Joint(_) => {
             let (y, second_input) = second.as_ref().expect("a second table was read");
@@ -731,7 +744,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
                 Format::Csv => to_csv(&a),
             };
             joint_epsilon = second_epsilon;
-            (body, Some(a))
+            (body, Some(a), None)
         }
         Mode::Windows { len, step } => {
             let progress = Progress::new();
@@ -750,7 +763,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
                 )),
                 Format::Csv => windows_csv(&w, *len),
             };
-            (body, None)
+            (body, None, None)
         }
         Mode::RrCurve(eps) => {
             let rr = recurrence_rates(&points, settings.norm, eps, &settings.conventions)?;
@@ -760,12 +773,15 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
                 }
                 Format::Csv => rr_curve_csv(eps, &rr),
             };
-            (body, None)
+            (body, None, None)
         }
     };
     match result {
         Some(id) => outputs.write(id, body.as_bytes())?,
         None => print!("{body}"),
+    }
+    if let (Some(id), Some(net)) = (network_nodes, &network) {
+        outputs.write(id, net.nodes_csv().as_bytes())?;
     }
     if let (Some(id), Some(a)) = (hist, &analysis) {
         outputs.write(id, histograms_csv(a).as_bytes())?;

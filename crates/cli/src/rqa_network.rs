@@ -21,9 +21,12 @@ pub struct NetworkArgs {
     /// |i − j| below the diagonal Theiler window or 1): the JSON gains a `network` section
     /// (links, link density, triangles, transitivity and its dimension ln T / ln(3/4),
     /// global clustering, assortativity), the CSV its columns. In the profile's conventions
-    /// (pyunicorn: d < ε, LOI excluded). Memory: 8 bytes per link, checked against
+    /// (pyunicorn: d < ε, LOI excluded). Memory: 8 bytes per link (and for dense networks an
+    /// N × N bit matrix while the triangles are counted, never more), checked against
     /// --max-memory after the links are counted and before they are stored.
-    #[arg(long, conflicts_with_all = ["cross", "joint", "window", "rr_curve", "tile", "surrogates"])]
+    /// With --surrogates, the transitivity, its dimension, the global clustering and the
+    /// assortativity are tested against the surrogates' networks as the measures are.
+    #[arg(long, conflicts_with_all = ["cross", "joint", "window", "rr_curve", "tile"])]
     pub network: bool,
     /// With --network: the shortest paths too (average path length over connected pairs,
     /// diameter, betweenness): one breadth-first search per node, O(N × links) work.
@@ -45,7 +48,8 @@ pub struct NetworkResult {
 /// Bytes the measures need besides the links: per-node results and each thread's scratch.
 pub fn scratch_bytes(n: usize, paths: bool) -> u64 {
     let (n, threads) = (n as u64, rayon::current_num_threads() as u64);
-    // degrees, triangles, local clustering, offsets; a bitmap of N bits per thread
+    // degrees, triangles, local clustering, offsets (the triangles' own scratch is counted
+    // with the links); a bitmap of N bits per thread
     let measures = 32 * n + threads * n.div_ceil(8);
     // 32 chunks' betweenness; distances, path counts, dependencies and the queue per thread
     let paths = if paths {

@@ -6,8 +6,8 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 use roadchaos_rqa::surrogates::{Kind, QUANTILE_LEVELS};
 use roadchaos_rqa::{
-    Engine, Measures, Points, Progress, Settings, SurrogateInput, SurrogateMethod, SurrogateTest,
-    surrogate_test,
+    Engine, Measures, NETWORK_STATISTICS, Points, Progress, Settings, Statistics, SurrogateInput,
+    SurrogateMethod, SurrogateTest, network_statistics, surrogate_test_with,
 };
 use serde_json::{Map, Value, json};
 
@@ -172,13 +172,16 @@ impl SurrogateArgs {
     }
 }
 
-/// Runs the test on the series or the points with a progress bar (analyses done of N + 1).
+/// Runs the test on the series or the points with a progress bar (analyses done of N + 1);
+/// with `network_bytes`, the recurrence networks' [`NETWORK_STATISTICS`] too, each network's
+/// links limited to that many bytes.
 pub fn run(
     plan: &Plan,
     series: Option<&Series>,
     points: &Points,
     settings: &Settings,
     engine: Engine,
+    network_bytes: Option<u64>,
 ) -> Result<SurrogateTest, CliError> {
     // a scalar series is surrogated and then embedded; other points (several columns) get
     // multivariate surrogates of their coordinates, or twin surrogates
@@ -190,18 +193,24 @@ pub fn run(
         },
         _ => SurrogateInput::Points(points),
     };
+    let network = |p: &Points, s: &Settings| network_statistics(p, s, network_bytes);
+    let statistics = network_bytes.map(|_| Statistics {
+        names: &NETWORK_STATISTICS,
+        of: &network,
+    });
     let progress = Progress::new();
     Ok(with_progress(
         "surrogates",
         || progress.get(),
         || {
-            surrogate_test(
+            surrogate_test_with(
                 input,
                 plan.method,
                 plan.count,
                 plan.seed,
                 settings,
                 engine,
+                statistics,
                 &progress,
             )
         },
@@ -238,6 +247,34 @@ pub fn to_json(plan: &Plan, test: &SurrogateTest, channels: usize) -> Value {
         "quantile_levels": QUANTILE_LEVELS,
         "measures": measures,
     });
+    if !test.statistic_names.is_empty() {
+        let network: Map<String, Value> = test
+            .statistic_significance()
+            .into_iter()
+            .enumerate()
+            .map(|(k, (name, s))| {
+                let observed = test.observed_statistics[k];
+                let defined = test
+                    .surrogates
+                    .iter()
+                    .filter(|r| r.statistics[k].is_some())
+                    .count();
+                let mut entry = json!({ "observed": observed, "surrogates_defined": defined });
+                // none where it is undefined for the original or for every surrogate
+                if let Some(s) = s {
+                    entry["mean"] = json!(s.mean);
+                    entry["std"] = json!(s.std);
+                    entry["quantiles"] = json!(s.quantiles);
+                    entry["p_greater"] = json!(s.p_greater);
+                    entry["p_less"] = json!(s.p_less);
+                    entry["p_two_sided"] = json!(s.p_two_sided);
+                    entry["z"] = json!(s.z);
+                }
+                (name.to_owned(), entry)
+            })
+            .collect();
+        v["network"] = Value::Object(network);
+    }
     let runs = &test.surrogates;
     match plan.method {
         SurrogateMethod::Series(Kind::BlockShuffle { len }) => v["block_len"] = json!(len),
@@ -291,6 +328,31 @@ pub fn to_csv(test: &SurrogateTest) -> String {
             s.z.map_or_else(String::new, |z| format!("{z}"))
         ));
     }
+    // the network statistics, where tested (empty cells where one is undefined)
+    let cell = |v: Option<f64>| v.map_or_else(String::new, |v| format!("{v}"));
+    for ((name, s), observed) in test
+        .statistic_significance()
+        .into_iter()
+        .zip(&test.observed_statistics)
+    {
+        let rest = match s {
+            Some(s) => {
+                let q: Vec<String> = s.quantiles.iter().map(|q| format!("{q}")).collect();
+                format!(
+                    "{},{},{},{},{},{},{}",
+                    s.mean,
+                    s.std,
+                    q.join(","),
+                    s.p_greater,
+                    s.p_less,
+                    s.p_two_sided,
+                    cell(s.z)
+                )
+            }
+            None => ",".repeat(10),
+        };
+        out.push_str(&format!("{name},{},{rest}\n", cell(*observed)));
+    }
     out
 }
 
@@ -307,6 +369,7 @@ pub fn values_csv(plan: &Plan, test: &SurrogateTest) -> String {
         head.push("spectral_error");
     }
     head.extend(Measures::NAMES);
+    head.extend(test.statistic_names.iter().map(String::as_str));
     let mut out = head.join(",");
     out.push('\n');
     for (i, r) in test.surrogates.iter().enumerate() {
@@ -318,6 +381,11 @@ pub fn values_csv(plan: &Plan, test: &SurrogateTest) -> String {
             cells.push(format!("{e}"));
         }
         cells.extend(measure_cells(&r.measures));
+        cells.extend(
+            r.statistics
+                .iter()
+                .map(|v| v.map_or_else(String::new, |v| format!("{v}"))),
+        );
         out.push_str(&cells.join(","));
         out.push('\n');
     }

@@ -34,3 +34,27 @@ pub(crate) fn map_in_order<T: Sync, R: Send>(
         items.iter().map(f).collect()
     }
 }
+
+/// `f(i, row)` for every `width`-long row `i` of `data`.
+pub(crate) fn for_each_row_mut(
+    data: &mut [u64],
+    width: usize,
+    f: impl Fn(usize, &mut [u64]) + Sync + Send,
+) {
+    if width == 0 {
+        return;
+    }
+    #[cfg(feature = "rayon")]
+    {
+        use rayon::prelude::*;
+        data.par_chunks_mut(width)
+            .enumerate()
+            .for_each(|(i, row)| f(i, row));
+    }
+    #[cfg(not(feature = "rayon"))]
+    {
+        data.chunks_mut(width)
+            .enumerate()
+            .for_each(|(i, row)| f(i, row));
+    }
+}

@@ -312,3 +312,41 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Sparse networks (their triangles counted from the lists, dense ones from bit rows):
+    /// the triangles against the triples, and a sparse network against the same links with
+    /// enough added to make it dense.
+    #[test]
+    fn triangles_of_sparse_networks(n in 130usize..260, pairs in proptest::collection::vec((0usize..260, 0usize..260), 0..200)) {
+        let mut adj = vec![vec![false; n]; n];
+        let mut links = Vec::new();
+        for (a, b) in pairs {
+            let (i, j) = (a % n, b % n);
+            if i != j && !adj[i][j] {
+                adj[i][j] = true;
+                adj[j][i] = true;
+                links.push((i, j));
+            }
+        }
+        let g = Graph::from_links(n, &links).unwrap();
+        prop_assert!(Graph::triangle_scratch_bytes(n, g.link_count()) == 4 * n as u64, "counted from the lists");
+        let mut t = vec![0u64; n];
+        for i in 0..n { for j in i + 1..n { if adj[i][j] { for l in j + 1..n {
+            if adj[j][l] && adj[i][l] { t[i] += 1; t[j] += 1; t[l] += 1; }
+        }}}}
+        prop_assert_eq!(g.triangles(), t);
+        // a clique on the first 60 nodes makes it dense enough for the bit rows
+        let mut dense = links.clone();
+        for i in 0..60 { for j in i + 1..60 { if !adj[i][j] { dense.push((i, j)); adj[i][j] = true; adj[j][i] = true; } } }
+        let d = Graph::from_links(n, &dense).unwrap();
+        prop_assert!(Graph::triangle_scratch_bytes(n, d.link_count()) > 4 * n as u64, "counted from bit rows");
+        let mut t = vec![0u64; n];
+        for i in 0..n { for j in i + 1..n { if adj[i][j] { for l in j + 1..n {
+            if adj[j][l] && adj[i][l] { t[i] += 1; t[j] += 1; t[l] += 1; }
+        }}}}
+        prop_assert_eq!(d.triangles(), t);
+    }
+}

@@ -217,9 +217,10 @@ pub enum RqaError {
     /// A surrogate test asked for no surrogates.
     #[error("a surrogate test needs at least 1 surrogate")]
     NoSurrogates,
-    /// A recurrence network whose neighbour lists would not fit the memory allowed.
+    /// A recurrence network whose neighbour lists (and the counting of its triangles) would
+    /// not fit the memory allowed.
     #[error(
-        "the recurrence network has {links} links: its neighbour lists need {bytes} bytes, more than the {max_bytes} allowed (lower the threshold or raise the limit)"
+        "the recurrence network has {links} links: its neighbour lists and triangle count need {bytes} bytes, more than the {max_bytes} allowed (lower the threshold or raise the limit)"
     )]
     NetworkTooLarge {
         /// Links counted in the first pass.
@@ -232,6 +233,15 @@ pub enum RqaError {
     /// A network that could not be built.
     #[error(transparent)]
     Network(#[from] roadchaos_network::NetworkError),
+    /// Statistics of a surrogate test that return another number of values than they name.
+    #[cfg(feature = "surrogates")]
+    #[error("the statistics name {names} values but returned {values}")]
+    StatisticCount {
+        /// Names given.
+        names: usize,
+        /// Values returned.
+        values: usize,
+    },
     /// A surrogate that could not be made.
     #[cfg(feature = "surrogates")]
     #[error(transparent)]

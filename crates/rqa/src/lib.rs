@@ -29,7 +29,9 @@
 //!   betweenness; [`transitivity_dimension`] (Donner et al. 2011).
 //! - Significance (feature `surrogates`): `surrogate_test` analyses a series and `n` of its
 //!   surrogates (shuffles, Fourier, AAFT, IAAFT, twin surrogates from `recurrence_twins`) as a
-//!   `SurrogateTest`, with each measure's rank p-values, z-score and quantiles.
+//!   `SurrogateTest`, with each measure's rank p-values, z-score and quantiles;
+//!   `surrogate_test_with` tests further `Statistics` of the points the same way (a network's
+//!   transitivity: [`network_statistics`]).
 //! - Long runs report to a [`Progress`] read from another thread (a progress bar):
 //!   [`rqa_with_progress`], [`cross_rqa_with_progress`], [`joint_rqa_with_progress`],
 //!   [`windowed_rqa_with_progress`].
@@ -84,7 +86,8 @@ pub use measures::Measures;
 pub use partial::{Partial, Segment, merge_partials, part_columns, partial_cross_rqa, partial_rqa};
 pub use points::Points;
 pub use recurrence_network::{
-    RecurrenceNetwork, recurrence_network, recurrence_network_with_progress, transitivity_dimension,
+    NETWORK_STATISTICS, RecurrenceNetwork, network_bytes, network_statistics, recurrence_network,
+    recurrence_network_with_progress, transitivity_dimension,
 };
 /// The measures of networks ([`Graph`](network::Graph): clustering, transitivity, paths): the
 /// crate `roadchaos-network`, re-exported.
@@ -98,7 +101,8 @@ pub use settings::{
 };
 #[cfg(feature = "surrogates")]
 pub use significance::{
-    SurrogateInput, SurrogateMethod, SurrogateRun, SurrogateTest, recurrence_twins, surrogate_test,
+    Statistics, SurrogateInput, SurrogateMethod, SurrogateRun, SurrogateTest, recurrence_twins,
+    surrogate_test, surrogate_test_with,
 };
 pub use windowed::{Window, windowed_rqa, windowed_rqa_with_progress};
 

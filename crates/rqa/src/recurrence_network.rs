@@ -29,7 +29,7 @@ pub struct RecurrenceNetwork {
 ///
 /// Two passes over the matrix, column by column, `2 N²` tests (with the engines' exact
 /// screening): the first counts each point's neighbours, so the memory is known exactly
-/// ([`Graph::memory_estimate`]) before the second stores them, 4 bytes per link end.
+/// ([`network_bytes`]) before the second stores them, 4 bytes per link end.
 ///
 /// ```
 /// use roadchaos_rqa::{Norm, Points, Profile, Settings, recurrence_network};
@@ -70,7 +70,7 @@ pub fn recurrence_network_with_progress(
         progress.add_total(2 * (n as u64) * (n as u64));
         let degrees = column_degrees(src, theiler, progress);
         let links = degrees.iter().map(|&k| k as u64).sum::<u64>() / 2;
-        let bytes = Graph::memory_estimate(n, links);
+        let bytes = network_bytes(n, links);
         if let Some(max) = max_bytes
             && bytes > max
         {
@@ -88,6 +88,40 @@ pub fn recurrence_network_with_progress(
         epsilon: eps,
         theiler,
     })
+}
+
+/// Bytes a network of `nodes` points and `links` links needs, measured: its lists
+/// ([`Graph::memory_estimate`]) and what counting its triangles adds
+/// ([`Graph::triangle_scratch_bytes`]). What [`recurrence_network`] checks against its limit.
+pub fn network_bytes(nodes: usize, links: u64) -> u64 {
+    Graph::memory_estimate(nodes, links) + Graph::triangle_scratch_bytes(nodes, links)
+}
+
+/// The names of [`network_statistics`]' values.
+pub const NETWORK_STATISTICS: [&str; 4] = [
+    "transitivity",
+    "transitivity_dimension",
+    "global_clustering",
+    "assortativity",
+];
+
+/// The recurrence network's [`NETWORK_STATISTICS`] — transitivity, its dimension, global
+/// clustering and assortativity (`None` where undefined) — for a surrogate test
+/// ([`surrogate_test_with`](crate::surrogate_test_with), feature `surrogates`) or any loop
+/// over series; the links limited to `max_bytes` as [`recurrence_network`]'s.
+pub fn network_statistics(
+    points: &Points,
+    settings: &Settings,
+    max_bytes: Option<u64>,
+) -> Result<Vec<Option<f64>>, RqaError> {
+    let g = recurrence_network(points, settings, max_bytes)?.graph;
+    let c = g.clustering();
+    Ok(vec![
+        c.transitivity,
+        c.transitivity.and_then(transitivity_dimension),
+        c.global,
+        g.assortativity(),
+    ])
 }
 
 /// The transitivity dimension `D_T = ln T / ln(3/4)` (Donner et al. 2011): the dimension of a

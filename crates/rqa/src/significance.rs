@@ -8,7 +8,7 @@ use roadchaos_surrogates::{
 use crate::kernel::{RecurrenceTest, distance, with_norm_kernel};
 use crate::parallel::map_in_order;
 use crate::{
-    Analysis, Engine, Measures, Points, Progress, RqaError, Settings, resolve_epsilon,
+    Analysis, Engine, Measures, Points, Progress, RqaError, Settings, Threshold, resolve_epsilon,
     rqa_with_progress,
 };
 
@@ -64,6 +64,30 @@ pub struct SurrogateRun {
     /// The relative distance of its Fourier amplitudes from the original's (`None` for twin
     /// surrogates, which are no series).
     pub spectral_error: Option<f64>,
+    /// Its values of the test's [`Statistics`], in their order (`None`: undefined for it).
+    pub statistics: Vec<Option<f64>>,
+}
+
+/// Statistics of the points beyond the RQA measures, tested against the surrogates as the
+/// measures are ([`surrogate_test_with`]): a recurrence network's transitivity
+/// ([`network_statistics`](crate::network_statistics)), a correlation dimension, any function
+/// of the points.
+#[derive(Clone, Copy)]
+pub struct Statistics<'a> {
+    /// Their names, one per value `of` returns.
+    pub names: &'a [&'a str],
+    /// Their values for some points, under settings whose threshold is the ε the points'
+    /// analysis resolved (`None` where a value is undefined).
+    #[allow(clippy::type_complexity)]
+    pub of: &'a (dyn Fn(&Points, &Settings) -> Result<Vec<Option<f64>>, RqaError> + Sync),
+}
+
+impl std::fmt::Debug for Statistics<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Statistics")
+            .field("names", &self.names)
+            .finish()
+    }
 }
 
 /// A surrogate test: the original's analysis and one analysis per surrogate.
@@ -75,6 +99,10 @@ pub struct SurrogateTest {
     pub surrogates: Vec<SurrogateRun>,
     /// For twin surrogates, the points with at least one usable twin.
     pub points_with_twins: Option<usize>,
+    /// The names of the test's [`Statistics`] (empty without).
+    pub statistic_names: Vec<String>,
+    /// Their values for the original.
+    pub observed_statistics: Vec<Option<f64>>,
 }
 
 impl SurrogateTest {
@@ -93,6 +121,26 @@ impl SurrogateTest {
                 let s = significance(observed[k], &values)
                     .expect("a test has surrogates and measures are finite");
                 (name, s)
+            })
+            .collect()
+    }
+
+    /// Every one of the test's [`Statistics`] of the original against its values over the
+    /// surrogates where it is defined: `None` where the original's is undefined or no
+    /// surrogate's is (the [`Significance::count`] says how many were).
+    pub fn statistic_significance(&self) -> Vec<(&str, Option<Significance>)> {
+        self.statistic_names
+            .iter()
+            .enumerate()
+            .map(|(k, name)| {
+                let values: Vec<f64> = self
+                    .surrogates
+                    .iter()
+                    .filter_map(|s| s.statistics[k])
+                    .collect();
+                let s = self.observed_statistics[k]
+                    .and_then(|observed| significance(observed, &values).ok());
+                (name.as_str(), s)
             })
             .collect()
     }
@@ -128,6 +176,41 @@ pub fn surrogate_test(
     engine: Engine,
     progress: &Progress,
 ) -> Result<SurrogateTest, RqaError> {
+    surrogate_test_with(
+        original, method, count, seed, settings, engine, None, progress,
+    )
+}
+
+/// [`surrogate_test`] with `statistics` of the points beside the measures, each computed on
+/// the original and on every surrogate at the ε its analysis resolved (the same surrogates:
+/// surrogate `i` is drawn from `seed_of(seed, i)` either way).
+///
+/// ```
+/// use roadchaos_rqa::surrogates::Kind;
+/// use roadchaos_rqa::{Engine, Norm, Profile, Progress, Settings, Statistics, SurrogateInput,
+///     SurrogateMethod, network_statistics, surrogate_test_with, NETWORK_STATISTICS};
+/// let mut z = 0.4;
+/// let x: Vec<f64> = (0..400).map(|_| { z = 4.0 * z * (1.0 - z); z }).collect();
+/// let settings = Settings::new(Norm::Euclidean, 0.1, Profile::Pyunicorn);
+/// let network = |p: &_, s: &_| network_statistics(p, s, None);
+/// let stats = Statistics { names: &NETWORK_STATISTICS, of: &network };
+/// let test = surrogate_test_with(SurrogateInput::Series { x: &x, dim: 2, delay: 1 },
+///     SurrogateMethod::Series(Kind::Shuffle), 19, 1, &settings, Engine::MatrixFree,
+///     Some(stats), &Progress::new()).unwrap();
+/// let (name, t) = test.statistic_significance()[0];
+/// assert_eq!(name, "transitivity");
+/// assert_eq!(t.unwrap().p_greater, 1.0 / 20.0); // the map's network has more triangles
+/// ```
+pub fn surrogate_test_with(
+    original: SurrogateInput<'_>,
+    method: SurrogateMethod,
+    count: usize,
+    seed: u64,
+    settings: &Settings,
+    engine: Engine,
+    statistics: Option<Statistics<'_>>,
+    progress: &Progress,
+) -> Result<SurrogateTest, RqaError> {
     if count == 0 {
         return Err(RqaError::NoSurrogates);
     }
@@ -140,18 +223,45 @@ pub fn surrogate_test(
         SurrogateInput::Points(p) => p,
     };
     progress.add_total(count as u64 + 1);
+    // the statistics at the ε an analysis resolved (ε = 0 comes only from an RR search, which
+    // is then repeated: no fixed ε can be 0)
+    let statistics_of = |p: &Points, a: &Analysis| -> Result<Vec<Option<f64>>, RqaError> {
+        let Some(st) = statistics else {
+            return Ok(Vec::new());
+        };
+        let resolved = if a.epsilon > 0.0 {
+            Settings {
+                threshold: Threshold::Fixed(a.epsilon),
+                ..*settings
+            }
+        } else {
+            *settings
+        };
+        let values = (st.of)(p, &resolved)?;
+        if values.len() != st.names.len() {
+            return Err(RqaError::StatisticCount {
+                names: st.names.len(),
+                values: values.len(),
+            });
+        }
+        Ok(values)
+    };
     let observed = rqa_with_progress(points, settings, engine, &Progress::new())?;
+    let observed_statistics = statistics_of(points, &observed)?;
     progress.advance(1);
     let analyse = |p: &Points, seed: u64, iterations: usize, spectral_error: Option<f64>| {
-        let a = rqa_with_progress(p, settings, engine, &Progress::new());
+        let run = rqa_with_progress(p, settings, engine, &Progress::new()).and_then(|a| {
+            Ok(SurrogateRun {
+                seed,
+                epsilon: a.epsilon,
+                statistics: statistics_of(p, &a)?,
+                measures: a.measures,
+                iterations,
+                spectral_error,
+            })
+        });
         progress.advance(1);
-        a.map(|a| SurrogateRun {
-            seed,
-            epsilon: a.epsilon,
-            measures: a.measures,
-            iterations,
-            spectral_error,
-        })
+        run
     };
     let seeds: Vec<u64> = (0..count).map(|i| seed_of(seed, i)).collect();
     let (runs, points_with_twins) = match (method, original) {
@@ -185,6 +295,10 @@ pub fn surrogate_test(
         observed,
         surrogates: runs.into_iter().collect::<Result<_, _>>()?,
         points_with_twins,
+        statistic_names: statistics
+            .map(|st| st.names.iter().map(|n| n.to_string()).collect())
+            .unwrap_or_default(),
+        observed_statistics,
     })
 }
 

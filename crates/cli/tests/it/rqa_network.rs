@@ -180,3 +180,96 @@ fn refusals_leave_nothing_behind() {
     ]);
     assert!(e.contains("--cross"), "{e}");
 }
+
+#[test]
+fn network_statistics_are_tested_against_the_surrogates_as_the_library_does() {
+    use roadchaos_rqa::surrogates::Kind;
+    use roadchaos_rqa::{
+        Engine, NETWORK_STATISTICS, Progress, Statistics, SurrogateInput, SurrogateMethod,
+        network_statistics, surrogate_test_with,
+    };
+    let dir = tmp("rqa-network", "surrogates");
+    let (path, x) = table(&dir, 500);
+    let values = dir.join("values.csv");
+    let v: Value = serde_json::from_str(&ok(&run(&[
+        "rqa",
+        s(&path),
+        "--column",
+        "1",
+        "--dim",
+        "2",
+        "--delay",
+        "1",
+        "--eps-std",
+        "0.2",
+        "--profile",
+        "pyunicorn",
+        "--network",
+        "--surrogates",
+        "9",
+        "--surrogate-kind",
+        "shuffle",
+        "--seed",
+        "5",
+        "--surrogate-values",
+        s(&values),
+    ])))
+    .unwrap();
+    let settings = Settings {
+        threshold: Threshold::FractionOfStd(0.2),
+        ..Settings::new(Norm::Euclidean, 1.0, Profile::Pyunicorn)
+    };
+    let network = |p: &Points, s: &Settings| network_statistics(p, s, None);
+    let test = surrogate_test_with(
+        SurrogateInput::Series {
+            x: &x,
+            dim: 2,
+            delay: 1,
+        },
+        SurrogateMethod::Series(Kind::Shuffle),
+        9,
+        5,
+        &settings,
+        Engine::MatrixFree,
+        Some(Statistics {
+            names: &NETWORK_STATISTICS,
+            of: &network,
+        }),
+        &Progress::new(),
+    )
+    .unwrap();
+    let section = &v["surrogates"]["network"];
+    for (k, (name, sig)) in test.statistic_significance().into_iter().enumerate() {
+        let entry = &section[name];
+        let sig = sig.unwrap();
+        assert_eq!(
+            bits(&entry["observed"]),
+            test.observed_statistics[k].map(f64::to_bits)
+        );
+        assert_eq!(
+            bits(&v["network"][name]),
+            test.observed_statistics[k].map(f64::to_bits)
+        );
+        assert_eq!(bits(&entry["mean"]), Some(sig.mean.to_bits()), "{name}");
+        assert_eq!(
+            bits(&entry["p_greater"]),
+            Some(sig.p_greater.to_bits()),
+            "{name}"
+        );
+        assert_eq!(entry["surrogates_defined"].as_u64(), Some(9));
+    }
+    // the values file: one column per statistic after the measures
+    let text = std::fs::read_to_string(&values).unwrap();
+    let head: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    assert_eq!(&head[head.len() - 4..], &NETWORK_STATISTICS);
+    for (line, run) in text.lines().skip(1).zip(&test.surrogates) {
+        let cells: Vec<&str> = line.split(',').collect();
+        let tail = &cells[cells.len() - 4..];
+        for (cell, value) in tail.iter().zip(&run.statistics) {
+            assert_eq!(
+                cell.parse::<f64>().ok().map(f64::to_bits),
+                value.map(f64::to_bits)
+            );
+        }
+    }
+}

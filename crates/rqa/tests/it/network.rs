@@ -3,8 +3,8 @@
 
 use crate::series::{henon_x, white_noise};
 use roadchaos_rqa::{
-    Conventions, Norm, Points, Profile, RqaError, Settings, Threshold, recurrence_matrix,
-    recurrence_network, transitivity_dimension,
+    Conventions, Norm, Points, Profile, RqaError, Settings, Threshold, network_bytes,
+    recurrence_matrix, recurrence_network, transitivity_dimension,
 };
 
 #[test]
@@ -56,7 +56,8 @@ fn the_memory_limit_is_checked_before_the_lists_are_stored() {
     let p = Points::from_columns(vec![white_noise(300, 3)]).unwrap();
     let s = Settings::new(Norm::Euclidean, 0.1, Profile::Pyunicorn);
     let net = recurrence_network(&p, &s, None).unwrap();
-    let bytes = net.graph.memory_bytes();
+    let bytes = network_bytes(p.len(), net.graph.link_count());
+    assert!(bytes >= net.graph.memory_bytes());
     assert!(recurrence_network(&p, &s, Some(bytes)).is_ok());
     assert_eq!(
         recurrence_network(&p, &s, Some(bytes - 1)),

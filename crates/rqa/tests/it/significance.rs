@@ -4,9 +4,11 @@
 
 use crate::series::{lorenz_x, white_noise};
 use roadchaos_rqa::surrogates::{Kind, SurrogateError};
+use roadchaos_rqa::surrogates::{seed_of, surrogate};
 use roadchaos_rqa::{
-    Engine, Norm, Points, Profile, Progress, RqaError, Settings, SurrogateInput, SurrogateMethod,
-    SurrogateTest, Threshold, recurrence_matrix, recurrence_twins, surrogate_test,
+    Engine, NETWORK_STATISTICS, Norm, Points, Profile, Progress, RqaError, Settings, Statistics,
+    SurrogateInput, SurrogateMethod, SurrogateTest, Threshold, network_statistics,
+    recurrence_matrix, recurrence_twins, surrogate_test, surrogate_test_with,
 };
 
 fn settings(fraction_of_std: f64) -> Settings {
@@ -267,4 +269,70 @@ fn points_get_multivariate_surrogates() {
         // the same points in another order: the same recurrences
         assert_eq!(a.recurrences, t.observed.recurrences);
     }
+}
+
+#[test]
+fn statistics_are_tested_at_each_surrogates_resolved_epsilon() {
+    // the network statistics of the original and of each surrogate, at the ε its own analysis
+    // resolved from --rr: remade here from the seeds, bit for bit
+    let x = lorenz_x(600);
+    let s = Settings {
+        threshold: Threshold::RecurrenceRate(0.05),
+        ..Settings::new(Norm::Maximum, 1.0, Profile::Pyunicorn)
+    };
+    let seen = std::sync::Mutex::new(Vec::new());
+    let network = |p: &Points, resolved: &Settings| {
+        seen.lock().unwrap().push(resolved.threshold);
+        network_statistics(p, resolved, None)
+    };
+    let stats = Statistics {
+        names: &NETWORK_STATISTICS,
+        of: &network,
+    };
+    let kind = Kind::Iaaft {
+        tolerance: 1e-8,
+        max_iterations: 200,
+    };
+    let test = surrogate_test_with(
+        SurrogateInput::Series {
+            x: &x,
+            dim: 3,
+            delay: 5,
+        },
+        SurrogateMethod::Series(kind),
+        9,
+        3,
+        &s,
+        Engine::MatrixFree,
+        Some(stats),
+        &Progress::new(),
+    )
+    .unwrap();
+    assert_eq!(test.statistic_names, NETWORK_STATISTICS.map(String::from));
+    let fixed = |eps: f64| Settings {
+        threshold: Threshold::Fixed(eps),
+        ..s
+    };
+    let p = Points::delay_embedding(&x, 3, 5).unwrap();
+    let bits = |v: &[Option<f64>]| v.iter().map(|x| x.map(f64::to_bits)).collect::<Vec<_>>();
+    assert_eq!(
+        bits(&test.observed_statistics),
+        bits(&network_statistics(&p, &fixed(test.observed.epsilon), None).unwrap())
+    );
+    for (i, run) in test.surrogates.iter().enumerate() {
+        let made = surrogate(&x, kind, seed_of(3, i)).unwrap();
+        let q = Points::delay_embedding(&made.values, 3, 5).unwrap();
+        let want = network_statistics(&q, &s, None).unwrap();
+        assert_eq!(bits(&run.statistics), bits(&want), "surrogate {i}");
+    }
+    // every call had the resolved ε, none the RR target
+    let thresholds = seen.into_inner().unwrap();
+    assert_eq!(thresholds.len(), 10);
+    assert!(thresholds.iter().all(|t| matches!(t, Threshold::Fixed(_))));
+    // the Lorenz flow's network is more transitive than any of its IAAFT surrogates'
+    let (name, t) = test.statistic_significance()[0];
+    assert_eq!(name, "transitivity");
+    let t = t.unwrap();
+    assert_eq!(t.count, 9);
+    assert!(t.p_greater <= 0.1 && t.z.unwrap() > 3.0, "{t:?}");
 }

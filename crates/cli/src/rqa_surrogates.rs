@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use roadchaos_rqa::surrogates::{Kind, QUANTILE_LEVELS};
+use roadchaos_rqa::surrogates::{Kind, QUANTILE_LEVELS, Significance};
 use roadchaos_rqa::{
     Engine, Measures, NETWORK_STATISTICS, Points, Progress, Settings, Statistics, SurrogateInput,
     SurrogateMethod, SurrogateTest, network_statistics, surrogate_test_with,
@@ -310,48 +310,47 @@ pub fn to_json(plan: &Plan, test: &SurrogateTest, channels: usize) -> Value {
 const SIGNIFICANCE_HEADER: &str =
     "measure,observed,mean,std,q0.025,q0.05,q0.5,q0.95,q0.975,p_greater,p_less,p_two_sided,z";
 
-/// One row per measure: the observed value, the surrogates' mean, std and quantiles, the
-/// p-values and the z-score (an empty cell where the surrogates all agree).
+/// The cells of one row after the observed value: the surrogates' mean, std and quantiles, the
+/// p-values and the z-score (an empty cell where the surrogates all agree); all empty without a
+/// comparison.
+fn significance_cells(s: Option<&Significance>) -> String {
+    let Some(s) = s else {
+        return ",".repeat(10);
+    };
+    let q: Vec<String> = s.quantiles.iter().map(|q| format!("{q}")).collect();
+    format!(
+        "{},{},{},{},{},{},{}",
+        s.mean,
+        s.std,
+        q.join(","),
+        s.p_greater,
+        s.p_less,
+        s.p_two_sided,
+        s.z.map_or_else(String::new, |z| format!("{z}"))
+    )
+}
+
+/// One row per measure, then one per network statistic where they were tested (empty cells
+/// where one is undefined): the observed value and its [`significance_cells`].
 pub fn to_csv(test: &SurrogateTest) -> String {
     let mut out = format!("{SIGNIFICANCE_HEADER}\n");
     let observed = measure_cells(&test.observed.measures);
     for ((name, s), observed) in test.significance().into_iter().zip(observed) {
-        let q: Vec<String> = s.quantiles.iter().map(|q| format!("{q}")).collect();
         out.push_str(&format!(
-            "{name},{observed},{},{},{},{},{},{},{}\n",
-            s.mean,
-            s.std,
-            q.join(","),
-            s.p_greater,
-            s.p_less,
-            s.p_two_sided,
-            s.z.map_or_else(String::new, |z| format!("{z}"))
+            "{name},{observed},{}\n",
+            significance_cells(Some(&s))
         ));
     }
-    // the network statistics, where tested (empty cells where one is undefined)
-    let cell = |v: Option<f64>| v.map_or_else(String::new, |v| format!("{v}"));
     for ((name, s), observed) in test
         .statistic_significance()
         .into_iter()
         .zip(&test.observed_statistics)
     {
-        let rest = match s {
-            Some(s) => {
-                let q: Vec<String> = s.quantiles.iter().map(|q| format!("{q}")).collect();
-                format!(
-                    "{},{},{},{},{},{},{}",
-                    s.mean,
-                    s.std,
-                    q.join(","),
-                    s.p_greater,
-                    s.p_less,
-                    s.p_two_sided,
-                    cell(s.z)
-                )
-            }
-            None => ",".repeat(10),
-        };
-        out.push_str(&format!("{name},{},{rest}\n", cell(*observed)));
+        let observed = observed.map_or_else(String::new, |v| format!("{v}"));
+        out.push_str(&format!(
+            "{name},{observed},{}\n",
+            significance_cells(s.as_ref())
+        ));
     }
     out
 }

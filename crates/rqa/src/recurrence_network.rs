@@ -107,7 +107,7 @@ pub const NETWORK_STATISTICS: [&str; 4] = [
 
 /// The recurrence network's [`NETWORK_STATISTICS`] — transitivity, its dimension, global
 /// clustering and assortativity (`None` where undefined) — for a surrogate test
-/// ([`surrogate_test_with`](crate::surrogate_test_with), feature `surrogates`) or any loop
+/// (`surrogate_test_with`, feature `surrogates`) or any loop
 /// over series; the links limited to `max_bytes` as [`recurrence_network`]'s.
 pub fn network_statistics(
     points: &Points,

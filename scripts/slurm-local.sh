@@ -21,6 +21,17 @@ stop() {
   pkill -x slurmd 2>/dev/null || true
   pkill -x slurmctld 2>/dev/null || true
   pkill -x munged 2>/dev/null || true
+  # the daemons save their state as they shut down: wait for them (10 s at most, then kill)
+  # before the state is removed, or rm races with their last writes
+  local _ d
+  for _ in $(seq 50); do
+    pgrep -x slurmd > /dev/null || pgrep -x slurmctld > /dev/null || pgrep -x munged > /dev/null \
+      || break
+    sleep 0.2
+  done
+  for d in slurmd slurmctld munged; do
+    pkill -9 -x "$d" 2>/dev/null || true
+  done
   rm -rf "$state"
 }
 

@@ -11,7 +11,8 @@ use roadchaos_escape::{
 use roadchaos_files::{basin_table, sweep_table};
 use roadchaos_melnikov::{corrected, eq18_as_printed, helmholtz_critical_forcing};
 use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets, saddle};
-use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, windowed_rqa};
+use roadchaos_rqa::surrogates::significance;
+use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, line_bootstrap, windowed_rqa};
 use serde_json::json;
 
 use crate::context::{Context, Window, simulate_from, sprung_grid};
@@ -111,7 +112,11 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     Ok(files)
 }
 
-/// Windowed RQA along the transient of point '2' that ends in escape (Fig. 7's run).
+/// The seed of the windowed RQA's confidence band.
+const BAND_SEED: u64 = 1;
+
+/// Windowed RQA along the transient of point '2' that ends in escape (Fig. 7's run), with the
+/// confidence band of DET and LAM and each window's p-values against it.
 pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
     let run = simulate_from(
@@ -131,28 +136,63 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     ])
     .map_err(err)?;
     let (window, step) = if ctx.quick { (400, 400) } else { (500, 100) };
-    let w = windowed_rqa(
-        &p,
-        &Settings::new(Norm::Euclidean, 0.01, Profile::Paper),
-        window,
-        step,
-        Engine::MatrixFree,
-    )
-    .map_err(err)?;
+    let settings = Settings::new(Norm::Euclidean, 0.01, Profile::Paper);
+    let w = windowed_rqa(&p, &settings, window, step, Engine::MatrixFree).map_err(err)?;
+    // the confidence band: bootstrap samples of the windows' pooled line lengths
+    let draws = if ctx.quick { 199 } else { 999 };
+    let band = line_bootstrap(&w, &settings.conventions, draws, BAND_SEED).map_err(err)?;
+    let quantiles = |name: &str| -> Result<[f64; 5], String> {
+        let (_, values) = band
+            .values()
+            .into_iter()
+            .find(|(n, _)| *n == name)
+            .ok_or_else(|| format!("no band of {name}"))?;
+        Ok(significance(values[0], &values).map_err(err)?.quantiles)
+    };
+    let (det, lam) = (quantiles("DET")?, quantiles("LAM")?);
     let mut csv = Csv::new(&[
         "window_start [A1 t]",
         "RR [1]",
         "DET [1]",
         "LAM [1]",
         "L_ENTR [1]",
+        "DET_q0.05 [1]",
+        "DET_q0.95 [1]",
+        "LAM_q0.05 [1]",
+        "LAM_q0.95 [1]",
+        "DET_p_two_sided [1]",
+        "LAM_p_two_sided [1]",
     ]);
     for x in &w {
         let m = x.analysis.measures;
-        csv.row(&[rows[x.start].0, m.rr, m.det, m.lam, m.entr]);
+        let p = band.significance(x);
+        let p_of = |name: &str| {
+            p.iter()
+                .find(|(n, _)| *n == name)
+                .map_or(f64::NAN, |(_, s)| s.p_two_sided)
+        };
+        csv.row(&[
+            rows[x.start].0,
+            m.rr,
+            m.det,
+            m.lam,
+            m.entr,
+            det[1],
+            det[3],
+            lam[1],
+            lam[3],
+            p_of("DET"),
+            p_of("LAM"),
+        ]);
     }
     ctx.write_table("extended", "windowed_rqa", &csv, t, json!({
         "series": "point '2', printed Eq. 8, from rest, up to the escape", "escaped_at": run.escaped_at,
         "embedding": "[y, x2]", "epsilon": 0.01, "sample_stride": stride, "window_samples": window, "step_samples": step,
+        "confidence": {
+            "method": "bootstrap of the line lengths of all windows pooled (Marwan, Schinkel & Kurths 2013): each sample a window's mean number of diagonal, vertical and white lines drawn with replacement; the band is the 5 and 95 % quantiles of the samples' DET and LAM",
+            "draws": draws, "seed": BAND_SEED, "lines_per_sample": band.lines,
+            "p_two_sided": "each window's rank p-value against the samples, two-sided: a small one says the window leaves what a series without change gives",
+        },
     }))
 }
 

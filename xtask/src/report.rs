@@ -173,7 +173,7 @@ pub fn write(dir: &Path, files: &[String]) -> Result<Vec<std::path::PathBuf>, St
                 lines.join("; ")
             ));
         }
-        r.push_str("- Windowed RQA along the escape transient: `extended/windowed_rqa.csv`.\n\n");
+        r.push_str(&windowed_summary(dir));
     }
     for (suffix, label) in [("", "printed Eq. 8"), ("_derived", "derived Eq. 8")] {
         let Some(table) = rows(dir, &format!("extended/chaos_boundary{suffix}.csv")) else {
@@ -482,6 +482,34 @@ fn bifurcations(dir: &Path) -> String {
 /// Table 1 against surrogates: per point and measure the observed value, where it lies among
 /// the IAAFT surrogates (more than a linear process gives?) and among the twin surrogates (is it
 /// typical of the same dynamics?).
+/// The windowed RQA of the escape transient against its confidence band: how many windows
+/// leave it, and where.
+fn windowed_summary(dir: &Path) -> String {
+    let Some(table) = rows(dir, "extended/windowed_rqa.csv") else {
+        return "- Windowed RQA along the escape transient: `extended/windowed_rqa.csv`.\n\n"
+            .into();
+    };
+    let outside: Vec<f64> = table
+        .iter()
+        .filter(|r| r.len() == 11 && r[9] <= 0.01)
+        .map(|r| r[0])
+        .collect();
+    let band = table.first().filter(|r| r.len() == 11);
+    let (Some(b), Some(first), Some(last)) = (band, outside.first(), outside.last()) else {
+        return format!(
+            "- Windowed RQA along the escape transient (`extended/windowed_rqa.csv`): all {} windows' DET inside the 1 % two-sided band of the bootstrap (Marwan et al. 2013).\n\n",
+            table.len()
+        );
+    };
+    format!(
+        "- Windowed RQA along the escape transient (`extended/windowed_rqa.csv`): the bootstrap of the windows' pooled line lengths (Marwan et al. 2013) puts DET of a window without change between {:.4} and {:.4} (5–95 %); {} of {} windows leave it at the 1 % level (two-sided), the first starting at τ = {first:.0}, the last at τ = {last:.0}.\n\n",
+        b[5],
+        b[6],
+        outside.len(),
+        table.len()
+    )
+}
+
 fn significance(dir: &Path) -> String {
     let (Some(table), Some(meta)) = (
         cells(dir, "significance/significance_table1.csv"),

@@ -9,6 +9,7 @@ mod limits;
 mod models;
 mod provenance;
 mod rqa_cmd;
+mod rqa_confidence;
 mod rqa_embedding;
 mod rqa_network;
 mod rqa_output;

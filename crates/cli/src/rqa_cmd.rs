@@ -16,6 +16,7 @@ use serde_json::{Value, json};
 
 use crate::error::{CliError, table_error};
 use crate::limits::{check_memory, memory_limit_bytes, with_progress};
+use crate::rqa_confidence;
 use crate::rqa_embedding::{Choice, Series, embed};
 use crate::rqa_network::{self, NetworkArgs};
 use crate::rqa_output::{
@@ -201,6 +202,14 @@ pub struct RqaArgs {
     /// The step S between the starts of consecutive windows (with --window).
     #[arg(long, value_name = "S", requires = "window")]
     pub step: Option<usize>,
+    /// With --window: a confidence band from this many bootstrap samples of the line lengths of
+    /// all windows pooled (Marwan et al. 2013; each sample a window's number of lines, drawn
+    /// from --seed): the JSON gains a `confidence` section (each line measure's band: mean,
+    /// std, quantiles) and each window its two-sided p-values against it (`p_two_sided`; in the
+    /// CSV `DET_p_two_sided`, …). A small p-value: the window leaves what a series without
+    /// change would give.
+    #[arg(long, value_name = "DRAWS", requires = "window", group = "seeded")]
+    pub confidence: Option<usize>,
     /// Instead of the measures, the recurrence rate at each of these thresholds, from one pass
     /// over the pairs (comma-separated; the norm, the comparison and the Theiler window of the
     /// RR apply).
@@ -258,6 +267,11 @@ impl RqaArgs {
                 return Err(CliError::usage(format!(
                     "--window {len} --step {step}: a window holds at least 2 points and the step is >= 1"
                 )));
+            }
+            if self.confidence == Some(0) {
+                return Err(CliError::usage(
+                    "--confidence 0: a band needs at least 1 bootstrap sample (999 resolve p-values to 0.002)",
+                ));
             }
             return Ok(Mode::Windows { len, step });
         }
@@ -753,6 +767,14 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
                 || progress.get(),
                 || windowed_rqa_with_progress(&points, &settings, *len, *step, engine, &progress),
             )?;
+            let band = args
+                .confidence
+                .map(|draws| {
+                    rqa_confidence::run(&w, &settings.conventions, draws, args.surrogate.seed)
+                        .map(|b| (b, draws))
+                })
+                .transpose()?;
+            let band = band.as_ref().map(|(b, d)| (b, *d));
             let body = match args.format {
                 Format::Json => json_text(&windows_json(
                     &w,
@@ -760,8 +782,9 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
                     *step,
                     &settings,
                     inputs("auto", None),
+                    band,
                 )),
-                Format::Csv => windows_csv(&w, *len),
+                Format::Csv => windows_csv(&w, *len, band.map(|(b, _)| b)),
             };
             (body, None, None)
         }

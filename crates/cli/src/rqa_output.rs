@@ -2,8 +2,10 @@
 //! JSON (with the settings, the input and the program) or CSV (pandas-ready: one header line,
 //! counts as integers); the line-length histograms.
 
-use roadchaos_rqa::{Analysis, Measures, Settings, Threshold, Window};
+use roadchaos_rqa::{Analysis, LineBootstrap, Measures, Settings, Threshold, Window};
 use serde_json::{Map, Value, json};
+
+use crate::rqa_confidence;
 
 /// One measure's value: a real, or a count (the longest lines), written as an integer.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -193,29 +195,35 @@ pub(crate) fn to_csv(a: &Analysis) -> String {
 }
 
 /// Windowed RQA as JSON: the settings once, then per window its first point, the end (one
-/// past its last), ε and every measure.
+/// past its last), ε and every measure; with a confidence band (`band`: its draws) the band
+/// and each window's p-values against it.
 pub(crate) fn windows_json(
     w: &[Window],
     len: usize,
     step: usize,
     s: &Settings,
     inputs: Inputs,
+    band: Option<(&LineBootstrap, usize)>,
 ) -> Value {
     let windows: Vec<Value> = w
         .iter()
         .map(|w| {
-            json!({
+            let mut v = json!({
                 "start": w.start,
                 "end": w.start + len,
                 "epsilon": w.analysis.epsilon,
                 "recurrences": w.analysis.recurrences,
                 "cells": w.analysis.cells,
                 "measures": measures_json(&w.analysis),
-            })
+            });
+            if let Some((band, _)) = band {
+                v["p_two_sided"] = rqa_confidence::window_json(band, w);
+            }
+            v
         })
         .collect();
     let fixed = matches!(s.threshold, Threshold::Fixed(_));
-    inputs.into_json(json!({
+    let mut v = json!({
         "window": len,
         "step": step,
         "windows": windows,
@@ -225,19 +233,32 @@ pub(crate) fn windows_json(
             w.first().map(|w| w.analysis.histograms.loi_line),
         ),
         "threshold_resolved_per_window": !fixed,
-    }))
+    });
+    if let Some((band, draws)) = band {
+        v["confidence"] = rqa_confidence::to_json(band, draws);
+    }
+    inputs.into_json(v)
 }
 
 /// Windowed RQA as CSV: one row per window, `start` (its first point, from 0) and `end` (one
-/// past its last) first.
-pub(crate) fn windows_csv(w: &[Window], len: usize) -> String {
+/// past its last) first; with a confidence band, each line measure's two-sided p-value against
+/// it last (`DET_p_two_sided`, …).
+pub(crate) fn windows_csv(w: &[Window], len: usize, band: Option<&LineBootstrap>) -> String {
     let mut out = header(&["start", "end"]);
+    if let Some(band) = band {
+        out.push(',');
+        out.push_str(&rqa_confidence::csv_header(band).join(","));
+    }
     out.push('\n');
     for w in w {
         out.push_str(&row(
             &[w.start.to_string(), (w.start + len).to_string()],
             &w.analysis,
         ));
+        if let Some(band) = band {
+            out.push(',');
+            out.push_str(&rqa_confidence::csv_cells(band, w).join(","));
+        }
         out.push('\n');
     }
     out

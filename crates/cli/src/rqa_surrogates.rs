@@ -52,7 +52,7 @@ pub struct SurrogateArgs {
     /// (k + 1)/(N + 1), one- and two-sided, and the z-score); the CSV becomes one row per
     /// measure. Each surrogate is analysed with the same settings (a relative threshold is
     /// resolved on each one).
-    #[arg(long, value_name = "N",
+    #[arg(long, value_name = "N", group = "seeded",
           conflicts_with_all = ["cross", "joint", "window", "rr_curve", "tile"])]
     pub surrogates: Option<usize>,
     /// How the surrogates are made. Of one column (a one-column input, or --column, embedded
@@ -84,9 +84,9 @@ pub struct SurrogateArgs {
         requires = "surrogates"
     )]
     pub twin_separation: usize,
-    /// The seed of the surrogates: surrogate i is drawn from a seed derived from (seed, i), the
-    /// same on any machine and thread count.
-    #[arg(long, default_value_t = 1, requires = "surrogates")]
+    /// The seed of the surrogates (and of --confidence's samples): surrogate i is drawn from a
+    /// seed derived from (seed, i), the same on any machine and thread count.
+    #[arg(long, default_value_t = 1, requires = "seeded")]
     pub seed: u64,
     /// Write every surrogate's ε and measures here as CSV (one row per surrogate, with its
     /// seed).

@@ -233,6 +233,23 @@ pub enum RqaError {
     /// A network that could not be built.
     #[error(transparent)]
     Network(#[from] roadchaos_network::NetworkError),
+    /// A confidence band of no windows.
+    #[cfg(feature = "surrogates")]
+    #[error("no windows: a confidence band needs the analyses of at least one window")]
+    NoWindows,
+    /// A confidence band of no bootstrap samples.
+    #[cfg(feature = "surrogates")]
+    #[error("a confidence band needs at least 1 bootstrap sample")]
+    NoDraws,
+    /// Windows of different lengths.
+    #[cfg(feature = "surrogates")]
+    #[error("windows of {first} and {other} points: a confidence band pools equally long windows")]
+    WindowsDiffer {
+        /// The first window's length.
+        first: usize,
+        /// Another window's length.
+        other: usize,
+    },
     /// Statistics of a surrogate test that return another number of values than they name.
     #[cfg(feature = "surrogates")]
     #[error("the statistics name {names} values but returned {values}")]

@@ -31,7 +31,8 @@
 //!   surrogates (shuffles, Fourier, AAFT, IAAFT, twin surrogates from `recurrence_twins`) as a
 //!   `SurrogateTest`, with each measure's rank p-values, z-score and quantiles;
 //!   `surrogate_test_with` tests further `Statistics` of the points the same way (a network's
-//!   transitivity: [`network_statistics`]).
+//!   transitivity: [`network_statistics`]); `line_bootstrap` gives windowed RQA its confidence
+//!   band (Marwan et al. 2013: the pooled line lengths resampled) and each window's p-values.
 //! - Long runs report to a [`Progress`] read from another thread (a progress bar):
 //!   [`rqa_with_progress`], [`cross_rqa_with_progress`], [`joint_rqa_with_progress`],
 //!   [`windowed_rqa_with_progress`].
@@ -49,6 +50,8 @@
 #![deny(missing_docs)]
 
 mod analysis;
+#[cfg(feature = "surrogates")]
+mod confidence;
 mod correlation;
 mod distances;
 mod embedding;
@@ -72,6 +75,8 @@ pub use analysis::{
     joint_rqa, joint_rqa_with_progress, memory_estimate, recurrence_matrix, resolve_epsilon, rqa,
     rqa_with_progress,
 };
+#[cfg(feature = "surrogates")]
+pub use confidence::{LineBootstrap, line_bootstrap};
 pub use correlation::{ScalingFit, correlation_dimension, correlation_sum};
 pub use distances::{diameter, epsilon_for_recurrence_rate, recurrence_rates};
 pub use embedding::{

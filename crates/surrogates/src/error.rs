@@ -63,6 +63,17 @@ pub enum SurrogateError {
         /// The iteration limit given.
         max_iterations: usize,
     },
+    /// A histogram to resample that counts nothing.
+    #[error("an empty histogram: {size} items cannot be drawn from nothing")]
+    EmptyHistogram {
+        /// The items asked for.
+        size: u64,
+    },
+    /// A histogram whose total count overflows.
+    #[error(
+        "a histogram whose counts sum beyond 2^64 (or the address space): it cannot be resampled"
+    )]
+    HistogramTooLarge,
     /// A significance test with no surrogate values.
     #[error("no surrogate values: a significance test needs at least 1 surrogate")]
     NoSurrogates,

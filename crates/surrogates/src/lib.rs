@@ -23,18 +23,22 @@
 //!
 //! [`significance`] places a statistic of the original among the same statistic of its
 //! surrogates: rank p-values (one- and two-sided, the `(k + 1) / (n + 1)` rule), the z-score and
-//! quantiles, as a [`Significance`]. The crate knows no model and no measure, and does no I/O.
+//! quantiles, as a [`Significance`]. [`resample`] draws a bootstrap sample of a histogram (for
+//! the confidence band of a statistic of a distribution). The crate knows no model and no
+//! measure, and does no I/O.
 #![deny(missing_docs)]
 
 mod error;
 mod fourier;
 mod random;
+mod resample;
 mod shuffle;
 mod significance;
 mod twin;
 
 pub use error::SurrogateError;
 pub use fourier::spectrum;
+pub use resample::resample;
 pub use significance::{QUANTILE_LEVELS, Significance, significance};
 pub use twin::Twins;
 

@@ -408,3 +408,53 @@ fn multivariate_surrogates_keep_the_channels_together() {
         })
     );
 }
+
+#[test]
+fn resampled_histograms_are_multinomial_draws() {
+    use roadchaos_surrogates::resample;
+    let population = [0u64, 50, 0, 30, 20];
+    let total = 100.0;
+    let (size, draws) = (400u64, 2000usize);
+    let mut sums = [0f64; 5];
+    let mut squares = [0f64; 5];
+    for i in 0..draws {
+        let s = resample(&population, size, i as u64).unwrap();
+        assert_eq!(s.iter().sum::<u64>(), size);
+        assert_eq!(
+            (s[0], s[2]),
+            (0, 0),
+            "values that do not occur are never drawn"
+        );
+        for k in 0..5 {
+            sums[k] += s[k] as f64;
+            squares[k] += (s[k] as f64).powi(2);
+        }
+    }
+    for k in [1, 3, 4] {
+        // each count is binomial(size, p): mean size p, variance size p (1 − p)
+        let p = population[k] as f64 / total;
+        let mean = sums[k] / draws as f64;
+        let var = squares[k] / draws as f64 - mean * mean;
+        let sd_of_mean = (size as f64 * p * (1.0 - p) / draws as f64).sqrt();
+        assert!(
+            (mean - size as f64 * p).abs() < 4.0 * sd_of_mean,
+            "bin {k}: mean {mean}"
+        );
+        let want = size as f64 * p * (1.0 - p);
+        assert!(
+            (var / want - 1.0).abs() < 0.15,
+            "bin {k}: variance {var} against {want}"
+        );
+    }
+    assert_eq!(resample(&population, 10, 3), resample(&population, 10, 3));
+    assert_ne!(resample(&population, 10, 3), resample(&population, 10, 4));
+    assert_eq!(resample(&[0, 0], 0, 1), Ok(vec![0, 0]));
+    assert_eq!(
+        resample(&[0, 0], 5, 1),
+        Err(SurrogateError::EmptyHistogram { size: 5 })
+    );
+    assert_eq!(
+        resample(&[u64::MAX, 1], 5, 1),
+        Err(SurrogateError::HistogramTooLarge)
+    );
+}

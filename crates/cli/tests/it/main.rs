@@ -7,6 +7,7 @@ mod common;
 mod corpus;
 mod faults;
 mod plots;
+mod rqa_confidence;
 mod rqa_inputs;
 mod rqa_modes;
 mod rqa_network;

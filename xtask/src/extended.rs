@@ -11,7 +11,6 @@ use roadchaos_escape::{
 use roadchaos_files::{basin_table, sweep_table};
 use roadchaos_melnikov::{corrected, eq18_as_printed, helmholtz_critical_forcing};
 use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets, saddle};
-use roadchaos_rqa::surrogates::significance;
 use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, line_bootstrap, windowed_rqa};
 use serde_json::json;
 
@@ -141,13 +140,13 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     // the confidence band: bootstrap samples of the windows' pooled line lengths
     let draws = if ctx.quick { 199 } else { 999 };
     let band = line_bootstrap(&w, &settings.conventions, draws, BAND_SEED).map_err(err)?;
+    let bands = band.bands();
     let quantiles = |name: &str| -> Result<[f64; 5], String> {
-        let (_, values) = band
-            .values()
-            .into_iter()
+        bands
+            .iter()
             .find(|(n, _)| *n == name)
-            .ok_or_else(|| format!("no band of {name}"))?;
-        Ok(significance(values[0], &values).map_err(err)?.quantiles)
+            .map(|(_, b)| b.quantiles)
+            .ok_or_else(|| format!("no band of {name}"))
     };
     let (det, lam) = (quantiles("DET")?, quantiles("LAM")?);
     let mut csv = Csv::new(&[
@@ -166,10 +165,11 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     for x in &w {
         let m = x.analysis.measures;
         let p = band.significance(x);
-        let p_of = |name: &str| {
+        let p_of = |name: &str| -> Result<f64, String> {
             p.iter()
                 .find(|(n, _)| *n == name)
-                .map_or(f64::NAN, |(_, s)| s.p_two_sided)
+                .map(|(_, s)| s.p_two_sided)
+                .ok_or_else(|| format!("no p-value of {name}"))
         };
         csv.row(&[
             rows[x.start].0,
@@ -181,8 +181,8 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             det[3],
             lam[1],
             lam[3],
-            p_of("DET"),
-            p_of("LAM"),
+            p_of("DET")?,
+            p_of("LAM")?,
         ]);
     }
     ctx.write_table("extended", "windowed_rqa", &csv, t, json!({

@@ -21,14 +21,12 @@ pub fn run(
 /// measure's band (mean, std, quantiles).
 pub fn to_json(band: &LineBootstrap, draws: usize) -> Value {
     let bands: Map<String, Value> = band
-        .values()
+        .bands()
         .into_iter()
-        .map(|(name, values)| {
-            let s = roadchaos_rqa::surrogates::significance(values[0], &values)
-                .expect("samples exist and measures are finite");
+        .map(|(name, b)| {
             (
                 name.to_owned(),
-                json!({ "mean": s.mean, "std": s.std, "quantiles": s.quantiles }),
+                json!({ "mean": b.mean, "std": b.std, "quantiles": b.quantiles }),
             )
         })
         .collect();

@@ -25,7 +25,37 @@ pub struct LineBootstrap {
     pub samples: Vec<Measures>,
 }
 
+/// The bootstrap distribution of one line measure: the band a window without change falls in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    /// The samples' mean.
+    pub mean: f64,
+    /// Their sample standard deviation.
+    pub std: f64,
+    /// Their quantiles at `QUANTILE_LEVELS` (2.5, 5, 50, 95, 97.5 %).
+    pub quantiles: [f64; 5],
+}
+
 impl LineBootstrap {
+    /// Every line measure's [`Band`], in the order of [`values`](Self::values).
+    pub fn bands(&self) -> Vec<(&'static str, Band)> {
+        self.values()
+            .into_iter()
+            .map(|(name, values)| {
+                // the summary of the samples (mean, std, quantiles) is a significance's, whatever
+                // value is placed among them
+                let s = significance(values[0], &values)
+                    .expect("samples exist and measures are finite");
+                let band = Band {
+                    mean: s.mean,
+                    std: s.std,
+                    quantiles: s.quantiles,
+                };
+                (name, band)
+            })
+            .collect()
+    }
+
     /// Every line measure of [`Measures::NAMES`] (all but RR and DET/RR) with its samples'
     /// values, in that order.
     pub fn values(&self) -> Vec<(&'static str, Vec<f64>)> {

@@ -76,7 +76,7 @@ pub use analysis::{
     rqa_with_progress,
 };
 #[cfg(feature = "surrogates")]
-pub use confidence::{LineBootstrap, line_bootstrap};
+pub use confidence::{Band, LineBootstrap, line_bootstrap};
 pub use correlation::{ScalingFit, correlation_dimension, correlation_sum};
 pub use distances::{diameter, epsilon_for_recurrence_rate, recurrence_rates};
 pub use embedding::{

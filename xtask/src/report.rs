@@ -520,7 +520,7 @@ fn significance(dir: &Path) -> String {
     let d = &meta["details"];
     let count = &d["surrogates"]["count"];
     let mut r = format!(
-        "### Are Table 1's numbers significant?\n\nThe headline series of Table 1 ({} samples of [y, x2], ε = {}) against {count} multivariate IAAFT surrogates (the same values and spectra, the two coordinates kept together: a linear Gaussian process seen through a static function) and {count} twin surrogates (other walks through the same attractor), seed {}. `p_greater` is the rank p-value (k + 1)/({count} + 1) of a measure at least as large among the surrogates; the smallest possible is {:.3}. A small IAAFT p-value says the measure exceeds what linear correlations give; a twin p-value near 1/2 says the value is typical of the dynamics. `transitivity` is that of the recurrence network (the recurrence matrix without its main diagonal as adjacency matrix, Donner et al. 2010): the fraction of a point's neighbour pairs that are neighbours themselves, high where the attractor is locally low-dimensional (`significance/significance_table1.csv`).\n\n| point | measure | observed | IAAFT mean ± std | IAAFT p_greater | IAAFT z | twin mean ± std | twin p_two_sided |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n",
+        "### Are Table 1's numbers significant?\n\nThe headline series of Table 1 ({} samples of [y, x2], ε = {}) against {count} multivariate IAAFT surrogates (the same values and spectra, the two coordinates kept together: a linear Gaussian process seen through a static function) and {count} twin surrogates (other walks through the same attractor), seed {}. `p_greater` is the rank p-value (k + 1)/({count} + 1) of a measure at least as large among the surrogates; the smallest possible is {:.3}. A small IAAFT p-value says the measure exceeds what linear correlations give; a twin p-value near 1/2 says the value is typical of the dynamics. `transitivity` is that of the recurrence network (the recurrence matrix without its main diagonal as adjacency matrix, Donner et al. 2010): the fraction of a point's neighbour pairs that are neighbours themselves, high where the attractor is locally low-dimensional. TREND (not in the paper) is the change of the diagonals' recurrence rate with their distance from the line of identity, in recurrence rate per 1000 samples: negative where recurrences fade with time, as on a drift or a transient (`significance/significance_table1.csv`).\n\n| point | measure | observed | IAAFT mean ± std | IAAFT p_greater | IAAFT z | twin mean ± std | twin p_two_sided |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n",
         d["series"]["samples"],
         d["settings"]["epsilon"],
         d["surrogates"]["seed"],
@@ -533,7 +533,7 @@ fn significance(dir: &Path) -> String {
             .find(|row| row.len() == 12 && row[0] == point && row[1] == kind && row[2] == measure)
     };
     for point in ["point1", "point2"] {
-        for measure in ["RR", "DET", "LAM", "L_ENTR", "transitivity"] {
+        for measure in ["RR", "DET", "LAM", "L_ENTR", "TREND", "transitivity"] {
             let (Some(i), Some(t)) = (find(point, "iaaft", measure), find(point, "twin", measure))
             else {
                 continue;

@@ -17,12 +17,14 @@ use crate::context::{Context, POINTS};
 use crate::output::{Cell, Csv};
 use crate::rqa_items::{EPS, HEADLINE_SAMPLING, headline, series};
 
-/// Table 1's measures, as the RQA crate names them and as the paper prints them.
-const MEASURES: [(&str, &str); 4] = [
+/// Table 1's measures, as the RQA crate names them and as the paper prints them, and TREND
+/// (which the paper does not give: does '2', the escape transient, drift?).
+const MEASURES: [(&str, &str); 5] = [
     ("RR", "RR"),
     ("DET", "DET"),
     ("LAM", "LAM"),
     ("ENTR", "L_ENTR"),
+    ("TREND", "TREND"),
 ];
 
 /// The recurrence network's statistics in the table (of [`NETWORK_STATISTICS`]).
@@ -130,6 +132,7 @@ pub fn significance(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "settings": { "epsilon": EPS, "norm": format!("{:?}", h.norm), "profile": "paper" },
         "surrogates": { "count": count, "seed": SEED, "iaaft": "multivariate (the two coordinates kept together), tolerance 1e-6, at most 1000 iterations", "twin": "twins from the recurrence matrix at the same epsilon, any separation" },
         "p_values": "rank-based, (k + 1) / (count + 1); the smallest possible is 1 / (count + 1)",
+        "trend": "TREND (RecurrenceAnalysis.jl's definition, the 10 outermost diagonals left out): the change of the diagonals' recurrence rate with their distance from the line of identity, in recurrence rate per 1000 samples",
         "network": "transitivity of the recurrence network (the recurrence matrix at the same epsilon without its main diagonal as adjacency matrix), of the original and of each surrogate",
         "runs": runs,
     }))

@@ -148,6 +148,10 @@ pub struct RqaArgs {
     /// Shortest white vertical line counted in the recurrence-time measures.
     #[arg(long)]
     pub wmin: Option<usize>,
+    /// Outermost diagonals left out of TREND (10 in every profile, as RecurrenceAnalysis.jl's
+    /// `border`).
+    #[arg(long)]
+    pub trend_border: Option<usize>,
     /// Recurrence test d < ε instead of d ≤ ε.
     #[arg(long)]
     pub strict: bool,
@@ -348,6 +352,7 @@ impl RqaArgs {
         c.l_min = self.lmin.unwrap_or(c.l_min);
         c.v_min = self.vmin.unwrap_or(c.v_min);
         c.w_min = self.wmin.unwrap_or(c.w_min);
+        c.trend_border = self.trend_border.unwrap_or(c.trend_border);
         for (flag, v) in [
             ("--lmin", c.l_min),
             ("--vmin", c.v_min),
@@ -515,6 +520,21 @@ fn check_windows(args: &RqaArgs, c: &Conventions, n: usize) -> Result<(), CliErr
     Ok(())
 }
 
+/// A `--trend-border` that leaves TREND fewer than two diagonals of an `n × n` matrix (or
+/// window) is refused; the default border gives TREND 0 there, as documented.
+fn check_trend_border(args: &RqaArgs, c: &Conventions, n: usize) -> Result<(), CliError> {
+    if let Some(b) = args.trend_border {
+        let first = c.theiler_diagonal;
+        if n < b + first + 2 {
+            return Err(CliError::usage(format!(
+                "--trend-border {b} leaves TREND fewer than two diagonals of the {n} x {n} matrix (diagonals {first} to N - 1 - {b}): use at most {}",
+                n.saturating_sub(first + 2)
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// The bytes of an input (`-`: standard input), and its name for messages.
 fn read_input(path: &std::path::Path) -> Result<(Vec<u8>, String), CliError> {
     if path.as_os_str() == "-" {
@@ -610,6 +630,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         (_, Some((y, _))) => (n, y.len()),
         _ => (n, n),
     };
+    check_trend_border(args, &settings.conventions, rows.min(columns))?;
     let mut need = memory_estimate(rows.max(columns), engine);
     if test.is_some() {
         // the surrogates are analysed side by side, one per thread, each with its own series

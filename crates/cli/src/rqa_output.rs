@@ -7,13 +7,13 @@ use serde_json::{Map, Value, json};
 
 use crate::rqa_confidence;
 
-/// One measure's value: a real, or a count (the longest lines), written as an integer.
+/// One measure's value: a real, or a count (the longest lines, NMPRT), written as an integer.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum MeasureValue {
     /// A real number.
     Real(f64),
-    /// A whole number of points.
-    Count(usize),
+    /// A whole number (of points, of lines).
+    Count(u64),
 }
 
 impl MeasureValue {
@@ -35,22 +35,25 @@ impl MeasureValue {
 /// Measures in the order of [`Measures::NAMES`]: `(name, value)`.
 fn measure_list(m: &Measures) -> Vec<(&'static str, MeasureValue)> {
     use MeasureValue::{Count, Real};
-    let values = [
+    // one value per name: a measure added to the library and not here fails to compile
+    let values: [MeasureValue; Measures::NAMES.len()] = [
         Real(m.rr),
         Real(m.det),
         Real(m.l),
-        Count(m.l_max),
+        Count(m.l_max as u64),
         Real(m.div),
         Real(m.entr),
+        Real(m.trend),
         Real(m.lam),
         Real(m.tt),
-        Count(m.v_max),
+        Count(m.v_max as u64),
         Real(m.v_entr),
         Real(m.det_over_rr),
         Real(m.lam_over_det),
         Real(m.mrt),
         Real(m.rte),
-        Count(m.w_max),
+        Count(m.nmprt),
+        Count(m.w_max as u64),
     ];
     Measures::NAMES.into_iter().zip(values).collect()
 }
@@ -105,6 +108,7 @@ fn settings_json(s: &Settings, threshold: Option<Value>, loi_line: Option<bool>)
         "entropy": label(c.entropy),
         "border": label(c.border),
         "white_border": label(c.white_border),
+        "trend_border": c.trend_border,
     });
     if let Some(t) = threshold {
         v["threshold"] = t;

@@ -132,7 +132,13 @@ fn finish(
         cols: src.cols(),
         recurrences,
         cells,
-        measures: Measures::from_histograms(&histograms, recurrences, cells, conv),
+        measures: Measures::from_histograms(
+            &histograms,
+            recurrences,
+            cells,
+            counts.trend(conv),
+            conv,
+        ),
         histograms,
     }
 }

@@ -8,8 +8,9 @@ use roadchaos_surrogates::{Significance, resample, seed_of, significance};
 use crate::parallel::map_in_order;
 use crate::{Conventions, Histograms, Measures, RqaError, Window};
 
-/// The measures that are no statistics of the line lengths, and get no band: RR and DET/RR.
-const NOT_LINES: [&str; 2] = ["RR", "DET/RR"];
+/// The measures that are no statistics of the line lengths, and get no band: RR, DET/RR and
+/// TREND (from the recurrences of each diagonal).
+const NOT_LINES: [&str; 3] = ["RR", "TREND", "DET/RR"];
 
 /// The bootstrap distribution of the line measures of windowed RQA ([`line_bootstrap`]).
 #[derive(Debug, Clone, PartialEq)]
@@ -21,7 +22,7 @@ pub struct LineBootstrap {
     pub lines: [u64; 3],
     /// Whether each sample has the LOI as a diagonal line, as each window has (Theiler window 0).
     pub loi_line: bool,
-    /// Each sample's measures (RR, and so DET/RR, are not resampled: ignore them).
+    /// Each sample's measures (RR, and so DET/RR, and TREND are not resampled: ignore them).
     pub samples: Vec<Measures>,
 }
 
@@ -56,7 +57,7 @@ impl LineBootstrap {
             .collect()
     }
 
-    /// Every line measure of [`Measures::NAMES`] (all but RR and DET/RR) with its samples'
+    /// Every line measure of [`Measures::NAMES`] (all but RR, TREND and DET/RR) with its samples'
     /// values, in that order.
     pub fn values(&self) -> Vec<(&'static str, Vec<f64>)> {
         Measures::NAMES
@@ -159,8 +160,8 @@ pub fn line_bootstrap(
             h.diagonal[len - 1] += 1;
             h.loi_line = true;
         }
-        // RR is no line statistic: the window's counts do not enter the line measures
-        Ok(Measures::from_histograms(&h, 0, 1, conventions))
+        // RR and TREND are no line statistics: the window's counts do not enter the line measures
+        Ok(Measures::from_histograms(&h, 0, 1, 0.0, conventions))
     });
     Ok(LineBootstrap {
         seed,

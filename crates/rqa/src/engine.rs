@@ -67,6 +67,11 @@ impl DiagonalCounts {
         }
     }
 
+    /// TREND of these counts ([`trend`](crate::trend)).
+    pub(crate) fn trend(&self, c: &Conventions) -> f64 {
+        crate::trend(&self.counts, self.rows, self.cols, c)
+    }
+
     /// (recurrences, cells) with `|k| >= w`.
     pub(crate) fn outside(&self, w: usize) -> (u64, u64) {
         let (mut c, mut a) = (0u64, 0u64);

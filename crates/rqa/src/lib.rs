@@ -87,7 +87,7 @@ pub use embedding::{
 pub use engine::{Engine, Progress, RecurrenceMatrix};
 pub use error::RqaError;
 pub use lines::Histograms;
-pub use measures::Measures;
+pub use measures::{Measures, trend};
 pub use partial::{Partial, Segment, merge_partials, part_columns, partial_cross_rqa, partial_rqa};
 pub use points::Points;
 pub use recurrence_network::{

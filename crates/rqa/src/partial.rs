@@ -369,7 +369,7 @@ pub fn merge_partials(parts: &[Partial]) -> Result<Analysis, RqaError> {
         cols,
         recurrences,
         cells,
-        measures: Measures::from_histograms(&h, recurrences, cells, &conv),
+        measures: Measures::from_histograms(&h, recurrences, cells, counts.trend(&conv), &conv),
         histograms: h,
     })
 }

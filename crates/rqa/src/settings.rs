@@ -90,7 +90,9 @@ pub enum Border {
 ///   diagonal window;
 /// - vertical lines: in every column, the cells with `|i − j| < w_vertical` count as
 ///   non-recurrent (they break lines); `LAM = Σ_{v≥v_min} v P(v) / Σ_{v≥1} v P(v)`;
-/// - white vertical lines (recurrence times) are the runs of non-recurrent cells in a column.
+/// - white vertical lines (recurrence times) are the runs of non-recurrent cells in a column;
+/// - TREND regresses the diagonals' recurrence rates on their distance from the LOI over the
+///   diagonals `w_diagonal ≤ k < N − trend_border` (see [`Measures`](crate::Measures)).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Conventions {
@@ -114,6 +116,10 @@ pub struct Conventions {
     pub border: Border,
     /// White vertical lines touching the border (a censored recurrence time).
     pub white_border: Border,
+    /// Outermost diagonals (counted from the corners of the matrix) left out of TREND, whose
+    /// few cells make their recurrence rates noisy: 10 in every profile (RecurrenceAnalysis.jl's
+    /// `border`).
+    pub trend_border: usize,
 }
 
 /// Named sets of conventions, each reproducing one family of tools.
@@ -151,6 +157,7 @@ impl Profile {
             entropy: EntropyLines::AtLeastMin,
             border: Border::Include,
             white_border: Border::Include,
+            trend_border: 10,
         };
         match self {
             Profile::AccRqa | Profile::Paper => base,

@@ -84,9 +84,14 @@ fn cross_and_joint_equal_the_library() {
     assert_eq!(cross["recurrences"].as_u64().unwrap(), lib.recurrences);
     assert_eq!(cross["cells"].as_u64().unwrap(), lib.cells);
     same(&cross["measures"]["DET"], lib.measures.det);
+    same(&cross["measures"]["TREND"], lib.measures.trend);
     assert_eq!(
         cross["measures"]["Lmax"].as_u64().unwrap() as usize,
         lib.measures.l_max
+    );
+    assert_eq!(
+        cross["measures"]["NMPRT"].as_u64().unwrap(),
+        lib.measures.nmprt
     );
     assert_eq!(
         cross["second_input"]["bytes"].as_u64().unwrap(),
@@ -95,6 +100,22 @@ fn cross_and_joint_equal_the_library() {
     // not the auto recurrence of x
     let auto = rqa(&x, &settings(0.08), Engine::MatrixFree).unwrap();
     assert_ne!(auto.recurrences, lib.recurrences);
+
+    // TREND with another border: the library's, and recorded
+    let wide = json(&run(&[
+        "rqa",
+        s(&x_path),
+        "--eps",
+        "0.08",
+        "--trend-border",
+        "300",
+    ]));
+    let mut c = settings(0.08);
+    c.conventions.trend_border = 300;
+    let lib = rqa(&x, &c, Engine::MatrixFree).unwrap();
+    assert_eq!(wide["settings"]["trend_border"], 300);
+    same(&wide["measures"]["TREND"], lib.measures.trend);
+    assert_ne!(lib.measures.trend.to_bits(), auto.measures.trend.to_bits());
 
     // joint recurrence needs equal lengths: the second table's first 600 rows of a 700-row one
     let (z_path, _) = table(&dir, "z.csv", 700, 0.05);
@@ -273,6 +294,24 @@ fn refusals_name_the_values() {
         (
             vec!["--eps", "0.1", "--cross", "/nonexistent/y.csv"],
             "/nonexistent/y.csv",
+        ),
+        // 100 points, diagonals 0 … 99: a border of 99 leaves one
+        (
+            vec!["--eps", "0.1", "--trend-border", "99"],
+            "--trend-border 99",
+        ),
+        (
+            vec![
+                "--eps",
+                "0.1",
+                "--window",
+                "20",
+                "--step",
+                "5",
+                "--trend-border",
+                "19",
+            ],
+            "20 x 20",
         ),
     ] {
         let out = run(&[&["rqa", x][..], &args].concat());

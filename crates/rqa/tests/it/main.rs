@@ -12,3 +12,4 @@ mod serde;
 mod series;
 #[cfg(feature = "surrogates")]
 mod significance;
+mod trend;

@@ -21,6 +21,43 @@ struct Naive {
     diag: Vec<u64>,
     vert: Vec<u64>,
     white: Vec<u64>,
+    /// RecurrenceAnalysis.jl's `trend` (v2), transcribed: its `tau_recurrence` over the largest
+    /// square, `_trend` with `a = 1 + theiler`, `b = n − border` (1-based).
+    trend: f64,
+}
+
+/// RecurrenceAnalysis.jl's TREND of the matrix `m` (the largest square of it).
+fn naive_trend(m: &[Vec<bool>], theiler: usize, border: usize) -> f64 {
+    let n = m.len().min(m[0].len());
+    // rr_τ[d + 1] (1-based) is the recurrence rate of the diagonals ±d
+    let mut rr_tau = vec![0.0f64; n];
+    for col in 0..n {
+        for (r, row) in m.iter().enumerate().take(n) {
+            if row[col] {
+                let d = r.abs_diff(col);
+                rr_tau[d] += if d == 0 { 1.0 } else { 0.5 } / (n - d) as f64;
+            }
+        }
+    }
+    let (a, b) = (1 + theiler, n as isize - border as isize);
+    if b - (a as isize) + 1 < 2 {
+        return 0.0;
+    }
+    let range = |d: usize| rr_tau[d - 1];
+    let b = b as usize;
+    let mean = (a..=b).map(range).sum::<f64>() / (b - a + 1) as f64;
+    let (mut num, mut den) = (0.0, 0.0);
+    for d in a..=b {
+        let delta = d as f64 - b as f64 / 2.0;
+        num += delta * (range(d) - mean);
+        den += delta * delta;
+    }
+    1000.0 * num / den
+}
+
+/// TREND agrees with the reference to rounding (the two sum the rates differently).
+fn close(got: f64, want: f64) -> bool {
+    (got - want).abs() <= 1e-9 * want.abs().max(1.0)
 }
 
 fn runs(cells: &[bool], hist: &mut [u64], white: Option<(&mut [u64], Border)>, border: Border) {
@@ -104,6 +141,7 @@ fn naive(
         );
     }
     let _ = auto;
+    let trend = naive_trend(&m, c.theiler_diagonal, c.trend_border);
     // the documented convention: a ratio with a zero denominator is 0
     let rr = if cells > 0 {
         rec as f64 / cells as f64
@@ -115,6 +153,7 @@ fn naive(
         diag,
         vert,
         white,
+        trend,
     }
 }
 
@@ -140,6 +179,18 @@ fn check_against_naive(p: &Points, settings: &Settings) {
         assert_eq!(a.histograms.vertical, want.vert, "{engine:?} vertical");
         assert_eq!(a.histograms.white, want.white, "{engine:?} white");
         assert_eq!(a.measures.rr.to_bits(), want.rr.to_bits(), "{engine:?} rr");
+        assert!(
+            close(a.measures.trend, want.trend),
+            "{engine:?} TREND {} against {}",
+            a.measures.trend,
+            want.trend
+        );
+        let most = want.white.iter().skip(settings.conventions.w_min).max();
+        assert_eq!(
+            a.measures.nmprt,
+            most.copied().unwrap_or(0),
+            "{engine:?} NMPRT"
+        );
     }
 }
 
@@ -153,28 +204,31 @@ fn conventions_strategy() -> impl Strategy<Value = Conventions> {
         1usize..4,
         any::<bool>(),
         any::<bool>(),
-        any::<bool>(),
+        (any::<bool>(), 0usize..15),
     )
-        .prop_map(|(le, wr, wd, wv, lmin, vmin, ent, b, wb)| Conventions {
-            comparison: if le {
-                Comparison::LessEqual
-            } else {
-                Comparison::Less
+        .prop_map(
+            |(le, wr, wd, wv, lmin, vmin, ent, b, (wb, tb))| Conventions {
+                comparison: if le {
+                    Comparison::LessEqual
+                } else {
+                    Comparison::Less
+                },
+                theiler_rr: wr,
+                theiler_diagonal: wd,
+                theiler_vertical: wv,
+                l_min: lmin,
+                v_min: vmin,
+                w_min: 1,
+                entropy: if ent {
+                    EntropyLines::AtLeastMin
+                } else {
+                    EntropyLines::All
+                },
+                border: if b { Border::Include } else { Border::Exclude },
+                white_border: if wb { Border::Include } else { Border::Exclude },
+                trend_border: tb,
             },
-            theiler_rr: wr,
-            theiler_diagonal: wd,
-            theiler_vertical: wv,
-            l_min: lmin,
-            v_min: vmin,
-            w_min: 1,
-            entropy: if ent {
-                EntropyLines::AtLeastMin
-            } else {
-                EntropyLines::All
-            },
-            border: if b { Border::Include } else { Border::Exclude },
-            white_border: if wb { Border::Include } else { Border::Exclude },
-        })
+        )
 }
 
 fn norm_strategy() -> impl Strategy<Value = Norm> {
@@ -234,6 +288,16 @@ proptest! {
             prop_assert_eq!(&a.histograms.diagonal, &want.diag);
             prop_assert_eq!(&a.histograms.vertical, &want.vert);
             prop_assert_eq!(a.measures.rr.to_bits(), want.rr.to_bits());
+            if n == q {
+                prop_assert!(close(a.measures.trend, want.trend), "{} against {}", a.measures.trend, want.trend);
+            }
+        }
+        // a square cross-recurrence matrix: TREND as RecurrenceAnalysis.jl's
+        let ys = Points::from_columns(vec![(0..n).map(|i| (i as f64 * 0.05).sin()).collect()]).unwrap();
+        let want = naive(&rows(&x), &rows(&ys), eps, Norm::Euclidean, &conv, false);
+        for engine in [Engine::Dense, Engine::MatrixFree] {
+            let a = cross_rqa(&x, &ys, &settings, engine).unwrap();
+            prop_assert!(close(a.measures.trend, want.trend), "{:?}: {} against {}", engine, a.measures.trend, want.trend);
         }
         // joint: x with itself shifted, equal lengths
         let y2 = Points::from_columns(vec![(0..n).map(|i| (i as f64 * 0.37).sin()).collect()]).unwrap();

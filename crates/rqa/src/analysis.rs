@@ -1,7 +1,7 @@
 //! The entry points: auto-, cross- and joint-recurrence analyses, recurrence matrices, ε.
 
 use crate::distances::{diameter, epsilon_for_recurrence_rate};
-use crate::engine::{DiagonalCounts, Engine, Progress, RecurrenceMatrix, streaming};
+use crate::engine::{DiagonalCounts, Engine, Progress, RecurrenceMatrix};
 use crate::kernel::{JointSource, Source, with_source};
 use crate::{Conventions, Histograms, Measures, Points, RqaError, Settings, Threshold};
 
@@ -121,8 +121,7 @@ fn finish(
     progress: &Progress,
 ) -> Analysis {
     let (histograms, counts): (Histograms, DiagonalCounts) = match engine {
-        Engine::MatrixFree if src.symmetric() => crate::tiles::tiled(src, conv, progress),
-        Engine::MatrixFree => streaming(src, conv, progress),
+        Engine::MatrixFree => crate::tiles::tiled(src, conv, progress),
         Engine::Dense => RecurrenceMatrix::build(src, progress).statistics(conv, src.symmetric()),
     };
     let (recurrences, cells) = counts.outside(conv.theiler_rr);

@@ -1,6 +1,7 @@
-//! The two engines: a bit-packed dense recurrence matrix, and the matrix-free passes — tiles of
-//! the upper triangle for auto-recurrence (`tiles.rs`), streamed diagonals and columns for
-//! cross-recurrence (here). All produce the same [`Histograms`] and diagonal counts.
+//! The two engines: a bit-packed dense recurrence matrix (here), and the matrix-free tiles
+//! (`tiles.rs`: of the upper triangle for auto-recurrence, of the whole matrix for
+//! cross-recurrence); the streamed column pass of a split part. All produce the same
+//! [`Histograms`] and diagonal counts.
 
 use crate::kernel::{BLOCK_WORDS, Source};
 use crate::lines::{Histograms, Rules, Tracker};
@@ -14,9 +15,8 @@ pub enum Engine {
     Dense,
     /// Never store the matrix: `O(N)` memory, parallel with the `rayon` feature, 64 tests per
     /// word, pairs that cannot recur skipped (exactly) by bounding balls of 8-point windows.
-    /// Auto-recurrence: each entry of the upper triangle once, in 64 × 64 tiles that feed the
-    /// diagonal, vertical and white lines at once. Cross-recurrence: each diagonal and each
-    /// column streamed in blocks of 4096 entries.
+    /// Each entry computed once (auto-recurrence: those of the upper triangle), in 64 × 64
+    /// tiles that feed the diagonal, vertical and white lines at once.
     MatrixFree,
 }
 
@@ -95,99 +95,12 @@ fn rules(c: &Conventions, white: bool) -> Rules {
 
 use crate::parallel::{fold_range, for_each_chunk_mut};
 
-/// Diagonals or columns processed together per task (see [`streaming`]).
+/// Columns processed together per task (see [`column_lines`]).
 const GROUP: usize = 16;
-
-/// Matrix-free statistics of a cross-recurrence `src` (not symmetric: every diagonal and every
-/// column is streamed; symmetric sources go to [`tiled`](crate::tiles::tiled)).
-pub(crate) fn streaming(
-    src: &dyn Source,
-    conv: &Conventions,
-    progress: &Progress,
-) -> (Histograms, DiagonalCounts) {
-    debug_assert!(!src.symmetric(), "auto-recurrence is tiled");
-    let (rows, cols) = (src.rows(), src.cols());
-    progress.add_total(2 * (rows * cols) as u64);
-    let max_len = rows.max(cols);
-    let wd = conv.theiler_diagonal;
-    // diagonals k = j − i, indexed k + rows − 1
-    let n_diag = rows + cols - 1;
-    type DiagState = (Vec<u64>, Vec<(usize, u64)>);
-    // Diagonals are processed in groups of GROUP neighbours, block by block: the blocks of
-    // neighbouring diagonals read overlapping stretches of the coordinates, which stay in cache
-    // (one diagonal at a time streams the whole series from memory for every diagonal).
-    let groups = n_diag.div_ceil(GROUP);
-    let (diag_hist, per_k) = fold_range(
-        0..groups,
-        || -> DiagState { (vec![0; max_len + 1], Vec::new()) },
-        |(mut hist, mut counts), g| {
-            let lo = g * GROUP;
-            let hi = (lo + GROUP).min(n_diag);
-            let geometry = |idx: usize| diagonal_at(idx, rows, cols);
-            let mut trackers: Vec<Tracker> =
-                (lo..hi).map(|_| Tracker::new(rules(conv, false))).collect();
-            let mut cnt = vec![0u64; hi - lo];
-            let longest = (lo..hi).map(|idx| geometry(idx).3).max().unwrap_or(0);
-            let mut buf = [0u64; BLOCK_WORDS];
-            let mut none: [u64; 0] = [];
-            let mut off = 0;
-            while off < longest {
-                for (slot, idx) in (lo..hi).enumerate() {
-                    let (k, i0, j0, len) = geometry(idx);
-                    if off >= len {
-                        continue;
-                    }
-                    let lines = k.unsigned_abs() >= wd;
-                    let blen = (len - off).min(BLOCK_WORDS * 64);
-                    let words = blen.div_ceil(64);
-                    src.diagonal(i0 + off, j0 + off, blen, &mut buf[..words]);
-                    for (w, &word) in buf[..words].iter().enumerate() {
-                        cnt[slot] += u64::from(word.count_ones());
-                        if lines {
-                            let nbits = (blen - w * 64).min(64);
-                            trackers[slot].feed(word, nbits, &mut hist, &mut none);
-                        }
-                    }
-                }
-                off += BLOCK_WORDS * 64;
-            }
-            for (slot, idx) in (lo..hi).enumerate() {
-                let (k, _, _, len) = geometry(idx);
-                if k.unsigned_abs() >= wd {
-                    trackers[slot].finish(&mut hist, &mut none);
-                }
-                progress.advance(len as u64);
-                counts.push((idx, cnt[slot]));
-            }
-            (hist, counts)
-        },
-        |(mut h1, mut c1), (h2, c2)| {
-            for (a, b) in h1.iter_mut().zip(&h2) {
-                *a += b;
-            }
-            c1.extend(c2);
-            (h1, c1)
-        },
-    );
-    let mut counts = vec![0u64; n_diag];
-    for (idx, c) in per_k {
-        counts[idx] = c;
-    }
-    let (vertical, white) = column_lines(src, conv, 0..cols, progress);
-    (
-        Histograms {
-            diagonal: diag_hist,
-            vertical,
-            white,
-            loi_line: false,
-        },
-        DiagonalCounts { rows, cols, counts },
-    )
-}
 
 /// The vertical and white lines of the columns `columns` of `src`, each column whole (every
 /// row; the cells with `|i − j| < w_vertical` not recurrent), in groups of [`GROUP`] columns
-/// sharing each block of rows: the streaming engine's column pass, and a split part's.
+/// sharing each block of rows: a split part's column pass.
 pub(crate) fn column_lines(
     src: &dyn Source,
     conv: &Conventions,

@@ -10,8 +10,8 @@
 //!   [`Histograms`] `P(l)`, `P(v)`, `P(w)`. Two [`Engine`]s give identical results: `Dense` (a
 //!   bit-packed [`RecurrenceMatrix`], also for plots: [`recurrence_matrix`],
 //!   [`cross_recurrence_matrix`], [`joint_recurrence_matrix`]) and `MatrixFree` (each entry of the upper
-//!   triangle computed once in 64 × 64 tiles that feed diagonal, vertical and white lines at
-//!   once; streamed diagonals and columns for cross-recurrence; `O(N)` memory; parallel with the
+//!   triangle, or of a cross-recurrence matrix, computed once in 64 × 64 tiles that feed
+//!   diagonal, vertical and white lines at once; `O(N)` memory; parallel with the
 //!   `rayon` feature).
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
 //!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and

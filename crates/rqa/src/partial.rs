@@ -220,7 +220,7 @@ fn band(
     for (idx, c) in per_k {
         counts[idx] = c;
     }
-    // whole columns: vertical and white lines as the streaming engine finds them
+    // whole columns: vertical and white lines, streamed
     let (vertical, white) = column_lines(src, conv, c0..c1, &Progress::new());
     (
         Histograms {

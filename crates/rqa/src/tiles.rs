@@ -1,12 +1,13 @@
-//! The matrix-free engine for auto-recurrence: every entry of the upper triangle is computed once,
-//! in 64 × 64 tiles, and each tile feeds the three kinds of line at once — its columns (the upper
-//! parts of columns), its rows (by symmetry the lower parts of the mirrored columns, through a
-//! 64 × 64 bit transpose) and its 127 diagonal segments (through a skew and a transpose).
+//! The matrix-free engine: every entry of the upper triangle of an auto-recurrence matrix, or of
+//! a whole cross-recurrence matrix, is computed once, in 64 × 64 tiles, and each tile feeds the
+//! three kinds of line at once — its columns (for auto-recurrence the upper parts of columns),
+//! its rows (auto-recurrence only: by symmetry the lower parts of the mirrored columns, through
+//! a 64 × 64 bit transpose) and its 127 diagonal segments (through a skew and a transpose).
 //!
 //! Lines run across tiles, so the run trackers persist (one per column and one per diagonal,
 //! `O(N)` memory) and must see their segments in order: a column's segments come from tiles
-//! `(0, J), …, (J, J)` (upper part and the diagonal tile) and then `(J, J + 1), …` (lower part),
-//! a diagonal's alternately from `(I, J)` and `(I, J + 1)` or `(I + 1, J)`. So tile `(I, J)` must
+//! `(0, J), …, (J, J)` (upper part and the diagonal tile) and then `(J, J + 1), …` (lower part;
+//! cross-recurrence: `(0, J), (1, J), …`), a diagonal's alternately from `(I, J)` and `(I, J + 1)` or `(I + 1, J)`. So tile `(I, J)` must
 //! follow `(I − 1, J)` and `(I, J − 1)`, and nothing else: tiles are processed by anti-diagonal
 //! wavefronts of super-tiles (`S × S` tiles, `P + Q = s`, row by row inside one). The
 //! super-tiles of one wavefront touch disjoint column blocks and disjoint diagonal blocks, so
@@ -69,16 +70,23 @@ impl WorkerHistograms {
     }
 }
 
-/// The statistics of a symmetric `src` (see the module documentation).
+/// The statistics of `src` (see the module documentation): auto-recurrence (symmetric) from the
+/// tiles of the upper triangle, cross-recurrence from every tile.
 pub(crate) fn tiled(
     src: &dyn Source,
     conv: &Conventions,
     progress: &Progress,
 ) -> (Histograms, DiagonalCounts) {
-    let n = src.rows();
-    debug_assert!(n >= 1, "points are never empty");
-    let tiles = n.div_ceil(64);
-    progress.add_total((n as u64) * (n as u64 + 1) / 2);
+    let (rows, cols) = (src.rows(), src.cols());
+    debug_assert!(rows >= 1 && cols >= 1, "points are never empty");
+    let symmetric = src.symmetric();
+    debug_assert!(!symmetric || rows == cols, "a symmetric matrix is square");
+    let (row_tiles, col_tiles) = (rows.div_ceil(64), cols.div_ceil(64));
+    progress.add_total(if symmetric {
+        (rows as u64) * (rows as u64 + 1) / 2
+    } else {
+        (rows as u64) * (cols as u64)
+    });
     let rules_d = Rules {
         black: conv.border,
         white: None,
@@ -93,16 +101,24 @@ pub(crate) fn tiled(
             counts: vec![0; 64],
         })
     };
-    // column blocks by j / 64; diagonal blocks by k / 64 (k = j − i >= 1 lives in block k / 64)
-    let columns: Vec<Mutex<TrackerBlock>> = (0..tiles).map(|_| block(rules_v)).collect();
-    let diagonals: Vec<Mutex<TrackerBlock>> = (0..tiles).map(|_| block(rules_d)).collect();
+    // column blocks by j / 64; diagonal blocks by (k + 64 shift) / 64, k = j − i, where the
+    // upper triangle of a symmetric matrix needs no shift (k >= 1) and a cross matrix's lowest
+    // diagonal, 1 − rows, lands in block 0
+    let shift = if symmetric { 0 } else { row_tiles };
+    let columns: Vec<Mutex<TrackerBlock>> = (0..col_tiles).map(|_| block(rules_v)).collect();
+    let diagonals: Vec<Mutex<TrackerBlock>> =
+        (0..col_tiles + shift).map(|_| block(rules_d)).collect();
+    let longest = rows.max(cols);
     let workers = worker_count();
     let hists: Vec<Mutex<WorkerHistograms>> = (0..workers)
-        .map(|_| Mutex::new(WorkerHistograms::new(n)))
+        .map(|_| Mutex::new(WorkerHistograms::new(longest)))
         .collect();
     let run = TileRun {
         src,
-        n,
+        rows,
+        cols,
+        symmetric,
+        shift,
         wd: conv.theiler_diagonal,
         wv: conv.theiler_vertical,
         columns: &columns,
@@ -112,49 +128,61 @@ pub(crate) fn tiled(
     };
     // wavefronts of super-tiles (S × S tiles, row by row inside): the same order constraints,
     // and the coordinates and trackers of a super-tile stay in cache while it is processed
-    let sup = (tiles / 32).clamp(1, 16);
-    let supers = tiles.div_ceil(sup);
-    // below ~2000 points the whole triangle takes about a millisecond: one thread, no joins
-    let parallel = tiles >= SERIAL_BELOW_TILES;
-    for s in 0..2 * supers - 1 {
-        // super-tiles (P, s − P) with P <= s − P < supers
-        let lo = s.saturating_sub(supers - 1);
-        for_each_in(parallel, lo..s / 2 + 1, |p| {
+    let sup = (row_tiles.max(col_tiles) / 32).clamp(1, 16);
+    let (super_rows, super_cols) = (row_tiles.div_ceil(sup), col_tiles.div_ceil(sup));
+    // below ~2000 × 2000 entries the whole matrix takes about a millisecond: one thread, no joins
+    let parallel = row_tiles.max(col_tiles) >= SERIAL_BELOW_TILES;
+    for s in 0..super_rows + super_cols - 1 {
+        // super-tiles (P, s − P), and P <= s − P for the upper triangle
+        let lo = s.saturating_sub(super_cols - 1);
+        let hi = if symmetric {
+            s / 2 + 1
+        } else {
+            (s + 1).min(super_rows)
+        };
+        for_each_in(parallel, lo..hi, |p| {
             let q = s - p;
-            for bi in p * sup..((p + 1) * sup).min(tiles) {
-                for bj in bi.max(q * sup)..((q + 1) * sup).min(tiles) {
+            for bi in p * sup..((p + 1) * sup).min(row_tiles) {
+                let first = if symmetric { bi.max(q * sup) } else { q * sup };
+                for bj in first..((q + 1) * sup).min(col_tiles) {
                     tile(&run, bi, bj);
                 }
             }
         });
     }
     // every line ends at the matrix border
-    let mut h = WorkerHistograms::new(n);
+    let mut h = WorkerHistograms::new(longest);
     for (b, col) in columns.into_iter().enumerate() {
         let col = col.into_inner().expect("no panics while locked");
         for (c, t) in col.trackers.into_iter().enumerate() {
-            if 64 * b + c < n {
+            if 64 * b + c < cols {
                 let mut t = t;
                 t.finish(&mut h.vertical, &mut h.white);
             }
         }
     }
-    let mut counts = vec![0u64; 2 * n - 1];
+    let mut counts = vec![0u64; rows + cols - 1];
     for (b, diag) in diagonals.into_iter().enumerate() {
         let diag = diag.into_inner().expect("no panics while locked");
         for (c, t) in diag.trackers.into_iter().enumerate() {
-            let k = 64 * b + c;
-            if k >= 1 && k < n {
-                counts[n - 1 + k] = diag.counts[c];
-                counts[n - 1 - k] = diag.counts[c];
-                if k >= conv.theiler_diagonal {
+            let k = (64 * b + c) as isize - (64 * shift) as isize;
+            let exists = if symmetric {
+                k >= 1 && k < cols as isize
+            } else {
+                k > -(rows as isize) && k < cols as isize
+            };
+            if exists {
+                counts[(k + rows as isize - 1) as usize] = diag.counts[c];
+                if symmetric {
+                    counts[(rows as isize - 1 - k) as usize] = diag.counts[c];
+                }
+                if k.unsigned_abs() >= conv.theiler_diagonal {
                     let mut t = t;
                     t.finish(&mut h.diagonal, &mut h.unused);
                 }
             }
         }
     }
-    counts[n - 1] = n as u64;
     for w in hists {
         let w = w.into_inner().expect("no panics while locked");
         for (a, b) in [
@@ -167,16 +195,19 @@ pub(crate) fn tiled(
             }
         }
     }
-    // the upper triangle's diagonal lines, mirrored, then the LOI
-    for x in h.diagonal.iter_mut() {
-        *x *= 2;
-    }
     let mut loi_line = false;
-    if conv.theiler_diagonal == 0 {
-        if conv.border == Border::Include {
-            h.diagonal[n] += 1;
+    if symmetric {
+        counts[rows - 1] = rows as u64;
+        // the upper triangle's diagonal lines, mirrored, then the LOI
+        for x in h.diagonal.iter_mut() {
+            *x *= 2;
         }
-        loi_line = true;
+        if conv.theiler_diagonal == 0 {
+            if conv.border == Border::Include {
+                h.diagonal[rows] += 1;
+            }
+            loi_line = true;
+        }
     }
     (
         Histograms {
@@ -185,11 +216,7 @@ pub(crate) fn tiled(
             white: h.white,
             loi_line,
         },
-        DiagonalCounts {
-            rows: n,
-            cols: n,
-            counts,
-        },
+        DiagonalCounts { rows, cols, counts },
     )
 }
 
@@ -199,7 +226,12 @@ const SERIAL_BELOW_TILES: usize = 32;
 /// What every tile task shares.
 struct TileRun<'a> {
     src: &'a dyn Source,
-    n: usize,
+    rows: usize,
+    cols: usize,
+    /// Auto-recurrence: only the upper triangle's tiles, the rows mirrored into the columns.
+    symmetric: bool,
+    /// Diagonal `k` has slot `(k + 64 shift) mod 64` of block `(k + 64 shift) / 64`.
+    shift: usize,
     wd: usize,
     wv: usize,
     columns: &'a [Mutex<TrackerBlock>],
@@ -218,7 +250,7 @@ fn low(len: usize) -> u64 {
     if len >= 64 { !0 } else { (1u64 << len) - 1 }
 }
 
-/// Tile `(bi, bj)`, `bi <= bj`: rows `64 bi…`, columns `64 bj…`. Compiled for AVX-512 and
+/// Tile `(bi, bj)` (`bi <= bj` for a symmetric matrix): rows `64 bi…`, columns `64 bj…`. Compiled for AVX-512 and
 /// AVX2 with `popcnt`/`bmi` besides the baseline (the run trackers and transposes are inlined
 /// here: in the baseline build, counting bits alone is a dozen instructions).
 #[multiversion::multiversion(targets(
@@ -233,8 +265,8 @@ impl TileRun<'_> {
     #[inline(always)]
     fn tile_body(&self, bi: usize, bj: usize) {
         let (i0, j0) = (64 * bi, 64 * bj);
-        let rows = (self.n - i0).min(64);
-        let cols = (self.n - j0).min(64);
+        let rows = (self.rows - i0).min(64);
+        let cols = (self.cols - j0).min(64);
         let mut c = [0u64; 64];
         self.src.tile(i0, j0, rows, cols, &mut c);
         let mut hist = self.hists[worker_index() % self.hists.len()]
@@ -249,19 +281,21 @@ impl TileRun<'_> {
             skew[jj] = w.rotate_right(jj as u32);
         }
         transpose64(&mut skew);
-        let q = bj - bi;
+        // k + 64 shift = 64 q + δ: δ >= 0 in diagonal block q, δ < 0 in block q − 1 (none in
+        // the diagonal tile of a symmetric matrix, whose lower triangle is its upper one's mirror)
+        let q = bj + self.shift - bi;
+        let k_of = |index: usize| index as isize - (64 * self.shift) as isize;
         {
-            // k = 64 q + δ: δ >= 0 in diagonal block q, δ < 0 in block q − 1
             let mut here = lock(&self.diagonals[q]);
             let mut below = (q >= 1).then(|| lock(&self.diagonals[q - 1]));
             for d in 0..64 {
                 // δ = d >= 0: cells (r, r + d), r < rows, r + d < cols
-                if cols <= d || (q == 0 && d == 0) {
+                if cols <= d || (self.symmetric && q == 0 && d == 0) {
                     continue;
                 }
                 let len = rows.min(cols - d);
                 let word = if d == 0 { skew[0] } else { skew[64 - d] >> d } & low(len);
-                self.feed_diagonal(&mut here, d, 64 * q + d, word, len, h);
+                self.feed_diagonal(&mut here, d, k_of(64 * q + d), word, len, h);
             }
             if let Some(below) = below.as_mut() {
                 for p in 1..64 {
@@ -271,13 +305,13 @@ impl TileRun<'_> {
                     }
                     let len = cols.min(rows - p);
                     let word = skew[p] & low(len);
-                    self.feed_diagonal(below, 64 - p, 64 * q - p, word, len, h);
+                    self.feed_diagonal(below, 64 - p, k_of(64 * q - p), word, len, h);
                 }
             }
         }
 
         // columns: Theiler band |i − j| < wv removed for vertical lines
-        if self.wv > 0 && (j0 + 64) > i0 && j0 < i0 + rows + self.wv {
+        if self.wv > 0 && i0 < j0 + cols + self.wv && j0 < i0 + rows + self.wv {
             for (jj, w) in c.iter_mut().enumerate().take(cols) {
                 let j = j0 + jj;
                 let from = (j + 1).saturating_sub(self.wv).max(i0);
@@ -293,7 +327,7 @@ impl TileRun<'_> {
                 col.trackers[jj].feed(w, rows, &mut h.vertical, &mut h.white);
             }
         }
-        if bi < bj {
+        if self.symmetric && bi < bj {
             // rows of this tile continue the mirrored columns i = i0 + r below the diagonal
             transpose64(&mut c);
             let mut col = lock(&self.columns[bi]);
@@ -302,7 +336,7 @@ impl TileRun<'_> {
             }
         }
         // the diagonal tile's lower triangle is the mirror of its upper one
-        let cells = if bi == bj {
+        let cells = if self.symmetric && bi == bj {
             rows * (rows + 1) / 2
         } else {
             rows * cols
@@ -316,13 +350,13 @@ impl TileRun<'_> {
         &self,
         block: &mut TrackerBlock,
         slot: usize,
-        k: usize,
+        k: isize,
         word: u64,
         len: usize,
         h: &mut WorkerHistograms,
     ) {
         block.counts[slot] += u64::from(word.count_ones());
-        if k >= self.wd {
+        if k.unsigned_abs() >= self.wd {
             block.trackers[slot].feed(word, len, &mut h.diagonal, &mut h.unused);
         }
     }

@@ -313,6 +313,33 @@ proptest! {
 }
 
 proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// Cross-recurrence of series of any two lengths (across tile borders) with any conventions
+    /// (Theiler windows on both sides of the LOI, border rules): both engines equal the naive
+    /// reference.
+    #[test]
+    fn cross_with_any_conventions_equals_naive(
+        n in 1usize..200, q in 1usize..200, seed in any::<u64>(), eps in 0.05f64..0.6,
+        norm in norm_strategy(), conv in conventions_strategy(),
+    ) {
+        let mut s = seed | 1;
+        let mut next = || { s ^= s << 13; s ^= s >> 7; s ^= s << 17; (s >> 11) as f64 / (1u64 << 53) as f64 };
+        let x = Points::from_columns(vec![(0..n).map(|_| next()).collect(), (0..n).map(|_| next()).collect()]).unwrap();
+        let y = Points::from_columns(vec![(0..q).map(|_| next()).collect(), (0..q).map(|_| next()).collect()]).unwrap();
+        let settings = Settings { norm, threshold: Threshold::Fixed(eps), conventions: conv };
+        let want = naive(&rows(&x), &rows(&y), eps, norm, &conv, false);
+        for engine in [Engine::Dense, Engine::MatrixFree] {
+            let a = cross_rqa(&x, &y, &settings, engine).unwrap();
+            prop_assert_eq!(&a.histograms.diagonal, &want.diag, "{:?} diagonal", engine);
+            prop_assert_eq!(&a.histograms.vertical, &want.vert, "{:?} vertical", engine);
+            prop_assert_eq!(&a.histograms.white, &want.white, "{:?} white", engine);
+            prop_assert_eq!(a.measures.rr.to_bits(), want.rr.to_bits());
+        }
+    }
+}
+
+proptest! {
     #![proptest_config(ProptestConfig { cases: 10, ..ProptestConfig::default() })]
 
     /// Long random walks (diagonals and columns of more than 512 entries, where the kernel

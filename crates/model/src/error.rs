@@ -34,6 +34,43 @@ pub enum ModelError {
         /// The value given.
         a3: f64,
     },
+    /// A road class that is not one of ISO 8608's letters.
+    #[error("road class {label:?}: ISO 8608 has the classes A to H")]
+    RoadClass {
+        /// The label given.
+        label: String,
+    },
+    /// A band of spatial frequencies that holds no component of a road of this length
+    /// (components lie at `k / L`).
+    #[error(
+        "the band {n_min} to {n_max} cycles/m holds no component k / L of a road of length {length} m (n_min < n_max, and a multiple of 1/L between them)"
+    )]
+    RoadBand {
+        /// The band's lower end, cycles/m.
+        n_min: f64,
+        /// Its upper end, cycles/m.
+        n_max: f64,
+        /// The road's length, m.
+        length: f64,
+    },
+    /// A road whose grid would be too large.
+    #[error("the road needs {points} grid points, more than {max}: shorten it or lower n_max")]
+    RoadTooFine {
+        /// The grid points it needs.
+        points: f64,
+        /// The most allowed.
+        max: usize,
+    },
+    /// A grid too coarse for a road's highest component, or too large.
+    #[error("a road grid of {points} points: it needs at least {min} and at most {max}")]
+    RoadGrid {
+        /// The points asked for.
+        points: usize,
+        /// The fewest that resolve the highest component.
+        min: usize,
+        /// The most allowed.
+        max: usize,
+    },
     /// An escape bound must lie beyond the saddle (factor > 1).
     #[error("escape bound factor {factor} must be > 1 (beyond the saddle)")]
     EscapeBound {

@@ -11,7 +11,9 @@
 //!   equations 7-8 with ε = 1, state `[y, v, x2, ẋ2]`, in two [`Variant`]s — `AsPrinted` (the
 //!   paper's Eq. 8) and `Derived` (what Eqs 1-2 actually give; the printed Eq. 8 misses a factor
 //!   M on the tyre damping).
-//! - [`RoadProfile`] with the paper's [`Harmonic`] corrugation `x0 = a cos ωt`.
+//! - [`RoadProfile`] with the paper's [`Harmonic`] corrugation `x0 = a cos ωt`, and random
+//!   roads of ISO 8608 ([`IsoRoadSpec`], [`RoadClass`] A–H): [`IsoRoad`], seeded, smooth,
+//!   driven over at a speed, in physical or dimensionless time.
 //! - [`potential`], [`saddle`], [`barrier_energy`] and the terminal [`escape_event`] for the
 //!   solvers of `roadchaos-ode`.
 //! - [`UnsprungResponse`]: the wheel's steady state with the suspension frozen (Eq. 9).
@@ -40,6 +42,7 @@
 mod dimensionless;
 mod error;
 mod helmholtz;
+mod iso_road;
 mod oscillator;
 mod params;
 mod physical;
@@ -55,6 +58,10 @@ pub use error::ModelError;
 pub use helmholtz::{
     HT_BARRIER, HT_ESCAPE_BOUND, HT_SADDLE, HelmholtzBatch, HelmholtzSingle, HelmholtzTangentBatch,
     HelmholtzThompson,
+};
+pub use iso_road::{
+    ISO_BAND, IsoRoad, IsoRoadSpec, MAX_POINTS, POINTS_PER_WAVELENGTH, REFERENCE_WAVENUMBER,
+    RoadClass, RoadMethod,
 };
 pub use oscillator::QuarterCarOscillator;
 pub use params::{DimensionlessParams, PhysicalParams, presets};

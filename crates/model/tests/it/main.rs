@@ -3,4 +3,5 @@
 
 mod batch;
 mod experiments;
+mod iso_road;
 mod model;

@@ -1,7 +1,7 @@
 //! Escape experiments for any periodically forced oscillator with a potential well: the
 //! experiments of the Borowiec-Litak paper and beyond, as library calls that return values.
 //!
-//! An oscillator tells the experiments what they need through the [`Oscillator`] trait: its
+//! A periodically forced oscillator tells the experiments what they need through the [`Oscillator`] trait: its
 //! batched state and tangent equations ([`LANES`] lanes of one forcing frequency), one
 //! trajectory for adaptive solvers, its escape rule and its well. The quarter car of
 //! `roadchaos-model` implements it, and so does any user's oscillator (ship roll, the
@@ -17,6 +17,10 @@
 //! - [`escape_times`] and [`basin`]: escape times of many initial states, the safe basin on a
 //!   grid and its integrity ([`Basin`]); a fixed step beyond RK4's stability limit at rest is
 //!   refused.
+//! - [`ensemble_escape`]: escape under random excitation — an ensemble of systems (one
+//!   realisation of the excitation each) from one state to a horizon ([`EnsembleEscape`]: the
+//!   probability of escape with its Wilson interval, [`Proportion`], and the mean time to
+//!   escape, [`MeanTime`]).
 //! - `*_with_progress`: the same, counting finished points for a progress bar.
 //! - [`Axis`]: grid axes, linear or logarithmic.
 //! - [`problems`]: a reference oscillator with closed-form answers.
@@ -40,6 +44,7 @@
 
 mod basin;
 mod classify;
+mod ensemble;
 mod error;
 mod grid;
 mod oscillator;
@@ -52,6 +57,7 @@ mod sweep;
 
 pub use basin::{Basin, basin, basin_with_progress, escape_times, escape_times_with_progress};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
+pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape};
 pub use error::ExperimentError;
 pub use grid::{Axis, Spacing};
 pub use oscillator::{LANES, Oscillator};

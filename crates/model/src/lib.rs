@@ -13,7 +13,9 @@
 //!   M on the tyre damping).
 //! - [`RoadProfile`] with the paper's [`Harmonic`] corrugation `x0 = a cos ωt`, and random
 //!   roads of ISO 8608 ([`IsoRoadSpec`], [`RoadClass`] A–H): [`IsoRoad`], seeded, smooth,
-//!   driven over at a speed, in physical or dimensionless time.
+//!   driven over at a speed, in physical or dimensionless time; the linearised car's
+//!   [`frequency_response`] from the road to body acceleration, suspension travel and tyre
+//!   load, and its [`linear_rms`] on a road of a given PSD.
 //! - [`potential`], [`saddle`], [`barrier_energy`] and the terminal [`escape_event`] for the
 //!   solvers of `roadchaos-ode`.
 //! - [`UnsprungResponse`]: the wheel's steady state with the suspension frozen (Eq. 9).
@@ -41,6 +43,7 @@
 
 mod dimensionless;
 mod error;
+mod frequency_response;
 mod helmholtz;
 mod iso_road;
 mod oscillator;
@@ -55,6 +58,7 @@ pub use dimensionless::{
     state_to_dimensionless, state_to_physical,
 };
 pub use error::ModelError;
+pub use frequency_response::{FrequencyResponse, LinearRms, frequency_response, linear_rms};
 pub use helmholtz::{
     HT_BARRIER, HT_ESCAPE_BOUND, HT_SADDLE, HelmholtzBatch, HelmholtzSingle, HelmholtzTangentBatch,
     HelmholtzThompson,

@@ -7,12 +7,12 @@
 //! Lines run across tiles, so the run trackers persist (one per column and one per diagonal,
 //! `O(N)` memory) and must see their segments in order: a column's segments come from tiles
 //! `(0, J), …, (J, J)` (upper part and the diagonal tile) and then `(J, J + 1), …` (lower part;
-//! cross-recurrence: `(0, J), (1, J), …`), a diagonal's alternately from `(I, J)` and `(I, J + 1)` or `(I + 1, J)`. So tile `(I, J)` must
-//! follow `(I − 1, J)` and `(I, J − 1)`, and nothing else: tiles are processed by anti-diagonal
-//! wavefronts of super-tiles (`S × S` tiles, `P + Q = s`, row by row inside one). The
-//! super-tiles of one wavefront touch disjoint column blocks and disjoint diagonal blocks, so
-//! they run in parallel; the locks below are never contended and only make the disjointness
-//! checkable by the compiler.
+//! cross-recurrence: `(0, J), (1, J), …`), a diagonal's alternately from `(I, J)` and
+//! `(I, J + 1)` or `(I + 1, J)`. So tile `(I, J)` must follow `(I − 1, J)` and `(I, J − 1)`,
+//! and nothing else: tiles are processed by anti-diagonal wavefronts of super-tiles (`S × S`
+//! tiles, `P + Q = s`, row by row inside one). The super-tiles of one wavefront touch disjoint
+//! column blocks and disjoint diagonal blocks, so they run in parallel; the locks below are
+//! never contended and only make the disjointness checkable by the compiler.
 
 use std::sync::Mutex;
 

@@ -1,7 +1,13 @@
 //! Random roads of ISO 8608: their spectra against the class's PSD, their variance against its
 //! integral, the interpolation between grid points, the road as seen from a moving wheel.
 
-use roadchaos_model::{IsoRoadSpec, ModelError, RoadClass, RoadMethod, RoadProfile};
+use std::f64::consts::TAU;
+
+use roadchaos_model::{
+    IsoRoadSpec, ModelError, PhysicalParams, PhysicalQuarterCar, RoadClass, RoadMethod,
+    RoadProfile, frequency_response, linear_rms,
+};
+use roadchaos_ode::{Dop853, Integrator, Options, Output};
 use roadchaos_ride::welch;
 
 /// The `p` quantile of χ² with `nu` degrees of freedom (Wilson-Hilferty, good to < 1 % for
@@ -203,4 +209,129 @@ fn bad_roads_are_refused_naming_the_value() {
         road.at_speed(0.0),
         Err(ModelError::NonPositive { name: "speed", .. })
     ));
+}
+
+/// A passenger car's quarter (the test's own numbers: 250 kg on 16 kN/m and 1 kN·s/m, a 40 kg
+/// wheel on a 160 kN/m tyre), with a cubic term too small to matter at centimetre travels.
+fn passenger_car() -> PhysicalParams {
+    PhysicalParams {
+        m1: 250.0,
+        m2: 40.0,
+        c1: 1000.0,
+        c2: 50.0,
+        alpha1: 16e3,
+        alpha2: 160e3,
+        beta1: -1e-3,
+    }
+}
+
+/// The linear limit: driven at 20 m/s over a class C road of 1000 m (one period of the road is
+/// 50 s), the simulated steady-state RMS of body acceleration, suspension travel and tyre load
+/// over the second period equal `(∫ |H(v n)|² G_d(n) dn)^{1/2}` to within 0.1 % (the issue asked
+/// for 2 %; measured: 1.1e-5, 3.3e-5 and 7.6e-6).
+#[test]
+fn the_linear_limit_is_the_frequency_response_against_the_psd() {
+    let p = passenger_car();
+    let (v, length) = (20.0, 1000.0);
+    let spec = IsoRoadSpec::class(RoadClass::C, length, 2);
+    let road = spec.generate().unwrap().at_speed(v).unwrap();
+    let car = PhysicalQuarterCar::new(p, road.clone()).unwrap();
+    let period = length / v;
+    let dt = 0.002;
+    let samples = (period / dt).round() as usize;
+    let mut sums = [0.0; 3];
+    let mut taken = 0usize;
+    Integrator::new(Dop853::new(), Options::default().rtol(1e-9).atol(1e-12))
+        .solve(
+            &car,
+            0.0,
+            [0.0; 4],
+            2.0 * period - 0.5 * dt,
+            Output::Grid { dt },
+            &mut |t: f64, s: &[f64; 4]| {
+                if t < period - 0.5 * dt {
+                    return;
+                }
+                let [x1, v1, x2, v2] = *s;
+                let y = x1 - x2;
+                let (x0, dx0) = road.x0_dx0(t);
+                let accel = -(p.c1 * (v1 - v2) + p.alpha1 * y + p.beta1 * y * y * y) / p.m1;
+                let tyre = p.c2 * (v2 - dx0) + p.alpha2 * (x2 - x0);
+                for (acc, v) in sums.iter_mut().zip([accel, y, tyre]) {
+                    *acc += v * v;
+                }
+                taken += 1;
+            },
+        )
+        .unwrap();
+    assert_eq!(taken, samples);
+    let want = linear_rms(&p, &spec, v).unwrap();
+    let got = sums.map(|s| (s / taken as f64).sqrt());
+    for (name, g, w) in [
+        ("body acceleration", got[0], want.body_acceleration),
+        ("suspension travel", got[1], want.suspension_travel),
+        ("tyre load", got[2], want.tyre_load),
+    ] {
+        assert!((g / w - 1.0).abs() < 1e-3, "{name}: {g} against {w}");
+    }
+    // and the response itself: at 1 Hz the body moves more than the road (resonance near 1.3 Hz)
+    let h = frequency_response(&p, 1.0).unwrap();
+    assert!(h.body_acceleration.norm() / (TAU * TAU) > 1.0);
+}
+
+/// Escape under random excitation: the paper's car (Eq. 8, `Variant::Derived`) given a body
+/// frequency of 1 Hz (`A1 = 2π /s`) and a length unit of 0.4 m (its saddle, `y_s = 0.25`, at
+/// 10 cm of travel), driven at 20 m/s for 1000 m over the same 16 roads scaled to each
+/// `G_d(n₀)`: no class A road (3.8 mm RMS) lifts it out of the well, every class H road
+/// (0.49 m RMS) does, and the count grows with `G_d(n₀)`, through a transition between the
+/// classes C and D (the paper's suspension is nearly undamped, `C1 = 0.001`).
+#[test]
+fn escape_on_random_roads_grows_with_the_class() {
+    use roadchaos_escape::{Solver, ensemble_escape};
+    use roadchaos_model::{ESCAPE_FACTOR, EscapeRule, QuarterCar, Variant, presets};
+    let (a1, unit, v, length) = (TAU, 0.4, 20.0, 1000.0);
+    let rule = EscapeRule::new(presets::PAPER.a3, ESCAPE_FACTOR).unwrap();
+    let horizon = length / v * a1;
+    let count_psd = |g: f64| {
+        let e = ensemble_escape(
+            16,
+            |seed| {
+                let spec = IsoRoadSpec {
+                    reference_psd: g,
+                    ..IsoRoadSpec::class(RoadClass::A, length, seed as u64)
+                };
+                let road = spec
+                    .generate()
+                    .unwrap()
+                    .at_speed(v)
+                    .unwrap()
+                    .to_dimensionless(a1, unit)
+                    .unwrap();
+                QuarterCar::new(presets::PAPER, road, Variant::Derived).unwrap()
+            },
+            [0.0; 4],
+            horizon,
+            |s: &[f64; 4]| rule.margin(s),
+            Solver::Dop853 {
+                rtol: 1e-8,
+                atol: 1e-10,
+            },
+        )
+        .unwrap();
+        e.probability().count
+    };
+    let count = |class: RoadClass| count_psd(class.reference_psd());
+    let counts = [
+        count(RoadClass::A),
+        count(RoadClass::C),
+        count_psd(400e-6),
+        count_psd(512e-6),
+        count(RoadClass::D),
+        count(RoadClass::H),
+    ];
+    assert_eq!(counts[0], 0, "{counts:?}");
+    assert_eq!(counts[5], 16, "{counts:?}");
+    assert!(counts.windows(2).all(|w| w[0] <= w[1]), "{counts:?}");
+    // the transition lies between the classes C and D (measured: 0, 0, 4, 10, 16, 16)
+    assert!(counts[3] > 0 && counts[3] < 16, "{counts:?}");
 }

@@ -374,9 +374,13 @@ impl Outputs {
                     reason,
                 };
                 for dir in &missing {
-                    if !dir.exists() {
-                        fs::create_dir(dir).map_err(fail)?;
-                        self.created.push(dir.clone());
+                    match fs::create_dir(dir) {
+                        Ok(()) => self.created.push(dir.clone()),
+                        // made meanwhile by another process (the tasks of a job array writing
+                        // into one folder): theirs, not ours to remove on failure
+                        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && dir.is_dir() => {
+                        }
+                        Err(e) => return Err(fail(e)),
                     }
                 }
                 let name = target
@@ -647,5 +651,36 @@ mod tests {
         ));
         drop(o);
         assert_eq!(leftovers(dir.path()), vec!["b".to_string()]);
+    }
+
+    /// A folder another process makes between the plan and the write (array tasks writing their
+    /// parts into one new folder) is used, and left in place when this run then fails.
+    #[test]
+    fn a_folder_made_meanwhile_by_another_process_is_used_and_kept() {
+        let dir = tempfile::tempdir().unwrap();
+        let parts = dir.path().join("parts");
+        let (a, b) = (parts.join("part-0.json"), dir.path().join("x/y.json"));
+        let mut o = Outputs::new();
+        let ia = o.plan("--partial", &a).unwrap();
+        let ib = o.plan("--out", &b).unwrap();
+        // the other task was first
+        fs::create_dir(&parts).unwrap();
+        fs::write(parts.join("part-1.json"), "{}").unwrap();
+        o.write(ia, b"{}").unwrap();
+        fs::write(dir.path().join("x"), "in the way").unwrap();
+        assert!(o.write(ib, b"{}").is_err());
+        drop(o);
+        assert_eq!(leftovers(&parts), vec!["part-1.json".to_string()]);
+        // and a run that succeeds writes into it
+        let mut o = Outputs::new();
+        let ia = o.plan("--partial", &a).unwrap();
+        o.write(ia, b"{}").unwrap();
+        o.commit().unwrap();
+        let mut names = leftovers(&parts);
+        names.sort();
+        assert_eq!(
+            names,
+            vec!["part-0.json".to_string(), "part-1.json".to_string()]
+        );
     }
 }

@@ -118,8 +118,17 @@ pub struct Conventions {
     pub white_border: Border,
     /// Outermost diagonals (counted from the corners of the matrix) left out of TREND, whose
     /// few cells make their recurrence rates noisy: 10 in every profile (RecurrenceAnalysis.jl's
-    /// `border`).
+    /// `border`). Settings serialised before TREND existed read as 10.
+    #[cfg_attr(feature = "serde", serde(default = "default_trend_border"))]
     pub trend_border: usize,
+}
+
+/// The trend border of every profile (RecurrenceAnalysis.jl's default `border`).
+const TREND_BORDER: usize = 10;
+
+#[cfg(feature = "serde")]
+fn default_trend_border() -> usize {
+    TREND_BORDER
 }
 
 /// Named sets of conventions, each reproducing one family of tools.
@@ -157,7 +166,7 @@ impl Profile {
             entropy: EntropyLines::AtLeastMin,
             border: Border::Include,
             white_border: Border::Include,
-            trend_border: 10,
+            trend_border: TREND_BORDER,
         };
         match self {
             Profile::AccRqa | Profile::Paper => base,

@@ -14,3 +14,18 @@ fn analysis_and_settings_round_trip() {
     let back: Settings = serde_json::from_str(&serde_json::to_string(&s).unwrap()).unwrap();
     assert_eq!(back, s);
 }
+
+/// Settings written before TREND existed (no `trend_border`) read with the profiles' border.
+#[test]
+fn settings_without_a_trend_border_read_with_the_default() {
+    let s = Settings::new(Norm::Euclidean, 0.2, Profile::RecurrenceAnalysisJl);
+    let mut v: serde_json::Value = serde_json::to_value(s).unwrap();
+    v["conventions"]
+        .as_object_mut()
+        .unwrap()
+        .remove("trend_border")
+        .unwrap();
+    let back: Settings = serde_json::from_value(v).unwrap();
+    assert_eq!(back, s);
+    assert_eq!(back.conventions.trend_border, 10);
+}

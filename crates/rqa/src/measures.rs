@@ -196,10 +196,11 @@ impl Measures {
 ///
 /// in recurrence rate per 1000 points. `δ_k` is measured from half the range, as in Marwan et
 /// al. and RecurrenceAnalysis.jl, not from the mean of the range: TREND is the least-squares
-/// slope of `RR_k` on `k` times `Σ (δ_k − δ̄)² / Σ δ_k²` (≤ 1, and 1 − O(w / n)). For a square
-/// matrix this is RecurrenceAnalysis.jl's `trend` to rounding; for a rectangular one (cross
-/// recurrence of unequal lengths) the diagonals are taken whole, where RecurrenceAnalysis.jl
-/// cuts them to the largest square. Fewer than two diagonals in the range give 0.
+/// slope of `RR_k` on `k` times `Σ (δ_k − δ̄)² / Σ δ_k² = 1 / (1 + 3 (w + 1)² / (m² − 1))`,
+/// `m = n − b − w` the diagonals in the range. For a square matrix this is
+/// RecurrenceAnalysis.jl's `trend` to rounding; for a rectangular one (cross recurrence of
+/// unequal lengths) the diagonals are taken whole, where RecurrenceAnalysis.jl cuts them to the
+/// largest square. Fewer than two diagonals in the range give 0.
 ///
 /// # Panics
 /// If `diagonal_recurrences` does not hold `rows + cols − 1` counts (`rows, cols ≥ 1`).

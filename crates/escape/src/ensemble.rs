@@ -143,35 +143,20 @@ where
     for v in initial {
         finite("initial state", v)?;
     }
-    let adaptive = |rtol: f64, atol: f64| -> Result<Options<N>, ExperimentError> {
-        Ok(Options::default()
-            .rtol(positive("rtol", rtol)?)
-            .atol(positive("atol", atol)?))
-    };
+    // checked once, before any member is integrated
+    let options = solver.options()?;
     let indices: Vec<usize> = (0..members).collect();
     let one = |i: &usize| -> Result<Option<f64>, ExperimentError> {
         let sys = system(*i);
+        let opts = options.clone();
         match solver {
-            Solver::Dop853 { rtol, atol } => escape_of(
-                &sys,
-                initial,
-                horizon,
-                &margin,
-                Dop853::new(),
-                adaptive(rtol, atol)?,
-            ),
-            Solver::Dopri5 { rtol, atol } => escape_of(
-                &sys,
-                initial,
-                horizon,
-                &margin,
-                Dopri5::new(),
-                adaptive(rtol, atol)?,
-            ),
-            Solver::Rk4 { step } => {
-                let fixed = Options::default().fixed_step(positive("step", step)?);
-                escape_of(&sys, initial, horizon, &margin, Rk4::new(), fixed)
+            Solver::Dop853 { .. } => {
+                escape_of(&sys, initial, horizon, &margin, Dop853::new(), opts)
             }
+            Solver::Dopri5 { .. } => {
+                escape_of(&sys, initial, horizon, &margin, Dopri5::new(), opts)
+            }
+            Solver::Rk4 { .. } => escape_of(&sys, initial, horizon, &margin, Rk4::new(), opts),
         }
     };
     let times = map_in_order(&indices, one)

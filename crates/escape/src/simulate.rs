@@ -32,6 +32,16 @@ pub enum Solver {
 }
 
 impl Solver {
+    /// The integration options it stands for (tolerances, or the fixed step), checked.
+    pub(crate) fn options<const N: usize>(self) -> Result<Options<N>, ExperimentError> {
+        Ok(match self {
+            Solver::Dop853 { rtol, atol } | Solver::Dopri5 { rtol, atol } => Options::default()
+                .rtol(positive("rtol", rtol)?)
+                .atol(positive("atol", atol)?),
+            Solver::Rk4 { step } => Options::default().fixed_step(positive("step", step)?),
+        })
+    }
+
     /// The method's name, as the solvers call themselves (`DOP853`, `DOPRI5`, `RK4`).
     pub fn name(&self) -> &'static str {
         match self {
@@ -121,34 +131,11 @@ where
             why: "the sampling step must not exceed the run",
         });
     }
-    let adaptive = |rtol: f64, atol: f64| -> Result<Options<N>, ExperimentError> {
-        Ok(Options::default()
-            .rtol(positive("rtol", rtol)?)
-            .atol(positive("atol", atol)?))
-    };
+    let options = solver.options()?;
     match solver {
-        Solver::Dop853 { rtol, atol } => run(
-            osc,
-            omega,
-            a,
-            initial,
-            sampling,
-            Dop853::new(),
-            adaptive(rtol, atol)?,
-        ),
-        Solver::Dopri5 { rtol, atol } => run(
-            osc,
-            omega,
-            a,
-            initial,
-            sampling,
-            Dopri5::new(),
-            adaptive(rtol, atol)?,
-        ),
-        Solver::Rk4 { step } => {
-            let fixed = Options::default().fixed_step(positive("step", step)?);
-            run(osc, omega, a, initial, sampling, Rk4::new(), fixed)
-        }
+        Solver::Dop853 { .. } => run(osc, omega, a, initial, sampling, Dop853::new(), options),
+        Solver::Dopri5 { .. } => run(osc, omega, a, initial, sampling, Dopri5::new(), options),
+        Solver::Rk4 { .. } => run(osc, omega, a, initial, sampling, Rk4::new(), options),
     }
 }
 

@@ -38,11 +38,18 @@ pub struct Psd {
 pub fn welch(x: &[f64], interval: f64, segment: usize) -> Result<Psd, RideError> {
     let dt = positive("sampling interval", interval)?;
     finite_samples(x)?;
-    if segment < 4 || x.len() < segment {
+    if segment < 4 {
         return Err(RideError::TooShort {
-            len: x.len().min(segment),
-            min: 4.max(segment),
+            len: segment,
+            min: 4,
             what: "a Welch segment",
+        });
+    }
+    if x.len() < segment {
+        return Err(RideError::TooShort {
+            len: x.len(),
+            min: segment,
+            what: "one Welch segment",
         });
     }
     let window: Vec<f64> = (0..segment)

@@ -60,11 +60,7 @@ pub(crate) struct DiagonalCounts {
 impl DiagonalCounts {
     /// Length of diagonal `k`.
     pub(crate) fn len_of(&self, k: isize) -> usize {
-        if k >= 0 {
-            self.cols.saturating_sub(k as usize).min(self.rows)
-        } else {
-            self.rows.saturating_sub((-k) as usize).min(self.cols)
-        }
+        diagonal_len(k, self.rows, self.cols)
     }
 
     /// TREND of these counts ([`trend`](crate::trend)).
@@ -83,6 +79,15 @@ impl DiagonalCounts {
             }
         }
         (c, a)
+    }
+}
+
+/// Length of diagonal `k = j − i` of a `rows × cols` matrix.
+pub(crate) fn diagonal_len(k: isize, rows: usize, cols: usize) -> usize {
+    if k >= 0 {
+        cols.saturating_sub(k as usize).min(rows)
+    } else {
+        rows.saturating_sub(k.unsigned_abs()).min(cols)
     }
 }
 

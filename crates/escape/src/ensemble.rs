@@ -139,15 +139,34 @@ pub fn ensemble_escape<S, const N: usize>(
 where
     S: System<N>,
 {
-    positive("horizon", horizon)?;
     for v in initial {
         finite("initial state", v)?;
     }
+    ensemble_escape_from(members, |i| (system(i), initial), horizon, margin, solver)
+}
+
+/// [`ensemble_escape`] with a start of each member's own: `member(i)` gives member `i`'s
+/// system and its state at time 0 (a car resting on its own road, say). A start that is not
+/// finite is refused.
+pub fn ensemble_escape_from<S, const N: usize>(
+    members: usize,
+    member: impl Fn(usize) -> (S, [f64; N]) + Sync + Send,
+    horizon: f64,
+    margin: impl Fn(&[f64; N]) -> f64 + Sync + Send,
+    solver: Solver,
+) -> Result<EnsembleEscape, ExperimentError>
+where
+    S: System<N>,
+{
+    positive("horizon", horizon)?;
     // checked once, before any member is integrated
     let options = solver.options()?;
     let indices: Vec<usize> = (0..members).collect();
     let one = |i: &usize| -> Result<Option<f64>, ExperimentError> {
-        let sys = system(*i);
+        let (sys, initial) = member(*i);
+        for v in initial {
+            finite("initial state", v)?;
+        }
         let opts = options.clone();
         match solver {
             Solver::Dop853 { .. } => {

@@ -57,7 +57,7 @@ mod sweep;
 
 pub use basin::{Basin, basin, basin_with_progress, escape_times, escape_times_with_progress};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
-pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape};
+pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape, ensemble_escape_from};
 pub use error::ExperimentError;
 pub use grid::{Axis, Spacing};
 pub use oscillator::{LANES, Oscillator};

@@ -146,6 +146,26 @@ impl IsoRoadSpec {
         }
     }
 
+    /// The variance of the slopes `dh/ds`: `∫ (2π n)² G_d(n) dn` over the band,
+    /// `(2π)² G_d(n₀) n₀^w (n_max^(3−w) − n_min^(3−w)) / (3 − w)` (`… ln(n_max/n_min)` for
+    /// `w = 3`). For `w = 2` the slope spectrum is white: `(2π n₀)² G_d(n₀) (n_max − n_min)`.
+    pub fn slope_variance(&self) -> f64 {
+        let (a, b) = self.band;
+        let scale = TAU * TAU * self.reference_psd * REFERENCE_WAVENUMBER.powf(self.waviness);
+        if (self.waviness - 3.0).abs() < 1e-12 {
+            scale * (b / a).ln()
+        } else {
+            let e = 3.0 - self.waviness;
+            scale * (b.powf(e) - a.powf(e)) / e
+        }
+    }
+
+    /// The RMS vertical velocity of the road under a wheel at `speed` (m/s): `v` times the
+    /// RMS slope ([`slope_variance`](Self::slope_variance)), m/s.
+    pub fn velocity_rms(&self, speed: f64) -> f64 {
+        speed * self.slope_variance().sqrt()
+    }
+
     fn check(&self) -> Result<(), ModelError> {
         positive("reference_psd", self.reference_psd)?;
         crate::error::finite("waviness", self.waviness)?;

@@ -136,7 +136,7 @@ fn the_escape_ensemble_is_made_of_single_drives() {
         ..IsoRoadSpec::class(RoadClass::A, 300.0, 40)
     };
     let e = road_escape(&spec, 6, &d).unwrap();
-    assert_eq!(e.horizon, 15.0);
+    assert_eq!(e.horizon.to_bits(), 15f64.to_bits());
     let mut escaped = 0;
     for (i, t) in e.times.iter().enumerate() {
         let road = IsoRoadSpec {
@@ -207,7 +207,7 @@ fn bad_drives_are_refused_naming_the_value() {
     };
     let e = drive(&road, &slow).unwrap_err();
     assert!(
-        matches!(e, ModelError::SamplingRate { rate, min } if rate == 220.0 && (min - 226.4).abs() < 1e-9),
+        matches!(e, ModelError::SamplingRate { rate, min } if rate.to_bits() == 220f64.to_bits() && (min - 226.4).abs() < 1e-9),
         "{e}"
     );
     assert!(e.to_string().contains("220"));

@@ -5,9 +5,12 @@ use std::process::ExitCode;
 mod basin;
 mod bifurcation_cmd;
 mod error;
+mod escape_map;
 mod limits;
 mod models;
 mod provenance;
+mod ride;
+mod roads;
 mod rqa_cmd;
 mod rqa_confidence;
 mod rqa_embedding;
@@ -22,6 +25,8 @@ mod tiles;
 use basin::BasinArgs;
 use bifurcation_cmd::{ContinueArgs, DiagramArgs};
 use clap::{CommandFactory, Parser, Subcommand};
+use escape_map::EscapeMapArgs;
+use ride::RideArgs;
 use rqa_cmd::RqaArgs;
 use simulate::SimulateArgs;
 use sweep::SweepArgs;
@@ -191,6 +196,66 @@ enum Command {
     ///   roadchaos bifurcation --parameter a --omega 1.5 --values 0.10:0.1225:400 --out diagram.csv
     #[command(verbatim_doc_comment)]
     Bifurcation(Box<DiagramArgs>),
+    /// Drive the paper's car once over a random road of ISO 8608: the road, the response, the
+    /// ride numbers of ISO 2631-1, suspension travel, tyre load and the escape, in SI units.
+    ///
+    /// The road is drawn from G_d(n) = G_d(n₀) (n/n₀)^(−w), n₀ = 0.1 cycles/m, of a --class
+    /// (A to H) or any --reference-psd, over --band and --length, by random phases or filtered
+    /// white noise (--method), from --seed: the same seed gives the same road, byte for byte.
+    /// The paper's dimensionless car (Eq. 8 as derived from Eqs 1-2, the form that is a
+    /// physical car) is given physical scales: its time runs at τ = 2π f t for a body frequency
+    /// --body-frequency f (1 Hz by default) and its lengths are in --length-unit metres (0.4 m
+    /// by default, which puts the saddle of its well at 10 cm of suspension travel; neither is
+    /// in the paper). It starts resting on the road and drives over the road's length at
+    /// --speed (DOP853, --rtol, --atol), sampled at --sampling-rate, until the end or the
+    /// escape (|y| through twice the saddle).
+    ///
+    /// --out DIR gets road.csv (distance [m], height [m]) and response.csv (time, road, travel,
+    /// body acceleration, its W_k-weighted value, relative dynamic tyre load), each with a JSON
+    /// sidecar (settings, columns, SHA-256); response.json and stdout carry the ride numbers:
+    /// weighted RMS, VDV and crest factor (ISO 2631-1), travel RMS and peak, tyre load RMS and
+    /// minimum, the share of time the wheel is unloaded, the escape time and distance.
+    ///
+    /// Example:
+    ///   roadchaos ride --class D --speed 20 --length 2000 --seed 1 --out ride-d
+    #[command(verbatim_doc_comment)]
+    Ride(Box<RideArgs>),
+    /// The escape probability of the paper's car over ISO 8608 road classes and speeds: many
+    /// random roads per cell, tiled like the sweep.
+    ///
+    /// Every cell (a --classes class, or a --reference-psd level, at a --speed) drives the car
+    /// of `roadchaos ride` (the same scales, start and escape rule; see its manual) over
+    /// --seeds roads of seeds --seed … --seed + seeds − 1, each over its whole --length, and
+    /// counts the drives that leave the well: the escape probability with its 95 % Wilson
+    /// interval and the mean time and distance to escape of those that escaped (conditional on
+    /// escape, with a 95 % interval). Every cell drives the same seeds, so the cells differ by
+    /// the class and the speed, not by the draws. The road's RMS vertical velocity under the
+    /// wheel, v (∫ (2πn)² G_d(n) dn)^½, is a column: compare it with the harmonic road's
+    /// threshold (docs/model.md).
+    ///
+    /// The cells (PSD-major) are split into --tile i/n, one CSV and sidecar per tile, resumable
+    /// and locked like the sweep's tiles; `roadchaos escape-map-merge DIR n` checks them and
+    /// writes escape-map.csv (and with --plot the map as SVG).
+    ///
+    /// Examples:
+    ///   roadchaos escape-map --classes A:H --speed 5:40:8 --seeds 200 --out map
+    ///   roadchaos escape-map --reference-psd 1e-4:1e-3:10 --speed 20:20:1 --seeds 100 --out psd
+    #[command(verbatim_doc_comment)]
+    EscapeMap(Box<EscapeMapArgs>),
+    /// Merge the tiles of an escape map: `roadchaos escape-map-merge DIR N`.
+    ///
+    /// Checks every tile 0..N as sweep-merge does (present once, whole, the same settings,
+    /// every row on its cell in order, no tile of another tiling in DIR), then writes
+    /// DIR/escape-map.csv and DIR/escape-map.json.
+    EscapeMapMerge {
+        /// The escape map's output folder.
+        dir: std::path::PathBuf,
+        /// Number of tiles.
+        tiles: usize,
+        /// Also draw the merged map's escape probabilities over (speed, G_d(n₀)) as SVG here.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<std::path::PathBuf>,
+    },
     /// Merge the parts of a split RQA: `roadchaos rqa-merge DIR`.
     ///
     /// Reads every rqa-part-IIII-of-NNNN.json that `roadchaos rqa … --tile i/n --partial DIR`
@@ -245,10 +310,18 @@ fn run(cli: &Cli) -> Result<(), error::CliError> {
         Command::Simulate(args) => simulate::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Basin(args) => basin::run(args),
+        Command::Ride(args) => ride::run(args),
+        Command::EscapeMap(args) => escape_map::run(args),
+        Command::EscapeMapMerge { dir, tiles, plot } => {
+            tiles::merge(&escape_map::ESCAPE_MAP, dir, *tiles, plot.as_deref())
+                .map(|p| print(format!("{}\n", p.display()).as_bytes()))
+        }
         Command::Continue(args) => bifurcation_cmd::run_continue_cmd(args),
         Command::Bifurcation(args) => bifurcation_cmd::run_diagram_cmd(args),
-        Command::SweepMerge { dir, tiles, plot } => tiles::merge(dir, *tiles, plot.as_deref())
-            .map(|p| print(format!("{}\n", p.display()).as_bytes())),
+        Command::SweepMerge { dir, tiles, plot } => {
+            tiles::merge(&tiles::SWEEP, dir, *tiles, plot.as_deref())
+                .map(|p| print(format!("{}\n", p.display()).as_bytes()))
+        }
         Command::Completions { shell } => {
             let mut out = Vec::new();
             clap_complete::generate(*shell, &mut Cli::command(), "roadchaos", &mut out);

@@ -14,7 +14,7 @@ use roadchaos_files::{Outputs, json_text, sweep_table};
 use crate::error::CliError;
 use crate::limits::{check_memory, with_progress};
 use crate::models::{ModelArgs, with_model};
-use crate::tiles::{Existing, Tile, TileLock};
+use crate::tiles::{Existing, SWEEP, Tile, TileLock, sweep_settings};
 
 /// The options of `roadchaos sweep` (the manual is on the subcommand in `main.rs`).
 #[derive(Debug, Clone, Args)]
@@ -134,11 +134,9 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         &args.out,
         i,
         n,
-        &wi,
-        &ai,
-        &args.model.describe(),
-        args.time,
-        length,
+        &SWEEP,
+        wi.count,
+        sweep_settings(&wi, &ai, &args.model.describe(), args.time, length),
     );
     let rows = tile.rows.clone();
     let points_total = rows.len().checked_mul(ai.count).ok_or_else(|| {

@@ -1,6 +1,9 @@
-//! Sweep tiles: what a tile records (the settings that made it, their SHA-256, the SHA-256 and
-//! row count of its CSV, a format version), the lock that keeps two processes off one tile,
-//! and `roadchaos sweep-merge`, which checks every tile before it writes the merged table.
+//! Tiles of a grid run (`roadchaos sweep`, `roadchaos escape-map`): what a tile records (the
+//! settings that made it, their SHA-256, the SHA-256 and row count of its CSV, a format
+//! version), the lock that keeps two processes off one tile, and the merge (`sweep-merge`,
+//! `escape-map-merge`), which checks every tile before it writes the merged table. What
+//! differs between the runs — the table's columns, how its rows lie on the grid, the plot —
+//! is a [`TileKind`].
 //!
 //! A tile is `tile-IIII-of-NNNN.csv` with its sidecar `tile-IIII-of-NNNN.json`. The CSV is made
 //! visible first and the sidecar last, so a sidecar whose digest matches its CSV marks a whole
@@ -12,13 +15,65 @@ use std::path::{Path, PathBuf};
 
 use roadchaos_escape::{Axis, Class, RunLength};
 use roadchaos_files::plot::{Axes, class_raster_of_rows, svg_layers};
-use roadchaos_files::{Outputs, SWEEP_COLUMNS, json_text, read_written, sha256_hex};
+use roadchaos_files::{Outputs, Records, SWEEP_COLUMNS, json_text, read_written, sha256_hex};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
 
 /// The version of the tile format: a tile of another version is never skipped or merged.
-pub const FORMAT_VERSION: u64 = 2;
+pub const FORMAT_VERSION: u64 = 3;
+
+/// What a kind of tiled run puts in its tiles: its name (the command, and the merged files'
+/// stem), its table's columns, where its rows lie on the grid, and its merged plot.
+pub struct TileKind {
+    /// `sweep` or `escape-map`.
+    pub name: &'static str,
+    /// The table's header.
+    pub columns: &'static [&'static str],
+    /// What each column holds, for the sidecars.
+    pub columns_doc: fn() -> Value,
+    /// From a tile's settings: the rows of the tiling (split into tiles) and the table rows
+    /// per tiling row; `None` for settings without a valid grid.
+    pub grid: fn(&Value) -> Option<(usize, usize)>,
+    /// Checks that a tile's table rows (`records`, its tiling rows `rows`) lie on the grid of
+    /// `settings` in grid order, cell by cell; an error says which line and why.
+    pub check_rows: fn(&Records, Range<usize>, &Value) -> Result<(), String>,
+    /// The merged table as an SVG plot.
+    pub plot: fn(&str, usize, &Value) -> Result<String, CliError>,
+}
+
+/// The tiles of `roadchaos sweep`.
+pub const SWEEP: TileKind = TileKind {
+    name: "sweep",
+    columns: &SWEEP_COLUMNS,
+    columns_doc,
+    grid: |s| Some((axis_of(s, "omega")?.count, axis_of(s, "a")?.count)),
+    check_rows: check_sweep_rows,
+    plot: merged_map,
+};
+
+/// The settings of a sweep tile (without the tiling, which [`Tile::new`] adds).
+pub fn sweep_settings(
+    omega: &Axis,
+    a: &Axis,
+    model: &Value,
+    time: f64,
+    length: RunLength,
+) -> Value {
+    json!({
+        "model": model,
+        "omega": axis_json(omega, "linear"),
+        "a": axis_json(a, "logarithmic"),
+        "time": time,
+        "run_length": match length {
+            RunLength::Full => json!("full"),
+            RunLength::Settling(s) => json!({ "settling": {
+                "tolerance": s.tolerance, "max_period": s.max_period,
+                "confirmations": s.confirmations, "min_periods": s.min_periods,
+            } }),
+        },
+    })
+}
 
 /// The rows of ω of tile `i` of `n`.
 pub fn rows_of_tile(rows: usize, i: usize, n: usize) -> Range<usize> {
@@ -36,12 +91,13 @@ fn axis_json(a: &Axis, spacing: &str) -> Value {
     json!({ "from": a.from, "to": a.to, "count": a.count, "spacing": spacing })
 }
 
-/// One tile of a sweep: where it goes and the settings that make it.
+/// One tile of a grid run: where it goes and the settings that make it.
 pub struct Tile {
     out: PathBuf,
     index: usize,
     of: usize,
-    /// Its rows of ω.
+    kind: &'static TileKind,
+    /// Its rows of the tiling.
     pub rows: Range<usize>,
     /// Everything that determines its numbers (and the tiling).
     settings: Value,
@@ -58,38 +114,24 @@ pub enum Existing {
 }
 
 impl Tile {
-    /// Tile `index` of `of` of the sweep over `omega × a`.
-    #[allow(clippy::too_many_arguments)]
+    /// Tile `index` of `of` of a run of `kind` with `settings` (an object, to which the format
+    /// version and the tiling are added) over a grid of `rows` tiling rows.
     pub fn new(
         out: &Path,
         index: usize,
         of: usize,
-        omega: &Axis,
-        a: &Axis,
-        model: &Value,
-        time: f64,
-        length: RunLength,
+        kind: &'static TileKind,
+        rows: usize,
+        mut settings: Value,
     ) -> Self {
-        let settings = json!({
-            "format_version": FORMAT_VERSION,
-            "model": model,
-            "omega": axis_json(omega, "linear"),
-            "a": axis_json(a, "logarithmic"),
-            "time": time,
-            "run_length": match length {
-                RunLength::Full => json!("full"),
-                RunLength::Settling(s) => json!({ "settling": {
-                    "tolerance": s.tolerance, "max_period": s.max_period,
-                    "confirmations": s.confirmations, "min_periods": s.min_periods,
-                } }),
-            },
-            "tiles": of,
-        });
+        settings["format_version"] = json!(FORMAT_VERSION);
+        settings["tiles"] = json!(of);
         Self {
             out: out.to_path_buf(),
             index,
             of,
-            rows: rows_of_tile(omega.count, index, of),
+            kind,
+            rows: rows_of_tile(rows, index, of),
             settings,
         }
     }
@@ -118,15 +160,15 @@ impl Tile {
     /// The sidecar of this tile with `csv` as its table of `rows` rows.
     pub fn sidecar(&self, csv: &[u8], rows: usize) -> Value {
         json!({
-            "generated_by": "roadchaos sweep",
+            "generated_by": format!("roadchaos {}", self.kind.name),
             "program": crate::provenance::program(),
             "format_version": FORMAT_VERSION,
             "settings": self.settings,
             "settings_sha256": self.settings_sha256(),
-            "tile": { "index": self.index, "of": self.of, "omega_rows": [self.rows.start, self.rows.end] },
+            "tile": { "index": self.index, "of": self.of, "grid_rows": [self.rows.start, self.rows.end] },
             "rows": rows,
             "csv_sha256": sha256_hex(csv),
-            "columns": columns_doc(),
+            "columns": (self.kind.columns_doc)(),
         })
     }
 
@@ -289,18 +331,33 @@ fn axis_of(v: &Value, name: &str) -> Option<Axis> {
     }
 }
 
-/// A tile's sidecar, checked against its place in the tiling: `(settings, rows, csv digest)`.
-fn read_sidecar(out: &Path, i: usize, n: usize) -> Result<(Value, usize, String), CliError> {
+/// A tile's sidecar, checked against its kind and its place in the tiling:
+/// `(settings, rows, csv digest)`.
+fn read_sidecar(
+    kind: &TileKind,
+    out: &Path,
+    i: usize,
+    n: usize,
+) -> Result<(Value, usize, String), CliError> {
     let side = tile_path(out, i, n).with_extension("json");
     let what = || format!("tile {i} of {n} ({})", side.display());
     let text = fs::read_to_string(&side)
         .map_err(|e| CliError::input(format!("{}: sidecar missing: {e}", what())))?;
     let v: Value = serde_json::from_str(&text)
         .map_err(|e| CliError::input(format!("{}: sidecar damaged: {e}", what())))?;
+    let by = v["generated_by"].as_str().unwrap_or_default();
+    if by != format!("roadchaos {}", kind.name) {
+        return Err(CliError::input(format!(
+            "{}: made by {by:?}, not by roadchaos {}: merge it with `{by}-merge`",
+            what(),
+            kind.name
+        )));
+    }
     if v["format_version"].as_u64() != Some(FORMAT_VERSION) {
         return Err(CliError::input(format!(
-            "{}: not a tile of format version {FORMAT_VERSION}; rerun the sweep",
-            what()
+            "{}: not a tile of format version {FORMAT_VERSION}; rerun the {}",
+            what(),
+            kind.name
         )));
     }
     let settings = v["settings"].clone();
@@ -311,15 +368,14 @@ fn read_sidecar(out: &Path, i: usize, n: usize) -> Result<(Value, usize, String)
             what()
         )));
     }
-    let count = axis_of(&settings, "omega").map(|a| a.count);
-    let expect = count.map(|c| rows_of_tile(c, i, n));
+    let expect = (kind.grid)(&settings).map(|(rows, _)| rows_of_tile(rows, i, n));
     let t = &v["tile"];
     let ok = t["index"].as_u64() == Some(i as u64)
         && t["of"].as_u64() == Some(n as u64)
         && settings["tiles"].as_u64() == Some(n as u64)
         && expect.as_ref().is_some_and(|r| {
-            t["omega_rows"][0].as_u64() == Some(r.start as u64)
-                && t["omega_rows"][1].as_u64() == Some(r.end as u64)
+            t["grid_rows"][0].as_u64() == Some(r.start as u64)
+                && t["grid_rows"][1].as_u64() == Some(r.end as u64)
         });
     if !ok {
         return Err(CliError::input(format!(
@@ -332,14 +388,15 @@ fn read_sidecar(out: &Path, i: usize, n: usize) -> Result<(Value, usize, String)
     Ok((settings, rows, csv_sha))
 }
 
-/// Checks one tile's table cell by cell: the header, `rows` rows, ω and a equal to the axes'
-/// values in grid order, the class label and code consistent.
+/// Checks one tile's table: the kind's header, `rows` tiling rows of `per_row` table rows,
+/// then the kind's own check of the cells.
 fn check_table(
+    kind: &TileKind,
     what: &str,
     bytes: &[u8],
     rows: Range<usize>,
-    omega: &Axis,
-    a: &Axis,
+    per_row: usize,
+    settings: &Value,
 ) -> Result<(), CliError> {
     let damaged = |why: String| CliError::input(format!("{what} damaged: {why}"));
     let records = read_written(bytes).map_err(|e| damaged(e.to_string()))?;
@@ -349,61 +406,77 @@ fn check_table(
         .flatten()
         .map(String::as_str)
         .collect();
-    if header != SWEEP_COLUMNS {
+    if header != kind.columns {
         return Err(damaged(format!(
-            "line 1 is not the sweep header ({header:?})"
+            "line 1 is not the {} header ({header:?})",
+            kind.name
         )));
     }
-    let want = rows.len() * a.count;
+    let want = rows.len() * per_row;
     if records.rows.len() != want {
         return Err(damaged(format!(
-            "{} rows, the tile has {want} ({} omega x {} a)",
+            "{} rows, the tile has {want} ({} x {per_row})",
             records.rows.len(),
             rows.len(),
-            a.count
         )));
     }
+    (kind.check_rows)(&records, rows, settings).map_err(damaged)
+}
+
+/// A sweep tile's rows: ω and a equal to the axes' values in grid order, the class label and
+/// code consistent.
+fn check_sweep_rows(records: &Records, rows: Range<usize>, settings: &Value) -> Result<(), String> {
+    let (Some(omega), Some(a)) = (axis_of(settings, "omega"), axis_of(settings, "a")) else {
+        return Err("its settings have no valid axes".into());
+    };
     let fmt = |v: f64| format!("{v:.10e}");
     for (k, r) in records.rows.iter().enumerate() {
         let (w, amp) = (omega.value(rows.start + k / a.count), a.value(k % a.count));
         let c = &r.cells;
         if c[0] != fmt(w) || c[1] != fmt(amp) {
-            return Err(damaged(format!(
+            return Err(format!(
                 "line {}: (omega, a) = ({}, {}) where the grid has ({}, {}): a missing, extra, duplicated or reordered row",
                 r.line,
                 c[0],
                 c[1],
                 fmt(w),
                 fmt(amp)
-            )));
+            ));
         }
         let class = Class::ALL.iter().find(|cl| cl.label() == c[2]);
         if class.is_none_or(|cl| c[3] != cl.code().to_string()) {
-            return Err(damaged(format!(
+            return Err(format!(
                 "line {}: class {:?} with code {:?}",
                 r.line, c[2], c[3]
-            )));
+            ));
         }
     }
     Ok(())
 }
 
-/// `roadchaos sweep-merge DIR N`: checks that every tile `0..N` is present exactly once, whole
-/// (its CSV's digest and row count as its sidecar says), made with the same settings as tile 0,
-/// every row on its grid point in grid order; that no tile of another tiling is in the folder;
-/// then writes `sweep.csv` (rows in grid order) and `sweep.json`, and with `plot` the merged
-/// classes as an SVG map there.
-pub fn merge(out: &Path, n: usize, plot: Option<&Path>) -> Result<PathBuf, CliError> {
+/// `roadchaos sweep-merge DIR N` (and `escape-map-merge`, by `kind`): checks that every tile
+/// `0..N` is present exactly once, whole (its CSV's digest and row count as its sidecar says),
+/// made with the same settings as tile 0, every row on its grid point in grid order; that no
+/// tile of another tiling is in the folder; then writes `NAME.csv` (rows in grid order) and
+/// `NAME.json`, and with `plot` the merged table's plot there.
+pub fn merge(
+    kind: &TileKind,
+    out: &Path,
+    n: usize,
+    plot: Option<&Path>,
+) -> Result<PathBuf, CliError> {
+    let command = format!("{}-merge", kind.name);
     if n == 0 {
-        return Err(CliError::usage(
-            "sweep-merge: the number of tiles must be >= 1",
-        ));
+        return Err(CliError::usage(format!(
+            "{command}: the number of tiles must be >= 1"
+        )));
     }
+    let path = out.join(format!("{}.csv", kind.name));
     let mut outputs = Outputs::new();
-    let csv_id = outputs.plan("sweep-merge", &out.join("sweep.csv"))?;
-    let json_id = outputs.plan("sweep-merge", &out.join("sweep.json"))?;
+    let csv_id = outputs.plan(&command, &path)?;
+    let json_id = outputs.plan(&command, &path.with_extension("json"))?;
     let plot_id = plot.map(|p| outputs.plan("--plot", p)).transpose()?;
-    let mut body = SWEEP_COLUMNS.join(",");
+    let mut body = kind.columns.join(",");
     body.push('\n');
     let mut first: Option<Value> = None;
     for i in 0..n {
@@ -412,7 +485,7 @@ pub fn merge(out: &Path, n: usize, plot: Option<&Path>) -> Result<PathBuf, CliEr
         let bytes = fs::read(&p).map_err(|e| {
             CliError::input(format!("tile {i} of {n} missing ({}): {e}", p.display()))
         })?;
-        let (settings, rows, csv_sha) = read_sidecar(out, i, n)?;
+        let (settings, rows, csv_sha) = read_sidecar(kind, out, i, n)?;
         match &first {
             Some(f) if *f != settings => {
                 return Err(CliError::input(format!(
@@ -428,28 +501,24 @@ pub fn merge(out: &Path, n: usize, plot: Option<&Path>) -> Result<PathBuf, CliEr
                 "{what} damaged: its CSV is not the one its sidecar records (SHA-256 differs)"
             )));
         }
-        let (omega, a) = match (axis_of(&settings, "omega"), axis_of(&settings, "a")) {
-            (Some(w), Some(a)) => (w, a),
-            _ => {
-                return Err(CliError::input(format!(
-                    "{what}: its sidecar has no valid axes"
-                )));
-            }
+        let Some((grid_rows, per_row)) = (kind.grid)(&settings) else {
+            return Err(CliError::input(format!(
+                "{what}: its sidecar has no valid grid"
+            )));
         };
-        if n > omega.count {
+        if n > grid_rows {
             return Err(CliError::usage(format!(
-                "sweep-merge: {n} tiles of {} rows of omega",
-                omega.count
+                "{command}: {n} tiles of {grid_rows} grid rows"
             )));
         }
-        let range = rows_of_tile(omega.count, i, n);
-        if rows != range.len() * a.count {
+        let range = rows_of_tile(grid_rows, i, n);
+        if rows != range.len() * per_row {
             return Err(CliError::input(format!(
                 "{what}: its sidecar says {rows} rows, the tile has {}",
-                range.len() * a.count
+                range.len() * per_row
             )));
         }
-        check_table(&what, &bytes, range, &omega, &a)?;
+        check_table(kind, &what, &bytes, range, per_row, &settings)?;
         let text =
             String::from_utf8(bytes).map_err(|_| CliError::input(format!("{what}: not UTF-8")))?;
         for line in text.lines().skip(1) {
@@ -481,26 +550,25 @@ pub fn merge(out: &Path, n: usize, plot: Option<&Path>) -> Result<PathBuf, CliEr
         )));
     }
     let mut sidecar = json!({
-        "generated_by": "roadchaos sweep-merge",
+        "generated_by": format!("roadchaos {command}"),
         "program": crate::provenance::program(),
         "settings": first.unwrap_or_default(),
         "tiles": n,
         "csv_sha256": sha256_hex(body.as_bytes()),
-        "columns": columns_doc(),
+        "columns": (kind.columns_doc)(),
     });
     sidecar["rows"] = json!(body.lines().count() - 1);
-    let path = out.join("sweep.csv");
     outputs.write(csv_id, body.as_bytes())?;
     outputs.write(json_id, json_text(&sidecar).as_bytes())?;
     if let Some(id) = plot_id {
         let settings = sidecar["settings"].clone();
-        outputs.write(id, merged_map(&body, n, &settings)?.as_bytes())?;
+        outputs.write(id, (kind.plot)(&body, n, &settings)?.as_bytes())?;
     }
     outputs.commit()?;
     Ok(path)
 }
 
-/// The merged table's classes as an SVG map (the rows were checked to lie on the grid), its
+/// The merged sweep's classes as an SVG map (the rows were checked to lie on the grid), its
 /// amplitude named as `sweep --plot` names it for the model the tiles' settings record.
 fn merged_map(body: &str, n: usize, settings: &Value) -> Result<String, CliError> {
     // the one reader of the tables the shells wrote, not a second splitter

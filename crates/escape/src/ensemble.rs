@@ -52,7 +52,8 @@ impl Proportion {
 }
 
 /// The mean of the escape times of the members that escaped, with a 95 % interval
-/// (`mean ± 1.96 s / √d`, `s` the sample standard deviation of the `d` times).
+/// (`mean ± 1.96 s / √d`, `s` the sample standard deviation of the `d` times; the lower end
+/// cut at 0, below which no escape time lies).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeanTime {
     /// The mean.
@@ -102,7 +103,7 @@ impl EnsembleEscape {
         let half = 1.96 * (var / d as f64).sqrt();
         Some(MeanTime {
             mean,
-            lower: mean - half,
+            lower: (mean - half).max(0.0),
             upper: mean + half,
             escaped: d,
         })

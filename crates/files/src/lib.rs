@@ -38,5 +38,6 @@ pub use table::{
     read_written,
 };
 pub use tables::{
-    SWEEP_COLUMNS, basin_table, branch_table, diagram_table, simulation_table, sweep_table,
+    DRIVE_COLUMNS, ESCAPE_MAP_COLUMNS, ROAD_COLUMNS, SWEEP_COLUMNS, basin_table, branch_table,
+    diagram_table, drive_table, escape_map_table, road_table, simulation_table, sweep_table,
 };

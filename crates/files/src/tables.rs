@@ -2,7 +2,10 @@
 //! alike.
 
 use roadchaos_bifurcation::{Branch, Diagram, Point};
+#[cfg(doc)]
+use roadchaos_escape::EnsembleEscape;
 use roadchaos_escape::{Basin, Simulation, SweepPoint};
+use roadchaos_model::{DriveResponse, EscapeMapCell, IsoRoad, RoadClass};
 
 use crate::{Cell, Csv};
 
@@ -164,6 +167,103 @@ pub fn diagram_table<const N: usize>(
                 csv.cells(&cells);
             }
         }
+    }
+    csv
+}
+
+/// The columns of a road table (see [`road_table`]).
+pub const ROAD_COLUMNS: [&str; 2] = ["distance [m]", "height [m]"];
+
+/// A drawn road as a table: its grid points, `distance [m]` and `height [m]`.
+pub fn road_table(road: &IsoRoad) -> Csv {
+    let mut csv = Csv::new(&ROAD_COLUMNS);
+    for (j, h) in road.heights().iter().enumerate() {
+        csv.row(&[j as f64 * road.step(), *h]);
+    }
+    csv
+}
+
+/// The columns of a drive's table (see [`drive_table`]).
+pub const DRIVE_COLUMNS: [&str; 9] = [
+    "time [s]",
+    "distance [m]",
+    "road height [m]",
+    "road velocity [m/s]",
+    "suspension travel [m]",
+    "wheel displacement [m]",
+    "body acceleration [m/s^2]",
+    "weighted body acceleration [m/s^2]",
+    "relative dynamic tyre load [1]",
+];
+
+/// A drive's response as a table, one row per sample ([`DriveResponse`]'s series in the order
+/// of [`DRIVE_COLUMNS`]).
+pub fn drive_table(r: &DriveResponse) -> Csv {
+    let mut csv = Csv::new(&DRIVE_COLUMNS);
+    let series = [
+        &r.time,
+        &r.distance,
+        &r.road_height,
+        &r.road_velocity,
+        &r.suspension_travel,
+        &r.wheel_displacement,
+        &r.body_acceleration,
+        &r.weighted_body_acceleration,
+        &r.relative_tyre_load,
+    ];
+    let mut row = [0.0; 9];
+    for k in 0..r.len() {
+        for (cell, s) in row.iter_mut().zip(series) {
+            *cell = s[k];
+        }
+        csv.row(&row);
+    }
+    csv
+}
+
+/// The columns of an escape map (see [`escape_map_table`]).
+pub const ESCAPE_MAP_COLUMNS: [&str; 13] = [
+    "road class",
+    "reference PSD [m^3]",
+    "speed [m/s]",
+    "road velocity rms [m/s]",
+    "drives",
+    "escaped",
+    "escape probability [1]",
+    "probability lower 95% [1]",
+    "probability upper 95% [1]",
+    "mean escape time [s]",
+    "mean time lower 95% [s]",
+    "mean time upper 95% [s]",
+    "mean escape distance [m]",
+];
+
+/// An escape map as a table, one row per cell: the ISO 8608 class whose range holds the
+/// reference PSD (a label), the PSD, the speed, the road's RMS vertical velocity, the drives
+/// and the escapes (integers), the escape probability with its 95 % Wilson interval, and the
+/// mean time to escape of the drives that escaped, its 95 % interval and the mean distance
+/// (empty where fewer than two escaped: [`EnsembleEscape::mean_escape_time`]).
+pub fn escape_map_table(cells: &[EscapeMapCell]) -> Csv {
+    let mut csv = Csv::new(&ESCAPE_MAP_COLUMNS);
+    for c in cells {
+        let class = RoadClass::containing(c.road.reference_psd).map(|k| k.label().to_string());
+        let p = c.escape.probability();
+        let mean = c.escape.mean_escape_time();
+        csv.cells(&[
+            class.as_deref().map_or(Cell::Missing, Cell::Label),
+            Cell::Float(c.road.reference_psd),
+            Cell::Float(c.speed),
+            Cell::Float(c.road_velocity_rms),
+            Cell::Int(p.of as i64),
+            Cell::Int(p.count as i64),
+            Cell::Float(p.estimate),
+            Cell::Float(p.lower),
+            Cell::Float(p.upper),
+            mean.map_or(Cell::Missing, |m| Cell::Float(m.mean)),
+            mean.map_or(Cell::Missing, |m| Cell::Float(m.lower)),
+            mean.map_or(Cell::Missing, |m| Cell::Float(m.upper)),
+            mean.map_or(Cell::Missing, |m| Cell::Float(m.mean * c.speed)),
+        ]);
     }
     csv
 }

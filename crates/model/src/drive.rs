@@ -133,10 +133,11 @@ impl Drive {
         }
     }
 
-    /// Checks the settings against a road with highest spatial frequency `n_max` (cycles/m):
-    /// the sampling rate must exceed twice both the road's highest frequency `v n_max` and the
-    /// `W_k` band limit.
-    fn check(&self, n_max: f64) -> Result<(), ModelError> {
+    /// Checks the settings against a road of `road`'s band (before a road is drawn): the car,
+    /// the scales, a positive speed, and a sampling rate above twice both the road's highest
+    /// frequency `v n_max` and the `W_k` band limit.
+    pub fn check(&self, road: &IsoRoadSpec) -> Result<(), ModelError> {
+        let n_max = road.band.1;
         self.scales.check()?;
         self.params.validate()?;
         positive("speed", self.speed)?;
@@ -276,7 +277,7 @@ impl DriveResponse {
 /// assert!(s.escape.is_none() && s.travel_peak < 0.1); // a class B road stays in the well
 /// ```
 pub fn drive(road: &IsoRoad, d: &Drive) -> Result<DriveResponse, ModelError> {
-    d.check(road.spec().band.1)?;
+    d.check(road.spec())?;
     let car = d.car(road)?;
     let rule = d.escape_rule()?;
     let PhysicalScales {
@@ -362,7 +363,7 @@ pub fn road_escape(
     members: usize,
     d: &Drive,
 ) -> Result<EnsembleEscape, ModelError> {
-    d.check(spec.band.1)?;
+    d.check(spec)?;
     if spec
         .seed
         .checked_add(members.saturating_sub(1) as u64)

@@ -63,6 +63,27 @@ impl RoadClass {
         16e-6 * 4f64.powi(self as i32)
     }
 
+    /// The class whose range holds `G_d(n₀)` = `psd` m³: ISO 8608's ranges run from half to
+    /// twice each class's value, a lower bound belonging to its class (`[8, 32)·10⁻⁶ m³` is A,
+    /// below it too; H has no upper bound). `None` for a value that is not positive and finite.
+    ///
+    /// ```
+    /// use roadchaos_model::RoadClass;
+    /// assert_eq!(RoadClass::containing(1024e-6), Some(RoadClass::D));
+    /// assert_eq!(RoadClass::containing(512e-6), Some(RoadClass::D));
+    /// assert_eq!(RoadClass::containing(400e-6), Some(RoadClass::C));
+    /// assert_eq!(RoadClass::containing(1e-9), Some(RoadClass::A));
+    /// ```
+    pub fn containing(psd: f64) -> Option<Self> {
+        if !(psd.is_finite() && psd > 0.0) {
+            return None;
+        }
+        Self::ALL
+            .into_iter()
+            .find(|c| psd < 2.0 * c.reference_psd())
+            .or(Some(RoadClass::H))
+    }
+
     /// The class's letter.
     pub fn label(self) -> char {
         (b'A' + self as u8) as char
@@ -166,7 +187,11 @@ impl IsoRoadSpec {
         speed * self.slope_variance().sqrt()
     }
 
-    fn check(&self) -> Result<(), ModelError> {
+    /// Checks the spectrum and the draw without drawing: `G_d(n₀)` and the length positive,
+    /// the waviness finite, a band `0 < n_min < n_max` holding at least one component `k / L`,
+    /// and a grid of at most [`MAX_POINTS`]. [`generate`](Self::generate) refuses exactly
+    /// these, whatever the seed.
+    pub fn check(&self) -> Result<(), ModelError> {
         positive("reference_psd", self.reference_psd)?;
         crate::error::finite("waviness", self.waviness)?;
         positive("length", self.length)?;

@@ -19,7 +19,8 @@
 //! - [`PhysicalScales`] (`τ = Ω t`, lengths in units of `ℓ`) make the paper's car a physical
 //!   one; [`drive`] runs it over an [`IsoRoad`] at a speed ([`Drive`]) and gives its response
 //!   and ride numbers ([`DriveSummary`]: ISO 2631-1 comfort, travel, dynamic tyre load);
-//!   [`road_escape`] the escape statistics of many roads.
+//!   [`road_escape`] the escape statistics of many roads, [`escape_map`] over road classes
+//!   and speeds.
 //! - [`potential`], [`saddle`], [`barrier_energy`] and the terminal [`escape_event`] for the
 //!   solvers of `roadchaos-ode`.
 //! - [`UnsprungResponse`]: the wheel's steady state with the suspension frozen (Eq. 9).
@@ -48,6 +49,7 @@
 mod dimensionless;
 mod drive;
 mod error;
+mod escape_map;
 mod frequency_response;
 mod helmholtz;
 mod iso_road;
@@ -67,6 +69,7 @@ pub use drive::{
     drive, road_escape,
 };
 pub use error::ModelError;
+pub use escape_map::{EscapeMapCell, escape_map};
 pub use frequency_response::{FrequencyResponse, LinearRms, frequency_response, linear_rms};
 pub use helmholtz::{
     HT_BARRIER, HT_ESCAPE_BOUND, HT_SADDLE, HelmholtzBatch, HelmholtzSingle, HelmholtzTangentBatch,

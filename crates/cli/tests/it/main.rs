@@ -7,6 +7,7 @@ mod common;
 mod corpus;
 mod faults;
 mod plots;
+mod ride;
 mod rqa_confidence;
 mod rqa_inputs;
 mod rqa_modes;

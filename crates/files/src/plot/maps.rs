@@ -28,6 +28,62 @@ pub const BASIN_KINDS: [(&str, RGBColor); 5] = [
     ("escapes within 1 period", RGBColor(140, 45, 4)),
 ];
 
+/// Bands of an escape probability and their colours, from never (light) to always (dark).
+pub const ESCAPE_PROBABILITY_BANDS: [(&str, RGBColor); 6] = [
+    ("never escapes", RGBColor(166, 206, 227)),
+    ("escape probability below 0.25", RGBColor(254, 229, 217)),
+    ("0.25 to 0.5", RGBColor(252, 174, 145)),
+    ("0.5 to 0.75", RGBColor(251, 106, 74)),
+    ("0.75 and above", RGBColor(203, 24, 29)),
+    ("always escapes", RGBColor(103, 0, 13)),
+];
+
+/// The [`ESCAPE_PROBABILITY_BANDS`] index of `escaped` of `of`.
+pub fn escape_probability_band(escaped: u64, of: u64) -> usize {
+    if escaped == 0 {
+        return 0;
+    }
+    if escaped >= of {
+        return 5;
+    }
+    let p = escaped as f64 / of as f64;
+    if p < 0.25 {
+        1
+    } else if p < 0.5 {
+        2
+    } else if p < 0.75 {
+        3
+    } else {
+        4
+    }
+}
+
+/// An escape map as a raster (x = speed, y = the road's reference PSD) from cells
+/// `(reference PSD, speed, escaped, drives)` given PSD-major, as `escape_map_table` writes them;
+/// an error if they are not a full grid.
+pub fn escape_probability_raster(
+    cells: &[(f64, f64, u64, u64)],
+) -> Result<Raster<'static>, PlotError> {
+    // the raster is x-major: regroup the PSD-major cells speed by speed
+    let psds = unique(cells.iter().map(|c| c.0));
+    let speeds = unique(cells.iter().map(|c| c.1));
+    if psds.len() * speeds.len() != cells.len() {
+        return Err(PlotError::NotAGrid {
+            points: cells.len(),
+            xs: speeds.len(),
+            ys: psds.len(),
+        });
+    }
+    let mut points = Vec::with_capacity(cells.len());
+    for j in 0..speeds.len() {
+        for i in 0..psds.len() {
+            let c = cells[i * speeds.len() + j];
+            points.push((c.1, c.0, escape_probability_band(c.2, c.3)));
+        }
+    }
+    grid_raster(&points, &ESCAPE_PROBABILITY_BANDS)
+}
+
 /// The [`BASIN_KINDS`] index of an escape time `t` (`None`: stayed) at forcing frequency
 /// `omega`.
 pub fn basin_kind(t: Option<f64>, omega: f64) -> usize {
@@ -56,8 +112,11 @@ fn unique(values: impl Iterator<Item = f64>) -> Vec<f64> {
 }
 
 /// A raster from grid points `(x, y, class)` given x-major (every y of the first x, then the
-/// next x); an error if they are not a full grid in that order.
-fn grid_raster(points: &[(f64, f64, usize)]) -> Result<Raster<'static>, PlotError> {
+/// next x), drawn with `classes`; an error if they are not a full grid in that order.
+fn grid_raster(
+    points: &[(f64, f64, usize)],
+    classes: &'static [(&'static str, RGBColor)],
+) -> Result<Raster<'static>, PlotError> {
     let xs = unique(points.iter().map(|p| p.0));
     let ys = unique(points.iter().map(|p| p.1));
     let grid = xs.len() * ys.len() == points.len()
@@ -76,7 +135,7 @@ fn grid_raster(points: &[(f64, f64, usize)]) -> Result<Raster<'static>, PlotErro
         xs,
         ys,
         class: points.iter().map(|p| Some(p.2)).collect(),
-        classes: &SWEEP_CLASSES,
+        classes,
     })
 }
 
@@ -87,7 +146,7 @@ pub fn class_raster(points: &[SweepPoint]) -> Result<Raster<'static>, PlotError>
         .iter()
         .map(|p| (p.omega, p.a, usize::from(p.outcome.class().code())))
         .collect();
-    grid_raster(&cells)
+    grid_raster(&cells, &SWEEP_CLASSES)
 }
 
 /// The same raster from a sweep table's rows as `sweep_table` writes them and `sweep-merge`
@@ -103,7 +162,7 @@ pub fn class_raster_of_rows(rows: &[(f64, f64, &str)]) -> Result<Raster<'static>
                 .ok_or_else(|| PlotError::UnknownClass(label.to_string()))
         })
         .collect::<Result<Vec<_>, _>>()?;
-    grid_raster(&cells)
+    grid_raster(&cells, &SWEEP_CLASSES)
 }
 
 /// A safe basin at forcing frequency `omega` over the initial (well coordinate, rate): the

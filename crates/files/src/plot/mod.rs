@@ -21,7 +21,8 @@ mod scale;
 
 pub use chart::{svg, svg_layers};
 pub use maps::{
-    BASIN_KINDS, SWEEP_CLASSES, basin_kind, basin_raster, class_raster, class_raster_of_rows,
+    BASIN_KINDS, ESCAPE_PROBABILITY_BANDS, SWEEP_CLASSES, basin_kind, basin_raster, class_raster,
+    class_raster_of_rows, escape_probability_band, escape_probability_raster,
 };
 pub use plotters::style::RGBColor;
 pub use raster::Raster;

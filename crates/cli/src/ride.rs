@@ -1,0 +1,163 @@
+//! `roadchaos ride`: the paper's car driven once over a random ISO 8608 road. Parsing, checks,
+//! a call to `roadchaos_model::drive` and file writes only.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use roadchaos_files::{
+    DRIVE_COLUMNS, Outputs, ROAD_COLUMNS, drive_table, json_text, road_table, sha256_hex,
+};
+use roadchaos_model::{DriveSummary, RoadClass, drive};
+use serde_json::{Value, json};
+
+use crate::error::CliError;
+use crate::limits::check_memory;
+use crate::roads::{
+    CarArgs, RoadShapeArgs, check_car, describe_car, describe_road, drive_error, drive_of,
+    road_spec,
+};
+
+/// The most samples or road points `ride` writes (about 2 GB of CSV).
+const MAX_ROWS: f64 = 2e7;
+
+/// The options of `roadchaos ride` (the manual is on the subcommand in `main.rs`).
+#[derive(Debug, Clone, Args)]
+pub struct RideArgs {
+    /// Output folder: road.csv and response.csv, each with its JSON sidecar.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// The road's ISO 8608 class, A to H (its G_d(n₀), the geometric mean of the class).
+    #[arg(
+        long,
+        required_unless_present = "reference_psd",
+        conflicts_with = "reference_psd"
+    )]
+    pub class: Option<String>,
+    /// The road's G_d(n₀), m³ (m² per cycle/m), instead of a class.
+    #[arg(long, allow_hyphen_values = true)]
+    pub reference_psd: Option<f64>,
+    /// The speed, m/s.
+    #[arg(long, default_value_t = 20.0, allow_hyphen_values = true)]
+    pub speed: f64,
+    #[command(flatten)]
+    pub road: RoadShapeArgs,
+    #[command(flatten)]
+    pub car: CarArgs,
+    /// Refuse to start if the run would need more memory than this, in MB (default: half of
+    /// the memory available).
+    #[arg(long)]
+    pub max_memory: Option<u64>,
+}
+
+/// The ride numbers for the sidecar and stdout, in SI units.
+fn summary_json(s: &DriveSummary) -> Value {
+    json!({
+        "weighted_rms_acceleration [m/s^2]": s.comfort.rms,
+        "vibration_dose_value [m/s^1.75]": s.comfort.vdv,
+        "crest_factor [1]": s.comfort.crest_factor,
+        "duration [s]": s.comfort.duration,
+        "body_acceleration_rms [m/s^2]": s.body_acceleration_rms,
+        "suspension_travel_rms [m]": s.travel_rms,
+        "suspension_travel_peak [m]": s.travel_peak,
+        "relative_tyre_load_rms [1]": s.tyre_load_rms,
+        "relative_tyre_load_min [1]": s.tyre_load_min,
+        "unloaded_fraction [1]": s.unloaded_fraction,
+        "escaped": s.escape.is_some(),
+        "escape_time [s]": s.escape.map(|e| e.time),
+        "escape_distance [m]": s.escape.map(|e| e.distance),
+    })
+}
+
+/// Runs `roadchaos ride`: checks every option and the output paths, draws the road, drives
+/// over it, writes both tables and their sidecars and prints the ride numbers as JSON.
+pub fn run(args: &RideArgs) -> Result<(), CliError> {
+    check_car(&args.car)?;
+    let (psd, flag) = match (&args.class, args.reference_psd) {
+        (Some(c), _) => (
+            c.parse::<RoadClass>()
+                .map_err(|e| CliError::usage(format!("--class: {e}")))?
+                .reference_psd(),
+            "--class",
+        ),
+        (None, Some(g)) => (g, "--reference-psd"),
+        (None, None) => {
+            return Err(CliError::usage("give --class or --reference-psd"));
+        }
+    };
+    let spec = road_spec(&args.road, psd, flag)?;
+    let d = drive_of(&args.car, args.speed);
+    d.check(&spec).map_err(|e| drive_error(e, "--speed"))?;
+    let samples = (spec.length / args.speed * args.car.sampling_rate).floor();
+    let points = (roadchaos_model::POINTS_PER_WAVELENGTH * spec.band.1 * spec.length).ceil();
+    for (what, rows) in [("samples", samples), ("road points", points)] {
+        if rows > MAX_ROWS {
+            return Err(CliError::usage(format!(
+                "--length {} at --speed {}: {rows:.3e} {what}, more than {MAX_ROWS:.0e}; shorten the road",
+                spec.length, args.speed
+            )));
+        }
+    }
+    // the series, their CSV text, and the road's grid with its text
+    check_memory(
+        "the ride",
+        (samples * (9.0 * 8.0 + 160.0) + points * (3.0 * 8.0 + 40.0)) as u64,
+        args.max_memory,
+    )?;
+    let mut outputs = Outputs::new();
+    let road_csv = outputs.plan("--out", &args.out.join("road.csv"))?;
+    let road_json = outputs.plan("--out", &args.out.join("road.json"))?;
+    let response_csv = outputs.plan("--out", &args.out.join("response.csv"))?;
+    let response_json = outputs.plan("--out", &args.out.join("response.json"))?;
+    let road = spec
+        .generate()
+        .map_err(|e| CliError::usage(format!("{flag}: {e}")))?;
+    let response = drive(&road, &d).map_err(|e| drive_error(e, "--speed"))?;
+    let summary = summary_json(&response.summary().map_err(CliError::compute)?);
+    let (road_table, response_table) = (road_table(&road), drive_table(&response));
+    let road_side = json!({
+        "generated_by": "roadchaos ride",
+        "program": crate::provenance::program(),
+        "road": describe_road(&spec),
+        "step [m]": road.step(),
+        "rows": road_table.rows(),
+        "csv_sha256": sha256_hex(road_table.text().as_bytes()),
+        "columns": {
+            ROAD_COLUMNS[0]: "distance along the road from its start (the profile repeats after its length)",
+            ROAD_COLUMNS[1]: "height of the profile at the grid point (exact there; quintic Hermite between points)",
+        },
+    });
+    let columns: serde_json::Map<String, Value> = DRIVE_COLUMNS
+        .iter()
+        .zip([
+            "time from the start, sampled at the sampling rate until the end of the road or the escape",
+            "distance driven, speed x time",
+            "height of the road under the wheel",
+            "vertical velocity of the road under the wheel",
+            "x1 - x2, positive in extension",
+            "x2, the wheel's vertical displacement",
+            "the body's vertical acceleration d2x1/dt2",
+            "the body acceleration weighted by ISO 2631-1 W_k (frequency domain, exact at every bin)",
+            "(alpha2 (x0 - x2) + c2 (dx0/dt - dx2/dt)) / ((m1 + m2) g): -1 is an unloaded wheel",
+        ])
+        .map(|(c, d)| (c.to_string(), json!(d)))
+        .collect();
+    let response_side = json!({
+        "generated_by": "roadchaos ride",
+        "program": crate::provenance::program(),
+        "road": describe_road(&spec),
+        "speed [m/s]": args.speed,
+        "road_velocity_rms [m/s]": spec.velocity_rms(args.speed),
+        "car": describe_car(&args.car),
+        "ride": summary,
+        "rows": response_table.rows(),
+        "csv_sha256": sha256_hex(response_table.text().as_bytes()),
+        "columns": columns,
+    });
+    outputs.write(road_csv, road_table.text().as_bytes())?;
+    outputs.write(road_json, json_text(&road_side).as_bytes())?;
+    outputs.write(response_csv, response_table.text().as_bytes())?;
+    outputs.write(response_json, json_text(&response_side).as_bytes())?;
+    outputs.commit()?;
+    crate::print(json_text(&summary).as_bytes());
+    Ok(())
+}

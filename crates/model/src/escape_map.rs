@@ -1,0 +1,63 @@
+//! The escape probability over a map of roads and speeds: [`road_escape`] at every cell, the
+//! same seeds in every cell.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use roadchaos_escape::EnsembleEscape;
+
+use crate::error::ModelError;
+use crate::{Drive, IsoRoadSpec, road_escape};
+
+/// One cell of an [`escape_map`]: a road spectrum at a speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EscapeMapCell {
+    /// The roads' spectrum (its `seed` is the first member's).
+    pub road: IsoRoadSpec,
+    /// The speed, m/s.
+    pub speed: f64,
+    /// The RMS vertical velocity of the road under the wheel at this speed, m/s
+    /// ([`IsoRoadSpec::velocity_rms`]).
+    pub road_velocity_rms: f64,
+    /// The drives' escape times, s, and their statistics.
+    pub escape: EnsembleEscape,
+}
+
+/// [`road_escape`] of `members` drives at every cell `(road, speed)` of `cells`, in order,
+/// every cell with the seeds `road.seed + i`: cells of one spectrum drive the same roads at
+/// other speeds, and cells of one waviness and band the same roads scaled (common random
+/// numbers: the map's differences are the class's and the speed's, not the draws'). `done`
+/// counts finished cells, for a progress bar. Every setting is checked before the first cell
+/// runs.
+///
+/// ```
+/// use std::sync::atomic::AtomicUsize;
+/// use roadchaos_model::{Drive, IsoRoadSpec, RoadClass, escape_map};
+/// let cells = [RoadClass::A, RoadClass::H].map(|c| (IsoRoadSpec::class(c, 100.0, 1), 20.0));
+/// let map = escape_map(&cells, 4, &Drive::paper_car(20.0), &AtomicUsize::new(0)).unwrap();
+/// assert_eq!(map[0].escape.probability().count, 0); // class A: never
+/// assert_eq!(map[1].escape.probability().count, 4); // class H: always
+/// ```
+pub fn escape_map(
+    cells: &[(IsoRoadSpec, f64)],
+    members: usize,
+    drive: &Drive,
+    done: &AtomicUsize,
+) -> Result<Vec<EscapeMapCell>, ModelError> {
+    let at = |speed: f64| Drive { speed, ..*drive };
+    // refusals first: a bad speed or road fails before hours of work
+    for (road, speed) in cells {
+        road_escape(road, 0, &at(*speed))?;
+    }
+    let mut map = Vec::with_capacity(cells.len());
+    for &(road, speed) in cells {
+        let escape = road_escape(&road, members, &at(speed))?;
+        map.push(EscapeMapCell {
+            road,
+            speed,
+            road_velocity_rms: road.velocity_rms(speed),
+            escape,
+        });
+        done.fetch_add(1, Ordering::Relaxed);
+    }
+    Ok(map)
+}

@@ -17,6 +17,7 @@ mod melnikov_items;
 mod output;
 mod plot;
 mod quasi_periodic;
+mod random_roads;
 mod report;
 mod report_figures;
 mod report_html;

@@ -32,7 +32,7 @@ pub(crate) fn rows(dir: &Path, rel: &str) -> Option<Vec<Vec<f64>>> {
 }
 
 /// The cells of a CSV file the items wrote, as text (labels kept), its header skipped.
-fn cells(dir: &Path, rel: &str) -> Option<Vec<Vec<String>>> {
+pub(crate) fn cells(dir: &Path, rel: &str) -> Option<Vec<Vec<String>>> {
     let bytes = std::fs::read(dir.join(rel)).ok()?;
     let records = read_written(&bytes).ok()?;
     Some(records.rows.iter().map(|r| r.cells.clone()).collect())
@@ -220,6 +220,7 @@ pub fn write(dir: &Path, files: &[String]) -> Result<Vec<std::path::PathBuf>, St
             q["details"]["finding"].as_str().unwrap_or("—")
         ));
     }
+    r.push_str(&crate::random_roads::report(dir));
     r.push_str(&crate::report_html::figures(dir, files));
     r.push_str("## Files\n\n");
     for file in files {

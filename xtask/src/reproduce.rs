@@ -141,6 +141,12 @@ pub const ITEMS: &[Item] = &[
         what: "beyond: the sweep's quasi-periodic points against the resonant orbit's multipliers and lambda at T up to 1e5",
         run: crate::quasi_periodic::quasi_periodic,
     },
+    Item {
+        name: "random_roads",
+        extended: true,
+        what: "beyond: the paper's car on ISO 8608 random roads (1 Hz body, 0.4 m length unit): one drive, ISO 2631-1 comfort per class and speed, the escape probability over (G_d(n0), speed) beside the harmonic road's escape threshold at the same RMS road velocity",
+        run: crate::random_roads::random_roads,
+    },
 ];
 
 /// Removes the hidden temporary files a killed run left in `out` and its item folders (the

@@ -64,7 +64,9 @@ pub use oscillator::{LANES, Oscillator};
 pub use outcome::{CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV};
 pub use settle::{Settling, classify_row_settling};
 pub use simulate::{Sampling, Simulation, Solver, simulate};
-pub use sweep::{RunLength, SETTLING_SEGMENT, SweepPoint, sweep, sweep_with_progress};
+pub use sweep::{
+    RunLength, SETTLING_SEGMENT, SweepPoint, escape_threshold, sweep, sweep_with_progress,
+};
 
 /// The README's example, compiled and run as a doctest.
 #[doc = include_str!("../README.md")]

@@ -99,3 +99,31 @@ where
     }
     Ok(points)
 }
+
+/// The escape threshold from rest along ω: for each frequency's row of `points` (as [`sweep`]
+/// returns them: ω-major, `amps` amplitudes per row, increasing), the smallest amplitude whose
+/// orbit escapes, `None` where none of the row's does. Escape need not be monotone in `a`
+/// (tongues of escape alternate with bounded orbits): this is the first escape up the row.
+///
+/// ```
+/// use roadchaos_escape::{Outcome, SweepPoint, escape_threshold};
+/// let p = |omega, a, outcome| SweepPoint { omega, a, outcome };
+/// let bounded = Outcome::Bounded { lyapunov: -0.1, k: 0.0 };
+/// let points = [
+///     p(1.0, 0.1, bounded), p(1.0, 0.2, Outcome::Escaped(5.0)), p(1.0, 0.3, bounded),
+///     p(2.0, 0.1, bounded), p(2.0, 0.2, bounded), p(2.0, 0.3, bounded),
+/// ];
+/// assert_eq!(escape_threshold(&points, 3), vec![(1.0, Some(0.2)), (2.0, None)]);
+/// ```
+pub fn escape_threshold(points: &[SweepPoint], amps: usize) -> Vec<(f64, Option<f64>)> {
+    points
+        .chunks(amps.max(1))
+        .map(|row| {
+            let first = row
+                .iter()
+                .find(|p| matches!(p.outcome, Outcome::Escaped(_)))
+                .map(|p| p.a);
+            (row[0].omega, first)
+        })
+        .collect()
+}

@@ -336,7 +336,7 @@ pub fn random_roads(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         files.extend(escape(
             ctx,
             2000.0,
-            &levels(32e-6, 2048e-6, 13)?,
+            &levels(16e-6, 4096e-6, 13)?,
             &speeds,
             64,
             (38, 40),

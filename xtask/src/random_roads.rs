@@ -333,6 +333,8 @@ pub fn random_roads(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         ];
         files.extend(comfort(ctx, 2000.0, &classes, &[10.0, 20.0, 30.0])?);
         let speeds = Axis::linear(5.0, 40.0, 8).map_err(err)?.values();
+        // three levels per class, A to E, none on a boundary between classes (those lie at
+        // twice a class's value)
         files.extend(escape(
             ctx,
             2000.0,

@@ -7,13 +7,11 @@ use std::path::PathBuf;
 use std::sync::atomic::AtomicUsize;
 use std::time::Instant;
 
+use roadchaos_drive::{Drive, PhysicalScales, drive, escape_map};
 use roadchaos_escape::{Axis, RunLength, Settling, escape_threshold, sweep};
 use roadchaos_files::plot::{escape_probability_raster, svg_layers};
 use roadchaos_files::{drive_table, escape_map_table, road_table};
-use roadchaos_model::{
-    Drive, IsoRoadSpec, PhysicalScales, QuarterCarOscillator, RoadClass, Variant, drive,
-    escape_map, presets,
-};
+use roadchaos_model::{IsoRoadSpec, QuarterCarOscillator, RoadClass, Variant, presets};
 use serde_json::json;
 
 use crate::context::Context;

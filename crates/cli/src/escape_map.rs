@@ -8,12 +8,13 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
+use roadchaos_drive::escape_map;
 use roadchaos_escape::{Axis, Spacing};
 use roadchaos_files::plot::{Axes, escape_probability_raster, svg_layers};
 use roadchaos_files::{
     ESCAPE_MAP_COLUMNS, Outputs, Records, escape_map_table, json_text, read_written,
 };
-use roadchaos_model::{IsoRoadSpec, RoadClass, escape_map};
+use roadchaos_model::{IsoRoadSpec, RoadClass};
 use serde_json::{Value, json};
 
 use crate::error::CliError;

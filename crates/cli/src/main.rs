@@ -210,7 +210,7 @@ enum Command {
     /// --speed (DOP853, --rtol, --atol), sampled at --sampling-rate, until the end or the
     /// escape (|y| through twice the saddle).
     ///
-    /// --out DIR gets road.csv (distance [m], height [m]) and response.csv (time, road, travel,
+    /// --out DIR gets road.csv (distance and height, in metres) and response.csv (time, road, travel,
     /// body acceleration, its W_k-weighted value, relative dynamic tyre load), each with a JSON
     /// sidecar (settings, columns, SHA-256); response.json and stdout carry the ride numbers:
     /// weighted RMS, VDV and crest factor (ISO 2631-1), travel RMS and peak, tyre load RMS and

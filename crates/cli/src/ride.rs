@@ -4,10 +4,11 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use roadchaos_drive::{DriveSummary, drive};
 use roadchaos_files::{
     DRIVE_COLUMNS, Outputs, ROAD_COLUMNS, drive_table, json_text, road_table, sha256_hex,
 };
-use roadchaos_model::{DriveSummary, RoadClass, drive};
+use roadchaos_model::RoadClass;
 use serde_json::{Value, json};
 
 use crate::error::CliError;

@@ -3,9 +3,8 @@
 //! `IsoRoadSpec` and `Drive`.
 
 use clap::{Args, ValueEnum};
-use roadchaos_model::{
-    Drive, ISO_BAND, IsoRoadSpec, ModelError, PhysicalScales, RoadClass, RoadMethod, presets,
-};
+use roadchaos_drive::{Drive, DriveError, PhysicalScales};
+use roadchaos_model::{ISO_BAND, IsoRoadSpec, ModelError, RoadClass, RoadMethod, presets};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
@@ -149,16 +148,16 @@ pub fn check_car(car: &CarArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// A drive's refusal, named by the flag that set the value.
-pub fn drive_error(e: ModelError, speed_flag: &str) -> CliError {
+/// A drive's refusal, named by the flag that set the value; a failed integration is a
+/// computation's failure.
+pub fn drive_error(e: DriveError, speed_flag: &str) -> CliError {
     match e {
-        ModelError::SamplingRate { .. } => CliError::usage(format!("--sampling-rate: {e}")),
-        ModelError::NonPositive { name: "speed", .. }
-        | ModelError::NonFinite { name: "speed", .. } => {
+        DriveError::SamplingRate { .. } => CliError::usage(format!("--sampling-rate: {e}")),
+        DriveError::NotPositive { name: "speed", .. } => {
             CliError::usage(format!("{speed_flag}: {e}"))
         }
-        ModelError::SeedOverflow { .. } => CliError::usage(format!("--seed: {e}")),
-        ModelError::Integration(_) => CliError::compute(e),
+        DriveError::SeedOverflow { .. } => CliError::usage(format!("--seed: {e}")),
+        DriveError::Integration(_) | DriveError::Ride(_) => CliError::compute(e),
         e => CliError::usage(e),
     }
 }

@@ -2,10 +2,11 @@
 //! alike.
 
 use roadchaos_bifurcation::{Branch, Diagram, Point};
+use roadchaos_drive::{DriveResponse, EscapeMapCell};
 #[cfg(doc)]
 use roadchaos_escape::EnsembleEscape;
 use roadchaos_escape::{Basin, Simulation, SweepPoint};
-use roadchaos_model::{DriveResponse, EscapeMapCell, IsoRoad, RoadClass};
+use roadchaos_model::{IsoRoad, RoadClass};
 
 use crate::{Cell, Csv};
 

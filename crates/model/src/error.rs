@@ -71,33 +71,6 @@ pub enum ModelError {
         /// The most allowed.
         max: usize,
     },
-    /// A sampling rate too low for what it must resolve.
-    #[error(
-        "sampling rate {rate} Hz: it must exceed {min} Hz (twice the highest of the road's frequency at this speed and the W_k band limit, 100 Hz)"
-    )]
-    SamplingRate {
-        /// The rate given, Hz.
-        rate: f64,
-        /// The lowest rate accepted (exclusive), Hz.
-        min: f64,
-    },
-    /// The seeds `seed … seed + members − 1` of an ensemble do not fit in 64 bits.
-    #[error("seeds {seed} + 0 … {members} − 1 overflow 64 bits: choose a smaller seed")]
-    SeedOverflow {
-        /// The first seed.
-        seed: u64,
-        /// The members.
-        members: usize,
-    },
-    /// An integration failed (a step size underflow, a blow-up).
-    #[error("integration failed: {0}")]
-    Integration(#[from] roadchaos_ode::OdeError),
-    /// An experiment of `roadchaos-escape` refused its settings.
-    #[error("{0}")]
-    Experiment(#[from] roadchaos_escape::ExperimentError),
-    /// The ride-comfort computation refused its signal.
-    #[error("ride comfort: {0}")]
-    Ride(#[from] roadchaos_ride::RideError),
     /// An escape bound must lie beyond the saddle (factor > 1).
     #[error("escape bound factor {factor} must be > 1 (beyond the saddle)")]
     EscapeBound {

@@ -16,11 +16,6 @@
 //!   driven over at a speed, in physical or dimensionless time; the linearised car's
 //!   [`frequency_response`] from the road to body acceleration, suspension travel and tyre
 //!   load, and its [`linear_rms`] on a road of a given PSD.
-//! - [`PhysicalScales`] (`τ = Ω t`, lengths in units of `ℓ`) make the paper's car a physical
-//!   one; [`drive`] runs it over an [`IsoRoad`] at a speed ([`Drive`]) and gives its response
-//!   and ride numbers ([`DriveSummary`]: ISO 2631-1 comfort, travel, dynamic tyre load);
-//!   [`road_escape`] the escape statistics of many roads, [`escape_map`] over road classes
-//!   and speeds.
 //! - [`potential`], [`saddle`], [`barrier_energy`] and the terminal [`escape_event`] for the
 //!   solvers of `roadchaos-ode`.
 //! - [`UnsprungResponse`]: the wheel's steady state with the suspension frozen (Eq. 9).
@@ -47,9 +42,7 @@
 #![deny(missing_docs)]
 
 mod dimensionless;
-mod drive;
 mod error;
-mod escape_map;
 mod frequency_response;
 mod helmholtz;
 mod iso_road;
@@ -64,12 +57,7 @@ pub use dimensionless::{
     QuarterCar, QuarterCarBatch, QuarterCarTangentBatch, Variant, sprung_mass,
     state_to_dimensionless, state_to_physical,
 };
-pub use drive::{
-    Drive, DriveResponse, DriveSummary, GRAVITY, PhysicalScales, RoadEscape, WEIGHTING_BAND_LIMIT,
-    drive, road_escape,
-};
 pub use error::ModelError;
-pub use escape_map::{EscapeMapCell, escape_map};
 pub use frequency_response::{FrequencyResponse, LinearRms, frequency_response, linear_rms};
 pub use helmholtz::{
     HT_BARRIER, HT_ESCAPE_BOUND, HT_SADDLE, HelmholtzBatch, HelmholtzSingle, HelmholtzTangentBatch,

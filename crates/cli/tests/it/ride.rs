@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::atomic::AtomicUsize;
 
-use roadchaos_model::{Drive, IsoRoadSpec, RoadClass, drive, escape_map};
+use roadchaos_drive::{Drive, drive, escape_map};
+use roadchaos_model::{IsoRoadSpec, RoadClass};
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_roadchaos"))

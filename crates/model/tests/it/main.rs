@@ -2,7 +2,6 @@
 //! instead of one per file): each module is one file of tests.
 
 mod batch;
-mod drive;
 mod experiments;
 mod iso_road;
 mod model;

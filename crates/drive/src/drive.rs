@@ -15,11 +15,12 @@ use roadchaos_escape::{EnsembleEscape, Solver, ensemble_escape_from};
 use roadchaos_ode::{Direction, Dop853, Event, Integrator, Options, Output, System, Termination};
 use roadchaos_ride::{Comfort, Weighting, comfort};
 
-use crate::error::{ModelError, positive};
-use crate::{
+use roadchaos_model::{
     DimensionlessParams, ESCAPE_FACTOR, EscapeRule, IsoRoad, IsoRoadSpec, PhysicalParams,
     QuarterCar, RoadProfile, Variant,
 };
+
+use crate::error::{DriveError, positive};
 
 /// Standard gravity, m/s² (the static tyre load `(m1 + m2) g`).
 pub const GRAVITY: f64 = 9.806_65;
@@ -52,7 +53,7 @@ impl PhysicalScales {
     };
 
     /// Checks both scales: positive and finite.
-    pub fn check(&self) -> Result<(), ModelError> {
+    pub fn check(&self) -> Result<(), DriveError> {
         positive("time_scale", self.time_scale)?;
         positive("length_unit", self.length_unit)?;
         Ok(())
@@ -67,7 +68,8 @@ impl PhysicalScales {
     /// these scales (SI units).
     ///
     /// ```
-    /// use roadchaos_model::{PhysicalScales, presets};
+    /// use roadchaos_drive::PhysicalScales;
+    /// use roadchaos_model::presets;
     /// let car = PhysicalScales::PAPER_CAR.physical_params(&presets::PAPER, 250.0).unwrap();
     /// // 1 Hz on the linear spring; the saddle at y_s = √(α1/|β1|) = 0.1 m
     /// assert!(((car.alpha1 / car.m1).sqrt() / std::f64::consts::TAU - 1.0).abs() < 1e-12);
@@ -77,7 +79,7 @@ impl PhysicalScales {
         &self,
         p: &DimensionlessParams,
         m1: f64,
-    ) -> Result<PhysicalParams, ModelError> {
+    ) -> Result<PhysicalParams, DriveError> {
         self.check()?;
         p.validate()?;
         let m1 = positive("m1", m1)?;
@@ -119,12 +121,12 @@ pub struct Drive {
 }
 
 impl Drive {
-    /// The paper's car ([`presets::PAPER`](crate::presets::PAPER)) in
+    /// The paper's car ([`presets::PAPER`](roadchaos_model::presets::PAPER)) in
     /// [`PhysicalScales::PAPER_CAR`] at `speed` m/s, sampled at 512 Hz, `rtol = 1e-8`,
     /// `atol = 1e-10`.
     pub fn paper_car(speed: f64) -> Self {
         Self {
-            params: crate::presets::PAPER,
+            params: roadchaos_model::presets::PAPER,
             scales: PhysicalScales::PAPER_CAR,
             speed,
             sampling_rate: 512.0,
@@ -136,7 +138,7 @@ impl Drive {
     /// Checks the settings against a road of `road`'s band (before a road is drawn): the car,
     /// the scales, a positive speed, and a sampling rate above twice both the road's highest
     /// frequency `v n_max` and the `W_k` band limit.
-    pub fn check(&self, road: &IsoRoadSpec) -> Result<(), ModelError> {
+    pub fn check(&self, road: &IsoRoadSpec) -> Result<(), DriveError> {
         let n_max = road.band.1;
         self.scales.check()?;
         self.params.validate()?;
@@ -144,17 +146,17 @@ impl Drive {
         let rate = positive("sampling_rate", self.sampling_rate)?;
         let min = 2.0 * (self.speed * n_max).max(WEIGHTING_BAND_LIMIT);
         if rate <= min {
-            return Err(ModelError::SamplingRate { rate, min });
+            return Err(DriveError::SamplingRate { rate, min });
         }
         Ok(())
     }
 
-    fn car(&self, road: &IsoRoad) -> Result<QuarterCar<IsoRoad>, ModelError> {
+    fn car(&self, road: &IsoRoad) -> Result<QuarterCar<IsoRoad>, DriveError> {
         let road = road
             .clone()
             .at_speed(self.speed)?
             .to_dimensionless(self.scales.time_scale, self.scales.length_unit)?;
-        QuarterCar::new(self.params, road, Variant::Derived)
+        Ok(QuarterCar::new(self.params, road, Variant::Derived)?)
     }
 
     /// The state at `t = 0`: the car resting on the road as one body, the suspension relaxed
@@ -164,8 +166,8 @@ impl Drive {
         [0.0, 0.0, x0, dx0]
     }
 
-    fn escape_rule(&self) -> Result<EscapeRule, ModelError> {
-        EscapeRule::new(self.params.a3, ESCAPE_FACTOR)
+    fn escape_rule(&self) -> Result<EscapeRule, DriveError> {
+        Ok(EscapeRule::new(self.params.a3, ESCAPE_FACTOR)?)
     }
 }
 
@@ -245,7 +247,7 @@ impl DriveResponse {
     }
 
     /// The drive's scores over its samples.
-    pub fn summary(&self) -> Result<DriveSummary, ModelError> {
+    pub fn summary(&self) -> Result<DriveSummary, DriveError> {
         let comfort = comfort(&self.weighted_body_acceleration, 1.0 / self.sampling_rate)?;
         let load = &self.relative_tyre_load;
         Ok(DriveSummary {
@@ -269,14 +271,15 @@ impl DriveResponse {
 /// the escape as a terminal event, and returns its sampled response.
 ///
 /// ```
-/// use roadchaos_model::{Drive, IsoRoadSpec, RoadClass, drive};
+/// use roadchaos_drive::{Drive, drive};
+/// use roadchaos_model::{IsoRoadSpec, RoadClass};
 /// let road = IsoRoadSpec::class(RoadClass::B, 200.0, 1).generate().unwrap();
 /// let r = drive(&road, &Drive::paper_car(20.0)).unwrap();
 /// assert_eq!(r.len(), 5120); // 10 s at 512 Hz
 /// let s = r.summary().unwrap();
 /// assert!(s.escape.is_none() && s.travel_peak < 0.1); // a class B road stays in the well
 /// ```
-pub fn drive(road: &IsoRoad, d: &Drive) -> Result<DriveResponse, ModelError> {
+pub fn drive(road: &IsoRoad, d: &Drive) -> Result<DriveResponse, DriveError> {
     d.check(road.spec())?;
     let car = d.car(road)?;
     let rule = d.escape_rule()?;
@@ -352,7 +355,8 @@ pub fn drive(road: &IsoRoad, d: &Drive) -> Result<DriveResponse, ModelError> {
 /// the `rayon` feature, the same on any number of threads.
 ///
 /// ```
-/// use roadchaos_model::{Drive, IsoRoadSpec, RoadClass, road_escape};
+/// use roadchaos_drive::{Drive, road_escape};
+/// use roadchaos_model::{IsoRoadSpec, RoadClass};
 /// let spec = IsoRoadSpec::class(RoadClass::A, 100.0, 1);
 /// let e = road_escape(&spec, 4, &Drive::paper_car(20.0)).unwrap();
 /// assert_eq!(e.horizon, 5.0);
@@ -362,14 +366,14 @@ pub fn road_escape(
     spec: &IsoRoadSpec,
     members: usize,
     d: &Drive,
-) -> Result<EnsembleEscape, ModelError> {
+) -> Result<EnsembleEscape, DriveError> {
     d.check(spec)?;
     if spec
         .seed
         .checked_add(members.saturating_sub(1) as u64)
         .is_none()
     {
-        return Err(ModelError::SeedOverflow {
+        return Err(DriveError::SeedOverflow {
             seed: spec.seed,
             members,
         });

@@ -2,9 +2,10 @@
 //! the physical model of the same car, the linear limit of its ride numbers, the escape
 //! ensemble against single drives, the road's velocity against its closed form, refusals.
 
+use roadchaos_drive::{Drive, DriveError, GRAVITY, PhysicalScales, drive, road_escape};
 use roadchaos_model::{
-    DimensionlessParams, Drive, GRAVITY, IsoRoadSpec, ModelError, PhysicalQuarterCar,
-    PhysicalScales, RoadClass, RoadProfile, drive, linear_rms, presets, road_escape,
+    DimensionlessParams, IsoRoadSpec, PhysicalQuarterCar, RoadClass, RoadProfile, linear_rms,
+    presets,
 };
 use roadchaos_ode::{Dop853, Integrator, Options, Output};
 
@@ -207,13 +208,13 @@ fn bad_drives_are_refused_naming_the_value() {
     };
     let e = drive(&road, &slow).unwrap_err();
     assert!(
-        matches!(e, ModelError::SamplingRate { rate, min } if rate.to_bits() == 220f64.to_bits() && (min - 226.4).abs() < 1e-9),
+        matches!(e, DriveError::SamplingRate { rate, min } if rate.to_bits() == 220f64.to_bits() && (min - 226.4).abs() < 1e-9),
         "{e}"
     );
     assert!(e.to_string().contains("220"));
     let e = drive(&road, &Drive::paper_car(0.0)).unwrap_err();
     assert!(
-        matches!(e, ModelError::NonPositive { name: "speed", .. }),
+        matches!(e, DriveError::NotPositive { name: "speed", .. }),
         "{e}"
     );
     let bad_scale = Drive {
@@ -225,7 +226,7 @@ fn bad_drives_are_refused_naming_the_value() {
     };
     assert!(matches!(
         drive(&road, &bad_scale),
-        Err(ModelError::NonFinite {
+        Err(DriveError::NotPositive {
             name: "time_scale",
             ..
         })
@@ -233,7 +234,7 @@ fn bad_drives_are_refused_naming_the_value() {
     let spec = IsoRoadSpec::class(RoadClass::B, 100.0, u64::MAX - 1);
     let e = road_escape(&spec, 3, &Drive::paper_car(20.0)).unwrap_err();
     assert!(
-        matches!(e, ModelError::SeedOverflow { members: 3, .. }),
+        matches!(e, DriveError::SeedOverflow { members: 3, .. }),
         "{e}"
     );
     assert!(road_escape(&spec, 2, &Drive::paper_car(20.0)).is_ok());

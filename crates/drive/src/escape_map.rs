@@ -5,8 +5,10 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use roadchaos_escape::EnsembleEscape;
 
-use crate::error::ModelError;
-use crate::{Drive, IsoRoadSpec, road_escape};
+use roadchaos_model::IsoRoadSpec;
+
+use crate::error::DriveError;
+use crate::{Drive, road_escape};
 
 /// One cell of an [`escape_map`]: a road spectrum at a speed.
 #[derive(Debug, Clone, PartialEq)]
@@ -31,7 +33,8 @@ pub struct EscapeMapCell {
 ///
 /// ```
 /// use std::sync::atomic::AtomicUsize;
-/// use roadchaos_model::{Drive, IsoRoadSpec, RoadClass, escape_map};
+/// use roadchaos_drive::{Drive, escape_map};
+/// use roadchaos_model::{IsoRoadSpec, RoadClass};
 /// let cells = [RoadClass::A, RoadClass::H].map(|c| (IsoRoadSpec::class(c, 100.0, 1), 20.0));
 /// let map = escape_map(&cells, 4, &Drive::paper_car(20.0), &AtomicUsize::new(0)).unwrap();
 /// assert_eq!(map[0].escape.probability().count, 0); // class A: never
@@ -42,7 +45,7 @@ pub fn escape_map(
     members: usize,
     drive: &Drive,
     done: &AtomicUsize,
-) -> Result<Vec<EscapeMapCell>, ModelError> {
+) -> Result<Vec<EscapeMapCell>, DriveError> {
     let at = |speed: f64| Drive { speed, ..*drive };
     // refusals first: a bad speed or road fails before hours of work
     for (road, speed) in cells {

@@ -96,7 +96,6 @@ impl ModelArgs {
         }
     }
 
-    /// The names of the well coordinate and its rate in file headers (`y0`/`v0`, `x0`/`v0`).
     /// The model in a few words, for a plot's title.
     pub fn short_name(&self) -> String {
         match self.model {
@@ -125,6 +124,7 @@ impl ModelArgs {
         }
     }
 
+    /// The names of the well coordinate and its rate in file headers (`y0`/`v0`, `x0`/`v0`).
     pub fn basin_names(&self) -> (&'static str, &'static str) {
         match self.model {
             ModelArg::QuarterCar => ("y0", "v0"),

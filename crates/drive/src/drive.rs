@@ -10,6 +10,7 @@
 //! exactly the paper's; only the road and the outputs are converted.
 
 use std::f64::consts::{SQRT_2, TAU};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use roadchaos_escape::{EnsembleEscape, Solver, ensemble_escape_from};
 use roadchaos_ode::{Direction, Dop853, Event, Integrator, Options, Output, System, Termination};
@@ -280,6 +281,16 @@ impl DriveResponse {
 /// assert!(s.escape.is_none() && s.travel_peak < 0.1); // a class B road stays in the well
 /// ```
 pub fn drive(road: &IsoRoad, d: &Drive) -> Result<DriveResponse, DriveError> {
+    drive_with_progress(road, d, &AtomicUsize::new(0))
+}
+
+/// [`drive`], adding 1 to `done` per sample taken (read it from another thread for a progress
+/// bar: the total is `⌊L / v · rate⌋` unless the car escapes).
+pub fn drive_with_progress(
+    road: &IsoRoad,
+    d: &Drive,
+    done: &AtomicUsize,
+) -> Result<DriveResponse, DriveError> {
     d.check(road.spec())?;
     let car = d.car(road)?;
     let rule = d.escape_rule()?;
@@ -325,6 +336,7 @@ pub fn drive(road: &IsoRoad, d: &Drive) -> Result<DriveResponse, DriveError> {
             let (x0, dx0) = car.road.x0_dx0(tau);
             car.rhs(tau, s, &mut ds);
             let [y, _, x2, dx2] = *s;
+            done.fetch_add(1, Ordering::Relaxed);
             r.time.push(t);
             r.distance.push(d.speed * t);
             r.road_height.push(l * x0);

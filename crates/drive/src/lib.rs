@@ -32,7 +32,7 @@ mod escape_map;
 
 pub use drive::{
     Drive, DriveResponse, DriveSummary, GRAVITY, PhysicalScales, RoadEscape, WEIGHTING_BAND_LIMIT,
-    drive, road_escape,
+    drive, drive_with_progress, road_escape,
 };
 pub use error::DriveError;
 pub use escape_map::{EscapeMapCell, escape_map};

@@ -23,7 +23,7 @@ use crate::roads::{
     CarArgs, RoadShapeArgs, check_car, classes_of, describe_car, drive_error, drive_of, road_spec,
 };
 use crate::sweep::tile_of;
-use crate::tiles::{Existing, Tile, TileKind, TileLock};
+use crate::tiles::{Tile, TileKind};
 
 /// The most drives a tile runs (each is one integration over the road).
 const MAX_DRIVES: u64 = 100_000_000;
@@ -295,23 +295,9 @@ pub fn run(args: &EscapeMapArgs) -> Result<(), CliError> {
         .as_ref()
         .map(|p| outputs.plan("--plot", p))
         .transpose()?;
-    let _lock = TileLock::acquire(&tile)?;
-    match tile.existing() {
-        Existing::Whole => {
-            eprintln!(
-                "{} exists with these settings, skipped",
-                tile.csv_path().display()
-            );
-            return Ok(());
-        }
-        Existing::OtherSettings(diff) if !args.overwrite => {
-            return Err(CliError::conflict(format!(
-                "{} was made with other settings ({diff}); use another --out, remove the tile, or give --overwrite",
-                tile.csv_path().display()
-            )));
-        }
-        _ => {}
-    }
+    let Some(_lock) = tile.claim(args.overwrite)? else {
+        return Ok(());
+    };
     eprintln!(
         "escape-map: tile {i} of {n}, {} cells x {} drives = {drives} drives",
         cells.len(),

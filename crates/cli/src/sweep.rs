@@ -14,7 +14,7 @@ use roadchaos_files::{Outputs, json_text, sweep_table};
 use crate::error::CliError;
 use crate::limits::{check_memory, with_progress};
 use crate::models::{ModelArgs, with_model};
-use crate::tiles::{Existing, SWEEP, Tile, TileLock, sweep_settings};
+use crate::tiles::{SWEEP, Tile, sweep_settings};
 
 /// The options of `roadchaos sweep` (the manual is on the subcommand in `main.rs`).
 #[derive(Debug, Clone, Args)]
@@ -158,23 +158,9 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         .as_ref()
         .map(|p| outputs.plan("--plot", p))
         .transpose()?;
-    let _lock = TileLock::acquire(&tile)?;
-    match tile.existing() {
-        Existing::Whole => {
-            eprintln!(
-                "{} exists with these settings, skipped",
-                tile.csv_path().display()
-            );
-            return Ok(());
-        }
-        Existing::OtherSettings(diff) if !args.overwrite => {
-            return Err(CliError::conflict(format!(
-                "{} was made with other settings ({diff}); use another --out, remove the tile, or give --overwrite",
-                tile.csv_path().display()
-            )));
-        }
-        _ => {}
-    }
+    let Some(_lock) = tile.claim(args.overwrite)? else {
+        return Ok(());
+    };
     eprintln!(
         "sweep: tile {i} of {n}, {} x {} = {points_total} points, about {} MB",
         rows.len(),

@@ -104,7 +104,7 @@ pub struct Tile {
 }
 
 /// What the folder holds of a tile.
-pub enum Existing {
+enum Existing {
     /// Nothing, or an unfinished or damaged tile: compute it.
     Missing,
     /// A whole tile made with these settings: skip it.
@@ -172,8 +172,30 @@ impl Tile {
         })
     }
 
+    /// Takes this tile's lock and decides whether to compute it: `None` (said on stderr) if the
+    /// folder holds it whole and made with these settings, the lock if it is missing,
+    /// unfinished or damaged (or made with other settings and `overwrite`), a conflict if it
+    /// was made with other settings or another process holds it.
+    pub fn claim(&self, overwrite: bool) -> Result<Option<TileLock>, CliError> {
+        let lock = TileLock::acquire(self)?;
+        match self.existing() {
+            Existing::Whole => {
+                eprintln!(
+                    "{} exists with these settings, skipped",
+                    self.csv_path().display()
+                );
+                Ok(None)
+            }
+            Existing::OtherSettings(diff) if !overwrite => Err(CliError::conflict(format!(
+                "{} was made with other settings ({diff}); use another --out, remove the tile, or give --overwrite",
+                self.csv_path().display()
+            ))),
+            _ => Ok(Some(lock)),
+        }
+    }
+
     /// What the folder holds of this tile.
-    pub fn existing(&self) -> Existing {
+    fn existing(&self) -> Existing {
         let Ok(text) = fs::read_to_string(self.sidecar_path()) else {
             return Existing::Missing;
         };

@@ -140,9 +140,6 @@ pub fn ensemble_escape<S, const N: usize>(
 where
     S: System<N>,
 {
-    for v in initial {
-        finite("initial state", v)?;
-    }
     ensemble_escape_from(members, |i| (system(i), initial), horizon, margin, solver)
 }
 

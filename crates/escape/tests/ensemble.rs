@@ -1,7 +1,9 @@
 //! Escape of an ensemble against closed forms: members drifting at known speeds escape at known
 //! times; Wilson's interval at its textbook values.
 
-use roadchaos_escape::{ExperimentError, Proportion, Solver, ensemble_escape};
+use roadchaos_escape::{
+    ExperimentError, Proportion, Solver, ensemble_escape, ensemble_escape_from,
+};
 use roadchaos_ode::System;
 
 /// `x' = c`: from 0, escape at `x = 1` after `1 / c`.
@@ -101,7 +103,13 @@ fn bad_runs_are_refused() {
         |x: &[f64; 1]| x[0] - 1.0,
         SOLVER,
     );
-    assert!(r.is_err());
+    assert!(matches!(
+        r,
+        Err(ExperimentError::NonFinite {
+            name: "initial state",
+            ..
+        })
+    ));
     let r = ensemble_escape(
         3,
         |_| Drift(1.0),
@@ -111,4 +119,37 @@ fn bad_runs_are_refused() {
         Solver::Rk4 { step: -1.0 },
     );
     assert!(r.is_err());
+    // one member's own start not finite
+    let r = ensemble_escape_from(
+        3,
+        |i| (Drift(1.0), [if i == 2 { f64::INFINITY } else { 0.0 }]),
+        1.0,
+        |x: &[f64; 1]| x[0] - 1.0,
+        SOLVER,
+    );
+    assert!(matches!(
+        r,
+        Err(ExperimentError::NonFinite {
+            name: "initial state",
+            ..
+        })
+    ));
+}
+
+/// Members started at their own states: from `x0 = i / 4`, drifting at 1, member `i` reaches
+/// 1 after `1 − i / 4`.
+#[test]
+fn members_start_at_their_own_states() {
+    let e = ensemble_escape_from(
+        4,
+        |i| (Drift(1.0), [i as f64 / 4.0]),
+        2.0,
+        |x: &[f64; 1]| x[0] - 1.0,
+        SOLVER,
+    )
+    .unwrap();
+    for (i, t) in e.times.iter().enumerate() {
+        let t = t.expect("every member escapes before 2");
+        assert!((t - (1.0 - i as f64 / 4.0)).abs() < 1e-9, "{i}: {t}");
+    }
 }

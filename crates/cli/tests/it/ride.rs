@@ -178,23 +178,7 @@ fn escape_map_tiles_merge_into_the_librarys_map() {
     assert!(o.status.success(), "{}", text(&o));
     let one = std::fs::read_to_string(whole.join("tile-0000-of-0001.csv")).unwrap();
     for i in 0..3 {
-        let o = bin()
-            .args(["--jobs", "1"])
-            .args([
-                "escape-map",
-                "--classes",
-                "B:D",
-                "--speed",
-                "10:30:3",
-                "--seeds",
-                "6",
-                "--length",
-                "300",
-            ])
-            .args(["--tile", &format!("{i}/3"), "--out"])
-            .arg(&tiled)
-            .output()
-            .unwrap();
+        let o = map(&tiled, &format!("{i}/3"), &["--jobs", "1"]);
         assert!(o.status.success(), "{}", text(&o));
     }
     let svg = tiled.join("map.svg");

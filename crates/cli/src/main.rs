@@ -11,6 +11,7 @@ mod models;
 mod provenance;
 mod ride;
 mod roads;
+mod rqa_args;
 mod rqa_cmd;
 mod rqa_confidence;
 mod rqa_embedding;
@@ -27,7 +28,7 @@ use bifurcation_cmd::{ContinueArgs, DiagramArgs};
 use clap::{CommandFactory, Parser, Subcommand};
 use escape_map::EscapeMapArgs;
 use ride::RideArgs;
-use rqa_cmd::RqaArgs;
+use rqa_args::RqaArgs;
 use simulate::SimulateArgs;
 use sweep::SweepArgs;
 

@@ -12,11 +12,11 @@ use roadchaos_rqa::{Partial, Points, Settings, merge_partials, partial_cross_rqa
 use serde_json::{Value, json};
 
 use crate::error::CliError;
-use crate::rqa_cmd::Format;
+use crate::rqa_args::Format;
 use crate::rqa_output::{Inputs, to_csv, to_json};
 
 /// What a part file says it is, checked before anything else is read from it.
-const FORMAT: &str = "roadchaos-rqa-part 1";
+const FORMAT: &str = "roadchaos-rqa-part 2";
 
 /// The name of part `i` of `n` in its folder.
 fn part_name(i: usize, n: usize) -> String {

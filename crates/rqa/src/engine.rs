@@ -4,7 +4,7 @@
 //! [`Histograms`] and diagonal counts.
 
 use crate::kernel::{BLOCK_WORDS, Source};
-use crate::lines::{Histograms, Rules, Tracker};
+use crate::lines::Histograms;
 use crate::{Border, Conventions};
 
 /// Which engine computes the line statistics.
@@ -91,78 +91,7 @@ pub(crate) fn diagonal_len(k: isize, rows: usize, cols: usize) -> usize {
     }
 }
 
-fn rules(c: &Conventions, white: bool) -> Rules {
-    Rules {
-        black: c.border,
-        white: white.then_some(c.white_border),
-    }
-}
-
-use crate::parallel::{fold_range, for_each_chunk_mut};
-
-/// Columns processed together per task (see [`column_lines`]).
-const GROUP: usize = 16;
-
-/// The vertical and white lines of the columns `columns` of `src`, each column whole (every
-/// row; the cells with `|i − j| < w_vertical` not recurrent), in groups of [`GROUP`] columns
-/// sharing each block of rows: a split part's column pass.
-pub(crate) fn column_lines(
-    src: &dyn Source,
-    conv: &Conventions,
-    columns: std::ops::Range<usize>,
-    progress: &Progress,
-) -> (Vec<u64>, Vec<u64>) {
-    let rows = src.rows();
-    let max_len = rows.max(src.cols());
-    let wv = conv.theiler_vertical;
-    let (c0, c1) = (columns.start, columns.end);
-    fold_range(
-        0..(c1 - c0).div_ceil(GROUP),
-        || (vec![0u64; max_len + 1], vec![0u64; max_len + 1]),
-        |(mut vh, mut wh), g| {
-            let (lo, hi) = (c0 + g * GROUP, (c0 + (g + 1) * GROUP).min(c1));
-            let mut trackers: Vec<Tracker> =
-                (lo..hi).map(|_| Tracker::new(rules(conv, true))).collect();
-            let mut buf = [0u64; BLOCK_WORDS];
-            let mut off = 0;
-            while off < rows {
-                let blen = (rows - off).min(BLOCK_WORDS * 64);
-                let words = blen.div_ceil(64);
-                for (slot, j) in (lo..hi).enumerate() {
-                    src.column(off, j, blen, &mut buf[..words]);
-                    if wv > 0 {
-                        // cells with |i − j| < w_vertical are not recurrent for vertical lines
-                        let a = (j + 1).saturating_sub(wv).max(off);
-                        let b = (j + wv).min(off + blen);
-                        for i in a..b {
-                            let bit = i - off;
-                            buf[bit / 64] &= !(1u64 << (bit % 64));
-                        }
-                    }
-                    for (w, &word) in buf[..words].iter().enumerate() {
-                        let nbits = (blen - w * 64).min(64);
-                        trackers[slot].feed(word, nbits, &mut vh, &mut wh);
-                    }
-                }
-                off += blen;
-            }
-            for t in &mut trackers {
-                t.finish(&mut vh, &mut wh);
-            }
-            progress.advance(((hi - lo) * rows) as u64);
-            (vh, wh)
-        },
-        |(mut v1, mut w1), (v2, w2)| {
-            for (a, b) in v1.iter_mut().zip(&v2) {
-                *a += b;
-            }
-            for (a, b) in w1.iter_mut().zip(&w2) {
-                *a += b;
-            }
-            (v1, w1)
-        },
-    )
-}
+use crate::parallel::for_each_chunk_mut;
 
 /// Diagonal `idx` of a `rows × cols` matrix (`k = j − i = idx − (rows − 1)`): `k`, its first
 /// entry `(i0, j0)` and its length.

@@ -127,7 +127,7 @@ pub enum RqaError {
     /// Parts of a split analysis that belong to different analyses (matrix, norm, ε,
     /// conventions or number of parts differ from the first part's).
     #[error(
-        "part {part} belongs to another analysis (its matrix size, norm, epsilon, conventions or number of parts differ)"
+        "part {part} belongs to another analysis (its matrix size, norm, epsilon, conventions, number of parts or columns differ)"
     )]
     PartsDiffer {
         /// The part that differs.

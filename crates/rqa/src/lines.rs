@@ -129,6 +129,15 @@ impl Tracker {
         }
     }
 
+    /// The run of recurrences still open at the end of what was fed, taken out unrecorded (a
+    /// part's open segment, which the merge joins to its neighbour's).
+    #[inline]
+    pub(crate) fn take_open_run(&mut self) -> usize {
+        let open = self.black as usize;
+        self.black = 0;
+        open
+    }
+
     /// Ends the line: the last runs touch the far border.
     #[inline]
     pub(crate) fn finish(&mut self, black: &mut [u64], white: &mut [u64]) {

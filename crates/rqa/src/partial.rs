@@ -1,26 +1,26 @@
 //! Exact RQA split into parts that run anywhere (array tasks of a batch scheduler) and merge
 //! into the analysis of one run, bit for bit.
 //!
-//! Part `p` of `n` holds the columns `[c0, c1)` of the recurrence matrix (the columns cut into
-//! `n` bands of equal width, so of equal cell counts). Vertical and white lines lie in one
-//! column: a part finds them whole. A diagonal crosses the bands: a part records the runs that
-//! lie wholly inside its stretch of each diagonal in its histograms, and hands on the two runs
-//! that touch the stretch's ends — the open segments — as [`Segment`]s. [`merge_partials`] joins
-//! each diagonal's segments in column order, applies the border rule to the joined runs, adds
-//! the histograms and the per-diagonal counts, and computes the measures as a single run does.
-//! Every count is an integer, so the merged [`Analysis`] equals [`rqa`](crate::rqa)'s
-//! (`cross_rqa`'s for two series) exactly.
+//! Part `p` of `n` holds the columns `[c0, c1)` of the recurrence matrix, every row of them
+//! ([`part_columns`]: bands of whole 64-column tiles, so of nearly equal cell counts). Vertical
+//! and white lines lie in one column: a part finds them whole. A diagonal crosses the bands: a
+//! part records the runs that lie wholly inside its stretch of each diagonal in its histograms,
+//! and hands on the two runs that touch the stretch's ends — the open segments — as
+//! [`Segment`]s. [`merge_partials`] joins each diagonal's segments in column order, applies the
+//! border rule to the joined runs, adds the histograms and the per-diagonal counts, and computes
+//! the measures as a single run does. Every count is an integer, so the merged [`Analysis`]
+//! equals [`rqa`](crate::rqa)'s (`cross_rqa`'s for two series) exactly.
 //!
-//! A part tests each of its cells twice (once along its column, once along its diagonal), as
-//! the cross-recurrence engine does: for auto-recurrence the parts together do about four times
-//! the work of the tiled single-process engine, which tests each cell of the upper triangle
-//! once. Parts buy nodes, not efficiency.
+//! A part runs the single-process engine's tiles over its band and tests each of its cells
+//! once; the band holds both triangles of an auto-recurrence matrix (a column's lower part is
+//! not mirrored from another band), so the parts of an auto-recurrence analysis together test
+//! every cell, twice the upper triangle the single run tests. Parts buy nodes, not efficiency.
 
-use crate::engine::{DiagonalCounts, Progress, column_lines, diagonal_at};
-use crate::kernel::{BLOCK_WORDS, Source, with_source};
-use crate::lines::{Histograms, Rules, Tracker};
+use crate::engine::{DiagonalCounts, Progress, diagonal_at};
+use crate::kernel::{Source, with_source};
+use crate::lines::Histograms;
 use crate::measures::Measures;
-use crate::parallel::fold_range;
+use crate::tiles::sweep;
 use crate::{Analysis, Border, Conventions, Norm, Points, RqaError, Settings, resolve_epsilon};
 
 /// A run of recurrences that touches an end of a part's stretch of one diagonal: the part
@@ -72,10 +72,20 @@ pub struct Partial {
     pub segments: Vec<Segment>,
 }
 
-/// The columns of part `part` of `parts` of a matrix of `cols` columns: `[c0, c1)`, the bands as
-/// equal as whole columns allow.
+/// The columns of part `part` of `parts` of a matrix of `cols` columns: `[c0, c1)`, bands of
+/// the engine's 64-column tiles as equal as whole tiles allow (so of nearly equal cell counts:
+/// every part holds all rows of its columns), or as equal as whole columns allow where there
+/// are fewer tiles than parts.
 pub fn part_columns(cols: usize, part: usize, parts: usize) -> (usize, usize) {
-    let at = |p: usize| (cols as u128 * p as u128 / parts.max(1) as u128) as usize;
+    let parts = parts.max(1) as u128;
+    let tiles = cols.div_ceil(64) as u128;
+    let at = |p: usize| {
+        if parts <= tiles {
+            (64 * (tiles * p as u128 / parts)).min(cols as u128) as usize
+        } else {
+            (cols as u128 * p as u128 / parts) as usize
+        }
+    };
     (at(part), at(part + 1))
 }
 
@@ -138,139 +148,73 @@ fn partial_of(
     }))
 }
 
-/// Diagonals processed together per task (neighbours read overlapping coordinates).
-const GROUP: usize = 16;
-
-/// The lines, counts and open segments of the columns `[c0, c1)` of `src`.
+/// The lines, counts and open segments of the columns `[c0, c1)` of `src`: the tiled engine
+/// over the band, every row (no mirrored rows, so each column is whole), the diagonals' runs that
+/// touch an end of their stretch kept apart.
 fn band(
     src: &dyn Source,
     conv: &Conventions,
     (c0, c1): (usize, usize),
 ) -> (Histograms, Vec<u64>, Vec<Segment>) {
     let (rows, cols) = (src.rows(), src.cols());
-    let max_len = rows.max(cols);
-    let n_diag = rows + cols - 1;
-    // the diagonals that meet the band: j0 = k (k ≥ 0) or 0, and j runs over [j0, j0 + len)
-    let stretch = |idx: usize| -> Option<(usize, usize, usize, usize)> {
-        let (_, i0, j0, len) = diagonal_at(idx, rows, cols);
-        let (a, b) = (c0.max(j0), c1.min(j0 + len));
-        (a < b).then(|| (i0 + (a - j0), a, a - j0, b - a))
-    };
-    let interior = Rules {
-        black: Border::Include,
-        white: None,
-    };
-    type State = (Vec<u64>, Vec<(usize, u64)>, Vec<Segment>);
-    let (diagonal, per_k, mut segments) = fold_range(
-        0..n_diag.div_ceil(GROUP),
-        || -> State { (vec![0; max_len + 1], Vec::new(), Vec::new()) },
-        |(mut hist, mut counts, mut segs), g| {
-            let mut none: [u64; 0] = [];
-            let mut words = Vec::new();
-            for idx in g * GROUP..((g + 1) * GROUP).min(n_diag) {
-                let Some((i, j, start, len)) = stretch(idx) else {
-                    continue;
-                };
-                let k = idx as isize - (rows as isize - 1);
-                words.clear();
-                words.resize(len.div_ceil(64), 0);
-                for (b, chunk) in words.chunks_mut(BLOCK_WORDS).enumerate() {
-                    let off = b * BLOCK_WORDS * 64;
-                    src.diagonal(i + off, j + off, (len - off).min(BLOCK_WORDS * 64), chunk);
-                }
-                counts.push((idx, words.iter().map(|w| u64::from(w.count_ones())).sum()));
-                if k.unsigned_abs() < conv.theiler_diagonal {
-                    continue;
-                }
-                let (head, tail) = (leading_ones(&words, len), trailing_ones(&words, len));
-                if head > 0 || tail > 0 {
-                    segs.push(Segment {
-                        diagonal: idx,
-                        start,
-                        len,
-                        head,
-                        tail,
-                    });
-                }
-                if head == len {
-                    continue;
-                }
-                // the interior runs: the open ones cleared, what is left cannot touch an end
-                clear(&mut words, 0, head);
-                clear(&mut words, len - tail, len);
-                let mut tracker = Tracker::new(interior);
-                for (w, &word) in words.iter().enumerate() {
-                    tracker.feed(word, (len - w * 64).min(64), &mut hist, &mut none);
-                }
-                tracker.finish(&mut hist, &mut none);
+    let mut swept = sweep(src, conv, &Progress::new(), c0..c1, false, true);
+    let h = &mut swept.histograms;
+    for (b, col) in swept.columns.iter_mut().enumerate() {
+        for (c, t) in col.trackers.iter_mut().enumerate() {
+            if c0 + 64 * b + c < c1 {
+                t.finish(&mut h.vertical, &mut h.white);
             }
-            (hist, counts, segs)
-        },
-        |(mut h1, mut c1, mut s1), (h2, c2, s2)| {
-            for (a, b) in h1.iter_mut().zip(&h2) {
-                *a += b;
-            }
-            c1.extend(c2);
-            s1.extend(s2);
-            (h1, c1, s1)
-        },
-    );
-    segments.sort_unstable_by_key(|s| s.diagonal);
-    let mut counts = vec![0u64; n_diag];
-    for (idx, c) in per_k {
-        counts[idx] = c;
+        }
     }
-    // whole columns: vertical and white lines, streamed
-    let (vertical, white) = column_lines(src, conv, c0..c1, &Progress::new());
+    let mut counts = vec![0u64; rows + cols - 1];
+    let mut segments = Vec::new();
+    for b in 0..swept.diagonals.len() {
+        for c in 0..64 {
+            let k = swept.diagonal_of(b, c, c0);
+            if k <= -(rows as isize) || k >= cols as isize {
+                continue;
+            }
+            let idx = (k + rows as isize - 1) as usize;
+            let diag = &mut swept.diagonals[b];
+            counts[idx] = diag.counts[c];
+            // the diagonal's stretch in the band: its columns [a, e)
+            let (_, _, j0, len) = diagonal_at(idx, rows, cols);
+            let (a, e) = (c0.max(j0), c1.min(j0 + len));
+            if a >= e || k.unsigned_abs() < conv.theiler_diagonal {
+                continue;
+            }
+            let stretch = e - a;
+            let (head, tail) = if diag.head_closed[c] {
+                (diag.head[c], diag.trackers[c].take_open_run())
+            } else {
+                debug_assert_eq!(diag.head[c], stretch, "an open head spans the stretch");
+                (stretch, stretch)
+            };
+            if head > 0 || tail > 0 {
+                segments.push(Segment {
+                    diagonal: idx,
+                    start: a - j0,
+                    len: stretch,
+                    head,
+                    tail,
+                });
+            }
+            // the inner runs are recorded; what is left open is the tail, taken above
+            let h = &mut swept.histograms;
+            diag.trackers[c].finish(&mut h.diagonal, &mut h.unused);
+        }
+    }
+    let h = swept.histograms;
     (
         Histograms {
-            diagonal,
-            vertical,
-            white,
+            diagonal: h.diagonal,
+            vertical: h.vertical,
+            white: h.white,
             loi_line: false,
         },
         counts,
         segments,
     )
-}
-
-/// Clears bits `[a, b)` of a bit string.
-fn clear(words: &mut [u64], a: usize, b: usize) {
-    for bit in a..b {
-        words[bit / 64] &= !(1u64 << (bit % 64));
-    }
-}
-
-/// Ones from bit 0 on, in a bit string of `len` bits.
-fn leading_ones(words: &[u64], len: usize) -> usize {
-    let mut n = 0;
-    for &w in words {
-        let t = w.trailing_ones() as usize;
-        n += t;
-        if t < 64 {
-            break;
-        }
-    }
-    n.min(len)
-}
-
-/// Ones up to bit `len − 1`.
-fn trailing_ones(words: &[u64], len: usize) -> usize {
-    let mut n = 0;
-    let mut end = len;
-    while end > 0 {
-        let w = (end - 1) / 64;
-        let used = end - w * 64;
-        // the `used` low bits of the word, shifted to the top
-        let top = words[w] << (64 - used);
-        let t = (top.leading_ones() as usize).min(used);
-        n += t;
-        if t < used {
-            break;
-        }
-        end -= used;
-    }
-    n
 }
 
 /// Joins the parts of one split analysis ([`partial_rqa`] or [`partial_cross_rqa`], every
@@ -289,7 +233,8 @@ pub fn merge_partials(parts: &[Partial]) -> Result<Analysis, RqaError> {
             && p.symmetric == first.symmetric
             && p.norm == first.norm
             && p.epsilon.to_bits() == first.epsilon.to_bits()
-            && p.conventions == first.conventions;
+            && p.conventions == first.conventions
+            && p.columns == part_columns(first.cols, p.part, n);
         if !same {
             return Err(RqaError::PartsDiffer { part: p.part });
         }
@@ -379,16 +324,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn leading_and_trailing_ones_across_words() {
-        let words = [u64::MAX, 0b0111, 0, 1u64 << 63 | 1u64 << 62];
-        assert_eq!(leading_ones(&words, 256), 67);
-        assert_eq!(trailing_ones(&words, 256), 2);
-        assert_eq!(trailing_ones(&[u64::MAX, 0b11], 66), 66);
-        assert_eq!(leading_ones(&[u64::MAX, 0b11], 66), 66);
-        // bits past len are zero: a string of 5 ones
-        assert_eq!(trailing_ones(&[0b11111], 5), 5);
-        assert_eq!(trailing_ones(&[0b10111], 5), 1);
-        assert_eq!(leading_ones(&[0b10111], 5), 3);
+    fn parts_are_bands_of_whole_tiles() {
+        assert_eq!(part_columns(1000, 0, 3), (0, 320));
+        assert_eq!(part_columns(1000, 1, 3), (320, 640));
+        assert_eq!(part_columns(1000, 2, 3), (640, 1000));
+        // fewer tiles than parts: the bands are as equal as whole columns allow
         assert_eq!(part_columns(10, 0, 3), (0, 3));
         assert_eq!(part_columns(10, 2, 3), (6, 10));
     }

@@ -1,51 +1,31 @@
-//! The hot loops: 64 recurrence tests per pass along a diagonal, a column or a 64 × 64 tile,
+//! The hot loops: 64 recurrence tests per pass along a column or in a 64 × 64 tile,
 //! groups screened by the window balls, compiled for AVX-512 and AVX2 besides the baseline.
 
 use super::balls::{Balls, MARGIN, WINDOW};
 use super::norms::{NormKernel, RecurrenceTest, mask_le_each};
 use crate::Points;
 
-/// The two point sets of a pairwise source and their window balls.
+/// The two point sets of a pairwise source and the window balls of the rows' points.
 pub(super) struct PairSides<'a> {
     pub(super) x: &'a Points,
     pub(super) y: &'a Points,
     pub(super) xb: &'a Balls,
-    pub(super) yb: &'a Balls,
 }
 
-/// The 64 groups of 8 lanes of eight consecutive words starting at rows `i0` and columns `j0`
-/// (diagonal) or at column `j0` (column): bit `8w + q` clear when the balls prove that no pair of
-/// group `q` of word `w` recurs.
+/// The 64 groups of 8 lanes of eight consecutive words of column `j0` from row `i0` on: bit
+/// `8w + q` clear when the balls prove that no pair of group `q` of word `w` recurs.
 #[inline(always)]
-fn groups_needed<N: NormKernel>(
-    s: &PairSides,
-    test: RecurrenceTest,
-    i0: usize,
-    j0: usize,
-    column: bool,
-) -> u64 {
+fn groups_needed<N: NormKernel>(s: &PairSides, test: RecurrenceTest, i0: usize, j0: usize) -> u64 {
     let mut acc = [0.0f64; 64];
     for d in 0..s.x.dims() {
-        let cr = s.xb.centres(d, i0);
-        if column {
-            N::accumulate_scalar(&mut acc, cr, s.y.coord(d)[j0]);
-        } else {
-            N::accumulate(&mut acc, cr, s.yb.centres(d, j0));
-        }
+        N::accumulate_scalar(&mut acc, s.xb.centres(d, i0), s.y.coord(d)[j0]);
     }
     let rr = s.xb.radii(i0);
     let eps = test.eps * (1.0 + MARGIN);
     let mut reach = [0.0f64; 64];
     let mut dist = [0.0f64; 64];
-    if column {
-        for t in 0..64 {
-            reach[t] = rr[t] + eps;
-        }
-    } else {
-        let rc = s.yb.radii(j0);
-        for t in 0..64 {
-            reach[t] = (rr[t] + rc[t]) * (1.0 + MARGIN) + eps;
-        }
+    for t in 0..64 {
+        reach[t] = rr[t] + eps;
     }
     for t in 0..64 {
         dist[t] = acc[t] * (1.0 - MARGIN);
@@ -68,7 +48,6 @@ pub(super) fn fill_words<N: NormKernel>(
     j0: usize,
     len: usize,
     out: &mut [u64],
-    column: bool,
 ) {
     let (x, y) = (s.x, s.y);
     let dims = x.dims();
@@ -78,8 +57,7 @@ pub(super) fn fill_words<N: NormKernel>(
         if len >= base + 64 * WINDOW && dims <= COMPACT_DIMS {
             // WINDOW whole words: screen their groups with the window balls, then compute only
             // the groups that may recur, packed eight at a time into one 64-lane pass
-            let jb = if column { j0 } else { j0 + base };
-            let mut left = groups_needed::<N>(s, test, i0 + base, jb, column);
+            let mut left = groups_needed::<N>(s, test, i0 + base, j0);
             let words = &mut out[w..w + WINDOW];
             words.fill(0);
             while left != 0 {
@@ -92,16 +70,7 @@ pub(super) fn fill_words<N: NormKernel>(
                         let r = i0 + base + WINDOW * g;
                         a[WINDOW * k..WINDOW * (k + 1)].copy_from_slice(&xc[r..r + WINDOW]);
                     }
-                    if column {
-                        N::accumulate_scalar(&mut acc, &a, yc[j0]);
-                    } else {
-                        let mut b = [0.0f64; 64];
-                        for (k, &g) in slots[..n].iter().enumerate() {
-                            let c = jb + WINDOW * g;
-                            b[WINDOW * k..WINDOW * (k + 1)].copy_from_slice(&yc[c..c + WINDOW]);
-                        }
-                        N::accumulate(&mut acc, &a, &b);
-                    }
+                    N::accumulate_scalar(&mut acc, &a, yc[j0]);
                 }
                 let bits = test.pack::<N>(&acc);
                 for (k, &g) in slots[..n].iter().enumerate() {
@@ -120,14 +89,7 @@ pub(super) fn fill_words<N: NormKernel>(
                 let a: &[f64; 64] = x.coord(d)[i0 + base..i0 + base + 64]
                     .try_into()
                     .expect("64 lanes");
-                if column {
-                    N::accumulate_scalar(&mut acc, a, y.coord(d)[j0]);
-                } else {
-                    let b: &[f64; 64] = y.coord(d)[j0 + base..j0 + base + 64]
-                        .try_into()
-                        .expect("64 lanes");
-                    N::accumulate(&mut acc, a, b);
-                }
+                N::accumulate_scalar(&mut acc, a, y.coord(d)[j0]);
             }
             test.pack::<N>(&acc)
         } else {
@@ -135,12 +97,7 @@ pub(super) fn fill_words<N: NormKernel>(
             for t in 0..cnt {
                 let mut acc = 0.0;
                 for d in 0..dims {
-                    let b = if column {
-                        y.coord(d)[j0]
-                    } else {
-                        y.coord(d)[j0 + base + t]
-                    };
-                    acc = N::accumulate_one(acc, x.coord(d)[i0 + base + t] - b);
+                    acc = N::accumulate_one(acc, x.coord(d)[i0 + base + t] - y.coord(d)[j0]);
                 }
                 bits |= u64::from(test.exact(N::finish(acc))) << t;
             }

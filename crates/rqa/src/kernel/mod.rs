@@ -5,7 +5,7 @@
 //! - `norms`: [`NormKernel`] and its three norms, [`RecurrenceTest`], and
 //!   [`with_norm_kernel!`], the one run-time-to-type dispatch on [`Norm`](crate::Norm).
 //! - `balls`: bounding balls of 8-point windows, the exact screen of the hot loops.
-//! - `loops`: the hot loops (diagonal and column words, 64 × 64 tiles), multiversioned.
+//! - `loops`: the hot loops (column words, 64 × 64 tiles), multiversioned.
 //! - `source`: the [`Source`] trait (auto, cross and joint recurrence) and [`with_source`].
 
 mod balls;

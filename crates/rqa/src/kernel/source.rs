@@ -6,7 +6,7 @@ use super::loops::{COMPACT_DIMS, PairSides, fill_tile, fill_words};
 use super::norms::{NormKernel, RecurrenceTest, with_norm_kernel};
 use crate::{Comparison, Norm, Points};
 
-/// A recurrence matrix that can be produced 64 entries at a time along a diagonal or a column.
+/// A recurrence matrix that can be produced 64 entries at a time along a column or as tiles.
 pub(crate) trait Source: Sync {
     /// Rows (points of the first series).
     fn rows(&self) -> usize;
@@ -14,10 +14,8 @@ pub(crate) trait Source: Sync {
     fn cols(&self) -> usize;
     /// Auto-recurrence: symmetric with a recurrent LOI.
     fn symmetric(&self) -> bool;
-    /// Bits of entries `(i0 + t, j0 + t)`, `t < len`, into `out` (`⌈len/64⌉` words; bits past
+    /// Bits of entries `(i0 + t, j)`, `t < len`, into `out` (`⌈len/64⌉` words; bits past
     /// `len` are zero).
-    fn diagonal(&self, i0: usize, j0: usize, len: usize, out: &mut [u64]);
-    /// Bits of entries `(i0 + t, j)`, `t < len`.
     fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]);
     /// A tile of at most 64 × 64 entries as column words: bit `r` of `out[c]` is entry
     /// `(i0 + r, j0 + c)` for `r < rows`, `c < cols` (all other bits and words zero).
@@ -28,9 +26,8 @@ pub(crate) trait Source: Sync {
 pub(crate) struct Pairwise<'a, N> {
     x: &'a Points,
     y: &'a Points,
+    /// The window balls of the rows' points, which screen the columns' points.
     xb: Balls,
-    /// The balls of `y`; `None` for auto-recurrence (those of `x`).
-    yb: Option<Balls>,
     test: RecurrenceTest,
     auto: bool,
     _norm: std::marker::PhantomData<N>,
@@ -42,7 +39,6 @@ impl<'a, N: NormKernel> Pairwise<'a, N> {
             x,
             y,
             xb: Balls::new::<N>(x),
-            yb: (!auto).then(|| Balls::new::<N>(y)),
             test,
             auto,
             _norm: std::marker::PhantomData,
@@ -55,13 +51,12 @@ impl<'a, N: NormKernel> Pairwise<'a, N> {
             x: self.x,
             y: self.y,
             xb: &self.xb,
-            yb: self.yb.as_ref().unwrap_or(&self.xb),
         }
     }
 
     #[inline(always)]
-    fn words(&self, i0: usize, j0: usize, len: usize, out: &mut [u64], column: bool) {
-        fill_words::<N>(&self.sides(), self.test, i0, j0, len, out, column);
+    fn words(&self, i0: usize, j: usize, len: usize, out: &mut [u64]) {
+        fill_words::<N>(&self.sides(), self.test, i0, j, len, out);
     }
 }
 
@@ -76,12 +71,8 @@ impl<N: NormKernel> Source for Pairwise<'_, N> {
         self.auto
     }
     #[inline]
-    fn diagonal(&self, i0: usize, j0: usize, len: usize, out: &mut [u64]) {
-        self.words(i0, j0, len, out, false)
-    }
-    #[inline]
     fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]) {
-        self.words(i0, j, len, out, true)
+        self.words(i0, j, len, out)
     }
     fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
         if rows == 64 && cols == 64 && self.x.dims() <= COMPACT_DIMS {
@@ -89,7 +80,7 @@ impl<N: NormKernel> Source for Pairwise<'_, N> {
         } else {
             *out = [0; 64];
             for (c, word) in out.iter_mut().enumerate().take(cols) {
-                self.words(i0, j0 + c, rows, std::slice::from_mut(word), true);
+                self.words(i0, j0 + c, rows, std::slice::from_mut(word));
             }
         }
     }
@@ -110,12 +101,6 @@ impl Source for JointSource<'_> {
     }
     fn symmetric(&self) -> bool {
         self.a.symmetric() && self.b.symmetric()
-    }
-    fn diagonal(&self, i0: usize, j0: usize, len: usize, out: &mut [u64]) {
-        self.a.diagonal(i0, j0, len, out);
-        and_blocks(out, len, |off, l, tmp| {
-            self.b.diagonal(i0 + off, j0 + off, l, tmp)
-        });
     }
     fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]) {
         self.a.column(i0, j, len, out);

@@ -76,6 +76,27 @@ fn merged_cross_parts_equal_the_single_run() {
     }
 }
 
+/// Large enough for the engine's parallel wavefronts and super-tiles of several tiles inside a
+/// band (5000 points: 79 tiles a side), parts whose bands are not multiples of a super-tile.
+#[test]
+fn merged_parts_of_a_long_series_equal_the_single_run() {
+    let x = Points::delay_embedding(&mixed(5000), 2, 1).unwrap();
+    for profile in [Profile::Paper, Profile::RecurrenceAnalysisJl] {
+        let s = Settings::new(Norm::Euclidean, 0.05, profile);
+        let whole = rqa(&x, &s, Engine::MatrixFree).unwrap();
+        for parts in [2, 5] {
+            let split: Vec<_> = (0..parts)
+                .map(|p| partial_rqa(&x, &s, p, parts).unwrap())
+                .collect();
+            assert_eq!(
+                merge_partials(&split).unwrap(),
+                whole,
+                "{profile:?}, {parts} parts"
+            );
+        }
+    }
+}
+
 #[test]
 fn lines_crossing_every_border_are_joined() {
     // a constant series: every cell recurs, every diagonal is one line through all parts
@@ -117,6 +138,13 @@ fn merges_that_do_not_fit_are_refused() {
     assert_eq!(
         merge_partials(&[parts[0].clone(), parts[1].clone(), other]).unwrap_err(),
         RqaError::PartsDiffer { part: 2 }
+    );
+    // a part whose columns are not its band's
+    let mut moved = parts[1].clone();
+    moved.columns.1 += 1;
+    assert_eq!(
+        merge_partials(&[parts[0].clone(), moved, parts[2].clone()]).unwrap_err(),
+        RqaError::PartsDiffer { part: 1 }
     );
     assert!(matches!(
         partial_rqa(&x, &s, 3, 3),

@@ -1,0 +1,532 @@
+//! The options of `roadchaos rqa` and what they mean: the norm, the profile and its
+//! conventions, the embedding, the threshold rule, the mode of a run, checked before any input
+//! is read (the run itself is in `rqa_cmd.rs`).
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use roadchaos_files::{Delimiter, ReadOptions, read_data};
+use roadchaos_rqa::{
+    Border, Comparison, Conventions, EntropyLines, Norm, Points, Profile, Settings, Threshold,
+};
+use serde_json::Value;
+
+use crate::error::{CliError, table_error};
+use crate::rqa_embedding::{Choice, Series, embed};
+use crate::rqa_network::NetworkArgs;
+use crate::rqa_surrogates::SurrogateArgs;
+
+/// Norms on the command line.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum NormArg {
+    /// √Σ d².
+    Euclidean,
+    /// max |d| (supremum; `max` is accepted too).
+    #[value(alias = "max")]
+    Maximum,
+    /// Σ |d| (taxicab).
+    Manhattan,
+}
+
+/// Profiles on the command line.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum ProfileArg {
+    /// Borowiec & Litak, Table 1: ≤, no Theiler window, RR = ΣR/N².
+    Paper,
+    /// AccRQA: ≤, no Theiler window, the LOI counted as a diagonal line.
+    Accrqa,
+    /// pyunicorn: <, RR with the LOI, LOI excluded from diagonal lines. (pyunicorn itself
+    /// casts its input to float32 and adds 1e-8 to the denominators of its ratios: on sparse
+    /// plots its DET, LAM, L, TT differ from these by up to ~5e-9; see docs/rqa.md.)
+    Pyunicorn,
+    /// RecurrenceAnalysis.jl / CRP Toolbox: ≤, Theiler window 1 everywhere.
+    Recurrenceanalysis,
+    /// PyRQA: ≤, Theiler window 1 on diagonal lines only.
+    Pyrqa,
+}
+
+/// Engines on the command line.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum EngineArg {
+    /// Streams the matrix, O(N) memory (fastest at every size).
+    MatrixFree,
+    /// Builds the bit-packed N×N matrix (N²/8 bytes).
+    Dense,
+}
+
+/// Output formats.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum Format {
+    /// Every measure, the settings and the counts.
+    Json,
+    /// One header line and one row of measures.
+    Csv,
+}
+
+/// The options of `roadchaos rqa` (the manual is on the subcommand in `main.rs`).
+#[derive(Debug, Args)]
+pub struct RqaArgs {
+    /// Input file ("-" reads standard input): a text table (CSV, semicolons, tabs or spaces), a
+    /// NumPy .npy array (1-D, or 2-D with one point per row), or either gzip-compressed;
+    /// recognised by its bytes, not its name.
+    pub input: PathBuf,
+    /// Columns (1-based, comma-separated) that form the phase-space points.
+    #[arg(long, value_delimiter = ',', conflicts_with = "column")]
+    pub columns: Option<Vec<usize>>,
+    /// One column (1-based) to embed with time-delay coordinates.
+    #[arg(long)]
+    pub column: Option<usize>,
+    /// Embedding dimension m (with --column), or `auto`: the first dimension with at most 1 %
+    /// false nearest neighbours (Kennel et al. 1992) up to 10, searched on the first 4000
+    /// samples. The JSON records the fractions.
+    #[arg(long, default_value_t = Choice::Value(1), requires = "column")]
+    pub dim: Choice,
+    /// Embedding delay τ in samples (with --column), or `auto`: the first minimum of the auto
+    /// mutual information (16 bins, lags up to a tenth of the series, at most 200), else the
+    /// first lag where the autocorrelation falls to 1/e. The JSON records both curves.
+    #[arg(long, default_value_t = Choice::Value(1), requires = "column")]
+    pub delay: Choice,
+    /// Skip this many data rows (a transient).
+    #[arg(long, default_value_t = 0)]
+    pub skip: usize,
+    /// Use at most this many data rows after --skip.
+    #[arg(long)]
+    pub limit: Option<usize>,
+    /// Field delimiter: comma, semicolon, tab or whitespace (default: detected on the first
+    /// line: a tab, else a semicolon, else a comma, else runs of spaces).
+    #[arg(long)]
+    pub delimiter: Option<Delimiter>,
+    /// Numbers are written with a decimal comma (`0,5`); the delimiter is then not a comma.
+    #[arg(long)]
+    pub decimal_comma: bool,
+
+    /// Fixed threshold ε.
+    #[arg(long, group = "threshold", allow_hyphen_values = true)]
+    pub eps: Option<f64>,
+    /// ε as this fraction of the data's standard deviation.
+    #[arg(long, group = "threshold", allow_hyphen_values = true)]
+    pub eps_std: Option<f64>,
+    /// ε as this fraction of the phase-space diameter.
+    #[arg(long, group = "threshold", allow_hyphen_values = true)]
+    pub eps_diameter: Option<f64>,
+    /// ε chosen exactly for this recurrence rate.
+    #[arg(long, group = "threshold", allow_hyphen_values = true)]
+    pub rr: Option<f64>,
+    /// Norm of the distances.
+    #[arg(long, value_enum, default_value_t = NormArg::Euclidean)]
+    pub norm: NormArg,
+
+    /// Named set of conventions.
+    #[arg(long, value_enum, default_value_t = ProfileArg::Paper)]
+    pub profile: ProfileArg,
+    /// Theiler window for RR, diagonal and vertical lines at once (overrides the profile).
+    #[arg(long)]
+    pub theiler: Option<usize>,
+    /// Theiler window of the recurrence rate.
+    #[arg(long)]
+    pub theiler_rr: Option<usize>,
+    /// Theiler window of the diagonal lines.
+    #[arg(long)]
+    pub theiler_diagonal: Option<usize>,
+    /// Theiler window of the vertical lines.
+    #[arg(long)]
+    pub theiler_vertical: Option<usize>,
+    /// Shortest diagonal line counted in DET, L, ENTR.
+    #[arg(long)]
+    pub lmin: Option<usize>,
+    /// Shortest vertical line counted in LAM, TT, V_ENTR.
+    #[arg(long)]
+    pub vmin: Option<usize>,
+    /// Shortest white vertical line counted in the recurrence-time measures.
+    #[arg(long)]
+    pub wmin: Option<usize>,
+    /// Outermost diagonals left out of TREND (10 in every profile, as RecurrenceAnalysis.jl's
+    /// `border`).
+    #[arg(long)]
+    pub trend_border: Option<usize>,
+    /// Recurrence test d < ε instead of d ≤ ε.
+    #[arg(long)]
+    pub strict: bool,
+    /// Entropies over all lines instead of lines ≥ l_min.
+    #[arg(long)]
+    pub entropy_all_lines: bool,
+    /// Drop black lines that touch the border of the matrix.
+    #[arg(long)]
+    pub exclude_border_lines: bool,
+    /// Drop white lines that touch the border (censored recurrence times).
+    #[arg(long)]
+    pub exclude_border_white: bool,
+
+    /// Engine.
+    #[arg(long, value_enum, default_value_t = EngineArg::MatrixFree)]
+    pub engine: EngineArg,
+    /// Refuse to start if the run would need more memory than this, in MB (default: half of
+    /// the memory available).
+    #[arg(long)]
+    pub max_memory: Option<u64>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Json)]
+    pub format: Format,
+    /// Write the result here instead of standard output ("-" is standard output).
+    #[arg(long, short)]
+    pub output: Option<PathBuf>,
+    /// Write the line-length histograms P(l), P(v), P(w) as CSV here.
+    #[arg(long)]
+    pub histograms: Option<PathBuf>,
+    /// Write the recurrence plot here (needs the N×N matrix; N×M with --cross, the joint matrix
+    /// with --joint): a file ending in .svg gets axes,
+    /// a title and ε around the image; any other a bare PNG.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Largest side of the PNG in pixels; larger plots are reduced by density (a pixel's grey
+    /// level is the fraction of its cells that recur: black all, white none).
+    #[arg(long, default_value_t = 2000)]
+    pub plot_size: usize,
+    /// Cross recurrence of the input (x, rows i) against this second table (y, columns j), read
+    /// with the same options: R_ij = [|x_i − y_j| ≤ ε]. A relative threshold is taken from the
+    /// input. Set --theiler 0 unless the two are time-aligned.
+    #[arg(long, value_name = "FILE2", conflicts_with_all = ["joint", "window", "rr_curve"])]
+    pub cross: Option<PathBuf>,
+    /// Joint recurrence of the input and this second table (as long, read with the same
+    /// options): R_ij = R^x_ij ∧ R^y_ij, each series with its own ε by the same threshold rule.
+    #[arg(long, value_name = "FILE2", conflicts_with_all = ["window", "rr_curve"])]
+    pub joint: Option<PathBuf>,
+    /// Windowed RQA: every measure in windows of W points, one row (CSV) or entry (JSON) per
+    /// window; a relative threshold is resolved in each window.
+    #[arg(long, value_name = "W", requires = "step", conflicts_with_all = ["rr_curve", "plot", "histograms"])]
+    pub window: Option<usize>,
+    /// The step S between the starts of consecutive windows (with --window).
+    #[arg(long, value_name = "S", requires = "window")]
+    pub step: Option<usize>,
+    /// With --window: a confidence band from this many bootstrap samples of the line lengths of
+    /// all windows pooled (Marwan et al. 2013; each sample a window's number of lines, drawn
+    /// from --seed): the JSON gains a `confidence` section (each line measure's band: mean,
+    /// std, quantiles) and each window its two-sided p-values against it (`p_two_sided`; in the
+    /// CSV `DET_p_two_sided`, …). A small p-value: the window leaves what a series without
+    /// change would give.
+    #[arg(long, value_name = "DRAWS", requires = "window", group = "seeded")]
+    pub confidence: Option<usize>,
+    /// Instead of the measures, the recurrence rate at each of these thresholds, from one pass
+    /// over the pairs (comma-separated; the norm, the comparison and the Theiler window of the
+    /// RR apply).
+    #[arg(long, value_name = "EPS,...", value_delimiter = ',', allow_hyphen_values = true,
+          conflicts_with_all = ["threshold", "plot", "histograms"])]
+    pub rr_curve: Option<Vec<f64>>,
+    /// Compute only part i of n (0-based: a band of the matrix's columns, n bands of whole
+    /// 64-column tiles as equal as they allow) and write it to --partial DIR; `roadchaos rqa-merge DIR` then prints what the
+    /// whole run prints, byte for byte. For array tasks on a cluster (docs/cluster.md). Auto
+    /// and cross recurrence; give a fixed ε (or resolve --rr once): each part resolves the
+    /// threshold rule itself.
+    #[arg(long, value_name = "i/n", requires = "partial",
+          conflicts_with_all = ["joint", "window", "rr_curve", "plot", "histograms", "output"])]
+    pub tile: Option<String>,
+    /// The folder for the parts of --tile (created if missing; one rqa-part-IIII-of-NNNN.json
+    /// per part).
+    #[arg(long, value_name = "DIR", requires = "tile")]
+    pub partial: Option<PathBuf>,
+    /// A surrogate test of every measure.
+    #[command(flatten)]
+    pub surrogate: SurrogateArgs,
+    /// The recurrence network.
+    #[command(flatten)]
+    pub network: NetworkArgs,
+}
+
+/// What one run of `rqa` computes.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Mode {
+    /// The measures of the input's recurrence.
+    Auto,
+    /// The measures of the cross recurrence with a second table.
+    Cross(PathBuf),
+    /// The measures of the joint recurrence with a second table.
+    Joint(PathBuf),
+    /// The measures in windows of `len` points, `step` apart.
+    Windows { len: usize, step: usize },
+    /// The recurrence rate at each threshold.
+    RrCurve(Vec<f64>),
+}
+
+impl RqaArgs {
+    /// What to compute, checked before any input is read.
+    pub(crate) fn mode(&self) -> Result<Mode, CliError> {
+        if let Some(eps) = &self.rr_curve {
+            if let Some(e) = eps.iter().find(|e| !(e.is_finite() && **e > 0.0)) {
+                return Err(CliError::usage(format!(
+                    "--rr-curve {e}: every threshold must be finite and > 0"
+                )));
+            }
+            return Ok(Mode::RrCurve(eps.clone()));
+        }
+        if let (Some(len), Some(step)) = (self.window, self.step) {
+            if len < 2 || step == 0 {
+                return Err(CliError::usage(format!(
+                    "--window {len} --step {step}: a window holds at least 2 points and the step is >= 1"
+                )));
+            }
+            if self.confidence == Some(0) {
+                return Err(CliError::usage(
+                    "--confidence 0: a band needs at least 1 bootstrap sample (999 resolve p-values to 0.002)",
+                ));
+            }
+            return Ok(Mode::Windows { len, step });
+        }
+        let stdin = self.input.as_os_str() == "-";
+        for (flag, second) in [("--cross", &self.cross), ("--joint", &self.joint)] {
+            if let Some(p) = second {
+                if stdin && p.as_os_str() == "-" {
+                    return Err(CliError::usage(format!(
+                        "{flag} -: the input is standard input already; give the second table as a file"
+                    )));
+                }
+                return Ok(if flag == "--cross" {
+                    Mode::Cross(p.clone())
+                } else {
+                    Mode::Joint(p.clone())
+                });
+            }
+        }
+        Ok(Mode::Auto)
+    }
+
+    /// The analysis settings these options describe (checked before any input is read). An
+    /// RR(ε) curve has its thresholds in `--rr-curve`, and these settings the first of them.
+    pub fn settings(&self) -> Result<Settings, CliError> {
+        let curve = self.rr_curve.as_ref().and_then(|e| e.first().copied());
+        let threshold = match (self.eps, self.eps_std, self.eps_diameter, self.rr, curve) {
+            (Some(e), ..) => Threshold::Fixed(e),
+            (_, Some(f), ..) => Threshold::FractionOfStd(f),
+            (_, _, Some(f), ..) => Threshold::FractionOfDiameter(f),
+            (_, _, _, Some(r), _) => Threshold::RecurrenceRate(r),
+            (.., Some(e)) => Threshold::Fixed(e),
+            _ => {
+                return Err(CliError::usage(
+                    "give a threshold: --eps, --eps-std, --eps-diameter or --rr (or the thresholds of an --rr-curve)",
+                ));
+            }
+        };
+        let (name, value) = match threshold {
+            Threshold::Fixed(e) => ("--eps", e),
+            Threshold::FractionOfStd(f) => ("--eps-std", f),
+            Threshold::FractionOfDiameter(f) => ("--eps-diameter", f),
+            Threshold::RecurrenceRate(r) => ("--rr", r),
+        };
+        let ok = match threshold {
+            Threshold::RecurrenceRate(r) => r > 0.0 && r <= 1.0,
+            _ => value.is_finite() && value > 0.0,
+        };
+        if !ok {
+            return Err(CliError::usage(format!(
+                "{name} {value}: must be {}",
+                if name == "--rr" {
+                    "in (0, 1]"
+                } else {
+                    "finite and > 0"
+                }
+            )));
+        }
+        let profile = match self.profile {
+            ProfileArg::Paper => Profile::Paper,
+            ProfileArg::Accrqa => Profile::AccRqa,
+            ProfileArg::Pyunicorn => Profile::Pyunicorn,
+            ProfileArg::Recurrenceanalysis => Profile::RecurrenceAnalysisJl,
+            ProfileArg::Pyrqa => Profile::PyRqa,
+        };
+        let mut c = profile.conventions();
+        if let Some(w) = self.theiler {
+            c.theiler_rr = w;
+            c.theiler_diagonal = w;
+            c.theiler_vertical = w;
+        }
+        c.theiler_rr = self.theiler_rr.unwrap_or(c.theiler_rr);
+        c.theiler_diagonal = self.theiler_diagonal.unwrap_or(c.theiler_diagonal);
+        c.theiler_vertical = self.theiler_vertical.unwrap_or(c.theiler_vertical);
+        c.l_min = self.lmin.unwrap_or(c.l_min);
+        c.v_min = self.vmin.unwrap_or(c.v_min);
+        c.w_min = self.wmin.unwrap_or(c.w_min);
+        c.trend_border = self.trend_border.unwrap_or(c.trend_border);
+        for (flag, v) in [
+            ("--lmin", c.l_min),
+            ("--vmin", c.v_min),
+            ("--wmin", c.w_min),
+        ] {
+            if v == 0 {
+                return Err(CliError::usage(format!(
+                    "{flag} 0: lines are at least 1 long"
+                )));
+            }
+        }
+        if self.strict {
+            c.comparison = Comparison::Less;
+        }
+        if self.entropy_all_lines {
+            c.entropy = EntropyLines::All;
+        }
+        if self.exclude_border_lines {
+            c.border = Border::Exclude;
+        }
+        if self.exclude_border_white {
+            c.white_border = Border::Exclude;
+        }
+        if self.decimal_comma && self.delimiter == Some(Delimiter::Comma) {
+            return Err(CliError::usage(
+                "--decimal-comma with --delimiter comma: the comma cannot be both",
+            ));
+        }
+        if self.plot_size == 0 {
+            return Err(CliError::usage(
+                "--plot-size 0: the plot needs at least one pixel",
+            ));
+        }
+        let given = |c: Choice| match c {
+            Choice::Value(v) => v,
+            Choice::Auto => 1,
+        };
+        let (dim, delay) = (given(self.dim), given(self.delay));
+        if self.column.is_some() && (dim == 0 || delay == 0) {
+            return Err(CliError::usage(format!(
+                "--dim {} --delay {}: both must be >= 1 (or auto)",
+                self.dim, self.delay
+            )));
+        }
+        if dim
+            .checked_sub(1)
+            .and_then(|m| m.checked_mul(delay))
+            .is_none()
+        {
+            return Err(CliError::usage(format!(
+                "--dim {} --delay {}: the embedding window (m - 1) tau overflows",
+                self.dim, self.delay
+            )));
+        }
+        let norm = match self.norm {
+            NormArg::Euclidean => Norm::Euclidean,
+            NormArg::Maximum => Norm::Maximum,
+            NormArg::Manhattan => Norm::Manhattan,
+        };
+        Ok(Settings {
+            norm,
+            threshold,
+            conventions: c,
+        })
+    }
+
+    /// The reader's options.
+    fn read_options(&self) -> ReadOptions {
+        ReadOptions {
+            delimiter: self.delimiter,
+            decimal_comma: self.decimal_comma,
+            skip: self.skip,
+            limit: self.limit,
+        }
+    }
+
+    /// The points of a second table (--cross, --joint), read with the same options and embedded
+    /// as the first was (with the dimension and delay `auto` chose for the first).
+    pub(crate) fn second_points(
+        &self,
+        file: &str,
+        bytes: &[u8],
+        first: Option<&Series>,
+    ) -> Result<Points, CliError> {
+        let (dim, delay) = match (self.column, first) {
+            (Some(_), Some(s)) => (Choice::Value(s.dim), Choice::Value(s.delay)),
+            _ => (self.dim, self.delay),
+        };
+        Ok(self.embedded(file, bytes, dim, delay)?.1)
+    }
+
+    /// The scalar series behind the points, where there is one (the --column embedded, or a
+    /// one-column input taken as it is: `m = 1`, `τ = 1`), the points, and for --column the
+    /// record of the embedding (chosen with `auto`).
+    pub fn series_and_points(
+        &self,
+        file: &str,
+        bytes: &[u8],
+    ) -> Result<(Option<Series>, Points, Option<Value>), CliError> {
+        self.embedded(file, bytes, self.dim, self.delay)
+    }
+
+    /// [`series_and_points`](Self::series_and_points) with this dimension and delay.
+    fn embedded(
+        &self,
+        file: &str,
+        bytes: &[u8],
+        dim: Choice,
+        delay: Choice,
+    ) -> Result<(Option<Series>, Points, Option<Value>), CliError> {
+        let table = read_data(bytes, &self.read_options()).map_err(|e| table_error(file, &e))?;
+        let width = table.columns.len();
+        let pick = |c: usize| -> Result<Vec<f64>, CliError> {
+            if c == 0 || c > width {
+                return Err(CliError::usage(format!(
+                    "column {c} does not exist ({file} has {width} column{}; columns count from 1)",
+                    if width == 1 { "" } else { "s" }
+                )));
+            }
+            Ok(table.columns[c - 1].clone())
+        };
+        let mut record = None;
+        let series = match (&self.columns, self.column) {
+            (None, Some(c)) => {
+                let (series, chosen) = embed(pick(c)?, c, dim, delay)?;
+                record = Some(chosen);
+                Some(series)
+            }
+            (None, None) if width == 1 => Some(Series {
+                values: pick(1)?,
+                dim: 1,
+                delay: 1,
+            }),
+            _ => None,
+        };
+        let points = match (&self.columns, &series) {
+            (Some(cols), _) => {
+                Points::from_columns(cols.iter().map(|&c| pick(c)).collect::<Result<_, _>>()?)
+            }
+            (None, Some(x)) => Points::delay_embedding(&x.values, x.dim, x.delay),
+            (None, None) => Points::from_columns((1..=width).map(pick).collect::<Result<_, _>>()?),
+        };
+        Ok((series, points?, record))
+    }
+}
+
+/// Theiler windows that leave no cell of the matrix are refused, naming the option.
+pub(crate) fn check_windows(args: &RqaArgs, c: &Conventions, n: usize) -> Result<(), CliError> {
+    for (name, w) in [
+        ("recurrence rate", c.theiler_rr),
+        ("diagonal lines", c.theiler_diagonal),
+        ("vertical lines", c.theiler_vertical),
+    ] {
+        if w > 0 && w >= n {
+            return Err(CliError::usage(format!(
+                "the Theiler window of the {name} is {w}{}: it leaves no cell of the {n} x {n} matrix (it must be < N = {n})",
+                if args.theiler == Some(w) {
+                    " (--theiler)"
+                } else {
+                    ""
+                }
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// A `--trend-border` that leaves TREND fewer than two diagonals of an `n × n` matrix (or
+/// window) is refused; the default border gives TREND 0 there, as documented.
+pub(crate) fn check_trend_border(
+    args: &RqaArgs,
+    c: &Conventions,
+    n: usize,
+) -> Result<(), CliError> {
+    if let Some(b) = args.trend_border {
+        let first = c.theiler_diagonal;
+        if n < b + first + 2 {
+            return Err(CliError::usage(format!(
+                "--trend-border {b} leaves TREND fewer than two diagonals of the {n} x {n} matrix (diagonals {first} to N - 1 - {b}): use at most {}",
+                n.saturating_sub(first + 2)
+            )));
+        }
+    }
+    Ok(())
+}

@@ -7,7 +7,8 @@
 #
 # Arguments: the number of parts N (fixed for the analysis, whatever indexes are submitted), the
 # folder for the parts (on a file system every node sees), the input, then the options of
-# `roadchaos rqa` (give a fixed ε: each part resolves a threshold rule itself). A part is
+# `roadchaos rqa` (each part resolves a threshold rule itself, unless a first job ran the same
+# command with `--resolve-epsilon parts` instead of --tile: docs/cluster.md). A part is
 # deterministic; resubmitting a failed index (`sbatch --array=5 rqa-array.sh 32 parts ...`)
 # rewrites just that part. `ROADCHAOS` names the binary (default: `roadchaos` on the PATH).
 #SBATCH --job-name=roadchaos-rqa

@@ -213,10 +213,10 @@ pub struct RqaArgs {
           conflicts_with_all = ["threshold", "plot", "histograms"])]
     pub rr_curve: Option<Vec<f64>>,
     /// Compute only part i of n (0-based: a band of the matrix's columns, n bands of whole
-    /// 64-column tiles as equal as they allow) and write it to --partial DIR; `roadchaos rqa-merge DIR` then prints what the
-    /// whole run prints, byte for byte. For array tasks on a cluster (docs/cluster.md). Auto
-    /// and cross recurrence; give a fixed ε (or resolve --rr once): each part resolves the
-    /// threshold rule itself.
+    /// 64-column tiles as equal as they allow) and write it to --partial DIR; `roadchaos
+    /// rqa-merge DIR` then prints what the whole run prints, byte for byte. For array tasks on
+    /// a cluster (docs/cluster.md). Auto and cross recurrence. Each part resolves the
+    /// threshold rule itself, unless --resolve-epsilon DIR resolved it once before.
     #[arg(long, value_name = "i/n", requires = "partial",
           conflicts_with_all = ["joint", "window", "rr_curve", "plot", "histograms", "output"])]
     pub tile: Option<String>,
@@ -224,6 +224,14 @@ pub struct RqaArgs {
     /// per part).
     #[arg(long, value_name = "DIR", requires = "tile")]
     pub partial: Option<PathBuf>,
+    /// Resolve the threshold rule once, write the ε to DIR/rqa-epsilon.json and stop: the
+    /// first step of a split analysis (the search for an --rr target passes over all pairs,
+    /// about as long as the whole analysis). The parts (--tile i/n --partial DIR, the same
+    /// input and options) then compute with this ε instead of each searching again, and
+    /// rqa-merge prints the single run's result, byte for byte.
+    #[arg(long, value_name = "DIR",
+          conflicts_with_all = ["tile", "joint", "window", "rr_curve", "plot", "histograms", "output"])]
+    pub resolve_epsilon: Option<PathBuf>,
     /// A surrogate test of every measure.
     #[command(flatten)]
     pub surrogate: SurrogateArgs,

@@ -155,20 +155,21 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         embedding: embedding.clone(),
         second,
     };
-    if let (Some((part, parts)), Some(dir)) = (tile, &args.partial) {
+    if args.resolve_epsilon.is_some() || args.partial.is_some() {
+        // a split analysis: its first step or one of its parts
         let y = second.as_ref().map(|(y, _)| y);
         let second_input = second
             .as_ref()
             .map(|(y, input)| (input.clone(), y.len(), None));
         let kind = if y.is_some() { "cross" } else { "auto" };
-        let path = crate::rqa_parts::write_part(
-            dir,
-            (part, parts),
-            &points,
-            y,
-            &settings,
-            &inputs(kind, second_input),
-        )?;
+        let inputs = inputs(kind, second_input);
+        let path = match (&args.resolve_epsilon, tile, &args.partial) {
+            (Some(dir), ..) => crate::rqa_parts::write_epsilon(dir, &points, &settings, &inputs)?,
+            (None, Some(tile), Some(dir)) => {
+                crate::rqa_parts::write_part(dir, tile, &points, y, &settings, &inputs)?
+            }
+            _ => unreachable!("--partial requires --tile"),
+        };
         println!("{}", path.display());
         return Ok(());
     }

@@ -8,7 +8,10 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use roadchaos_files::{Outputs, json_text};
-use roadchaos_rqa::{Partial, Points, Settings, merge_partials, partial_cross_rqa, partial_rqa};
+use roadchaos_rqa::{
+    Partial, Points, Settings, Threshold, merge_partials, partial_cross_rqa, partial_rqa,
+    resolve_epsilon,
+};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
@@ -23,8 +26,91 @@ fn part_name(i: usize, n: usize) -> String {
     format!("rqa-part-{i:04}-of-{n:04}.json")
 }
 
+/// What an ε file says it is.
+const EPSILON_FORMAT: &str = "roadchaos-rqa-epsilon 1";
+
+/// The ε file of a split analysis in its folder.
+const EPSILON_NAME: &str = "rqa-epsilon.json";
+
+/// Resolves the threshold rule of `settings` for `x` (the ε of a cross-recurrence is the first
+/// series', as the single run's) and writes it to `dir/rqa-epsilon.json` (created if missing),
+/// atomically, with the settings and inputs it was resolved for.
+pub(crate) fn write_epsilon(
+    dir: &Path,
+    x: &Points,
+    settings: &Settings,
+    inputs: &Inputs,
+) -> Result<PathBuf, CliError> {
+    let path = dir.join(EPSILON_NAME);
+    let mut outputs = Outputs::new();
+    let id = outputs.plan("--resolve-epsilon", &path)?;
+    let epsilon = resolve_epsilon(x, settings)?;
+    eprintln!("rqa: epsilon = {epsilon}");
+    let text = json_text(&json!({
+        "format": EPSILON_FORMAT,
+        "program": crate::provenance::program(),
+        "settings": settings,
+        "inputs": inputs_json(inputs),
+        "epsilon": epsilon,
+    }));
+    outputs.write(id, text.as_bytes())?;
+    outputs.commit()?;
+    Ok(path)
+}
+
+/// The settings a part computes with: `settings` with the ε of `dir/rqa-epsilon.json` for its
+/// threshold rule where that file was written for these settings and inputs (a file written
+/// for others is refused), `settings` as given where there is none (the part resolves the
+/// rule itself).
+fn part_settings(dir: &Path, settings: &Settings, inputs: &Inputs) -> Result<Settings, CliError> {
+    let path = dir.join(EPSILON_NAME);
+    let file = path.display().to_string();
+    let text = match std::fs::read_to_string(&path) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(*settings),
+        Err(e) => return Err(CliError::input(format!("{file}: {e}"))),
+    };
+    let v: Value = serde_json::from_str(&text)
+        .map_err(|e| CliError::input(format!("{file}: not an epsilon file: {e}")))?;
+    if v["format"] != EPSILON_FORMAT {
+        return Err(CliError::input(format!(
+            "{file}: not an epsilon file of roadchaos rqa ({EPSILON_FORMAT})"
+        )));
+    }
+    for (what, theirs, mine) in [
+        ("settings", &v["settings"], json!(settings)),
+        (
+            "inputs (paths, sizes or SHA-256 digests)",
+            &v["inputs"],
+            inputs_json(inputs),
+        ),
+    ] {
+        if *theirs != mine {
+            return Err(CliError::conflict(format!(
+                "{file} was resolved for other {what} than this part's: remove it, or give the options and input of the --resolve-epsilon run"
+            )));
+        }
+    }
+    let epsilon = v["epsilon"]
+        .as_f64()
+        .filter(|e| e.is_finite() && *e >= 0.0)
+        .ok_or_else(|| CliError::input(format!("{file}: its epsilon is not readable")))?;
+    if epsilon == 0.0 {
+        // the line of identity alone reaches the target: a fixed ε must be positive
+        eprintln!("rqa: {file} holds epsilon = 0; this part resolves the threshold rule itself");
+        return Ok(*settings);
+    }
+    eprintln!("rqa: epsilon = {epsilon} from {file}");
+    Ok(Settings {
+        threshold: Threshold::Fixed(epsilon),
+        ..*settings
+    })
+}
+
 /// Computes part `part` of `parts` of the auto (or, with `y`, cross) recurrence of `x` and
-/// writes it to `dir` (created if missing), atomically. `inputs` are the single run's.
+/// writes it to `dir` (created if missing), atomically: with the ε of `dir/rqa-epsilon.json`
+/// where [`write_epsilon`] left one. `inputs` are the single run's; the part records
+/// `settings` as given.
 pub(crate) fn write_part(
     dir: &Path,
     (part, parts): (usize, usize),
@@ -36,9 +122,10 @@ pub(crate) fn write_part(
     let path = dir.join(part_name(part, parts));
     let mut outputs = Outputs::new();
     let id = outputs.plan("--partial", &path)?;
+    let with = part_settings(dir, settings, inputs)?;
     let partial = match y {
-        Some(y) => partial_cross_rqa(x, y, settings, part, parts)?,
-        None => partial_rqa(x, settings, part, parts)?,
+        Some(y) => partial_cross_rqa(x, y, &with, part, parts)?,
+        None => partial_rqa(x, &with, part, parts)?,
     };
     let text = json_text(&json!({
         "format": FORMAT,

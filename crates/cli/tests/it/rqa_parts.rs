@@ -74,6 +74,56 @@ fn merged_parts_print_the_single_run() {
     }
 }
 
+/// `--resolve-epsilon DIR` searches the exact ε of an `--rr` target once; the parts compute
+/// with it (they say so, and a doctored ε changes their result) and merge into the single
+/// `--rr` run; a part with other options is refused and leaves no file.
+#[test]
+fn an_rr_target_resolved_once_serves_every_part() {
+    let dir = tmp("resolved");
+    write_series(&dir, "x.csv", 700, 0.3);
+    let base = [
+        "rqa", "x.csv", "--column", "1", "--dim", "2", "--rr", "0.05",
+    ];
+    let whole = ok(&run(&dir, &base));
+    let resolve = run(&dir, &[&base[..], &["--resolve-epsilon", "f"]].concat());
+    assert!(ok(&resolve).trim_end().ends_with("rqa-epsilon.json"));
+    let part = |i: usize, folder: &str, extra: &[&str]| {
+        let tile = format!("{i}/3");
+        run(
+            &dir,
+            &[&base[..], extra, &["--tile", &tile, "--partial", folder]].concat(),
+        )
+    };
+    for i in 0..3 {
+        let out = part(i, "f", &[]);
+        ok(&out);
+        let err = String::from_utf8_lossy(&out.stderr).to_string();
+        assert!(err.contains("rqa-epsilon.json"), "{err}");
+    }
+    assert_eq!(ok(&run(&dir, &["rqa-merge", "f"])), whole);
+    // the parts read the ε: a doctored one gives another analysis, at that ε
+    let text = std::fs::read_to_string(dir.join("f/rqa-epsilon.json")).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["epsilon"] = serde_json::json!(0.25);
+    std::fs::create_dir_all(dir.join("g")).unwrap();
+    std::fs::write(dir.join("g/rqa-epsilon.json"), v.to_string()).unwrap();
+    for i in 0..3 {
+        ok(&part(i, "g", &[]));
+    }
+    let doctored: serde_json::Value =
+        serde_json::from_str(&ok(&run(&dir, &["rqa-merge", "g"]))).unwrap();
+    assert_eq!(doctored["epsilon"], 0.25);
+    // other options than the resolving run's
+    let out = part(0, "f", &["--profile", "pyunicorn"]);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(out.status.code(), Some(5), "{err}");
+    assert!(err.contains("was resolved for other settings"), "{err}");
+    std::fs::remove_file(dir.join("f/rqa-part-0000-of-0003.json")).unwrap();
+    let out = part(0, "f", &["--profile", "pyunicorn"]);
+    assert_eq!(out.status.code(), Some(5));
+    assert!(!dir.join("f/rqa-part-0000-of-0003.json").exists());
+}
+
 #[test]
 fn parts_of_different_analyses_are_refused() {
     let dir = tmp("refused");

@@ -110,36 +110,11 @@ fn rqa_parts_as_a_job_array_merge_to_the_single_process_result() {
     if !cluster() {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("roadchaos-slurm-rqa-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    // a sine with a slow drift and a logistic stretch: lines of many lengths across the parts
-    let mut x = 0.3;
-    let mut csv = String::from("t,x\n");
-    for i in 0..1500 {
-        x = 4.0 * x * (1.0 - x);
-        let v = if (i / 300) % 2 == 0 {
-            (0.21 * i as f64).sin()
-        } else {
-            x
-        };
-        csv.push_str(&format!("{i},{v}\n"));
-    }
-    let input = dir.join("series.csv");
-    std::fs::write(&input, csv).unwrap();
+    let dir = rqa_folder("rqa");
     let options = [
         "--column", "2", "--dim", "2", "--delay", "3", "--eps", "0.15",
     ];
-    let single = Command::new(env!("CARGO_BIN_EXE_roadchaos"))
-        .current_dir(&dir)
-        .args([&["rqa", "series.csv"][..], &options].concat())
-        .output()
-        .unwrap();
-    assert!(
-        single.status.success(),
-        "{}",
-        String::from_utf8_lossy(&single.stderr)
-    );
+    let single = single_rqa(&dir, &options);
     let array = scripts().join("rqa-array.sh");
     let merge = scripts().join("rqa-merge.sh");
     let (array_s, merge_s) = (array.to_str().unwrap(), merge.to_str().unwrap());
@@ -174,7 +149,97 @@ fn rqa_parts_as_a_job_array_merge_to_the_single_process_result() {
     sbatch(&dir, &[&dependency, merge_s, "parts", "result.json"]).expect("the merge succeeds");
     let merged = std::fs::read(dir.join("result.json")).unwrap();
     assert!(
-        merged == single.stdout,
+        merged == single,
+        "the merged result differs from the single run:\n{}",
+        String::from_utf8_lossy(&merged)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A fresh folder with `series.csv`: a sine and a logistic stretch, lines of many lengths
+/// across the parts.
+fn rqa_folder(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("roadchaos-slurm-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut x = 0.3;
+    let mut csv = String::from("t,x\n");
+    for i in 0..1500 {
+        x = 4.0 * x * (1.0 - x);
+        let v = if (i / 300) % 2 == 0 {
+            (0.21 * i as f64).sin()
+        } else {
+            x
+        };
+        csv.push_str(&format!("{i},{v}\n"));
+    }
+    std::fs::write(dir.join("series.csv"), csv).unwrap();
+    dir
+}
+
+/// The single-process run's standard output.
+fn single_rqa(dir: &Path, options: &[&str]) -> Vec<u8> {
+    let single = Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+        .current_dir(dir)
+        .args([&["rqa", "series.csv"][..], options].concat())
+        .output()
+        .unwrap();
+    assert!(
+        single.status.success(),
+        "{}",
+        String::from_utf8_lossy(&single.stderr)
+    );
+    single.stdout
+}
+
+/// An RR target as docs/cluster.md runs it: a first job resolves the exact ε once
+/// (`--resolve-epsilon`), the array's parts compute with it (each says so in its log), and the
+/// merge prints the single `--rr` run.
+#[test]
+fn an_rr_target_resolved_by_a_first_job_serves_the_array() {
+    if !cluster() {
+        return;
+    }
+    let dir = rqa_folder("rqa-rr");
+    let options = [
+        "--column", "2", "--dim", "2", "--delay", "3", "--rr", "0.05",
+    ];
+    let single = single_rqa(&dir, &options);
+    let wrap = format!(
+        "--wrap=\"$ROADCHAOS\" rqa series.csv {} --resolve-epsilon parts",
+        options.join(" ")
+    );
+    let first = sbatch(&dir, &[&wrap]).expect("the first job resolves ε");
+    let array = scripts().join("rqa-array.sh");
+    let dependency = format!("--dependency=afterok:{first}");
+    let parts = sbatch(
+        &dir,
+        &[
+            &[
+                &dependency,
+                "--array=0-3",
+                array.to_str().unwrap(),
+                "4",
+                "parts",
+                "series.csv",
+            ][..],
+            &options,
+        ]
+        .concat(),
+    )
+    .expect("the array's tasks succeed");
+    for i in 0..4 {
+        let log = std::fs::read_to_string(dir.join(format!("slurm-{parts}_{i}.out"))).unwrap();
+        assert!(
+            log.contains("from parts/rqa-epsilon.json"),
+            "task {i}: {log}"
+        );
+    }
+    let merge = scripts().join("rqa-merge.sh");
+    sbatch(&dir, &[merge.to_str().unwrap(), "parts", "result.json"]).expect("the merge succeeds");
+    let merged = std::fs::read(dir.join("result.json")).unwrap();
+    assert!(
+        merged == single,
         "the merged result differs from the single run:\n{}",
         String::from_utf8_lossy(&merged)
     );

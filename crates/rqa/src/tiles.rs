@@ -13,6 +13,10 @@
 //! tiles, `P + Q = s`, row by row inside one). The super-tiles of one wavefront touch disjoint
 //! column blocks and disjoint diagonal blocks, so they run in parallel; the locks below are
 //! never contended and only make the disjointness checkable by the compiler.
+//!
+//! A part of a split analysis ([`crate::partial`]) sweeps the same tiles over one band of
+//! columns, every row of them (no mirrored rows: each column of the band is whole), its
+//! diagonal trackers keeping each stretch's first and last run open for the merge.
 
 use std::ops::Range;
 use std::sync::Mutex;
@@ -345,11 +349,10 @@ impl TileRun<'_> {
             .expect("no panics while locked");
         let h = &mut *hist;
 
+        // a tile without recurrences skips both transposes below: every word it feeds is zero
+        let empty = c.iter().all(|&w| w == 0);
         // diagonals: skew (rotate column c by c), transpose: word p holds δ = −p in its low
         // 64 − p bits and δ = 64 − p in its high p bits (δ = column − row within the tile)
-        // a tile without recurrences (most tiles of a sparse matrix) skips both transposes:
-        // every word it feeds is zero
-        let empty = c.iter().all(|&w| w == 0);
         let mut skew = [0u64; 64];
         if !empty {
             for (jj, w) in c.iter().enumerate() {

@@ -85,8 +85,8 @@ fn columns_doc() -> Value {
         "probability lower 95% [1]": "Wilson score interval, lower end",
         "probability upper 95% [1]": "Wilson score interval, upper end",
         "mean escape time [s]": "mean time to escape of the drives that escaped (conditional on escape); empty where fewer than 2 did",
-        "mean time lower 95% [s]": "mean - 1.96 s / sqrt(escaped); empty where fewer than 2 escaped",
-        "mean time upper 95% [s]": "mean + 1.96 s / sqrt(escaped); empty where fewer than 2 escaped",
+        "mean time lower 95% [s]": "mean - t s / sqrt(escaped), t the 97.5% quantile of Student's t with escaped - 1 degrees of freedom, cut at 0; empty where fewer than 2 escaped",
+        "mean time upper 95% [s]": "mean + t s / sqrt(escaped), t as for the lower end; empty where fewer than 2 escaped",
         "mean escape distance [m]": "speed x mean escape time; empty where fewer than 2 escaped",
     })
 }

@@ -51,9 +51,10 @@ impl Proportion {
     }
 }
 
-/// The mean of the escape times of the members that escaped, with a 95 % interval
-/// (`mean ± 1.96 s / √d`, `s` the sample standard deviation of the `d` times; the lower end
-/// cut at 0, below which no escape time lies).
+/// The mean of the escape times of the members that escaped, with its 95 % Student's t
+/// interval (`mean ± t₀.₉₇₅(d − 1) s / √d`, `s` the sample standard deviation of the `d`
+/// times: 12.7 for `d = 2`, 2.26 for 10, 1.98 for 100, where the normal 1.96 would claim too
+/// much for a few escapes; the lower end cut at 0, below which no escape time lies).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeanTime {
     /// The mean.
@@ -100,7 +101,7 @@ impl EnsembleEscape {
         }
         let mean = t.iter().sum::<f64>() / d as f64;
         let var = t.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (d - 1) as f64;
-        let half = 1.96 * (var / d as f64).sqrt();
+        let half = t_quantile_975(d - 1) * (var / d as f64).sqrt();
         Some(MeanTime {
             mean,
             lower: (mean - half).max(0.0),
@@ -108,6 +109,14 @@ impl EnsembleEscape {
             escaped: d,
         })
     }
+}
+
+/// The 97.5 % quantile of Student's t distribution with `dof >= 1` degrees of freedom.
+pub(crate) fn t_quantile_975(dof: usize) -> f64 {
+    use statrs::distribution::{ContinuousCDF, StudentsT};
+    StudentsT::new(0.0, 1.0, dof as f64)
+        .expect("a positive number of degrees of freedom")
+        .inverse_cdf(0.975)
 }
 
 /// Integrates `members` systems, member `i` being `system(i)`, each from `initial` at time 0 up
@@ -204,4 +213,27 @@ fn escape_of<S: System<N>, M: Method<N>, const N: usize>(
         &mut |_t: f64, _s: &[f64; N]| {},
     )?;
     Ok(matches!(sol.termination, Termination::Event { .. }).then_some(sol.t))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::t_quantile_975;
+
+    /// Student's t table (two-sided 95 %, e.g. NIST/SEMATECH e-Handbook of Statistical
+    /// Methods, Sec. 1.3.6.7.2), to its four decimals.
+    #[test]
+    fn t_quantiles_are_the_tables() {
+        for (dof, t) in [
+            (1, 12.706),
+            (2, 4.303),
+            (5, 2.571),
+            (10, 2.228),
+            (15, 2.131),
+            (30, 2.042),
+            (100, 1.984),
+        ] {
+            let q = t_quantile_975(dof);
+            assert!((q - t).abs() < 6e-4, "{dof}: {q}");
+        }
+    }
 }

@@ -48,7 +48,8 @@ fn drifting_members_escape_at_their_times() {
     let m = e.mean_escape_time().unwrap();
     assert!((m.mean - mean).abs() < 1e-9);
     let s = (times.iter().map(|t| (t - mean).powi(2)).sum::<f64>() / 15.0).sqrt();
-    assert!((m.upper - m.lower - 2.0 * 1.96 * s / 4.0).abs() < 1e-9);
+    // Student's t with 15 degrees of freedom: t₀.₉₇₅ = 2.131 45 (tables)
+    assert!((m.upper - m.lower - 2.0 * 2.131_45 * s / 4.0).abs() < 1e-5);
     // the fixed-step solver finds the same times (to its step's interpolation)
     let rk = ensemble_escape(
         20,

@@ -288,14 +288,8 @@ pub fn run(args: &EscapeMapArgs) -> Result<(), CliError> {
             .map_err(|e| drive_error(e, "--speed"))?;
     }
     let mut outputs = Outputs::new();
-    let csv_id = outputs.plan("--out", &tile.csv_path())?;
-    let json_id = outputs.plan("--out", &tile.sidecar_path())?;
-    let plot_id = args
-        .plot
-        .as_ref()
-        .map(|p| outputs.plan("--plot", p))
-        .transpose()?;
-    let Some(_lock) = tile.claim(args.overwrite)? else {
+    let Some((planned, _lock)) = tile.plan(&mut outputs, args.plot.as_deref(), args.overwrite)?
+    else {
         return Ok(());
     };
     eprintln!(
@@ -313,9 +307,9 @@ pub fn run(args: &EscapeMapArgs) -> Result<(), CliError> {
     .map_err(|e| drive_error(e, "--speed"))?;
     let table = escape_map_table(&map);
     let sidecar = tile.sidecar(table.text().as_bytes(), table.rows());
-    outputs.write(csv_id, table.text().as_bytes())?;
-    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
-    if let Some(id) = plot_id {
+    outputs.write(planned.table, table.text().as_bytes())?;
+    outputs.write(planned.sidecar, json_text(&sidecar).as_bytes())?;
+    if let Some(id) = planned.plot {
         let title = format!("Escape probability on ISO 8608 roads, tile {i} of {n}");
         outputs.write(id, probability_svg(table.text(), &title)?.as_bytes())?;
     }

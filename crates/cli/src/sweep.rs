@@ -151,14 +151,8 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         args.max_memory,
     )?;
     let mut outputs = Outputs::new();
-    let csv_id = outputs.plan("--out", &tile.csv_path())?;
-    let json_id = outputs.plan("--out", &tile.sidecar_path())?;
-    let plot_id = args
-        .plot
-        .as_ref()
-        .map(|p| outputs.plan("--plot", p))
-        .transpose()?;
-    let Some(_lock) = tile.claim(args.overwrite)? else {
+    let Some((planned, _lock)) = tile.plan(&mut outputs, args.plot.as_deref(), args.overwrite)?
+    else {
         return Ok(());
     };
     eprintln!(
@@ -177,9 +171,9 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     )?;
     let table = sweep_table(&points);
     let sidecar = tile.sidecar(table.text().as_bytes(), table.rows());
-    outputs.write(csv_id, table.text().as_bytes())?;
-    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
-    if let Some(id) = plot_id {
+    outputs.write(planned.table, table.text().as_bytes())?;
+    outputs.write(planned.sidecar, json_text(&sidecar).as_bytes())?;
+    if let Some(id) = planned.plot {
         let title = format!(
             "Classes from rest, tile {i} of {n} ({})",
             args.model.short_name()

@@ -15,7 +15,9 @@ use std::path::{Path, PathBuf};
 
 use roadchaos_escape::{Axis, Class, RunLength};
 use roadchaos_files::plot::{Axes, class_raster_of_rows, svg_layers};
-use roadchaos_files::{Outputs, Records, SWEEP_COLUMNS, json_text, read_written, sha256_hex};
+use roadchaos_files::{
+    OutputId, Outputs, Records, SWEEP_COLUMNS, json_text, read_written, sha256_hex,
+};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
@@ -103,6 +105,16 @@ pub struct Tile {
     settings: Value,
 }
 
+/// The files of one run of a tile, planned by [`Tile::plan`].
+pub struct TileOutputs {
+    /// The tile's table.
+    pub table: OutputId,
+    /// Its sidecar.
+    pub sidecar: OutputId,
+    /// The map of `--plot`, if given.
+    pub plot: Option<OutputId>,
+}
+
 /// What the folder holds of a tile.
 enum Existing {
     /// Nothing, or an unfinished or damaged tile: compute it.
@@ -170,6 +182,23 @@ impl Tile {
             "csv_sha256": sha256_hex(csv),
             "columns": (self.kind.columns_doc)(),
         })
+    }
+
+    /// Plans this tile's table and sidecar (`--out`) and the map `plot` (`--plot`) in
+    /// `outputs`, before any work, then [claims](Self::claim) the tile: `None` where it is
+    /// skipped.
+    pub fn plan(
+        &self,
+        outputs: &mut Outputs,
+        plot: Option<&Path>,
+        overwrite: bool,
+    ) -> Result<Option<(TileOutputs, TileLock)>, CliError> {
+        let planned = TileOutputs {
+            table: outputs.plan("--out", &self.csv_path())?,
+            sidecar: outputs.plan("--out", &self.sidecar_path())?,
+            plot: plot.map(|p| outputs.plan("--plot", p)).transpose()?,
+        };
+        Ok(self.claim(overwrite)?.map(|lock| (planned, lock)))
     }
 
     /// Takes this tile's lock and decides whether to compute it: `None` (said on stderr) if the

@@ -27,7 +27,7 @@ fn scales_json() -> serde_json::Value {
     let s = PhysicalScales::PAPER_CAR;
     json!({
         "body_frequency [Hz]": s.body_frequency(), "length_unit [m]": s.length_unit,
-        "saddle [m]": s.length_unit / (-presets::PAPER.a3).sqrt(),
+        "saddle [m]": s.saddle_travel(presets::PAPER.a3).ok(),
         "why": "a passenger car's body frequency (1 Hz) and a length unit that puts the saddle of the paper's well at 10 cm of suspension travel; neither number is in the paper (PhysicalScales::PAPER_CAR)",
         "model": "the paper's parameters, Eq. 8 as derived from Eqs 1-2 (the form that is a physical car), started resting on the road",
         "cli": "roadchaos ride / roadchaos escape-map with their default --body-frequency and --length-unit",
@@ -57,7 +57,10 @@ fn one_drive(ctx: &Context, length: f64) -> Result<Vec<PathBuf>, String> {
             "escape_time [s]": s.escape.map(|e| e.time),
         },
     }))?);
-    let ys = 100.0 * PhysicalScales::PAPER_CAR.length_unit / (-presets::PAPER.a3).sqrt();
+    let ys = 100.0
+        * PhysicalScales::PAPER_CAR
+            .saddle_travel(presets::PAPER.a3)
+            .map_err(err)?;
     let span = (0.0, *r.distance.last().unwrap_or(&0.0));
     let travel: Vec<(f64, f64)> = r
         .distance

@@ -115,14 +115,19 @@ pub fn road_spec(
     Ok(spec)
 }
 
+/// The scales of `--body-frequency` and `--length-unit`.
+fn scales_of(car: &CarArgs) -> PhysicalScales {
+    PhysicalScales {
+        time_scale: std::f64::consts::TAU * car.body_frequency,
+        length_unit: car.length_unit,
+    }
+}
+
 /// The drive of the paper's car (Eq. 8 as derived) at `speed` from the options.
 pub fn drive_of(car: &CarArgs, speed: f64) -> Drive {
     Drive {
         params: presets::PAPER,
-        scales: PhysicalScales {
-            time_scale: std::f64::consts::TAU * car.body_frequency,
-            length_unit: car.length_unit,
-        },
+        scales: scales_of(car),
         speed,
         sampling_rate: car.sampling_rate,
         rtol: car.rtol,
@@ -173,7 +178,7 @@ pub fn describe_car(car: &CarArgs) -> Value {
             "body_frequency [Hz]": car.body_frequency,
             "time": "tau = 2 pi body_frequency t",
             "length_unit [m]": car.length_unit,
-            "saddle [m]": car.length_unit / (-p.a3).sqrt(),
+            "saddle [m]": scales_of(car).saddle_travel(p.a3).ok(),
         },
         "start": "resting on the road as one body: y = v = 0, x2 = x0(0), dx2/dt = dx0/dt(0)",
         "escape": "|y| rises through 2 y_s, y_s = 1/sqrt(-A3)",

@@ -96,6 +96,18 @@ impl PhysicalScales {
         })
     }
 
+    /// The suspension travel at the well's saddle, m: `ℓ y_s`, `y_s = 1/√(−A3)` in units of `ℓ`
+    /// ([`saddle`](roadchaos_model::saddle)); a drive escapes at twice it.
+    ///
+    /// ```
+    /// use roadchaos_drive::PhysicalScales;
+    /// // the paper's A3 = −16: y_s = 0.25 ℓ, 10 cm for ℓ = 0.4 m
+    /// assert!((PhysicalScales::PAPER_CAR.saddle_travel(-16.0).unwrap() - 0.1).abs() < 1e-15);
+    /// ```
+    pub fn saddle_travel(&self, a3: f64) -> Result<f64, DriveError> {
+        Ok(self.length_unit * roadchaos_model::saddle(a3)?)
+    }
+
     /// The RMS vertical velocity of the harmonic road `x0 = a cos ωτ` (dimensionless `a`, `ω`),
     /// m/s: `ℓ Ω a ω / √2`.
     pub fn harmonic_road_velocity_rms(&self, a: f64, omega: f64) -> f64 {

@@ -1,6 +1,6 @@
 //! The entry points: auto-, cross- and joint-recurrence analyses, recurrence matrices, ε.
 
-use crate::distances::{diameter, epsilon_for_recurrence_rate};
+use crate::distances::{diameter, epsilon_for_recurrence_rate_with_progress};
 use crate::engine::{DiagonalCounts, Engine, Progress, RecurrenceMatrix};
 use crate::kernel::{JointSource, Source, with_source};
 use crate::{Conventions, Histograms, Measures, Points, RqaError, Settings, Threshold};
@@ -92,6 +92,16 @@ fn scaled(
 /// recurrence rate the line of identity alone reaches gives ε = 0 (see
 /// [`epsilon_for_recurrence_rate`]).
 pub fn resolve_epsilon(x: &Points, settings: &Settings) -> Result<f64, RqaError> {
+    resolve_epsilon_with_progress(x, settings, &Progress::new())
+}
+
+/// [`resolve_epsilon`], stopped by [`Progress::cancel`] from another thread (the search for a
+/// target recurrence rate passes over all pairs: as long as an analysis).
+pub fn resolve_epsilon_with_progress(
+    x: &Points,
+    settings: &Settings,
+    progress: &Progress,
+) -> Result<f64, RqaError> {
     let eps = match settings.threshold {
         Threshold::Fixed(e) => e,
         Threshold::FractionOfStd(f) => {
@@ -107,7 +117,13 @@ pub fn resolve_epsilon(x: &Points, settings: &Settings) -> Result<f64, RqaError>
             )?
         }
         Threshold::RecurrenceRate(rr) => {
-            return epsilon_for_recurrence_rate(x, settings.norm, rr, &settings.conventions);
+            return epsilon_for_recurrence_rate_with_progress(
+                x,
+                settings.norm,
+                rr,
+                &settings.conventions,
+                progress,
+            );
         }
     };
     positive("epsilon", eps)
@@ -165,9 +181,9 @@ pub fn rqa_with_progress(
     progress: &Progress,
 ) -> Result<Analysis, RqaError> {
     check_conventions(&settings.conventions)?;
-    let eps = resolve_epsilon(x, settings)?;
+    let eps = resolve_epsilon_with_progress(x, settings, progress)?;
     let c = settings.conventions;
-    Ok(with_source(
+    progress.unless_cancelled(with_source(
         x,
         None,
         settings.norm,
@@ -199,9 +215,9 @@ pub fn cross_rqa_with_progress(
 ) -> Result<Analysis, RqaError> {
     check_conventions(&settings.conventions)?;
     same_dims(x, y)?;
-    let eps = resolve_epsilon(x, settings)?;
+    let eps = resolve_epsilon_with_progress(x, settings, progress)?;
     let c = settings.conventions;
-    Ok(with_source(
+    progress.unless_cancelled(with_source(
         x,
         Some(y),
         settings.norm,
@@ -234,9 +250,12 @@ pub fn joint_rqa_with_progress(
 ) -> Result<Analysis, RqaError> {
     check_conventions(&sx.conventions)?;
     same_len(x, y)?;
-    let (ex, ey) = (resolve_epsilon(x, sx)?, resolve_epsilon(y, sy)?);
+    let (ex, ey) = (
+        resolve_epsilon_with_progress(x, sx, progress)?,
+        resolve_epsilon_with_progress(y, sy, progress)?,
+    );
     let c = sx.conventions;
-    Ok(with_source(x, None, sx.norm, ex, c.comparison, |a| {
+    progress.unless_cancelled(with_source(x, None, sx.norm, ex, c.comparison, |a| {
         with_source(y, None, sy.norm, ey, c.comparison, |b| {
             finish(&JointSource { a, b }, ex, &c, engine, progress)
         })

@@ -3,13 +3,16 @@
 
 use crate::kernel::{NormKernel, with_norm_kernel};
 use crate::parallel::fold_range;
-use crate::{Comparison, Conventions, Norm, Points, RqaError};
+use crate::{Comparison, Conventions, Norm, Points, Progress, RqaError};
 
 /// Calls `visit(state, distances)` with every distance `|x_i − x_{i+k}|`, `k >= k_min`, in blocks of
 /// up to 64 along the diagonals (each unordered pair once), folding per-task states and merging.
+/// Once `progress` is cancelled the diagonals left are skipped (the caller then returns
+/// [`RqaError::Cancelled`]).
 fn pair_pass<S: Send>(
     x: &Points,
     norm: Norm,
+    progress: &Progress,
     k_min: usize,
     init: impl Fn() -> S + Sync + Send,
     visit: impl Fn(&mut S, &[f64]) + Sync + Send,
@@ -17,6 +20,7 @@ fn pair_pass<S: Send>(
 ) -> S {
     fn run<N: NormKernel, S: Send>(
         x: &Points,
+        progress: &Progress,
         k_min: usize,
         init: &(dyn Fn() -> S + Sync + Send),
         visit: &(dyn Fn(&mut S, &[f64]) + Sync + Send),
@@ -25,6 +29,9 @@ fn pair_pass<S: Send>(
         let n = x.len();
         let dims = x.dims();
         let body = |mut st: S, k: usize| {
+            if progress.is_cancelled() {
+                return st;
+            }
             let len = n - k;
             let mut off = 0;
             let mut out = [0.0f64; 64];
@@ -58,7 +65,7 @@ fn pair_pass<S: Send>(
         };
         fold_range(k_min.max(1)..n, init, body, merge)
     }
-    with_norm_kernel!(norm, K => run::<K, S>(x, k_min, &init, &visit, &merge))
+    with_norm_kernel!(norm, K => run::<K, S>(x, progress, k_min, &init, &visit, &merge))
 }
 
 /// The phase-space diameter: the largest distance between two points (0 for one point).
@@ -66,6 +73,7 @@ pub fn diameter(x: &Points, norm: Norm) -> f64 {
     pair_pass(
         x,
         norm,
+        &Progress::new(),
         1,
         || 0.0f64,
         |m, d| *m = d.iter().fold(*m, |a, &b| a.max(b)),
@@ -111,6 +119,17 @@ pub fn recurrence_rates(
     eps: &[f64],
     conv: &Conventions,
 ) -> Result<Vec<f64>, RqaError> {
+    recurrence_rates_with_progress(x, norm, eps, conv, &Progress::new())
+}
+
+/// [`recurrence_rates`], stopped by [`Progress::cancel`] from another thread.
+pub fn recurrence_rates_with_progress(
+    x: &Points,
+    norm: Norm,
+    eps: &[f64],
+    conv: &Conventions,
+    progress: &Progress,
+) -> Result<Vec<f64>, RqaError> {
     for &e in eps {
         if !(e.is_finite() && e > 0.0) {
             return Err(RqaError::BadThreshold {
@@ -127,6 +146,7 @@ pub fn recurrence_rates(
     let counts = pair_pass(
         x,
         norm,
+        progress,
         conv.theiler_rr,
         || vec![0u64; k + 1],
         |c, ds| {
@@ -147,6 +167,7 @@ pub fn recurrence_rates(
             a
         },
     );
+    let counts = progress.unless_cancelled(counts)?;
     let n = x.len();
     let loi = if conv.theiler_rr == 0 { n as u64 } else { 0 };
     let cells = cells_outside(n, conv.theiler_rr) as f64;
@@ -189,6 +210,17 @@ pub fn epsilon_for_recurrence_rate(
     target: f64,
     conv: &Conventions,
 ) -> Result<f64, RqaError> {
+    epsilon_for_recurrence_rate_with_progress(x, norm, target, conv, &Progress::new())
+}
+
+/// [`epsilon_for_recurrence_rate`], stopped by [`Progress::cancel`] from another thread.
+pub fn epsilon_for_recurrence_rate_with_progress(
+    x: &Points,
+    norm: Norm,
+    target: f64,
+    conv: &Conventions,
+    progress: &Progress,
+) -> Result<f64, RqaError> {
     if !(target > 0.0 && target <= 1.0) {
         return Err(RqaError::BadRecurrenceRate { rr: target });
     }
@@ -229,6 +261,7 @@ pub fn epsilon_for_recurrence_rate(
         let hist = pair_pass(
             x,
             norm,
+            progress,
             w,
             || vec![0u64; BINS],
             |h, ds| {
@@ -245,6 +278,7 @@ pub fn epsilon_for_recurrence_rate(
                 a
             },
         );
+        let hist = progress.unless_cancelled(hist)?;
         let mut cum = 0u64;
         let mut b = 0;
         while b < BINS && cum + hist[b] < rank {
@@ -265,6 +299,7 @@ pub fn epsilon_for_recurrence_rate(
             let mut vals = pair_pass(
                 x,
                 norm,
+                progress,
                 w,
                 Vec::new,
                 |v, ds| {
@@ -279,6 +314,7 @@ pub fn epsilon_for_recurrence_rate(
                     a
                 },
             );
+            progress.unless_cancelled(())?;
             let r = (rank as usize).clamp(1, vals.len().max(1)) - 1;
             if vals.is_empty() {
                 return Ok(finish(blo));

@@ -24,10 +24,16 @@ pub enum Engine {
 /// work, matrix entries tested for one analysis (the engines add to `done` per tile, diagonal
 /// or column), windows for [`windowed_rqa_with_progress`](crate::windowed_rqa_with_progress).
 /// Both are relaxed atomics.
+///
+/// Also the way to stop a run from another thread (Ctrl-C in an interactive session):
+/// after [`cancel`](Self::cancel) the engines skip the work that is left (checked before each
+/// tile, column, window or diagonal of a pass over the pairs) and the `*_with_progress` call
+/// returns [`RqaError::Cancelled`](crate::RqaError::Cancelled), never a partial result.
 #[derive(Debug, Default)]
 pub struct Progress {
     done: std::sync::atomic::AtomicU64,
     total: std::sync::atomic::AtomicU64,
+    cancelled: std::sync::atomic::AtomicBool,
 }
 
 impl Progress {
@@ -39,6 +45,25 @@ impl Progress {
     pub fn get(&self) -> (u64, u64) {
         use std::sync::atomic::Ordering::Relaxed;
         (self.done.load(Relaxed), self.total.load(Relaxed))
+    }
+    /// Asks the run to stop as soon as it can (from any thread).
+    pub fn cancel(&self) {
+        self.cancelled
+            .store(true, std::sync::atomic::Ordering::Relaxed);
+    }
+    /// Whether [`cancel`](Self::cancel) was called.
+    pub fn is_cancelled(&self) -> bool {
+        self.cancelled.load(std::sync::atomic::Ordering::Relaxed)
+    }
+    /// `Err(Cancelled)` once [`cancel`](Self::cancel) was called, else `value`: what every
+    /// `*_with_progress` function returns after its run, so that a result computed with
+    /// skipped work never leaves the crate.
+    pub(crate) fn unless_cancelled<T>(&self, value: T) -> Result<T, crate::RqaError> {
+        if self.is_cancelled() {
+            Err(crate::RqaError::Cancelled)
+        } else {
+            Ok(value)
+        }
     }
     pub(crate) fn add_total(&self, n: u64) {
         self.total
@@ -122,6 +147,9 @@ impl RecurrenceMatrix {
         let wpc = rows.div_ceil(64);
         let mut bits = vec![0u64; wpc * cols];
         let fill = |(j, col): (usize, &mut [u64])| {
+            if progress.is_cancelled() {
+                return;
+            }
             let mut off = 0;
             while off < rows {
                 let blen = (rows - off).min(BLOCK_WORDS * 64);

@@ -7,6 +7,10 @@ pub enum RqaError {
     /// The series has no points.
     #[error("empty series")]
     EmptySeries,
+    /// The run was stopped by [`Progress::cancel`](crate::Progress::cancel) (from another
+    /// thread: Ctrl-C in an interactive session) before it finished.
+    #[error("cancelled before the analysis finished")]
+    Cancelled,
     /// A value of the series is NaN or infinite.
     #[error("non-finite value {value} at point {index}, dimension {dim}")]
     NonFinite {

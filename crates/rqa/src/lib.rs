@@ -33,9 +33,11 @@
 //!   `surrogate_test_with` tests further `Statistics` of the points the same way (a network's
 //!   transitivity: [`network_statistics`]); `line_bootstrap` gives windowed RQA its confidence
 //!   band (Marwan et al. 2013: the pooled line lengths resampled) and each window's p-values.
-//! - Long runs report to a [`Progress`] read from another thread (a progress bar):
-//!   [`rqa_with_progress`], [`cross_rqa_with_progress`], [`joint_rqa_with_progress`],
-//!   [`windowed_rqa_with_progress`].
+//! - Long runs report to a [`Progress`] read from another thread (a progress bar), which can
+//!   also stop them ([`Progress::cancel`]: [`RqaError::Cancelled`]): [`rqa_with_progress`],
+//!   [`cross_rqa_with_progress`], [`joint_rqa_with_progress`], [`windowed_rqa_with_progress`],
+//!   [`recurrence_rates_with_progress`], [`epsilon_for_recurrence_rate_with_progress`],
+//!   [`resolve_epsilon_with_progress`].
 //!
 //! Errors are values: [`RqaError`] names the offending input.
 //!
@@ -72,13 +74,16 @@ mod windowed;
 
 pub use analysis::{
     Analysis, cross_recurrence_matrix, cross_rqa, cross_rqa_with_progress, joint_recurrence_matrix,
-    joint_rqa, joint_rqa_with_progress, memory_estimate, recurrence_matrix, resolve_epsilon, rqa,
-    rqa_with_progress,
+    joint_rqa, joint_rqa_with_progress, memory_estimate, recurrence_matrix, resolve_epsilon,
+    resolve_epsilon_with_progress, rqa, rqa_with_progress,
 };
 #[cfg(feature = "surrogates")]
 pub use confidence::{Band, LineBootstrap, line_bootstrap};
 pub use correlation::{ScalingFit, correlation_dimension, correlation_sum};
-pub use distances::{diameter, epsilon_for_recurrence_rate, recurrence_rates};
+pub use distances::{
+    diameter, epsilon_for_recurrence_rate, epsilon_for_recurrence_rate_with_progress,
+    recurrence_rates, recurrence_rates_with_progress,
+};
 pub use embedding::{
     Cao, DelayChoice, DelayRule, DimensionChoice, FalseNeighbourSettings, autocorrelation, cao,
     choose_delay, choose_dimension, dimension_by_cao, dimension_by_false_neighbours,

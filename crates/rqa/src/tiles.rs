@@ -333,6 +333,9 @@ fn low(len: usize) -> u64 {
     "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
 ))]
 fn tile(run: &TileRun, bi: usize, bj: usize) {
+    if run.progress.is_cancelled() {
+        return;
+    }
     run.tile_body(bi, bj);
 }
 

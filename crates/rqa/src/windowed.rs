@@ -45,6 +45,9 @@ pub fn windowed_rqa_with_progress(
     let starts: Vec<usize> = (0..=x.len() - window).step_by(step).collect();
     progress.add_total(starts.len() as u64);
     let one = |&start: &usize| {
+        if progress.is_cancelled() {
+            return Err(RqaError::Cancelled);
+        }
         let w = rqa(&x.slice(start, window), settings, engine)
             .map(|analysis| Window { start, analysis });
         progress.advance(1);

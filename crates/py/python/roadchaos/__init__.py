@@ -1,0 +1,225 @@
+"""roadchaos: recurrence quantification analysis and the escape experiments of Borowiec & Litak.
+
+The RQA engine is exact in each tool's conventions (``profile=``: ``"paper"``, ``"accrqa"``,
+``"pyunicorn"``, ``"recurrenceanalysis"``, ``"pyrqa"``; docs/rqa.md of the repository has the
+table), never stores the ``N x N`` matrix (``O(N)`` memory) and runs on every core. The
+experiments integrate the paper's quarter car (or the Helmholtz-Thompson oscillator).
+
+Every long call releases the GIL, stops on Ctrl-C (``KeyboardInterrupt``) and takes
+``threads=`` (default: one per core, or ``RAYON_NUM_THREADS``); results do not depend on the
+thread count. Bad arguments raise ``ValueError`` naming the value (``TypeError`` for an
+unknown keyword), a matrix over ``max_bytes`` ``MemoryError``.
+
+Tables (``windowed_rqa``, ``sweep``, ``simulate``) are dicts of NumPy columns, or a
+``pandas.DataFrame`` with ``as_frame=True`` (pandas is needed only then).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _roadchaos as _rs
+from . import melnikov
+
+__version__ = _rs.__version__
+
+__all__ = [
+    "rqa",
+    "cross_rqa",
+    "joint_rqa",
+    "windowed_rqa",
+    "recurrence_rates",
+    "epsilon_for_recurrence_rate",
+    "recurrence_matrix",
+    "simulate",
+    "sweep",
+    "basin",
+    "melnikov",
+    "MEASURES",
+    "PROFILES",
+]
+
+#: The measures every analysis returns, in the order of the command line's output.
+MEASURES = (
+    "RR", "DET", "L", "Lmax", "DIV", "ENTR", "TREND", "LAM", "TT", "Vmax", "VENTR", "DET/RR",
+    "LAM/DET", "MRT", "RTE", "NMPRT", "Wmax",
+)
+
+#: The named sets of conventions (``profile=``).
+PROFILES = ("paper", "accrqa", "pyunicorn", "recurrenceanalysis", "pyrqa")
+
+ArrayLike = Any
+
+_RQA_OPTIONS = """
+    x: a 1-D series (embedded with ``dim`` and ``delay``) or a 2-D array of points, one per
+        row; float64 or float32 (others are converted), any memory order.
+    dim, delay: the time-delay embedding of a 1-D series (m, tau in samples).
+    eps, eps_std, eps_diameter, rr: the threshold rule, exactly one: a fixed epsilon, a
+        fraction of the data's standard deviation, a fraction of the phase-space diameter, or
+        the exact epsilon of this recurrence rate.
+    norm: ``"euclidean"``, ``"maximum"`` (``"max"``) or ``"manhattan"``.
+    profile: the conventions of a tool (``PROFILES``); the options below override them.
+    lmin, vmin, wmin: shortest diagonal, vertical and white vertical line counted.
+    theiler: Theiler window of RR, diagonal and vertical lines at once (``theiler_rr``,
+        ``theiler_diagonal``, ``theiler_vertical`` one by one); excludes ``|i - j| < w``.
+    trend_border: outermost diagonals left out of TREND (10).
+    strict: ``d < eps`` instead of ``d <= eps``.
+    entropy_all_lines, exclude_border_lines, exclude_border_white: the entropy and border
+        rules.
+    engine: ``"matrix-free"`` (default, ``O(N)`` memory) or ``"dense"`` (the reference; the
+        same numbers).
+    threads: worker threads for this call (default: every core).
+"""
+
+
+def _with_doc(extra: str):
+    def wrap(f):
+        f.__doc__ = (f.__doc__ or "") + extra
+        return f
+
+    return wrap
+
+
+def _frame(table: dict, attrs: Optional[dict] = None):
+    try:
+        import pandas as pd
+    except ImportError as e:  # pragma: no cover - depends on the environment
+        raise ImportError("as_frame=True needs pandas: pip install pandas") from e
+    frame = pd.DataFrame(table)
+    if "class" in frame:
+        frame["class"] = frame["class"].astype("category")
+    if attrs:
+        frame.attrs.update(attrs)
+    return frame
+
+
+@_with_doc(_RQA_OPTIONS)
+def rqa(x: ArrayLike, **options: Any) -> dict:
+    """Every RQA measure of one series (auto-recurrence).
+
+    Returns a dict: each measure by name (``MEASURES``; counts as ints), ``epsilon`` (the
+    threshold used), ``rows``, ``cols``, ``recurrences``, ``cells`` (the RR's numerator and
+    denominator) and ``histograms``: ``diagonal``, ``vertical``, ``white`` (uint64 arrays,
+    index = line length) and ``loi_line``.
+    """
+    return _rs.rqa(x, **options)
+
+
+@_with_doc(_RQA_OPTIONS)
+def cross_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> dict:
+    """Cross-recurrence analysis ``R_ij = |x_i - y_j| <= eps`` (``x`` the rows, ``y`` the
+    columns, embedded alike; any lengths). A relative threshold is taken from ``x``. Set
+    ``theiler=0`` unless the two are time-aligned. Returns what ``rqa`` returns.
+    """
+    return _rs.cross_rqa(x, y, **options)
+
+
+@_with_doc(_RQA_OPTIONS)
+def joint_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> dict:
+    """Joint-recurrence analysis ``R^x_ij and R^y_ij`` of two equally long series, each with
+    its own epsilon by the same threshold rule (``epsilon`` is x's). Returns what ``rqa``
+    returns.
+    """
+    return _rs.joint_rqa(x, y, **options)
+
+
+@_with_doc(_RQA_OPTIONS)
+def windowed_rqa(x: ArrayLike, window: int, step: int, *, as_frame: bool = False, **options: Any):
+    """Every measure in windows of ``window`` points whose starts are ``step`` apart (a
+    relative threshold is resolved in each window).
+
+    Returns a dict of columns, one row per window: ``start``, ``end`` (point indices),
+    ``epsilon``, ``recurrences``, ``cells`` and every measure; a ``pandas.DataFrame`` with
+    ``as_frame=True``.
+    """
+    table = _rs.windowed_rqa(x, window, step, **options)
+    return _frame(table) if as_frame else table
+
+
+def recurrence_rates(x: ArrayLike, eps: Sequence[float], **options: Any) -> np.ndarray:
+    """The recurrence rate at each threshold of ``eps`` in one pass over the pairs (RR(eps),
+    Fig. 10 of the paper). Options: ``dim``, ``delay``, ``norm``, ``profile``, ``theiler``
+    (``theiler_rr``), ``strict``, ``threads``, as for ``rqa``.
+    """
+    return _rs.recurrence_rates(x, [float(e) for e in np.ravel(eps)], **options)
+
+
+def epsilon_for_recurrence_rate(x: ArrayLike, rr: float, **options: Any) -> float:
+    """The smallest epsilon whose recurrence rate is at least ``rr``, found exactly (selection
+    over the pair distances, ``O(N)`` memory). Options as for ``recurrence_rates``.
+    """
+    return _rs.epsilon_for_recurrence_rate(x, float(rr), **options)
+
+
+@_with_doc(_RQA_OPTIONS + """    y: a second series: the cross-recurrence matrix (``joint=True``: the joint one).
+    packed: return ``numpy.packbits(R, axis=1)``'s layout (uint8) instead of booleans.
+    max_bytes: refuse a larger matrix (default 2**30 bytes) with ``MemoryError``.
+""")
+def recurrence_matrix(x: ArrayLike, y: Optional[ArrayLike] = None, **options: Any):
+    """The recurrence matrix for plots and small N: ``(R, epsilon)``, ``R`` a boolean
+    ``rows x cols`` array (``R[i, j]``: point i recurs with point j; ``plt.imshow(R,
+    origin="lower")`` draws it as the paper does).
+    """
+    return _rs.recurrence_matrix(x, y, **options)
+
+
+_MODEL_OPTIONS = """
+    model: ``"quarter-car"`` (the paper's Eqs 7-8, state y, v, x2, dx2/dtau) or
+        ``"helmholtz"`` (x'' + beta x' + x - x^2 = a sin(omega t), state x, v).
+    variant: the quarter car's Eq. 8, ``"printed"`` or ``"derived"``.
+    beta: Helmholtz-Thompson's damping (0.1).
+"""
+
+
+@_with_doc(_MODEL_OPTIONS + """    initial: the initial state (default: rest); steady: start on the wheel's steady state.
+    solver: ``"dop853"`` (default), ``"dopri5"`` (``rtol``, ``atol``) or ``"rk4"`` (``step``).
+    dt, transient, duration: the sampling grid (0.00418, 0, 100).
+""")
+def simulate(omega: float, a: float, *, as_frame: bool = False, **options: Any):
+    """One trajectory at forcing ``(omega, a)``, stopped by the escape.
+
+    Returns a dict: ``t`` and each state component (arrays), ``escaped_at`` (None if it
+    stayed), ``steps``, ``initial``; with ``as_frame=True`` a DataFrame of the samples with
+    the rest in ``frame.attrs``.
+    """
+    run = _rs.simulate_py(float(omega), float(a), **options)
+    if not as_frame:
+        return run
+    columns = {k: v for k, v in run.items() if isinstance(v, np.ndarray)}
+    return _frame(columns, {k: v for k, v in run.items() if k not in columns})
+
+
+@_with_doc(_MODEL_OPTIONS + """    time: integration time per point (1000).
+    full_length: integrate every point for the whole time instead of until it settles.
+    settle_tolerance: the settling test's tolerance.
+    threads: worker threads (default: every core).
+""")
+def sweep(omegas: ArrayLike, amplitudes: ArrayLike, *, as_frame: bool = False, **options: Any):
+    """Every ``(omega, a)`` of ``omegas x amplitudes`` (omega outer) classified from rest:
+    periodic, chaotic or escaped, with the escape time, the largest Lyapunov exponent, the 0-1
+    test's K, the period and the settling time (NaN where a class has none).
+
+    Returns a dict of columns (``class`` as labels, ``class_code`` as integers), or a
+    DataFrame (``class`` categorical) with ``as_frame=True``.
+    """
+    table = _rs.sweep(
+        [float(w) for w in np.ravel(omegas)], [float(a) for a in np.ravel(amplitudes)], **options
+    )
+    return _frame(table) if as_frame else table
+
+
+@_with_doc(_MODEL_OPTIONS + """    time: the horizon (200); step: RK4's step (0.01).
+    threads: worker threads (default: every core).
+""")
+def basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **options: Any) -> dict:
+    """The safe basin at forcing ``(omega, a)`` on the grid ``q0 x p0`` of initial well
+    coordinates and rates: ``escape_time`` (``len(q0) x len(p0)``, NaN where the state stayed
+    to the horizon), ``in_well`` (the unforced well), ``q0``, ``p0`` and the integrity
+    measures ``GIM``, ``LIM``, ``IF``.
+    """
+    return _rs.basin(
+        float(omega), float(a), [float(q) for q in np.ravel(q0)], [float(p) for p in np.ravel(p0)],
+        **options,
+    )

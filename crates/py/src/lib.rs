@@ -1,0 +1,35 @@
+//! `roadchaos._roadchaos`, the compiled half of the Python package `roadchaos` (the other half,
+//! `python/roadchaos/`, adds the `pandas` conversions and the `melnikov` namespace). Glue
+//! only: every number comes from the library crates.
+//!
+//! - [`analysis`]: `rqa`, `cross_rqa`, `joint_rqa`, `windowed_rqa`, `recurrence_rates`,
+//!   `epsilon_for_recurrence_rate`, `recurrence_matrix`.
+//! - [`experiments`]: `simulate`, `sweep`, `basin`, `melnikov_critical`.
+//! - [`input`]: NumPy arrays to the engine's points; [`options`]: keyword options, checked by
+//!   name; [`run`]: long calls without the GIL, interrupted by Ctrl-C, on `threads` threads.
+
+mod analysis;
+mod experiments;
+mod input;
+mod options;
+mod run;
+
+use pyo3::prelude::*;
+
+/// The compiled module.
+#[pymodule]
+fn _roadchaos(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(analysis::rqa, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::cross_rqa, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::joint_rqa, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::windowed_rqa, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::recurrence_rates, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::epsilon_for_recurrence_rate, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::recurrence_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(experiments::simulate_py, m)?)?;
+    m.add_function(wrap_pyfunction!(experiments::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(experiments::basin, m)?)?;
+    m.add_function(wrap_pyfunction!(experiments::melnikov_critical, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

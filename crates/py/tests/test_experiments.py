@@ -1,0 +1,89 @@
+"""The experiments from Python: Melnikov curves against the paper's numbers, trajectories
+against a second solver and the sampling grid, sweeps and basins against their definitions,
+and their argument errors."""
+
+import numpy as np
+import pytest
+
+import roadchaos as rc
+
+
+def test_melnikov_curves_bracket_the_papers_points():
+    # Eq. 18 as printed lies between the points '1' (a = 0.08) and '2' (0.12115) at omega = 1.5
+    printed = rc.melnikov.critical(1.5, curve="printed")
+    assert 0.08 < printed < 0.12115
+    # the corrected curve is about a thousandth of it (docs/melnikov.md: 1.0e-4)
+    corrected = rc.melnikov.critical(1.5)
+    assert isinstance(corrected, float) and 0.5e-3 * printed < corrected < 1.1e-3 * printed
+    grid = np.array([[1.0, 1.5], [2.0, 2.5]])
+    values = rc.melnikov.critical(grid)
+    assert values.shape == (2, 2) and values[0, 1] == corrected
+    # Helmholtz-Thompson: a = (beta / (pi sqrt 2 ... )) closed form is in the library; here
+    # the curve grows with the damping, linearly (the Melnikov criterion is linear in beta)
+    h1 = rc.melnikov.critical(1.0, model="helmholtz", beta=0.1)
+    h2 = rc.melnikov.critical(1.0, model="helmholtz", beta=0.2)
+    assert h2 == pytest.approx(2 * h1, rel=1e-12)
+
+
+def test_simulate_two_solvers_agree_and_the_grid_is_the_grid():
+    a = rc.simulate(1.5, 0.08, duration=20.0, dt=0.01)
+    b = rc.simulate(1.5, 0.08, duration=20.0, dt=0.01, solver="rk4", step=1e-3)
+    assert np.allclose(a["t"], np.arange(2001) * 0.01, rtol=0, atol=1e-12)
+    for k in ("y [a units]", "v [a units/tau]", "x2 [a units]", "dx2/dtau [a units/tau]"):
+        assert np.max(np.abs(a[k] - b[k])) < 1e-8, k
+    assert a["escaped_at"] is None and a["initial"] == [0.0, 0.0, 0.0, 0.0]
+    # without forcing, rest stays rest exactly
+    still = rc.simulate(1.5, 0.0, duration=5.0)
+    assert all(np.all(still[k] == 0.0) for k in still if isinstance(still[k], np.ndarray) and k != "t")
+
+
+def test_simulate_escape_event_and_frame():
+    pd = pytest.importorskip("pandas")
+    run = rc.simulate(1.0, 0.4, model="helmholtz", duration=200.0, as_frame=True)
+    assert isinstance(run, pd.DataFrame)
+    t_escape = run.attrs["escaped_at"]
+    assert t_escape is not None and run["t"].iloc[-1] <= t_escape
+    # the escape rule: x rises through 2 (twice the saddle)
+    assert run.iloc[:, 1].max() < 2.0
+
+
+def test_sweep_classes_and_determinism():
+    omegas, amps = np.linspace(0.8, 1.6, 3), np.array([1e-4, 0.05, 0.4])
+    one = rc.sweep(omegas, amps, time=300.0, threads=1)
+    two = rc.sweep(omegas, amps, time=300.0, threads=2)
+    for k in one:
+        assert np.array_equal(np.asarray(one[k]), np.asarray(two[k]), equal_nan=k != "class"), k
+    assert list(one["omega"]) == list(np.repeat(omegas, 3)) and list(one["a"]) == list(np.tile(amps, 3))
+    cls = np.asarray(one["class"])
+    # a tiny road leaves the car periodic (negative Lyapunov exponent), a large one lifts it out
+    assert set(cls[::3]) == {"periodic"} and set(cls[2::3]) == {"escaped"}
+    esc = cls == "escaped"
+    assert np.all(np.isfinite(one["escape_time"][esc])) and np.all(np.isnan(one["lyapunov"][esc]))
+    assert np.all(one["lyapunov"][cls == "periodic"] < 0)
+
+
+def test_basin_without_forcing_is_the_well():
+    q = np.linspace(-0.3, 0.3, 9)
+    b = rc.basin(1.5, 0.0, q, q, time=30.0)
+    assert b["escape_time"].shape == (9, 9) and b["in_well"].dtype == bool
+    # unforced, a state inside the well stays: no escape time there
+    assert np.all(np.isnan(b["escape_time"][b["in_well"]]))
+    assert b["GIM"] == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("call,error,words", [
+    (lambda: rc.simulate(-1.0, 0.1), ValueError, "omega=-1.0: must be finite and > 0"),
+    (lambda: rc.simulate(1.0, 0.1, initial=[0.0, 0.0]), ValueError, "2 components, the model has 4"),
+    (lambda: rc.simulate(1.0, 0.1, solver="euler"), ValueError, "solver='euler'"),
+    (lambda: rc.simulate(1.0, 0.1, model="duffing"), ValueError, "model='duffing'"),
+    (lambda: rc.simulate(1.0, 0.1, dt=1e-9, duration=100.0), ValueError, "samples, more than"),
+    (lambda: rc.simulate(1.0, 0.1, tolerance=1), TypeError, "unexpected keyword argument 'tolerance'"),
+    (lambda: rc.sweep([], [0.1]), ValueError, "both need at least one value"),
+    (lambda: rc.sweep([1.0], [0.1], time=-5.0), ValueError, "time=-5.0"),
+    (lambda: rc.basin(1.0, 0.1, [0.0], [0.0], step=5.0, time=1.0), ValueError, "not one step would be taken"),
+    (lambda: rc.melnikov.critical(1.0, curve="eq19"), ValueError, "curve='eq19'"),
+])
+def test_experiment_errors_name_the_value(call, error, words):
+    with pytest.raises(error) as e:
+        call()
+    assert words in str(e.value)

@@ -1,0 +1,203 @@
+"""The package's RQA functions: each profile against a direct NumPy implementation of the
+definitions (docs/rqa.md's conventions table), the input forms (float32, strided and Fortran
+arrays, lists), the histograms, the matrix, RR(eps) and the exact-RR epsilon, windows,
+determinism over thread counts, and the argument errors."""
+
+import numpy as np
+import pytest
+
+import roadchaos as rc
+
+# the conventions of each profile: (strict <, Theiler window of RR, of diagonals, of verticals)
+PROFILES = {
+    "paper": (False, 0, 0, 0),
+    "accrqa": (False, 0, 0, 0),
+    "pyunicorn": (True, 0, 1, 0),
+    "recurrenceanalysis": (False, 1, 1, 1),
+    "pyrqa": (False, 0, 1, 0),
+}
+
+
+def embed(x, m, tau):
+    n = len(x) - (m - 1) * tau
+    return np.stack([x[d * tau: d * tau + n] for d in range(m)], axis=1)
+
+
+def runs(v):
+    """Lengths of the runs of True in a 1-D boolean array."""
+    padded = np.concatenate([[False], v, [False]]).astype(np.int8)
+    edges = np.flatnonzero(np.diff(padded))
+    return edges[1::2] - edges[0::2]
+
+
+def naive(x, m, tau, eps, profile, lmin=2, vmin=2):
+    """RR, DET, L, Lmax, LAM, TT, Vmax from the full matrix, by the definitions."""
+    strict, w_rr, w_d, w_v = PROFILES[profile]
+    p = embed(x, m, tau)
+    n = len(p)
+    d = np.sqrt(((p[:, None, :] - p[None, :, :]) ** 2).sum(axis=2))
+    r = d < eps if strict else d <= eps
+    i, j = np.indices((n, n))
+    far = np.abs(i - j) >= w_rr
+    rr = r[far].sum() / far.sum()
+    lines = []
+    longest = 0
+    for k in range(-(n - 1), n):
+        if abs(k) < w_d:
+            continue
+        ls = runs(np.diagonal(r, k))
+        lines.extend(ls)
+        if k != 0 and len(ls):
+            longest = max(longest, ls.max())
+    lines = np.array(lines)
+    det = lines[lines >= lmin].sum() / lines.sum()
+    rv = r & (np.abs(i - j) >= w_v)
+    vert = np.concatenate([runs(rv[:, c]) for c in range(n)])
+    lam = vert[vert >= vmin].sum() / vert.sum()
+    return {"RR": rr, "DET": det, "L": lines[lines >= lmin].mean(), "Lmax": longest,
+            "LAM": lam, "TT": vert[vert >= vmin].mean(), "Vmax": vert.max()}
+
+
+@pytest.mark.parametrize("profile", list(PROFILES))
+@pytest.mark.parametrize("engine", ["matrix-free", "dense"])
+def test_every_profile_follows_the_definitions(rossler, noise, profile, engine):
+    for x, m, tau, eps in [(rossler[:400], 3, 6, 1.2), (noise[:300], 2, 1, 0.4)]:
+        ours = rc.rqa(x, dim=m, delay=tau, eps=eps, profile=profile, engine=engine)
+        for k, v in naive(x, m, tau, eps, profile).items():
+            assert ours[k] == pytest.approx(v, rel=1e-12), (profile, k)
+
+
+def test_histograms_give_the_measures(rossler):
+    r = rc.rqa(rossler, dim=3, delay=6, eps=1.2, lmin=3, vmin=4)
+    h = r["histograms"]
+    lengths = np.arange(len(h["diagonal"]))
+    assert h["diagonal"].dtype == np.uint64 and h["diagonal"][0] == 0
+    det = (lengths * h["diagonal"])[3:].sum() / (lengths * h["diagonal"]).sum()
+    lam = (lengths * h["vertical"])[4:].sum() / (lengths * h["vertical"]).sum()
+    assert r["DET"] == pytest.approx(det, rel=1e-13)
+    assert r["LAM"] == pytest.approx(lam, rel=1e-13)
+    assert r["RR"] == pytest.approx(r["recurrences"] / r["cells"], rel=1e-15)
+    assert isinstance(r["Lmax"], int) and isinstance(r["NMPRT"], int)
+    assert set(rc.MEASURES) <= set(r)
+
+
+def test_input_forms_give_the_same_analysis(rossler):
+    base = rc.rqa(rossler, dim=3, delay=6, eps=1.2)
+    # float32 (the data are float32-representable), a list, strided views, Fortran order
+    assert rc.rqa(rossler.astype(np.float32), dim=3, delay=6, eps=1.2) == _same(base)
+    assert rc.rqa(list(rossler), dim=3, delay=6, eps=1.2) == _same(base)
+    doubled = np.repeat(rossler, 2)
+    assert rc.rqa(doubled[::2], dim=3, delay=6, eps=1.2) == _same(base)
+    pts = embed(rossler, 3, 6)
+    for a in (pts, np.asfortranarray(pts), pts.astype(np.float32), np.ascontiguousarray(pts[:, ::-1])[:, ::-1]):
+        assert rc.rqa(a, eps=1.2) == _same(base)
+
+
+class _same:
+    """Equality of two analyses, histograms compared as arrays."""
+
+    def __init__(self, a):
+        self.a = a
+
+    def __eq__(self, b):
+        ha, hb = self.a["histograms"], b["histograms"]
+        rest = lambda d: {k: v for k, v in d.items() if k != "histograms"}
+        return rest(self.a) == rest(b) and ha["loi_line"] == hb["loi_line"] and all(
+            np.array_equal(ha[k], hb[k]) for k in ("diagonal", "vertical", "white"))
+
+
+def test_thread_counts_give_identical_results(ar1):
+    one = rc.rqa(ar1, dim=3, delay=2, rr=0.05, threads=1)
+    assert rc.rqa(ar1, dim=3, delay=2, rr=0.05, threads=3) == _same(one)
+    assert rc.rqa(ar1, dim=3, delay=2, rr=0.05) == _same(one)
+
+
+def test_threshold_rules(rossler):
+    x = rossler[:600]
+    std = rc.rqa(x, eps_std=0.1)
+    assert std["epsilon"] == pytest.approx(0.1 * x.std(), rel=1e-12)
+    pts = x[:, None]
+    diam = np.abs(pts - pts.T).max()
+    assert rc.rqa(x, eps_diameter=0.05)["epsilon"] == pytest.approx(0.05 * diam, rel=1e-12)
+    target = rc.rqa(x, dim=2, delay=3, rr=0.07)
+    assert target["RR"] >= 0.07
+    below = rc.rqa(x, dim=2, delay=3, eps=np.nextafter(target["epsilon"], 0))
+    assert below["RR"] < 0.07
+    assert rc.epsilon_for_recurrence_rate(x, 0.07, dim=2, delay=3) == target["epsilon"]
+
+
+def test_recurrence_rates_and_matrix(rossler):
+    x = rossler[:300]
+    eps = [0.2, 1.0, 0.5]
+    rates = rc.recurrence_rates(x, eps, dim=3, delay=6)
+    for e, r in zip(eps, rates):
+        R, used = rc.recurrence_matrix(x, dim=3, delay=6, eps=e)
+        assert used == e and R.dtype == bool and R.shape == (288, 288)
+        assert r == pytest.approx(R.mean(), rel=1e-14)
+        assert rc.rqa(x, dim=3, delay=6, eps=e)["RR"] == pytest.approx(R.mean(), rel=1e-14)
+        p = embed(x, 3, 6)
+        assert np.array_equal(R, np.sqrt(((p[:, None] - p[None]) ** 2).sum(-1)) <= e)
+        packed, _ = rc.recurrence_matrix(x, dim=3, delay=6, eps=e, packed=True)
+        assert np.array_equal(packed, np.packbits(R, axis=1))
+    strict = rc.recurrence_rates(x, [1.0], dim=3, delay=6, strict=True, theiler=1)
+    R, _ = rc.recurrence_matrix(x, dim=3, delay=6, eps=1.0, strict=True)
+    n = len(R)
+    assert strict[0] == pytest.approx((R.sum() - n) / (n * n - n), rel=1e-14)
+
+
+def test_cross_and_joint(rossler, noise):
+    x, y = rossler[:300], rossler[150:420]
+    c = rc.cross_rqa(x, y, dim=2, delay=3, eps=0.5, theiler=0)
+    R, _ = rc.recurrence_matrix(x, y, dim=2, delay=3, eps=0.5)
+    assert R.shape == (297, 267) and (c["rows"], c["cols"]) == R.shape
+    assert c["RR"] == pytest.approx(R.mean(), rel=1e-14)
+    j = rc.joint_rqa(x, noise[:300], dim=2, delay=3, eps=0.5)
+    Rj, _ = rc.recurrence_matrix(x, noise[:300], dim=2, delay=3, eps=0.5, joint=True)
+    Rx, _ = rc.recurrence_matrix(x, dim=2, delay=3, eps=0.5)
+    Ry, _ = rc.recurrence_matrix(noise[:300], dim=2, delay=3, eps=0.5)
+    assert np.array_equal(Rj, Rx & Ry)
+    assert j["RR"] == pytest.approx(Rj.mean(), rel=1e-14)
+
+
+def test_windows(rossler):
+    w = rc.windowed_rqa(rossler, 400, 200, dim=2, delay=3, eps=0.5)
+    starts = list(range(0, len(rossler) - 3 - 400 + 1, 200))
+    assert list(w["start"]) == starts and list(w["end"]) == [s + 400 for s in starts]
+    for k, s in enumerate(starts):
+        one = rc.rqa(rossler[s: s + 400 + 3], dim=2, delay=3, eps=0.5)
+        for m in rc.MEASURES:
+            assert w[m][k] == one[m], (k, m)
+    pd = pytest.importorskip("pandas")
+    f = rc.windowed_rqa(rossler, 400, 200, dim=2, delay=3, eps=0.5, as_frame=True)
+    assert isinstance(f, pd.DataFrame) and len(f) == len(starts)
+    assert f["Lmax"].dtype == np.uint64 and f["DET"].dtype == np.float64
+
+
+@pytest.mark.parametrize("call,error,words", [
+    (lambda x: rc.rqa(x, eps=-1.0), ValueError, "eps=-1.0: must be finite and > 0"),
+    (lambda x: rc.rqa(x, eps=float("nan")), ValueError, "eps=nan"),
+    (lambda x: rc.rqa(x, rr=1.5), ValueError, "rr=1.5: must be in (0, 1]"),
+    (lambda x: rc.rqa(x), TypeError, "give a threshold"),
+    (lambda x: rc.rqa(x, eps=1.0, rr=0.1), TypeError, "give one threshold rule"),
+    (lambda x: rc.rqa(x, eps=1.0, epsilon=2), TypeError, "unexpected keyword argument 'epsilon'"),
+    (lambda x: rc.rqa(x, eps=1.0, profile="crp"), ValueError, "profile='crp': must be one of"),
+    (lambda x: rc.rqa(x, eps=1.0, norm="l2"), ValueError, "norm='l2'"),
+    (lambda x: rc.rqa(x, eps=1.0, lmin=0), ValueError, "lmin=0: lines are at least 1 long"),
+    (lambda x: rc.rqa(x, eps=1.0, theiler=-1), ValueError, "theiler=-1: must be an integer >= 0"),
+    (lambda x: rc.rqa(x, eps=1.0, theiler=10_000), ValueError, "theiler_rr=10000: it leaves no cell"),
+    (lambda x: rc.rqa(x, eps=1.0, dim=0), ValueError, "dim, delay=(0, 1): both must be >= 1"),
+    (lambda x: rc.rqa(x, eps=1.0, dim=2000), ValueError, "needs"),
+    (lambda x: rc.rqa(x, eps=1.0, threads=0), ValueError, "threads=0"),
+    (lambda x: rc.rqa(np.zeros((3, 2, 2)), eps=1.0), ValueError, "3 dimensions"),
+    (lambda x: rc.rqa(np.array([1.0, np.inf]), eps=1.0), ValueError, "non-finite value inf at point 1"),
+    (lambda x: rc.rqa(["a", "b"], eps=1.0), TypeError, "x: not an array of numbers"),
+    (lambda x: rc.rqa(np.zeros((5, 2)), eps=1.0, dim=2), ValueError, "2-D, one point per row"),
+    (lambda x: rc.windowed_rqa(x, 1, 1, eps=1.0), ValueError, "a window holds at least 2 points"),
+    (lambda x: rc.joint_rqa(x, x[:10], eps=1.0), ValueError, "do not match"),
+    (lambda x: rc.recurrence_rates(x, [0.1, -2.0]), ValueError, "eps=-2.0"),
+    (lambda x: rc.recurrence_matrix(x, eps=1.0, max_bytes=100), MemoryError, "max_bytes=100"),
+])
+def test_argument_errors_name_the_value(rossler, call, error, words):
+    with pytest.raises(error) as e:
+        call(rossler)
+    assert words in str(e.value)

@@ -1,0 +1,81 @@
+"""Long calls: the GIL is released (another Python thread runs during one), Ctrl-C stops them
+within a moment (the engines check between tiles, columns and windows), and the thread count
+is bounded by the argument."""
+
+import os
+import signal
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import roadchaos as rc
+
+
+def long_series(n):
+    t = np.arange(n)
+    return np.sin(0.05 * t) + 0.3 * np.cos(0.011 * t)
+
+
+def test_the_gil_is_released_during_a_long_call():
+    x = long_series(60_000)
+    stamps = []
+    stop = threading.Event()
+
+    def tick():
+        while not stop.is_set():
+            stamps.append(time.perf_counter())
+            time.sleep(0.002)
+
+    t = threading.Thread(target=tick)
+    t.start()
+    time.sleep(0.05)
+    started = time.perf_counter()
+    rc.rqa(x, dim=3, delay=4, eps=0.05, threads=1)
+    ended = time.perf_counter()
+    stop.set()
+    t.join()
+    # the other thread ran in the middle of the call: with the GIL held by the call it could
+    # not have run there at all (only before the call took the GIL, or after it gave it back)
+    margin = 0.1 * (ended - started)
+    inside = [s for s in stamps if started + margin < s < ended - margin]
+    assert ended - started > 0.05 and len(inside) >= 10, (ended - started, len(inside))
+
+
+@pytest.mark.parametrize("threshold", [{"eps": 0.05}, {"rr": 0.05}])
+def test_ctrl_c_interrupts_a_long_call(threshold):
+    # N = 10^6: minutes on one thread; interrupted after 0.3 s it must stop at once
+    x = long_series(1_000_000)
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    started = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        rc.rqa(x, dim=3, delay=4, threads=1, **threshold)
+    elapsed = time.perf_counter() - started
+    timer.join()
+    assert elapsed < 10.0, elapsed
+    # the module is usable afterwards
+    assert rc.rqa(x[:500], eps=0.05)["RR"] > 0
+
+
+def test_ctrl_c_interrupts_a_sweep():
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    started = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        # 2000 x 64 points of 2000 time units: far longer than a few seconds
+        rc.sweep(np.linspace(0.5, 2.5, 2000), np.linspace(0.01, 0.2, 64), time=2000.0, threads=1)
+    timer.join()
+    assert time.perf_counter() - started < 15.0
+
+
+def test_threads_bound_the_pool():
+    # rayon's pool of the call: a thread-local check through the result would need hooks, so
+    # check what can be observed: any count gives the same bytes, and 0 is refused
+    x = long_series(5000)
+    a = rc.rqa(x, dim=2, delay=3, eps=0.1, threads=1)
+    b = rc.rqa(x, dim=2, delay=3, eps=0.1, threads=4)
+    assert {k: a[k] for k in rc.MEASURES} == {k: b[k] for k in rc.MEASURES}
+    with pytest.raises(ValueError, match="threads=0"):
+        rc.rqa(x, eps=0.1, threads=0)

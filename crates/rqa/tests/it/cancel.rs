@@ -1,0 +1,98 @@
+//! `Progress::cancel`: every long run stops when asked and returns `Cancelled`, never a
+//! result computed with skipped work; a run nobody cancels is unchanged.
+
+use roadchaos_rqa::{
+    Engine, Norm, Points, Profile, Progress, RqaError, Settings, Threshold,
+    cross_rqa_with_progress, epsilon_for_recurrence_rate_with_progress, joint_rqa_with_progress,
+    recurrence_rates_with_progress, resolve_epsilon_with_progress, rqa, rqa_with_progress,
+    windowed_rqa_with_progress,
+};
+
+fn points(n: usize, phase: f64) -> Points {
+    let x: Vec<f64> = (0..n)
+        .map(|i| (0.05 * i as f64 + phase).sin() + 0.3 * (0.011 * i as f64).cos())
+        .collect();
+    Points::delay_embedding(&x, 3, 4).unwrap()
+}
+
+/// Cancelled before the start: each entry point does no work and says so.
+#[test]
+fn a_cancelled_progress_stops_every_entry_point() {
+    let x = points(3000, 0.0);
+    let y = points(2500, 1.0);
+    let s = Settings::new(Norm::Euclidean, 0.2, Profile::Paper);
+    let rr = Settings {
+        threshold: Threshold::RecurrenceRate(0.05),
+        ..s
+    };
+    let c = s.conventions;
+    let p = Progress::new();
+    p.cancel();
+    assert!(p.is_cancelled());
+    for engine in [Engine::MatrixFree, Engine::Dense] {
+        assert_eq!(
+            rqa_with_progress(&x, &s, engine, &p),
+            Err(RqaError::Cancelled)
+        );
+        assert_eq!(
+            cross_rqa_with_progress(&x, &y, &s, engine, &p),
+            Err(RqaError::Cancelled)
+        );
+        let z = points(3000, 2.0);
+        assert_eq!(
+            joint_rqa_with_progress(&x, &s, &z, &s, engine, &p),
+            Err(RqaError::Cancelled)
+        );
+    }
+    assert_eq!(
+        rqa_with_progress(&x, &rr, Engine::MatrixFree, &p),
+        Err(RqaError::Cancelled)
+    );
+    assert_eq!(
+        resolve_epsilon_with_progress(&x, &rr, &p),
+        Err(RqaError::Cancelled)
+    );
+    assert_eq!(
+        epsilon_for_recurrence_rate_with_progress(&x, Norm::Euclidean, 0.05, &c, &p),
+        Err(RqaError::Cancelled)
+    );
+    assert_eq!(
+        recurrence_rates_with_progress(&x, Norm::Euclidean, &[0.1, 0.2], &c, &p),
+        Err(RqaError::Cancelled)
+    );
+    assert_eq!(
+        windowed_rqa_with_progress(&x, &s, 500, 250, Engine::MatrixFree, &p),
+        Err(RqaError::Cancelled)
+    );
+    // the engines skipped their tiles and columns: nothing was counted as done
+    assert_eq!(p.get().0, 0);
+}
+
+/// Cancelled from another thread while it runs: the analysis returns early, with part of its
+/// tiles left undone, and a fresh `Progress` on the same input gives the full result.
+#[test]
+fn a_run_cancelled_from_another_thread_stops_early() {
+    let x = points(60_000, 0.0);
+    let s = Settings::new(Norm::Euclidean, 0.05, Profile::Paper);
+    let p = Progress::new();
+    let result = std::thread::scope(|scope| {
+        let run = scope.spawn(|| rqa_with_progress(&x, &s, Engine::MatrixFree, &p));
+        // cancel once the first tiles are done
+        while p.get().0 == 0 {
+            std::thread::yield_now();
+        }
+        p.cancel();
+        run.join().unwrap()
+    });
+    assert_eq!(result, Err(RqaError::Cancelled));
+    let (done, total) = p.get();
+    assert!(
+        done < total,
+        "{done} of {total}: the tiles after the cancel were not skipped"
+    );
+    let small = points(800, 0.0);
+    assert_eq!(
+        rqa_with_progress(&small, &s, Engine::MatrixFree, &Progress::new()),
+        rqa(&small, &s, Engine::MatrixFree)
+    );
+}

@@ -90,7 +90,7 @@ fn scaled(
 
 /// The ε of `settings` for the auto-recurrence of `x`: positive, except that a target
 /// recurrence rate the line of identity alone reaches gives ε = 0 (see
-/// [`epsilon_for_recurrence_rate`]).
+/// [`epsilon_for_recurrence_rate`](crate::epsilon_for_recurrence_rate)).
 pub fn resolve_epsilon(x: &Points, settings: &Settings) -> Result<f64, RqaError> {
     resolve_epsilon_with_progress(x, settings, &Progress::new())
 }

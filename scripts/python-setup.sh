@@ -12,6 +12,6 @@ venv=target/py-venv
 command -v python3 > /dev/null || skip "no python3"
 rm -rf "$venv"
 python3 -m venv "$venv" > /dev/null 2>&1 || skip "python3 -m venv failed (the venv module missing?)"
-"$venv/bin/python" -m pip install -q --disable-pip-version-check -r crates/py/requirements-test.txt \
+"$venv/bin/python" -m pip install -q --disable-pip-version-check --no-compile -r crates/py/requirements-test.txt \
   > target/py-venv.log 2>&1 || skip "pip install -r crates/py/requirements-test.txt failed (no PyPI?): see target/py-venv.log"
 echo "python package check: $("$venv/bin/python" --version), $("$venv/bin/maturin" --version)"

@@ -2,9 +2,10 @@
 //! `python/roadchaos/`, adds the `pandas` conversions and the `melnikov` namespace). Glue
 //! only: every number comes from the library crates.
 //!
-//! - [`analysis`]: `rqa`, `cross_rqa`, `joint_rqa`, `windowed_rqa`, `recurrence_rates`,
-//!   `epsilon_for_recurrence_rate`, `recurrence_matrix`.
-//! - [`experiments`]: `simulate`, `sweep`, `basin`, `melnikov_critical`.
+//! - [`analysis`] holds `rqa`, `cross_rqa`, `joint_rqa`, `windowed_rqa`, `recurrence_rates`,
+//!   `epsilon_for_recurrence_rate`, `recurrence_matrix`;
+//! - [`significance`] holds `surrogate_test`;
+//! - [`experiments`] holds `simulate`, `sweep`, `basin`, `melnikov_critical`.
 //! - [`input`]: NumPy arrays to the engine's points; [`options`]: keyword options, checked by
 //!   name; [`run`]: long calls without the GIL, interrupted by Ctrl-C, on `threads` threads.
 
@@ -13,6 +14,7 @@ mod experiments;
 mod input;
 mod options;
 mod run;
+mod significance;
 
 use pyo3::prelude::*;
 
@@ -26,6 +28,7 @@ fn _roadchaos(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analysis::recurrence_rates, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::epsilon_for_recurrence_rate, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::recurrence_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(significance::surrogate_test, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::simulate_py, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::basin, m)?)?;

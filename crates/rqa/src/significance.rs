@@ -250,6 +250,9 @@ pub fn surrogate_test_with(
     let observed_statistics = statistics_of(points, &observed)?;
     progress.advance(1);
     let analyse = |p: &Points, seed: u64, iterations: usize, spectral_error: Option<f64>| {
+        if progress.is_cancelled() {
+            return Err(RqaError::Cancelled);
+        }
         let run = rqa_with_progress(p, settings, engine, &Progress::new()).and_then(|a| {
             Ok(SurrogateRun {
                 seed,

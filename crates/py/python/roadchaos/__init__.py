@@ -33,6 +33,7 @@ __all__ = [
     "recurrence_rates",
     "epsilon_for_recurrence_rate",
     "recurrence_matrix",
+    "surrogate_test",
     "simulate",
     "sweep",
     "basin",
@@ -163,6 +164,28 @@ def recurrence_matrix(x: ArrayLike, y: Optional[ArrayLike] = None, **options: An
     origin="lower")`` draws it as the paper does).
     """
     return _rs.recurrence_matrix(x, y, **options)
+
+
+@_with_doc(_RQA_OPTIONS + """    n: the number of surrogates (199 resolve p-values to 0.005).
+    kind: ``"shuffle"``, ``"block-shuffle"`` (with ``block_len``), ``"phase"``, ``"aaft"``,
+        ``"iaaft"`` (default; ``iaaft_tolerance``, ``iaaft_iterations``) or ``"twin"``
+        (``twin_separation``). A 1-D series is surrogated as a series and then embedded; a
+        2-D array's columns are surrogated together (twins: its points walked).
+    seed: surrogate i is drawn from a seed derived from (seed, i): the same on any machine and
+        thread count.
+""")
+def surrogate_test(x: ArrayLike, n: int, **options: Any) -> dict:
+    """Every measure of ``x`` against its distribution over ``n`` surrogates, each analysed
+    with the same options (a relative threshold is resolved on each surrogate).
+
+    Returns a dict: ``observed`` (the measures of ``x`` and its ``epsilon``), ``measures``
+    (per measure: ``observed``, ``mean``, ``std``, ``quantiles`` at ``quantile_levels``, the rank
+    p-values ``p_greater``, ``p_less`` = (k + 1) / (n + 1) and ``p_two_sided``, and ``z``,
+    None where the surrogates all agree), ``surrogates`` (columns, one row per surrogate:
+    ``seed``, ``epsilon``, every measure, ``iterations``, ``spectral_error``) and
+    ``points_with_twins`` (twin surrogates, else None).
+    """
+    return _rs.surrogate_test(x, int(n), **options)
 
 
 _MODEL_OPTIONS = """

@@ -96,3 +96,35 @@ fn a_run_cancelled_from_another_thread_stops_early() {
         rqa(&small, &s, Engine::MatrixFree)
     );
 }
+
+/// A surrogate test stops between surrogates: each one's analysis checks the progress first.
+#[cfg(feature = "surrogates")]
+#[test]
+fn a_cancelled_surrogate_test_stops() {
+    use roadchaos_rqa::surrogates::Kind;
+    use roadchaos_rqa::{SurrogateInput, SurrogateMethod, surrogate_test};
+    let x: Vec<f64> = (0..600).map(|i| (0.07 * i as f64).sin()).collect();
+    let s = Settings::new(Norm::Euclidean, 0.1, Profile::Paper);
+    let input = SurrogateInput::Series {
+        x: &x,
+        dim: 2,
+        delay: 3,
+    };
+    let method = SurrogateMethod::Series(Kind::Shuffle);
+    let p = Progress::new();
+    p.cancel();
+    assert_eq!(
+        surrogate_test(input, method, 9, 1, &s, Engine::MatrixFree, &p).map(|t| t.surrogates.len()),
+        Err(RqaError::Cancelled)
+    );
+    let fresh = surrogate_test(
+        input,
+        method,
+        9,
+        1,
+        &s,
+        Engine::MatrixFree,
+        &Progress::new(),
+    );
+    assert_eq!(fresh.map(|t| t.surrogates.len()), Ok(9));
+}

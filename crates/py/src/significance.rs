@@ -3,7 +3,7 @@
 
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyDictMethods};
+use pyo3::types::{IntoPyDict, PyDict, PyDictMethods};
 use roadchaos_rqa::surrogates::{Kind, QUANTILE_LEVELS};
 use roadchaos_rqa::{Measures, SurrogateInput, SurrogateMethod, surrogate_test as test_of};
 
@@ -94,12 +94,16 @@ pub(crate) fn surrogate_test<'py>(
             "a test needs at least 1 surrogate (199 give p-values down to 0.005)",
         ));
     }
-    // a 1-D series is surrogated as a series and embedded after; a 2-D array as points
-    let series: Option<Vec<f64>> = match x.extract::<numpy::PyReadonlyArray1<'py, f64>>() {
-        Ok(a) => Some(a.as_array().to_vec()),
-        Err(_) => None,
-    };
     let p = points("x", x, e)?;
+    // a 1-D series (any dtype, or a list) is surrogated as a series and embedded after; a 2-D
+    // array as points
+    let as_f64 = PyModule::import(py, "numpy")?
+        .getattr("asarray")?
+        .call((x,), Some(&[("dtype", "float64")].into_py_dict(py)?))?;
+    let series: Option<Vec<f64>> = as_f64
+        .extract::<numpy::PyReadonlyArray1<'py, f64>>()
+        .ok()
+        .map(|a| a.as_array().to_vec());
     let test = interruptible(py, t, |progress| {
         let input = match &series {
             Some(v) => SurrogateInput::Series {

@@ -43,6 +43,17 @@ def test_same_seed_same_test_any_threads():
     assert np.all(a["surrogates"]["RR"] >= 0.05) and np.all(a["surrogates"]["iterations"] >= 1)
 
 
+def test_a_series_is_surrogated_as_a_series_whatever_its_dtype():
+    # float32 and list input are the same 1-D series: the same surrogates, not surrogates of
+    # the embedded coordinates
+    x = np.random.default_rng(4).standard_normal(300).astype(np.float32)
+    a = rc.surrogate_test(x.astype(np.float64), 5, dim=2, delay=3, eps=0.5, kind="phase")
+    for other in (x, list(x.astype(np.float64))):
+        b = rc.surrogate_test(other, 5, dim=2, delay=3, eps=0.5, kind="phase")
+        for k in a["surrogates"]:
+            assert np.array_equal(a["surrogates"][k], b["surrogates"][k]), k
+
+
 def test_twin_surrogates_of_points():
     x = logistic(600)
     pts = np.stack([x[:-1], x[1:]], axis=1)

@@ -61,7 +61,7 @@ fn check_windows(s: &Settings, n: usize) -> PyResult<()> {
 }
 
 /// Every measure by its name ([`Measures::NAMES`]) into `d`.
-fn put_measures(d: &Bound<'_, PyDict>, m: &Measures) -> PyResult<()> {
+pub(crate) fn put_measures(d: &Bound<'_, PyDict>, m: &Measures) -> PyResult<()> {
     for (name, value) in Measures::NAMES.iter().zip(m.values()) {
         if COUNTS.contains(name) {
             d.set_item(*name, value as u64)?;

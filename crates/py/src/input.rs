@@ -34,12 +34,16 @@ pub(crate) fn points(name: &str, x: &Bound<'_, PyAny>, e: Embedding) -> PyResult
     if let Ok(a) = x.extract::<PyReadonlyArrayDyn<'_, f32>>() {
         return from_view(name, a.as_array(), e);
     }
+    points(name, &as_float64(name, x)?, e)
+}
+
+/// `numpy.asarray(x, dtype="float64")`: a list or an integer array as the engine reads it.
+pub(crate) fn as_float64<'py>(name: &str, x: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     let py = x.py();
-    let converted = PyModule::import(py, "numpy")?
+    PyModule::import(py, "numpy")?
         .getattr("asarray")?
         .call((x,), Some(&[("dtype", "float64")].into_py_dict(py)?))
-        .map_err(|err| PyTypeError::new_err(format!("{name}: not an array of numbers ({err})")))?;
-    points(name, &converted, e)
+        .map_err(|err| PyTypeError::new_err(format!("{name}: not an array of numbers ({err})")))
 }
 
 /// Points from an array view of any element type that widens to `f64`.

@@ -154,8 +154,8 @@ pub(crate) fn norm(o: &mut Options<'_>, key: &'static str) -> PyResult<Norm> {
     })
 }
 
-/// The threshold rule: exactly one of `eps`, `eps_std`, `eps_diameter`, `rr` (named with
-/// `prefix`, for the second series of a joint analysis: `y_eps`, …).
+/// The threshold rule: exactly one of the options `keys` names (`eps`, `eps_std`,
+/// `eps_diameter`, `rr`: [`THRESHOLD`]).
 pub(crate) fn threshold(o: &mut Options<'_>, keys: [&'static str; 4]) -> PyResult<Threshold> {
     let mut given = Vec::new();
     for (i, key) in keys.iter().enumerate() {

@@ -3,11 +3,12 @@
 
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
-use pyo3::types::{IntoPyDict, PyDict, PyDictMethods};
+use pyo3::types::{PyDict, PyDictMethods};
 use roadchaos_rqa::surrogates::{Kind, QUANTILE_LEVELS};
 use roadchaos_rqa::{Measures, SurrogateInput, SurrogateMethod, surrogate_test as test_of};
 
-use crate::input::points;
+use crate::analysis::put_measures;
+use crate::input::{as_float64, points};
 use crate::options::{Options, THRESHOLD, embedding, engine, settings, threads};
 use crate::run::{Failure, bad, interruptible};
 
@@ -97,9 +98,7 @@ pub(crate) fn surrogate_test<'py>(
     let p = points("x", x, e)?;
     // a 1-D series (any dtype, or a list) is surrogated as a series and embedded after; a 2-D
     // array as points
-    let as_f64 = PyModule::import(py, "numpy")?
-        .getattr("asarray")?
-        .call((x,), Some(&[("dtype", "float64")].into_py_dict(py)?))?;
+    let as_f64 = as_float64("x", x)?;
     let series: Option<Vec<f64>> = as_f64
         .extract::<numpy::PyReadonlyArray1<'py, f64>>()
         .ok()
@@ -117,9 +116,7 @@ pub(crate) fn surrogate_test<'py>(
     })?;
     let d = PyDict::new(py);
     let observed = PyDict::new(py);
-    for (name, v) in Measures::NAMES.iter().zip(test.observed.measures.values()) {
-        observed.set_item(*name, v)?;
-    }
+    put_measures(&observed, &test.observed.measures)?;
     observed.set_item("epsilon", test.observed.epsilon)?;
     d.set_item("observed", observed)?;
     let measures = PyDict::new(py);

@@ -21,7 +21,9 @@ def test_a_deterministic_map_beats_every_shuffle():
     t = rc.surrogate_test(logistic(400), 19, dim=2, delay=1, eps=0.1, kind="shuffle")
     det = t["measures"]["DET"]
     assert det["p_greater"] == 1 / 20 and det["p_two_sided"] == 2 / 20
-    assert det["observed"] == rc.rqa(logistic(400), dim=2, delay=1, eps=0.1)["DET"]
+    direct = rc.rqa(logistic(400), dim=2, delay=1, eps=0.1)
+    assert t["observed"] == {k: direct[k] for k in (*rc.MEASURES, "epsilon")}
+    assert isinstance(t["observed"]["Lmax"], int)
     s = t["surrogates"]
     assert len(s["seed"]) == 19 and np.all(s["DET"] < det["observed"])
     assert det["mean"] == pytest.approx(s["DET"].mean(), rel=1e-12)

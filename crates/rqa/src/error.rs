@@ -7,6 +7,12 @@ pub enum RqaError {
     /// The series has no points.
     #[error("empty series")]
     EmptySeries,
+    /// The series has more than [`MAX_POINTS`](crate::MAX_POINTS) points.
+    #[error("{n} points: a series may have at most {max} (2^32 - 1)", max = crate::MAX_POINTS)]
+    TooManyPoints {
+        /// The number of points.
+        n: usize,
+    },
     /// The run was stopped by [`Progress::cancel`](crate::Progress::cancel) (from another
     /// thread: Ctrl-C in an interactive session) before it finished.
     #[error("cancelled before the analysis finished")]

@@ -94,7 +94,7 @@ pub use error::RqaError;
 pub use lines::Histograms;
 pub use measures::{Measures, trend};
 pub use partial::{Partial, Segment, merge_partials, part_columns, partial_cross_rqa, partial_rqa};
-pub use points::Points;
+pub use points::{MAX_POINTS, Points};
 pub use recurrence_network::{
     NETWORK_STATISTICS, RecurrenceNetwork, network_bytes, network_statistics, recurrence_network,
     recurrence_network_with_progress, transitivity_dimension,

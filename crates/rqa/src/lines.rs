@@ -37,120 +37,154 @@ impl Histograms {
 pub(crate) struct Rules {
     pub(crate) black: Border,
     pub(crate) white: Option<Border>,
+    /// A part's stretch of a diagonal: a run of recurrences that begins at the tracker's origin
+    /// is kept apart in [`Tracker::head`] when it ends, not recorded (the merge joins it to the
+    /// neighbouring part's).
+    pub(crate) keep_head: bool,
 }
 
-/// Runs of ones (black) and zeros (white) along one line of the matrix, fed 64 entries at a time.
-/// 16 bytes: the engines keep one per column and per diagonal of an `N × N` matrix.
+/// The runs of ones (black) and zeros (white) along one line of the matrix, fed its words of
+/// recurrences in order of position. Only the latest run of ones is held, as positions: a word
+/// without recurrences needs not be fed at all (the white run it belongs to is the gap between
+/// two runs of ones, or between the line's ends and a run), so a tracker costs nothing where the
+/// matrix is empty and one step per run of ones where it is not. 16 bytes: the engines keep one
+/// per column and per diagonal of an `N × N` matrix.
+///
+/// Positions are `u32` (lines of up to 2³² − 1 entries: the engines refuse longer ones).
 pub(crate) struct Tracker {
-    black: u32,
-    white: u32,
-    /// Whether the current black (white) run began at the line's first entry.
-    black_at_start: bool,
-    white_at_start: bool,
-    /// Whether nothing has been fed yet.
-    fresh: bool,
-    rules: Rules,
+    /// The line's first position (or the first of a part's stretch of it).
+    origin: u32,
+    /// The latest run of ones, `[start, end)`; `start == end == origin` before the first.
+    start: u32,
+    end: u32,
+    /// With [`Rules::keep_head`]: the length of the run that began at the origin, once it ended.
+    head: u32,
 }
 
 impl Tracker {
-    pub(crate) fn new(rules: Rules) -> Self {
+    /// A line (or stretch) whose first entry is at position `origin`.
+    pub(crate) fn new(origin: usize) -> Self {
+        let o = origin as u32;
         Self {
-            black: 0,
-            white: 0,
-            black_at_start: false,
-            white_at_start: false,
-            fresh: true,
-            rules,
+            origin: o,
+            start: o,
+            end: o,
+            head: 0,
         }
     }
 
     #[inline(always)]
     fn emit(hist: &mut [u64], len: u32, touches: bool, rule: Border) {
-        if !(touches && rule == Border::Exclude) {
-            hist[len as usize] += 1;
-        }
+        hist[len as usize] += u64::from(!(touches && rule == Border::Exclude));
     }
 
-    /// Feeds the low `nbits` bits of `word` (higher bits must be zero). Always inlined, so that
-    /// it is compiled into the engines' feature-specific builds.
+    /// Feeds `word`, whose bit `t` is the entry at position `at + t` (only bits of positions
+    /// inside the line may be set; zeros need not be fed). Always inlined, so that it is
+    /// compiled into the engines' feature-specific builds.
     #[inline(always)]
     pub(crate) fn feed(
         &mut self,
-        mut word: u64,
-        nbits: usize,
+        word: u64,
+        at: usize,
+        rules: Rules,
         black: &mut [u64],
         white: &mut [u64],
     ) {
-        if nbits == 0 {
-            return;
-        }
-        // most words of a sparse matrix are empty: extend (or start) the white run at once
-        if word == 0 {
-            if self.black > 0 {
-                Self::emit(black, self.black, self.black_at_start, self.rules.black);
-                self.black = 0;
-            }
-            if self.white == 0 {
-                self.white_at_start = self.fresh;
-            }
-            self.white += nbits as u32;
-            self.fresh = false;
-            return;
-        }
-        let mut rem = nbits as u32;
-        while rem > 0 {
-            let t;
-            if word & 1 == 1 {
-                t = word.trailing_ones().min(rem);
-                if self.white > 0 {
-                    if let Some(rule) = self.rules.white {
-                        Self::emit(white, self.white, self.white_at_start, rule);
-                    }
-                    self.white = 0;
-                }
-                if self.black == 0 {
-                    self.black_at_start = self.fresh;
-                }
-                self.black += t;
-            } else {
-                t = word.trailing_zeros().min(rem);
-                if self.black > 0 {
-                    Self::emit(black, self.black, self.black_at_start, self.rules.black);
-                    self.black = 0;
-                }
-                if self.white == 0 {
-                    self.white_at_start = self.fresh;
-                }
-                self.white += t;
-            }
-            word = if t >= 64 { 0 } else { word >> t };
-            rem -= t;
-            self.fresh = false;
+        let at = at as u32;
+        let mut w = word;
+        while w != 0 {
+            // the lowest run of ones, [s, e): adding its lowest bit carries through it
+            let s = w.trailing_zeros();
+            let next = w.wrapping_add(1u64 << s);
+            let e = next.trailing_zeros();
+            w &= next;
+            self.run(at + s, at + e, rules, black, white);
         }
     }
 
-    /// The run of recurrences still open at the end of what was fed, taken out unrecorded (a
-    /// part's open segment, which the merge joins to its neighbour's).
-    #[inline]
-    pub(crate) fn take_open_run(&mut self) -> usize {
-        let open = self.black as usize;
-        self.black = 0;
-        open
-    }
-
-    /// Ends the line: the last runs touch the far border.
-    #[inline]
-    pub(crate) fn finish(&mut self, black: &mut [u64], white: &mut [u64]) {
-        if self.black > 0 {
-            Self::emit(black, self.black, true, self.rules.black);
+    /// A run of ones `[s, e)`, `s >= end`.
+    #[inline(always)]
+    fn run(&mut self, s: u32, e: u32, rules: Rules, black: &mut [u64], white: &mut [u64]) {
+        let open = self.end != self.start;
+        if open && s == self.end {
+            self.end = e;
+            return;
         }
-        if self.white > 0
-            && let Some(rule) = self.rules.white
+        if open {
+            self.close(rules, black);
+        }
+        if let Some(rule) = rules.white
+            && s > self.end
         {
-            Self::emit(white, self.white, true, rule);
+            Self::emit(white, s - self.end, self.end == self.origin, rule);
         }
-        self.black = 0;
-        self.white = 0;
-        self.fresh = true;
+        self.start = s;
+        self.end = e;
+    }
+
+    /// Records the latest run of ones, which is followed by a zero.
+    #[inline(always)]
+    fn close(&mut self, rules: Rules, black: &mut [u64]) {
+        let touches = self.start == self.origin;
+        if rules.keep_head && touches {
+            self.head = self.end - self.start;
+        } else {
+            Self::emit(black, self.end - self.start, touches, rules.black);
+        }
+    }
+
+    /// Ends the line at position `end` (exclusive): its last runs touch the far border. The
+    /// tracker is then as new.
+    #[inline]
+    pub(crate) fn finish(
+        &mut self,
+        end: usize,
+        rules: Rules,
+        black: &mut [u64],
+        white: &mut [u64],
+    ) {
+        let end = end as u32;
+        if self.end != self.start {
+            let touches = self.start == self.origin || self.end == end;
+            Self::emit(black, self.end - self.start, touches, rules.black);
+        }
+        if let Some(rule) = rules.white
+            && end > self.end
+        {
+            Self::emit(white, end - self.end, true, rule);
+        }
+        *self = Self::new(self.origin as usize);
+    }
+
+    /// A part's stretch ends at `end` (exclusive): its runs of ones at the stretch's two ends,
+    /// `(head, tail)`, taken out unrecorded (the whole stretch `(len, len)` when one run spans
+    /// it); the inner runs are recorded in `black` with the rules' black border rule. The
+    /// tracker is then as new.
+    pub(crate) fn take_ends(
+        &mut self,
+        end: usize,
+        rules: Rules,
+        black: &mut [u64],
+    ) -> (usize, usize) {
+        let end = end as u32;
+        let open = self.end != self.start;
+        let len = (self.end - self.start) as usize;
+        let ends = if open && self.start == self.origin {
+            // the run from the origin is the only one
+            if self.end == end {
+                (len, len)
+            } else {
+                (len, 0)
+            }
+        } else if open && self.end == end {
+            (self.head as usize, len)
+        } else {
+            if open {
+                Self::emit(black, self.end - self.start, false, rules.black);
+            }
+            (self.head as usize, 0)
+        };
+        *self = Self::new(self.origin as usize);
+        ends
     }
 }

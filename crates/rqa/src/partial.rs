@@ -162,7 +162,7 @@ fn band(
     for (b, col) in swept.columns.iter_mut().enumerate() {
         for (c, t) in col.trackers.iter_mut().enumerate() {
             if c0 + 64 * b + c < c1 {
-                t.finish(&mut h.vertical, &mut h.white);
+                t.finish(rows, col.rules, &mut h.vertical, &mut h.white);
             }
         }
     }
@@ -184,12 +184,9 @@ fn band(
                 continue;
             }
             let stretch = e - a;
-            let (head, tail) = if diag.head_closed[c] {
-                (diag.head[c], diag.trackers[c].take_open_run())
-            } else {
-                debug_assert_eq!(diag.head[c], stretch, "an open head spans the stretch");
-                (stretch, stretch)
-            };
+            // the inner runs are recorded; the runs at the stretch's ends are taken out
+            let h = &mut swept.histograms;
+            let (head, tail) = diag.trackers[c].take_ends(e, diag.rules, &mut h.diagonal);
             if head > 0 || tail > 0 {
                 segments.push(Segment {
                     diagonal: idx,
@@ -199,9 +196,6 @@ fn band(
                     tail,
                 });
             }
-            // the inner runs are recorded; what is left open is the tail, taken above
-            let h = &mut swept.histograms;
-            diag.trackers[c].finish(&mut h.diagonal, &mut h.unused);
         }
     }
     let h = swept.histograms;

@@ -20,6 +20,17 @@ pub struct Points {
     source_std: f64,
 }
 
+/// The most points a series may have: the engines' run trackers hold positions as `u32`.
+pub const MAX_POINTS: usize = u32::MAX as usize;
+
+/// Refuses a series of more than [`MAX_POINTS`] points.
+fn check_count(n: usize) -> Result<(), RqaError> {
+    if n > MAX_POINTS {
+        return Err(RqaError::TooManyPoints { n });
+    }
+    Ok(())
+}
+
 impl Points {
     /// A multivariate series given column by column (`columns[d][i]` is coordinate `d` of point
     /// `i`), e.g. two simulated coordinates `[y, x2]`.
@@ -28,6 +39,7 @@ impl Points {
         if n == 0 {
             return Err(RqaError::EmptySeries);
         }
+        check_count(n)?;
         for (dim, c) in columns.iter().enumerate() {
             if c.len() != n {
                 return Err(RqaError::DimMismatch {
@@ -77,6 +89,7 @@ impl Points {
             });
         }
         let n = x.len() - (m - 1) * tau;
+        check_count(n)?;
         let coords = (0..m).map(|d| x[d * tau..d * tau + n].to_vec()).collect();
         Ok(Self {
             coords,
@@ -177,4 +190,20 @@ fn std_of(values: impl Iterator<Item = f64> + Clone) -> f64 {
     let mean = sum / n as f64;
     let var = values.map(|v| (v - mean) * (v - mean)).sum::<f64>() / n as f64;
     var.sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_series_longer_than_the_trackers_positions_is_refused() {
+        assert_eq!(check_count(MAX_POINTS), Ok(()));
+        let err = check_count(MAX_POINTS + 1).unwrap_err();
+        assert_eq!(err, RqaError::TooManyPoints { n: MAX_POINTS + 1 });
+        assert_eq!(
+            err.to_string(),
+            "4294967296 points: a series may have at most 4294967295 (2^32 - 1)"
+        );
+    }
 }

@@ -53,11 +53,8 @@ pub(crate) fn transpose64(a: &mut [u64; 64]) {
 pub(crate) struct TrackerBlock {
     pub(crate) trackers: Vec<Tracker>,
     pub(crate) counts: Vec<u64>,
-    /// Open ends only (a part's band): the recurrences from the first entry of each of the
-    /// block's stretches on, while `head_closed` is false.
-    pub(crate) head: Vec<usize>,
-    /// Open ends only: whether a stretch's first run of recurrences has ended.
-    pub(crate) head_closed: Vec<bool>,
+    /// The runs the block's trackers record.
+    pub(crate) rules: Rules,
 }
 
 /// Histograms of one worker thread.
@@ -125,7 +122,7 @@ pub(crate) fn tiled(
     for (b, col) in swept.columns.iter_mut().enumerate() {
         for (c, t) in col.trackers.iter_mut().enumerate() {
             if 64 * b + c < cols {
-                t.finish(&mut h.vertical, &mut h.white);
+                t.finish(rows, col.rules, &mut h.vertical, &mut h.white);
             }
         }
     }
@@ -145,8 +142,10 @@ pub(crate) fn tiled(
                     counts[(rows as isize - 1 - k) as usize] = diag.counts[c];
                 }
                 if k.unsigned_abs() >= conv.theiler_diagonal {
+                    // diagonal k holds the columns [max(k, 0), min(cols, rows + k))
+                    let end = (rows as isize + k).min(cols as isize) as usize;
                     let h = &mut swept.histograms;
-                    diag.trackers[c].finish(&mut h.diagonal, &mut h.unused);
+                    diag.trackers[c].finish(end, diag.rules, &mut h.diagonal, &mut h.unused);
                 }
             }
         }
@@ -180,10 +179,12 @@ pub(crate) fn tiled(
 /// Feeds the tiles of the columns `band` of `src` to the trackers: with `mirror` (a symmetric
 /// `src`, every column) only the upper triangle's tiles, their rows mirrored into the columns;
 /// without it every row of the band. With `open_ends` (a part of a split analysis) the
-/// diagonals' stretches inside the band keep their first run of recurrences apart, in
-/// [`TrackerBlock::head`], and record their inner runs as lines that touch no border (the
+/// diagonals' stretches inside the band keep their first run of recurrences apart
+/// ([`Rules::keep_head`]) and record their inner runs as lines that touch no border (the
 /// merge applies the border rule to the joined runs); without it the trackers apply the
 /// conventions' border rule.
+///
+/// Trackers take positions: a column's are rows `i`, a diagonal's are columns `j`.
 pub(crate) fn sweep(
     src: &dyn Source,
     conv: &Conventions,
@@ -209,42 +210,52 @@ pub(crate) fn sweep(
             conv.border
         },
         white: None,
+        keep_head: open_ends,
     };
     let rules_v = Rules {
         black: conv.border,
         white: Some(conv.white_border),
+        keep_head: false,
     };
-    let block = |rules: Rules| {
+    let block = |rules: Rules, origin: &dyn Fn(usize) -> usize| {
         Mutex::new(TrackerBlock {
-            trackers: (0..64).map(|_| Tracker::new(rules)).collect(),
+            trackers: (0..64).map(|c| Tracker::new(origin(c))).collect(),
             counts: vec![0; 64],
-            head: if open_ends { vec![0; 64] } else { Vec::new() },
-            head_closed: if open_ends {
-                vec![false; 64]
-            } else {
-                Vec::new()
-            },
+            rules,
         })
     };
     // column blocks by (j − first) / 64; diagonal blocks by (k − first + 64 shift) / 64,
     // k = j − i, where the upper triangle of a symmetric matrix needs no shift (k >= 1) and
     // the lowest diagonal that meets the band, first + 1 − rows, lands in block 0
     let shift = if mirror { 0 } else { row_tiles };
-    let columns: Vec<Mutex<TrackerBlock>> = (0..col_tiles).map(|_| block(rules_v)).collect();
-    let diagonals: Vec<Mutex<TrackerBlock>> =
-        (0..col_tiles + shift).map(|_| block(rules_d)).collect();
+    let columns: Vec<Mutex<TrackerBlock>> =
+        (0..col_tiles).map(|_| block(rules_v, &|_| 0)).collect();
+    // diagonal k's stretch in the band begins at column max(k, first)
+    let diagonals: Vec<Mutex<TrackerBlock>> = (0..col_tiles + shift)
+        .map(|b| {
+            block(rules_d, &|c| {
+                let k = (64 * b + c) as isize - (64 * shift) as isize + band.start as isize;
+                k.max(band.start as isize) as usize
+            })
+        })
+        .collect();
     let longest = rows.max(src.cols());
     let workers = worker_count();
     let hists: Vec<Mutex<WorkerHistograms>> = (0..workers)
         .map(|_| Mutex::new(WorkerHistograms::new(longest)))
         .collect();
+    // wavefronts of super-tiles (S × S tiles, row by row inside): the same order constraints,
+    // and the coordinates and trackers of a super-tile stay in cache while it is processed
+    let sup = (row_tiles.max(col_tiles) / 32).clamp(1, 16);
     let run = TileRun {
         src,
         rows,
+        sup,
+        row_tiles,
+        col_tiles,
         first: band.start,
         end: band.end,
         mirror,
-        open_ends,
         shift,
         wd: conv.theiler_diagonal,
         wv: conv.theiler_vertical,
@@ -253,9 +264,6 @@ pub(crate) fn sweep(
         hists: &hists,
         progress,
     };
-    // wavefronts of super-tiles (S × S tiles, row by row inside): the same order constraints,
-    // and the coordinates and trackers of a super-tile stay in cache while it is processed
-    let sup = (row_tiles.max(col_tiles) / 32).clamp(1, 16);
     let (super_rows, super_cols) = (row_tiles.div_ceil(sup), col_tiles.div_ceil(sup));
     // below ~2000 × 2000 entries the whole matrix takes about a millisecond: one thread, no joins
     let parallel = row_tiles.max(col_tiles) >= SERIAL_BELOW_TILES;
@@ -267,15 +275,7 @@ pub(crate) fn sweep(
         } else {
             (s + 1).min(super_rows)
         };
-        for_each_in(parallel, lo..hi, |p| {
-            let q = s - p;
-            for bi in p * sup..((p + 1) * sup).min(row_tiles) {
-                let first = if mirror { bi.max(q * sup) } else { q * sup };
-                for bj in first..((q + 1) * sup).min(col_tiles) {
-                    tile(&run, bi, bj);
-                }
-            }
-        });
+        for_each_in(parallel, lo..hi, |p| super_tile(&run, p, s - p));
     }
     let inner = |m: Mutex<TrackerBlock>| m.into_inner().expect("no panics while locked");
     let mut histograms = WorkerHistograms::new(longest);
@@ -297,13 +297,16 @@ const SERIAL_BELOW_TILES: usize = 32;
 struct TileRun<'a> {
     src: &'a dyn Source,
     rows: usize,
+    /// Tiles per side of a super-tile.
+    sup: usize,
+    /// Tiles per column and per row of the swept band.
+    row_tiles: usize,
+    col_tiles: usize,
     /// The swept columns, `[first, end)`.
     first: usize,
     end: usize,
     /// Auto-recurrence: only the upper triangle's tiles, the rows mirrored into the columns.
     mirror: bool,
-    /// The diagonals' first runs kept apart (see [`sweep`]).
-    open_ends: bool,
     /// Diagonal `k` has slot `(k − first + 64 shift) mod 64` of block
     /// `(k − first + 64 shift) / 64`.
     shift: usize,
@@ -325,44 +328,55 @@ fn low(len: usize) -> u64 {
     if len >= 64 { !0 } else { (1u64 << len) - 1 }
 }
 
-/// Tile `(bi, bj)` (`bi <= bj` when mirrored): rows `64 bi…`, columns `first + 64 bj…`. Compiled for AVX-512 and
-/// AVX2 with `popcnt`/`bmi` besides the baseline (the run trackers and transposes are inlined
-/// here: in the baseline build, counting bits alone is a dozen instructions).
+/// Super-tile `(p, q)` (`p <= q` when mirrored): its tiles row by row, then its cells counted
+/// in the progress at once (and the cancellation checked once: shared counters touched per tile
+/// would bounce between the cores' caches). Compiled for AVX-512 and AVX2 with `popcnt`/`bmi`
+/// besides the baseline (the run trackers and transposes are inlined here: in the baseline
+/// build, counting bits alone is a dozen instructions).
 #[multiversion::multiversion(targets(
     "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
     "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
 ))]
-fn tile(run: &TileRun, bi: usize, bj: usize) {
+fn super_tile(run: &TileRun, p: usize, q: usize) {
     if run.progress.is_cancelled() {
         return;
     }
-    run.tile_body(bi, bj);
+    let mut hist = run.hists[worker_index() % run.hists.len()]
+        .lock()
+        .expect("no panics while locked");
+    let sup = run.sup;
+    let mut cells = 0;
+    for bi in p * sup..((p + 1) * sup).min(run.row_tiles) {
+        let first = if run.mirror { bi.max(q * sup) } else { q * sup };
+        for bj in first..((q + 1) * sup).min(run.col_tiles) {
+            cells += run.tile_body(bi, bj, &mut hist);
+        }
+    }
+    run.progress.advance(cells);
 }
 
 impl TileRun<'_> {
+    /// Tile `(bi, bj)` (`bi <= bj` when mirrored): rows `64 bi…`, columns `first + 64 bj…`.
+    /// Returns the cells it counts for the progress.
     #[inline(always)]
-    fn tile_body(&self, bi: usize, bj: usize) {
+    fn tile_body(&self, bi: usize, bj: usize, h: &mut WorkerHistograms) -> u64 {
         let (i0, j0) = (64 * bi, self.first + 64 * bj);
         let rows = (self.rows - i0).min(64);
         let cols = (self.end - j0).min(64);
         let mut c = [0u64; 64];
         self.src.tile(i0, j0, rows, cols, &mut c);
-        let mut hist = self.hists[worker_index() % self.hists.len()]
-            .lock()
-            .expect("no panics while locked");
-        let h = &mut *hist;
 
-        // a tile without recurrences skips both transposes below: every word it feeds is zero
-        let empty = c.iter().all(|&w| w == 0);
+        // a tile without recurrences feeds nothing: the trackers see the gap later
+        if c.iter().all(|&w| w == 0) {
+            return self.cells(bi, bj, rows, cols);
+        }
         // diagonals: skew (rotate column c by c), transpose: word p holds δ = −p in its low
         // 64 − p bits and δ = 64 − p in its high p bits (δ = column − row within the tile)
         let mut skew = [0u64; 64];
-        if !empty {
-            for (jj, w) in c.iter().enumerate() {
-                skew[jj] = w.rotate_right(jj as u32);
-            }
-            transpose64(&mut skew);
+        for (jj, w) in c.iter().enumerate() {
+            skew[jj] = w.rotate_right(jj as u32);
         }
+        transpose64(&mut skew);
         // k − first + 64 shift = 64 q + δ: δ >= 0 in diagonal block q, δ < 0 in block q − 1
         // (none in the diagonal tile when mirrored, its lower triangle its upper one's mirror)
         let q = bj + self.shift - bi;
@@ -370,24 +384,27 @@ impl TileRun<'_> {
         {
             let mut here = lock(&self.diagonals[q]);
             let mut below = (q >= 1).then(|| lock(&self.diagonals[q - 1]));
-            for d in 0..64 {
-                // δ = d >= 0: cells (r, r + d), r < rows, r + d < cols
-                if cols <= d || (self.mirror && q == 0 && d == 0) {
-                    continue;
+            let mut words = nonzero(&skew);
+            while words != 0 {
+                let p = words.trailing_zeros() as usize;
+                words &= words - 1;
+                let w = skew[p];
+                // δ = d = 64 − p (d = 0 for p = 0) >= 0: cells (r, r + d), r < rows, r + d < cols
+                let d = (64 - p) % 64;
+                let high = if p == 0 { w } else { w >> d };
+                if high != 0 && d < cols && !(self.mirror && q == 0 && d == 0) {
+                    let word = high & low(rows.min(cols - d));
+                    self.feed_diagonal(&mut here, d, k_of(64 * q + d), word, j0 + d, h);
                 }
-                let len = rows.min(cols - d);
-                let word = if d == 0 { skew[0] } else { skew[64 - d] >> d } & low(len);
-                self.feed_diagonal(&mut here, d, k_of(64 * q + d), word, len, h);
-            }
-            if let Some(below) = below.as_mut() {
-                for p in 1..64 {
-                    // δ = −p: cells (p + jj, jj), jj < cols, p + jj < rows
-                    if rows <= p {
-                        continue;
+                // δ = −p: cells (p + jj, jj), jj < cols, p + jj < rows
+                if let Some(below) = below.as_mut()
+                    && p >= 1
+                    && p < rows
+                {
+                    let word = w & low(cols.min(rows - p));
+                    if word != 0 {
+                        self.feed_diagonal(below, 64 - p, k_of(64 * q - p), word, j0, h);
                     }
-                    let len = cols.min(rows - p);
-                    let word = skew[p] & low(len);
-                    self.feed_diagonal(below, 64 - p, k_of(64 * q - p), word, len, h);
                 }
             }
         }
@@ -405,30 +422,41 @@ impl TileRun<'_> {
         }
         {
             let mut col = lock(&self.columns[bj]);
-            for (jj, &w) in c.iter().enumerate().take(cols) {
-                col.trackers[jj].feed(w, rows, &mut h.vertical, &mut h.white);
+            let col = &mut *col;
+            let mut words = nonzero(&c);
+            while words != 0 {
+                let jj = words.trailing_zeros() as usize;
+                words &= words - 1;
+                col.trackers[jj].feed(c[jj], i0, col.rules, &mut h.vertical, &mut h.white);
             }
         }
         if self.mirror && bi < bj {
             // rows of this tile continue the mirrored columns i = i0 + r below the diagonal
-            if !empty {
-                transpose64(&mut c);
-            }
+            transpose64(&mut c);
             let mut col = lock(&self.columns[bi]);
-            for (r, &w) in c.iter().enumerate().take(rows) {
-                col.trackers[r].feed(w, cols, &mut h.vertical, &mut h.white);
+            let col = &mut *col;
+            let mut words = nonzero(&c);
+            while words != 0 {
+                let r = words.trailing_zeros() as usize;
+                words &= words - 1;
+                col.trackers[r].feed(c[r], j0, col.rules, &mut h.vertical, &mut h.white);
             }
         }
-        // the diagonal tile's lower triangle is the mirror of its upper one
-        let cells = if self.mirror && bi == bj {
+        self.cells(bi, bj, rows, cols)
+    }
+
+    /// The cells of tile `(bi, bj)` (`rows × cols` entries) the analysis counts: the diagonal
+    /// tile's lower triangle is the mirror of its upper one.
+    #[inline(always)]
+    fn cells(&self, bi: usize, bj: usize, rows: usize, cols: usize) -> u64 {
+        (if self.mirror && bi == bj {
             rows * (rows + 1) / 2
         } else {
             rows * cols
-        };
-        self.progress.advance(cells as u64);
+        }) as u64
     }
 
-    /// One segment of diagonal `k` (slot `slot` of its block).
+    /// One segment of diagonal `k` (slot `slot` of its block), its first entry in column `at`.
     #[inline(always)]
     fn feed_diagonal(
         &self,
@@ -436,27 +464,24 @@ impl TileRun<'_> {
         slot: usize,
         k: isize,
         word: u64,
-        len: usize,
+        at: usize,
         h: &mut WorkerHistograms,
     ) {
         block.counts[slot] += u64::from(word.count_ones());
-        if k.unsigned_abs() < self.wd {
-            return;
+        if k.unsigned_abs() >= self.wd {
+            block.trackers[slot].feed(word, at, block.rules, &mut h.diagonal, &mut h.unused);
         }
-        let (mut word, mut len) = (word, len);
-        if self.open_ends && !block.head_closed[slot] {
-            let t = (word.trailing_ones() as usize).min(len);
-            block.head[slot] += t;
-            if t == len {
-                return;
-            }
-            // t < len <= 64: what follows the head starts with an entry that does not recur
-            block.head_closed[slot] = true;
-            word >>= t;
-            len -= t;
-        }
-        block.trackers[slot].feed(word, len, &mut h.diagonal, &mut h.unused);
     }
+}
+
+/// Bit `t` set where `words[t]` is not zero.
+#[inline(always)]
+fn nonzero(words: &[u64; 64]) -> u64 {
+    let mut mask = 0u64;
+    for (t, &w) in words.iter().enumerate() {
+        mask |= u64::from(w != 0) << t;
+    }
+    mask
 }
 
 #[cfg(test)]

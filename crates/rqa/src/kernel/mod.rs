@@ -6,12 +6,16 @@
 //!   [`with_norm_kernel!`], the one run-time-to-type dispatch on [`Norm`](crate::Norm).
 //! - `balls`: bounding balls of 8-point windows, the exact screen of the hot loops.
 //! - `loops`: the hot loops (column words, 64 × 64 tiles), multiversioned.
+//! - `v4`: the tile kernel with explicit AVX-512 vectors and mask registers (x86-64 only),
+//!   chosen at run time where the CPU has them.
 //! - `source`: the [`Source`] trait (auto, cross and joint recurrence) and [`with_source`].
 
 mod balls;
 mod loops;
 mod norms;
 mod source;
+#[cfg(target_arch = "x86_64")]
+mod v4;
 
 #[cfg(feature = "surrogates")]
 pub(crate) use norms::RecurrenceTest;

@@ -1,14 +1,17 @@
 //! Norms as compile-time strategies and the recurrence test on 64 accumulated distances at a
 //! time, packed into a `u64` word (bit `t` is entry `t`).
 
+#[cfg(target_arch = "x86_64")]
+use pulp::{f64x8, x86::V4};
+
 use crate::{Comparison, Norm};
 
 /// A norm as a compile-time strategy: accumulate one coordinate's differences into the lanes.
 pub(crate) trait NormKernel: Copy + Send + Sync {
-    /// `acc[t] ⊕= f(a[t] − b[t])` over the 64 lanes.
-    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]);
+    /// `acc[t] ⊕= f(a[t] − b[t])` over the `L` lanes.
+    fn accumulate<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: &[f64; L]);
     /// The same with `b` broadcast.
-    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64);
+    fn accumulate_scalar<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: f64);
     /// One lane, for tails.
     fn accumulate_one(acc: f64, diff: f64) -> f64;
     /// Distance from the accumulated value (square root for the Euclidean norm).
@@ -16,6 +19,13 @@ pub(crate) trait NormKernel: Copy + Send + Sync {
     /// The accumulated value of a distance (its square for the Euclidean norm): the inverse of
     /// [`finish`](Self::finish), monotone, so that bounds are compared without square roots.
     fn to_acc(d: f64) -> f64;
+    /// [`accumulate`](Self::accumulate) on one AVX-512 vector (the same operations in the
+    /// same order: no fused multiply-add, so every build computes the same distances).
+    #[cfg(target_arch = "x86_64")]
+    fn accumulate_v4(simd: V4, acc: f64x8, a: f64x8, b: f64x8) -> f64x8;
+    /// [`to_acc`](Self::to_acc) on one AVX-512 vector.
+    #[cfg(target_arch = "x86_64")]
+    fn to_acc_v4(simd: V4, d: f64x8) -> f64x8;
 }
 
 /// The distance of two points in norm `N` (as the engines accumulate it, dimension by dimension).
@@ -61,15 +71,15 @@ pub(crate) use with_norm_kernel;
 
 impl NormKernel for Euclidean {
     #[inline(always)]
-    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]) {
-        for t in 0..64 {
+    fn accumulate<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: &[f64; L]) {
+        for t in 0..L {
             let d = a[t] - b[t];
             acc[t] += d * d;
         }
     }
     #[inline(always)]
-    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64) {
-        for t in 0..64 {
+    fn accumulate_scalar<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: f64) {
+        for t in 0..L {
             let d = a[t] - b;
             acc[t] += d * d;
         }
@@ -86,18 +96,29 @@ impl NormKernel for Euclidean {
     fn to_acc(d: f64) -> f64 {
         d * d
     }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn accumulate_v4(simd: V4, acc: f64x8, a: f64x8, b: f64x8) -> f64x8 {
+        let d = simd.sub_f64x8(a, b);
+        simd.add_f64x8(acc, simd.mul_f64x8(d, d))
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn to_acc_v4(simd: V4, d: f64x8) -> f64x8 {
+        simd.mul_f64x8(d, d)
+    }
 }
 
 impl NormKernel for Maximum {
     #[inline(always)]
-    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]) {
-        for t in 0..64 {
+    fn accumulate<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: &[f64; L]) {
+        for t in 0..L {
             acc[t] = acc[t].max((a[t] - b[t]).abs());
         }
     }
     #[inline(always)]
-    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64) {
-        for t in 0..64 {
+    fn accumulate_scalar<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: f64) {
+        for t in 0..L {
             acc[t] = acc[t].max((a[t] - b).abs());
         }
     }
@@ -113,18 +134,28 @@ impl NormKernel for Maximum {
     fn to_acc(d: f64) -> f64 {
         d
     }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn accumulate_v4(simd: V4, acc: f64x8, a: f64x8, b: f64x8) -> f64x8 {
+        simd.max_f64x8(acc, simd.abs_f64x8(simd.sub_f64x8(a, b)))
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn to_acc_v4(_: V4, d: f64x8) -> f64x8 {
+        d
+    }
 }
 
 impl NormKernel for Manhattan {
     #[inline(always)]
-    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]) {
-        for t in 0..64 {
+    fn accumulate<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: &[f64; L]) {
+        for t in 0..L {
             acc[t] += (a[t] - b[t]).abs();
         }
     }
     #[inline(always)]
-    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64) {
-        for t in 0..64 {
+    fn accumulate_scalar<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: f64) {
+        for t in 0..L {
             acc[t] += (a[t] - b).abs();
         }
     }
@@ -140,6 +171,16 @@ impl NormKernel for Manhattan {
     fn to_acc(d: f64) -> f64 {
         d
     }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn accumulate_v4(simd: V4, acc: f64x8, a: f64x8, b: f64x8) -> f64x8 {
+        simd.add_f64x8(acc, simd.abs_f64x8(simd.sub_f64x8(a, b)))
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn to_acc_v4(_: V4, d: f64x8) -> f64x8 {
+        d
+    }
 }
 
 /// The recurrence test on accumulated values: lanes `<= lo` are certainly recurrent, lanes
@@ -147,8 +188,8 @@ impl NormKernel for Manhattan {
 /// the exact distance.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct RecurrenceTest {
-    lo: f64,
-    hi: f64,
+    pub(super) lo: f64,
+    pub(super) hi: f64,
     pub(super) eps: f64,
     less: bool,
 }
@@ -188,14 +229,44 @@ impl RecurrenceTest {
         }
     }
 
+    /// The recurrent lanes of 64 accumulated values, as bits.
     #[inline(always)]
     pub(super) fn pack<N: NormKernel>(&self, acc: &[f64; 64]) -> u64 {
         let maybe = mask_le(acc, self.hi);
         if maybe == 0 || self.lo.to_bits() == self.hi.to_bits() {
             return maybe;
         }
-        let mut sure = mask_le(acc, self.lo);
-        let mut undecided = maybe & !sure;
+        let sure = mask_le(acc, self.lo);
+        if maybe == sure {
+            return sure;
+        }
+        self.decide::<N, 64>(acc, maybe & !sure, sure)
+    }
+
+    /// The recurrent lanes of 8 accumulated values, as bits (one vector comparison each).
+    #[inline(always)]
+    pub(super) fn pack8<N: NormKernel>(&self, acc: &[f64; 8]) -> u64 {
+        let maybe = mask8_le(acc, &[self.hi; 8]);
+        if maybe == 0 || self.lo.to_bits() == self.hi.to_bits() {
+            return maybe;
+        }
+        let sure = mask8_le(acc, &[self.lo; 8]);
+        if maybe == sure {
+            return sure;
+        }
+        self.decide::<N, 8>(acc, maybe & !sure, sure)
+    }
+
+    /// `sure` and those of the lanes `undecided` that the exact distance finds recurrent (only
+    /// lanes at the rounding boundary of the threshold: rare, so not inlined).
+    #[inline(never)]
+    pub(super) fn decide<N: NormKernel, const L: usize>(
+        &self,
+        acc: &[f64; L],
+        undecided: u64,
+        sure: u64,
+    ) -> u64 {
+        let (mut sure, mut undecided) = (sure, undecided);
         while undecided != 0 {
             let t = undecided.trailing_zeros() as usize;
             if self.exact(N::finish(acc[t])) {
@@ -232,4 +303,15 @@ pub(super) fn mask_le_each(a: &[f64; 64], b: &[f64; 64]) -> u64 {
         mask |= u64::from(a[t] <= b[t]) << t;
     }
     mask
+}
+
+/// Bit `t` set where `a[t] <= b[t]`, `t < 8`: one vector comparison, its lanes made into bytes
+/// and gathered into bits by one multiplication (as [`mask_le`]).
+#[inline(always)]
+pub(super) fn mask8_le(a: &[f64; 8], b: &[f64; 8]) -> u64 {
+    let mut bytes = [0u8; 8];
+    for t in 0..8 {
+        bytes[t] = u8::from(a[t] <= b[t]);
+    }
+    u64::from_le_bytes(bytes).wrapping_mul(0x0102_0408_1020_4080) >> 56
 }

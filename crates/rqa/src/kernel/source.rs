@@ -30,6 +30,9 @@ pub(crate) struct Pairwise<'a, N> {
     xb: Balls,
     test: RecurrenceTest,
     auto: bool,
+    /// AVX-512, where the CPU has it: the tile kernel of [`super::v4`].
+    #[cfg(target_arch = "x86_64")]
+    v4: Option<pulp::x86::V4>,
     _norm: std::marker::PhantomData<N>,
 }
 
@@ -41,6 +44,8 @@ impl<'a, N: NormKernel> Pairwise<'a, N> {
             xb: Balls::new::<N>(x),
             test,
             auto,
+            #[cfg(target_arch = "x86_64")]
+            v4: pulp::x86::V4::try_new(),
             _norm: std::marker::PhantomData,
         }
     }
@@ -76,6 +81,12 @@ impl<N: NormKernel> Source for Pairwise<'_, N> {
     }
     fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
         if rows == 64 && cols == 64 && self.x.dims() <= COMPACT_DIMS {
+            #[cfg(target_arch = "x86_64")]
+            if let Some(simd) = self.v4
+                && super::v4::fill_tile::<N>(simd, &self.sides(), self.test, i0, j0, out)
+            {
+                return;
+            }
             fill_tile::<N>(&self.sides(), self.test, i0, j0, out);
         } else {
             *out = [0; 64];

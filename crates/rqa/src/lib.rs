@@ -70,6 +70,7 @@ mod settings;
 #[cfg(feature = "surrogates")]
 mod significance;
 mod tiles;
+mod transpose;
 mod windowed;
 
 pub use analysis::{

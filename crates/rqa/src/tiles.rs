@@ -25,29 +25,8 @@ use crate::engine::{DiagonalCounts, Progress};
 use crate::kernel::Source;
 use crate::lines::{Histograms, Rules, Tracker};
 use crate::parallel::{for_each_in, worker_count, worker_index};
+use crate::transpose::Transposer;
 use crate::{Border, Conventions};
-
-/// Transposes a 64 × 64 bit matrix in place: bit `c` of `a[r]` becomes bit `r` of `a[c]`
-/// (recursive block swaps, 6 rounds of 32 word pairs).
-#[inline(always)]
-pub(crate) fn transpose64(a: &mut [u64; 64]) {
-    let mut width = 32;
-    let mut mask: u64 = 0x0000_0000_FFFF_FFFF;
-    while width != 0 {
-        let mut k = 0;
-        while k < 64 {
-            for r in k..k + width {
-                // the high `width` bits of a[r] swap with the low ones of a[r + width]
-                let t = ((a[r] >> width) ^ a[r + width]) & mask;
-                a[r] ^= t << width;
-                a[r + width] ^= t;
-            }
-            k += 2 * width;
-        }
-        width /= 2;
-        mask ^= mask << width;
-    }
-}
 
 /// A block of 64 consecutive trackers (columns or diagonals) with their recurrence counts.
 pub(crate) struct TrackerBlock {
@@ -249,6 +228,7 @@ pub(crate) fn sweep(
     let sup = (row_tiles.max(col_tiles) / 32).clamp(1, 16);
     let run = TileRun {
         src,
+        transposer: Transposer::new(),
         rows,
         sup,
         row_tiles,
@@ -296,6 +276,7 @@ const SERIAL_BELOW_TILES: usize = 32;
 /// What every tile task shares.
 struct TileRun<'a> {
     src: &'a dyn Source,
+    transposer: Transposer,
     rows: usize,
     /// Tiles per side of a super-tile.
     sup: usize,
@@ -332,9 +313,10 @@ fn low(len: usize) -> u64 {
 /// in the progress at once (and the cancellation checked once: shared counters touched per tile
 /// would bounce between the cores' caches). Compiled for AVX-512 and AVX2 with `popcnt`/`bmi`
 /// besides the baseline (the run trackers and transposes are inlined here: in the baseline
-/// build, counting bits alone is a dozen instructions).
+/// build, counting bits alone is a dozen instructions; the AVX-512 build has every feature of
+/// `pulp`'s `V4`, so that the AVX-512 transpose inlines into it).
 #[multiversion::multiversion(targets(
-    "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
+    "x86_64+avx512f+avx512bw+avx512cd+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
     "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
 ))]
 fn super_tile(run: &TileRun, p: usize, q: usize) {
@@ -376,7 +358,7 @@ impl TileRun<'_> {
         for (jj, w) in c.iter().enumerate() {
             skew[jj] = w.rotate_right(jj as u32);
         }
-        transpose64(&mut skew);
+        self.transposer.transpose(&mut skew);
         // k − first + 64 shift = 64 q + δ: δ >= 0 in diagonal block q, δ < 0 in block q − 1
         // (none in the diagonal tile when mirrored, its lower triangle its upper one's mirror)
         let q = bj + self.shift - bi;
@@ -432,7 +414,7 @@ impl TileRun<'_> {
         }
         if self.mirror && bi < bj {
             // rows of this tile continue the mirrored columns i = i0 + r below the diagonal
-            transpose64(&mut c);
+            self.transposer.transpose(&mut c);
             let mut col = lock(&self.columns[bi]);
             let col = &mut *col;
             let mut words = nonzero(&c);
@@ -482,28 +464,4 @@ fn nonzero(words: &[u64; 64]) -> u64 {
         mask |= u64::from(w != 0) << t;
     }
     mask
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn transpose_moves_bit_c_of_row_r_to_bit_r_of_row_c() {
-        let mut s = 0x9E37_79B9_7F4A_7C15u64;
-        let mut a = [0u64; 64];
-        for w in a.iter_mut() {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            *w = s;
-        }
-        let mut t = a;
-        transpose64(&mut t);
-        for r in 0..64 {
-            for c in 0..64 {
-                assert_eq!((a[r] >> c) & 1, (t[c] >> r) & 1, "r {r} c {c}");
-            }
-        }
-    }
 }

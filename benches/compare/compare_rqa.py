@@ -6,6 +6,8 @@ Run from the repository root (installs the tools into a throwaway virtualenv):
 
     python3 benches/compare/compare_rqa.py            # N = 2000 check, timings at N = 10^4 and 5·10^4
     python3 benches/compare/compare_rqa.py --quick    # check only
+    python3 benches/compare/compare_rqa.py --speedup 50238 --repeats 3
+                                                      # roadchaos against AccRQA only, alternately
 
 Exits non-zero if a profile disagrees with its tool beyond the tolerance (1e-9 relative).
 """
@@ -56,8 +58,16 @@ def rossler_x(n, dt=0.05, sub=10, transient=100.0):
     return np.asarray(out, dtype=np.float32).astype(np.float64)
 
 
+BINARY = os.path.join(ROOT, "target", "release", "roadchaos")
+
+
+def build_ours():
+    """The release CLI, built once: the timings then include the process start but not cargo's."""
+    subprocess.run(["cargo", "build", "-q", "--release", "-p", "roadchaos-cli"], cwd=ROOT, check=True)
+
+
 def ours(path, m, tau, eps, profile, n_rows):
-    cmd = ["cargo", "run", "-q", "--release", "-p", "roadchaos-cli", "--", "rqa", path,
+    cmd = [BINARY, "rqa", path,
            "--column", "1", "--dim", str(m), "--delay", str(tau), "--eps", repr(eps),
            "--profile", profile, "--format", "json", "--max-memory", "100000"]
     t = time.perf_counter()
@@ -125,10 +135,29 @@ def compare(name, theirs, mine, tol):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--speedup", type=int, metavar="N",
+                    help="only time roadchaos (CLI, process start included) against AccRQA's CPU "
+                         "build at N embedded points, alternately, and print the ratios")
+    ap.add_argument("--repeats", type=int, default=3, help="pairs of runs for --speedup")
     args = ap.parse_args()
     ensure_venv()
+    build_ours()
     import numpy as np
     m, tau, eps = 3, 6, 1.2
+    if args.speedup:
+        n = args.speedup
+        x = rossler_x(n + (m - 1) * tau)
+        path = os.path.join(tempfile.mkdtemp(), "x.csv")
+        np.savetxt(path, x, fmt="%.17g")
+        print(f"| N | run | roadchaos (s) | AccRQA cpu (s) | ratio |\n| --- | --- | --- | --- | --- |")
+        for k in range(args.repeats):
+            mine, t_ours = ours(path, m, tau, eps, "accrqa", n)
+            theirs, t_acc = accrqa_measures(x, m, tau, eps)
+            ok, worst, _ = compare("AccRQA", theirs, mine, 1e-9)
+            if not ok:
+                sys.exit(f"MISMATCH at N = {n}: relative difference {worst:.1e}")
+            print(f"| {n} | {k + 1} | {t_ours:.3f} | {t_acc:.2f} | {t_acc / t_ours:.1f} |", flush=True)
+        return
     tmp = tempfile.mkdtemp()
     ok_all = True
     print("## Agreement (Rössler x, a = b = 0.25, c = 4, dt = 0.05, m = 3, tau = 6, eps = 1.2, Euclidean, l_min = v_min = 2)\n")

@@ -225,7 +225,7 @@ pub(crate) fn sweep(
         .collect();
     // wavefronts of super-tiles (S × S tiles, row by row inside): the same order constraints,
     // and the coordinates and trackers of a super-tile stay in cache while it is processed
-    let sup = (row_tiles.max(col_tiles) / 32).clamp(1, 16);
+    let sup = (row_tiles.max(col_tiles) / 32).clamp(1, 32);
     let run = TileRun {
         src,
         transposer: Transposer::new(),

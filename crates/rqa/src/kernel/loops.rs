@@ -2,7 +2,7 @@
 //! groups screened by the window balls, compiled for AVX-512 and AVX2 besides the baseline.
 
 use super::balls::{Balls, MARGIN, WINDOW};
-use super::norms::{NormKernel, RecurrenceTest, mask_le_each, mask8_le};
+use super::norms::{NormKernel, RecurrenceTest, mask_le_each};
 use crate::Points;
 
 /// The two point sets of a pairwise source and the window balls of the rows' points.
@@ -125,10 +125,9 @@ fn take_groups(left: &mut u64) -> ([usize; 64 / WINDOW], usize) {
 /// buffers live on the stack); higher dimensions compute whole words.
 pub(super) const COMPACT_DIMS: usize = 16;
 
-/// A whole 64 × 64 tile (rows `i0..i0 + 64`, columns `j0..j0 + 64`) as column words: each
-/// column point is screened against the balls of the eight row windows (one 8-lane pass), then
-/// each group of 8 rows that may recur is computed in one 8-lane pass. Every value stays in
-/// registers: no lanes are gathered through memory.
+/// A whole 64 × 64 tile (rows `i0..i0 + 64`, columns `j0..j0 + 64`) as column words: the eight
+/// row windows' balls screen each column point (8 columns × 8 groups per 64-lane pass), then
+/// the groups that may recur are computed eight at a time, as in [`fill_words`].
 #[multiversion::multiversion(targets(
     "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
     "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
@@ -144,36 +143,52 @@ pub(super) fn fill_tile<N: NormKernel>(
     let dims = x.dims();
     let eps = test.eps * (1.0 + MARGIN);
     let radii = s.xb.radii8(i0);
-    let mut reach = [0.0f64; 8];
-    for q in 0..8 {
-        reach[q] = N::to_acc(radii[q] + eps);
-    }
     *out = [0; 64];
     for cb in 0..8 {
-        // bit 8c + q: row window q may recur with column j0 + 8 cb + c
-        let mut left = 0u64;
-        for c in 0..8 {
-            let j = j0 + 8 * cb + c;
-            let mut acc = [0.0f64; 8];
-            for d in 0..dims {
-                N::accumulate_scalar(&mut acc, s.xb.centres8(d, i0), y.coord(d)[j]);
+        // lane 8c + q: row window q against column point j0 + 8 cb + c
+        let mut acc = [0.0f64; 64];
+        for d in 0..dims {
+            let centres = s.xb.centres8(d, i0);
+            let yc = &y.coord(d)[j0 + 8 * cb..j0 + 8 * cb + 8];
+            let mut a = [0.0f64; 64];
+            let mut b = [0.0f64; 64];
+            for c in 0..8 {
+                a[8 * c..8 * c + 8].copy_from_slice(centres);
+                b[8 * c..8 * c + 8].fill(yc[c]);
             }
-            for a in acc.iter_mut() {
-                *a *= 1.0 - MARGIN;
-            }
-            left |= mask8_le(&acc, &reach) << (8 * c);
+            N::accumulate(&mut acc, &a, &b);
         }
-        while left != 0 {
-            let g = left.trailing_zeros() as usize;
-            left &= left - 1;
-            let (c, q) = (g / 8, g % 8);
-            let (r, j) = (i0 + 8 * q, j0 + 8 * cb + c);
-            let mut acc = [0.0f64; 8];
-            for d in 0..dims {
-                let rows: &[f64; 8] = x.coord(d)[r..r + 8].try_into().expect("8 rows");
-                N::accumulate_scalar(&mut acc, rows, y.coord(d)[j]);
+        let mut dist = [0.0f64; 64];
+        let mut reach = [0.0f64; 64];
+        for c in 0..8 {
+            for q in 0..8 {
+                reach[8 * c + q] = N::to_acc(radii[q] + eps);
             }
-            out[8 * cb + c] |= test.pack8::<N>(&acc) << (8 * q);
+        }
+        for t in 0..64 {
+            dist[t] = acc[t] * (1.0 - MARGIN);
+        }
+        let mut left = mask_le_each(&dist, &reach);
+        while left != 0 {
+            let (slots, n) = take_groups(&mut left);
+            let mut acc = [0.0f64; 64];
+            for d in 0..dims {
+                let (xc, yc) = (x.coord(d), y.coord(d));
+                let mut a = [0.0f64; 64];
+                let mut b = [0.0f64; 64];
+                for (k, &g) in slots[..n].iter().enumerate() {
+                    let (c, q) = (g / 8, g % 8);
+                    let r = i0 + 8 * q;
+                    a[8 * k..8 * k + 8].copy_from_slice(&xc[r..r + 8]);
+                    b[8 * k..8 * k + 8].fill(yc[j0 + 8 * cb + c]);
+                }
+                N::accumulate(&mut acc, &a, &b);
+            }
+            let bits = test.pack::<N>(&acc);
+            for (k, &g) in slots[..n].iter().enumerate() {
+                let (c, q) = (g / 8, g % 8);
+                out[8 * cb + c] |= ((bits >> (8 * k)) & 0xff) << (8 * q);
+            }
         }
     }
 }

@@ -8,10 +8,10 @@ use crate::{Comparison, Norm};
 
 /// A norm as a compile-time strategy: accumulate one coordinate's differences into the lanes.
 pub(crate) trait NormKernel: Copy + Send + Sync {
-    /// `acc[t] ⊕= f(a[t] − b[t])` over the `L` lanes.
-    fn accumulate<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: &[f64; L]);
+    /// `acc[t] ⊕= f(a[t] − b[t])` over the 64 lanes.
+    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]);
     /// The same with `b` broadcast.
-    fn accumulate_scalar<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: f64);
+    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64);
     /// One lane, for tails.
     fn accumulate_one(acc: f64, diff: f64) -> f64;
     /// Distance from the accumulated value (square root for the Euclidean norm).
@@ -71,15 +71,15 @@ pub(crate) use with_norm_kernel;
 
 impl NormKernel for Euclidean {
     #[inline(always)]
-    fn accumulate<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: &[f64; L]) {
-        for t in 0..L {
+    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]) {
+        for t in 0..64 {
             let d = a[t] - b[t];
             acc[t] += d * d;
         }
     }
     #[inline(always)]
-    fn accumulate_scalar<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: f64) {
-        for t in 0..L {
+    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64) {
+        for t in 0..64 {
             let d = a[t] - b;
             acc[t] += d * d;
         }
@@ -111,14 +111,14 @@ impl NormKernel for Euclidean {
 
 impl NormKernel for Maximum {
     #[inline(always)]
-    fn accumulate<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: &[f64; L]) {
-        for t in 0..L {
+    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]) {
+        for t in 0..64 {
             acc[t] = acc[t].max((a[t] - b[t]).abs());
         }
     }
     #[inline(always)]
-    fn accumulate_scalar<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: f64) {
-        for t in 0..L {
+    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64) {
+        for t in 0..64 {
             acc[t] = acc[t].max((a[t] - b).abs());
         }
     }
@@ -148,14 +148,14 @@ impl NormKernel for Maximum {
 
 impl NormKernel for Manhattan {
     #[inline(always)]
-    fn accumulate<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: &[f64; L]) {
-        for t in 0..L {
+    fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]) {
+        for t in 0..64 {
             acc[t] += (a[t] - b[t]).abs();
         }
     }
     #[inline(always)]
-    fn accumulate_scalar<const L: usize>(acc: &mut [f64; L], a: &[f64; L], b: f64) {
-        for t in 0..L {
+    fn accumulate_scalar(acc: &mut [f64; 64], a: &[f64; 64], b: f64) {
+        for t in 0..64 {
             acc[t] += (a[t] - b).abs();
         }
     }
@@ -243,20 +243,6 @@ impl RecurrenceTest {
         self.decide::<N, 64>(acc, maybe & !sure, sure)
     }
 
-    /// The recurrent lanes of 8 accumulated values, as bits (one vector comparison each).
-    #[inline(always)]
-    pub(super) fn pack8<N: NormKernel>(&self, acc: &[f64; 8]) -> u64 {
-        let maybe = mask8_le(acc, &[self.hi; 8]);
-        if maybe == 0 || self.lo.to_bits() == self.hi.to_bits() {
-            return maybe;
-        }
-        let sure = mask8_le(acc, &[self.lo; 8]);
-        if maybe == sure {
-            return sure;
-        }
-        self.decide::<N, 8>(acc, maybe & !sure, sure)
-    }
-
     /// `sure` and those of the lanes `undecided` that the exact distance finds recurrent (only
     /// lanes at the rounding boundary of the threshold: rare, so not inlined).
     #[inline(never)]
@@ -303,15 +289,4 @@ pub(super) fn mask_le_each(a: &[f64; 64], b: &[f64; 64]) -> u64 {
         mask |= u64::from(a[t] <= b[t]) << t;
     }
     mask
-}
-
-/// Bit `t` set where `a[t] <= b[t]`, `t < 8`: one vector comparison, its lanes made into bytes
-/// and gathered into bits by one multiplication (as [`mask_le`]).
-#[inline(always)]
-pub(super) fn mask8_le(a: &[f64; 8], b: &[f64; 8]) -> u64 {
-    let mut bytes = [0u8; 8];
-    for t in 0..8 {
-        bytes[t] = u8::from(a[t] <= b[t]);
-    }
-    u64::from_le_bytes(bytes).wrapping_mul(0x0102_0408_1020_4080) >> 56
 }

@@ -402,27 +402,11 @@ impl TileRun<'_> {
                 }
             }
         }
-        {
-            let mut col = lock(&self.columns[bj]);
-            let col = &mut *col;
-            let mut words = nonzero(&c);
-            while words != 0 {
-                let jj = words.trailing_zeros() as usize;
-                words &= words - 1;
-                col.trackers[jj].feed(c[jj], i0, col.rules, &mut h.vertical, &mut h.white);
-            }
-        }
+        feed_columns(&self.columns[bj], &c, i0, h);
         if self.mirror && bi < bj {
             // rows of this tile continue the mirrored columns i = i0 + r below the diagonal
             self.transposer.transpose(&mut c);
-            let mut col = lock(&self.columns[bi]);
-            let col = &mut *col;
-            let mut words = nonzero(&c);
-            while words != 0 {
-                let r = words.trailing_zeros() as usize;
-                words &= words - 1;
-                col.trackers[r].feed(c[r], j0, col.rules, &mut h.vertical, &mut h.white);
-            }
+            feed_columns(&self.columns[bi], &c, j0, h);
         }
         self.cells(bi, bj, rows, cols)
     }
@@ -453,6 +437,25 @@ impl TileRun<'_> {
         if k.unsigned_abs() >= self.wd {
             block.trackers[slot].feed(word, at, block.rules, &mut h.diagonal, &mut h.unused);
         }
+    }
+}
+
+/// Feeds word `c` of `words` to column tracker `c` of `block`, its first entry at position
+/// (row) `at`: only the words that hold recurrences.
+#[inline(always)]
+fn feed_columns(
+    block: &Mutex<TrackerBlock>,
+    words: &[u64; 64],
+    at: usize,
+    h: &mut WorkerHistograms,
+) {
+    let mut col = lock(block);
+    let col = &mut *col;
+    let mut nonzero = nonzero(words);
+    while nonzero != 0 {
+        let c = nonzero.trailing_zeros() as usize;
+        nonzero &= nonzero - 1;
+        col.trackers[c].feed(words[c], at, col.rules, &mut h.vertical, &mut h.white);
     }
 }
 

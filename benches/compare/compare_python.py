@@ -8,6 +8,7 @@ virtualenv; the wheel is built with `maturin build --release`):
 
     python3 benches/compare/compare_python.py              # N = 2000 check, timings at 10^4 and 5·10^4
     python3 benches/compare/compare_python.py --sizes 20000
+    python3 benches/compare/compare_python.py --sizes 50238 --skip-pyrqa   # PyRQA takes minutes there
 
 Exits non-zero if a profile disagrees with its tool beyond compare_rqa.py's tolerances.
 """
@@ -46,6 +47,7 @@ def ensure_venv():
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sizes", type=int, nargs="*", default=[10_000, 50_000])
+    ap.add_argument("--skip-pyrqa", action="store_true", help="time roadchaos, AccRQA and pyunicorn only")
     args = ap.parse_args()
     ensure_venv()
     sys.path.insert(0, HERE)
@@ -81,12 +83,14 @@ def main():
         x = rossler_x(n + (m - 1) * tau)
         _, t_ours = ours(x, "accrqa")
         _, t_acc = accrqa_measures(x, m, tau, eps)
-        _, t_pyrqa = pyrqa_measures(x, m, tau, eps)
+        t_pyrqa = "skipped"
+        if not args.skip_pyrqa:
+            t_pyrqa = f"{pyrqa_measures(x, m, tau, eps)[1]:.2f}"
         t_py = "skipped (N×N float32 matrix)"
         if n <= 10_000:
             _, t = pyunicorn_measures(x, m, tau, eps)
             t_py = f"{t:.2f}"
-        print(f"| {n} | {t_ours:.3f} | {t_acc:.2f} | {t_pyrqa:.2f} | {t_py} | {t_acc / t_ours:.1f} |")
+        print(f"| {n} | {t_ours:.3f} | {t_acc:.2f} | {t_pyrqa} | {t_py} | {t_acc / t_ours:.1f} |")
     print("\nall profiles agree with their tools" if ok_all else "\nMISMATCH")
     sys.exit(0 if ok_all else 1)
 

@@ -58,7 +58,10 @@ fn main() {
                 .map(|k| partial_rqa(&p, &settings, k, parts).unwrap())
                 .collect();
             let computed = t.elapsed().as_secs_f64();
-            let segments: usize = split.iter().map(|s| s.segments.len()).sum();
+            let segments: usize = split
+                .iter()
+                .map(|s| s.segments.len() + s.column_segments.len())
+                .sum();
             let t = Instant::now();
             let merged = merge_partials(&split).unwrap();
             let merging = t.elapsed().as_secs_f64();

@@ -19,7 +19,7 @@ use crate::rqa_args::Format;
 use crate::rqa_output::{Inputs, to_csv, to_json};
 
 /// What a part file says it is, checked before anything else is read from it.
-const FORMAT: &str = "roadchaos-rqa-part 2";
+const FORMAT: &str = "roadchaos-rqa-part 3";
 
 /// The name of part `i` of `n` in its folder.
 fn part_name(i: usize, n: usize) -> String {

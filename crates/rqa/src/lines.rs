@@ -47,7 +47,7 @@ pub(crate) struct Rules {
 /// recurrences in order of position. Only the latest run of ones is held, as positions: a word
 /// without recurrences needs not be fed at all (the white run it belongs to is the gap between
 /// two runs of ones, or between the line's ends and a run), so a tracker costs nothing where the
-/// matrix is empty and one step per run of ones where it is not. 16 bytes: the engines keep one
+/// matrix is empty and one step per run of ones where it is not. 20 bytes: the engines keep one
 /// per column and per diagonal of an `N × N` matrix.
 ///
 /// Positions are `u32` (lines of up to 2³² − 1 entries: the engines refuse longer ones).
@@ -59,6 +59,24 @@ pub(crate) struct Tracker {
     end: u32,
     /// With [`Rules::keep_head`]: the length of the run that began at the origin, once it ended.
     head: u32,
+    /// With [`Rules::keep_head`] and white runs: the length of the white run that began at the
+    /// origin, once it ended.
+    lead: u32,
+}
+
+/// The runs at the two ends of a part's stretch of a line, which the part hands on unrecorded
+/// ([`Tracker::take_ends`]): at each end one run is black and the other length is zero, and a
+/// stretch of one colour has both lengths of that colour equal to its length.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Ends {
+    /// Non-recurrences from the stretch's first entry on (white runs only).
+    pub(crate) lead: usize,
+    /// Recurrences from the stretch's first entry on.
+    pub(crate) head: usize,
+    /// Recurrences up to the stretch's last entry.
+    pub(crate) tail: usize,
+    /// Non-recurrences up to the stretch's last entry (white runs only).
+    pub(crate) trail: usize,
 }
 
 impl Tracker {
@@ -70,6 +88,7 @@ impl Tracker {
             start: o,
             end: o,
             head: 0,
+            lead: 0,
         }
     }
 
@@ -116,7 +135,13 @@ impl Tracker {
         if let Some(rule) = rules.white
             && s > self.end
         {
-            Self::emit(white, s - self.end, self.end == self.origin, rule);
+            // only the white run before the first run of ones begins at the origin
+            let touches = self.end == self.origin;
+            if rules.keep_head && touches {
+                self.lead = s - self.end;
+            } else {
+                Self::emit(white, s - self.end, touches, rule);
+            }
         }
         self.start = s;
         self.end = e;
@@ -156,33 +181,53 @@ impl Tracker {
         *self = Self::new(self.origin as usize);
     }
 
-    /// A part's stretch ends at `end` (exclusive): its runs of ones at the stretch's two ends,
-    /// `(head, tail)`, taken out unrecorded (the whole stretch `(len, len)` when one run spans
-    /// it); the inner runs are recorded in `black` with the rules' black border rule. The
-    /// tracker is then as new.
-    pub(crate) fn take_ends(
-        &mut self,
-        end: usize,
-        rules: Rules,
-        black: &mut [u64],
-    ) -> (usize, usize) {
+    /// A part's stretch ends at `end` (exclusive): the runs at its two ends taken out
+    /// unrecorded ([`Ends`]), the inner runs recorded in `black` (and the tracker's white runs
+    /// in its histogram during the feeds) as lines that touch no border. The tracker is then as
+    /// new.
+    pub(crate) fn take_ends(&mut self, end: usize, rules: Rules, black: &mut [u64]) -> Ends {
         let end = end as u32;
-        let open = self.end != self.start;
+        let whole = (end - self.origin) as usize;
         let len = (self.end - self.start) as usize;
-        let ends = if open && self.start == self.origin {
+        let white = |n: u32| if rules.white.is_some() { n as usize } else { 0 };
+        let ends = if self.end == self.start {
+            // no recurrence in the stretch
+            Ends {
+                lead: white(end - self.origin),
+                head: 0,
+                tail: 0,
+                trail: white(end - self.origin),
+            }
+        } else if self.start == self.origin {
             // the run from the origin is the only one
             if self.end == end {
-                (len, len)
+                Ends {
+                    lead: 0,
+                    head: whole,
+                    tail: whole,
+                    trail: 0,
+                }
             } else {
-                (len, 0)
+                Ends {
+                    lead: 0,
+                    head: len,
+                    tail: 0,
+                    trail: white(end - self.end),
+                }
             }
-        } else if open && self.end == end {
-            (self.head as usize, len)
         } else {
-            if open {
+            let (tail, trail) = if self.end == end {
+                (len, 0)
+            } else {
                 Self::emit(black, self.end - self.start, false, rules.black);
+                (0, white(end - self.end))
+            };
+            Ends {
+                lead: white(self.lead),
+                head: self.head as usize,
+                tail,
+                trail,
             }
-            (self.head as usize, 0)
         };
         *self = Self::new(self.origin as usize);
         ends

@@ -1,24 +1,28 @@
 //! Exact RQA split into parts that run anywhere (array tasks of a batch scheduler) and merge
 //! into the analysis of one run, bit for bit.
 //!
-//! Part `p` of `n` holds the columns `[c0, c1)` of the recurrence matrix, every row of them
-//! ([`part_columns`]: bands of whole 64-column tiles, so of nearly equal cell counts). Vertical
-//! and white lines lie in one column: a part finds them whole. A diagonal crosses the bands: a
-//! part records the runs that lie wholly inside its stretch of each diagonal in its histograms,
-//! and hands on the two runs that touch the stretch's ends — the open segments — as
-//! [`Segment`]s. [`merge_partials`] joins each diagonal's segments in column order, applies the
-//! border rule to the joined runs, adds the histograms and the per-diagonal counts, and computes
-//! the measures as a single run does. Every count is an integer, so the merged [`Analysis`]
-//! equals [`rqa`](crate::rqa)'s (`cross_rqa`'s for two series) exactly.
+//! Part `p` of `n` holds the columns `[c0, c1)` of the recurrence matrix ([`part_columns`]):
+//! of an auto-recurrence matrix the band's cells in the upper triangle (rows `i <= j`), of a
+//! cross-recurrence matrix every row of the band, in bands of whole 64-column tiles of nearly
+//! equal cell counts. The part runs the single-process engine's tiles over its cells and tests
+//! each once, so the parts together test what the single run tests: the upper triangle of an
+//! auto-recurrence matrix, every cell of a cross-recurrence one.
 //!
-//! A part runs the single-process engine's tiles over its band and tests each of its cells
-//! once; the band holds both triangles of an auto-recurrence matrix (a column's lower part is
-//! not mirrored from another band), so the parts of an auto-recurrence analysis together test
-//! every cell, twice the upper triangle the single run tests. Parts buy nodes, not efficiency.
+//! Lines cross the bands. A diagonal `k` meets a band in the stretch of its columns
+//! `[max(k, c0), c1)`; a column, by symmetry, in the rows `[0, c1)` of the band's own columns
+//! and the rows `[c0, c1)` (mirrored) of every column before it (of a cross-recurrence matrix
+//! a band's columns are whole). A part records the runs that lie wholly inside a stretch in
+//! its histograms and hands on the runs that touch the stretch's ends — the open segments — as
+//! [`Segment`]s (diagonal lines) and [`ColumnSegment`]s (vertical and white lines).
+//! [`merge_partials`] joins each line's segments in order, applies the border rules to the
+//! joined runs, adds the histograms and the per-diagonal counts (mirrored, with the LOI, for
+//! auto-recurrence), and computes the measures as a single run does. Every count is an
+//! integer, so the merged [`Analysis`] equals [`rqa`](crate::rqa)'s (`cross_rqa`'s for two
+//! series) exactly.
 
 use crate::engine::{DiagonalCounts, Progress, diagonal_at};
 use crate::kernel::{Source, with_source};
-use crate::lines::Histograms;
+use crate::lines::{Ends, Histograms};
 use crate::measures::Measures;
 use crate::tiles::sweep;
 use crate::{Analysis, Border, Conventions, Norm, Points, RqaError, Settings, resolve_epsilon};
@@ -40,8 +44,31 @@ pub struct Segment {
     pub tail: usize,
 }
 
-/// One part of an exact split RQA: see the module documentation. Only stretches with an open
-/// segment are kept (a stretch whose ends do not recur adds nothing to merge).
+/// A part's stretch of one column (rows `start..start + len`) with the runs at its two ends:
+/// vertical (black) and white lines cross the bands of an auto-recurrence matrix. At each end
+/// one of the two runs is empty; a stretch of one colour has both of its lengths equal to `len`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ColumnSegment {
+    /// The column `j`.
+    pub column: usize,
+    /// The stretch's first row.
+    pub start: usize,
+    /// The stretch's length.
+    pub len: usize,
+    /// Non-recurrences from the stretch's first row on.
+    pub lead: usize,
+    /// Recurrences from the stretch's first row on.
+    pub head: usize,
+    /// Recurrences up to the stretch's last row.
+    pub tail: usize,
+    /// Non-recurrences up to the stretch's last row.
+    pub trail: usize,
+}
+
+/// One part of an exact split RQA: see the module documentation. Only diagonal stretches with
+/// an open segment are kept (a stretch whose ends do not recur adds nothing to merge); every
+/// column stretch that is not a whole column is (each of its ends is a black or a white run).
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Partial {
@@ -61,29 +88,56 @@ pub struct Partial {
     pub epsilon: f64,
     /// The conventions.
     pub conventions: Conventions,
-    /// The part's columns, `[first, end)`.
+    /// The part's columns, `[first, end)` (empty for some parts of a small auto-recurrence
+    /// matrix split into more parts than it has tiles per side).
     pub columns: (usize, usize),
-    /// Lines wholly inside the part: every vertical and white line of its columns, the diagonal
-    /// runs that touch neither end of the part's stretch of their diagonal.
+    /// Lines wholly inside the part's stretches of their line (the diagonal lines of the upper
+    /// triangle only: the merge mirrors them).
     pub histograms: Histograms,
-    /// Recurrences per diagonal in the part's columns (index `k + rows − 1`).
+    /// Recurrences per diagonal in the part's cells (index `k + rows − 1`; auto-recurrence:
+    /// the upper triangle's counts mirrored, the LOI left to the merge).
     pub diagonal_counts: Vec<u64>,
-    /// The open segments, by diagonal.
+    /// The open segments of the diagonals, by diagonal.
     pub segments: Vec<Segment>,
+    /// The column stretches that are not whole columns, by column.
+    pub column_segments: Vec<ColumnSegment>,
 }
 
 /// The columns of part `part` of `parts` of a matrix of `cols` columns: `[c0, c1)`, bands of
-/// the engine's 64-column tiles as equal as whole tiles allow (so of nearly equal cell counts:
-/// every part holds all rows of its columns), or as equal as whole columns allow where there
-/// are fewer tiles than parts.
-pub fn part_columns(cols: usize, part: usize, parts: usize) -> (usize, usize) {
+/// the engine's 64-column tiles of nearly equal cell counts.
+///
+/// - Cross-recurrence (`symmetric` false): every part holds all rows of its columns, so the
+///   bands are as equal as whole tiles allow, or as whole columns allow where there are fewer
+///   tiles than parts.
+/// - Auto-recurrence: the band of columns `[c0, c1)` holds the upper triangle's
+///   `c1 (c1 + 1) / 2 − c0 (c0 + 1) / 2` cells, so band `p` ends at the tile border `t` (in
+///   tiles, of `T`) whose `t (t + 1)` is nearest to `(p + 1) / parts` of `T (T + 1)` (the bands
+///   narrow towards the last column); where there are fewer tiles than parts some bands are
+///   empty.
+pub fn part_columns(cols: usize, symmetric: bool, part: usize, parts: usize) -> (usize, usize) {
     let parts = parts.max(1) as u128;
     let tiles = cols.div_ceil(64) as u128;
     let at = |p: usize| {
-        if parts <= tiles {
-            (64 * (tiles * p as u128 / parts)).min(cols as u128) as usize
+        let p = p as u128;
+        if symmetric {
+            // t (t + 1) parts nearest to T (T + 1) p (ties to the lower t), in tiles
+            let target = tiles * (tiles + 1) * p;
+            let at = |t: u128| t * (t + 1) * parts;
+            let mut t = (target / parts).isqrt();
+            while at(t + 1) <= target {
+                t += 1;
+            }
+            while at(t) > target {
+                t -= 1;
+            }
+            if target - at(t) > at(t + 1) - target {
+                t += 1;
+            }
+            (64 * t).min(cols as u128) as usize
+        } else if parts <= tiles {
+            (64 * (tiles * p / parts)).min(cols as u128) as usize
         } else {
-            (cols as u128 * p as u128 / parts) as usize
+            (cols as u128 * p / parts) as usize
         }
     };
     (at(part), at(part + 1))
@@ -129,8 +183,8 @@ fn partial_of(
     let eps = resolve_epsilon(x, settings)?;
     let c = settings.conventions;
     Ok(with_source(x, y, settings.norm, eps, c.comparison, |src| {
-        let columns = part_columns(src.cols(), part, parts);
-        let (histograms, diagonal_counts, segments) = band(src, &c, columns);
+        let columns = part_columns(src.cols(), src.symmetric(), part, parts);
+        let (histograms, diagonal_counts, segments, column_segments) = band(src, &c, columns);
         Partial {
             part,
             parts,
@@ -144,39 +198,78 @@ fn partial_of(
             histograms,
             diagonal_counts,
             segments,
+            column_segments,
         }
     }))
 }
 
+/// What a part finds in its band: the histograms of the lines inside its stretches, the
+/// per-diagonal counts, the open segments of the diagonals and of the columns.
+type Band = (Histograms, Vec<u64>, Vec<Segment>, Vec<ColumnSegment>);
+
 /// The lines, counts and open segments of the columns `[c0, c1)` of `src`: the tiled engine
-/// over the band, every row (no mirrored rows, so each column is whole), the diagonals' runs that
-/// touch an end of their stretch kept apart.
-fn band(
-    src: &dyn Source,
-    conv: &Conventions,
-    (c0, c1): (usize, usize),
-) -> (Histograms, Vec<u64>, Vec<Segment>) {
+/// over the band (the upper triangle's tiles of a symmetric `src`, their rows mirrored; every
+/// row otherwise), the runs that touch an end of their stretch kept apart.
+fn band(src: &dyn Source, conv: &Conventions, (c0, c1): (usize, usize)) -> Band {
     let (rows, cols) = (src.rows(), src.cols());
-    let mut swept = sweep(src, conv, &Progress::new(), c0..c1, false, true);
+    let symmetric = src.symmetric();
+    let mut counts = vec![0u64; rows + cols - 1];
+    if c0 == c1 {
+        return (
+            Histograms::new(rows.max(cols)),
+            counts,
+            Vec::new(),
+            Vec::new(),
+        );
+    }
+    let mut swept = sweep(src, conv, &Progress::new(), c0..c1, symmetric, true);
     let h = &mut swept.histograms;
+    let mut column_segments = Vec::new();
     for (b, col) in swept.columns.iter_mut().enumerate() {
         for (c, t) in col.trackers.iter_mut().enumerate() {
-            if c0 + 64 * b + c < c1 {
+            let j = swept.column_first + 64 * b + c;
+            if j >= c1 {
+                break;
+            }
+            // mirrored: the band's rows of a column before it, rows [0, c1) of its own
+            let start = if symmetric && j < c0 { c0 } else { 0 };
+            let end = if symmetric { c1 } else { rows };
+            if start == 0 && end == rows {
                 t.finish(rows, col.rules, &mut h.vertical, &mut h.white);
+            } else {
+                let Ends {
+                    lead,
+                    head,
+                    tail,
+                    trail,
+                } = t.take_ends(end, col.rules, &mut h.vertical);
+                column_segments.push(ColumnSegment {
+                    column: j,
+                    start,
+                    len: end - start,
+                    lead,
+                    head,
+                    tail,
+                    trail,
+                });
             }
         }
     }
-    let mut counts = vec![0u64; rows + cols - 1];
     let mut segments = Vec::new();
     for b in 0..swept.diagonals.len() {
         for c in 0..64 {
             let k = swept.diagonal_of(b, c, c0);
-            if k <= -(rows as isize) || k >= cols as isize {
+            // auto-recurrence: the upper triangle's diagonals, k >= 1
+            let lowest = if symmetric { 1 } else { 1 - rows as isize };
+            if k < lowest || k >= cols as isize {
                 continue;
             }
             let idx = (k + rows as isize - 1) as usize;
             let diag = &mut swept.diagonals[b];
             counts[idx] = diag.counts[c];
+            if symmetric {
+                counts[rows - 1 - k as usize] = diag.counts[c];
+            }
             // the diagonal's stretch in the band: its columns [a, e)
             let (_, _, j0, len) = diagonal_at(idx, rows, cols);
             let (a, e) = (c0.max(j0), c1.min(j0 + len));
@@ -186,7 +279,8 @@ fn band(
             let stretch = e - a;
             // the inner runs are recorded; the runs at the stretch's ends are taken out
             let h = &mut swept.histograms;
-            let (head, tail) = diag.trackers[c].take_ends(e, diag.rules, &mut h.diagonal);
+            let Ends { head, tail, .. } =
+                diag.trackers[c].take_ends(e, diag.rules, &mut h.diagonal);
             if head > 0 || tail > 0 {
                 segments.push(Segment {
                     diagonal: idx,
@@ -208,6 +302,7 @@ fn band(
         },
         counts,
         segments,
+        column_segments,
     )
 }
 
@@ -228,7 +323,7 @@ pub fn merge_partials(parts: &[Partial]) -> Result<Analysis, RqaError> {
             && p.norm == first.norm
             && p.epsilon.to_bits() == first.epsilon.to_bits()
             && p.conventions == first.conventions
-            && p.columns == part_columns(first.cols, p.part, n);
+            && p.columns == part_columns(first.cols, first.symmetric, p.part, n);
         if !same {
             return Err(RqaError::PartsDiffer { part: p.part });
         }
@@ -299,7 +394,20 @@ pub fn merge_partials(parts: &[Partial]) -> Result<Analysis, RqaError> {
             record(&mut h.diagonal, b - a, a == 0 || b == diagonal_len);
         }
     }
-    h.loi_line = first.symmetric && conv.theiler_diagonal == 0;
+    join_columns(parts, &conv, &mut h);
+    if first.symmetric {
+        // the upper triangle's diagonal lines, mirrored, then the LOI
+        for x in h.diagonal.iter_mut() {
+            *x *= 2;
+        }
+        counts[rows - 1] = rows as u64;
+        if conv.theiler_diagonal == 0 {
+            if conv.border == Border::Include {
+                h.diagonal[rows] += 1;
+            }
+            h.loi_line = true;
+        }
+    }
     let counts = DiagonalCounts { rows, cols, counts };
     let (recurrences, cells) = counts.outside(conv.theiler_rr);
     Ok(Analysis {
@@ -313,17 +421,89 @@ pub fn merge_partials(parts: &[Partial]) -> Result<Analysis, RqaError> {
     })
 }
 
+/// Joins the parts' column stretches, column by column in order of rows, into vertical and
+/// white lines recorded in `h` with the conventions' border rules.
+fn join_columns(parts: &[Partial], conv: &Conventions, h: &mut Histograms) {
+    let mut stretches: Vec<&ColumnSegment> =
+        parts.iter().flat_map(|p| &p.column_segments).collect();
+    stretches.sort_unstable_by_key(|s| (s.column, s.start));
+    let mut record = |black: bool, len: usize, touches: bool| {
+        let (hist, rule) = if black {
+            (&mut h.vertical, conv.border)
+        } else {
+            (&mut h.white, conv.white_border)
+        };
+        if !(touches && rule == Border::Exclude) {
+            hist[len] += 1;
+        }
+    };
+    for column in stretches.chunk_by(|a, b| a.column == b.column) {
+        // the run being joined: black or white, and its first row
+        let mut run: Option<(bool, usize)> = None;
+        let mut end = 0;
+        for s in column {
+            end = s.start + s.len;
+            let (black, len) = if s.head > 0 {
+                (true, s.head)
+            } else {
+                (false, s.lead)
+            };
+            let from = match run {
+                Some((colour, a)) if colour == black => a,
+                Some((colour, a)) => {
+                    record(colour, s.start - a, a == 0);
+                    s.start
+                }
+                None => s.start,
+            };
+            if len == s.len {
+                run = Some((black, from));
+                continue;
+            }
+            record(black, s.start + len - from, from == 0);
+            run = Some(if s.tail > 0 {
+                (true, end - s.tail)
+            } else {
+                (false, end - s.trail)
+            });
+        }
+        if let Some((colour, a)) = run {
+            record(colour, end - a, true);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn parts_are_bands_of_whole_tiles() {
-        assert_eq!(part_columns(1000, 0, 3), (0, 320));
-        assert_eq!(part_columns(1000, 1, 3), (320, 640));
-        assert_eq!(part_columns(1000, 2, 3), (640, 1000));
+        assert_eq!(part_columns(1000, false, 0, 3), (0, 320));
+        assert_eq!(part_columns(1000, false, 1, 3), (320, 640));
+        assert_eq!(part_columns(1000, false, 2, 3), (640, 1000));
         // fewer tiles than parts: the bands are as equal as whole columns allow
-        assert_eq!(part_columns(10, 0, 3), (0, 3));
-        assert_eq!(part_columns(10, 2, 3), (6, 10));
+        assert_eq!(part_columns(10, false, 0, 3), (0, 3));
+        assert_eq!(part_columns(10, false, 2, 3), (6, 10));
+    }
+
+    /// The upper triangle's bands: 16 tiles, t (t + 1) of 9 · 10 and 13 · 14 nearest to a third
+    /// and two thirds of 16 · 17; a single tile's matrix in one band and empty ones.
+    #[test]
+    fn triangle_parts_hold_nearly_equal_cells() {
+        assert_eq!(part_columns(1000, true, 0, 3), (0, 576));
+        assert_eq!(part_columns(1000, true, 1, 3), (576, 832));
+        assert_eq!(part_columns(1000, true, 2, 3), (832, 1000));
+        assert_eq!(part_columns(50, true, 0, 3), (0, 0));
+        assert_eq!(part_columns(50, true, 1, 3), (0, 50));
+        assert_eq!(part_columns(50, true, 2, 3), (50, 50));
+        // N = 10⁶ in 32 parts: the cells of each band within 1 % of the mean
+        let n = 1_000_000u64;
+        let cells = |c: usize| (c as u64) * (c as u64 + 1) / 2;
+        for p in 0..32 {
+            let (a, b) = part_columns(n as usize, true, p, 32);
+            let share = (cells(b) - cells(a)) as f64 / (cells(n as usize) as f64 / 32.0);
+            assert!((share - 1.0).abs() < 0.01, "part {p}: {share}");
+        }
     }
 }

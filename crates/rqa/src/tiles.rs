@@ -15,8 +15,10 @@
 //! never contended and only make the disjointness checkable by the compiler.
 //!
 //! A part of a split analysis ([`crate::partial`]) sweeps the same tiles over one band of
-//! columns, every row of them (no mirrored rows: each column of the band is whole), its
-//! diagonal trackers keeping each stretch's first and last run open for the merge.
+//! columns: of an auto-recurrence matrix the upper triangle's tiles of the band (the band's rows
+//! mirrored into the columns above it, whose stretches inside the band the part hands on), of a
+//! cross-recurrence matrix every row of the band; its trackers keep each stretch's first and
+//! last runs open for the merge.
 
 use std::ops::Range;
 use std::sync::Mutex;
@@ -71,8 +73,11 @@ impl WorkerHistograms {
 /// What [`sweep`] leaves: the trackers, open where their lines reach the swept columns' end,
 /// and the histograms of the lines that ended inside.
 pub(crate) struct Swept {
-    /// Column `first + 64 b + c` in slot `c` of block `b`.
+    /// Column `column_first + 64 b + c` in slot `c` of block `b`.
     pub(crate) columns: Vec<TrackerBlock>,
+    /// The first column of the column trackers: 0 when mirrored (the band's rows continue the
+    /// columns before the band), else the band's first.
+    pub(crate) column_first: usize,
     /// Diagonal `k` in slot `c` of block `b`, `k = 64 b + c − 64 shift + first`.
     pub(crate) diagonals: Vec<TrackerBlock>,
     pub(crate) shift: usize,
@@ -156,12 +161,13 @@ pub(crate) fn tiled(
 }
 
 /// Feeds the tiles of the columns `band` of `src` to the trackers: with `mirror` (a symmetric
-/// `src`, every column) only the upper triangle's tiles, their rows mirrored into the columns;
-/// without it every row of the band. With `open_ends` (a part of a split analysis) the
-/// diagonals' stretches inside the band keep their first run of recurrences apart
-/// ([`Rules::keep_head`]) and record their inner runs as lines that touch no border (the
-/// merge applies the border rule to the joined runs); without it the trackers apply the
-/// conventions' border rule.
+/// `src`, a band that begins at a tile border) only the upper triangle's tiles, their rows
+/// mirrored into the columns (the band's own, whole above its end, and the stretch inside the
+/// band of every column before it); without it every row of the band. With `open_ends` (a part
+/// of a split analysis) the diagonals' stretches inside the band, and the columns' stretches
+/// that do not span the whole column, keep their first runs apart ([`Rules::keep_head`]) and
+/// record their inner runs as lines that touch no border (the merge applies the border rules
+/// to the joined runs); without it the trackers apply the conventions' border rules.
 ///
 /// Trackers take positions: a column's are rows `i`, a diagonal's are columns `j`.
 pub(crate) fn sweep(
@@ -174,11 +180,15 @@ pub(crate) fn sweep(
 ) -> Swept {
     let rows = src.rows();
     debug_assert!(rows >= 1 && !band.is_empty(), "points are never empty");
-    debug_assert!(!mirror || (band.start == 0 && band.end == rows && src.symmetric()));
+    debug_assert!(!mirror || (band.start.is_multiple_of(64) && src.symmetric()));
     let width = band.len();
-    let (row_tiles, col_tiles) = (rows.div_ceil(64), width.div_ceil(64));
+    // mirrored: the rows above the band's end, the band's first tile column `col_base`
+    let col_base = if mirror { band.start / 64 } else { 0 };
+    let row_tiles = if mirror { band.end } else { rows }.div_ceil(64);
+    let col_tiles = width.div_ceil(64);
+    let triangle = |c: usize| (c as u64) * (c as u64 + 1) / 2;
     progress.add_total(if mirror {
-        (rows as u64) * (rows as u64 + 1) / 2
+        triangle(band.end) - triangle(band.start)
     } else {
         (rows as u64) * (width as u64)
     });
@@ -191,10 +201,10 @@ pub(crate) fn sweep(
         white: None,
         keep_head: open_ends,
     };
-    let rules_v = Rules {
+    let rules_v = |whole: bool| Rules {
         black: conv.border,
         white: Some(conv.white_border),
-        keep_head: false,
+        keep_head: open_ends && !whole,
     };
     let block = |rules: Rules, origin: &dyn Fn(usize) -> usize| {
         Mutex::new(TrackerBlock {
@@ -203,12 +213,22 @@ pub(crate) fn sweep(
             rules,
         })
     };
-    // column blocks by (j − first) / 64; diagonal blocks by (k − first + 64 shift) / 64,
-    // k = j − i, where the upper triangle of a symmetric matrix needs no shift (k >= 1) and
-    // the lowest diagonal that meets the band, first + 1 − rows, lands in block 0
-    let shift = if mirror { 0 } else { row_tiles };
-    let columns: Vec<Mutex<TrackerBlock>> =
-        (0..col_tiles).map(|_| block(rules_v, &|_| 0)).collect();
+    // column blocks by (j − column_first) / 64; diagonal blocks by (k − first + 64 shift) / 64,
+    // k = j − i, where the upper triangle of a symmetric matrix lands diagonal k in block
+    // k / 64 (k >= 1) and the lowest diagonal that meets a band of every row, first + 1 − rows,
+    // lands in block 0
+    let shift = if mirror { col_base } else { row_tiles };
+    let column_first = if mirror { 0 } else { band.start };
+    let columns: Vec<Mutex<TrackerBlock>> = (0..col_base + col_tiles)
+        .map(|b| {
+            // mirrored: a column before the band has the band's rows, the band's own columns
+            // every row above the band's end; else the band's columns have every row
+            let own = b >= col_base;
+            let whole = !mirror || (own && band.end == rows);
+            let origin = if own { 0 } else { band.start };
+            block(rules_v(whole), &|_| origin)
+        })
+        .collect();
     // diagonal k's stretch in the band begins at column max(k, first)
     let diagonals: Vec<Mutex<TrackerBlock>> = (0..col_tiles + shift)
         .map(|b| {
@@ -236,6 +256,7 @@ pub(crate) fn sweep(
         first: band.start,
         end: band.end,
         mirror,
+        col_base,
         shift,
         wd: conv.theiler_diagonal,
         wv: conv.theiler_vertical,
@@ -248,14 +269,18 @@ pub(crate) fn sweep(
     // below ~2000 × 2000 entries the whole matrix takes about a millisecond: one thread, no joins
     let parallel = row_tiles.max(col_tiles) >= SERIAL_BELOW_TILES;
     for s in 0..super_rows + super_cols - 1 {
-        // super-tiles (P, s − P), and P <= s − P for the upper triangle
+        // super-tiles (P, s − P); when mirrored, those that hold tiles of the upper triangle
         let lo = s.saturating_sub(super_cols - 1);
-        let hi = if mirror {
-            s / 2 + 1
-        } else {
-            (s + 1).min(super_rows)
+        let hi = (s + 1).min(super_rows);
+        let upper = |p: usize| {
+            let last_col = ((s - p + 1) * sup).min(col_tiles) - 1;
+            !mirror || p * sup <= col_base + last_col
         };
-        for_each_in(parallel, lo..hi, |p| super_tile(&run, p, s - p));
+        for_each_in(parallel, lo..hi, |p| {
+            if upper(p) {
+                super_tile(&run, p, s - p);
+            }
+        });
     }
     let inner = |m: Mutex<TrackerBlock>| m.into_inner().expect("no panics while locked");
     let mut histograms = WorkerHistograms::new(longest);
@@ -264,6 +289,7 @@ pub(crate) fn sweep(
     }
     Swept {
         columns: columns.into_iter().map(inner).collect(),
+        column_first,
         diagonals: diagonals.into_iter().map(inner).collect(),
         shift,
         histograms,
@@ -288,6 +314,10 @@ struct TileRun<'a> {
     end: usize,
     /// Auto-recurrence: only the upper triangle's tiles, the rows mirrored into the columns.
     mirror: bool,
+    /// Mirrored: the band's first tile column (row tile `bi` meets the band's tile column `bj`
+    /// on the matrix's diagonal when `bi == col_base + bj`), and the column block of its first
+    /// column.
+    col_base: usize,
     /// Diagonal `k` has slot `(k − first + 64 shift) mod 64` of block
     /// `(k − first + 64 shift) / 64`.
     shift: usize,
@@ -309,7 +339,7 @@ fn low(len: usize) -> u64 {
     if len >= 64 { !0 } else { (1u64 << len) - 1 }
 }
 
-/// Super-tile `(p, q)` (`p <= q` when mirrored): its tiles row by row, then its cells counted
+/// Super-tile `(p, q)` (when mirrored, its tiles of the upper triangle): its tiles row by row, then its cells counted
 /// in the progress at once (and the cancellation checked once: shared counters touched per tile
 /// would bounce between the cores' caches). Compiled for AVX-512 and AVX2 with `popcnt`/`bmi`
 /// besides the baseline (the run trackers and transposes are inlined here: in the baseline
@@ -329,7 +359,11 @@ fn super_tile(run: &TileRun, p: usize, q: usize) {
     let sup = run.sup;
     let mut cells = 0;
     for bi in p * sup..((p + 1) * sup).min(run.row_tiles) {
-        let first = if run.mirror { bi.max(q * sup) } else { q * sup };
+        let first = if run.mirror {
+            (q * sup).max(bi.saturating_sub(run.col_base))
+        } else {
+            q * sup
+        };
         for bj in first..((q + 1) * sup).min(run.col_tiles) {
             cells += run.tile_body(bi, bj, &mut hist);
         }
@@ -338,11 +372,13 @@ fn super_tile(run: &TileRun, p: usize, q: usize) {
 }
 
 impl TileRun<'_> {
-    /// Tile `(bi, bj)` (`bi <= bj` when mirrored): rows `64 bi…`, columns `first + 64 bj…`.
-    /// Returns the cells it counts for the progress.
+    /// Tile `(bi, bj)` (`bi <= col_base + bj` when mirrored): rows `64 bi…`, columns
+    /// `first + 64 bj…`. Returns the cells it counts for the progress.
     #[inline(always)]
     fn tile_body(&self, bi: usize, bj: usize, h: &mut WorkerHistograms) -> u64 {
         let (i0, j0) = (64 * bi, self.first + 64 * bj);
+        // the column block of the tile's columns
+        let cb = self.col_base + bj;
         let rows = (self.rows - i0).min(64);
         let cols = (self.end - j0).min(64);
         let mut c = [0u64; 64];
@@ -350,7 +386,7 @@ impl TileRun<'_> {
 
         // a tile without recurrences feeds nothing: the trackers see the gap later
         if c.iter().all(|&w| w == 0) {
-            return self.cells(bi, bj, rows, cols);
+            return self.cells(bi, cb, rows, cols);
         }
         // diagonals: skew (rotate column c by c), transpose: word p holds δ = −p in its low
         // 64 − p bits and δ = 64 − p in its high p bits (δ = column − row within the tile)
@@ -402,20 +438,20 @@ impl TileRun<'_> {
                 }
             }
         }
-        feed_columns(&self.columns[bj], &c, i0, h);
-        if self.mirror && bi < bj {
+        feed_columns(&self.columns[cb], &c, i0, h);
+        if self.mirror && bi < cb {
             // rows of this tile continue the mirrored columns i = i0 + r below the diagonal
             self.transposer.transpose(&mut c);
             feed_columns(&self.columns[bi], &c, j0, h);
         }
-        self.cells(bi, bj, rows, cols)
+        self.cells(bi, cb, rows, cols)
     }
 
-    /// The cells of tile `(bi, bj)` (`rows × cols` entries) the analysis counts: the diagonal
-    /// tile's lower triangle is the mirror of its upper one.
+    /// The cells of the tile of row block `bi` and column block `cb` (`rows × cols` entries)
+    /// the analysis counts: the diagonal tile's lower triangle is the mirror of its upper one.
     #[inline(always)]
-    fn cells(&self, bi: usize, bj: usize, rows: usize, cols: usize) -> u64 {
-        (if self.mirror && bi == bj {
+    fn cells(&self, bi: usize, cb: usize, rows: usize, cols: usize) -> u64 {
+        (if self.mirror && bi == cb {
             rows * (rows + 1) / 2
         } else {
             rows * cols

@@ -52,6 +52,7 @@
 #![deny(missing_docs)]
 
 mod analysis;
+mod columns;
 #[cfg(feature = "surrogates")]
 mod confidence;
 mod correlation;

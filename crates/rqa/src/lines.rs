@@ -92,6 +92,25 @@ impl Tracker {
         }
     }
 
+    /// A tracker from its fields `[origin, start, end, head, lead]` ([`Tracker::state`]): the
+    /// column blocks keep them as arrays.
+    #[inline(always)]
+    pub(crate) fn from_state([origin, start, end, head, lead]: [u32; 5]) -> Self {
+        Self {
+            origin,
+            start,
+            end,
+            head,
+            lead,
+        }
+    }
+
+    /// The fields `[origin, start, end, head, lead]`.
+    #[inline(always)]
+    pub(crate) fn state(&self) -> [u32; 5] {
+        [self.origin, self.start, self.end, self.head, self.lead]
+    }
+
     #[inline(always)]
     fn emit(hist: &mut [u64], len: u32, touches: bool, rule: Border) {
         hist[len as usize] += u64::from(!(touches && rule == Border::Exclude));

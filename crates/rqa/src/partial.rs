@@ -226,7 +226,7 @@ fn band(src: &dyn Source, conv: &Conventions, (c0, c1): (usize, usize)) -> Band 
     let h = &mut swept.histograms;
     let mut column_segments = Vec::new();
     for (b, col) in swept.columns.iter_mut().enumerate() {
-        for (c, t) in col.trackers.iter_mut().enumerate() {
+        for c in 0..64 {
             let j = swept.column_first + 64 * b + c;
             if j >= c1 {
                 break;
@@ -235,14 +235,14 @@ fn band(src: &dyn Source, conv: &Conventions, (c0, c1): (usize, usize)) -> Band 
             let start = if symmetric && j < c0 { c0 } else { 0 };
             let end = if symmetric { c1 } else { rows };
             if start == 0 && end == rows {
-                t.finish(rows, col.rules, &mut h.vertical, &mut h.white);
+                col.finish(c, rows, &mut h.vertical, &mut h.white);
             } else {
                 let Ends {
                     lead,
                     head,
                     tail,
                     trail,
-                } = t.take_ends(end, col.rules, &mut h.vertical);
+                } = col.take_ends(c, end, &mut h.vertical);
                 column_segments.push(ColumnSegment {
                     column: j,
                     start,

@@ -23,6 +23,7 @@
 use std::ops::Range;
 use std::sync::Mutex;
 
+use crate::columns::{ColumnBlock, PendingLines, Simd};
 use crate::engine::{DiagonalCounts, Progress};
 use crate::kernel::Source;
 use crate::lines::{Histograms, Rules, Tracker};
@@ -30,7 +31,7 @@ use crate::parallel::{for_each_in, worker_count, worker_index};
 use crate::transpose::Transposer;
 use crate::{Border, Conventions};
 
-/// A block of 64 consecutive trackers (columns or diagonals) with their recurrence counts.
+/// A block of 64 consecutive diagonal trackers with their recurrence counts.
 pub(crate) struct TrackerBlock {
     pub(crate) trackers: Vec<Tracker>,
     pub(crate) counts: Vec<u64>,
@@ -45,6 +46,8 @@ pub(crate) struct WorkerHistograms {
     pub(crate) white: Vec<u64>,
     /// The white histogram of diagonal trackers, which record none.
     pub(crate) unused: Vec<u64>,
+    /// The column feeds' buffers.
+    pub(crate) pending: PendingLines,
 }
 
 impl WorkerHistograms {
@@ -54,10 +57,13 @@ impl WorkerHistograms {
             vertical: vec![0; n + 1],
             white: vec![0; n + 1],
             unused: Vec::new(),
+            pending: PendingLines::new(),
         }
     }
 
-    fn add(&mut self, w: &WorkerHistograms) {
+    /// Adds `w`'s histograms, its column feeds' pending short lines first.
+    fn add(&mut self, mut w: WorkerHistograms) {
+        w.pending.settle(&mut w.vertical, &mut w.white);
         for (a, b) in [
             (&mut self.diagonal, &w.diagonal),
             (&mut self.vertical, &w.vertical),
@@ -74,7 +80,7 @@ impl WorkerHistograms {
 /// and the histograms of the lines that ended inside.
 pub(crate) struct Swept {
     /// Column `column_first + 64 b + c` in slot `c` of block `b`.
-    pub(crate) columns: Vec<TrackerBlock>,
+    pub(crate) columns: Vec<ColumnBlock>,
     /// The first column of the column trackers: 0 when mirrored (the band's rows continue the
     /// columns before the band), else the band's first.
     pub(crate) column_first: usize,
@@ -104,10 +110,8 @@ pub(crate) fn tiled(
     // every line ends at the matrix border
     let h = &mut swept.histograms;
     for (b, col) in swept.columns.iter_mut().enumerate() {
-        for (c, t) in col.trackers.iter_mut().enumerate() {
-            if 64 * b + c < cols {
-                t.finish(rows, col.rules, &mut h.vertical, &mut h.white);
-            }
+        for c in 0..64.min(cols - 64 * b) {
+            col.finish(c, rows, &mut h.vertical, &mut h.white);
         }
     }
     let mut counts = vec![0u64; rows + cols - 1];
@@ -219,14 +223,14 @@ pub(crate) fn sweep(
     // lands in block 0
     let shift = if mirror { col_base } else { row_tiles };
     let column_first = if mirror { 0 } else { band.start };
-    let columns: Vec<Mutex<TrackerBlock>> = (0..col_base + col_tiles)
+    let columns: Vec<Mutex<ColumnBlock>> = (0..col_base + col_tiles)
         .map(|b| {
             // mirrored: a column before the band has the band's rows, the band's own columns
             // every row above the band's end; else the band's columns have every row
             let own = b >= col_base;
             let whole = !mirror || (own && band.end == rows);
             let origin = if own { 0 } else { band.start };
-            block(rules_v(whole), &|_| origin)
+            Mutex::new(ColumnBlock::new(origin, rules_v(whole)))
         })
         .collect();
     // diagonal k's stretch in the band begins at column max(k, first)
@@ -249,6 +253,7 @@ pub(crate) fn sweep(
     let run = TileRun {
         src,
         transposer: Transposer::new(),
+        simd: Simd::detect(),
         rows,
         sup,
         row_tiles,
@@ -282,10 +287,12 @@ pub(crate) fn sweep(
             }
         });
     }
-    let inner = |m: Mutex<TrackerBlock>| m.into_inner().expect("no panics while locked");
+    fn inner<T>(m: Mutex<T>) -> T {
+        m.into_inner().expect("no panics while locked")
+    }
     let mut histograms = WorkerHistograms::new(longest);
     for w in hists {
-        histograms.add(&w.into_inner().expect("no panics while locked"));
+        histograms.add(w.into_inner().expect("no panics while locked"));
     }
     Swept {
         columns: columns.into_iter().map(inner).collect(),
@@ -303,6 +310,8 @@ const SERIAL_BELOW_TILES: usize = 32;
 struct TileRun<'a> {
     src: &'a dyn Source,
     transposer: Transposer,
+    /// The column feeds' vector instructions.
+    simd: Simd,
     rows: usize,
     /// Tiles per side of a super-tile.
     sup: usize,
@@ -323,13 +332,13 @@ struct TileRun<'a> {
     shift: usize,
     wd: usize,
     wv: usize,
-    columns: &'a [Mutex<TrackerBlock>],
+    columns: &'a [Mutex<ColumnBlock>],
     diagonals: &'a [Mutex<TrackerBlock>],
     hists: &'a [Mutex<WorkerHistograms>],
     progress: &'a Progress,
 }
 
-fn lock(m: &Mutex<TrackerBlock>) -> std::sync::MutexGuard<'_, TrackerBlock> {
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().expect("no panics while locked")
 }
 
@@ -438,11 +447,12 @@ impl TileRun<'_> {
                 }
             }
         }
-        feed_columns(&self.columns[cb], &c, i0, h);
+        let (vertical, white, pending) = (&mut h.vertical, &mut h.white, &mut h.pending);
+        lock(&self.columns[cb]).feed(&c, i0, self.simd, vertical, white, pending);
         if self.mirror && bi < cb {
             // rows of this tile continue the mirrored columns i = i0 + r below the diagonal
             self.transposer.transpose(&mut c);
-            feed_columns(&self.columns[bi], &c, j0, h);
+            lock(&self.columns[bi]).feed(&c, j0, self.simd, vertical, white, pending);
         }
         self.cells(bi, cb, rows, cols)
     }
@@ -473,25 +483,6 @@ impl TileRun<'_> {
         if k.unsigned_abs() >= self.wd {
             block.trackers[slot].feed(word, at, block.rules, &mut h.diagonal, &mut h.unused);
         }
-    }
-}
-
-/// Feeds word `c` of `words` to column tracker `c` of `block`, its first entry at position
-/// (row) `at`: only the words that hold recurrences.
-#[inline(always)]
-fn feed_columns(
-    block: &Mutex<TrackerBlock>,
-    words: &[u64; 64],
-    at: usize,
-    h: &mut WorkerHistograms,
-) {
-    let mut col = lock(block);
-    let col = &mut *col;
-    let mut nonzero = nonzero(words);
-    while nonzero != 0 {
-        let c = nonzero.trailing_zeros() as usize;
-        nonzero &= nonzero - 1;
-        col.trackers[c].feed(words[c], at, col.rules, &mut h.vertical, &mut h.white);
     }
 }
 

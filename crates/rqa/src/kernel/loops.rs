@@ -10,6 +10,37 @@ pub(super) struct PairSides<'a> {
     pub(super) x: &'a Points,
     pub(super) y: &'a Points,
     pub(super) xb: &'a Balls,
+    /// The single-precision screen's allowance for rounding ([`single_precision_slack`]), or
+    /// `None` where coordinates are too large for it (the AVX-512 kernel's only).
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+    pub(super) slack: Option<f64>,
+}
+
+/// Coordinates up to this magnitude keep every square and sum of the single-precision screen
+/// finite.
+const SINGLE_PRECISION_RANGE: f64 = 1e15;
+
+/// What rounding the points to single precision can change a distance by, at most (in the
+/// units of the points, whatever the norm): `2 u Σ_d M_d`, `u = 2⁻²⁴` and `M_d` the largest
+/// `|coordinate d|` of either side (each point moves by at most `u Σ_d M_d` in the Manhattan
+/// norm, which bounds the other two), and twice the smallest subnormal per coordinate for
+/// those that round below the normal range. `None` beyond [`SINGLE_PRECISION_RANGE`].
+pub(super) fn single_precision_slack(x: &Points, y: &Points) -> Option<f64> {
+    let mut sum = 0.0;
+    for d in 0..x.dims() {
+        let m = x
+            .coord(d)
+            .iter()
+            .chain(y.coord(d))
+            .fold(0.0f64, |m, v| m.max(v.abs()));
+        if m > SINGLE_PRECISION_RANGE {
+            return None;
+        }
+        sum += m;
+    }
+    // f32::EPSILON = 2u
+    let subnormal = f64::from(f32::from_bits(1));
+    Some(f64::from(f32::EPSILON) * sum + 2.0 * subnormal * x.dims() as f64)
 }
 
 /// The 64 groups of 8 lanes of eight consecutive words of column `j0` from row `i0` on: bit

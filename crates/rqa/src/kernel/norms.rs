@@ -2,7 +2,9 @@
 //! time, packed into a `u64` word (bit `t` is entry `t`).
 
 #[cfg(target_arch = "x86_64")]
-use pulp::{f64x8, x86::V4};
+use pulp::{core_arch::x86::Avx512f, f64x8, x86::V4};
+#[cfg(target_arch = "x86_64")]
+use std::arch::x86_64::__m512;
 
 use crate::{Comparison, Norm};
 
@@ -26,6 +28,10 @@ pub(crate) trait NormKernel: Copy + Send + Sync {
     /// [`to_acc`](Self::to_acc) on one AVX-512 vector.
     #[cfg(target_arch = "x86_64")]
     fn to_acc_v4(simd: V4, d: f64x8) -> f64x8;
+    /// [`accumulate_v4`](Self::accumulate_v4) in single precision, 16 lanes: the balls' screen
+    /// only (its bound allows for the rounding, see [`super::v4`]).
+    #[cfg(target_arch = "x86_64")]
+    fn accumulate_f32(f: Avx512f, acc: __m512, a: __m512, b: __m512) -> __m512;
 }
 
 /// The distance of two points in norm `N` (as the engines accumulate it, dimension by dimension).
@@ -107,6 +113,12 @@ impl NormKernel for Euclidean {
     fn to_acc_v4(simd: V4, d: f64x8) -> f64x8 {
         simd.mul_f64x8(d, d)
     }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn accumulate_f32(f: Avx512f, acc: __m512, a: __m512, b: __m512) -> __m512 {
+        let d = f._mm512_sub_ps(a, b);
+        f._mm512_add_ps(acc, f._mm512_mul_ps(d, d))
+    }
 }
 
 impl NormKernel for Maximum {
@@ -144,6 +156,11 @@ impl NormKernel for Maximum {
     fn to_acc_v4(_: V4, d: f64x8) -> f64x8 {
         d
     }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn accumulate_f32(f: Avx512f, acc: __m512, a: __m512, b: __m512) -> __m512 {
+        f._mm512_max_ps(acc, f._mm512_abs_ps(f._mm512_sub_ps(a, b)))
+    }
 }
 
 impl NormKernel for Manhattan {
@@ -180,6 +197,11 @@ impl NormKernel for Manhattan {
     #[inline(always)]
     fn to_acc_v4(_: V4, d: f64x8) -> f64x8 {
         d
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn accumulate_f32(f: Avx512f, acc: __m512, a: __m512, b: __m512) -> __m512 {
+        f._mm512_add_ps(acc, f._mm512_abs_ps(f._mm512_sub_ps(a, b)))
     }
 }
 

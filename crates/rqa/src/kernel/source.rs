@@ -2,7 +2,7 @@
 //! (auto and cross) and joint implementations, and the one dispatch on the norm.
 
 use super::balls::Balls;
-use super::loops::{COMPACT_DIMS, PairSides, fill_tile, fill_words};
+use super::loops::{COMPACT_DIMS, PairSides, fill_tile, fill_words, single_precision_slack};
 use super::norms::{NormKernel, RecurrenceTest, with_norm_kernel};
 use crate::{Comparison, Norm, Points};
 
@@ -28,6 +28,8 @@ pub(crate) struct Pairwise<'a, N> {
     y: &'a Points,
     /// The window balls of the rows' points, which screen the columns' points.
     xb: Balls,
+    /// The single-precision screen's allowance for rounding.
+    slack: Option<f64>,
     test: RecurrenceTest,
     auto: bool,
     /// AVX-512, where the CPU has it: the tile kernel of [`super::v4`].
@@ -42,6 +44,7 @@ impl<'a, N: NormKernel> Pairwise<'a, N> {
             x,
             y,
             xb: Balls::new::<N>(x),
+            slack: single_precision_slack(x, y),
             test,
             auto,
             #[cfg(target_arch = "x86_64")]
@@ -56,6 +59,7 @@ impl<'a, N: NormKernel> Pairwise<'a, N> {
             x: self.x,
             y: self.y,
             xb: &self.xb,
+            slack: self.slack,
         }
     }
 

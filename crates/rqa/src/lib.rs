@@ -21,8 +21,9 @@
 //!   and [`cao`] (dimension by [`dimension_by_false_neighbours`], [`dimension_by_cao`]);
 //!   [`choose_delay`] and [`choose_dimension`] apply the customary rules.
 //! - Split runs: [`partial_rqa`] and [`partial_cross_rqa`] compute one band of columns of the
-//!   matrix as a [`Partial`] (array tasks on a cluster); [`merge_partials`] joins them into the
-//!   single run's [`Analysis`], bit for bit.
+//!   matrix ([`part_columns`]; of an auto-recurrence matrix its upper triangle's cells) as a
+//!   [`Partial`] with the open ends of its lines ([`Segment`], [`ColumnSegment`]; array tasks on
+//!   a cluster); [`merge_partials`] joins them into the single run's [`Analysis`], bit for bit.
 //! - Recurrence networks: [`recurrence_network`] links recurrent points (from neighbour lists
 //!   built column by column, `O(links)` memory, checked against a limit before they are stored)
 //!   into a [`network::Graph`] with its clustering, transitivity, assortativity, path lengths and
@@ -95,7 +96,9 @@ pub use engine::{Engine, Progress, RecurrenceMatrix};
 pub use error::RqaError;
 pub use lines::Histograms;
 pub use measures::{Measures, trend};
-pub use partial::{Partial, Segment, merge_partials, part_columns, partial_cross_rqa, partial_rqa};
+pub use partial::{
+    ColumnSegment, Partial, Segment, merge_partials, part_columns, partial_cross_rqa, partial_rqa,
+};
 pub use points::{MAX_POINTS, Points};
 pub use recurrence_network::{
     NETWORK_STATISTICS, RecurrenceNetwork, network_bytes, network_statistics, recurrence_network,

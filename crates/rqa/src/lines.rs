@@ -65,8 +65,9 @@ pub(crate) struct Tracker {
 }
 
 /// The runs at the two ends of a part's stretch of a line, which the part hands on unrecorded
-/// ([`Tracker::take_ends`]): at each end one run is black and the other length is zero, and a
-/// stretch of one colour has both lengths of that colour equal to its length.
+/// ([`Tracker::take_ends`]). With white runs tracked, exactly one of the two lengths at each end
+/// is non-zero (without, `lead` and `trail` are zero); a stretch of one colour has both lengths
+/// of that colour equal to its length.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct Ends {
     /// Non-recurrences from the stretch's first entry on (white runs only).

@@ -6,7 +6,7 @@
 //! in the same order, and adding to a histogram commutes.
 
 use crate::Border;
-use crate::lines::{Ends, Rules, Tracker};
+use crate::lines::{Ends, Rules, Tracker, nonzero};
 
 /// The trackers of 64 consecutive columns that share their first position (the `origin` of
 /// every [`Tracker`]) and their [`Rules`], field by field.
@@ -74,10 +74,7 @@ impl ColumnBlock {
     /// [`ColumnBlock::feed`] word by word.
     #[inline(always)]
     fn feed_words(&mut self, words: &[u64; 64], at: usize, black: &mut [u64], white: &mut [u64]) {
-        let mut nonzero = 0u64;
-        for (t, &w) in words.iter().enumerate() {
-            nonzero |= u64::from(w != 0) << t;
-        }
+        let mut nonzero = nonzero(words);
         while nonzero != 0 {
             let c = nonzero.trailing_zeros() as usize;
             nonzero &= nonzero - 1;
@@ -108,19 +105,11 @@ impl ColumnBlock {
 /// than `BUFFER - 256 - 8`.
 const BUFFER: usize = 1024;
 
-/// Lengths below this are counted in [`PendingLines`]' own short histograms.
-const SHORT: usize = 128;
-
 /// The buffers of the lengths of the lines that end in the vector feeds, one per colour, kept by
-/// each worker (clearing 8 kB per tile measured 12 % of the run), and four interleaved
-/// histograms of the short lengths per colour: consecutive lines of one length (most vertical
-/// lines are a few entries long) then add to different counters, not each to the one the
-/// previous addition is still writing. [`PendingLines::settle`] adds them to the histograms.
+/// each worker (clearing 8 kB per tile measured 12 % of the run).
 pub(crate) struct PendingLines {
     black: Box<[u64; BUFFER]>,
     white: Box<[u64; BUFFER]>,
-    short_black: Box<[[u64; SHORT]; 4]>,
-    short_white: Box<[[u64; SHORT]; 4]>,
 }
 
 impl PendingLines {
@@ -128,22 +117,6 @@ impl PendingLines {
         Self {
             black: Box::new([0; BUFFER]),
             white: Box::new([0; BUFFER]),
-            short_black: Box::new([[0; SHORT]; 4]),
-            short_white: Box::new([[0; SHORT]; 4]),
-        }
-    }
-
-    /// Adds the short histograms to `black` and `white` and clears them.
-    pub(crate) fn settle(&mut self, black: &mut [u64], white: &mut [u64]) {
-        for (short, hist) in [
-            (&mut self.short_black, black),
-            (&mut self.short_white, white),
-        ] {
-            for part in short.iter_mut() {
-                for (h, s) in hist.iter_mut().zip(part.iter_mut()) {
-                    *h += std::mem::take(s);
-                }
-            }
         }
     }
 }
@@ -176,7 +149,7 @@ impl Simd {
 
 #[cfg(target_arch = "x86_64")]
 mod v4 {
-    use super::{BUFFER, Border, ColumnBlock, PendingLines, SHORT};
+    use super::{BUFFER, Border, ColumnBlock, PendingLines};
     use pulp::cast;
     use pulp::core_arch::x86::Avx512f;
     use pulp::x86::V4;
@@ -186,7 +159,6 @@ mod v4 {
     struct Pending<'h> {
         lengths: &'h mut [u64; BUFFER],
         len: usize,
-        short: &'h mut [[u64; SHORT]; 4],
         hist: &'h mut [u64],
     }
 
@@ -202,13 +174,8 @@ mod v4 {
 
         #[inline(always)]
         fn flush(&mut self) {
-            for (i, &l) in self.lengths[..self.len].iter().enumerate() {
-                let l = l as usize;
-                if l < SHORT {
-                    self.short[i % 4][l] += 1;
-                } else {
-                    self.hist[l] += 1;
-                }
+            for &l in &self.lengths[..self.len] {
+                self.hist[l as usize] += 1;
             }
             self.len = 0;
         }
@@ -300,13 +267,11 @@ mod v4 {
                 let mut blacks = Pending {
                     lengths: &mut pending.black,
                     len: 0,
-                    short: &mut pending.short_black,
                     hist: black,
                 };
                 let mut whites = Pending {
                     lengths: &mut pending.white,
                     len: 0,
-                    short: &mut pending.short_white,
                     hist: white,
                 };
                 for g in 0..8 {
@@ -437,7 +402,6 @@ mod tests {
                             assert!(a.start == b.start && a.end == b.end);
                             assert!(a.head == b.head && a.lead == b.lead);
                         }
-                        pending.settle(&mut ab, &mut aw);
                         assert!(ab == bb && aw == bw, "{black:?} {white:?} {keep_head}");
                         for c in 0..64 {
                             if keep_head {

@@ -253,3 +253,13 @@ impl Tracker {
         ends
     }
 }
+
+/// Bit `t` set where `words[t]` is not zero.
+#[inline(always)]
+pub(crate) fn nonzero(words: &[u64; 64]) -> u64 {
+    let mut mask = 0u64;
+    for (t, &w) in words.iter().enumerate() {
+        mask |= u64::from(w != 0) << t;
+    }
+    mask
+}

@@ -26,7 +26,7 @@ use std::sync::Mutex;
 use crate::columns::{ColumnBlock, PendingLines, Simd};
 use crate::engine::{DiagonalCounts, Progress};
 use crate::kernel::Source;
-use crate::lines::{Histograms, Rules, Tracker};
+use crate::lines::{Histograms, Rules, Tracker, nonzero};
 use crate::parallel::{for_each_in, worker_count, worker_index};
 use crate::transpose::Transposer;
 use crate::{Border, Conventions};
@@ -61,9 +61,7 @@ impl WorkerHistograms {
         }
     }
 
-    /// Adds `w`'s histograms, its column feeds' pending short lines first.
-    fn add(&mut self, mut w: WorkerHistograms) {
-        w.pending.settle(&mut w.vertical, &mut w.white);
+    fn add(&mut self, w: &WorkerHistograms) {
         for (a, b) in [
             (&mut self.diagonal, &w.diagonal),
             (&mut self.vertical, &w.vertical),
@@ -292,7 +290,7 @@ pub(crate) fn sweep(
     }
     let mut histograms = WorkerHistograms::new(longest);
     for w in hists {
-        histograms.add(w.into_inner().expect("no panics while locked"));
+        histograms.add(&w.into_inner().expect("no panics while locked"));
     }
     Swept {
         columns: columns.into_iter().map(inner).collect(),
@@ -484,14 +482,4 @@ impl TileRun<'_> {
             block.trackers[slot].feed(word, at, block.rules, &mut h.diagonal, &mut h.unused);
         }
     }
-}
-
-/// Bit `t` set where `words[t]` is not zero.
-#[inline(always)]
-fn nonzero(words: &[u64; 64]) -> u64 {
-    let mut mask = 0u64;
-    for (t, &w) in words.iter().enumerate() {
-        mask |= u64::from(w != 0) << t;
-    }
-    mask
 }

@@ -19,8 +19,6 @@ mod plot;
 mod quasi_periodic;
 mod random_roads;
 mod report;
-mod report_figures;
-mod report_html;
 mod reproduce;
 mod rqa_items;
 mod series_items;

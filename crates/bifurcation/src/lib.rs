@@ -47,6 +47,7 @@
 //! ```
 #![deny(missing_docs)]
 
+mod branch;
 mod continuation;
 mod curves;
 mod detect;
@@ -55,15 +56,15 @@ mod error;
 mod family;
 mod linear;
 mod maps;
+mod newton;
 mod problem;
+mod settings;
 mod shooting;
+mod switch;
 
-pub use continuation::{
-    Branch, Point, Settings, continuation, continuation_from, continuation_observed, correct,
-    correct_point,
-};
+pub use branch::{Branch, Kind, Point, Special};
+pub use continuation::{continuation, continuation_from, continuation_observed};
 pub use curves::{Curve, curve_continuation};
-pub use detect::{Kind, Special, switch_at_branch_point, switch_at_period_doubling};
 pub use diagram::{
     Diagram, DiagramSettings, Loss, Sweep, attractor_lost, follow, stroboscopic,
     stroboscopic_with_progress,
@@ -72,8 +73,11 @@ pub use error::BifurcationError;
 pub use family::{Autonomous, Family, Forced, MapFamily};
 pub use linear::{LinearSolver, SPARSE_FROM};
 pub use maps::PeriodicPoints;
+pub use newton::{correct, correct_point};
 pub use problem::{Doubling, Stability, ZeroProblem};
+pub use settings::Settings;
 pub use shooting::PeriodicOrbits;
+pub use switch::{switch_at_branch_point, switch_at_period_doubling};
 
 /// The complex numbers of multipliers (`faer`'s).
 pub use faer::c64;

@@ -107,16 +107,3 @@ pub(crate) fn check_run(omega: f64, a: f64, h: f64, horizon: f64) -> Result<(), 
     positive("horizon", horizon)?;
     Ok(())
 }
-
-/// The early-stopping settings: a tolerance finite and > 0, periods looked for from 1 on.
-pub(crate) fn check_settling(s: &crate::Settling) -> Result<(), ExperimentError> {
-    positive("tolerance", s.tolerance)?;
-    if s.max_period == 0 {
-        return Err(ExperimentError::DoesNotFit {
-            name: "max_period",
-            value: 0.0,
-            why: "periods are looked for from 1 forcing period on",
-        });
-    }
-    Ok(())
-}

@@ -9,7 +9,7 @@ use roadchaos_chaos::zero_one_test;
 use roadchaos_ode::rk4_batch;
 
 use crate::classify::{ZERO_ONE_FREQUENCIES, periods_for, rk4_step};
-use crate::error::{check_row, check_settling};
+use crate::error::{check_row, positive};
 use crate::{ExperimentError, LANES, Oscillator, Outcome};
 
 /// When a lane counts as settled on a periodic orbit (see [`classify_row_settling`]).
@@ -26,6 +26,22 @@ pub struct Settling {
     pub confirmations: u32,
     /// Forcing periods integrated before repetitions are looked for.
     pub min_periods: u64,
+}
+
+impl Settling {
+    /// The early-stopping settings checked: a tolerance finite and > 0, periods looked for
+    /// from 1 on.
+    pub(crate) fn check(&self) -> Result<(), ExperimentError> {
+        positive("tolerance", self.tolerance)?;
+        if self.max_period == 0 {
+            return Err(ExperimentError::DoesNotFit {
+                name: "max_period",
+                value: 0.0,
+                why: "periods are looked for from 1 forcing period on",
+            });
+        }
+        Ok(())
+    }
 }
 
 impl Default for Settling {
@@ -88,7 +104,7 @@ where
     O: Oscillator<N, M>,
 {
     check_row(omega, amps, time)?;
-    check_settling(settling)?;
+    settling.check()?;
     let mut outcomes = vec![Outcome::Undecided; amps.len()];
     let mut queue = 0..amps.len();
     let (h, steps) = rk4_step(omega);

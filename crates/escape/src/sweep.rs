@@ -2,7 +2,7 @@
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use crate::error::{check_row, check_settling};
+use crate::error::check_row;
 use crate::parallel::map_in_order;
 use crate::{
     ExperimentError, LANES, Oscillator, Outcome, Settling, classify_row, classify_row_settling,
@@ -68,7 +68,7 @@ where
         check_row(w, amps, time)?;
     }
     if let RunLength::Settling(s) = &length {
-        check_settling(s)?;
+        s.check()?;
     }
     let unit = match length {
         RunLength::Full => LANES,

@@ -4,7 +4,7 @@
 //! [`Histograms`] and diagonal counts.
 
 use crate::kernel::{BLOCK_WORDS, Source};
-use crate::lines::Histograms;
+use crate::lines::{Histograms, diagonal_len};
 use crate::{Border, Conventions};
 
 /// Which engine computes the line statistics.
@@ -104,15 +104,6 @@ impl DiagonalCounts {
             }
         }
         (c, a)
-    }
-}
-
-/// Length of diagonal `k = j − i` of a `rows × cols` matrix.
-pub(crate) fn diagonal_len(k: isize, rows: usize, cols: usize) -> usize {
-    if k >= 0 {
-        cols.saturating_sub(k as usize).min(rows)
-    } else {
-        rows.saturating_sub(k.unsigned_abs()).min(cols)
     }
 }
 

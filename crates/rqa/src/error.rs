@@ -8,7 +8,7 @@ pub enum RqaError {
     #[error("empty series")]
     EmptySeries,
     /// The series has more than [`MAX_POINTS`](crate::MAX_POINTS) points.
-    #[error("{n} points: a series may have at most {max} (2^32 - 1)", max = crate::MAX_POINTS)]
+    #[error("{n} points: a series may have at most {max} (2^32 - 1)", max = u32::MAX)]
     TooManyPoints {
         /// The number of points.
         n: usize,

@@ -263,3 +263,12 @@ pub(crate) fn nonzero(words: &[u64; 64]) -> u64 {
     }
     mask
 }
+
+/// Length of diagonal `k = j − i` of a `rows × cols` matrix.
+pub(crate) fn diagonal_len(k: isize, rows: usize, cols: usize) -> usize {
+    if k >= 0 {
+        cols.saturating_sub(k as usize).min(rows)
+    } else {
+        rows.saturating_sub(k.unsigned_abs()).min(cols)
+    }
+}

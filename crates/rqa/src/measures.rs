@@ -230,7 +230,7 @@ pub fn trend(diagonal_recurrences: &[u64], rows: usize, cols: usize, c: &Convent
     if end < first + 2 {
         return 0.0;
     }
-    let len = |k: isize| crate::engine::diagonal_len(k, rows, cols);
+    let len = |k: isize| crate::lines::diagonal_len(k, rows, cols);
     let rate = |k: usize| -> f64 {
         let at = |k: isize| diagonal_recurrences[(k + rows as isize - 1) as usize];
         let k = k as isize;

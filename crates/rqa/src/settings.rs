@@ -12,23 +12,6 @@ pub enum Norm {
     Manhattan,
 }
 
-impl Norm {
-    /// The distance of two points of the same dimension in this norm, computed exactly as the
-    /// engines compute it (the same accumulation order), so that `distance(a, b) <= ε` agrees
-    /// with the recurrence matrix.
-    ///
-    /// ```
-    /// use roadchaos_rqa::Norm;
-    /// let (a, b) = ([0.0, 0.0], [3.0, -4.0]);
-    /// assert_eq!(Norm::Euclidean.distance(&a, &b), 5.0);
-    /// assert_eq!(Norm::Maximum.distance(&a, &b), 4.0);
-    /// assert_eq!(Norm::Manhattan.distance(&a, &b), 7.0);
-    /// ```
-    pub fn distance(self, a: &[f64], b: &[f64]) -> f64 {
-        crate::kernel::with_norm_kernel!(self, K => crate::kernel::distance::<K>(a, b))
-    }
-}
-
 /// The recurrence test: `R_ij = 1` when `|x_i − x_j| ≤ ε` or `< ε`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]

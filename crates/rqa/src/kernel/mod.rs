@@ -19,5 +19,7 @@ mod v4;
 
 #[cfg(feature = "surrogates")]
 pub(crate) use norms::RecurrenceTest;
-pub(crate) use norms::{Euclidean, Manhattan, Maximum, NormKernel, distance, with_norm_kernel};
+#[cfg(feature = "surrogates")]
+pub(crate) use norms::distance;
+pub(crate) use norms::{Euclidean, Manhattan, Maximum, NormKernel, with_norm_kernel};
 pub(crate) use source::{BLOCK_WORDS, JointSource, Source, with_source};

@@ -75,6 +75,23 @@ macro_rules! with_norm_kernel {
 }
 pub(crate) use with_norm_kernel;
 
+impl Norm {
+    /// The distance of two points of the same dimension in this norm, computed exactly as the
+    /// engines compute it (the same accumulation order), so that `distance(a, b) <= ε` agrees
+    /// with the recurrence matrix.
+    ///
+    /// ```
+    /// use roadchaos_rqa::Norm;
+    /// let (a, b) = ([0.0, 0.0], [3.0, -4.0]);
+    /// assert_eq!(Norm::Euclidean.distance(&a, &b), 5.0);
+    /// assert_eq!(Norm::Maximum.distance(&a, &b), 4.0);
+    /// assert_eq!(Norm::Manhattan.distance(&a, &b), 7.0);
+    /// ```
+    pub fn distance(self, a: &[f64], b: &[f64]) -> f64 {
+        with_norm_kernel!(self, K => distance::<K>(a, b))
+    }
+}
+
 impl NormKernel for Euclidean {
     #[inline(always)]
     fn accumulate(acc: &mut [f64; 64], a: &[f64; 64], b: &[f64; 64]) {

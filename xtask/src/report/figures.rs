@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use crate::report::{read, rel, rows};
+use super::read::{read, rel, rows};
 use crate::rqa_items::{EPS, PAPER_TABLE1};
 
 /// The paper's escape interval of point '2' (caption of Fig. 7).

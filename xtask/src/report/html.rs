@@ -42,9 +42,9 @@ pub fn figures(dir: &Path, files: &[String]) -> String {
         "## Figures\n\nEach figure with what the paper shows or claims there and what our files give, side by side.\n\n",
     );
     for rel in plots {
-        let t = crate::report_figures::title(rel).unwrap_or_else(|| title(dir, rel));
+        let t = super::figures::title(rel).unwrap_or_else(|| title(dir, rel));
         r.push_str(&format!("### {t}\n\n![{t}]({rel})\n\n`{rel}`\n\n"));
-        if let Some(c) = crate::report_figures::commentary(dir, rel) {
+        if let Some(c) = super::figures::commentary(dir, rel) {
             r.push_str(&c);
         }
     }

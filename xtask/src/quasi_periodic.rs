@@ -13,7 +13,7 @@ use std::time::Instant;
 use roadchaos_bifurcation::{
     Branch, Forced, PeriodicOrbits, Settings, ZeroProblem, continuation, correct,
 };
-use roadchaos_escape::{Axis, Class, RunLength, Settling, classify_row, sweep};
+use roadchaos_escape::{Axis, Class, Outcome, RunLength, Settling, classify_row, sweep};
 use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
@@ -67,6 +67,8 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "lyapunov_T1000 [1/time]",
         "lyapunov_T10000 [1/time]",
         "lyapunov_T100000 [1/time]",
+        "class_T10000",
+        "class_T100000",
         "orbit_stability",
         "orbit_max_abs_multiplier [1]",
         "orbit_floquet_exponent [1/time]",
@@ -104,18 +106,19 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         branches.push((w, continuation(&orbits, &guess, 0.005, 1.0, &settings).ok()));
     }
     for (k, &(w, a, l1000, kk)) in qp.iter().enumerate() {
-        let long = |time: f64| -> Result<f64, String> {
-            Ok(classify_row(&car, w, &[a], time).map_err(err)?[0]
-                .lyapunov()
-                .unwrap_or(f64::NAN))
+        // the longer runs' outcomes: a λ where the motion stayed bounded, else its class
+        let long = |time: f64| -> Result<Outcome, String> {
+            Ok(classify_row(&car, w, &[a], time).map_err(err)?[0])
         };
-        let l10k = long(1e4)?;
-        let l100k = if k < long_points {
+        let o10k = long(1e4)?;
+        let o100k = if k < long_points {
             Some(long(1e5)?)
         } else {
             None
         };
-        max_long = max_long.max(l10k.abs());
+        let l10k = o10k.lyapunov();
+        let l100k = o100k.as_ref().and_then(Outcome::lyapunov);
+        max_long = max_long.max(l10k.map_or(0.0, f64::abs));
         // the resonant orbit at a, corrected from the last point of its ω's branch below a
         let fam = family(w);
         let orbits = PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, a).map_err(err)?;
@@ -141,8 +144,9 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         let evidence = match stable {
             None => "no-orbit",
             Some(true) => "weakly-stable-orbit",
-            Some(false) if beyond_ns && l10k.abs() < 1e-3 => "torus",
-            Some(false) if beyond_ns => "torus-lambda-positive",
+            Some(false) if beyond_ns && l10k.is_some_and(|l| l.abs() < 1e-3) => "torus",
+            Some(false) if beyond_ns && l10k.is_some() => "torus-lambda-positive",
+            Some(false) if beyond_ns => "torus-escapes-later",
             Some(false) => "unstable-no-ns",
         };
         *tally.entry(evidence).or_default() += 1;
@@ -156,8 +160,12 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             Cell::Float(a),
             kk.into(),
             Cell::Float(l1000),
-            Cell::Float(l10k),
+            l10k.into(),
             l100k.into(),
+            Cell::Label(o10k.class().label()),
+            o100k
+                .as_ref()
+                .map_or(Cell::Missing, |o| Cell::Label(o.class().label())),
             stable.map_or(Cell::Missing, |st| {
                 Cell::Label(if st { "stable" } else { "unstable" })
             }),
@@ -178,8 +186,10 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "thresholds": { "chaotic": "lambda > 0.01 and K > 0.5", "periodic": "lambda < -1e-3" },
         "evidence": tally,
         "columns": {
-            "evidence": "torus: the orbit is unstable past a Neimark-Sacker point and |lambda| < 1e-3 at T = 1e4; torus-lambda-positive: past it, lambda > 1e-3 at T = 1e4; weakly-stable-orbit: the orbit is still stable (a slowly decaying transient); unstable-no-ns: unstable without a Neimark-Sacker point on the way; no-orbit: the continuation did not reach the point",
+            "evidence": "torus: the orbit is unstable past a Neimark-Sacker point and |lambda| < 1e-3 at T = 1e4; torus-lambda-positive: past it, lambda > 1e-3 at T = 1e4; torus-escapes-later: past it, and the run to T = 1e4 escapes; weakly-stable-orbit: the orbit is still stable (a slowly decaying transient); unstable-no-ns: unstable without a Neimark-Sacker point on the way; no-orbit: the continuation did not reach the point",
             "orbit_floquet_exponent [1/time]": "ln(largest multiplier modulus) / T of the resonant orbit at the point",
+            "lyapunov_T10000 [1/time]": "empty where the run from rest to T = 1e4 did not stay bounded: class_T10000 says what it did",
+            "lyapunov_T100000 [1/time]": "computed for the first points only (class_T100000 empty for the others); empty where the run escaped",
         },
         "finding": finding(n, past_ns, unstable, max_long, &tally, &weak_exponents),
     });

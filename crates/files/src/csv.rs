@@ -1,7 +1,9 @@
 //! CSV tables built in memory, in one fixed format so that a run is byte-for-byte reproducible
 //! and `pandas.read_csv(path)` reads it as it is: a header of column names (units in brackets),
 //! floats as `{:.10e}`, integers as integers, categories as labels, missing values as empty
-//! cells (never a sentinel number).
+//! cells (never a sentinel number). A table holding a NaN or an infinite float is refused when
+//! it is written ([`Csv::write`]): where a value does not exist the cell is empty and a column
+//! says why.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -11,7 +13,8 @@ use crate::write_atomic;
 /// One cell of a row.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Cell<'a> {
-    /// A real number, written as `{:.10e}` (`NaN` and `inf` as pandas reads them).
+    /// A real number, written as `{:.10e}`; it must be finite for the table to be written
+    /// ([`Cell::Missing`] where it does not exist).
     Float(f64),
     /// An integer.
     Int(i64),
@@ -43,8 +46,11 @@ impl<'a> From<&'a str> for Cell<'a> {
 #[derive(Debug, Clone)]
 pub struct Csv {
     text: String,
-    columns: usize,
+    header: Vec<String>,
     rows: usize,
+    /// The first cell holding a non-finite float: its line in the file (the header is line 1),
+    /// its column's name and its value.
+    non_finite: Option<(usize, usize, f64)>,
     /// The values of every row as numbers (labels and missing cells as NaN), kept for plots.
     pub values: Vec<Vec<f64>>,
 }
@@ -61,8 +67,9 @@ impl Csv {
         text.push('\n');
         Self {
             text,
-            columns: header.len(),
+            header: header.iter().map(|h| h.to_string()).collect(),
             rows: 0,
+            non_finite: None,
             values: Vec::new(),
         }
     }
@@ -77,7 +84,7 @@ impl Csv {
     /// Appends a row of typed cells; its length must match the header.
     #[track_caller]
     pub fn cells(&mut self, cells: &[Cell]) {
-        assert_eq!(cells.len(), self.columns, "CSV row length");
+        assert_eq!(cells.len(), self.header.len(), "CSV row length");
         let mut values = Vec::with_capacity(cells.len());
         for (i, c) in cells.iter().enumerate() {
             if i > 0 {
@@ -86,6 +93,9 @@ impl Csv {
             match *c {
                 Cell::Float(v) => {
                     let _ = write!(self.text, "{v:.10e}");
+                    if !v.is_finite() && self.non_finite.is_none() {
+                        self.non_finite = Some((self.rows + 2, i, v));
+                    }
                     values.push(v);
                 }
                 Cell::Int(v) => {
@@ -115,8 +125,23 @@ impl Csv {
         &self.text
     }
 
-    /// Writes the table atomically.
+    /// The first non-finite float of the table as an error naming the file's line and the
+    /// column; `Ok` when every float is finite.
+    pub fn check_finite(&self) -> Result<(), String> {
+        match self.non_finite {
+            None => Ok(()),
+            Some((line, column, v)) => Err(format!(
+                "line {line}, column {:?}: {v} is not a finite number (where a value does not exist the cell must be empty)",
+                self.header[column]
+            )),
+        }
+    }
+
+    /// Writes the table atomically; refused, writing nothing, if a float is not finite
+    /// ([`Csv::check_finite`]).
     pub fn write(&self, path: &Path) -> Result<(), String> {
+        self.check_finite()
+            .map_err(|e| format!("{}: {e}", path.display()))?;
         write_atomic(path, self.text.as_bytes())
     }
 }
@@ -141,5 +166,26 @@ mod tests {
         );
         assert_eq!(c.rows(), 2);
         assert!(c.values[0][2].is_nan() && c.values[0][1].to_bits() == 3.0f64.to_bits());
+    }
+
+    #[test]
+    fn a_non_finite_float_is_refused_at_write_time_naming_line_and_column() {
+        let dir = std::env::temp_dir().join(format!("roadchaos-csv-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("t.csv");
+        let mut c = Csv::new(&["x [m]", "lyapunov [1/time]"]);
+        c.row(&[1.0, 2.0]);
+        c.cells(&[Cell::Float(1.0), Cell::Missing]);
+        assert_eq!(c.check_finite(), Ok(()));
+        c.write(&path).unwrap();
+        c.row(&[3.0, f64::NAN]);
+        c.row(&[f64::INFINITY, 1.0]);
+        let err = c.write(&dir.join("u.csv")).unwrap_err();
+        assert!(
+            err.contains("line 4, column \"lyapunov [1/time]\": NaN"),
+            "{err}"
+        );
+        assert!(!dir.join("u.csv").exists());
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -10,13 +10,14 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    Branch, DiagramSettings, Forced, Kind, PeriodicOrbits, Settings, continuation, stroboscopic,
+    Branch, Diagram, DiagramSettings, Forced, Kind, PeriodicOrbits, Settings, continuation,
+    correct, stroboscopic,
 };
 use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
 use roadchaos_escape::{Oscillator, escape_times};
 use roadchaos_files::diagram_table;
 use roadchaos_melnikov::{corrected, eq18_as_printed};
-use roadchaos_model::{QuarterCarOscillator, Variant, presets};
+use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
 use serde_json::{Value, json};
 
 use crate::context::{Context, SHOOTING_SEGMENTS as SEGMENTS, quarter_car as car};
@@ -28,6 +29,11 @@ fn err(e: impl std::fmt::Display) -> String {
 
 const OMEGA: f64 = 1.5;
 const VARIANT: Variant = Variant::AsPrinted;
+/// A bounded run's spectrum: the time units discarded before the averages, and the averaging
+/// time (a complex pair of multipliers makes the QR averages oscillate as 1/time: 3000 gives
+/// 4e-5 against the Floquet exponents, where 300 from rest gave 4e-3).
+const SPECTRUM_TRANSIENT: f64 = 1000.0;
+const SPECTRUM_DURATION: f64 = 3000.0;
 /// The branch as the files' branch table, with each point's (and special point's) largest |y|.
 fn branch_table<F: roadchaos_bifurcation::Family<4>>(
     name: &str,
@@ -86,13 +92,63 @@ fn escape_threshold(lo: f64, hi: f64, horizon: f64) -> Result<f64, String> {
 pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
     let mut files = Vec::new();
+    let a0 = 0.005;
+    let horizon = if ctx.quick { 1000.0 } else { 4000.0 };
+    let (branch, threshold) = branch_in_a(ctx, a0, horizon, t, &mut files)?;
+    responses(ctx, t, &mut files)?;
+    let family_a = family_in_a();
+    let diagram = diagram_in_a(ctx, t, &mut files)?;
+    // 3b. what each value's attractor is, beside the branch
+    files.extend(crate::bifurcation_maps::attractors(
+        ctx, &family_a, &diagram, t,
+    )?);
 
-    // 1. the resonant orbit at ω = 1.5, continued in a from a = 0.005
-    let family_a = Forced {
+    // 3c. the trajectory near escape: from rest around its threshold, and the attractor
+    //     followed past the Neimark-Sacker point to where it is lost, resolved to 1e-8
+    if let Some(ns) = branch
+        .special
+        .iter()
+        .find(|s| s.kind == Kind::NeimarkSacker)
+    {
+        let y = [ns.point.x[0], ns.point.x[1], ns.point.x[2], ns.point.x[3]];
+        files.extend(crate::bifurcation_attractor::near_escape(
+            ctx,
+            (ns.point.lambda, y),
+            threshold,
+            horizon,
+            t,
+        )?);
+    }
+
+    // 4. where the resonant orbit first bifurcates, over ω, beside the escape from rest and
+    //    both Melnikov curves
+    let (boundary, frequencies) = crate::bifurcation_maps::stability_boundary(ctx, a0, horizon, t)?;
+    files.extend(boundary);
+    // 4b. the curves of those bifurcations in (ω, a), continued from them
+    files.extend(crate::bifurcation_curves::curves(ctx, &frequencies, t)?);
+    spectra(ctx, t, &mut files)?;
+    Ok(files)
+}
+
+/// The resonant orbit at ω = 1.5 as a family in a.
+fn family_in_a() -> Forced<impl Fn(f64) -> QuarterCar<Harmonic> + Sync, impl Fn(f64) -> f64 + Sync>
+{
+    Forced {
         system: |a: f64| car(a, OMEGA),
         period: |_a: f64| TAU / OMEGA,
-    };
-    let a0 = 0.005;
+    }
+}
+
+/// The resonant orbit at ω = 1.5 continued in a from `a0`, beside the escape threshold from
+/// rest within `horizon` and both Melnikov curves: the branch and the threshold.
+fn branch_in_a(
+    ctx: &Context,
+    a0: f64,
+    horizon: f64,
+    t: Instant,
+    files: &mut Vec<PathBuf>,
+) -> Result<(Branch, f64), String> {
+    let family_a = family_in_a();
     let orbits = PeriodicOrbits::<_, 4, 20>::new(&family_a, SEGMENTS, a0).map_err(err)?;
     let guess = orbits.guess([0.0; 4], a0, None).map_err(err)?;
     let settings = Settings {
@@ -107,7 +163,6 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         .special
         .first()
         .map(|s| (s.kind.label(), s.point.lambda));
-    let horizon = if ctx.quick { 1000.0 } else { 4000.0 };
     let threshold = escape_threshold(0.10, 0.125, horizon)?;
     let p = presets::PAPER;
     let eq18 = eq18_as_printed(&p, OMEGA).map_err(err)?;
@@ -130,9 +185,12 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         t,
         details,
     )?);
+    Ok((branch, threshold))
+}
 
-    // 2. the frequency responses at a = 0.04, 0.08 (point '1') and 0.12115 (point '2'),
-    //    continued down ω from 4 (quick: 0.08 only)
+/// The frequency responses at a = 0.04, 0.08 (point '1') and 0.12115 (point '2'),
+/// continued down ω from 4 (quick: 0.08 only).
+fn responses(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<(), String> {
     let response_amps: &[(f64, &str)] = if ctx.quick {
         &[(0.08, "0p08")]
     } else {
@@ -178,8 +236,12 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             }),
         )?);
     }
+    Ok(())
+}
 
-    // 3. the brute-force stroboscopic diagram up and down a at ω = 1.5
+/// The brute-force stroboscopic diagram up and down a at ω = 1.5.
+fn diagram_in_a(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<Diagram<4>, String> {
+    let family_a = family_in_a();
     let (count, ds) = if ctx.quick {
         (
             40,
@@ -239,37 +301,15 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             "up_sweep_section_spread_y": survived.iter().rev().take(8).rev().map(|(a, s)| json!([a, s])).collect::<Vec<_>>(),
         }),
     )?);
+    Ok(diagram)
+}
 
-    // 3b. what each value's attractor is, beside the branch
-    files.extend(crate::bifurcation_maps::attractors(
-        ctx, &family_a, &diagram, t,
-    )?);
-
-    // 3c. the trajectory near escape: from rest around its threshold, and the attractor
-    //     followed past the Neimark-Sacker point to where it is lost, resolved to 1e-8
-    if let Some(ns) = branch
-        .special
-        .iter()
-        .find(|s| s.kind == Kind::NeimarkSacker)
-    {
-        let y = [ns.point.x[0], ns.point.x[1], ns.point.x[2], ns.point.x[3]];
-        files.extend(crate::bifurcation_attractor::near_escape(
-            ctx,
-            (ns.point.lambda, y),
-            threshold,
-            horizon,
-            t,
-        )?);
-    }
-
-    // 4. where the resonant orbit first bifurcates, over ω, beside the escape from rest and
-    //    both Melnikov curves
-    let (boundary, frequencies) = crate::bifurcation_maps::stability_boundary(ctx, a0, horizon, t)?;
-    files.extend(boundary);
-    // 4b. the curves of those bifurcations in (ω, a), continued from them
-    files.extend(crate::bifurcation_curves::curves(ctx, &frequencies, t)?);
-
-    // 5. Lyapunov spectra of points '1' and '2'
+/// The Lyapunov spectra of points '1' and '2' from rest. Point '1' settles on the resonant
+/// orbit: its first `SPECTRUM_TRANSIENT` time units are discarded and its spectrum is checked
+/// against the orbit's Floquet exponents. Point '2' escapes: its spectrum is that of the
+/// transient, up to 100 time units before the escape.
+fn spectra(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<(), String> {
+    let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT).map_err(err)?;
     let mut csv = Csv::new(&[
         "point",
         "lambda_1 [1/time]",
@@ -280,24 +320,41 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "jacobian_trace [1/time]",
         "kaplan_yorke [1]",
         "time [time]",
+        "transient [time]",
+        "floquet_largest_difference [1/time]",
     ]);
     let longest = if ctx.quick { 300.0 } else { 3000.0 };
     let (h, _) = roadchaos_escape::rk4_step(OMEGA);
     let mut windows = Vec::new();
+    let mut floquet = Vec::new();
     for (k, road) in [presets::POINT_1, presets::POINT_2].iter().enumerate() {
-        // the spectrum of the transient before an escape: up to 100 time units before it
         let escape = escape_times(&osc, road.omega, road.a, &[osc.rest()], h, longest + 100.0)
             .map_err(err)?[0];
-        let duration = escape.map_or(longest, |te| (te - 100.0).min(longest));
-        windows.push(json!({ "point": k + 1, "escape_from_rest": escape, "time": duration }));
+        let (transient, duration) = match escape {
+            Some(te) => (0.0, (te - 100.0).min(longest)),
+            None => (SPECTRUM_TRANSIENT, SPECTRUM_DURATION),
+        };
+        windows.push(json!({ "point": k + 1, "escape_from_rest": escape, "transient": transient, "time": duration }));
         let sys = car(road.a, road.omega);
         let s = LyapunovSettings {
-            transient: 0.0,
+            transient,
             duration,
             renormalise_every: 1.0,
             tolerance: 1e-10,
         };
         let sp = lyapunov_spectrum::<_, 4, 20>(&sys, 0.0, [0.0; 4], &s).map_err(err)?;
+        // the orbit a bounded run settles on: corrected from the state one period after rest
+        let orbit_exponents = match escape {
+            Some(_) => None,
+            None => Some(orbit_floquet_exponents(road.a)?),
+        };
+        let difference = orbit_exponents.as_ref().map(|f| {
+            sp.exponents
+                .iter()
+                .zip(f)
+                .fold(0.0f64, |m, (l, q)| m.max((l - q).abs()))
+        });
+        floquet.push(json!({ "point": k + 1, "floquet_exponents": orbit_exponents }));
         let j = sys.jacobian(0.0, &[0.0; 4]);
         let trace = (0..4).map(|i| j[(i, i)]).sum::<f64>();
         let mut row = vec![Cell::Int(k as i64 + 1)];
@@ -307,6 +364,8 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             Cell::Float(trace),
             Cell::Float(sp.kaplan_yorke),
             Cell::Float(sp.time),
+            Cell::Float(transient),
+            difference.into(),
         ]);
         csv.cells(&row);
     }
@@ -316,10 +375,23 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         &csv,
         t,
         json!({
-            "method": "QR re-orthonormalisation of the fundamental matrix every time unit (faer), DOP853 1e-10, from rest over [0, time], time ending 100 time units before an escape from rest (batched RK4)",
+            "method": "QR re-orthonormalisation of the fundamental matrix every time unit (faer), DOP853 1e-10, from rest: the exponents are time averages over [transient, transient + time]; point '2' up to 100 time units before its escape from rest (batched RK4), point '1' after a transient",
             "windows": windows,
-            "check": "the sum of the exponents equals the Jacobian's trace, which is constant for this model (linear damping)",
+            "floquet": floquet,
+            "check": "the sum of the exponents equals the Jacobian's trace, which is constant for this model (linear damping); a run that settles on a periodic orbit has the orbit's Floquet exponents ln|mu|/T (multiple shooting) as its spectrum",
+            "columns": {
+                "floquet_largest_difference [1/time]": "largest |lambda_i - ln|mu_i|/T| against the Floquet exponents of the periodic orbit the run settles on; empty for a run that escapes",
+            },
         }),
     )?);
-    Ok(files)
+    Ok(())
+}
+
+/// The Floquet exponents of the resonant orbit at ω = 1.5 and amplitude `a`, largest first.
+fn orbit_floquet_exponents(a: f64) -> Result<Vec<f64>, String> {
+    let family = family_in_a();
+    let orbits = PeriodicOrbits::<_, 4, 20>::new(&family, SEGMENTS, a).map_err(err)?;
+    let guess = orbits.guess([0.0; 4], a, None).map_err(err)?;
+    let x = correct(&orbits, &guess, a, &Settings::default()).map_err(err)?;
+    orbits.floquet_exponents(&x, a).map_err(err)
 }

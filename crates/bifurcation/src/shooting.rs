@@ -112,6 +112,21 @@ impl<F: Family<N>, const N: usize, const A: usize> PeriodicOrbits<F, N, A> {
         }
     }
 
+    /// The Floquet exponents `ln |μ_i| / T` of the orbit `x` at `lambda` (its multipliers `μ_i`,
+    /// [`ZeroProblem::multipliers`], and period `T`, [`PeriodicOrbits::period`]), largest first:
+    /// the Lyapunov spectrum of a trajectory on the orbit (a complex pair of multipliers gives
+    /// an equal pair of exponents).
+    pub fn floquet_exponents(&self, x: &[f64], lambda: f64) -> Result<Vec<f64>, BifurcationError> {
+        let period = self.period(x, lambda);
+        let mut exponents: Vec<f64> = self
+            .multipliers(x, lambda)?
+            .iter()
+            .map(|m| m.norm().ln() / period)
+            .collect();
+        exponents.sort_by(|p, q| q.total_cmp(p));
+        Ok(exponents)
+    }
+
     /// The unknowns of the orbit through `y0` at `lambda` (forced), or with period `period`
     /// (autonomous): each segment's start found by integrating from `y0`. A first guess for
     /// [`correct`](crate::correct).

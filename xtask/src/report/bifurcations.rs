@@ -212,13 +212,19 @@ fn curves_and_spectra(dir: &Path) -> String {
     }
     if let Some(rows) = rows(dir, "bifurcation/bifurcation_spectrum.csv") {
         r.push_str("Lyapunov spectra from rest (`bifurcation/bifurcation_spectrum.csv`):\n\n| point | λ1 | λ2 | λ3 | λ4 | sum | trace of the Jacobian | D_KY | time |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
-        for row in rows {
+        for row in &rows {
             r.push_str(&format!(
                 "| '{}' | {:.5} | {:.5} | {:.5} | {:.5} | {:.6} | {:.6} | {:.3} | {:.1} |\n",
                 row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7], row[8]
             ));
         }
         r.push('\n');
+        for row in rows.iter().filter(|row| row.len() == 11 && row[10].is_finite()) {
+            r.push_str(&format!(
+                "Point '{}' settles on the resonant orbit: averaged after a transient of {:.0}, its exponents equal the orbit's Floquet exponents ln|μ|/T (multiple shooting) to {:.1e}.\n\n",
+                row[0], row[9], row[10]
+            ));
+        }
     }
     r
 }

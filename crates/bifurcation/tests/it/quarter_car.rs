@@ -76,3 +76,37 @@ fn floquet_exponent_equals_the_settling_sweeps() {
         "{ours} vs {theirs}"
     );
 }
+
+/// Two independent computations of point '1''s exponents: the Lyapunov spectrum of the
+/// trajectory from rest (`roadchaos-chaos`: QR time averages of the variational equations, the
+/// first 1000 time units discarded) and the Floquet exponents of the periodic orbit it settles
+/// on (the shooting problem's monodromy matrix). Two complex pairs of multipliers: two equal
+/// pairs of exponents, to 1e-4 over 3000 time units (without the transient the start from rest
+/// leaves 3.6e-4 over 3000 and 3.7e-3 over 300).
+#[test]
+fn lyapunov_spectrum_of_point_1_is_its_orbits_floquet_exponents() {
+    use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
+    let f = family();
+    let a = presets::POINT_1.a;
+    let orbits = PeriodicOrbits::<_, 4, 20>::new(&f, 4, a).unwrap();
+    let guess = orbits.guess([0.0; 4], a, None).unwrap();
+    let x = correct(&orbits, &guess, a, &Settings::default()).unwrap();
+    let floquet = orbits.floquet_exponents(&x, a).unwrap();
+    assert!((floquet[0] - floquet[1]).abs() < 1e-12 && (floquet[2] - floquet[3]).abs() < 1e-12);
+    // the multipliers' product is the monodromy's determinant: Σ exponents = the trace −0.506
+    approx::assert_relative_eq!(floquet.iter().sum::<f64>(), -0.506, max_relative = 1e-8);
+    let s = LyapunovSettings {
+        transient: 1000.0,
+        duration: 3000.0,
+        renormalise_every: 1.0,
+        tolerance: 1e-10,
+    };
+    let spectrum = lyapunov_spectrum::<_, 4, 20>(&common::car(a, 1.5), 0.0, [0.0; 4], &s).unwrap();
+    for (l, q) in spectrum.exponents.iter().zip(&floquet) {
+        assert!(
+            (l - q).abs() < 1e-4,
+            "spectrum {:?} against Floquet {floquet:?}",
+            spectrum.exponents
+        );
+    }
+}

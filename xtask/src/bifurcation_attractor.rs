@@ -14,7 +14,7 @@ use roadchaos_bifurcation::{
 };
 use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum, rotation_number, section_period};
 use roadchaos_escape::{Oscillator, escape_times};
-use roadchaos_model::{QuarterCarOscillator, Variant, presets};
+use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
 use crate::bifurcation_maps::ON_ORBIT;
@@ -33,7 +33,6 @@ const CYCLE_TOLERANCE: f64 = 1e-7;
 /// A largest Lyapunov exponent above this (1/time), and above 4 / T for the spectrum's time T
 /// (the finite-time error of an exponent that is 0), is chaotic.
 const CHAOTIC_LAMBDA: f64 = 2e-3;
-
 /// The item's attractor tables: `ns` is the Neimark-Sacker point of the branch in a (its a and
 /// the orbit's state at phase 0), `rest_threshold` the escape threshold from rest (bisection to
 /// 1e-7) within `horizon`.
@@ -45,19 +44,19 @@ pub fn near_escape(
     t: Instant,
 ) -> Result<Vec<PathBuf>, String> {
     let osc = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).map_err(err)?;
-    let family = Forced {
-        system: |a: f64| car(a, OMEGA),
-        period: |_a: f64| TAU / OMEGA,
-    };
-    let escaped = |y: &[f64; 4]| osc.escaped(y);
-    let ds = DiagramSettings {
-        transient_periods: if ctx.quick { 100 } else { 500 },
-        strobe_points: if ctx.quick { 200 } else { 1000 },
-        steps_per_period: 256,
-    };
-    let mut files = Vec::new();
+    let mut files = escape_from_rest(ctx, &osc, rest_threshold, horizon, t)?;
+    files.extend(attractor_followed(ctx, &osc, ns, t)?);
+    Ok(files)
+}
 
-    // 1. from rest, around the escape threshold, at 2e-8 spacing
+/// The orbit from rest around the escape threshold, at 2e-8 spacing.
+fn escape_from_rest(
+    ctx: &Context,
+    osc: &QuarterCarOscillator,
+    rest_threshold: f64,
+    horizon: f64,
+    t: Instant,
+) -> Result<Vec<PathBuf>, String> {
     let (h, _) = roadchaos_escape::rk4_step(OMEGA);
     let half = if ctx.quick { 10 } else { 50 };
     let spacing = 2e-8;
@@ -67,7 +66,7 @@ pub fn near_escape(
     let mut csv = Csv::new(&["a [forcing amplitude]", "outcome", "escape_time [time]"]);
     let mut outcomes = Vec::with_capacity(values.len());
     for &a in &values {
-        let te = escape_times(&osc, OMEGA, a, &[osc.rest()], h, horizon).map_err(err)?[0];
+        let te = escape_times(osc, OMEGA, a, &[osc.rest()], h, horizon).map_err(err)?[0];
         outcomes.push(te.is_some());
         csv.cells(&[
             Cell::Float(a),
@@ -76,7 +75,7 @@ pub fn near_escape(
         ]);
     }
     let changes = outcomes.windows(2).filter(|w| w[0] != w[1]).count();
-    files.extend(ctx.write_table(
+    ctx.write_table(
         "bifurcation",
         "bifurcation_escape_from_rest_omega1p5",
         &csv,
@@ -87,9 +86,24 @@ pub fn near_escape(
             "outcome_changes": changes,
             "columns": { "escape_time [time]": "empty where the orbit stays bounded within the horizon" },
         }),
-    )?);
+    )
+}
 
-    // 2. the attractor followed up a from the orbit just below the Neimark-Sacker point
+/// What the attractor followed up a from the periodic orbit just below the Neimark-Sacker point
+/// `ns` meets on the way, to where it is lost (by bisection), each value classified.
+fn attractor_followed(
+    ctx: &Context,
+    osc: &QuarterCarOscillator,
+    ns: (f64, [f64; 4]),
+    t: Instant,
+) -> Result<Vec<PathBuf>, String> {
+    let family = family();
+    let escaped = |y: &[f64; 4]| osc.escaped(y);
+    let ds = DiagramSettings {
+        transient_periods: if ctx.quick { 100 } else { 500 },
+        strobe_points: if ctx.quick { 200 } else { 1000 },
+        steps_per_period: 256,
+    };
     let (a_ns, y_ns) = ns;
     let start = a_ns - 1e-4;
     let orbits = PeriodicOrbits::<_, 4, 20>::new(&family, 1, start).map_err(err)?;
@@ -137,6 +151,72 @@ pub fn near_escape(
         .iter()
         .chain(&loss.trials.strobe)
         .collect();
+    let (csv, counts, onset) = attractor_table(
+        &orbits,
+        y0,
+        &values,
+        &strobes,
+        a_last,
+        spectrum_time,
+        chaotic,
+    )?;
+    ctx.write_table(
+        "bifurcation",
+        "bifurcation_attractor_omega1p5",
+        &csv,
+        t,
+        json!({
+            "method": format!("the attractor followed up a from the periodic orbit at a = {start} (the Neimark-Sacker point minus 1e-4), each value started from the last section point of the previous one (RK4, {} steps per period, {} transient periods, {} section points); where it is lost located by bisection to 1e-9 from the last value the sweep kept, each trial started from the last section point of the highest bounded trial so far (a sweep slowing down towards the loss). Each section: periodic when the orbit corrected at that a is stable and the last section point within {ON_ORBIT:e} of it, else a cycle of period k <= {MAX_PERIOD} (points within {CYCLE_TOLERANCE:e} of the point k later; periodic for k = 1, locked otherwise), else its rotation number about its centroid and the Lyapunov spectrum from its last point over {spectrum_time} time units (DOP853 1e-10; chaotic when lambda_1 > {chaotic:e} (the larger of {CHAOTIC_LAMBDA:e} and 4 / T), an invariant curve otherwise; transient when the state escapes within that time)", ds.steps_per_period, ds.transient_periods, ds.strobe_points),
+            "neimark_sacker_a": a_ns,
+            "last_bounded_a": a_last,
+            "first_lost_a": a_lost,
+            "bisection_from_a": coarse[lo],
+            "bisection_trials": loss.trials.lambda.len(),
+            "counts": counts,
+            "invariant_curve_onset": onset,
+            "columns": {
+                "step": "the order in which the values were run: the sweep up a, then the bisection's trials",
+                "path": "sweep for the values of the sweep up a (each from the last section point of the previous one), bisection for the trials that locate the loss (each from the last section point of the highest bounded trial so far)",
+                "a_minus_last_bounded [forcing amplitude]": "this a minus the last bounded a of the bisection",
+                "section_period": "k of a cycle of the section; empty for a curve or a chaotic set",
+                "lambda_k [1/time]": "the Lyapunov spectrum from the last section point, in decreasing order",
+                "rotation_number [turns per period]": "the mean advance of the section points around their centroid, in [0, 1/2]; empty for a cycle",
+                "orbit_rotation_number [turns per period]": "|arg mu| / 2 pi of the periodic orbit's complex multiplier pair at this a: the rotation number an invariant curve is born with",
+            },
+        }),
+    )
+}
+
+/// The resonant orbit at ω = 1.5 as a family in a.
+fn family() -> Forced<impl Fn(f64) -> QuarterCar<Harmonic> + Sync, impl Fn(f64) -> f64 + Sync> {
+    Forced {
+        system: |a: f64| car(a, OMEGA),
+        period: |_a: f64| TAU / OMEGA,
+    }
+}
+
+/// The table of the attractor followed: per value (`path`, a) and its section points (none
+/// where it escaped), the periodic orbit there (corrected from the previous value's, from `y0`
+/// on), the section's period or rotation number and the Lyapunov spectrum over `spectrum_time`
+/// from its last point, classified (`chaotic` the threshold on λ₁); the counts per kind and the
+/// first invariant curve.
+#[allow(clippy::type_complexity)]
+fn attractor_table<F: roadchaos_bifurcation::Family<4>>(
+    orbits: &PeriodicOrbits<F, 4, 20>,
+    y0: [f64; 4],
+    values: &[(&'static str, f64)],
+    strobes: &[&Option<Vec<[f64; 4]>>],
+    a_last: f64,
+    spectrum_time: f64,
+    chaotic: f64,
+) -> Result<
+    (
+        Csv,
+        std::collections::BTreeMap<&'static str, usize>,
+        Option<serde_json::Value>,
+    ),
+    String,
+> {
     let mut csv = Csv::new(&[
         "step",
         "path",
@@ -156,9 +236,9 @@ pub fn near_escape(
     let mut counts = std::collections::BTreeMap::<&str, usize>::new();
     let mut orbit = y0.to_vec();
     let mut onset = None;
-    for (step, (&(path, a), strobe)) in values.iter().zip(&strobes).enumerate() {
+    for (step, (&(path, a), strobe)) in values.iter().zip(strobes).enumerate() {
         // the periodic orbit at this a (stable below the Neimark-Sacker point, unstable past it)
-        let fixed = correct_point(&orbits, &orbit, a, &Settings::default()).ok();
+        let fixed = correct_point(orbits, &orbit, a, &Settings::default()).ok();
         let critical = fixed.as_ref().and_then(Point::critical_multiplier);
         if let Some(p) = &fixed {
             orbit.clone_from(&p.x);
@@ -246,30 +326,5 @@ pub fn near_escape(
         row.push(Cell::Float(spread));
         csv.cells(&row);
     }
-    files.extend(ctx.write_table(
-        "bifurcation",
-        "bifurcation_attractor_omega1p5",
-        &csv,
-        t,
-        json!({
-            "method": format!("the attractor followed up a from the periodic orbit at a = {start} (the Neimark-Sacker point minus 1e-4), each value started from the last section point of the previous one (RK4, {} steps per period, {} transient periods, {} section points); where it is lost located by bisection to 1e-9 from the last value the sweep kept, each trial started from the last section point of the highest bounded trial so far (a sweep slowing down towards the loss). Each section: periodic when the orbit corrected at that a is stable and the last section point within {ON_ORBIT:e} of it, else a cycle of period k <= {MAX_PERIOD} (points within {CYCLE_TOLERANCE:e} of the point k later; periodic for k = 1, locked otherwise), else its rotation number about its centroid and the Lyapunov spectrum from its last point over {spectrum_time} time units (DOP853 1e-10; chaotic when lambda_1 > {chaotic:e} (the larger of {CHAOTIC_LAMBDA:e} and 4 / T), an invariant curve otherwise; transient when the state escapes within that time)", ds.steps_per_period, ds.transient_periods, ds.strobe_points),
-            "neimark_sacker_a": a_ns,
-            "last_bounded_a": a_last,
-            "first_lost_a": a_lost,
-            "bisection_from_a": coarse[lo],
-            "bisection_trials": loss.trials.lambda.len(),
-            "counts": counts,
-            "invariant_curve_onset": onset,
-            "columns": {
-                "step": "the order in which the values were run: the sweep up a, then the bisection's trials",
-                "path": "sweep for the values of the sweep up a (each from the last section point of the previous one), bisection for the trials that locate the loss (each from the last section point of the highest bounded trial so far)",
-                "a_minus_last_bounded [forcing amplitude]": "this a minus the last bounded a of the bisection",
-                "section_period": "k of a cycle of the section; empty for a curve or a chaotic set",
-                "lambda_k [1/time]": "the Lyapunov spectrum from the last section point, in decreasing order",
-                "rotation_number [turns per period]": "the mean advance of the section points around their centroid, in [0, 1/2]; empty for a cycle",
-                "orbit_rotation_number [turns per period]": "|arg mu| / 2 pi of the periodic orbit's complex multiplier pair at this a: the rotation number an invariant curve is born with",
-            },
-        }),
-    )?);
-    Ok(files)
+    Ok((csv, counts, onset))
 }

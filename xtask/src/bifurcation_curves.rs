@@ -12,7 +12,7 @@ use roadchaos_bifurcation::{
     curve_continuation,
 };
 use roadchaos_escape::SweepPoint;
-use serde_json::json;
+use serde_json::{Value, json};
 
 use crate::bifurcation_maps::{Frequency, VARIANT};
 use crate::context::{Context, quarter_car as car};
@@ -144,37 +144,8 @@ pub fn curves(
             continue;
         }
         let mut notes = Vec::new();
-        let mut down = points_of(
-            curve_continuation(&curve, &y0, seed.omega, a0, -1.0, &settings),
-            &mut notes,
-        );
-        let up = points_of(
-            curve_continuation(&curve, &y0, seed.omega, a0, 1.0, &settings),
-            &mut notes,
-        );
-        down.reverse();
-        let seed_index = down.len().saturating_sub(1);
-        let skip = usize::from(!down.is_empty());
-        let mut points: Vec<Point> = down;
-        points.extend(up.into_iter().skip(skip));
-        // the stretch through the seed with 0 < a <= A_MAX
-        let inside = |p: &Point| {
-            let a = curve.second_parameter(p);
-            a > 0.0 && a <= A_MAX
-        };
-        let points = match points.get(seed_index) {
-            Some(p) if inside(p) => {
-                let (mut lo, mut hi) = (seed_index, seed_index);
-                while lo > 0 && inside(&points[lo - 1]) {
-                    lo -= 1;
-                }
-                while hi + 1 < points.len() && inside(&points[hi + 1]) {
-                    hi += 1;
-                }
-                &points[lo..=hi]
-            }
-            _ => &[][..],
-        };
+        let points = stretch_through_seed(&curve, &y0, seed.omega, a0, &settings, &mut notes);
+        let points = &points[..];
         if points.is_empty() {
             summary.push(json!({ "kind": kind.label(), "seed_omega": seed.omega, "points": 0, "notes": notes }));
             continue;
@@ -191,26 +162,15 @@ pub fn curves(
                 mu.map(|m| m.im.atan2(m.re).abs()).into(),
             ]);
         }
-        // every located point of this kind within the curve's ω range, against the curve there
-        let (w_lo, w_hi) = points
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
-                (l.min(p.lambda), h.max(p.lambda))
-            });
-        for f in frequencies {
-            let Some((k, a, _)) = f.first else { continue };
-            if k != kind || f.omega < w_lo || f.omega > w_hi {
-                continue;
-            }
-            let on_curve = a_on_curve(&curve, points, f.omega, a, &settings);
-            checks.push(json!({
-                "curve": id,
-                "omega": f.omega,
-                "a_branch": a,
-                "a_curve": on_curve,
-                "difference": on_curve.map(|c| (c - a).abs()),
-            }));
-        }
+        let (w_lo, w_hi) = check_against_branches(
+            &curve,
+            kind,
+            id,
+            points,
+            frequencies,
+            &settings,
+            &mut checks,
+        );
         summary.push(json!({
             "curve": id,
             "kind": kind.label(),
@@ -247,6 +207,92 @@ pub fn curves(
         files.push(curves_over_classes(ctx, &traced, points)?);
     }
     Ok(files)
+}
+
+/// The curve continued both ways in ω from the seed `(omega, a0)` (state `y0`), clipped to its
+/// stretch through the seed with 0 < a ≤ `A_MAX`; empty where the seed lies outside. Why a
+/// continuation ended goes to `notes`.
+fn stretch_through_seed<S, P>(
+    curve: &Curve<S>,
+    y0: &[f64],
+    omega: f64,
+    a0: f64,
+    settings: &Settings,
+    notes: &mut Vec<String>,
+) -> Vec<Point>
+where
+    S: Fn(f64) -> Result<P, BifurcationError> + Sync,
+    P: roadchaos_bifurcation::Stability,
+{
+    let mut down = points_of(
+        curve_continuation(curve, y0, omega, a0, -1.0, settings),
+        notes,
+    );
+    let up = points_of(
+        curve_continuation(curve, y0, omega, a0, 1.0, settings),
+        notes,
+    );
+    down.reverse();
+    let seed_index = down.len().saturating_sub(1);
+    let skip = usize::from(!down.is_empty());
+    let mut points: Vec<Point> = down;
+    points.extend(up.into_iter().skip(skip));
+    // the stretch through the seed with 0 < a <= A_MAX
+    let inside = |p: &Point| {
+        let a = curve.second_parameter(p);
+        a > 0.0 && a <= A_MAX
+    };
+    match points.get(seed_index) {
+        Some(p) if inside(p) => {
+            let (mut lo, mut hi) = (seed_index, seed_index);
+            while lo > 0 && inside(&points[lo - 1]) {
+                lo -= 1;
+            }
+            while hi + 1 < points.len() && inside(&points[hi + 1]) {
+                hi += 1;
+            }
+            points[lo..=hi].to_vec()
+        }
+        _ => Vec::new(),
+    }
+}
+
+/// Every located point of `kind` within the curve's ω range against the curve there (one
+/// entry of `checks` each); returns the range.
+fn check_against_branches<S, P>(
+    curve: &Curve<S>,
+    kind: Kind,
+    id: i64,
+    points: &[Point],
+    frequencies: &[Frequency],
+    settings: &Settings,
+    checks: &mut Vec<Value>,
+) -> (f64, f64)
+where
+    S: Fn(f64) -> Result<P, BifurcationError> + Sync,
+    P: roadchaos_bifurcation::Stability,
+{
+    // every located point of this kind within the curve's ω range, against the curve there
+    let (w_lo, w_hi) = points
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+            (l.min(p.lambda), h.max(p.lambda))
+        });
+    for f in frequencies {
+        let Some((k, a, _)) = f.first else { continue };
+        if k != kind || f.omega < w_lo || f.omega > w_hi {
+            continue;
+        }
+        let on_curve = a_on_curve(curve, points, f.omega, a, settings);
+        checks.push(json!({
+            "curve": id,
+            "omega": f.omega,
+            "a_branch": a,
+            "a_curve": on_curve,
+            "difference": on_curve.map(|c| (c - a).abs()),
+        }));
+    }
+    (w_lo, w_hi)
 }
 
 /// The continued curves and both Melnikov curves over the classes from rest of the item

@@ -219,7 +219,10 @@ fn curves_and_spectra(dir: &Path) -> String {
             ));
         }
         r.push('\n');
-        for row in rows.iter().filter(|row| row.len() == 11 && row[10].is_finite()) {
+        for row in rows
+            .iter()
+            .filter(|row| row.len() == 11 && row[10].is_finite())
+        {
             r.push_str(&format!(
                 "Point '{}' settles on the resonant orbit: averaged after a transient of {:.0}, its exponents equal the orbit's Floquet exponents ln|μ|/T (multiple shooting) to {:.1e}.\n\n",
                 row[0], row[9], row[10]

@@ -21,6 +21,24 @@ use crate::bifurcation_maps::ON_ORBIT;
 use crate::context::{Context, quarter_car as car};
 use crate::output::{Cell, Csv};
 
+/// The columns of the attractor followed up a.
+const ATTRACTOR_COLUMNS: [&str; 14] = [
+    "step",
+    "path",
+    "a [forcing amplitude]",
+    "a_minus_last_bounded [forcing amplitude]",
+    "attractor",
+    "section_period",
+    "rotation_number [turns per period]",
+    "orbit_rotation_number [turns per period]",
+    "orbit_max_abs_multiplier [1]",
+    "lambda_1 [1/time]",
+    "lambda_2 [1/time]",
+    "lambda_3 [1/time]",
+    "lambda_4 [1/time]",
+    "section_spread_y [a units]",
+];
+
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
@@ -217,22 +235,7 @@ fn attractor_table<F: roadchaos_bifurcation::Family<4>>(
     ),
     String,
 > {
-    let mut csv = Csv::new(&[
-        "step",
-        "path",
-        "a [forcing amplitude]",
-        "a_minus_last_bounded [forcing amplitude]",
-        "attractor",
-        "section_period",
-        "rotation_number [turns per period]",
-        "orbit_rotation_number [turns per period]",
-        "orbit_max_abs_multiplier [1]",
-        "lambda_1 [1/time]",
-        "lambda_2 [1/time]",
-        "lambda_3 [1/time]",
-        "lambda_4 [1/time]",
-        "section_spread_y [a units]",
-    ]);
+    let mut csv = Csv::new(&ATTRACTOR_COLUMNS);
     let mut counts = std::collections::BTreeMap::<&str, usize>::new();
     let mut orbit = y0.to_vec();
     let mut onset = None;

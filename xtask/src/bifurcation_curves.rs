@@ -19,6 +19,16 @@ use crate::context::{Context, quarter_car as car};
 use crate::output::{Cell, Csv};
 use crate::plot::{Axes, Series, plot};
 
+/// The columns of the bifurcation curves' table.
+const CURVE_COLUMNS: [&str; 6] = [
+    "curve",
+    "kind",
+    "omega [rad/time]",
+    "a [forcing amplitude]",
+    "critical_multiplier_modulus [1]",
+    "critical_multiplier_angle [rad]",
+];
+
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
@@ -111,14 +121,7 @@ pub fn curves(
         tolerance: 1e-9,
         ..Settings::default()
     };
-    let mut csv = Csv::new(&[
-        "curve",
-        "kind",
-        "omega [rad/time]",
-        "a [forcing amplitude]",
-        "critical_multiplier_modulus [1]",
-        "critical_multiplier_angle [rad]",
-    ]);
+    let mut csv = Csv::new(&CURVE_COLUMNS);
     let mut traced: Vec<(Kind, Vec<Point>)> = Vec::new();
     let mut summary = Vec::new();
     let mut checks = Vec::new();

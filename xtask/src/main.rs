@@ -24,6 +24,7 @@ mod rqa_items;
 mod series_items;
 mod significance_item;
 mod svg_check;
+mod table1_items;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -246,6 +246,14 @@ pub fn fig4(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         json!({ "omega_range": [1.3, 1.7] }),
     )?);
 
+    files.extend(fig4b_points(ctx, &csv)?);
+    Ok(files)
+}
+
+/// Fig. 4b as the paper draws it: the two points, and the curve of `zoom` near ω = 1.5 with
+/// the points against it.
+fn fig4b_points(ctx: &Context, zoom: &Csv) -> Result<Vec<PathBuf>, String> {
+    let mut files = Vec::new();
     let t = Instant::now();
     let mut points = Csv::new(&["point", "omega [rad/time]", "a [forcing amplitude]"]);
     for (label, road) in crate::context::POINTS {
@@ -263,7 +271,7 @@ pub fn fig4(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         json!({ "source": "caption of Fig. 4" }),
     )?);
     // Fig. 4b as the paper draws it: the curve near ω = 1.5 and the two points against it
-    let curve: Vec<(f64, f64)> = csv.values.iter().map(|r| (r[0], r[1])).collect();
+    let curve: Vec<(f64, f64)> = zoom.values.iter().map(|r| (r[0], r[1])).collect();
     let path = ctx.out.join("fig4").join("fig4b_zoom.svg");
     plot(
         &path,

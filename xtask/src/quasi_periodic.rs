@@ -11,7 +11,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    Branch, Forced, PeriodicOrbits, Settings, ZeroProblem, continuation, correct,
+    Branch, Forced, PeriodicOrbits, Settings, Special, ZeroProblem, continuation, correct,
 };
 use roadchaos_escape::{Axis, Class, Outcome, RunLength, Settling, classify_row, sweep};
 use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
@@ -28,18 +28,7 @@ fn err(e: impl std::fmt::Display) -> String {
 pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
     let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).map_err(err)?;
-    // the default sweep of `roadchaos sweep` (quick: a patch of it where such points lie)
-    let (omegas, amps) = if ctx.quick {
-        (
-            Axis::linear(1.75, 1.95, 8).map_err(err)?.values(),
-            Axis::logarithmic(0.08, 0.095, 8).map_err(err)?.values(),
-        )
-    } else {
-        (
-            Axis::linear(0.5, 4.0, 200).map_err(err)?.values(),
-            Axis::logarithmic(1e-4, 0.5, 200).map_err(err)?.values(),
-        )
-    };
+    let (omegas, amps) = sweep_axes(ctx.quick)?;
     let points = sweep(
         &car,
         &omegas,
@@ -60,51 +49,12 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             )
         })
         .collect();
-    let mut csv = Csv::new(&[
-        "omega [rad/time]",
-        "a [forcing amplitude]",
-        "zero_one_K [1]",
-        "lyapunov_T1000 [1/time]",
-        "lyapunov_T10000 [1/time]",
-        "lyapunov_T100000 [1/time]",
-        "class_T10000",
-        "class_T100000",
-        "orbit_stability",
-        "orbit_max_abs_multiplier [1]",
-        "orbit_floquet_exponent [1/time]",
-        "orbit_first_bifurcation",
-        "orbit_first_bifurcation_a [forcing amplitude]",
-        "evidence",
-    ]);
+    let mut csv = Csv::new(&COLUMNS);
     let (mut unstable, mut past_ns, mut max_long) = (0usize, 0usize, 0.0f64);
     let mut tally = std::collections::BTreeMap::<&str, usize>::new();
     let mut weak_exponents = Vec::new();
     let long_points = if ctx.quick { 1 } else { 3 };
-    // one branch per frequency: the resonant orbit continued in a from 0.005 to the largest a
-    // of that frequency's points
-    let mut branches: Vec<(f64, Option<Branch>)> = Vec::new();
-    for &(w, ..) in &qp {
-        if branches.iter().any(|(bw, _)| bw.to_bits() == w.to_bits()) {
-            continue;
-        }
-        let a_max = qp
-            .iter()
-            .filter(|q| q.0.to_bits() == w.to_bits())
-            .map(|q| q.1)
-            .fold(0.0, f64::max);
-        let fam = family(w);
-        let orbits =
-            PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, 0.005).map_err(err)?;
-        let guess = orbits.guess([0.0; 4], 0.005, None).map_err(err)?;
-        let settings = Settings {
-            lambda_max: a_max,
-            ds: 0.005,
-            ds_max: 0.01,
-            max_points: 600,
-            ..Settings::default()
-        };
-        branches.push((w, continuation(&orbits, &guess, 0.005, 1.0, &settings).ok()));
-    }
+    let branches = branches(&qp)?;
     for (k, &(w, a, l1000, kk)) in qp.iter().enumerate() {
         // the longer runs' outcomes: a λ where the motion stayed bounded, else its class
         let long = |time: f64| -> Result<Outcome, String> {
@@ -119,21 +69,8 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         let l10k = o10k.lyapunov();
         let l100k = o100k.as_ref().and_then(Outcome::lyapunov);
         max_long = max_long.max(l10k.map_or(0.0, f64::abs));
-        // the resonant orbit at a, corrected from the last point of its ω's branch below a
-        let fam = family(w);
-        let orbits = PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, a).map_err(err)?;
-        let branch = branches
-            .iter()
-            .find(|(bw, _)| bw.to_bits() == w.to_bits())
-            .and_then(|(_, b)| b.as_ref());
-        let below = branch.and_then(|b| b.points.iter().take_while(|p| p.lambda <= a).last());
-        let orbit = below.and_then(|p| correct(&orbits, &p.x, a, &Settings::default()).ok());
-        let multipliers = orbit.as_ref().and_then(|x| orbits.multipliers(x, a).ok());
-        let mu = multipliers
-            .as_ref()
-            .map(|m| m.iter().map(|z| z.norm()).fold(0.0, f64::max));
+        let (mu, first) = orbit_at(&branches, w, a)?;
         let stable = mu.map(|m| m < 1.0);
-        let first = branch.and_then(|b| b.special.first());
         if stable == Some(false) {
             unstable += 1;
         }
@@ -200,6 +137,95 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         t,
         details,
     )
+}
+
+/// The default sweep of `roadchaos sweep` (quick: a patch of it where such points lie): its ω
+/// and a.
+fn sweep_axes(quick: bool) -> Result<(Vec<f64>, Vec<f64>), String> {
+    Ok(if quick {
+        (
+            Axis::linear(1.75, 1.95, 8).map_err(err)?.values(),
+            Axis::logarithmic(0.08, 0.095, 8).map_err(err)?.values(),
+        )
+    } else {
+        (
+            Axis::linear(0.5, 4.0, 200).map_err(err)?.values(),
+            Axis::logarithmic(1e-4, 0.5, 200).map_err(err)?.values(),
+        )
+    })
+}
+
+/// The table's columns.
+const COLUMNS: [&str; 14] = [
+    "omega [rad/time]",
+    "a [forcing amplitude]",
+    "zero_one_K [1]",
+    "lyapunov_T1000 [1/time]",
+    "lyapunov_T10000 [1/time]",
+    "lyapunov_T100000 [1/time]",
+    "class_T10000",
+    "class_T100000",
+    "orbit_stability",
+    "orbit_max_abs_multiplier [1]",
+    "orbit_floquet_exponent [1/time]",
+    "orbit_first_bifurcation",
+    "orbit_first_bifurcation_a [forcing amplitude]",
+    "evidence",
+];
+
+/// One branch per frequency of the points `qp` (ω, a, …): the resonant orbit continued in a
+/// from 0.005 to the largest a of that frequency's points (`None` where the continuation
+/// failed).
+#[allow(clippy::type_complexity)]
+fn branches(qp: &[(f64, f64, f64, Option<f64>)]) -> Result<Vec<(f64, Option<Branch>)>, String> {
+    let mut branches: Vec<(f64, Option<Branch>)> = Vec::new();
+    for &(w, ..) in qp {
+        if branches.iter().any(|(bw, _)| bw.to_bits() == w.to_bits()) {
+            continue;
+        }
+        let a_max = qp
+            .iter()
+            .filter(|q| q.0.to_bits() == w.to_bits())
+            .map(|q| q.1)
+            .fold(0.0, f64::max);
+        let fam = family(w);
+        let orbits =
+            PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, 0.005).map_err(err)?;
+        let guess = orbits.guess([0.0; 4], 0.005, None).map_err(err)?;
+        let settings = Settings {
+            lambda_max: a_max,
+            ds: 0.005,
+            ds_max: 0.01,
+            max_points: 600,
+            ..Settings::default()
+        };
+        branches.push((w, continuation(&orbits, &guess, 0.005, 1.0, &settings).ok()));
+    }
+    Ok(branches)
+}
+
+/// The resonant orbit at (`w`, `a`), corrected from the last point below a of its frequency's
+/// branch: its largest multiplier modulus, and the branch's first special point.
+fn orbit_at(
+    branches: &[(f64, Option<Branch>)],
+    w: f64,
+    a: f64,
+) -> Result<(Option<f64>, Option<&Special>), String> {
+    // the resonant orbit at a, corrected from the last point of its ω's branch below a
+    let fam = family(w);
+    let orbits = PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, a).map_err(err)?;
+    let branch = branches
+        .iter()
+        .find(|(bw, _)| bw.to_bits() == w.to_bits())
+        .and_then(|(_, b)| b.as_ref());
+    let below = branch.and_then(|b| b.points.iter().take_while(|p| p.lambda <= a).last());
+    let orbit = below.and_then(|p| correct(&orbits, &p.x, a, &Settings::default()).ok());
+    let multipliers = orbit.as_ref().and_then(|x| orbits.multipliers(x, a).ok());
+    let mu = multipliers
+        .as_ref()
+        .map(|m| m.iter().map(|z| z.norm()).fold(0.0, f64::max));
+    let first = branch.and_then(|b| b.special.first());
+    Ok((mu, first))
 }
 
 /// What the evidence says, from the numbers (not asserted in advance).

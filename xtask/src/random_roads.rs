@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::sync::atomic::AtomicUsize;
 use std::time::Instant;
 
-use roadchaos_drive::{Drive, PhysicalScales, drive, escape_map};
+use roadchaos_drive::{Drive, EscapeMapCell, PhysicalScales, drive, escape_map};
 use roadchaos_escape::{Axis, RunLength, Settling, escape_threshold, sweep};
 use roadchaos_files::plot::{escape_probability_raster, svg_layers};
 use roadchaos_files::{drive_table, escape_map_table, road_table};
@@ -240,7 +240,20 @@ fn escape(
         "lowest": lowest.map(|(w, a, v)| json!({ "omega": w, "a": a, "road velocity rms [m/s]": v })),
         "scales": scales_json(),
     }))?);
-    // the map as a raster over (speed, PSD)
+    files.extend(escape_plots(ctx, &map, speeds, lowest)?);
+    Ok(files)
+}
+
+/// The escape map as a raster over (speed, PSD), and the probability against the RMS road
+/// velocity, one line per speed, beside the harmonic road's threshold (`lowest`: ω, a and its
+/// RMS road velocity).
+fn escape_plots(
+    ctx: &Context,
+    map: &[EscapeMapCell],
+    speeds: &[f64],
+    lowest: Option<(f64, f64, f64)>,
+) -> Result<Vec<PathBuf>, String> {
+    let mut files = Vec::new();
     let rows: Vec<(f64, f64, u64, u64)> = map
         .iter()
         .map(|c| {

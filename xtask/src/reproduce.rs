@@ -91,7 +91,7 @@ pub const ITEMS: &[Item] = &[
         name: "table1",
         extended: false,
         what: "RR, DET, LAM, L_ENTR of '1' and '2' beside the paper's, and their sensitivity",
-        run: crate::rqa_items::table1,
+        run: crate::table1_items::table1,
     },
     Item {
         name: "escape_stats",

@@ -67,29 +67,11 @@ pub struct EscapeMapArgs {
 pub const ESCAPE_MAP: TileKind = TileKind {
     name: "escape-map",
     columns: &ESCAPE_MAP_COLUMNS,
-    columns_doc,
+    columns_doc: roadchaos_files::escape_map_columns_doc,
     grid: |s| Some((levels_of(s)?.len() * speeds_of(s)?.len(), 1)),
     check_rows,
     plot: merged_plot,
 };
-
-fn columns_doc() -> Value {
-    json!({
-        "road class": "the ISO 8608 class whose range (half to twice its value) holds the reference PSD",
-        "reference PSD [m^3]": "G_d(n0) of the roads, n0 = 0.1 cycles/m",
-        "speed [m/s]": "the speed of every drive of the cell",
-        "road velocity rms [m/s]": "RMS vertical velocity of the road under the wheel, v sqrt(integral of (2 pi n)^2 G_d(n) dn)",
-        "drives": "drives of the cell, over the roads of seeds seed ... seed + drives - 1",
-        "escaped": "drives that left the well before the end of their road",
-        "escape probability [1]": "escaped / drives",
-        "probability lower 95% [1]": "Wilson score interval, lower end",
-        "probability upper 95% [1]": "Wilson score interval, upper end",
-        "mean escape time [s]": "mean time to escape of the drives that escaped (conditional on escape); empty where fewer than 2 did",
-        "mean time lower 95% [s]": "mean - t s / sqrt(escaped), t the 97.5% quantile of Student's t with escaped - 1 degrees of freedom, cut at 0; empty where fewer than 2 escaped",
-        "mean time upper 95% [s]": "mean + t s / sqrt(escaped), t as for the lower end; empty where fewer than 2 escaped",
-        "mean escape distance [m]": "speed x mean escape time; empty where fewer than 2 escaped",
-    })
-}
 
 fn floats(v: &Value) -> Option<Vec<f64>> {
     v.as_array()?.iter().map(Value::as_f64).collect()

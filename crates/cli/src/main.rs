@@ -11,14 +11,7 @@ mod models;
 mod provenance;
 mod ride;
 mod roads;
-mod rqa_args;
-mod rqa_cmd;
-mod rqa_confidence;
-mod rqa_embedding;
-mod rqa_network;
-mod rqa_output;
-mod rqa_parts;
-mod rqa_surrogates;
+mod rqa;
 mod simulate;
 mod sweep;
 mod tiles;
@@ -28,7 +21,7 @@ use bifurcation_cmd::{ContinueArgs, DiagramArgs};
 use clap::{CommandFactory, Parser, Subcommand};
 use escape_map::EscapeMapArgs;
 use ride::RideArgs;
-use rqa_args::RqaArgs;
+use rqa::RqaArgs;
 use simulate::SimulateArgs;
 use sweep::SweepArgs;
 
@@ -268,7 +261,7 @@ enum Command {
     ///   for i in 0 1 2 3; do roadchaos rqa x.csv --eps 0.1 --tile $i/4 --partial parts; done
     ///   roadchaos rqa-merge parts
     #[command(verbatim_doc_comment)]
-    RqaMerge(rqa_parts::RqaMergeArgs),
+    RqaMerge(rqa::RqaMergeArgs),
     /// Merge the tiles of a sweep: `roadchaos sweep-merge DIR N`.
     ///
     /// Checks that every tile 0..N is present once, whole (the CSV's SHA-256 and row count its
@@ -306,8 +299,8 @@ fn print(bytes: &[u8]) {
 fn run(cli: &Cli) -> Result<(), error::CliError> {
     limits::set_jobs(cli.jobs)?;
     match &cli.command {
-        Command::Rqa(args) => rqa_cmd::run(args),
-        Command::RqaMerge(args) => rqa_parts::merge(args),
+        Command::Rqa(args) => rqa::run(args),
+        Command::RqaMerge(args) => rqa::merge(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Basin(args) => basin::run(args),

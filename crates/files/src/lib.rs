@@ -39,5 +39,6 @@ pub use table::{
 };
 pub use tables::{
     DRIVE_COLUMNS, ESCAPE_MAP_COLUMNS, ROAD_COLUMNS, SWEEP_COLUMNS, basin_table, branch_table,
-    diagram_table, drive_table, escape_map_table, road_table, simulation_table, sweep_table,
+    diagram_table, drive_table, escape_map_columns_doc, escape_map_table, road_table,
+    simulation_table, sweep_columns_doc, sweep_table,
 };

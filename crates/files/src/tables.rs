@@ -8,6 +8,8 @@ use roadchaos_escape::EnsembleEscape;
 use roadchaos_escape::{Basin, Simulation, SweepPoint};
 use roadchaos_model::{IsoRoad, RoadClass};
 
+use serde_json::{Value, json};
+
 use crate::{Cell, Csv};
 
 /// The columns of a sweep table (see [`sweep_table`]).
@@ -22,6 +24,19 @@ pub const SWEEP_COLUMNS: [&str; 9] = [
     "period [forcing periods]",
     "settled_at [time]",
 ];
+
+/// What each column of [`SWEEP_COLUMNS`] holds, for the sidecars.
+pub fn sweep_columns_doc() -> Value {
+    json!({
+        "class": "periodic, quasi-periodic, chaotic, escaped or undecided: chaotic if lambda > 0.01 and K > 0.5, periodic if lambda < -1e-3, else quasi-periodic",
+        "class_code": "0 periodic, 1 quasi-periodic, 2 chaotic, 3 escaped, 4 undecided",
+        "escape_time [time]": "time of escape from rest; empty if the orbit stayed",
+        "lyapunov [1/time]": "largest Lyapunov exponent (Benettin over the second half, or the Floquet exponent of a settled periodic orbit); empty for escaped or undecided points",
+        "zero_one_K [1]": "0-1 test K on once-per-period samples of the second half; empty where not computed (settled periodic orbits, escaped points)",
+        "period [forcing periods]": "period of an orbit found settled before the end of the run; empty otherwise",
+        "settled_at [time]": "time at which the orbit was found to repeat; empty otherwise",
+    })
+}
 
 /// A sweep as a table: per point ω, a, the class as a label and as its code (0 periodic,
 /// 1 quasi-periodic, 2 chaotic, 3 escaped, 4 undecided), the escape time, the largest Lyapunov
@@ -238,6 +253,25 @@ pub const ESCAPE_MAP_COLUMNS: [&str; 13] = [
     "mean time upper 95% [s]",
     "mean escape distance [m]",
 ];
+
+/// What each column of [`ESCAPE_MAP_COLUMNS`] holds, for the sidecars.
+pub fn escape_map_columns_doc() -> Value {
+    json!({
+        "road class": "the ISO 8608 class whose range (half to twice its value) holds the reference PSD",
+        "reference PSD [m^3]": "G_d(n0) of the roads, n0 = 0.1 cycles/m",
+        "speed [m/s]": "the speed of every drive of the cell",
+        "road velocity rms [m/s]": "RMS vertical velocity of the road under the wheel, v sqrt(integral of (2 pi n)^2 G_d(n) dn)",
+        "drives": "drives of the cell, over the roads of seeds seed ... seed + drives - 1",
+        "escaped": "drives that left the well before the end of their road",
+        "escape probability [1]": "escaped / drives",
+        "probability lower 95% [1]": "Wilson score interval, lower end",
+        "probability upper 95% [1]": "Wilson score interval, upper end",
+        "mean escape time [s]": "mean time to escape of the drives that escaped (conditional on escape); empty where fewer than 2 did",
+        "mean time lower 95% [s]": "mean - t s / sqrt(escaped), t the 97.5% quantile of Student's t with escaped - 1 degrees of freedom, cut at 0; empty where fewer than 2 escaped",
+        "mean time upper 95% [s]": "mean + t s / sqrt(escaped), t as for the lower end; empty where fewer than 2 escaped",
+        "mean escape distance [m]": "speed x mean escape time; empty where fewer than 2 escaped",
+    })
+}
 
 /// An escape map as a table, one row per cell: the ISO 8608 class whose range holds the
 /// reference PSD (a label), the PSD, the speed, the road's RMS vertical velocity, the drives

@@ -268,23 +268,7 @@ pub(crate) fn sweep(
         hists: &hists,
         progress,
     };
-    let (super_rows, super_cols) = (row_tiles.div_ceil(sup), col_tiles.div_ceil(sup));
-    // below ~2000 × 2000 entries the whole matrix takes about a millisecond: one thread, no joins
-    let parallel = row_tiles.max(col_tiles) >= SERIAL_BELOW_TILES;
-    for s in 0..super_rows + super_cols - 1 {
-        // super-tiles (P, s − P); when mirrored, those that hold tiles of the upper triangle
-        let lo = s.saturating_sub(super_cols - 1);
-        let hi = (s + 1).min(super_rows);
-        let upper = |p: usize| {
-            let last_col = ((s - p + 1) * sup).min(col_tiles) - 1;
-            !mirror || p * sup <= col_base + last_col
-        };
-        for_each_in(parallel, lo..hi, |p| {
-            if upper(p) {
-                super_tile(&run, p, s - p);
-            }
-        });
-    }
+    wavefronts(&run);
     fn inner<T>(m: Mutex<T>) -> T {
         m.into_inner().expect("no panics while locked")
     }
@@ -298,6 +282,30 @@ pub(crate) fn sweep(
         diagonals: diagonals.into_iter().map(inner).collect(),
         shift,
         histograms,
+    }
+}
+
+/// The super-tiles of `run` in wavefronts: super-tile `(P, Q)` after `(P − 1, Q)` and
+/// `(P, Q − 1)` (the trackers carry runs across tiles), the super-tiles of one anti-diagonal in
+/// parallel; mirrored, only those that hold tiles of the upper triangle.
+fn wavefronts(run: &TileRun) {
+    let (sup, col_tiles) = (run.sup, run.col_tiles);
+    let (super_rows, super_cols) = (run.row_tiles.div_ceil(sup), col_tiles.div_ceil(sup));
+    // below ~2000 × 2000 entries the whole matrix takes about a millisecond: one thread, no joins
+    let parallel = run.row_tiles.max(col_tiles) >= SERIAL_BELOW_TILES;
+    for s in 0..super_rows + super_cols - 1 {
+        // super-tiles (P, s − P); when mirrored, those that hold tiles of the upper triangle
+        let lo = s.saturating_sub(super_cols - 1);
+        let hi = (s + 1).min(super_rows);
+        let upper = |p: usize| {
+            let last_col = ((s - p + 1) * sup).min(col_tiles) - 1;
+            !run.mirror || p * sup <= run.col_base + last_col
+        };
+        for_each_in(parallel, lo..hi, |p| {
+            if upper(p) {
+                super_tile(run, p, s - p);
+            }
+        });
     }
 }
 

@@ -43,6 +43,23 @@ pub fn svg(axes: &Axes, series: &[Series]) -> Result<String, PlotError> {
     svg_layers(axes, None, series)
 }
 
+/// The axes' ranges: a raster's edge to edge, else the series' points' (with a margin).
+fn data_span(axes: &Axes, raster: Option<&Raster>, series: &[Series]) -> ((f64, f64), (f64, f64)) {
+    match raster {
+        Some(r) => (r.span(true, axes.log_x), r.span(false, axes.log_y)),
+        None => (
+            range(
+                series.iter().flat_map(|s| s.points.iter().map(|p| p.0)),
+                axes.log_x,
+            ),
+            range(
+                series.iter().flat_map(|s| s.points.iter().map(|p| p.1)),
+                axes.log_y,
+            ),
+        ),
+    }
+}
+
 /// [`svg`] over a filled raster of classes (one cell per grid point, a legend entry per class).
 pub fn svg_layers(
     axes: &Axes,
@@ -54,20 +71,7 @@ pub fn svg_layers(
         let root = SVGBackend::with_string(&mut svg, (px(SIZE.0), px(SIZE.1))).into_drawing_area();
         let e = |e: &dyn std::fmt::Display| PlotError::Draw(e.to_string());
         root.fill(&WHITE).map_err(|x| e(&x))?;
-        let ((x0, x1), (y0, y1)) = match raster {
-            // a raster fills the axes edge to edge
-            Some(r) => (r.span(true, axes.log_x), r.span(false, axes.log_y)),
-            None => (
-                range(
-                    series.iter().flat_map(|s| s.points.iter().map(|p| p.0)),
-                    axes.log_x,
-                ),
-                range(
-                    series.iter().flat_map(|s| s.points.iter().map(|p| p.1)),
-                    axes.log_y,
-                ),
-            ),
-        };
+        let ((x0, x1), (y0, y1)) = data_span(axes, raster, series);
         let (position, (y0, y1)) = legend_place(series, raster, (x0, x1), (y0, y1), axes);
         let mut builder = ChartBuilder::on(&root);
         builder

@@ -14,9 +14,9 @@ use roadchaos_rqa::{
 };
 use serde_json::{Value, json};
 
+use super::args::Format;
+use super::output::{Inputs, to_csv, to_json};
 use crate::error::CliError;
-use crate::rqa_args::Format;
-use crate::rqa_output::{Inputs, to_csv, to_json};
 
 /// What a part file says it is, checked before anything else is read from it.
 const FORMAT: &str = "roadchaos-rqa-part 3";

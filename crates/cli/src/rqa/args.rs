@@ -11,10 +11,10 @@ use roadchaos_rqa::{
 };
 use serde_json::Value;
 
+use super::embedding::{Choice, Series, embed};
+use super::network::NetworkArgs;
+use super::surrogates::SurrogateArgs;
 use crate::error::{CliError, table_error};
-use crate::rqa_embedding::{Choice, Series, embed};
-use crate::rqa_network::NetworkArgs;
-use crate::rqa_surrogates::SurrogateArgs;
 
 /// Norms on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]

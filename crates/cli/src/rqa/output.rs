@@ -5,7 +5,7 @@
 use roadchaos_rqa::{Analysis, LineBootstrap, Measures, Settings, Threshold, Window};
 use serde_json::{Map, Value, json};
 
-use crate::rqa_confidence;
+use super::confidence;
 
 /// One measure's value: a real, or a count (the longest lines, NMPRT), written as an integer.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -221,7 +221,7 @@ pub(crate) fn windows_json(
                 "measures": measures_json(&w.analysis),
             });
             if let Some((band, _)) = band {
-                v["p_two_sided"] = rqa_confidence::window_json(band, w);
+                v["p_two_sided"] = confidence::window_json(band, w);
             }
             v
         })
@@ -239,7 +239,7 @@ pub(crate) fn windows_json(
         "threshold_resolved_per_window": !fixed,
     });
     if let Some((band, draws)) = band {
-        v["confidence"] = rqa_confidence::to_json(band, draws);
+        v["confidence"] = confidence::to_json(band, draws);
     }
     inputs.into_json(v)
 }
@@ -251,7 +251,7 @@ pub(crate) fn windows_csv(w: &[Window], len: usize, band: Option<&LineBootstrap>
     let mut out = header(&["start", "end"]);
     if let Some(band) = band {
         out.push(',');
-        out.push_str(&rqa_confidence::csv_header(band).join(","));
+        out.push_str(&confidence::csv_header(band).join(","));
     }
     out.push('\n');
     for w in w {
@@ -261,7 +261,7 @@ pub(crate) fn windows_csv(w: &[Window], len: usize, band: Option<&LineBootstrap>
         ));
         if let Some(band) = band {
             out.push(',');
-            out.push_str(&rqa_confidence::csv_cells(band, w).join(","));
+            out.push_str(&confidence::csv_cells(band, w).join(","));
         }
         out.push('\n');
     }

@@ -1,0 +1,508 @@
+//! `roadchaos rqa`: recurrence quantification analysis of a user's own data.
+
+use std::io::Read as _;
+
+use roadchaos_files::{OutputId, Outputs, json_text};
+use roadchaos_rqa::{
+    Analysis, Engine, Points, Progress, Settings, cross_rqa_with_progress, joint_rqa_with_progress,
+    memory_estimate, recurrence_rates, resolve_epsilon, rqa_with_progress,
+    windowed_rqa_with_progress,
+};
+use serde_json::{Value, json};
+
+use super::args::{EngineArg, Format, Mode, RqaArgs, check_trend_border, check_windows};
+use super::confidence;
+use super::embedding::Series;
+use super::network::{self, NetworkResult};
+use super::output::{
+    Inputs, histograms_csv, rr_curve_csv, rr_curve_json, to_csv, to_json, windows_csv, windows_json,
+};
+use super::surrogates::{self, Plan};
+use crate::error::CliError;
+use crate::limits::{check_memory, memory_limit_bytes, with_progress};
+
+/// The bytes of an input (`-`: standard input), and its name for messages.
+fn read_input(path: &std::path::Path) -> Result<(Vec<u8>, String), CliError> {
+    if path.as_os_str() == "-" {
+        let mut b = Vec::new();
+        std::io::stdin()
+            .read_to_end(&mut b)
+            .map_err(|e| CliError::input(format!("standard input: {e}")))?;
+        return Ok((b, "standard input".into()));
+    }
+    let file = path.display().to_string();
+    let b = std::fs::read(path).map_err(|e| CliError::input(format!("{file}: {e}")))?;
+    Ok((b, file))
+}
+
+/// What a result records of an input: its path, size and SHA-256.
+fn input_json(path: &std::path::Path, bytes: &[u8]) -> Value {
+    json!({
+        "path": path.display().to_string(),
+        "bytes": bytes.len(),
+        "sha256": roadchaos_files::sha256_hex(bytes),
+    })
+}
+
+/// Runs `roadchaos rqa`: checks the arguments and the output paths, reads the input (and a
+/// second one for cross and joint recurrence), refuses a run that would not fit in memory,
+/// analyses (with a progress bar on a terminal), and writes every output at the end.
+pub fn run(args: &RqaArgs) -> Result<(), CliError> {
+    let mode = args.mode()?;
+    let settings = args.settings()?;
+    let test = args.surrogate.plan()?;
+    let tile = args
+        .tile
+        .as_deref()
+        .map(crate::sweep::tile_of)
+        .transpose()?;
+    let mut outputs = Outputs::new();
+    let planned = plan_outputs(args, &mut outputs)?;
+    let read = read_inputs(args, &mode)?;
+    check_windows(args, &settings.conventions, read.points.len())?;
+    let engine = match args.engine {
+        EngineArg::MatrixFree => Engine::MatrixFree,
+        EngineArg::Dense => Engine::Dense,
+    };
+    let need = check_size(args, &mode, &settings, &read, test.is_some(), engine)?;
+    let job = Job {
+        args,
+        mode,
+        settings,
+        engine,
+        read,
+        // the links may use what the analysis and the measures leave
+        network_room: memory_limit_bytes(args.max_memory).saturating_sub(need),
+    };
+    if args.resolve_epsilon.is_some() || args.partial.is_some() {
+        return split_step(&job, tile);
+    }
+    let analysed = match (&job.mode, &test) {
+        (Mode::Auto, Some(plan)) => {
+            auto_with_surrogates(&job, plan, &mut outputs, planned.surrogate_values)?
+        }
+        (Mode::Auto, None) => auto(&job)?,
+        (Mode::Cross(_) | Mode::Joint(_), _) => cross_or_joint(&job)?,
+        (Mode::Windows { len, step }, _) => windows(&job, *len, *step)?,
+        (Mode::RrCurve(eps), _) => rr_curve(&job, eps)?,
+    };
+    match planned.result {
+        Some(id) => outputs.write(id, analysed.body.as_bytes())?,
+        None => print!("{}", analysed.body),
+    }
+    if let (Some(id), Some(net)) = (planned.network_nodes, &analysed.network) {
+        outputs.write(id, net.nodes_csv().as_bytes())?;
+    }
+    if let (Some(id), Some(a)) = (planned.histograms, &analysed.analysis) {
+        outputs.write(id, histograms_csv(a).as_bytes())?;
+    }
+    if let (Some(id), Some(a)) = (planned.plot, &analysed.analysis) {
+        let second = job.read.second.as_ref().map(|(y, _)| y);
+        let analysis = (a, analysed.joint_epsilon);
+        let (points, settings) = (&job.read.points, job.settings);
+        super::plot::write(
+            args,
+            &job.mode,
+            settings,
+            points,
+            second,
+            analysis,
+            &mut outputs,
+            id,
+        )?;
+    }
+    outputs.commit()?;
+    Ok(())
+}
+
+/// The outputs a run writes, planned (and checked) before any work.
+struct Planned {
+    result: Option<OutputId>,
+    histograms: Option<OutputId>,
+    plot: Option<OutputId>,
+    surrogate_values: Option<OutputId>,
+    network_nodes: Option<OutputId>,
+}
+
+/// Plans every output of `args` in `outputs`, the inputs registered first (an output that is
+/// also an input is refused).
+fn plan_outputs(args: &RqaArgs, outputs: &mut Outputs) -> Result<Planned, CliError> {
+    for p in [Some(&args.input), args.cross.as_ref(), args.joint.as_ref()]
+        .into_iter()
+        .flatten()
+    {
+        if p.as_os_str() != "-" {
+            outputs.input(p);
+        }
+    }
+    let mut plan = |flag: &str, path: Option<&std::path::PathBuf>| {
+        path.map(|p| outputs.plan(flag, p)).transpose()
+    };
+    Ok(Planned {
+        result: plan("--output", args.output.as_ref())?,
+        histograms: plan("--histograms", args.histograms.as_ref())?,
+        plot: plan("--plot", args.plot.as_ref())?,
+        surrogate_values: plan(
+            "--surrogate-values",
+            args.surrogate.surrogate_values.as_ref(),
+        )?,
+        network_nodes: plan("--network-nodes", args.network.network_nodes.as_ref())?,
+    })
+}
+
+/// The inputs as read: the first series (its scalar column, if one was embedded), its points,
+/// how it was embedded and what a result records of it; the second input's points and record.
+struct Read {
+    series: Option<Series>,
+    points: Points,
+    embedding: Option<Value>,
+    input: Value,
+    second: Option<(Points, Value)>,
+}
+
+fn read_inputs(args: &RqaArgs, mode: &Mode) -> Result<Read, CliError> {
+    let (bytes, file) = read_input(&args.input)?;
+    let (series, points, embedding) = args.series_and_points(&file, &bytes)?;
+    let input = input_json(&args.input, &bytes);
+    drop(bytes);
+    let second = match mode {
+        Mode::Cross(p) | Mode::Joint(p) => {
+            let (bytes, file) = read_input(p)?;
+            let y = args.second_points(&file, &bytes, series.as_ref())?;
+            Some((y, input_json(p, &bytes)))
+        }
+        _ => None,
+    };
+    Ok(Read {
+        series,
+        points,
+        embedding,
+        input,
+        second,
+    })
+}
+
+/// The memory the run needs (the largest matrix one analysis holds: N x M for cross
+/// recurrence, one window's; the surrogates side by side; a plot's matrix; a network's
+/// scratch), refused above `--max-memory`; returns it.
+fn check_size(
+    args: &RqaArgs,
+    mode: &Mode,
+    settings: &Settings,
+    read: &Read,
+    surrogates: bool,
+    engine: Engine,
+) -> Result<u64, CliError> {
+    let n = read.points.len();
+    let (rows, columns) = match (mode, &read.second) {
+        (Mode::Windows { len, .. }, _) => ((*len).min(n), (*len).min(n)),
+        (_, Some((y, _))) => (n, y.len()),
+        _ => (n, n),
+    };
+    check_trend_border(args, &settings.conventions, rows.min(columns))?;
+    let mut need = memory_estimate(rows.max(columns), engine);
+    if surrogates {
+        // the surrogates are analysed side by side, one per thread, each with its own series
+        need = (need + 16 * (n as u64) * read.points.dims() as u64)
+            * (rayon::current_num_threads() as u64 + 1);
+    }
+    if args.plot.is_some() {
+        need += memory_estimate(rows.max(columns), Engine::Dense);
+    }
+    if args.network.network {
+        need += network::scratch_bytes(n, args.network.network_paths);
+    }
+    check_memory(
+        &format!(
+            "N = {rows} x {columns} with the {engine:?} engine{}",
+            if args.plot.is_some() {
+                " and a plot"
+            } else {
+                ""
+            }
+        ),
+        need,
+        args.max_memory,
+    )
+    .map_err(|e| CliError::usage(format!("{e}; use --engine matrix-free and no --plot")))?;
+    if rows.max(columns) >= LARGE_N {
+        eprintln!(
+            "rqa: N = {rows} x {columns} points, about {} MB",
+            need.div_ceil(1 << 20)
+        );
+    }
+    Ok(need)
+}
+
+/// What one run analyses, read and checked.
+struct Job<'a> {
+    args: &'a RqaArgs,
+    mode: Mode,
+    settings: Settings,
+    engine: Engine,
+    read: Read,
+    /// The memory a recurrence network may use (what the analysis and the measures leave).
+    network_room: u64,
+}
+
+impl Job<'_> {
+    /// What a result records of the inputs, for a `recurrence` of `auto`, `cross` or `joint`.
+    fn inputs(
+        &self,
+        recurrence: &'static str,
+        second: Option<(Value, usize, Option<f64>)>,
+    ) -> Inputs {
+        Inputs {
+            recurrence,
+            input: self.read.input.clone(),
+            points: self.read.points.len(),
+            embedding: self.read.embedding.clone(),
+            second,
+        }
+    }
+
+    /// The recurrence network at the ε the analysis resolved (and its rows per point), if asked.
+    fn network_of(&self, epsilon: f64) -> Result<Option<NetworkResult>, CliError> {
+        let a = &self.args.network;
+        a.network
+            .then(|| {
+                network::run(
+                    a,
+                    &self.read.points,
+                    &self.settings,
+                    epsilon,
+                    self.network_room,
+                )
+            })
+            .transpose()
+    }
+}
+
+/// A split analysis' first step (`--resolve-epsilon`) or one of its parts (`--partial`).
+fn split_step(job: &Job, tile: Option<(usize, usize)>) -> Result<(), CliError> {
+    let second = job.read.second.as_ref();
+    let y = second.map(|(y, _)| y);
+    let second_input = second.map(|(y, input)| (input.clone(), y.len(), None));
+    let kind = if y.is_some() { "cross" } else { "auto" };
+    let inputs = job.inputs(kind, second_input);
+    let (points, settings) = (&job.read.points, &job.settings);
+    let path = match (&job.args.resolve_epsilon, tile, &job.args.partial) {
+        (Some(dir), ..) => super::parts::write_epsilon(dir, points, settings, &inputs)?,
+        (None, Some(tile), Some(dir)) => {
+            super::parts::write_part(dir, tile, points, y, settings, &inputs)?
+        }
+        _ => unreachable!("--partial requires --tile"),
+    };
+    println!("{}", path.display());
+    Ok(())
+}
+
+/// What an analysis gives the outputs: the result's text, the analysis behind the histograms
+/// and the plot where there is one, the network, and a joint analysis' second ε.
+struct Analysed {
+    body: String,
+    analysis: Option<Analysis>,
+    network: Option<NetworkResult>,
+    joint_epsilon: Option<f64>,
+}
+
+/// The analysis of the points against `plan`'s surrogates.
+fn auto_with_surrogates(
+    job: &Job,
+    plan: &Plan,
+    outputs: &mut Outputs,
+    surrogate_values: Option<OutputId>,
+) -> Result<Analysed, CliError> {
+    // the surrogates' networks are built side by side, one per thread, beside the
+    // original's
+    let threads = rayon::current_num_threads() as u64;
+    let network_bytes = job
+        .args
+        .network
+        .network
+        .then(|| job.network_room / (threads + 1));
+    let t = surrogates::run(
+        plan,
+        job.read.series.as_ref(),
+        &job.read.points,
+        &job.settings,
+        job.engine,
+        network_bytes,
+    )?;
+    let network = job.network_of(t.observed.epsilon)?;
+    let body = match job.args.format {
+        Format::Json => {
+            let mut v = to_json(&t.observed, &job.settings, job.inputs("auto", None));
+            if let Some(net) = &network {
+                v["network"] = net.to_json();
+            }
+            let channels = if job.read.series.is_some() {
+                1
+            } else {
+                job.read.points.dims()
+            };
+            v["surrogates"] = surrogates::to_json(plan, &t, channels);
+            json_text(&v)
+        }
+        Format::Csv => surrogates::to_csv(&t),
+    };
+    if let Some(id) = surrogate_values {
+        outputs.write(id, surrogates::values_csv(plan, &t).as_bytes())?;
+    }
+    Ok(Analysed {
+        body,
+        analysis: Some(t.observed),
+        network,
+        joint_epsilon: None,
+    })
+}
+
+/// The auto-recurrence analysis (and its network).
+fn auto(job: &Job) -> Result<Analysed, CliError> {
+    let progress = Progress::new();
+    let a = with_progress(
+        "RQA",
+        || progress.get(),
+        || rqa_with_progress(&job.read.points, &job.settings, job.engine, &progress),
+    )?;
+    let network = job.network_of(a.epsilon)?;
+    let body = match (job.args.format, &network) {
+        (Format::Json, None) => json_text(&to_json(&a, &job.settings, job.inputs("auto", None))),
+        (Format::Json, Some(net)) => {
+            let mut v = to_json(&a, &job.settings, job.inputs("auto", None));
+            v["network"] = net.to_json();
+            json_text(&v)
+        }
+        (Format::Csv, None) => to_csv(&a),
+        (Format::Csv, Some(net)) => net.append_to_csv(&to_csv(&a)),
+    };
+    Ok(Analysed {
+        body,
+        analysis: Some(a),
+        network,
+        joint_epsilon: None,
+    })
+}
+
+/// The cross- or joint-recurrence analysis with the second input.
+fn cross_or_joint(job: &Job) -> Result<Analysed, CliError> {
+    let (y, second_input) = job.read.second.as_ref().expect("a second table was read");
+    let progress = Progress::new();
+    let (a, kind, second_epsilon) = if matches!(job.mode, Mode::Cross(_)) {
+        let a = with_progress(
+            "cross RQA",
+            || progress.get(),
+            || cross_rqa_with_progress(&job.read.points, y, &job.settings, job.engine, &progress),
+        )?;
+        (a, "cross", None)
+    } else {
+        let ey = resolve_epsilon(y, &job.settings)?;
+        let a = with_progress(
+            "joint RQA",
+            || progress.get(),
+            || {
+                joint_rqa_with_progress(
+                    &job.read.points,
+                    &job.settings,
+                    y,
+                    &job.settings,
+                    job.engine,
+                    &progress,
+                )
+            },
+        )?;
+        (a, "joint", Some(ey))
+    };
+    let body = match job.args.format {
+        Format::Json => json_text(&to_json(
+            &a,
+            &job.settings,
+            job.inputs(kind, Some((second_input.clone(), y.len(), second_epsilon))),
+        )),
+        Format::Csv => to_csv(&a),
+    };
+    Ok(Analysed {
+        body,
+        analysis: Some(a),
+        network: None,
+        joint_epsilon: second_epsilon,
+    })
+}
+
+/// The analysis of windows of `len` points every `step` (and their confidence band).
+fn windows(job: &Job, len: usize, step: usize) -> Result<Analysed, CliError> {
+    let progress = Progress::new();
+    let w = with_progress(
+        "windows",
+        || progress.get(),
+        || {
+            windowed_rqa_with_progress(
+                &job.read.points,
+                &job.settings,
+                len,
+                step,
+                job.engine,
+                &progress,
+            )
+        },
+    )?;
+    let band = job
+        .args
+        .confidence
+        .map(|draws| {
+            confidence::run(
+                &w,
+                &job.settings.conventions,
+                draws,
+                job.args.surrogate.seed,
+            )
+            .map(|b| (b, draws))
+        })
+        .transpose()?;
+    let band = band.as_ref().map(|(b, d)| (b, *d));
+    let body = match job.args.format {
+        Format::Json => json_text(&windows_json(
+            &w,
+            len,
+            step,
+            &job.settings,
+            job.inputs("auto", None),
+            band,
+        )),
+        Format::Csv => windows_csv(&w, len, band.map(|(b, _)| b)),
+    };
+    Ok(Analysed {
+        body,
+        analysis: None,
+        network: None,
+        joint_epsilon: None,
+    })
+}
+
+/// RR(ε) for every ε of `eps`.
+fn rr_curve(job: &Job, eps: &[f64]) -> Result<Analysed, CliError> {
+    let rr = recurrence_rates(
+        &job.read.points,
+        job.settings.norm,
+        eps,
+        &job.settings.conventions,
+    )?;
+    let body = match job.args.format {
+        Format::Json => json_text(&rr_curve_json(
+            eps,
+            &rr,
+            &job.settings,
+            job.inputs("auto", None),
+        )),
+        Format::Csv => rr_curve_csv(eps, &rr),
+    };
+    Ok(Analysed {
+        body,
+        analysis: None,
+        network: None,
+        joint_epsilon: None,
+    })
+}
+
+/// Points from which `rqa` prints its up-front estimate of work and memory.
+const LARGE_N: usize = 50_000;

@@ -1,0 +1,218 @@
+//! `sweep-merge` and `escape-map-merge`: every tile's sidecar and table checked (format,
+//! settings, digests, rows on the grid) before the merged table is written.
+
+use std::fs;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use roadchaos_files::{Outputs, json_text, read_written, sha256_hex};
+use serde_json::{Value, json};
+
+use super::{FORMAT_VERSION, TileKind, differences, rows_of_tile, tile_path};
+use crate::error::CliError;
+
+/// A tile's sidecar, checked against its kind and its place in the tiling:
+/// `(settings, rows, csv digest)`.
+fn read_sidecar(
+    kind: &TileKind,
+    out: &Path,
+    i: usize,
+    n: usize,
+) -> Result<(Value, usize, String), CliError> {
+    let side = tile_path(out, i, n).with_extension("json");
+    let what = || format!("tile {i} of {n} ({})", side.display());
+    let text = fs::read_to_string(&side)
+        .map_err(|e| CliError::input(format!("{}: sidecar missing: {e}", what())))?;
+    let v: Value = serde_json::from_str(&text)
+        .map_err(|e| CliError::input(format!("{}: sidecar damaged: {e}", what())))?;
+    let by = v["generated_by"].as_str().unwrap_or_default();
+    if by != format!("roadchaos {}", kind.name) {
+        return Err(CliError::input(format!(
+            "{}: made by {by:?}, not by roadchaos {}: merge it with `{by}-merge`",
+            what(),
+            kind.name
+        )));
+    }
+    if v["format_version"].as_u64() != Some(FORMAT_VERSION) {
+        return Err(CliError::input(format!(
+            "{}: not a tile of format version {FORMAT_VERSION}; rerun the {}",
+            what(),
+            kind.name
+        )));
+    }
+    let settings = v["settings"].clone();
+    let sha = v["settings_sha256"].as_str().unwrap_or_default();
+    if sha != sha256_hex(settings.to_string().as_bytes()) {
+        return Err(CliError::input(format!(
+            "{}: its settings do not match their digest (edited?)",
+            what()
+        )));
+    }
+    let expect = (kind.grid)(&settings).map(|(rows, _)| rows_of_tile(rows, i, n));
+    let t = &v["tile"];
+    let ok = t["index"].as_u64() == Some(i as u64)
+        && t["of"].as_u64() == Some(n as u64)
+        && settings["tiles"].as_u64() == Some(n as u64)
+        && expect.as_ref().is_some_and(|r| {
+            t["grid_rows"][0].as_u64() == Some(r.start as u64)
+                && t["grid_rows"][1].as_u64() == Some(r.end as u64)
+        });
+    if !ok {
+        return Err(CliError::input(format!(
+            "{}: its sidecar is not this tile's",
+            what()
+        )));
+    }
+    let rows = v["rows"].as_u64().unwrap_or(u64::MAX) as usize;
+    let csv_sha = v["csv_sha256"].as_str().unwrap_or_default().to_owned();
+    Ok((settings, rows, csv_sha))
+}
+
+/// Checks one tile's table: the kind's header, `rows` tiling rows of `per_row` table rows,
+/// then the kind's own check of the cells.
+fn check_table(
+    kind: &TileKind,
+    what: &str,
+    bytes: &[u8],
+    rows: Range<usize>,
+    per_row: usize,
+    settings: &Value,
+) -> Result<(), CliError> {
+    let damaged = |why: String| CliError::input(format!("{what} damaged: {why}"));
+    let records = read_written(bytes).map_err(|e| damaged(e.to_string()))?;
+    let header: Vec<&str> = records
+        .header
+        .iter()
+        .flatten()
+        .map(String::as_str)
+        .collect();
+    if header != kind.columns {
+        return Err(damaged(format!(
+            "line 1 is not the {} header ({header:?})",
+            kind.name
+        )));
+    }
+    let want = rows.len() * per_row;
+    if records.rows.len() != want {
+        return Err(damaged(format!(
+            "{} rows, the tile has {want} ({} x {per_row})",
+            records.rows.len(),
+            rows.len(),
+        )));
+    }
+    (kind.check_rows)(&records, rows, settings).map_err(damaged)
+}
+
+/// `roadchaos sweep-merge DIR N` (and `escape-map-merge`, by `kind`): checks that every tile
+/// `0..N` is present exactly once, whole (its CSV's digest and row count as its sidecar says),
+/// made with the same settings as tile 0, every row on its grid point in grid order; that no
+/// tile of another tiling is in the folder; then writes `NAME.csv` (rows in grid order) and
+/// `NAME.json`, and with `plot` the merged table's plot there.
+pub fn merge(
+    kind: &TileKind,
+    out: &Path,
+    n: usize,
+    plot: Option<&Path>,
+) -> Result<PathBuf, CliError> {
+    let command = format!("{}-merge", kind.name);
+    if n == 0 {
+        return Err(CliError::usage(format!(
+            "{command}: the number of tiles must be >= 1"
+        )));
+    }
+    let path = out.join(format!("{}.csv", kind.name));
+    let mut outputs = Outputs::new();
+    let csv_id = outputs.plan(&command, &path)?;
+    let json_id = outputs.plan(&command, &path.with_extension("json"))?;
+    let plot_id = plot.map(|p| outputs.plan("--plot", p)).transpose()?;
+    let mut body = kind.columns.join(",");
+    body.push('\n');
+    let mut first: Option<Value> = None;
+    for i in 0..n {
+        let p = tile_path(out, i, n);
+        let what = format!("tile {i} of {n} ({})", p.display());
+        let bytes = fs::read(&p).map_err(|e| {
+            CliError::input(format!("tile {i} of {n} missing ({}): {e}", p.display()))
+        })?;
+        let (settings, rows, csv_sha) = read_sidecar(kind, out, i, n)?;
+        match &first {
+            Some(f) if *f != settings => {
+                return Err(CliError::input(format!(
+                    "{what} was made with other settings than tile 0 ({})",
+                    differences(f, &settings)
+                )));
+            }
+            Some(_) => {}
+            None => first = Some(settings.clone()),
+        }
+        if sha256_hex(&bytes) != csv_sha {
+            return Err(CliError::input(format!(
+                "{what} damaged: its CSV is not the one its sidecar records (SHA-256 differs)"
+            )));
+        }
+        let Some((grid_rows, per_row)) = (kind.grid)(&settings) else {
+            return Err(CliError::input(format!(
+                "{what}: its sidecar has no valid grid"
+            )));
+        };
+        if n > grid_rows {
+            return Err(CliError::usage(format!(
+                "{command}: {n} tiles of {grid_rows} grid rows"
+            )));
+        }
+        let range = rows_of_tile(grid_rows, i, n);
+        if rows != range.len() * per_row {
+            return Err(CliError::input(format!(
+                "{what}: its sidecar says {rows} rows, the tile has {}",
+                range.len() * per_row
+            )));
+        }
+        check_table(kind, &what, &bytes, range, per_row, &settings)?;
+        let text =
+            String::from_utf8(bytes).map_err(|_| CliError::input(format!("{what}: not UTF-8")))?;
+        for line in text.lines().skip(1) {
+            body.push_str(line);
+            body.push('\n');
+        }
+    }
+    let others: Vec<String> = fs::read_dir(out)
+        .map_err(|e| CliError::input(format!("{}: {e}", out.display())))?
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|name| {
+            name.starts_with("tile-")
+                && (name.ends_with(".csv") || name.ends_with(".json"))
+                && !(0..n).any(|i| {
+                    let p = tile_path(out, i, n);
+                    let stem = p.file_stem().map(|s| s.to_string_lossy().into_owned());
+                    stem.is_some_and(|s| {
+                        *name == format!("{s}.csv") || *name == format!("{s}.json")
+                    })
+                })
+        })
+        .collect();
+    if !others.is_empty() {
+        return Err(CliError::input(format!(
+            "{}: files of another tiling ({}); move them away before merging {n} tiles",
+            out.display(),
+            others.join(", ")
+        )));
+    }
+    let mut sidecar = json!({
+        "generated_by": format!("roadchaos {command}"),
+        "program": crate::provenance::program(),
+        "settings": first.unwrap_or_default(),
+        "tiles": n,
+        "csv_sha256": sha256_hex(body.as_bytes()),
+        "columns": (kind.columns_doc)(),
+    });
+    sidecar["rows"] = json!(body.lines().count() - 1);
+    outputs.write(csv_id, body.as_bytes())?;
+    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    if let Some(id) = plot_id {
+        let settings = sidecar["settings"].clone();
+        outputs.write(id, (kind.plot)(&body, n, &settings)?.as_bytes())?;
+    }
+    outputs.commit()?;
+    Ok(path)
+}

@@ -19,6 +19,7 @@ use serde_json::json;
 
 use crate::bifurcation_maps::ON_ORBIT;
 use crate::context::{Context, quarter_car as car};
+use crate::error::Result;
 use crate::output::{Cell, Csv};
 
 /// The columns of the attractor followed up a.
@@ -39,10 +40,6 @@ const ATTRACTOR_COLUMNS: [&str; 14] = [
     "section_spread_y [a units]",
 ];
 
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
-}
-
 const OMEGA: f64 = 1.5;
 /// Cycles of the section up to this period are recognised (locked orbits on the torus).
 const MAX_PERIOD: usize = 60;
@@ -60,8 +57,8 @@ pub fn near_escape(
     rest_threshold: f64,
     horizon: f64,
     t: Instant,
-) -> Result<Vec<PathBuf>, String> {
-    let osc = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).map_err(err)?;
+) -> Result<Vec<PathBuf>> {
+    let osc = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted)?;
     let mut files = escape_from_rest(ctx, &osc, rest_threshold, horizon, t)?;
     files.extend(attractor_followed(ctx, &osc, ns, t)?);
     Ok(files)
@@ -74,7 +71,7 @@ fn escape_from_rest(
     rest_threshold: f64,
     horizon: f64,
     t: Instant,
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>> {
     let (h, _) = roadchaos_escape::rk4_step(OMEGA);
     let half = if ctx.quick { 10 } else { 50 };
     let spacing = 2e-8;
@@ -84,7 +81,7 @@ fn escape_from_rest(
     let mut csv = Csv::new(&["a [forcing amplitude]", "outcome", "escape_time [time]"]);
     let mut outcomes = Vec::with_capacity(values.len());
     for &a in &values {
-        let te = escape_times(osc, OMEGA, a, &[osc.rest()], h, horizon).map_err(err)?[0];
+        let te = escape_times(osc, OMEGA, a, &[osc.rest()], h, horizon)?[0];
         outcomes.push(te.is_some());
         csv.cells(&[
             Cell::Float(a),
@@ -114,7 +111,7 @@ fn attractor_followed(
     osc: &QuarterCarOscillator,
     ns: (f64, [f64; 4]),
     t: Instant,
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>> {
     let family = family();
     let escaped = |y: &[f64; 4]| osc.escaped(y);
     let ds = DiagramSettings {
@@ -124,9 +121,9 @@ fn attractor_followed(
     };
     let (a_ns, y_ns) = ns;
     let start = a_ns - 1e-4;
-    let orbits = PeriodicOrbits::<_, 4, 20>::new(&family, 1, start).map_err(err)?;
+    let orbits = PeriodicOrbits::<_, 4, 20>::new(&family, 1, start)?;
     let y0: [f64; 4] = {
-        let x = correct(&orbits, &y_ns, start, &Settings::default()).map_err(err)?;
+        let x = correct(&orbits, &y_ns, start, &Settings::default())?;
         [x[0], x[1], x[2], x[3]]
     };
     let coarse_step = if ctx.quick { 2e-4 } else { 2e-5 };
@@ -134,7 +131,7 @@ fn attractor_followed(
         .map(|i| start + i as f64 * coarse_step)
         .take_while(|&a| a < 0.1235)
         .collect();
-    let sweep = follow(&family, &coarse, y0, &ds, &escaped).map_err(err)?;
+    let sweep = follow(&family, &coarse, y0, &ds, &escaped)?;
     let spectrum_time = if ctx.quick { 200.0 } else { 2000.0 };
     let chaotic = CHAOTIC_LAMBDA.max(4.0 / spectrum_time);
     let first_lost = sweep
@@ -160,8 +157,7 @@ fn attractor_followed(
         1e-9,
         &ds,
         &escaped,
-    )
-    .map_err(err)?;
+    )?;
     let (a_last, a_lost) = (loss.last_bounded, loss.first_lost);
     let mut values: Vec<(&str, f64)> = coarse[..first_lost].iter().map(|&a| ("sweep", a)).collect();
     values.extend(loss.trials.lambda.iter().map(|&a| ("bisection", a)));
@@ -227,14 +223,11 @@ fn attractor_table<F: roadchaos_bifurcation::Family<4>>(
     a_last: f64,
     spectrum_time: f64,
     chaotic: f64,
-) -> Result<
-    (
-        Csv,
-        std::collections::BTreeMap<&'static str, usize>,
-        Option<serde_json::Value>,
-    ),
-    String,
-> {
+) -> Result<(
+    Csv,
+    std::collections::BTreeMap<&'static str, usize>,
+    Option<serde_json::Value>,
+)> {
     let mut csv = Csv::new(&ATTRACTOR_COLUMNS);
     let mut counts = std::collections::BTreeMap::<&str, usize>::new();
     let mut orbit = y0.to_vec();
@@ -271,11 +264,11 @@ fn attractor_table<F: roadchaos_bifurcation::Family<4>>(
         let period = if on_orbit {
             Some(1)
         } else {
-            section_period(points, MAX_PERIOD, CYCLE_TOLERANCE).map_err(err)?
+            section_period(points, MAX_PERIOD, CYCLE_TOLERANCE)?
         };
         let rotation = match period {
             Some(_) => None,
-            None => Some(rotation_number(points).map_err(err)?),
+            None => Some(rotation_number(points)?),
         };
         let sp = lyapunov_spectrum::<_, 4, 20>(
             &car(a, OMEGA),

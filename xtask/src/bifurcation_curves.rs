@@ -16,6 +16,7 @@ use serde_json::{Value, json};
 
 use crate::bifurcation_maps::{Frequency, VARIANT};
 use crate::context::{Context, quarter_car as car};
+use crate::error::Result;
 use crate::output::{Cell, Csv};
 use crate::plot::{Axes, Series, plot};
 
@@ -28,10 +29,6 @@ const CURVE_COLUMNS: [&str; 6] = [
     "critical_multiplier_modulus [1]",
     "critical_multiplier_angle [rad]",
 ];
-
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
-}
 
 /// The largest a the curves are followed to (the branches in a stop there too).
 const A_MAX: f64 = 0.5;
@@ -96,11 +93,7 @@ where
 /// 0 < a ≤ 0.5; each frequency's located point compared with the curve's a at that ω (Newton on
 /// the extended system from the curve's nearest point). Writes `bifurcation_curves` and the
 /// stability boundary's plot.
-pub fn curves(
-    ctx: &Context,
-    frequencies: &[Frequency],
-    t: Instant,
-) -> Result<Vec<PathBuf>, String> {
+pub fn curves(ctx: &Context, frequencies: &[Frequency], t: Instant) -> Result<Vec<PathBuf>> {
     let slices = |a: f64| {
         PeriodicOrbits::<_, 4, 20>::new(
             Forced {
@@ -137,7 +130,7 @@ pub fn curves(
         let seed = &frequencies[(start + end - 1) / 2];
         let (_, a0, y0) = seed.first.expect("in the run");
         start = end;
-        let curve = Curve::new(kind, slices, a0).map_err(err)?;
+        let curve = Curve::new(kind, slices, a0)?;
         if let Some((id, _)) = traced.iter().enumerate().find(|(_, (k, pts))| {
             *k == kind
                 && a_on_curve(&curve, pts, seed.omega, a0, &settings)
@@ -305,7 +298,7 @@ fn curves_over_classes(
     ctx: &Context,
     traced: &[(Kind, Vec<Point>)],
     points: &[SweepPoint],
-) -> Result<PathBuf, String> {
+) -> Result<PathBuf> {
     let (a_lo, a_hi) = points.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), p| {
         (lo.min(p.a), hi.max(p.a))
     });
@@ -367,7 +360,7 @@ fn boundary_plot(
     ctx: &Context,
     frequencies: &[Frequency],
     traced: &[(Kind, Vec<Point>)],
-) -> Result<PathBuf, String> {
+) -> Result<PathBuf> {
     let labels = curve_labels(traced, " (continued)");
     let mut series = curve_series(traced, &labels, |_| true);
     let column = |f: &dyn Fn(&Frequency) -> Option<f64>| -> Vec<(f64, f64)> {

@@ -21,11 +21,8 @@ use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, prese
 use serde_json::{Value, json};
 
 use crate::context::{Context, SHOOTING_SEGMENTS as SEGMENTS, quarter_car as car};
+use crate::error::{Error, Result};
 use crate::output::{Cell, Csv};
-
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
-}
 
 const OMEGA: f64 = 1.5;
 const VARIANT: Variant = Variant::AsPrinted;
@@ -39,8 +36,8 @@ fn branch_table<F: roadchaos_bifurcation::Family<4>>(
     name: &str,
     orbits: &PeriodicOrbits<F, 4, 20>,
     branch: &Branch,
-) -> Result<Csv, String> {
-    let (points, special) = orbits.branch_amplitudes(branch, 0).map_err(err)?;
+) -> Result<Csv> {
+    let (points, special) = orbits.branch_amplitudes(branch, 0)?;
     Ok(roadchaos_files::branch_table(
         branch,
         name,
@@ -84,12 +81,12 @@ fn specials(branch: &Branch) -> Value {
 }
 
 /// The smallest a at ω = 1.5 whose orbit from rest escapes within `horizon`.
-fn escape_threshold(lo: f64, hi: f64, horizon: f64) -> Result<f64, String> {
+fn escape_threshold(lo: f64, hi: f64, horizon: f64) -> Result<f64> {
     crate::bifurcation_maps::escape_threshold_at(OMEGA, lo, hi, horizon)
 }
 
 /// The item: its tables and their sidecars (see the module's documentation).
-pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let mut files = Vec::new();
     let a0 = 0.005;
@@ -147,17 +144,17 @@ fn branch_in_a(
     horizon: f64,
     t: Instant,
     files: &mut Vec<PathBuf>,
-) -> Result<(Branch, f64), String> {
+) -> Result<(Branch, f64)> {
     let family_a = family_in_a();
-    let orbits = PeriodicOrbits::<_, 4, 20>::new(&family_a, SEGMENTS, a0).map_err(err)?;
-    let guess = orbits.guess([0.0; 4], a0, None).map_err(err)?;
+    let orbits = PeriodicOrbits::<_, 4, 20>::new(&family_a, SEGMENTS, a0)?;
+    let guess = orbits.guess([0.0; 4], a0, None)?;
     let settings = Settings {
         lambda_max: 0.125,
         ds: 0.005,
         ds_max: if ctx.quick { 0.02 } else { 0.005 },
         ..Settings::default()
     };
-    let branch = continuation(&orbits, &guess, a0, 1.0, &settings).map_err(err)?;
+    let branch = continuation(&orbits, &guess, a0, 1.0, &settings)?;
     // the first special point is where the orbit from a = 0 stops being the stable attractor
     let loss = branch
         .special
@@ -165,8 +162,8 @@ fn branch_in_a(
         .map(|s| (s.kind.label(), s.point.lambda));
     let threshold = escape_threshold(0.10, 0.125, horizon)?;
     let p = presets::PAPER;
-    let eq18 = eq18_as_printed(&p, OMEGA).map_err(err)?;
-    let melnikov = corrected(&p, VARIANT, OMEGA).map_err(err)?;
+    let eq18 = eq18_as_printed(&p, OMEGA)?;
+    let melnikov = corrected(&p, VARIANT, OMEGA)?;
     let details = json!({
         "model": "quarter car, Eqs 7-8 as printed, the paper's parameters, road a cos(1.5 tau)",
         "method": format!("multiple shooting ({SEGMENTS} segments, DOP853 with the variational equations, tolerance 1e-11), pseudo-arclength continuation in a from a = {a0}, special points located by bisection in arclength to 1e-10"),
@@ -190,7 +187,7 @@ fn branch_in_a(
 
 /// The frequency responses at a = 0.04, 0.08 (point '1') and 0.12115 (point '2'),
 /// continued down ω from 4 (quick: 0.08 only).
-fn responses(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<(), String> {
+fn responses(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<()> {
     let response_amps: &[(f64, &str)] = if ctx.quick {
         &[(0.08, "0p08")]
     } else {
@@ -202,8 +199,8 @@ fn responses(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<(), 
             period: |omega: f64| TAU / omega,
         };
         let w0 = 4.0;
-        let orbits_w = PeriodicOrbits::<_, 4, 20>::new(&family_w, SEGMENTS, w0).map_err(err)?;
-        let guess = orbits_w.guess([0.0; 4], w0, None).map_err(err)?;
+        let orbits_w = PeriodicOrbits::<_, 4, 20>::new(&family_w, SEGMENTS, w0)?;
+        let guess = orbits_w.guess([0.0; 4], w0, None)?;
         let settings_w = Settings {
             lambda_min: 0.5,
             ds: 0.01,
@@ -219,7 +216,7 @@ fn responses(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<(), 
                 last_lambda,
                 ..
             }) => (*branch, Some(last_lambda)),
-            Err(e) => return Err(err(e)),
+            Err(e) => return Err(e.into()),
         };
         files.extend(ctx.write_table(
             "bifurcation",
@@ -240,7 +237,7 @@ fn responses(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<(), 
 }
 
 /// The brute-force stroboscopic diagram up and down a at ω = 1.5.
-fn diagram_in_a(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<Diagram<4>, String> {
+fn diagram_in_a(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<Diagram<4>> {
     let family_a = family_in_a();
     let (count, ds) = if ctx.quick {
         (
@@ -264,9 +261,8 @@ fn diagram_in_a(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<D
     let amps: Vec<f64> = (0..count)
         .map(|i| 0.10 + 0.0225 * i as f64 / (count - 1) as f64)
         .collect();
-    let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT).map_err(err)?;
-    let diagram =
-        stroboscopic(&family_a, &amps, [0.0; 4], &ds, &|y| osc.escaped(y)).map_err(err)?;
+    let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT)?;
+    let diagram = stroboscopic(&family_a, &amps, [0.0; 4], &ds, &|y| osc.escaped(y))?;
     let escaped = (
         diagram.up.strobe.iter().filter(|s| s.is_none()).count(),
         diagram.down.strobe.iter().filter(|s| s.is_none()).count(),
@@ -308,8 +304,8 @@ fn diagram_in_a(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<D
 /// orbit: its first `SPECTRUM_TRANSIENT` time units are discarded and its spectrum is checked
 /// against the orbit's Floquet exponents. Point '2' escapes: its spectrum is that of the
 /// transient, up to 100 time units before the escape.
-fn spectra(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<(), String> {
-    let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT).map_err(err)?;
+fn spectra(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<()> {
+    let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT)?;
     let mut csv = Csv::new(&[
         "point",
         "lambda_1 [1/time]",
@@ -328,8 +324,7 @@ fn spectra(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<(), St
     let mut windows = Vec::new();
     let mut floquet = Vec::new();
     for (k, road) in [presets::POINT_1, presets::POINT_2].iter().enumerate() {
-        let escape = escape_times(&osc, road.omega, road.a, &[osc.rest()], h, longest + 100.0)
-            .map_err(err)?[0];
+        let escape = escape_times(&osc, road.omega, road.a, &[osc.rest()], h, longest + 100.0)?[0];
         let (transient, duration) = match escape {
             Some(te) => (0.0, (te - 100.0).min(longest)),
             None => (SPECTRUM_TRANSIENT, SPECTRUM_DURATION),
@@ -342,7 +337,7 @@ fn spectra(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<(), St
             renormalise_every: 1.0,
             tolerance: 1e-10,
         };
-        let sp = lyapunov_spectrum::<_, 4, 20>(&sys, 0.0, [0.0; 4], &s).map_err(err)?;
+        let sp = lyapunov_spectrum::<_, 4, 20>(&sys, 0.0, [0.0; 4], &s)?;
         // the orbit a bounded run settles on: corrected from the state one period after rest
         let orbit_exponents = match escape {
             Some(_) => None,
@@ -388,10 +383,10 @@ fn spectra(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<(), St
 }
 
 /// The Floquet exponents of the resonant orbit at ω = 1.5 and amplitude `a`, largest first.
-fn orbit_floquet_exponents(a: f64) -> Result<Vec<f64>, String> {
+fn orbit_floquet_exponents(a: f64) -> Result<Vec<f64>> {
     let family = family_in_a();
-    let orbits = PeriodicOrbits::<_, 4, 20>::new(&family, SEGMENTS, a).map_err(err)?;
-    let guess = orbits.guess([0.0; 4], a, None).map_err(err)?;
-    let x = correct(&orbits, &guess, a, &Settings::default()).map_err(err)?;
-    orbits.floquet_exponents(&x, a).map_err(err)
+    let orbits = PeriodicOrbits::<_, 4, 20>::new(&family, SEGMENTS, a)?;
+    let guess = orbits.guess([0.0; 4], a, None)?;
+    let x = correct(&orbits, &guess, a, &Settings::default())?;
+    orbits.floquet_exponents(&x, a).map_err(Error::from)
 }

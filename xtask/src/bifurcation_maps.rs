@@ -15,11 +15,8 @@ use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
 use crate::context::{Context, SHOOTING_SEGMENTS as SEGMENTS, quarter_car as car};
+use crate::error::Result;
 use crate::output::{Cell, Csv};
-
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
-}
 
 /// The model variant of the branches, curves and maps of the item (Eq. 8 as printed).
 pub const VARIANT: Variant = Variant::AsPrinted;
@@ -47,11 +44,9 @@ pub fn stability_boundary(
     a0: f64,
     horizon: f64,
     t: Instant,
-) -> Result<(Vec<PathBuf>, Vec<Frequency>), String> {
+) -> Result<(Vec<PathBuf>, Vec<Frequency>)> {
     let p = presets::PAPER;
-    let omegas = roadchaos_escape::Axis::linear(0.5, 4.0, if ctx.quick { 6 } else { 36 })
-        .map_err(err)?
-        .values();
+    let omegas = roadchaos_escape::Axis::linear(0.5, 4.0, if ctx.quick { 6 } else { 36 })?.values();
     let mut csv = Csv::new(&[
         "omega [rad/time]",
         "first_bifurcation",
@@ -67,7 +62,7 @@ pub fn stability_boundary(
             system: move |a: f64| car(a, w),
             period: move |_a: f64| TAU / w,
         };
-        let orb = PeriodicOrbits::<_, 4, 20>::new(&fam, SEGMENTS, a0).map_err(err)?;
+        let orb = PeriodicOrbits::<_, 4, 20>::new(&fam, SEGMENTS, a0)?;
         let first = orb
             .guess([0.0; 4], a0, None)
             .and_then(|g| {
@@ -105,8 +100,8 @@ pub fn stability_boundary(
             omega: w,
             first,
             escape,
-            eq18: eq18_as_printed(&p, w).map_err(err)?,
-            corrected: corrected(&p, VARIANT, w).map_err(err)?,
+            eq18: eq18_as_printed(&p, w)?,
+            corrected: corrected(&p, VARIANT, w)?,
         };
         csv.cells(&[
             Cell::Float(w),
@@ -139,15 +134,15 @@ pub fn stability_boundary(
 
 /// The smallest a at `omega` whose orbit from rest escapes within `horizon`, by bisection
 /// between `lo` (stays) and `hi` (escapes), batched RK4 with the sweep's step.
-pub fn escape_threshold_at(omega: f64, lo: f64, hi: f64, horizon: f64) -> Result<f64, String> {
-    let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT).map_err(err)?;
+pub fn escape_threshold_at(omega: f64, lo: f64, hi: f64, horizon: f64) -> Result<f64> {
+    let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT)?;
     let (h, _) = roadchaos_escape::rk4_step(omega);
-    let escapes = |a: f64| -> Result<bool, String> {
-        Ok(escape_times(&osc, omega, a, &[osc.rest()], h, horizon).map_err(err)?[0].is_some())
+    let escapes = |a: f64| -> Result<bool> {
+        Ok(escape_times(&osc, omega, a, &[osc.rest()], h, horizon)?[0].is_some())
     };
     let (mut lo, mut hi) = (lo, hi);
     if escapes(lo)? || !escapes(hi)? {
-        return Err(format!("escape threshold not bracketed by [{lo}, {hi}]"));
+        return Err(format!("escape threshold not bracketed by [{lo}, {hi}]").into());
     }
     while hi - lo > 1e-7 {
         let mid = 0.5 * (lo + hi);
@@ -173,8 +168,8 @@ pub fn attractors<F: Family<4>>(
     family: &F,
     diagram: &Diagram<4>,
     t: Instant,
-) -> Result<Vec<PathBuf>, String> {
-    let orbits = PeriodicOrbits::<_, 4, 20>::new(family, 1, 0.1).map_err(err)?;
+) -> Result<Vec<PathBuf>> {
+    let orbits = PeriodicOrbits::<_, 4, 20>::new(family, 1, 0.1)?;
     let mut csv = Csv::new(&[
         "direction",
         "a [forcing amplitude]",

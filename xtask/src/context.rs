@@ -11,6 +11,7 @@ use serde_json::{Value, json};
 
 pub use roadchaos_files::write_json;
 
+use crate::error::{Error, Result};
 use crate::output::Csv;
 
 /// Settings shared by the items of one run.
@@ -38,7 +39,7 @@ impl Context {
         csv: &Csv,
         started: Instant,
         details: Value,
-    ) -> Result<Vec<PathBuf>, String> {
+    ) -> Result<Vec<PathBuf>> {
         let base = self.out.join(item).join(name);
         let csv_path = base.with_extension("csv");
         csv.write(&csv_path)?;
@@ -102,7 +103,7 @@ impl Context {
 pub type Sampled = Simulation<4>;
 
 /// The paper's model from rest (`[0; 4]` at τ = 0), sampled every δt inside `window`.
-pub fn simulate_rest(road: Harmonic, variant: Variant, window: &Window) -> Result<Sampled, String> {
+pub fn simulate_rest(road: Harmonic, variant: Variant, window: &Window) -> Result<Sampled> {
     simulate_from(road, variant, [0.0; 4], window)
 }
 
@@ -122,8 +123,8 @@ pub fn simulate_from(
     variant: Variant,
     initial: [f64; 4],
     window: &Window,
-) -> Result<Sampled, String> {
-    let car = QuarterCarOscillator::new(presets::PAPER, variant).map_err(|e| e.to_string())?;
+) -> Result<Sampled> {
+    let car = QuarterCarOscillator::new(presets::PAPER, variant)?;
     simulate(
         &car,
         road.omega,
@@ -140,6 +141,7 @@ pub fn simulate_from(
         },
     )
     .map_err(|e| format!("{variant:?}, a = {}: {e}", road.a))
+    .map_err(Error::from)
 }
 
 /// Shooting segments per forcing period of the quarter car's periodic orbits (the items

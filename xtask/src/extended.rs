@@ -15,23 +15,20 @@ use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, line_bootstrap, win
 use serde_json::json;
 
 use crate::context::{Context, Window, simulate_from, sprung_grid};
+use crate::error::{Error, Result};
 use crate::output::{Cell, Csv};
 use crate::plot::{Axes, Series};
 
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
-}
-
 /// Escape-time distribution of point '2' over initial states near the well bottom: survival
 /// function and escape rate (the paper's 3844.25 is one draw).
-pub fn escape_stats(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn escape_stats(ctx: &Context) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let (k, horizon) = if ctx.quick { (8, 500.0) } else { (32, 5000.0) };
     let ics = sprung_grid(k, 0.05);
     let road = presets::POINT_2;
     let h = 0.005;
-    let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).map_err(err)?;
-    let times = escape_times(&car, road.omega, road.a, &ics, h, horizon).map_err(err)?;
+    let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted)?;
+    let times = escape_times(&car, road.omega, road.a, &ics, h, horizon)?;
     let mut csv = Csv::new(&["t [A1 t]", "P(T > t) [1]"]);
     for (tt, p) in survival(&times, horizon) {
         csv.row(&[tt, p]);
@@ -50,7 +47,7 @@ pub fn escape_stats(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 /// Basin erosion at ω = 1.5: initial states (y0, v0) inside the well, the unsprung mass on its
 /// steady state, that have not escaped by the horizon, as a function of a (global and local
 /// integrity, integrity factor), and the basin at a = 0.08.
-pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>> {
     let (k, horizon, amps): (usize, f64, &[f64]) = if ctx.quick {
         (16, 100.0, &[0.02, 0.08, 0.12115])
     } else {
@@ -60,7 +57,7 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             &[0.005, 0.02, 0.05, 0.08, 0.1, 0.12115, 0.15, 0.2],
         )
     };
-    let ys = saddle(presets::PAPER.a3).map_err(err)?;
+    let ys = saddle(presets::PAPER.a3)?;
     let axis = |lo: f64, hi: f64| -> Vec<f64> {
         (0..k)
             .map(|i| lo + (hi - lo) * i as f64 / (k - 1) as f64)
@@ -71,9 +68,9 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let t = Instant::now();
     let mut gim = Csv::new(&["a [forcing amplitude]", "GIM [1]", "LIM [1]", "IF [1]"]);
     let mut well = 0;
-    let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).map_err(err)?;
+    let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted)?;
     for &a in amps {
-        let b = safe_basin(&car, 1.5, a, &y0, &v0, 0.01, horizon).map_err(err)?;
+        let b = safe_basin(&car, 1.5, a, &y0, &v0, 0.01, horizon)?;
         well = b.well_points();
         gim.row(&[a, b.gim(), b.lim(), b.integrity_factor()]);
         if (a - 0.08).abs() < 1e-12 {
@@ -116,7 +113,7 @@ const BAND_SEED: u64 = 1;
 
 /// Windowed RQA along the transient of point '2' that ends in escape (Fig. 7's run), with the
 /// confidence band of DET and LAM and each window's p-values against it.
-pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let run = simulate_from(
         presets::POINT_2,
@@ -132,21 +129,21 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let p = Points::from_columns(vec![
         rows.iter().map(|r| r.1[0]).collect(),
         rows.iter().map(|r| r.1[2]).collect(),
-    ])
-    .map_err(err)?;
+    ])?;
     let (window, step) = if ctx.quick { (400, 400) } else { (500, 100) };
     let settings = Settings::new(Norm::Euclidean, 0.01, Profile::Paper);
-    let w = windowed_rqa(&p, &settings, window, step, Engine::MatrixFree).map_err(err)?;
+    let w = windowed_rqa(&p, &settings, window, step, Engine::MatrixFree)?;
     // the confidence band: bootstrap samples of the windows' pooled line lengths
     let draws = if ctx.quick { 199 } else { 999 };
-    let band = line_bootstrap(&w, &settings.conventions, draws, BAND_SEED).map_err(err)?;
+    let band = line_bootstrap(&w, &settings.conventions, draws, BAND_SEED)?;
     let bands = band.bands();
-    let quantiles = |name: &str| -> Result<[f64; 5], String> {
+    let quantiles = |name: &str| -> Result<[f64; 5]> {
         bands
             .iter()
             .find(|(n, _)| *n == name)
             .map(|(_, b)| b.quantiles)
             .ok_or_else(|| format!("no band of {name}"))
+            .map_err(Error::from)
     };
     let (det, lam) = (quantiles("DET")?, quantiles("LAM")?);
     let mut csv = Csv::new(&[
@@ -165,11 +162,12 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     for x in &w {
         let m = x.analysis.measures;
         let p = band.significance(x);
-        let p_of = |name: &str| -> Result<f64, String> {
+        let p_of = |name: &str| -> Result<f64> {
             p.iter()
                 .find(|(n, _)| *n == name)
                 .map(|(_, s)| s.p_two_sided)
                 .ok_or_else(|| format!("no p-value of {name}"))
+                .map_err(Error::from)
         };
         csv.row(&[
             rows[x.start].0,
@@ -200,14 +198,14 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 /// an (ω, a) grid classified from rest as `roadchaos sweep` does (escape, or Lyapunov exponent
 /// and 0-1 test), and per ω the smallest a that is chaotic or escapes, with its ratio to Eq. 18
 /// as printed and to the corrected critical amplitude.
-pub fn boundary(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn boundary(ctx: &Context) -> Result<Vec<PathBuf>> {
     let mut files = boundary_of(ctx, Variant::AsPrinted, "")?;
     files.extend(boundary_of(ctx, Variant::Derived, "_derived")?);
     Ok(files)
 }
 
 /// [`boundary`] for one model variant; file names end in `suffix`.
-fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<PathBuf>, String> {
+fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let (nw, na, time) = if ctx.quick {
         (4, 10, 300.0)
@@ -221,13 +219,13 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
     let amps: Vec<f64> = (0..na)
         .map(|i| a_lo * (a_hi / a_lo).powf(i as f64 / (na - 1) as f64))
         .collect();
-    let car = QuarterCarOscillator::new(presets::PAPER, variant).map_err(err)?;
+    let car = QuarterCarOscillator::new(presets::PAPER, variant)?;
     let length = if ctx.full_length {
         RunLength::Full
     } else {
         RunLength::Settling(Settling::default())
     };
-    let points = sweep(&car, &omegas, &amps, time, length).map_err(err)?;
+    let points = sweep(&car, &omegas, &amps, time, length)?;
     if variant == Variant::AsPrinted {
         // set once per run: the item runs once
         let _ = ctx.classes_from_rest.set(points.clone());
@@ -283,8 +281,8 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
                 .map(|j| amps[j])
         };
         let either = first(&|c| c == Class::Chaotic || c == Class::Escaped);
-        let printed = eq18_as_printed(&presets::PAPER, w).map_err(err)?;
-        let corr = corrected(&presets::PAPER, variant, w).map_err(err)?;
+        let printed = eq18_as_printed(&presets::PAPER, w)?;
+        let corr = corrected(&presets::PAPER, variant, w)?;
         above_printed += usize::from(either.is_some_and(|e| e > printed));
         csv.cells(&[
             Cell::Float(w),
@@ -316,7 +314,7 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
 /// The Helmholtz-Thompson oscillator `x'' + β x' + x − x² = F sin ωt` (β = 0.1) through the same
 /// experiments: every point of an (ω, F) grid classified from rest, and per ω the smallest F that
 /// escapes beside the Melnikov curve `F_c = β sinh(πω) / (5πω²)` (Thompson 1989).
-pub fn helmholtz(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn helmholtz(ctx: &Context) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let beta = 0.1;
     let (nw, nf, time) = if ctx.quick {
@@ -324,15 +322,15 @@ pub fn helmholtz(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     } else {
         (36, 60, 1000.0)
     };
-    let omegas = Axis::linear(0.4, 1.6, nw).map_err(err)?.values();
-    let forces = Axis::logarithmic(1e-3, 0.5, nf).map_err(err)?.values();
-    let ht = HelmholtzThompson::new(beta).map_err(err)?;
+    let omegas = Axis::linear(0.4, 1.6, nw)?.values();
+    let forces = Axis::logarithmic(1e-3, 0.5, nf)?.values();
+    let ht = HelmholtzThompson::new(beta)?;
     let length = if ctx.full_length {
         RunLength::Full
     } else {
         RunLength::Settling(Settling::default())
     };
-    let points = sweep(&ht, &omegas, &forces, time, length).map_err(err)?;
+    let points = sweep(&ht, &omegas, &forces, time, length)?;
     let model = json!({
         "model": "helmholtz", "equations": "x'' + beta x' + x - x^2 = F sin(omega t)", "beta": beta,
         "escape": "x rises through 2 (twice the saddle x_s = 1)", "initial_state": "rest", "time": time,
@@ -383,7 +381,7 @@ pub fn helmholtz(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         let row = &points[i * nf..(i + 1) * nf];
         let first = |c: Class| row.iter().find(|p| p.outcome.class() == c).map(|p| p.a);
         let escape = first(Class::Escaped);
-        let fc = helmholtz_critical_forcing(beta, w).map_err(err)?;
+        let fc = helmholtz_critical_forcing(beta, w)?;
         above += usize::from(escape.is_some_and(|e| e > fc));
         csv.cells(&[
             Cell::Float(w),

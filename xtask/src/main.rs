@@ -10,6 +10,7 @@ mod bifurcation_curves;
 mod bifurcation_items;
 mod bifurcation_maps;
 mod context;
+mod error;
 mod extended;
 mod manifest;
 mod maps;
@@ -29,6 +30,7 @@ mod table1_items;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use crate::error::Result;
 use clap::{Args, Parser, Subcommand};
 
 /// cargo xtask: regenerate the paper's figures and tables as data files, and check them.
@@ -89,7 +91,7 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(task: Task) -> Result<(), String> {
+fn run(task: Task) -> Result<()> {
     match task {
         Task::Reproduce(a) => {
             if a.list {
@@ -114,7 +116,8 @@ fn run(task: Task) -> Result<(), String> {
                 if n == 0 || n > max {
                     return Err(format!(
                         "--jobs {n}: needs a number from 1 to {max} (4 x the {cores} cores)"
-                    ));
+                    )
+                    .into());
                 }
                 rayon::ThreadPoolBuilder::new()
                     .num_threads(n)

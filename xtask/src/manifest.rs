@@ -5,6 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::{Component, Path};
 
+use crate::error::{Error, Result};
 use roadchaos_files::{Records, json_text, read_written, sha256_hex, write_atomic};
 use serde_json::{Value, json};
 
@@ -43,7 +44,7 @@ fn table_shape(rec: &Records) -> Value {
 /// Writes `dir/manifest.json` listing `files` (`(item, path)`, paths inside `dir`): size,
 /// SHA-256, and for CSV files the table's shape. A float column with a non-finite value is
 /// refused here (the items never write one; a NaN would be a bug).
-pub fn write(dir: &Path, files: &[(String, std::path::PathBuf)]) -> Result<(), String> {
+pub fn write(dir: &Path, files: &[(String, std::path::PathBuf)]) -> Result<()> {
     let mut list = Vec::new();
     for (item, path) in files {
         let rel = path
@@ -67,28 +68,27 @@ pub fn write(dir: &Path, files: &[(String, std::path::PathBuf)]) -> Result<(), S
         list.push(entry);
     }
     let manifest = json!({ "generated_by": "cargo xtask reproduce", "files": list });
-    write_atomic(&dir.join(MANIFEST), json_text(&manifest).as_bytes())
+    write_atomic(&dir.join(MANIFEST), json_text(&manifest).as_bytes()).map_err(Error::from)
 }
 
 /// Every cell of a table against its column's kind: finite floats, integers, `true`/`false`,
 /// labels; empty only where the column may be.
-fn check_cells(rel: &str, rec: &Records, shape: &Value) -> Result<(), String> {
+fn check_cells(rel: &str, rec: &Records, shape: &Value) -> Result<()> {
     let cols = shape["columns"]
         .as_array()
         .ok_or(format!("{rel}: no columns"))?;
     let names: Vec<&str> = cols.iter().filter_map(|c| c["name"].as_str()).collect();
     let header: Vec<&str> = rec.header.iter().flatten().map(String::as_str).collect();
     if header != names {
-        return Err(format!(
-            "{rel}: header {header:?}, the manifest has {names:?}"
-        ));
+        return Err(format!("{rel}: header {header:?}, the manifest has {names:?}").into());
     }
     if Some(rec.rows.len() as u64) != shape["rows"].as_u64() {
         return Err(format!(
             "{rel}: {} rows, the manifest has {}",
             rec.rows.len(),
             shape["rows"]
-        ));
+        )
+        .into());
     }
     for r in &rec.rows {
         for (k, (cell, col)) in r.cells.iter().zip(cols).enumerate() {
@@ -98,7 +98,8 @@ fn check_cells(rel: &str, rec: &Records, shape: &Value) -> Result<(), String> {
                     return Err(format!(
                         "{}: an empty cell in a column without missing values",
                         at()
-                    ));
+                    )
+                    .into());
                 }
                 continue;
             }
@@ -110,7 +111,7 @@ fn check_cells(rel: &str, rec: &Records, shape: &Value) -> Result<(), String> {
                 _ => false,
             };
             if !ok {
-                return Err(format!("{}: {cell:?} is not a {}", at(), col["kind"]));
+                return Err(format!("{}: {cell:?} is not a {}", at(), col["kind"]).into());
             }
         }
     }
@@ -118,10 +119,10 @@ fn check_cells(rel: &str, rec: &Records, shape: &Value) -> Result<(), String> {
 }
 
 /// A manifest path that stays inside the folder: relative, no `..`, not through a link out.
-fn inside(dir: &Path, rel: &str) -> Result<std::path::PathBuf, String> {
+fn inside(dir: &Path, rel: &str) -> Result<std::path::PathBuf> {
     let p = Path::new(rel);
     if rel.is_empty() || p.components().any(|c| !matches!(c, Component::Normal(_))) {
-        return Err(format!("{MANIFEST}: {rel:?} points outside the folder"));
+        return Err(format!("{MANIFEST}: {rel:?} points outside the folder").into());
     }
     let path = dir.join(p);
     let (root, real) = (
@@ -129,18 +130,15 @@ fn inside(dir: &Path, rel: &str) -> Result<std::path::PathBuf, String> {
         std::fs::canonicalize(&path).map_err(|e| format!("{rel}: {e}"))?,
     );
     if !real.starts_with(&root) {
-        return Err(format!(
-            "{rel}: a link out of the folder ({})",
-            real.display()
-        ));
+        return Err(format!("{rel}: a link out of the folder ({})", real.display()).into());
     }
     Ok(path)
 }
 
 /// The sidecar of an item's file: the provenance every item writes (its `item` is the folder
 /// it lies in), and the row count of its table when it has one.
-fn check_sidecar(rel: &str, v: &Value, folder: &str, rows: Option<u64>) -> Result<(), String> {
-    let bad = |why: &str| Err(format!("{rel}: {why}"));
+fn check_sidecar(rel: &str, v: &Value, folder: &str, rows: Option<u64>) -> Result<()> {
+    let bad = |why: &str| Err(format!("{rel}: {why}").into());
     if !v.is_object() {
         return bad("not a JSON object");
     }
@@ -169,7 +167,7 @@ fn check_sidecar(rel: &str, v: &Value, folder: &str, rows: Option<u64>) -> Resul
 /// SHA-256, every CSV parses with the recorded header, rows and cell kinds (no NaN), every JSON
 /// sidecar has the provenance fields and its table's row count, every SVG is an XML document
 /// with an `svg` root drawn for a slide (`svg_check`) and every PNG decodes.
-pub fn verify(dir: &Path) -> Result<usize, String> {
+pub fn verify(dir: &Path) -> Result<usize> {
     let text = std::fs::read_to_string(dir.join(MANIFEST)).map_err(|e| {
         format!(
             "{}: {e} (an interrupted reproduce leaves none)",
@@ -181,7 +179,7 @@ pub fn verify(dir: &Path) -> Result<usize, String> {
         .as_array()
         .ok_or(format!("{MANIFEST} has no file list"))?;
     if files.is_empty() {
-        return Err(format!("{MANIFEST} lists no files"));
+        return Err(format!("{MANIFEST} lists no files").into());
     }
     let mut seen = BTreeMap::new();
     let mut rows_of = BTreeMap::new();
@@ -190,11 +188,11 @@ pub fn verify(dir: &Path) -> Result<usize, String> {
             .as_str()
             .ok_or(format!("{MANIFEST}: an entry without a file"))?;
         if seen.insert(rel.to_owned(), entry).is_some() {
-            return Err(format!("{MANIFEST}: {rel} listed twice"));
+            return Err(format!("{MANIFEST}: {rel} listed twice").into());
         }
     }
     if !seen.contains_key("REPORT.md") {
-        return Err(format!("{MANIFEST} does not list REPORT.md"));
+        return Err(format!("{MANIFEST} does not list REPORT.md").into());
     }
     for (rel, entry) in &seen {
         let path = inside(dir, rel)?;
@@ -204,12 +202,13 @@ pub fn verify(dir: &Path) -> Result<usize, String> {
                 "{rel}: {} bytes, the manifest has {}",
                 bytes.len(),
                 entry["bytes"]
-            ));
+            )
+            .into());
         }
         if entry["sha256"].as_str() != Some(sha256_hex(&bytes).as_str()) {
-            return Err(format!(
-                "{rel}: its SHA-256 is not the manifest's (the file changed)"
-            ));
+            return Err(
+                format!("{rel}: its SHA-256 is not the manifest's (the file changed)").into(),
+            );
         }
         match Path::new(rel).extension().and_then(|e| e.to_str()) {
             Some("csv") => {
@@ -224,7 +223,7 @@ pub fn verify(dir: &Path) -> Result<usize, String> {
                 let text = std::str::from_utf8(&bytes).map_err(|_| format!("{rel}: not UTF-8"))?;
                 let doc = roxmltree::Document::parse(text).map_err(|e| format!("{rel}: {e}"))?;
                 if doc.root_element().tag_name().name() != "svg" {
-                    return Err(format!("{rel}: the root element is not <svg>"));
+                    return Err(format!("{rel}: the root element is not <svg>").into());
                 }
                 crate::svg_check::check(rel, &doc)?;
             }
@@ -250,9 +249,8 @@ pub fn verify(dir: &Path) -> Result<usize, String> {
     }
     for rel in seen.keys() {
         if let Some(stem) = rel.strip_suffix(".json") {
-            let v: Value =
-                serde_json::from_slice(&std::fs::read(dir.join(rel)).map_err(|e| e.to_string())?)
-                    .map_err(|e| format!("{rel}: {e}"))?;
+            let v: Value = serde_json::from_slice(&std::fs::read(dir.join(rel))?)
+                .map_err(|e| format!("{rel}: {e}"))?;
             let folder = rel.split('/').next().unwrap_or_default();
             check_sidecar(rel, &v, folder, rows_of.get(stem).copied().flatten())?;
         }

@@ -8,6 +8,7 @@ use roadchaos_files::plot::{Axes, Series, basin_raster, class_raster, svg_layers
 use roadchaos_melnikov::{MelnikovError, corrected, eq18_as_printed};
 use roadchaos_model::{Variant, presets};
 
+use crate::error::{Error, Result};
 use crate::output::write_atomic;
 
 /// The classes of a sweep over (ω, amplitude) — points ω-major, as `escape::sweep` returns
@@ -18,10 +19,10 @@ pub fn class_map(
     axes: &Axes,
     points: &[SweepPoint],
     overlay: &[Series],
-) -> Result<PathBuf, String> {
+) -> Result<PathBuf> {
     let raster = class_raster(points).map_err(|e| format!("{name}: {e}"))?;
     let path = dir.join(format!("{name}.svg"));
-    let svg = svg_layers(axes, Some(&raster), overlay).map_err(|e| e.to_string())?;
+    let svg = svg_layers(axes, Some(&raster), overlay)?;
     write_atomic(&path, svg.as_bytes())?;
     Ok(path)
 }
@@ -29,10 +30,7 @@ pub fn class_map(
 /// Both critical amplitude curves of the quarter car (Eq. 18 as printed, and the corrected
 /// one of `variant`) at 201 frequencies over the ω range of a sweep, cut to the part that falls
 /// on its map (its amplitude range with the margin of the outer cells).
-pub fn melnikov_overlay(
-    variant: Variant,
-    points: &[SweepPoint],
-) -> Result<Vec<Series<'static>>, String> {
+pub fn melnikov_overlay(variant: Variant, points: &[SweepPoint]) -> Result<Vec<Series<'static>>> {
     let range = |f: fn(&SweepPoint) -> f64| {
         points
             .iter()
@@ -47,12 +45,12 @@ pub fn melnikov_overlay(
         let mut pts = Vec::new();
         for i in 0..=200 {
             let w = w_lo + (w_hi - w_lo) * f64::from(i) / 200.0;
-            let a = f(w).map_err(|e| e.to_string())?;
+            let a = f(w)?;
             if (0.8 * a_lo..=1.25 * a_hi).contains(&a) {
                 pts.push((w, a));
             }
         }
-        Ok::<_, String>(pts)
+        Ok::<_, Error>(pts)
     };
     Ok(vec![
         Series {
@@ -76,10 +74,9 @@ pub fn basin_map<const N: usize>(
     axes: &Axes,
     basin: &Basin<N>,
     omega: f64,
-) -> Result<PathBuf, String> {
+) -> Result<PathBuf> {
     let path = dir.join(format!("{name}.svg"));
-    let svg =
-        svg_layers(axes, Some(&basin_raster(basin, omega)), &[]).map_err(|e| e.to_string())?;
+    let svg = svg_layers(axes, Some(&basin_raster(basin, omega)), &[])?;
     write_atomic(&path, svg.as_bytes())?;
     Ok(path)
 }

@@ -10,19 +10,16 @@ use roadchaos_model::{Variant, potential, presets};
 use serde_json::{Value, json};
 
 use crate::context::Context;
+use crate::error::Result;
 use crate::output::{Cell, Csv};
 use crate::plot::{Axes, Series, plot};
 
 /// The A3 values of Fig. 2 (the paper's −16 among them).
 const A3_SET: [f64; 4] = [-4.0, -9.0, -16.0, -25.0];
 
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
-}
-
 /// Fig. 2a: V(y) for several A3; Fig. 2b: both heteroclinic orbits for each A3, and the paper's
 /// printed orbit for A3 = −16.
-pub fn fig2(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn fig2(ctx: &Context) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let mut files = Vec::new();
     let header: Vec<String> = std::iter::once("y [units of a]".to_string())
@@ -55,7 +52,7 @@ pub fn fig2(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "v* [units of a]",
     ]);
     for &a3 in &A3_SET {
-        let o = Heteroclinic::quarter_car(a3).map_err(err)?;
+        let o = Heteroclinic::quarter_car(a3)?;
         for (label, branch) in [("rising", 1.0), ("falling", -1.0)] {
             for i in 0..=400 {
                 let s = -10.0 + 20.0 * i as f64 / 400.0;
@@ -82,7 +79,7 @@ pub fn fig2(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "y*_derived [units of a]",
         "v*_derived [units of a]",
     ]);
-    let o = Heteroclinic::quarter_car(-16.0).map_err(err)?;
+    let o = Heteroclinic::quarter_car(-16.0)?;
     for i in 0..=400 {
         let s = -10.0 + 20.0 * i as f64 / 400.0;
         let (yp, vp) = Heteroclinic::as_printed(-16.0, s);
@@ -100,16 +97,16 @@ pub fn fig2(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 /// Fig. 3: manifolds of the reduced equation at the paper's C1, A3, ω, for two forcing
 /// amplitudes (below and above the corrected critical amplitude), and the splitting distance
 /// over the forcing phase against the first-order Melnikov prediction.
-pub fn fig3(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn fig3(ctx: &Context) -> Result<Vec<PathBuf>> {
     let p = presets::PAPER;
     let omega = presets::POINT_1.omega;
-    let a_c = corrected(&p, Variant::AsPrinted, omega).map_err(err)?;
+    let a_c = corrected(&p, Variant::AsPrinted, omega)?;
     let (points, segments, phases) = if ctx.quick { (60, 3, 8) } else { (400, 4, 48) };
     let mut files = Vec::new();
     for (label, factor) in [("below", 0.5), ("above", 3.0)] {
         let t = Instant::now();
         let a = factor * a_c;
-        let m = QuarterCarMelnikov::new(&p, Variant::AsPrinted, a, omega).map_err(err)?;
+        let m = QuarterCarMelnikov::new(&p, Variant::AsPrinted, a, omega)?;
         let osc = ReducedOscillator {
             damping: m.damping,
             a3: p.a3,
@@ -125,12 +122,9 @@ pub fn fig3(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             "v [units of a]",
         ]);
         for (side, sign) in [("left", -1.0), ("right", 1.0)] {
-            let orbit = osc.saddle_orbit(sign, 0.0).map_err(err)?;
+            let orbit = osc.saddle_orbit(sign, 0.0)?;
             for unstable in [true, false] {
-                for pt in osc
-                    .manifold(&orbit, unstable, 1e-7, points, segments, 0.45)
-                    .map_err(err)?
-                {
+                for pt in osc.manifold(&orbit, unstable, 1e-7, points, segments, 0.45)? {
                     csv.cells(&[
                         Cell::Label(side),
                         Cell::Label(if unstable { "unstable" } else { "stable" }),
@@ -160,7 +154,7 @@ pub fn fig3(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         ]);
         for k in 0..phases {
             let t0 = k as f64 * osc.period() / phases as f64;
-            let s = osc.splitting(t0).map_err(err)?;
+            let s = osc.splitting(t0)?;
             csv.row(&[t0, s.distance, s.predicted(), s.melnikov]);
         }
         files.extend(ctx.write_table("fig3", &format!("fig3_splitting_{label}"), &csv, t, json!({
@@ -174,7 +168,7 @@ pub fn fig3(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 
 /// Fig. 4a: the critical curves over ω ∈ (0, 5]; Fig. 4b: the zoom around ω = 1.5 with the two
 /// points; the extrema and the values at ω = 1.5 in the sidecar.
-pub fn fig4(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn fig4(ctx: &Context) -> Result<Vec<PathBuf>> {
     let p = presets::PAPER;
     let p15 = presets::FIG4_CAPTION;
     let header = [
@@ -185,14 +179,14 @@ pub fn fig4(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         "a_c_corrected_derived_eq8 [forcing amplitude]",
         "C1*eta_A2=1 [forcing amplitude]",
     ];
-    let row = |w: f64| -> Result<Vec<f64>, String> {
-        let eta = eq18_as_printed(&p, w).map_err(err)?;
+    let row = |w: f64| -> Result<Vec<f64>> {
+        let eta = eq18_as_printed(&p, w)?;
         Ok(vec![
             w,
             eta,
-            eq18_as_printed(&p15, w).map_err(err)?,
-            corrected(&p, Variant::AsPrinted, w).map_err(err)?,
-            corrected(&p, Variant::Derived, w).map_err(err)?,
+            eq18_as_printed(&p15, w)?,
+            corrected(&p, Variant::AsPrinted, w)?,
+            corrected(&p, Variant::Derived, w)?,
             p.c1 * eta,
         ])
     };
@@ -203,9 +197,9 @@ pub fn fig4(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     for i in 1..=n {
         csv.row(&row(5.0 * i as f64 / n as f64)?);
     }
-    let ex = |f: &dyn Fn(f64) -> Result<f64, roadchaos_melnikov::MelnikovError>| -> Result<Value, String> {
+    let ex = |f: &dyn Fn(f64) -> Result<f64, roadchaos_melnikov::MelnikovError>| -> Result<Value> {
         Ok(extrema(f, 0.1, 5.0, 500)
-            .map_err(err)?
+            ?
             .iter()
             .map(|e| json!({ "omega": e.omega, "value": e.value, "kind": if e.maximum { "max" } else { "min" } }))
             .collect())
@@ -252,7 +246,7 @@ pub fn fig4(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 
 /// Fig. 4b as the paper draws it: the two points, and the curve of `zoom` near ω = 1.5 with
 /// the points against it.
-fn fig4b_points(ctx: &Context, zoom: &Csv) -> Result<Vec<PathBuf>, String> {
+fn fig4b_points(ctx: &Context, zoom: &Csv) -> Result<Vec<PathBuf>> {
     let mut files = Vec::new();
     let t = Instant::now();
     let mut points = Csv::new(&["point", "omega [rad/time]", "a [forcing amplitude]"]);

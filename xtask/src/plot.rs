@@ -5,12 +5,13 @@ use std::path::Path;
 
 pub use roadchaos_files::plot::{Axes, Series, thin};
 
+use crate::error::{Error, Result};
 use crate::output::write_atomic;
 
 /// Writes the plot to `path` (an `.svg` file) atomically ([`roadchaos_files::plot::svg`]).
-pub fn plot(path: &Path, axes: &Axes, series: &[Series]) -> Result<(), String> {
-    let svg = roadchaos_files::plot::svg(axes, series).map_err(|e| e.to_string())?;
-    write_atomic(path, svg.as_bytes())
+pub fn plot(path: &Path, axes: &Axes, series: &[Series]) -> Result<()> {
+    let svg = roadchaos_files::plot::svg(axes, series)?;
+    write_atomic(path, svg.as_bytes()).map_err(Error::from)
 }
 
 /// How one CSV file of the reproduction is drawn: columns of its rows, optionally split into
@@ -267,11 +268,7 @@ fn title(spec: &Spec, name: &str) -> String {
 }
 
 /// Draws `csv` if a spec matches `name`; returns the SVG's path.
-pub fn draw(
-    dir: &Path,
-    name: &str,
-    values: &[Vec<f64>],
-) -> Result<Option<std::path::PathBuf>, String> {
+pub fn draw(dir: &Path, name: &str, values: &[Vec<f64>]) -> Result<Option<std::path::PathBuf>> {
     let Some(spec) = SPECS.iter().find(|s| name.starts_with(s.prefix)) else {
         return Ok(None);
     };

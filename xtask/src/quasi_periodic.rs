@@ -18,16 +18,13 @@ use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, prese
 use serde_json::json;
 
 use crate::context::{Context, SHOOTING_SEGMENTS, quarter_car};
+use crate::error::Result;
 use crate::output::{Cell, Csv};
 
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
-}
-
 /// The item (see the module's documentation).
-pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
-    let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).map_err(err)?;
+    let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted)?;
     let (omegas, amps) = sweep_axes(ctx.quick)?;
     let points = sweep(
         &car,
@@ -35,8 +32,7 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
         &amps,
         1000.0,
         RunLength::Settling(Settling::default()),
-    )
-    .map_err(err)?;
+    )?;
     let qp: Vec<(f64, f64, f64, Option<f64>)> = points
         .iter()
         .filter(|p| p.outcome.class() == Class::QuasiPeriodic)
@@ -57,9 +53,7 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let branches = branches(&qp)?;
     for (k, &(w, a, l1000, kk)) in qp.iter().enumerate() {
         // the longer runs' outcomes: a λ where the motion stayed bounded, else its class
-        let long = |time: f64| -> Result<Outcome, String> {
-            Ok(classify_row(&car, w, &[a], time).map_err(err)?[0])
-        };
+        let long = |time: f64| -> Result<Outcome> { Ok(classify_row(&car, w, &[a], time)?[0]) };
         let o10k = long(1e4)?;
         let o100k = if k < long_points {
             Some(long(1e5)?)
@@ -141,16 +135,16 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 
 /// The default sweep of `roadchaos sweep` (quick: a patch of it where such points lie): its ω
 /// and a.
-fn sweep_axes(quick: bool) -> Result<(Vec<f64>, Vec<f64>), String> {
+fn sweep_axes(quick: bool) -> Result<(Vec<f64>, Vec<f64>)> {
     Ok(if quick {
         (
-            Axis::linear(1.75, 1.95, 8).map_err(err)?.values(),
-            Axis::logarithmic(0.08, 0.095, 8).map_err(err)?.values(),
+            Axis::linear(1.75, 1.95, 8)?.values(),
+            Axis::logarithmic(0.08, 0.095, 8)?.values(),
         )
     } else {
         (
-            Axis::linear(0.5, 4.0, 200).map_err(err)?.values(),
-            Axis::logarithmic(1e-4, 0.5, 200).map_err(err)?.values(),
+            Axis::linear(0.5, 4.0, 200)?.values(),
+            Axis::logarithmic(1e-4, 0.5, 200)?.values(),
         )
     })
 }
@@ -177,7 +171,7 @@ const COLUMNS: [&str; 14] = [
 /// from 0.005 to the largest a of that frequency's points (`None` where the continuation
 /// failed).
 #[allow(clippy::type_complexity)]
-fn branches(qp: &[(f64, f64, f64, Option<f64>)]) -> Result<Vec<(f64, Option<Branch>)>, String> {
+fn branches(qp: &[(f64, f64, f64, Option<f64>)]) -> Result<Vec<(f64, Option<Branch>)>> {
     let mut branches: Vec<(f64, Option<Branch>)> = Vec::new();
     for &(w, ..) in qp {
         if branches.iter().any(|(bw, _)| bw.to_bits() == w.to_bits()) {
@@ -189,9 +183,8 @@ fn branches(qp: &[(f64, f64, f64, Option<f64>)]) -> Result<Vec<(f64, Option<Bran
             .map(|q| q.1)
             .fold(0.0, f64::max);
         let fam = family(w);
-        let orbits =
-            PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, 0.005).map_err(err)?;
-        let guess = orbits.guess([0.0; 4], 0.005, None).map_err(err)?;
+        let orbits = PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, 0.005)?;
+        let guess = orbits.guess([0.0; 4], 0.005, None)?;
         let settings = Settings {
             lambda_max: a_max,
             ds: 0.005,
@@ -210,10 +203,10 @@ fn orbit_at(
     branches: &[(f64, Option<Branch>)],
     w: f64,
     a: f64,
-) -> Result<(Option<f64>, Option<&Special>), String> {
+) -> Result<(Option<f64>, Option<&Special>)> {
     // the resonant orbit at a, corrected from the last point of its ω's branch below a
     let fam = family(w);
-    let orbits = PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, a).map_err(err)?;
+    let orbits = PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, a)?;
     let branch = branches
         .iter()
         .find(|(bw, _)| bw.to_bits() == w.to_bits())

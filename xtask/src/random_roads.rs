@@ -15,12 +15,9 @@ use roadchaos_model::{IsoRoadSpec, QuarterCarOscillator, RoadClass, Variant, pre
 use serde_json::json;
 
 use crate::context::Context;
+use crate::error::Result;
 use crate::output::{Cell, Csv, write_atomic};
 use crate::plot::{Axes, Series, plot, thin};
-
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
-}
 
 /// The scales every drive of the item uses, for the sidecars.
 fn scales_json() -> serde_json::Value {
@@ -36,13 +33,13 @@ fn scales_json() -> serde_json::Value {
 
 /// One drive over a class C road at 20 m/s, its road and response, and the suspension travel
 /// along the road against the saddle.
-fn one_drive(ctx: &Context, length: f64) -> Result<Vec<PathBuf>, String> {
+fn one_drive(ctx: &Context, length: f64) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let spec = IsoRoadSpec::class(RoadClass::C, length, 1);
-    let road = spec.generate().map_err(err)?;
+    let road = spec.generate()?;
     let d = Drive::paper_car(20.0);
-    let r = drive(&road, &d).map_err(err)?;
-    let s = r.summary().map_err(err)?;
+    let r = drive(&road, &d)?;
+    let s = r.summary()?;
     let mut files = ctx.write_table("random_roads", "road_class_c", &road_table(&road), t, json!({
         "road": { "class": "C", "reference_psd [m^3]": spec.reference_psd, "waviness": spec.waviness, "band [cycles/m]": [spec.band.0, spec.band.1], "length [m]": length, "method": "random phase", "seed": spec.seed },
         "cli": format!("roadchaos ride --class C --speed 20 --length {length} --seed 1 --out DIR writes the same road.csv"),
@@ -57,10 +54,7 @@ fn one_drive(ctx: &Context, length: f64) -> Result<Vec<PathBuf>, String> {
             "escape_time [s]": s.escape.map(|e| e.time),
         },
     }))?);
-    let ys = 100.0
-        * PhysicalScales::PAPER_CAR
-            .saddle_travel(presets::PAPER.a3)
-            .map_err(err)?;
+    let ys = 100.0 * PhysicalScales::PAPER_CAR.saddle_travel(presets::PAPER.a3)?;
     let span = (0.0, *r.distance.last().unwrap_or(&0.0));
     let travel: Vec<(f64, f64)> = r
         .distance
@@ -107,7 +101,7 @@ fn comfort(
     length: f64,
     classes: &[RoadClass],
     speeds: &[f64],
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let mut csv = Csv::new(&[
         "road class",
@@ -123,15 +117,10 @@ fn comfort(
         "escape time [s]",
     ]);
     for &class in classes {
-        let road = IsoRoadSpec::class(class, length, 1)
-            .generate()
-            .map_err(err)?;
+        let road = IsoRoadSpec::class(class, length, 1).generate()?;
         let label = class.label().to_string();
         for &v in speeds {
-            let s = drive(&road, &Drive::paper_car(v))
-                .map_err(err)?
-                .summary()
-                .map_err(err)?;
+            let s = drive(&road, &Drive::paper_car(v))?.summary()?;
             csv.cells(&[
                 Cell::Label(&label),
                 Cell::Float(v),
@@ -165,7 +154,7 @@ fn escape(
     speeds: &[f64],
     seeds: usize,
     harmonic: (usize, usize),
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let cells: Vec<(IsoRoadSpec, f64)> = levels
         .iter()
@@ -186,25 +175,21 @@ fn escape(
         seeds,
         &Drive::paper_car(speeds[0]),
         &AtomicUsize::new(0),
-    )
-    .map_err(err)?;
+    )?;
     let table = escape_map_table(&map);
     // the harmonic road a cos ωτ from rest, for as long as a 2 km drive at 20 m/s (100 s)
     let scales = PhysicalScales::PAPER_CAR;
     let horizon = 100.0;
-    let omegas = Axis::linear(0.3, 4.0, harmonic.0).map_err(err)?.values();
-    let amps = Axis::logarithmic(1e-3, 0.5, harmonic.1)
-        .map_err(err)?
-        .values();
-    let car = QuarterCarOscillator::new(presets::PAPER, Variant::Derived).map_err(err)?;
+    let omegas = Axis::linear(0.3, 4.0, harmonic.0)?.values();
+    let amps = Axis::logarithmic(1e-3, 0.5, harmonic.1)?.values();
+    let car = QuarterCarOscillator::new(presets::PAPER, Variant::Derived)?;
     let points = sweep(
         &car,
         &omegas,
         &amps,
         horizon * scales.time_scale,
         RunLength::Settling(Settling::default()),
-    )
-    .map_err(err)?;
+    )?;
     let mut threshold = Csv::new(&[
         "omega [rad/time]",
         "forcing frequency [Hz]",
@@ -252,7 +237,7 @@ fn escape_plots(
     map: &[EscapeMapCell],
     speeds: &[f64],
     lowest: Option<(f64, f64, f64)>,
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>> {
     let mut files = Vec::new();
     let rows: Vec<(f64, f64, u64, u64)> = map
         .iter()
@@ -261,7 +246,7 @@ fn escape_plots(
             (c.road.reference_psd, c.speed, p.count as u64, p.of as u64)
         })
         .collect();
-    let raster = escape_probability_raster(&rows).map_err(err)?;
+    let raster = escape_probability_raster(&rows)?;
     let svg = svg_layers(
         &Axes {
             title: "Escape probability of the paper's car on ISO 8608 roads",
@@ -272,8 +257,7 @@ fn escape_plots(
         },
         Some(&raster),
         &[],
-    )
-    .map_err(err)?;
+    )?;
     let path = ctx.out.join("random_roads").join("escape_map.svg");
     write_atomic(&path, svg.as_bytes())?;
     files.push(path);
@@ -320,9 +304,9 @@ fn escape_plots(
 
 /// The item: one drive, the ride numbers per class and speed, the escape map with the harmonic
 /// threshold.
-pub fn random_roads(ctx: &Context) -> Result<Vec<PathBuf>, String> {
-    let levels = |from: f64, to: f64, n: usize| -> Result<Vec<f64>, String> {
-        Ok(Axis::logarithmic(from, to, n).map_err(err)?.values())
+pub fn random_roads(ctx: &Context) -> Result<Vec<PathBuf>> {
+    let levels = |from: f64, to: f64, n: usize| -> Result<Vec<f64>> {
+        Ok(Axis::logarithmic(from, to, n)?.values())
     };
     let mut files = Vec::new();
     if ctx.quick {
@@ -346,7 +330,7 @@ pub fn random_roads(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             RoadClass::E,
         ];
         files.extend(comfort(ctx, 2000.0, &classes, &[10.0, 20.0, 30.0])?);
-        let speeds = Axis::linear(5.0, 40.0, 8).map_err(err)?.values();
+        let speeds = Axis::linear(5.0, 40.0, 8)?.values();
         // three levels per class, A to E, none on a boundary between classes (those lie at
         // twice a class's value)
         files.extend(escape(

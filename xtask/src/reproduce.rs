@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use crate::context::Context;
+use crate::error::Result;
 
 /// What `reproduce` was asked to do.
 pub struct Config {
@@ -28,7 +29,7 @@ pub struct Item {
     pub extended: bool,
     /// One line on what it makes.
     pub what: &'static str,
-    run: fn(&Context) -> Result<Vec<PathBuf>, String>,
+    run: fn(&Context) -> Result<Vec<PathBuf>>,
 }
 
 /// Every item, in the paper's order.
@@ -152,7 +153,7 @@ pub const ITEMS: &[Item] = &[
 /// Removes the hidden temporary files a killed run left in `out` and its item folders (the
 /// writer's `.<name>.<random>.tmp` and `.roadchaos-probe*`: a SIGKILL gives it no chance to),
 /// so that a rerun leaves the folder as an uninterrupted run does.
-fn remove_leftovers(out: &std::path::Path) -> Result<(), String> {
+fn remove_leftovers(out: &std::path::Path) -> Result<()> {
     let Ok(top) = std::fs::read_dir(out) else {
         return Ok(());
     };
@@ -175,15 +176,12 @@ fn remove_leftovers(out: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
-pub fn run(cfg: &Config) -> Result<(), String> {
+pub fn run(cfg: &Config) -> Result<()> {
     if let Some(only) = &cfg.only {
         for name in only {
             if !ITEMS.iter().any(|i| i.name == name) {
                 let known: Vec<_> = ITEMS.iter().map(|i| i.name).collect();
-                return Err(format!(
-                    "unknown item {name:?}; known: {}",
-                    known.join(", ")
-                ));
+                return Err(format!("unknown item {name:?}; known: {}", known.join(", ")).into());
             }
         }
     }
@@ -191,7 +189,7 @@ pub fn run(cfg: &Config) -> Result<(), String> {
         return Err("--out: the path is empty".into());
     }
     if cfg.out.exists() && !cfg.out.is_dir() {
-        return Err(format!("--out {}: is not a folder", cfg.out.display()));
+        return Err(format!("--out {}: is not a folder", cfg.out.display()).into());
     }
     // a rerun into a used folder invalidates the old manifest first: until this run writes its
     // own at the very end, the folder cannot verify
@@ -200,7 +198,8 @@ pub fn run(cfg: &Config) -> Result<(), String> {
             return Err(format!(
                 "--out {}: cannot invalidate its old manifest: {e}",
                 cfg.out.display()
-            ));
+            )
+            .into());
         }
         _ => {}
     }
@@ -297,7 +296,7 @@ fn git_revision() -> String {
 }
 
 /// Checks a reproduction folder ([`crate::manifest::verify`]) and says how many files it holds.
-pub fn verify(dir: &Path) -> Result<(), String> {
+pub fn verify(dir: &Path) -> Result<()> {
     let n = crate::manifest::verify(dir)?;
     let _ = std::io::Write::write_all(
         &mut std::io::stdout().lock(),
@@ -401,7 +400,8 @@ mod tests {
             only: Some(vec!["fig99".into()]),
             extended: false,
         })
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert!(err.contains("fig99") && err.contains("fig5"), "{err}");
     }
 

@@ -12,6 +12,7 @@ use roadchaos_rqa::{
 use serde_json::json;
 
 use crate::context::{Context, POINTS, Window, simulate_from, sprung_grid};
+use crate::error::{Error, Result};
 use crate::output::{Cell, Csv, write_atomic};
 use crate::plot::{Axes, Series, plot};
 
@@ -45,10 +46,6 @@ pub const HEADLINE_SAMPLING: Sampling = Sampling {
     stride: 5,
 };
 
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
-}
-
 /// `[y, x2]` points of the first `n` samples after the transient, every `stride`-th sample of the
 /// δt grid (fewer if the run escapes); `None` when the run escaped before the transient ended.
 pub(crate) fn series_if_any(
@@ -57,7 +54,7 @@ pub(crate) fn series_if_any(
     initial: [f64; 4],
     n: usize,
     sampling: Sampling,
-) -> Result<Option<Points>, String> {
+) -> Result<Option<Points>> {
     let w = Window {
         discard: sampling.transient,
         record: (n * sampling.stride) as f64 * presets::SAMPLING_DT,
@@ -78,7 +75,7 @@ pub(crate) fn series_if_any(
         rows.iter().map(|r| r[2]).collect(),
     ])
     .map(Some)
-    .map_err(err)
+    .map_err(Error::from)
 }
 
 /// As [`series_if_any`] with the headline sampling, an error when the run escaped during the
@@ -88,22 +85,23 @@ pub(crate) fn series(
     variant: Variant,
     initial: [f64; 4],
     n: usize,
-) -> Result<Points, String> {
-    series_if_any(road, variant, initial, n, HEADLINE_SAMPLING)?.ok_or_else(|| {
-        format!(
-            "a = {}, {variant:?}: escaped before the transient of {} ended",
-            road.a, HEADLINE_SAMPLING.transient
-        )
-    })
+) -> Result<Points> {
+    series_if_any(road, variant, initial, n, HEADLINE_SAMPLING)?
+        .ok_or_else(|| {
+            format!(
+                "a = {}, {variant:?}: escaped before the transient of {} ended",
+                road.a, HEADLINE_SAMPLING.transient
+            )
+        })
+        .map_err(Error::from)
 }
 
-pub(crate) fn measures(p: &Points, norm: Norm) -> Result<[f64; 4], String> {
+pub(crate) fn measures(p: &Points, norm: Norm) -> Result<[f64; 4]> {
     let a = rqa(
         p,
         &Settings::new(norm, EPS, Profile::Paper),
         Engine::MatrixFree,
-    )
-    .map_err(err)?;
+    )?;
     Ok([
         a.measures.rr,
         a.measures.det,
@@ -139,7 +137,7 @@ pub fn headline_for(quick: bool) -> Headline {
 }
 
 /// The headline Table 1: the CSV, the Markdown (also shown in the README) and the numbers.
-pub fn table1_headline(h: &Headline) -> Result<(Csv, String, Vec<[f64; 4]>), String> {
+pub fn table1_headline(h: &Headline) -> Result<(Csv, String, Vec<[f64; 4]>)> {
     let mut csv = Csv::new(&[
         "point",
         "samples",
@@ -183,7 +181,7 @@ pub fn table1_headline(h: &Headline) -> Result<(Csv, String, Vec<[f64; 4]>), Str
 
 /// Fig. 7: the long transient of point '2' that ends in escape, from rest, up to the escape event;
 /// and the distribution of escape times over a grid of initial conditions near the well bottom.
-pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let road = presets::POINT_2;
     let horizon = if ctx.quick { 2000.0 } else { 20_000.0 };
@@ -286,15 +284,14 @@ pub fn fig7(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 }
 
 /// Fig. 8: the ε-neighbourhood of one reference point on the embedded trajectory of point '1'.
-pub fn fig8(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn fig8(ctx: &Context) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let n = 2000;
     let p = series(presets::POINT_1, Variant::AsPrinted, [0.0; 4], n)?;
     let r = n / 2;
     let reference = p.point(r);
     // neighbours as the RQA counts them: column r of the recurrence matrix
-    let (m, _) =
-        recurrence_matrix(&p, &Settings::new(Norm::Euclidean, EPS, Profile::Paper)).map_err(err)?;
+    let (m, _) = recurrence_matrix(&p, &Settings::new(Norm::Euclidean, EPS, Profile::Paper))?;
     let mut csv = Csv::new(&[
         "i",
         "y [units of a]",
@@ -371,14 +368,14 @@ pub fn fig8(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 
 /// Fig. 9: recurrence plots of '1' and '2' at ε = 0.01 (PNG at one pixel per cell, SVG with
 /// axes, and the recurrent pairs).
-pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>> {
     let n = if ctx.quick { 1000 } else { 3000 };
     let mut files = Vec::new();
     for (label, road) in POINTS {
         let t = Instant::now();
         let p = series(road, Variant::AsPrinted, [0.0; 4], n)?;
         let s = Settings::new(Norm::Euclidean, EPS, Profile::Paper);
-        let (m, _) = recurrence_matrix(&p, &s).map_err(err)?;
+        let (m, _) = recurrence_matrix(&p, &s)?;
         let png = ctx.out.join("fig9").join(format!("fig9_{label}.png"));
         write_atomic(&png, &recurrence_png(&m, p.len())?)?;
         files.push(png);
@@ -396,10 +393,7 @@ pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>, String> {
             log_y: false,
         };
         let svg = ctx.out.join("fig9").join(format!("fig9_{label}.svg"));
-        write_atomic(
-            &svg,
-            recurrence_svg(&m, 600, &axes).map_err(err)?.as_bytes(),
-        )?;
+        write_atomic(&svg, recurrence_svg(&m, 600, &axes)?.as_bytes())?;
         files.push(svg);
         let mut csv = Csv::new(&["i", "j"]);
         for j in 0..m.cols() {
@@ -415,7 +409,7 @@ pub fn fig9(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 }
 
 /// Fig. 10: RR versus ε for '1' and '2', one pass each over the pair distances.
-pub fn fig10(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn fig10(ctx: &Context) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let h = headline(ctx);
     let eps: Vec<f64> = (0..=40)
@@ -424,8 +418,12 @@ pub fn fig10(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     let mut curves = Vec::new();
     for (_, road) in POINTS {
         let p = series(road, h.variant, [0.0; 4], h.n)?;
-        curves
-            .push(recurrence_rates(&p, h.norm, &eps, &Profile::Paper.conventions()).map_err(err)?);
+        curves.push(recurrence_rates(
+            &p,
+            h.norm,
+            &eps,
+            &Profile::Paper.conventions(),
+        )?);
     }
     let mut csv = Csv::new(&["epsilon [units of a]", "RR_point1 [1]", "RR_point2 [1]"]);
     for (i, e) in eps.iter().enumerate() {

@@ -7,6 +7,7 @@ use roadchaos_model::{Harmonic, Variant, presets, sprung_mass};
 use serde_json::{Value, json};
 
 use crate::context::{ATOL, Context, POINTS, RTOL, Sampled, VARIANTS, simulate_rest, write_json};
+use crate::error::Result;
 use crate::output::Csv;
 
 fn sidecar(
@@ -49,7 +50,7 @@ fn sampled_figure(
     header: &[&str],
     columns: Value,
     row: fn(f64, &[f64; 4]) -> Vec<f64>,
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>> {
     let mut files = Vec::new();
     for (label, road) in POINTS {
         for (vlabel, variant) in VARIANTS {
@@ -90,7 +91,7 @@ fn sampled_figure(
     Ok(files)
 }
 
-pub fn fig5(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn fig5(ctx: &Context) -> Result<Vec<PathBuf>> {
     sampled_figure(
         ctx,
         "fig5",
@@ -100,7 +101,7 @@ pub fn fig5(ctx: &Context) -> Result<Vec<PathBuf>, String> {
     )
 }
 
-pub fn fig6(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn fig6(ctx: &Context) -> Result<Vec<PathBuf>> {
     sampled_figure(
         ctx,
         "fig6",

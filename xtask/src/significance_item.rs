@@ -14,6 +14,7 @@ use roadchaos_rqa::{
 use serde_json::json;
 
 use crate::context::{Context, POINTS};
+use crate::error::Result;
 use crate::output::{Cell, Csv};
 use crate::rqa_items::{EPS, HEADLINE_SAMPLING, headline, series};
 
@@ -41,7 +42,7 @@ const IAAFT: Kind = Kind::Iaaft {
 
 /// The surrogate test of Table 1: per point, surrogate kind and measure, the observed value, the
 /// surrogates' mean, std and 95 % range, the rank p-values and the z-score.
-pub fn significance(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn significance(ctx: &Context) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let h = headline(ctx);
     let count = if ctx.quick { 19 } else { 199 };

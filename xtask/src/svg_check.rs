@@ -3,12 +3,14 @@
 //! from its length, a conservative 0.6 em per character of a sans-serif) — and it draws data
 //! (a curve of more than two points, a marker or a filled cell).
 
+use crate::error::{Error, Result};
+
 /// The smallest text, in px at the shown size.
 const MIN_TEXT_PX: f64 = 16.0;
 /// A sans-serif character's width, in em (generous: DejaVu Sans averages about 0.55).
 const EM_PER_CHAR: f64 = 0.6;
 
-fn number(node: roxmltree::Node, name: &str, rel: &str) -> Result<f64, String> {
+fn number(node: roxmltree::Node, name: &str, rel: &str) -> Result<f64> {
     let v = node.attribute(name).ok_or(format!(
         "{rel}: <{}> without {name}",
         node.tag_name().name()
@@ -16,10 +18,11 @@ fn number(node: roxmltree::Node, name: &str, rel: &str) -> Result<f64, String> {
     v.trim_end_matches("px")
         .parse()
         .map_err(|_| format!("{rel}: {name} = {v:?} is not a number"))
+        .map_err(Error::from)
 }
 
 /// Checks one parsed SVG (see the module's documentation).
-pub fn check(rel: &str, doc: &roxmltree::Document) -> Result<(), String> {
+pub fn check(rel: &str, doc: &roxmltree::Document) -> Result<()> {
     let root = doc.root_element();
     let shown = number(root, "width", rel)?;
     let view: Vec<f64> = root
@@ -29,7 +32,7 @@ pub fn check(rel: &str, doc: &roxmltree::Document) -> Result<(), String> {
         .map(|v| v.parse().map_err(|_| format!("{rel}: bad viewBox")))
         .collect::<Result<_, _>>()?;
     let [_, _, width, height] = view[..] else {
-        return Err(format!("{rel}: the viewBox needs four numbers"));
+        return Err(format!("{rel}: the viewBox needs four numbers").into());
     };
     let scale = shown / width;
     let mut data = 0;
@@ -59,7 +62,7 @@ pub fn check(rel: &str, doc: &roxmltree::Document) -> Result<(), String> {
                     return Err(format!(
                         "{rel}: the text {words:?} is {:.1} px high as shown (at least {MIN_TEXT_PX})",
                         size * scale
-                    ));
+                    ).into());
                 }
                 let (x, y) = (number(node, "x", rel)?, number(node, "y", rel)?);
                 let long = EM_PER_CHAR * size * words.chars().count() as f64;
@@ -105,14 +108,14 @@ pub fn check(rel: &str, doc: &roxmltree::Document) -> Result<(), String> {
                     return Err(format!(
                         "{rel}: the text {words:?} does not fit in the canvas (it spans x {:.0}..{:.0}, y {:.0}..{:.0} of {width} x {height})",
                         xs.0, xs.1, ys.0, ys.1
-                    ));
+                    ).into());
                 }
             }
             _ => {}
         }
     }
     if data == 0 {
-        return Err(format!("{rel}: draws no curve and no point"));
+        return Err(format!("{rel}: draws no curve and no point").into());
     }
     Ok(())
 }

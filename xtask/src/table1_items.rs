@@ -10,15 +10,12 @@ use roadchaos_rqa::{Norm, Points};
 use serde_json::{Value, json};
 
 use crate::context::{Context, POINTS};
+use crate::error::Result;
 use crate::output::{Cell, Csv, write_atomic};
 use crate::rqa_items::{
     EPS, HEADLINE_SAMPLING, Headline, PAPER_TABLE1, Sampling, headline, measures, series_if_any,
     table1_headline,
 };
-
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
-}
 
 /// The columns of the sensitivity table.
 const SENSITIVITY_COLUMNS: [&str; 14] = [
@@ -39,7 +36,7 @@ const SENSITIVITY_COLUMNS: [&str; 14] = [
 ];
 
 /// Table 1 and its sensitivity to the unstated N, norm, model variant and initial condition.
-pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
+pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let h = headline(ctx);
     let mut files = Vec::new();
@@ -61,7 +58,7 @@ pub fn table1(ctx: &Context) -> Result<Vec<PathBuf>, String> {
 }
 
 /// DET against the stride at the headline transient, N and norm: the choice of the stride.
-fn det_vs_stride(ctx: &Context, h: &Headline) -> Result<Vec<PathBuf>, String> {
+fn det_vs_stride(ctx: &Context, h: &Headline) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let mut csv = Csv::new(&[
         "stride [samples]",
@@ -94,7 +91,7 @@ fn det_vs_stride(ctx: &Context, h: &Headline) -> Result<Vec<PathBuf>, String> {
 
 /// Every combination of the settings the paper leaves open, each row's distance to the paper the
 /// largest relative difference of its four measures; `ours` the headline's measures.
-fn sensitivity(ctx: &Context, ours: &[[f64; 4]]) -> Result<Vec<PathBuf>, String> {
+fn sensitivity(ctx: &Context, ours: &[[f64; 4]]) -> Result<Vec<PathBuf>> {
     let t = Instant::now();
     let sizes: &[usize] = if ctx.quick {
         &[1000]
@@ -144,8 +141,7 @@ fn sensitivity(ctx: &Context, ours: &[[f64; 4]]) -> Result<Vec<PathBuf>, String>
                                 (0..2)
                                     .map(|d| idx.iter().map(|&q| full.coord(d)[q]).collect())
                                     .collect(),
-                            )
-                            .map_err(err)?;
+                            )?;
                             let p = if z { raw.standardized() } else { raw };
                             for (norm_label, norm) in
                                 [("euclidean", Norm::Euclidean), ("maximum", Norm::Maximum)]

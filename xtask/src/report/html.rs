@@ -4,6 +4,7 @@
 
 use std::path::Path;
 
+use crate::error::Result;
 use base64::prelude::{BASE64_STANDARD, Engine as _};
 use pulldown_cmark::{Options, Parser, html};
 
@@ -61,7 +62,7 @@ fn escape(s: &str) -> String {
 /// `REPORT.html` from the report's Markdown: headings numbered as anchors of a table of
 /// contents, every `<img>` of an SVG in `dir` replaced by the SVG itself (so the page needs no
 /// other file to show its figures), links to tables kept relative.
-pub fn html(dir: &Path, markdown: &str) -> Result<String, String> {
+pub fn html(dir: &Path, markdown: &str) -> Result<String> {
     let mut body = String::new();
     html::push_html(&mut body, Parser::new_ext(markdown, Options::ENABLE_TABLES));
     // anchors and the table of contents, from the h2 and h3 headings
@@ -116,9 +117,9 @@ pub fn html(dir: &Path, markdown: &str) -> Result<String, String> {
                 ));
             }
             _ => {
-                return Err(format!(
-                    "REPORT.html: {src} is not an SVG or PNG of the folder"
-                ));
+                return Err(
+                    format!("REPORT.html: {src} is not an SVG or PNG of the folder").into(),
+                );
             }
         }
         rest = &rest[tag_end..];

@@ -7,8 +7,8 @@ use roadchaos_chaos::{Integrity, integrity};
 use roadchaos_ode::{Jacobian, rk4_batch};
 
 use crate::error::check_run;
-use crate::parallel::map_in_order;
 use crate::{ExperimentError, LANES, Oscillator};
+use roadchaos_parallel::map_in_order;
 
 /// Escape times of the initial states `initial` at forcing `(omega, a)`, by the batched RK4 (step
 /// `h`, [`LANES`] states per batch, batches spread over the cores with the `rayon` feature) up

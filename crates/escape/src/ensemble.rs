@@ -8,8 +8,8 @@ use roadchaos_ode::{
 };
 
 use crate::error::{finite, positive};
-use crate::parallel::map_in_order;
 use crate::{ExperimentError, Solver};
+use roadchaos_parallel::map_in_order;
 
 /// A proportion with its 95 % Wilson score interval.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -49,7 +49,6 @@ mod error;
 mod grid;
 mod oscillator;
 mod outcome;
-mod parallel;
 pub mod problems;
 mod settle;
 mod simulate;

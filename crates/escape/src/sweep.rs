@@ -3,10 +3,10 @@
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::error::check_row;
-use crate::parallel::map_in_order;
 use crate::{
     ExperimentError, LANES, Oscillator, Outcome, Settling, classify_row, classify_row_settling,
 };
+use roadchaos_parallel::map_in_order;
 
 /// How long each point of a sweep is integrated.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -33,7 +33,6 @@
 
 mod error;
 mod graph;
-mod parallel;
 mod paths;
 mod triangles;
 

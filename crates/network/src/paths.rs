@@ -2,7 +2,7 @@
 //! per node (Brandes 2001).
 
 use crate::Graph;
-use crate::parallel::map_in_order;
+use roadchaos_parallel::map_in_order;
 
 /// Sources are split into this many fixed chunks, summed in order: the floating-point sums are
 /// the same on any thread count.

@@ -1,7 +1,7 @@
 //! Triangles: local clustering, the global (average local) clustering and the transitivity.
 
 use crate::Graph;
-use crate::parallel::{for_each_row_mut, map_nodes};
+use roadchaos_parallel::{for_each_chunk_mut, map_init};
 
 impl Graph {
     /// Triangles through each node: `T_i`, the links among node `i`'s neighbours. Integer
@@ -45,12 +45,12 @@ impl Graph {
     fn triangles_by_lists(&self) -> Vec<u64> {
         let n = self.len();
         // where each list passes its own node: the neighbours k > j start there
-        let upper: Vec<u32> = map_nodes(
+        let upper: Vec<u32> = map_init(
             n,
             || (),
             |_, j| self.neighbours(j).partition_point(|&k| (k as usize) < j) as u32,
         );
-        map_nodes(
+        map_init(
             n,
             || vec![0u64; n.div_ceil(64)],
             |marked, i| {
@@ -78,12 +78,12 @@ impl Graph {
         let n = self.len();
         let w = n.div_ceil(64);
         let mut rows = vec![0u64; n * w];
-        for_each_row_mut(&mut rows, w, |i, row| {
+        for_each_chunk_mut(&mut rows, w, |(i, row)| {
             for &j in self.neighbours(i) {
                 row[j as usize / 64] |= 1 << (j % 64);
             }
         });
-        map_nodes(
+        map_init(
             n,
             || (),
             |_, i| links_among(&rows, w, i, self.neighbours(i)),

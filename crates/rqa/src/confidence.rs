@@ -5,8 +5,8 @@
 
 use roadchaos_surrogates::{Significance, resample, seed_of, significance};
 
-use crate::parallel::map_in_order;
 use crate::{Conventions, Histograms, Measures, RqaError, Window};
+use roadchaos_parallel::map_in_order;
 
 /// The measures that are no statistics of the line lengths, and get no band: RR, DET/RR and
 /// TREND (from the recurrences of each diagonal).

@@ -2,8 +2,8 @@
 //! ε at once, and the exact ε of a target recurrence rate by selection.
 
 use crate::kernel::{NormKernel, with_norm_kernel};
-use crate::parallel::fold_range;
 use crate::{Comparison, Conventions, Norm, Points, Progress, RqaError};
+use roadchaos_parallel::fold_range;
 
 /// Calls `visit(state, distances)` with every distance `|x_i − x_{i+k}|`, `k >= k_min`, in blocks of
 /// up to 64 along the diagonals (each unordered pair once), folding per-task states and merging.

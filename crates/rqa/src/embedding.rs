@@ -3,7 +3,7 @@
 //! 1992) or by Cao's method (Cao 1997), as the CRP Toolbox, TISEAN and DynamicalSystems.jl offer.
 
 use crate::RqaError;
-use crate::parallel::map_in_order;
+use roadchaos_parallel::map_in_order;
 
 fn check_series(x: &[f64], needed: usize) -> Result<(), RqaError> {
     if let Some((index, &value)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {

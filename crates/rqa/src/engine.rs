@@ -107,7 +107,7 @@ impl DiagonalCounts {
     }
 }
 
-use crate::parallel::for_each_chunk_mut;
+use roadchaos_parallel::for_each_chunk_mut;
 
 /// Diagonal `idx` of a `rows × cols` matrix (`k = j − i = idx − (rows − 1)`): `k`, its first
 /// entry `(i0, j0)` and its length.

@@ -64,7 +64,6 @@ mod error;
 mod kernel;
 mod lines;
 mod measures;
-mod parallel;
 mod partial;
 mod points;
 mod recurrence_network;

@@ -4,9 +4,9 @@
 
 use crate::engine::Progress;
 use crate::kernel::{BLOCK_WORDS, Source, with_source};
-use crate::parallel::{for_each_mut, map_in_order};
 use crate::{Points, RqaError, Settings, resolve_epsilon};
 use roadchaos_network::Graph;
+use roadchaos_parallel::{for_each_mut, map_in_order};
 
 /// Columns per task while the neighbour lists are built.
 const COLUMNS_PER_TASK: usize = 16;

@@ -6,11 +6,11 @@ use roadchaos_surrogates::{
 };
 
 use crate::kernel::{RecurrenceTest, distance, with_norm_kernel};
-use crate::parallel::map_in_order;
 use crate::{
     Analysis, Engine, Measures, Points, Progress, RqaError, Settings, Threshold, resolve_epsilon,
     rqa_with_progress,
 };
+use roadchaos_parallel::map_in_order;
 
 /// What the surrogates of a test are made from.
 #[derive(Debug, Clone, Copy)]

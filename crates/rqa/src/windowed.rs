@@ -1,7 +1,7 @@
 //! Windowed RQA: the measures in sliding windows along the series.
 
-use crate::parallel::map_in_order;
 use crate::{Analysis, Engine, Points, Progress, RqaError, Settings, rqa};
+use roadchaos_parallel::map_in_order;
 
 /// One window's analysis.
 #[derive(Debug, Clone, PartialEq)]

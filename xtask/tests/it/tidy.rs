@@ -677,3 +677,107 @@ fn the_checks_see_what_they_check() {
     .collect();
     assert!(sibling_cycles(&files).is_empty());
 }
+
+/// Words of `text` outside fenced code blocks and table rows.
+fn prose_words(text: &str) -> usize {
+    let mut code = false;
+    let mut words = 0;
+    for line in text.lines() {
+        if line.starts_with("```") {
+            code = !code;
+        } else if !code && !line.starts_with('|') {
+            words += line.split_whitespace().count();
+        }
+    }
+    words
+}
+
+/// The paths a map names: every backticked token that looks like a file or folder (`x.rs`,
+/// `driver/`, `src/run.rs`) and every relative link target.
+fn named_paths(line: &str) -> Vec<String> {
+    let mut found = Vec::new();
+    for (k, token) in line.split('`').enumerate() {
+        let file = [".rs", ".md", ".py", ".sh", ".toml", ".svg"]
+            .iter()
+            .any(|e| token.ends_with(e));
+        let folder = token.ends_with('/') && !token.contains(' ');
+        if k % 2 == 1 && (file || folder) && !token.contains(['*', ' ', '{']) {
+            found.push(token.to_string());
+        }
+    }
+    for part in line.split("](").skip(1) {
+        let target = part.split([')', '#']).next().unwrap_or_default();
+        if !target.is_empty() && !target.contains("://") {
+            found.push(target.to_string());
+        }
+    }
+    found
+}
+
+/// docs/ARCHITECTURE.md is a short, true map: at most 2,500 words, and every file or folder it
+/// names exists — relative to the repository, to `docs/`, to the crate of its section (`###
+/// crates/ode`: `crates/ode/src`, `crates/ode`) or to a folder named earlier in that section.
+#[test]
+fn the_architecture_map_is_short_and_names_files_that_exist() {
+    let root = root();
+    let map = std::fs::read_to_string(root.join("docs/ARCHITECTURE.md")).expect("the map reads");
+    let words = map.split_whitespace().count();
+    assert!(
+        words <= 2500,
+        "docs/ARCHITECTURE.md has {words} words (at most 2,500)"
+    );
+    let mut bases = vec![root.clone(), root.join("docs")];
+    let mut missing = Vec::new();
+    for line in map.lines() {
+        if let Some(section) = line.strip_prefix("### ") {
+            let dir = section
+                .split_whitespace()
+                .next()
+                .unwrap_or_default()
+                .trim_end_matches(',');
+            bases = vec![
+                root.clone(),
+                root.join("docs"),
+                root.join(dir),
+                root.join(dir).join("src"),
+            ];
+            continue;
+        }
+        for path in named_paths(line) {
+            let found = bases.iter().find(|b| b.join(&path).exists()).cloned();
+            match found {
+                Some(base) if path.ends_with('/') => bases.push(base.join(&path)),
+                Some(_) => {}
+                None => missing.push(path),
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "docs/ARCHITECTURE.md names what does not exist: {missing:?}"
+    );
+    assert!(
+        named_paths("`driver/` (`mod.rs`), [x](rqa.md#a), `cargo test`")
+            == ["driver/", "mod.rs", "rqa.md"]
+    );
+}
+
+/// The README: the two commands first, then short sections, at most 1,200 words outside tables
+/// and code.
+#[test]
+fn the_readme_is_short_and_starts_with_the_two_commands() {
+    let readme = std::fs::read_to_string(root().join("README.md")).expect("the README reads");
+    let words = prose_words(&readme);
+    assert!(
+        words <= 1200,
+        "README.md has {words} words outside tables and code (at most 1,200)"
+    );
+    let first = readme.find("```").expect("a code block");
+    let block = &readme[first..];
+    assert!(block.contains("cargo xtask reproduce") && block.contains("cargo test --workspace"));
+    assert!(
+        block.find("cargo xtask reproduce") < block.find("\n```\n"),
+        "the two commands are the first code block"
+    );
+    assert_eq!(prose_words("a b\n```\nc d e\n```\n| f | g |\nh"), 3);
+}

@@ -9,16 +9,16 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    DiagramSettings, Forced, PeriodicOrbits, Point, Settings, attractor_lost, correct,
+    DiagramSettings, ForcingParameter, PeriodicOrbits, Point, Settings, attractor_lost, correct,
     correct_point, follow,
 };
 use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum, rotation_number, section_period};
 use roadchaos_escape::{Oscillator, escape_times};
-use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
+use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
 use crate::bifurcation_maps::ON_ORBIT;
-use crate::context::{Context, quarter_car as car};
+use crate::context::{Context, quarter_car as car, quarter_car_family};
 use crate::error::Result;
 use crate::output::{Cell, Csv};
 
@@ -112,7 +112,7 @@ fn attractor_followed(
     ns: (f64, [f64; 4]),
     t: Instant,
 ) -> Result<Vec<PathBuf>> {
-    let family = family();
+    let family = quarter_car_family(ForcingParameter::Amplitude { omega: OMEGA });
     let escaped = |y: &[f64; 4]| osc.escaped(y);
     let ds = DiagramSettings {
         transient_periods: if ctx.quick { 100 } else { 500 },
@@ -199,14 +199,6 @@ fn attractor_followed(
             },
         }),
     )
-}
-
-/// The resonant orbit at ω = 1.5 as a family in a.
-fn family() -> Forced<impl Fn(f64) -> QuarterCar<Harmonic> + Sync, impl Fn(f64) -> f64 + Sync> {
-    Forced {
-        system: |a: f64| car(a, OMEGA),
-        period: |_a: f64| TAU / OMEGA,
-    }
 }
 
 /// The table of the attractor followed: per value (`path`, a) and its section points (none

@@ -3,19 +3,18 @@
 //! (`roadchaos_bifurcation::Curve`), checked against them, and drawn beside the escape from rest
 //! and both Melnikov curves.
 
-use std::f64::consts::TAU;
 use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    BifurcationError, Branch, Curve, Forced, Kind, PeriodicOrbits, Point, Settings, correct,
-    curve_continuation,
+    BifurcationError, Branch, Curve, ForcingParameter, Kind, PeriodicOrbits, Point, Settings,
+    correct, curve_continuation,
 };
 use roadchaos_escape::SweepPoint;
 use serde_json::{Value, json};
 
 use crate::bifurcation_maps::{Frequency, VARIANT};
-use crate::context::{Context, quarter_car as car};
+use crate::context::{Context, quarter_car_family};
 use crate::error::Result;
 use crate::output::{Cell, Csv};
 use crate::plot::{Axes, Series, plot};
@@ -96,10 +95,7 @@ where
 pub fn curves(ctx: &Context, frequencies: &[Frequency], t: Instant) -> Result<Vec<PathBuf>> {
     let slices = |a: f64| {
         PeriodicOrbits::<_, 4, 20>::new(
-            Forced {
-                system: move |w: f64| car(a, w),
-                period: |w: f64| TAU / w,
-            },
+            quarter_car_family(ForcingParameter::Frequency { a }),
             1,
             1.0,
         )

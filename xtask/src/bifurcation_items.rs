@@ -5,22 +5,23 @@
 //! stroboscopic diagram up and down a with each value's attractor, the first bifurcation over ω
 //! (in `bifurcation_maps.rs`), and the Lyapunov spectra of points '1' and '2'.
 
-use std::f64::consts::TAU;
 use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    Branch, Diagram, DiagramSettings, Forced, Kind, PeriodicOrbits, Settings, continuation,
-    correct, stroboscopic,
+    Branch, Diagram, DiagramSettings, ForcingParameter, Kind, PeriodicOrbits, Settings,
+    continuation, correct, stroboscopic,
 };
 use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
 use roadchaos_escape::{Oscillator, escape_times};
 use roadchaos_files::diagram_table;
 use roadchaos_melnikov::{corrected, eq18_as_printed};
-use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
+use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::{Value, json};
 
-use crate::context::{Context, SHOOTING_SEGMENTS as SEGMENTS, quarter_car as car};
+use crate::context::{
+    Context, SHOOTING_SEGMENTS as SEGMENTS, quarter_car as car, quarter_car_family,
+};
 use crate::error::{Error, Result};
 use crate::output::{Cell, Csv};
 
@@ -93,7 +94,7 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>> {
     let horizon = if ctx.quick { 1000.0 } else { 4000.0 };
     let (branch, threshold) = branch_in_a(ctx, a0, horizon, t, &mut files)?;
     responses(ctx, t, &mut files)?;
-    let family_a = family_in_a();
+    let family_a = quarter_car_family(ForcingParameter::Amplitude { omega: OMEGA });
     let diagram = diagram_in_a(ctx, t, &mut files)?;
     // 3b. what each value's attractor is, beside the branch
     files.extend(crate::bifurcation_maps::attractors(
@@ -127,15 +128,6 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>> {
     Ok(files)
 }
 
-/// The resonant orbit at ω = 1.5 as a family in a.
-fn family_in_a() -> Forced<impl Fn(f64) -> QuarterCar<Harmonic> + Sync, impl Fn(f64) -> f64 + Sync>
-{
-    Forced {
-        system: |a: f64| car(a, OMEGA),
-        period: |_a: f64| TAU / OMEGA,
-    }
-}
-
 /// The resonant orbit at ω = 1.5 continued in a from `a0`, beside the escape threshold from
 /// rest within `horizon` and both Melnikov curves: the branch and the threshold.
 fn branch_in_a(
@@ -145,7 +137,7 @@ fn branch_in_a(
     t: Instant,
     files: &mut Vec<PathBuf>,
 ) -> Result<(Branch, f64)> {
-    let family_a = family_in_a();
+    let family_a = quarter_car_family(ForcingParameter::Amplitude { omega: OMEGA });
     let orbits = PeriodicOrbits::<_, 4, 20>::new(&family_a, SEGMENTS, a0)?;
     let guess = orbits.guess([0.0; 4], a0, None)?;
     let settings = Settings {
@@ -194,10 +186,7 @@ fn responses(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<()> 
         &[(0.04, "0p04"), (0.08, "0p08"), (0.12115, "0p12115")]
     };
     for &(a_fr, tag) in response_amps {
-        let family_w = Forced {
-            system: move |omega: f64| car(a_fr, omega),
-            period: |omega: f64| TAU / omega,
-        };
+        let family_w = quarter_car_family(ForcingParameter::Frequency { a: a_fr });
         let w0 = 4.0;
         let orbits_w = PeriodicOrbits::<_, 4, 20>::new(&family_w, SEGMENTS, w0)?;
         let guess = orbits_w.guess([0.0; 4], w0, None)?;
@@ -238,7 +227,7 @@ fn responses(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<()> 
 
 /// The brute-force stroboscopic diagram up and down a at ω = 1.5.
 fn diagram_in_a(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<Diagram<4>> {
-    let family_a = family_in_a();
+    let family_a = quarter_car_family(ForcingParameter::Amplitude { omega: OMEGA });
     let (count, ds) = if ctx.quick {
         (
             40,
@@ -384,7 +373,7 @@ fn spectra(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<()> {
 
 /// The Floquet exponents of the resonant orbit at ω = 1.5 and amplitude `a`, largest first.
 fn orbit_floquet_exponents(a: f64) -> Result<Vec<f64>> {
-    let family = family_in_a();
+    let family = quarter_car_family(ForcingParameter::Amplitude { omega: OMEGA });
     let orbits = PeriodicOrbits::<_, 4, 20>::new(&family, SEGMENTS, a)?;
     let guess = orbits.guess([0.0; 4], a, None)?;
     let x = correct(&orbits, &guess, a, &Settings::default())?;

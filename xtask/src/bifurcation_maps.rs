@@ -2,19 +2,18 @@
 //! the escape from rest and both Melnikov curves, the escape threshold from rest by bisection,
 //! and what each value of a stroboscopic diagram's sweeps settles on, beside the branch.
 
-use std::f64::consts::TAU;
 use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    Diagram, Family, Forced, Kind, PeriodicOrbits, Settings, continuation, correct_point,
+    Diagram, Family, ForcingParameter, Kind, PeriodicOrbits, Settings, continuation, correct_point,
 };
-use roadchaos_escape::{Oscillator, escape_times};
+use roadchaos_escape::escape_threshold_from_rest;
 use roadchaos_melnikov::{corrected, eq18_as_printed};
 use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
-use crate::context::{Context, SHOOTING_SEGMENTS as SEGMENTS, quarter_car as car};
+use crate::context::{Context, SHOOTING_SEGMENTS as SEGMENTS, quarter_car_family};
 use crate::error::Result;
 use crate::output::{Cell, Csv};
 
@@ -58,10 +57,7 @@ pub fn stability_boundary(
     let mut failed = Vec::new();
     let mut frequencies = Vec::new();
     for &w in &omegas {
-        let fam = Forced {
-            system: move |a: f64| car(a, w),
-            period: move |_a: f64| TAU / w,
-        };
+        let fam = quarter_car_family(ForcingParameter::Amplitude { omega: w });
         let orb = PeriodicOrbits::<_, 4, 20>::new(&fam, SEGMENTS, a0)?;
         let first = orb
             .guess([0.0; 4], a0, None)
@@ -132,27 +128,17 @@ pub fn stability_boundary(
     Ok((files, frequencies))
 }
 
-/// The smallest a at `omega` whose orbit from rest escapes within `horizon`, by bisection
-/// between `lo` (stays) and `hi` (escapes), batched RK4 with the sweep's step.
+/// The smallest a at `omega` in `[lo, hi]` whose orbit from rest escapes within `horizon`
+/// (bisection to 1e-7, [`escape_threshold_from_rest`]).
 pub fn escape_threshold_at(omega: f64, lo: f64, hi: f64, horizon: f64) -> Result<f64> {
     let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT)?;
-    let (h, _) = roadchaos_escape::rk4_step(omega);
-    let escapes = |a: f64| -> Result<bool> {
-        Ok(escape_times(&osc, omega, a, &[osc.rest()], h, horizon)?[0].is_some())
-    };
-    let (mut lo, mut hi) = (lo, hi);
-    if escapes(lo)? || !escapes(hi)? {
-        return Err(format!("escape threshold not bracketed by [{lo}, {hi}]").into());
-    }
-    while hi - lo > 1e-7 {
-        let mid = 0.5 * (lo + hi);
-        if escapes(mid)? {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    Ok(0.5 * (lo + hi))
+    Ok(escape_threshold_from_rest(
+        &osc,
+        omega,
+        (lo, hi),
+        horizon,
+        1e-7,
+    )?)
 }
 
 /// Distance (max norm, a units) below which a sweep's last section point lies on the periodic

@@ -2,6 +2,7 @@
 //! the table writer), the paper's points and variants, and the simulated windows. Items depend
 //! on this module; the registry in `reproduce.rs` depends on the items, never the reverse.
 
+use roadchaos_bifurcation::{Forced, ForcingParameter, forced_family};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -153,4 +154,11 @@ pub const SHOOTING_SEGMENTS: usize = 4;
 pub fn quarter_car(a: f64, omega: f64) -> QuarterCar<Harmonic> {
     QuarterCar::new(presets::PAPER, Harmonic { a, omega }, Variant::AsPrinted)
         .expect("the paper's parameters")
+}
+
+/// The quarter car of [`quarter_car`] as a forced family in one forcing parameter.
+pub fn quarter_car_family(
+    parameter: ForcingParameter,
+) -> Forced<impl Fn(f64) -> QuarterCar<Harmonic> + Sync, impl Fn(f64) -> f64 + Sync> {
+    forced_family(parameter, |omega, a| quarter_car(a, omega))
 }

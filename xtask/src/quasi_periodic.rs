@@ -11,13 +11,13 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    Branch, Forced, PeriodicOrbits, Settings, Special, ZeroProblem, continuation, correct,
+    Branch, ForcingParameter, PeriodicOrbits, Settings, Special, ZeroProblem, continuation, correct,
 };
 use roadchaos_escape::{Axis, Class, Outcome, RunLength, Settling, classify_row, sweep};
-use roadchaos_model::{Harmonic, QuarterCar, QuarterCarOscillator, Variant, presets};
+use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
-use crate::context::{Context, SHOOTING_SEGMENTS, quarter_car};
+use crate::context::{Context, SHOOTING_SEGMENTS, quarter_car_family};
 use crate::error::Result;
 use crate::output::{Cell, Csv};
 
@@ -182,7 +182,7 @@ fn branches(qp: &[(f64, f64, f64, Option<f64>)]) -> Result<Vec<(f64, Option<Bran
             .filter(|q| q.0.to_bits() == w.to_bits())
             .map(|q| q.1)
             .fold(0.0, f64::max);
-        let fam = family(w);
+        let fam = quarter_car_family(ForcingParameter::Amplitude { omega: w });
         let orbits = PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, 0.005)?;
         let guess = orbits.guess([0.0; 4], 0.005, None)?;
         let settings = Settings {
@@ -205,7 +205,7 @@ fn orbit_at(
     a: f64,
 ) -> Result<(Option<f64>, Option<&Special>)> {
     // the resonant orbit at a, corrected from the last point of its ω's branch below a
-    let fam = family(w);
+    let fam = quarter_car_family(ForcingParameter::Amplitude { omega: w });
     let orbits = PeriodicOrbits::<_, 4, 20>::new(&fam, SHOOTING_SEGMENTS, a)?;
     let branch = branches
         .iter()
@@ -251,14 +251,4 @@ fn finding(
             "Every point is explained by the torus born at the Neimark-Sacker point; the thresholds are kept.".to_string()
         }
     )
-}
-
-/// The quarter car continued in the road amplitude at the frequency `w`.
-fn family(
-    w: f64,
-) -> Forced<impl Fn(f64) -> QuarterCar<Harmonic> + Sync, impl Fn(f64) -> f64 + Sync> {
-    Forced {
-        system: move |a: f64| quarter_car(a, w),
-        period: move |_a: f64| TAU / w,
-    }
 }

@@ -71,6 +71,65 @@ where
     }
 }
 
+/// Which forcing parameter a [`forced_family`] varies; the other one is held.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ForcingParameter {
+    /// The amplitude `a`, at the frequency `omega`.
+    Amplitude {
+        /// The forcing frequency held.
+        omega: f64,
+    },
+    /// The frequency `ω`, at the amplitude `a`.
+    Frequency {
+        /// The forcing amplitude held.
+        a: f64,
+    },
+}
+
+/// The family of a periodically forced system in one forcing parameter: `system(ω, a)` is the
+/// system at frequency `ω` and amplitude `a`, its forcing period `2π/ω`.
+///
+/// ```
+/// use roadchaos_bifurcation::{Family, ForcingParameter, forced_family};
+/// # use roadchaos_ode::{Jacobian, System};
+/// # #[derive(Clone, Copy)] struct Duffing { omega: f64, a: f64 }
+/// # impl System<2> for Duffing {
+/// #     fn rhs(&self, t: f64, y: &[f64; 2], d: &mut [f64; 2]) {
+/// #         d[0] = y[1];
+/// #         d[1] = -0.1 * y[1] - y[0] - y[0].powi(3) + self.a * (self.omega * t).cos();
+/// #     }
+/// # }
+/// # impl Jacobian<2> for Duffing {
+/// #     fn jacobian(&self, _t: f64, y: &[f64; 2], j: &mut [[f64; 2]; 2]) {
+/// #         *j = [[0.0, 1.0], [-1.0 - 3.0 * y[0] * y[0], -0.1]];
+/// #     }
+/// # }
+/// let in_a = forced_family(ForcingParameter::Amplitude { omega: 2.0 }, |omega, a| Duffing { omega, a });
+/// assert_eq!(in_a.forcing_period(0.3), Some(std::f64::consts::PI));
+/// let in_omega = forced_family(ForcingParameter::Frequency { a: 0.3 }, |omega, a| Duffing { omega, a });
+/// assert_eq!(in_omega.forcing_period(4.0), Some(std::f64::consts::FRAC_PI_2));
+/// assert_eq!(in_omega.system(4.0).a, 0.3);
+/// ```
+pub fn forced_family<S, F>(
+    parameter: ForcingParameter,
+    system: F,
+) -> Forced<impl Fn(f64) -> S + Sync, impl Fn(f64) -> f64 + Sync>
+where
+    F: Fn(f64, f64) -> S + Sync,
+{
+    use std::f64::consts::TAU;
+    Forced {
+        system: move |l: f64| match parameter {
+            ForcingParameter::Amplitude { omega } => system(omega, l),
+            ForcingParameter::Frequency { a } => system(l, a),
+        },
+        period: move |l: f64| match parameter {
+            ForcingParameter::Amplitude { omega } => TAU / omega,
+            ForcingParameter::Frequency { .. } => TAU / l,
+        },
+    }
+}
+
 /// An autonomous family from a closure `λ ↦` the system.
 #[derive(Debug, Clone, Copy)]
 pub struct Autonomous<F>(pub F);

@@ -2,7 +2,8 @@
 //! double their period or lose stability, as branches in a parameter — the tools of AUTO-07p,
 //! MatCont and BifurcationKit.jl, for any ODE family with a Jacobian and for maps.
 //!
-//! - [`Family`] (with [`Forced`] and [`Autonomous`]) and [`MapFamily`]: what is varied.
+//! - [`Family`] (with [`Forced`], [`forced_family`] and [`Autonomous`]) and [`MapFamily`]: what
+//!   is varied.
 //! - [`ZeroProblem`]: what continuation solves. [`PeriodicOrbits`]: periodic orbits by multiple
 //!   shooting with `M` segments (forced: period fixed by the forcing; autonomous: period an
 //!   unknown with a phase condition), their monodromy matrices and Floquet multipliers.
@@ -70,7 +71,7 @@ pub use diagram::{
     stroboscopic_with_progress,
 };
 pub use error::BifurcationError;
-pub use family::{Autonomous, Family, Forced, MapFamily};
+pub use family::{Autonomous, Family, Forced, ForcingParameter, MapFamily, forced_family};
 pub use linear::{LinearSolver, SPARSE_FROM};
 pub use maps::PeriodicPoints;
 pub use newton::{correct, correct_point};

@@ -2,14 +2,14 @@
 //! special points) and `roadchaos bifurcation` (the brute-force stroboscopic diagram, up and
 //! down the parameter). Parsing, checks, calls to `roadchaos-bifurcation` and file writes only.
 
-use std::f64::consts::TAU;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 
 use clap::{Args, ValueEnum};
 use roadchaos_bifurcation::{
-    Branch, DiagramSettings, Family, Forced, Kind, PeriodicOrbits, Settings, continuation_observed,
-    stroboscopic_with_progress, switch_at_branch_point, switch_at_period_doubling,
+    Branch, DiagramSettings, Family, Forced, ForcingParameter, Kind, PeriodicOrbits, Settings,
+    continuation_observed, forced_family, stroboscopic_with_progress, switch_at_branch_point,
+    switch_at_period_doubling,
 };
 use roadchaos_escape::{Axis, Oscillator};
 use roadchaos_files::{Outputs, branch_table, diagram_table, json_text};
@@ -200,17 +200,11 @@ fn family<'a, O: Oscillator<N, M>, const N: usize, const M: usize>(
     osc: &'a O,
     f: &FamilyArgs,
 ) -> Forced<impl Fn(f64) -> O::Single + Sync + 'a, impl Fn(f64) -> f64 + Sync> {
-    let (param, omega, a) = (f.parameter, f.omega, f.a);
-    Forced {
-        system: move |l: f64| match param {
-            ParameterArg::A => osc.single(omega, l),
-            ParameterArg::Omega => osc.single(l, a),
-        },
-        period: move |l: f64| match param {
-            ParameterArg::A => TAU / omega,
-            ParameterArg::Omega => TAU / l,
-        },
-    }
+    let parameter = match f.parameter {
+        ParameterArg::A => ForcingParameter::Amplitude { omega: f.omega },
+        ParameterArg::Omega => ForcingParameter::Frequency { a: f.a },
+    };
+    forced_family(parameter, move |omega, a| osc.single(omega, a))
 }
 
 fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: usize>(

@@ -64,7 +64,8 @@ pub use outcome::{CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV
 pub use settle::{Settling, classify_row_settling};
 pub use simulate::{Sampling, Simulation, Solver, simulate};
 pub use sweep::{
-    RunLength, SETTLING_SEGMENT, SweepPoint, escape_threshold, sweep, sweep_with_progress,
+    RunLength, SETTLING_SEGMENT, SweepPoint, escape_threshold, escape_threshold_from_rest, sweep,
+    sweep_with_progress,
 };
 
 /// The README's example, compiled and run as a doctest.

@@ -5,6 +5,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use crate::error::check_row;
 use crate::{
     ExperimentError, LANES, Oscillator, Outcome, Settling, classify_row, classify_row_settling,
+    escape_times, rk4_step,
 };
 use roadchaos_parallel::map_in_order;
 
@@ -126,4 +127,60 @@ pub fn escape_threshold(points: &[SweepPoint], amps: usize) -> Vec<(f64, Option<
             (row[0].omega, first)
         })
         .collect()
+}
+
+/// The smallest amplitude in `[lo, hi]` at frequency `omega` whose orbit from rest
+/// ([`Oscillator::rest`]) escapes within `horizon`, by bisection to `tolerance`: each trial one
+/// orbit of [`escape_times`] at the sweep's step ([`rk4_step`]). Where escapes alternate with
+/// bounded orbits up the amplitude (tongues), this is one crossing inside the bracket, not
+/// necessarily the first. Refused unless the orbit stays at `lo` and escapes at `hi`.
+///
+/// ```
+/// use roadchaos_escape::escape_threshold_from_rest;
+/// use roadchaos_escape::problems::ForcedLinear;
+/// // linear: the orbit from rest scales with a, so the threshold scales with the bound
+/// let t = |bound| escape_threshold_from_rest(&ForcedLinear { damping: 0.5, bound }, 3.0, (0.1, 100.0), 50.0, 1e-9).unwrap();
+/// assert!((t(2.0) / t(1.0) - 2.0).abs() < 1e-7);
+/// ```
+pub fn escape_threshold_from_rest<O, const N: usize, const M: usize>(
+    osc: &O,
+    omega: f64,
+    (lo, hi): (f64, f64),
+    horizon: f64,
+    tolerance: f64,
+) -> Result<f64, ExperimentError>
+where
+    O: Oscillator<N, M>,
+{
+    crate::error::positive("tolerance", tolerance)?;
+    let (h, _) = rk4_step(omega);
+    let escapes = |a: f64| -> Result<bool, ExperimentError> {
+        Ok(escape_times(osc, omega, a, &[osc.rest()], h, horizon)?[0].is_some())
+    };
+    crate::error::finite("lo", lo)?;
+    crate::error::finite("hi", hi)?;
+    if lo >= hi || escapes(lo)? {
+        return Err(ExperimentError::DoesNotFit {
+            name: "lo",
+            value: lo,
+            why: "the bracket's lower end must be below its upper end, with the orbit from rest bounded there",
+        });
+    }
+    if !escapes(hi)? {
+        return Err(ExperimentError::DoesNotFit {
+            name: "hi",
+            value: hi,
+            why: "the orbit from rest must escape at the bracket's upper end",
+        });
+    }
+    let (mut lo, mut hi) = (lo, hi);
+    while hi - lo > tolerance {
+        let mid = 0.5 * (lo + hi);
+        if escapes(mid)? {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok(0.5 * (lo + hi))
 }

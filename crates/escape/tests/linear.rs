@@ -2,8 +2,8 @@
 
 use roadchaos_escape::problems::ForcedLinear;
 use roadchaos_escape::{
-    Class, Outcome, RunLength, Settling, basin, classify, classify_row, classify_row_settling,
-    sweep,
+    Class, ExperimentError, Outcome, RunLength, Settling, basin, classify, classify_row,
+    classify_row_settling, escape_threshold_from_rest, escape_times, rk4_step, sweep,
 };
 
 const OSC: ForcedLinear = ForcedLinear {
@@ -116,4 +116,46 @@ fn rk4_growth(h: f64) -> f64 {
         z.1 + z2.1 / 2.0 + z3.1 / 6.0 + z4.1 / 24.0,
     );
     r.0.hypot(r.1)
+}
+
+/// The escape threshold from rest by bisection: the orbit of the linear oscillator scales with
+/// a, so the threshold is `bound / max |x₁|` of the unit-amplitude orbit on the RK4 grid — it
+/// scales with the bound exactly, and the orbit escapes just above it and stays just below.
+/// A bracket that does not hold a crossing is refused, naming its end.
+#[test]
+fn the_escape_threshold_from_rest_is_a_crossing_and_scales_with_the_bound() {
+    let (omega, horizon, tol) = (3.0, 50.0, 1e-10);
+    let threshold = |bound: f64| {
+        let osc = ForcedLinear {
+            damping: 0.5,
+            bound,
+        };
+        escape_threshold_from_rest(&osc, omega, (0.1, 100.0), horizon, tol).unwrap()
+    };
+    let (t1, t3) = (threshold(1.0), threshold(3.0));
+    assert!((t3 / t1 - 3.0).abs() < 1e-8, "{t1} {t3}");
+    let osc = ForcedLinear {
+        damping: 0.5,
+        bound: 1.0,
+    };
+    let (h, _) = rk4_step(omega);
+    let escapes =
+        |a: f64| escape_times(&osc, omega, a, &[[0.0; 2]], h, horizon).unwrap()[0].is_some();
+    assert!(escapes(t1 + tol) && !escapes(t1 - tol));
+    // away from resonance and with this damping the orbit from rest overshoots its steady
+    // amplitude a / |1 − ω² + i c ω| by less than a factor two
+    let steady = osc.response_amplitude(omega, t1);
+    assert!(steady < 1.0 && steady > 0.5, "{steady}");
+    let refused = escape_threshold_from_rest(&osc, omega, (2.0 * t1, 100.0), horizon, tol);
+    assert!(
+        matches!(refused, Err(ExperimentError::DoesNotFit { name: "lo", .. })),
+        "{refused:?}"
+    );
+    let refused = escape_threshold_from_rest(&osc, omega, (0.1, 0.5 * t1), horizon, tol);
+    assert!(
+        matches!(refused, Err(ExperimentError::DoesNotFit { name: "hi", .. })),
+        "{refused:?}"
+    );
+    let refused = escape_threshold_from_rest(&osc, omega, (0.1, 100.0), horizon, 0.0);
+    assert!(refused.is_err());
 }

@@ -170,7 +170,7 @@ fn sensitivity(ctx: &Context, ours: &[[f64; 4]]) -> Result<Vec<PathBuf>> {
                                 best[k].push((
                                     dist,
                                     format!(
-                                        "N = {n}, stride {stride}, transient {transient}, {}, {norm:?}, {variant:?}, {ic_name}: RR {:.4}, DET {:.4}, LAM {:.4}, L_ENTR {:.4} (max rel. diff {:.1} %)",
+                                        "N = {n}, stride {stride}, transient {transient}, {}, {norm_label}, Eq. 8 {variant_label}, {ic_name}: RR {:.4}, DET {:.4}, LAM {:.4}, L_ENTR {:.4} (max rel. diff {:.1} %)",
                                         if z { "z-scored" } else { "raw" }, m[0], m[1], m[2], m[3], 100.0 * dist
                                     ),
                                 ));

@@ -6,15 +6,24 @@ use std::path::Path;
 use super::read::{cells, read, rel, rows};
 use crate::rqa_items::PAPER_TABLE1;
 
+/// The model variant of a sidecar (`AsPrinted`, `Derived`) in words.
+fn variant_words(variant: &str) -> &str {
+    match variant {
+        "AsPrinted" => "as printed",
+        "Derived" => "as derived",
+        other => other,
+    }
+}
+
 /// Table 1 beside ours, the settings it was computed with, and its sensitivity to them.
 pub(super) fn table1(dir: &Path) -> String {
     let mut r = String::new();
     if let Some(t) = read(dir, "table1/table1.json") {
         let h = &t["details"];
         r.push_str("## Table 1\n\n");
-        r.push_str(&format!("Settings: embedding {}, ε = {}, {} norm, profile {}; series: {} Eq. 8 from rest, transient {}, up to N = {} samples (used: {}), every {}th sample of the δt = {} grid. Why: {}.\n\n",
+        r.push_str(&format!("Settings: embedding {}, ε = {}, {} norm, profile {}; series: Eq. 8 {}, from rest, transient {}, up to N = {} samples (used: {}), every {}th sample of the δt = {} grid. Why: {}.\n\n",
             h["settings"]["embedding"].as_str().unwrap_or("?"), h["settings"]["epsilon"], h["settings"]["norm"].as_str().unwrap_or("?"),
-            h["settings"]["profile"].as_str().unwrap_or("?"), h["series"]["variant"].as_str().unwrap_or("?"), h["series"]["transient"],
+            h["settings"]["profile"].as_str().unwrap_or("?"), variant_words(h["series"]["variant"].as_str().unwrap_or("?")), h["series"]["transient"],
             h["series"]["samples"], h["series"]["samples_used"], h["series"]["stride"], h["series"]["sampling_dt"], h["why_these"].as_str().unwrap_or("?")));
         r.push_str("| point | measure | paper | ours | relative difference |\n| --- | --- | --- | --- | --- |\n");
         if let Some(s) = read(dir, "table1/table1_sensitivity.json") {

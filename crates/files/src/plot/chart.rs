@@ -3,9 +3,9 @@
 
 use plotters::prelude::*;
 
-use super::legend::legend_place;
+use super::legend::{Placement, draw_outside, entries, legend_place, outside_width};
 use super::scale::{range, tick};
-use super::{Axes, FINE, LABEL_PX, PlotError, Raster, SIZE, Series, TICK_PX, TITLE_PX};
+use super::{Axes, LABEL_PX, PlotError, Raster, SIZE, Series, TICK_PX, TITLE_PX, font, px};
 
 const COLOURS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
@@ -17,17 +17,6 @@ const COLOURS: [RGBColor; 8] = [
     RGBColor(140, 86, 75),
     RGBColor(127, 127, 127),
 ];
-
-/// plotters' font size for a text at least `px` high at the shown size (its SVG backend
-/// writes `font-size` = the whole size / 1.24).
-pub(super) fn font(px: f64) -> f64 {
-    (px * FINE as f64 * 1.24).ceil()
-}
-
-/// A pixel length at the shown size in the drawing's coordinates.
-pub(super) fn px(v: u32) -> u32 {
-    v * FINE
-}
 
 /// The plot as SVG text: shown at [`SIZE`], text at least [`TICK_PX`] high, the legend where it
 /// covers no data, point series with their marker in the legend.
@@ -72,10 +61,26 @@ pub fn svg_layers(
         let e = |e: &dyn std::fmt::Display| PlotError::Draw(e.to_string());
         root.fill(&WHITE).map_err(|x| e(&x))?;
         let ((x0, x1), (y0, y1)) = data_span(axes, raster, series);
-        let (position, (y0, y1)) = legend_place(series, raster, (x0, x1), (y0, y1), axes);
-        let mut builder = ChartBuilder::on(&root);
+        let legend = entries(series, raster, &COLOURS, (axes.log_x, axes.log_y));
+        let placement = legend_place(series, raster, (x0, x1), (y0, y1), axes);
+        // a legend that would cover data gets a strip of its own on the right of the axes
+        let strip = match placement {
+            Placement::Outside if !legend.is_empty() => outside_width(&legend),
+            _ => 0,
+        };
+        let title = ("sans-serif", font(TITLE_PX));
+        // with a strip the title spans the canvas, above the axes and the strip
+        let below = if strip > 0 {
+            root.titled(axes.title, title).map_err(|x| e(&x))?
+        } else {
+            root.clone()
+        };
+        let (plot_area, legend_area) = below.split_horizontally(px(SIZE.0 - strip));
+        let mut builder = ChartBuilder::on(&plot_area);
+        if strip == 0 {
+            builder.caption(axes.title, title);
+        }
         builder
-            .caption(axes.title, ("sans-serif", font(TITLE_PX)))
             .margin(px(16))
             .x_label_area_size(px(64))
             .y_label_area_size(px(96));
@@ -96,26 +101,7 @@ pub fn svg_layers(
                     .draw()
                     .map_err(|x| e(&x))?;
                 if let Some(r) = raster {
-                    for (class, &(label, colour)) in r.classes.iter().enumerate() {
-                        let cells = r.rectangles(class, axes.log_x, axes.log_y);
-                        if cells.is_empty() {
-                            continue;
-                        }
-                        chart
-                            .draw_series(
-                                cells
-                                    .into_iter()
-                                    .map(|c| Rectangle::new(c, colour.filled())),
-                            )
-                            .map_err(|x| e(&x))?
-                            .label(label)
-                            .legend(move |(x, y)| {
-                                Rectangle::new(
-                                    [(x, y - px(7) as i32), (x + px(18) as i32, y + px(7) as i32)],
-                                    colour.filled(),
-                                )
-                            });
-                    }
+                    draw_raster(&mut chart, r, axes)?;
                 }
                 for (k, s) in series.iter().enumerate() {
                     let colour = COLOURS[k % COLOURS.len()];
@@ -148,10 +134,10 @@ pub fn svg_layers(
                         }
                     }
                 }
-                if raster.is_some() || series.iter().any(|s| !s.label.is_empty()) {
+                if let (Placement::Corner(position), false) = (&placement, legend.is_empty()) {
                     chart
                         .configure_series_labels()
-                        .position(position)
+                        .position(position.clone())
                         .label_font(("sans-serif", font(TICK_PX)))
                         .legend_area_size(px(28))
                         .margin(px(12))
@@ -170,10 +156,61 @@ pub fn svg_layers(
                 draw!(builder.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale()))
             }
         }
+        if strip > 0 {
+            draw_outside(&legend_area, &legend)?;
+        }
         root.present().map_err(|x| e(&x))?;
     }
-    // shown at SIZE: the drawing's coordinates stay FINE times finer through the viewBox
+    Ok(shown(&svg, raster.is_some()))
+}
+
+/// The classes of `r` as filled cells, each with its legend entry.
+fn draw_raster<DB, X, Y>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    r: &Raster,
+    axes: &Axes,
+) -> Result<(), PlotError>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    for (class, &(label, colour)) in r.classes.iter().enumerate() {
+        let cells = r.rectangles(class, axes.log_x, axes.log_y);
+        if cells.is_empty() {
+            continue;
+        }
+        chart
+            .draw_series(
+                cells
+                    .into_iter()
+                    .map(|c| Rectangle::new(c, colour.filled())),
+            )
+            .map_err(|x| PlotError::Draw(x.to_string()))?
+            .label(label)
+            .legend(move |(x, y)| {
+                Rectangle::new(
+                    [(x, y - px(7) as i32), (x + px(18) as i32, y + px(7) as i32)],
+                    colour.filled(),
+                )
+            });
+    }
+    Ok(())
+}
+
+/// The SVG as shown: at [`SIZE`], the drawing's coordinates kept [`FINE`](super::FINE) times
+/// finer through the viewBox; a raster's cells, which share their edges, drawn with crisp
+/// edges so that no anti-aliased seam shows between rows.
+fn shown(svg: &str, raster: bool) -> String {
     let fine = format!("width=\"{}\" height=\"{}\" viewBox", px(SIZE.0), px(SIZE.1));
     let shown = format!("width=\"{}\" height=\"{}\" viewBox", SIZE.0, SIZE.1);
-    Ok(svg.replacen(&fine, &shown, 1))
+    let svg = svg.replacen(&fine, &shown, 1);
+    match svg.find('>') {
+        Some(end) if raster => format!(
+            "{}<style>rect {{ shape-rendering: crispEdges; }}</style>{}",
+            &svg[..=end],
+            &svg[end + 1..]
+        ),
+        _ => svg,
+    }
 }

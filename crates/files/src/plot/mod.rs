@@ -60,6 +60,17 @@ pub const SIZE: (u32, u32) = (960, 640);
 /// The drawing's own coordinates are this many times finer than the shown size (the SVG is
 /// scaled down by its `viewBox`), so that curves get quarter-pixel coordinates, not staircases.
 pub const FINE: u32 = 4;
+
+/// plotters' font size for a text at least `px` high at the shown size (its SVG backend
+/// writes `font-size` = the whole size / 1.24).
+pub(crate) fn font(px: f64) -> f64 {
+    (px * FINE as f64 * 1.24).ceil()
+}
+
+/// A pixel length at the shown size in the drawing's coordinates.
+pub(crate) fn px(v: u32) -> u32 {
+    v * FINE
+}
 /// Text sizes at the shown size (px): title, axis labels, tick labels and legend.
 pub const TITLE_PX: f64 = 24.0;
 /// See [`TITLE_PX`].

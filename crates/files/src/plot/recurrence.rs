@@ -5,9 +5,8 @@ use base64::prelude::{BASE64_STANDARD, Engine as _};
 use plotters::prelude::*;
 use roadchaos_rqa::RecurrenceMatrix;
 
-use super::chart::{font, px};
 use super::scale::tick;
-use super::{Axes, LABEL_PX, PlotError, TICK_PX, TITLE_PX};
+use super::{Axes, LABEL_PX, PlotError, TICK_PX, TITLE_PX, font, px};
 
 /// The size a recurrence plot is shown at (px): square, as the matrix is.
 pub const RECURRENCE_SIZE: (u32, u32) = (760, 760);

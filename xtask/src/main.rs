@@ -5,27 +5,18 @@
 //! This is the only place where the crates are stitched together into experiments and files:
 //! the numerical work is done by library calls.
 
-mod bifurcation_attractor;
-mod bifurcation_curves;
-mod bifurcation_items;
-mod bifurcation_maps;
+mod beyond;
+mod bifurcation;
 mod context;
 mod error;
-mod extended;
 mod manifest;
 mod maps;
-mod melnikov_items;
 mod output;
+mod paper;
 mod plot;
-mod quasi_periodic;
-mod random_roads;
 mod report;
 mod reproduce;
-mod rqa_items;
-mod series_items;
-mod significance_item;
 mod svg_check;
-mod table1_items;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

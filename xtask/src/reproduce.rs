@@ -38,115 +38,115 @@ pub const ITEMS: &[Item] = &[
         name: "fig2",
         extended: false,
         what: "potential V(y) for several A3 and the heteroclinic orbits (derived and as printed)",
-        run: crate::melnikov_items::fig2,
+        run: crate::paper::melnikov::fig2,
     },
     Item {
         name: "fig3",
         extended: false,
         what: "computed stable/unstable manifolds and their splitting vs the Melnikov prediction",
-        run: crate::melnikov_items::fig3,
+        run: crate::paper::melnikov::fig3,
     },
     Item {
         name: "fig4",
         extended: false,
         what: "critical amplitude curves: Eq. 18 as printed and corrected, omega in (0, 5], zoom",
-        run: crate::melnikov_items::fig4,
+        run: crate::paper::melnikov::fig4,
     },
     Item {
         name: "fig5",
         extended: false,
         what: "time series of the sprung-mass displacement x1 for points '1' and '2', δt = 0.00418",
-        run: crate::series_items::fig5,
+        run: crate::paper::series::fig5,
     },
     Item {
         name: "fig6",
         extended: false,
         what: "phase portraits (x1, dx1/dτ) for points '1' and '2'",
-        run: crate::series_items::fig6,
+        run: crate::paper::series::fig6,
     },
     Item {
         name: "fig7",
         extended: false,
         what: "the transient of point '2' up to escape, and escape times over initial conditions",
-        run: crate::rqa_items::fig7,
+        run: crate::paper::rqa::fig7,
     },
     Item {
         name: "fig8",
         extended: false,
         what: "the ε-neighbourhood of a reference point on the embedded trajectory [y, x2]",
-        run: crate::rqa_items::fig8,
+        run: crate::paper::rqa::fig8,
     },
     Item {
         name: "fig9",
         extended: false,
         what: "recurrence plots of '1' and '2' at ε = 0.01 (PNG and recurrent pairs)",
-        run: crate::rqa_items::fig9,
+        run: crate::paper::rqa::fig9,
     },
     Item {
         name: "fig10",
         extended: false,
         what: "recurrence rate versus ε for '1' and '2'",
-        run: crate::rqa_items::fig10,
+        run: crate::paper::rqa::fig10,
     },
     Item {
         name: "table1",
         extended: false,
         what: "RR, DET, LAM, L_ENTR of '1' and '2' beside the paper's, and their sensitivity",
-        run: crate::table1_items::table1,
+        run: crate::paper::table1::table1,
     },
     Item {
         name: "escape_stats",
         extended: true,
         what: "beyond: escape-time survival and escape rate of point '2' over initial states",
-        run: crate::extended::escape_stats,
+        run: crate::beyond::extended::escape_stats,
     },
     Item {
         name: "basin",
         extended: true,
         what: "beyond: basin erosion at omega = 1.5, the global integrity measure versus a",
-        run: crate::extended::basin,
+        run: crate::beyond::extended::basin,
     },
     Item {
         name: "windowed",
         extended: true,
         what: "beyond: windowed RQA along the escape transient of point '2'",
-        run: crate::extended::windowed,
+        run: crate::beyond::extended::windowed,
     },
     Item {
         name: "boundary",
         extended: true,
         what: "beyond: chaos map over (omega, a) and the simulated chaos/escape boundary beside the Melnikov curves",
-        run: crate::extended::boundary,
+        run: crate::beyond::extended::boundary,
     },
     Item {
         name: "helmholtz",
         extended: true,
         what: "beyond: the Helmholtz-Thompson oscillator through the same experiments, its escape boundary beside its Melnikov curve",
-        run: crate::extended::helmholtz,
+        run: crate::beyond::extended::helmholtz,
     },
     Item {
         name: "bifurcation",
         extended: true,
         what: "beyond: the resonant orbit at omega = 1.5 continued in a (where it loses stability), the frequency response at a = 0.08, the stroboscopic diagram up and down a, the Lyapunov spectra of '1' and '2'",
-        run: crate::bifurcation_items::bifurcation,
+        run: crate::bifurcation::bifurcation,
     },
     Item {
         name: "significance",
         extended: true,
         what: "beyond: Table 1's RR, DET, LAM, L_ENTR of '1' and '2' against IAAFT and twin surrogates (rank p-values, z-scores)",
-        run: crate::significance_item::significance,
+        run: crate::beyond::significance::significance,
     },
     Item {
         name: "quasi_periodic",
         extended: true,
         what: "beyond: the sweep's quasi-periodic points against the resonant orbit's multipliers and lambda at T up to 1e5",
-        run: crate::quasi_periodic::quasi_periodic,
+        run: crate::bifurcation::quasi_periodic::quasi_periodic,
     },
     Item {
         name: "random_roads",
         extended: true,
         what: "beyond: the paper's car on ISO 8608 random roads (1 Hz body, 0.4 m length unit): one drive, ISO 2631-1 comfort per class and speed, the escape probability over (G_d(n0), speed) beside the harmonic road's escape threshold at the same RMS road velocity",
-        run: crate::random_roads::random_roads,
+        run: crate::beyond::random_roads::random_roads,
     },
 ];
 
@@ -313,7 +313,7 @@ pub fn verify(dir: &Path) -> Result<()> {
 mod tests {
     use super::*;
     use crate::context::{POINTS, Window, simulate_from};
-    use crate::rqa_items::{EPS, HEADLINE_SAMPLING, PAPER_TABLE1, headline_for, table1_headline};
+    use crate::paper::rqa::{EPS, HEADLINE_SAMPLING, PAPER_TABLE1, headline_for, table1_headline};
     use roadchaos_model::presets;
     use roadchaos_rqa::{Engine, Points, Profile, Settings, rqa};
     use serde_json::Value;
@@ -367,7 +367,7 @@ mod tests {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
         let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
         let (_, md, _) =
-            crate::rqa_items::table1_headline(&crate::rqa_items::headline_for(false)).unwrap();
+            crate::paper::rqa::table1_headline(&crate::paper::rqa::headline_for(false)).unwrap();
         assert!(
             readme.contains(&format!("<!-- table1 -->\n{md}<!-- /table1 -->")),
             "README Table 1 is stale:\n{md}"

@@ -6,7 +6,7 @@
 use std::path::Path;
 
 use super::read::{read, rel, rows};
-use crate::rqa_items::{EPS, PAPER_TABLE1};
+use crate::paper::rqa::{EPS, PAPER_TABLE1};
 
 /// The paper's escape interval of point '2' (caption of Fig. 7).
 const PAPER_ESCAPE_INTERVAL: f64 = 3844.25;

@@ -8,7 +8,7 @@ use std::path::Path;
 use serde_json::Value;
 
 use super::read::read;
-use crate::rqa_items::PAPER_TABLE1;
+use crate::paper::rqa::PAPER_TABLE1;
 
 /// The findings as the report's opening paragraphs (before its table of contents).
 pub(super) fn findings(dir: &Path) -> String {

@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use super::read::{cells, read, rel, rows};
-use crate::rqa_items::PAPER_TABLE1;
+use crate::paper::rqa::PAPER_TABLE1;
 
 /// The model variant of a sidecar (`AsPrinted`, `Derived`) in words.
 fn variant_words(variant: &str) -> &str {

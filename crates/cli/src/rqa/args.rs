@@ -1,6 +1,6 @@
 //! The options of `roadchaos rqa` and what they mean: the norm, the profile and its
 //! conventions, the embedding, the threshold rule, the mode of a run, checked before any input
-//! is read (the run itself is in `rqa_cmd.rs`).
+//! is read (the run itself is in `run.rs`).
 
 use std::path::PathBuf;
 

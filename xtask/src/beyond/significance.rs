@@ -16,7 +16,7 @@ use serde_json::json;
 use crate::context::{Context, POINTS};
 use crate::error::Result;
 use crate::output::{Cell, Csv};
-use crate::rqa_items::{EPS, HEADLINE_SAMPLING, headline, series};
+use crate::paper::rqa::{EPS, HEADLINE_SAMPLING, headline, series};
 
 /// Table 1's measures, as the RQA crate names them and as the paper prints them, and TREND
 /// (which the paper does not give: does '2', the escape transient, drift?).

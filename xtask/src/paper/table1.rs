@@ -12,7 +12,7 @@ use serde_json::{Value, json};
 use crate::context::{Context, POINTS};
 use crate::error::Result;
 use crate::output::{Cell, Csv, write_atomic};
-use crate::rqa_items::{
+use crate::paper::rqa::{
     EPS, HEADLINE_SAMPLING, Headline, PAPER_TABLE1, Sampling, headline, measures, series_if_any,
     table1_headline,
 };

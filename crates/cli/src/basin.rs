@@ -54,10 +54,13 @@ pub struct BasinArgs {
     pub plot: Option<PathBuf>,
 }
 
-/// Bytes a basin of `points` grid points holds at its peak: the states, the escape times, the
-/// table's text and its values.
-fn basin_memory(points: usize, components: usize) -> u64 {
-    (points as u64).saturating_mul(8 * components as u64 + 16 + 2 + 100 + 4 * 8)
+/// Bytes a basin of `points` grid points of `osc` holds at its peak: the basin and the table.
+fn basin_memory<O: Oscillator<N, M>, const N: usize, const M: usize>(
+    _osc: &O,
+    points: usize,
+) -> u64 {
+    roadchaos_escape::basin_memory::<N>(points)
+        .saturating_add(roadchaos_files::basin_table_memory(points))
 }
 
 /// Runs `roadchaos basin`: checks the arguments and the output paths, integrates the grid
@@ -99,10 +102,10 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         ))
     })?;
     let model = args.model.build()?;
-    let components = with_model!(model, osc => osc.rest().len());
+    let need = with_model!(model, osc => basin_memory(osc, points));
     check_memory(
         &format!("a basin of {} x {} = {points} points", ya.count, va.count),
-        basin_memory(points, components),
+        need,
         args.max_memory,
     )?;
     let mut outputs = Outputs::new();
@@ -117,7 +120,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         "basin: {} x {} = {points} points, about {} MB",
         ya.count,
         va.count,
-        basin_memory(points, components).div_ceil(1 << 20)
+        need.div_ceil(1 << 20)
     );
     let (y0, v0) = (ya.values(), va.values());
     let (qn, pn) = args.model.basin_names();

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
-use roadchaos_escape::{Axis, RunLength, Settling, Spacing, SweepPoint, sweep_with_progress};
+use roadchaos_escape::{Axis, RunLength, Settling, Spacing, sweep_with_progress};
 use roadchaos_files::plot::{Axes, class_raster, svg_layers};
 use roadchaos_files::{Outputs, json_text, sweep_table};
 
@@ -111,10 +111,10 @@ pub fn axes(args: &SweepArgs) -> Result<(Axis, Axis, RunLength), CliError> {
     Ok((wi, ai, length))
 }
 
-/// Bytes a sweep of `points` grid points holds at its peak: the points, the table's text and
-/// its values.
+/// Bytes a sweep of `points` grid points holds at its peak: the points and the table.
 fn sweep_memory(points: usize) -> u64 {
-    (points as u64).saturating_mul(std::mem::size_of::<SweepPoint>() as u64 + 160 + 9 * 8)
+    roadchaos_escape::sweep_memory(points)
+        .saturating_add(roadchaos_files::sweep_table_memory(points))
 }
 
 /// Runs one tile: skipped if the folder holds it whole and made with these settings,

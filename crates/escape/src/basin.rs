@@ -10,6 +10,12 @@ use crate::error::check_run;
 use crate::{ExperimentError, LANES, Oscillator};
 use roadchaos_parallel::map_in_order;
 
+/// Bytes a [`Basin`] of `points` grid points of `N`-component states holds: the states, the
+/// escape times and the well flags (an estimate for refusing a run before it starts).
+pub fn basin_memory<const N: usize>(points: usize) -> u64 {
+    (points as u64).saturating_mul(8 * N as u64 + 16 + 2)
+}
+
 /// Escape times of the initial states `initial` at forcing `(omega, a)`, by the batched RK4 (step
 /// `h`, [`LANES`] states per batch, batches spread over the cores with the `rayon` feature) up
 /// to `horizon`: `Some(t)` when the state escaped ([`Oscillator::escaped`], checked after every

@@ -54,7 +54,9 @@ mod settle;
 mod simulate;
 mod sweep;
 
-pub use basin::{Basin, basin, basin_with_progress, escape_times, escape_times_with_progress};
+pub use basin::{
+    Basin, basin, basin_memory, basin_with_progress, escape_times, escape_times_with_progress,
+};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
 pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape, ensemble_escape_from};
 pub use error::ExperimentError;
@@ -65,7 +67,7 @@ pub use settle::{Settling, classify_row_settling};
 pub use simulate::{Sampling, Simulation, Solver, simulate};
 pub use sweep::{
     RunLength, SETTLING_SEGMENT, SweepPoint, escape_threshold, escape_threshold_from_rest, sweep,
-    sweep_with_progress,
+    sweep_memory, sweep_with_progress,
 };
 
 /// The README's example, compiled and run as a doctest.

@@ -9,6 +9,12 @@ use crate::{
 };
 use roadchaos_parallel::map_in_order;
 
+/// Bytes the result of a sweep of `points` grid points holds ([`SweepPoint`]s): an estimate for
+/// refusing a sweep before it starts.
+pub fn sweep_memory(points: usize) -> u64 {
+    (points as u64).saturating_mul(std::mem::size_of::<SweepPoint>() as u64)
+}
+
 /// How long each point of a sweep is integrated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum RunLength {

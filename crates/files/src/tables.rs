@@ -25,6 +25,12 @@ pub const SWEEP_COLUMNS: [&str; 9] = [
     "settled_at [time]",
 ];
 
+/// Bytes a sweep table of `rows` rows holds while it is built: its text (at most 160 bytes a
+/// row) and its values ([`SWEEP_COLUMNS`] floats a row).
+pub fn sweep_table_memory(rows: usize) -> u64 {
+    (rows as u64).saturating_mul(160 + 8 * SWEEP_COLUMNS.len() as u64)
+}
+
 /// What each column of [`SWEEP_COLUMNS`] holds, for the sidecars.
 pub fn sweep_columns_doc() -> Value {
     json!({
@@ -61,6 +67,12 @@ pub fn sweep_table(points: &[SweepPoint]) -> Csv {
         ]);
     }
     csv
+}
+
+/// Bytes a basin table of `rows` rows holds while it is built: its text (at most 100 bytes a
+/// row) and its values (4 floats a row).
+pub fn basin_table_memory(rows: usize) -> u64 {
+    (rows as u64).saturating_mul(100 + 4 * 8)
 }
 
 /// A basin as a table: per grid point the initial well coordinate and rate (named `q` and

@@ -41,6 +41,22 @@ pub use graph::Graph;
 pub use paths::ShortestPaths;
 pub use triangles::Clustering;
 
+/// Bytes the measures of an `n`-node network need besides its links, on `threads` threads:
+/// per-node results (degrees, triangles, local clustering, offsets) and a bitmap of `n` bits
+/// per thread for the triangles; with `paths`, 32 chunks' betweenness and each thread's
+/// distances, path counts, dependencies and queue. An estimate for refusing a run before it
+/// allocates.
+pub fn measures_memory(n: usize, paths: bool, threads: usize) -> u64 {
+    let (n, threads) = (n as u64, threads as u64);
+    let measures = 32 * n + threads * n.div_ceil(8);
+    let paths = if paths {
+        8 * 32 * n + 24 * threads * n
+    } else {
+        0
+    };
+    measures + paths
+}
+
 /// The README's example, compiled and run as a doctest.
 #[doc = include_str!("../README.md")]
 #[cfg(doctest)]

@@ -116,7 +116,7 @@ pub use settings::{
 #[cfg(feature = "surrogates")]
 pub use significance::{
     Statistics, SurrogateInput, SurrogateMethod, SurrogateRun, SurrogateTest, recurrence_twins,
-    surrogate_test, surrogate_test_with,
+    surrogate_test, surrogate_test_memory, surrogate_test_with,
 };
 pub use windowed::{Window, windowed_rqa, windowed_rqa_with_progress};
 

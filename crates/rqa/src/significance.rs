@@ -146,6 +146,13 @@ impl SurrogateTest {
     }
 }
 
+/// Bytes a surrogate test of `n` points of `dims` dimensions holds at its peak on `workers`
+/// threads: the original's analysis and, side by side, one surrogate per thread, each with its
+/// own series and analysis ([`memory_estimate`](crate::memory_estimate) each).
+pub fn surrogate_test_memory(n: usize, dims: usize, engine: Engine, workers: usize) -> u64 {
+    (crate::memory_estimate(n, engine) + 16 * (n as u64) * dims as u64) * (workers as u64 + 1)
+}
+
 /// The RQA of `original` and of `count` surrogates of it, surrogate `i` drawn from
 /// `seed_of(seed, i)` and analysed with the same `settings` (a relative threshold is resolved
 /// on each surrogate, so a [`Threshold::RecurrenceRate`](crate::Threshold::RecurrenceRate)

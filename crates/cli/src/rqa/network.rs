@@ -45,21 +45,6 @@ pub struct NetworkResult {
     paths: Option<ShortestPaths>,
 }
 
-/// Bytes the measures need besides the links: per-node results and each thread's scratch.
-pub fn scratch_bytes(n: usize, paths: bool) -> u64 {
-    let (n, threads) = (n as u64, rayon::current_num_threads() as u64);
-    // degrees, triangles, local clustering, offsets (the triangles' own scratch is counted
-    // with the links); a bitmap of N bits per thread
-    let measures = 32 * n + threads * n.div_ceil(8);
-    // 32 chunks' betweenness; distances, path counts, dependencies and the queue per thread
-    let paths = if paths {
-        8 * 32 * n + 24 * threads * n
-    } else {
-        0
-    };
-    measures + paths
-}
-
 /// The network of `points` at the ε the analysis resolved (a `--rr` search is not repeated),
 /// its links limited to `max_bytes`.
 pub fn run(

@@ -5,7 +5,7 @@ use std::io::Read as _;
 use roadchaos_files::{OutputId, Outputs, json_text};
 use roadchaos_rqa::{
     Analysis, Engine, Points, Progress, Settings, cross_rqa_with_progress, joint_rqa_with_progress,
-    memory_estimate, recurrence_rates, resolve_epsilon, rqa_with_progress,
+    memory_estimate, recurrence_rates, resolve_epsilon, rqa_with_progress, surrogate_test_memory,
     windowed_rqa_with_progress,
 };
 use serde_json::{Value, json};
@@ -200,17 +200,20 @@ fn check_size(
         _ => (n, n),
     };
     check_trend_border(args, &settings.conventions, rows.min(columns))?;
-    let mut need = memory_estimate(rows.max(columns), engine);
-    if surrogates {
-        // the surrogates are analysed side by side, one per thread, each with its own series
-        need = (need + 16 * (n as u64) * read.points.dims() as u64)
-            * (rayon::current_num_threads() as u64 + 1);
-    }
+    let mut need = if surrogates {
+        surrogate_test_memory(n, read.points.dims(), engine, rayon::current_num_threads())
+    } else {
+        memory_estimate(rows.max(columns), engine)
+    };
     if args.plot.is_some() {
         need += memory_estimate(rows.max(columns), Engine::Dense);
     }
     if args.network.network {
-        need += network::scratch_bytes(n, args.network.network_paths);
+        need += roadchaos_rqa::network::measures_memory(
+            n,
+            args.network.network_paths,
+            rayon::current_num_threads(),
+        );
     }
     check_memory(
         &format!(

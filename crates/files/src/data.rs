@@ -6,7 +6,7 @@ use std::io::Read;
 
 use npyz::{DType, NpyFile, TypeChar};
 
-use crate::table::{ReadOptions, Table, TableError, read_table};
+use crate::read::{ReadOptions, Table, TableError, read_table};
 
 /// The gzip magic number (RFC 1952, section 2.3.1).
 const GZIP_MAGIC: [u8; 2] = [0x1f, 0x8b];

@@ -24,7 +24,7 @@ mod json;
 mod output;
 pub mod plot;
 mod png;
-mod table;
+mod read;
 mod tables;
 
 pub use csv::{Cell, Csv};
@@ -33,7 +33,7 @@ pub use digest::sha256_hex;
 pub use json::{json_text, write_json};
 pub use output::{OutputError, OutputId, Outputs, write_atomic};
 pub use png::recurrence_png;
-pub use table::{
+pub use read::{
     Delimiter, ReadOptions, Record, Records, Table, TableError, read_records, read_table,
     read_written,
 };

@@ -17,7 +17,15 @@
 //!
 //! Line and column numbers in errors are the file's own, 1-based, counting skipped rows.
 
+mod cells;
+mod error;
+mod lines;
+
 use std::fmt;
+
+use cells::{integer_literal, is_missing, looks_numeric, number};
+pub use error::TableError;
+use lines::{detect, lines, split};
 
 /// How fields are separated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -82,146 +90,6 @@ pub struct ReadOptions {
     pub limit: Option<usize>,
 }
 
-/// Why a table could not be read. Lines and columns are the file's own, 1-based.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[non_exhaustive]
-pub enum TableError {
-    /// Bytes that are not UTF-8.
-    #[error("line {line}, byte {column}: not UTF-8 text (save the file as UTF-8)")]
-    NotUtf8 {
-        /// Line.
-        line: usize,
-        /// Byte within the line.
-        column: usize,
-    },
-    /// A UTF-16 byte-order mark.
-    #[error("the file is UTF-16 text (it starts with a UTF-16 byte-order mark): save it as UTF-8")]
-    Utf16,
-    /// A row of another width than the first.
-    #[error("line {line}: {found} fields, the {what} has {expected}{hint}")]
-    Width {
-        /// Line.
-        line: usize,
-        /// Fields found.
-        found: usize,
-        /// Fields expected.
-        expected: usize,
-        /// `header` or `first row`.
-        what: &'static str,
-        /// A hint, or empty.
-        hint: &'static str,
-    },
-    /// A cell that is a missing-value token.
-    #[error(
-        "line {line}, column {column}: {value:?} is a missing value; every cell must be a number (fill it or remove the row)"
-    )]
-    Missing {
-        /// Line.
-        line: usize,
-        /// Column.
-        column: usize,
-        /// The cell.
-        value: String,
-    },
-    /// A cell that is a non-finite number.
-    #[error("line {line}, column {column}: {value:?} is not a finite number")]
-    NonFinite {
-        /// Line.
-        line: usize,
-        /// Column.
-        column: usize,
-        /// The cell.
-        value: String,
-    },
-    /// A cell that is not a number.
-    #[error("line {line}, column {column}: {value:?} is not a number{hint}")]
-    NotANumber {
-        /// Line.
-        line: usize,
-        /// Column.
-        column: usize,
-        /// The cell.
-        value: String,
-        /// A hint, or empty.
-        hint: &'static str,
-    },
-    /// Comma-separated integers: maybe decimal commas.
-    #[error(
-        "line {line}: {value:?} is ambiguous: comma-separated integers with no header may be numbers with a decimal comma; give --decimal-comma if they are, or --delimiter comma if the columns are integers"
-    )]
-    DecimalComma {
-        /// Line.
-        line: usize,
-        /// The line's text.
-        value: String,
-    },
-    /// Decimal commas declared with a comma as the delimiter.
-    #[error("--decimal-comma cannot be used with the comma as the delimiter")]
-    CommaConflict,
-    /// A quoted field that spans lines, or quotes that do not close.
-    #[error("line {line}: {message}")]
-    Syntax {
-        /// Line.
-        line: usize,
-        /// What the CSV parser said.
-        message: String,
-    },
-    /// No data rows (after the skipped ones).
-    #[error("no data rows{after}")]
-    NoData {
-        /// ` after skipping N` or empty.
-        after: String,
-    },
-    /// Gzip-compressed bytes that do not inflate (truncated or damaged).
-    #[error("the gzip data is damaged or truncated: {message}")]
-    Gzip {
-        /// What the decoder said.
-        message: String,
-    },
-    /// A `.npy` file whose header or data cannot be read.
-    #[error("not a readable NumPy .npy array: {message}")]
-    Npy {
-        /// What the reader said.
-        message: String,
-    },
-    /// An array of more than two dimensions, or with no columns.
-    #[error(
-        "a NumPy array of shape {shape:?}: give a 1-D array (one column) or a 2-D array (n, k) of n points"
-    )]
-    ArrayShape {
-        /// The array's shape.
-        shape: Vec<u64>,
-    },
-    /// An array of a non-numeric dtype (strings, complex numbers, dates, records, objects).
-    #[error("a NumPy array of dtype {dtype}: give floats or integers")]
-    ArrayDtype {
-        /// NumPy's description of the dtype.
-        dtype: String,
-    },
-    /// An element that is NaN or infinite.
-    #[error("array element {index} = {value} is not a finite number")]
-    ArrayNonFinite {
-        /// The element's NumPy index, `[i]` or `[i, j]`, counted from 0.
-        index: String,
-        /// The value.
-        value: String,
-    },
-    /// A 64-bit integer element beyond ±2^53, which has no exact `f64`.
-    #[error("array element {index} = {value} has no exact 64-bit float (|value| > 2^53)")]
-    ArrayInexactInteger {
-        /// The element's NumPy index, `[i]` or `[i, j]`, counted from 0.
-        index: String,
-        /// The value.
-        value: String,
-    },
-    /// A text-table option (delimiter, decimal comma) given for a binary array.
-    #[error("{option} was given, but the input is a NumPy array, not a text table")]
-    TextOption {
-        /// The option, in words.
-        option: &'static str,
-    },
-}
-
 /// The rows of a table as text, with their line numbers: what every reader builds on.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Records {
@@ -251,132 +119,6 @@ pub struct Table {
     pub columns: Vec<Vec<f64>>,
     /// The file's line number of each row.
     pub lines: Vec<usize>,
-}
-
-/// Missing-value tokens, compared without case.
-const MISSING: &[&str] = &[
-    "", "na", "n/a", "nan", "-nan", "+nan", "null", "none", "nil", "missing", "?", "-", ".",
-];
-
-fn is_missing(cell: &str) -> bool {
-    MISSING.iter().any(|m| cell.eq_ignore_ascii_case(m))
-}
-
-/// A number as the reader accepts it: Rust's float syntax, finite.
-fn number(cell: &str, decimal_comma: bool) -> Option<f64> {
-    let v = if decimal_comma {
-        cell.replace(',', ".").parse::<f64>().ok()?
-    } else {
-        cell.parse::<f64>().ok()?
-    };
-    v.is_finite().then_some(v)
-}
-
-fn looks_numeric(cell: &str, decimal_comma: bool) -> bool {
-    let c = cell.trim();
-    if decimal_comma {
-        c.replace(',', ".").parse::<f64>().is_ok()
-    } else {
-        c.parse::<f64>().is_ok()
-    }
-}
-
-fn integer_literal(cell: &str) -> bool {
-    let c = cell.strip_prefix(['-', '+']).unwrap_or(cell);
-    !c.is_empty() && c.bytes().all(|b| b.is_ascii_digit())
-}
-
-/// The text of the table as lines `(line number, text)`, comments and blank lines left out.
-fn lines(bytes: &[u8]) -> Result<Vec<(usize, &str)>, TableError> {
-    if bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]) {
-        return Err(TableError::Utf16);
-    }
-    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
-    let text = std::str::from_utf8(bytes).map_err(|e| {
-        let head = &bytes[..e.valid_up_to()];
-        let line = 1 + head.iter().filter(|&&b| b == b'\n').count();
-        let start = head.iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1);
-        TableError::NotUtf8 {
-            line,
-            column: e.valid_up_to() - start + 1,
-        }
-    })?;
-    let mut out = Vec::new();
-    let mut line = 0;
-    let mut rest = text;
-    while !rest.is_empty() {
-        line += 1;
-        let end = rest.find(['\n', '\r']).unwrap_or(rest.len());
-        let this = &rest[..end];
-        rest = &rest[end..];
-        if let Some(r) = rest.strip_prefix("\r\n") {
-            rest = r;
-        } else if !rest.is_empty() {
-            rest = &rest[1..];
-        }
-        let t = this.trim();
-        if !t.is_empty() && !t.starts_with('#') {
-            out.push((line, this));
-        }
-    }
-    Ok(out)
-}
-
-fn detect(first: &str, decimal_comma: bool) -> Delimiter {
-    if first.contains('\t') {
-        Delimiter::Tab
-    } else if first.contains(';') {
-        Delimiter::Semicolon
-    } else if first.contains(',') && !decimal_comma {
-        Delimiter::Comma
-    } else {
-        Delimiter::Whitespace
-    }
-}
-
-/// Splits one line into cells (trimmed): a line without quotes at its delimiter, one with
-/// quotes by the `csv` crate, which unquotes them.
-fn split(
-    line_no: usize,
-    line: &str,
-    delimiter: Delimiter,
-    reader: &mut csv::ReaderBuilder,
-) -> Result<Vec<String>, TableError> {
-    if !line.contains('"') {
-        return Ok(if delimiter == Delimiter::Whitespace {
-            line.split_whitespace().map(str::to_owned).collect()
-        } else {
-            line.split(delimiter.byte() as char)
-                .map(|c| c.trim().to_owned())
-                .collect()
-        });
-    }
-    let joined;
-    let text = if delimiter == Delimiter::Whitespace {
-        joined = line.split_whitespace().collect::<Vec<_>>().join(" ");
-        joined.as_str()
-    } else {
-        line
-    };
-    if text.bytes().filter(|&b| b == b'"').count() % 2 == 1 {
-        return Err(TableError::Syntax {
-            line: line_no,
-            message: "a quoted field does not close on its line".into(),
-        });
-    }
-    let mut r = reader.from_reader(text.as_bytes());
-    let mut record = csv::StringRecord::new();
-    match r.read_record(&mut record) {
-        Ok(true) => {}
-        Ok(false) => return Ok(vec![String::new()]),
-        Err(e) => {
-            return Err(TableError::Syntax {
-                line: line_no,
-                message: e.to_string(),
-            });
-        }
-    }
-    Ok(record.iter().map(|c| c.trim().to_owned()).collect())
 }
 
 /// The rows of a table as text (rules 1-4 and the width of rule 5). `header`: `Some(true)`

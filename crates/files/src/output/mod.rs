@@ -11,77 +11,15 @@
 //!   and no folder it created behind (the staged temporary files, hidden `.name.*.tmp` files in
 //!   the targets' folders, are removed when the [`Outputs`] is dropped).
 
+mod error;
+mod paths;
+
 use std::fs;
 use std::io::Write as _;
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
 
-/// Why an output cannot be written, naming the option and the path.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum OutputError {
-    /// An empty path.
-    #[error("{flag}: the path is empty")]
-    Empty {
-        /// The option (`--output`, `--out`, …).
-        flag: String,
-    },
-    /// The path is a folder.
-    #[error("{flag} {path}: is a folder, not a file")]
-    IsFolder {
-        /// The option.
-        flag: String,
-        /// The path.
-        path: PathBuf,
-    },
-    /// A socket, or a link that cannot be resolved.
-    #[error("{flag} {path}: {why}")]
-    Unusable {
-        /// The option.
-        flag: String,
-        /// The path.
-        path: PathBuf,
-        /// What is wrong.
-        why: String,
-    },
-    /// The folder cannot take the file.
-    #[error("{flag} {path}: cannot write into {folder}: {reason}")]
-    NotWritable {
-        /// The option.
-        flag: String,
-        /// The path.
-        path: PathBuf,
-        /// The folder that was tried.
-        folder: PathBuf,
-        /// The system's reason.
-        reason: std::io::Error,
-    },
-    /// The output is one of the run's inputs.
-    #[error("{flag} {path}: is an input of this run; it would be overwritten")]
-    SameAsInput {
-        /// The option.
-        flag: String,
-        /// The path.
-        path: PathBuf,
-    },
-    /// Two outputs of one run are the same file.
-    #[error("{flag} {path}: is the same file as {other}")]
-    SameAsOther {
-        /// The option.
-        flag: String,
-        /// The path.
-        path: PathBuf,
-        /// The other option.
-        other: String,
-    },
-    /// Writing failed (a full disk, an I/O error).
-    #[error("cannot write {path}: {reason}")]
-    Write {
-        /// The path.
-        path: PathBuf,
-        /// The system's reason.
-        reason: std::io::Error,
-    },
-}
+pub use error::OutputError;
+use paths::{Key, file_key, is_socket, normalise, parent_of, resolve_links};
 
 /// One planned output: its name for messages, where it goes, what is staged for it.
 #[derive(Debug)]
@@ -114,25 +52,6 @@ enum Staged {
     Bytes(Vec<u8>),
 }
 
-/// What makes two paths the same file: the device and inode of an existing file, or the
-/// normalised absolute path of one still to be made.
-#[derive(Debug, Clone, PartialEq, Eq)]
-enum Key {
-    Stdout,
-    File(u64, u64),
-    Path(PathBuf),
-}
-
-#[cfg(unix)]
-fn file_key(m: &fs::Metadata) -> Option<Key> {
-    use std::os::unix::fs::MetadataExt;
-    Some(Key::File(m.dev(), m.ino()))
-}
-#[cfg(not(unix))]
-fn file_key(_: &fs::Metadata) -> Option<Key> {
-    None
-}
-
 /// A handle on a planned output.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct OutputId(usize);
@@ -158,75 +77,6 @@ pub struct Outputs {
     planned: Vec<Planned>,
     inputs: Vec<Key>,
     created: Vec<PathBuf>,
-}
-
-/// Follows symbolic links from `path` to the path they end at (which may not exist).
-fn resolve_links(flag: &str, path: &Path) -> Result<PathBuf, OutputError> {
-    let mut p = path.to_path_buf();
-    for _ in 0..40 {
-        match fs::symlink_metadata(&p) {
-            Ok(m) if m.file_type().is_symlink() => {
-                let link = fs::read_link(&p).map_err(|e| OutputError::Unusable {
-                    flag: flag.into(),
-                    path: path.into(),
-                    why: format!("cannot read the link: {e}"),
-                })?;
-                p = match p.parent() {
-                    Some(dir) if link.is_relative() => dir.join(link),
-                    _ => link,
-                };
-            }
-            _ => return Ok(p),
-        }
-    }
-    Err(OutputError::Unusable {
-        flag: flag.into(),
-        path: path.into(),
-        why: "too many levels of symbolic links".into(),
-    })
-}
-
-/// The absolute, normalised form of a path that may not exist: its deepest existing ancestor
-/// canonicalised, the rest appended with `.` and `..` resolved.
-fn normalise(path: &Path) -> PathBuf {
-    let abs = if path.is_absolute() {
-        path.to_path_buf()
-    } else {
-        std::env::current_dir().unwrap_or_default().join(path)
-    };
-    let mut clean = PathBuf::new();
-    for c in abs.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir => {
-                clean.pop();
-            }
-            other => clean.push(other),
-        }
-    }
-    let mut base = clean.clone();
-    let mut rest = Vec::new();
-    while !base.exists() {
-        match base.file_name() {
-            Some(name) => rest.push(name.to_owned()),
-            None => break,
-        }
-        if !base.pop() {
-            break;
-        }
-    }
-    let mut out = fs::canonicalize(&base).unwrap_or(base);
-    for name in rest.iter().rev() {
-        out.push(name);
-    }
-    out
-}
-
-fn parent_of(path: &Path) -> PathBuf {
-    match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    }
 }
 
 impl Outputs {
@@ -491,16 +341,6 @@ impl Drop for Outputs {
             let _ = fs::remove_dir(dir);
         }
     }
-}
-
-#[cfg(unix)]
-fn is_socket(m: &fs::Metadata) -> bool {
-    use std::os::unix::fs::FileTypeExt;
-    m.file_type().is_socket()
-}
-#[cfg(not(unix))]
-fn is_socket(_: &fs::Metadata) -> bool {
-    false
 }
 
 /// Writes one file at once: [`Outputs`] with one output (atomic for regular files, links

@@ -17,7 +17,7 @@ use roadchaos_escape::{Oscillator, escape_times};
 use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
-use crate::bifurcation::maps::ON_ORBIT;
+use crate::bifurcation::boundary::ON_ORBIT;
 use crate::context::{Context, quarter_car as car, quarter_car_family};
 use crate::error::Result;
 use crate::output::{Cell, Csv};

@@ -13,7 +13,7 @@ use roadchaos_bifurcation::{
 use roadchaos_escape::SweepPoint;
 use serde_json::{Value, json};
 
-use crate::bifurcation::maps::{Frequency, VARIANT};
+use crate::bifurcation::boundary::{Frequency, VARIANT};
 use crate::context::{Context, quarter_car_family};
 use crate::error::Result;
 use crate::output::{Cell, Csv};

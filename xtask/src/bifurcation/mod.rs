@@ -3,11 +3,11 @@
 //! loses stability, against the escape threshold from rest and both Melnikov curves), the
 //! frequency responses at three amplitudes (the softening bend and its folds), the brute-force
 //! stroboscopic diagram up and down a with each value's attractor, the first bifurcation over ω
-//! (in `maps.rs`), and the Lyapunov spectra of points '1' and '2'.
+//! (in `boundary.rs`), and the Lyapunov spectra of points '1' and '2'.
 
 pub(crate) mod attractor;
+pub(crate) mod boundary;
 pub(crate) mod curves;
-pub(crate) mod maps;
 pub(crate) mod quasi_periodic;
 
 use std::path::PathBuf;
@@ -88,7 +88,7 @@ fn specials(branch: &Branch) -> Value {
 
 /// The smallest a at ω = 1.5 whose orbit from rest escapes within `horizon`.
 fn escape_threshold(lo: f64, hi: f64, horizon: f64) -> Result<f64> {
-    crate::bifurcation::maps::escape_threshold_at(OMEGA, lo, hi, horizon)
+    crate::bifurcation::boundary::escape_threshold_at(OMEGA, lo, hi, horizon)
 }
 
 /// The item: its tables and their sidecars (see the module's documentation).
@@ -102,7 +102,7 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>> {
     let family_a = quarter_car_family(ForcingParameter::Amplitude { omega: OMEGA });
     let diagram = diagram_in_a(ctx, t, &mut files)?;
     // 3b. what each value's attractor is, beside the branch
-    files.extend(crate::bifurcation::maps::attractors(
+    files.extend(crate::bifurcation::boundary::attractors(
         ctx, &family_a, &diagram, t,
     )?);
 
@@ -126,7 +126,7 @@ pub fn bifurcation(ctx: &Context) -> Result<Vec<PathBuf>> {
     // 4. where the resonant orbit first bifurcates, over ω, beside the escape from rest and
     //    both Melnikov curves
     let (boundary, frequencies) =
-        crate::bifurcation::maps::stability_boundary(ctx, a0, horizon, t)?;
+        crate::bifurcation::boundary::stability_boundary(ctx, a0, horizon, t)?;
     files.extend(boundary);
     // 4b. the curves of those bifurcations in (ω, a), continued from them
     files.extend(crate::bifurcation::curves::curves(ctx, &frequencies, t)?);

@@ -64,8 +64,24 @@ fn escape(dir: &Path) -> Option<String> {
         return at;
     };
     let d = &b["details"];
+    // the outcome from rest near the threshold, resolved far below any sweep's grid
+    let crossings = read(
+        dir,
+        "bifurcation/bifurcation_escape_from_rest_omega1p5.json",
+    )
+    .and_then(|e| {
+        Some((
+            e["rows"].as_u64()?,
+            e["details"]["outcome_changes"].as_u64()?,
+        ))
+    })
+    .map_or(String::new(), |(rows, n)| {
+        format!(
+            " (by bisection; at {rows} values 2·10⁻⁸ apart around it the outcome changes {n} times)"
+        )
+    });
     let mut text = format!(
-        "**Escape at ω = 1.5.** The orbit from rest escapes (within τ = {}) for a above {:.7}, while the resonant orbit is still stable: it loses stability at a {} point only at a = {:.7}",
+        "**Escape at ω = 1.5.** The orbit from rest escapes (within τ = {}) near a = {:.7}{crossings}, while the resonant orbit is still stable: it loses stability at a {} point only at a = {:.7}",
         d["escape_threshold_from_rest"]["horizon"],
         num(&d["escape_threshold_from_rest"]["a"]),
         kind_words(d["stability_lost"]["kind"].as_str().unwrap_or("special")),

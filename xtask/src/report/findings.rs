@@ -77,7 +77,7 @@ fn escape(dir: &Path) -> Option<String> {
     })
     .map_or(String::new(), |(rows, n)| {
         format!(
-            " (by bisection; at {rows} values 2·10⁻⁸ apart around it the outcome changes {n} times)"
+            " (by bisection; at {rows} values 2·10⁻⁸ apart around it the outcome changes {n} times: narrow windows of bounded motion lie beside it)"
         )
     });
     let mut text = format!(

@@ -75,10 +75,11 @@ fn escape(dir: &Path) -> Option<String> {
             e["details"]["outcome_changes"].as_u64()?,
         ))
     })
-    .map_or(String::new(), |(rows, n)| {
-        format!(
+    .map_or(String::new(), |(rows, n)| match n {
+        0 | 1 => format!(" (by bisection; a single crossing at {rows} values 2·10⁻⁸ apart around it)"),
+        n => format!(
             " (by bisection; at {rows} values 2·10⁻⁸ apart around it the outcome changes {n} times: narrow windows of bounded motion lie beside it)"
-        )
+        ),
     });
     let mut text = format!(
         "**Escape at ω = 1.5.** The orbit from rest escapes (within τ = {}) near a = {:.7}{crossings}, while the resonant orbit is still stable: it loses stability at a {} point only at a = {:.7}",

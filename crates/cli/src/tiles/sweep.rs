@@ -21,7 +21,7 @@ pub const SWEEP: TileKind = TileKind {
     plot: merged_map,
 };
 
-/// The settings of a sweep tile (without the tiling, which [`Tile::new`] adds).
+/// The settings of a sweep tile (without the tiling, which [`Tile::new`](super::Tile::new) adds).
 pub fn sweep_settings(
     omega: &Axis,
     a: &Axis,

@@ -15,12 +15,12 @@ pub struct Stats {
     pub rejected: u64,
     /// Jacobian evaluations (scipy's `njev`): the explicit methods never ask for one, so this is
     /// nonzero only for systems that evaluate their Jacobian inside the right-hand side
-    /// ([`System::JACOBIAN_EVALS_PER_RHS`], 1 for [`Variational`](crate::Variational)).
+    /// ([`System::JACOBIAN_EVALS_PER_RHS`](crate::System::JACOBIAN_EVALS_PER_RHS), 1 for [`Variational`](crate::Variational)).
     pub jac_evals: u64,
 }
 
 /// Why an integration ended. A failed integration is not a termination but an
-/// [`OdeError`].
+/// [`OdeError`](crate::OdeError).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Termination {
@@ -56,7 +56,7 @@ impl Termination {
 
 /// The result of an integration: the final state, why it ended, events and statistics — the
 /// fields of scipy's `OdeResult` that do not concern stored output (the states go to the
-/// [`Observer`]): `status` and `message` through [`Termination`], `nfev` and `njev` in
+/// [`Observer`](crate::Observer)): `status` and `message` through [`Termination`], `nfev` and `njev` in
 /// [`Stats`], `t_events` and `y_events` per event function.
 ///
 /// ```

@@ -71,7 +71,9 @@ pub fn svg_layers(
         let title = ("sans-serif", font(TITLE_PX));
         // with a strip the title spans the canvas, above the axes and the strip
         let below = if strip > 0 {
-            root.titled(axes.title, title).map_err(|x| e(&x))?
+            root.margin(px(16), 0, 0, 0)
+                .titled(axes.title, title)
+                .map_err(|x| e(&x))?
         } else {
             root.clone()
         };

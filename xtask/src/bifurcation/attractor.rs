@@ -98,6 +98,7 @@ fn escape_from_rest(
         json!({
             "method": format!("the orbit from rest at {} values of a spaced {spacing:e} around the escape threshold from rest (bisection to 1e-7), batched RK4 at the sweep's step, horizon {horizon}", values.len()),
             "threshold": rest_threshold,
+            "spacing": spacing,
             "outcome_changes": changes,
             "columns": { "escape_time [time]": "empty where the orbit stays bounded within the horizon" },
         }),

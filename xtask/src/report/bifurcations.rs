@@ -106,9 +106,10 @@ fn diagrams(dir: &Path, d: &Value) -> String {
     ) {
         let d = &e["details"];
         r.push_str(&format!(
-            "From rest, around the escape threshold a = {:.8} (`bifurcation/bifurcation_escape_from_rest_omega1p5.csv`, {} values 2·10⁻⁸ apart): the outcome changes {} times — {}.\n\n",
+            "From rest, around the escape threshold a = {:.8} (`bifurcation/bifurcation_escape_from_rest_omega1p5.csv`, {} values {:.0e} apart): the outcome changes {} times — {}.\n\n",
             d["threshold"].as_f64().unwrap_or(f64::NAN),
             e["rows"],
+            d["spacing"].as_f64().unwrap_or(f64::NAN),
             d["outcome_changes"],
             if d["outcome_changes"].as_u64().unwrap_or(0) > 1 {
                 "the threshold is not a single crossing: windows of bounded motion far narrower than any sweep's grid lie beside it"

@@ -34,17 +34,28 @@ fn num(v: &Value) -> f64 {
     v.as_f64().unwrap_or(f64::NAN)
 }
 
-/// Eq. 18 as printed against the corrected critical amplitude at ω = 1.5.
+/// Eq. 18 as printed against the corrected critical amplitude at ω = 1.5, and where the points
+/// lie against each.
 fn melnikov(dir: &Path) -> Option<String> {
     let f4 = read(dir, "fig4/fig4a_critical_curves.json")?;
     let d = &f4["details"]["at_omega_1.5"];
-    Some(format!(
-        "**Eq. 18 is misprinted.** As printed it gives η = {:.3} at ω = 1.5, the curve Fig. 4 draws between the points '1' (a = {}) and '2' (a = {}); derived again with the correct heteroclinic orbit, the critical amplitude is a_c = {:.2e} (Eq. 8 as printed; {:.2e} as derived), so both points lie far above the Melnikov threshold and it does not separate them (`docs/errata.md`, `docs/melnikov.md`).",
+    let (eta, corrected) = (
         num(&d["eta_printed_A2_1"]),
-        d["point_1_a"],
-        d["point_2_a"],
         num(&d["a_c_corrected_printed_eq8"]),
+    );
+    let (a1, a2) = (num(&d["point_1_a"]), num(&d["point_2_a"]));
+    let side = |a_c: f64| match (a1 > a_c, a2 > a_c) {
+        (true, true) => "both points lie above it",
+        (false, true) => "it separates point '1' (below) from point '2' (above)",
+        (false, false) => "both points lie below it",
+        (true, false) => "point '1' lies above it and point '2' below",
+    };
+    Some(format!(
+        "**Eq. 18 against its correction.** As printed it gives η = {eta:.3} at ω = 1.5, the curve Fig. 4 draws: {}. Derived again with the correct heteroclinic orbit, the critical amplitude is a_c = {corrected:.2e} (Eq. 8 as printed; {:.2e} as derived), {:.0} times lower: {} (`docs/errata.md`, `docs/melnikov.md`).",
+        side(eta),
         num(&d["a_c_corrected_derived_eq8"]),
+        eta / corrected,
+        side(corrected),
     ))
 }
 
@@ -52,10 +63,10 @@ fn melnikov(dir: &Path) -> Option<String> {
 /// attractor followed up a is lost, beside point '2''s escape time.
 fn escape(dir: &Path) -> Option<String> {
     let f7 = read(dir, "fig7/fig7_escape_series.json");
-    let escaped = f7.as_ref().map(|v| &v["details"]);
-    let at = escaped.map(|d| {
+    let at = f7.as_ref().map(|v| {
+        let d = &v["details"];
         format!(
-            "Point '2' escapes from rest at τ = {:.2}; the paper's interval, {}, is one draw of a broad distribution of escape times (Fig. 7).",
+            "Point '2' escapes from rest at τ = {:.2}; the paper gives {} (Fig. 7: the escape times from neighbouring initial states).",
             num(&d["escaped_at_tau"]),
             d["paper_interval"]
         )
@@ -64,36 +75,29 @@ fn escape(dir: &Path) -> Option<String> {
         return at;
     };
     let d = &b["details"];
-    // the outcome from rest near the threshold, resolved far below any sweep's grid
-    let crossings = read(
-        dir,
-        "bifurcation/bifurcation_escape_from_rest_omega1p5.json",
-    )
-    .and_then(|e| {
-        Some((
-            e["rows"].as_u64()?,
-            e["details"]["outcome_changes"].as_u64()?,
-        ))
-    })
-    .map_or(String::new(), |(rows, n)| match n {
-        0 | 1 => format!(" (by bisection; a single crossing at {rows} values 2·10⁻⁸ apart around it)"),
-        n => format!(
-            " (by bisection; at {rows} values 2·10⁻⁸ apart around it the outcome changes {n} times: narrow windows of bounded motion lie beside it)"
-        ),
-    });
+    let threshold = num(&d["escape_threshold_from_rest"]["a"]);
+    let lost = num(&d["stability_lost"]["a"]);
     let mut text = format!(
-        "**Escape at ω = 1.5.** The orbit from rest escapes (within τ = {}) near a = {:.7}{crossings}, while the resonant orbit is still stable: it loses stability at a {} point only at a = {:.7}",
+        "**Escape at ω = 1.5.** The orbit from rest escapes (within τ = {}) near a = {threshold:.7}{}; the resonant orbit loses stability at a {} point at a = {lost:.7}, {}",
         d["escape_threshold_from_rest"]["horizon"],
-        num(&d["escape_threshold_from_rest"]["a"]),
+        crossings(dir),
         kind_words(d["stability_lost"]["kind"].as_str().unwrap_or("special")),
-        num(&d["stability_lost"]["a"]),
+        if threshold < lost {
+            "above that threshold"
+        } else {
+            "below that threshold"
+        },
     );
     if let Some(f) = read(dir, "bifurcation/bifurcation_attractor_omega1p5.json") {
         let f = &f["details"];
+        let gone = num(&f["first_lost_a"]);
         text.push_str(&format!(
-            "; followed up a from that orbit, the attractor becomes an invariant curve (from a = {:.7}) and is lost at a = {:.9}. Escape from rest is a crossing of the basin's boundary, not the loss of the attractor.",
-            num(&f["invariant_curve_onset"]["a"]),
-            num(&f["first_lost_a"]),
+            "; followed up a from that orbit, the attractor is lost at a = {gone:.9}{}.",
+            if threshold < gone {
+                ": between the two the attractor exists, and escape from rest is a crossing of its basin's boundary, not its loss"
+            } else {
+                ""
+            },
         ));
     } else {
         text.push('.');
@@ -105,6 +109,26 @@ fn escape(dir: &Path) -> Option<String> {
     Some(text)
 }
 
+/// How the outcome from rest changes around the threshold, on the run's fine grid.
+fn crossings(dir: &Path) -> String {
+    let Some(e) = read(
+        dir,
+        "bifurcation/bifurcation_escape_from_rest_omega1p5.json",
+    ) else {
+        return String::new();
+    };
+    let (rows, spacing) = (&e["rows"], num(&e["details"]["spacing"]));
+    match e["details"]["outcome_changes"].as_u64() {
+        Some(0 | 1) => format!(
+            " (by bisection; a single crossing at {rows} values {spacing:.0e} apart around it)"
+        ),
+        Some(n) => format!(
+            " (by bisection; at {rows} values {spacing:.0e} apart around it the outcome changes {n} times: narrow windows of bounded motion lie beside it)"
+        ),
+        None => String::new(),
+    }
+}
+
 /// A special point's label (`neimark-sacker`) in words.
 fn kind_words(label: &str) -> &str {
     match label {
@@ -114,23 +138,51 @@ fn kind_words(label: &str) -> &str {
     }
 }
 
+/// A measure of Table 1 counts as reproduced when both points lie within this relative
+/// difference of the printed values.
+const REPRODUCED: f64 = 0.02;
+
 /// What Table 1 does and does not reproduce at the headline setting.
 fn table1(dir: &Path) -> Option<String> {
     let s = read(dir, "table1/table1_sensitivity.json")?;
     let ours = s["details"]["headline"].as_array()?;
     let m = |k: usize, q: usize| ours.get(k).map_or(f64::NAN, |row| num(&row[q]));
-    let rel =
-        |k: usize, q: usize| 100.0 * (m(k, q) - PAPER_TABLE1[k][q]).abs() / PAPER_TABLE1[k][q];
+    let rel = |k: usize, q: usize| (m(k, q) - PAPER_TABLE1[k][q]).abs() / PAPER_TABLE1[k][q];
+    let names = ["RR", "DET", "LAM", "L_ENTR"];
+    let describe = |q: usize| {
+        format!(
+            "{} {:.4} and {:.4} against {:.4} and {:.4}",
+            names[q],
+            m(0, q),
+            m(1, q),
+            PAPER_TABLE1[0][q],
+            PAPER_TABLE1[1][q]
+        )
+    };
+    let (hit, miss): (Vec<usize>, Vec<usize>) =
+        (0..4).partition(|&q| rel(0, q) <= REPRODUCED && rel(1, q) <= REPRODUCED);
+    let list = |qs: &[usize]| {
+        qs.iter()
+            .map(|&q| describe(q))
+            .collect::<Vec<_>>()
+            .join("; ")
+    };
+    let hits = if hit.is_empty() {
+        "No measure is within 2 % of the printed values at both points".to_string()
+    } else {
+        let fitted = if hit.contains(&1) {
+            " (the sampling stride is fitted to DET('2'))"
+        } else {
+            ""
+        };
+        format!("Within 2 % at both points: {}{fitted}", list(&hit))
+    };
+    let misses = if miss.is_empty() {
+        String::new()
+    } else {
+        format!("; further off: {}", list(&miss))
+    };
     Some(format!(
-        "**Table 1 in part.** DET reproduces (DET('1') = {:.4} against {:.4}, DET('2') = {:.4} against {:.4}, {:.1} % off — the sampling stride is fitted to it); RR, LAM and L_ENTR do not (LAM = {:.2} and {:.2} against {:.2} and {:.2}): at the paper's δt consecutive samples lie within ε, so nearly every recurrence continues a line, and no setting of the parameters the paper leaves open reproduces every printed value (the sensitivity below).",
-        m(0, 1),
-        PAPER_TABLE1[0][1],
-        m(1, 1),
-        PAPER_TABLE1[1][1],
-        rel(1, 1),
-        m(0, 2),
-        m(1, 2),
-        PAPER_TABLE1[0][2],
-        PAPER_TABLE1[1][2],
+        "**Table 1 at the headline setting.** {hits}{misses}. The sensitivity below sweeps the settings the paper leaves open."
     ))
 }

@@ -20,8 +20,8 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use roadchaos_bifurcation::{
-    DiagramSettings, Forced, LinearSolver, PeriodicOrbits, Settings, continuation, correct,
-    stroboscopic,
+    DiagramSettings, Forced, LinearSolver, PeriodicOrbits, Progress, Settings, continuation,
+    correct, stroboscopic,
 };
 use roadchaos_model::{Harmonic, QuarterCar, Variant, presets};
 
@@ -101,9 +101,14 @@ fn diagram(c: &mut Criterion) {
         };
         g.bench_function(format!("400_values_100_strobe/steps_{steps}"), |b| {
             b.iter(|| {
-                let d = stroboscopic(&family, black_box(&amps), [0.0; 4], &settings, &|y| {
-                    y[0].abs() > 0.5
-                })
+                let d = stroboscopic(
+                    &family,
+                    black_box(&amps),
+                    [0.0; 4],
+                    &settings,
+                    &|y| y[0].abs() > 0.5,
+                    &Progress::new(),
+                )
                 .unwrap();
                 d.up.strobe.len() + d.down.strobe.len()
             })

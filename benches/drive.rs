@@ -16,7 +16,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use roadchaos_drive::{Drive, drive, road_escape};
+use roadchaos_drive::{Drive, Progress, drive, road_escape};
 use roadchaos_model::{IsoRoadSpec, RoadClass, RoadMethod};
 use roadchaos_ride::Weighting;
 
@@ -43,13 +43,13 @@ fn one_drive(c: &mut Criterion) {
         .generate()
         .unwrap();
     let d = Drive::paper_car(SPEED);
-    let r = drive(&road, &d).unwrap();
+    let r = drive(&road, &d, &Progress::new()).unwrap();
     assert!(r.escape.is_none(), "the drive covers the whole road");
     let mut g = c.benchmark_group("drive/one_drive");
     g.sample_size(20);
     g.throughput(Throughput::Elements(r.len() as u64));
     g.bench_function("drive_1km_class_c_20mps", |b| {
-        b.iter(|| drive(black_box(&road), &d).unwrap().len())
+        b.iter(|| drive(black_box(&road), &d, &Progress::new()).unwrap().len())
     });
     g.bench_function("summary", |b| b.iter(|| black_box(&r).summary().unwrap()));
     g.finish();

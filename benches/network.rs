@@ -8,7 +8,7 @@ mod rossler;
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use roadchaos_rqa::{Norm, Points, Profile, Settings, recurrence_network};
+use roadchaos_rqa::{Norm, Points, Profile, Progress, Settings, recurrence_network};
 
 fn network(c: &mut Criterion) {
     let mut g = c.benchmark_group("network");
@@ -18,12 +18,12 @@ fn network(c: &mut Criterion) {
         let x = rossler::rossler_x(n + 12);
         let p = Points::delay_embedding(&x, 3, 6).unwrap();
         let settings = Settings::new(Norm::Euclidean, eps, Profile::Pyunicorn);
-        let net = recurrence_network(&p, &settings, None).unwrap();
+        let net = recurrence_network(&p, &settings, None, &Progress::new()).unwrap();
         let id = format!("{n}_eps_{eps}");
         g.bench_with_input(BenchmarkId::new("lists", &id), &p, |b, p| {
             b.iter(|| {
                 black_box(
-                    recurrence_network(p, &settings, None)
+                    recurrence_network(p, &settings, None, &Progress::new())
                         .unwrap()
                         .graph
                         .link_count(),

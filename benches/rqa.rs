@@ -7,7 +7,7 @@ mod rossler;
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, rqa};
+use roadchaos_rqa::{Engine, Norm, Points, Profile, Progress, Settings, rqa};
 
 fn engines(c: &mut Criterion) {
     let x = rossler::rossler_x(50_000 + 12);
@@ -26,7 +26,14 @@ fn engines(c: &mut Criterion) {
                     continue; // 312 MB and ~23 s per run: measured once in docs/benchmarks.md instead
                 }
                 g.bench_with_input(BenchmarkId::new(name, n), &p, |b, p| {
-                    b.iter(|| black_box(rqa(p, &settings, engine).unwrap().measures.det))
+                    b.iter(|| {
+                        black_box(
+                            rqa(p, &settings, engine, &Progress::new())
+                                .unwrap()
+                                .measures
+                                .det,
+                        )
+                    })
                 });
             }
         }

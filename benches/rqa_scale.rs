@@ -12,7 +12,7 @@ mod rossler;
 use std::time::Instant;
 
 use roadchaos_rqa::{
-    Engine, Norm, Points, Profile, Settings, cross_rqa, memory_estimate, merge_partials,
+    Engine, Norm, Points, Profile, Progress, Settings, cross_rqa, memory_estimate, merge_partials,
     partial_rqa, rqa,
 };
 
@@ -34,7 +34,7 @@ fn main() {
         }
         let p = Points::delay_embedding(&x[..n + 12], 3, 6).unwrap();
         let t = Instant::now();
-        let a = rqa(&p, &settings, Engine::MatrixFree).unwrap();
+        let a = rqa(&p, &settings, Engine::MatrixFree, &Progress::new()).unwrap();
         let secs = t.elapsed().as_secs_f64();
         let m = a.measures;
         println!(
@@ -75,7 +75,7 @@ fn main() {
         if cross {
             let q = Points::delay_embedding(&x[n + 12..2 * n + 24], 3, 6).unwrap();
             let t = Instant::now();
-            let c = cross_rqa(&p, &q, &settings, Engine::MatrixFree).unwrap();
+            let c = cross_rqa(&p, &q, &settings, Engine::MatrixFree, &Progress::new()).unwrap();
             let secs = t.elapsed().as_secs_f64();
             println!(
                 "cross N = {n}: {secs:.2} s ({:.2} ns per matrix cell); RR = {:.6}, DET = {:.6}, LAM = {:.6}",

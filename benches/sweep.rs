@@ -13,7 +13,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use roadchaos_escape::{Axis, RunLength, Settling, classify, classify_row, sweep};
+use roadchaos_escape::{Axis, Progress, RunLength, Settling, classify, classify_row, sweep};
 use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 
 const AMPS: [f64; 8] = [1e-4, 1e-3, 0.01, 0.03, 0.05, 0.08, 0.12115, 0.3];
@@ -51,9 +51,16 @@ fn plane(c: &mut Criterion) {
     ] {
         g.bench_function(name, |b| {
             b.iter(|| {
-                sweep(&car, black_box(&omegas), &amps, 1000.0, length)
-                    .unwrap()
-                    .len()
+                sweep(
+                    &car,
+                    black_box(&omegas),
+                    &amps,
+                    1000.0,
+                    length,
+                    &Progress::new(),
+                )
+                .unwrap()
+                .len()
             })
         });
     }

@@ -315,7 +315,7 @@ mod tests {
     use crate::context::{POINTS, Window, simulate_from};
     use crate::paper::rqa::{EPS, HEADLINE_SAMPLING, PAPER_TABLE1, headline_for, table1_headline};
     use roadchaos_model::presets;
-    use roadchaos_rqa::{Engine, Points, Profile, Settings, rqa};
+    use roadchaos_rqa::{Engine, Points, Profile, Progress, Settings, rqa};
     use serde_json::Value;
 
     fn tmp(name: &str) -> PathBuf {
@@ -442,6 +442,7 @@ mod tests {
                 &p,
                 &Settings::new(h.norm, EPS, Profile::Paper),
                 Engine::Dense,
+                &Progress::new(),
             )
             .unwrap();
             let m = a.measures;

@@ -8,7 +8,7 @@
 //! values. An escaped state (by the caller's rule, or an integration that fails within a period
 //! because the state blew up) restarts the next value from the initial state.
 
-use std::sync::atomic::{AtomicUsize, Ordering};
+use roadchaos_parallel::Progress;
 
 use roadchaos_ode::{Discard, Integrator, Options, Output, Rk4};
 
@@ -60,11 +60,14 @@ fn sweep<F: Family<N>, const N: usize>(
     initial: [f64; N],
     s: &DiagramSettings,
     escaped: &(dyn Fn(&[f64; N]) -> bool + Sync),
-    done: &AtomicUsize,
+    progress: &Progress,
 ) -> Result<Sweep<N>, BifurcationError> {
     let mut y = initial;
     let mut strobe = Vec::with_capacity(lambdas.len());
     for &lambda in lambdas {
+        if progress.is_cancelled() {
+            return Err(BifurcationError::Cancelled);
+        }
         let period = family
             .forcing_period(lambda)
             .ok_or(BifurcationError::BadArgument {
@@ -98,7 +101,7 @@ fn sweep<F: Family<N>, const N: usize>(
                 points.push(y);
             }
         }
-        done.fetch_add(1, Ordering::Relaxed);
+        progress.advance(1);
         if out {
             strobe.push(None);
             y = initial;
@@ -147,7 +150,7 @@ pub fn follow<F: Family<N>, const N: usize>(
         initial,
         settings,
         escaped,
-        &AtomicUsize::new(0),
+        &Progress::new(),
     )
 }
 
@@ -183,13 +186,13 @@ pub fn attractor_lost<F: Family<N>, const N: usize>(
 ) -> Result<Loss<N>, BifurcationError> {
     check_settings(settings, &[lo, hi])?;
     crate::error::positive("tolerance", tolerance)?;
-    let done = AtomicUsize::new(0);
+    let progress = Progress::new();
     let mut trials = Sweep {
         lambda: Vec::new(),
         strobe: Vec::new(),
     };
     let mut trial = |lambda: f64, y: [f64; N]| -> Result<Option<[f64; N]>, BifurcationError> {
-        let s = sweep(family, &[lambda], y, settings, escaped, &done)?;
+        let s = sweep(family, &[lambda], y, settings, escaped, &progress)?;
         let points = s.strobe.into_iter().next().flatten();
         let last = points.as_ref().and_then(|p| p.last().copied());
         trials.lambda.push(lambda);
@@ -224,37 +227,23 @@ pub fn attractor_lost<F: Family<N>, const N: usize>(
 /// The stroboscopic diagram of `family` over `lambdas`, from `initial`, up and down (on two
 /// threads with the `rayon` feature; the same result either way). `escaped` says when a state
 /// has left for good.
+///
+/// `progress` counts parameter values, each one finished by either sweep (the total is
+/// `2 · lambdas.len()`, set before the first); [`Progress::cancel`] stops both sweeps before
+/// their next value with [`BifurcationError::Cancelled`].
 pub fn stroboscopic<F: Family<N>, const N: usize>(
     family: &F,
     lambdas: &[f64],
     initial: [f64; N],
     settings: &DiagramSettings,
     escaped: &(dyn Fn(&[f64; N]) -> bool + Sync),
-) -> Result<Diagram<N>, BifurcationError> {
-    stroboscopic_with_progress(
-        family,
-        lambdas,
-        initial,
-        settings,
-        escaped,
-        &AtomicUsize::new(0),
-    )
-}
-
-/// [`stroboscopic`], adding 1 to `done` for every parameter value finished by either sweep
-/// (the total is `2 · lambdas.len()`).
-pub fn stroboscopic_with_progress<F: Family<N>, const N: usize>(
-    family: &F,
-    lambdas: &[f64],
-    initial: [f64; N],
-    settings: &DiagramSettings,
-    escaped: &(dyn Fn(&[f64; N]) -> bool + Sync),
-    done: &AtomicUsize,
+    progress: &Progress,
 ) -> Result<Diagram<N>, BifurcationError> {
     check_settings(settings, lambdas)?;
+    progress.add_total(2 * lambdas.len() as u64);
     let reversed: Vec<f64> = lambdas.iter().rev().copied().collect();
-    let run_up = || sweep(family, lambdas, initial, settings, escaped, done);
-    let run_down = || sweep(family, &reversed, initial, settings, escaped, done);
+    let run_up = || sweep(family, lambdas, initial, settings, escaped, progress);
+    let run_down = || sweep(family, &reversed, initial, settings, escaped, progress);
     #[cfg(feature = "rayon")]
     let (up, down) = rayon::join(run_up, run_down);
     #[cfg(not(feature = "rayon"))]

@@ -7,6 +7,10 @@ use roadchaos_ode::OdeError;
 #[non_exhaustive]
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum BifurcationError {
+    /// The run was stopped by [`Progress::cancel`](roadchaos_parallel::Progress::cancel) (from
+    /// another thread: Ctrl-C in an interactive session) before it finished.
+    #[error("cancelled before the run finished")]
+    Cancelled,
     /// An argument out of its range.
     #[error("{name} = {value}: {why}")]
     BadArgument {

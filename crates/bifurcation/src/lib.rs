@@ -17,7 +17,8 @@
 //! - [`Curve`] and [`curve_continuation`]: curves of folds, period doublings and
 //!   Neimark-Sacker points in two parameters, continued as one more zero problem whose last
 //!   equation is a test function of the [`Stability`] matrix.
-//! - [`stroboscopic`]: brute-force bifurcation diagrams, up and down the parameter
+//! - [`stroboscopic`]: brute-force bifurcation diagrams, up and down the parameter (a
+//!   [`Progress`] counts the values and stops the run on request)
 //!   ([`Diagram`]); [`follow`] one way, and [`attractor_lost`]: where the attractor followed up
 //!   the parameter is lost, by bisection.
 //!
@@ -66,16 +67,14 @@ mod switch;
 pub use branch::{Branch, Kind, Point, Special};
 pub use continuation::{continuation, continuation_from, continuation_observed};
 pub use curves::{Curve, curve_continuation};
-pub use diagram::{
-    Diagram, DiagramSettings, Loss, Sweep, attractor_lost, follow, stroboscopic,
-    stroboscopic_with_progress,
-};
+pub use diagram::{Diagram, DiagramSettings, Loss, Sweep, attractor_lost, follow, stroboscopic};
 pub use error::BifurcationError;
 pub use family::{Autonomous, Family, Forced, ForcingParameter, MapFamily, forced_family};
 pub use linear::{LinearSolver, SPARSE_FROM};
 pub use newton::{correct, correct_point};
 pub use periodic_points::PeriodicPoints;
 pub use problem::{Doubling, Stability, ZeroProblem};
+pub use roadchaos_parallel::Progress;
 pub use settings::Settings;
 pub use shooting::PeriodicOrbits;
 pub use switch::{switch_at_branch_point, switch_at_period_doubling};

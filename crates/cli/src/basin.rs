@@ -3,17 +3,17 @@
 //! `roadchaos_escape::basin` and file writes only.
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
-use roadchaos_escape::{Axis, Oscillator, basin_with_progress};
+use roadchaos_escape::{Axis, Oscillator, basin};
 use roadchaos_files::plot::{Axes, basin_raster, svg_layers};
 use roadchaos_files::{Outputs, basin_table, json_text};
 use serde_json::json;
 
 use crate::error::CliError;
-use crate::limits::{check_memory, with_progress};
+use crate::limits::{check_memory, with_progress_bar};
 use crate::models::{ModelArgs, with_model};
+use roadchaos_parallel::Progress;
 
 /// The options of `roadchaos basin` (the manual is on the subcommand in `main.rs`).
 #[derive(Debug, Clone, Args)]
@@ -124,7 +124,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     );
     let (y0, v0) = (ya.values(), va.values());
     let (qn, pn) = args.model.basin_names();
-    let done = AtomicUsize::new(0);
+    let progress = Progress::new();
     let (_, q_label, p_label) = args.model.plot_labels();
     let title = format!(
         "Safe basin at ω = {}, {} = {} ({})",
@@ -141,10 +141,10 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         log_y: false,
     };
     let (csv, svg, summary) = with_model!(model, osc => {
-        let b = with_progress(
+        let b = with_progress_bar(
             "basin",
-            || (done.load(Ordering::Relaxed) as u64, points as u64),
-            || basin_with_progress(osc, args.omega, args.a, &y0, &v0, args.step, args.time, &done),
+            || progress.get(),
+            || basin(osc, args.omega, args.a, &y0, &v0, args.step, args.time, &progress),
         )?;
         let fixed: Vec<f64> = b.initial[0][2..].to_vec();
         let svg = match plot_id {

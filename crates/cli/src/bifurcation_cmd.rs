@@ -3,12 +3,12 @@
 //! down the parameter). Parsing, checks, calls to `roadchaos-bifurcation` and file writes only.
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use clap::{Args, ValueEnum};
 use roadchaos_bifurcation::{
     Branch, DiagramSettings, Family, Forced, ForcingParameter, Kind, PeriodicOrbits, Settings,
-    continuation_observed, forced_family, stroboscopic_with_progress, switch_at_branch_point,
+    continuation_observed, forced_family, stroboscopic, switch_at_branch_point,
     switch_at_period_doubling,
 };
 use roadchaos_escape::{Axis, Oscillator};
@@ -16,8 +16,9 @@ use roadchaos_files::{Outputs, branch_table, diagram_table, json_text};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
-use crate::limits::with_progress;
+use crate::limits::with_progress_bar;
 use crate::models::{Model, ModelArgs};
+use roadchaos_parallel::Progress;
 
 /// The parameter that is varied.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -239,7 +240,7 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
     let direction = (args.to - args.from).signum();
     let span = (args.to - args.from).abs();
     let at = AtomicU64::new(0.0f64.to_bits());
-    let branch = with_progress(
+    let branch = with_progress_bar(
         "continue",
         || {
             let l = f64::from_bits(at.load(Ordering::Relaxed));
@@ -411,18 +412,18 @@ fn run_diagram<O: Oscillator<N, M>, const N: usize, const M: usize, const A: usi
         values.len(),
         args.transient_periods + args.strobe_points
     );
-    let done = AtomicUsize::new(0);
-    let diagram = with_progress(
+    let progress = Progress::new();
+    let diagram = with_progress_bar(
         "bifurcation",
-        || (done.load(Ordering::Relaxed) as u64, 2 * values.len() as u64),
+        || progress.get(),
         || {
-            stroboscopic_with_progress(
+            stroboscopic(
                 &fam,
                 &values,
                 osc.rest(),
                 &settings,
                 &|y| osc.escaped(y),
-                &done,
+                &progress,
             )
         },
     )

@@ -5,7 +5,6 @@
 
 use std::ops::Range;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
 use roadchaos_drive::escape_map;
@@ -18,12 +17,13 @@ use roadchaos_model::{IsoRoadSpec, RoadClass};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
-use crate::limits::with_progress;
+use crate::limits::with_progress_bar;
 use crate::roads::{
     CarArgs, RoadShapeArgs, check_car, classes_of, describe_car, drive_error, drive_of, road_spec,
 };
 use crate::sweep::tile_of;
 use crate::tiles::{Tile, TileKind};
+use roadchaos_parallel::Progress;
 
 /// The most drives a tile runs (each is one integration over the road).
 const MAX_DRIVES: u64 = 100_000_000;
@@ -279,12 +279,12 @@ pub fn run(args: &EscapeMapArgs) -> Result<(), CliError> {
         cells.len(),
         args.seeds
     );
-    let done = AtomicUsize::new(0);
+    let progress = Progress::new();
     let drive = drive_of(&args.car, speeds[0]);
-    let map = with_progress(
+    let map = with_progress_bar(
         "escape-map",
-        || (done.load(Ordering::Relaxed) as u64, cells.len() as u64),
-        || escape_map(&cells, args.seeds, &drive, &done),
+        || progress.get(),
+        || escape_map(&cells, args.seeds, &drive, &progress),
     )
     .map_err(|e| drive_error(e, "--speed"))?;
     let table = escape_map_table(&map);

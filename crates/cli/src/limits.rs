@@ -69,7 +69,7 @@ pub fn check_memory(what: &str, need_bytes: u64, limit_mb: Option<u64>) -> Resul
 
 /// Runs `work` on a worker thread while a progress bar (on a terminal only) shows
 /// `poll() = (done, total)` with the elapsed time and an ETA.
-pub fn with_progress<R: Send>(
+pub fn with_progress_bar<R: Send>(
     label: &str,
     poll: impl Fn() -> (u64, u64) + Sync,
     work: impl FnOnce() -> R + Send,

@@ -2,10 +2,9 @@
 //! a call to `roadchaos_model::drive` and file writes only.
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
-use roadchaos_drive::{DriveSummary, drive_with_progress};
+use roadchaos_drive::{DriveSummary, drive};
 use roadchaos_files::{
     DRIVE_COLUMNS, Outputs, ROAD_COLUMNS, drive_table, json_text, road_table, sha256_hex,
 };
@@ -13,11 +12,12 @@ use roadchaos_model::RoadClass;
 use serde_json::{Value, json};
 
 use crate::error::CliError;
-use crate::limits::{check_memory, with_progress};
+use crate::limits::{check_memory, with_progress_bar};
 use crate::roads::{
     CarArgs, RoadShapeArgs, check_car, describe_car, describe_road, drive_error, drive_of,
     road_spec,
 };
+use roadchaos_parallel::Progress;
 
 /// The most samples or road points `ride` writes (about 2 GB of CSV).
 const MAX_ROWS: f64 = 2e7;
@@ -113,13 +113,9 @@ pub fn run(args: &RideArgs) -> Result<(), CliError> {
     let road = spec
         .generate()
         .map_err(|e| CliError::usage(format!("{flag}: {e}")))?;
-    let done = AtomicUsize::new(0);
-    let response = with_progress(
-        "ride",
-        || (done.load(Ordering::Relaxed) as u64, samples as u64),
-        || drive_with_progress(&road, &d, &done),
-    )
-    .map_err(|e| drive_error(e, "--speed"))?;
+    let progress = Progress::new();
+    let response = with_progress_bar("ride", || progress.get(), || drive(&road, &d, &progress))
+        .map_err(|e| drive_error(e, "--speed"))?;
     let summary = summary_json(&response.summary().map_err(CliError::compute)?);
     let (road_table, response_table) = (road_table(&road), drive_table(&response));
     let road_side = json!({

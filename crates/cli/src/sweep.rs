@@ -1,20 +1,20 @@
 //! `roadchaos sweep`: classify an oscillator's orbit from rest over a grid of forcing
 //! frequencies and amplitudes, tile by tile, resumable. Parsing, checks, a call to
-//! `roadchaos_escape::sweep_with_progress` and file writes only; what a tile records and how
+//! `roadchaos_escape::sweep` and file writes only; what a tile records and how
 //! tiles are merged is in [`crate::tiles`].
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
-use roadchaos_escape::{Axis, RunLength, Settling, Spacing, sweep_with_progress};
+use roadchaos_escape::{Axis, RunLength, Settling, Spacing, sweep};
 use roadchaos_files::plot::{Axes, class_raster, svg_layers};
 use roadchaos_files::{Outputs, json_text, sweep_table};
 
 use crate::error::CliError;
-use crate::limits::{check_memory, with_progress};
+use crate::limits::{check_memory, with_progress_bar};
 use crate::models::{ModelArgs, with_model};
 use crate::tiles::{SWEEP, Tile, sweep_settings};
+use roadchaos_parallel::Progress;
 
 /// The options of `roadchaos sweep` (the manual is on the subcommand in `main.rs`).
 #[derive(Debug, Clone, Args)]
@@ -163,11 +163,11 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     );
     let omegas: Vec<f64> = rows.clone().map(|r| wi.value(r)).collect();
     let amps = ai.values();
-    let done = AtomicUsize::new(0);
-    let points = with_progress(
+    let progress = Progress::new();
+    let points = with_progress_bar(
         "sweep",
-        || (done.load(Ordering::Relaxed) as u64, points_total as u64),
-        || with_model!(model, osc => sweep_with_progress(osc, &omegas, &amps, args.time, length, &done)),
+        || progress.get(),
+        || with_model!(model, osc => sweep(osc, &omegas, &amps, args.time, length, &progress)),
     )?;
     let table = sweep_table(&points);
     let sidecar = tile.sidecar(table.text().as_bytes(), table.rows());

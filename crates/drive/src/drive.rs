@@ -10,9 +10,8 @@
 //! exactly the paper's; only the road and the outputs are converted.
 
 use std::f64::consts::{SQRT_2, TAU};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-use roadchaos_escape::{EnsembleEscape, Solver, ensemble_escape_from};
+use roadchaos_escape::{EnsembleEscape, Progress, Solver, ensemble_escape_from};
 use roadchaos_ode::{Direction, Dop853, Event, Integrator, Options, Output, System, Termination};
 use roadchaos_ride::{Comfort, Weighting, comfort};
 
@@ -284,25 +283,19 @@ impl DriveResponse {
 /// the escape as a terminal event, and returns its sampled response.
 ///
 /// ```
-/// use roadchaos_drive::{Drive, drive};
+/// use roadchaos_drive::{Drive, Progress, drive};
 /// use roadchaos_model::{IsoRoadSpec, RoadClass};
 /// let road = IsoRoadSpec::class(RoadClass::B, 200.0, 1).generate().unwrap();
-/// let r = drive(&road, &Drive::paper_car(20.0)).unwrap();
+/// let r = drive(&road, &Drive::paper_car(20.0), &Progress::new()).unwrap();
 /// assert_eq!(r.len(), 5120); // 10 s at 512 Hz
 /// let s = r.summary().unwrap();
 /// assert!(s.escape.is_none() && s.travel_peak < 0.1); // a class B road stays in the well
 /// ```
-pub fn drive(road: &IsoRoad, d: &Drive) -> Result<DriveResponse, DriveError> {
-    drive_with_progress(road, d, &AtomicUsize::new(0))
-}
-
-/// [`drive`], adding 1 to `done` per sample taken (read it from another thread for a progress
-/// bar: the total is `⌊L / v · rate⌋` unless the car escapes).
-pub fn drive_with_progress(
-    road: &IsoRoad,
-    d: &Drive,
-    done: &AtomicUsize,
-) -> Result<DriveResponse, DriveError> {
+///
+/// `progress` counts samples taken (the total, `⌊L / v · rate⌋`, is set before the first; a
+/// car that escapes stops short of it); after [`Progress::cancel`] the drive returns
+/// [`DriveError::Cancelled`] once the integration has returned.
+pub fn drive(road: &IsoRoad, d: &Drive, progress: &Progress) -> Result<DriveResponse, DriveError> {
     d.check(road.spec())?;
     let car = d.car(road)?;
     let rule = d.escape_rule()?;
@@ -312,6 +305,7 @@ pub fn drive_with_progress(
     } = d.scales;
     let duration = road.spec().length / d.speed;
     let samples = (duration * d.sampling_rate).floor().max(1.0) as usize;
+    progress.add_total(samples as u64);
     let dtau = w / d.sampling_rate;
     let end = dtau * (samples - 1) as f64;
     let p = &d.params;
@@ -348,7 +342,7 @@ pub fn drive_with_progress(
             let (x0, dx0) = car.road.x0_dx0(tau);
             car.rhs(tau, s, &mut ds);
             let [y, _, x2, dx2] = *s;
-            done.fetch_add(1, Ordering::Relaxed);
+            progress.advance(1);
             r.time.push(t);
             r.distance.push(d.speed * t);
             r.road_height.push(l * x0);
@@ -361,6 +355,9 @@ pub fn drive_with_progress(
             r.relative_tyre_load.push(l * w * w * tyre / static_load);
         },
     )?;
+    if progress.is_cancelled() {
+        return Err(DriveError::Cancelled);
+    }
     if let Termination::Event { .. } = sol.termination {
         let t = sol.t / w;
         r.escape = Some(RoadEscape {

@@ -4,6 +4,10 @@
 #[non_exhaustive]
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DriveError {
+    /// The run was stopped by [`Progress::cancel`](roadchaos_escape::Progress::cancel) (from
+    /// another thread: Ctrl-C in an interactive session) before it finished.
+    #[error("cancelled before the run finished")]
+    Cancelled,
     /// A setting that must be positive and finite (a speed, a scale, a rate, a tolerance) is
     /// not.
     #[error("{name} must be positive and finite, got {value}")]

@@ -1,9 +1,7 @@
 //! The escape probability over a map of roads and speeds: [`road_escape`] at every cell, the
 //! same seeds in every cell.
 
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-use roadchaos_escape::EnsembleEscape;
+use roadchaos_escape::{EnsembleEscape, Progress};
 
 use roadchaos_model::IsoRoadSpec;
 
@@ -27,16 +25,16 @@ pub struct EscapeMapCell {
 /// [`road_escape`] of `members` drives at every cell `(road, speed)` of `cells`, in order,
 /// every cell with the seeds `road.seed + i`: cells of one spectrum drive the same roads at
 /// other speeds, and cells of one waviness and band the same roads scaled (common random
-/// numbers: the map's differences are the class's and the speed's, not the draws'). `done`
-/// counts finished cells, for a progress bar. Every setting is checked before the first cell
-/// runs.
+/// numbers: the map's differences are the class's and the speed's, not the draws'). Every
+/// setting is checked before the first cell runs. `progress` counts cells (the total is
+/// `cells.len()`); [`Progress::cancel`] stops the run before the next cell with
+/// [`DriveError::Cancelled`].
 ///
 /// ```
-/// use std::sync::atomic::AtomicUsize;
-/// use roadchaos_drive::{Drive, escape_map};
+/// use roadchaos_drive::{Drive, Progress, escape_map};
 /// use roadchaos_model::{IsoRoadSpec, RoadClass};
 /// let cells = [RoadClass::A, RoadClass::H].map(|c| (IsoRoadSpec::class(c, 100.0, 1), 20.0));
-/// let map = escape_map(&cells, 4, &Drive::paper_car(20.0), &AtomicUsize::new(0)).unwrap();
+/// let map = escape_map(&cells, 4, &Drive::paper_car(20.0), &Progress::new()).unwrap();
 /// assert_eq!(map[0].escape.probability().count, 0); // class A: never
 /// assert_eq!(map[1].escape.probability().count, 4); // class H: always
 /// ```
@@ -44,15 +42,19 @@ pub fn escape_map(
     cells: &[(IsoRoadSpec, f64)],
     members: usize,
     drive: &Drive,
-    done: &AtomicUsize,
+    progress: &Progress,
 ) -> Result<Vec<EscapeMapCell>, DriveError> {
     let at = |speed: f64| Drive { speed, ..*drive };
     // refusals first: a bad speed or road fails before hours of work
     for (road, speed) in cells {
         road_escape(road, 0, &at(*speed))?;
     }
+    progress.add_total(cells.len() as u64);
     let mut map = Vec::with_capacity(cells.len());
     for &(road, speed) in cells {
+        if progress.is_cancelled() {
+            return Err(DriveError::Cancelled);
+        }
         let escape = road_escape(&road, members, &at(speed))?;
         map.push(EscapeMapCell {
             road,
@@ -60,7 +62,7 @@ pub fn escape_map(
             road_velocity_rms: road.velocity_rms(speed),
             escape,
         });
-        done.fetch_add(1, Ordering::Relaxed);
+        progress.advance(1);
     }
     Ok(map)
 }

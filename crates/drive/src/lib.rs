@@ -16,10 +16,10 @@
 //!
 //! # Example
 //! ```
-//! use roadchaos_drive::{Drive, drive};
+//! use roadchaos_drive::{Drive, Progress, drive};
 //! use roadchaos_model::{IsoRoadSpec, RoadClass};
 //! let road = IsoRoadSpec::class(RoadClass::C, 200.0, 1).generate().unwrap();
-//! let r = drive(&road, &Drive::paper_car(20.0)).unwrap();
+//! let r = drive(&road, &Drive::paper_car(20.0), &Progress::new()).unwrap();
 //! let s = r.summary().unwrap();
 //! // a class C road at 20 m/s: a quarter of a m/s² weighted, within the well
 //! assert!(s.comfort.rms > 0.1 && s.comfort.rms < 0.6 && s.escape.is_none());
@@ -32,10 +32,11 @@ mod escape_map;
 
 pub use drive::{
     Drive, DriveResponse, DriveSummary, GRAVITY, PhysicalScales, RoadEscape, WEIGHTING_BAND_LIMIT,
-    drive, drive_with_progress, road_escape,
+    drive, road_escape,
 };
 pub use error::DriveError;
 pub use escape_map::{EscapeMapCell, escape_map};
+pub use roadchaos_escape::Progress;
 
 /// The README's example, compiled and run as a doctest.
 #[doc = include_str!("../README.md")]

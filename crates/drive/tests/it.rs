@@ -2,7 +2,7 @@
 //! the physical model of the same car, the linear limit of its ride numbers, the escape
 //! ensemble against single drives, the road's velocity against its closed form, refusals.
 
-use roadchaos_drive::{Drive, DriveError, GRAVITY, PhysicalScales, drive, road_escape};
+use roadchaos_drive::{Drive, DriveError, GRAVITY, PhysicalScales, Progress, drive, road_escape};
 use roadchaos_model::{
     DimensionlessParams, IsoRoadSpec, PhysicalQuarterCar, RoadClass, RoadProfile, linear_rms,
     presets,
@@ -24,7 +24,7 @@ fn the_dimensionless_drive_is_the_physical_car() {
     };
     let spec = IsoRoadSpec::class(RoadClass::C, 150.0, 3);
     let road = spec.generate().unwrap();
-    let r = drive(&road, &d).unwrap();
+    let r = drive(&road, &d, &Progress::new()).unwrap();
     assert!(r.escape.is_none(), "this road keeps the car in the well");
     let m1 = 250.0;
     let p = d.scales.physical_params(&d.params, m1).unwrap();
@@ -91,7 +91,7 @@ fn the_linear_limit_of_a_drive_is_its_frequency_response() {
         ..Drive::paper_car(20.0)
     };
     let spec = IsoRoadSpec::class(RoadClass::C, 4000.0, 5);
-    let r = drive(&spec.generate().unwrap(), &d).unwrap();
+    let r = drive(&spec.generate().unwrap(), &d, &Progress::new()).unwrap();
     let m1 = 300.0;
     let p = d.scales.physical_params(&params, m1).unwrap();
     let want = linear_rms(&p, &spec, d.speed).unwrap();
@@ -146,7 +146,7 @@ fn the_escape_ensemble_is_made_of_single_drives() {
         }
         .generate()
         .unwrap();
-        let r = drive(&road, &d).unwrap();
+        let r = drive(&road, &d, &Progress::new()).unwrap();
         match (t, r.escape) {
             (None, None) => {}
             (Some(t), Some(x)) => {
@@ -206,13 +206,13 @@ fn bad_drives_are_refused_naming_the_value() {
         sampling_rate: 220.0,
         ..Drive::paper_car(40.0)
     };
-    let e = drive(&road, &slow).unwrap_err();
+    let e = drive(&road, &slow, &Progress::new()).unwrap_err();
     assert!(
         matches!(e, DriveError::SamplingRate { rate, min } if rate.to_bits() == 220f64.to_bits() && (min - 226.4).abs() < 1e-9),
         "{e}"
     );
     assert!(e.to_string().contains("220"));
-    let e = drive(&road, &Drive::paper_car(0.0)).unwrap_err();
+    let e = drive(&road, &Drive::paper_car(0.0), &Progress::new()).unwrap_err();
     assert!(
         matches!(e, DriveError::NotPositive { name: "speed", .. }),
         "{e}"
@@ -225,7 +225,7 @@ fn bad_drives_are_refused_naming_the_value() {
         ..Drive::paper_car(20.0)
     };
     assert!(matches!(
-        drive(&road, &bad_scale),
+        drive(&road, &bad_scale, &Progress::new()),
         Err(DriveError::NotPositive {
             name: "time_scale",
             ..
@@ -238,4 +238,28 @@ fn bad_drives_are_refused_naming_the_value() {
         "{e}"
     );
     assert!(road_escape(&spec, 2, &Drive::paper_car(20.0)).is_ok());
+}
+
+/// A `Progress` counts every sample of a drive and every cell of an escape map; a cancelled one
+/// stops both with `Cancelled`.
+#[test]
+fn progress_counts_samples_and_cells_and_cancel_stops_them() {
+    use roadchaos_drive::escape_map;
+    let road = IsoRoadSpec::class(RoadClass::B, 100.0, 3)
+        .generate()
+        .unwrap();
+    let d = Drive::paper_car(20.0);
+    let p = Progress::new();
+    let r = drive(&road, &d, &p).unwrap();
+    assert_eq!(p.get(), (r.len() as u64, r.len() as u64));
+    let cells = [RoadClass::A, RoadClass::B].map(|c| (IsoRoadSpec::class(c, 50.0, 1), 20.0));
+    let p = Progress::new();
+    assert_eq!(escape_map(&cells, 2, &d, &p).unwrap().len(), 2);
+    assert_eq!(p.get(), (2, 2));
+    p.cancel();
+    assert_eq!(drive(&road, &d, &p).unwrap_err(), DriveError::Cancelled);
+    assert_eq!(
+        escape_map(&cells, 2, &d, &p).unwrap_err(),
+        DriveError::Cancelled
+    );
 }

@@ -1,14 +1,12 @@
 //! Safe basins: escape times of many initial states at one forcing, and the basin on a grid of
 //! the well coordinate and its rate with its integrity measures.
 
-use std::sync::atomic::{AtomicUsize, Ordering};
-
 use roadchaos_chaos::{Integrity, integrity};
 use roadchaos_ode::{Jacobian, rk4_batch};
 
-use crate::error::check_run;
+use crate::error::{check_run, unless_cancelled};
 use crate::{ExperimentError, LANES, Oscillator};
-use roadchaos_parallel::map_in_order;
+use roadchaos_parallel::{Progress, map_in_order};
 
 /// Bytes a [`Basin`] of `points` grid points of `N`-component states holds: the states, the
 /// escape times and the well flags (an estimate for refusing a run before it starts).
@@ -21,6 +19,10 @@ pub fn basin_memory<const N: usize>(points: usize) -> u64 {
 /// to `horizon`: `Some(t)` when the state escaped ([`Oscillator::escaped`], checked after every
 /// step, so `t` is resolved to one step), `None` when it was still in the well. A batch ends as
 /// soon as all its lanes have escaped.
+///
+/// `progress` counts states, each batch's as it finishes (the total is `initial.len()`);
+/// [`Progress::cancel`] stops the run before the next batch with
+/// [`ExperimentError::Cancelled`].
 pub fn escape_times<O, const N: usize, const M: usize>(
     osc: &O,
     omega: f64,
@@ -28,22 +30,7 @@ pub fn escape_times<O, const N: usize, const M: usize>(
     initial: &[[f64; N]],
     h: f64,
     horizon: f64,
-) -> Result<Vec<Option<f64>>, ExperimentError>
-where
-    O: Oscillator<N, M>,
-{
-    escape_times_with_progress(osc, omega, a, initial, h, horizon, &AtomicUsize::new(0))
-}
-
-/// [`escape_times`], adding to `done` the number of states of each batch as it finishes.
-pub fn escape_times_with_progress<O, const N: usize, const M: usize>(
-    osc: &O,
-    omega: f64,
-    a: f64,
-    initial: &[[f64; N]],
-    h: f64,
-    horizon: f64,
-    done: &AtomicUsize,
+    progress: &Progress,
 ) -> Result<Vec<Option<f64>>, ExperimentError>
 where
     O: Oscillator<N, M>,
@@ -53,7 +40,11 @@ where
     let sys = osc.batch(omega, [a; LANES]);
     let steps = (horizon / h).round() as u64;
     let chunks: Vec<&[[f64; N]]> = initial.chunks(LANES).collect();
+    progress.add_total(initial.len() as u64);
     let out = map_in_order(&chunks, |chunk| {
+        if progress.is_cancelled() {
+            return Vec::new();
+        }
         let mut y = [[0.0; LANES]; N];
         for (l, s) in chunk.iter().enumerate() {
             for i in 0..N {
@@ -61,10 +52,10 @@ where
             }
         }
         let o = rk4_batch(&sys, 0.0, &mut y, h, steps, |_, s| osc.escaped(s));
-        done.fetch_add(chunk.len(), Ordering::Relaxed);
+        progress.advance(chunk.len() as u64);
         o.stopped_at[..chunk.len()].to_vec()
     });
-    Ok(out.into_iter().flatten().collect())
+    unless_cancelled(progress, out.into_iter().flatten().collect())
 }
 
 /// A safe basin on a grid of initial well coordinates `q0` (rows) and rates `p0` (columns).
@@ -120,6 +111,10 @@ impl<const N: usize> Basin<N> {
 /// ([`escape_times`]); the safe set is the points of the unforced well that have not escaped,
 /// and its integrity (global, local, factor; Soliman & Thompson) is measured against the
 /// unforced well on the same grid.
+///
+/// `progress` counts grid points, each batch's as it finishes (the total is
+/// `q0.len() * p0.len()`); [`Progress::cancel`] stops the run with
+/// [`ExperimentError::Cancelled`].
 pub fn basin<O, const N: usize, const M: usize>(
     osc: &O,
     omega: f64,
@@ -128,24 +123,7 @@ pub fn basin<O, const N: usize, const M: usize>(
     p0: &[f64],
     h: f64,
     horizon: f64,
-) -> Result<Basin<N>, ExperimentError>
-where
-    O: Oscillator<N, M>,
-{
-    basin_with_progress(osc, omega, a, q0, p0, h, horizon, &AtomicUsize::new(0))
-}
-
-/// [`basin`], adding to `done` the number of grid points of each batch as it finishes (the
-/// total is `q0.len() * p0.len()`).
-pub fn basin_with_progress<O, const N: usize, const M: usize>(
-    osc: &O,
-    omega: f64,
-    a: f64,
-    q0: &[f64],
-    p0: &[f64],
-    h: f64,
-    horizon: f64,
-    done: &AtomicUsize,
+    progress: &Progress,
 ) -> Result<Basin<N>, ExperimentError>
 where
     O: Oscillator<N, M>,
@@ -172,7 +150,7 @@ where
             points: in_well.len(),
         });
     }
-    let escape = escape_times_with_progress(osc, omega, a, &initial, h, horizon, done)?;
+    let escape = escape_times(osc, omega, a, &initial, h, horizon, progress)?;
     let safe: Vec<bool> = escape
         .iter()
         .zip(&in_well)

@@ -7,6 +7,10 @@ use roadchaos_ode::OdeError;
 #[non_exhaustive]
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ExperimentError {
+    /// The run was stopped by [`Progress::cancel`](crate::Progress::cancel) (from another
+    /// thread: Ctrl-C in an interactive session) before it finished.
+    #[error("cancelled before the run finished")]
+    Cancelled,
     /// A number that must be finite and positive (a frequency, a step, a horizon) is not.
     #[error("{name} must be finite and > 0, got {value}")]
     NonPositive {
@@ -106,4 +110,18 @@ pub(crate) fn check_run(omega: f64, a: f64, h: f64, horizon: f64) -> Result<(), 
     positive("step", h)?;
     positive("horizon", horizon)?;
     Ok(())
+}
+
+/// `Err(Cancelled)` once `progress` was cancelled, else `value`: what every function taking a
+/// [`Progress`](roadchaos_parallel::Progress) returns after its run, so that a result computed
+/// with skipped work never leaves the crate.
+pub(crate) fn unless_cancelled<T>(
+    progress: &roadchaos_parallel::Progress,
+    value: T,
+) -> Result<T, ExperimentError> {
+    if progress.is_cancelled() {
+        Err(ExperimentError::Cancelled)
+    } else {
+        Ok(value)
+    }
 }

@@ -21,7 +21,9 @@
 //!   realisation of the excitation each) from one state to a horizon ([`EnsembleEscape`]: the
 //!   probability of escape with its Wilson interval, [`Proportion`], and the mean time to
 //!   escape, [`MeanTime`]).
-//! - `*_with_progress`: the same, counting finished points for a progress bar.
+//! - [`Progress`]: the last argument of [`sweep`], [`escape_times`] and [`basin`], counting
+//!   finished points for a progress bar and stopping a run on request
+//!   ([`ExperimentError::Cancelled`]).
 //! - [`Axis`]: grid axes, linear or logarithmic.
 //! - [`problems`]: a reference oscillator with closed-form answers.
 //!
@@ -30,12 +32,13 @@
 //!
 //! # Example
 //! ```
-//! use roadchaos_escape::{Class, RunLength, Settling, sweep};
+//! use roadchaos_escape::{Class, Progress, RunLength, Settling, sweep};
 //! use roadchaos_escape::problems::ForcedLinear;
 //! // x'' + 0.2 x' + x = a cos ωt, "escaping" when |x| > 1: the response amplitude at ω = 1
 //! // is a / 0.2, so a = 0.1 stays (0.5) and a = 0.5 escapes (2.5)
 //! let osc = ForcedLinear { damping: 0.2, bound: 1.0 };
-//! let points = sweep(&osc, &[1.0], &[0.1, 0.5], 300.0, RunLength::Settling(Settling::default())).unwrap();
+//! let length = RunLength::Settling(Settling::default());
+//! let points = sweep(&osc, &[1.0], &[0.1, 0.5], 300.0, length, &Progress::new()).unwrap();
 //! assert_eq!(points[0].outcome.class(), Class::Periodic);
 //! assert!((points[0].outcome.lyapunov().unwrap() + 0.1).abs() < 1e-6); // −c/2
 //! assert_eq!(points[1].outcome.class(), Class::Escaped);
@@ -54,20 +57,19 @@ mod settle;
 mod simulate;
 mod sweep;
 
-pub use basin::{
-    Basin, basin, basin_memory, basin_with_progress, escape_times, escape_times_with_progress,
-};
+pub use basin::{Basin, basin, basin_memory, escape_times};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
 pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape, ensemble_escape_from};
 pub use error::ExperimentError;
 pub use grid::{Axis, Spacing};
 pub use oscillator::{LANES, Oscillator};
 pub use outcome::{CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV};
+pub use roadchaos_parallel::Progress;
 pub use settle::{Settling, classify_row_settling};
 pub use simulate::{Sampling, Simulation, Solver, simulate};
 pub use sweep::{
     RunLength, SETTLING_SEGMENT, SweepPoint, escape_threshold, escape_threshold_from_rest, sweep,
-    sweep_memory, sweep_with_progress,
+    sweep_memory,
 };
 
 /// The README's example, compiled and run as a doctest.

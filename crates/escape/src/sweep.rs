@@ -1,13 +1,11 @@
 //! A whole parameter plane: every `(ω, a)` of two axes classified, spread over the cores.
 
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-use crate::error::check_row;
+use crate::error::{check_row, unless_cancelled};
 use crate::{
     ExperimentError, LANES, Oscillator, Outcome, Settling, classify_row, classify_row_settling,
     escape_times, rk4_step,
 };
-use roadchaos_parallel::map_in_order;
+use roadchaos_parallel::{Progress, map_in_order};
 
 /// Bytes the result of a sweep of `points` grid points holds ([`SweepPoint`]s): an estimate for
 /// refusing a sweep before it starts.
@@ -45,28 +43,17 @@ pub const SETTLING_SEGMENT: usize = 32 * LANES;
 /// work starts. Work units (a batch of [`LANES`]
 /// amplitudes, or a [`SETTLING_SEGMENT`] of them) run in parallel with the `rayon` feature;
 /// the result is the same bit for bit on any number of threads.
+///
+/// `progress` counts grid points, each work unit's as it finishes (the total is
+/// `omegas.len() * amps.len()`); [`Progress::cancel`] stops the run before the next unit with
+/// [`ExperimentError::Cancelled`].
 pub fn sweep<O, const N: usize, const M: usize>(
     osc: &O,
     omegas: &[f64],
     amps: &[f64],
     time: f64,
     length: RunLength,
-) -> Result<Vec<SweepPoint>, ExperimentError>
-where
-    O: Oscillator<N, M>,
-{
-    sweep_with_progress(osc, omegas, amps, time, length, &AtomicUsize::new(0))
-}
-
-/// [`sweep`], adding to `done` the number of points of each work unit as it finishes (read it
-/// from another thread for a progress bar; the total is `omegas.len() * amps.len()`).
-pub fn sweep_with_progress<O, const N: usize, const M: usize>(
-    osc: &O,
-    omegas: &[f64],
-    amps: &[f64],
-    time: f64,
-    length: RunLength,
-    done: &AtomicUsize,
+    progress: &Progress,
 ) -> Result<Vec<SweepPoint>, ExperimentError>
 where
     O: Oscillator<N, M>,
@@ -85,15 +72,19 @@ where
         .iter()
         .flat_map(|&w| amps.chunks(unit).map(move |c| (w, c)))
         .collect();
+    progress.add_total((omegas.len() * amps.len()) as u64);
     let run = |&(w, chunk): &(f64, &[f64])| {
+        if progress.is_cancelled() {
+            return Ok(Vec::new());
+        }
         let outcomes = match length {
             RunLength::Full => classify_row(osc, w, chunk, time),
             RunLength::Settling(s) => classify_row_settling(osc, w, chunk, time, &s),
         };
-        done.fetch_add(chunk.len(), Ordering::Relaxed);
+        progress.advance(chunk.len() as u64);
         outcomes
     };
-    let outcomes = map_in_order(&tasks, run);
+    let outcomes = unless_cancelled(progress, map_in_order(&tasks, run))?;
     let mut points = Vec::with_capacity(omegas.len() * amps.len());
     for ((w, chunk), outcome) in tasks.iter().zip(outcomes) {
         for (&a, outcome) in chunk.iter().zip(outcome?) {
@@ -161,7 +152,7 @@ where
     crate::error::positive("tolerance", tolerance)?;
     let (h, _) = rk4_step(omega);
     let escapes = |a: f64| -> Result<bool, ExperimentError> {
-        Ok(escape_times(osc, omega, a, &[osc.rest()], h, horizon)?[0].is_some())
+        Ok(escape_times(osc, omega, a, &[osc.rest()], h, horizon, &Progress::new())?[0].is_some())
     };
     crate::error::finite("lo", lo)?;
     crate::error::finite("hi", hi)?;

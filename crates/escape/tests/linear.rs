@@ -2,7 +2,7 @@
 
 use roadchaos_escape::problems::ForcedLinear;
 use roadchaos_escape::{
-    Class, ExperimentError, Outcome, RunLength, Settling, basin, classify, classify_row,
+    Class, ExperimentError, Outcome, Progress, RunLength, Settling, basin, classify, classify_row,
     classify_row_settling, escape_threshold_from_rest, escape_times, rk4_step, sweep,
 };
 
@@ -52,7 +52,15 @@ fn sweep_is_the_rows_side_by_side() {
     let amps: Vec<f64> = (0..70).map(|k| 0.01 + 0.01 * k as f64).collect();
     let omegas = [0.7, 1.3];
     let s = Settling::default();
-    let plane = sweep(&OSC, &omegas, &amps, 300.0, RunLength::Settling(s)).unwrap();
+    let plane = sweep(
+        &OSC,
+        &omegas,
+        &amps,
+        300.0,
+        RunLength::Settling(s),
+        &Progress::new(),
+    )
+    .unwrap();
     let mut k = 0;
     for &w in &omegas {
         let mut row = Vec::new();
@@ -76,8 +84,8 @@ fn bad_arguments_are_errors() {
         ..Settling::default()
     };
     assert!(classify_row_settling(&OSC, 1.0, &[0.1], 100.0, &bad).is_err());
-    assert!(basin(&OSC, 1.0, 0.1, &[0.0], &[0.0], 1.0, 0.5).is_err());
-    assert!(basin(&OSC, 1.0, 0.1, &[5.0], &[5.0], 0.01, 10.0).is_err());
+    assert!(basin(&OSC, 1.0, 0.1, &[0.0], &[0.0], 1.0, 0.5, &Progress::new()).is_err());
+    assert!(basin(&OSC, 1.0, 0.1, &[5.0], &[5.0], 0.01, 10.0, &Progress::new()).is_err());
 }
 
 /// A basin step beyond RK4's stability limit at rest is refused with the limit, which is the
@@ -89,7 +97,7 @@ fn unstable_rk4_steps_are_refused() {
         bound: 1.0,
     };
     let g = [-0.5, 0.0, 0.5];
-    let e = basin(&osc, 1.0, 0.1, &g, &g, 3.0, 30.0).unwrap_err();
+    let e = basin(&osc, 1.0, 0.1, &g, &g, 3.0, 30.0, &Progress::new()).unwrap_err();
     let roadchaos_escape::ExperimentError::UnstableStep { step, limit } = e else {
         panic!("{e}")
     };
@@ -99,7 +107,7 @@ fn unstable_rk4_steps_are_refused() {
         growth(limit * 0.999) <= 1.0 && growth(limit * 1.001) > 1.0,
         "limit {limit}"
     );
-    assert!(basin(&osc, 1.0, 0.1, &g, &g, limit * 0.99, 30.0).is_ok());
+    assert!(basin(&osc, 1.0, 0.1, &g, &g, limit * 0.99, 30.0, &Progress::new()).is_ok());
 }
 
 /// |R(hλ)| of RK4 for λ = −0.1 ± 0.99499 i, written out in real arithmetic.
@@ -139,8 +147,10 @@ fn the_escape_threshold_from_rest_is_a_crossing_and_scales_with_the_bound() {
         bound: 1.0,
     };
     let (h, _) = rk4_step(omega);
-    let escapes =
-        |a: f64| escape_times(&osc, omega, a, &[[0.0; 2]], h, horizon).unwrap()[0].is_some();
+    let escapes = |a: f64| {
+        escape_times(&osc, omega, a, &[[0.0; 2]], h, horizon, &Progress::new()).unwrap()[0]
+            .is_some()
+    };
     assert!(escapes(t1 + tol) && !escapes(t1 - tol));
     // away from resonance and with this damping the orbit from rest overshoots its steady
     // amplitude a / |1 − ω² + i c ω| by less than a factor two
@@ -158,4 +168,30 @@ fn the_escape_threshold_from_rest_is_a_crossing_and_scales_with_the_bound() {
     );
     let refused = escape_threshold_from_rest(&osc, omega, (0.1, 100.0), horizon, 0.0);
     assert!(refused.is_err());
+}
+
+/// A `Progress` counts every point of a sweep, a basin and a batch of escape times, and a
+/// cancelled one stops each of them with `Cancelled` before any work (no point counted).
+#[test]
+fn progress_counts_every_point_and_cancel_stops_the_run() {
+    let (omegas, amps) = ([0.8, 1.0], [0.1, 0.2, 0.5]);
+    let g: Vec<f64> = (0..5).map(|i| -0.5 + 0.25 * i as f64).collect();
+    let p = Progress::new();
+    sweep(&OSC, &omegas, &amps, 100.0, RunLength::Full, &p).unwrap();
+    assert_eq!(p.get(), (6, 6));
+    let p = Progress::new();
+    basin(&OSC, 1.0, 0.1, &g, &g, 0.05, 20.0, &p).unwrap();
+    assert_eq!(p.get(), (25, 25));
+    let cancelled = Progress::new();
+    cancelled.cancel();
+    let length = RunLength::Settling(Settling::default());
+    for length in [RunLength::Full, length] {
+        let e = sweep(&OSC, &omegas, &amps, 100.0, length, &cancelled).unwrap_err();
+        assert_eq!(e, ExperimentError::Cancelled);
+    }
+    let e = basin(&OSC, 1.0, 0.1, &g, &g, 0.05, 20.0, &cancelled).unwrap_err();
+    assert_eq!(e, ExperimentError::Cancelled);
+    let e = escape_times(&OSC, 1.0, 0.1, &[[0.0; 2]; 9], 0.05, 20.0, &cancelled).unwrap_err();
+    assert_eq!(e, ExperimentError::Cancelled);
+    assert_eq!(cancelled.get().0, 0);
 }

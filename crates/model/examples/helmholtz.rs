@@ -3,7 +3,7 @@
 //!
 //! Run: `cargo run --example helmholtz -p roadchaos-model`
 
-use roadchaos_escape::{Axis, Class, RunLength, Settling, sweep};
+use roadchaos_escape::{Axis, Class, Progress, RunLength, Settling, sweep};
 use roadchaos_model::HelmholtzThompson;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -16,6 +16,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &amps,
         500.0,
         RunLength::Settling(Settling::default()),
+        &Progress::new(),
     )?;
     println!("omega  smallest escaping F (from rest, beta = 0.1)");
     for (i, w) in omegas.iter().enumerate() {

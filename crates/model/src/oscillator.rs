@@ -17,11 +17,11 @@ use crate::{
 /// ([`UnsprungResponse::state_at_zero`]), so it brings no transient of its own.
 ///
 /// ```
-/// use roadchaos_escape::{Class, RunLength, sweep};
+/// use roadchaos_escape::{Class, Progress, RunLength, sweep};
 /// use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 /// let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted).unwrap();
 /// // the paper's point '2' escapes from rest, a tenth of its amplitude does not
-/// let points = sweep(&car, &[1.5], &[0.012, 0.12115], 300.0, RunLength::Full).unwrap();
+/// let points = sweep(&car, &[1.5], &[0.012, 0.12115], 300.0, RunLength::Full, &Progress::new()).unwrap();
 /// assert_eq!(points[0].outcome.class(), Class::Periodic);
 /// assert_eq!(points[1].outcome.class(), Class::Escaped);
 /// ```

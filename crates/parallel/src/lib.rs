@@ -9,6 +9,8 @@
 //!   chunk.
 //! - [`worker_count`], [`worker_index`]: the pool's size and the calling worker (per-worker
 //!   buffers).
+//! - [`Progress`]: how far a long run got, and the way to stop it, passed to every
+//!   long-running function of the workspace.
 //!
 //! ```
 //! use roadchaos_parallel::{fold_range, map_in_order};
@@ -19,6 +21,10 @@
 #![deny(missing_docs)]
 
 use std::ops::Range;
+
+mod progress;
+
+pub use progress::Progress;
 
 /// `f` of every item, in order.
 pub fn map_in_order<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync + Send) -> Vec<R> {

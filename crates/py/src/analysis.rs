@@ -6,10 +6,8 @@ use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
 use roadchaos_rqa::{
-    Analysis, Engine, Measures, Points, Settings, cross_recurrence_matrix, cross_rqa_with_progress,
-    epsilon_for_recurrence_rate_with_progress, joint_recurrence_matrix, joint_rqa_with_progress,
-    memory_estimate, recurrence_matrix as matrix_of, recurrence_rates_with_progress,
-    rqa_with_progress, windowed_rqa_with_progress,
+    Analysis, Engine, Measures, Points, Settings, cross_recurrence_matrix, joint_recurrence_matrix,
+    memory_estimate, recurrence_matrix as matrix_of,
 };
 
 use crate::input::points;
@@ -106,7 +104,7 @@ pub(crate) fn rqa<'py>(
     let p = points("x", x, e)?;
     check_windows(&c.settings, p.len())?;
     let a = interruptible(py, c.threads, |progress| {
-        rqa_with_progress(&p, &c.settings, c.engine, progress).map_err(Failure::from)
+        roadchaos_rqa::rqa(&p, &c.settings, c.engine, progress).map_err(Failure::from)
     })?;
     analysis_dict(py, a)
 }
@@ -126,7 +124,7 @@ pub(crate) fn cross_rqa<'py>(
     let (px, py_) = (points("x", x, e)?, points("y", y, e)?);
     check_windows(&c.settings, px.len().min(py_.len()))?;
     let a = interruptible(py, c.threads, |progress| {
-        cross_rqa_with_progress(&px, &py_, &c.settings, c.engine, progress).map_err(Failure::from)
+        roadchaos_rqa::cross_rqa(&px, &py_, &c.settings, c.engine, progress).map_err(Failure::from)
     })?;
     analysis_dict(py, a)
 }
@@ -146,7 +144,7 @@ pub(crate) fn joint_rqa<'py>(
     let (px, py_) = (points("x", x, e)?, points("y", y, e)?);
     check_windows(&c.settings, px.len())?;
     let a = interruptible(py, c.threads, |progress| {
-        joint_rqa_with_progress(&px, &c.settings, &py_, &c.settings, c.engine, progress)
+        roadchaos_rqa::joint_rqa(&px, &c.settings, &py_, &c.settings, c.engine, progress)
             .map_err(Failure::from)
     })?;
     analysis_dict(py, a)
@@ -176,7 +174,7 @@ pub(crate) fn windowed_rqa<'py>(
     let p = points("x", x, e)?;
     check_windows(&c.settings, window)?;
     let windows = interruptible(py, c.threads, |progress| {
-        windowed_rqa_with_progress(&p, &c.settings, window, step, c.engine, progress)
+        roadchaos_rqa::windowed_rqa(&p, &c.settings, window, step, c.engine, progress)
             .map_err(Failure::from)
     })?;
     let d = PyDict::new(py);
@@ -232,7 +230,7 @@ pub(crate) fn recurrence_rates<'py>(
     }
     let p = points("x", x, e)?;
     let rates = interruptible(py, t, |progress| {
-        recurrence_rates_with_progress(&p, n, &eps, &conv, progress).map_err(Failure::from)
+        roadchaos_rqa::recurrence_rates(&p, n, &eps, &conv, progress).map_err(Failure::from)
     })?;
     Ok(rates.into_pyarray(py))
 }
@@ -271,7 +269,7 @@ pub(crate) fn epsilon_for_recurrence_rate<'py>(
     }
     let p = points("x", x, e)?;
     interruptible(py, t, |progress| {
-        epsilon_for_recurrence_rate_with_progress(&p, n, rr, &conv, progress).map_err(Failure::from)
+        roadchaos_rqa::epsilon_for_recurrence_rate(&p, n, rr, &conv, progress).map_err(Failure::from)
     })
 }
 

@@ -8,8 +8,7 @@ use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
 use roadchaos_escape::{
-    Oscillator, RunLength, Sampling, Settling, Solver, SweepPoint, basin_with_progress, simulate,
-    sweep_with_progress,
+    Oscillator, RunLength, Sampling, Settling, Solver, SweepPoint, simulate,
 };
 use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets};
 
@@ -198,13 +197,12 @@ pub(crate) fn sweep<'py>(
     }
     let rows_per_block = (SWEEP_BLOCK_POINTS / amplitudes.len()).max(1);
     let points: Vec<SweepPoint> = with_model!(m, osc => interruptible(py, threads, |progress| {
-        let done = std::sync::atomic::AtomicUsize::new(0);
         let mut all = Vec::with_capacity(omegas.len() * amplitudes.len());
         for block in omegas.chunks(rows_per_block) {
             if progress.is_cancelled() {
                 return Err(Failure::Cancelled);
             }
-            all.extend(sweep_with_progress(osc, block, &amplitudes, time, length, &done)?);
+            all.extend(roadchaos_escape::sweep(osc, block, &amplitudes, time, length, progress)?);
         }
         Ok(all)
     }))?;
@@ -254,8 +252,7 @@ pub(crate) fn basin<'py>(
     let d = PyDict::new(py);
     with_model!(m, osc => {
         let b = interruptible(py, threads, |_| {
-            let done = std::sync::atomic::AtomicUsize::new(0);
-            basin_with_progress(osc, omega, a, &q0, &p0, step, time, &done).map_err(Failure::from)
+                roadchaos_escape::basin(osc, omega, a, &q0, &p0, step, time, &progress).map_err(Failure::from)
         })?;
         let escape: Vec<f64> = b.escape.iter().map(|t| t.unwrap_or(f64::NAN)).collect();
         let grid = |v: Vec<f64>| numpy::ndarray::Array2::from_shape_vec((rows, cols), v);

@@ -36,7 +36,10 @@ impl From<RqaError> for Failure {
 
 impl From<roadchaos_escape::ExperimentError> for Failure {
     fn from(e: roadchaos_escape::ExperimentError) -> Self {
-        Failure::Value(e.to_string())
+        match e {
+            roadchaos_escape::ExperimentError::Cancelled => Failure::Cancelled,
+            e => Failure::Value(e.to_string()),
+        }
     }
 }
 

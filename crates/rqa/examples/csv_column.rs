@@ -4,7 +4,7 @@
 //! `cargo run --example csv_column -p roadchaos-rqa -- FILE COLUMN [M TAU EPS]`
 //! (without arguments it analyses a generated sine wave).
 
-use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, rqa};
+use roadchaos_rqa::{Engine, Norm, Points, Profile, Progress, Settings, rqa};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -38,6 +38,7 @@ fn main() {
         &p,
         &Settings::new(Norm::Euclidean, eps, Profile::Paper),
         Engine::MatrixFree,
+        &Progress::new(),
     )
     .expect("rqa");
     println!("{} points (m = {m}, tau = {tau}), eps = {eps}", p.len());

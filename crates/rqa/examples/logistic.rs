@@ -4,7 +4,7 @@
 //!
 //! `cargo run --example logistic -p roadchaos-rqa [-- N]`
 
-use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, rqa};
+use roadchaos_rqa::{Engine, Norm, Points, Profile, Progress, Settings, rqa};
 
 fn main() {
     let n: usize = std::env::args()
@@ -30,6 +30,7 @@ fn main() {
                 &p,
                 &Settings::new(Norm::Euclidean, 0.02, profile),
                 Engine::MatrixFree,
+                &Progress::new(),
             )
             .expect("rqa");
             let m = a.measures;

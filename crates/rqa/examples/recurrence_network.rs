@@ -7,7 +7,8 @@
 //! `cargo run --example recurrence_network -p roadchaos-rqa [-- N]`
 
 use roadchaos_rqa::{
-    Norm, Points, Profile, Settings, Threshold, recurrence_network, transitivity_dimension,
+    Norm, Points, Profile, Progress, Settings, Threshold, recurrence_network,
+    transitivity_dimension,
 };
 
 fn main() {
@@ -51,7 +52,7 @@ fn main() {
             threshold: Threshold::RecurrenceRate(0.02),
             ..Settings::new(Norm::Maximum, 1.0, Profile::Pyunicorn)
         };
-        let net = recurrence_network(points, &settings, None).expect("network");
+        let net = recurrence_network(points, &settings, None, &Progress::new()).expect("network");
         let g = &net.graph;
         let c = g.clustering();
         let t = c.transitivity.expect("triangles");

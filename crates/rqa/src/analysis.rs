@@ -1,9 +1,11 @@
 //! The entry points: auto-, cross- and joint-recurrence analyses, recurrence matrices, ε.
 
-use crate::distances::{diameter, epsilon_for_recurrence_rate_with_progress};
-use crate::engine::{DiagonalCounts, Engine, Progress, RecurrenceMatrix};
+use crate::distances::{diameter, epsilon_for_recurrence_rate};
+use crate::engine::{DiagonalCounts, Engine, RecurrenceMatrix};
+use crate::error::unless_cancelled;
 use crate::kernel::{JointSource, Source, with_source};
 use crate::{Conventions, Histograms, Measures, Points, RqaError, Settings, Threshold};
+use roadchaos_parallel::Progress;
 
 /// The result of one analysis: ε, the counts behind RR, the histograms and every measure.
 #[derive(Debug, Clone, PartialEq)]
@@ -91,13 +93,11 @@ fn scaled(
 /// The ε of `settings` for the auto-recurrence of `x`: positive, except that a target
 /// recurrence rate the line of identity alone reaches gives ε = 0 (see
 /// [`epsilon_for_recurrence_rate`](crate::epsilon_for_recurrence_rate)).
-pub fn resolve_epsilon(x: &Points, settings: &Settings) -> Result<f64, RqaError> {
-    resolve_epsilon_with_progress(x, settings, &Progress::new())
-}
-
-/// [`resolve_epsilon`], stopped by [`Progress::cancel`] from another thread (the search for a
-/// target recurrence rate passes over all pairs: as long as an analysis).
-pub fn resolve_epsilon_with_progress(
+///
+/// `progress` counts the pairs of the search for a target recurrence rate (a pass over all
+/// pairs, as long as an analysis); [`Progress::cancel`] stops it with
+/// [`RqaError::Cancelled`].
+pub fn resolve_epsilon(
     x: &Points,
     settings: &Settings,
     progress: &Progress,
@@ -117,7 +117,7 @@ pub fn resolve_epsilon_with_progress(
             )?
         }
         Threshold::RecurrenceRate(rr) => {
-            return epsilon_for_recurrence_rate_with_progress(
+            return epsilon_for_recurrence_rate(
                 x,
                 settings.norm,
                 rr,
@@ -161,52 +161,41 @@ fn finish(
 /// Recurrence quantification analysis of one series (auto-recurrence).
 ///
 /// ```
-/// use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, rqa};
+/// use roadchaos_rqa::{Engine, Norm, Points, Profile, Progress, Settings, rqa};
 /// // a period-4 signal: every recurrence lies on a full diagonal
 /// let x: Vec<f64> = (0..200).map(|i| (i % 4) as f64).collect();
 /// let p = Points::from_columns(vec![x]).unwrap();
-/// let a = rqa(&p, &Settings::new(Norm::Euclidean, 0.1, Profile::Paper), Engine::MatrixFree).unwrap();
+/// let a = rqa(&p, &Settings::new(Norm::Euclidean, 0.1, Profile::Paper), Engine::MatrixFree, &Progress::new()).unwrap();
 /// assert_eq!(a.measures.det, 1.0);
 /// assert_eq!(a.measures.l_max, 196); // diagonal k = ±4 (the LOI, 200, is left out)
 /// ```
-pub fn rqa(x: &Points, settings: &Settings, engine: Engine) -> Result<Analysis, RqaError> {
-    rqa_with_progress(x, settings, engine, &Progress::new())
-}
-
-/// [`rqa`], reporting its progress to `progress` (read it from another thread).
-pub fn rqa_with_progress(
+///
+/// `progress` counts the matrix entries tested (read it from another thread);
+/// [`Progress::cancel`] stops the run with [`RqaError::Cancelled`].
+pub fn rqa(
     x: &Points,
     settings: &Settings,
     engine: Engine,
     progress: &Progress,
 ) -> Result<Analysis, RqaError> {
     check_conventions(&settings.conventions)?;
-    let eps = resolve_epsilon_with_progress(x, settings, progress)?;
+    let eps = resolve_epsilon(x, settings, progress)?;
     let c = settings.conventions;
-    progress.unless_cancelled(with_source(
-        x,
-        None,
-        settings.norm,
-        eps,
-        c.comparison,
-        |src| finish(src, eps, &c, engine, progress),
-    ))
+    unless_cancelled(
+        progress,
+        with_source(x, None, settings.norm, eps, c.comparison, |src| {
+            finish(src, eps, &c, engine, progress)
+        }),
+    )
 }
 
 /// Cross-recurrence analysis `R_ij = [|x_i − y_j| ≤ ε]` of two series in the same space (any
 /// lengths). The matrix is not symmetric and the LOI is not special: set the Theiler windows to
 /// 0 unless the series are time-aligned. A [`Threshold`] relative to the data is taken from `x`.
+///
+/// `progress` counts the matrix entries tested (read it from another thread);
+/// [`Progress::cancel`] stops the run with [`RqaError::Cancelled`].
 pub fn cross_rqa(
-    x: &Points,
-    y: &Points,
-    settings: &Settings,
-    engine: Engine,
-) -> Result<Analysis, RqaError> {
-    cross_rqa_with_progress(x, y, settings, engine, &Progress::new())
-}
-
-/// [`cross_rqa`], reporting its progress to `progress` (read it from another thread).
-pub fn cross_rqa_with_progress(
     x: &Points,
     y: &Points,
     settings: &Settings,
@@ -215,32 +204,22 @@ pub fn cross_rqa_with_progress(
 ) -> Result<Analysis, RqaError> {
     check_conventions(&settings.conventions)?;
     same_dims(x, y)?;
-    let eps = resolve_epsilon_with_progress(x, settings, progress)?;
+    let eps = resolve_epsilon(x, settings, progress)?;
     let c = settings.conventions;
-    progress.unless_cancelled(with_source(
-        x,
-        Some(y),
-        settings.norm,
-        eps,
-        c.comparison,
-        |src| finish(src, eps, &c, engine, progress),
-    ))
+    unless_cancelled(
+        progress,
+        with_source(x, Some(y), settings.norm, eps, c.comparison, |src| {
+            finish(src, eps, &c, engine, progress)
+        }),
+    )
 }
 
 /// Joint-recurrence analysis `R_ij = R^x_ij ∧ R^y_ij` of two equally long series, each with its
 /// own norm and threshold; the conventions are those of `sx`. `epsilon` in the result is `x`'s.
+///
+/// `progress` counts the matrix entries tested (read it from another thread);
+/// [`Progress::cancel`] stops the run with [`RqaError::Cancelled`].
 pub fn joint_rqa(
-    x: &Points,
-    sx: &Settings,
-    y: &Points,
-    sy: &Settings,
-    engine: Engine,
-) -> Result<Analysis, RqaError> {
-    joint_rqa_with_progress(x, sx, y, sy, engine, &Progress::new())
-}
-
-/// [`joint_rqa`], reporting its progress to `progress` (read it from another thread).
-pub fn joint_rqa_with_progress(
     x: &Points,
     sx: &Settings,
     y: &Points,
@@ -251,15 +230,18 @@ pub fn joint_rqa_with_progress(
     check_conventions(&sx.conventions)?;
     same_len(x, y)?;
     let (ex, ey) = (
-        resolve_epsilon_with_progress(x, sx, progress)?,
-        resolve_epsilon_with_progress(y, sy, progress)?,
+        resolve_epsilon(x, sx, progress)?,
+        resolve_epsilon(y, sy, progress)?,
     );
     let c = sx.conventions;
-    progress.unless_cancelled(with_source(x, None, sx.norm, ex, c.comparison, |a| {
-        with_source(y, None, sy.norm, ey, c.comparison, |b| {
-            finish(&JointSource { a, b }, ex, &c, engine, progress)
-        })
-    }))
+    unless_cancelled(
+        progress,
+        with_source(x, None, sx.norm, ex, c.comparison, |a| {
+            with_source(y, None, sy.norm, ey, c.comparison, |b| {
+                finish(&JointSource { a, b }, ex, &c, engine, progress)
+            })
+        }),
+    )
 }
 
 /// The bit-packed recurrence matrix of `x` (for plots and the recurrent pairs), and its ε.
@@ -268,7 +250,7 @@ pub fn recurrence_matrix(
     x: &Points,
     settings: &Settings,
 ) -> Result<(RecurrenceMatrix, f64), RqaError> {
-    let eps = resolve_epsilon(x, settings)?;
+    let eps = resolve_epsilon(x, settings, &Progress::new())?;
     Ok((
         with_source(
             x,
@@ -290,7 +272,7 @@ pub fn cross_recurrence_matrix(
     settings: &Settings,
 ) -> Result<(RecurrenceMatrix, f64), RqaError> {
     same_dims(x, y)?;
-    let eps = resolve_epsilon(x, settings)?;
+    let eps = resolve_epsilon(x, settings, &Progress::new())?;
     Ok((
         with_source(
             x,
@@ -313,7 +295,10 @@ pub fn joint_recurrence_matrix(
     sy: &Settings,
 ) -> Result<(RecurrenceMatrix, f64), RqaError> {
     same_len(x, y)?;
-    let (ex, ey) = (resolve_epsilon(x, sx)?, resolve_epsilon(y, sy)?);
+    let (ex, ey) = (
+        resolve_epsilon(x, sx, &Progress::new())?,
+        resolve_epsilon(y, sy, &Progress::new())?,
+    );
     let comparison = sx.conventions.comparison;
     let matrix = with_source(x, None, sx.norm, ex, comparison, |a| {
         with_source(y, None, sy.norm, ey, comparison, |b| {

@@ -95,12 +95,12 @@ impl LineBootstrap {
 /// windows have it), each sample's measures computed as a window's are.
 ///
 /// ```
-/// use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, line_bootstrap, windowed_rqa};
+/// use roadchaos_rqa::{Engine, Norm, Points, Profile, Progress, Settings, line_bootstrap, windowed_rqa};
 /// let mut z = 0.3;
 /// let x: Vec<f64> = (0..3000).map(|_| { z = 4.0 * z * (1.0 - z); z }).collect();
 /// let p = Points::delay_embedding(&x, 2, 1).unwrap();
 /// let s = Settings::new(Norm::Euclidean, 0.05, Profile::Paper);
-/// let windows = windowed_rqa(&p, &s, 500, 250, Engine::MatrixFree).unwrap();
+/// let windows = windowed_rqa(&p, &s, 500, 250, Engine::MatrixFree, &Progress::new()).unwrap();
 /// let band = line_bootstrap(&windows, &s.conventions, 200, 1).unwrap();
 /// let (name, det) = band.significance(&windows[3])[0];
 /// assert_eq!(name, "DET");

@@ -1,7 +1,7 @@
 //! The correlation sum and a correlation-dimension estimate from its scaling region
 //! (Grassberger & Procaccia: `D2 = log C(ε) / log(ε/ε0) + const` for small ε).
 
-use crate::{Comparison, Conventions, Norm, Points, Profile, RqaError, recurrence_rates};
+use crate::{Comparison, Conventions, Norm, Points, Profile, Progress, RqaError, recurrence_rates};
 
 /// The correlation sum `C(ε) = #{(i, j): |i − j| >= w, |x_i − x_j| ≤ ε} / #{(i, j): |i − j| >= w}`
 /// for every ε (Grassberger & Procaccia 1983), `w = max(theiler, 1)`: the recurrence rate with
@@ -17,7 +17,7 @@ pub fn correlation_sum(
         theiler_rr: theiler.max(1),
         ..Profile::Paper.conventions()
     };
-    recurrence_rates(x, norm, eps, &conv)
+    recurrence_rates(x, norm, eps, &conv, &Progress::new())
 }
 
 /// A least-squares line through `(ln ε, ln C)` on a scaling region.

@@ -1,6 +1,7 @@
 //! Passes over all pair distances without storing them: the phase-space diameter, RR(ε) for many
 //! ε at once, and the exact ε of a target recurrence rate by selection.
 
+use crate::error::unless_cancelled;
 use crate::kernel::{NormKernel, with_norm_kernel};
 use crate::{Comparison, Conventions, Norm, Points, Progress, RqaError};
 use roadchaos_parallel::fold_range;
@@ -107,23 +108,16 @@ fn cells_outside(n: usize, w: usize) -> u64 {
 /// Theiler window from `conv`): `O(N)` memory, `O(N² log K)` time.
 ///
 /// ```
-/// use roadchaos_rqa::{Norm, Points, Profile, recurrence_rates};
+/// use roadchaos_rqa::{Norm, Points, Profile, Progress, recurrence_rates};
 /// let p = Points::from_columns(vec![vec![0.0, 1.0, 3.0]]).unwrap();
-/// let rr = recurrence_rates(&p, Norm::Euclidean, &[0.5, 1.0, 2.5], &Profile::Paper.conventions()).unwrap();
+/// let rr = recurrence_rates(&p, Norm::Euclidean, &[0.5, 1.0, 2.5], &Profile::Paper.conventions(), &Progress::new()).unwrap();
 /// // pairs at distance 1, 2, 3; with the LOI: 3/9, 5/9, 7/9
 /// assert_eq!(rr, vec![3.0 / 9.0, 5.0 / 9.0, 7.0 / 9.0]);
 /// ```
+///
+/// `progress` counts the pairs compared; [`Progress::cancel`] stops the pass with
+/// [`RqaError::Cancelled`].
 pub fn recurrence_rates(
-    x: &Points,
-    norm: Norm,
-    eps: &[f64],
-    conv: &Conventions,
-) -> Result<Vec<f64>, RqaError> {
-    recurrence_rates_with_progress(x, norm, eps, conv, &Progress::new())
-}
-
-/// [`recurrence_rates`], stopped by [`Progress::cancel`] from another thread.
-pub fn recurrence_rates_with_progress(
     x: &Points,
     norm: Norm,
     eps: &[f64],
@@ -167,7 +161,7 @@ pub fn recurrence_rates_with_progress(
             a
         },
     );
-    let counts = progress.unless_cancelled(counts)?;
+    let counts = unless_cancelled(progress, counts)?;
     let n = x.len();
     let loi = if conv.theiler_rr == 0 { n as u64 } else { 0 };
     let cells = cells_outside(n, conv.theiler_rr) as f64;
@@ -197,24 +191,17 @@ pub fn recurrence_rates_with_progress(
 /// makes nothing recurrent).
 ///
 /// ```
-/// use roadchaos_rqa::{Conventions, Norm, Points, Profile, epsilon_for_recurrence_rate};
+/// use roadchaos_rqa::{Conventions, Norm, Points, Profile, Progress, epsilon_for_recurrence_rate};
 /// // pair distances 1, 2, 3, 4, 6, 7, 8, 12, 14, 15; RR(ε = 1) = (5 + 2) / 25 = 0.28
 /// let p = Points::from_columns(vec![vec![0.0, 1.0, 3.0, 7.0, 15.0]]).unwrap();
 /// let c = Profile::Paper.conventions();
-/// assert_eq!(epsilon_for_recurrence_rate(&p, Norm::Euclidean, 0.28, &c).unwrap(), 1.0);
-/// assert_eq!(epsilon_for_recurrence_rate(&p, Norm::Euclidean, 0.2, &c).unwrap(), 0.0);
+/// assert_eq!(epsilon_for_recurrence_rate(&p, Norm::Euclidean, 0.28, &c, &Progress::new()).unwrap(), 1.0);
+/// assert_eq!(epsilon_for_recurrence_rate(&p, Norm::Euclidean, 0.2, &c, &Progress::new()).unwrap(), 0.0);
 /// ```
+///
+/// `progress` counts the pairs compared; [`Progress::cancel`] stops the pass with
+/// [`RqaError::Cancelled`].
 pub fn epsilon_for_recurrence_rate(
-    x: &Points,
-    norm: Norm,
-    target: f64,
-    conv: &Conventions,
-) -> Result<f64, RqaError> {
-    epsilon_for_recurrence_rate_with_progress(x, norm, target, conv, &Progress::new())
-}
-
-/// [`epsilon_for_recurrence_rate`], stopped by [`Progress::cancel`] from another thread.
-pub fn epsilon_for_recurrence_rate_with_progress(
     x: &Points,
     norm: Norm,
     target: f64,
@@ -278,7 +265,7 @@ pub fn epsilon_for_recurrence_rate_with_progress(
                 a
             },
         );
-        let hist = progress.unless_cancelled(hist)?;
+        let hist = unless_cancelled(progress, hist)?;
         let mut cum = 0u64;
         let mut b = 0;
         while b < BINS && cum + hist[b] < rank {
@@ -314,7 +301,7 @@ pub fn epsilon_for_recurrence_rate_with_progress(
                     a
                 },
             );
-            progress.unless_cancelled(())?;
+            unless_cancelled(progress, ())?;
             let r = (rank as usize).clamp(1, vals.len().max(1)) - 1;
             if vals.is_empty() {
                 return Ok(finish(blo));

@@ -5,7 +5,7 @@
 
 use crate::kernel::{BLOCK_WORDS, Source};
 use crate::lines::{Histograms, diagonal_len};
-use crate::{Border, Conventions};
+use crate::{Border, Conventions, Progress};
 
 /// Which engine computes the line statistics.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -18,60 +18,6 @@ pub enum Engine {
     /// Each entry computed once (auto-recurrence: those of the upper triangle), in 64 × 64
     /// tiles that feed the diagonal, vertical and white lines at once.
     MatrixFree,
-}
-
-/// Progress of a running analysis, readable from another thread: `done` of `total` units of
-/// work, matrix entries tested for one analysis (the engines add to `done` per tile, diagonal
-/// or column), windows for [`windowed_rqa_with_progress`](crate::windowed_rqa_with_progress).
-/// Both are relaxed atomics.
-///
-/// Also the way to stop a run from another thread (Ctrl-C in an interactive session):
-/// after [`cancel`](Self::cancel) the engines skip the work that is left (checked before each
-/// tile, column, window or diagonal of a pass over the pairs) and the `*_with_progress` call
-/// returns [`RqaError::Cancelled`](crate::RqaError::Cancelled), never a partial result.
-#[derive(Debug, Default)]
-pub struct Progress {
-    done: std::sync::atomic::AtomicU64,
-    total: std::sync::atomic::AtomicU64,
-    cancelled: std::sync::atomic::AtomicBool,
-}
-
-impl Progress {
-    /// A fresh counter.
-    pub fn new() -> Self {
-        Self::default()
-    }
-    /// `(done, total)` entries.
-    pub fn get(&self) -> (u64, u64) {
-        use std::sync::atomic::Ordering::Relaxed;
-        (self.done.load(Relaxed), self.total.load(Relaxed))
-    }
-    /// Asks the run to stop as soon as it can (from any thread).
-    pub fn cancel(&self) {
-        self.cancelled
-            .store(true, std::sync::atomic::Ordering::Relaxed);
-    }
-    /// Whether [`cancel`](Self::cancel) was called.
-    pub fn is_cancelled(&self) -> bool {
-        self.cancelled.load(std::sync::atomic::Ordering::Relaxed)
-    }
-    /// `Err(Cancelled)` once [`cancel`](Self::cancel) was called, else `value`: what every
-    /// `*_with_progress` function returns after its run, so that a result computed with
-    /// skipped work never leaves the crate.
-    pub(crate) fn unless_cancelled<T>(&self, value: T) -> Result<T, crate::RqaError> {
-        if self.is_cancelled() {
-            Err(crate::RqaError::Cancelled)
-        } else {
-            Ok(value)
-        }
-    }
-    pub(crate) fn add_total(&self, n: u64) {
-        self.total
-            .fetch_add(n, std::sync::atomic::Ordering::Relaxed);
-    }
-    pub(crate) fn advance(&self, n: u64) {
-        self.done.fetch_add(n, std::sync::atomic::Ordering::Relaxed);
-    }
 }
 
 /// Recurrence counts per diagonal `k = j − i`, indexed by `k + rows − 1`.

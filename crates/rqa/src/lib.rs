@@ -34,20 +34,18 @@
 //!   `surrogate_test_with` tests further `Statistics` of the points the same way (a network's
 //!   transitivity: [`network_statistics`]); `line_bootstrap` gives windowed RQA its confidence
 //!   band (Marwan et al. 2013: the pooled line lengths resampled) and each window's p-values.
-//! - Long runs report to a [`Progress`] read from another thread (a progress bar), which can
-//!   also stop them ([`Progress::cancel`]: [`RqaError::Cancelled`]): [`rqa_with_progress`],
-//!   [`cross_rqa_with_progress`], [`joint_rqa_with_progress`], [`windowed_rqa_with_progress`],
-//!   [`recurrence_rates_with_progress`], [`epsilon_for_recurrence_rate_with_progress`],
-//!   [`resolve_epsilon_with_progress`].
+//! - Every function that passes over the pairs takes a [`Progress`] last: read from another
+//!   thread (a progress bar), it can also stop the run ([`Progress::cancel`]:
+//!   [`RqaError::Cancelled`]). Pass `&Progress::new()` for neither.
 //!
 //! Errors are values: [`RqaError`] names the offending input.
 //!
 //! # Example
 //! ```
-//! use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, rqa};
+//! use roadchaos_rqa::{Engine, Norm, Points, Profile, Progress, Settings, rqa};
 //! let x: Vec<f64> = (0..500).map(|i| (0.3 * i as f64).sin()).collect();
 //! let p = Points::delay_embedding(&x, 2, 3).unwrap();
-//! let a = rqa(&p, &Settings::new(Norm::Euclidean, 0.05, Profile::Paper), Engine::MatrixFree).unwrap();
+//! let a = rqa(&p, &Settings::new(Norm::Euclidean, 0.05, Profile::Paper), Engine::MatrixFree, &Progress::new()).unwrap();
 //! assert!(a.measures.det > 0.9 && a.measures.rr > 0.0);
 //! ```
 #![deny(missing_docs)]
@@ -75,23 +73,19 @@ mod transpose;
 mod windowed;
 
 pub use analysis::{
-    Analysis, cross_recurrence_matrix, cross_rqa, cross_rqa_with_progress, joint_recurrence_matrix,
-    joint_rqa, joint_rqa_with_progress, memory_estimate, recurrence_matrix, resolve_epsilon,
-    resolve_epsilon_with_progress, rqa, rqa_with_progress,
+    Analysis, cross_recurrence_matrix, cross_rqa, joint_recurrence_matrix, joint_rqa,
+    memory_estimate, recurrence_matrix, resolve_epsilon, rqa,
 };
 #[cfg(feature = "surrogates")]
 pub use confidence::{Band, LineBootstrap, line_bootstrap};
 pub use correlation::{ScalingFit, correlation_dimension, correlation_sum};
-pub use distances::{
-    diameter, epsilon_for_recurrence_rate, epsilon_for_recurrence_rate_with_progress,
-    recurrence_rates, recurrence_rates_with_progress,
-};
+pub use distances::{diameter, epsilon_for_recurrence_rate, recurrence_rates};
 pub use embedding::{
     Cao, DelayChoice, DelayRule, DimensionChoice, FalseNeighbourSettings, autocorrelation, cao,
     choose_delay, choose_dimension, dimension_by_cao, dimension_by_false_neighbours,
     false_nearest_neighbours, first_at_or_below, first_minimum, mutual_information,
 };
-pub use engine::{Engine, Progress, RecurrenceMatrix};
+pub use engine::{Engine, RecurrenceMatrix};
 pub use error::RqaError;
 pub use lines::Histograms;
 pub use measures::{Measures, trend};
@@ -101,11 +95,12 @@ pub use partial::{
 pub use points::{MAX_POINTS, Points};
 pub use recurrence_network::{
     NETWORK_STATISTICS, RecurrenceNetwork, network_bytes, network_statistics, recurrence_network,
-    recurrence_network_with_progress, transitivity_dimension,
+    transitivity_dimension,
 };
 /// The measures of networks ([`Graph`](network::Graph): clustering, transitivity, paths): the
 /// crate `roadchaos-network`, re-exported.
 pub use roadchaos_network as network;
+pub use roadchaos_parallel::Progress;
 /// The surrogate generators and the [`Significance`](surrogates::Significance) of a statistic
 /// (feature `surrogates`): the crate `roadchaos-surrogates`, re-exported.
 #[cfg(feature = "surrogates")]
@@ -118,7 +113,7 @@ pub use significance::{
     Statistics, SurrogateInput, SurrogateMethod, SurrogateRun, SurrogateTest, recurrence_twins,
     surrogate_test, surrogate_test_memory, surrogate_test_with,
 };
-pub use windowed::{Window, windowed_rqa, windowed_rqa_with_progress};
+pub use windowed::{Window, windowed_rqa};
 
 /// The README's example, compiled and run as a doctest.
 #[doc = include_str!("../README.md")]

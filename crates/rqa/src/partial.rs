@@ -20,12 +20,13 @@
 //! integer, so the merged [`Analysis`] equals [`rqa`](crate::rqa)'s (`cross_rqa`'s for two
 //! series) exactly.
 
-use crate::engine::{DiagonalCounts, Progress, diagonal_at};
+use crate::engine::{DiagonalCounts, diagonal_at};
 use crate::kernel::{Source, with_source};
 use crate::lines::{Ends, Histograms};
 use crate::measures::Measures;
 use crate::tiles::sweep;
 use crate::{Analysis, Border, Conventions, Norm, Points, RqaError, Settings, resolve_epsilon};
+use roadchaos_parallel::Progress;
 
 /// A run of recurrences that touches an end of a part's stretch of one diagonal: the part
 /// cannot tell how long the line is, its neighbours hold the rest.
@@ -180,7 +181,7 @@ fn partial_of(
     if parts == 0 || part >= parts || parts > cols {
         return Err(RqaError::BadPart { part, parts, cols });
     }
-    let eps = resolve_epsilon(x, settings)?;
+    let eps = resolve_epsilon(x, settings, &Progress::new())?;
     let c = settings.conventions;
     Ok(with_source(x, y, settings.norm, eps, c.comparison, |src| {
         let columns = part_columns(src.cols(), src.symmetric(), part, parts);

@@ -2,11 +2,11 @@
 //! its main diagonal read as the adjacency matrix of an undirected network, whose nodes are the
 //! points. Built from neighbour lists, column by column, never as an `N × N` matrix.
 
-use crate::engine::Progress;
+use crate::error::unless_cancelled;
 use crate::kernel::{BLOCK_WORDS, Source, with_source};
 use crate::{Points, RqaError, Settings, resolve_epsilon};
 use roadchaos_network::Graph;
-use roadchaos_parallel::{for_each_mut, map_in_order};
+use roadchaos_parallel::{Progress, for_each_mut, map_in_order};
 
 /// Columns per task while the neighbour lists are built.
 const COLUMNS_PER_TASK: usize = 16;
@@ -32,23 +32,17 @@ pub struct RecurrenceNetwork {
 /// ([`network_bytes`]) before the second stores them, 4 bytes per link end.
 ///
 /// ```
-/// use roadchaos_rqa::{Norm, Points, Profile, Settings, recurrence_network};
+/// use roadchaos_rqa::{Norm, Points, Profile, Progress, Settings, recurrence_network};
 /// // points on a line, 0.1 apart: each recurs with its nearest neighbours at ε = 0.15
 /// let p = Points::from_columns(vec![(0..50).map(|i| 0.1 * i as f64).collect()]).unwrap();
-/// let net = recurrence_network(&p, &Settings::new(Norm::Maximum, 0.15, Profile::Pyunicorn), None).unwrap();
+/// let net = recurrence_network(&p, &Settings::new(Norm::Maximum, 0.15, Profile::Pyunicorn), None, &Progress::new()).unwrap();
 /// assert_eq!(net.graph.link_count(), 49); // a path: no triangles
 /// assert_eq!(net.graph.transitivity(), Some(0.0));
 /// ```
+///
+/// `progress` counts the `2 N²` matrix entries tested; [`Progress::cancel`] stops the run with
+/// [`RqaError::Cancelled`].
 pub fn recurrence_network(
-    points: &Points,
-    settings: &Settings,
-    max_bytes: Option<u64>,
-) -> Result<RecurrenceNetwork, RqaError> {
-    recurrence_network_with_progress(points, settings, max_bytes, &Progress::new())
-}
-
-/// [`recurrence_network`], reporting its progress (`2 N²` matrix entries) to `progress`.
-pub fn recurrence_network_with_progress(
     points: &Points,
     settings: &Settings,
     max_bytes: Option<u64>,
@@ -63,12 +57,12 @@ pub fn recurrence_network_with_progress(
             },
         ));
     }
-    let eps = resolve_epsilon(points, settings)?;
+    let eps = resolve_epsilon(points, settings, progress)?;
     let theiler = settings.conventions.theiler_diagonal.max(1);
     let c = settings.conventions;
     let graph = with_source(points, None, settings.norm, eps, c.comparison, |src| {
         progress.add_total(2 * (n as u64) * (n as u64));
-        let degrees = column_degrees(src, theiler, progress);
+        let degrees = unless_cancelled(progress, column_degrees(src, theiler, progress))?;
         let links = degrees.iter().map(|&k| k as u64).sum::<u64>() / 2;
         let bytes = network_bytes(n, links);
         if let Some(max) = max_bytes
@@ -80,7 +74,8 @@ pub fn recurrence_network_with_progress(
                 max_bytes: max,
             });
         }
-        let (offsets, neighbours) = column_lists(src, theiler, &degrees, progress);
+        let (offsets, neighbours) =
+            unless_cancelled(progress, column_lists(src, theiler, &degrees, progress))?;
         Ok(Graph::from_neighbour_lists(offsets, neighbours)?)
     })?;
     Ok(RecurrenceNetwork {
@@ -114,7 +109,7 @@ pub fn network_statistics(
     settings: &Settings,
     max_bytes: Option<u64>,
 ) -> Result<Vec<Option<f64>>, RqaError> {
-    let g = recurrence_network(points, settings, max_bytes)?.graph;
+    let g = recurrence_network(points, settings, max_bytes, &Progress::new())?.graph;
     let c = g.clustering();
     Ok(vec![
         c.transitivity,
@@ -156,6 +151,9 @@ fn column_degrees(src: &dyn Source, theiler: usize, progress: &Progress) -> Vec<
         .map(|j| j..(j + COLUMNS_PER_TASK).min(n))
         .collect();
     map_in_order(&tasks, |columns| {
+        if progress.is_cancelled() {
+            return vec![0; columns.len()];
+        }
         let mut col = vec![0u64; n.div_ceil(64)];
         let degrees: Vec<usize> = columns
             .clone()
@@ -194,6 +192,9 @@ fn column_lists(
         rest = tail;
     }
     for_each_mut(&mut tasks, |(columns, lists)| {
+        if progress.is_cancelled() {
+            return;
+        }
         let mut col = vec![0u64; n.div_ceil(64)];
         let mut at = 0;
         for j in columns.clone() {

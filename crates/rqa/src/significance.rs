@@ -8,7 +8,7 @@ use roadchaos_surrogates::{
 use crate::kernel::{RecurrenceTest, distance, with_norm_kernel};
 use crate::{
     Analysis, Engine, Measures, Points, Progress, RqaError, Settings, Threshold, resolve_epsilon,
-    rqa_with_progress,
+    rqa,
 };
 use roadchaos_parallel::map_in_order;
 
@@ -253,14 +253,14 @@ pub fn surrogate_test_with(
         }
         Ok(values)
     };
-    let observed = rqa_with_progress(points, settings, engine, &Progress::new())?;
+    let observed = rqa(points, settings, engine, &Progress::new())?;
     let observed_statistics = statistics_of(points, &observed)?;
     progress.advance(1);
     let analyse = |p: &Points, seed: u64, iterations: usize, spectral_error: Option<f64>| {
         if progress.is_cancelled() {
             return Err(RqaError::Cancelled);
         }
-        let run = rqa_with_progress(p, settings, engine, &Progress::new()).and_then(|a| {
+        let run = rqa(p, settings, engine, &Progress::new()).and_then(|a| {
             Ok(SurrogateRun {
                 seed,
                 epsilon: a.epsilon,
@@ -319,7 +319,7 @@ pub fn recurrence_twins(
     settings: &Settings,
     min_separation: usize,
 ) -> Result<Twins, RqaError> {
-    let eps = resolve_epsilon(points, settings)?;
+    let eps = resolve_epsilon(points, settings, &Progress::new())?;
     Ok(twins_at(points, eps, settings, min_separation))
 }
 

@@ -24,12 +24,12 @@ use std::ops::Range;
 use std::sync::Mutex;
 
 use crate::columns::{ColumnBlock, PendingLines, Simd};
-use crate::engine::{DiagonalCounts, Progress};
+use crate::engine::DiagonalCounts;
 use crate::kernel::Source;
 use crate::lines::{Histograms, Rules, Tracker, nonzero};
 use crate::transpose::Transposer;
 use crate::{Border, Conventions};
-use roadchaos_parallel::{for_each_in, worker_count, worker_index};
+use roadchaos_parallel::{Progress, for_each_in, worker_count, worker_index};
 
 /// A block of 64 consecutive diagonal trackers with their recurrence counts.
 pub(crate) struct TrackerBlock {

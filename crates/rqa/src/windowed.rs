@@ -15,19 +15,10 @@ pub struct Window {
 
 /// RQA of the windows `[s, s + window)` for `s = 0, step, 2 step, …` that fit in the series; the
 /// threshold rule is applied in each window (a fixed ε is the same everywhere).
+///
+/// `progress` counts windows: the total is set before the first starts, and each finished
+/// window adds one; [`Progress::cancel`] stops the run with [`RqaError::Cancelled`].
 pub fn windowed_rqa(
-    x: &Points,
-    settings: &Settings,
-    window: usize,
-    step: usize,
-    engine: Engine,
-) -> Result<Vec<Window>, RqaError> {
-    windowed_rqa_with_progress(x, settings, window, step, engine, &Progress::new())
-}
-
-/// [`windowed_rqa`], reporting its progress to `progress` in windows: the total is the number
-/// of windows, set before the first starts, and each finished window adds one.
-pub fn windowed_rqa_with_progress(
     x: &Points,
     settings: &Settings,
     window: usize,
@@ -48,7 +39,7 @@ pub fn windowed_rqa_with_progress(
         if progress.is_cancelled() {
             return Err(RqaError::Cancelled);
         }
-        let w = rqa(&x.slice(start, window), settings, engine)
+        let w = rqa(&x.slice(start, window), settings, engine, &Progress::new())
             .map(|analysis| Window { start, analysis });
         progress.advance(1);
         w

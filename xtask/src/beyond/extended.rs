@@ -18,6 +18,7 @@ use crate::context::{Context, Window, simulate_from, sprung_grid};
 use crate::error::{Error, Result};
 use crate::output::{Cell, Csv};
 use crate::plot::{Axes, Series};
+use roadchaos_parallel::Progress;
 
 /// Escape-time distribution of point '2' over initial states near the well bottom: survival
 /// function and escape rate (the paper's 3844.25 is one draw).
@@ -28,7 +29,7 @@ pub fn escape_stats(ctx: &Context) -> Result<Vec<PathBuf>> {
     let road = presets::POINT_2;
     let h = 0.005;
     let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted)?;
-    let times = escape_times(&car, road.omega, road.a, &ics, h, horizon)?;
+    let times = escape_times(&car, road.omega, road.a, &ics, h, horizon, &Progress::new())?;
     let mut csv = Csv::new(&["t [A1 t]", "P(T > t) [1]"]);
     for (tt, p) in survival(&times, horizon) {
         csv.row(&[tt, p]);
@@ -70,7 +71,7 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>> {
     let mut well = 0;
     let car = QuarterCarOscillator::new(presets::PAPER, Variant::AsPrinted)?;
     for &a in amps {
-        let b = safe_basin(&car, 1.5, a, &y0, &v0, 0.01, horizon)?;
+        let b = safe_basin(&car, 1.5, a, &y0, &v0, 0.01, horizon, &Progress::new())?;
         well = b.well_points();
         gim.row(&[a, b.gim(), b.lim(), b.integrity_factor()]);
         if (a - 0.08).abs() < 1e-12 {
@@ -132,7 +133,14 @@ pub fn windowed(ctx: &Context) -> Result<Vec<PathBuf>> {
     ])?;
     let (window, step) = if ctx.quick { (400, 400) } else { (500, 100) };
     let settings = Settings::new(Norm::Euclidean, 0.01, Profile::Paper);
-    let w = windowed_rqa(&p, &settings, window, step, Engine::MatrixFree)?;
+    let w = windowed_rqa(
+        &p,
+        &settings,
+        window,
+        step,
+        Engine::MatrixFree,
+        &Progress::new(),
+    )?;
     // the confidence band: bootstrap samples of the windows' pooled line lengths
     let draws = if ctx.quick { 199 } else { 999 };
     let band = line_bootstrap(&w, &settings.conventions, draws, BAND_SEED)?;
@@ -225,7 +233,7 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
     } else {
         RunLength::Settling(Settling::default())
     };
-    let points = sweep(&car, &omegas, &amps, time, length)?;
+    let points = sweep(&car, &omegas, &amps, time, length, &Progress::new())?;
     if variant == Variant::AsPrinted {
         // set once per run: the item runs once
         let _ = ctx.classes_from_rest.set(points.clone());
@@ -330,7 +338,7 @@ pub fn helmholtz(ctx: &Context) -> Result<Vec<PathBuf>> {
     } else {
         RunLength::Settling(Settling::default())
     };
-    let points = sweep(&ht, &omegas, &forces, time, length)?;
+    let points = sweep(&ht, &omegas, &forces, time, length, &Progress::new())?;
     let model = json!({
         "model": "helmholtz", "equations": "x'' + beta x' + x - x^2 = F sin(omega t)", "beta": beta,
         "escape": "x rises through 2 (twice the saddle x_s = 1)", "initial_state": "rest", "time": time,

@@ -4,7 +4,6 @@
 //! escape threshold at the same RMS road velocity.
 
 use std::path::PathBuf;
-use std::sync::atomic::AtomicUsize;
 use std::time::Instant;
 
 use roadchaos_drive::{Drive, EscapeMapCell, PhysicalScales, drive, escape_map};
@@ -18,6 +17,7 @@ use crate::context::Context;
 use crate::error::Result;
 use crate::output::{Cell, Csv, write_atomic};
 use crate::plot::{Axes, Series, plot, thin};
+use roadchaos_parallel::Progress;
 
 /// The scales every drive of the item uses, for the sidecars.
 fn scales_json() -> serde_json::Value {
@@ -38,7 +38,7 @@ fn one_drive(ctx: &Context, length: f64) -> Result<Vec<PathBuf>> {
     let spec = IsoRoadSpec::class(RoadClass::C, length, 1);
     let road = spec.generate()?;
     let d = Drive::paper_car(20.0);
-    let r = drive(&road, &d)?;
+    let r = drive(&road, &d, &Progress::new())?;
     let s = r.summary()?;
     let mut files = ctx.write_table("random_roads", "road_class_c", &road_table(&road), t, json!({
         "road": { "class": "C", "reference_psd [m^3]": spec.reference_psd, "waviness": spec.waviness, "band [cycles/m]": [spec.band.0, spec.band.1], "length [m]": length, "method": "random phase", "seed": spec.seed },
@@ -120,7 +120,7 @@ fn comfort(
         let road = IsoRoadSpec::class(class, length, 1).generate()?;
         let label = class.label().to_string();
         for &v in speeds {
-            let s = drive(&road, &Drive::paper_car(v))?.summary()?;
+            let s = drive(&road, &Drive::paper_car(v), &Progress::new())?.summary()?;
             csv.cells(&[
                 Cell::Label(&label),
                 Cell::Float(v),
@@ -174,7 +174,7 @@ fn escape(
         &cells,
         seeds,
         &Drive::paper_car(speeds[0]),
-        &AtomicUsize::new(0),
+        &Progress::new(),
     )?;
     let table = escape_map_table(&map);
     // the harmonic road a cos ωτ from rest, for as long as a 2 km drive at 20 m/s (100 s)
@@ -189,6 +189,7 @@ fn escape(
         &amps,
         horizon * scales.time_scale,
         RunLength::Settling(Settling::default()),
+        &Progress::new(),
     )?;
     let mut threshold = Csv::new(&[
         "omega [rad/time]",

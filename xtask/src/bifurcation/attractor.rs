@@ -21,6 +21,7 @@ use crate::bifurcation::boundary::ON_ORBIT;
 use crate::context::{Context, quarter_car as car, quarter_car_family};
 use crate::error::Result;
 use crate::output::{Cell, Csv};
+use roadchaos_parallel::Progress;
 
 /// The columns of the attractor followed up a.
 const ATTRACTOR_COLUMNS: [&str; 14] = [
@@ -81,7 +82,7 @@ fn escape_from_rest(
     let mut csv = Csv::new(&["a [forcing amplitude]", "outcome", "escape_time [time]"]);
     let mut outcomes = Vec::with_capacity(values.len());
     for &a in &values {
-        let te = escape_times(osc, OMEGA, a, &[osc.rest()], h, horizon)?[0];
+        let te = escape_times(osc, OMEGA, a, &[osc.rest()], h, horizon, &Progress::new())?[0];
         outcomes.push(te.is_some());
         csv.cells(&[
             Cell::Float(a),

@@ -29,6 +29,7 @@ use crate::context::{
 };
 use crate::error::{Error, Result};
 use crate::output::{Cell, Csv};
+use roadchaos_parallel::Progress;
 
 const OMEGA: f64 = 1.5;
 const VARIANT: Variant = Variant::AsPrinted;
@@ -257,7 +258,14 @@ fn diagram_in_a(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<D
         .map(|i| 0.10 + 0.0225 * i as f64 / (count - 1) as f64)
         .collect();
     let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT)?;
-    let diagram = stroboscopic(&family_a, &amps, [0.0; 4], &ds, &|y| osc.escaped(y))?;
+    let diagram = stroboscopic(
+        &family_a,
+        &amps,
+        [0.0; 4],
+        &ds,
+        &|y| osc.escaped(y),
+        &Progress::new(),
+    )?;
     let escaped = (
         diagram.up.strobe.iter().filter(|s| s.is_none()).count(),
         diagram.down.strobe.iter().filter(|s| s.is_none()).count(),
@@ -319,7 +327,15 @@ fn spectra(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<()> {
     let mut windows = Vec::new();
     let mut floquet = Vec::new();
     for (k, road) in [presets::POINT_1, presets::POINT_2].iter().enumerate() {
-        let escape = escape_times(&osc, road.omega, road.a, &[osc.rest()], h, longest + 100.0)?[0];
+        let escape = escape_times(
+            &osc,
+            road.omega,
+            road.a,
+            &[osc.rest()],
+            h,
+            longest + 100.0,
+            &Progress::new(),
+        )?[0];
         let (transient, duration) = match escape {
             Some(te) => (0.0, (te - 100.0).min(longest)),
             None => (SPECTRUM_TRANSIENT, SPECTRUM_DURATION),

@@ -20,6 +20,7 @@ use serde_json::json;
 use crate::context::{Context, SHOOTING_SEGMENTS, quarter_car_family};
 use crate::error::Result;
 use crate::output::{Cell, Csv};
+use roadchaos_parallel::Progress;
 
 /// The item (see the module's documentation).
 pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>> {
@@ -32,6 +33,7 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>> {
         &amps,
         1000.0,
         RunLength::Settling(Settling::default()),
+        &Progress::new(),
     )?;
     let qp: Vec<(f64, f64, f64, Option<f64>)> = points
         .iter()

@@ -15,6 +15,7 @@ use crate::context::{Context, POINTS, Window, simulate_from, sprung_grid};
 use crate::error::{Error, Result};
 use crate::output::{Cell, Csv, write_atomic};
 use crate::plot::{Axes, Series, plot};
+use roadchaos_parallel::Progress;
 
 /// Table 1 of the paper: RR, DET, LAM, L_ENTR for '1' and '2'.
 pub const PAPER_TABLE1: [[f64; 4]; 2] = [
@@ -101,6 +102,7 @@ pub(crate) fn measures(p: &Points, norm: Norm) -> Result<[f64; 4]> {
         p,
         &Settings::new(norm, EPS, Profile::Paper),
         Engine::MatrixFree,
+        &Progress::new(),
     )?;
     Ok([
         a.measures.rr,
@@ -423,6 +425,7 @@ pub fn fig10(ctx: &Context) -> Result<Vec<PathBuf>> {
             h.norm,
             &eps,
             &Profile::Paper.conventions(),
+            &Progress::new(),
         )?);
     }
     let mut csv = Csv::new(&["epsilon [units of a]", "RR_point1 [1]", "RR_point2 [1]"]);

@@ -4,7 +4,9 @@
 
 use std::f64::consts::TAU;
 
-use roadchaos_bifurcation::{DiagramSettings, Forced, attractor_lost, follow, stroboscopic};
+use roadchaos_bifurcation::{
+    DiagramSettings, Forced, Progress, attractor_lost, follow, stroboscopic,
+};
 use roadchaos_ode::{Jacobian, System};
 
 const C: f64 = 0.2;
@@ -52,8 +54,24 @@ fn follow_is_the_diagrams_up_sweep() {
     let values: Vec<f64> = (0..12).map(|i| 0.1 + 0.05 * i as f64).collect();
     let out = |y: &[f64; 2]| y[0].abs() > Y;
     let sweep = follow(&f, &values, [0.0; 2], &SETTINGS, &out).unwrap();
-    let diagram = stroboscopic(&f, &values, [0.0; 2], &SETTINGS, &out).unwrap();
+    let diagram = stroboscopic(&f, &values, [0.0; 2], &SETTINGS, &out, &Progress::new()).unwrap();
     assert_eq!(sweep, diagram.up);
+}
+
+/// A `Progress` counts each value of both sweeps, and a cancelled one stops the diagram with
+/// `Cancelled`.
+#[test]
+fn progress_counts_both_sweeps_and_cancel_stops_the_diagram() {
+    use roadchaos_bifurcation::BifurcationError;
+    let f = family();
+    let values: Vec<f64> = (0..7).map(|i| 0.1 + 0.05 * i as f64).collect();
+    let out = |y: &[f64; 2]| y[0].abs() > Y;
+    let p = Progress::new();
+    stroboscopic(&f, &values, [0.0; 2], &SETTINGS, &out, &p).unwrap();
+    assert_eq!(p.get(), (14, 14));
+    p.cancel();
+    let e = stroboscopic(&f, &values, [0.0; 2], &SETTINGS, &out, &p).unwrap_err();
+    assert_eq!(e, BifurcationError::Cancelled);
 }
 
 #[test]

@@ -5,7 +5,7 @@
 
 use roadchaos_bifurcation::{
     Autonomous, BifurcationError, DiagramSettings, Forced, Kind, MapFamily, PeriodicOrbits,
-    PeriodicPoints, Settings, ZeroProblem, c64, continuation, correct, stroboscopic,
+    PeriodicPoints, Progress, Settings, ZeroProblem, c64, continuation, correct, stroboscopic,
     switch_at_period_doubling,
 };
 use roadchaos_ode::{Jacobian, System};
@@ -209,6 +209,7 @@ fn softening_duffing_folds_backbone_and_jumps() {
             steps_per_period: 128,
         },
         &|y| y[0].abs() > 3.0,
+        &Progress::new(),
     )
     .unwrap();
     let jump = |s: &roadchaos_bifurcation::Sweep<2>| {

@@ -6,13 +6,13 @@ use std::path::PathBuf;
 use clap::Args;
 use roadchaos_rqa::network::{Clustering, Graph, ShortestPaths};
 use roadchaos_rqa::{
-    Points, Progress, RecurrenceNetwork, Settings, Threshold, recurrence_network_with_progress,
+    Points, Progress, RecurrenceNetwork, Settings, Threshold, recurrence_network,
     transitivity_dimension,
 };
 use serde_json::{Value, json};
 
 use crate::error::CliError;
-use crate::limits::with_progress;
+use crate::limits::with_progress_bar;
 
 /// The options of a recurrence network (part of `roadchaos rqa`).
 #[derive(Debug, Args)]
@@ -64,10 +64,10 @@ pub fn run(
         *settings
     };
     let progress = Progress::new();
-    let network = with_progress(
+    let network = with_progress_bar(
         "network",
         || progress.get(),
-        || recurrence_network_with_progress(points, &resolved, Some(max_bytes), &progress),
+        || recurrence_network(points, &resolved, Some(max_bytes), &progress),
     )?;
     let clustering = network.graph.clustering();
     let paths = args.network_paths.then(|| network.graph.shortest_paths());

@@ -17,6 +17,7 @@ use serde_json::{Value, json};
 use super::args::Format;
 use super::output::{Inputs, to_csv, to_json};
 use crate::error::CliError;
+use roadchaos_parallel::Progress;
 
 /// What a part file says it is, checked before anything else is read from it.
 const FORMAT: &str = "roadchaos-rqa-part 3";
@@ -44,7 +45,7 @@ pub(crate) fn write_epsilon(
     let path = dir.join(EPSILON_NAME);
     let mut outputs = Outputs::new();
     let id = outputs.plan("--resolve-epsilon", &path)?;
-    let epsilon = resolve_epsilon(x, settings)?;
+    let epsilon = resolve_epsilon(x, settings, &Progress::new())?;
     eprintln!("rqa: epsilon = {epsilon}");
     let text = json_text(&json!({
         "format": EPSILON_FORMAT,

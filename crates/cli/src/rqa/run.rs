@@ -4,9 +4,8 @@ use std::io::Read as _;
 
 use roadchaos_files::{OutputId, Outputs, json_text};
 use roadchaos_rqa::{
-    Analysis, Engine, Points, Progress, Settings, cross_rqa_with_progress, joint_rqa_with_progress,
-    memory_estimate, recurrence_rates, resolve_epsilon, rqa_with_progress, surrogate_test_memory,
-    windowed_rqa_with_progress,
+    Analysis, Engine, Points, Progress, Settings, cross_rqa, joint_rqa, memory_estimate,
+    recurrence_rates, resolve_epsilon, rqa, surrogate_test_memory, windowed_rqa,
 };
 use serde_json::{Value, json};
 
@@ -19,7 +18,7 @@ use super::output::{
 };
 use super::surrogates::{self, Plan};
 use crate::error::CliError;
-use crate::limits::{check_memory, memory_limit_bytes, with_progress};
+use crate::limits::{check_memory, memory_limit_bytes, with_progress_bar};
 
 /// The bytes of an input (`-`: standard input), and its name for messages.
 fn read_input(path: &std::path::Path) -> Result<(Vec<u8>, String), CliError> {
@@ -363,10 +362,10 @@ fn auto_with_surrogates(
 /// The auto-recurrence analysis (and its network).
 fn auto(job: &Job) -> Result<Analysed, CliError> {
     let progress = Progress::new();
-    let a = with_progress(
+    let a = with_progress_bar(
         "RQA",
         || progress.get(),
-        || rqa_with_progress(&job.read.points, &job.settings, job.engine, &progress),
+        || rqa(&job.read.points, &job.settings, job.engine, &progress),
     )?;
     let network = job.network_of(a.epsilon)?;
     let body = match (job.args.format, &network) {
@@ -392,19 +391,19 @@ fn cross_or_joint(job: &Job) -> Result<Analysed, CliError> {
     let (y, second_input) = job.read.second.as_ref().expect("a second table was read");
     let progress = Progress::new();
     let (a, kind, second_epsilon) = if matches!(job.mode, Mode::Cross(_)) {
-        let a = with_progress(
+        let a = with_progress_bar(
             "cross RQA",
             || progress.get(),
-            || cross_rqa_with_progress(&job.read.points, y, &job.settings, job.engine, &progress),
+            || cross_rqa(&job.read.points, y, &job.settings, job.engine, &progress),
         )?;
         (a, "cross", None)
     } else {
-        let ey = resolve_epsilon(y, &job.settings)?;
-        let a = with_progress(
+        let ey = resolve_epsilon(y, &job.settings, &Progress::new())?;
+        let a = with_progress_bar(
             "joint RQA",
             || progress.get(),
             || {
-                joint_rqa_with_progress(
+                joint_rqa(
                     &job.read.points,
                     &job.settings,
                     y,
@@ -435,11 +434,11 @@ fn cross_or_joint(job: &Job) -> Result<Analysed, CliError> {
 /// The analysis of windows of `len` points every `step` (and their confidence band).
 fn windows(job: &Job, len: usize, step: usize) -> Result<Analysed, CliError> {
     let progress = Progress::new();
-    let w = with_progress(
+    let w = with_progress_bar(
         "windows",
         || progress.get(),
         || {
-            windowed_rqa_with_progress(
+            windowed_rqa(
                 &job.read.points,
                 &job.settings,
                 len,
@@ -489,6 +488,7 @@ fn rr_curve(job: &Job, eps: &[f64]) -> Result<Analysed, CliError> {
         job.settings.norm,
         eps,
         &job.settings.conventions,
+        &Progress::new(),
     )?;
     let body = match job.args.format {
         Format::Json => json_text(&rr_curve_json(

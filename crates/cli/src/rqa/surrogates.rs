@@ -14,7 +14,7 @@ use serde_json::{Map, Value, json};
 use super::embedding::Series;
 use super::output::{measure_cells, measures_json};
 use crate::error::CliError;
-use crate::limits::with_progress;
+use crate::limits::with_progress_bar;
 
 /// Surrogate kinds on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -199,7 +199,7 @@ pub fn run(
         of: &network,
     });
     let progress = Progress::new();
-    Ok(with_progress(
+    Ok(with_progress_bar(
         "surrogates",
         || progress.get(),
         || {

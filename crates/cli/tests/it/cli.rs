@@ -2,6 +2,7 @@
 
 use std::process::Command;
 
+use roadchaos_parallel::Progress;
 use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, rqa};
 
 fn bin() -> Command {
@@ -65,6 +66,7 @@ fn table1_measures_from_csv() {
         &p,
         &Settings::new(Norm::Euclidean, 0.05, Profile::Paper),
         Engine::MatrixFree,
+        &Progress::new(),
     )
     .unwrap();
     for (name, want) in [
@@ -222,6 +224,7 @@ fn basin_subcommand_matches_the_library() {
         &axis("-0.2:0.2:7"),
         0.01,
         100.0,
+        &Progress::new(),
     )
     .unwrap();
     assert_eq!(

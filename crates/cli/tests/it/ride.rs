@@ -5,10 +5,10 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-use std::sync::atomic::AtomicUsize;
 
 use roadchaos_drive::{Drive, drive, escape_map};
 use roadchaos_model::{IsoRoadSpec, RoadClass};
+use roadchaos_parallel::Progress;
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_roadchaos"))
@@ -42,7 +42,7 @@ fn ride_writes_the_librarys_road_response_and_numbers() {
     assert!(o.status.success(), "{}", text(&o));
     let spec = IsoRoadSpec::class(RoadClass::C, 300.0, 4);
     let road = spec.generate().unwrap();
-    let r = drive(&road, &Drive::paper_car(20.0)).unwrap();
+    let r = drive(&road, &Drive::paper_car(20.0), &Progress::new()).unwrap();
     let s = r.summary().unwrap();
     let road_csv = std::fs::read_to_string(out.join("road.csv")).unwrap();
     let mut lines = road_csv.lines();
@@ -203,7 +203,7 @@ fn escape_map_tiles_merge_into_the_librarys_map() {
         .into_iter()
         .flat_map(|c| [10.0, 20.0, 30.0].map(|v| (IsoRoadSpec::class(c, 300.0, 1), v)))
         .collect();
-    let lib = escape_map(&cells, 6, &Drive::paper_car(10.0), &AtomicUsize::new(0)).unwrap();
+    let lib = escape_map(&cells, 6, &Drive::paper_car(10.0), &Progress::new()).unwrap();
     let counts: Vec<String> = one
         .lines()
         .skip(1)

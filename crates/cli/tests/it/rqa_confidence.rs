@@ -5,6 +5,7 @@ use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, line_bootstrap, win
 use serde_json::Value;
 
 use crate::common::{ok, refused, run, s, tmp};
+use roadchaos_parallel::Progress;
 
 #[test]
 fn band_and_p_values_are_the_librarys() {
@@ -55,7 +56,15 @@ fn band_and_p_values_are_the_librarys() {
     .unwrap();
     let p = Points::delay_embedding(&x, 2, 1).unwrap();
     let settings = Settings::new(Norm::Euclidean, 0.05, Profile::Paper);
-    let windows = windowed_rqa(&p, &settings, 400, 200, Engine::MatrixFree).unwrap();
+    let windows = windowed_rqa(
+        &p,
+        &settings,
+        400,
+        200,
+        Engine::MatrixFree,
+        &Progress::new(),
+    )
+    .unwrap();
     let band = line_bootstrap(&windows, &settings.conventions, 199, 4).unwrap();
     let c = &v["confidence"];
     assert_eq!(c["draws"].as_u64(), Some(199));

@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+use roadchaos_parallel::Progress;
 use roadchaos_rqa::{
     Engine, Norm, Points, Profile, Settings, cross_rqa, joint_rqa, recurrence_rates, rqa,
     windowed_rqa,
@@ -77,7 +78,14 @@ fn cross_and_joint_equal_the_library() {
         "--cross",
         s(&y_path),
     ]));
-    let lib = cross_rqa(&x, &y, &settings(0.08), Engine::MatrixFree).unwrap();
+    let lib = cross_rqa(
+        &x,
+        &y,
+        &settings(0.08),
+        Engine::MatrixFree,
+        &Progress::new(),
+    )
+    .unwrap();
     assert_eq!(cross["recurrence"], "cross");
     assert_eq!(cross["points"], 600);
     assert_eq!(cross["second_points"], 450);
@@ -98,7 +106,7 @@ fn cross_and_joint_equal_the_library() {
         std::fs::metadata(&y_path).unwrap().len()
     );
     // not the auto recurrence of x
-    let auto = rqa(&x, &settings(0.08), Engine::MatrixFree).unwrap();
+    let auto = rqa(&x, &settings(0.08), Engine::MatrixFree, &Progress::new()).unwrap();
     assert_ne!(auto.recurrences, lib.recurrences);
 
     // TREND with another border: the library's, and recorded
@@ -112,7 +120,7 @@ fn cross_and_joint_equal_the_library() {
     ]));
     let mut c = settings(0.08);
     c.conventions.trend_border = 300;
-    let lib = rqa(&x, &c, Engine::MatrixFree).unwrap();
+    let lib = rqa(&x, &c, Engine::MatrixFree, &Progress::new()).unwrap();
     assert_eq!(wide["settings"]["trend_border"], 300);
     same(&wide["measures"]["TREND"], lib.measures.trend);
     assert_ne!(lib.measures.trend.to_bits(), auto.measures.trend.to_bits());
@@ -140,11 +148,11 @@ fn cross_and_joint_equal_the_library() {
         threshold: roadchaos_rqa::Threshold::RecurrenceRate(0.05),
         ..settings(1.0)
     };
-    let lib = joint_rqa(&x, &rr, &z, &rr, Engine::MatrixFree).unwrap();
+    let lib = joint_rqa(&x, &rr, &z, &rr, Engine::MatrixFree, &Progress::new()).unwrap();
     assert_eq!(joint["recurrence"], "joint");
     assert_eq!(joint["recurrences"].as_u64().unwrap(), lib.recurrences);
     same(&joint["measures"]["LAM"], lib.measures.lam);
-    let ez = roadchaos_rqa::resolve_epsilon(&z, &rr).unwrap();
+    let ez = roadchaos_rqa::resolve_epsilon(&z, &rr, &Progress::new()).unwrap();
     same(&joint["second_epsilon"], ez);
     // each series at its own RR of 5 %: the joint rate is below both
     assert!(joint["measures"]["RR"].as_f64().unwrap() < 0.05);
@@ -188,7 +196,7 @@ fn windows_and_rr_curve_equal_the_library() {
         threshold: roadchaos_rqa::Threshold::FractionOfStd(0.1),
         ..settings(1.0)
     };
-    let lib = windowed_rqa(&x, &settings, 200, 75, Engine::MatrixFree).unwrap();
+    let lib = windowed_rqa(&x, &settings, 200, 75, Engine::MatrixFree, &Progress::new()).unwrap();
     // windows at 0, 75, 150, 225, 300 (300 + 200 = 500 fits)
     assert_eq!(lib.len(), 5);
     assert_eq!(lines.len(), 1 + lib.len());
@@ -234,7 +242,7 @@ fn windows_and_rr_curve_equal_the_library() {
     conventions.theiler_rr = 3;
     conventions.theiler_diagonal = 3;
     conventions.theiler_vertical = 3;
-    let lib = recurrence_rates(&x, Norm::Euclidean, &eps, &conventions).unwrap();
+    let lib = recurrence_rates(&x, Norm::Euclidean, &eps, &conventions, &Progress::new()).unwrap();
     let got: Vec<f64> = curve["rr_curve"]
         .as_array()
         .unwrap()

@@ -10,6 +10,7 @@ use roadchaos_rqa::{
 use serde_json::Value;
 
 use crate::common::{ok, refused, run, s, tmp};
+use roadchaos_parallel::Progress;
 
 /// The logistic map's orbit as a one-column table; returns the path and the values.
 fn table(dir: &Path, n: usize) -> (PathBuf, Vec<f64>) {
@@ -64,9 +65,9 @@ fn network_section_and_nodes_are_the_librarys() {
         threshold: Threshold::RecurrenceRate(0.03),
         ..Settings::new(Norm::Maximum, 1.0, Profile::Pyunicorn)
     };
-    let eps = resolve_epsilon(&p, &settings).unwrap();
+    let eps = resolve_epsilon(&p, &settings, &Progress::new()).unwrap();
     assert_eq!(v["epsilon"].as_f64().map(f64::to_bits), Some(eps.to_bits()));
-    let lib = recurrence_network(&p, &settings, None).unwrap();
+    let lib = recurrence_network(&p, &settings, None, &Progress::new()).unwrap();
     let g = &lib.graph;
     let c = g.clustering();
     let paths = g.shortest_paths();

@@ -2,7 +2,7 @@
 //! curve (closed form = quadrature; the orbit is the homoclinic one), its sweep and basin, and
 //! escape from rest only above the Melnikov curve.
 
-use roadchaos_escape::{Axis, Class, RunLength, Settling, basin, sweep};
+use roadchaos_escape::{Axis, Class, Progress, RunLength, Settling, basin, sweep};
 use roadchaos_melnikov::{
     helmholtz_critical_forcing, helmholtz_critical_forcing_by_quadrature, helmholtz_orbit,
 };
@@ -41,6 +41,7 @@ fn escape_from_rest_lies_above_the_melnikov_curve() {
         &amps,
         500.0,
         RunLength::Settling(Settling::default()),
+        &Progress::new(),
     )
     .unwrap();
     let mut escaped = 0;
@@ -61,7 +62,15 @@ fn escape_from_rest_lies_above_the_melnikov_curve() {
     let first = points[0].outcome;
     assert_eq!(first.class(), Class::Periodic);
     // the full-length run classes the same plane alike
-    let full = sweep(&ht, &omegas, &amps, 500.0, RunLength::Full).unwrap();
+    let full = sweep(
+        &ht,
+        &omegas,
+        &amps,
+        500.0,
+        RunLength::Full,
+        &Progress::new(),
+    )
+    .unwrap();
     let same = full
         .iter()
         .zip(&points)
@@ -76,9 +85,9 @@ fn basin_of_the_helmholtz_thompson_oscillator() {
     let ht = HelmholtzThompson::new(0.1).unwrap();
     let x0 = Axis::linear(-0.8, 1.2, 25).unwrap().values();
     let v0 = Axis::linear(-0.8, 0.8, 25).unwrap().values();
-    let calm = basin(&ht, 0.8, 0.0, &x0, &v0, 0.01, 100.0).unwrap();
+    let calm = basin(&ht, 0.8, 0.0, &x0, &v0, 0.01, 100.0, &Progress::new()).unwrap();
     assert!((calm.gim() - 1.0).abs() < 1e-15, "GIM {}", calm.gim());
-    let forced = basin(&ht, 0.8, 0.08, &x0, &v0, 0.01, 100.0).unwrap();
+    let forced = basin(&ht, 0.8, 0.08, &x0, &v0, 0.01, 100.0, &Progress::new()).unwrap();
     assert!(
         forced.gim() < 0.9 && forced.gim() > 0.0,
         "GIM {}",

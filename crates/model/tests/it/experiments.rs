@@ -4,7 +4,8 @@
 //! and the basin's escape times against scalar RK4.
 
 use roadchaos_escape::{
-    Axis, Class, Outcome, RunLength, Settling, basin, classify, classify_row, escape_times, sweep,
+    Axis, Class, Outcome, Progress, RunLength, Settling, basin, classify, classify_row,
+    escape_times, sweep,
 };
 use roadchaos_model::{
     EscapeRule, Harmonic, QuarterCar, QuarterCarOscillator, UnsprungResponse, Variant, presets,
@@ -41,7 +42,15 @@ fn full_length_sweep_equals_the_code_it_replaced() {
     ] {
         let omegas = Axis::linear(0.5, 4.0, 7).unwrap().values();
         let amps = Axis::logarithmic(1e-3, 0.5, 9).unwrap().values();
-        let points = sweep(&car(variant), &omegas, &amps, 300.0, RunLength::Full).unwrap();
+        let points = sweep(
+            &car(variant),
+            &omegas,
+            &amps,
+            300.0,
+            RunLength::Full,
+            &Progress::new(),
+        )
+        .unwrap();
         let rows = golden(file);
         assert_eq!(points.len(), rows.len());
         let mut escaped = 0;
@@ -70,7 +79,17 @@ fn full_length_sweep_equals_the_code_it_replaced() {
 fn basin_equals_the_code_it_replaced() {
     let y0 = Axis::linear(-0.3, 0.3, 12).unwrap().values();
     let v0 = Axis::linear(-0.3, 0.3, 10).unwrap().values();
-    let b = basin(&car(Variant::AsPrinted), 1.5, 0.05, &y0, &v0, 0.01, 100.0).unwrap();
+    let b = basin(
+        &car(Variant::AsPrinted),
+        1.5,
+        0.05,
+        &y0,
+        &v0,
+        0.01,
+        100.0,
+        &Progress::new(),
+    )
+    .unwrap();
     let rows = golden("basin_a0.05_12x10_t100.csv");
     assert_eq!(rows.len(), b.escape.len());
     for (k, r) in rows.iter().enumerate() {
@@ -153,13 +172,22 @@ fn settling_agrees_with_the_full_length_run() {
     let osc = car(Variant::AsPrinted);
     let omegas = Axis::linear(0.5, 4.0, 40).unwrap().values();
     let amps = Axis::logarithmic(1e-4, 0.5, 40).unwrap().values();
-    let full = sweep(&osc, &omegas, &amps, 1000.0, RunLength::Full).unwrap();
+    let full = sweep(
+        &osc,
+        &omegas,
+        &amps,
+        1000.0,
+        RunLength::Full,
+        &Progress::new(),
+    )
+    .unwrap();
     let early = sweep(
         &osc,
         &omegas,
         &amps,
         1000.0,
         RunLength::Settling(Settling::default()),
+        &Progress::new(),
     )
     .unwrap();
     let mut same_class = 0;
@@ -217,7 +245,16 @@ fn batched_escape_times_match_scalar_rk4() {
     let states: Vec<[f64; 4]> = (0..11)
         .map(|k| [-0.2 + 0.04 * k as f64, 0.05, 0.01, 0.0])
         .collect();
-    let batch = escape_times(&car(Variant::AsPrinted), omega, a, &states, h, 300.0).unwrap();
+    let batch = escape_times(
+        &car(Variant::AsPrinted),
+        omega,
+        a,
+        &states,
+        h,
+        300.0,
+        &Progress::new(),
+    )
+    .unwrap();
     let single =
         QuarterCar::new(presets::PAPER, Harmonic { a, omega }, Variant::AsPrinted).unwrap();
     let event = [EscapeRule::new(presets::PAPER.a3, 2.0).unwrap().event()];
@@ -248,7 +285,17 @@ fn batched_escape_times_match_scalar_rk4() {
 #[test]
 fn unforced_basin_is_the_well() {
     let g: Vec<f64> = (0..12).map(|k| -0.3 + 0.6 * k as f64 / 11.0).collect();
-    let b = basin(&car(Variant::AsPrinted), 1.5, 0.0, &g, &g, 0.01, 50.0).unwrap();
+    let b = basin(
+        &car(Variant::AsPrinted),
+        1.5,
+        0.0,
+        &g,
+        &g,
+        0.01,
+        50.0,
+        &Progress::new(),
+    )
+    .unwrap();
     assert!(
         b.initial
             .iter()
@@ -269,11 +316,23 @@ fn unforced_basin_is_the_well() {
             &[2.0],
             &[2.0],
             0.01,
-            10.0
+            10.0,
+            &Progress::new()
         )
         .is_err()
     );
-    assert!(escape_times(&car(Variant::AsPrinted), 1.5, 0.1, &[[0.0; 4]], 0.0, 10.0).is_err());
+    assert!(
+        escape_times(
+            &car(Variant::AsPrinted),
+            1.5,
+            0.1,
+            &[[0.0; 4]],
+            0.0,
+            10.0,
+            &Progress::new()
+        )
+        .is_err()
+    );
 }
 
 /// The steady state solves the unsprung equation with y frozen: x2'' + k2 x2' + A2 M x2

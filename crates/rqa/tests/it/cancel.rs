@@ -2,10 +2,8 @@
 //! result computed with skipped work; a run nobody cancels is unchanged.
 
 use roadchaos_rqa::{
-    Engine, Norm, Points, Profile, Progress, RqaError, Settings, Threshold,
-    cross_rqa_with_progress, epsilon_for_recurrence_rate_with_progress, joint_rqa_with_progress,
-    recurrence_rates_with_progress, resolve_epsilon_with_progress, rqa, rqa_with_progress,
-    windowed_rqa_with_progress,
+    Engine, Norm, Points, Profile, Progress, RqaError, Settings, Threshold, cross_rqa,
+    epsilon_for_recurrence_rate, joint_rqa, recurrence_rates, resolve_epsilon, rqa, windowed_rqa,
 };
 
 fn points(n: usize, phase: f64) -> Points {
@@ -30,40 +28,37 @@ fn a_cancelled_progress_stops_every_entry_point() {
     p.cancel();
     assert!(p.is_cancelled());
     for engine in [Engine::MatrixFree, Engine::Dense] {
-        assert_eq!(
-            rqa_with_progress(&x, &s, engine, &p),
-            Err(RqaError::Cancelled)
-        );
-        assert_eq!(
-            cross_rqa_with_progress(&x, &y, &s, engine, &p),
-            Err(RqaError::Cancelled)
-        );
+        assert_eq!(rqa(&x, &s, engine, &p), Err(RqaError::Cancelled));
+        assert_eq!(cross_rqa(&x, &y, &s, engine, &p), Err(RqaError::Cancelled));
         let z = points(3000, 2.0);
         assert_eq!(
-            joint_rqa_with_progress(&x, &s, &z, &s, engine, &p),
+            joint_rqa(&x, &s, &z, &s, engine, &p),
             Err(RqaError::Cancelled)
         );
     }
     assert_eq!(
-        rqa_with_progress(&x, &rr, Engine::MatrixFree, &p),
+        rqa(&x, &rr, Engine::MatrixFree, &p),
+        Err(RqaError::Cancelled)
+    );
+    assert_eq!(resolve_epsilon(&x, &rr, &p), Err(RqaError::Cancelled));
+    assert_eq!(
+        epsilon_for_recurrence_rate(&x, Norm::Euclidean, 0.05, &c, &p),
         Err(RqaError::Cancelled)
     );
     assert_eq!(
-        resolve_epsilon_with_progress(&x, &rr, &p),
+        recurrence_rates(&x, Norm::Euclidean, &[0.1, 0.2], &c, &p),
         Err(RqaError::Cancelled)
     );
     assert_eq!(
-        epsilon_for_recurrence_rate_with_progress(&x, Norm::Euclidean, 0.05, &c, &p),
+        windowed_rqa(&x, &s, 500, 250, Engine::MatrixFree, &p),
         Err(RqaError::Cancelled)
     );
-    assert_eq!(
-        recurrence_rates_with_progress(&x, Norm::Euclidean, &[0.1, 0.2], &c, &p),
-        Err(RqaError::Cancelled)
-    );
-    assert_eq!(
-        windowed_rqa_with_progress(&x, &s, 500, 250, Engine::MatrixFree, &p),
-        Err(RqaError::Cancelled)
-    );
+    for settings in [&s, &rr] {
+        assert_eq!(
+            roadchaos_rqa::recurrence_network(&x, settings, None, &p).map(|n| n.epsilon),
+            Err(RqaError::Cancelled)
+        );
+    }
     // the engines skipped their tiles and columns: nothing was counted as done
     assert_eq!(p.get().0, 0);
 }
@@ -76,7 +71,7 @@ fn a_run_cancelled_from_another_thread_stops_early() {
     let s = Settings::new(Norm::Euclidean, 0.05, Profile::Paper);
     let p = Progress::new();
     let result = std::thread::scope(|scope| {
-        let run = scope.spawn(|| rqa_with_progress(&x, &s, Engine::MatrixFree, &p));
+        let run = scope.spawn(|| rqa(&x, &s, Engine::MatrixFree, &p));
         // cancel once the first tiles are done
         while p.get().0 == 0 {
             std::thread::yield_now();
@@ -92,8 +87,8 @@ fn a_run_cancelled_from_another_thread_stops_early() {
     );
     let small = points(800, 0.0);
     assert_eq!(
-        rqa_with_progress(&small, &s, Engine::MatrixFree, &Progress::new()),
-        rqa(&small, &s, Engine::MatrixFree)
+        rqa(&small, &s, Engine::MatrixFree, &Progress::new()),
+        rqa(&small, &s, Engine::MatrixFree, &Progress::new())
     );
 }
 

@@ -4,7 +4,8 @@
 
 use crate::series::white_noise;
 use roadchaos_rqa::{
-    Engine, Norm, Points, Profile, RqaError, Settings, Window, line_bootstrap, windowed_rqa,
+    Engine, Norm, Points, Profile, Progress, RqaError, Settings, Window, line_bootstrap,
+    windowed_rqa,
 };
 
 fn logistic(n: usize, z0: f64) -> Vec<f64> {
@@ -21,7 +22,7 @@ fn windows_of(x: &[f64], window: usize, step: usize) -> (Vec<Window>, Settings) 
     let p = Points::delay_embedding(x, 2, 1).unwrap();
     let s = Settings::new(Norm::Euclidean, 0.05, Profile::RecurrenceAnalysisJl);
     (
-        windowed_rqa(&p, &s, window, step, Engine::MatrixFree).unwrap(),
+        windowed_rqa(&p, &s, window, step, Engine::MatrixFree, &Progress::new()).unwrap(),
         s,
     )
 }

@@ -3,8 +3,8 @@
 
 use proptest::prelude::*;
 use roadchaos_rqa::{
-    Border, Comparison, Conventions, Engine, EntropyLines, Norm, Points, Profile, RqaError,
-    Settings, Threshold, cross_rqa, joint_rqa, recurrence_matrix, rqa,
+    Border, Comparison, Conventions, Engine, EntropyLines, Norm, Points, Profile, Progress,
+    RqaError, Settings, Threshold, cross_rqa, joint_rqa, recurrence_matrix, rqa,
 };
 
 fn dist(a: &[f64], b: &[f64], norm: Norm) -> f64 {
@@ -174,7 +174,7 @@ fn check_against_naive(p: &Points, settings: &Settings) {
         true,
     );
     for engine in [Engine::Dense, Engine::MatrixFree] {
-        let a = rqa(p, settings, engine).unwrap();
+        let a = rqa(p, settings, engine, &Progress::new()).unwrap();
         assert_eq!(a.histograms.diagonal, want.diag, "{engine:?} diagonal");
         assert_eq!(a.histograms.vertical, want.vert, "{engine:?} vertical");
         assert_eq!(a.histograms.white, want.white, "{engine:?} white");
@@ -266,8 +266,8 @@ proptest! {
         let p = Points::from_columns(cols).unwrap();
         let settings = Settings { norm, threshold: Threshold::Fixed(eps), conventions: conv };
         check_against_naive(&p, &settings);
-        let a = rqa(&p, &settings, Engine::Dense).unwrap();
-        let b = rqa(&p, &settings, Engine::MatrixFree).unwrap();
+        let a = rqa(&p, &settings, Engine::Dense, &Progress::new()).unwrap();
+        let b = rqa(&p, &settings, Engine::MatrixFree, &Progress::new()).unwrap();
         prop_assert_eq!(a, b);
     }
 
@@ -284,7 +284,7 @@ proptest! {
         let settings = Settings { norm: Norm::Euclidean, threshold: Threshold::Fixed(eps), conventions: conv };
         let want = naive(&rows(&x), &rows(&y), eps, Norm::Euclidean, &conv, false);
         for engine in [Engine::Dense, Engine::MatrixFree] {
-            let a = cross_rqa(&x, &y, &settings, engine).unwrap();
+            let a = cross_rqa(&x, &y, &settings, engine, &Progress::new()).unwrap();
             prop_assert_eq!(&a.histograms.diagonal, &want.diag);
             prop_assert_eq!(&a.histograms.vertical, &want.vert);
             prop_assert_eq!(a.measures.rr.to_bits(), want.rr.to_bits());
@@ -296,14 +296,14 @@ proptest! {
         let ys = Points::from_columns(vec![(0..n).map(|i| (i as f64 * 0.05).sin()).collect()]).unwrap();
         let want = naive(&rows(&x), &rows(&ys), eps, Norm::Euclidean, &conv, false);
         for engine in [Engine::Dense, Engine::MatrixFree] {
-            let a = cross_rqa(&x, &ys, &settings, engine).unwrap();
+            let a = cross_rqa(&x, &ys, &settings, engine, &Progress::new()).unwrap();
             prop_assert!(close(a.measures.trend, want.trend), "{:?}: {} against {}", engine, a.measures.trend, want.trend);
         }
         // joint: x with itself shifted, equal lengths
         let y2 = Points::from_columns(vec![(0..n).map(|i| (i as f64 * 0.37).sin()).collect()]).unwrap();
         let sy = Settings { threshold: Threshold::Fixed(0.3), ..settings };
-        let a = joint_rqa(&x, &settings, &y2, &sy, Engine::MatrixFree).unwrap();
-        let b = joint_rqa(&x, &settings, &y2, &sy, Engine::Dense).unwrap();
+        let a = joint_rqa(&x, &settings, &y2, &sy, Engine::MatrixFree, &Progress::new()).unwrap();
+        let b = joint_rqa(&x, &settings, &y2, &sy, Engine::Dense, &Progress::new()).unwrap();
         prop_assert_eq!(&a, &b);
         let (mx, _) = recurrence_matrix(&x, &settings).unwrap();
         let (my, _) = recurrence_matrix(&y2, &sy).unwrap();
@@ -330,7 +330,7 @@ proptest! {
         let settings = Settings { norm, threshold: Threshold::Fixed(eps), conventions: conv };
         let want = naive(&rows(&x), &rows(&y), eps, norm, &conv, false);
         for engine in [Engine::Dense, Engine::MatrixFree] {
-            let a = cross_rqa(&x, &y, &settings, engine).unwrap();
+            let a = cross_rqa(&x, &y, &settings, engine, &Progress::new()).unwrap();
             prop_assert_eq!(&a.histograms.diagonal, &want.diag, "{:?} diagonal", engine);
             prop_assert_eq!(&a.histograms.vertical, &want.vert, "{:?} vertical", engine);
             prop_assert_eq!(&a.histograms.white, &want.white, "{:?} white", engine);
@@ -370,7 +370,7 @@ proptest! {
         check_against_naive(&p, &settings);
         let q = Points::from_columns(walk(n / 2 + 300)).unwrap();
         let want = naive(&rows(&p), &rows(&q), eps, norm, &conv, false);
-        let a = cross_rqa(&p, &q, &settings, Engine::MatrixFree).unwrap();
+        let a = cross_rqa(&p, &q, &settings, Engine::MatrixFree, &Progress::new()).unwrap();
         prop_assert_eq!(&a.histograms.diagonal, &want.diag);
         prop_assert_eq!(&a.histograms.vertical, &want.vert);
         prop_assert_eq!(a.measures.rr.to_bits(), want.rr.to_bits());
@@ -410,8 +410,8 @@ fn tiled_engine_equals_dense_at_scale() {
     ] {
         let mut settings = Settings::new(norm, eps, profile);
         settings.conventions.border = Border::Exclude;
-        let a = rqa(&p, &settings, Engine::Dense).unwrap();
-        let b = rqa(&p, &settings, Engine::MatrixFree).unwrap();
+        let a = rqa(&p, &settings, Engine::Dense, &Progress::new()).unwrap();
+        let b = rqa(&p, &settings, Engine::MatrixFree, &Progress::new()).unwrap();
         assert!(a.measures.rr > 0.001, "{profile:?}: RR {}", a.measures.rr);
         assert_eq!(a, b, "{profile:?}");
     }
@@ -428,6 +428,7 @@ fn periodic_signal_hand_checked() {
         &p,
         &Settings::new(Norm::Euclidean, 0.5, Profile::Paper),
         Engine::Dense,
+        &Progress::new(),
     )
     .unwrap();
     // recurrent diagonals: k = 0, ±4, ±8, ±12, ±16, lengths 20, 16, 12, 8, 4
@@ -452,6 +453,7 @@ fn periodic_signal_hand_checked() {
         &p,
         &Settings::new(Norm::Euclidean, 0.5, Profile::Pyunicorn),
         Engine::MatrixFree,
+        &Progress::new(),
     )
     .unwrap();
     assert!((b.measures.l - 10.0).abs() < 1e-12);
@@ -467,6 +469,7 @@ fn laminar_blocks_hand_checked() {
         &p,
         &Settings::new(Norm::Maximum, 0.5, Profile::AccRqa),
         Engine::MatrixFree,
+        &Progress::new(),
     )
     .unwrap();
     // four 3×3 blocks: 12 columns with one vertical line of length 3
@@ -480,6 +483,7 @@ fn laminar_blocks_hand_checked() {
         &p,
         &Settings::new(Norm::Maximum, 0.5, Profile::RecurrenceAnalysisJl),
         Engine::Dense,
+        &Progress::new(),
     )
     .unwrap();
     assert_eq!(b.histograms.vertical[2], 8);
@@ -529,6 +533,7 @@ fn bad_input_is_an_error() {
             &p,
             &Settings::new(Norm::Euclidean, eps, Profile::Paper),
             Engine::MatrixFree,
+            &Progress::new(),
         )
         .unwrap_err();
         assert!(
@@ -545,7 +550,7 @@ fn bad_input_is_an_error() {
     let mut s = Settings::new(Norm::Euclidean, 0.5, Profile::Paper);
     s.conventions.l_min = 0;
     assert_eq!(
-        rqa(&p, &s, Engine::Dense),
+        rqa(&p, &s, Engine::Dense, &Progress::new()),
         Err(RqaError::BadMinLength {
             name: "l_min",
             value: 0
@@ -556,13 +561,13 @@ fn bad_input_is_an_error() {
         ..Settings::new(Norm::Euclidean, 0.5, Profile::Paper)
     };
     assert_eq!(
-        rqa(&p, &s, Engine::Dense),
+        rqa(&p, &s, Engine::Dense, &Progress::new()),
         Err(RqaError::BadRecurrenceRate { rr: 1.5 })
     );
     let q = Points::from_columns(vec![vec![0.0; 4]]).unwrap();
     let s = Settings::new(Norm::Euclidean, 0.5, Profile::Paper);
     assert_eq!(
-        joint_rqa(&p, &s, &q, &s, Engine::Dense),
+        joint_rqa(&p, &s, &q, &s, Engine::Dense, &Progress::new()),
         Err(RqaError::LengthMismatch { a: 3, b: 4 })
     );
 }

@@ -3,7 +3,7 @@
 
 use crate::series::{henon_x, white_noise};
 use roadchaos_rqa::{
-    Conventions, Norm, Points, Profile, RqaError, Settings, Threshold, network_bytes,
+    Conventions, Norm, Points, Profile, Progress, RqaError, Settings, Threshold, network_bytes,
     recurrence_matrix, recurrence_network, transitivity_dimension,
 };
 
@@ -33,7 +33,7 @@ fn links_are_the_off_diagonal_recurrences_of_the_dense_matrix() {
             threshold,
             conventions,
         };
-        let net = recurrence_network(&p, &s, None).unwrap();
+        let net = recurrence_network(&p, &s, None, &Progress::new()).unwrap();
         let (matrix, eps) = recurrence_matrix(&p, &s).unwrap();
         assert_eq!(net.epsilon.to_bits(), eps.to_bits());
         let w = conventions.theiler_diagonal.max(1);
@@ -55,12 +55,12 @@ fn links_are_the_off_diagonal_recurrences_of_the_dense_matrix() {
 fn the_memory_limit_is_checked_before_the_lists_are_stored() {
     let p = Points::from_columns(vec![white_noise(300, 3)]).unwrap();
     let s = Settings::new(Norm::Euclidean, 0.1, Profile::Pyunicorn);
-    let net = recurrence_network(&p, &s, None).unwrap();
+    let net = recurrence_network(&p, &s, None, &Progress::new()).unwrap();
     let bytes = network_bytes(p.len(), net.graph.link_count());
     assert!(bytes >= net.graph.memory_bytes());
-    assert!(recurrence_network(&p, &s, Some(bytes)).is_ok());
+    assert!(recurrence_network(&p, &s, Some(bytes), &Progress::new()).is_ok());
     assert_eq!(
-        recurrence_network(&p, &s, Some(bytes - 1)),
+        recurrence_network(&p, &s, Some(bytes - 1), &Progress::new()),
         Err(RqaError::NetworkTooLarge {
             links: net.graph.link_count(),
             bytes,
@@ -102,7 +102,7 @@ fn transitivity_dimension_of_tori() {
         (3, 12000, 0.3, 0.1),
     ] {
         let s = Settings::new(Norm::Maximum, eps, Profile::Pyunicorn);
-        let net = recurrence_network(&torus(n, d, 11), &s, None).unwrap();
+        let net = recurrence_network(&torus(n, d, 11), &s, None, &Progress::new()).unwrap();
         let t = net.graph.transitivity().unwrap();
         let dim = transitivity_dimension(t).unwrap();
         let mean_degree = 2.0 * net.graph.link_count() as f64 / n as f64;

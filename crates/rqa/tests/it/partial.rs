@@ -3,7 +3,7 @@
 //! any order; and merges of parts that do not fit together are refused.
 
 use roadchaos_rqa::{
-    Border, Engine, Norm, Points, Profile, RqaError, Settings, cross_rqa, merge_partials,
+    Border, Engine, Norm, Points, Profile, Progress, RqaError, Settings, cross_rqa, merge_partials,
     partial_cross_rqa, partial_rqa, rqa,
 };
 
@@ -32,8 +32,8 @@ fn merged_parts_equal_the_single_run_for_every_profile() {
             let mut s = Settings::new(Norm::Euclidean, eps, profile);
             for border in [Border::Include, Border::Exclude] {
                 s.conventions.border = border;
-                let whole = rqa(&x, &s, Engine::MatrixFree).unwrap();
-                assert_eq!(whole, rqa(&x, &s, Engine::Dense).unwrap());
+                let whole = rqa(&x, &s, Engine::MatrixFree, &Progress::new()).unwrap();
+                assert_eq!(whole, rqa(&x, &s, Engine::Dense, &Progress::new()).unwrap());
                 for parts in [1, 2, 3, 7, 64] {
                     let mut split: Vec<_> = (0..parts)
                         .map(|p| partial_rqa(&x, &s, p, parts).unwrap())
@@ -61,8 +61,11 @@ fn merged_cross_parts_equal_the_single_run() {
     ] {
         let mut s = Settings::new(Norm::Maximum, 0.1, profile);
         s.conventions.theiler_diagonal = 0;
-        let whole = cross_rqa(&x, &y, &s, Engine::Dense).unwrap();
-        assert_eq!(whole, cross_rqa(&x, &y, &s, Engine::MatrixFree).unwrap());
+        let whole = cross_rqa(&x, &y, &s, Engine::Dense, &Progress::new()).unwrap();
+        assert_eq!(
+            whole,
+            cross_rqa(&x, &y, &s, Engine::MatrixFree, &Progress::new()).unwrap()
+        );
         for parts in [1, 4, 5, 33] {
             let split: Vec<_> = (0..parts)
                 .map(|p| partial_cross_rqa(&x, &y, &s, p, parts).unwrap())
@@ -83,7 +86,7 @@ fn merged_parts_of_a_long_series_equal_the_single_run() {
     let x = Points::delay_embedding(&mixed(5000), 2, 1).unwrap();
     for profile in [Profile::Paper, Profile::RecurrenceAnalysisJl] {
         let s = Settings::new(Norm::Euclidean, 0.05, profile);
-        let whole = rqa(&x, &s, Engine::MatrixFree).unwrap();
+        let whole = rqa(&x, &s, Engine::MatrixFree, &Progress::new()).unwrap();
         for parts in [2, 5] {
             let split: Vec<_> = (0..parts)
                 .map(|p| partial_rqa(&x, &s, p, parts).unwrap())
@@ -106,7 +109,10 @@ fn lines_crossing_every_border_are_joined() {
         .map(|p| partial_rqa(&x, &s, p, 10).unwrap())
         .collect();
     let merged = merge_partials(&split).unwrap();
-    assert_eq!(merged, rqa(&x, &s, Engine::Dense).unwrap());
+    assert_eq!(
+        merged,
+        rqa(&x, &s, Engine::Dense, &Progress::new()).unwrap()
+    );
     // one line of each length 1..149 on each side of the LOI, and the LOI
     for l in 1..150 {
         assert_eq!(merged.histograms.diagonal[l], 2, "length {l}");

@@ -2,7 +2,7 @@
 //! correlation sum and D2, windowed RQA.
 
 use roadchaos_rqa::{
-    Comparison, Engine, Norm, Points, Profile, RqaError, Settings, Threshold,
+    Comparison, Engine, Norm, Points, Profile, Progress, RqaError, Settings, Threshold,
     correlation_dimension, correlation_sum, diameter, epsilon_for_recurrence_rate,
     recurrence_rates, rqa, windowed_rqa,
 };
@@ -26,7 +26,7 @@ fn rr_curve_equals_full_analyses() {
     for profile in Profile::ALL {
         for norm in [Norm::Euclidean, Norm::Maximum, Norm::Manhattan] {
             let conv = profile.conventions();
-            let curve = recurrence_rates(&p, norm, &eps, &conv).unwrap();
+            let curve = recurrence_rates(&p, norm, &eps, &conv, &Progress::new()).unwrap();
             for (&e, &rr) in eps.iter().zip(&curve) {
                 let a = rqa(
                     &p,
@@ -36,6 +36,7 @@ fn rr_curve_equals_full_analyses() {
                         conventions: conv,
                     },
                     Engine::MatrixFree,
+                    &Progress::new(),
                 )
                 .unwrap();
                 assert_eq!(
@@ -61,8 +62,17 @@ fn epsilon_for_target_rr_is_exact() {
     ] {
         let conv = profile.conventions();
         for target in [0.005, 0.01, 0.05, 0.2] {
-            let eps = epsilon_for_recurrence_rate(&p, Norm::Euclidean, target, &conv).unwrap();
-            let rr = recurrence_rates(&p, Norm::Euclidean, &[eps, eps.next_down()], &conv).unwrap();
+            let eps =
+                epsilon_for_recurrence_rate(&p, Norm::Euclidean, target, &conv, &Progress::new())
+                    .unwrap();
+            let rr = recurrence_rates(
+                &p,
+                Norm::Euclidean,
+                &[eps, eps.next_down()],
+                &conv,
+                &Progress::new(),
+            )
+            .unwrap();
             assert!(
                 rr[0] >= target,
                 "{profile:?} {target}: RR({eps}) = {}",
@@ -106,7 +116,7 @@ fn epsilon_for_target_rr_is_exact() {
         threshold: Threshold::RecurrenceRate(0.05),
         ..Settings::new(Norm::Euclidean, 1.0, Profile::Paper)
     };
-    let a = rqa(&p, &s, Engine::MatrixFree).unwrap();
+    let a = rqa(&p, &s, Engine::MatrixFree, &Progress::new()).unwrap();
     assert!(
         a.measures.rr >= 0.05 && a.measures.rr < 0.0501,
         "{}",
@@ -125,7 +135,10 @@ fn diameter_and_relative_thresholds() {
         ..Settings::new(Norm::Euclidean, 1.0, Profile::Paper)
     };
     assert_eq!(
-        rqa(&p, &s, Engine::Dense).unwrap().epsilon.to_bits(),
+        rqa(&p, &s, Engine::Dense, &Progress::new())
+            .unwrap()
+            .epsilon
+            .to_bits(),
         2.5f64.to_bits()
     );
     // σ of all coordinates pooled: values 0,3,1,0,4,1 → mean 1.5, σ² = 13.5/6
@@ -133,14 +146,16 @@ fn diameter_and_relative_thresholds() {
         threshold: Threshold::FractionOfStd(1.0),
         ..s
     };
-    let eps = rqa(&p, &s, Engine::Dense).unwrap().epsilon;
+    let eps = rqa(&p, &s, Engine::Dense, &Progress::new())
+        .unwrap()
+        .epsilon;
     assert!((eps - (13.5f64 / 6.0).sqrt()).abs() < 1e-15);
     let s = Settings {
         threshold: Threshold::FractionOfStd(-1.0),
         ..s
     };
     assert!(matches!(
-        rqa(&p, &s, Engine::Dense),
+        rqa(&p, &s, Engine::Dense, &Progress::new()),
         Err(RqaError::BadThreshold {
             name: "fraction of std",
             ..
@@ -190,24 +205,30 @@ fn correlation_dimension_of_known_sets() {
 fn windowed_equals_per_window() {
     let p = Points::delay_embedding(&logistic(1200, 0.4), 2, 1).unwrap();
     let s = Settings::new(Norm::Euclidean, 0.05, Profile::Paper);
-    let w = windowed_rqa(&p, &s, 400, 250, Engine::MatrixFree).unwrap();
+    let w = windowed_rqa(&p, &s, 400, 250, Engine::MatrixFree, &Progress::new()).unwrap();
     assert_eq!(
         w.iter().map(|x| x.start).collect::<Vec<_>>(),
         vec![0, 250, 500, 750]
     );
     for win in &w {
-        let direct = rqa(&p.slice(win.start, 400), &s, Engine::Dense).unwrap();
+        let direct = rqa(
+            &p.slice(win.start, 400),
+            &s,
+            Engine::Dense,
+            &Progress::new(),
+        )
+        .unwrap();
         assert_eq!(win.analysis, direct);
     }
     assert_eq!(
-        windowed_rqa(&p, &s, 0, 1, Engine::Dense),
+        windowed_rqa(&p, &s, 0, 1, Engine::Dense, &Progress::new()),
         Err(RqaError::BadWindow {
             window: 0,
             step: 1,
             n: p.len()
         })
     );
-    assert!(windowed_rqa(&p, &s, 5000, 1, Engine::Dense).is_err());
+    assert!(windowed_rqa(&p, &s, 5000, 1, Engine::Dense, &Progress::new()).is_err());
 }
 
 /// The logistic map at r = 4 is chaotic: its DET lies clearly below a periodic series' 1.
@@ -222,8 +243,8 @@ fn chaotic_series_has_lower_det() {
     .unwrap();
     let s = Settings::new(Norm::Euclidean, 0.02, Profile::RecurrenceAnalysisJl);
     let (a, b) = (
-        rqa(&chaos, &s, Engine::MatrixFree).unwrap(),
-        rqa(&periodic, &s, Engine::MatrixFree).unwrap(),
+        rqa(&chaos, &s, Engine::MatrixFree, &Progress::new()).unwrap(),
+        rqa(&periodic, &s, Engine::MatrixFree, &Progress::new()).unwrap(),
     );
     assert_eq!(b.measures.det.to_bits(), 1f64.to_bits());
     assert!(a.measures.det < 0.9, "{}", a.measures.det);
@@ -300,7 +321,14 @@ fn epsilon_for_target_rr_with_ties_is_the_brute_force_one() {
                 let want = candidates
                     .filter(|&e| rate(loi + 2 * pairs_at(e)) >= target)
                     .fold(f64::INFINITY, f64::min);
-                let got = epsilon_for_recurrence_rate(&p, Norm::Euclidean, target, &conv).unwrap();
+                let got = epsilon_for_recurrence_rate(
+                    &p,
+                    Norm::Euclidean,
+                    target,
+                    &conv,
+                    &Progress::new(),
+                )
+                .unwrap();
                 assert_eq!(
                     got.to_bits(),
                     want.to_bits(),
@@ -310,8 +338,8 @@ fn epsilon_for_target_rr_with_ties_is_the_brute_force_one() {
                     threshold: Threshold::RecurrenceRate(target),
                     ..Settings::new(Norm::Euclidean, 1.0, profile)
                 };
-                let dense = rqa(&p, &s, Engine::Dense).unwrap();
-                let free = rqa(&p, &s, Engine::MatrixFree).unwrap();
+                let dense = rqa(&p, &s, Engine::Dense, &Progress::new()).unwrap();
+                let free = rqa(&p, &s, Engine::MatrixFree, &Progress::new()).unwrap();
                 assert_eq!(dense, free, "{profile:?} target {target}");
                 assert!(dense.measures.rr >= target, "{profile:?} target {target}");
             }
@@ -320,7 +348,9 @@ fn epsilon_for_target_rr_with_ties_is_the_brute_force_one() {
     // the example: 0, 1, 3, 7, 15 at RR 0.28 is ε = 1 (not 2), and 0.2 = 5/25 is ε = 0
     let p = Points::from_columns(vec![series[0].clone()]).unwrap();
     let c = Profile::Paper.conventions();
-    let eps = |rr: f64| epsilon_for_recurrence_rate(&p, Norm::Euclidean, rr, &c).unwrap();
+    let eps = |rr: f64| {
+        epsilon_for_recurrence_rate(&p, Norm::Euclidean, rr, &c, &Progress::new()).unwrap()
+    };
     assert_eq!(eps(0.28).to_bits(), 1.0f64.to_bits());
     assert_eq!(eps(0.2).to_bits(), 0.0f64.to_bits());
 }
@@ -338,7 +368,7 @@ fn degenerate_scales_and_windows_are_named() {
             threshold: t,
             ..Settings::new(Norm::Euclidean, 1.0, Profile::Paper)
         };
-        let e = rqa(&flat, &s, Engine::MatrixFree).unwrap_err();
+        let e = rqa(&flat, &s, Engine::MatrixFree, &Progress::new()).unwrap_err();
         assert!(
             matches!(e, RqaError::DegenerateScale { value, .. } if value == 0.0),
             "{e}"
@@ -350,11 +380,12 @@ fn degenerate_scales_and_windows_are_named() {
         threshold: Threshold::FractionOfDiameter(0.1),
         ..Settings::new(Norm::Euclidean, 1.0, Profile::Paper)
     };
-    let e = rqa(&huge, &s, Engine::MatrixFree).unwrap_err();
+    let e = rqa(&huge, &s, Engine::MatrixFree, &Progress::new()).unwrap_err();
     assert!(e.to_string().contains("overflows"), "{e}");
     let mut c = Profile::Paper.conventions();
     c.theiler_rr = 10;
-    let e = epsilon_for_recurrence_rate(&flat, Norm::Euclidean, 0.5, &c).unwrap_err();
+    let e =
+        epsilon_for_recurrence_rate(&flat, Norm::Euclidean, 0.5, &c, &Progress::new()).unwrap_err();
     assert_eq!(
         e,
         RqaError::TheilerTooWide {
@@ -373,37 +404,38 @@ fn degenerate_scales_and_windows_are_named() {
     );
 }
 
-/// The `_with_progress` twins give the same analysis and end with `done == total`: the entries
-/// of the matrix a cross or joint analysis tests, the windows of a windowed one.
+/// A `Progress` that is read changes nothing (the same analysis as with a fresh one) and ends
+/// with `done == total`: the entries of the matrix a cross or joint analysis tests, the windows
+/// of a windowed one.
 #[test]
-fn progress_twins_agree_and_finish() {
-    use roadchaos_rqa::{
-        Progress, cross_rqa, cross_rqa_with_progress, joint_rqa, joint_rqa_with_progress,
-        windowed_rqa_with_progress,
-    };
+fn progress_counts_every_unit_and_changes_nothing() {
+    use roadchaos_rqa::{cross_rqa, joint_rqa, windowed_rqa};
     let x = Points::delay_embedding(&logistic(500, 0.3), 2, 1).unwrap();
     let y = Points::delay_embedding(&logistic(420, 0.7), 2, 1).unwrap();
     let z = Points::delay_embedding(&logistic(500, 0.6), 2, 1).unwrap();
     let s = Settings::new(Norm::Euclidean, 0.1, Profile::Paper);
     for engine in [Engine::MatrixFree, Engine::Dense] {
         let p = Progress::new();
-        let a = cross_rqa_with_progress(&x, &y, &s, engine, &p).unwrap();
-        assert_eq!(a, cross_rqa(&x, &y, &s, engine).unwrap());
+        let a = cross_rqa(&x, &y, &s, engine, &p).unwrap();
+        assert_eq!(a, cross_rqa(&x, &y, &s, engine, &Progress::new()).unwrap());
         let (done, total) = p.get();
         assert!(total >= 499 * 419, "{engine:?}: {total}");
         assert_eq!(done, total, "{engine:?}");
         let p = Progress::new();
-        let a = joint_rqa_with_progress(&x, &s, &z, &s, engine, &p).unwrap();
-        assert_eq!(a, joint_rqa(&x, &s, &z, &s, engine).unwrap());
+        let a = joint_rqa(&x, &s, &z, &s, engine, &p).unwrap();
+        assert_eq!(
+            a,
+            joint_rqa(&x, &s, &z, &s, engine, &Progress::new()).unwrap()
+        );
         let (done, total) = p.get();
         assert!(total > 0, "{engine:?}");
         assert_eq!(done, total, "{engine:?}");
     }
     let p = Progress::new();
-    let w = windowed_rqa_with_progress(&x, &s, 100, 30, Engine::MatrixFree, &p).unwrap();
+    let w = windowed_rqa(&x, &s, 100, 30, Engine::MatrixFree, &p).unwrap();
     assert_eq!(
         w,
-        windowed_rqa(&x, &s, 100, 30, Engine::MatrixFree).unwrap()
+        windowed_rqa(&x, &s, 100, 30, Engine::MatrixFree, &Progress::new()).unwrap()
     );
     // starts 0, 30, …, 390: 14 windows of 100 in 499 points
     assert_eq!(w.len(), 14);

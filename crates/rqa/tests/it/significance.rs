@@ -188,7 +188,7 @@ fn the_same_test_on_one_thread_and_on_two() {
     let again =
         roadchaos_rqa::surrogates::surrogate(&x, Kind::Aaft, one.surrogates[4].seed).unwrap();
     let p = Points::delay_embedding(&again.values, 2, 4).unwrap();
-    let a = roadchaos_rqa::rqa(&p, &settings(0.3), Engine::Dense).unwrap();
+    let a = roadchaos_rqa::rqa(&p, &settings(0.3), Engine::Dense, &Progress::new()).unwrap();
     assert_eq!(a.measures, one.surrogates[4].measures);
 }
 
@@ -264,7 +264,7 @@ fn points_get_multivariate_surrogates() {
             assert_eq!((a * a).to_bits(), b.to_bits(), "a point was split");
         }
         let q = Points::from_columns(made.channels).unwrap();
-        let a = roadchaos_rqa::rqa(&q, &settings(0.3), Engine::Dense).unwrap();
+        let a = roadchaos_rqa::rqa(&q, &settings(0.3), Engine::Dense, &Progress::new()).unwrap();
         assert_eq!(a.measures, run.measures);
         // the same points in another order: the same recurrences
         assert_eq!(a.recurrences, t.observed.recurrences);

@@ -1,7 +1,7 @@
 //! TREND and NMPRT on series whose answer is known: a drift makes recurrences fade away from the
 //! LOI, a stationary series has none, a periodic one has one recurrence time.
 
-use roadchaos_rqa::{Engine, Norm, Points, Profile, Settings, rqa, trend};
+use roadchaos_rqa::{Engine, Norm, Points, Profile, Progress, Settings, rqa, trend};
 
 use crate::series::white_noise;
 
@@ -11,6 +11,7 @@ fn analyse(x: Vec<f64>, eps: f64, profile: Profile) -> roadchaos_rqa::Measures {
         &p,
         &Settings::new(Norm::Euclidean, eps, profile),
         Engine::MatrixFree,
+        &Progress::new(),
     )
     .unwrap()
     .measures

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use clap::Args;
 use roadchaos_drive::escape_map;
 use roadchaos_escape::{Axis, Spacing};
-use roadchaos_files::plot::{Axes, escape_probability_raster, svg_layers};
+use roadchaos_files::plot::{Axes, escape_probability_raster, road_class_marks, svg_marked};
 use roadchaos_files::{
     ESCAPE_MAP_COLUMNS, Outputs, Records, escape_map_table, json_text, read_written,
 };
@@ -153,7 +153,9 @@ fn probability_svg(table: &str, title: &str) -> Result<String, CliError> {
         log_x: false,
         log_y: true,
     };
-    svg_layers(&axes, Some(&raster), &[]).map_err(CliError::compute)
+    let classes = road_class_marks();
+    let marks: Vec<(f64, &str)> = classes.iter().map(|(y, l)| (*y, l.as_str())).collect();
+    svg_marked(&axes, Some(&raster), &[], &marks).map_err(CliError::compute)
 }
 
 fn merged_plot(body: &str, n: usize, _settings: &Value) -> Result<String, CliError> {

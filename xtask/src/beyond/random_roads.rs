@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use roadchaos_drive::{Drive, EscapeMapCell, PhysicalScales, drive, escape_map};
 use roadchaos_escape::{Axis, RunLength, Settling, escape_threshold, sweep};
-use roadchaos_files::plot::{escape_probability_raster, svg_layers};
+use roadchaos_files::plot::{escape_probability_raster, road_class_marks, svg_marked};
 use roadchaos_files::{drive_table, escape_map_table, road_table};
 use roadchaos_model::{IsoRoadSpec, QuarterCarOscillator, RoadClass, Variant, presets};
 use serde_json::json;
@@ -248,7 +248,9 @@ fn escape_plots(
         })
         .collect();
     let raster = escape_probability_raster(&rows)?;
-    let svg = svg_layers(
+    let classes = road_class_marks();
+    let marks: Vec<(f64, &str)> = classes.iter().map(|(y, l)| (*y, l.as_str())).collect();
+    let svg = svg_marked(
         &Axes {
             title: "Escape probability of the paper's car on ISO 8608 roads",
             x: "speed [m/s]",
@@ -258,6 +260,7 @@ fn escape_plots(
         },
         Some(&raster),
         &[],
+        &marks,
     )?;
     let path = ctx.out.join("random_roads").join("escape_map.svg");
     write_atomic(&path, svg.as_bytes())?;

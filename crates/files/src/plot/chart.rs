@@ -2,6 +2,7 @@
 //! legend; the SVG scaled to its shown size.
 
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::legend::{Placement, draw_outside, entries, legend_place, outside_width};
 use super::scale::{range, tick};
@@ -55,6 +56,18 @@ pub fn svg_layers(
     raster: Option<&Raster>,
     series: &[Series],
 ) -> Result<String, PlotError> {
+    svg_marked(axes, raster, series, &[])
+}
+
+/// [`svg_layers`] with labels right of the axes at given heights `(y, label)`: names for
+/// values of the y axis (the ISO 8608 road classes beside G_d(n₀)); those outside the axis'
+/// range are left out.
+pub fn svg_marked(
+    axes: &Axes,
+    raster: Option<&Raster>,
+    series: &[Series],
+    y_marks: &[(f64, &str)],
+) -> Result<String, PlotError> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (px(SIZE.0), px(SIZE.1))).into_drawing_area();
@@ -84,6 +97,7 @@ pub fn svg_layers(
         }
         builder
             .margin(px(16))
+            .margin_right(px(if y_marks.is_empty() { 16 } else { MARKS_PX }))
             .x_label_area_size(px(64))
             .y_label_area_size(px(96));
         let formatter = |v: &f64| tick(*v);
@@ -105,37 +119,8 @@ pub fn svg_layers(
                 if let Some(r) = raster {
                     draw_raster(&mut chart, r, axes)?;
                 }
-                for (k, s) in series.iter().enumerate() {
-                    let colour = COLOURS[k % COLOURS.len()];
-                    let pts = s
-                        .points
-                        .iter()
-                        .copied()
-                        .filter(|p| (!axes.log_x || p.0 > 0.0) && (!axes.log_y || p.1 > 0.0));
-                    let marker = px(3) as i32;
-                    if s.dots {
-                        let anno = chart
-                            .draw_series(pts.map(|p| Circle::new(p, marker, colour.filled())))
-                            .map_err(|x| e(&x))?;
-                        if !s.label.is_empty() {
-                            anno.label(s.label).legend(move |(x, y)| {
-                                Circle::new((x + px(10) as i32, y), marker, colour.filled())
-                            });
-                        }
-                    } else {
-                        let anno = chart
-                            .draw_series(LineSeries::new(pts, colour.stroke_width(px(2))))
-                            .map_err(|x| e(&x))?;
-                        if !s.label.is_empty() {
-                            anno.label(s.label).legend(move |(x, y)| {
-                                PathElement::new(
-                                    vec![(x, y), (x + px(20) as i32, y)],
-                                    colour.stroke_width(px(2)),
-                                )
-                            });
-                        }
-                    }
-                }
+                draw_lines(&mut chart, series, axes)?;
+                draw_marks(&root, &chart, y_marks, (x1, y0, y1))?;
                 if let (Placement::Corner(position), false) = (&placement, legend.is_empty()) {
                     chart
                         .configure_series_labels()
@@ -164,6 +149,83 @@ pub fn svg_layers(
         root.present().map_err(|x| e(&x))?;
     }
     Ok(shown(&svg, raster.is_some()))
+}
+
+/// Width of the margin right of the axes that holds the y marks (px).
+const MARKS_PX: u32 = 88;
+
+/// The line and point series, each with its legend entry.
+fn draw_lines<DB, X, Y>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    series: &[Series],
+    axes: &Axes,
+) -> Result<(), PlotError>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let e = |x: &dyn std::fmt::Display| PlotError::Draw(x.to_string());
+    for (k, s) in series.iter().enumerate() {
+        let colour = COLOURS[k % COLOURS.len()];
+        let pts = s
+            .points
+            .iter()
+            .copied()
+            .filter(|p| (!axes.log_x || p.0 > 0.0) && (!axes.log_y || p.1 > 0.0));
+        let marker = px(3) as i32;
+        if s.dots {
+            let anno = chart
+                .draw_series(pts.map(|p| Circle::new(p, marker, colour.filled())))
+                .map_err(|x| e(&x))?;
+            if !s.label.is_empty() {
+                anno.label(s.label).legend(move |(x, y)| {
+                    Circle::new((x + px(10) as i32, y), marker, colour.filled())
+                });
+            }
+        } else {
+            let anno = chart
+                .draw_series(LineSeries::new(pts, colour.stroke_width(px(2))))
+                .map_err(|x| e(&x))?;
+            if !s.label.is_empty() {
+                anno.label(s.label).legend(move |(x, y)| {
+                    PathElement::new(
+                        vec![(x, y), (x + px(20) as i32, y)],
+                        colour.stroke_width(px(2)),
+                    )
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The labels `marks` right of the axes, each at its value's height (`span`: the axes' right
+/// end and y range).
+fn draw_marks<DB, X, Y>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    marks: &[(f64, &str)],
+    (x1, y0, y1): (f64, f64, f64),
+) -> Result<(), PlotError>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let style = ("sans-serif", font(TICK_PX))
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    for &(y, label) in marks
+        .iter()
+        .filter(|m| m.0 >= y0.min(y1) && m.0 <= y0.max(y1))
+    {
+        let (x, y) = chart.backend_coord(&(x1, y));
+        root.draw(&Text::new(label, (x + px(8) as i32, y), style.clone()))
+            .map_err(|x| PlotError::Draw(x.to_string()))?;
+    }
+    Ok(())
 }
 
 /// The classes of `r` as filled cells, each with its legend entry.

@@ -84,6 +84,15 @@ pub fn escape_probability_raster(
     grid_raster(&points, &ESCAPE_PROBABILITY_BANDS)
 }
 
+/// The ISO 8608 classes as y marks of an escape map over G_d(n₀) ([`svg_marked`](super::svg_marked)):
+/// "class A" … "class H" at each class's G_d(n₀), m³.
+pub fn road_class_marks() -> Vec<(f64, String)> {
+    roadchaos_model::RoadClass::ALL
+        .iter()
+        .map(|c| (c.reference_psd(), format!("class {}", c.label())))
+        .collect()
+}
+
 /// The [`BASIN_KINDS`] index of an escape time `t` (`None`: stayed) at forcing frequency
 /// `omega`.
 pub fn basin_kind(t: Option<f64>, omega: f64) -> usize {

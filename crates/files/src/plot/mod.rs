@@ -5,7 +5,8 @@
 //! shells write it ([`crate::Outputs`], [`crate::write_atomic`]).
 //!
 //! - [`svg`]: line and point [`Series`] on [`Axes`]; [`svg_layers`]: over a [`Raster`] of
-//!   classes (one filled cell per grid point, a legend entry per class).
+//!   classes (one filled cell per grid point, a legend entry per class); [`svg_marked`]: with
+//!   names beside values of the y axis ([`road_class_marks`]: the ISO 8608 classes).
 //! - [`class_raster`] (and [`class_raster_of_rows`] from a sweep table) and [`basin_raster`]:
 //!   the rasters of `roadchaos-escape`'s sweeps over (ω, a) and safe basins.
 //! - [`recurrence_svg`]: a recurrence plot with axes and title, its image reduced by density.
@@ -19,10 +20,10 @@ mod raster;
 mod recurrence;
 mod scale;
 
-pub use chart::{svg, svg_layers};
+pub use chart::{svg, svg_layers, svg_marked};
 pub use maps::{
     BASIN_KINDS, ESCAPE_PROBABILITY_BANDS, SWEEP_CLASSES, basin_kind, basin_raster, class_raster,
-    class_raster_of_rows, escape_probability_band, escape_probability_raster,
+    class_raster_of_rows, escape_probability_band, escape_probability_raster, road_class_marks,
 };
 pub use plotters::style::RGBColor;
 pub use raster::Raster;

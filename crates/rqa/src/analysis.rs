@@ -137,7 +137,7 @@ fn finish(
     progress: &Progress,
 ) -> Analysis {
     let (histograms, counts): (Histograms, DiagonalCounts) = match engine {
-        Engine::MatrixFree => crate::tiles::tiled(src, conv, progress),
+        Engine::MatrixFree => crate::squares::by_squares(src, conv, progress),
         Engine::Dense => RecurrenceMatrix::build(src, progress).statistics(conv, src.symmetric()),
     };
     let (recurrences, cells) = counts.outside(conv.theiler_rr);

@@ -1,4 +1,4 @@
-//! The run trackers of one block of 64 columns, as arrays (structure of arrays), fed a tile's 64
+//! The run trackers of one block of 64 columns, as arrays (structure of arrays), fed a square's 64
 //! column words at once: where the CPU has AVX-512, eight columns per vector, the `k`-th run of
 //! recurrences of eight words at a time (the run's ends by leading-zero counts of isolated bit
 //! masks, the lines that end by compressing their lengths into a buffer), else word by word
@@ -106,7 +106,7 @@ impl ColumnBlock {
 const BUFFER: usize = 1024;
 
 /// The buffers of the lengths of the lines that end in the vector feeds, one per colour, kept by
-/// each worker (clearing 8 kB per tile measured 12 % of the run).
+/// each worker (clearing 8 kB per square measured 12 % of the run).
 pub(crate) struct PendingLines {
     black: Box<[u64; BUFFER]>,
     white: Box<[u64; BUFFER]>,

@@ -1,5 +1,5 @@
-//! The two engines: a bit-packed dense recurrence matrix (here), and the matrix-free tiles
-//! (`tiles.rs`: of the upper triangle for auto-recurrence, of the whole matrix for
+//! The two engines: a bit-packed dense recurrence matrix (here), and the matrix-free squares
+//! (`squares.rs`: of the upper triangle for auto-recurrence, of the whole matrix for
 //! cross-recurrence); the streamed column pass of a split part. All produce the same
 //! [`Histograms`] and diagonal counts.
 
@@ -16,7 +16,7 @@ pub enum Engine {
     /// Never store the matrix: `O(N)` memory, parallel with the `rayon` feature, 64 tests per
     /// word, pairs that cannot recur skipped (exactly) by bounding balls of 8-point windows.
     /// Each entry computed once (auto-recurrence: those of the upper triangle), in 64 × 64
-    /// tiles that feed the diagonal, vertical and white lines at once.
+    /// squares that feed the diagonal, vertical and white lines at once.
     MatrixFree,
 }
 

@@ -10,7 +10,7 @@
 //!   [`Histograms`] `P(l)`, `P(v)`, `P(w)`. Two [`Engine`]s give identical results: `Dense` (a
 //!   bit-packed [`RecurrenceMatrix`], also for plots: [`recurrence_matrix`],
 //!   [`cross_recurrence_matrix`], [`joint_recurrence_matrix`]) and `MatrixFree` (each entry of the upper
-//!   triangle, or of a cross-recurrence matrix, computed once in 64 × 64 tiles that feed
+//!   triangle, or of a cross-recurrence matrix, computed once in 64 × 64 squares that feed
 //!   diagonal, vertical and white lines at once; `O(N)` memory; parallel with the
 //!   `rayon` feature).
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
@@ -68,7 +68,7 @@ mod recurrence_network;
 mod settings;
 #[cfg(feature = "surrogates")]
 mod significance;
-mod tiles;
+mod squares;
 mod transpose;
 mod windowed;
 

@@ -3,8 +3,8 @@
 //!
 //! Part `p` of `n` holds the columns `[c0, c1)` of the recurrence matrix ([`part_columns`]):
 //! of an auto-recurrence matrix the band's cells in the upper triangle (rows `i <= j`), of a
-//! cross-recurrence matrix every row of the band, in bands of whole 64-column tiles of nearly
-//! equal cell counts. The part runs the single-process engine's tiles over its cells and tests
+//! cross-recurrence matrix every row of the band, in bands of whole 64-column squares of nearly
+//! equal cell counts. The part runs the single-process engine's squares over its cells and tests
 //! each once, so the parts together test what the single run tests: the upper triangle of an
 //! auto-recurrence matrix, every cell of a cross-recurrence one.
 //!
@@ -24,7 +24,7 @@ use crate::engine::{DiagonalCounts, diagonal_at};
 use crate::kernel::{Source, with_source};
 use crate::lines::{Ends, Histograms};
 use crate::measures::Measures;
-use crate::tiles::sweep;
+use crate::squares::sweep;
 use crate::{Analysis, Border, Conventions, Norm, Points, RqaError, Settings, resolve_epsilon};
 use roadchaos_parallel::Progress;
 
@@ -90,7 +90,7 @@ pub struct Partial {
     /// The conventions.
     pub conventions: Conventions,
     /// The part's columns, `[first, end)` (empty for some parts of a small auto-recurrence
-    /// matrix split into more parts than it has tiles per side).
+    /// matrix split into more parts than it has squares per side).
     pub columns: (usize, usize),
     /// Lines wholly inside the part's stretches of their line (the diagonal lines of the upper
     /// triangle only: the merge mirrors them).
@@ -105,24 +105,24 @@ pub struct Partial {
 }
 
 /// The columns of part `part` of `parts` of a matrix of `cols` columns: `[c0, c1)`, bands of
-/// the engine's 64-column tiles of nearly equal cell counts.
+/// the engine's 64-column squares of nearly equal cell counts.
 ///
 /// - Cross-recurrence (`symmetric` false): every part holds all rows of its columns, so the
-///   bands are as equal as whole tiles allow, or as whole columns allow where there are fewer
-///   tiles than parts.
+///   bands are as equal as whole squares allow, or as whole columns allow where there are fewer
+///   squares than parts.
 /// - Auto-recurrence: the band of columns `[c0, c1)` holds the upper triangle's
-///   `c1 (c1 + 1) / 2 − c0 (c0 + 1) / 2` cells, so band `p` ends at the tile border `t` (in
-///   tiles, of `T`) whose `t (t + 1)` is nearest to `(p + 1) / parts` of `T (T + 1)` (the bands
-///   narrow towards the last column); where there are fewer tiles than parts some bands are
+///   `c1 (c1 + 1) / 2 − c0 (c0 + 1) / 2` cells, so band `p` ends at the square border `t` (in
+///   squares, of `T`) whose `t (t + 1)` is nearest to `(p + 1) / parts` of `T (T + 1)` (the bands
+///   narrow towards the last column); where there are fewer squares than parts some bands are
 ///   empty.
 pub fn part_columns(cols: usize, symmetric: bool, part: usize, parts: usize) -> (usize, usize) {
     let parts = parts.max(1) as u128;
-    let tiles = cols.div_ceil(64) as u128;
+    let squares = cols.div_ceil(64) as u128;
     let at = |p: usize| {
         let p = p as u128;
         if symmetric {
-            // t (t + 1) parts nearest to T (T + 1) p (ties to the lower t), in tiles
-            let target = tiles * (tiles + 1) * p;
+            // t (t + 1) parts nearest to T (T + 1) p (ties to the lower t), in squares
+            let target = squares * (squares + 1) * p;
             let at = |t: u128| t * (t + 1) * parts;
             let mut t = (target / parts).isqrt();
             while at(t + 1) <= target {
@@ -135,8 +135,8 @@ pub fn part_columns(cols: usize, symmetric: bool, part: usize, parts: usize) -> 
                 t += 1;
             }
             (64 * t).min(cols as u128) as usize
-        } else if parts <= tiles {
-            (64 * (tiles * p / parts)).min(cols as u128) as usize
+        } else if parts <= squares {
+            (64 * (squares * p / parts)).min(cols as u128) as usize
         } else {
             (cols as u128 * p / parts) as usize
         }
@@ -208,8 +208,8 @@ fn partial_of(
 /// per-diagonal counts, the open segments of the diagonals and of the columns.
 type Band = (Histograms, Vec<u64>, Vec<Segment>, Vec<ColumnSegment>);
 
-/// The lines, counts and open segments of the columns `[c0, c1)` of `src`: the tiled engine
-/// over the band (the upper triangle's tiles of a symmetric `src`, their rows mirrored; every
+/// The lines, counts and open segments of the columns `[c0, c1)` of `src`: the matrix-free engine
+/// over the band (the upper triangle's squares of a symmetric `src`, their rows mirrored; every
 /// row otherwise), the runs that touch an end of their stretch kept apart.
 fn band(src: &dyn Source, conv: &Conventions, (c0, c1): (usize, usize)) -> Band {
     let (rows, cols) = (src.rows(), src.cols());
@@ -479,17 +479,17 @@ mod tests {
     use super::*;
 
     #[test]
-    fn parts_are_bands_of_whole_tiles() {
+    fn parts_are_bands_of_whole_squares() {
         assert_eq!(part_columns(1000, false, 0, 3), (0, 320));
         assert_eq!(part_columns(1000, false, 1, 3), (320, 640));
         assert_eq!(part_columns(1000, false, 2, 3), (640, 1000));
-        // fewer tiles than parts: the bands are as equal as whole columns allow
+        // fewer squares than parts: the bands are as equal as whole columns allow
         assert_eq!(part_columns(10, false, 0, 3), (0, 3));
         assert_eq!(part_columns(10, false, 2, 3), (6, 10));
     }
 
-    /// The upper triangle's bands: 16 tiles, t (t + 1) of 9 · 10 and 13 · 14 nearest to a third
-    /// and two thirds of 16 · 17; a single tile's matrix in one band and empty ones.
+    /// The upper triangle's bands: 16 squares, t (t + 1) of 9 · 10 and 13 · 14 nearest to a third
+    /// and two thirds of 16 · 17; a single square's matrix in one band and empty ones.
     #[test]
     fn triangle_parts_hold_nearly_equal_cells() {
         assert_eq!(part_columns(1000, true, 0, 3), (0, 576));

@@ -1,4 +1,4 @@
-//! 64 × 64 bit transposes: a tile's column words into its row words (and its skewed columns
+//! 64 × 64 bit transposes: a square's column words into its row words (and its skewed columns
 //! into diagonals). [`Transposer`] picks the AVX-512 form where the CPU has it (4 of the 6
 //! rounds of block swaps in vector registers, the last 3 across lanes by permutation) and the
 //! portable form otherwise; both give the same bits.

@@ -75,7 +75,7 @@ pub fn basin(ctx: &Context) -> Result<Vec<PathBuf>> {
         well = b.well_points();
         gim.row(&[a, b.gim(), b.lim(), b.integrity_factor()]);
         if (a - 0.08).abs() < 1e-12 {
-            files.push(crate::maps::basin_map(
+            files.push(crate::grid_figures::basin_map(
                 &ctx.out.join("extended"),
                 "basin_a0p08",
                 &Axes {
@@ -253,7 +253,7 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
         sidecar.clone(),
     )?;
     // the map as a raster, both critical curves on top (where they fall inside it)
-    files.push(crate::maps::class_map(
+    files.push(crate::grid_figures::class_map(
         &ctx.out.join("extended"),
         &format!("chaos_map{suffix}"),
         &Axes {
@@ -268,7 +268,7 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
             log_y: true,
         },
         &points,
-        &crate::maps::melnikov_overlay(variant, &points)?,
+        &crate::grid_figures::melnikov_overlay(variant, &points)?,
     )?);
     let mut csv = Csv::new(&[
         "omega [rad/time]",
@@ -360,7 +360,7 @@ pub fn helmholtz(ctx: &Context) -> Result<Vec<PathBuf>> {
                 .map(|f| (w, f))
         })
         .collect();
-    files.push(crate::maps::class_map(
+    files.push(crate::grid_figures::class_map(
         &ctx.out.join("extended"),
         "helmholtz_map",
         &Axes {

@@ -303,8 +303,8 @@ fn curves_over_classes(
     let inside = |a: f64| (0.8 * a_lo..=1.25 * a_hi).contains(&a);
     let labels = curve_labels(traced, "");
     let mut overlay = curve_series(traced, &labels, inside);
-    overlay.extend(crate::maps::melnikov_overlay(VARIANT, points)?);
-    crate::maps::class_map(
+    overlay.extend(crate::grid_figures::melnikov_overlay(VARIANT, points)?);
+    crate::grid_figures::class_map(
         &ctx.out.join("bifurcation"),
         "bifurcation_curves_over_classes",
         &Axes {

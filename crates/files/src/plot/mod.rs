@@ -14,14 +14,14 @@
 //!   points).
 
 mod chart;
+mod classes;
 mod legend;
-mod maps;
 mod raster;
 mod recurrence;
 mod scale;
 
 pub use chart::{svg, svg_layers, svg_marked};
-pub use maps::{
+pub use classes::{
     BASIN_KINDS, ESCAPE_PROBABILITY_BANDS, SWEEP_CLASSES, basin_kind, basin_raster, class_raster,
     class_raster_of_rows, escape_probability_band, escape_probability_raster, road_class_marks,
 };

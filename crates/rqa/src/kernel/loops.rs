@@ -1,4 +1,4 @@
-//! The hot loops: 64 recurrence tests per pass along a column or in a 64 × 64 tile,
+//! The hot loops: 64 recurrence tests per pass along a column or in a 64 × 64 square,
 //! groups screened by the window balls, compiled for AVX-512 and AVX2 besides the baseline.
 
 use super::balls::{Balls, MARGIN, WINDOW};
@@ -156,14 +156,14 @@ fn take_groups(left: &mut u64) -> ([usize; 64 / WINDOW], usize) {
 /// buffers live on the stack); higher dimensions compute whole words.
 pub(super) const COMPACT_DIMS: usize = 16;
 
-/// A whole 64 × 64 tile (rows `i0..i0 + 64`, columns `j0..j0 + 64`) as column words: the eight
+/// A whole 64 × 64 square (rows `i0..i0 + 64`, columns `j0..j0 + 64`) as column words: the eight
 /// row windows' balls screen each column point (8 columns × 8 groups per 64-lane pass), then
 /// the groups that may recur are computed eight at a time, as in [`fill_words`].
 #[multiversion::multiversion(targets(
     "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
     "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
 ))]
-pub(super) fn fill_tile<N: NormKernel>(
+pub(super) fn fill_square<N: NormKernel>(
     s: &PairSides,
     test: RecurrenceTest,
     i0: usize,

@@ -5,8 +5,8 @@
 //! - `norms`: [`NormKernel`] and its three norms, [`RecurrenceTest`], and
 //!   [`with_norm_kernel!`], the one run-time-to-type dispatch on [`Norm`](crate::Norm).
 //! - `balls`: bounding balls of 8-point windows, the exact screen of the hot loops.
-//! - `loops`: the hot loops (column words, 64 × 64 tiles), multiversioned.
-//! - `v4`: the tile kernel with explicit AVX-512 vectors and mask registers (x86-64 only),
+//! - `loops`: the hot loops (column words, 64 × 64 squares), multiversioned.
+//! - `v4`: the square kernel with explicit AVX-512 vectors and mask registers (x86-64 only),
 //!   chosen at run time where the CPU has them.
 //! - `source`: the [`Source`] trait (auto, cross and joint recurrence) and [`with_source`].
 

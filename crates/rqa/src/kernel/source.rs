@@ -2,11 +2,11 @@
 //! (auto and cross) and joint implementations, and the one dispatch on the norm.
 
 use super::balls::Balls;
-use super::loops::{COMPACT_DIMS, PairSides, fill_tile, fill_words, single_precision_slack};
+use super::loops::{COMPACT_DIMS, PairSides, fill_square, fill_words, single_precision_slack};
 use super::norms::{NormKernel, RecurrenceTest, with_norm_kernel};
 use crate::{Comparison, Norm, Points};
 
-/// A recurrence matrix that can be produced 64 entries at a time along a column or as tiles.
+/// A recurrence matrix that can be produced 64 entries at a time along a column or as squares.
 pub(crate) trait Source: Sync {
     /// Rows (points of the first series).
     fn rows(&self) -> usize;
@@ -17,9 +17,9 @@ pub(crate) trait Source: Sync {
     /// Bits of entries `(i0 + t, j)`, `t < len`, into `out` (`⌈len/64⌉` words; bits past
     /// `len` are zero).
     fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]);
-    /// A tile of at most 64 × 64 entries as column words: bit `r` of `out[c]` is entry
+    /// A square of at most 64 × 64 entries as column words: bit `r` of `out[c]` is entry
     /// `(i0 + r, j0 + c)` for `r < rows`, `c < cols` (all other bits and words zero).
-    fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]);
+    fn square(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]);
 }
 
 /// `R_ij = [|x_i − y_j| ≤ ε]` for two point sets in the same space (`y = x`: auto-recurrence).
@@ -32,7 +32,7 @@ pub(crate) struct Pairwise<'a, N> {
     slack: Option<f64>,
     test: RecurrenceTest,
     auto: bool,
-    /// AVX-512, where the CPU has it: the tile kernel of [`super::v4`].
+    /// AVX-512, where the CPU has it: the square kernel of [`super::v4`].
     #[cfg(target_arch = "x86_64")]
     v4: Option<pulp::x86::V4>,
     _norm: std::marker::PhantomData<N>,
@@ -83,15 +83,15 @@ impl<N: NormKernel> Source for Pairwise<'_, N> {
     fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]) {
         self.words(i0, j, len, out)
     }
-    fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
+    fn square(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
         if rows == 64 && cols == 64 && self.x.dims() <= COMPACT_DIMS {
             #[cfg(target_arch = "x86_64")]
             if let Some(simd) = self.v4
-                && super::v4::fill_tile::<N>(simd, &self.sides(), self.test, i0, j0, out)
+                && super::v4::fill_square::<N>(simd, &self.sides(), self.test, i0, j0, out)
             {
                 return;
             }
-            fill_tile::<N>(&self.sides(), self.test, i0, j0, out);
+            fill_square::<N>(&self.sides(), self.test, i0, j0, out);
         } else {
             *out = [0; 64];
             for (c, word) in out.iter_mut().enumerate().take(cols) {
@@ -121,10 +121,10 @@ impl Source for JointSource<'_> {
         self.a.column(i0, j, len, out);
         and_blocks(out, len, |off, l, tmp| self.b.column(i0 + off, j, l, tmp));
     }
-    fn tile(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
-        self.a.tile(i0, j0, rows, cols, out);
+    fn square(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
+        self.a.square(i0, j0, rows, cols, out);
         let mut other = [0u64; 64];
-        self.b.tile(i0, j0, rows, cols, &mut other);
+        self.b.square(i0, j0, rows, cols, &mut other);
         for (x, y) in out.iter_mut().zip(&other) {
             *x &= y;
         }

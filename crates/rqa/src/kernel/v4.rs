@@ -1,5 +1,5 @@
-//! The tile kernel written for AVX-512 with explicit vectors (through `pulp`, safely): the
-//! compiler's own vectorisation of [`fill_tile`](super::loops::fill_tile) moves lanes through
+//! The square kernel written for AVX-512 with explicit vectors (through `pulp`, safely): the
+//! compiler's own vectorisation of [`fill_square`](super::loops::fill_square) moves lanes through
 //! the stack and builds masks lane by lane, where AVX-512 compares 8 lanes into a mask register
 //! at once. Chosen at run time where the CPU has AVX-512; the same bits as the portable kernel
 //! (the same operations in the same order).
@@ -35,12 +35,12 @@ fn pack<N: NormKernel>(simd: V4, test: &RecurrenceTest, hi: f64x8, lo: f64x8, ac
     test.decide::<N, 8>(&lanes, maybe & !sure, sure)
 }
 
-/// A whole 64 × 64 tile (rows `i0..i0 + 64`, columns `j0..j0 + 64`) as column words, as
-/// [`fill_tile`](super::loops::fill_tile), for points of up to 8 dimensions, each count compiled
+/// A whole 64 × 64 square (rows `i0..i0 + 64`, columns `j0..j0 + 64`) as column words, as
+/// [`fill_square`](super::loops::fill_square), for points of up to 8 dimensions, each count compiled
 /// on its own, unrolled (`false` for more: the caller uses the portable kernel). Each column point is screened against the
 /// balls of the eight row windows (one vector, one mask), then each group of 8 rows that may
 /// recur is computed in one vector.
-pub(super) fn fill_tile<N: NormKernel>(
+pub(super) fn fill_square<N: NormKernel>(
     simd: V4,
     s: &PairSides,
     test: RecurrenceTest,
@@ -53,7 +53,7 @@ pub(super) fn fill_tile<N: NormKernel>(
             match s.x.dims() {
                 $($d => simd.vectorize(
                     #[inline(always)]
-                    || tile::<N, $d>(simd, s, &test, i0, j0, out),
+                    || square::<N, $d>(simd, s, &test, i0, j0, out),
                 ),)*
                 _ => return false,
             }
@@ -63,9 +63,9 @@ pub(super) fn fill_tile<N: NormKernel>(
     true
 }
 
-/// [`fill_tile`] for `D` dimensions.
+/// [`fill_square`] for `D` dimensions.
 #[inline(always)]
-fn tile<N: NormKernel, const D: usize>(
+fn square<N: NormKernel, const D: usize>(
     simd: V4,
     s: &PairSides,
     test: &RecurrenceTest,
@@ -228,13 +228,13 @@ mod tests {
         Points::from_columns(columns).unwrap()
     }
 
-    /// The AVX-512 tile equals the portable kernel's and the definition `|x_i − y_j| ≤ ε`
+    /// The AVX-512 square equals the portable kernel's and the definition `|x_i − y_j| ≤ ε`
     /// (or `< ε`), entry by entry, for every norm and 1-8 dimensions, with the single- and the
     /// double-precision screen, near the origin and far from it (where rounding to single
     /// precision moves the points by about 0.01, a hundredth of ε).
     fn agrees<N: NormKernel>(norm: Norm) {
         let Some(simd) = V4::try_new() else {
-            eprintln!("SKIP: this CPU has no AVX-512; the AVX-512 tile kernel is not run");
+            eprintln!("SKIP: this CPU has no AVX-512; the AVX-512 square kernel is not run");
             return;
         };
         for (dims, offset, single) in
@@ -262,9 +262,9 @@ mod tests {
                 let mut recurrent = 0;
                 for (i0, j0) in [(0, 0), (64, 0), (0, 192), (320, 448), (64, 5), (7, 500)] {
                     let (mut fast, mut portable) = ([0u64; 64], [0u64; 64]);
-                    assert!(fill_tile::<N>(simd, &sides, test, i0, j0, &mut fast));
-                    super::super::loops::fill_tile::<N>(&sides, test, i0, j0, &mut portable);
-                    assert_eq!(fast, portable, "dims {dims}, tile ({i0}, {j0})");
+                    assert!(fill_square::<N>(simd, &sides, test, i0, j0, &mut fast));
+                    super::super::loops::fill_square::<N>(&sides, test, i0, j0, &mut portable);
+                    assert_eq!(fast, portable, "dims {dims}, square ({i0}, {j0})");
                     for (c, w) in fast.iter().enumerate() {
                         for r in 0..64 {
                             let d = distance::<N>(&x.point(i0 + r), &y.point(j0 + c));
@@ -284,7 +284,7 @@ mod tests {
     }
 
     #[test]
-    fn the_avx512_tile_is_the_portable_one_and_the_definition() {
+    fn the_avx512_square_is_the_portable_one_and_the_definition() {
         agrees::<Euclidean>(Norm::Euclidean);
         agrees::<Maximum>(Norm::Maximum);
         agrees::<Manhattan>(Norm::Manhattan);

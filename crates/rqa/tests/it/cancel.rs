@@ -59,12 +59,12 @@ fn a_cancelled_progress_stops_every_entry_point() {
             Err(RqaError::Cancelled)
         );
     }
-    // the engines skipped their tiles and columns: nothing was counted as done
+    // the engines skipped their squares and columns: nothing was counted as done
     assert_eq!(p.get().0, 0);
 }
 
 /// Cancelled from another thread while it runs: the analysis returns early, with part of its
-/// tiles left undone, and a fresh `Progress` on the same input gives the full result.
+/// squares left undone, and a fresh `Progress` on the same input gives the full result.
 #[test]
 fn a_run_cancelled_from_another_thread_stops_early() {
     let x = points(60_000, 0.0);
@@ -72,7 +72,7 @@ fn a_run_cancelled_from_another_thread_stops_early() {
     let p = Progress::new();
     let result = std::thread::scope(|scope| {
         let run = scope.spawn(|| rqa(&x, &s, Engine::MatrixFree, &p));
-        // cancel once the first tiles are done
+        // cancel once the first squares are done
         while p.get().0 == 0 {
             std::thread::yield_now();
         }
@@ -83,7 +83,7 @@ fn a_run_cancelled_from_another_thread_stops_early() {
     let (done, total) = p.get();
     assert!(
         done < total,
-        "{done} of {total}: the tiles after the cancel were not skipped"
+        "{done} of {total}: the squares after the cancel were not skipped"
     );
     let small = points(800, 0.0);
     assert_eq!(

@@ -315,7 +315,7 @@ proptest! {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
 
-    /// Cross-recurrence of series of any two lengths (across tile borders) with any conventions
+    /// Cross-recurrence of series of any two lengths (across square borders) with any conventions
     /// (Theiler windows on both sides of the LOI, border rules): both engines equal the naive
     /// reference.
     #[test]
@@ -391,11 +391,11 @@ fn engines_agree_across_block_borders() {
     }
 }
 
-/// N = 12 000 (188 tiles of 64, super-tiles of 5 × 5 tiles scheduled in parallel wavefronts):
+/// N = 12 000 (188 squares of 64, super-squares of 5 × 5 squares scheduled in parallel wavefronts):
 /// the matrix-free engine equals the dense one, histograms and measures, with and without
 /// Theiler windows and border exclusion.
 #[test]
-fn tiled_engine_equals_dense_at_scale() {
+fn square_engine_equals_dense_at_scale() {
     let n = 12_000;
     let x: Vec<f64> = (0..n + 10)
         .map(|i| {

@@ -79,8 +79,8 @@ fn merged_cross_parts_equal_the_single_run() {
     }
 }
 
-/// Large enough for the engine's parallel wavefronts and super-tiles of several tiles inside a
-/// band (5000 points: 79 tiles a side), parts whose bands are not multiples of a super-tile.
+/// Large enough for the engine's parallel wavefronts and super-squares of several squares inside a
+/// band (5000 points: 79 squares a side), parts whose bands are not multiples of a super-square.
 #[test]
 fn merged_parts_of_a_long_series_equal_the_single_run() {
     let x = Points::delay_embedding(&mixed(5000), 2, 1).unwrap();

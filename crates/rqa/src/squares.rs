@@ -1,21 +1,21 @@
 //! The matrix-free engine: every entry of the upper triangle of an auto-recurrence matrix, or of
-//! a whole cross-recurrence matrix, is computed once, in 64 × 64 tiles, and each tile feeds the
+//! a whole cross-recurrence matrix, is computed once, in 64 × 64 squares, and each square feeds the
 //! three kinds of line at once — its columns (for auto-recurrence the upper parts of columns),
 //! its rows (auto-recurrence only: by symmetry the lower parts of the mirrored columns, through
 //! a 64 × 64 bit transpose) and its 127 diagonal segments (through a skew and a transpose).
 //!
-//! Lines run across tiles, so the run trackers persist (one per column and one per diagonal,
-//! `O(N)` memory) and must see their segments in order: a column's segments come from tiles
-//! `(0, J), …, (J, J)` (upper part and the diagonal tile) and then `(J, J + 1), …` (lower part;
+//! Lines run across squares, so the run trackers persist (one per column and one per diagonal,
+//! `O(N)` memory) and must see their segments in order: a column's segments come from squares
+//! `(0, J), …, (J, J)` (upper part and the diagonal square) and then `(J, J + 1), …` (lower part;
 //! cross-recurrence: `(0, J), (1, J), …`), a diagonal's alternately from `(I, J)` and
-//! `(I, J + 1)` or `(I + 1, J)`. So tile `(I, J)` must follow `(I − 1, J)` and `(I, J − 1)`,
-//! and nothing else: tiles are processed by anti-diagonal wavefronts of super-tiles (`S × S`
-//! tiles, `P + Q = s`, row by row inside one). The super-tiles of one wavefront touch disjoint
+//! `(I, J + 1)` or `(I + 1, J)`. So square `(I, J)` must follow `(I − 1, J)` and `(I, J − 1)`,
+//! and nothing else: squares are processed by anti-diagonal wavefronts of super-squares (`S × S`
+//! squares, `P + Q = s`, row by row inside one). The super-squares of one wavefront touch disjoint
 //! column blocks and disjoint diagonal blocks, so they run in parallel; the locks below are
 //! never contended and only make the disjointness checkable by the compiler.
 //!
-//! A part of a split analysis ([`crate::partial`]) sweeps the same tiles over one band of
-//! columns: of an auto-recurrence matrix the upper triangle's tiles of the band (the band's rows
+//! A part of a split analysis ([`crate::partial`]) sweeps the same squares over one band of
+//! columns: of an auto-recurrence matrix the upper triangle's squares of the band (the band's rows
 //! mirrored into the columns above it, whose stretches inside the band the part hands on), of a
 //! cross-recurrence matrix every row of the band; its trackers keep each stretch's first and
 //! last runs open for the merge.
@@ -96,8 +96,8 @@ impl Swept {
 }
 
 /// The statistics of `src` (see the module documentation): auto-recurrence (symmetric) from the
-/// tiles of the upper triangle, cross-recurrence from every tile.
-pub(crate) fn tiled(
+/// squares of the upper triangle, cross-recurrence from every square.
+pub(crate) fn by_squares(
     src: &dyn Source,
     conv: &Conventions,
     progress: &Progress,
@@ -162,8 +162,8 @@ pub(crate) fn tiled(
     )
 }
 
-/// Feeds the tiles of the columns `band` of `src` to the trackers: with `mirror` (a symmetric
-/// `src`, a band that begins at a tile border) only the upper triangle's tiles, their rows
+/// Feeds the squares of the columns `band` of `src` to the trackers: with `mirror` (a symmetric
+/// `src`, a band that begins at a square border) only the upper triangle's squares, their rows
 /// mirrored into the columns (the band's own, whole above its end, and the stretch inside the
 /// band of every column before it); without it every row of the band. With `open_ends` (a part
 /// of a split analysis) the diagonals' stretches inside the band, and the columns' stretches
@@ -184,10 +184,10 @@ pub(crate) fn sweep(
     debug_assert!(rows >= 1 && !band.is_empty(), "points are never empty");
     debug_assert!(!mirror || (band.start.is_multiple_of(64) && src.symmetric()));
     let width = band.len();
-    // mirrored: the rows above the band's end, the band's first tile column `col_base`
+    // mirrored: the rows above the band's end, the band's first square column `col_base`
     let col_base = if mirror { band.start / 64 } else { 0 };
-    let row_tiles = if mirror { band.end } else { rows }.div_ceil(64);
-    let col_tiles = width.div_ceil(64);
+    let row_squares = if mirror { band.end } else { rows }.div_ceil(64);
+    let col_squares = width.div_ceil(64);
     let triangle = |c: usize| (c as u64) * (c as u64 + 1) / 2;
     progress.add_total(if mirror {
         triangle(band.end) - triangle(band.start)
@@ -219,9 +219,9 @@ pub(crate) fn sweep(
     // k = j − i, where the upper triangle of a symmetric matrix lands diagonal k in block
     // k / 64 (k >= 1) and the lowest diagonal that meets a band of every row, first + 1 − rows,
     // lands in block 0
-    let shift = if mirror { col_base } else { row_tiles };
+    let shift = if mirror { col_base } else { row_squares };
     let column_first = if mirror { 0 } else { band.start };
-    let columns: Vec<Mutex<ColumnBlock>> = (0..col_base + col_tiles)
+    let columns: Vec<Mutex<ColumnBlock>> = (0..col_base + col_squares)
         .map(|b| {
             // mirrored: a column before the band has the band's rows, the band's own columns
             // every row above the band's end; else the band's columns have every row
@@ -232,7 +232,7 @@ pub(crate) fn sweep(
         })
         .collect();
     // diagonal k's stretch in the band begins at column max(k, first)
-    let diagonals: Vec<Mutex<TrackerBlock>> = (0..col_tiles + shift)
+    let diagonals: Vec<Mutex<TrackerBlock>> = (0..col_squares + shift)
         .map(|b| {
             block(rules_d, &|c| {
                 let k = (64 * b + c) as isize - (64 * shift) as isize + band.start as isize;
@@ -245,17 +245,17 @@ pub(crate) fn sweep(
     let hists: Vec<Mutex<WorkerHistograms>> = (0..workers)
         .map(|_| Mutex::new(WorkerHistograms::new(longest)))
         .collect();
-    // wavefronts of super-tiles (S × S tiles, row by row inside): the same order constraints,
-    // and the coordinates and trackers of a super-tile stay in cache while it is processed
-    let sup = (row_tiles.max(col_tiles) / 32).clamp(1, 32);
-    let run = TileRun {
+    // wavefronts of super-squares (S × S squares, row by row inside): the same order constraints,
+    // and the coordinates and trackers of a super-square stay in cache while it is processed
+    let sup = (row_squares.max(col_squares) / 32).clamp(1, 32);
+    let run = SquareRun {
         src,
         transposer: Transposer::new(),
         simd: Simd::detect(),
         rows,
         sup,
-        row_tiles,
-        col_tiles,
+        row_squares,
+        col_squares,
         first: band.start,
         end: band.end,
         mirror,
@@ -285,51 +285,51 @@ pub(crate) fn sweep(
     }
 }
 
-/// The super-tiles of `run` in wavefronts: super-tile `(P, Q)` after `(P − 1, Q)` and
-/// `(P, Q − 1)` (the trackers carry runs across tiles), the super-tiles of one anti-diagonal in
-/// parallel; mirrored, only those that hold tiles of the upper triangle.
-fn wavefronts(run: &TileRun) {
-    let (sup, col_tiles) = (run.sup, run.col_tiles);
-    let (super_rows, super_cols) = (run.row_tiles.div_ceil(sup), col_tiles.div_ceil(sup));
+/// The super-squares of `run` in wavefronts: super-square `(P, Q)` after `(P − 1, Q)` and
+/// `(P, Q − 1)` (the trackers carry runs across squares), the super-squares of one anti-diagonal in
+/// parallel; mirrored, only those that hold squares of the upper triangle.
+fn wavefronts(run: &SquareRun) {
+    let (sup, col_squares) = (run.sup, run.col_squares);
+    let (super_rows, super_cols) = (run.row_squares.div_ceil(sup), col_squares.div_ceil(sup));
     // below ~2000 × 2000 entries the whole matrix takes about a millisecond: one thread, no joins
-    let parallel = run.row_tiles.max(col_tiles) >= SERIAL_BELOW_TILES;
+    let parallel = run.row_squares.max(col_squares) >= SERIAL_BELOW_SQUARES;
     for s in 0..super_rows + super_cols - 1 {
-        // super-tiles (P, s − P); when mirrored, those that hold tiles of the upper triangle
+        // super-squares (P, s − P); when mirrored, those that hold squares of the upper triangle
         let lo = s.saturating_sub(super_cols - 1);
         let hi = (s + 1).min(super_rows);
         let upper = |p: usize| {
-            let last_col = ((s - p + 1) * sup).min(col_tiles) - 1;
+            let last_col = ((s - p + 1) * sup).min(col_squares) - 1;
             !run.mirror || p * sup <= run.col_base + last_col
         };
         for_each_in(parallel, lo..hi, |p| {
             if upper(p) {
-                super_tile(run, p, s - p);
+                super_square(run, p, s - p);
             }
         });
     }
 }
 
-/// Tiles per side below which [`tiled`] runs on the calling thread only.
-const SERIAL_BELOW_TILES: usize = 32;
+/// Squares per side below which [`by_squares`] runs on the calling thread only.
+const SERIAL_BELOW_SQUARES: usize = 32;
 
-/// What every tile task shares.
-struct TileRun<'a> {
+/// What every square task shares.
+struct SquareRun<'a> {
     src: &'a dyn Source,
     transposer: Transposer,
     /// The column feeds' vector instructions.
     simd: Simd,
     rows: usize,
-    /// Tiles per side of a super-tile.
+    /// Squares per side of a super-square.
     sup: usize,
-    /// Tiles per column and per row of the swept band.
-    row_tiles: usize,
-    col_tiles: usize,
+    /// Squares per column and per row of the swept band.
+    row_squares: usize,
+    col_squares: usize,
     /// The swept columns, `[first, end)`.
     first: usize,
     end: usize,
-    /// Auto-recurrence: only the upper triangle's tiles, the rows mirrored into the columns.
+    /// Auto-recurrence: only the upper triangle's squares, the rows mirrored into the columns.
     mirror: bool,
-    /// Mirrored: the band's first tile column (row tile `bi` meets the band's tile column `bj`
+    /// Mirrored: the band's first square column (row square `bi` meets the band's square column `bj`
     /// on the matrix's diagonal when `bi == col_base + bj`), and the column block of its first
     /// column.
     col_base: usize,
@@ -354,8 +354,8 @@ fn low(len: usize) -> u64 {
     if len >= 64 { !0 } else { (1u64 << len) - 1 }
 }
 
-/// Super-tile `(p, q)` (when mirrored, its tiles of the upper triangle): its tiles row by row, then its cells counted
-/// in the progress at once (and the cancellation checked once: shared counters touched per tile
+/// Super-square `(p, q)` (when mirrored, its squares of the upper triangle): its squares row by row, then its cells counted
+/// in the progress at once (and the cancellation checked once: shared counters touched per square
 /// would bounce between the cores' caches). Compiled for AVX-512 and AVX2 with `popcnt`/`bmi`
 /// besides the baseline (the run trackers and transposes are inlined here: in the baseline
 /// build, counting bits alone is a dozen instructions; the AVX-512 build has every feature of
@@ -364,7 +364,7 @@ fn low(len: usize) -> u64 {
     "x86_64+avx512f+avx512bw+avx512cd+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
     "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
 ))]
-fn super_tile(run: &TileRun, p: usize, q: usize) {
+fn super_square(run: &SquareRun, p: usize, q: usize) {
     if run.progress.is_cancelled() {
         return;
     }
@@ -373,45 +373,45 @@ fn super_tile(run: &TileRun, p: usize, q: usize) {
         .expect("no panics while locked");
     let sup = run.sup;
     let mut cells = 0;
-    for bi in p * sup..((p + 1) * sup).min(run.row_tiles) {
+    for bi in p * sup..((p + 1) * sup).min(run.row_squares) {
         let first = if run.mirror {
             (q * sup).max(bi.saturating_sub(run.col_base))
         } else {
             q * sup
         };
-        for bj in first..((q + 1) * sup).min(run.col_tiles) {
-            cells += run.tile_body(bi, bj, &mut hist);
+        for bj in first..((q + 1) * sup).min(run.col_squares) {
+            cells += run.square_body(bi, bj, &mut hist);
         }
     }
     run.progress.advance(cells);
 }
 
-impl TileRun<'_> {
-    /// Tile `(bi, bj)` (`bi <= col_base + bj` when mirrored): rows `64 bi…`, columns
+impl SquareRun<'_> {
+    /// Square `(bi, bj)` (`bi <= col_base + bj` when mirrored): rows `64 bi…`, columns
     /// `first + 64 bj…`. Returns the cells it counts for the progress.
     #[inline(always)]
-    fn tile_body(&self, bi: usize, bj: usize, h: &mut WorkerHistograms) -> u64 {
+    fn square_body(&self, bi: usize, bj: usize, h: &mut WorkerHistograms) -> u64 {
         let (i0, j0) = (64 * bi, self.first + 64 * bj);
-        // the column block of the tile's columns
+        // the column block of the square's columns
         let cb = self.col_base + bj;
         let rows = (self.rows - i0).min(64);
         let cols = (self.end - j0).min(64);
         let mut c = [0u64; 64];
-        self.src.tile(i0, j0, rows, cols, &mut c);
+        self.src.square(i0, j0, rows, cols, &mut c);
 
-        // a tile without recurrences feeds nothing: the trackers see the gap later
+        // a square without recurrences feeds nothing: the trackers see the gap later
         if c.iter().all(|&w| w == 0) {
             return self.cells(bi, cb, rows, cols);
         }
         // diagonals: skew (rotate column c by c), transpose: word p holds δ = −p in its low
-        // 64 − p bits and δ = 64 − p in its high p bits (δ = column − row within the tile)
+        // 64 − p bits and δ = 64 − p in its high p bits (δ = column − row within the square)
         let mut skew = [0u64; 64];
         for (jj, w) in c.iter().enumerate() {
             skew[jj] = w.rotate_right(jj as u32);
         }
         self.transposer.transpose(&mut skew);
         // k − first + 64 shift = 64 q + δ: δ >= 0 in diagonal block q, δ < 0 in block q − 1
-        // (none in the diagonal tile when mirrored, its lower triangle its upper one's mirror)
+        // (none in the diagonal square when mirrored, its lower triangle its upper one's mirror)
         let q = bj + self.shift - bi;
         let k_of = |index: usize| index as isize - (64 * self.shift) as isize + self.first as isize;
         {
@@ -456,15 +456,15 @@ impl TileRun<'_> {
         let (vertical, white, pending) = (&mut h.vertical, &mut h.white, &mut h.pending);
         lock(&self.columns[cb]).feed(&c, i0, self.simd, vertical, white, pending);
         if self.mirror && bi < cb {
-            // rows of this tile continue the mirrored columns i = i0 + r below the diagonal
+            // rows of this square continue the mirrored columns i = i0 + r below the diagonal
             self.transposer.transpose(&mut c);
             lock(&self.columns[bi]).feed(&c, j0, self.simd, vertical, white, pending);
         }
         self.cells(bi, cb, rows, cols)
     }
 
-    /// The cells of the tile of row block `bi` and column block `cb` (`rows × cols` entries)
-    /// the analysis counts: the diagonal tile's lower triangle is the mirror of its upper one.
+    /// The cells of the square of row block `bi` and column block `cb` (`rows × cols` entries)
+    /// the analysis counts: the diagonal square's lower triangle is the mirror of its upper one.
     #[inline(always)]
     fn cells(&self, bi: usize, cb: usize, rows: usize, cols: usize) -> u64 {
         (if self.mirror && bi == cb {

@@ -3,7 +3,7 @@
 use std::process::ExitCode;
 
 mod basin;
-mod bifurcation_cmd;
+mod bifurcation;
 mod error;
 mod escape_map;
 mod limits;
@@ -17,7 +17,7 @@ mod sweep;
 mod tiles;
 
 use basin::BasinArgs;
-use bifurcation_cmd::{ContinueArgs, DiagramArgs};
+use bifurcation::{ContinueArgs, DiagramArgs};
 use clap::{CommandFactory, Parser, Subcommand};
 use escape_map::EscapeMapArgs;
 use ride::RideArgs;
@@ -310,8 +310,8 @@ fn run(cli: &Cli) -> Result<(), error::CliError> {
             tiles::merge(&escape_map::ESCAPE_MAP, dir, *tiles, plot.as_deref())
                 .map(|p| print(format!("{}\n", p.display()).as_bytes()))
         }
-        Command::Continue(args) => bifurcation_cmd::run_continue_cmd(args),
-        Command::Bifurcation(args) => bifurcation_cmd::run_diagram_cmd(args),
+        Command::Continue(args) => bifurcation::run_continue_cmd(args),
+        Command::Bifurcation(args) => bifurcation::run_diagram_cmd(args),
         Command::SweepMerge { dir, tiles, plot } => {
             tiles::merge(&tiles::SWEEP, dir, *tiles, plot.as_deref())
                 .map(|p| print(format!("{}\n", p.display()).as_bytes()))
@@ -417,10 +417,10 @@ mod properties {
                 Cli::try_parse_from(["roadchaos", "sweep", "--out", "x", sflag, &sv])
             {
                 let _ = sweep::axes(&args);
-                let _ = sweep::tile_of(&args.tile);
+                let _ = tiles::tile_of(&args.tile);
                 let _ = args.model.build();
             }
-            let _ = sweep::tile_of(&sv);
+            let _ = tiles::tile_of(&sv);
             let _ = sv.parse::<roadchaos_escape::Axis>();
         }
     }

@@ -53,7 +53,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     let tile = args
         .tile
         .as_deref()
-        .map(crate::sweep::tile_of)
+        .map(crate::tiles::tile_of)
         .transpose()?;
     let mut outputs = Outputs::new();
     let planned = plan_outputs(args, &mut outputs)?;

@@ -241,3 +241,17 @@ fn differences(theirs: &Value, ours: &Value) -> String {
     walk("", theirs, ours, &mut out);
     out.join("; ")
 }
+
+/// The tile `i/n` of `--tile` (`0 <= i < n`).
+pub fn tile_of(s: &str) -> Result<(usize, usize), CliError> {
+    let bad = || CliError::usage(format!("--tile {s:?}: expected i/n with 0 <= i < n"));
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let (i, n): (usize, usize) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if n == 0 || i >= n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}

@@ -3,12 +3,14 @@
 //! call to `roadchaos_model::escape_map` and file writes only; tiles and their merge are
 //! [`crate::tiles`]'s.
 
-use std::ops::Range;
-use std::path::PathBuf;
+mod args;
 
-use clap::Args;
+pub use args::EscapeMapArgs;
+use args::{MAX_DRIVES, levels, speeds};
+
+use std::ops::Range;
+
 use roadchaos_drive::escape_map;
-use roadchaos_escape::{Axis, Spacing};
 use roadchaos_files::plot::{Axes, escape_probability_raster, road_class_marks, svg_marked};
 use roadchaos_files::{
     ESCAPE_MAP_COLUMNS, Outputs, Records, escape_map_table, json_text, read_written,
@@ -18,50 +20,9 @@ use serde_json::{Value, json};
 
 use crate::error::CliError;
 use crate::limits::with_progress_bar;
-use crate::roads::{
-    CarArgs, RoadShapeArgs, check_car, classes_of, describe_car, drive_error, drive_of, road_spec,
-};
-use crate::sweep::tile_of;
-use crate::tiles::{Tile, TileKind};
+use crate::roads::{check_car, describe_car, drive_error, drive_of, road_spec};
+use crate::tiles::{Tile, TileKind, tile_of};
 use roadchaos_parallel::Progress;
-
-/// The most drives a tile runs (each is one integration over the road).
-const MAX_DRIVES: u64 = 100_000_000;
-
-/// The options of `roadchaos escape-map` (the manual is on the subcommand in `main.rs`).
-#[derive(Debug, Clone, Args)]
-pub struct EscapeMapArgs {
-    /// Output folder (one CSV and JSON per tile, then `escape-map.csv` from
-    /// `roadchaos escape-map-merge`).
-    #[arg(long)]
-    pub out: PathBuf,
-    /// The road classes: a range `A:H` or a list `B,D,F` (sorted by G_d(n₀)).
-    #[arg(long, default_value = "A:H", conflicts_with = "reference_psd")]
-    pub classes: String,
-    /// The roads' G_d(n₀) instead of classes, m³: `from:to:count` (logarithmic).
-    #[arg(long, allow_hyphen_values = true)]
-    pub reference_psd: Option<String>,
-    /// Speeds, m/s: `from:to:count` (linear, increasing).
-    #[arg(long, default_value = "5:40:8", allow_hyphen_values = true)]
-    pub speed: String,
-    /// Drives (roads, seeds seed … seed + drives − 1) per cell.
-    #[arg(long, default_value_t = 200)]
-    pub seeds: usize,
-    #[command(flatten)]
-    pub road: RoadShapeArgs,
-    #[command(flatten)]
-    pub car: CarArgs,
-    /// This tile of the map, `i/n` (0-based): its cells, PSD-major, split into n tiles.
-    #[arg(long, default_value = "0/1")]
-    pub tile: String,
-    /// Recompute the tile even if the folder holds one made with other settings.
-    #[arg(long)]
-    pub overwrite: bool,
-    /// Also draw the escape probabilities over (speed, G_d(n₀)) as an SVG map here (a whole
-    /// map only: with --tile i/n, n > 1, give it to escape-map-merge).
-    #[arg(long, value_name = "FILE.svg")]
-    pub plot: Option<PathBuf>,
-}
 
 /// The tiles of `roadchaos escape-map`: one tiling row per cell.
 pub const ESCAPE_MAP: TileKind = TileKind {
@@ -163,50 +124,6 @@ fn merged_plot(body: &str, n: usize, _settings: &Value) -> Result<String, CliErr
         body,
         &format!("Escape probability on ISO 8608 roads, {n} tiles merged"),
     )
-}
-
-/// The map's levels of G_d(n₀), increasing: the classes' or a logarithmic axis.
-fn levels(args: &EscapeMapArgs) -> Result<(Vec<f64>, &'static str), CliError> {
-    match &args.reference_psd {
-        Some(text) => {
-            let axis = text
-                .parse::<Axis>()
-                .and_then(|a| a.with_spacing(Spacing::Logarithmic))
-                .map_err(|e| CliError::usage(format!("--reference-psd {text}: {e}")))?;
-            let values = axis.values();
-            if values.windows(2).any(|w| w[0] >= w[1]) {
-                return Err(CliError::usage(format!(
-                    "--reference-psd {text}: the values must increase"
-                )));
-            }
-            Ok((values, "--reference-psd"))
-        }
-        None => {
-            let mut classes = classes_of(&args.classes)?;
-            classes.sort_by_key(|c| *c as usize);
-            Ok((
-                classes.iter().map(|c| c.reference_psd()).collect(),
-                "--classes",
-            ))
-        }
-    }
-}
-
-/// The speeds, increasing and positive.
-fn speeds(args: &EscapeMapArgs) -> Result<Vec<f64>, CliError> {
-    let s = &args.speed;
-    let axis: Axis = s
-        .parse()
-        .map_err(|e| CliError::usage(format!("--speed {s}: {e}")))?;
-    let values = axis.values();
-    if values.iter().any(|v| !(v.is_finite() && *v > 0.0))
-        || values.windows(2).any(|w| w[0] >= w[1])
-    {
-        return Err(CliError::usage(format!(
-            "--speed {s}: speeds must be > 0 and increase"
-        )));
-    }
-    Ok(values)
 }
 
 /// Runs one tile: skipped if the folder holds it whole and made with these settings,

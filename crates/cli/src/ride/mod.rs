@@ -1,9 +1,11 @@
 //! `roadchaos ride`: the paper's car driven once over a random ISO 8608 road. Parsing, checks,
 //! a call to `roadchaos_model::drive` and file writes only.
 
-use std::path::PathBuf;
+mod args;
 
-use clap::Args;
+use args::MAX_ROWS;
+pub use args::RideArgs;
+
 use roadchaos_drive::{DriveSummary, drive};
 use roadchaos_files::{
     DRIVE_COLUMNS, Outputs, ROAD_COLUMNS, drive_table, json_text, road_table, sha256_hex,
@@ -13,43 +15,8 @@ use serde_json::{Value, json};
 
 use crate::error::CliError;
 use crate::limits::{check_memory, with_progress_bar};
-use crate::roads::{
-    CarArgs, RoadShapeArgs, check_car, describe_car, describe_road, drive_error, drive_of,
-    road_spec,
-};
+use crate::roads::{check_car, describe_car, describe_road, drive_error, drive_of, road_spec};
 use roadchaos_parallel::Progress;
-
-/// The most samples or road points `ride` writes (about 2 GB of CSV).
-const MAX_ROWS: f64 = 2e7;
-
-/// The options of `roadchaos ride` (the manual is on the subcommand in `main.rs`).
-#[derive(Debug, Clone, Args)]
-pub struct RideArgs {
-    /// Output folder: road.csv and response.csv, each with its JSON sidecar.
-    #[arg(long)]
-    pub out: PathBuf,
-    /// The road's ISO 8608 class, A to H (its G_d(n₀), the geometric mean of the class).
-    #[arg(
-        long,
-        required_unless_present = "reference_psd",
-        conflicts_with = "reference_psd"
-    )]
-    pub class: Option<String>,
-    /// The road's G_d(n₀), m³ (m² per cycle/m), instead of a class.
-    #[arg(long, allow_hyphen_values = true)]
-    pub reference_psd: Option<f64>,
-    /// The speed, m/s.
-    #[arg(long, default_value_t = 20.0, allow_hyphen_values = true)]
-    pub speed: f64,
-    #[command(flatten)]
-    pub road: RoadShapeArgs,
-    #[command(flatten)]
-    pub car: CarArgs,
-    /// Refuse to start if the run would need more memory than this, in MB (default: half of
-    /// the memory available).
-    #[arg(long)]
-    pub max_memory: Option<u64>,
-}
 
 /// The ride numbers for the sidecar and stdout, in SI units.
 fn summary_json(s: &DriveSummary) -> Value {

@@ -1,123 +1,21 @@
-//! `roadchaos continue` (a branch of periodic orbits in one parameter, its multipliers and
-//! special points) and `roadchaos bifurcation` (the brute-force stroboscopic diagram, up and
-//! down the parameter). Parsing, checks, calls to `roadchaos-bifurcation` and file writes only.
+//! `roadchaos continue`: a branch of periodic orbits in one parameter with its multipliers and special points, and the branches switched to at them; read → plan → continue → write.
 
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use roadchaos_bifurcation::{
-    Branch, DiagramSettings, Family, Forced, ForcingParameter, Kind, PeriodicOrbits, Settings,
-    continuation_observed, forced_family, stroboscopic, switch_at_branch_point,
+    Branch, Family, Kind, PeriodicOrbits, Settings, continuation_observed, switch_at_branch_point,
     switch_at_period_doubling,
 };
-use roadchaos_escape::{Axis, Oscillator};
-use roadchaos_files::{Outputs, branch_table, diagram_table, json_text};
+use roadchaos_escape::Oscillator;
+use roadchaos_files::{Outputs, branch_table, json_text};
 use serde_json::{Value, json};
 
+use super::family::{FamilyArgs, SwitchArg, family, with_family};
 use crate::error::CliError;
 use crate::limits::with_progress_bar;
-use crate::models::{Model, ModelArgs};
-use roadchaos_parallel::Progress;
-
-/// The parameter that is varied.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ParameterArg {
-    /// The forcing (road) amplitude a, at the fixed --omega.
-    A,
-    /// The forcing frequency ω, at the fixed --a.
-    Omega,
-}
-
-/// The special points a branch can be switched at.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum SwitchArg {
-    /// Onto the orbit of twice the period, born where a multiplier passes −1.
-    PeriodDoubling,
-    /// Onto the branch that crosses where a multiplier passes +1 without a fold.
-    BranchPoint,
-}
-
-impl SwitchArg {
-    fn kind(self) -> Kind {
-        match self {
-            SwitchArg::PeriodDoubling => Kind::PeriodDoubling,
-            SwitchArg::BranchPoint => Kind::BranchPoint,
-        }
-    }
-}
-
-/// What is varied and what is fixed, shared by both subcommands.
-#[derive(Debug, Clone, Args)]
-pub struct FamilyArgs {
-    #[command(flatten)]
-    pub model: ModelArgs,
-    /// The parameter varied.
-    #[arg(long, value_enum, default_value_t = ParameterArg::A)]
-    pub parameter: ParameterArg,
-    /// The forcing frequency when --parameter a.
-    #[arg(long, default_value_t = 1.5, allow_hyphen_values = true)]
-    pub omega: f64,
-    /// The forcing amplitude when --parameter omega.
-    #[arg(long, default_value_t = 0.08, allow_hyphen_values = true)]
-    pub a: f64,
-}
-
-impl FamilyArgs {
-    fn check(&self) -> Result<(), CliError> {
-        if self.parameter == ParameterArg::A && !(self.omega.is_finite() && self.omega > 0.0) {
-            return Err(CliError::usage(format!(
-                "--omega {}: must be finite and > 0",
-                self.omega
-            )));
-        }
-        if self.parameter == ParameterArg::Omega && !self.a.is_finite() {
-            return Err(CliError::usage(format!("--a {}: must be finite", self.a)));
-        }
-        Ok(())
-    }
-
-    /// Checks a value of the varied parameter.
-    fn check_value(&self, flag: &str, v: f64) -> Result<(), CliError> {
-        let ok = match self.parameter {
-            ParameterArg::A => v.is_finite(),
-            ParameterArg::Omega => v.is_finite() && v > 0.0,
-        };
-        if ok {
-            Ok(())
-        } else {
-            Err(CliError::usage(format!(
-                "{flag} {v}: {}",
-                match self.parameter {
-                    ParameterArg::A => "an amplitude must be finite",
-                    ParameterArg::Omega => "a frequency must be finite and > 0",
-                }
-            )))
-        }
-    }
-
-    fn column(&self) -> &'static str {
-        match self.parameter {
-            ParameterArg::A => "a [forcing amplitude]",
-            ParameterArg::Omega => "omega [rad/time]",
-        }
-    }
-
-    fn describe(&self) -> Value {
-        let mut v = json!({ "model": self.model.describe() });
-        match self.parameter {
-            ParameterArg::A => {
-                v["parameter"] = json!("a");
-                v["omega"] = json!(self.omega);
-            }
-            ParameterArg::Omega => {
-                v["parameter"] = json!("omega");
-                v["a"] = json!(self.a);
-            }
-        }
-        v
-    }
-}
+use crate::models::Model;
 
 /// The options of `roadchaos continue` (the manual is on the subcommand in `main.rs`).
 #[derive(Debug, Clone, Args)]
@@ -160,52 +58,6 @@ pub struct ContinueArgs {
     /// CSV file of the switched branch (with its JSON sidecar).
     #[arg(long, requires = "switch")]
     pub switch_out: Option<PathBuf>,
-}
-
-/// The options of `roadchaos bifurcation` (the manual is on the subcommand in `main.rs`).
-#[derive(Debug, Clone, Args)]
-pub struct DiagramArgs {
-    #[command(flatten)]
-    pub family: FamilyArgs,
-    /// Parameter values: `from:to:count` (linear), swept up and then, separately, down.
-    #[arg(long, allow_hyphen_values = true)]
-    pub values: String,
-    /// Forcing periods integrated before sampling, at each value.
-    #[arg(long, default_value_t = 200)]
-    pub transient_periods: usize,
-    /// Section points sampled (one per forcing period) at each value.
-    #[arg(long, default_value_t = 100)]
-    pub strobe_points: usize,
-    /// RK4 steps per forcing period.
-    #[arg(long, default_value_t = 256)]
-    pub steps_per_period: usize,
-    /// CSV file of the section points; a JSON sidecar is written beside it.
-    #[arg(long)]
-    pub out: PathBuf,
-}
-
-/// Runs `body` with the family of `args` at the model's sizes: `$osc` the oscillator, the
-/// family named `$family`, and `N`, `A` as the const generics of the state and the variational
-/// system.
-macro_rules! with_family {
-    ($model:expr, $args:expr, $osc:ident, $family:ident, $run:ident) => {
-        match $model {
-            Model::QuarterCar(ref $osc) => $run::<_, 4, 8, 20>($osc, $args),
-            Model::Helmholtz(ref $osc) => $run::<_, 2, 4, 6>($osc, $args),
-        }
-    };
-}
-
-/// The family of orbits of `osc` in the chosen parameter.
-fn family<'a, O: Oscillator<N, M>, const N: usize, const M: usize>(
-    osc: &'a O,
-    f: &FamilyArgs,
-) -> Forced<impl Fn(f64) -> O::Single + Sync + 'a, impl Fn(f64) -> f64 + Sync> {
-    let parameter = match f.parameter {
-        ParameterArg::A => ForcingParameter::Amplitude { omega: f.omega },
-        ParameterArg::Omega => ForcingParameter::Frequency { a: f.a },
-    };
-    forced_family(parameter, move |omega, a| osc.single(omega, a))
 }
 
 fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: usize>(
@@ -385,86 +237,4 @@ pub fn run_continue_cmd(args: &ContinueArgs) -> Result<(), CliError> {
     }
     let model = args.family.model.build()?;
     with_family!(model, args, osc, family, run_continue)
-}
-
-fn run_diagram<O: Oscillator<N, M>, const N: usize, const M: usize, const A: usize>(
-    osc: &O,
-    args: &DiagramArgs,
-) -> Result<(), CliError> {
-    let axis: Axis = args
-        .values
-        .parse()
-        .map_err(|e| CliError::usage(format!("--values {}: {e}", args.values)))?;
-    args.family.check_value("--values", axis.from)?;
-    args.family.check_value("--values", axis.to)?;
-    let values = axis.values();
-    let fam = family(osc, &args.family);
-    let settings = DiagramSettings {
-        transient_periods: args.transient_periods,
-        strobe_points: args.strobe_points,
-        steps_per_period: args.steps_per_period,
-    };
-    let mut outputs = Outputs::new();
-    let csv_id = outputs.plan("--out", &args.out)?;
-    let json_id = outputs.plan("--out", &args.out.with_extension("json"))?;
-    eprintln!(
-        "bifurcation: {} values x 2 sweeps x {} periods",
-        values.len(),
-        args.transient_periods + args.strobe_points
-    );
-    let progress = Progress::new();
-    let diagram = with_progress_bar(
-        "bifurcation",
-        || progress.get(),
-        || {
-            stroboscopic(
-                &fam,
-                &values,
-                osc.rest(),
-                &settings,
-                &|y| osc.escaped(y),
-                &progress,
-            )
-        },
-    )
-    .map_err(CliError::compute)?;
-    let csv = diagram_table(&diagram, args.family.column(), &osc.component_names());
-    let mut sidecar = args.family.describe();
-    sidecar["generated_by"] = json!("roadchaos bifurcation");
-    sidecar["program"] = crate::provenance::program();
-    sidecar["method"] = json!(
-        "RK4 with a whole number of steps per forcing period; at each value the state left by the previous value integrated for the transient, then sampled once per period (phase 0); up the values, and separately down them, from rest; an escaped state restarts the next value from rest"
-    );
-    sidecar["values"] = json!({ "from": axis.from, "to": axis.to, "count": axis.count });
-    sidecar["settings"] = json!({ "transient_periods": args.transient_periods, "strobe_points": args.strobe_points, "steps_per_period": args.steps_per_period });
-    sidecar["escaped_values"] = json!({
-        "up": diagram.up.strobe.iter().filter(|s| s.is_none()).count(),
-        "down": diagram.down.strobe.iter().filter(|s| s.is_none()).count(),
-    });
-    outputs.write(csv_id, csv.text().as_bytes())?;
-    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
-    outputs.commit()?;
-    Ok(())
-}
-
-/// Runs `roadchaos bifurcation`.
-pub fn run_diagram_cmd(args: &DiagramArgs) -> Result<(), CliError> {
-    args.family.check()?;
-    for (flag, v) in [
-        ("--strobe-points", args.strobe_points),
-        ("--steps-per-period", args.steps_per_period),
-    ] {
-        if v == 0 {
-            return Err(CliError::usage(format!("{flag} 0: must be >= 1")));
-        }
-    }
-    let work = (args.transient_periods as u128 + args.strobe_points as u128)
-        * args.steps_per_period as u128;
-    if work > 1u128 << 40 {
-        return Err(CliError::usage(
-            "--transient-periods, --strobe-points and --steps-per-period: too many steps per value",
-        ));
-    }
-    let model = args.family.model.build()?;
-    with_family!(model, args, osc, family, run_diagram)
 }

@@ -89,6 +89,11 @@ impl<F: Family<N>, const N: usize, const A: usize> PeriodicOrbits<F, N, A> {
     }
 
     /// The integration tolerance (relative and absolute) of the segments.
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
+
+    /// The same orbits with segments integrated to `tolerance` (relative and absolute).
     pub fn with_tolerance(mut self, tolerance: f64) -> Result<Self, BifurcationError> {
         self.tolerance = crate::error::positive("tolerance", tolerance)?;
         Ok(self)

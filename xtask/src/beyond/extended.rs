@@ -6,7 +6,8 @@ use std::time::Instant;
 
 use roadchaos_chaos::{escape_rate, survival};
 use roadchaos_escape::{
-    Axis, Class, LANES, RunLength, Settling, basin as safe_basin, escape_times, sweep,
+    Axis, CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, LANES, MAX_STEP, MIN_PERIODS, PERIODIC_LYAPUNOV,
+    RunLength, Settling, basin as safe_basin, escape_times, sweep,
 };
 use roadchaos_files::{basin_table, sweep_table};
 use roadchaos_melnikov::{corrected, eq18_as_printed, helmholtz_critical_forcing};
@@ -243,7 +244,7 @@ fn boundary_of(ctx: &Context, variant: Variant, suffix: &str) -> Result<Vec<Path
         "variant": format!("{variant:?}"), "initial_state": "rest", "time": time,
         "grid": format!("{nw} omega in [0.5, 4] × {na} a log-spaced in [{a_lo}, {a_hi}]"),
         "run_length": if ctx.full_length { "full length (--full-length)" } else { "early stopping: settled periodic orbits by Newton on the period map, Floquet exponent (roadchaos_escape::classify_row_settling, default Settling)" },
-        "classification": "as roadchaos sweep: RK4 with the tangent dynamics, a whole number of steps per forcing period (h <= 0.025), 8 amplitudes per SIMD batch, stop at escape; bounded points: largest Lyapunov exponent over the second half (tangent renormalised once per period) and the 0-1 test on once-per-period samples of the second half; at least 200 periods; chaotic if lambda > 0.01 and K > 0.5, periodic if lambda < -1e-3, else quasi-periodic",
+        "classification": format!("as roadchaos sweep: RK4 with the tangent dynamics, a whole number of steps per forcing period (h <= {MAX_STEP}), {LANES} amplitudes per SIMD batch, stop at escape; bounded points: largest Lyapunov exponent over the second half (tangent renormalised once per period) and the 0-1 test on once-per-period samples of the second half; at least {MIN_PERIODS} periods; chaotic if lambda > {CHAOTIC_LYAPUNOV} and K > {CHAOTIC_K}, periodic if lambda < {PERIODIC_LYAPUNOV:e}, else quasi-periodic"),
     });
     let mut files = ctx.write_table(
         "extended",

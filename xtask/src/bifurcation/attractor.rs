@@ -17,7 +17,7 @@ use roadchaos_escape::{Oscillator, escape_times};
 use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
-use crate::bifurcation::boundary::ON_ORBIT;
+use crate::bifurcation::boundary::{ON_ORBIT, THRESHOLD_TOLERANCE};
 use crate::context::{Context, quarter_car as car, quarter_car_family};
 use crate::error::Result;
 use crate::output::{Cell, Csv};
@@ -49,9 +49,16 @@ const CYCLE_TOLERANCE: f64 = 1e-7;
 /// A largest Lyapunov exponent above this (1/time), and above 4 / T for the spectrum's time T
 /// (the finite-time error of an exponent that is 0), is chaotic.
 const CHAOTIC_LAMBDA: f64 = 2e-3;
+/// How far below the Neimark-Sacker point the attractor is first followed from (forcing
+/// amplitude).
+const BELOW_NS: f64 = 1e-4;
+/// The bisection's tolerance for where the followed attractor is lost (forcing amplitude).
+const LOSS_TOLERANCE: f64 = 1e-9;
+/// DOP853's tolerance for the Lyapunov spectra of the sections.
+const SPECTRUM_TOLERANCE: f64 = 1e-10;
 /// The item's attractor tables: `ns` is the Neimark-Sacker point of the branch in a (its a and
 /// the orbit's state at phase 0), `rest_threshold` the escape threshold from rest (bisection to
-/// 1e-7) within `horizon`.
+/// [`THRESHOLD_TOLERANCE`]) within `horizon`.
 pub fn near_escape(
     ctx: &Context,
     ns: (f64, [f64; 4]),
@@ -97,7 +104,7 @@ fn escape_from_rest(
         &csv,
         t,
         json!({
-            "method": format!("the orbit from rest at {} values of a spaced {spacing:e} around the escape threshold from rest (bisection to 1e-7), batched RK4 at the sweep's step, horizon {horizon}", values.len()),
+            "method": format!("the orbit from rest at {} values of a spaced {spacing:e} around the escape threshold from rest (bisection to {THRESHOLD_TOLERANCE:e}), batched RK4 at the sweep's step, horizon {horizon}", values.len()),
             "threshold": rest_threshold,
             "spacing": spacing,
             "outcome_changes": changes,
@@ -122,7 +129,7 @@ fn attractor_followed(
         steps_per_period: 256,
     };
     let (a_ns, y_ns) = ns;
-    let start = a_ns - 1e-4;
+    let start = a_ns - BELOW_NS;
     let orbits = PeriodicOrbits::<_, 4, 20>::new(&family, 1, start)?;
     let y0: [f64; 4] = {
         let x = correct(&orbits, &y_ns, start, &Settings::default())?;
@@ -145,7 +152,7 @@ fn attractor_followed(
         return Err("the attractor is lost at the first value".into());
     }
     // the loss by bisection from the last value the sweep kept; the rows: the sweep's values up
-    // to there, then the bisection's trials in the order run (a sweep slowing down to 1e-9)
+    // to there, then the bisection's trials in the order run (a sweep slowing down to `LOSS_TOLERANCE`)
     let lo = first_lost - 1;
     let state = *sweep.strobe[lo]
         .as_ref()
@@ -156,7 +163,7 @@ fn attractor_followed(
         coarse[lo],
         state,
         coarse[first_lost],
-        1e-9,
+        LOSS_TOLERANCE,
         &ds,
         &escaped,
     )?;
@@ -182,7 +189,7 @@ fn attractor_followed(
         &csv,
         t,
         json!({
-            "method": format!("the attractor followed up a from the periodic orbit at a = {start} (the Neimark-Sacker point minus 1e-4), each value started from the last section point of the previous one (RK4, {} steps per period, {} transient periods, {} section points); where it is lost located by bisection to 1e-9 from the last value the sweep kept, each trial started from the last section point of the highest bounded trial so far (a sweep slowing down towards the loss). Each section: periodic when the orbit corrected at that a is stable and the last section point within {ON_ORBIT:e} of it, else a cycle of period k <= {MAX_PERIOD} (points within {CYCLE_TOLERANCE:e} of the point k later; periodic for k = 1, locked otherwise), else its rotation number about its centroid and the Lyapunov spectrum from its last point over {spectrum_time} time units (DOP853 1e-10; chaotic when lambda_1 > {chaotic:e} (the larger of {CHAOTIC_LAMBDA:e} and 4 / T), an invariant curve otherwise; transient when the state escapes within that time)", ds.steps_per_period, ds.transient_periods, ds.strobe_points),
+            "method": format!("the attractor followed up a from the periodic orbit at a = {start} (the Neimark-Sacker point minus {BELOW_NS:e}), each value started from the last section point of the previous one (RK4, {} steps per period, {} transient periods, {} section points); where it is lost located by bisection to {LOSS_TOLERANCE:e} from the last value the sweep kept, each trial started from the last section point of the highest bounded trial so far (a sweep slowing down towards the loss). Each section: periodic when the orbit corrected at that a is stable and the last section point within {ON_ORBIT:e} of it, else a cycle of period k <= {MAX_PERIOD} (points within {CYCLE_TOLERANCE:e} of the point k later; periodic for k = 1, locked otherwise), else its rotation number about its centroid and the Lyapunov spectrum from its last point over {spectrum_time} time units (DOP853 {SPECTRUM_TOLERANCE:e}; chaotic when lambda_1 > {chaotic:e} (the larger of {CHAOTIC_LAMBDA:e} and 4 / T), an invariant curve otherwise; transient when the state escapes within that time)", ds.steps_per_period, ds.transient_periods, ds.strobe_points),
             "neimark_sacker_a": a_ns,
             "last_bounded_a": a_last,
             "first_lost_a": a_lost,
@@ -272,7 +279,7 @@ fn attractor_table<F: roadchaos_bifurcation::Family<4>>(
                 transient: 0.0,
                 duration: spectrum_time,
                 renormalise_every: 1.0,
-                tolerance: 1e-10,
+                tolerance: SPECTRUM_TOLERANCE,
             },
         )
         .ok();

@@ -45,7 +45,9 @@ pub fn stability_boundary(
     t: Instant,
 ) -> Result<(Vec<PathBuf>, Vec<Frequency>)> {
     let p = presets::PAPER;
-    let omegas = roadchaos_escape::Axis::linear(0.5, 4.0, if ctx.quick { 6 } else { 36 })?.values();
+    let (w_lo, w_hi) = BOUNDARY_OMEGAS;
+    let omegas =
+        roadchaos_escape::Axis::linear(w_lo, w_hi, if ctx.quick { 6 } else { 36 })?.values();
     let mut csv = Csv::new(&[
         "omega [rad/time]",
         "first_bifurcation",
@@ -68,7 +70,7 @@ pub fn stability_boundary(
                     a0,
                     1.0,
                     &Settings {
-                        lambda_max: 0.5,
+                        lambda_max: A_MAX,
                         ds: 0.005,
                         ds_max: if ctx.quick { 0.02 } else { 0.01 },
                         max_points: 400,
@@ -91,7 +93,7 @@ pub fn stability_boundary(
                 None
             }
         };
-        let escape = escape_threshold_at(w, 1e-4, 0.5, horizon).ok();
+        let escape = escape_threshold_at(w, THRESHOLD_BRACKET.0, THRESHOLD_BRACKET.1, horizon).ok();
         let f = Frequency {
             omega: w,
             first,
@@ -116,12 +118,12 @@ pub fn stability_boundary(
         &csv,
         t,
         json!({
-            "method": "at each omega the orbit through the state one period after rest at a = 0.005, continued in a up to 0.5 until its first special point; the escape threshold from rest by bisection (batched RK4, the sweep's step); both Melnikov curves",
+            "method": format!("at each omega the orbit through the state one period after rest at a = {a0}, continued in a up to {A_MAX} until its first special point; the escape threshold from rest by bisection to {THRESHOLD_TOLERANCE:e} (batched RK4, the sweep's step); both Melnikov curves"),
             "horizon": horizon,
             "failed_continuations": failed,
             "columns": {
-                "first_bifurcation": "fold, period-doubling, neimark-sacker or branch-point; empty if the orbit stays stable up to a = 0.5",
-                "a_escape_from_rest [forcing amplitude]": "smallest a whose orbit from rest escapes within the horizon; empty if not bracketed by [1e-4, 0.5]",
+                "first_bifurcation": format!("fold, period-doubling, neimark-sacker or branch-point; empty if the orbit stays stable up to a = {A_MAX}"),
+                "a_escape_from_rest [forcing amplitude]": format!("smallest a whose orbit from rest escapes within the horizon; empty if not bracketed by [{:e}, {}]", THRESHOLD_BRACKET.0, THRESHOLD_BRACKET.1),
             },
         }),
     )?;
@@ -129,7 +131,7 @@ pub fn stability_boundary(
 }
 
 /// The smallest a at `omega` in `[lo, hi]` whose orbit from rest escapes within `horizon`
-/// (bisection to 1e-7, [`escape_threshold_from_rest`]).
+/// (bisection to [`THRESHOLD_TOLERANCE`], [`escape_threshold_from_rest`]).
 pub fn escape_threshold_at(omega: f64, lo: f64, hi: f64, horizon: f64) -> Result<f64> {
     let osc = QuarterCarOscillator::new(presets::PAPER, VARIANT)?;
     Ok(escape_threshold_from_rest(
@@ -137,9 +139,21 @@ pub fn escape_threshold_at(omega: f64, lo: f64, hi: f64, horizon: f64) -> Result
         omega,
         (lo, hi),
         horizon,
-        1e-7,
+        THRESHOLD_TOLERANCE,
     )?)
 }
+
+/// The bisection's tolerance for an escape threshold from rest (forcing amplitude).
+pub const THRESHOLD_TOLERANCE: f64 = 1e-7;
+
+/// The amplitudes that bracket the escape threshold at each frequency of the boundary.
+const THRESHOLD_BRACKET: (f64, f64) = (1e-4, A_MAX);
+
+/// The frequencies of the stability boundary, ω.
+pub const BOUNDARY_OMEGAS: (f64, f64) = (0.5, 4.0);
+
+/// The largest forcing amplitude a branch of the boundary is continued to.
+pub const A_MAX: f64 = 0.5;
 
 /// Distance (max norm, a units) below which a sweep's last section point lies on the periodic
 /// orbit ([`roadchaos_bifurcation::Point::attracts`]).

@@ -13,7 +13,7 @@ use roadchaos_bifurcation::{
 use roadchaos_escape::SweepPoint;
 use serde_json::{Value, json};
 
-use crate::bifurcation::boundary::{Frequency, VARIANT};
+use crate::bifurcation::boundary::{A_MAX, BOUNDARY_OMEGAS, Frequency, VARIANT};
 use crate::context::{Context, quarter_car_family};
 use crate::error::Result;
 use crate::output::{Cell, Csv};
@@ -28,9 +28,6 @@ const CURVE_COLUMNS: [&str; 6] = [
     "critical_multiplier_modulus [1]",
     "critical_multiplier_angle [rad]",
 ];
-
-/// The largest a the curves are followed to (the branches in a stop there too).
-const A_MAX: f64 = 0.5;
 
 /// The multiplier that crosses the unit circle on a curve of `kind`: the one nearest `+1`
 /// (fold), `−1` (period doubling), or the circle in the upper half plane (Neimark-Sacker).
@@ -101,8 +98,8 @@ pub fn curves(ctx: &Context, frequencies: &[Frequency], t: Instant) -> Result<Ve
         )
     };
     let settings = Settings {
-        lambda_min: 0.5,
-        lambda_max: 4.0,
+        lambda_min: BOUNDARY_OMEGAS.0,
+        lambda_max: BOUNDARY_OMEGAS.1,
         ds: 0.01,
         ds_min: 1e-5,
         ds_max: if ctx.quick { 0.1 } else { 0.05 },
@@ -184,7 +181,7 @@ pub fn curves(ctx: &Context, frequencies: &[Frequency], t: Instant) -> Result<Ve
         &csv,
         t,
         json!({
-            "method": "each run of frequencies with the same first bifurcation seeds the curve of that kind through its middle frequency: the orbit (single shooting) with the test function det(M - I) (fold, branch point), det(M + I) (period doubling) or det(M (.) M - I) (Neimark-Sacker, bialternate product) as one more equation in the unknown a, continued in omega both ways over [0.5, 4] while 0 < a <= 0.5",
+            "method": format!("each run of frequencies with the same first bifurcation seeds the curve of that kind through its middle frequency: the orbit (single shooting) with the test function det(M - I) (fold, branch point), det(M + I) (period doubling) or det(M (.) M - I) (Neimark-Sacker, bialternate product) as one more equation in the unknown a, continued in omega both ways over [{}, {}] while 0 < a <= {A_MAX}", BOUNDARY_OMEGAS.0, BOUNDARY_OMEGAS.1),
             "curves": summary,
             "checks_against_the_branches_in_a": checks,
             "largest_difference": worst,

@@ -24,6 +24,7 @@ use roadchaos_melnikov::{corrected, eq18_as_printed};
 use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::{Value, json};
 
+use crate::bifurcation::boundary::THRESHOLD_TOLERANCE;
 use crate::context::{
     Context, SHOOTING_SEGMENTS as SEGMENTS, quarter_car as car, quarter_car_family,
 };
@@ -38,6 +39,12 @@ const VARIANT: Variant = Variant::AsPrinted;
 /// 4e-5 against the Floquet exponents, where 300 from rest gave 4e-3).
 const SPECTRUM_TRANSIENT: f64 = 1000.0;
 const SPECTRUM_DURATION: f64 = 3000.0;
+/// The time an escaping run's spectrum stops before its escape from rest.
+const BEFORE_ESCAPE: f64 = 100.0;
+/// DOP853's tolerance for the Lyapunov spectra.
+const SPECTRUM_TOLERANCE: f64 = 1e-10;
+/// The frequency response: each orbit continued in ω from the first value to the second.
+const RESPONSE_OMEGAS: (f64, f64) = (4.0, 0.5);
 /// The branch as the files' branch table, with each point's (and special point's) largest |y|.
 fn branch_table<F: roadchaos_bifurcation::Family<4>>(
     name: &str,
@@ -165,10 +172,10 @@ fn branch_in_a(
     let melnikov = corrected(&p, VARIANT, OMEGA)?;
     let details = json!({
         "model": "quarter car, Eqs 7-8 as printed, the paper's parameters, road a cos(1.5 tau)",
-        "method": format!("multiple shooting ({SEGMENTS} segments, DOP853 with the variational equations, tolerance 1e-11), pseudo-arclength continuation in a from a = {a0}, special points located by bisection in arclength to 1e-10"),
+        "method": format!("multiple shooting ({SEGMENTS} segments, DOP853 with the variational equations, tolerance {:e}), pseudo-arclength continuation in a from a = {a0}, special points located by bisection in arclength to {:e}", orbits.tolerance(), settings.locate_tolerance),
         "special_points": specials(&branch),
         "stability_lost": loss.map(|(k, a)| json!({ "kind": k, "a": a })),
-        "escape_threshold_from_rest": { "a": threshold, "horizon": horizon, "method": "bisection to 1e-7 on escape of the orbit from rest (batched RK4, the sweep's step)" },
+        "escape_threshold_from_rest": { "a": threshold, "horizon": horizon, "method": format!("bisection to {THRESHOLD_TOLERANCE:e} on escape of the orbit from rest (batched RK4, the sweep's step)") },
         "point_2_a": presets::POINT_2.a,
         "eq18_as_printed_a": eq18,
         "corrected_melnikov_a": melnikov,
@@ -194,11 +201,11 @@ fn responses(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<()> 
     };
     for &(a_fr, tag) in response_amps {
         let family_w = quarter_car_family(ForcingParameter::Frequency { a: a_fr });
-        let w0 = 4.0;
+        let (w0, w_end) = RESPONSE_OMEGAS;
         let orbits_w = PeriodicOrbits::<_, 4, 20>::new(&family_w, SEGMENTS, w0)?;
         let guess = orbits_w.guess([0.0; 4], w0, None)?;
         let settings_w = Settings {
-            lambda_min: 0.5,
+            lambda_min: w_end,
             ds: 0.01,
             ds_max: if ctx.quick { 0.05 } else { 0.02 },
             max_points: 3000,
@@ -222,7 +229,7 @@ fn responses(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<()> 
             json!({
                 "model": format!("quarter car, Eqs 7-8 as printed, the paper's parameters, road {a_fr} cos(omega tau)"),
                 "a": a_fr,
-                "method": "the orbit through the state one forcing period after rest at omega = 4, continued down omega to 0.5",
+                "method": format!("the orbit through the state one forcing period after rest at omega = {w0}, continued down omega to {w_end}"),
                 "special_points": specials(&response),
                 "ended_early_at_omega": ended,
                 "columns": branch_columns(),
@@ -333,11 +340,11 @@ fn spectra(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<()> {
             road.a,
             &[osc.rest()],
             h,
-            longest + 100.0,
+            longest + BEFORE_ESCAPE,
             &Progress::new(),
         )?[0];
         let (transient, duration) = match escape {
-            Some(te) => (0.0, (te - 100.0).min(longest)),
+            Some(te) => (0.0, (te - BEFORE_ESCAPE).min(longest)),
             None => (SPECTRUM_TRANSIENT, SPECTRUM_DURATION),
         };
         windows.push(json!({ "point": k + 1, "escape_from_rest": escape, "transient": transient, "time": duration }));
@@ -346,7 +353,7 @@ fn spectra(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<()> {
             transient,
             duration,
             renormalise_every: 1.0,
-            tolerance: 1e-10,
+            tolerance: SPECTRUM_TOLERANCE,
         };
         let sp = lyapunov_spectrum::<_, 4, 20>(&sys, 0.0, [0.0; 4], &s)?;
         // the orbit a bounded run settles on: corrected from the state one period after rest
@@ -381,7 +388,7 @@ fn spectra(ctx: &Context, t: Instant, files: &mut Vec<PathBuf>) -> Result<()> {
         &csv,
         t,
         json!({
-            "method": "QR re-orthonormalisation of the fundamental matrix every time unit (faer), DOP853 1e-10, from rest: the exponents are time averages over [transient, transient + time]; point '2' up to 100 time units before its escape from rest (batched RK4), point '1' after a transient",
+            "method": format!("QR re-orthonormalisation of the fundamental matrix every time unit (faer), DOP853 {SPECTRUM_TOLERANCE:e}, from rest: the exponents are time averages over [transient, transient + time]; point '2' up to {BEFORE_ESCAPE} time units before its escape from rest (batched RK4), point '1' after a transient of {SPECTRUM_TRANSIENT}"),
             "windows": windows,
             "floquet": floquet,
             "check": "the sum of the exponents equals the Jacobian's trace, which is constant for this model (linear damping); a run that settles on a periodic orbit has the orbit's Floquet exponents ln|mu|/T (multiple shooting) as its spectrum",

@@ -13,7 +13,10 @@ use std::time::Instant;
 use roadchaos_bifurcation::{
     Branch, ForcingParameter, PeriodicOrbits, Settings, Special, ZeroProblem, continuation, correct,
 };
-use roadchaos_escape::{Axis, Class, Outcome, RunLength, Settling, classify_row, sweep};
+use roadchaos_escape::{
+    Axis, CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV, RunLength, Settling,
+    classify_row, sweep,
+};
 use roadchaos_model::{QuarterCarOscillator, Variant, presets};
 use serde_json::json;
 
@@ -56,9 +59,9 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>> {
     for (k, &(w, a, l1000, kk)) in qp.iter().enumerate() {
         // the longer runs' outcomes: a λ where the motion stayed bounded, else its class
         let long = |time: f64| -> Result<Outcome> { Ok(classify_row(&car, w, &[a], time)?[0]) };
-        let o10k = long(1e4)?;
+        let o10k = long(LONG_TIME)?;
         let o100k = if k < long_points {
-            Some(long(1e5)?)
+            Some(long(LONGER_TIME)?)
         } else {
             None
         };
@@ -77,7 +80,7 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>> {
         let evidence = match stable {
             None => "no-orbit",
             Some(true) => "weakly-stable-orbit",
-            Some(false) if beyond_ns && l10k.is_some_and(|l| l.abs() < 1e-3) => "torus",
+            Some(false) if beyond_ns && l10k.is_some_and(|l| l.abs() < TORUS_LYAPUNOV) => "torus",
             Some(false) if beyond_ns && l10k.is_some() => "torus-lambda-positive",
             Some(false) if beyond_ns => "torus-escapes-later",
             Some(false) => "unstable-no-ns",
@@ -116,12 +119,12 @@ pub fn quasi_periodic(ctx: &Context) -> Result<Vec<PathBuf>> {
         "orbit_unstable_at": unstable,
         "orbit_past_a_neimark_sacker_point_at": past_ns,
         "largest_abs_lyapunov_T10000": max_long,
-        "thresholds": { "chaotic": "lambda > 0.01 and K > 0.5", "periodic": "lambda < -1e-3" },
+        "thresholds": { "chaotic": format!("lambda > {CHAOTIC_LYAPUNOV} and K > {CHAOTIC_K}"), "periodic": format!("lambda < {PERIODIC_LYAPUNOV:e}") },
         "evidence": tally,
         "columns": {
-            "evidence": "torus: the orbit is unstable past a Neimark-Sacker point and |lambda| < 1e-3 at T = 1e4; torus-lambda-positive: past it, lambda > 1e-3 at T = 1e4; torus-escapes-later: past it, and the run to T = 1e4 escapes; weakly-stable-orbit: the orbit is still stable (a slowly decaying transient); unstable-no-ns: unstable without a Neimark-Sacker point on the way; no-orbit: the continuation did not reach the point",
+            "evidence": format!("torus: the orbit is unstable past a Neimark-Sacker point and |lambda| < {TORUS_LYAPUNOV:e} at T = {LONG_TIME:e}; torus-lambda-positive: past it, lambda > {TORUS_LYAPUNOV:e} at T = {LONG_TIME:e}; torus-escapes-later: past it, and the run to T = {LONG_TIME:e} escapes; weakly-stable-orbit: the orbit is still stable (a slowly decaying transient); unstable-no-ns: unstable without a Neimark-Sacker point on the way; no-orbit: the continuation did not reach the point"),
             "orbit_floquet_exponent [1/time]": "ln(largest multiplier modulus) / T of the resonant orbit at the point",
-            "lyapunov_T10000 [1/time]": "empty where the run from rest to T = 1e4 did not stay bounded: class_T10000 says what it did",
+            "lyapunov_T10000 [1/time]": format!("empty where the run from rest to T = {LONG_TIME:e} did not stay bounded: class_T10000 says what it did"),
             "lyapunov_T100000 [1/time]": "computed for the first points only (class_T100000 empty for the others); empty where the run escaped",
         },
         "finding": finding(n, past_ns, unstable, max_long, &tally, &weak_exponents),
@@ -152,6 +155,14 @@ fn sweep_axes(quick: bool) -> Result<(Vec<f64>, Vec<f64>)> {
 }
 
 /// The table's columns.
+/// The longer runs of each quasi-periodic point: to this time, and for the first points to
+/// the second.
+const LONG_TIME: f64 = 1e4;
+const LONGER_TIME: f64 = 1e5;
+/// `|λ|` at [`LONG_TIME`] below which an unstable orbit past a Neimark-Sacker point counts as a
+/// torus.
+const TORUS_LYAPUNOV: f64 = 1e-3;
+
 const COLUMNS: [&str; 14] = [
     "omega [rad/time]",
     "a [forcing amplitude]",

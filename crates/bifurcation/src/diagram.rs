@@ -115,12 +115,44 @@ fn sweep<F: Family<N>, const N: usize>(
     })
 }
 
+/// The most RK4 steps per forcing period of a diagram (one period is one call of the
+/// integrator, whose own limit is ten million steps).
+pub const MAX_STEPS_PER_PERIOD: usize = 1_000_000;
+
+/// The most RK4 steps the run at one parameter value may take (transient and strobe periods
+/// times the steps per period): about an hour of one core.
+pub const MAX_VALUE_STEPS: f64 = 1e10;
+
+/// Bytes a [`Diagram`] of `values` parameter values with `strobe_points` section points of `N`
+/// components holds (both sweeps): an estimate for refusing a run before it starts.
+pub fn diagram_memory<const N: usize>(values: usize, strobe_points: usize) -> u64 {
+    let points = (values as u64).saturating_mul(strobe_points as u64);
+    points
+        .saturating_mul(2 * 8 * N as u64)
+        .saturating_add((values as u64).saturating_mul(2 * 40))
+}
+
 fn check_settings(settings: &DiagramSettings, lambdas: &[f64]) -> Result<(), BifurcationError> {
     if settings.steps_per_period == 0 || settings.strobe_points == 0 {
         return Err(BifurcationError::BadArgument {
             name: "steps_per_period",
             value: settings.steps_per_period as f64,
             why: "a diagram needs steps and strobe points",
+        });
+    }
+    if settings.steps_per_period > MAX_STEPS_PER_PERIOD {
+        return Err(BifurcationError::BadArgument {
+            name: "steps_per_period",
+            value: settings.steps_per_period as f64,
+            why: "at most 1000000 RK4 steps per forcing period",
+        });
+    }
+    let periods = settings.transient_periods as f64 + settings.strobe_points as f64;
+    if periods * settings.steps_per_period as f64 > MAX_VALUE_STEPS {
+        return Err(BifurcationError::BadArgument {
+            name: "transient_periods + strobe_points",
+            value: periods,
+            why: "the run at one value would take more than 1e10 RK4 steps",
         });
     }
     if let Some(&bad) = lambdas.iter().find(|l| !l.is_finite()) {

@@ -67,7 +67,10 @@ mod switch;
 pub use branch::{Branch, Kind, Point, Special};
 pub use continuation::{continuation, continuation_from, continuation_observed};
 pub use curves::{Curve, curve_continuation};
-pub use diagram::{Diagram, DiagramSettings, Loss, Sweep, attractor_lost, follow, stroboscopic};
+pub use diagram::{
+    Diagram, DiagramSettings, Loss, MAX_STEPS_PER_PERIOD, MAX_VALUE_STEPS, Sweep, attractor_lost,
+    diagram_memory, follow, stroboscopic,
+};
 pub use error::BifurcationError;
 pub use family::{Autonomous, Family, Forced, ForcingParameter, MapFamily, forced_family};
 pub use linear::{LinearSolver, SPARSE_FROM};

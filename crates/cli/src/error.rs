@@ -42,7 +42,7 @@ impl CliError {
     fn of(kind: Failure, message: impl fmt::Display) -> Self {
         Self {
             kind,
-            message: message.to_string(),
+            message: readable_numbers(&message.to_string()),
         }
     }
     /// A wrong argument.
@@ -73,6 +73,32 @@ impl From<OutputError> for CliError {
     }
 }
 
+/// Digits a number written out in full may have before [`readable_numbers`] writes it in
+/// exponent notation (`f64`'s `Display` writes `1e300` as 301 digits).
+const LONGEST_NUMBER: usize = 24;
+
+/// `message` with every number of more than [`LONGEST_NUMBER`] characters (digits, a sign, a
+/// point) written in exponent notation, the shortest that reads back as the same `f64`.
+fn readable_numbers(message: &str) -> String {
+    let is_part = |c: char| c.is_ascii_digit() || c == '.';
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
+        let len = rest[start..]
+            .find(|c: char| !is_part(c))
+            .unwrap_or(rest.len() - start);
+        let token = &rest[start..start + len];
+        out.push_str(&rest[..start]);
+        match token.parse::<f64>() {
+            Ok(v) if len > LONGEST_NUMBER => out.push_str(&format!("{v:e}")),
+            _ => out.push_str(token),
+        }
+        rest = &rest[start + len..];
+    }
+    out.push_str(rest);
+    out
+}
+
 /// An input table's error, prefixed with the file's name.
 pub fn table_error(file: &str, e: &TableError) -> CliError {
     CliError::input(format!("{file}: {e}"))
@@ -101,5 +127,25 @@ impl From<RqaError> for CliError {
             | RqaError::NetworkTooLarge { .. } => Self::usage(e),
             _ => Self::input(e),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::readable_numbers;
+
+    #[test]
+    fn long_numbers_are_written_with_an_exponent_and_others_kept() {
+        let huge = format!("waviness {}, got {} and {}", 1e300, -1e-300, 0.25);
+        assert_eq!(
+            readable_numbers(&huge),
+            "waviness 1e300, got -1e-300 and 0.25"
+        );
+        let kept = "line 12, column 3: 18446744073709551615 > 4.5";
+        assert_eq!(readable_numbers(kept), kept);
+        assert_eq!(
+            readable_numbers("tile-0000-of-0002.csv"),
+            "tile-0000-of-0002.csv"
+        );
     }
 }

@@ -13,6 +13,7 @@ mod ride;
 mod roads;
 mod rqa;
 mod simulate;
+mod stdout;
 mod sweep;
 mod tiles;
 
@@ -291,11 +292,6 @@ enum Command {
     },
 }
 
-/// Writes `bytes` to standard output; a reader that stops early (`| head`) is not an error.
-fn print(bytes: &[u8]) {
-    let _ = std::io::Write::write_all(&mut std::io::stdout().lock(), bytes);
-}
-
 fn run(cli: &Cli) -> Result<(), error::CliError> {
     limits::set_jobs(cli.jobs)?;
     match &cli.command {
@@ -308,19 +304,18 @@ fn run(cli: &Cli) -> Result<(), error::CliError> {
         Command::EscapeMap(args) => escape_map::run(args),
         Command::EscapeMapMerge { dir, tiles, plot } => {
             tiles::merge(&escape_map::ESCAPE_MAP, dir, *tiles, plot.as_deref())
-                .map(|p| print(format!("{}\n", p.display()).as_bytes()))
+                .and_then(|p| stdout::print(format!("{}\n", p.display()).as_bytes()))
         }
         Command::Continue(args) => bifurcation::run_continue_cmd(args),
         Command::Bifurcation(args) => bifurcation::run_diagram_cmd(args),
         Command::SweepMerge { dir, tiles, plot } => {
             tiles::merge(&tiles::SWEEP, dir, *tiles, plot.as_deref())
-                .map(|p| print(format!("{}\n", p.display()).as_bytes()))
+                .and_then(|p| stdout::print(format!("{}\n", p.display()).as_bytes()))
         }
         Command::Completions { shell } => {
             let mut out = Vec::new();
             clap_complete::generate(*shell, &mut Cli::command(), "roadchaos", &mut out);
-            print(&out);
-            Ok(())
+            stdout::print(&out)
         }
         Command::Man { subcommand } => {
             let root = Cli::command();
@@ -346,19 +341,42 @@ fn run(cli: &Cli) -> Result<(), error::CliError> {
             clap_mangen::Man::new(page)
                 .render(&mut out)
                 .map_err(|e| error::CliError::output(format!("the manual page: {e}")))?;
-            print(&out);
-            Ok(())
+            stdout::print(&out)
         }
     }
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return clap_exit(&e),
+    };
     match run(&cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(e.kind as u8)
+        }
+    }
+}
+
+/// What clap's parse error asks for: `--help` and `--version` written to standard output
+/// (exit 0, or 4 when it cannot be written), a usage error to standard error (exit 2).
+fn clap_exit(e: &clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            match stdout::print(e.render().to_string().as_bytes()) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(failed) => {
+                    eprintln!("error: {failed}");
+                    ExitCode::from(failed.kind as u8)
+                }
+            }
+        }
+        _ => {
+            let _ = e.print();
+            ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2))
         }
     }
 }

@@ -99,15 +99,16 @@ pub fn road_spec(
     // the spec's own checks, named by the flag that set the value
     spec.check().map_err(|e| {
         let flag = match &e {
-            ModelError::NonPositive { name, .. } | ModelError::NonFinite { name, .. } => {
-                match *name {
-                    "reference_psd" => level_flag,
-                    "waviness" => "--waviness",
-                    "length" => "--length",
-                    _ => "--band",
-                }
-            }
+            ModelError::NonPositive { name, .. }
+            | ModelError::NonFinite { name, .. }
+            | ModelError::OutOfRange { name, .. } => match *name {
+                "reference_psd" => level_flag,
+                "waviness" => "--waviness",
+                "length" => "--length",
+                _ => "--band",
+            },
             ModelError::RoadBand { .. } => "--band",
+            ModelError::RoadSpectrum { .. } => "--waviness",
             _ => "--length",
         };
         CliError::usage(format!("{flag}: {e}"))

@@ -9,7 +9,7 @@ use roadchaos_chaos::{
 };
 use roadchaos_ode::{Direction, Dop853, Event, Integrator, Options, Output, Termination};
 
-use crate::error::check_row;
+use crate::error::{at_most_steps, check_row};
 use crate::{ExperimentError, LANES, Oscillator, Outcome};
 
 /// The fewest forcing periods a classification integrates (more than `time` at low ω), so that
@@ -28,6 +28,15 @@ pub fn rk4_step(omega: f64) -> (f64, u64) {
     let period = TAU / omega;
     let steps = (period / MAX_STEP).ceil() as u64;
     (period / steps as f64, steps)
+}
+
+/// Refuses a row at `omega` for `time` whose RK4 run ([`rk4_step`], [`periods_for`]) would
+/// take more than [`MAX_RUN_STEPS`](crate::MAX_RUN_STEPS) steps: counted in floating point,
+/// where the periods and the steps per period cannot overflow.
+pub(crate) fn check_steps(omega: f64, time: f64) -> Result<(), ExperimentError> {
+    let period = TAU / omega;
+    let periods = (time / period).floor().max(MIN_PERIODS as f64);
+    at_most_steps("omega and time", periods * (period / MAX_STEP).ceil())
 }
 
 /// The forcing periods a classification at `omega` integrates for `time`: the whole periods in
@@ -57,6 +66,7 @@ where
     O: Oscillator<N, M>,
 {
     check_row(omega, amps, time)?;
+    check_steps(omega, time)?;
     Ok(amps
         .chunks(LANES)
         .flat_map(|chunk| classify_batch(osc, omega, chunk, time))

@@ -11,6 +11,16 @@ pub enum ExperimentError {
     /// thread: Ctrl-C in an interactive session) before it finished.
     #[error("cancelled before the run finished")]
     Cancelled,
+    /// A trajectory would take more steps than [`MAX_RUN_STEPS`].
+    #[error("{what}: {steps:e} RK4 steps per trajectory, more than {max:e}")]
+    TooManySteps {
+        /// The arguments that set the count.
+        what: &'static str,
+        /// The steps one trajectory would take.
+        steps: f64,
+        /// The most allowed.
+        max: f64,
+    },
     /// A number that must be finite and positive (a frequency, a step, a horizon) is not.
     #[error("{name} must be finite and > 0, got {value}")]
     NonPositive {
@@ -102,6 +112,22 @@ pub(crate) fn check_row(omega: f64, amps: &[f64], time: f64) -> Result<(), Exper
     Ok(())
 }
 
+/// The most RK4 steps one trajectory of an experiment may take (a sweep's point, a basin's
+/// state): about an hour of one core. A run asked for more is refused before it starts.
+pub const MAX_RUN_STEPS: f64 = 1e10;
+
+pub(crate) fn at_most_steps(what: &'static str, steps: f64) -> Result<(), ExperimentError> {
+    if steps.is_finite() && steps <= MAX_RUN_STEPS {
+        Ok(())
+    } else {
+        Err(ExperimentError::TooManySteps {
+            what,
+            steps,
+            max: MAX_RUN_STEPS,
+        })
+    }
+}
+
 /// The arguments of a fixed-step run at one forcing: `omega`, `step`, `horizon` finite and > 0,
 /// `a` finite.
 pub(crate) fn check_run(omega: f64, a: f64, h: f64, horizon: f64) -> Result<(), ExperimentError> {
@@ -109,7 +135,7 @@ pub(crate) fn check_run(omega: f64, a: f64, h: f64, horizon: f64) -> Result<(), 
     finite("a", a)?;
     positive("step", h)?;
     positive("horizon", horizon)?;
-    Ok(())
+    at_most_steps("horizon / step", horizon / h)
 }
 
 /// `Err(Cancelled)` once `progress` was cancelled, else `value`: what every function taking a

@@ -55,18 +55,20 @@ mod outcome;
 pub mod problems;
 mod settle;
 mod simulate;
+mod stability;
 mod sweep;
 
 pub use basin::{Basin, basin, basin_memory, escape_times};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
 pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape, ensemble_escape_from};
-pub use error::ExperimentError;
+pub use error::{ExperimentError, MAX_RUN_STEPS};
 pub use grid::{Axis, Spacing};
 pub use oscillator::{LANES, Oscillator};
 pub use outcome::{CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV};
 pub use roadchaos_parallel::Progress;
 pub use settle::{Settling, classify_row_settling};
-pub use simulate::{Sampling, Simulation, Solver, simulate};
+pub use simulate::{MAX_TOLERANCE, MIN_RTOL, Sampling, Simulation, Solver, simulate};
+pub use stability::check_rk4_step;
 pub use sweep::{
     RunLength, SETTLING_SEGMENT, SweepPoint, escape_threshold, escape_threshold_from_rest, sweep,
     sweep_memory,

@@ -8,7 +8,7 @@ use nalgebra::DMatrix;
 use roadchaos_chaos::zero_one_test;
 use roadchaos_ode::rk4_batch;
 
-use crate::classify::{ZERO_ONE_FREQUENCIES, periods_for, rk4_step};
+use crate::classify::{ZERO_ONE_FREQUENCIES, check_steps, periods_for, rk4_step};
 use crate::error::{check_row, positive};
 use crate::{ExperimentError, LANES, Oscillator, Outcome};
 
@@ -104,6 +104,7 @@ where
     O: Oscillator<N, M>,
 {
     check_row(omega, amps, time)?;
+    check_steps(omega, time)?;
     settling.check()?;
     let mut outcomes = vec![Outcome::Undecided; amps.len()];
     let mut queue = 0..amps.len();

@@ -4,7 +4,8 @@ use roadchaos_ode::{
     Direction, Dop853, Dopri5, Event, Integrator, Method, Options, Output, Rk4, Termination,
 };
 
-use crate::error::{finite, positive};
+use crate::error::{at_most_steps, finite, positive};
+use crate::stability::check_rk4_step;
 use crate::{ExperimentError, Oscillator};
 
 /// The integration method of [`simulate`].
@@ -31,13 +32,33 @@ pub enum Solver {
     },
 }
 
+/// The loosest tolerance an adaptive solver accepts: looser ones give trajectories that are
+/// not the oscillator's (a spurious escape), relative and absolute alike.
+pub const MAX_TOLERANCE: f64 = 1e-2;
+/// The tightest relative tolerance: below it the steps are lost in rounding.
+pub const MIN_RTOL: f64 = 1e-14;
+
+/// `value` as a tolerance in `[min, MAX_TOLERANCE]`.
+fn tolerance(name: &'static str, value: f64, min: f64) -> Result<f64, ExperimentError> {
+    positive(name, value)?;
+    if (min..=MAX_TOLERANCE).contains(&value) {
+        Ok(value)
+    } else {
+        Err(ExperimentError::DoesNotFit {
+            name,
+            value,
+            why: "a tolerance must lie in [1e-14, 1e-2] (relative) or (0, 1e-2] (absolute)",
+        })
+    }
+}
+
 impl Solver {
     /// The integration options it stands for (tolerances, or the fixed step), checked.
     pub(crate) fn options<const N: usize>(self) -> Result<Options<N>, ExperimentError> {
         Ok(match self {
             Solver::Dop853 { rtol, atol } | Solver::Dopri5 { rtol, atol } => Options::default()
-                .rtol(positive("rtol", rtol)?)
-                .atol(positive("atol", atol)?),
+                .rtol(tolerance("rtol", rtol, MIN_RTOL)?)
+                .atol(tolerance("atol", atol, f64::MIN_POSITIVE)?),
             Solver::Rk4 { step } => Options::default().fixed_step(positive("step", step)?),
         })
     }
@@ -132,6 +153,13 @@ where
         });
     }
     let options = solver.options()?;
+    if let Solver::Rk4 { step } = solver {
+        check_rk4_step(osc, omega, a, step)?;
+        at_most_steps(
+            "(discard + record) / step",
+            (sampling.discard + sampling.record) / step,
+        )?;
+    }
     match solver {
         Solver::Dop853 { .. } => run(osc, omega, a, initial, sampling, Dop853::new(), options),
         Solver::Dopri5 { .. } => run(osc, omega, a, initial, sampling, Dopri5::new(), options),

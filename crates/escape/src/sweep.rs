@@ -1,5 +1,6 @@
 //! A whole parameter plane: every `(ω, a)` of two axes classified, spread over the cores.
 
+use crate::classify::check_steps;
 use crate::error::{check_row, unless_cancelled};
 use crate::{
     ExperimentError, LANES, Oscillator, Outcome, Settling, classify_row, classify_row_settling,
@@ -60,6 +61,7 @@ where
 {
     for &w in omegas {
         check_row(w, amps, time)?;
+        check_steps(w, time)?;
     }
     if let RunLength::Settling(s) = &length {
         s.check()?;

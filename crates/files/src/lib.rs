@@ -39,7 +39,7 @@ pub use read::{
 };
 pub use tables::{
     DRIVE_COLUMNS, ESCAPE_MAP_COLUMNS, ROAD_COLUMNS, SWEEP_COLUMNS, basin_table,
-    basin_table_memory, branch_table, diagram_table, drive_table, escape_map_columns_doc,
-    escape_map_table, road_table, simulation_table, sweep_columns_doc, sweep_table,
-    sweep_table_memory,
+    basin_table_memory, branch_table, diagram_table, diagram_table_memory, drive_table,
+    escape_map_columns_doc, escape_map_table, road_table, simulation_table, sweep_columns_doc,
+    sweep_table, sweep_table_memory,
 };

@@ -171,6 +171,12 @@ pub fn branch_table(
     csv
 }
 
+/// Bytes the [`diagram_table`] of `rows` section points of `N` components holds at most: an
+/// estimate for refusing a run before it starts.
+pub fn diagram_table_memory<const N: usize>(rows: usize) -> u64 {
+    (rows as u64).saturating_mul(80 + 32 * N as u64)
+}
+
 /// A stroboscopic diagram as a table: per section point the sweep (`up` / `down`, and its
 /// code 0 / 1), the parameter, the sample's index at that value, and each state component.
 /// Values at which the state escaped have no rows (the sidecar counts them).

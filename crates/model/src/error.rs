@@ -20,6 +20,18 @@ pub enum ModelError {
         /// The value given.
         value: f64,
     },
+    /// A parameter outside the range it is accepted in.
+    #[error("parameter {name} must lie in [{min}, {max}], got {value}")]
+    OutOfRange {
+        /// The parameter's name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// The smallest accepted.
+        min: f64,
+        /// The largest accepted.
+        max: f64,
+    },
     /// A damping coefficient or linear stiffness that must not be negative is.
     #[error("parameter {name} must be >= 0, got {value}")]
     Negative {
@@ -61,6 +73,17 @@ pub enum ModelError {
         /// The most allowed.
         max: usize,
     },
+    /// A road spectrum whose values overflow over its band.
+    #[error("{what} of the road spectrum is {value}: lower G_d(n0), the waviness or widen n_min")]
+    RoadSpectrum {
+        /// What overflowed.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The synthesis of a road profile failed (a spectrum the checks let through).
+    #[error("the road's synthesis failed: {0}")]
+    RoadSynthesis(String),
     /// A grid too coarse for a road's highest component, or too large.
     #[error("a road grid of {points} points: it needs at least {min} and at most {max}")]
     RoadGrid {
@@ -84,6 +107,25 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, ModelError> 
         Ok(value)
     } else {
         Err(ModelError::NonFinite { name, value })
+    }
+}
+
+pub(crate) fn within(
+    name: &'static str,
+    value: f64,
+    min: f64,
+    max: f64,
+) -> Result<f64, ModelError> {
+    finite(name, value)?;
+    if (min..=max).contains(&value) {
+        Ok(value)
+    } else {
+        Err(ModelError::OutOfRange {
+            name,
+            value,
+            min,
+            max,
+        })
     }
 }
 

@@ -10,7 +10,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_core::{Rng, SeedableRng};
 
 use crate::RoadProfile;
-use crate::error::{ModelError, positive};
+use crate::error::{ModelError, positive, within};
 
 /// The reference spatial frequency of ISO 8608, `n₀ = 0.1` cycles/m.
 pub const REFERENCE_WAVENUMBER: f64 = 0.1;
@@ -22,6 +22,13 @@ pub const ISO_BAND: (f64, f64) = (0.011, 2.83);
 /// Grid points per shortest wavelength of a profile (the interpolation error of a cosine
 /// sampled so is below 1e-7 of its amplitude).
 pub const POINTS_PER_WAVELENGTH: f64 = 8.0;
+
+/// The largest waviness accepted: ISO 8608's roads have `w` near 2 (measured ones 1.5 to 3.5);
+/// beyond this the spectrum over the band spans hundreds of decades and its heights are no road.
+pub const MAX_WAVINESS: f64 = 10.0;
+
+/// The largest `G_d(n₀)` accepted, m³: four times class H's.
+pub const MAX_REFERENCE_PSD: f64 = 1.0;
 
 /// ISO 8608 road classes, by the displacement PSD at `n₀` (the geometric mean of the class's
 /// range): A (very good) 16·10⁻⁶ m³, each class 4 times the one before, to H 0.262 m³.
@@ -187,13 +194,16 @@ impl IsoRoadSpec {
         speed * self.slope_variance().sqrt()
     }
 
-    /// Checks the spectrum and the draw without drawing: `G_d(n₀)` and the length positive,
-    /// the waviness finite, a band `0 < n_min < n_max` holding at least one component `k / L`,
-    /// and a grid of at most [`MAX_POINTS`]. [`generate`](Self::generate) refuses exactly
-    /// these, whatever the seed.
+    /// Checks the spectrum and the draw without drawing: `G_d(n₀)` positive and at most
+    /// [`MAX_REFERENCE_PSD`], the waviness in `[0, MAX_WAVINESS]`, the length positive, a band
+    /// `0 < n_min < n_max` holding at least one component `k / L`, the PSD at the band's ends
+    /// and the height and slope variances finite, and a grid of at most [`MAX_POINTS`].
+    /// [`generate`](Self::generate) refuses exactly these, whatever the seed.
     pub fn check(&self) -> Result<(), ModelError> {
         positive("reference_psd", self.reference_psd)?;
+        within("reference_psd", self.reference_psd, 0.0, MAX_REFERENCE_PSD)?;
         crate::error::finite("waviness", self.waviness)?;
+        within("waviness", self.waviness, 0.0, MAX_WAVINESS)?;
         positive("length", self.length)?;
         let (a, b) = self.band;
         positive("n_min", a)?;
@@ -211,6 +221,16 @@ impl IsoRoadSpec {
                 points,
                 max: MAX_POINTS,
             });
+        }
+        for (what, value) in [
+            ("the PSD at n_min", self.psd(a)),
+            ("the PSD at n_max", self.psd(b)),
+            ("the height variance", self.variance()),
+            ("the slope variance", self.slope_variance()),
+        ] {
+            if !value.is_finite() {
+                return Err(ModelError::RoadSpectrum { what, value });
+            }
         }
         Ok(())
     }
@@ -274,7 +294,7 @@ impl IsoRoadSpec {
         }
         // h, h', h'' at s_j = j L / m, exact there
         let [height, slope, curvature] = roadchaos_ride::periodic_synthesis(&spectrum, l, m)
-            .expect("m > 2 k1 and finite coefficients");
+            .map_err(|e| ModelError::RoadSynthesis(e.to_string()))?;
         Ok(IsoRoad {
             spec: *self,
             step: l / m as f64,

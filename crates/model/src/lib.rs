@@ -64,8 +64,8 @@ pub use helmholtz::{
     HelmholtzThompson,
 };
 pub use iso_road::{
-    ISO_BAND, IsoRoad, IsoRoadSpec, MAX_POINTS, POINTS_PER_WAVELENGTH, REFERENCE_WAVENUMBER,
-    RoadClass, RoadMethod,
+    ISO_BAND, IsoRoad, IsoRoadSpec, MAX_POINTS, MAX_REFERENCE_PSD, MAX_WAVINESS,
+    POINTS_PER_WAVELENGTH, REFERENCE_WAVENUMBER, RoadClass, RoadMethod,
 };
 pub use oscillator::QuarterCarOscillator;
 pub use params::{DimensionlessParams, PhysicalParams, presets};

@@ -88,6 +88,14 @@ impl LineBootstrap {
     }
 }
 
+/// Bytes [`line_bootstrap`] holds for `draws` samples: each sample's measures, collected and
+/// then kept (an estimate for refusing a run before it starts).
+pub fn line_bootstrap_memory(draws: usize) -> u64 {
+    let per_sample =
+        std::mem::size_of::<Result<Measures, RqaError>>() + std::mem::size_of::<Measures>();
+    (draws as u64).saturating_mul(per_sample as u64)
+}
+
 /// The bootstrap band of the line measures of `windows` (equally long, analysed with
 /// `conventions`): the histograms of diagonal, vertical and white lines of all windows pooled,
 /// and `draws` samples each of a window's mean number of lines of each kind drawn with

@@ -77,7 +77,7 @@ pub use analysis::{
     memory_estimate, recurrence_matrix, resolve_epsilon, rqa,
 };
 #[cfg(feature = "surrogates")]
-pub use confidence::{Band, LineBootstrap, line_bootstrap};
+pub use confidence::{Band, LineBootstrap, line_bootstrap, line_bootstrap_memory};
 pub use correlation::{ScalingFit, correlation_dimension, correlation_sum};
 pub use distances::{diameter, epsilon_for_recurrence_rate, recurrence_rates};
 pub use embedding::{

@@ -146,11 +146,22 @@ impl SurrogateTest {
     }
 }
 
-/// Bytes a surrogate test of `n` points of `dims` dimensions holds at its peak on `workers`
-/// threads: the original's analysis and, side by side, one surrogate per thread, each with its
-/// own series and analysis ([`memory_estimate`](crate::memory_estimate) each).
-pub fn surrogate_test_memory(n: usize, dims: usize, engine: Engine, workers: usize) -> u64 {
-    (crate::memory_estimate(n, engine) + 16 * (n as u64) * dims as u64) * (workers as u64 + 1)
+/// Bytes a surrogate test of `count` surrogates of `n` points of `dims` dimensions holds at its
+/// peak on `workers` threads: the original's analysis and, side by side, one surrogate per
+/// thread, each with its own series and analysis ([`memory_estimate`](crate::memory_estimate)
+/// each), and every surrogate's result, collected and then kept.
+pub fn surrogate_test_memory(
+    n: usize,
+    dims: usize,
+    engine: Engine,
+    workers: usize,
+    count: usize,
+) -> u64 {
+    let per_result =
+        std::mem::size_of::<Result<SurrogateRun, RqaError>>() + std::mem::size_of::<SurrogateRun>();
+    (crate::memory_estimate(n, engine) + 16 * (n as u64) * dims as u64)
+        .saturating_mul(workers as u64 + 1)
+        .saturating_add((count as u64).saturating_mul(per_result as u64))
 }
 
 /// The RQA of `original` and of `count` surrogates of it, surrogate `i` drawn from

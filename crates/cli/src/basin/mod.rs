@@ -134,9 +134,9 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     if let (Some(id), Some(svg)) = (plot_id, svg) {
         outputs.write(id, svg.as_bytes())?;
     }
-    outputs.commit()?;
     let mut summary = summary;
     summary["file"] = json!(args.out.display().to_string());
-    print!("{}", json_text(&summary));
+    crate::stdout::print(json_text(&summary).as_bytes())?;
+    outputs.commit()?;
     Ok(())
 }

@@ -3,14 +3,16 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use roadchaos_bifurcation::{DiagramSettings, stroboscopic};
-use roadchaos_escape::{Axis, Oscillator};
-use roadchaos_files::{Outputs, diagram_table, json_text};
+use roadchaos_bifurcation::{
+    DiagramSettings, MAX_STEPS_PER_PERIOD, MAX_VALUE_STEPS, diagram_memory, stroboscopic,
+};
+use roadchaos_escape::{Axis, Oscillator, check_rk4_step};
+use roadchaos_files::{Outputs, diagram_table, diagram_table_memory, json_text};
 use serde_json::json;
 
-use super::family::{FamilyArgs, family, with_family};
+use super::family::{FamilyArgs, ParameterArg, family, with_family};
 use crate::error::CliError;
-use crate::limits::with_progress_bar;
+use crate::limits::{check_memory, with_progress_bar};
 use crate::models::Model;
 use roadchaos_parallel::Progress;
 
@@ -34,6 +36,35 @@ pub struct DiagramArgs {
     /// CSV file of the section points; a JSON sidecar is written beside it.
     #[arg(long)]
     pub out: PathBuf,
+    /// Refuse to start if the run would need more memory than this, in MB (default: half of
+    /// the memory available).
+    #[arg(long)]
+    pub max_memory: Option<u64>,
+}
+
+/// Refuses a step per period beyond RK4's stability limit at rest at either end of the values
+/// (the largest step is at the smallest frequency): every orbit would blow up and read as
+/// escaping.
+fn check_step<O: Oscillator<N, M>, const N: usize, const M: usize>(
+    osc: &O,
+    args: &DiagramArgs,
+    axis: &Axis,
+) -> Result<(), CliError> {
+    for lambda in [axis.from, axis.to] {
+        let (omega, a) = match args.family.parameter {
+            ParameterArg::A => (args.family.omega, lambda),
+            ParameterArg::Omega => (lambda, args.family.a),
+        };
+        let h = std::f64::consts::TAU / omega / args.steps_per_period as f64;
+        check_rk4_step(osc, omega, a, h).map_err(|e| {
+            CliError::usage(format!(
+                "--steps-per-period {} at {} = {lambda}: {e}",
+                args.steps_per_period,
+                args.family.column()
+            ))
+        })?;
+    }
+    Ok(())
 }
 
 fn run_diagram<O: Oscillator<N, M>, const N: usize, const M: usize, const A: usize>(
@@ -46,6 +77,20 @@ fn run_diagram<O: Oscillator<N, M>, const N: usize, const M: usize, const A: usi
         .map_err(|e| CliError::usage(format!("--values {}: {e}", args.values)))?;
     args.family.check_value("--values", axis.from)?;
     args.family.check_value("--values", axis.to)?;
+    check_step(osc, args, &axis)?;
+    let rows = axis
+        .count
+        .saturating_mul(2)
+        .saturating_mul(args.strobe_points);
+    check_memory(
+        &format!(
+            "{} values x {} strobe points",
+            axis.count, args.strobe_points
+        ),
+        diagram_memory::<N>(axis.count, args.strobe_points)
+            .saturating_add(diagram_table_memory::<N>(rows)),
+        args.max_memory,
+    )?;
     let values = axis.values();
     let fam = family(osc, &args.family);
     let settings = DiagramSettings {
@@ -107,12 +152,18 @@ pub fn run_diagram_cmd(args: &DiagramArgs) -> Result<(), CliError> {
             return Err(CliError::usage(format!("{flag} 0: must be >= 1")));
         }
     }
-    let work = (args.transient_periods as u128 + args.strobe_points as u128)
-        * args.steps_per_period as u128;
-    if work > 1u128 << 40 {
-        return Err(CliError::usage(
-            "--transient-periods, --strobe-points and --steps-per-period: too many steps per value",
-        ));
+    if args.steps_per_period > MAX_STEPS_PER_PERIOD {
+        return Err(CliError::usage(format!(
+            "--steps-per-period {}: at most {MAX_STEPS_PER_PERIOD}",
+            args.steps_per_period
+        )));
+    }
+    let work =
+        (args.transient_periods as f64 + args.strobe_points as f64) * args.steps_per_period as f64;
+    if work > MAX_VALUE_STEPS {
+        return Err(CliError::usage(format!(
+            "--transient-periods, --strobe-points and --steps-per-period: {work:e} RK4 steps per value, more than {MAX_VALUE_STEPS:e}"
+        )));
     }
     let model = args.family.model.build()?;
     with_family!(model, args, osc, family, run_diagram)

@@ -128,7 +128,7 @@ pub fn run(args: &RideArgs) -> Result<(), CliError> {
     outputs.write(road_json, json_text(&road_side).as_bytes())?;
     outputs.write(response_csv, response_table.text().as_bytes())?;
     outputs.write(response_json, json_text(&response_side).as_bytes())?;
+    crate::stdout::print(json_text(&summary).as_bytes())?;
     outputs.commit()?;
-    crate::print(json_text(&summary).as_bytes());
     Ok(())
 }

@@ -276,7 +276,7 @@ pub fn merge(args: &RqaMergeArgs) -> Result<(), CliError> {
     };
     match result {
         Some(id) => outputs.write(id, body.as_bytes())?,
-        None => print!("{body}"),
+        None => crate::stdout::print(body.as_bytes())?,
     }
     outputs.commit()?;
     Ok(())

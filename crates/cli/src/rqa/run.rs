@@ -63,7 +63,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         EngineArg::MatrixFree => Engine::MatrixFree,
         EngineArg::Dense => Engine::Dense,
     };
-    let need = check_size(args, &mode, &settings, &read, test.is_some(), engine)?;
+    let need = check_size(args, &mode, &settings, &read, engine)?;
     let job = Job {
         args,
         mode,
@@ -87,7 +87,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     };
     match planned.result {
         Some(id) => outputs.write(id, analysed.body.as_bytes())?,
-        None => print!("{}", analysed.body),
+        None => crate::stdout::print(analysed.body.as_bytes())?,
     }
     if let (Some(id), Some(net)) = (planned.network_nodes, &analysed.network) {
         outputs.write(id, net.nodes_csv().as_bytes())?;
@@ -189,7 +189,6 @@ fn check_size(
     mode: &Mode,
     settings: &Settings,
     read: &Read,
-    surrogates: bool,
     engine: Engine,
 ) -> Result<u64, CliError> {
     let n = read.points.len();
@@ -199,13 +198,26 @@ fn check_size(
         _ => (n, n),
     };
     check_trend_border(args, &settings.conventions, rows.min(columns))?;
-    let mut need = if surrogates {
-        surrogate_test_memory(n, read.points.dims(), engine, rayon::current_num_threads())
-    } else {
-        memory_estimate(rows.max(columns), engine)
+    let workers = rayon::current_num_threads();
+    // what could be lowered, for the message
+    let mut advice = Vec::new();
+    let mut need = match args.surrogate.surrogates {
+        Some(count) => {
+            advice.push("fewer --surrogates");
+            surrogate_test_memory(n, read.points.dims(), engine, workers, count)
+        }
+        None => memory_estimate(rows.max(columns), engine),
     };
+    if engine == Engine::Dense {
+        advice.push("--engine matrix-free");
+    }
     if args.plot.is_some() {
+        advice.push("no --plot");
         need += memory_estimate(rows.max(columns), Engine::Dense);
+    }
+    if let (Mode::Windows { .. }, Some(draws)) = (mode, args.confidence) {
+        advice.push("fewer --confidence draws");
+        need = need.saturating_add(roadchaos_rqa::line_bootstrap_memory(draws));
     }
     if args.network.network {
         need += roadchaos_rqa::network::measures_memory(
@@ -226,7 +238,10 @@ fn check_size(
         need,
         args.max_memory,
     )
-    .map_err(|e| CliError::usage(format!("{e}; use --engine matrix-free and no --plot")))?;
+    .map_err(|e| match advice.is_empty() {
+        true => e,
+        false => CliError::usage(format!("{e}; try {}", advice.join(", "))),
+    })?;
     if rows.max(columns) >= LARGE_N {
         eprintln!(
             "rqa: N = {rows} x {columns} points, about {} MB",
@@ -295,8 +310,7 @@ fn split_step(job: &Job, tile: Option<(usize, usize)>) -> Result<(), CliError> {
         }
         _ => unreachable!("--partial requires --tile"),
     };
-    println!("{}", path.display());
-    Ok(())
+    crate::stdout::print(format!("{}\n", path.display()).as_bytes())
 }
 
 /// What an analysis gives the outputs: the result's text, the analysis behind the histograms

@@ -7,14 +7,14 @@ use std::process::Command;
 
 /// One case: the arguments (`{in}` is the input file, `{dir}` the case's folder), the input
 /// file's bytes, the exit code and a part of the message.
-struct Case {
+pub struct Case {
     args: &'static [&'static str],
     input: &'static [u8],
     code: i32,
     message: &'static str,
 }
 
-const fn case(
+pub const fn case(
     args: &'static [&'static str],
     input: &'static [u8],
     code: i32,
@@ -950,7 +950,7 @@ const CASES: &[Case] = &[
         ],
         b"",
         2,
-        "too many steps per value",
+        "RK4 steps per value, more than 1e10",
     ),
     case(
         &["bifurcation", "--values", "0.1:0.2:3", "--out", "{dir}"],
@@ -997,8 +997,14 @@ fn files_under(dir: &Path) -> Vec<PathBuf> {
 #[test]
 fn every_bad_input_is_refused_with_its_code_and_leaves_nothing() {
     assert!(CASES.len() >= 60, "{} cases", CASES.len());
+    run_cases(CASES);
+}
+
+/// Runs every case in a fresh folder: its exit code, a message holding its text, and no file
+/// left behind (not even a hidden temporary one or an empty folder).
+pub fn run_cases(cases: &[Case]) {
     let mut failures = Vec::new();
-    for (k, c) in CASES.iter().enumerate() {
+    for (k, c) in cases.iter().enumerate() {
         let dir = tempfile::tempdir().unwrap();
         let input = dir.path().join("in.csv");
         std::fs::write(&input, c.input).unwrap();
@@ -1032,7 +1038,7 @@ fn every_bad_input_is_refused_with_its_code_and_leaves_nothing() {
         failures.is_empty(),
         "{} of {} cases:\n{}",
         failures.len(),
-        CASES.len(),
+        cases.len(),
         failures.join("\n")
     );
 }

@@ -5,6 +5,7 @@ mod bifurcation;
 mod cli;
 mod common;
 mod corpus;
+mod corpus_runs;
 mod faults;
 mod plots;
 mod ride;

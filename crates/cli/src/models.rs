@@ -40,12 +40,12 @@ pub struct ModelArgs {
     /// The oscillator.
     #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
     pub model: ModelArg,
-    /// Quarter car: which Eq. 8.
-    #[arg(long, value_enum, default_value_t = VariantArg::Printed)]
-    pub variant: VariantArg,
-    /// Helmholtz-Thompson: the damping β.
-    #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
-    pub beta: f64,
+    /// Quarter car: which Eq. 8 [default: printed].
+    #[arg(long, value_enum)]
+    variant: Option<VariantArg>,
+    /// Helmholtz-Thompson: the damping β [default: 0.1].
+    #[arg(long, allow_hyphen_values = true)]
+    beta: Option<f64>,
 }
 
 /// A built oscillator, one arm per model.
@@ -57,15 +57,40 @@ pub enum Model {
 }
 
 impl ModelArgs {
-    /// Builds the oscillator, refusing bad parameters.
+    /// The quarter car's Eq. 8 (`--variant`, the printed one by default).
+    fn variant(&self) -> VariantArg {
+        self.variant.unwrap_or(VariantArg::Printed)
+    }
+
+    /// The Helmholtz-Thompson damping (`--beta`, 0.1 by default).
+    fn beta(&self) -> f64 {
+        self.beta.unwrap_or(0.1)
+    }
+
+    /// Builds the oscillator, refusing bad parameters and an option of the other model.
     pub fn build(&self) -> Result<Model, CliError> {
+        match (self.model, self.variant, self.beta) {
+            (ModelArg::QuarterCar, _, Some(b)) => {
+                return Err(CliError::usage(format!(
+                    "--beta {b}: the damping of --model helmholtz; the quarter car's parameters are the paper's"
+                )));
+            }
+            (ModelArg::Helmholtz, Some(_), _) => {
+                return Err(CliError::usage(
+                    "--variant: a choice of the quarter car's Eq. 8; give --model quarter-car",
+                ));
+            }
+            _ => {}
+        }
         match self.model {
-            ModelArg::QuarterCar => QuarterCarOscillator::new(presets::PAPER, self.variant.into())
-                .map(Model::QuarterCar)
-                .map_err(CliError::usage),
-            ModelArg::Helmholtz => HelmholtzThompson::new(self.beta)
+            ModelArg::QuarterCar => {
+                QuarterCarOscillator::new(presets::PAPER, self.variant().into())
+                    .map(Model::QuarterCar)
+                    .map_err(CliError::usage)
+            }
+            ModelArg::Helmholtz => HelmholtzThompson::new(self.beta())
                 .map(Model::Helmholtz)
-                .map_err(|e| CliError::usage(format!("--beta {}: {e}", self.beta))),
+                .map_err(|e| CliError::usage(format!("--beta {}: {e}", self.beta()))),
         }
     }
 
@@ -74,7 +99,7 @@ impl ModelArgs {
         match self.model {
             ModelArg::QuarterCar => {
                 let p = presets::PAPER;
-                let variant: Variant = self.variant.into();
+                let variant: Variant = self.variant().into();
                 json!({
                     "model": "quarter-car",
                     "equations": "Eqs 7-8 with epsilon = 1, state [y, v, x2, dx2/dtau], time tau = A1 t, road x0 = a cos(omega tau)",
@@ -88,7 +113,7 @@ impl ModelArgs {
             ModelArg::Helmholtz => json!({
                 "model": "helmholtz",
                 "equations": "x'' + beta x' + x - x^2 = a sin(omega t), state [x, dx/dt]",
-                "beta": self.beta,
+                "beta": self.beta(),
                 "escape": "x rises through 2 (twice the saddle x_s = 1)",
                 "well": "x < 1 and v^2/2 + x^2/2 - x^3/3 < 1/6",
                 "time_unit": "t",
@@ -99,11 +124,11 @@ impl ModelArgs {
     /// The model in a few words, for a plot's title.
     pub fn short_name(&self) -> String {
         match self.model {
-            ModelArg::QuarterCar => match Variant::from(self.variant) {
+            ModelArg::QuarterCar => match Variant::from(self.variant()) {
                 Variant::AsPrinted => "quarter car, Eq. 8 as printed".into(),
                 Variant::Derived => "quarter car, Eq. 8 derived".into(),
             },
-            ModelArg::Helmholtz => format!("Helmholtz-Thompson, β = {}", self.beta),
+            ModelArg::Helmholtz => format!("Helmholtz-Thompson, β = {}", self.beta()),
         }
     }
 

@@ -269,7 +269,8 @@ pub(crate) fn epsilon_for_recurrence_rate<'py>(
     }
     let p = points("x", x, e)?;
     interruptible(py, t, |progress| {
-        roadchaos_rqa::epsilon_for_recurrence_rate(&p, n, rr, &conv, progress).map_err(Failure::from)
+        roadchaos_rqa::epsilon_for_recurrence_rate(&p, n, rr, &conv, progress)
+            .map_err(Failure::from)
     })
 }
 

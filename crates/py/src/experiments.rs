@@ -7,9 +7,7 @@
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
-use roadchaos_escape::{
-    Oscillator, RunLength, Sampling, Settling, Solver, SweepPoint, simulate,
-};
+use roadchaos_escape::{Oscillator, RunLength, Sampling, Settling, Solver, SweepPoint, simulate};
 use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets};
 
 use crate::options::Options;
@@ -251,8 +249,8 @@ pub(crate) fn basin<'py>(
     let (rows, cols) = (q0.len(), p0.len());
     let d = PyDict::new(py);
     with_model!(m, osc => {
-        let b = interruptible(py, threads, |_| {
-                roadchaos_escape::basin(osc, omega, a, &q0, &p0, step, time, &progress).map_err(Failure::from)
+        let b = interruptible(py, threads, |progress| {
+            roadchaos_escape::basin(osc, omega, a, &q0, &p0, step, time, progress).map_err(Failure::from)
         })?;
         let escape: Vec<f64> = b.escape.iter().map(|t| t.unwrap_or(f64::NAN)).collect();
         let grid = |v: Vec<f64>| numpy::ndarray::Array2::from_shape_vec((rows, cols), v);

@@ -72,7 +72,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     )?;
     let mut outputs = Outputs::new();
     let csv_id = outputs.plan("--out", &args.out)?;
-    let json_id = outputs.plan("--out", &args.out.with_extension("json"))?;
+    let json_id = outputs.plan_sidecar("--out", &args.out)?;
     let plot_id = args
         .plot
         .as_ref()
@@ -130,7 +130,9 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         "in_well": "true if the initial (well coordinate, rate) lies inside the unforced well",
     });
     outputs.write(csv_id, csv.text().as_bytes())?;
-    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    if let Some(id) = json_id {
+        outputs.write(id, json_text(&sidecar).as_bytes())?;
+    }
     if let (Some(id), Some(svg)) = (plot_id, svg) {
         outputs.write(id, svg.as_bytes())?;
     }

@@ -78,11 +78,11 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
     };
     let mut outputs = Outputs::new();
     let csv_id = outputs.plan("--out", &args.out)?;
-    let json_id = outputs.plan("--out", &args.out.with_extension("json"))?;
+    let json_id = outputs.plan_sidecar("--out", &args.out)?;
     let switch_ids = match &args.switch_out {
         Some(path) => Some((
             outputs.plan("--switch-out", path)?,
-            outputs.plan("--switch-out", &path.with_extension("json"))?,
+            outputs.plan_sidecar("--switch-out", path)?,
         )),
         None => None,
     };
@@ -108,8 +108,13 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
         },
     )
     .map_err(CliError::compute)?;
+    let (branch, ended) = within_range(branch, args);
     let name = osc.component_names()[0];
     let (csv, mut sidecar) = branch_files(&orbits, &branch, args, name)?;
+    sidecar["ended"] = json!(ended);
+    if !ended.starts_with("passed") {
+        eprintln!("continue: {ended}");
+    }
     if let (Some(switch), Some((csv_s, json_s))) = (args.switch, switch_ids) {
         let kind = switch.kind();
         let found: Vec<_> = branch.special.iter().filter(|s| s.kind == kind).collect();
@@ -141,16 +146,44 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
         side["switched_at"] = json!({ "kind": kind.label(), "parameter": at.point.lambda, "index": args.switch_index, "offset": args.switch_offset });
         sidecar["switched_branch"] = json!(args.switch_out);
         outputs.write(csv_s, switched.text().as_bytes())?;
-        outputs.write(json_s, json_text(&side).as_bytes())?;
+        if let Some(id) = json_s {
+            outputs.write(id, json_text(&side).as_bytes())?;
+        }
     }
     outputs.write(csv_id, csv.text().as_bytes())?;
-    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    if let Some(id) = json_id {
+        outputs.write(id, json_text(&sidecar).as_bytes())?;
+    }
     outputs.commit()?;
     for s in &branch.special {
         eprintln!("{:<16} at {}", s.kind.label(), s.point.lambda);
     }
     eprintln!("{} points", branch.points.len());
     Ok(())
+}
+
+/// The branch up to `--to` (the continuation's last point, where it left the range, is past
+/// it and left out, as are special points past it) and why it ended: it reached `--to`, or
+/// `--max-points` stopped it short (said in stderr and the sidecar).
+fn within_range(mut branch: Branch, args: &ContinueArgs) -> (Branch, String) {
+    let (lo, hi) = (args.from.min(args.to), args.from.max(args.to));
+    let inside = |l: f64| (lo..=hi).contains(&l);
+    if branch.points.len() > 1 && branch.points.last().is_some_and(|p| !inside(p.lambda)) {
+        branch.points.pop();
+        branch.special.retain(|s| inside(s.point.lambda));
+        return (
+            branch,
+            format!("passed --to {} (the point beyond it left out)", args.to),
+        );
+    }
+    let last = branch.points.last().map_or(args.from, |p| p.lambda);
+    let ended = format!(
+        "stopped by --max-points {} at {} = {last}, short of --to {}",
+        args.max_points,
+        args.family.column(),
+        args.to
+    );
+    (branch, ended)
 }
 
 /// A branch's table and sidecar (the settings, its special points, the columns).

@@ -100,7 +100,7 @@ fn run_diagram<O: Oscillator<N, M>, const N: usize, const M: usize, const A: usi
     };
     let mut outputs = Outputs::new();
     let csv_id = outputs.plan("--out", &args.out)?;
-    let json_id = outputs.plan("--out", &args.out.with_extension("json"))?;
+    let json_id = outputs.plan_sidecar("--out", &args.out)?;
     eprintln!(
         "bifurcation: {} values x 2 sweeps x {} periods",
         values.len(),
@@ -136,7 +136,9 @@ fn run_diagram<O: Oscillator<N, M>, const N: usize, const M: usize, const A: usi
         "down": diagram.down.strobe.iter().filter(|s| s.is_none()).count(),
     });
     outputs.write(csv_id, csv.text().as_bytes())?;
-    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    if let Some(id) = json_id {
+        outputs.write(id, json_text(&sidecar).as_bytes())?;
+    }
     outputs.commit()?;
     Ok(())
 }

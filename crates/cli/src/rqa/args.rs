@@ -79,12 +79,12 @@ pub struct RqaArgs {
     /// Embedding dimension m (with --column), or `auto`: the first dimension with at most 1 %
     /// false nearest neighbours (Kennel et al. 1992) up to 10, searched on the first 4000
     /// samples. The JSON records the fractions.
-    #[arg(long, default_value_t = Choice::Value(1), requires = "column")]
+    #[arg(long, default_value_t = Choice::Value(1), requires = "column", conflicts_with = "columns")]
     pub dim: Choice,
     /// Embedding delay τ in samples (with --column), or `auto`: the first minimum of the auto
     /// mutual information (16 bins, lags up to a tenth of the series, at most 200), else the
     /// first lag where the autocorrelation falls to 1/e. The JSON records both curves.
-    #[arg(long, default_value_t = Choice::Value(1), requires = "column")]
+    #[arg(long, default_value_t = Choice::Value(1), requires = "column", conflicts_with = "columns")]
     pub delay: Choice,
     /// Skip this many data rows (a transient).
     #[arg(long, default_value_t = 0)]

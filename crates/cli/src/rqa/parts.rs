@@ -197,12 +197,6 @@ pub struct RqaMergeArgs {
 /// same settings, inputs and digests, each part once), merges them, and prints what the single
 /// run prints.
 pub fn merge(args: &RqaMergeArgs) -> Result<(), CliError> {
-    let mut outputs = Outputs::new();
-    let result = args
-        .output
-        .as_ref()
-        .map(|p| outputs.plan("--output", p))
-        .transpose()?;
     let dir = &args.dir;
     let entries =
         std::fs::read_dir(dir).map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
@@ -222,6 +216,16 @@ pub fn merge(args: &RqaMergeArgs) -> Result<(), CliError> {
             dir.display()
         )));
     }
+    // the parts and the resolved threshold are inputs: no output may replace one
+    let mut outputs = Outputs::new();
+    for path in files.iter().chain([&dir.join(EPSILON_NAME)]) {
+        outputs.input(path);
+    }
+    let result = args
+        .output
+        .as_ref()
+        .map(|p| outputs.plan("--output", p))
+        .transpose()?;
     let mut first: Option<(String, Value, Value)> = None;
     let mut partials: Vec<Partial> = Vec::with_capacity(files.len());
     for path in &files {

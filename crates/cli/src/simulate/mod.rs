@@ -12,13 +12,18 @@ use roadchaos_files::{Outputs, json_text, simulation_table};
 use serde_json::json;
 
 use crate::error::CliError;
-use crate::models::with_model;
+use crate::models::{ModelArg, with_model};
 
 fn initial_state<O: Oscillator<N, M>, const N: usize, const M: usize>(
     osc: &O,
     args: &SimulateArgs,
 ) -> Result<[f64; N], CliError> {
     if args.steady {
+        if args.model.model != ModelArg::QuarterCar {
+            return Err(CliError::usage(
+                "--steady: the unsprung mass's steady state is the quarter car's; give --initial for this model",
+            ));
+        }
         return Ok(osc.basin_state(args.omega, args.a, 0.0, 0.0));
     }
     let Some(text) = &args.initial else {
@@ -100,7 +105,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let model = args.model.build()?;
     let mut outputs = Outputs::new();
     let csv_id = outputs.plan("--out", &args.out)?;
-    let json_id = outputs.plan("--out", &args.out.with_extension("json"))?;
+    let json_id = outputs.plan_sidecar("--out", &args.out)?;
     let (csv, details) = with_model!(model, osc => {
         let initial = initial_state(osc, args)?;
         let run = simulate(osc, args.omega, args.a, initial, &sampling, solver)?;
@@ -126,7 +131,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         "run": details,
     });
     outputs.write(csv_id, csv.text().as_bytes())?;
-    outputs.write(json_id, json_text(&sidecar).as_bytes())?;
+    if let Some(id) = json_id {
+        outputs.write(id, json_text(&sidecar).as_bytes())?;
+    }
     outputs.commit()?;
     match details["escaped_at"].as_f64() {
         Some(t) => eprintln!("escaped at t = {t}"),

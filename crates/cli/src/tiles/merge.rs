@@ -122,6 +122,12 @@ pub fn merge(
     }
     let path = out.join(format!("{}.csv", kind.name));
     let mut outputs = Outputs::new();
+    // the tiles and their sidecars are inputs: no output may replace one
+    for i in 0..n {
+        let tile = tile_path(out, i, n);
+        outputs.input(&tile);
+        outputs.input(&tile.with_extension("json"));
+    }
     let csv_id = outputs.plan(&command, &path)?;
     let json_id = outputs.plan(&command, &path.with_extension("json"))?;
     let plot_id = plot.map(|p| outputs.plan("--plot", p)).transpose()?;

@@ -71,9 +71,16 @@ fn continue_writes_the_librarys_branch() {
         row.starts_with(&format!("{:.10e},", ns.point.lambda)),
         "{row}"
     );
+    // the library's branch ends with the point where it left [from, to]; the CLI leaves it out
+    let inside = branch
+        .points
+        .iter()
+        .filter(|p| (0.005..=0.125).contains(&p.lambda))
+        .count();
+    assert_eq!(inside, branch.points.len() - 1);
     assert_eq!(
         text.lines().filter(|l| l.contains(",branch,")).count(),
-        branch.points.len()
+        inside
     );
     assert!(text.starts_with("a [forcing amplitude],point,max_abs_y [a units],max_abs_multiplier [1],stability,stability_code,multiplier_1_re [1]"));
     let side: serde_json::Value =

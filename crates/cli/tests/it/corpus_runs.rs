@@ -11,7 +11,7 @@ use crate::corpus::{Case, case, run_cases};
 const SERIES40: &[u8] = b"t,y\n0,0.0000\n1,0.2955\n2,0.5646\n3,0.7833\n4,0.9320\n5,0.9975\n6,0.9738\n7,0.8632\n8,0.6755\n9,0.4274\n10,0.1411\n11,-0.1577\n12,-0.4425\n13,-0.6878\n14,-0.8716\n15,-0.9775\n16,-0.9962\n17,-0.9258\n18,-0.7728\n19,-0.5507\n20,-0.2794\n21,0.0168\n22,0.3115\n23,0.5784\n24,0.7937\n25,0.9380\n26,0.9985\n27,0.9699\n28,0.8546\n29,0.6630\n30,0.4121\n31,0.1245\n32,-0.1743\n33,-0.4575\n34,-0.6999\n35,-0.8797\n36,-0.9809\n37,-0.9946\n38,-0.9193\n39,-0.7620\n";
 
 /// Every case, by class: A panics, B requests too large to hold, C runs too long to finish,
-/// D steps and tolerances that give wrong results.
+/// D steps and tolerances that give wrong results, K options that do not apply.
 const CASES: &[Case] = &[
     case(
         &[
@@ -294,6 +294,70 @@ const CASES: &[Case] = &[
         2,
         "a tolerance must lie in",
     ),
+    // K: an option that does not apply is an error
+    case(
+        &[
+            "simulate",
+            "--model",
+            "helmholtz",
+            "--steady",
+            "--out",
+            "{dir}/s.csv",
+        ],
+        b"",
+        2,
+        "--steady: the unsprung mass's steady state is the quarter car's",
+    ),
+    case(
+        &["sweep", "--beta", "0.2", "--out", "{dir}/s"],
+        b"",
+        2,
+        "--beta 0.2: the damping of --model helmholtz",
+    ),
+    case(
+        &[
+            "basin",
+            "--model",
+            "helmholtz",
+            "--variant",
+            "derived",
+            "--out",
+            "{dir}/b.csv",
+        ],
+        b"",
+        2,
+        "--variant: a choice of the quarter car's Eq. 8",
+    ),
+    case(
+        &[
+            "rqa",
+            "{in}",
+            "--columns",
+            "1,2",
+            "--dim",
+            "auto",
+            "--eps",
+            "0.3",
+        ],
+        SERIES40,
+        2,
+        "cannot be used with '--dim",
+    ),
+    case(
+        &[
+            "rqa",
+            "{in}",
+            "--columns",
+            "1,2",
+            "--delay",
+            "3",
+            "--eps",
+            "0.3",
+        ],
+        SERIES40,
+        2,
+        "cannot be used with '--delay",
+    ),
 ];
 
 #[test]
@@ -351,4 +415,197 @@ fn a_full_standard_output_is_an_output_error() {
         );
     }
     assert!(!basin_out.exists() && !basin_out.with_extension("json").exists());
+}
+
+fn roadchaos(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// F: a merge's output that is one of its inputs (a part, a tile, a tile's sidecar) is refused
+/// with exit 4 before anything is written, and the input is unchanged; a merged file written
+/// into the parts' folder may be written again.
+#[test]
+fn merges_refuse_to_overwrite_their_inputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("s.csv"), SERIES40).unwrap();
+    for tile in ["0/2", "1/2"] {
+        let o = roadchaos(
+            d,
+            &[
+                "rqa",
+                "s.csv",
+                "--eps",
+                "0.3",
+                "--tile",
+                tile,
+                "--partial",
+                "p",
+            ],
+        );
+        assert!(o.status.success(), "{o:?}");
+        let o = roadchaos(
+            d,
+            &[
+                "sweep",
+                "--omega",
+                "1:2:2",
+                "--a",
+                "0.01:0.1:2",
+                "--time",
+                "50",
+                "--tile",
+                tile,
+                "--out",
+                "s",
+            ],
+        );
+        assert!(o.status.success(), "{o:?}");
+    }
+    let part = std::fs::read(d.join("p/rqa-part-0000-of-0002.json")).unwrap();
+    let tile = std::fs::read(d.join("s/tile-0000-of-0002.csv")).unwrap();
+    for (args, what) in [
+        (
+            vec!["rqa-merge", "p", "--output", "p/rqa-part-0000-of-0002.json"],
+            "--output p/rqa-part-0000-of-0002.json: is an input",
+        ),
+        (
+            vec!["sweep-merge", "s", "2", "--plot", "s/tile-0000-of-0002.csv"],
+            "--plot s/tile-0000-of-0002.csv: is an input",
+        ),
+        (
+            vec![
+                "sweep-merge",
+                "s",
+                "2",
+                "--plot",
+                "s/tile-0001-of-0002.json",
+            ],
+            "is an input",
+        ),
+    ] {
+        let o = roadchaos(d, &args);
+        assert_eq!(o.status.code(), Some(4), "{args:?}: {o:?}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains(what),
+            "{args:?}: {o:?}"
+        );
+    }
+    assert_eq!(
+        std::fs::read(d.join("p/rqa-part-0000-of-0002.json")).unwrap(),
+        part
+    );
+    assert_eq!(
+        std::fs::read(d.join("s/tile-0000-of-0002.csv")).unwrap(),
+        tile
+    );
+    assert!(!d.join("s/sweep.csv").exists());
+    for _ in 0..2 {
+        let o = roadchaos(d, &["rqa-merge", "p", "--output", "p/merged.json"]);
+        assert!(o.status.success(), "{o:?}");
+    }
+}
+
+/// G: the sidecar of a table written to standard output or to a device goes nowhere: no `-.json`
+/// in the working folder, no `null.json` beside `/dev/null`.
+#[test]
+fn a_sidecar_of_a_stream_goes_nowhere() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let null_json = std::path::Path::new("/dev/null.json");
+    let existed = null_json.exists();
+    for args in [
+        vec!["simulate", "--duration", "5", "--out", "-"],
+        vec!["simulate", "--duration", "5", "--out", "/dev/null"],
+        vec![
+            "basin",
+            "--y0",
+            "-0.1:0.1:3",
+            "--v0",
+            "-0.1:0.1:3",
+            "--time",
+            "5",
+            "--out",
+            "-",
+        ],
+        vec![
+            "bifurcation",
+            "--values",
+            "0.01:0.02:2",
+            "--transient-periods",
+            "2",
+            "--strobe-points",
+            "2",
+            "--out",
+            "/dev/null",
+        ],
+    ] {
+        let o = roadchaos(d, &args);
+        assert!(o.status.success(), "{args:?}: {o:?}");
+    }
+    assert!(
+        std::fs::read_dir(d).unwrap().next().is_none(),
+        "files left in the working folder"
+    );
+    assert_eq!(null_json.exists(), existed);
+}
+
+/// K: a continuation that `--max-points` stops short of `--to` says so in stderr and in its
+/// sidecar; one that passes `--to` writes no point beyond it.
+#[test]
+fn a_continuation_says_why_it_ended_and_stays_within_to() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let o = roadchaos(
+        d,
+        &[
+            "continue",
+            "--from",
+            "0.005",
+            "--to",
+            "0.1",
+            "--max-points",
+            "5",
+            "--out",
+            "short.csv",
+        ],
+    );
+    assert!(o.status.success(), "{o:?}");
+    assert!(
+        String::from_utf8_lossy(&o.stderr)
+            .contains("stopped by --max-points 5 at a [forcing amplitude] = "),
+        "{o:?}"
+    );
+    let side = std::fs::read_to_string(d.join("short.json")).unwrap();
+    assert!(side.contains("short of --to 0.1"), "{side}");
+    let o = roadchaos(
+        d,
+        &[
+            "continue",
+            "--from",
+            "0.005",
+            "--to",
+            "0.05",
+            "--out",
+            "whole.csv",
+        ],
+    );
+    assert!(o.status.success(), "{o:?}");
+    let side = std::fs::read_to_string(d.join("whole.json")).unwrap();
+    assert!(side.contains("passed --to 0.05"), "{side}");
+    let table = std::fs::read_to_string(d.join("whole.csv")).unwrap();
+    let last: f64 = table
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(last <= 0.05 && last > 0.03, "{last}");
 }

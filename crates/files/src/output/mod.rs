@@ -195,6 +195,23 @@ impl Outputs {
         Ok(OutputId(self.planned.len() - 1))
     }
 
+    /// Plans the JSON sidecar of the table planned at `table` (its path with the extension
+    /// `json`), or none where the table is not a regular file: standard output (`-`), a FIFO, a
+    /// device (`--out /dev/null` makes no `/dev/null.json`). A sidecar lives beside its table
+    /// or nowhere.
+    pub fn plan_sidecar(
+        &mut self,
+        flag: &str,
+        table: &Path,
+    ) -> Result<Option<OutputId>, OutputError> {
+        let regular = table.as_os_str() != "-"
+            && fs::metadata(table).map_or(true, |m| m.is_file() || m.is_dir());
+        if !regular {
+            return Ok(None);
+        }
+        self.plan(flag, &table.with_extension("json")).map(Some)
+    }
+
     /// Checks that a file can be made in `folder`, by making one and removing it.
     fn probe(&self, flag: &str, path: &Path, folder: &Path) -> Result<(), OutputError> {
         tempfile::Builder::new()

@@ -159,7 +159,7 @@ pub fn check_car(car: &CarArgs) -> Result<(), CliError> {
 pub fn drive_error(e: DriveError, speed_flag: &str) -> CliError {
     match e {
         DriveError::SamplingRate { .. } => CliError::usage(format!("--sampling-rate: {e}")),
-        DriveError::NotPositive { name: "speed", .. } => {
+        DriveError::NotPositive { name: "speed", .. } | DriveError::TooFast { .. } => {
             CliError::usage(format!("{speed_flag}: {e}"))
         }
         DriveError::SeedOverflow { .. } => CliError::usage(format!("--seed: {e}")),

@@ -22,6 +22,10 @@ use roadchaos_model::{
 
 use crate::error::{DriveError, positive};
 
+/// The fastest drive accepted, m/s (540 km/h): beyond it no car drives, and the road's
+/// frequencies outrun any sampling rate.
+pub const MAX_SPEED: f64 = 150.0;
+
 /// Standard gravity, m/s² (the static tyre load `(m1 + m2) g`).
 pub const GRAVITY: f64 = 9.806_65;
 
@@ -155,6 +159,9 @@ impl Drive {
         self.scales.check()?;
         self.params.validate()?;
         positive("speed", self.speed)?;
+        if self.speed > MAX_SPEED {
+            return Err(DriveError::TooFast { speed: self.speed });
+        }
         let rate = positive("sampling_rate", self.sampling_rate)?;
         let min = 2.0 * (self.speed * n_max).max(WEIGHTING_BAND_LIMIT);
         if rate <= min {

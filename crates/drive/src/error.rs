@@ -17,6 +17,12 @@ pub enum DriveError {
         /// The value given.
         value: f64,
     },
+    /// A speed above [`MAX_SPEED`](crate::MAX_SPEED).
+    #[error("speed {speed} m/s: at most 150 m/s (540 km/h)")]
+    TooFast {
+        /// The speed given, m/s.
+        speed: f64,
+    },
     /// A sampling rate too low for what it must resolve.
     #[error(
         "sampling rate {rate} Hz: it must exceed {min} Hz (twice the highest of the road's frequency at this speed and the W_k band limit, 100 Hz)"

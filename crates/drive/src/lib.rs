@@ -31,8 +31,8 @@ mod error;
 mod escape_map;
 
 pub use drive::{
-    Drive, DriveResponse, DriveSummary, GRAVITY, PhysicalScales, RoadEscape, WEIGHTING_BAND_LIMIT,
-    drive, road_escape,
+    Drive, DriveResponse, DriveSummary, GRAVITY, MAX_SPEED, PhysicalScales, RoadEscape,
+    WEIGHTING_BAND_LIMIT, drive, road_escape,
 };
 pub use error::DriveError;
 pub use escape_map::{EscapeMapCell, escape_map};

@@ -38,10 +38,8 @@ pub enum ExperimentError {
         value: f64,
     },
     /// A grid axis has no points, or a logarithmic axis touches or crosses zero.
-    #[error("grid axis {name}: {why} (from {from}, to {to}, count {count})")]
+    #[error("{why} (from {from}, to {to}, count {count})")]
     BadAxis {
-        /// The axis' name.
-        name: &'static str,
         /// What is wrong.
         why: &'static str,
         /// First value.
@@ -50,6 +48,12 @@ pub enum ExperimentError {
         to: f64,
         /// Number of points.
         count: usize,
+    },
+    /// An axis written otherwise than `from:to:count`.
+    #[error("expected from:to:count (two numbers and a whole count), got {text:?}")]
+    AxisSyntax {
+        /// The text given.
+        text: String,
     },
     /// A sampling window or a step that does not fit the run.
     #[error("{name} = {value} does not fit: {why}")]

@@ -38,7 +38,6 @@ impl Axis {
     /// A linear axis, checked: finite ends, at least one point.
     pub fn linear(from: f64, to: f64, count: usize) -> Result<Self, ExperimentError> {
         let bad = |why| ExperimentError::BadAxis {
-            name: "axis",
             why,
             from,
             to,
@@ -70,7 +69,6 @@ impl Axis {
             && (self.from * self.to).partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater)
         {
             return Err(ExperimentError::BadAxis {
-                name: "axis",
                 why: "a logarithmic axis cannot touch or cross zero",
                 from: self.from,
                 to: self.to,
@@ -103,13 +101,7 @@ impl FromStr for Axis {
     type Err = ExperimentError;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         let parts: Vec<&str> = s.split(':').collect();
-        let bad = ExperimentError::BadAxis {
-            name: "axis",
-            why: "expected from:to:count (two numbers and a whole count)",
-            from: f64::NAN,
-            to: f64::NAN,
-            count: 0,
-        };
+        let bad = ExperimentError::AxisSyntax { text: s.into() };
         let [from, to, count] = parts[..] else {
             return Err(bad);
         };

@@ -79,14 +79,14 @@ fn part_settings(dir: &Path, settings: &Settings, inputs: &Inputs) -> Result<Set
         )));
     }
     for (what, theirs, mine) in [
-        ("settings", &v["settings"], json!(settings)),
+        ("settings", v["settings"].clone(), json!(settings)),
         (
-            "inputs (paths, sizes or SHA-256 digests)",
-            &v["inputs"],
-            inputs_json(inputs),
+            "inputs (sizes or SHA-256 digests)",
+            without_paths(&v["inputs"]),
+            without_paths(&inputs_json(inputs)),
         ),
     ] {
-        if *theirs != mine {
+        if theirs != mine {
             return Err(CliError::conflict(format!(
                 "{file} was resolved for other {what} than this part's: remove it, or give the options and input of the --resolve-epsilon run"
             )));
@@ -140,6 +140,23 @@ pub(crate) fn write_part(
     outputs.write(id, text.as_bytes())?;
     outputs.commit()?;
     Ok(path)
+}
+
+/// `inputs` without the paths they were read from: the same file named `x.csv` or `./x.csv`,
+/// or from another working folder, is the same input (its size and digest say so).
+fn without_paths(inputs: &Value) -> Value {
+    let mut v = inputs.clone();
+    if let Some(input) = v.get_mut("input").and_then(Value::as_object_mut) {
+        input.remove("path");
+    }
+    if let Some(input) = v
+        .get_mut("second")
+        .and_then(|s| s.get_mut("input"))
+        .and_then(Value::as_object_mut)
+    {
+        input.remove("path");
+    }
+    v
 }
 
 fn inputs_json(i: &Inputs) -> Value {
@@ -252,11 +269,11 @@ pub fn merge(args: &RqaMergeArgs) -> Result<(), CliError> {
             None => first = Some((file, v["settings"].clone(), v["inputs"].clone())),
             Some((first_file, settings, inputs)) => {
                 for (what, mine, theirs) in [
-                    ("settings", &v["settings"], settings),
+                    ("settings", v["settings"].clone(), settings.clone()),
                     (
-                        "inputs (paths, sizes or SHA-256 digests)",
-                        &v["inputs"],
-                        inputs,
+                        "inputs (sizes or SHA-256 digests)",
+                        without_paths(&v["inputs"]),
+                        without_paths(inputs),
                     ),
                 ] {
                     if mine != theirs {

@@ -11,7 +11,7 @@ use crate::corpus::{Case, case, run_cases};
 const SERIES40: &[u8] = b"t,y\n0,0.0000\n1,0.2955\n2,0.5646\n3,0.7833\n4,0.9320\n5,0.9975\n6,0.9738\n7,0.8632\n8,0.6755\n9,0.4274\n10,0.1411\n11,-0.1577\n12,-0.4425\n13,-0.6878\n14,-0.8716\n15,-0.9775\n16,-0.9962\n17,-0.9258\n18,-0.7728\n19,-0.5507\n20,-0.2794\n21,0.0168\n22,0.3115\n23,0.5784\n24,0.7937\n25,0.9380\n26,0.9985\n27,0.9699\n28,0.8546\n29,0.6630\n30,0.4121\n31,0.1245\n32,-0.1743\n33,-0.4575\n34,-0.6999\n35,-0.8797\n36,-0.9809\n37,-0.9946\n38,-0.9193\n39,-0.7620\n";
 
 /// Every case, by class: A panics, B requests too large to hold, C runs too long to finish,
-/// D steps and tolerances that give wrong results, K options that do not apply.
+/// D steps and tolerances that give wrong results, K options that do not apply, J messages.
 const CASES: &[Case] = &[
     case(
         &[
@@ -358,6 +358,27 @@ const CASES: &[Case] = &[
         2,
         "cannot be used with '--delay",
     ),
+    // J: messages that name the right option and read well
+    case(
+        &[
+            "ride", "--class", "C", "--speed", "1e308", "--out", "{dir}/r",
+        ],
+        b"",
+        2,
+        "--speed: speed 1e308 m/s: at most 150 m/s",
+    ),
+    case(
+        &["basin", "--y0", "::", "--out", "{dir}/b.csv"],
+        b"",
+        2,
+        "--y0 ::: expected from:to:count (two numbers and a whole count), got \"::\"",
+    ),
+    case(
+        &["sweep", "--omega", "nan:1:2", "--out", "{dir}/s"],
+        b"",
+        2,
+        "--omega nan:1:2: its ends must be finite (from NaN, to 1, count 2)",
+    ),
 ];
 
 #[test]
@@ -608,4 +629,37 @@ fn a_continuation_says_why_it_ended_and_stays_within_to() {
         .parse()
         .unwrap();
     assert!(last <= 0.05 && last > 0.03, "{last}");
+}
+
+/// J: parts of one analysis read as `s.csv` and as `./s.csv` are the same input (its size and
+/// digest), and merge to the single run's measures.
+#[test]
+fn parts_of_one_input_named_two_ways_merge() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("s.csv"), SERIES40).unwrap();
+    for (input, tile) in [("s.csv", "0/2"), ("./s.csv", "1/2")] {
+        let o = roadchaos(
+            d,
+            &[
+                "rqa",
+                input,
+                "--eps",
+                "0.3",
+                "--tile",
+                tile,
+                "--partial",
+                "p",
+            ],
+        );
+        assert!(o.status.success(), "{o:?}");
+    }
+    let merged = roadchaos(d, &["rqa-merge", "p"]);
+    assert!(merged.status.success(), "{merged:?}");
+    let single = roadchaos(d, &["rqa", "s.csv", "--eps", "0.3"]);
+    let measures = |o: &std::process::Output| {
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["measures"].clone()
+    };
+    assert_eq!(measures(&merged), measures(&single));
 }

@@ -124,6 +124,7 @@ pub(crate) fn write_part(
     let mut outputs = Outputs::new();
     let id = outputs.plan("--partial", &path)?;
     let with = part_settings(dir, settings, inputs)?;
+    refuse_other_analyses(dir, settings, inputs)?;
     let partial = match y {
         Some(y) => partial_cross_rqa(x, y, &with, part, parts)?,
         None => partial_rqa(x, &with, part, parts)?,
@@ -140,6 +141,39 @@ pub(crate) fn write_part(
     outputs.write(id, text.as_bytes())?;
     outputs.commit()?;
     Ok(path)
+}
+
+/// Refuses (exit 5, as a tile of other settings) a part into a folder that holds parts of
+/// another analysis: other settings or other inputs. A rerun of the same part replaces it.
+fn refuse_other_analyses(dir: &Path, settings: &Settings, inputs: &Inputs) -> Result<(), CliError> {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return Ok(());
+    };
+    let (settings, inputs) = (json!(settings), without_paths(&inputs_json(inputs)));
+    for path in entries.filter_map(Result::ok).map(|e| e.path()) {
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if !(name.starts_with("rqa-part-") && name.ends_with(".json")) {
+            continue;
+        }
+        let Some(v) = std::fs::read_to_string(&path)
+            .ok()
+            .and_then(|t| serde_json::from_str::<Value>(&t).ok())
+        else {
+            continue;
+        };
+        let what = if v["settings"] != settings {
+            "other settings"
+        } else if without_paths(&v["inputs"]) != inputs {
+            "other inputs"
+        } else {
+            continue;
+        };
+        return Err(CliError::conflict(format!(
+            "{} is a part of an analysis with {what}: use another --partial folder or remove the old parts",
+            path.display()
+        )));
+    }
+    Ok(())
 }
 
 /// `inputs` without the paths they were read from: the same file named `x.csv` or `./x.csv`,

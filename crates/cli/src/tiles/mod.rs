@@ -153,7 +153,8 @@ impl Tile {
 
     /// Plans this tile's table and sidecar (`--out`) and the map `plot` (`--plot`) in
     /// `outputs`, before any work, then [claims](Self::claim) the tile: `None` where it is
-    /// skipped.
+    /// skipped. A whole tile asked for a plot is computed again (the same bytes) so that the
+    /// plot is drawn.
     pub fn plan(
         &self,
         outputs: &mut Outputs,
@@ -165,16 +166,25 @@ impl Tile {
             sidecar: outputs.plan("--out", &self.sidecar_path())?,
             plot: plot.map(|p| outputs.plan("--plot", p)).transpose()?,
         };
-        Ok(self.claim(overwrite)?.map(|lock| (planned, lock)))
+        Ok(self
+            .claim(overwrite, planned.plot.is_some())?
+            .map(|lock| (planned, lock)))
     }
 
     /// Takes this tile's lock and decides whether to compute it: `None` (said on stderr) if the
-    /// folder holds it whole and made with these settings, the lock if it is missing,
-    /// unfinished or damaged (or made with other settings and `overwrite`), a conflict if it
-    /// was made with other settings or another process holds it.
-    pub fn claim(&self, overwrite: bool) -> Result<Option<TileLock>, CliError> {
+    /// folder holds it whole and made with these settings (and no plot is asked for), the lock
+    /// if it is missing, unfinished or damaged (or made with other settings and `overwrite`),
+    /// a conflict if it was made with other settings or another process holds it.
+    pub fn claim(&self, overwrite: bool, plot: bool) -> Result<Option<TileLock>, CliError> {
         let lock = TileLock::acquire(self)?;
         match self.existing() {
+            Existing::Whole if plot => {
+                eprintln!(
+                    "{} exists with these settings; computed again for --plot",
+                    self.csv_path().display()
+                );
+                Ok(Some(lock))
+            }
             Existing::Whole => {
                 eprintln!(
                     "{} exists with these settings, skipped",

@@ -663,3 +663,80 @@ fn parts_of_one_input_named_two_ways_merge() {
     };
     assert_eq!(measures(&merged), measures(&single));
 }
+
+/// I: the rerun contract holds for parts as for tiles: a part into a folder of parts of other
+/// settings is refused with exit 5 and the old part kept; a rerun of the same part replaces it;
+/// a sweep's whole tile asked again with `--plot` draws the plot (and keeps its bytes).
+#[test]
+fn reruns_of_parts_and_tiles_keep_the_contract() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("s.csv"), SERIES40).unwrap();
+    let part = |eps: &str, tile: &str| {
+        roadchaos(
+            d,
+            &[
+                "rqa",
+                "s.csv",
+                "--eps",
+                eps,
+                "--tile",
+                tile,
+                "--partial",
+                "p",
+            ],
+        )
+    };
+    assert!(part("0.3", "0/2").status.success());
+    let first = std::fs::read(d.join("p/rqa-part-0000-of-0002.json")).unwrap();
+    assert!(part("0.3", "0/2").status.success());
+    for tile in ["0/2", "1/2"] {
+        let o = part("0.4", tile);
+        assert_eq!(o.status.code(), Some(5), "{o:?}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr)
+                .contains("a part of an analysis with other settings"),
+            "{o:?}"
+        );
+    }
+    assert!(!d.join("p/rqa-part-0001-of-0002.json").exists());
+    let again = std::fs::read(d.join("p/rqa-part-0000-of-0002.json")).unwrap();
+    let strip = |b: &[u8]| {
+        let mut v: serde_json::Value = serde_json::from_slice(b).unwrap();
+        v["program"] = serde_json::Value::Null;
+        v
+    };
+    assert_eq!(strip(&first), strip(&again));
+    let sweep = |extra: &[&str]| {
+        let mut args = vec![
+            "sweep",
+            "--omega",
+            "1:2:2",
+            "--a",
+            "0.01:0.1:2",
+            "--time",
+            "50",
+            "--out",
+            "s",
+        ];
+        args.extend(extra);
+        roadchaos(d, &args)
+    };
+    assert!(sweep(&[]).status.success());
+    let tile = std::fs::read(d.join("s/tile-0000-of-0001.csv")).unwrap();
+    let o = sweep(&["--plot", "map.svg"]);
+    assert!(o.status.success(), "{o:?}");
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("computed again for --plot"),
+        "{o:?}"
+    );
+    assert!(
+        std::fs::read_to_string(d.join("map.svg"))
+            .unwrap()
+            .starts_with("<svg")
+    );
+    assert_eq!(
+        std::fs::read(d.join("s/tile-0000-of-0001.csv")).unwrap(),
+        tile
+    );
+}

@@ -161,14 +161,28 @@ fn parts_of_different_analyses_are_refused() {
     )
     .unwrap();
     refusal(run(&dir, &["rqa-merge", "p"]), 3, "settings differ");
-    // the same path with other contents: the digests differ
+    std::fs::remove_file(dir.join("p/rqa-part-0002-of-0004.json")).unwrap();
+    // the same path with other contents: the digests differ; a part of it into the folder is
+    // refused (exit 5, the old parts kept), and one made elsewhere does not merge
     write_series(&dir, "x.csv", 300, 0.31);
-    ok(&part(2, 4, "p", "0.1"));
+    refusal(
+        part(2, 4, "p", "0.1"),
+        5,
+        "a part of an analysis with other inputs",
+    );
+    assert!(!dir.join("p/rqa-part-0002-of-0004.json").exists());
+    ok(&part(2, 4, "r", "0.1"));
+    std::fs::copy(
+        dir.join("r/rqa-part-0002-of-0004.json"),
+        dir.join("p/rqa-part-0002-of-0004.json"),
+    )
+    .unwrap();
     refusal(
         run(&dir, &["rqa-merge", "p"]),
         3,
-        "inputs (paths, sizes or SHA-256 digests) differ",
+        "inputs (sizes or SHA-256 digests) differ",
     );
+    std::fs::remove_file(dir.join("p/rqa-part-0002-of-0004.json")).unwrap();
     // a part under another part's name
     write_series(&dir, "x.csv", 300, 0.3);
     ok(&part(2, 4, "p", "0.1"));

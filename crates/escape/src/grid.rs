@@ -34,8 +34,12 @@ pub struct Axis {
     pub spacing: Spacing,
 }
 
+/// The most points an axis may have (its values are held in memory).
+pub const MAX_AXIS_POINTS: usize = 100_000_000;
+
 impl Axis {
-    /// A linear axis, checked: finite ends, at least one point.
+    /// A linear axis, checked: finite ends, at least one point and at most
+    /// [`MAX_AXIS_POINTS`].
     pub fn linear(from: f64, to: f64, count: usize) -> Result<Self, ExperimentError> {
         let bad = |why| ExperimentError::BadAxis {
             why,
@@ -48,6 +52,9 @@ impl Axis {
         }
         if count == 0 {
             return Err(bad("it needs at least one point"));
+        }
+        if count > MAX_AXIS_POINTS {
+            return Err(bad("an axis has at most 100000000 points"));
         }
         Ok(Self {
             from,

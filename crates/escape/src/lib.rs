@@ -62,7 +62,7 @@ pub use basin::{Basin, basin, basin_memory, escape_times};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
 pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape, ensemble_escape_from};
 pub use error::{ExperimentError, MAX_RUN_STEPS};
-pub use grid::{Axis, Spacing};
+pub use grid::{Axis, MAX_AXIS_POINTS, Spacing};
 pub use oscillator::{LANES, Oscillator};
 pub use outcome::{CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV};
 pub use roadchaos_parallel::Progress;

@@ -379,6 +379,20 @@ const CASES: &[Case] = &[
         2,
         "--omega nan:1:2: its ends must be finite (from NaN, to 1, count 2)",
     ),
+    case(
+        &[
+            "escape-map",
+            "--classes",
+            "A",
+            "--speed",
+            "1:2:18446744073709551615",
+            "--out",
+            "{dir}/m",
+        ],
+        b"",
+        2,
+        "an axis has at most 100000000 points",
+    ),
 ];
 
 #[test]

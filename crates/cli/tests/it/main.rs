@@ -7,6 +7,7 @@ mod common;
 mod corpus;
 mod corpus_runs;
 mod faults;
+mod option_values;
 mod plots;
 mod ride;
 mod rqa_confidence;

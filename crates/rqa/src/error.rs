@@ -143,6 +143,15 @@ pub enum RqaError {
         /// The part that differs.
         part: usize,
     },
+    /// A part whose content cannot be the engine's: lists of the wrong length, more
+    /// recurrences on a diagonal than it has cells, or sums beyond 64 bits.
+    #[error("part {part} is damaged: {why}")]
+    DamagedPart {
+        /// The part.
+        part: usize,
+        /// What is wrong.
+        why: &'static str,
+    },
     /// A part given twice, or with an index beyond the number of parts.
     #[error("part {part} is given twice or does not exist")]
     DuplicatePart {

@@ -22,7 +22,7 @@
 
 use crate::engine::{DiagonalCounts, diagonal_at};
 use crate::kernel::{Source, with_source};
-use crate::lines::{Ends, Histograms};
+use crate::lines::{Ends, Histograms, diagonal_len};
 use crate::measures::Measures;
 use crate::squares::sweep;
 use crate::{Analysis, Border, Conventions, Norm, Points, RqaError, Settings, resolve_epsilon};
@@ -307,6 +307,42 @@ fn band(src: &dyn Source, conv: &Conventions, (c0, c1): (usize, usize)) -> Band 
     )
 }
 
+/// The parts' histograms and diagonal counts summed, each list checked for its length, every
+/// sum for overflow and every diagonal's count for its number of cells: a part that was
+/// edited cannot wrap a sum or put more recurrences on a diagonal than it holds.
+fn summed(parts: &[Partial], rows: usize, cols: usize) -> Result<(Histograms, Vec<u64>), RqaError> {
+    let mut h = Histograms::new(rows.max(cols));
+    let mut counts = vec![0u64; rows + cols - 1];
+    for p in parts {
+        let damaged = |why| RqaError::DamagedPart { part: p.part, why };
+        for (a, b) in [
+            (&mut h.diagonal, &p.histograms.diagonal),
+            (&mut h.vertical, &p.histograms.vertical),
+            (&mut h.white, &p.histograms.white),
+        ] {
+            if b.len() != a.len() {
+                return Err(damaged("a histogram of the wrong length"));
+            }
+            for (x, y) in a.iter_mut().zip(b) {
+                *x = x
+                    .checked_add(*y)
+                    .ok_or(damaged("a histogram's sum overflows"))?;
+            }
+        }
+        if p.diagonal_counts.len() != counts.len() {
+            return Err(damaged("diagonal counts of the wrong length"));
+        }
+        for (k, (x, y)) in counts.iter_mut().zip(&p.diagonal_counts).enumerate() {
+            let cells = diagonal_len(k as isize - rows as isize + 1, rows, cols) as u64;
+            match x.checked_add(*y) {
+                Some(sum) if sum <= cells => *x = sum,
+                _ => return Err(damaged("more recurrences on a diagonal than it has cells")),
+            }
+        }
+    }
+    Ok((h, counts))
+}
+
 /// Joins the parts of one split analysis ([`partial_rqa`] or [`partial_cross_rqa`], every
 /// index `0..parts` once, with the same matrix and settings) into the [`Analysis`] the single
 /// run gives, bit for bit.
@@ -339,22 +375,7 @@ pub fn merge_partials(parts: &[Partial]) -> Result<Analysis, RqaError> {
         });
     }
     let (rows, cols, conv) = (first.rows, first.cols, first.conventions);
-    let mut h = Histograms::new(rows.max(cols));
-    let mut counts = vec![0u64; rows + cols - 1];
-    for p in parts {
-        for (a, b) in [
-            (&mut h.diagonal, &p.histograms.diagonal),
-            (&mut h.vertical, &p.histograms.vertical),
-            (&mut h.white, &p.histograms.white),
-        ] {
-            for (x, y) in a.iter_mut().zip(b) {
-                *x += y;
-            }
-        }
-        for (x, y) in counts.iter_mut().zip(&p.diagonal_counts) {
-            *x += y;
-        }
-    }
+    let (mut h, mut counts) = summed(parts, rows, cols)?;
     let mut segments: Vec<&Segment> = parts.iter().flat_map(|p| &p.segments).collect();
     segments.sort_unstable_by_key(|s| (s.diagonal, s.start));
     let record = |hist: &mut Vec<u64>, len: usize, touches: bool| {

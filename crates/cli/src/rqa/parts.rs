@@ -53,6 +53,7 @@ pub(crate) fn write_epsilon(
         "settings": settings,
         "inputs": inputs_json(inputs),
         "epsilon": epsilon,
+        "epsilon_sha256": content_digest(&json!(epsilon)),
     }));
     outputs.write(id, text.as_bytes())?;
     outputs.commit()?;
@@ -96,6 +97,11 @@ fn part_settings(dir: &Path, settings: &Settings, inputs: &Inputs) -> Result<Set
         .as_f64()
         .filter(|e| e.is_finite() && *e >= 0.0)
         .ok_or_else(|| CliError::input(format!("{file}: its epsilon is not readable")))?;
+    if v["epsilon_sha256"].as_str() != Some(content_digest(&v["epsilon"]).as_str()) {
+        return Err(CliError::input(format!(
+            "{file}: its epsilon does not match its digest (edited or damaged): resolve it again with --resolve-epsilon"
+        )));
+    }
     if epsilon == 0.0 {
         // the line of identity alone reaches the target: a fixed ε must be positive
         eprintln!("rqa: {file} holds epsilon = 0; this part resolves the threshold rule itself");
@@ -129,6 +135,8 @@ pub(crate) fn write_part(
         Some(y) => partial_cross_rqa(x, y, &with, part, parts)?,
         None => partial_rqa(x, &with, part, parts)?,
     };
+    let partial = serde_json::to_value(&partial)
+        .map_err(|e| CliError::compute(format!("part {part} of {parts}: {e}")))?;
     let text = json_text(&json!({
         "format": FORMAT,
         "part": part,
@@ -136,11 +144,19 @@ pub(crate) fn write_part(
         "program": crate::provenance::program(),
         "settings": settings,
         "inputs": inputs_json(inputs),
+        "partial_sha256": content_digest(&partial),
         "partial": partial,
     }));
     outputs.write(id, text.as_bytes())?;
     outputs.commit()?;
     Ok(path)
+}
+
+/// The SHA-256 of a value's compact JSON text: what a part and an ε file carry of their own
+/// content, so that an edit that does not recompute it is caught (the text of a value read
+/// back is the text written: keys in order, floats round-tripped).
+fn content_digest(v: &Value) -> String {
+    roadchaos_files::sha256_hex(v.to_string().as_bytes())
 }
 
 /// Refuses (exit 5, as a tile of other settings) a part into a folder that holds parts of
@@ -288,6 +304,11 @@ pub fn merge(args: &RqaMergeArgs) -> Result<(), CliError> {
         if v["format"] != FORMAT {
             return Err(CliError::input(format!(
                 "{file}: not a part of roadchaos rqa ({FORMAT})"
+            )));
+        }
+        if v["partial_sha256"].as_str() != Some(content_digest(&v["partial"]).as_str()) {
+            return Err(CliError::input(format!(
+                "{file}: its content does not match its digest (edited or damaged): compute the part again"
             )));
         }
         let partial: Partial = serde_json::from_value(v["partial"].clone())

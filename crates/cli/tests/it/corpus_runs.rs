@@ -754,3 +754,51 @@ fn reruns_of_parts_and_tiles_keep_the_contract() {
         tile
     );
 }
+
+/// E: a merge takes no damaged or forged part: an edited histogram (its digest no longer its
+/// content's) and a count of 2⁶⁴−1 with the digest recomputed (more recurrences on a diagonal
+/// than it has cells, and a sum that would wrap) are refused with exit 3, nothing printed.
+#[test]
+fn merges_refuse_damaged_and_forged_parts() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("s.csv"), SERIES40).unwrap();
+    for tile in ["0/2", "1/2"] {
+        let o = roadchaos(
+            d,
+            &[
+                "rqa",
+                "s.csv",
+                "--eps",
+                "0.3",
+                "--tile",
+                tile,
+                "--partial",
+                "p",
+            ],
+        );
+        assert!(o.status.success(), "{o:?}");
+    }
+    let path = d.join("p/rqa-part-0000-of-0002.json");
+    let good: serde_json::Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
+    let refused = |v: &serde_json::Value, text: &str| {
+        std::fs::write(&path, v.to_string()).unwrap();
+        let o = roadchaos(d, &["rqa-merge", "p"]);
+        assert_eq!(o.status.code(), Some(3), "{o:?}");
+        assert!(String::from_utf8_lossy(&o.stderr).contains(text), "{o:?}");
+        assert!(o.stdout.is_empty());
+    };
+    let mut edited = good.clone();
+    edited["partial"]["histograms"]["vertical"][2] = serde_json::json!(7);
+    refused(&edited, "does not match its digest");
+    let mut forged = good.clone();
+    forged["partial"]["diagonal_counts"][3] = serde_json::json!(u64::MAX);
+    let digest = roadchaos_files::sha256_hex(forged["partial"].to_string().as_bytes());
+    forged["partial_sha256"] = serde_json::json!(digest);
+    refused(
+        &forged,
+        "part 0 is damaged: more recurrences on a diagonal than it has cells",
+    );
+    std::fs::write(&path, good.to_string()).unwrap();
+    assert!(roadchaos(d, &["rqa-merge", "p"]).status.success());
+}

@@ -101,18 +101,20 @@ fn an_rr_target_resolved_once_serves_every_part() {
         assert!(err.contains("rqa-epsilon.json"), "{err}");
     }
     assert_eq!(ok(&run(&dir, &["rqa-merge", "f"])), whole);
-    // the parts read the ε: a doctored one gives another analysis, at that ε
+    // the parts read the ε and check it against its digest: an edited one is refused
     let text = std::fs::read_to_string(dir.join("f/rqa-epsilon.json")).unwrap();
     let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
     v["epsilon"] = serde_json::json!(0.25);
     std::fs::create_dir_all(dir.join("g")).unwrap();
     std::fs::write(dir.join("g/rqa-epsilon.json"), v.to_string()).unwrap();
-    for i in 0..3 {
-        ok(&part(i, "g", &[]));
-    }
-    let doctored: serde_json::Value =
-        serde_json::from_str(&ok(&run(&dir, &["rqa-merge", "g"]))).unwrap();
-    assert_eq!(doctored["epsilon"], 0.25);
+    let out = part(0, "g", &[]);
+    assert_eq!(out.status.code(), Some(3));
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(
+        err.contains("its epsilon does not match its digest"),
+        "{err}"
+    );
+    assert!(!dir.join("g/rqa-part-0000-of-0003.json").exists());
     // other options than the resolving run's
     let out = part(0, "f", &["--profile", "pyunicorn"]);
     let err = String::from_utf8_lossy(&out.stderr).to_string();

@@ -145,6 +145,34 @@ fn merges_that_do_not_fit_are_refused() {
         merge_partials(&[parts[0].clone(), parts[1].clone(), other]).unwrap_err(),
         RqaError::PartsDiffer { part: 2 }
     );
+    // damaged content: a list of the wrong length, more recurrences on a diagonal than it
+    // has cells, a histogram sum that would wrap
+    let damaged = |edit: &dyn Fn(&mut roadchaos_rqa::Partial)| {
+        let mut p = parts[1].clone();
+        edit(&mut p);
+        merge_partials(&[parts[0].clone(), p, parts[2].clone()]).unwrap_err()
+    };
+    assert!(matches!(
+        damaged(&|p| {
+            p.diagonal_counts.pop();
+        }),
+        RqaError::DamagedPart { part: 1, .. }
+    ));
+    assert!(matches!(
+        damaged(&|p| p.diagonal_counts[5] = u64::MAX),
+        RqaError::DamagedPart { part: 1, .. }
+    ));
+    assert!(matches!(
+        damaged(&|p| p.diagonal_counts[298] += 300),
+        RqaError::DamagedPart { part: 1, .. }
+    ));
+    let mut wraps = [parts[0].clone(), parts[1].clone(), parts[2].clone()];
+    wraps[0].histograms.vertical[1] = u64::MAX;
+    wraps[1].histograms.vertical[1] = 1;
+    assert!(matches!(
+        merge_partials(&wraps).unwrap_err(),
+        RqaError::DamagedPart { part: 1, .. }
+    ));
     // a part whose columns are not its band's
     let mut moved = parts[1].clone();
     moved.columns.1 += 1;

@@ -41,5 +41,5 @@ pub use tables::{
     DRIVE_COLUMNS, ESCAPE_MAP_COLUMNS, ROAD_COLUMNS, SWEEP_COLUMNS, basin_table,
     basin_table_memory, branch_table, diagram_table, diagram_table_memory, drive_table,
     escape_map_columns_doc, escape_map_table, road_table, simulation_table, sweep_columns_doc,
-    sweep_table, sweep_table_memory,
+    sweep_row_outcome, sweep_table, sweep_table_memory,
 };

@@ -5,7 +5,7 @@ use roadchaos_bifurcation::{Branch, Diagram, Point};
 use roadchaos_drive::{DriveResponse, EscapeMapCell};
 #[cfg(doc)]
 use roadchaos_escape::EnsembleEscape;
-use roadchaos_escape::{Basin, Simulation, SweepPoint};
+use roadchaos_escape::{Basin, Outcome, Simulation, SweepPoint};
 use roadchaos_model::{IsoRoad, RoadClass};
 
 use serde_json::{Value, json};
@@ -42,6 +42,83 @@ pub fn sweep_columns_doc() -> Value {
         "period [forcing periods]": "period of an orbit found settled before the end of the run; empty otherwise",
         "settled_at [time]": "time at which the orbit was found to repeat; empty otherwise",
     })
+}
+
+/// The outcome a row of a [`sweep_table`] holds (its cells from the class on), read back and
+/// checked: every number finite (a period a whole number ≥ 1, an escape time ≥ 0), the cells
+/// that are filled those of one kind of [`Outcome`], and the class label and code the ones
+/// that outcome has. What a merge reads of a tile, so that an edited or forged row (a NaN λ,
+/// a negative escape time, "chaotic" with λ < 0) is refused.
+pub fn sweep_row_outcome(cells: &[String]) -> Result<Outcome, String> {
+    let [label, code, escape, lyapunov, k, period, settled] = cells else {
+        return Err(format!("{} cells, a sweep row has 9", cells.len() + 2));
+    };
+    let number = |text: &str, name: &str| -> Result<Option<f64>, String> {
+        match text {
+            "" => Ok(None),
+            t => match t.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(Some(v)),
+                _ => Err(format!("{name} {t:?} is not a finite number")),
+            },
+        }
+    };
+    let period = match period.as_str() {
+        "" => None,
+        t => Some(
+            t.parse::<u32>()
+                .ok()
+                .filter(|&p| p >= 1)
+                .ok_or_else(|| format!("period {t:?} is not a whole number >= 1"))?,
+        ),
+    };
+    let outcome = match (
+        number(escape, "escape_time")?,
+        number(lyapunov, "lyapunov")?,
+        number(k, "zero_one_K")?,
+        period,
+        number(settled, "settled_at")?,
+    ) {
+        (Some(t), None, None, None, None) if t >= 0.0 => Outcome::Escaped(t),
+        (None, Some(lyapunov), Some(k), None, None) => Outcome::Bounded { lyapunov, k },
+        (None, Some(lyapunov), None, Some(period), Some(settled_at)) if settled_at >= 0.0 => {
+            Outcome::Periodic {
+                lyapunov,
+                period,
+                settled_at,
+            }
+        }
+        (None, None, None, None, None) => Outcome::Undecided,
+        _ => return Err("its cells are those of no outcome".into()),
+    };
+    // the table holds 11 significant digits: a value that rounded onto a class threshold
+    // keeps the class it had
+    let nudged = |v: f64| [v, v * (1.0 + 1e-10), v * (1.0 - 1e-10)];
+    let classes: Vec<_> = match outcome {
+        Outcome::Bounded { lyapunov, k } => nudged(lyapunov)
+            .into_iter()
+            .flat_map(|l| nudged(k).map(|k| Outcome::Bounded { lyapunov: l, k }.class()))
+            .collect(),
+        Outcome::Periodic { lyapunov, .. } => nudged(lyapunov)
+            .map(|l| {
+                Outcome::Bounded {
+                    lyapunov: l,
+                    k: 0.0,
+                }
+                .class()
+            })
+            .to_vec(),
+        o => vec![o.class()],
+    };
+    let class = outcome.class();
+    let written = classes.into_iter().find(|c| *label == c.label());
+    if written.is_none_or(|c| *code != c.code().to_string()) {
+        return Err(format!(
+            "class {label:?} (code {code:?}) where its values give {:?} (code {})",
+            class.label(),
+            class.code()
+        ));
+    }
+    Ok(outcome)
 }
 
 /// A sweep as a table: per point ω, a, the class as a label and as its code (0 periodic,

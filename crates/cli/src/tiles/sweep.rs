@@ -3,7 +3,7 @@
 
 use std::ops::Range;
 
-use roadchaos_escape::{Axis, Class, RunLength};
+use roadchaos_escape::{Axis, RunLength};
 use roadchaos_files::plot::{Axes, class_raster_of_rows, svg_layers};
 use roadchaos_files::{Records, SWEEP_COLUMNS, read_written};
 use serde_json::{Value, json};
@@ -66,8 +66,8 @@ fn axis_of(v: &Value, name: &str) -> Option<Axis> {
     }
 }
 
-/// A sweep tile's rows: ω and a equal to the axes' values in grid order, the class label and
-/// code consistent.
+/// A sweep tile's rows: ω and a equal to the axes' values in grid order, the other cells an
+/// outcome whose class is the row's ([`roadchaos_files::sweep_row_outcome`]).
 fn check_sweep_rows(records: &Records, rows: Range<usize>, settings: &Value) -> Result<(), String> {
     let (Some(omega), Some(a)) = (axis_of(settings, "omega"), axis_of(settings, "a")) else {
         return Err("its settings have no valid axes".into());
@@ -86,13 +86,7 @@ fn check_sweep_rows(records: &Records, rows: Range<usize>, settings: &Value) -> 
                 fmt(amp)
             ));
         }
-        let class = Class::ALL.iter().find(|cl| cl.label() == c[2]);
-        if class.is_none_or(|cl| c[3] != cl.code().to_string()) {
-            return Err(format!(
-                "line {}: class {:?} with code {:?}",
-                r.line, c[2], c[3]
-            ));
-        }
+        roadchaos_files::sweep_row_outcome(&c[2..]).map_err(|e| format!("line {}: {e}", r.line))?;
     }
     Ok(())
 }

@@ -802,3 +802,143 @@ fn merges_refuse_damaged_and_forged_parts() {
     std::fs::write(&path, good.to_string()).unwrap();
     assert!(roadchaos(d, &["rqa-merge", "p"]).status.success());
 }
+
+/// E: a tile whose CSV was edited and whose sidecar's digest was recomputed to match does not
+/// merge: every row is read back with the tables' rules (finite numbers, the cells of one
+/// outcome whose class is the row's; an escape probability `escaped / drives` between its
+/// bounds), exit 3 naming the tile's line.
+#[test]
+fn merges_refuse_forged_tiles() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    for tile in ["0/2", "1/2"] {
+        let o = roadchaos(
+            d,
+            &[
+                "sweep",
+                "--omega",
+                "1:2:2",
+                "--a",
+                "0.01:0.1:3",
+                "--time",
+                "100",
+                "--tile",
+                tile,
+                "--out",
+                "s",
+            ],
+        );
+        assert!(o.status.success(), "{o:?}");
+        let o = roadchaos(
+            d,
+            &[
+                "escape-map",
+                "--classes",
+                "A,E",
+                "--speed",
+                "10:30:2",
+                "--seeds",
+                "3",
+                "--length",
+                "50",
+                "--tile",
+                tile,
+                "--out",
+                "m",
+            ],
+        );
+        assert!(o.status.success(), "{o:?}");
+    }
+    // row 2 of tile 0 (line 3), cell k replaced, the sidecar's digest recomputed
+    let forge = |folder: &str, k: usize, value: &str| -> Vec<u8> {
+        let csv = d.join(folder).join("tile-0000-of-0002.csv");
+        let original = std::fs::read(&csv).unwrap();
+        let text = String::from_utf8(original.clone()).unwrap();
+        let mut lines: Vec<String> = text.lines().map(String::from).collect();
+        let mut cells: Vec<String> = lines[2].split(',').map(String::from).collect();
+        cells[k] = value.into();
+        lines[2] = cells.join(",");
+        let forged = lines.join("\n") + "\n";
+        std::fs::write(&csv, &forged).unwrap();
+        let side = csv.with_extension("json");
+        let mut v: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(&side).unwrap()).unwrap();
+        v["csv_sha256"] = serde_json::json!(roadchaos_files::sha256_hex(forged.as_bytes()));
+        std::fs::write(&side, v.to_string()).unwrap();
+        original
+    };
+    let restore = |folder: &str, original: &[u8]| {
+        let csv = d.join(folder).join("tile-0000-of-0002.csv");
+        std::fs::write(&csv, original).unwrap();
+        let side = csv.with_extension("json");
+        let mut v: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(&side).unwrap()).unwrap();
+        v["csv_sha256"] = serde_json::json!(roadchaos_files::sha256_hex(original));
+        std::fs::write(&side, v.to_string()).unwrap();
+    };
+    for (folder, merge, k, value, text) in [
+        (
+            "s",
+            "sweep-merge",
+            5,
+            "NaN",
+            "lyapunov \"NaN\" is not a finite number",
+        ),
+        (
+            "s",
+            "sweep-merge",
+            4,
+            "-5.0e0",
+            "its cells are those of no outcome",
+        ),
+        ("s", "sweep-merge", 2, "chaotic", "class \"chaotic\""),
+        (
+            "s",
+            "sweep-merge",
+            3,
+            "2",
+            "class \"periodic\" (code \"2\")",
+        ),
+        (
+            "m",
+            "escape-map-merge",
+            6,
+            "7.5e-1",
+            "escape probability 0.75",
+        ),
+        (
+            "m",
+            "escape-map-merge",
+            9,
+            "inf",
+            "is not a finite number >= 0",
+        ),
+        (
+            "m",
+            "escape-map-merge",
+            3,
+            "-1",
+            "road velocity rms [m/s] \"-1\"",
+        ),
+    ] {
+        let original = forge(folder, k, value);
+        let o = roadchaos(d, &[merge, folder, "2"]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(
+            o.status.code(),
+            Some(3),
+            "{folder} cell {k} = {value}: {err}"
+        );
+        assert!(
+            err.contains("line 3") && err.contains(text),
+            "{folder} cell {k} = {value}: {err}"
+        );
+        restore(folder, &original);
+    }
+    assert!(roadchaos(d, &["sweep-merge", "s", "2"]).status.success());
+    assert!(
+        roadchaos(d, &["escape-map-merge", "m", "2"])
+            .status
+            .success()
+    );
+}

@@ -195,3 +195,58 @@ fn progress_counts_every_point_and_cancel_stops_the_run() {
     assert_eq!(e, ExperimentError::Cancelled);
     assert_eq!(cancelled.get().0, 0);
 }
+
+/// A run that would take more than `MAX_RUN_STEPS` steps is refused before any work — at a
+/// frequency so high or so low that the periods or the steps per period overflow an integer,
+/// and for a basin's horizon over its step — as is a fixed RK4 step beyond the stability limit
+/// at rest in `simulate`, and a tolerance outside [1e-14, 1e-2].
+#[test]
+fn runs_that_would_fail_late_are_refused_up_front() {
+    use roadchaos_escape::{MAX_RUN_STEPS, Sampling, Solver, simulate};
+    let too_long = |e: ExperimentError| matches!(e, ExperimentError::TooManySteps { steps, .. } if steps > MAX_RUN_STEPS);
+    for omega in [1e300, 1e-300] {
+        let e = sweep(
+            &OSC,
+            &[omega],
+            &[0.1],
+            100.0,
+            RunLength::Full,
+            &Progress::new(),
+        );
+        assert!(too_long(e.unwrap_err()), "omega {omega}");
+        let s = RunLength::Settling(Settling::default());
+        assert!(too_long(
+            sweep(&OSC, &[omega], &[0.1], 100.0, s, &Progress::new()).unwrap_err()
+        ));
+    }
+    let g = [0.0, 0.1];
+    assert!(too_long(
+        basin(&OSC, 1.0, 0.1, &g, &g, 1e-9, 200.0, &Progress::new()).unwrap_err()
+    ));
+    let sampling = Sampling {
+        discard: 0.0,
+        record: 10.0,
+        dt: 0.5,
+    };
+    let run = |solver| simulate(&OSC, 1.0, 0.1, [0.0; 2], &sampling, solver);
+    assert!(matches!(
+        run(Solver::Rk4 { step: 5.0 }).unwrap_err(),
+        ExperimentError::UnstableStep { .. }
+    ));
+    assert!(too_long(run(Solver::Rk4 { step: 1e-12 }).unwrap_err()));
+    assert!(run(Solver::Rk4 { step: 0.01 }).is_ok());
+    for (rtol, atol) in [(1.0, 1e-9), (1e-16, 1e-9), (1e-9, 0.5)] {
+        let e = run(Solver::Dop853 { rtol, atol }).unwrap_err();
+        assert!(
+            matches!(e, ExperimentError::DoesNotFit { .. }),
+            "{rtol} {atol}: {e}"
+        );
+    }
+    assert!(
+        run(Solver::Dop853 {
+            rtol: 1e-9,
+            atol: 1e-12
+        })
+        .is_ok()
+    );
+}

@@ -942,3 +942,35 @@ fn merges_refuse_forged_tiles() {
             .success()
     );
 }
+
+/// G: the hidden staged copies a run killed while writing left (`.NAME.*.tmp` beside its
+/// outputs) are removed by the rerun, which leaves the folder as an uninterrupted run does.
+#[test]
+fn a_rerun_removes_what_a_killed_run_left() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let ride = || roadchaos(d, &["ride", "--class", "B", "--length", "50", "--out", "r"]);
+    assert!(ride().status.success());
+    let clean: Vec<_> = std::fs::read_dir(d.join("r"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    for stale in [
+        ".response.csv.a1b2c3.tmp",
+        ".road.csv.x9y8z7.tmp",
+        ".road.json.q1w2e3.tmp",
+    ] {
+        std::fs::write(d.join("r").join(stale), vec![0u8; 4096]).unwrap();
+    }
+    std::fs::write(d.join("r/.unrelated.tmp"), b"kept").unwrap();
+    assert!(ride().status.success());
+    let mut after: Vec<_> = std::fs::read_dir(d.join("r"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    after.retain(|n| n != ".unrelated.tmp");
+    let (mut a, mut c) = (after, clean);
+    a.sort();
+    c.sort();
+    assert_eq!(a, c);
+}

@@ -304,6 +304,7 @@ impl Outputs {
                             path: target.clone(),
                             reason: e.error,
                         })?;
+                        remove_stale_staged(&target);
                         if !existed {
                             made.push(target);
                         }
@@ -356,6 +357,24 @@ impl Drop for Outputs {
         self.planned.clear();
         for dir in self.created.iter().rev() {
             let _ = fs::remove_dir(dir);
+        }
+    }
+}
+
+/// Removes the hidden staged copies of `target` (`.NAME.*.tmp` beside it) that a run killed
+/// while writing left behind; called once `target` itself is in place, so that a rerun leaves
+/// the folder as an uninterrupted run does. A run writing the same file at the same moment
+/// loses its staged copy and fails with a write error, never in silence.
+fn remove_stale_staged(target: &Path) {
+    let (Some(name), Ok(entries)) = (target.file_name(), fs::read_dir(parent_of(target))) else {
+        return;
+    };
+    let prefix = format!(".{}.", name.to_string_lossy());
+    for e in entries.flatten() {
+        let staged = e.file_name();
+        let staged = staged.to_string_lossy();
+        if staged.starts_with(&prefix) && staged.ends_with(".tmp") {
+            let _ = fs::remove_file(e.path());
         }
     }
 }

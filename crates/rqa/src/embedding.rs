@@ -347,11 +347,21 @@ fn check_embedding_search(
 /// How [`choose_delay`] chose.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DelayRule {
-    /// The first local minimum of the auto mutual information (Fraser & Swinney 1986).
+    /// The first local minimum of the auto mutual information (Fraser & Swinney 1986) that lies
+    /// above its noise floor ([`mutual_information_floor`]).
     MutualInformationMinimum,
-    /// No minimum within the lags searched: the first lag at which the autocorrelation falls
-    /// to `1/e`.
+    /// No such minimum within the lags searched: the first lag at which the autocorrelation
+    /// falls to `1/e` (1 for a map whose samples decorrelate at once, such as the logistic map,
+    /// whose mutual information falls straight to the floor and then only fluctuates there).
     AutocorrelationOneOverE,
+}
+
+/// The level below which a binned mutual information cannot be told from that of independent
+/// samples: three times the estimator's bias for them, `(B − 1)² / (2 n)` nats for `B` bins and
+/// `n` pairs (Roulston 1999). A minimum at or below it is a fluctuation, not a delay.
+pub fn mutual_information_floor(bins: usize, pairs: usize) -> f64 {
+    let b = bins.saturating_sub(1) as f64;
+    3.0 * b * b / (2.0 * pairs.max(1) as f64)
 }
 
 /// A delay chosen from the series, with the curves it was read from.
@@ -368,13 +378,16 @@ pub struct DelayChoice {
 }
 
 /// The delay of `x`: the first minimum of its mutual information on `bins` bins within
-/// `τ ≤ max_lag`, else the first lag where its autocorrelation falls to `1/e`; an error if
-/// neither happens within `max_lag` (a series that decorrelates that slowly is undersampled for
-/// this search: give a larger `max_lag` or the delay itself).
+/// `τ ≤ max_lag` that lies above the noise floor ([`mutual_information_floor`]), else the first
+/// lag where its autocorrelation falls to `1/e`; an error if neither happens within `max_lag`
+/// (a series that decorrelates that slowly is undersampled for this search: give a larger
+/// `max_lag` or the delay itself).
 pub fn choose_delay(x: &[f64], max_lag: usize, bins: usize) -> Result<DelayChoice, RqaError> {
     let mutual = mutual_information(x, max_lag, bins)?;
     let acf = autocorrelation(x, max_lag)?;
-    let (delay, rule) = match first_minimum(&mutual) {
+    let floor = mutual_information_floor(bins, x.len().saturating_sub(max_lag));
+    let significant = first_minimum(&mutual).filter(|&t| mutual[t] > floor);
+    let (delay, rule) = match significant {
         Some(t) => (t, DelayRule::MutualInformationMinimum),
         None => (
             first_at_or_below(&acf, (-1.0f64).exp()).ok_or(RqaError::NoDelay { max_lag })?,

@@ -84,6 +84,7 @@ pub use embedding::{
     Cao, DelayChoice, DelayRule, DimensionChoice, FalseNeighbourSettings, autocorrelation, cao,
     choose_delay, choose_dimension, dimension_by_cao, dimension_by_false_neighbours,
     false_nearest_neighbours, first_at_or_below, first_minimum, mutual_information,
+    mutual_information_floor,
 };
 pub use engine::{Engine, RecurrenceMatrix};
 pub use error::RqaError;

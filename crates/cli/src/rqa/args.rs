@@ -82,8 +82,9 @@ pub struct RqaArgs {
     #[arg(long, default_value_t = Choice::Value(1), requires = "column", conflicts_with = "columns")]
     pub dim: Choice,
     /// Embedding delay τ in samples (with --column), or `auto`: the first minimum of the auto
-    /// mutual information (16 bins, lags up to a tenth of the series, at most 200), else the
-    /// first lag where the autocorrelation falls to 1/e. The JSON records both curves.
+    /// mutual information above its noise floor (16 bins, lags up to a tenth of the series, at
+    /// most 200), else the first lag where the autocorrelation falls to 1/e (a map's: 1). The
+    /// JSON records both curves and the rule that chose.
     #[arg(long, default_value_t = Choice::Value(1), requires = "column", conflicts_with = "columns")]
     pub delay: Choice,
     /// Skip this many data rows (a transient).

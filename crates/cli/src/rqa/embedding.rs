@@ -75,10 +75,10 @@ pub fn embed(
             let c = choose_delay(&values, max_lag, BINS)?;
             record["delay_rule"] = json!(match c.rule {
                 DelayRule::MutualInformationMinimum => format!(
-                    "the first minimum of the mutual information ({BINS} bins, lags up to {max_lag})"
+                    "the first minimum of the mutual information above its noise floor ({BINS} bins, lags up to {max_lag})"
                 ),
                 DelayRule::AutocorrelationOneOverE => format!(
-                    "the first lag at which the autocorrelation falls to 1/e (the mutual information has no minimum up to lag {max_lag})"
+                    "the first lag at which the autocorrelation falls to 1/e (the mutual information has no minimum above its noise floor up to lag {max_lag})"
                 ),
             });
             record["mutual_information"] = json!(c.mutual_information);

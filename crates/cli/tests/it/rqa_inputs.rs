@@ -211,7 +211,8 @@ fn dim_and_delay_auto_are_the_librarys_choice_and_recorded() {
             .unwrap();
         serde_json::from_str(&stdout(&out)).unwrap()
     };
-    // the delay of the mutual information (the dimension as given: 1)
+    // the delay the library chooses (a map: its mutual information has no minimum above the
+    // noise floor, the autocorrelation gives 1), the dimension as given: 1
     let auto_delay = json(&["--delay", "auto"]);
     let e = &auto_delay["embedding"];
     let delay = roadchaos_rqa::choose_delay(&x, 150, 16).unwrap();
@@ -220,7 +221,7 @@ fn dim_and_delay_auto_are_the_librarys_choice_and_recorded() {
     assert!(e.get("dim_rule").is_none());
     let mutual: Vec<f64> = serde_json::from_value(e["mutual_information"].clone()).unwrap();
     assert_eq!(mutual, delay.mutual_information);
-    assert!(e["delay_rule"].as_str().unwrap().contains("lags up to 150"));
+    assert!(e["delay_rule"].as_str().unwrap().contains("150"), "{e}");
     // the dimension by false neighbours at delay 1: the Hénon map needs two coordinates
     let auto_dim = json(&["--delay", "1", "--dim", "auto"]);
     let e = &auto_dim["embedding"];

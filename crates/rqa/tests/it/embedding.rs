@@ -195,6 +195,25 @@ fn the_choices_follow_their_rules_and_say_when_they_cannot() {
         choose_delay(&ramp, 5, 16),
         Err(RqaError::NoDelay { max_lag: 5 })
     );
+    // the logistic map at r = 4: the mutual information falls to the noise floor within a few
+    // lags (a bit per step) and then dips by chance (its first minimum lies there, at a lag
+    // of no meaning); the autocorrelation is 0 at lag 1: a map's natural delay, 1
+    let mut z = 0.3;
+    let logistic: Vec<f64> = (0..2000)
+        .map(|_| {
+            z = 4.0 * z * (1.0 - z);
+            z
+        })
+        .collect();
+    let c = choose_delay(&logistic, 200, 16).unwrap();
+    assert_eq!((c.delay, c.rule), (1, DelayRule::AutocorrelationOneOverE));
+    let floor = roadchaos_rqa::mutual_information_floor(16, 1800);
+    let t = first_minimum(&c.mutual_information).expect("a minimum in the fluctuations");
+    assert!(
+        t > 1 && c.mutual_information[t] <= floor,
+        "{t}: {}",
+        c.mutual_information[t]
+    );
     // an AR(1) process x_t = 0.8 x_{t−1} + e_t: its mutual information only falls, and its
     // autocorrelation 0.8^τ reaches 1/e at τ = 5 (0.8⁴ = 0.41, 0.8⁵ = 0.33): the 1/e rule
     let mut v = 0.0;

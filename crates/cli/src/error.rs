@@ -78,7 +78,8 @@ impl From<OutputError> for CliError {
 const LONGEST_NUMBER: usize = 24;
 
 /// `message` with every number of more than [`LONGEST_NUMBER`] characters (digits, a sign, a
-/// point) written in exponent notation, the shortest that reads back as the same `f64`.
+/// point), or below 10⁻⁵ written out (`0.00000…`), in exponent notation, the shortest that
+/// reads back as the same `f64`.
 fn readable_numbers(message: &str) -> String {
     let is_part = |c: char| c.is_ascii_digit() || c == '.';
     let mut out = String::with_capacity(message.len());
@@ -90,7 +91,9 @@ fn readable_numbers(message: &str) -> String {
         let token = &rest[start..start + len];
         out.push_str(&rest[..start]);
         match token.parse::<f64>() {
-            Ok(v) if len > LONGEST_NUMBER => out.push_str(&format!("{v:e}")),
+            Ok(v) if len > LONGEST_NUMBER || token.starts_with("0.00000") => {
+                out.push_str(&format!("{v:e}"))
+            }
             _ => out.push_str(token),
         }
         rest = &rest[start + len..];
@@ -141,6 +144,8 @@ mod tests {
             readable_numbers(&huge),
             "waviness 1e300, got -1e-300 and 0.25"
         );
+        assert_eq!(readable_numbers("--rtol 0.00000000000001"), "--rtol 1e-14");
+        assert_eq!(readable_numbers("0.0001 and 0.00001"), "0.0001 and 0.00001");
         let kept = "line 12, column 3: 18446744073709551615 > 4.5";
         assert_eq!(readable_numbers(kept), kept);
         assert_eq!(

@@ -108,7 +108,8 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let json_id = outputs.plan_sidecar("--out", &args.out)?;
     let (csv, details) = with_model!(model, osc => {
         let initial = initial_state(osc, args)?;
-        let run = simulate(osc, args.omega, args.a, initial, &sampling, solver)?;
+        let run = simulate(osc, args.omega, args.a, initial, &sampling, solver)
+            .map_err(|e| integration_error(e, args))?;
         (simulation_table(&run, "t [time]", &osc.component_names()), json!({
             "initial_state": initial,
             "escaped_at": run.escaped_at,
@@ -140,4 +141,22 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         None => eprintln!("stayed in the well"),
     }
     Ok(())
+}
+
+/// An integration that failed, named by the options that set it: the solver and its
+/// tolerances or step, and the time integrated (`--transient`, `--duration`).
+fn integration_error(e: roadchaos_escape::ExperimentError, args: &SimulateArgs) -> CliError {
+    match e {
+        roadchaos_escape::ExperimentError::Ode(_) => {
+            let solver = match args.solver {
+                SolverArg::Rk4 => format!("--solver rk4 --step {}", args.step),
+                _ => format!("--rtol {} --atol {}", args.rtol, args.atol),
+            };
+            CliError::compute(format!(
+                "{solver} over --transient {} + --duration {}: {e}; loosen the tolerances or shorten the run",
+                args.transient, args.duration
+            ))
+        }
+        e => e.into(),
+    }
 }

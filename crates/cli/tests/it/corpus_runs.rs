@@ -393,6 +393,24 @@ const CASES: &[Case] = &[
         2,
         "an axis has at most 100000000 points",
     ),
+    case(
+        &[
+            "simulate",
+            "--duration",
+            "1e6",
+            "--dt",
+            "100",
+            "--rtol",
+            "1e-14",
+            "--atol",
+            "1e-14",
+            "--out",
+            "{dir}/s.csv",
+        ],
+        b"",
+        1,
+        "--rtol 1e-14 --atol 1e-14 over --transient 0 + --duration 1000000: maximum number of steps",
+    ),
 ];
 
 #[test]

@@ -4,7 +4,7 @@
 use roadchaos_chaos::{Integrity, integrity};
 use roadchaos_ode::rk4_batch;
 
-use crate::error::{check_run, unless_cancelled};
+use crate::error::check_run;
 use crate::stability::check_rk4_step;
 use crate::{ExperimentError, LANES, Oscillator};
 use roadchaos_parallel::{Progress, map_in_order};
@@ -56,7 +56,10 @@ where
         progress.advance(chunk.len() as u64);
         o.stopped_at[..chunk.len()].to_vec()
     });
-    unless_cancelled(progress, out.into_iter().flatten().collect())
+    progress.unless_cancelled(
+        out.into_iter().flatten().collect(),
+        ExperimentError::Cancelled,
+    )
 }
 
 /// A safe basin on a grid of initial well coordinates `q0` (rows) and rates `p0` (columns).

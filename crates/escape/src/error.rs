@@ -141,17 +141,3 @@ pub(crate) fn check_run(omega: f64, a: f64, h: f64, horizon: f64) -> Result<(), 
     positive("horizon", horizon)?;
     at_most_steps("horizon / step", horizon / h)
 }
-
-/// `Err(Cancelled)` once `progress` was cancelled, else `value`: what every function taking a
-/// [`Progress`](roadchaos_parallel::Progress) returns after its run, so that a result computed
-/// with skipped work never leaves the crate.
-pub(crate) fn unless_cancelled<T>(
-    progress: &roadchaos_parallel::Progress,
-    value: T,
-) -> Result<T, ExperimentError> {
-    if progress.is_cancelled() {
-        Err(ExperimentError::Cancelled)
-    } else {
-        Ok(value)
-    }
-}

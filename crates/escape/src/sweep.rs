@@ -1,7 +1,7 @@
 //! A whole parameter plane: every `(ω, a)` of two axes classified, spread over the cores.
 
 use crate::classify::check_steps;
-use crate::error::{check_row, unless_cancelled};
+use crate::error::check_row;
 use crate::{
     ExperimentError, LANES, Oscillator, Outcome, Settling, classify_row, classify_row_settling,
     escape_times, rk4_step,
@@ -86,7 +86,8 @@ where
         progress.advance(chunk.len() as u64);
         outcomes
     };
-    let outcomes = unless_cancelled(progress, map_in_order(&tasks, run))?;
+    let outcomes =
+        progress.unless_cancelled(map_in_order(&tasks, run), ExperimentError::Cancelled)?;
     let mut points = Vec::with_capacity(omegas.len() * amps.len());
     for ((w, chunk), outcome) in tasks.iter().zip(outcomes) {
         for (&a, outcome) in chunk.iter().zip(outcome?) {

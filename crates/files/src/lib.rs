@@ -31,7 +31,7 @@ pub use csv::{Cell, Csv};
 pub use data::read_data;
 pub use digest::sha256_hex;
 pub use json::{json_text, write_json};
-pub use output::{OutputError, OutputId, Outputs, write_atomic};
+pub use output::{OutputError, OutputId, Outputs, remove_staged_copies, write_atomic};
 pub use png::recurrence_png;
 pub use read::{
     Delimiter, ReadOptions, Record, Records, Table, TableError, read_records, read_table,
@@ -40,6 +40,6 @@ pub use read::{
 pub use tables::{
     DRIVE_COLUMNS, ESCAPE_MAP_COLUMNS, ROAD_COLUMNS, SWEEP_COLUMNS, basin_table,
     basin_table_memory, branch_table, diagram_table, diagram_table_memory, drive_table,
-    escape_map_columns_doc, escape_map_table, road_table, simulation_table, sweep_columns_doc,
-    sweep_row_outcome, sweep_table, sweep_table_memory,
+    escape_map_columns_doc, escape_map_row_statistics, escape_map_table, road_table,
+    simulation_table, sweep_columns_doc, sweep_row_outcome, sweep_table, sweep_table_memory,
 };

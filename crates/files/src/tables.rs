@@ -349,6 +349,50 @@ pub const ESCAPE_MAP_COLUMNS: [&str; 13] = [
     "mean escape distance [m]",
 ];
 
+/// The statistics of a row of an [`escape_map_table`] (all its cells) read back, what a merge
+/// reads of a tile as it reads a sweep's rows ([`sweep_row_outcome`]): every number finite, the
+/// probability `escaped / drives` between its bounds in [0, 1], the times and the distance ≥ 0
+/// and empty exactly where fewer than two drives escaped.
+pub fn escape_map_row_statistics(c: &[String], escaped: u64, drives: u64) -> Result<(), String> {
+    let number = |k: usize| -> Result<Option<f64>, String> {
+        match c[k].as_str() {
+            "" => Ok(None),
+            t => t
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite() && *v >= 0.0)
+                .map(Some)
+                .ok_or_else(|| {
+                    format!(
+                        "{} {t:?} is not a finite number >= 0",
+                        ESCAPE_MAP_COLUMNS[k]
+                    )
+                }),
+        }
+    };
+    number(3)?.ok_or("no road velocity")?;
+    let (p, lo, hi) = (number(6)?, number(7)?, number(8)?);
+    let (Some(p), Some(lo), Some(hi)) = (p, lo, hi) else {
+        return Err("an escape probability without its bounds".into());
+    };
+    let expected = escaped as f64 / drives.max(1) as f64;
+    if (p - expected).abs() > 1e-9 || !(lo <= p && p <= hi && hi <= 1.0) {
+        return Err(format!(
+            "escape probability {p} within [{lo}, {hi}] for {escaped} of {drives} drives"
+        ));
+    }
+    // the mean time, its interval and the distance exist where two or more drives escaped
+    for k in [9, 10, 11, 12] {
+        if number(k)?.is_some() != (escaped >= 2) {
+            return Err(format!(
+                "{} {:?} for {escaped} escapes",
+                ESCAPE_MAP_COLUMNS[k], c[k]
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// What each column of [`ESCAPE_MAP_COLUMNS`] holds, for the sidecars.
 pub fn escape_map_columns_doc() -> Value {
     json!({

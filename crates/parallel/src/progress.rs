@@ -55,4 +55,14 @@ impl Progress {
     pub fn advance(&self, n: u64) {
         self.done.fetch_add(n, Relaxed);
     }
+    /// `Err(cancelled)` once [`cancel`](Self::cancel) was called, else `Ok(value)`: what a
+    /// function doing the work returns after its run, so that a result computed with skipped
+    /// work never leaves it.
+    pub fn unless_cancelled<T, E>(&self, value: T, cancelled: E) -> Result<T, E> {
+        if self.is_cancelled() {
+            Err(cancelled)
+        } else {
+            Ok(value)
+        }
+    }
 }

@@ -2,7 +2,6 @@
 
 use crate::distances::{diameter, epsilon_for_recurrence_rate};
 use crate::engine::{DiagonalCounts, Engine, RecurrenceMatrix};
-use crate::error::unless_cancelled;
 use crate::kernel::{JointSource, Source, with_source};
 use crate::{Conventions, Histograms, Measures, Points, RqaError, Settings, Threshold};
 use roadchaos_parallel::Progress;
@@ -181,11 +180,11 @@ pub fn rqa(
     check_conventions(&settings.conventions)?;
     let eps = resolve_epsilon(x, settings, progress)?;
     let c = settings.conventions;
-    unless_cancelled(
-        progress,
+    progress.unless_cancelled(
         with_source(x, None, settings.norm, eps, c.comparison, |src| {
             finish(src, eps, &c, engine, progress)
         }),
+        RqaError::Cancelled,
     )
 }
 
@@ -206,11 +205,11 @@ pub fn cross_rqa(
     same_dims(x, y)?;
     let eps = resolve_epsilon(x, settings, progress)?;
     let c = settings.conventions;
-    unless_cancelled(
-        progress,
+    progress.unless_cancelled(
         with_source(x, Some(y), settings.norm, eps, c.comparison, |src| {
             finish(src, eps, &c, engine, progress)
         }),
+        RqaError::Cancelled,
     )
 }
 
@@ -234,13 +233,13 @@ pub fn joint_rqa(
         resolve_epsilon(y, sy, progress)?,
     );
     let c = sx.conventions;
-    unless_cancelled(
-        progress,
+    progress.unless_cancelled(
         with_source(x, None, sx.norm, ex, c.comparison, |a| {
             with_source(y, None, sy.norm, ey, c.comparison, |b| {
                 finish(&JointSource { a, b }, ex, &c, engine, progress)
             })
         }),
+        RqaError::Cancelled,
     )
 }
 

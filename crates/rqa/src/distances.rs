@@ -1,7 +1,6 @@
 //! Passes over all pair distances without storing them: the phase-space diameter, RR(ε) for many
 //! ε at once, and the exact ε of a target recurrence rate by selection.
 
-use crate::error::unless_cancelled;
 use crate::kernel::{NormKernel, with_norm_kernel};
 use crate::{Comparison, Conventions, Norm, Points, Progress, RqaError};
 use roadchaos_parallel::fold_range;
@@ -161,7 +160,7 @@ pub fn recurrence_rates(
             a
         },
     );
-    let counts = unless_cancelled(progress, counts)?;
+    let counts = progress.unless_cancelled(counts, RqaError::Cancelled)?;
     let n = x.len();
     let loi = if conv.theiler_rr == 0 { n as u64 } else { 0 };
     let cells = cells_outside(n, conv.theiler_rr) as f64;
@@ -265,7 +264,7 @@ pub fn epsilon_for_recurrence_rate(
                 a
             },
         );
-        let hist = unless_cancelled(progress, hist)?;
+        let hist = progress.unless_cancelled(hist, RqaError::Cancelled)?;
         let mut cum = 0u64;
         let mut b = 0;
         while b < BINS && cum + hist[b] < rank {
@@ -301,7 +300,7 @@ pub fn epsilon_for_recurrence_rate(
                     a
                 },
             );
-            unless_cancelled(progress, ())?;
+            progress.unless_cancelled((), RqaError::Cancelled)?;
             let r = (rank as usize).clamp(1, vals.len().max(1)) - 1;
             if vals.is_empty() {
                 return Ok(finish(blo));

@@ -283,17 +283,3 @@ pub enum RqaError {
     #[error(transparent)]
     Surrogate(#[from] roadchaos_surrogates::SurrogateError),
 }
-
-/// `Err(Cancelled)` once `progress` was cancelled, else `value`: what every function taking a
-/// [`Progress`](roadchaos_parallel::Progress) returns after its run, so that a result computed
-/// with skipped work never leaves the crate.
-pub(crate) fn unless_cancelled<T>(
-    progress: &roadchaos_parallel::Progress,
-    value: T,
-) -> Result<T, RqaError> {
-    if progress.is_cancelled() {
-        Err(RqaError::Cancelled)
-    } else {
-        Ok(value)
-    }
-}

@@ -2,7 +2,6 @@
 //! its main diagonal read as the adjacency matrix of an undirected network, whose nodes are the
 //! points. Built from neighbour lists, column by column, never as an `N × N` matrix.
 
-use crate::error::unless_cancelled;
 use crate::kernel::{BLOCK_WORDS, Source, with_source};
 use crate::{Points, RqaError, Settings, resolve_epsilon};
 use roadchaos_network::Graph;
@@ -62,7 +61,8 @@ pub fn recurrence_network(
     let c = settings.conventions;
     let graph = with_source(points, None, settings.norm, eps, c.comparison, |src| {
         progress.add_total(2 * (n as u64) * (n as u64));
-        let degrees = unless_cancelled(progress, column_degrees(src, theiler, progress))?;
+        let degrees = progress
+            .unless_cancelled(column_degrees(src, theiler, progress), RqaError::Cancelled)?;
         let links = degrees.iter().map(|&k| k as u64).sum::<u64>() / 2;
         let bytes = network_bytes(n, links);
         if let Some(max) = max_bytes
@@ -74,8 +74,10 @@ pub fn recurrence_network(
                 max_bytes: max,
             });
         }
-        let (offsets, neighbours) =
-            unless_cancelled(progress, column_lists(src, theiler, &degrees, progress))?;
+        let (offsets, neighbours) = progress.unless_cancelled(
+            column_lists(src, theiler, &degrees, progress),
+            RqaError::Cancelled,
+        )?;
         Ok(Graph::from_neighbour_lists(offsets, neighbours)?)
     })?;
     Ok(RecurrenceNetwork {

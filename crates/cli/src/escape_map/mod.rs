@@ -79,51 +79,8 @@ fn check_rows(records: &Records, rows: Range<usize>, settings: &Value) -> Result
                 r.line, c[5], c[4]
             ));
         }
-        check_statistics(c, k.unwrap_or_default(), drives)
+        roadchaos_files::escape_map_row_statistics(c, k.unwrap_or_default(), drives)
             .map_err(|e| format!("line {}: {e}", r.line))?;
-    }
-    Ok(())
-}
-
-/// A row's statistics read back: every number finite, the probability `escaped / drives` between
-/// its bounds in [0, 1], the times and the distance ≥ 0 and empty exactly where fewer than two
-/// drives escaped.
-fn check_statistics(c: &[String], escaped: u64, drives: u64) -> Result<(), String> {
-    let number = |k: usize| -> Result<Option<f64>, String> {
-        match c[k].as_str() {
-            "" => Ok(None),
-            t => t
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite() && *v >= 0.0)
-                .map(Some)
-                .ok_or_else(|| {
-                    format!(
-                        "{} {t:?} is not a finite number >= 0",
-                        ESCAPE_MAP_COLUMNS[k]
-                    )
-                }),
-        }
-    };
-    number(3)?.ok_or("no road velocity")?;
-    let (p, lo, hi) = (number(6)?, number(7)?, number(8)?);
-    let (Some(p), Some(lo), Some(hi)) = (p, lo, hi) else {
-        return Err("an escape probability without its bounds".into());
-    };
-    let expected = escaped as f64 / drives.max(1) as f64;
-    if (p - expected).abs() > 1e-9 || !(lo <= p && p <= hi && hi <= 1.0) {
-        return Err(format!(
-            "escape probability {p} within [{lo}, {hi}] for {escaped} of {drives} drives"
-        ));
-    }
-    // the mean time, its interval and the distance exist where two or more drives escaped
-    for k in [9, 10, 11, 12] {
-        if number(k)?.is_some() != (escaped >= 2) {
-            return Err(format!(
-                "{} {:?} for {escaped} escapes",
-                ESCAPE_MAP_COLUMNS[k], c[k]
-            ));
-        }
     }
     Ok(())
 }

@@ -2,7 +2,7 @@
 //! staged.
 
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use super::Tile;
 use crate::error::CliError;
@@ -33,7 +33,9 @@ impl TileLock {
             Ok(()) => {
                 // a holder killed while staging its files left them behind: only a holder of
                 // this lock writes them, so they are stale now
-                remove_staged(&tile.out, &[tile.csv_path(), tile.sidecar_path()]);
+                for target in [tile.csv_path(), tile.sidecar_path()] {
+                    roadchaos_files::remove_staged_copies(&target);
+                }
                 Ok(Self {
                     _file: f,
                     path,
@@ -50,26 +52,6 @@ impl TileLock {
                 "{}: cannot lock: {e}",
                 path.display()
             ))),
-        }
-    }
-}
-
-/// Removes the hidden staged copies (`.NAME.*.tmp`, see `roadchaos_files::Outputs`) of
-/// `targets` from `dir`.
-fn remove_staged(dir: &Path, targets: &[PathBuf]) {
-    let Ok(entries) = fs::read_dir(dir) else {
-        return;
-    };
-    let prefixes: Vec<String> = targets
-        .iter()
-        .filter_map(|t| t.file_name())
-        .map(|n| format!(".{}.", n.to_string_lossy()))
-        .collect();
-    for e in entries.flatten() {
-        let name = e.file_name();
-        let name = name.to_string_lossy();
-        if name.ends_with(".tmp") && prefixes.iter().any(|p| name.starts_with(p.as_str())) {
-            let _ = fs::remove_file(e.path());
         }
     }
 }

@@ -304,7 +304,7 @@ impl Outputs {
                             path: target.clone(),
                             reason: e.error,
                         })?;
-                        remove_stale_staged(&target);
+                        remove_staged_copies(&target);
                         if !existed {
                             made.push(target);
                         }
@@ -362,10 +362,10 @@ impl Drop for Outputs {
 }
 
 /// Removes the hidden staged copies of `target` (`.NAME.*.tmp` beside it) that a run killed
-/// while writing left behind; called once `target` itself is in place, so that a rerun leaves
-/// the folder as an uninterrupted run does. A run writing the same file at the same moment
-/// loses its staged copy and fails with a write error, never in silence.
-fn remove_stale_staged(target: &Path) {
+/// while writing left behind. [`Outputs::commit`] calls it once `target` itself is in place, so
+/// that a rerun leaves the folder as an uninterrupted run does; a run writing the same file at
+/// the same moment loses its staged copy and fails with a write error, never in silence.
+pub fn remove_staged_copies(target: &Path) {
     let (Some(name), Ok(entries)) = (target.file_name(), fs::read_dir(parent_of(target))) else {
         return;
     };

@@ -69,7 +69,10 @@ impl CliError {
 
 impl From<OutputError> for CliError {
     fn from(e: OutputError) -> Self {
-        Self::output(e)
+        match e {
+            OutputError::StdoutFolder { .. } | OutputError::Extension { .. } => Self::usage(e),
+            _ => Self::output(e),
+        }
     }
 }
 

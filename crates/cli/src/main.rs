@@ -53,8 +53,7 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Recurrence quantification analysis of a CSV/whitespace table (all measures, any
-    /// convention profile, JSON or CSV output, histograms, recurrence plot).
+    /// Recurrence quantification analysis of a CSV/whitespace table (all measures, any convention profile, JSON or CSV output, histograms, recurrence plot).
     ///
     /// The input is a CSV, semicolon-, tab- or whitespace-separated file (the delimiter is
     /// detected on the first line, or --delimiter; a UTF-8 BOM is stripped; \n, \r\n and \r end
@@ -106,8 +105,7 @@ enum Command {
     ///   roadchaos simulate --omega 1.5 --a 0.12115 --duration 4000 --dt 0.1 --out p2.csv
     #[command(verbatim_doc_comment)]
     Simulate(Box<SimulateArgs>),
-    /// Classify an oscillator's orbit from rest over a grid of forcing frequencies ω and
-    /// amplitudes a.
+    /// Classify an oscillator's orbit from rest over a grid of forcing frequencies ω and amplitudes a.
     ///
     /// Each grid point is integrated from rest for --time (at least 200 forcing periods) with its
     /// tangent dynamics: RK4 with a whole number of steps per forcing period (h ≤ 0.025), 8
@@ -155,8 +153,7 @@ enum Command {
     ///   roadchaos basin --omega 1.5 --a 0.08 --y0 -0.3:0.3:64 --v0 -0.3:0.3:64 --out basin.csv
     #[command(verbatim_doc_comment)]
     Basin(BasinArgs),
-    /// Continue a branch of periodic orbits in one parameter (a or ω): amplitude, Floquet
-    /// multipliers, stability, and special points located on it.
+    /// Continue a branch of periodic orbits in one parameter (a or ω): amplitude, Floquet multipliers, stability, and special points located on it.
     ///
     /// The orbit through the state one forcing period after rest at --from is corrected by
     /// multiple shooting (--segments per forcing period, DOP853 with the variational
@@ -191,8 +188,7 @@ enum Command {
     ///   roadchaos bifurcation --parameter a --omega 1.5 --values 0.10:0.1225:400 --out diagram.csv
     #[command(verbatim_doc_comment)]
     Bifurcation(Box<DiagramArgs>),
-    /// Drive the paper's car once over a random road of ISO 8608: the road, the response, the
-    /// ride numbers of ISO 2631-1, suspension travel, tyre load and the escape, in SI units.
+    /// Drive the paper's car once over a random road of ISO 8608: the road, the response, the ride numbers of ISO 2631-1, suspension travel, tyre load and the escape, in SI units.
     ///
     /// The road is drawn from G_d(n) = G_d(n₀) (n/n₀)^(−w), n₀ = 0.1 cycles/m, of a --class
     /// (A to H) or any --reference-psd, over --band and --length, by random phases or filtered
@@ -215,8 +211,7 @@ enum Command {
     ///   roadchaos ride --class D --speed 20 --length 2000 --seed 1 --out ride-d
     #[command(verbatim_doc_comment)]
     Ride(Box<RideArgs>),
-    /// The escape probability of the paper's car over ISO 8608 road classes and speeds: many
-    /// random roads per cell, tiled like the sweep.
+    /// The escape probability of the paper's car over ISO 8608 road classes and speeds: many random roads per cell, tiled like the sweep.
     ///
     /// Every cell (a --classes class, or a --reference-psd level, at a --speed) drives the car
     /// of `roadchaos ride` (the same scales, start and escape rule; see its manual) over

@@ -4,6 +4,7 @@
 
 use clap::{Args, ValueEnum};
 use roadchaos_drive::{Drive, DriveError, PhysicalScales};
+use roadchaos_escape::{MAX_TOLERANCE, MIN_RTOL};
 use roadchaos_model::{ISO_BAND, IsoRoadSpec, ModelError, RoadClass, RoadMethod, presets};
 use serde_json::{Value, json};
 
@@ -136,20 +137,42 @@ pub fn drive_of(car: &CarArgs, speed: f64) -> Drive {
     }
 }
 
-/// Checks the car's options (each positive and finite), naming the flag.
+/// The body frequencies, Hz, a drive accepts: a car body's natural frequency is about 1 Hz,
+/// and the dimensionless time grows with it (τ = 2π f t).
+pub const BODY_FREQUENCY_RANGE: (f64, f64) = (0.01, 100.0);
+
+/// The length units, m, a drive accepts (the paper's is 0.4 m).
+pub const LENGTH_UNIT_RANGE: (f64, f64) = (1e-3, 10.0);
+
+/// Checks the car's options (each in its range), naming the flag.
 pub fn check_car(car: &CarArgs) -> Result<(), CliError> {
-    for (flag, v) in [
-        ("--body-frequency", car.body_frequency),
-        ("--length-unit", car.length_unit),
-        ("--sampling-rate", car.sampling_rate),
-        ("--rtol", car.rtol),
-        ("--atol", car.atol),
+    for (flag, v, (lo, hi), unit) in [
+        (
+            "--body-frequency",
+            car.body_frequency,
+            BODY_FREQUENCY_RANGE,
+            " Hz",
+        ),
+        ("--length-unit", car.length_unit, LENGTH_UNIT_RANGE, " m"),
+        ("--rtol", car.rtol, (MIN_RTOL, MAX_TOLERANCE), ""),
     ] {
-        if !(v.is_finite() && v > 0.0) {
+        if !(lo..=hi).contains(&v) {
             return Err(CliError::usage(format!(
-                "{flag} {v}: must be finite and > 0"
+                "{flag} {v}{unit}: must lie in [{lo}, {hi}]{unit}"
             )));
         }
+    }
+    if !(car.atol > 0.0 && car.atol <= MAX_TOLERANCE) {
+        return Err(CliError::usage(format!(
+            "--atol {}: must lie in (0, {MAX_TOLERANCE}]",
+            car.atol
+        )));
+    }
+    if !(car.sampling_rate.is_finite() && car.sampling_rate > 0.0) {
+        return Err(CliError::usage(format!(
+            "--sampling-rate {}: must be finite and > 0",
+            car.sampling_rate
+        )));
     }
     Ok(())
 }
@@ -163,7 +186,10 @@ pub fn drive_error(e: DriveError, speed_flag: &str) -> CliError {
             CliError::usage(format!("{speed_flag}: {e}"))
         }
         DriveError::SeedOverflow { .. } => CliError::usage(format!("--seed: {e}")),
-        DriveError::Integration(_) | DriveError::Ride(_) => CliError::compute(e),
+        DriveError::Integration(_) => CliError::compute(format!(
+            "the drive's integration (DOP853 at --rtol, --atol): {e}; it spans --length / {speed_flag} seconds of 2π --body-frequency time units each"
+        )),
+        DriveError::Ride(_) => CliError::compute(e),
         e => CliError::usage(e),
     }
 }

@@ -6,7 +6,7 @@ mod args;
 
 pub use args::BasinArgs;
 
-use roadchaos_escape::{Axis, Oscillator, basin};
+use roadchaos_escape::{Axis, Oscillator, basin, check_rk4_step};
 use roadchaos_files::plot::{Axes, basin_raster, svg_layers};
 use roadchaos_files::{Outputs, basin_table, json_text};
 use serde_json::json;
@@ -70,13 +70,15 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         need,
         args.max_memory,
     )?;
+    with_model!(model, osc => check_rk4_step(osc, args.omega, args.a, args.step))
+        .map_err(|e| CliError::usage(format!("--step: {e}")))?;
     let mut outputs = Outputs::new();
     let csv_id = outputs.plan("--out", &args.out)?;
     let json_id = outputs.plan_sidecar("--out", &args.out)?;
     let plot_id = args
         .plot
         .as_ref()
-        .map(|p| outputs.plan("--plot", p))
+        .map(|p| outputs.plan_svg("--plot", p))
         .transpose()?;
     eprintln!(
         "basin: {} x {} = {points} points, about {} MB",

@@ -17,6 +17,10 @@ use crate::error::CliError;
 use crate::limits::with_progress_bar;
 use crate::models::Model;
 
+/// The smallest continuation step `--ds` and `--ds-max` may ask for (the step is halved
+/// down to `min(1e-9, --ds)` before a continuation gives up).
+const MIN_DS: f64 = 1e-12;
+
 /// The options of `roadchaos continue` (the manual is on the subcommand in `main.rs`).
 #[derive(Debug, Clone, Args)]
 pub struct ContinueArgs {
@@ -86,9 +90,12 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
         )),
         None => None,
     };
-    let guess = orbits
-        .guess(osc.rest(), args.from, None)
-        .map_err(CliError::compute)?;
+    let guess = orbits.guess(osc.rest(), args.from, None).map_err(|e| {
+        CliError::compute(format!(
+            "--from {}: the first guess, one forcing period from rest, failed: {e} (DOP853; an orbit that escapes or blows up there has no periodic orbit to continue)",
+            args.from
+        ))
+    })?;
     let direction = (args.to - args.from).signum();
     let span = (args.to - args.from).abs();
     let at = AtomicU64::new(0.0f64.to_bits());
@@ -107,7 +114,12 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
             })
         },
     )
-    .map_err(CliError::compute)?;
+    .map_err(|e| {
+        CliError::compute(format!(
+            "the continuation from --from {} (--segments {}, --ds {}, --ds-max {}) failed: {e}",
+            args.from, args.segments, args.ds, args.ds_max
+        ))
+    })?;
     let (branch, ended) = within_range(branch, args);
     let name = osc.component_names()[0];
     let (csv, mut sidecar) = branch_files(&orbits, &branch, args, name)?;
@@ -131,7 +143,7 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
             Kind::PeriodDoubling => {
                 let (doubled, b) =
                     switch_at_period_doubling(&orbits, at, args.switch_offset, &settings)
-                        .map_err(CliError::compute)?;
+                        .map_err(|e| switch_failed(args, at.point.lambda, e))?;
                 let (csv, mut side) = branch_files(&doubled, &b, args, name)?;
                 side["periods"] = json!(2);
                 side["segments"] = json!(doubled.segments());
@@ -139,7 +151,7 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
             }
             _ => {
                 let b = switch_at_branch_point(&orbits, at, args.switch_offset, &settings)
-                    .map_err(CliError::compute)?;
+                    .map_err(|e| switch_failed(args, at.point.lambda, e))?;
                 branch_files(&orbits, &b, args, name)?
             }
         };
@@ -160,6 +172,16 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
     }
     eprintln!("{} points", branch.points.len());
     Ok(())
+}
+
+/// A failed branch switch, naming the options that set it.
+fn switch_failed(args: &ContinueArgs, at: f64, e: impl std::fmt::Display) -> CliError {
+    CliError::compute(format!(
+        "--switch at {} = {at} (--switch-index {}, --switch-offset {}) failed: {e}",
+        args.family.column(),
+        args.switch_index,
+        args.switch_offset
+    ))
 }
 
 /// The branch up to `--to` (the continuation's last point, where it left the range, is past
@@ -239,9 +261,9 @@ pub fn run_continue_cmd(args: &ContinueArgs) -> Result<(), CliError> {
         )));
     }
     for (flag, v) in [("--ds", args.ds), ("--ds-max", args.ds_max)] {
-        if !(v.is_finite() && v > 0.0) {
+        if !(v.is_finite() && v >= MIN_DS) {
             return Err(CliError::usage(format!(
-                "{flag} {v}: must be finite and > 0"
+                "{flag} {v}: must be finite and at least {MIN_DS}"
             )));
         }
     }

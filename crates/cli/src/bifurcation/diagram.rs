@@ -52,8 +52,8 @@ fn check_step<O: Oscillator<N, M>, const N: usize, const M: usize>(
 ) -> Result<(), CliError> {
     for lambda in [axis.from, axis.to] {
         let (omega, a) = match args.family.parameter {
-            ParameterArg::A => (args.family.omega, lambda),
-            ParameterArg::Omega => (lambda, args.family.a),
+            ParameterArg::A => (args.family.omega(), lambda),
+            ParameterArg::Omega => (lambda, args.family.a()),
         };
         let h = std::f64::consts::TAU / omega / args.steps_per_period as f64;
         check_rk4_step(osc, omega, a, h).map_err(|e| {

@@ -43,24 +43,51 @@ pub struct FamilyArgs {
     /// The parameter varied.
     #[arg(long, value_enum, default_value_t = ParameterArg::A)]
     pub parameter: ParameterArg,
-    /// The forcing frequency when --parameter a.
-    #[arg(long, default_value_t = 1.5, allow_hyphen_values = true)]
-    pub omega: f64,
-    /// The forcing amplitude when --parameter omega.
-    #[arg(long, default_value_t = 0.08, allow_hyphen_values = true)]
-    pub a: f64,
+    /// The forcing frequency, fixed when --parameter a [default: 1.5].
+    #[arg(long, allow_hyphen_values = true)]
+    pub omega: Option<f64>,
+    /// The forcing amplitude, fixed when --parameter omega [default: 0.08].
+    #[arg(long, allow_hyphen_values = true)]
+    pub a: Option<f64>,
 }
 
 impl FamilyArgs {
+    /// The fixed forcing frequency (`--parameter a`).
+    pub fn omega(&self) -> f64 {
+        self.omega.unwrap_or(1.5)
+    }
+
+    /// The fixed forcing amplitude (`--parameter omega`).
+    pub fn a(&self) -> f64 {
+        self.a.unwrap_or(0.08)
+    }
+
+    /// Checks the fixed parameter; the varied one's option is refused, as it does not apply.
     pub fn check(&self) -> Result<(), CliError> {
-        if self.parameter == ParameterArg::A && !(self.omega.is_finite() && self.omega > 0.0) {
-            return Err(CliError::usage(format!(
-                "--omega {}: must be finite and > 0",
-                self.omega
-            )));
-        }
-        if self.parameter == ParameterArg::Omega && !self.a.is_finite() {
-            return Err(CliError::usage(format!("--a {}: must be finite", self.a)));
+        match self.parameter {
+            ParameterArg::A => {
+                if self.a.is_some() {
+                    return Err(CliError::usage(
+                        "--a: the amplitude is the varied parameter here (--parameter a); its values are --from/--to or --values",
+                    ));
+                }
+                let omega = self.omega();
+                if !(omega.is_finite() && omega > 0.0) {
+                    return Err(CliError::usage(format!(
+                        "--omega {omega}: must be finite and > 0"
+                    )));
+                }
+            }
+            ParameterArg::Omega => {
+                if self.omega.is_some() {
+                    return Err(CliError::usage(
+                        "--omega: the frequency is the varied parameter here (--parameter omega); its values are --from/--to or --values",
+                    ));
+                }
+                if !self.a().is_finite() {
+                    return Err(CliError::usage(format!("--a {}: must be finite", self.a())));
+                }
+            }
         }
         Ok(())
     }
@@ -96,11 +123,11 @@ impl FamilyArgs {
         match self.parameter {
             ParameterArg::A => {
                 v["parameter"] = json!("a");
-                v["omega"] = json!(self.omega);
+                v["omega"] = json!(self.omega());
             }
             ParameterArg::Omega => {
                 v["parameter"] = json!("omega");
-                v["a"] = json!(self.a);
+                v["a"] = json!(self.a());
             }
         }
         v
@@ -126,8 +153,8 @@ pub fn family<'a, O: Oscillator<N, M>, const N: usize, const M: usize>(
     f: &FamilyArgs,
 ) -> Forced<impl Fn(f64) -> O::Single + Sync + 'a, impl Fn(f64) -> f64 + Sync> {
     let parameter = match f.parameter {
-        ParameterArg::A => ForcingParameter::Amplitude { omega: f.omega },
-        ParameterArg::Omega => ForcingParameter::Frequency { a: f.a },
+        ParameterArg::A => ForcingParameter::Amplitude { omega: f.omega() },
+        ParameterArg::Omega => ForcingParameter::Frequency { a: f.a() },
     };
     forced_family(parameter, move |omega, a| osc.single(omega, a))
 }

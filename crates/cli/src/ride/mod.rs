@@ -73,10 +73,10 @@ pub fn run(args: &RideArgs) -> Result<(), CliError> {
         args.max_memory,
     )?;
     let mut outputs = Outputs::new();
-    let road_csv = outputs.plan("--out", &args.out.join("road.csv"))?;
-    let road_json = outputs.plan("--out", &args.out.join("road.json"))?;
-    let response_csv = outputs.plan("--out", &args.out.join("response.csv"))?;
-    let response_json = outputs.plan("--out", &args.out.join("response.json"))?;
+    let road_csv = outputs.plan_in_folder("--out", &args.out, "road.csv")?;
+    let road_json = outputs.plan_in_folder("--out", &args.out, "road.json")?;
+    let response_csv = outputs.plan_in_folder("--out", &args.out, "response.csv")?;
+    let response_json = outputs.plan_in_folder("--out", &args.out, "response.json")?;
     let road = spec
         .generate()
         .map_err(|e| CliError::usage(format!("{flag}: {e}")))?;

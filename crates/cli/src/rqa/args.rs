@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use roadchaos_files::{Delimiter, ReadOptions, read_data};
+use roadchaos_files::{Delimiter, ReadOptions, TableError, read_data};
 use roadchaos_rqa::{
     Border, Comparison, Conventions, EntropyLines, Norm, Points, Profile, Settings, Threshold,
 };
@@ -219,7 +219,7 @@ pub struct RqaArgs {
     /// a cluster (docs/cluster.md). Auto and cross recurrence. Each part resolves the
     /// threshold rule itself, unless --resolve-epsilon DIR resolved it once before.
     #[arg(long, value_name = "i/n", requires = "partial",
-          conflicts_with_all = ["joint", "window", "rr_curve", "plot", "histograms", "output"])]
+          conflicts_with_all = ["joint", "window", "rr_curve", "plot", "histograms", "output", "format"])]
     pub tile: Option<String>,
     /// The folder for the parts of --tile (created if missing; one rqa-part-IIII-of-NNNN.json
     /// per part).
@@ -231,7 +231,7 @@ pub struct RqaArgs {
     /// input and options) then compute with this ε instead of each searching again, and
     /// rqa-merge prints the single run's result, byte for byte.
     #[arg(long, value_name = "DIR",
-          conflicts_with_all = ["tile", "joint", "window", "rr_curve", "plot", "histograms", "output"])]
+          conflicts_with_all = ["tile", "joint", "window", "rr_curve", "plot", "histograms", "output", "format"])]
     pub resolve_epsilon: Option<PathBuf>,
     /// A surrogate test of every measure.
     #[command(flatten)]
@@ -464,7 +464,18 @@ impl RqaArgs {
         dim: Choice,
         delay: Choice,
     ) -> Result<(Option<Series>, Points, Option<Value>), CliError> {
-        let table = read_data(bytes, &self.read_options()).map_err(|e| table_error(file, &e))?;
+        if self.limit == Some(0) {
+            return Err(CliError::usage(
+                "--limit 0: at least one data row is needed",
+            ));
+        }
+        let table = read_data(bytes, &self.read_options()).map_err(|e| match e {
+            TableError::NoData { .. } if self.skip > 0 => CliError::usage(format!(
+                "--skip {}: {file} has no data rows after the first {}",
+                self.skip, self.skip
+            )),
+            e => table_error(file, &e),
+        })?;
         let width = table.columns.len();
         let pick = |c: usize| -> Result<Vec<f64>, CliError> {
             if c == 0 || c > width {

@@ -44,7 +44,7 @@ pub(crate) fn write_epsilon(
 ) -> Result<PathBuf, CliError> {
     let path = dir.join(EPSILON_NAME);
     let mut outputs = Outputs::new();
-    let id = outputs.plan("--resolve-epsilon", &path)?;
+    let id = outputs.plan_in_folder("--resolve-epsilon", dir, EPSILON_NAME)?;
     let epsilon = resolve_epsilon(x, settings, &Progress::new())?;
     eprintln!("rqa: epsilon = {epsilon}");
     let text = json_text(&json!({
@@ -128,7 +128,7 @@ pub(crate) fn write_part(
 ) -> Result<PathBuf, CliError> {
     let path = dir.join(part_name(part, parts));
     let mut outputs = Outputs::new();
-    let id = outputs.plan("--partial", &path)?;
+    let id = outputs.plan_in_folder("--partial", dir, &part_name(part, parts))?;
     let with = part_settings(dir, settings, inputs)?;
     refuse_other_analyses(dir, settings, inputs)?;
     let partial = match y {

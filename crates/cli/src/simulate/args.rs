@@ -9,6 +9,23 @@ use crate::models::ModelArgs;
 /// The most samples `simulate` writes (about 2 GB of CSV).
 pub const MAX_SAMPLES: f64 = 2e7;
 
+impl SimulateArgs {
+    /// The adaptive solvers' relative tolerance.
+    pub fn rtol(&self) -> f64 {
+        self.rtol.unwrap_or(1e-10)
+    }
+
+    /// The adaptive solvers' absolute tolerance.
+    pub fn atol(&self) -> f64 {
+        self.atol.unwrap_or(1e-12)
+    }
+
+    /// RK4's step.
+    pub fn step(&self) -> f64 {
+        self.step.unwrap_or(0.001)
+    }
+}
+
 /// The solvers on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum SolverArg {
@@ -42,15 +59,15 @@ pub struct SimulateArgs {
     /// The solver.
     #[arg(long, value_enum, default_value_t = SolverArg::Dop853)]
     pub solver: SolverArg,
-    /// Relative tolerance of the adaptive solvers.
-    #[arg(long, default_value_t = 1e-10, allow_hyphen_values = true)]
-    pub rtol: f64,
-    /// Absolute tolerance of the adaptive solvers.
-    #[arg(long, default_value_t = 1e-12, allow_hyphen_values = true)]
-    pub atol: f64,
-    /// Step of RK4.
-    #[arg(long, default_value_t = 0.001, allow_hyphen_values = true)]
-    pub step: f64,
+    /// Relative tolerance of the adaptive solvers [default: 1e-10].
+    #[arg(long, allow_hyphen_values = true)]
+    pub rtol: Option<f64>,
+    /// Absolute tolerance of the adaptive solvers [default: 1e-12].
+    #[arg(long, allow_hyphen_values = true)]
+    pub atol: Option<f64>,
+    /// Step of RK4 [default: 0.001].
+    #[arg(long, allow_hyphen_values = true)]
+    pub step: Option<f64>,
     /// Sampling step of the output.
     #[arg(long, default_value_t = 0.00418, allow_hyphen_values = true)]
     pub dt: f64,

@@ -53,11 +53,21 @@ fn initial_state<O: Oscillator<N, M>, const N: usize, const M: usize>(
 /// Runs `roadchaos simulate`: checks the arguments and the output paths, integrates, writes
 /// the samples and the sidecar.
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
+    if args.solver == SolverArg::Rk4 && (args.rtol.is_some() || args.atol.is_some()) {
+        return Err(CliError::usage(
+            "--rtol/--atol: the tolerances of the adaptive solvers (dop853, dopri5); --solver rk4 takes --step",
+        ));
+    }
+    if args.solver != SolverArg::Rk4 && args.step.is_some() {
+        return Err(CliError::usage(
+            "--step: the fixed step of --solver rk4; the adaptive solvers choose their steps from --rtol and --atol",
+        ));
+    }
     for (flag, v) in [
         ("--omega", args.omega),
-        ("--rtol", args.rtol),
-        ("--atol", args.atol),
-        ("--step", args.step),
+        ("--rtol", args.rtol()),
+        ("--atol", args.atol()),
+        ("--step", args.step()),
         ("--dt", args.dt),
         ("--duration", args.duration),
     ] {
@@ -88,14 +98,14 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     }
     let solver = match args.solver {
         SolverArg::Dop853 => Solver::Dop853 {
-            rtol: args.rtol,
-            atol: args.atol,
+            rtol: args.rtol(),
+            atol: args.atol(),
         },
         SolverArg::Dopri5 => Solver::Dopri5 {
-            rtol: args.rtol,
-            atol: args.atol,
+            rtol: args.rtol(),
+            atol: args.atol(),
         },
-        SolverArg::Rk4 => Solver::Rk4 { step: args.step },
+        SolverArg::Rk4 => Solver::Rk4 { step: args.step() },
     };
     let sampling = Sampling {
         discard: args.transient,
@@ -149,14 +159,23 @@ fn integration_error(e: roadchaos_escape::ExperimentError, args: &SimulateArgs) 
     match e {
         roadchaos_escape::ExperimentError::Ode(_) => {
             let solver = match args.solver {
-                SolverArg::Rk4 => format!("--solver rk4 --step {}", args.step),
-                _ => format!("--rtol {} --atol {}", args.rtol, args.atol),
+                SolverArg::Rk4 => format!("--solver rk4 --step {}", args.step()),
+                _ => format!("--rtol {} --atol {}", args.rtol(), args.atol()),
             };
             CliError::compute(format!(
                 "{solver} over --transient {} + --duration {}: {e}; loosen the tolerances or shorten the run",
                 args.transient, args.duration
             ))
         }
+        roadchaos_escape::ExperimentError::DoesNotFit { name, .. } => {
+            CliError::usage(format!("--{name}: {e}"))
+        }
+        roadchaos_escape::ExperimentError::TooManySteps { .. } => CliError::usage(format!(
+            "--transient {} + --duration {} at --step {}: {e}",
+            args.transient,
+            args.duration,
+            args.step()
+        )),
         e => e.into(),
     }
 }

@@ -7,7 +7,7 @@ mod args;
 
 pub use args::{SweepArgs, axes};
 
-use roadchaos_escape::sweep;
+use roadchaos_escape::{MIN_PERIODS, sweep};
 use roadchaos_files::plot::{Axes, class_raster, svg_layers};
 use roadchaos_files::{Outputs, json_text, sweep_table};
 
@@ -68,6 +68,13 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         sweep_memory(points_total).div_ceil(1 << 20)
     );
     let omegas: Vec<f64> = rows.clone().map(|r| wi.value(r)).collect();
+    let raised_below = MIN_PERIODS as f64 * std::f64::consts::TAU / args.time;
+    if omegas.iter().any(|&w| w < raised_below) {
+        eprintln!(
+            "sweep: --time {} is shorter than {MIN_PERIODS} forcing periods for omega < {raised_below:.4}; those points run {MIN_PERIODS} periods (the classification needs them)",
+            args.time
+        );
+    }
     let amps = ai.values();
     let progress = Progress::new();
     let points = with_progress_bar(

@@ -8,19 +8,27 @@ use super::Tile;
 use crate::error::CliError;
 
 /// An exclusive lock on a tile (an OS file lock on a hidden lock file, released when the
-/// process ends, however it ends). Dropping it removes the lock file, and the output folder if
-/// taking the lock created it and nothing else was put there.
+/// process ends, however it ends). Dropping it removes the lock file, and the folders that
+/// taking the lock created (the output folder and any missing above it) where nothing else was
+/// put there.
 pub struct TileLock {
     _file: fs::File,
     path: PathBuf,
-    created: Option<PathBuf>,
+    /// Innermost first.
+    created: Vec<PathBuf>,
 }
 
 impl TileLock {
     /// Takes the tile's lock, or says which file another process holds.
     pub fn acquire(tile: &Tile) -> Result<Self, CliError> {
         let path = tile.lock_path();
-        let created = (!tile.out.exists()).then(|| tile.out.clone());
+        let created: Vec<PathBuf> = tile
+            .out
+            .ancestors()
+            .filter(|d| !d.as_os_str().is_empty())
+            .take_while(|d| !d.exists())
+            .map(PathBuf::from)
+            .collect();
         fs::create_dir_all(&tile.out)
             .map_err(|e| CliError::output(format!("--out {}: {e}", tile.out.display())))?;
         let f = fs::OpenOptions::new()
@@ -59,8 +67,10 @@ impl TileLock {
 impl Drop for TileLock {
     fn drop(&mut self) {
         let _ = fs::remove_file(&self.path);
-        if let Some(dir) = &self.created {
-            let _ = fs::remove_dir(dir);
+        for dir in &self.created {
+            if fs::remove_dir(dir).is_err() {
+                break;
+            }
         }
     }
 }

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use roadchaos_files::{Outputs, json_text, read_written, sha256_hex};
 use serde_json::{Value, json};
 
-use super::{FORMAT_VERSION, TileKind, differences, rows_of_tile, tile_path};
+use super::{FORMAT_VERSION, MAX_TILES, TileKind, differences, rows_of_tile, tile_path};
 use crate::error::CliError;
 
 /// A tile's sidecar, checked against its kind and its place in the tiling:
@@ -115,9 +115,9 @@ pub fn merge(
     plot: Option<&Path>,
 ) -> Result<PathBuf, CliError> {
     let command = format!("{}-merge", kind.name);
-    if n == 0 {
+    if n == 0 || n > MAX_TILES {
         return Err(CliError::usage(format!(
-            "{command}: the number of tiles must be >= 1"
+            "{command}: the number of tiles must lie in [1, {MAX_TILES}], got {n}"
         )));
     }
     let path = out.join(format!("{}.csv", kind.name));
@@ -130,7 +130,7 @@ pub fn merge(
     }
     let csv_id = outputs.plan(&command, &path)?;
     let json_id = outputs.plan(&command, &path.with_extension("json"))?;
-    let plot_id = plot.map(|p| outputs.plan("--plot", p)).transpose()?;
+    let plot_id = plot.map(|p| outputs.plan_svg("--plot", p)).transpose()?;
     let mut body = kind.columns.join(",");
     body.push('\n');
     let mut first: Option<Value> = None;

@@ -55,9 +55,14 @@ pub fn rows_of_tile(rows: usize, i: usize, n: usize) -> Range<usize> {
     at(i)..at(i + 1)
 }
 
+/// The file name of tile `i` of `n`.
+fn tile_name(i: usize, n: usize) -> String {
+    format!("tile-{i:04}-of-{n:04}.csv")
+}
+
 /// The file of tile `i` of `n`.
 pub fn tile_path(out: &Path, i: usize, n: usize) -> PathBuf {
-    out.join(format!("tile-{i:04}-of-{n:04}.csv"))
+    out.join(tile_name(i, n))
 }
 
 /// One tile of a grid run: where it goes and the settings that make it.
@@ -162,9 +167,9 @@ impl Tile {
         overwrite: bool,
     ) -> Result<Option<(TileOutputs, TileLock)>, CliError> {
         let planned = TileOutputs {
-            table: outputs.plan("--out", &self.csv_path())?,
+            table: outputs.plan_in_folder("--out", &self.out, &tile_name(self.index, self.of))?,
             sidecar: outputs.plan("--out", &self.sidecar_path())?,
-            plot: plot.map(|p| outputs.plan("--plot", p)).transpose()?,
+            plot: plot.map(|p| outputs.plan_svg("--plot", p)).transpose()?,
         };
         Ok(self
             .claim(overwrite, planned.plot.is_some())?
@@ -252,15 +257,22 @@ fn differences(theirs: &Value, ours: &Value) -> String {
     out.join("; ")
 }
 
-/// The tile `i/n` of `--tile` (`0 <= i < n`).
+/// The most tiles a grid is split into (a Slurm array's usual ceiling is far below).
+pub const MAX_TILES: usize = 100_000;
+
+/// The tile `i/n` of `--tile` (`0 <= i < n <= MAX_TILES`).
 pub fn tile_of(s: &str) -> Result<(usize, usize), CliError> {
-    let bad = || CliError::usage(format!("--tile {s:?}: expected i/n with 0 <= i < n"));
+    let bad = || {
+        CliError::usage(format!(
+            "--tile {s:?}: expected i/n with 0 <= i < n <= {MAX_TILES}"
+        ))
+    };
     let (i, n) = s.split_once('/').ok_or_else(bad)?;
     let (i, n): (usize, usize) = (
         i.trim().parse().map_err(|_| bad())?,
         n.trim().parse().map_err(|_| bad())?,
     );
-    if n == 0 || i >= n {
+    if n == 0 || i >= n || n > MAX_TILES {
         return Err(bad());
     }
     Ok((i, n))

@@ -142,8 +142,8 @@ const CASES: &[Case] = &[
     case(
         &[RQA, "{in}", "--eps", "0.1", "--skip", "10"],
         SERIES,
-        3,
-        "no data rows after skipping 10",
+        2,
+        "--skip 10: ",
     ),
     case(
         &[RQA, "{in}", "--eps", "0.1", "--skip", "2"],
@@ -169,14 +169,14 @@ const CASES: &[Case] = &[
             "18446744073709551615",
         ],
         SERIES,
-        3,
-        "no data rows",
+        2,
+        "has no data rows after the first 18446744073709551615",
     ),
     case(
         &[RQA, "{in}", "--eps", "0.1", "--limit", "0"],
         SERIES,
-        3,
-        "no data rows",
+        2,
+        "--limit 0: at least one data row is needed",
     ),
     case(
         &[
@@ -963,7 +963,7 @@ const CASES: &[Case] = &[
         &["sweep-merge", "{dir}", "0"],
         b"",
         2,
-        "the number of tiles must be >= 1",
+        "the number of tiles must lie in [1, 100000], got 0",
     ),
     case(
         &["sweep-merge", "{dir}/none", "2"],
@@ -1000,45 +1000,82 @@ fn every_bad_input_is_refused_with_its_code_and_leaves_nothing() {
     run_cases(CASES);
 }
 
+/// One case as a command line, split at spaces (`{in}` is the input file, `{dir}` the case's
+/// folder), with its exit code and a part of its message.
+pub struct Line {
+    command: &'static str,
+    code: i32,
+    message: &'static str,
+}
+
+pub const fn line(command: &'static str, code: i32, message: &'static str) -> Line {
+    Line {
+        command,
+        code,
+        message,
+    }
+}
+
 /// Runs every case in a fresh folder: its exit code, a message holding its text, and no file
 /// left behind (not even a hidden temporary one or an empty folder).
 pub fn run_cases(cases: &[Case]) {
-    let mut failures = Vec::new();
-    for (k, c) in cases.iter().enumerate() {
-        let dir = tempfile::tempdir().unwrap();
-        let input = dir.path().join("in.csv");
-        std::fs::write(&input, c.input).unwrap();
-        let before = files_under(dir.path());
-        let fill = |a: &str| {
-            a.replace("{in}", input.to_str().unwrap())
-                .replace("{dir}", dir.path().to_str().unwrap())
-        };
-        let args: Vec<String> = c.args.iter().map(|a| fill(a)).collect();
-        let o = Command::new(env!("CARGO_BIN_EXE_roadchaos"))
-            .args(&args)
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&o.stderr);
-        let after = files_under(dir.path());
-        if o.status.code() != Some(c.code) || !err.contains(c.message) || after != before {
-            failures.push(format!(
-                "case {k} {:?}: exit {:?} (want {}), stderr {err:?} (want {:?}), new files {:?}",
-                c.args,
-                o.status.code(),
-                c.code,
-                c.message,
-                after
-                    .iter()
-                    .filter(|p| !before.contains(p))
-                    .collect::<Vec<_>>()
-            ));
-        }
+    let failures: Vec<String> = cases
+        .iter()
+        .enumerate()
+        .filter_map(|(k, c)| check(k, c.args, c.input, c.code, c.message))
+        .collect();
+    report(failures, cases.len());
+}
+
+/// [`run_cases`] for cases written as command lines, each with `input` as its input file.
+pub fn run_lines(lines: &[Line], input: &[u8]) {
+    let failures: Vec<String> = lines
+        .iter()
+        .enumerate()
+        .filter_map(|(k, l)| {
+            let args: Vec<&str> = l.command.split(' ').collect();
+            check(k, &args, input, l.code, l.message)
+        })
+        .collect();
+    report(failures, lines.len());
+}
+
+/// Runs one case in a fresh folder: what is wrong with its outcome, if anything.
+fn check(k: usize, args: &[&str], input: &[u8], code: i32, message: &str) -> Option<String> {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("in.csv");
+    std::fs::write(&path, input).unwrap();
+    let before = files_under(dir.path());
+    let fill = |a: &str| {
+        a.replace("{in}", path.to_str().unwrap())
+            .replace("{dir}", dir.path().to_str().unwrap())
+    };
+    let filled: Vec<String> = args.iter().map(|a| fill(a)).collect();
+    let o = Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+        .args(&filled)
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    let after = files_under(dir.path());
+    if o.status.code() == Some(code) && err.contains(message) && after == before {
+        return None;
     }
+    Some(format!(
+        "case {k} {args:?}: exit {:?} (want {code}), stderr {err:?} (want {message:?}), new files {:?}",
+        o.status.code(),
+        after
+            .iter()
+            .filter(|p| !before.contains(p))
+            .collect::<Vec<_>>()
+    ))
+}
+
+fn report(failures: Vec<String>, cases: usize) {
     assert!(
         failures.is_empty(),
-        "{} of {} cases:\n{}",
+        "{} of {cases} cases:\n{}",
         failures.len(),
-        cases.len(),
         failures.join("\n")
     );
 }

@@ -12,6 +12,26 @@ pub enum OutputError {
         /// The option (`--output`, `--out`, …).
         flag: String,
     },
+    /// Standard output (`-`) where a folder of several files is asked for.
+    #[error("{flag} -: names a folder of several files here; standard output takes one file")]
+    StdoutFolder {
+        /// The option.
+        flag: String,
+    },
+    /// A file name whose extension does not match the format written.
+    #[error(
+        "{flag} {path}: the file is {format}; name it *.{extension} (or - for standard output)"
+    )]
+    Extension {
+        /// The option.
+        flag: String,
+        /// The path.
+        path: PathBuf,
+        /// The format written.
+        format: &'static str,
+        /// The extension it takes.
+        extension: &'static str,
+    },
     /// The path is a folder.
     #[error("{flag} {path}: is a folder, not a file")]
     IsFolder {

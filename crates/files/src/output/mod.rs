@@ -195,6 +195,45 @@ impl Outputs {
         Ok(OutputId(self.planned.len() - 1))
     }
 
+    /// Plans the file `name` in the folder `dir` that an option names (`--out DIR`): standard
+    /// output (`-`) cannot take a folder of files.
+    pub fn plan_in_folder(
+        &mut self,
+        flag: &str,
+        dir: &Path,
+        name: &str,
+    ) -> Result<OutputId, OutputError> {
+        if dir.as_os_str().is_empty() {
+            return Err(OutputError::Empty { flag: flag.into() });
+        }
+        if dir.as_os_str() == "-" {
+            return Err(OutputError::StdoutFolder { flag: flag.into() });
+        }
+        self.plan(flag, &dir.join(name))
+    }
+
+    /// Plans an SVG output: a regular file (or a new one) is named `*.svg`; standard output,
+    /// FIFOs and devices take any name.
+    pub fn plan_svg(&mut self, flag: &str, path: &Path) -> Result<OutputId, OutputError> {
+        let stream = path.as_os_str() == "-"
+            || fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir());
+        let svg = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+        // the path's own checks first: an input or another output is named as such
+        let id = self.plan(flag, path)?;
+        if !(stream || svg) {
+            self.planned.pop();
+            return Err(OutputError::Extension {
+                flag: flag.into(),
+                path: path.into(),
+                format: "SVG",
+                extension: "svg",
+            });
+        }
+        Ok(id)
+    }
+
     /// Plans the JSON sidecar of the table planned at `table` (its path with the extension
     /// `json`), or none where the table is not a regular file: standard output (`-`), a FIFO, a
     /// device (`--out /dev/null` makes no `/dev/null.json`). A sidecar lives beside its table
@@ -209,7 +248,17 @@ impl Outputs {
         if !regular {
             return Ok(None);
         }
-        self.plan(flag, &table.with_extension("json")).map(Some)
+        let sidecar = table.with_extension("json");
+        if sidecar == table {
+            return Err(OutputError::SameAsOther {
+                flag: flag.into(),
+                path: table.into(),
+                other: "its own JSON sidecar (the table's name with .json): name the table *.csv"
+                    .into(),
+            });
+        }
+        self.plan(&format!("the sidecar of {flag}"), &sidecar)
+            .map(Some)
     }
 
     /// Checks that a file can be made in `folder`, by making one and removing it.
@@ -256,7 +305,7 @@ impl Outputs {
                     .unwrap_or_default();
                 let prefix = format!(".{name}.");
                 let mut b = tempfile::Builder::new();
-                b.prefix(&prefix).suffix(".tmp");
+                b.prefix(&prefix).rand_bytes(STAGED_RANDOM).suffix(".tmp");
                 #[cfg(unix)]
                 {
                     use std::os::unix::fs::PermissionsExt;
@@ -361,7 +410,12 @@ impl Drop for Outputs {
     }
 }
 
-/// Removes the hidden staged copies of `target` (`.NAME.*.tmp` beside it) that a run killed
+/// The random characters of a staged copy's name (`.NAME.XXXXXXXX.tmp`; copies of earlier
+/// versions have six).
+const STAGED_RANDOM: usize = 8;
+
+/// Removes the hidden staged copies of `target` (`.NAME.XXXXXXXX.tmp` beside it, not those of
+/// `NAME.json`) that a run killed
 /// while writing left behind. [`Outputs::commit`] calls it once `target` itself is in place, so
 /// that a rerun leaves the folder as an uninterrupted run does; a run writing the same file at
 /// the same moment loses its staged copy and fails with a write error, never in silence.
@@ -373,7 +427,13 @@ pub fn remove_staged_copies(target: &Path) {
     for e in entries.flatten() {
         let staged = e.file_name();
         let staged = staged.to_string_lossy();
-        if staged.starts_with(&prefix) && staged.ends_with(".tmp") {
+        let copy = staged
+            .strip_prefix(&prefix)
+            .and_then(|rest| rest.strip_suffix(".tmp"))
+            .is_some_and(|random| {
+                random.len() >= 6 && random.chars().all(|c| c.is_ascii_alphanumeric())
+            });
+        if copy {
             let _ = fs::remove_file(e.path());
         }
     }
@@ -389,174 +449,4 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), String> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn leftovers(dir: &Path) -> Vec<String> {
-        fs::read_dir(dir)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect()
-    }
-
-    #[test]
-    fn replaces_and_leaves_no_temp() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("out.txt");
-        write_atomic(&path, b"one").unwrap();
-        write_atomic(&path, b"two").unwrap();
-        assert_eq!(fs::read_to_string(&path).unwrap(), "two");
-        assert_eq!(leftovers(dir.path()), vec!["out.txt".to_string()]);
-    }
-
-    #[cfg(unix)]
-    #[test]
-    fn links_are_followed_and_devices_written_through() {
-        use std::os::unix::fs::PermissionsExt;
-        let dir = tempfile::tempdir().unwrap();
-        let target = dir.path().join("target.txt");
-        fs::write(&target, "old").unwrap();
-        fs::set_permissions(&target, fs::Permissions::from_mode(0o640)).unwrap();
-        let link = dir.path().join("link.txt");
-        std::os::unix::fs::symlink("target.txt", &link).unwrap();
-        write_atomic(&link, b"new").unwrap();
-        assert!(
-            fs::symlink_metadata(&link)
-                .unwrap()
-                .file_type()
-                .is_symlink()
-        );
-        assert_eq!(fs::read_to_string(&target).unwrap(), "new");
-        assert_eq!(
-            fs::metadata(&target).unwrap().permissions().mode() & 0o777,
-            0o640
-        );
-        // a dangling link makes its target
-        let dangling = dir.path().join("dangling");
-        std::os::unix::fs::symlink("made.txt", &dangling).unwrap();
-        write_atomic(&dangling, b"x").unwrap();
-        assert_eq!(
-            fs::read_to_string(dir.path().join("made.txt")).unwrap(),
-            "x"
-        );
-        // a character device is written through, not replaced
-        write_atomic(Path::new("/dev/null"), b"discarded").unwrap();
-        assert!(!fs::metadata("/dev/null").unwrap().is_file());
-        // a FIFO is written through (a reader on the other end gets the bytes) and stays a FIFO
-        let fifo = dir.path().join("pipe");
-        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
-        if made.is_ok_and(|s| s.success()) {
-            let reader = {
-                let fifo = fifo.clone();
-                std::thread::spawn(move || fs::read(fifo).unwrap())
-            };
-            write_atomic(&fifo, b"through the pipe").unwrap();
-            assert_eq!(reader.join().unwrap(), b"through the pipe");
-            use std::os::unix::fs::FileTypeExt;
-            assert!(fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
-        }
-        // a loop of links is an error
-        let (a, b) = (dir.path().join("a"), dir.path().join("b"));
-        std::os::unix::fs::symlink(&b, &a).unwrap();
-        std::os::unix::fs::symlink(&a, &b).unwrap();
-        assert!(
-            write_atomic(&a, b"x")
-                .unwrap_err()
-                .contains("symbolic links")
-        );
-    }
-
-    #[test]
-    fn checks_before_the_work() {
-        let dir = tempfile::tempdir().unwrap();
-        let input = dir.path().join("in.csv");
-        fs::write(&input, "1\n").unwrap();
-        let mut o = Outputs::new();
-        o.input(&input);
-        assert!(matches!(
-            o.plan("-o", Path::new("")),
-            Err(OutputError::Empty { .. })
-        ));
-        assert!(matches!(
-            o.plan("-o", dir.path()),
-            Err(OutputError::IsFolder { .. })
-        ));
-        assert!(matches!(
-            o.plan("-o", &input),
-            Err(OutputError::SameAsInput { .. })
-        ));
-        let file_as_folder = input.join("x.csv");
-        assert!(matches!(
-            o.plan("-o", &file_as_folder),
-            Err(OutputError::NotWritable { .. })
-        ));
-        #[cfg(target_os = "linux")]
-        assert!(matches!(
-            o.plan("--out", Path::new("/proc/roadchaos/x.csv")),
-            Err(OutputError::NotWritable { .. })
-        ));
-        o.plan("-o", Path::new("-")).unwrap();
-        assert!(matches!(
-            o.plan("--plot", Path::new("-")),
-            Err(OutputError::SameAsOther { .. })
-        ));
-        let a = dir.path().join("sub/../a.csv");
-        o.plan("-o", &a).unwrap();
-        let e = o
-            .plan("--histograms", &dir.path().join("a.csv"))
-            .unwrap_err();
-        assert!(e.to_string().contains("same file as -o"), "{e}");
-    }
-
-    /// A failure after the first output was staged leaves nothing: no file, no temporary file,
-    /// no folder the run made.
-    #[test]
-    fn a_failed_run_leaves_nothing() {
-        let dir = tempfile::tempdir().unwrap();
-        let first = dir.path().join("new/deeper/a.json");
-        let second = dir.path().join("b/c.png");
-        let mut o = Outputs::new();
-        let ia = o.plan("--out", &first).unwrap();
-        let ib = o.plan("--plot", &second).unwrap();
-        o.write(ia, b"{}").unwrap();
-        // the second output's folder turns into a file between the plan and the write
-        fs::write(dir.path().join("b"), "in the way").unwrap();
-        assert!(matches!(
-            o.write(ib, b"png"),
-            Err(OutputError::Write { .. })
-        ));
-        drop(o);
-        assert_eq!(leftovers(dir.path()), vec!["b".to_string()]);
-    }
-
-    /// A folder another process makes between the plan and the write (array tasks writing their
-    /// parts into one new folder) is used, and left in place when this run then fails.
-    #[test]
-    fn a_folder_made_meanwhile_by_another_process_is_used_and_kept() {
-        let dir = tempfile::tempdir().unwrap();
-        let parts = dir.path().join("parts");
-        let (a, b) = (parts.join("part-0.json"), dir.path().join("x/y.json"));
-        let mut o = Outputs::new();
-        let ia = o.plan("--partial", &a).unwrap();
-        let ib = o.plan("--out", &b).unwrap();
-        // the other task was first
-        fs::create_dir(&parts).unwrap();
-        fs::write(parts.join("part-1.json"), "{}").unwrap();
-        o.write(ia, b"{}").unwrap();
-        fs::write(dir.path().join("x"), "in the way").unwrap();
-        assert!(o.write(ib, b"{}").is_err());
-        drop(o);
-        assert_eq!(leftovers(&parts), vec!["part-1.json".to_string()]);
-        // and a run that succeeds writes into it
-        let mut o = Outputs::new();
-        let ia = o.plan("--partial", &a).unwrap();
-        o.write(ia, b"{}").unwrap();
-        o.commit().unwrap();
-        let mut names = leftovers(&parts);
-        names.sort();
-        assert_eq!(
-            names,
-            vec!["part-0.json".to_string(), "part-1.json".to_string()]
-        );
-    }
-}
+mod tests;

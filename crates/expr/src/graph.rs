@@ -348,6 +348,39 @@ impl Graph {
         values[id.index()]
     }
 
+    /// Copies what `roots` need into `dst` through its constructors (so that constants fold
+    /// and equal nodes merge), each variable `v` made by `vars(dst, v)`: a variable of `dst`, or
+    /// a constant where a parameter takes its value. Returns the roots' nodes in `dst`.
+    pub fn copy_into(
+        &self,
+        roots: &[NodeId],
+        dst: &mut Graph,
+        vars: &mut dyn FnMut(&mut Graph, u32) -> NodeId,
+    ) -> Vec<NodeId> {
+        let last = roots.iter().map(|r| r.index()).max().map_or(0, |m| m + 1);
+        let mut at: Vec<NodeId> = Vec::with_capacity(last);
+        for node in &self.nodes[..last] {
+            let m = |id: NodeId| at[id.index()];
+            let new = match *node {
+                Node::Const(bits) => dst.num(f64::from_bits(bits)),
+                Node::Var(v) => vars(dst, v),
+                Node::Neg(a) => dst.neg(m(a)),
+                Node::Add(a, b) => dst.add(m(a), m(b)),
+                Node::Sub(a, b) => dst.sub(m(a), m(b)),
+                Node::Mul(a, b) => dst.mul(m(a), m(b)),
+                Node::Div(a, b) => dst.div(m(a), m(b)),
+                Node::Pow(a, b) => dst.pow(m(a), m(b)),
+                Node::Powi(a, n) => dst.powi(m(a), n),
+                Node::Fun(f, a) => dst.fun(f, m(a)),
+                Node::Min(a, b) => dst.min(m(a), m(b)),
+                Node::Max(a, b) => dst.max(m(a), m(b)),
+                Node::Select(c, [l, r, t, e]) => dst.select(c, m(l), m(r), m(t), m(e)),
+            };
+            at.push(new);
+        }
+        roots.iter().map(|r| at[r.index()]).collect()
+    }
+
     /// Whether `id` depends on the variable `var`.
     pub fn depends_on(&self, id: NodeId, var: u32) -> bool {
         let mut uses = vec![false; id.index() + 1];

@@ -269,6 +269,11 @@ impl Tape {
                 Op::Add => (0..L).for_each(|l| r[l] = a[l] + b[l]),
                 Op::Sub => (0..L).for_each(|l| r[l] = a[l] - b[l]),
                 Op::Mul => (0..L).for_each(|l| r[l] = a[l] * b[l]),
+                Op::Neg => (0..L).for_each(|l| r[l] = -a[l]),
+                Op::Div => (0..L).for_each(|l| r[l] = a[l] / b[l]),
+                Op::Powi(2) => (0..L).for_each(|l| r[l] = a[l] * a[l]),
+                Op::Powi(n) => (0..L).for_each(|l| r[l] = a[l].powi(n)),
+                Op::Fun(f) => fun_lanes(f, &a, &mut r),
                 op => (0..L).for_each(|l| r[l] = apply(op, a[l], b[l], 0.0, 0.0)),
             }
             regs[ins.dst as usize] = r;
@@ -284,6 +289,28 @@ impl Tape {
         regs: &[[f64; L]],
     ) -> [f64; L] {
         self.load(self.outputs[k], s, regs)
+    }
+}
+
+/// `f` on every lane, the function chosen once for all of them.
+#[inline(always)]
+fn fun_lanes<const L: usize>(f: Fun, a: &[f64; L], r: &mut [f64; L]) {
+    macro_rules! each {
+        ($m:ident) => {
+            (0..L).for_each(|l| r[l] = a[l].$m())
+        };
+    }
+    match f {
+        Fun::Sin => each!(sin),
+        Fun::Cos => each!(cos),
+        Fun::Tan => each!(tan),
+        Fun::Exp => each!(exp),
+        Fun::Ln => each!(ln),
+        Fun::Sqrt => each!(sqrt),
+        Fun::Abs => each!(abs),
+        Fun::Tanh => each!(tanh),
+        Fun::Sinh => each!(sinh),
+        Fun::Cosh => each!(cosh),
     }
 }
 

@@ -71,11 +71,14 @@ fn closed_forms_exactly() {
         let p = g.powi(x, n);
         let d = derivative(&mut g, p, 0);
         let v = std::hint::black_box(1.7f64);
-        assert_eq!(g.eval(d, &[v]), f64::from(n) * v.powi(std::hint::black_box(n - 1)));
+        assert_eq!(
+            g.eval(d, &[v]).to_bits(),
+            (f64::from(n) * v.powi(std::hint::black_box(n - 1))).to_bits()
+        );
     }
     let s = parse("sin(x)", &["x"], &mut g).unwrap();
     let d = derivative(&mut g, s, 0);
-    assert_eq!(g.eval(d, &[0.4]), 0.4f64.cos());
+    assert_eq!(g.eval(d, &[0.4]).to_bits(), 0.4f64.cos().to_bits());
     // d/dx exp(x) is the same node
     let e = parse("exp(x)", &["x"], &mut g).unwrap();
     assert_eq!(derivative(&mut g, e, 0), e);
@@ -96,4 +99,24 @@ fn equal_subexpressions_are_one_node_and_neutral_elements_go() {
     assert_eq!(one, g.var(0));
     let folded = parse("2*3 + sin(0)", &[], &mut g).unwrap();
     assert_eq!(g.constant(folded), Some(6.0));
+}
+
+#[test]
+fn a_copy_with_parameters_as_constants_folds_them() {
+    let mut g = Graph::new();
+    let e = parse("-beta*v - x + x^2 + 0*beta", &["x", "v", "beta"], &mut g).unwrap();
+    let mut h = Graph::new();
+    let roots = g.copy_into(&[e], &mut h, &mut |h, v| match v {
+        2 => h.num(0.25),
+        v => h.var(v),
+    });
+    for (x, v) in [(0.3, -1.0), (1.5, 2.0)] {
+        assert_eq!(
+            h.eval(roots[0], &[x, v]).to_bits(),
+            g.eval(e, &[x, v, 0.25]).to_bits()
+        );
+    }
+    // -0.25 folded, beta gone
+    assert!(!h.depends_on(roots[0], 2));
+    assert!(h.nodes().len() < g.nodes().len());
 }

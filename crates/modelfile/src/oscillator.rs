@@ -1,0 +1,292 @@
+//! [`FileOscillator`]: a model file's oscillator for every experiment of `roadchaos-escape`,
+//! its batches evaluating the tapes for [`LANES`] lanes at once (the shared phase — the
+//! forcing's terms of time — once per call), its registers in a per-thread scratch.
+
+use std::cell::RefCell;
+use std::sync::Arc;
+
+use roadchaos_escape::{LANES, Oscillator};
+use roadchaos_expr::{SharedValues, Tape};
+use roadchaos_ode::{BatchSystem, Jacobian, System};
+
+use crate::compile::Compiled;
+use crate::error::ModelFileError;
+use crate::spec::ModelFile;
+
+thread_local! {
+    /// The lane registers of the calls on this thread (grown once to the largest tape).
+    static LANE_REGISTERS: RefCell<Vec<[f64; LANES]>> = const { RefCell::new(Vec::new()) };
+    /// The registers of one-trajectory calls.
+    static ONE_REGISTERS: RefCell<Vec<[f64; 1]>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Runs `tape` on `L` lanes with the inputs `set` writes into the registers, then `get` reads
+/// the outputs.
+#[inline(always)]
+fn run<const L: usize, R>(
+    scratch: &'static std::thread::LocalKey<RefCell<Vec<[f64; L]>>>,
+    tape: &Tape,
+    shared: &SharedValues,
+    set: impl FnOnce(&mut [[f64; L]]),
+    get: impl FnOnce(&Tape, &[[f64; L]]) -> R,
+) -> R {
+    scratch.with_borrow_mut(|regs| {
+        if regs.len() < tape.registers() {
+            regs.resize(tape.registers(), [0.0; L]);
+        }
+        set(regs);
+        tape.lanes(shared, regs);
+        get(tape, regs)
+    })
+}
+
+/// A model file's oscillator at one set of parameter values, with `N` states (`M = 2N`).
+///
+/// ```
+/// use roadchaos_escape::Oscillator;
+/// use roadchaos_modelfile::{FileOscillator, ModelFile};
+/// let file = ModelFile::parse(r#"
+/// [parameters]
+/// delta = 0.1
+/// [[state]]
+/// name = "x"
+/// rate = "v"
+/// [[state]]
+/// name = "v"
+/// rate = "-delta*v - x + x^2 + a*sin(omega*t)"
+/// [escape]
+/// margin = "x - 2"
+/// [well]
+/// margin = "max(x - 1, v^2/2 + x^2/2 - x^3/3 - 1/6)"
+/// "#).unwrap();
+/// let ht: FileOscillator<2, 4> = FileOscillator::new(&file, &[("delta", 0.2)]).unwrap();
+/// assert!(ht.in_well(0.0, 0.0) && !ht.in_well(1.1, 0.0));
+/// assert!(ht.escaped(&[2.01, 0.0]) && !ht.escaped(&[1.9, 5.0]));
+/// ```
+#[derive(Debug, Clone)]
+pub struct FileOscillator<const N: usize, const M: usize> {
+    compiled: Arc<Compiled>,
+    names: [&'static str; N],
+    rest: [f64; N],
+}
+
+impl<const N: usize, const M: usize> FileOscillator<N, M> {
+    /// The oscillator of `file` with the parameters `overrides` changed from their defaults;
+    /// refused where `N` is not the file's number of states or `M` is not `2N`.
+    pub fn new(file: &ModelFile, overrides: &[(&str, f64)]) -> Result<Self, ModelFileError> {
+        if file.dimension() != N || M != 2 * N {
+            return Err(ModelFileError::at(
+                file.text(),
+                0,
+                format!("the model has {} states, not {N}", file.dimension()),
+            ));
+        }
+        let values = file
+            .values(overrides)
+            .map_err(|m| ModelFileError::at(file.text(), 0, m))?;
+        let compiled = file.compile(&values)?;
+        let names = std::array::from_fn(|k| {
+            let s = &file.states()[k];
+            let label = match &s.unit {
+                Some(u) => format!("{} [{u}]", s.name),
+                None => s.name.clone(),
+            };
+            // the trait's names are 'static: one small string per state and loaded model
+            &*Box::leak(label.into_boxed_str())
+        });
+        let rest = std::array::from_fn(|k| file.rest()[k]);
+        Ok(Self {
+            compiled,
+            names,
+            rest,
+        })
+    }
+
+    /// A margin tape on the state `y` (registers `1..1 + N`), on the stack where it is small.
+    fn margin(&self, tape: &Tape, y: &[f64]) -> f64 {
+        const SMALL: usize = 32;
+        let shared = tape.shared(&[0.0, 1.0]);
+        let set = |r: &mut [[f64; 1]]| {
+            for k in 0..N {
+                r[1 + k] = [y[k]];
+            }
+        };
+        if tape.registers() <= SMALL {
+            let mut r = [[0.0; 1]; SMALL];
+            set(&mut r);
+            tape.lanes(&shared, &mut r);
+            return tape.output(0, &shared, &r)[0];
+        }
+        run(&ONE_REGISTERS, tape, &shared, set, |t, r| {
+            t.output(0, &shared, r)[0]
+        })
+    }
+
+    /// The escape margin of `y`.
+    #[inline(always)]
+    fn escape_value(&self, y: &[f64]) -> f64 {
+        match self.compiled.escape_form.value(y) {
+            Some(m) => m,
+            None => self.margin(&self.compiled.escape, y),
+        }
+    }
+}
+
+/// [`LANES`] lanes of a [`FileOscillator`] at one frequency.
+#[derive(Debug, Clone)]
+pub struct FileBatch<const N: usize> {
+    compiled: Arc<Compiled>,
+    omega: f64,
+    a: [f64; LANES],
+}
+
+/// [`FileBatch`] with a tangent vector per lane.
+#[derive(Debug, Clone)]
+pub struct FileTangentBatch<const N: usize>(FileBatch<N>);
+
+/// One trajectory of a [`FileOscillator`].
+#[derive(Debug, Clone)]
+pub struct FileSingle<const N: usize> {
+    compiled: Arc<Compiled>,
+    omega: f64,
+    a: f64,
+}
+
+impl<const N: usize> BatchSystem<N, LANES> for FileBatch<N> {
+    type AtTime = SharedValues;
+    #[inline(always)]
+    fn at_time(&self, t: f64) -> SharedValues {
+        self.compiled.rhs.shared(&[t, self.omega])
+    }
+    #[inline(always)]
+    fn rhs(&self, s: &SharedValues, y: &[[f64; LANES]; N], dy: &mut [[f64; LANES]; N]) {
+        let tape = &self.compiled.rhs;
+        run(
+            &LANE_REGISTERS,
+            tape,
+            s,
+            |r| {
+                r[0] = self.a;
+                r[1..1 + N].copy_from_slice(y);
+            },
+            |t, r| (0..N).for_each(|k| dy[k] = t.output(k, s, r)),
+        );
+    }
+}
+
+impl<const N: usize, const M: usize> BatchSystem<M, LANES> for FileTangentBatch<N> {
+    type AtTime = SharedValues;
+    #[inline(always)]
+    fn at_time(&self, t: f64) -> SharedValues {
+        self.0.compiled.tangent.shared(&[t, self.0.omega])
+    }
+    #[inline(always)]
+    fn rhs(&self, s: &SharedValues, z: &[[f64; LANES]; M], dz: &mut [[f64; LANES]; M]) {
+        let tape = &self.0.compiled.tangent;
+        run(
+            &LANE_REGISTERS,
+            tape,
+            s,
+            |r| {
+                r[0] = self.0.a;
+                r[1..1 + M].copy_from_slice(z);
+            },
+            |t, r| (0..M).for_each(|k| dz[k] = t.output(k, s, r)),
+        );
+    }
+}
+
+impl<const N: usize> System<N> for FileSingle<N> {
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        let tape = &self.compiled.rhs;
+        let shared = tape.shared(&[t, self.omega]);
+        run(
+            &ONE_REGISTERS,
+            tape,
+            &shared,
+            |r| {
+                r[0] = [self.a];
+                for k in 0..N {
+                    r[1 + k] = [y[k]];
+                }
+            },
+            |t, r| (0..N).for_each(|k| dy[k] = t.output(k, &shared, r)[0]),
+        );
+    }
+}
+
+impl<const N: usize> Jacobian<N> for FileSingle<N> {
+    fn jacobian(&self, t: f64, y: &[f64; N], jac: &mut [[f64; N]; N]) {
+        let tape = &self.compiled.jacobian;
+        let shared = tape.shared(&[t, self.omega]);
+        run(
+            &ONE_REGISTERS,
+            tape,
+            &shared,
+            |r| {
+                r[0] = [self.a];
+                for k in 0..N {
+                    r[1 + k] = [y[k]];
+                }
+            },
+            |t, r| {
+                for i in 0..N {
+                    for j in 0..N {
+                        jac[i][j] = t.output(i * N + j, &shared, r)[0];
+                    }
+                }
+            },
+        );
+    }
+}
+
+impl<const N: usize, const M: usize> Oscillator<N, M> for FileOscillator<N, M> {
+    type Batch = FileBatch<N>;
+    type TangentBatch = FileTangentBatch<N>;
+    type Single = FileSingle<N>;
+
+    fn batch(&self, omega: f64, a: [f64; LANES]) -> FileBatch<N> {
+        FileBatch {
+            compiled: Arc::clone(&self.compiled),
+            omega,
+            a,
+        }
+    }
+    fn tangent_batch(&self, omega: f64, a: [f64; LANES]) -> FileTangentBatch<N> {
+        FileTangentBatch(self.batch(omega, a))
+    }
+    fn single(&self, omega: f64, a: f64) -> FileSingle<N> {
+        FileSingle {
+            compiled: Arc::clone(&self.compiled),
+            omega,
+            a,
+        }
+    }
+    fn component_names(&self) -> [&'static str; N] {
+        self.names
+    }
+    #[inline(always)]
+    fn escaped(&self, state: &[f64]) -> bool {
+        self.escape_value(state) > 0.0
+    }
+    #[inline(always)]
+    fn escape_margin(&self, state: &[f64; N]) -> f64 {
+        self.escape_value(state)
+    }
+    fn rest(&self) -> [f64; N] {
+        self.rest
+    }
+    fn basin_state(&self, _omega: f64, _a: f64, q: f64, p: f64) -> [f64; N] {
+        let mut s = self.rest;
+        s[0] = q;
+        s[1] = p;
+        s
+    }
+    fn in_well(&self, q: f64, p: f64) -> bool {
+        let mut s = self.rest;
+        s[0] = q;
+        s[1] = p;
+        self.margin(&self.compiled.well, &s) < 0.0
+    }
+}

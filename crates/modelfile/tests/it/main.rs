@@ -1,0 +1,5 @@
+//! The model file crate's tests: the Helmholtz-Thompson file against the built-in model in
+//! every experiment, and the bad files.
+
+mod bad_files;
+mod helmholtz;

@@ -1,19 +1,46 @@
 //! `--model` and its parameters: which oscillator a subcommand runs, and the dispatch to the
 //! generic experiments.
 
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
 use clap::{Args, ValueEnum};
 use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets};
+use roadchaos_modelfile::{FileOscillator, ModelFile};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
 
-/// The oscillators on the command line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+/// The oscillators on the command line: a built-in one or a model file.
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum ModelArg {
     /// The paper's quarter car (Eqs 7-8, ε = 1), state [y, v, x2, dx2/dτ], road a cos ωτ.
     QuarterCar,
     /// The Helmholtz-Thompson oscillator x'' + β x' + x − x² = a sin ωt, state [x, dx/dt].
     Helmholtz,
+    /// A model file (TOML, docs/models.md).
+    File(PathBuf),
+}
+
+/// `--model`: `quarter-car`, `helmholtz`, or the path of a model file.
+fn model_arg(s: &str) -> Result<ModelArg, String> {
+    match s {
+        "quarter-car" => Ok(ModelArg::QuarterCar),
+        "helmholtz" => Ok(ModelArg::Helmholtz),
+        "" => Err("expected quarter-car, helmholtz or a model file (*.toml)".into()),
+        path => Ok(ModelArg::File(PathBuf::from(path))),
+    }
+}
+
+/// The state sizes of model files the command line runs.
+pub const FILE_STATES: [usize; 3] = [2, 3, 4];
+
+/// A model file read for this run: its text's digest and the parameters it runs with.
+#[derive(Debug, Clone)]
+struct Loaded {
+    file: ModelFile,
+    sha256: String,
+    values: Vec<(String, f64)>,
 }
 
 /// Model variants on the command line.
@@ -34,12 +61,20 @@ impl From<VariantArg> for Variant {
     }
 }
 
-/// The options that choose the oscillator, shared by `simulate`, `sweep` and `basin`.
+/// The options that choose the oscillator, shared by `simulate`, `sweep`, `basin`,
+/// `continue` and `bifurcation`.
 #[derive(Debug, Clone, Args)]
 pub struct ModelArgs {
-    /// The oscillator.
-    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
+    /// The oscillator: quarter-car (the paper's), helmholtz (Helmholtz-Thompson), or the path
+    /// of a model file of 2 to 4 states (TOML; docs/models.md, the gallery in models/).
+    #[arg(long, default_value = "quarter-car", value_parser = model_arg, value_name = "quarter-car|helmholtz|FILE")]
     pub model: ModelArg,
+    /// A model file's parameter, changed from its default: NAME=VALUE (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+    set: Vec<String>,
+    /// The model file, read once.
+    #[arg(skip)]
+    loaded: OnceLock<Loaded>,
     /// Quarter car: which Eq. 8 [default: printed].
     #[arg(long, value_enum)]
     variant: Option<VariantArg>,
@@ -48,12 +83,18 @@ pub struct ModelArgs {
     beta: Option<f64>,
 }
 
-/// A built oscillator, one arm per model.
+/// A built oscillator, one arm per model (a model file's by its number of states).
 pub enum Model {
     /// The quarter car with the paper's parameters.
     QuarterCar(QuarterCarOscillator),
     /// The Helmholtz-Thompson oscillator.
     Helmholtz(HelmholtzThompson),
+    /// A model file of two states.
+    File2(FileOscillator<2, 4>),
+    /// A model file of three states.
+    File3(FileOscillator<3, 6>),
+    /// A model file of four states.
+    File4(FileOscillator<4, 8>),
 }
 
 impl ModelArgs {
@@ -67,22 +108,73 @@ impl ModelArgs {
         self.beta.unwrap_or(0.1)
     }
 
-    /// Builds the oscillator, refusing bad parameters and an option of the other model.
+    /// The model file, read and checked once, with `--set` applied (exit 3 for a bad file,
+    /// naming its line and column; exit 2 for a bad `--set`).
+    fn load(&self, path: &std::path::Path) -> Result<&Loaded, CliError> {
+        if let Some(l) = self.loaded.get() {
+            return Ok(l);
+        }
+        let shown = path.display();
+        let text =
+            std::fs::read(path).map_err(|e| CliError::input(format!("--model {shown}: {e}")))?;
+        if text.len() > roadchaos_modelfile::MAX_FILE {
+            return Err(CliError::input(format!(
+                "--model {shown}: {} bytes, more than a model file's {}",
+                text.len(),
+                roadchaos_modelfile::MAX_FILE
+            )));
+        }
+        let text = String::from_utf8(text)
+            .map_err(|_| CliError::input(format!("--model {shown}: not UTF-8 text")))?;
+        let file = ModelFile::parse(&text)
+            .map_err(|e| CliError::input(format!("--model {shown}: {e}")))?;
+        let mut overrides = Vec::new();
+        for s in &self.set {
+            let bad =
+                || CliError::usage(format!("--set {s:?}: expected NAME=VALUE, e.g. beta=0.2"));
+            let (name, value) = s.split_once('=').ok_or_else(bad)?;
+            let value: f64 = value.trim().parse().map_err(|_| bad())?;
+            overrides.push((name.trim().to_owned(), value));
+        }
+        let refs: Vec<(&str, f64)> = overrides.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        let values = file
+            .values(&refs)
+            .map_err(|m| CliError::usage(format!("--set: {m}")))?;
+        let values = file
+            .parameters()
+            .iter()
+            .map(|p| p.0.clone())
+            .zip(values)
+            .collect();
+        let sha256 = roadchaos_files::sha256_hex(text.as_bytes());
+        Ok(self.loaded.get_or_init(|| Loaded {
+            file,
+            sha256,
+            values,
+        }))
+    }
+
+    /// Builds the oscillator, refusing bad parameters and an option of another model.
     pub fn build(&self) -> Result<Model, CliError> {
-        match (self.model, self.variant, self.beta) {
-            (ModelArg::QuarterCar, _, Some(b)) => {
+        match (&self.model, self.variant, self.beta) {
+            (ModelArg::QuarterCar | ModelArg::File(_), _, Some(b)) => {
                 return Err(CliError::usage(format!(
-                    "--beta {b}: the damping of --model helmholtz; the quarter car's parameters are the paper's"
+                    "--beta {b}: the damping of --model helmholtz; the quarter car's parameters are the paper's, a model file's are set with --set"
                 )));
             }
-            (ModelArg::Helmholtz, Some(_), _) => {
+            (ModelArg::Helmholtz | ModelArg::File(_), Some(_), _) => {
                 return Err(CliError::usage(
                     "--variant: a choice of the quarter car's Eq. 8; give --model quarter-car",
                 ));
             }
             _ => {}
         }
-        match self.model {
+        if !self.set.is_empty() && !matches!(self.model, ModelArg::File(_)) {
+            return Err(CliError::usage(
+                "--set: a model file's parameter; the built-in models take --beta (helmholtz) or --variant (quarter-car)",
+            ));
+        }
+        match &self.model {
             ModelArg::QuarterCar => {
                 QuarterCarOscillator::new(presets::PAPER, self.variant().into())
                     .map(Model::QuarterCar)
@@ -91,12 +183,43 @@ impl ModelArgs {
             ModelArg::Helmholtz => HelmholtzThompson::new(self.beta())
                 .map(Model::Helmholtz)
                 .map_err(|e| CliError::usage(format!("--beta {}: {e}", self.beta()))),
+            ModelArg::File(path) => self.build_file(path),
+        }
+    }
+
+    /// A model file's oscillator at its size.
+    fn build_file(&self, path: &std::path::Path) -> Result<Model, CliError> {
+        let l = self.load(path)?;
+        let values: Vec<(&str, f64)> = l.values.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        let failed = |e: roadchaos_modelfile::ModelFileError| {
+            CliError::usage(format!(
+                "--model {} with --set: {}",
+                path.display(),
+                e.message
+            ))
+        };
+        match l.file.dimension() {
+            2 => FileOscillator::new(&l.file, &values)
+                .map(Model::File2)
+                .map_err(failed),
+            3 => FileOscillator::new(&l.file, &values)
+                .map(Model::File3)
+                .map_err(failed),
+            4 => FileOscillator::new(&l.file, &values)
+                .map(Model::File4)
+                .map_err(failed),
+            n => Err(CliError::input(format!(
+                "--model {}: {n} states; the command line runs model files of {} to {} states",
+                path.display(),
+                FILE_STATES[0],
+                FILE_STATES[FILE_STATES.len() - 1]
+            ))),
         }
     }
 
     /// The model's description for a JSON sidecar.
     pub fn describe(&self) -> Value {
-        match self.model {
+        match &self.model {
             ModelArg::QuarterCar => {
                 let p = presets::PAPER;
                 let variant: Variant = self.variant().into();
@@ -118,53 +241,89 @@ impl ModelArgs {
                 "well": "x < 1 and v^2/2 + x^2/2 - x^3/3 < 1/6",
                 "time_unit": "t",
             }),
+            ModelArg::File(path) => match self.loaded.get() {
+                Some(l) => json!({
+                    "model": "file",
+                    "path": path.display().to_string(),
+                    "name": l.file.name(),
+                    "source": l.file.source(),
+                    "sha256": l.sha256,
+                    "parameters": l.values.iter().map(|(n, v)| (n.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
+                    "states": l.file.states().iter().map(|s| s.name.clone()).collect::<Vec<_>>(),
+                    "text": l.file.text(),
+                    "time_unit": "t",
+                }),
+                None => json!({ "model": "file", "path": path.display().to_string() }),
+            },
         }
     }
 
     /// The model in a few words, for a plot's title.
     pub fn short_name(&self) -> String {
-        match self.model {
+        match &self.model {
             ModelArg::QuarterCar => match Variant::from(self.variant()) {
                 Variant::AsPrinted => "quarter car, Eq. 8 as printed".into(),
                 Variant::Derived => "quarter car, Eq. 8 derived".into(),
             },
             ModelArg::Helmholtz => format!("Helmholtz-Thompson, β = {}", self.beta()),
+            ModelArg::File(path) => match self.loaded.get().and_then(|l| l.file.name()) {
+                Some(name) => name.to_owned(),
+                None => path.display().to_string(),
+            },
+        }
+    }
+
+    /// The names of the first two state components (a model file's; `y`, `v` or `x`, `v`).
+    fn well_names(&self) -> (String, String) {
+        match (&self.model, self.loaded.get()) {
+            (ModelArg::File(_), Some(l)) => (
+                l.file.states()[0].name.clone(),
+                l.file.states()[1].name.clone(),
+            ),
+            (ModelArg::Helmholtz, _) => ("x".into(), "v".into()),
+            _ => ("y".into(), "v".into()),
         }
     }
 
     /// The axis labels of this model's plots: the forcing amplitude, and the basin's two
     /// initial coordinates.
-    pub fn plot_labels(&self) -> (&'static str, &'static str, &'static str) {
-        match self.model {
+    pub fn plot_labels(&self) -> (&'static str, String, String) {
+        match &self.model {
             ModelArg::QuarterCar => (
                 amplitude_label("quarter-car"),
-                "initial y [units of a]",
-                "initial v = dy/dτ [units of a]",
+                "initial y [units of a]".into(),
+                "initial v = dy/dτ [units of a]".into(),
             ),
             ModelArg::Helmholtz => (
                 amplitude_label("helmholtz"),
-                "initial x",
-                "initial v = dx/dt",
+                "initial x".into(),
+                "initial v = dx/dt".into(),
             ),
+            ModelArg::File(_) => {
+                let (q, p) = self.well_names();
+                (
+                    amplitude_label("file"),
+                    format!("initial {q}"),
+                    format!("initial {p}"),
+                )
+            }
         }
     }
 
     /// The names of the well coordinate and its rate in file headers (`y0`/`v0`, `x0`/`v0`).
-    pub fn basin_names(&self) -> (&'static str, &'static str) {
-        match self.model {
-            ModelArg::QuarterCar => ("y0", "v0"),
-            ModelArg::Helmholtz => ("x0", "v0"),
-        }
+    pub fn basin_names(&self) -> (String, String) {
+        let (q, p) = self.well_names();
+        (format!("{q}0"), format!("{p}0"))
     }
 }
 
 /// The forcing amplitude's axis label for a model, by the name its description records
-/// (`"model"`: `quarter-car` or `helmholtz`).
+/// (`"model"`: `quarter-car`, `helmholtz` or `file`).
 pub fn amplitude_label(model: &str) -> &'static str {
-    if model == "helmholtz" {
-        "forcing amplitude F"
-    } else {
-        "road amplitude a"
+    match model {
+        "helmholtz" => "forcing amplitude F",
+        "file" => "forcing amplitude a",
+        _ => "road amplitude a",
     }
 }
 
@@ -174,6 +333,9 @@ macro_rules! with_model {
         match $model {
             $crate::models::Model::QuarterCar(ref $osc) => $body,
             $crate::models::Model::Helmholtz(ref $osc) => $body,
+            $crate::models::Model::File2(ref $osc) => $body,
+            $crate::models::Model::File3(ref $osc) => $body,
+            $crate::models::Model::File4(ref $osc) => $body,
         }
     };
 }

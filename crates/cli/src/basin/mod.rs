@@ -93,14 +93,18 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     let title = format!(
         "Safe basin at ω = {}, {} = {} ({})",
         args.omega,
-        if qn == "y0" { "a" } else { "F" },
+        if qn == "x0" && args.model.model == crate::models::ModelArg::Helmholtz {
+            "F"
+        } else {
+            "a"
+        },
         args.a,
         args.model.short_name()
     );
     let axes = Axes {
         title: &title,
-        x: q_label,
-        y: p_label,
+        x: &q_label,
+        y: &p_label,
         log_x: false,
         log_y: false,
     };
@@ -115,7 +119,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
             Some(_) => Some(svg_layers(&axes, Some(&basin_raster(&b, args.omega)), &[]).map_err(CliError::compute)?),
             None => None,
         };
-        (basin_table(&b, qn, pn), svg, json!({
+        (basin_table(&b, &qn, &pn), svg, json!({
             "omega": args.omega, "a": args.a, "model": args.model.describe(),
             "initial_other_components": fixed,
             "grid": [ya.count, va.count], "horizon": args.time, "step": args.step,

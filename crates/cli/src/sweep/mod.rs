@@ -91,10 +91,11 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
             "Classes from rest, tile {i} of {n} ({})",
             args.model.short_name()
         );
+        let labels = args.model.plot_labels();
         let axes = Axes {
             title: &title,
             x: "forcing frequency ω",
-            y: args.model.plot_labels().0,
+            y: labels.0,
             log_x: false,
             log_y: true,
         };

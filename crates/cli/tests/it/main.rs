@@ -7,6 +7,7 @@ mod common;
 mod corpus;
 mod corpus_runs;
 mod faults;
+mod model_files;
 mod option_values;
 mod plots;
 mod ride;

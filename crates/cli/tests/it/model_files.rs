@@ -1,0 +1,236 @@
+//! `--model FILE`: the Helmholtz-Thompson model file gives the built-in `--model helmholtz`'s
+//! files (sweep and basin byte for byte, the simulation's escape and the continuation's special
+//! points), `--set` changes its parameters, the sidecars record the file, tiles of two files
+//! do not merge, and bad files and options are refused naming the line and column.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+use crate::corpus::{Case, case, run_cases};
+
+const HT: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../models/helmholtz-thompson.toml"
+);
+
+fn roadchaos(dir: &Path, args: &[&str]) -> Output {
+    let o = Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{args:?}: {o:?}");
+    o
+}
+
+#[test]
+fn the_helmholtz_file_gives_the_built_ins_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let grid = [
+        "--omega",
+        "0.6:0.95:4",
+        "--a",
+        "0.01:0.12:12",
+        "--time",
+        "300",
+    ];
+    for (model, out) in [("helmholtz", "b"), (HT, "f")] {
+        roadchaos(
+            d,
+            &[&["sweep", "--model", model, "--out", out][..], &grid].concat(),
+        );
+        let basin = ["basin", "--model", model, "--omega", "0.85", "--a", "0.08"];
+        let axes = ["--y0", "-0.8:1:16", "--v0", "-0.8:0.8:16"];
+        let o = roadchaos(
+            d,
+            &[&basin[..], &axes, &["--out", &format!("{out}.csv")]].concat(),
+        );
+        std::fs::write(d.join(format!("{out}.summary")), o.stdout).unwrap();
+    }
+    let read = |p: &str| std::fs::read(d.join(p)).unwrap();
+    assert_eq!(
+        read("b/tile-0000-of-0001.csv"),
+        read("f/tile-0000-of-0001.csv")
+    );
+    assert_eq!(read("b.csv"), read("f.csv"));
+    let summary = |p: &str| -> serde_json::Value { serde_json::from_slice(&read(p)).unwrap() };
+    let (sb, sf) = (summary("b.summary"), summary("f.summary"));
+    for measure in ["GIM", "LIM", "IF", "escaped"] {
+        assert_eq!(sb[measure], sf[measure], "{measure}");
+    }
+    let side: serde_json::Value = serde_json::from_slice(&read("f.json")).unwrap();
+    let text = std::fs::read_to_string(HT).unwrap();
+    assert_eq!(side["model"]["text"], text.as_str());
+    assert_eq!(side["model"]["sha256"].as_str().unwrap().len(), 64);
+    assert_eq!(side["model"]["parameters"]["beta"], 0.1);
+}
+
+#[test]
+fn set_changes_a_parameter_as_beta_does() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let run = [
+        "simulate",
+        "--omega",
+        "0.85",
+        "--a",
+        "0.15",
+        "--duration",
+        "300",
+    ];
+    roadchaos(
+        d,
+        &[
+            &run[..],
+            &["--model", HT, "--set", "beta=0.2", "--out", "f.csv"],
+        ]
+        .concat(),
+    );
+    roadchaos(
+        d,
+        &[
+            &run[..],
+            &["--model", "helmholtz", "--beta", "0.2", "--out", "b.csv"],
+        ]
+        .concat(),
+    );
+    let escape = |p: &str| {
+        let v: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(d.join(p)).unwrap()).unwrap();
+        v["run"]["escaped_at"].as_f64().unwrap()
+    };
+    let (f, b) = (escape("f.json"), escape("b.json"));
+    assert!((f - b).abs() <= 1e-9 * b, "{f} {b}");
+    let cont = [
+        "continue", "--omega", "0.8", "--from", "0.01", "--to", "0.11",
+    ];
+    let of = roadchaos(
+        d,
+        &[&cont[..], &["--model", HT, "--out", "cf.csv"]].concat(),
+    );
+    let ob = roadchaos(
+        d,
+        &[&cont[..], &["--model", "helmholtz", "--out", "cb.csv"]].concat(),
+    );
+    let points = |o: &Output| -> Vec<(String, f64)> {
+        String::from_utf8_lossy(&o.stderr)
+            .lines()
+            .filter_map(|l| l.split_once(" at "))
+            .map(|(k, v)| (k.trim().to_owned(), v.trim().parse().unwrap()))
+            .collect()
+    };
+    let (pf, pb) = (points(&of), points(&ob));
+    assert_eq!(pf.len(), pb.len());
+    assert!(pb.len() >= 3, "{pb:?}");
+    for ((kf, vf), (kb, vb)) in pf.iter().zip(&pb) {
+        assert_eq!(kf, kb);
+        assert!((vf - vb).abs() <= 1e-8, "{kf}: {vf} {vb}");
+    }
+}
+
+#[test]
+fn tiles_of_two_model_files_do_not_merge() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let edited = std::fs::read_to_string(HT).unwrap() + "# edited\n";
+    std::fs::write(d.join("edited.toml"), edited).unwrap();
+    let grid = [
+        "sweep",
+        "--omega",
+        "0.6:0.95:2",
+        "--a",
+        "0.01:0.12:4",
+        "--time",
+        "300",
+        "--out",
+        "s",
+    ];
+    roadchaos(d, &[&grid[..], &["--model", HT, "--tile", "0/2"]].concat());
+    roadchaos(
+        d,
+        &[&grid[..], &["--model", "edited.toml", "--tile", "1/2"]].concat(),
+    );
+    let o = Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+        .current_dir(d)
+        .args(["sweep-merge", "s", "2"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains("other settings than tile 0"),
+        "{err}"
+    );
+    assert!(err.contains("sha256"), "{err}");
+}
+
+const GOOD: &[u8] = b"[parameters]\nbeta = 0.1\n[[state]]\nname = \"x\"\nrate = \"v\"\n[[state]]\nname = \"v\"\nrate = \"-beta*v - x + x^2 + a*sin(omega*t)\"\n[escape]\nmargin = \"x - 2\"\n[well]\nmargin = \"max(x - 1, v^2/2 + x^2/2 - x^3/3 - 1/6)\"\n";
+
+/// Bad model files (exit 3, the line and column) and options (exit 2), leaving nothing.
+const CASES: &[Case] = &[
+    case(
+        &["simulate", "--model", "{in}", "--out", "{dir}/s.csv"],
+        b"[[state]]\nname = \"x\"\nrate = \"v + y\"\n[[state]]\nname = \"v\"\nrate = \"-x\"\n[escape]\nmargin = \"x - 2\"\n[well]\nmargin = \"x - 1\"\n",
+        3,
+        "line 3, column 13: unknown name \"y\"",
+    ),
+    case(
+        &["sweep", "--model", "{in}", "--out", "{dir}/s"],
+        b"[[state]]\nname = \"x\"\n",
+        3,
+        "missing field `rate`",
+    ),
+    case(
+        &["basin", "--model", "{in}", "--out", "{dir}/b.csv"],
+        b"x = ",
+        3,
+        "line 1, column 5",
+    ),
+    case(
+        &["simulate", "--model", "{dir}/none.toml", "--out", "{dir}/s.csv"],
+        b"",
+        3,
+        "none.toml: No such file",
+    ),
+    case(
+        &["simulate", "--model", "{in}", "--set", "btea=0.2", "--out", "{dir}/s.csv"],
+        GOOD,
+        2,
+        "--set: the model has no parameter \"btea\" (its parameters: beta)",
+    ),
+    case(
+        &["simulate", "--model", "{in}", "--set", "beta", "--out", "{dir}/s.csv"],
+        GOOD,
+        2,
+        "--set \"beta\": expected NAME=VALUE",
+    ),
+    case(
+        &["simulate", "--model", "{in}", "--set", "beta=nan", "--out", "{dir}/s.csv"],
+        GOOD,
+        2,
+        "beta = NaN: not finite",
+    ),
+    case(
+        &["simulate", "--model", "{in}", "--beta", "0.2", "--out", "{dir}/s.csv"],
+        GOOD,
+        2,
+        "--beta 0.2: the damping of --model helmholtz",
+    ),
+    case(
+        &["simulate", "--model", "helmholtz", "--set", "beta=0.2", "--out", "{dir}/s.csv"],
+        b"",
+        2,
+        "--set: a model file's parameter",
+    ),
+    case(
+        &["continue", "--model", "{in}", "--from", "0.01", "--to", "0.02", "--out", "{dir}/c.csv"],
+        b"[[state]]\nname = \"x\"\nrate = \"v\"\n[[state]]\nname = \"v\"\nrate = \"-x/(x - 0)\"\n[escape]\nmargin = \"x - 2\"\n[well]\nmargin = \"x - 1\"\n",
+        3,
+        "line 6, column 9: the rate of v is NaN at the rest state",
+    ),
+];
+
+#[test]
+fn bad_model_files_and_options_are_refused() {
+    run_cases(CASES);
+}

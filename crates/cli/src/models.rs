@@ -115,12 +115,20 @@ impl ModelArgs {
             return Ok(l);
         }
         let shown = path.display();
-        let text =
-            std::fs::read(path).map_err(|e| CliError::input(format!("--model {shown}: {e}")))?;
+        let fail = |e: std::io::Error| CliError::input(format!("--model {shown}: {e}"));
+        let mut text = Vec::new();
+        // at most one byte past the limit: a FIFO or /dev/zero is not read for ever
+        std::io::Read::read_to_end(
+            &mut std::io::Read::take(
+                std::fs::File::open(path).map_err(fail)?,
+                roadchaos_modelfile::MAX_FILE as u64 + 1,
+            ),
+            &mut text,
+        )
+        .map_err(fail)?;
         if text.len() > roadchaos_modelfile::MAX_FILE {
             return Err(CliError::input(format!(
-                "--model {shown}: {} bytes, more than a model file's {}",
-                text.len(),
+                "--model {shown}: more than a model file's {} bytes",
                 roadchaos_modelfile::MAX_FILE
             )));
         }

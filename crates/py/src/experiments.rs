@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
 use roadchaos_escape::{Oscillator, RunLength, Sampling, Settling, Solver, SweepPoint, simulate};
 use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets};
+use roadchaos_modelfile::{FileOscillator, ModelFile};
 
 use crate::options::Options;
 use crate::run::{Failure, bad, interruptible};
@@ -16,10 +17,13 @@ use crate::run::{Failure, bad, interruptible};
 /// The most samples `simulate` returns (as the command line: about 2 GB of CSV there).
 const MAX_SAMPLES: f64 = 2e7;
 
-/// A built oscillator, one arm per model.
+/// A built oscillator, one arm per model (a model file's by its number of states).
 enum Model {
     QuarterCar(QuarterCarOscillator),
     Helmholtz(HelmholtzThompson),
+    File2(FileOscillator<2, 4>),
+    File3(FileOscillator<3, 6>),
+    File4(FileOscillator<4, 8>),
 }
 
 /// Runs `$body` with `$osc` bound to the model's oscillator, whatever its state size.
@@ -28,26 +32,101 @@ macro_rules! with_model {
         match $model {
             Model::QuarterCar(ref $osc) => $body,
             Model::Helmholtz(ref $osc) => $body,
+            Model::File2(ref $osc) => $body,
+            Model::File3(ref $osc) => $body,
+            Model::File4(ref $osc) => $body,
         }
     };
 }
 
-/// `model=` (`quarter-car`, `helmholtz`), `variant=` (`printed`, `derived`: which Eq. 8) and
-/// `beta=` (Helmholtz-Thompson's damping).
+/// `model=` (`quarter-car`, `helmholtz`, or the path of a model file), `model_text=` (a model
+/// file's text), `parameters=` (a model file's parameters by name, as `--set`), `variant=`
+/// (`printed`, `derived`: which Eq. 8) and `beta=` (Helmholtz-Thompson's damping).
 fn model(o: &mut Options<'_>) -> PyResult<Model> {
-    let which = o.choice("model", &["quarter-car", "helmholtz"], 0)?;
+    let path: Option<std::path::PathBuf> = o.get(
+        "model",
+        "\"quarter-car\", \"helmholtz\" or the path of a model file",
+    )?;
+    let text: Option<String> = o.get("model_text", "the text of a model file (TOML)")?;
+    let parameters: Option<std::collections::BTreeMap<String, f64>> =
+        o.get("parameters", "a dict of parameter names and numbers")?;
     let variant = match o.choice("variant", &["printed", "derived"], 0)? {
         0 => Variant::AsPrinted,
         _ => Variant::Derived,
     };
-    let beta = o.or("beta", "a number", 0.1)?;
-    match which {
-        0 => QuarterCarOscillator::new(presets::PAPER, variant)
-            .map(Model::QuarterCar)
-            .map_err(|e| bad("model", "quarter-car", e)),
-        _ => HelmholtzThompson::new(beta)
-            .map(Model::Helmholtz)
-            .map_err(|e| bad("beta", beta, e)),
+    let beta: Option<f64> = o.get("beta", "a number")?;
+    let builtin = path
+        .as_ref()
+        .and_then(|p| p.to_str())
+        .filter(|p| ["quarter-car", "helmholtz"].contains(p));
+    let file = match (&path, text, builtin) {
+        (Some(_), Some(_), _) => {
+            return Err(bad(
+                "model_text",
+                "...",
+                "give model= or model_text=, not both",
+            ));
+        }
+        (_, Some(t), _) => Some(("model_text", t)),
+        (Some(p), None, None) => {
+            let t =
+                std::fs::read_to_string(p).map_err(|e| bad("model", p.display().to_string(), e))?;
+            Some(("model", t))
+        }
+        _ => None,
+    };
+    let Some((key, text)) = file else {
+        if parameters.is_some() {
+            return Err(bad(
+                "parameters",
+                "{...}",
+                "a model file's; the built-in models take beta= or variant=",
+            ));
+        }
+        return match builtin {
+            Some("helmholtz") => {
+                let beta = beta.unwrap_or(0.1);
+                HelmholtzThompson::new(beta)
+                    .map(Model::Helmholtz)
+                    .map_err(|e| bad("beta", beta, e))
+            }
+            _ => QuarterCarOscillator::new(presets::PAPER, variant)
+                .map(Model::QuarterCar)
+                .map_err(|e| bad("model", "quarter-car", e)),
+        };
+    };
+    if let Some(b) = beta {
+        return Err(bad(
+            "beta",
+            b,
+            "Helmholtz-Thompson's damping; a model file's parameters are set with parameters=",
+        ));
+    }
+    let shown = path
+        .as_ref()
+        .map_or_else(|| "<text>".to_owned(), |p| p.display().to_string());
+    let file = ModelFile::parse(&text).map_err(|e| bad(key, &shown, e))?;
+    let overrides: Vec<(&str, f64)> = parameters
+        .iter()
+        .flatten()
+        .map(|(k, v)| (k.as_str(), *v))
+        .collect();
+    let failed = |e: roadchaos_modelfile::ModelFileError| bad("parameters", "{...}", e.message);
+    match file.dimension() {
+        2 => FileOscillator::new(&file, &overrides)
+            .map(Model::File2)
+            .map_err(failed),
+        3 => FileOscillator::new(&file, &overrides)
+            .map(Model::File3)
+            .map_err(failed),
+        4 => FileOscillator::new(&file, &overrides)
+            .map(Model::File4)
+            .map_err(failed),
+        n => Err(bad(
+            key,
+            &shown,
+            format!("{n} states; model files of 2 to 4 states run here"),
+        )),
     }
 }
 

@@ -87,3 +87,38 @@ def test_experiment_errors_name_the_value(call, error, words):
     with pytest.raises(error) as e:
         call()
     assert words in str(e.value)
+
+
+HT_FILE = __import__("pathlib").Path(__file__).parents[3] / "models" / "helmholtz-thompson.toml"
+
+
+def test_a_model_file_gives_the_built_in_models_results():
+    grid = dict(time=300.0)
+    built = rc.sweep([0.6, 0.85], np.linspace(0.01, 0.12, 6), model="helmholtz", **grid)
+    from_file = rc.sweep([0.6, 0.85], np.linspace(0.01, 0.12, 6), model=str(HT_FILE), **grid)
+    from_text = rc.sweep(
+        [0.6, 0.85], np.linspace(0.01, 0.12, 6), model_text=HT_FILE.read_text(), **grid
+    )
+    for k in built:
+        # NaN where a class has no value: equal to NaN here
+        np.testing.assert_array_equal(np.asarray(built[k]), np.asarray(from_file[k]), err_msg=k)
+        np.testing.assert_array_equal(np.asarray(built[k]), np.asarray(from_text[k]), err_msg=k)
+    a = rc.simulate(0.85, 0.15, duration=300.0, model="helmholtz", beta=0.2)
+    b = rc.simulate(0.85, 0.15, duration=300.0, model=HT_FILE, parameters={"beta": 0.2})
+    assert a["escaped_at"] == pytest.approx(b["escaped_at"], rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    "options, words",
+    [
+        (dict(model_text="[[state]]\nname = 'x'\nrate = 'v + y'\n"), "missing field"),
+        (dict(model_text=HT_FILE.read_text().replace("x^2 + a", "xx + a")), "line 15, column"),
+        (dict(model=str(HT_FILE), parameters={"btea": 0.2}), "no parameter \"btea\""),
+        (dict(model=str(HT_FILE), beta=0.2), "parameters="),
+        (dict(model="helmholtz", parameters={"beta": 0.2}), "a model file's"),
+        (dict(model="no-such-file.toml"), "No such file"),
+    ],
+)
+def test_bad_model_files_name_the_fault(options, words):
+    with pytest.raises(ValueError, match=__import__("re").escape(words)):
+        rc.simulate(0.85, 0.1, duration=1.0, **options)

@@ -187,6 +187,12 @@ const CASES: &[Case] = &[
         "line 1, column 5",
     ),
     case(
+        &["simulate", "--model", "/dev/zero", "--out", "{dir}/s.csv"],
+        b"",
+        3,
+        "--model /dev/zero: more than a model file's 1048576 bytes",
+    ),
+    case(
         &["simulate", "--model", "{dir}/none.toml", "--out", "{dir}/s.csv"],
         b"",
         3,

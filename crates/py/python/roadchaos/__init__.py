@@ -189,8 +189,12 @@ def surrogate_test(x: ArrayLike, n: int, **options: Any) -> dict:
 
 
 _MODEL_OPTIONS = """
-    model: ``"quarter-car"`` (the paper's Eqs 7-8, state y, v, x2, dx2/dtau) or
-        ``"helmholtz"`` (x'' + beta x' + x - x^2 = a sin(omega t), state x, v).
+    model: ``"quarter-car"`` (the paper's Eqs 7-8, state y, v, x2, dx2/dtau),
+        ``"helmholtz"`` (x'' + beta x' + x - x^2 = a sin(omega t), state x, v), or the path of
+        a model file of 2 to 4 states (TOML, docs/models.md; a ValueError names a bad file's
+        line and column).
+    model_text: a model file's text instead of its path.
+    parameters: a model file's parameters changed from their defaults, ``{"beta": 0.2}``.
     variant: the quarter car's Eq. 8, ``"printed"`` or ``"derived"``.
     beta: Helmholtz-Thompson's damping (0.1).
 """

@@ -40,6 +40,22 @@ fn run<const L: usize, R>(
     })
 }
 
+/// The `'static` copy of a state's label (the trait's names are `'static`): each distinct label
+/// is made once per process, however many oscillators are built.
+fn interned(label: String) -> &'static str {
+    static LABELS: std::sync::Mutex<std::collections::BTreeSet<&'static str>> =
+        std::sync::Mutex::new(std::collections::BTreeSet::new());
+    let mut labels = LABELS
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    if let Some(l) = labels.get(label.as_str()) {
+        return l;
+    }
+    let l: &'static str = Box::leak(label.into_boxed_str());
+    labels.insert(l);
+    l
+}
+
 /// A model file's oscillator at one set of parameter values, with `N` states (`M = 2N`).
 ///
 /// ```
@@ -91,8 +107,7 @@ impl<const N: usize, const M: usize> FileOscillator<N, M> {
                 Some(u) => format!("{} [{u}]", s.name),
                 None => s.name.clone(),
             };
-            // the trait's names are 'static: one small string per state and loaded model
-            &*Box::leak(label.into_boxed_str())
+            interned(label)
         });
         let rest = std::array::from_fn(|k| file.rest()[k]);
         Ok(Self {

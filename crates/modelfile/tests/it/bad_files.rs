@@ -157,3 +157,13 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn names_are_made_once_however_many_oscillators() {
+    use roadchaos_escape::Oscillator;
+    let file = ModelFile::parse(GOOD).unwrap();
+    let a: FileOscillator<2, 4> = FileOscillator::new(&file, &[]).unwrap();
+    let b: FileOscillator<2, 4> = FileOscillator::new(&file, &[("delta", 0.5)]).unwrap();
+    assert_eq!(a.component_names(), ["x", "v"]);
+    assert!(std::ptr::eq(a.component_names()[0], b.component_names()[0]));
+}

@@ -21,6 +21,8 @@ pub enum Failure {
     /// The output folder holds results of other settings, or another process is writing the
     /// same tile: exit 5.
     Conflict = 5,
+    /// A signal (SIGINT, SIGTERM, SIGHUP) cut the run short; nothing was written: exit 130.
+    Interrupted = 130,
 }
 
 /// A failure with its message (the message names the option, the value, the file's line).
@@ -64,6 +66,13 @@ impl CliError {
     /// A failed computation.
     pub fn compute(message: impl fmt::Display) -> Self {
         Self::of(Failure::Compute, message)
+    }
+    /// A run a signal cut short.
+    pub fn interrupted() -> Self {
+        Self::of(
+            Failure::Interrupted,
+            "interrupted by a signal: the run stopped and wrote nothing",
+        )
     }
 }
 

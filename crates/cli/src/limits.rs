@@ -1,11 +1,14 @@
 //! What a run may use and how it shows its progress: the thread count (`--jobs`), the memory
-//! a run would need against what is available (`sysinfo`), and a progress bar with an ETA on a
-//! terminal.
+//! a run would need against what is available (`sysinfo`), a progress bar with an ETA on a
+//! terminal, and the signals that cut a run short (SIGINT, SIGTERM, SIGHUP: `ctrlc`).
 
 use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
-use crate::error::CliError;
+use roadchaos_escape::Progress;
+
+use crate::error::{CliError, Failure};
 
 /// Threads allowed per core: `--jobs` above this many times the cores is refused.
 pub const JOBS_PER_CORE: usize = 4;
@@ -67,16 +70,67 @@ pub fn check_memory(what: &str, need_bytes: u64, limit_mb: Option<u64>) -> Resul
     Ok(())
 }
 
-/// Runs `work` on a worker thread while a progress bar (on a terminal only) shows
-/// `poll() = (done, total)` with the elapsed time and an ETA.
+/// Set by the first SIGINT, SIGTERM or SIGHUP during a watched run.
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+/// Whether a long run is being watched ([`with_progress_bar`]), so that a signal can stop it.
+static WATCHING: AtomicBool = AtomicBool::new(false);
+
+/// Installs the signal handler: a signal during a long run asks it to stop (it stops at its
+/// next work unit and writes nothing; exit 130); a signal at any other moment, or a second
+/// one, ends the process at once with exit 130, as without a handler.
+pub fn handle_signals() {
+    // without a handler (another one installed first) a signal ends the process as before
+    let _ = ctrlc::set_handler(|| {
+        if !WATCHING.load(Ordering::SeqCst) || INTERRUPTED.swap(true, Ordering::SeqCst) {
+            std::process::exit(Failure::Interrupted as i32);
+        }
+        eprintln!(
+            "roadchaos: interrupted; stopping without writing (a second signal stops at once)"
+        );
+    });
+}
+
+/// Whether a signal asked the run to stop.
+pub fn interrupted() -> bool {
+    INTERRUPTED.load(Ordering::SeqCst)
+}
+
+/// Runs `work` on a worker thread while a progress bar (on a terminal only) shows `progress`
+/// with the elapsed time and an ETA; a signal cancels `progress`, and a run a signal cut short
+/// is an error (exit 130), whatever `work` returned, so that nothing is written.
 pub fn with_progress_bar<R: Send>(
+    label: &str,
+    progress: &Progress,
+    work: impl FnOnce() -> R + Send,
+) -> Result<R, CliError> {
+    watched(label, &|| progress.get(), &|| progress.cancel(), work)
+}
+
+/// [`with_progress_bar`] for a run that reports its progress by `poll() = (done, total)` and
+/// cannot be cancelled: a signal is an error once it ends.
+pub fn with_progress_poll<R: Send>(
     label: &str,
     poll: impl Fn() -> (u64, u64) + Sync,
     work: impl FnOnce() -> R + Send,
-) -> R {
-    std::thread::scope(|scope| {
-        let worker = scope.spawn(work);
-        if std::io::stderr().is_terminal() {
+) -> Result<R, CliError> {
+    watched(label, &poll, &|| {}, work)
+}
+
+fn watched<R: Send>(
+    label: &str,
+    poll: &(dyn Fn() -> (u64, u64) + Sync),
+    cancel: &(dyn Fn() + Sync),
+    work: impl FnOnce() -> R + Send,
+) -> Result<R, CliError> {
+    WATCHING.store(true, Ordering::SeqCst);
+    let r = std::thread::scope(|scope| {
+        let watcher = std::thread::current();
+        let worker = scope.spawn(move || {
+            let r = work();
+            watcher.unpark();
+            r
+        });
+        let bar = std::io::stderr().is_terminal().then(|| {
             let bar = indicatif::ProgressBar::new(1);
             bar.set_style(
                 indicatif::ProgressStyle::with_template(&format!(
@@ -85,17 +139,30 @@ pub fn with_progress_bar<R: Send>(
                 .expect("a fixed template")
                 .progress_chars("=> "),
             );
-            while !worker.is_finished() {
+            bar
+        });
+        while !worker.is_finished() {
+            if interrupted() {
+                cancel();
+            }
+            if let Some(bar) = &bar {
                 let (done, total) = poll();
                 bar.set_length(total.max(1));
                 bar.set_position(done);
-                std::thread::sleep(Duration::from_millis(100));
             }
+            std::thread::park_timeout(Duration::from_millis(100));
+        }
+        if let Some(bar) = bar {
             bar.finish_and_clear();
         }
         match worker.join() {
             Ok(r) => r,
             Err(panic) => std::panic::resume_unwind(panic),
         }
-    })
+    });
+    WATCHING.store(false, Ordering::SeqCst);
+    if interrupted() {
+        return Err(CliError::interrupted());
+    }
+    Ok(r)
 }

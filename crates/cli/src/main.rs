@@ -346,6 +346,7 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => return clap_exit(&e),
     };
+    limits::handle_signals();
     match run(&cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -111,9 +111,9 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     let (csv, svg, summary) = with_model!(model, osc => {
         let b = with_progress_bar(
             "basin",
-            || progress.get(),
+            &progress,
             || basin(osc, args.omega, args.a, &y0, &v0, args.step, args.time, &progress),
-        )?;
+        )??;
         let fixed: Vec<f64> = b.initial[0][2..].to_vec();
         let svg = match plot_id {
             Some(_) => Some(svg_layers(&axes, Some(&basin_raster(&b, args.omega)), &[]).map_err(CliError::compute)?),

@@ -14,7 +14,7 @@ use serde_json::{Value, json};
 
 use super::family::{FamilyArgs, SwitchArg, family, with_family};
 use crate::error::CliError;
-use crate::limits::with_progress_bar;
+use crate::limits::with_progress_poll;
 use crate::models::Model;
 
 /// The smallest continuation step `--ds` and `--ds-max` may ask for (the step is halved
@@ -99,7 +99,7 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
     let direction = (args.to - args.from).signum();
     let span = (args.to - args.from).abs();
     let at = AtomicU64::new(0.0f64.to_bits());
-    let branch = with_progress_bar(
+    let branch = with_progress_poll(
         "continue",
         || {
             let l = f64::from_bits(at.load(Ordering::Relaxed));
@@ -113,7 +113,7 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
                 at.store(p.lambda.to_bits(), Ordering::Relaxed)
             })
         },
-    )
+    )?
     .map_err(|e| {
         CliError::compute(format!(
             "the continuation from --from {} (--segments {}, --ds {}, --ds-max {}) failed: {e}",

@@ -107,20 +107,16 @@ fn run_diagram<O: Oscillator<N, M>, const N: usize, const M: usize, const A: usi
         args.transient_periods + args.strobe_points
     );
     let progress = Progress::new();
-    let diagram = with_progress_bar(
-        "bifurcation",
-        || progress.get(),
-        || {
-            stroboscopic(
-                &fam,
-                &values,
-                osc.rest(),
-                &settings,
-                &|y| osc.escaped(y),
-                &progress,
-            )
-        },
-    )
+    let diagram = with_progress_bar("bifurcation", &progress, || {
+        stroboscopic(
+            &fam,
+            &values,
+            osc.rest(),
+            &settings,
+            &|y| osc.escaped(y),
+            &progress,
+        )
+    })?
     .map_err(CliError::compute)?;
     let csv = diagram_table(&diagram, args.family.column(), &osc.component_names());
     let mut sidecar = args.family.describe();

@@ -202,11 +202,9 @@ pub fn run(args: &EscapeMapArgs) -> Result<(), CliError> {
     );
     let progress = Progress::new();
     let drive = drive_of(&args.car, speeds[0]);
-    let map = with_progress_bar(
-        "escape-map",
-        || progress.get(),
-        || escape_map(&cells, args.seeds, &drive, &progress),
-    )
+    let map = with_progress_bar("escape-map", &progress, || {
+        escape_map(&cells, args.seeds, &drive, &progress)
+    })?
     .map_err(|e| drive_error(e, "--speed"))?;
     let table = escape_map_table(&map);
     let sidecar = tile.sidecar(table.text().as_bytes(), table.rows());

@@ -81,7 +81,7 @@ pub fn run(args: &RideArgs) -> Result<(), CliError> {
         .generate()
         .map_err(|e| CliError::usage(format!("{flag}: {e}")))?;
     let progress = Progress::new();
-    let response = with_progress_bar("ride", || progress.get(), || drive(&road, &d, &progress))
+    let response = with_progress_bar("ride", &progress, || drive(&road, &d, &progress))?
         .map_err(|e| drive_error(e, "--speed"))?;
     let summary = summary_json(&response.summary().map_err(CliError::compute)?);
     let (road_table, response_table) = (road_table(&road), drive_table(&response));

@@ -64,11 +64,9 @@ pub fn run(
         *settings
     };
     let progress = Progress::new();
-    let network = with_progress_bar(
-        "network",
-        || progress.get(),
-        || recurrence_network(points, &resolved, Some(max_bytes), &progress),
-    )?;
+    let network = with_progress_bar("network", &progress, || {
+        recurrence_network(points, &resolved, Some(max_bytes), &progress)
+    })??;
     let clustering = network.graph.clustering();
     let paths = args.network_paths.then(|| network.graph.shortest_paths());
     Ok(NetworkResult {

@@ -376,11 +376,9 @@ fn auto_with_surrogates(
 /// The auto-recurrence analysis (and its network).
 fn auto(job: &Job) -> Result<Analysed, CliError> {
     let progress = Progress::new();
-    let a = with_progress_bar(
-        "RQA",
-        || progress.get(),
-        || rqa(&job.read.points, &job.settings, job.engine, &progress),
-    )?;
+    let a = with_progress_bar("RQA", &progress, || {
+        rqa(&job.read.points, &job.settings, job.engine, &progress)
+    })??;
     let network = job.network_of(a.epsilon)?;
     let body = match (job.args.format, &network) {
         (Format::Json, None) => json_text(&to_json(&a, &job.settings, job.inputs("auto", None))),
@@ -405,28 +403,22 @@ fn cross_or_joint(job: &Job) -> Result<Analysed, CliError> {
     let (y, second_input) = job.read.second.as_ref().expect("a second table was read");
     let progress = Progress::new();
     let (a, kind, second_epsilon) = if matches!(job.mode, Mode::Cross(_)) {
-        let a = with_progress_bar(
-            "cross RQA",
-            || progress.get(),
-            || cross_rqa(&job.read.points, y, &job.settings, job.engine, &progress),
-        )?;
+        let a = with_progress_bar("cross RQA", &progress, || {
+            cross_rqa(&job.read.points, y, &job.settings, job.engine, &progress)
+        })??;
         (a, "cross", None)
     } else {
         let ey = resolve_epsilon(y, &job.settings, &Progress::new())?;
-        let a = with_progress_bar(
-            "joint RQA",
-            || progress.get(),
-            || {
-                joint_rqa(
-                    &job.read.points,
-                    &job.settings,
-                    y,
-                    &job.settings,
-                    job.engine,
-                    &progress,
-                )
-            },
-        )?;
+        let a = with_progress_bar("joint RQA", &progress, || {
+            joint_rqa(
+                &job.read.points,
+                &job.settings,
+                y,
+                &job.settings,
+                job.engine,
+                &progress,
+            )
+        })??;
         (a, "joint", Some(ey))
     };
     let body = match job.args.format {
@@ -448,20 +440,16 @@ fn cross_or_joint(job: &Job) -> Result<Analysed, CliError> {
 /// The analysis of windows of `len` points every `step` (and their confidence band).
 fn windows(job: &Job, len: usize, step: usize) -> Result<Analysed, CliError> {
     let progress = Progress::new();
-    let w = with_progress_bar(
-        "windows",
-        || progress.get(),
-        || {
-            windowed_rqa(
-                &job.read.points,
-                &job.settings,
-                len,
-                step,
-                job.engine,
-                &progress,
-            )
-        },
-    )?;
+    let w = with_progress_bar("windows", &progress, || {
+        windowed_rqa(
+            &job.read.points,
+            &job.settings,
+            len,
+            step,
+            job.engine,
+            &progress,
+        )
+    })??;
     let band = job
         .args
         .confidence

@@ -199,22 +199,18 @@ pub fn run(
         of: &network,
     });
     let progress = Progress::new();
-    Ok(with_progress_bar(
-        "surrogates",
-        || progress.get(),
-        || {
-            surrogate_test_with(
-                input,
-                plan.method,
-                plan.count,
-                plan.seed,
-                settings,
-                engine,
-                statistics,
-                &progress,
-            )
-        },
-    )?)
+    Ok(with_progress_bar("surrogates", &progress, || {
+        surrogate_test_with(
+            input,
+            plan.method,
+            plan.count,
+            plan.seed,
+            settings,
+            engine,
+            statistics,
+            &progress,
+        )
+    })??)
 }
 
 /// The `surrogates` section of the JSON: the test's settings and, per measure, the observed

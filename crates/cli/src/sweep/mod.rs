@@ -79,9 +79,9 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let progress = Progress::new();
     let points = with_progress_bar(
         "sweep",
-        || progress.get(),
+        &progress,
         || with_model!(model, osc => sweep(osc, &omegas, &amps, args.time, length, &progress)),
-    )?;
+    )??;
     let table = sweep_table(&points);
     let sidecar = tile.sidecar(table.text().as_bytes(), table.rows());
     outputs.write(planned.table, table.text().as_bytes())?;

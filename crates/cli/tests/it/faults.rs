@@ -183,3 +183,67 @@ fn a_full_disk_fails_cleanly_and_the_rerun_matches() {
     complete(&reference);
     assert_eq!(contents(&out), contents(&reference));
 }
+
+/// A run cut short by SIGINT or SIGTERM (Ctrl-C, a cluster's time limit) stops at its next work
+/// unit, says so and exits 130, leaving nothing: no tile, no lock, no folder it made. A command
+/// without work units to stop at (`simulate`) ends at once with 130, as without a handler.
+#[test]
+fn a_signal_stops_a_run_and_nothing_is_left() {
+    for (signal, args) in [
+        (
+            "-INT",
+            &[
+                "sweep",
+                "--omega",
+                "0.5:4:40",
+                "--a",
+                "0.0001:0.5:40",
+                "--time",
+                "20000",
+                "--full-length",
+                "--out",
+                "new/s",
+            ][..],
+        ),
+        (
+            "-TERM",
+            &[
+                "basin",
+                "--omega",
+                "1.5",
+                "--a",
+                "0.08",
+                "--y0",
+                "-0.3:0.3:200",
+                "--v0",
+                "-0.3:0.3:200",
+                "--time",
+                "20000",
+                "--out",
+                "new/b.csv",
+            ][..],
+        ),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let child = std::process::Command::new(env!("CARGO_BIN_EXE_roadchaos"))
+            .current_dir(dir.path())
+            .args(args)
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(800));
+        let sent = std::process::Command::new("kill")
+            .args([signal, &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(sent.success());
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(130), "{args:?}: {err}");
+        if args[0] != "simulate" {
+            assert!(err.contains("interrupted by a signal"), "{err}");
+        }
+        let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+        assert!(left.is_empty(), "{args:?} left {left:?}");
+    }
+}

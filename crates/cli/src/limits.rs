@@ -1,9 +1,10 @@
 //! What a run may use and how it shows its progress: the thread count (`--jobs`), the memory
 //! a run would need against what is available (`sysinfo`), a progress bar with an ETA on a
-//! terminal, and the signals that cut a run short (SIGINT, SIGTERM, SIGHUP: `ctrlc`).
+//! terminal, and the signals that cut a run short (SIGINT, SIGTERM, SIGHUP: `signal-hook`).
 
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, OnceLock};
 use std::time::Duration;
 
 use roadchaos_escape::Progress;
@@ -71,28 +72,44 @@ pub fn check_memory(what: &str, need_bytes: u64, limit_mb: Option<u64>) -> Resul
 }
 
 /// Set by the first SIGINT, SIGTERM or SIGHUP during a watched run.
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-/// Whether a long run is being watched ([`with_progress_bar`]), so that a signal can stop it.
-static WATCHING: AtomicBool = AtomicBool::new(false);
+static INTERRUPTED: OnceLock<Arc<AtomicBool>> = OnceLock::new();
+/// Whether a signal now ends the process at once: outside a watched run
+/// ([`with_progress_bar`]), and after a first signal inside one.
+static AT_ONCE: OnceLock<Arc<AtomicBool>> = OnceLock::new();
 
-/// Installs the signal handler: a signal during a long run asks it to stop (it stops at its
+fn flag(f: &'static OnceLock<Arc<AtomicBool>>, initial: bool) -> &'static Arc<AtomicBool> {
+    f.get_or_init(|| Arc::new(AtomicBool::new(initial)))
+}
+
+/// Installs the signal handlers: a signal during a long run asks it to stop (it stops at its
 /// next work unit and writes nothing; exit 130); a signal at any other moment, or a second
 /// one, ends the process at once with exit 130, as without a handler.
 pub fn handle_signals() {
-    // without a handler (another one installed first) a signal ends the process as before
-    let _ = ctrlc::set_handler(|| {
-        if !WATCHING.load(Ordering::SeqCst) || INTERRUPTED.swap(true, Ordering::SeqCst) {
-            std::process::exit(Failure::Interrupted as i32);
-        }
-        eprintln!(
-            "roadchaos: interrupted; stopping without writing (a second signal stops at once)"
+    #[cfg(unix)]
+    let signals = [
+        signal_hook::consts::SIGINT,
+        signal_hook::consts::SIGTERM,
+        signal_hook::consts::SIGHUP,
+    ];
+    #[cfg(not(unix))]
+    let signals = [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM];
+    let (interrupted, at_once) = (flag(&INTERRUPTED, false), flag(&AT_ONCE, true));
+    for signal in signals {
+        // in this order: end now if so asked, else note the signal and end at the next one;
+        // a handler that cannot be installed leaves the signal's default (it ends the process)
+        let _ = signal_hook::flag::register_conditional_shutdown(
+            signal,
+            Failure::Interrupted as i32,
+            Arc::clone(at_once),
         );
-    });
+        let _ = signal_hook::flag::register(signal, Arc::clone(interrupted));
+        let _ = signal_hook::flag::register(signal, Arc::clone(at_once));
+    }
 }
 
 /// Whether a signal asked the run to stop.
 pub fn interrupted() -> bool {
-    INTERRUPTED.load(Ordering::SeqCst)
+    flag(&INTERRUPTED, false).load(Ordering::SeqCst)
 }
 
 /// Runs `work` on a worker thread while a progress bar (on a terminal only) shows `progress`
@@ -122,7 +139,10 @@ fn watched<R: Send>(
     cancel: &(dyn Fn() + Sync),
     work: impl FnOnce() -> R + Send,
 ) -> Result<R, CliError> {
-    WATCHING.store(true, Ordering::SeqCst);
+    let at_once = flag(&AT_ONCE, true);
+    if !interrupted() {
+        at_once.store(false, Ordering::SeqCst);
+    }
     let r = std::thread::scope(|scope| {
         let watcher = std::thread::current();
         let worker = scope.spawn(move || {
@@ -141,8 +161,15 @@ fn watched<R: Send>(
             );
             bar
         });
+        let mut said = false;
         while !worker.is_finished() {
             if interrupted() {
+                if !said {
+                    eprintln!(
+                        "roadchaos: interrupted; stopping without writing (a second signal stops at once)"
+                    );
+                    said = true;
+                }
                 cancel();
             }
             if let Some(bar) = &bar {
@@ -160,7 +187,7 @@ fn watched<R: Send>(
             Err(panic) => std::panic::resume_unwind(panic),
         }
     });
-    WATCHING.store(false, Ordering::SeqCst);
+    at_once.store(true, Ordering::SeqCst);
     if interrupted() {
         return Err(CliError::interrupted());
     }

@@ -122,3 +122,34 @@ def test_a_model_file_gives_the_built_in_models_results():
 def test_bad_model_files_name_the_fault(options, words):
     with pytest.raises(ValueError, match=__import__("re").escape(words)):
         rc.simulate(0.85, 0.1, duration=1.0, **options)
+
+
+DUFFING_FILE = HT_FILE.parent / "duffing-twin-well.toml"
+
+
+def test_the_duffing_file_against_scipy():
+    """The Duffing twin-well file against an independent integration of the same equations
+    (SciPy's DOP853 at the same tolerances): a bounded orbit on the sampling grid, and the
+    escape over the hilltop (x falling through 0) at the same time."""
+    scipy_integrate = pytest.importorskip("scipy.integrate")
+    delta = 0.25
+
+    def rhs(t, y, omega, a):
+        x, v = y
+        return [v, -delta * v + x - x**3 + a * np.sin(omega * t)]
+
+    for omega, a, bounded in [(1.2, 0.1, True), (1.0, 0.45, False)]:
+        ours = rc.simulate(omega, a, model=DUFFING_FILE, initial=[1.0, 0.0], duration=100.0, dt=0.5,
+                           rtol=1e-10, atol=1e-12)
+        hill = lambda t, y, omega, a: -y[0]  # noqa: E731 - the file's escape margin
+        hill.terminal, hill.direction = True, 1
+        theirs = scipy_integrate.solve_ivp(rhs, (0.0, 100.0), [1.0, 0.0], method="DOP853", rtol=1e-10,
+                                           atol=1e-12, t_eval=ours["t"], args=(omega, a),
+                                           events=hill)
+        if bounded:
+            assert ours["escaped_at"] is None and theirs.t_events[0].size == 0
+            assert np.max(np.abs(ours["x"] - theirs.y[0])) < 1e-6
+        else:
+            assert ours["escaped_at"] == pytest.approx(theirs.t_events[0][0], abs=1e-6)
+            n = len(ours["t"])
+            assert np.max(np.abs(ours["x"] - theirs.y[0][:n])) < 1e-6

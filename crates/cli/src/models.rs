@@ -6,7 +6,7 @@ use std::sync::OnceLock;
 
 use clap::{Args, ValueEnum};
 use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets};
-use roadchaos_modelfile::{FileOscillator, ModelFile};
+use roadchaos_modelfile::{ModelFile, SizedOscillator};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
@@ -31,9 +31,6 @@ fn model_arg(s: &str) -> Result<ModelArg, String> {
         path => Ok(ModelArg::File(PathBuf::from(path))),
     }
 }
-
-/// The state sizes of model files the command line runs.
-pub const FILE_STATES: [usize; 3] = [2, 3, 4];
 
 /// A model file read for this run: its text's digest and the parameters it runs with.
 #[derive(Debug, Clone)]
@@ -89,12 +86,8 @@ pub enum Model {
     QuarterCar(QuarterCarOscillator),
     /// The Helmholtz-Thompson oscillator.
     Helmholtz(HelmholtzThompson),
-    /// A model file of two states.
-    File2(FileOscillator<2, 4>),
-    /// A model file of three states.
-    File3(FileOscillator<3, 6>),
-    /// A model file of four states.
-    File4(FileOscillator<4, 8>),
+    /// A model file's oscillator, at its size.
+    File(SizedOscillator),
 }
 
 impl ModelArgs {
@@ -199,30 +192,25 @@ impl ModelArgs {
     fn build_file(&self, path: &std::path::Path) -> Result<Model, CliError> {
         let l = self.load(path)?;
         let values: Vec<(&str, f64)> = l.values.iter().map(|(n, v)| (n.as_str(), *v)).collect();
-        let failed = |e: roadchaos_modelfile::ModelFileError| {
-            CliError::usage(format!(
-                "--model {} with --set: {}",
+        let states = l.file.dimension();
+        if !SizedOscillator::STATES.contains(&states) {
+            return Err(CliError::input(format!(
+                "--model {}: {states} states; the command line runs model files of {} to {} states",
                 path.display(),
-                e.message
-            ))
-        };
-        match l.file.dimension() {
-            2 => FileOscillator::new(&l.file, &values)
-                .map(Model::File2)
-                .map_err(failed),
-            3 => FileOscillator::new(&l.file, &values)
-                .map(Model::File3)
-                .map_err(failed),
-            4 => FileOscillator::new(&l.file, &values)
-                .map(Model::File4)
-                .map_err(failed),
-            n => Err(CliError::input(format!(
-                "--model {}: {n} states; the command line runs model files of {} to {} states",
-                path.display(),
-                FILE_STATES[0],
-                FILE_STATES[FILE_STATES.len() - 1]
-            ))),
+                SizedOscillator::STATES.start(),
+                SizedOscillator::STATES.end()
+            )));
         }
+        // the defaults passed the file's checks: what fails now is --set's
+        SizedOscillator::new(&l.file, &values)
+            .map(Model::File)
+            .map_err(|e| {
+                CliError::usage(format!(
+                    "--model {} with --set: {}",
+                    path.display(),
+                    e.message
+                ))
+            })
     }
 
     /// The model's description for a JSON sidecar.
@@ -341,9 +329,15 @@ macro_rules! with_model {
         match $model {
             $crate::models::Model::QuarterCar(ref $osc) => $body,
             $crate::models::Model::Helmholtz(ref $osc) => $body,
-            $crate::models::Model::File2(ref $osc) => $body,
-            $crate::models::Model::File3(ref $osc) => $body,
-            $crate::models::Model::File4(ref $osc) => $body,
+            $crate::models::Model::File(roadchaos_modelfile::SizedOscillator::Two(ref $osc)) => {
+                $body
+            }
+            $crate::models::Model::File(roadchaos_modelfile::SizedOscillator::Three(ref $osc)) => {
+                $body
+            }
+            $crate::models::Model::File(roadchaos_modelfile::SizedOscillator::Four(ref $osc)) => {
+                $body
+            }
         }
     };
 }

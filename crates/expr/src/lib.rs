@@ -26,5 +26,5 @@ mod tape;
 pub use diff::derivative;
 pub use error::{ParseError, line_column};
 pub use graph::{Cmp, Fun, Graph, Node, NodeId};
-pub use parse::{MAX_DEPTH, MAX_TEXT, parse};
+pub use parse::{CALLS, MAX_DEPTH, MAX_TEXT, is_reserved, parse};
 pub use tape::{Input, SHARED, SharedValues, Tape, TapeError};

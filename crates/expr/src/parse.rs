@@ -5,6 +5,15 @@
 use crate::error::ParseError;
 use crate::graph::{Cmp, Fun, Graph, NodeId};
 
+/// The functions that are not of one argument (`min`, `max`, `if`), beside [`Fun::ALL`].
+pub const CALLS: [&str; 3] = ["min", "max", "if"];
+
+/// Whether `name` is the language's own: a function or the constant `pi` (not a name a user's
+/// variable may take).
+pub fn is_reserved(name: &str) -> bool {
+    name == "pi" || CALLS.contains(&name) || Fun::ALL.iter().any(|(n, _)| *n == name)
+}
+
 /// The longest text parsed (bytes).
 pub const MAX_TEXT: usize = 1 << 20;
 /// The deepest nesting of parentheses, calls and unary signs.
@@ -273,23 +282,19 @@ impl<'t> Parser<'t, '_> {
         if name == "pi" {
             return Ok(g.num(std::f64::consts::PI));
         }
-        let known: Vec<&str> = self
-            .names
-            .iter()
-            .copied()
-            .chain(["pi"])
-            .chain(Fun::ALL.iter().map(|(n, _)| *n))
-            .chain(["min", "max", "if"])
-            .collect();
-        let hint = closest(name, &known)
-            .map(|k| format!(" (did you mean {k:?}?)"))
-            .unwrap_or_default();
-        let what =
-            if Fun::ALL.iter().any(|(n, _)| *n == name) || ["min", "max", "if"].contains(&name) {
-                format!("{name:?} is a function: call it as {name}(...)")
-            } else {
-                format!("unknown name {name:?}{hint}")
-            };
+        let what = if is_reserved(name) {
+            format!("{name:?} is a function: call it as {name}(...)")
+        } else {
+            let known: Vec<&str> = self
+                .names
+                .iter()
+                .copied()
+                .chain(["pi"])
+                .chain(Fun::ALL.iter().map(|(n, _)| *n))
+                .chain(CALLS)
+                .collect();
+            format!("unknown name {name:?}{}", hint(name, &known))
+        };
         Err(ParseError::at(self.text, offset, what))
     }
 
@@ -332,18 +337,11 @@ impl<'t> Parser<'t, '_> {
             "min" => arity(2).map(|()| g.min(args[0], args[1])),
             "max" => arity(2).map(|()| g.max(args[0], args[1])),
             _ => {
-                let known: Vec<&str> = Fun::ALL
-                    .iter()
-                    .map(|(n, _)| *n)
-                    .chain(["min", "max", "if"])
-                    .collect();
-                let hint = closest(name, &known)
-                    .map(|k| format!(" (did you mean {k:?}?)"))
-                    .unwrap_or_default();
+                let known: Vec<&str> = Fun::ALL.iter().map(|(n, _)| *n).chain(CALLS).collect();
                 Err(ParseError::at(
                     self.text,
                     offset,
-                    format!("unknown function {name:?}{hint}"),
+                    format!("unknown function {name:?}{}", hint(name, &known)),
                 ))
             }
         }
@@ -368,6 +366,13 @@ impl<'t> Parser<'t, '_> {
         let r = self.sum(g)?;
         Ok(if swap { (cmp, r, l) } else { (cmp, l, r) })
     }
+}
+
+/// ` (did you mean "k"?)` for the known name `k` closest to `name`, if one is close.
+fn hint(name: &str, known: &[&str]) -> String {
+    closest(name, known)
+        .map(|k| format!(" (did you mean {k:?}?)"))
+        .unwrap_or_default()
 }
 
 /// The known name closest to `name` by edit distance, if it is close (about a third of its

@@ -47,5 +47,5 @@ mod oscillator;
 mod spec;
 
 pub use error::ModelFileError;
-pub use oscillator::{FileBatch, FileOscillator, FileSingle, FileTangentBatch};
+pub use oscillator::{FileBatch, FileOscillator, FileSingle, FileTangentBatch, SizedOscillator};
 pub use spec::{FORCING, MAX_FILE, MAX_STATES, ModelFile, State};

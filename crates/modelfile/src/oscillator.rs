@@ -211,48 +211,47 @@ impl<const N: usize, const M: usize> BatchSystem<M, LANES> for FileTangentBatch<
     }
 }
 
+impl<const N: usize> FileSingle<N> {
+    /// `tape` at time `t` and state `y` (the amplitude in register 0); `get` reads its outputs.
+    #[inline]
+    fn at<R>(
+        &self,
+        tape: &Tape,
+        t: f64,
+        y: &[f64; N],
+        get: impl FnOnce(&SharedValues, &[[f64; 1]]) -> R,
+    ) -> R {
+        let shared = tape.shared(&[t, self.omega]);
+        let set = |r: &mut [[f64; 1]]| {
+            r[0] = [self.a];
+            for k in 0..N {
+                r[1 + k] = [y[k]];
+            }
+        };
+        run(&ONE_REGISTERS, tape, &shared, set, |_, r| get(&shared, r))
+    }
+}
+
 impl<const N: usize> System<N> for FileSingle<N> {
     #[inline]
     fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
         let tape = &self.compiled.rhs;
-        let shared = tape.shared(&[t, self.omega]);
-        run(
-            &ONE_REGISTERS,
-            tape,
-            &shared,
-            |r| {
-                r[0] = [self.a];
-                for k in 0..N {
-                    r[1 + k] = [y[k]];
-                }
-            },
-            |t, r| (0..N).for_each(|k| dy[k] = t.output(k, &shared, r)[0]),
-        );
+        self.at(tape, t, y, |s, r| {
+            (0..N).for_each(|k| dy[k] = tape.output(k, s, r)[0])
+        });
     }
 }
 
 impl<const N: usize> Jacobian<N> for FileSingle<N> {
     fn jacobian(&self, t: f64, y: &[f64; N], jac: &mut [[f64; N]; N]) {
         let tape = &self.compiled.jacobian;
-        let shared = tape.shared(&[t, self.omega]);
-        run(
-            &ONE_REGISTERS,
-            tape,
-            &shared,
-            |r| {
-                r[0] = [self.a];
-                for k in 0..N {
-                    r[1 + k] = [y[k]];
+        self.at(tape, t, y, |s, r| {
+            for i in 0..N {
+                for j in 0..N {
+                    jac[i][j] = tape.output(i * N + j, s, r)[0];
                 }
-            },
-            |t, r| {
-                for i in 0..N {
-                    for j in 0..N {
-                        jac[i][j] = t.output(i * N + j, &shared, r)[0];
-                    }
-                }
-            },
-        );
+            }
+        });
     }
 }
 
@@ -303,5 +302,41 @@ impl<const N: usize, const M: usize> Oscillator<N, M> for FileOscillator<N, M> {
         s[0] = q;
         s[1] = p;
         self.margin(&self.compiled.well, &s) < 0.0
+    }
+}
+
+/// A model file's oscillator at the size the file says, for callers that learn it at run time
+/// (the command line, Python): the state sizes they run, 2 to 4.
+#[derive(Debug, Clone)]
+pub enum SizedOscillator {
+    /// Two states (one degree of freedom).
+    Two(FileOscillator<2, 4>),
+    /// Three states.
+    Three(FileOscillator<3, 6>),
+    /// Four states (two degrees of freedom).
+    Four(FileOscillator<4, 8>),
+}
+
+impl SizedOscillator {
+    /// The state sizes it holds.
+    pub const STATES: std::ops::RangeInclusive<usize> = 2..=4;
+
+    /// The oscillator of `file` with `overrides`, at the file's size; refused for a size
+    /// outside [`STATES`](Self::STATES).
+    pub fn new(file: &ModelFile, overrides: &[(&str, f64)]) -> Result<Self, ModelFileError> {
+        match file.dimension() {
+            2 => FileOscillator::new(file, overrides).map(Self::Two),
+            3 => FileOscillator::new(file, overrides).map(Self::Three),
+            4 => FileOscillator::new(file, overrides).map(Self::Four),
+            n => Err(ModelFileError::at(
+                file.text(),
+                0,
+                format!(
+                    "{n} states; model files of {} to {} states run here",
+                    Self::STATES.start(),
+                    Self::STATES.end()
+                ),
+            )),
+        }
     }
 }

@@ -317,8 +317,7 @@ fn check_name(
         .next()
         .is_some_and(|c| c.is_alphabetic() || c == '_')
         && n.chars().all(|c| c.is_alphanumeric() || c == '_');
-    let reserved = roadchaos_expr::Fun::ALL.iter().any(|(f, _)| f == n)
-        || ["pi", "min", "max", "if"].contains(&n.as_str());
+    let reserved = roadchaos_expr::is_reserved(n);
     if !valid {
         return Err(ModelFileError::at(
             text,

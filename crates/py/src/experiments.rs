@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
 use roadchaos_escape::{Oscillator, RunLength, Sampling, Settling, Solver, SweepPoint, simulate};
 use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets};
-use roadchaos_modelfile::{FileOscillator, ModelFile};
+use roadchaos_modelfile::{ModelFile, SizedOscillator};
 
 use crate::options::Options;
 use crate::run::{Failure, bad, interruptible};
@@ -21,9 +21,7 @@ const MAX_SAMPLES: f64 = 2e7;
 enum Model {
     QuarterCar(QuarterCarOscillator),
     Helmholtz(HelmholtzThompson),
-    File2(FileOscillator<2, 4>),
-    File3(FileOscillator<3, 6>),
-    File4(FileOscillator<4, 8>),
+    File(SizedOscillator),
 }
 
 /// Runs `$body` with `$osc` bound to the model's oscillator, whatever its state size.
@@ -32,9 +30,9 @@ macro_rules! with_model {
         match $model {
             Model::QuarterCar(ref $osc) => $body,
             Model::Helmholtz(ref $osc) => $body,
-            Model::File2(ref $osc) => $body,
-            Model::File3(ref $osc) => $body,
-            Model::File4(ref $osc) => $body,
+            Model::File(SizedOscillator::Two(ref $osc)) => $body,
+            Model::File(SizedOscillator::Three(ref $osc)) => $body,
+            Model::File(SizedOscillator::Four(ref $osc)) => $body,
         }
     };
 }
@@ -111,23 +109,22 @@ fn model(o: &mut Options<'_>) -> PyResult<Model> {
         .flatten()
         .map(|(k, v)| (k.as_str(), *v))
         .collect();
-    let failed = |e: roadchaos_modelfile::ModelFileError| bad("parameters", "{...}", e.message);
-    match file.dimension() {
-        2 => FileOscillator::new(&file, &overrides)
-            .map(Model::File2)
-            .map_err(failed),
-        3 => FileOscillator::new(&file, &overrides)
-            .map(Model::File3)
-            .map_err(failed),
-        4 => FileOscillator::new(&file, &overrides)
-            .map(Model::File4)
-            .map_err(failed),
-        n => Err(bad(
+    if !SizedOscillator::STATES.contains(&file.dimension()) {
+        return Err(bad(
             key,
             &shown,
-            format!("{n} states; model files of 2 to 4 states run here"),
-        )),
+            format!(
+                "{} states; model files of {} to {} states run here",
+                file.dimension(),
+                SizedOscillator::STATES.start(),
+                SizedOscillator::STATES.end()
+            ),
+        ));
     }
+    // the defaults passed the file's checks: what fails now is parameters='s
+    SizedOscillator::new(&file, &overrides)
+        .map(Model::File)
+        .map_err(|e| bad("parameters", "{...}", e.message))
 }
 
 /// A number option that must be finite and > 0.

@@ -142,9 +142,15 @@ macro_rules! with_family {
         match $model {
             Model::QuarterCar(ref $osc) => $run::<_, 4, 8, 20>($osc, $args),
             Model::Helmholtz(ref $osc) => $run::<_, 2, 4, 6>($osc, $args),
-            Model::File2(ref $osc) => $run::<_, 2, 4, 6>($osc, $args),
-            Model::File3(ref $osc) => $run::<_, 3, 6, 12>($osc, $args),
-            Model::File4(ref $osc) => $run::<_, 4, 8, 20>($osc, $args),
+            Model::File(roadchaos_modelfile::SizedOscillator::Two(ref $osc)) => {
+                $run::<_, 2, 4, 6>($osc, $args)
+            }
+            Model::File(roadchaos_modelfile::SizedOscillator::Three(ref $osc)) => {
+                $run::<_, 3, 6, 12>($osc, $args)
+            }
+            Model::File(roadchaos_modelfile::SizedOscillator::Four(ref $osc)) => {
+                $run::<_, 4, 8, 20>($osc, $args)
+            }
         }
     };
 }

@@ -1482,6 +1482,14 @@ fn a_full_standard_output_is_an_output_error() {
     assert!(!basin_out.exists() && !basin_out.with_extension("json").exists());
 }
 
+/// `rqa INPUT --eps EPS --tile TILE --partial p` in `d`: one part of a split analysis.
+fn rqa_part(d: &std::path::Path, input: &str, tile: &str, eps: &str) -> std::process::Output {
+    roadchaos(
+        d,
+        &["rqa", input, "--eps", eps, "--tile", tile, "--partial", "p"],
+    )
+}
+
 fn roadchaos(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_roadchaos"))
         .current_dir(dir)
@@ -1499,19 +1507,7 @@ fn merges_refuse_to_overwrite_their_inputs() {
     let d = dir.path();
     std::fs::write(d.join("s.csv"), SERIES40).unwrap();
     for tile in ["0/2", "1/2"] {
-        let o = roadchaos(
-            d,
-            &[
-                "rqa",
-                "s.csv",
-                "--eps",
-                "0.3",
-                "--tile",
-                tile,
-                "--partial",
-                "p",
-            ],
-        );
+        let o = rqa_part(d, "s.csv", tile, "0.3");
         assert!(o.status.success(), "{o:?}");
         let o = roadchaos(
             d,
@@ -1683,19 +1679,7 @@ fn parts_of_one_input_named_two_ways_merge() {
     let d = dir.path();
     std::fs::write(d.join("s.csv"), SERIES40).unwrap();
     for (input, tile) in [("s.csv", "0/2"), ("./s.csv", "1/2")] {
-        let o = roadchaos(
-            d,
-            &[
-                "rqa",
-                input,
-                "--eps",
-                "0.3",
-                "--tile",
-                tile,
-                "--partial",
-                "p",
-            ],
-        );
+        let o = rqa_part(d, input, tile, "0.3");
         assert!(o.status.success(), "{o:?}");
     }
     let merged = roadchaos(d, &["rqa-merge", "p"]);
@@ -1716,21 +1700,7 @@ fn reruns_of_parts_and_tiles_keep_the_contract() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     std::fs::write(d.join("s.csv"), SERIES40).unwrap();
-    let part = |eps: &str, tile: &str| {
-        roadchaos(
-            d,
-            &[
-                "rqa",
-                "s.csv",
-                "--eps",
-                eps,
-                "--tile",
-                tile,
-                "--partial",
-                "p",
-            ],
-        )
-    };
+    let part = |eps: &str, tile: &str| rqa_part(d, "s.csv", tile, eps);
     assert!(part("0.3", "0/2").status.success());
     let first = std::fs::read(d.join("p/rqa-part-0000-of-0002.json")).unwrap();
     assert!(part("0.3", "0/2").status.success());
@@ -1794,19 +1764,7 @@ fn merges_refuse_damaged_and_forged_parts() {
     let d = dir.path();
     std::fs::write(d.join("s.csv"), SERIES40).unwrap();
     for tile in ["0/2", "1/2"] {
-        let o = roadchaos(
-            d,
-            &[
-                "rqa",
-                "s.csv",
-                "--eps",
-                "0.3",
-                "--tile",
-                tile,
-                "--partial",
-                "p",
-            ],
-        );
+        let o = rqa_part(d, "s.csv", tile, "0.3");
         assert!(o.status.success(), "{o:?}");
     }
     let path = d.join("p/rqa-part-0000-of-0002.json");

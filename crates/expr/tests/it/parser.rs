@@ -12,7 +12,8 @@ fn error(text: &str) -> (usize, usize, String) {
 
 #[test]
 fn errors_name_the_place_and_the_fault() {
-    assert_eq!(error("x +* v").0..error("x +* v").1, 1..4);
+    let (l, c, _) = error("x +* v");
+    assert_eq!((l, c), (1, 4));
     let (l, c, m) = error("x +\n  dleta * v");
     assert_eq!((l, c), (2, 3));
     assert!(

@@ -7,6 +7,7 @@ mod bifurcation;
 mod error;
 mod escape_map;
 mod limits;
+mod melnikov;
 mod models;
 mod provenance;
 mod ride;
@@ -105,6 +106,25 @@ enum Command {
     ///   roadchaos simulate --omega 1.5 --a 0.12115 --duration 4000 --dt 0.1 --out p2.csv
     #[command(verbatim_doc_comment)]
     Simulate(Box<SimulateArgs>),
+    /// The Melnikov critical curve a_c(ω): the smallest forcing amplitude at which the well's stable and unstable manifolds touch.
+    ///
+    /// Above a_c the Melnikov function has simple zeros: the manifolds of the saddle cross, a
+    /// homoclinic (or heteroclinic) tangle forms, basin boundaries turn fractal and the safe
+    /// basin starts to erode. The quarter car's curve is the corrected derivation (its
+    /// heteroclinic orbit, the unsprung response of --variant), beside the paper's Eq. 18 as
+    /// printed (docs/melnikov.md); the Helmholtz-Thompson curve is Thompson's closed form at
+    /// --beta. A model file's curve needs its [melnikov] section — the potential V(q) of the
+    /// well coordinate, the damping c and the forcing's amplitude F(ω) per unit a of
+    /// q'' + c q' + V'(q) = a F(ω) sin(ωt) — whose separatrix (homoclinic to the lower barrier,
+    /// or heteroclinic between two of equal height) is found and integrated numerically
+    /// (docs/models.md). The CSV has ω and a_c; the JSON sidecar records the model and the
+    /// separatrix.
+    ///
+    /// Examples:
+    ///   roadchaos melnikov --out mel.csv
+    ///   roadchaos melnikov --model models/duffing-twin-well.toml --set delta=0.1 --omega 0.2:3:100 --out duffing.csv
+    #[command(verbatim_doc_comment)]
+    Melnikov(Box<melnikov::MelnikovArgs>),
     /// Classify an oscillator's orbit from rest over a grid of forcing frequencies ω and amplitudes a.
     ///
     /// Each grid point is integrated from rest for --time (at least 200 forcing periods) with its
@@ -293,6 +313,7 @@ fn run(cli: &Cli) -> Result<(), error::CliError> {
         Command::Rqa(args) => rqa::run(args),
         Command::RqaMerge(args) => rqa::merge(args),
         Command::Simulate(args) => simulate::run(args),
+        Command::Melnikov(args) => melnikov::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Basin(args) => basin::run(args),
         Command::Ride(args) => ride::run(args),

@@ -80,6 +80,16 @@ pub struct ModelArgs {
     beta: Option<f64>,
 }
 
+/// A model's Melnikov criterion: the built-ins' closed forms, a model file's reduction.
+pub enum Criterion {
+    /// The quarter car's corrected curve, for this Eq. 8.
+    QuarterCar(Variant),
+    /// The Helmholtz-Thompson curve at this damping β.
+    Helmholtz(f64),
+    /// A model file's `[melnikov]` reduction.
+    File(Box<roadchaos_modelfile::FileMelnikov>),
+}
+
 /// A built oscillator, one arm per model (a model file's by its number of states).
 pub enum Model {
     /// The quarter car with the paper's parameters.
@@ -185,6 +195,32 @@ impl ModelArgs {
                 .map(Model::Helmholtz)
                 .map_err(|e| CliError::usage(format!("--beta {}: {e}", self.beta()))),
             ModelArg::File(path) => self.build_file(path),
+        }
+    }
+
+    /// The model's Melnikov criterion, its options checked as [`build`](Self::build) checks
+    /// them; a model file without a `[melnikov]` section is refused.
+    pub fn criterion(&self) -> Result<Criterion, CliError> {
+        self.build()?;
+        match &self.model {
+            ModelArg::QuarterCar => Ok(Criterion::QuarterCar(self.variant().into())),
+            ModelArg::Helmholtz => Ok(Criterion::Helmholtz(self.beta())),
+            ModelArg::File(path) => {
+                let l = self.load(path)?;
+                let values: Vec<(&str, f64)> =
+                    l.values.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+                let shown = path.display();
+                match roadchaos_modelfile::FileMelnikov::new(&l.file, &values) {
+                    Ok(Some(m)) => Ok(Criterion::File(Box::new(m))),
+                    Ok(None) => Err(CliError::input(format!(
+                        "--model {shown}: no [melnikov] section (the potential and damping of the well coordinate the criterion needs; docs/models.md)"
+                    ))),
+                    Err(e) => Err(CliError::usage(format!(
+                        "--model {shown} with --set: {}",
+                        e.message
+                    ))),
+                }
+            }
         }
     }
 

@@ -69,6 +69,27 @@ pub enum MelnikovError {
         /// Subintervals used.
         intervals: usize,
     },
+    /// The potential has no minimum near the given bottom.
+    #[error(
+        "the potential has no minimum near {near} (Newton's method on V' does not settle on a point where V'' > 0)"
+    )]
+    NoWell {
+        /// Where it was looked for.
+        near: f64,
+    },
+    /// The potential has no maximum on either side of the well.
+    #[error("the potential has no barrier beside its well at {bottom}: no saddle, no separatrix")]
+    NoBarrier {
+        /// The well's bottom.
+        bottom: f64,
+    },
+    /// The orbit at the barrier's energy does not come back: the potential stays below it on
+    /// the well's other side.
+    #[error("the orbit from the saddle {saddle} does not return to it: no homoclinic orbit")]
+    Unbounded {
+        /// The saddle.
+        saddle: f64,
+    },
     /// An integration failed.
     #[error(transparent)]
     Ode(#[from] OdeError),

@@ -11,6 +11,8 @@
 //!   [`corrected`] (the derivation with the correct orbit), and their [`extrema`].
 //! - [`helmholtz_critical_forcing`]: the Melnikov curve of the Helmholtz-Thompson oscillator
 //!   (closed form and by quadrature), the second escape oscillator of `roadchaos-escape`.
+//! - [`WellOrbit`]: the separatrix of any one-degree-of-freedom [`Potential`] (homoclinic or
+//!   heteroclinic, found and integrated numerically) and its critical forcing.
 //! - [`ReducedOscillator`]: the forced one-degree-of-freedom equation the analysis treats, its
 //!   hyperbolic periodic orbits ([`SaddleOrbit`], by Newton on the period map), their stable and
 //!   unstable manifolds, and the measured [`Splitting`] against the Melnikov prediction.
@@ -34,6 +36,7 @@ mod helmholtz;
 mod manifolds;
 mod orbit;
 pub mod quadrature;
+mod well;
 
 pub use criterion::{
     Extremum, QuarterCarMelnikov, corrected, corrected_by_quadrature, critical_forcing,
@@ -47,6 +50,7 @@ pub use manifolds::{ReducedOscillator, SaddleOrbit, Splitting};
 pub use orbit::Heteroclinic;
 /// Re-exported from `roadchaos-model`, where it moved (the basin experiments need it too).
 pub use roadchaos_model::UnsprungResponse;
+pub use well::{MelnikovIntegrals, Potential, Separatrix, WellOrbit};
 
 /// The README's example, compiled and run as a doctest.
 #[doc = include_str!("../README.md")]

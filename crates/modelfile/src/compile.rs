@@ -205,11 +205,13 @@ impl ModelFile {
         Ok(())
     }
 
-    /// Every check of [`compile`](Self::compile) at the defaults with `overrides`.
+    /// Every check of [`compile`](Self::compile) at the defaults with `overrides`, and the
+    /// Melnikov reduction's separatrix.
     pub(crate) fn check_values(&self, overrides: &[(&str, f64)]) -> Result<(), ModelFileError> {
         let values = self
             .values(overrides)
             .map_err(|m| ModelFileError::at(&self.text, 0, m))?;
-        self.compile(&values).map(drop)
+        self.compile(&values)?;
+        crate::FileMelnikov::new(self, overrides).map(drop)
     }
 }

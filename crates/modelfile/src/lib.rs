@@ -26,6 +26,11 @@
 //! margin = "max(x - 1, v^2/2 + x^2/2 - x^3/3 - 1/6)"
 //!
 //! # rest = [0, 0]       # where a sweep starts (default: zeros)
+//!
+//! [melnikov]            # optional: q'' + c q' + V'(q) = a F(omega) sin(omega t + phi)
+//! potential = "x^2/2 - x^3/3"
+//! damping = "beta"
+//! # forcing = "1"       # F(omega), the amplitude per unit a (default 1)
 //! ```
 //!
 //! The rates are expressions of the states, the parameters, time `t` and the forcing's
@@ -40,12 +45,16 @@
 //!   [`Oscillator`](roadchaos_escape::Oscillator): the parameters folded into the equations, the
 //!   Jacobian and the tangent equations `δ' = J δ` derived symbolically, all evaluated by tapes
 //!   that do only arithmetic, the forcing's terms of time once per call for the eight lanes.
+//! - [`FileMelnikov`]: the Melnikov critical curve of the file's optional `[melnikov]`
+//!   reduction (`potential` of the well coordinate, `damping`, `forcing` per unit `a`).
 
 mod compile;
 mod error;
+mod melnikov;
 mod oscillator;
 mod spec;
 
 pub use error::ModelFileError;
+pub use melnikov::{FileMelnikov, FilePotential};
 pub use oscillator::{FileBatch, FileOscillator, FileSingle, FileTangentBatch, SizedOscillator};
 pub use spec::{FORCING, MAX_FILE, MAX_STATES, ModelFile, State};

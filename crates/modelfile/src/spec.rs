@@ -29,6 +29,15 @@ struct RawFile {
     escape: Spanned<RawMargin>,
     well: Spanned<RawMargin>,
     rest: Option<Spanned<Vec<Spanned<f64>>>>,
+    melnikov: Option<RawMelnikov>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMelnikov {
+    potential: Spanned<String>,
+    damping: Spanned<String>,
+    forcing: Option<Spanned<String>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -78,6 +87,17 @@ pub struct ModelFile {
     pub(crate) escape: Located,
     pub(crate) well: Located,
     pub(crate) rest: Vec<f64>,
+    pub(crate) melnikov: Option<Reduction>,
+}
+
+/// The file's one-degree-of-freedom reduction for the Melnikov criterion: the well
+/// coordinate's potential, the damping coefficient and the harmonic forcing's amplitude per
+/// unit `a`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Reduction {
+    pub potential: Located,
+    pub damping: Located,
+    pub forcing: Option<Located>,
 }
 
 /// Where the characters of a TOML string value start in the file: after its opening quote(s)
@@ -173,6 +193,14 @@ impl ModelFile {
             .collect::<Result<Vec<_>, _>>()?;
         let escape = expression(&raw.escape.get_ref().margin)?;
         let well = expression(&raw.well.get_ref().margin)?;
+        let melnikov = match &raw.melnikov {
+            None => None,
+            Some(m) => Some(Reduction {
+                potential: expression(&m.potential)?,
+                damping: expression(&m.damping)?,
+                forcing: m.forcing.as_ref().map(&mut expression).transpose()?,
+            }),
+        };
         let n = states.len();
         let rest = match raw.rest {
             None => vec![0.0; n],
@@ -205,6 +233,7 @@ impl ModelFile {
             escape,
             well,
             rest,
+            melnikov,
         };
         file.check_dependencies()?;
         Ok(file)
@@ -230,6 +259,9 @@ impl ModelFile {
                 ));
             }
         }
+        if let Some(m) = &self.melnikov {
+            self.check_reduction(m)?;
+        }
         if let Some(v) = (2..n).find(|&k| self.graph.depends_on(self.well.node, 3 + k)) {
             return Err(ModelFileError::at(
                 &self.text,
@@ -241,6 +273,62 @@ impl ModelFile {
             ));
         }
         Ok(())
+    }
+
+    /// The Melnikov reduction reads what it may: the potential the well coordinate, the
+    /// damping nothing but parameters, the forcing `omega` besides them.
+    fn check_reduction(&self, m: &Reduction) -> Result<(), ModelFileError> {
+        let q = 3u32;
+        let n = self.states.len() as u32;
+        let reads = |e: Located, allowed: &[u32]| {
+            (0..3 + n)
+                .filter(|v| !allowed.contains(v))
+                .find(|&v| self.graph.depends_on(e.node, v))
+                .map(|v| self.variable_name(v))
+        };
+        let q_name = &self.states[0].name;
+        let checks = [
+            (
+                m.potential,
+                vec![q],
+                format!("the potential is a function of {q_name} (the well coordinate)"),
+            ),
+            (
+                m.damping,
+                vec![],
+                "the damping is a number of the parameters".to_owned(),
+            ),
+        ];
+        let forcing = m.forcing.map(|f| {
+            (
+                f,
+                vec![1],
+                "the forcing's amplitude is a function of omega and the parameters".to_owned(),
+            )
+        });
+        for (e, allowed, what) in checks.into_iter().chain(forcing) {
+            if let Some(name) = reads(e, &allowed) {
+                return Err(ModelFileError::at(
+                    &self.text,
+                    e.offset,
+                    format!("{what}, not of {name}"),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The name of the graph's variable `v`.
+    fn variable_name(&self, v: u32) -> &str {
+        let v = v as usize;
+        let n = self.states.len();
+        if v < 3 {
+            FORCING[v]
+        } else if v < 3 + n {
+            &self.states[v - 3].name
+        } else {
+            &self.parameters[v - 3 - n].0
+        }
     }
 
     /// The number of state components.

@@ -164,6 +164,62 @@ fn tiles_of_two_model_files_do_not_merge() {
     assert!(err.contains("sha256"), "{err}");
 }
 
+/// `roadchaos melnikov`'s table: ω and a_c, rows in order.
+fn curve(dir: &Path, args: &[&str]) -> Vec<(f64, f64)> {
+    let mut full = vec!["melnikov", "--out", "m.csv"];
+    full.extend(args);
+    roadchaos(dir, &full);
+    let text = std::fs::read_to_string(dir.join("m.csv")).unwrap();
+    text.lines()
+        .skip(1)
+        .map(|l| {
+            let mut c = l.split(',').map(|v| v.parse::<f64>().unwrap());
+            (c.next().unwrap(), c.next().unwrap())
+        })
+        .collect()
+}
+
+#[test]
+fn the_melnikov_curves_of_the_gallery_meet_their_closed_forms() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let pi = std::f64::consts::PI;
+    let duffing = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../models/duffing-twin-well.toml"
+    );
+    let rows = curve(
+        d,
+        &[
+            "--model",
+            duffing,
+            "--set",
+            "delta=0.15",
+            "--omega",
+            "0.3:3:10",
+        ],
+    );
+    assert_eq!(rows.len(), 10);
+    for (w, a_c) in rows {
+        let closed = 4.0 * 0.15 * (pi * w / 2.0).cosh() / (3.0 * 2f64.sqrt() * pi * w);
+        // the table's 11 significant digits
+        assert!(
+            (a_c - closed).abs() < 1e-10 * closed,
+            "ω = {w}: {a_c}, {closed}"
+        );
+    }
+    let side: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.join("m.json")).unwrap()).unwrap();
+    assert_eq!(side["criterion"]["separatrix"]["kind"], "homoclinic");
+    assert_eq!(side["model"]["parameters"]["delta"], 0.15);
+    // the Helmholtz-Thompson file's numerical curve is the built-in's closed form
+    let file = curve(d, &["--model", HT, "--omega", "0.4:1.6:7"]);
+    let built_in = curve(d, &["--model", "helmholtz", "--omega", "0.4:1.6:7"]);
+    for ((w, f), (_, b)) in file.iter().zip(&built_in) {
+        assert!((f - b).abs() < 1e-10 * b, "ω = {w}: {f}, {b}");
+    }
+}
+
 const GOOD: &[u8] = b"[parameters]\nbeta = 0.1\n[[state]]\nname = \"x\"\nrate = \"v\"\n[[state]]\nname = \"v\"\nrate = \"-beta*v - x + x^2 + a*sin(omega*t)\"\n[escape]\nmargin = \"x - 2\"\n[well]\nmargin = \"max(x - 1, v^2/2 + x^2/2 - x^3/3 - 1/6)\"\n";
 
 /// Bad model files (exit 3, the line and column) and options (exit 2), leaving nothing.
@@ -233,6 +289,42 @@ const CASES: &[Case] = &[
         b"[[state]]\nname = \"x\"\nrate = \"v\"\n[[state]]\nname = \"v\"\nrate = \"-x/(x - 0)\"\n[escape]\nmargin = \"x - 2\"\n[well]\nmargin = \"x - 1\"\n",
         3,
         "line 6, column 9: the rate of v is NaN at the rest state",
+    ),
+    case(
+        &["melnikov", "--model", "{in}", "--out", "{dir}/m.csv"],
+        GOOD,
+        3,
+        "no [melnikov] section",
+    ),
+    case(
+        &["melnikov", "--model", "{in}", "--out", "{dir}/m.csv"],
+        b"[[state]]\nname = \"x\"\nrate = \"v\"\n[[state]]\nname = \"v\"\nrate = \"-x\"\n[escape]\nmargin = \"x - 2\"\n[well]\nmargin = \"x - 1\"\n[melnikov]\npotential = \"x^2/2\"\ndamping = \"0.1\"\n",
+        3,
+        "line 12, column 14: the Melnikov criterion needs a separatrix: the potential has no barrier",
+    ),
+    case(
+        &["melnikov", "--omega", "0:2:10", "--out", "{dir}/m.csv"],
+        b"",
+        2,
+        "--omega 0:2:10: frequencies must be > 0",
+    ),
+    case(
+        &["melnikov", "--omega", "1:2:1000000", "--out", "{dir}/m.csv"],
+        b"",
+        2,
+        "1000000 frequencies, more than 100000",
+    ),
+    case(
+        &["melnikov", "--model", "helmholtz", "--variant", "derived", "--out", "{dir}/m.csv"],
+        b"",
+        2,
+        "--variant: a choice of the quarter car's Eq. 8",
+    ),
+    case(
+        &["melnikov", "--out", "{dir}/m.json"],
+        b"",
+        4,
+        "is the same file as its own JSON sidecar",
     ),
 ];
 

@@ -3,3 +3,4 @@
 
 mod helmholtz;
 mod melnikov;
+mod well;

@@ -18,6 +18,9 @@ rate = "-delta*v + x - x^3 + a*sin(omega*t)"
 margin = "-x - 0.5"
 [well]
 margin = "max(-x, v^2/2 - x^2/2 + x^4/4)"
+[melnikov]
+potential = "-x^2/2 + x^4/4"
+damping = "delta"
 "#;
 
 /// `GOOD` with `from` replaced by `to` (once), read: the error's line, column and message.
@@ -109,6 +112,42 @@ fn every_fault_is_named_at_its_place() {
             "the well's margin is",
         ),
         ("[escape]", "[escap]", (11, 2), "unknown field `escap`"),
+        (
+            "potential = \"-x^2/2 + x^4/4\"",
+            "potential = \"-x^2/2 + x^4/4 + v\"",
+            (16, 14),
+            "the potential is a function of x (the well coordinate), not of v",
+        ),
+        (
+            "potential = \"-x^2/2 + x^4/4\"",
+            "potential = \"x^2/2\"",
+            (16, 14),
+            "the Melnikov criterion needs a separatrix: the potential has no barrier",
+        ),
+        (
+            "damping = \"delta\"",
+            "damping = \"delta*x\"",
+            (17, 12),
+            "the damping is a number of the parameters, not of x",
+        ),
+        (
+            "damping = \"delta\"",
+            "damping = \"delta/0\"",
+            (17, 12),
+            "the damping is inf",
+        ),
+        (
+            "damping = \"delta\"",
+            "damping = \"delta\"\nforcing = \"omega*t\"",
+            (18, 12),
+            "the forcing's amplitude is a function of omega and the parameters, not of t",
+        ),
+        (
+            "damping = \"delta\"",
+            "dampng = \"delta\"",
+            (17, 1),
+            "unknown field `dampng`",
+        ),
         (
             "name = \"Duffing twin well\"",
             "nme = 1",

@@ -100,7 +100,8 @@ enum Command {
     /// mass on its steady state of Eq. 9; DOP853 or DOPRI5 (--rtol, --atol) or RK4 (--step)
     /// integrate it with the escape event (the model's escape rule). The CSV has the time and
     /// every state component, from --transient for --duration; the JSON sidecar beside it
-    /// records the settings and the escape time, if the orbit escaped.
+    /// records the settings and the escape time, if the orbit escaped, and with --spectrum the
+    /// orbit's Lyapunov spectrum and Kaplan-Yorke dimension over the same time.
     ///
     /// Example:
     ///   roadchaos simulate --omega 1.5 --a 0.12115 --duration 4000 --dt 0.1 --out p2.csv

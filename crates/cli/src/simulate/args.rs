@@ -77,6 +77,12 @@ pub struct SimulateArgs {
     /// Time sampled after the transient.
     #[arg(long, default_value_t = 100.0, allow_hyphen_values = true)]
     pub duration: f64,
+    /// Also the Lyapunov spectrum of the orbit over the sampled time (after --transient, for
+    /// --duration): the variational equations by DOP853 at --rtol, the tangent basis
+    /// re-orthonormalised once per forcing period, with the Kaplan-Yorke dimension, in the
+    /// sidecar (not for an orbit that escapes).
+    #[arg(long)]
+    pub spectrum: bool,
     /// CSV file of the samples; a JSON sidecar (settings, escape event) is written beside it.
     #[arg(long)]
     pub out: PathBuf,

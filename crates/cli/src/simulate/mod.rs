@@ -12,7 +12,9 @@ use roadchaos_files::{Outputs, json_text, simulation_table};
 use serde_json::json;
 
 use crate::error::CliError;
-use crate::models::{ModelArg, with_model};
+use crate::models::{Model, ModelArg, with_model};
+use roadchaos_chaos::{LyapunovSettings, Spectrum, lyapunov_spectrum};
+use roadchaos_modelfile::SizedOscillator;
 
 fn initial_state<O: Oscillator<N, M>, const N: usize, const M: usize>(
     osc: &O,
@@ -56,6 +58,11 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     if args.solver == SolverArg::Rk4 && (args.rtol.is_some() || args.atol.is_some()) {
         return Err(CliError::usage(
             "--rtol/--atol: the tolerances of the adaptive solvers (dop853, dopri5); --solver rk4 takes --step",
+        ));
+    }
+    if args.solver == SolverArg::Rk4 && args.spectrum {
+        return Err(CliError::usage(
+            "--spectrum: the variational equations are integrated by DOP853 at --rtol; give --solver dop853 or dopri5",
         ));
     }
     if args.solver != SolverArg::Rk4 && args.step.is_some() {
@@ -140,6 +147,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         },
         "sampling": { "transient": args.transient, "duration": args.duration, "dt": args.dt },
         "run": details,
+        "lyapunov_spectrum": spectrum_record(&model, args, details["escaped_at"].is_null())?,
     });
     outputs.write(csv_id, csv.text().as_bytes())?;
     if let Some(id) = json_id {
@@ -151,6 +159,56 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         None => eprintln!("stayed in the well"),
     }
     Ok(())
+}
+
+/// The sidecar's Lyapunov spectrum of the orbit, when `--spectrum` asks for it and the orbit
+/// stayed; null otherwise.
+fn spectrum_record(
+    model: &Model,
+    args: &SimulateArgs,
+    stayed: bool,
+) -> Result<serde_json::Value, CliError> {
+    if !args.spectrum {
+        return Ok(serde_json::Value::Null);
+    }
+    if !stayed {
+        eprintln!("--spectrum: the orbit escaped; no spectrum");
+        return Ok(json!({ "not_computed": "the orbit escaped" }));
+    }
+    let spectrum = match model {
+        Model::QuarterCar(o) => spectrum_of::<_, 4, 8, 20>(o, args),
+        Model::Helmholtz(o) => spectrum_of::<_, 2, 4, 6>(o, args),
+        Model::File(SizedOscillator::Two(o)) => spectrum_of::<_, 2, 4, 6>(o, args),
+        Model::File(SizedOscillator::Three(o)) => spectrum_of::<_, 3, 6, 12>(o, args),
+        Model::File(SizedOscillator::Four(o)) => spectrum_of::<_, 4, 8, 20>(o, args),
+    }?;
+    Ok(json!({
+        "exponents": spectrum.exponents,
+        "units": "1/time",
+        "kaplan_yorke_dimension": spectrum.kaplan_yorke,
+        "sum": spectrum.sum(),
+        "averaged_over": spectrum.time,
+        "method": "Benettin/Shimada-Nagashima: the variational equations by DOP853 (rtol = atol = --rtol), QR re-orthonormalisation once per forcing period",
+    }))
+}
+
+/// The Lyapunov spectrum (`A = N (N + 1)` variational states) of the orbit `args` sets.
+fn spectrum_of<O, const N: usize, const M: usize, const A: usize>(
+    osc: &O,
+    args: &SimulateArgs,
+) -> Result<Spectrum, CliError>
+where
+    O: Oscillator<N, M>,
+{
+    let settings = LyapunovSettings {
+        transient: args.transient,
+        duration: args.duration,
+        renormalise_every: std::f64::consts::TAU / args.omega,
+        tolerance: args.rtol(),
+    };
+    let initial = initial_state(osc, args)?;
+    lyapunov_spectrum::<_, N, A>(&osc.single(args.omega, args.a), 0.0, initial, &settings)
+        .map_err(|e| CliError::compute(format!("--spectrum at --rtol {}: {e}", args.rtol())))
 }
 
 /// An integration that failed, named by the options that set it: the solver and its

@@ -220,6 +220,49 @@ fn the_melnikov_curves_of_the_gallery_meet_their_closed_forms() {
     }
 }
 
+#[test]
+fn the_spectrum_of_the_helmholtz_file_is_the_built_ins() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let spectrum = |model: &str, a: &str| {
+        roadchaos(
+            d,
+            &[
+                "simulate",
+                "--model",
+                model,
+                "--omega",
+                "0.8",
+                "--a",
+                a,
+                "--transient",
+                "100",
+                "--duration",
+                "300",
+                "--dt",
+                "1",
+                "--spectrum",
+                "--out",
+                "s.csv",
+            ],
+        );
+        let side: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(d.join("s.json")).unwrap()).unwrap();
+        side["lyapunov_spectrum"].clone()
+    };
+    let (file, built_in) = (spectrum(HT, "0.05"), spectrum("helmholtz", "0.05"));
+    assert_eq!(file, built_in);
+    // the exponents sum to the Jacobian's trace, −β
+    let sum = file["sum"].as_f64().unwrap();
+    assert!((sum + 0.1).abs() < 1e-8, "{sum}");
+    assert_eq!(file["exponents"].as_array().unwrap().len(), 2);
+    assert_eq!(
+        spectrum(HT, "0.3")["not_computed"],
+        "the orbit escaped",
+        "F = 0.3 escapes"
+    );
+}
+
 const GOOD: &[u8] = b"[parameters]\nbeta = 0.1\n[[state]]\nname = \"x\"\nrate = \"v\"\n[[state]]\nname = \"v\"\nrate = \"-beta*v - x + x^2 + a*sin(omega*t)\"\n[escape]\nmargin = \"x - 2\"\n[well]\nmargin = \"max(x - 1, v^2/2 + x^2/2 - x^3/3 - 1/6)\"\n";
 
 /// Bad model files (exit 3, the line and column) and options (exit 2), leaving nothing.
@@ -289,6 +332,12 @@ const CASES: &[Case] = &[
         b"[[state]]\nname = \"x\"\nrate = \"v\"\n[[state]]\nname = \"v\"\nrate = \"-x/(x - 0)\"\n[escape]\nmargin = \"x - 2\"\n[well]\nmargin = \"x - 1\"\n",
         3,
         "line 6, column 9: the rate of v is NaN at the rest state",
+    ),
+    case(
+        &["simulate", "--spectrum", "--solver", "rk4", "--out", "{dir}/s.csv"],
+        b"",
+        2,
+        "--spectrum: the variational equations are integrated by DOP853",
     ),
     case(
         &["melnikov", "--model", "{in}", "--out", "{dir}/m.csv"],

@@ -96,3 +96,57 @@ fn a_basin_has_the_built_ins_cells() {
     assert_eq!(b.forced, f.forced);
     assert_eq!(b.unforced, f.unforced);
 }
+
+#[test]
+fn escape_statistics_and_the_spectrum_are_the_built_ins() {
+    use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
+    use roadchaos_escape::{Oscillator, ensemble_escape};
+    let (built, file) = (HelmholtzThompson::new(0.1).unwrap(), file_model(0.1));
+    let solver = Solver::Dop853 {
+        rtol: 1e-10,
+        atol: 1e-12,
+    };
+    // an ensemble over amplitudes about the escape threshold at ω = 0.85
+    let amplitude = |i: usize| 0.06 + 0.004 * i as f64;
+    let b = ensemble_escape(
+        16,
+        |i| built.single(0.85, amplitude(i)),
+        [0.0; 2],
+        600.0,
+        |y: &[f64; 2]| built.escape_margin(y),
+        solver,
+    )
+    .unwrap();
+    let f = ensemble_escape(
+        16,
+        |i| file.single(0.85, amplitude(i)),
+        [0.0; 2],
+        600.0,
+        |y: &[f64; 2]| file.escape_margin(y),
+        solver,
+    )
+    .unwrap();
+    let escaped = b.probability().count;
+    assert!(escaped > 0 && escaped < 16, "{escaped} of 16 escape");
+    assert_eq!(f.probability().count, escaped);
+    for (tb, tf) in b.times.iter().zip(&f.times) {
+        match (tb, tf) {
+            (Some(tb), Some(tf)) => assert!((tb - tf).abs() <= 1e-9 * tb),
+            (None, None) => {}
+            other => panic!("{other:?}"),
+        }
+    }
+    let settings = LyapunovSettings {
+        transient: 50.0,
+        duration: 400.0,
+        ..LyapunovSettings::default()
+    };
+    let sb =
+        lyapunov_spectrum::<_, 2, 6>(&built.single(0.85, 0.05), 0.0, [0.0; 2], &settings).unwrap();
+    let sf =
+        lyapunov_spectrum::<_, 2, 6>(&file.single(0.85, 0.05), 0.0, [0.0; 2], &settings).unwrap();
+    for (eb, ef) in sb.exponents.iter().zip(&sf.exponents) {
+        assert!((eb - ef).abs() < 1e-9, "{eb} {ef}");
+    }
+    assert!((sf.sum() + 0.1).abs() < 1e-8);
+}

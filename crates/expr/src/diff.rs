@@ -93,6 +93,15 @@ fn rule(
             let (da, db) = (dc(a), dc(b));
             g.select(Cmp::Le, b, a, da, db)
         }
+        Node::Atan2(y, x) => {
+            // atan2(y, x)' = (x y' − y x') / (x² + y²)
+            let (dy, dx) = (dc(y), dc(x));
+            let (xdy, ydx) = (g.mul(x, dy), g.mul(y, dx));
+            let top = g.sub(xdy, ydx);
+            let (x2, y2) = (g.powi(x, 2), g.powi(y, 2));
+            let bottom = g.add(x2, y2);
+            g.div(top, bottom)
+        }
         Node::Select(c, [l, r, t, e]) => {
             let (dt, de) = (dc(t), dc(e));
             g.select(c, l, r, dt, de)

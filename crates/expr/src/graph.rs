@@ -58,16 +58,16 @@ impl Fun {
     #[inline(always)]
     pub fn apply(self, x: f64) -> f64 {
         match self {
-            Fun::Sin => x.sin(),
-            Fun::Cos => x.cos(),
-            Fun::Tan => x.tan(),
-            Fun::Exp => x.exp(),
-            Fun::Ln => x.ln(),
+            Fun::Sin => libm::sin(x),
+            Fun::Cos => libm::cos(x),
+            Fun::Tan => libm::tan(x),
+            Fun::Exp => libm::exp(x),
+            Fun::Ln => libm::log(x),
             Fun::Sqrt => x.sqrt(),
             Fun::Abs => x.abs(),
-            Fun::Tanh => x.tanh(),
-            Fun::Sinh => x.sinh(),
-            Fun::Cosh => x.cosh(),
+            Fun::Tanh => libm::tanh(x),
+            Fun::Sinh => libm::sinh(x),
+            Fun::Cosh => libm::cosh(x),
         }
     }
 }
@@ -119,6 +119,8 @@ pub enum Node {
     Min(NodeId, NodeId),
     /// `max(a, b)`.
     Max(NodeId, NodeId),
+    /// `atan2(y, x)`, the angle of `(x, y)` in `(−π, π]`.
+    Atan2(NodeId, NodeId),
     /// `if(l cmp r, then, else)`.
     Select(Cmp, [NodeId; 4]),
 }
@@ -139,6 +141,7 @@ pub fn value(node: &Node, v: impl Fn(NodeId) -> f64) -> f64 {
         Node::Fun(f, a) => f.apply(v(a)),
         Node::Min(a, b) => v(a).min(v(b)),
         Node::Max(a, b) => v(a).max(v(b)),
+        Node::Atan2(a, b) => libm::atan2(v(a), v(b)),
         Node::Select(c, [l, r, t, e]) => {
             if c.holds(v(l), v(r)) {
                 v(t)
@@ -316,6 +319,11 @@ impl Graph {
         self.folded(Node::Max(a, b), &[a, b])
     }
 
+    /// `atan2(y, x)`.
+    pub fn atan2(&mut self, y: NodeId, x: NodeId) -> NodeId {
+        self.folded(Node::Atan2(y, x), &[y, x])
+    }
+
     /// `if(l cmp r, then, otherwise)`.
     pub fn select(
         &mut self,
@@ -374,6 +382,7 @@ impl Graph {
                 Node::Fun(f, a) => dst.fun(f, m(a)),
                 Node::Min(a, b) => dst.min(m(a), m(b)),
                 Node::Max(a, b) => dst.max(m(a), m(b)),
+                Node::Atan2(a, b) => dst.atan2(m(a), m(b)),
                 Node::Select(c, [l, r, t, e]) => dst.select(c, m(l), m(r), m(t), m(e)),
             };
             at.push(new);
@@ -406,7 +415,8 @@ pub fn children(node: &Node) -> Vec<NodeId> {
         | Node::Div(a, b)
         | Node::Pow(a, b)
         | Node::Min(a, b)
-        | Node::Max(a, b) => vec![a, b],
+        | Node::Max(a, b)
+        | Node::Atan2(a, b) => vec![a, b],
         Node::Select(_, ids) => ids.to_vec(),
     }
 }

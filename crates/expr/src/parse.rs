@@ -5,8 +5,9 @@
 use crate::error::ParseError;
 use crate::graph::{Cmp, Fun, Graph, NodeId};
 
-/// The functions that are not of one argument (`min`, `max`, `if`), beside [`Fun::ALL`].
-pub const CALLS: [&str; 3] = ["min", "max", "if"];
+/// The functions that are not of one argument (`min`, `max`, `atan2`, `if`), beside
+/// [`Fun::ALL`].
+pub const CALLS: [&str; 4] = ["min", "max", "atan2", "if"];
 
 /// Whether `name` is the language's own: a function or the constant `pi` (not a name a user's
 /// variable may take).
@@ -336,6 +337,7 @@ impl<'t> Parser<'t, '_> {
         match name {
             "min" => arity(2).map(|()| g.min(args[0], args[1])),
             "max" => arity(2).map(|()| g.max(args[0], args[1])),
+            "atan2" => arity(2).map(|()| g.atan2(args[0], args[1])),
             _ => {
                 let known: Vec<&str> = Fun::ALL.iter().map(|(n, _)| *n).chain(CALLS).collect();
                 Err(ParseError::at(

@@ -44,6 +44,7 @@ enum Op {
     Fun(Fun),
     Min,
     Max,
+    Atan2,
     Select(Cmp),
 }
 
@@ -177,6 +178,7 @@ impl Tape {
             Node::Fun(f, _) => (Op::Fun(f), children(node)),
             Node::Min(..) => (Op::Min, children(node)),
             Node::Max(..) => (Op::Max, children(node)),
+            Node::Atan2(..) => (Op::Atan2, children(node)),
             Node::Select(c, _) => (Op::Select(c), children(node)),
         };
         let mut args = [Arg::K(0); 4];
@@ -296,21 +298,21 @@ impl Tape {
 #[inline(always)]
 fn fun_lanes<const L: usize>(f: Fun, a: &[f64; L], r: &mut [f64; L]) {
     macro_rules! each {
-        ($m:ident) => {
-            (0..L).for_each(|l| r[l] = a[l].$m())
+        ($m:path) => {
+            (0..L).for_each(|l| r[l] = $m(a[l]))
         };
     }
     match f {
-        Fun::Sin => each!(sin),
-        Fun::Cos => each!(cos),
-        Fun::Tan => each!(tan),
-        Fun::Exp => each!(exp),
-        Fun::Ln => each!(ln),
-        Fun::Sqrt => each!(sqrt),
-        Fun::Abs => each!(abs),
-        Fun::Tanh => each!(tanh),
-        Fun::Sinh => each!(sinh),
-        Fun::Cosh => each!(cosh),
+        Fun::Sin => each!(libm::sin),
+        Fun::Cos => each!(libm::cos),
+        Fun::Tan => each!(libm::tan),
+        Fun::Exp => each!(libm::exp),
+        Fun::Ln => each!(libm::log),
+        Fun::Sqrt => each!(f64::sqrt),
+        Fun::Abs => each!(f64::abs),
+        Fun::Tanh => each!(libm::tanh),
+        Fun::Sinh => each!(libm::sinh),
+        Fun::Cosh => each!(libm::cosh),
     }
 }
 
@@ -328,6 +330,7 @@ fn apply(op: Op, a: f64, b: f64, c: f64, d: f64) -> f64 {
         Op::Fun(f) => f.apply(a),
         Op::Min => a.min(b),
         Op::Max => a.max(b),
+        Op::Atan2 => libm::atan2(a, b),
         Op::Select(cmp) => {
             if cmp.holds(a, b) {
                 c

@@ -77,7 +77,7 @@ impl BatchSystem<2, LANES> for HelmholtzBatch {
     type AtTime = f64;
     #[inline(always)]
     fn at_time(&self, t: f64) -> f64 {
-        (self.omega * t).sin()
+        libm::sin(self.omega * t)
     }
     #[inline(always)]
     fn rhs(&self, sn: &f64, y: &[[f64; LANES]; 2], dy: &mut [[f64; LANES]; 2]) {
@@ -113,7 +113,7 @@ impl System<2> for HelmholtzSingle {
     fn rhs(&self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
         let (x, v) = (y[0], y[1]);
         dy[0] = v;
-        dy[1] = -self.beta * v - x + x * x + self.force * (self.omega * t).sin();
+        dy[1] = -self.beta * v - x + x * x + self.force * libm::sin(self.omega * t);
     }
 }
 

@@ -62,11 +62,11 @@ impl Harmonic {
 impl RoadProfile for Harmonic {
     #[inline]
     fn x0(&self, t: f64) -> f64 {
-        self.a * (self.omega * t).cos()
+        self.a * libm::cos(self.omega * t)
     }
     #[inline]
     fn dx0(&self, t: f64) -> f64 {
-        -self.a * self.omega * (self.omega * t).sin()
+        -self.a * self.omega * libm::sin(self.omega * t)
     }
     /// One shared range reduction for sine and cosine (`libm::sincos`, musl's algorithm, < 1 ulp):
     /// measured 20 % faster than `f64::sin` plus `f64::cos`, and the forcing is evaluated at

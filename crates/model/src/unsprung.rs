@@ -37,8 +37,8 @@ impl UnsprungResponse {
             / (detune * detune + k2 * k2 * omega * omega).sqrt();
         Ok(Self {
             gain,
-            phi: (k0 * omega).atan2(p.a2),
-            psi: (k2 * omega).atan2(detune),
+            phi: libm::atan2(k0 * omega, p.a2),
+            psi: libm::atan2(k2 * omega, detune),
         })
     }
 
@@ -48,8 +48,8 @@ impl UnsprungResponse {
     pub fn state_at_zero(&self, omega: f64, a: f64) -> [f64; 2] {
         let amp = self.gain * a;
         [
-            amp * (self.phi - self.psi).cos(),
-            -amp * omega * (self.phi - self.psi).sin(),
+            amp * libm::cos(self.phi - self.psi),
+            -amp * omega * libm::sin(self.phi - self.psi),
         ]
     }
 }

@@ -27,6 +27,10 @@ pub(crate) struct Compiled {
     pub escape_form: Margin,
     /// The well's margin of `(q, p) = (y₀, y₁)`.
     pub well: Tape,
+    /// The graph of [`basin`](Self::basin), over `t`, `omega`, `a` and the state.
+    pub graph: Graph,
+    /// The basin's start of the components after the first two (empty: the rest state's).
+    pub basin: Vec<NodeId>,
 }
 
 /// An escape margin's form: most are a threshold on one component, computed here without a
@@ -102,6 +106,7 @@ impl ModelFile {
             .iter()
             .map(|r| r.node)
             .chain([self.escape.node, self.well.node])
+            .chain(self.basin.iter().map(|b| b.node))
             .collect();
         let mut vars = |g: &mut Graph, v: u32| {
             if v >= first_parameter {
@@ -111,7 +116,8 @@ impl ModelFile {
             }
         };
         let copied = self.graph.copy_into(&roots, &mut g, &mut vars);
-        let (f, margins) = copied.split_at(n);
+        let (f, others) = copied.split_at(n);
+        let (margins, basin) = others.split_at(2);
         let mut jac = Vec::with_capacity(n * n);
         for fi in f {
             for j in 0..n {
@@ -128,19 +134,25 @@ impl ModelFile {
             }
             tangent.push(sum);
         }
+        self.check_rest(&g, f, &jac, margins)?;
+        self.check_basin(&g, basin)?;
         let inputs = inputs(n);
         let tape =
             |outs: &[NodeId]| Tape::new(&g, outs, &inputs).expect("every variable has an input");
-        let compiled = Compiled {
-            rhs: tape(f),
-            tangent: tape(&tangent),
-            jacobian: tape(&jac),
-            escape: tape(&margins[..1]),
-            escape_form: Margin::of(&g, margins[0]),
-            well: tape(&margins[1..]),
-        };
-        self.check_rest(&g, f, &jac, margins)?;
-        Ok(Arc::new(compiled))
+        let (rhs, tangent, jacobian) = (tape(f), tape(&tangent), tape(&jac));
+        let (escape, well) = (tape(&margins[..1]), tape(&margins[1..]));
+        let escape_form = Margin::of(&g, margins[0]);
+        let basin = basin.to_vec();
+        Ok(Arc::new(Compiled {
+            rhs,
+            tangent,
+            jacobian,
+            escape,
+            escape_form,
+            well,
+            graph: g,
+            basin,
+        }))
     }
 
     /// The checks at the rest state (`t = 0`, `omega = 1`, `a = 0`).
@@ -201,6 +213,26 @@ impl ModelFile {
                     "the well's margin is {well} at the rest state: the rest state must lie inside the well (margin < 0)"
                 ),
             ));
+        }
+        Ok(())
+    }
+
+    /// The basin's start is finite at the rest state's `(q, p)` (`omega = 1`, `a = 0`).
+    fn check_basin(&self, g: &Graph, basin: &[NodeId]) -> Result<(), ModelFileError> {
+        let mut vars = vec![0.0, 1.0, 0.0];
+        vars.extend(&self.rest);
+        for (k, b) in basin.iter().enumerate() {
+            let v = g.eval(*b, &vars);
+            if !v.is_finite() {
+                return Err(ModelFileError::at(
+                    &self.text,
+                    self.basin[k].offset,
+                    format!(
+                        "the basin's start of {} is {v} at the rest state (omega = 1, a = 0)",
+                        self.states[k + 2].name
+                    ),
+                ));
+            }
         }
         Ok(())
     }

@@ -291,10 +291,18 @@ impl<const N: usize, const M: usize> Oscillator<N, M> for FileOscillator<N, M> {
     fn rest(&self) -> [f64; N] {
         self.rest
     }
-    fn basin_state(&self, _omega: f64, _a: f64, q: f64, p: f64) -> [f64; N] {
+    fn basin_state(&self, omega: f64, a: f64, q: f64, p: f64) -> [f64; N] {
         let mut s = self.rest;
         s[0] = q;
         s[1] = p;
+        let c = &self.compiled;
+        if !c.basin.is_empty() {
+            let mut vars = [f64::NAN; 3 + crate::MAX_STATES];
+            vars[..5].copy_from_slice(&[f64::NAN, omega, a, q, p]);
+            for (k, b) in c.basin.iter().enumerate() {
+                s[2 + k] = c.graph.eval(*b, &vars[..3 + N]);
+            }
+        }
         s
     }
     fn in_well(&self, q: f64, p: f64) -> bool {

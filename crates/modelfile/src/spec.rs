@@ -30,6 +30,13 @@ struct RawFile {
     well: Spanned<RawMargin>,
     rest: Option<Spanned<Vec<Spanned<f64>>>>,
     melnikov: Option<RawMelnikov>,
+    basin: Option<RawBasin>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBasin {
+    state: Spanned<Vec<Spanned<String>>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -88,6 +95,8 @@ pub struct ModelFile {
     pub(crate) well: Located,
     pub(crate) rest: Vec<f64>,
     pub(crate) melnikov: Option<Reduction>,
+    /// The basin's start of the components after the first two (none: the rest state's).
+    pub(crate) basin: Vec<Located>,
 }
 
 /// The file's one-degree-of-freedom reduction for the Melnikov criterion: the well
@@ -202,26 +211,27 @@ impl ModelFile {
             }),
         };
         let n = states.len();
-        let rest = match raw.rest {
-            None => vec![0.0; n],
-            Some(r) => {
-                let at = r.span().start;
-                let values: Vec<f64> = r.get_ref().iter().map(|v| *v.get_ref()).collect();
-                if values.len() != n {
+        let basin = match &raw.basin {
+            None => Vec::new(),
+            Some(b) => {
+                if b.state.get_ref().len() != n - 2 {
                     return Err(err(
-                        at,
-                        format!("rest has {} values, the model {n} states", values.len()),
+                        b.state.span().start,
+                        format!(
+                            "the basin's state has {} expressions, the model {} states after the first two",
+                            b.state.get_ref().len(),
+                            n - 2
+                        ),
                     ));
                 }
-                if let Some(bad) = r.get_ref().iter().find(|v| !v.get_ref().is_finite()) {
-                    return Err(err(
-                        bad.span().start,
-                        "the rest state must be finite".into(),
-                    ));
-                }
-                values
+                b.state
+                    .get_ref()
+                    .iter()
+                    .map(&mut expression)
+                    .collect::<Result<Vec<_>, _>>()?
             }
         };
+        let rest = rest_state(text, raw.rest, n)?;
         let file = ModelFile {
             text: text.to_owned(),
             name: raw.name,
@@ -234,6 +244,7 @@ impl ModelFile {
             well,
             rest,
             melnikov,
+            basin,
         };
         file.check_dependencies()?;
         Ok(file)
@@ -261,6 +272,26 @@ impl ModelFile {
         }
         if let Some(m) = &self.melnikov {
             self.check_reduction(m)?;
+        }
+        for e in &self.basin {
+            // omega, a and the cell's (q, p)
+            let allowed = [1, 2, 3, 4];
+            let n = self.states.len() as u32;
+            if let Some(v) = (0..3 + n)
+                .filter(|v| !allowed.contains(v))
+                .find(|&v| self.graph.depends_on(e.node, v))
+            {
+                return Err(ModelFileError::at(
+                    &self.text,
+                    e.offset,
+                    format!(
+                        "the basin's start is a function of omega, a and the cell's ({}, {}), not of {}",
+                        self.states[0].name,
+                        self.states[1].name,
+                        self.variable_name(v)
+                    ),
+                ));
+            }
         }
         if let Some(v) = (2..n).find(|&k| self.graph.depends_on(self.well.node, 3 + k)) {
             return Err(ModelFileError::at(
@@ -389,6 +420,35 @@ impl ModelFile {
         }
         Ok(values)
     }
+}
+
+/// The `rest` state: `n` finite values, zeros where the file gives none.
+fn rest_state(
+    text: &str,
+    rest: Option<Spanned<Vec<Spanned<f64>>>>,
+    n: usize,
+) -> Result<Vec<f64>, ModelFileError> {
+    let err = |offset: usize, m: String| ModelFileError::at(text, offset, m);
+    Ok(match rest {
+        None => vec![0.0; n],
+        Some(r) => {
+            let at = r.span().start;
+            let values: Vec<f64> = r.get_ref().iter().map(|v| *v.get_ref()).collect();
+            if values.len() != n {
+                return Err(err(
+                    at,
+                    format!("rest has {} values, the model {n} states", values.len()),
+                ));
+            }
+            if let Some(bad) = r.get_ref().iter().find(|v| !v.get_ref().is_finite()) {
+                return Err(err(
+                    bad.span().start,
+                    "the rest state must be finite".into(),
+                ));
+            }
+            values
+        }
+    })
 }
 
 /// A state's or parameter's name: an identifier, not taken, not a function's or `pi`.

@@ -66,6 +66,96 @@ fn the_helmholtz_file_gives_the_built_ins_files() {
     assert_eq!(side["model"]["parameters"]["beta"], 0.1);
 }
 
+const QC: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/quarter-car.toml");
+
+/// The special points `continue` prints on stderr: `(kind, a)`.
+fn special_points(o: &Output) -> Vec<(String, f64)> {
+    String::from_utf8_lossy(&o.stderr)
+        .lines()
+        .filter_map(|l| l.split_once(" at "))
+        .map(|(k, v)| (k.trim().to_owned(), v.trim().parse().unwrap()))
+        .collect()
+}
+
+#[test]
+fn the_quarter_car_file_gives_the_built_ins_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let grid = ["--omega", "1:2:6", "--a", "0.01:0.2:10", "--time", "500"];
+    let mut continued = Vec::new();
+    for (model, out) in [("quarter-car", "b"), (QC, "f")] {
+        roadchaos(
+            d,
+            &[&["sweep", "--model", model, "--out", out][..], &grid].concat(),
+        );
+        let basin = ["basin", "--model", model, "--omega", "1.5", "--a", "0.08"];
+        let axes = ["--y0", "-0.3:0.3:14", "--v0", "-0.3:0.3:14"];
+        roadchaos(
+            d,
+            &[&basin[..], &axes, &["--out", &format!("{out}.csv")]].concat(),
+        );
+        let run = [
+            "--omega",
+            "1.5",
+            "--a",
+            "0.12115",
+            "--duration",
+            "1000",
+            "--dt",
+            "1",
+        ];
+        roadchaos(
+            d,
+            &[
+                &["simulate", "--model", model][..],
+                &run,
+                &["--out", &format!("{out}s.csv")],
+            ]
+            .concat(),
+        );
+        let cont = [
+            "continue", "--omega", "1.5", "--from", "0.05", "--to", "0.125",
+        ];
+        continued.push(special_points(&roadchaos(
+            d,
+            &[
+                &cont[..],
+                &["--model", model, "--out", &format!("{out}c.csv")],
+            ]
+            .concat(),
+        )));
+    }
+    let read = |p: &str| std::fs::read(d.join(p)).unwrap();
+    assert_eq!(
+        read("b/tile-0000-of-0001.csv"),
+        read("f/tile-0000-of-0001.csv")
+    );
+    assert_eq!(read("b.csv"), read("f.csv"));
+    let escape = |p: &str| -> f64 {
+        let v: serde_json::Value = serde_json::from_slice(&read(p)).unwrap();
+        v["run"]["escaped_at"].as_f64().unwrap()
+    };
+    let (tb, tf) = (escape("bs.json"), escape("fs.json"));
+    assert!((tb - tf).abs() <= 1e-9 * tb, "{tb} {tf}");
+    let (pb, pf) = (&continued[0], &continued[1]);
+    assert!(
+        pb.iter()
+            .any(|(k, a)| k == "neimark-sacker" && (a - 0.1211337).abs() < 1e-7),
+        "{pb:?}"
+    );
+    assert_eq!(pb.len(), pf.len());
+    for ((kb, vb), (kf, vf)) in pb.iter().zip(pf) {
+        assert_eq!(kb, kf);
+        assert!((vb - vf).abs() <= 1e-8, "{kb}: {vb} {vf}");
+    }
+    // and the Melnikov reduction's curve is the built-in corrected one
+    let file = curve(d, &["--model", QC, "--omega", "0.8:2.4:5"]);
+    let built_in = curve(d, &["--omega", "0.8:2.4:5"]);
+    for ((w, f), (_, b)) in file.iter().zip(&built_in) {
+        assert!((f - b).abs() < 1e-9 * b, "ω = {w}: {f}, {b}");
+    }
+}
+
 #[test]
 fn set_changes_a_parameter_as_beta_does() {
     let dir = tempfile::tempdir().unwrap();
@@ -113,14 +203,7 @@ fn set_changes_a_parameter_as_beta_does() {
         d,
         &[&cont[..], &["--model", "helmholtz", "--out", "cb.csv"]].concat(),
     );
-    let points = |o: &Output| -> Vec<(String, f64)> {
-        String::from_utf8_lossy(&o.stderr)
-            .lines()
-            .filter_map(|l| l.split_once(" at "))
-            .map(|(k, v)| (k.trim().to_owned(), v.trim().parse().unwrap()))
-            .collect()
-    };
-    let (pf, pb) = (points(&of), points(&ob));
+    let (pf, pb) = (special_points(&of), special_points(&ob));
     assert_eq!(pf.len(), pb.len());
     assert!(pb.len() >= 3, "{pb:?}");
     for ((kf, vf), (kb, vb)) in pf.iter().zip(&pb) {

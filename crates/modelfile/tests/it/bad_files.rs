@@ -149,6 +149,12 @@ fn every_fault_is_named_at_its_place() {
             "unknown field `dampng`",
         ),
         (
+            "damping = \"delta\"",
+            "damping = \"delta\"\n[basin]\nstate = [\"1\"]",
+            (19, 9),
+            "the basin's state has 1 expressions, the model 0 states after the first two",
+        ),
+        (
             "name = \"Duffing twin well\"",
             "nme = 1",
             (1, 1),
@@ -205,4 +211,32 @@ fn names_are_made_once_however_many_oscillators() {
     let b: FileOscillator<2, 4> = FileOscillator::new(&file, &[("delta", 0.5)]).unwrap();
     assert_eq!(a.component_names(), ["x", "v"]);
     assert!(std::ptr::eq(a.component_names()[0], b.component_names()[0]));
+}
+
+#[test]
+fn the_basins_start_reads_what_it_may() {
+    // a third state: its basin start may read omega, a and the cell's (x, v), not t
+    let three = GOOD
+        .replace(
+            "[escape]",
+            "[[state]]\nname = \"z\"\nrate = \"-z\"\n[escape]",
+        )
+        .replace("rest = [1, 0]", "rest = [1, 0, 0]");
+    let with = |start: &str| format!("{three}[basin]\nstate = [\"{start}\"]\n");
+    let file = ModelFile::parse(&with("a*cos(omega) + x")).unwrap();
+    let osc: FileOscillator<3, 6> = FileOscillator::new(&file, &[]).unwrap();
+    use roadchaos_escape::Oscillator;
+    let s = osc.basin_state(2.0, 0.5, 1.2, 0.1);
+    assert_eq!(s[..2], [1.2, 0.1]);
+    assert!((s[2] - (0.5 * 2f64.cos() + 1.2)).abs() < 1e-15);
+    let e = ModelFile::parse(&with("sin(t)")).unwrap_err();
+    assert!(e.message.contains("not of t"), "{e}");
+    let e = ModelFile::parse(&with("z")).unwrap_err();
+    assert!(e.message.contains("not of z"), "{e}");
+    let e = ModelFile::parse(&with("1/(a - 0)")).unwrap_err();
+    assert!(
+        e.message
+            .contains("the basin's start of z is inf at the rest state"),
+        "{e}"
+    );
 }

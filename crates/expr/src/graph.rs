@@ -54,8 +54,9 @@ impl Fun {
         ("cosh", Fun::Cosh),
     ];
 
-    /// The function's value at `x`.
-    #[inline(always)]
+    /// The function's value at `x` (`libm`'s, out of line: inlined, its bodies would swell the
+    /// tape's interpreter loop).
+    #[inline(never)]
     pub fn apply(self, x: f64) -> f64 {
         match self {
             Fun::Sin => libm::sin(x),
@@ -141,7 +142,7 @@ pub fn value(node: &Node, v: impl Fn(NodeId) -> f64) -> f64 {
         Node::Fun(f, a) => f.apply(v(a)),
         Node::Min(a, b) => v(a).min(v(b)),
         Node::Max(a, b) => v(a).max(v(b)),
-        Node::Atan2(a, b) => libm::atan2(v(a), v(b)),
+        Node::Atan2(a, b) => atan2(v(a), v(b)),
         Node::Select(c, [l, r, t, e]) => {
             if c.holds(v(l), v(r)) {
                 v(t)
@@ -150,6 +151,12 @@ pub fn value(node: &Node, v: impl Fn(NodeId) -> f64) -> f64 {
             }
         }
     }
+}
+
+/// `libm::atan2`, out of line (see [`Fun::apply`]).
+#[inline(never)]
+pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+    libm::atan2(y, x)
 }
 
 /// The largest whole exponent written as repeated multiplication ([`Node::Powi`]).

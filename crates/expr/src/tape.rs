@@ -255,30 +255,70 @@ impl Tape {
 
     /// The lane phase for `L` lanes: `regs[..lane_inputs()]` hold the lane inputs, the rest
     /// (at least [`registers`](Self::registers) in all) receives the results.
+    ///
+    /// Each instruction writes its register in place from its operands' registers (an
+    /// operand is always an earlier register than the result: the registers below the result
+    /// are read, the result's is written, nothing is copied through the stack).
     #[inline(always)]
     pub fn lanes<const L: usize>(&self, s: &SharedValues, regs: &mut [[f64; L]]) {
         for ins in &self.lane {
+            let (below, from) = regs.split_at_mut(ins.dst as usize);
+            let out = &mut from[0];
             let [a, b, c, d] = ins.args;
-            let (a, b) = (self.load(a, s, regs), self.load(b, s, regs));
-            let mut r = [0.0; L];
             match ins.op {
-                Op::Select(cmp) => {
-                    let (c, d) = (self.load(c, s, regs), self.load(d, s, regs));
-                    for l in 0..L {
-                        r[l] = if cmp.holds(a[l], b[l]) { c[l] } else { d[l] };
+                Op::Add => self.binary(a, b, s, below, out, |x, y| x + y),
+                Op::Sub => self.binary(a, b, s, below, out, |x, y| x - y),
+                Op::Mul => self.binary(a, b, s, below, out, |x, y| x * y),
+                Op::Div => self.binary(a, b, s, below, out, |x, y| x / y),
+                Op::Min => self.binary(a, b, s, below, out, f64::min),
+                Op::Max => self.binary(a, b, s, below, out, f64::max),
+                Op::Neg => self.binary(a, a, s, below, out, |x, _| -x),
+                Op::Powi(2) => self.binary(a, a, s, below, out, |x, _| x * x),
+                op => {
+                    let (a, b) = (self.load(a, s, below), self.load(b, s, below));
+                    match op {
+                        Op::Select(cmp) => {
+                            let (c, d) = (self.load(c, s, below), self.load(d, s, below));
+                            for l in 0..L {
+                                out[l] = if cmp.holds(a[l], b[l]) { c[l] } else { d[l] };
+                            }
+                        }
+                        Op::Powi(n) => (0..L).for_each(|l| out[l] = a[l].powi(n)),
+                        Op::Fun(f) => fun_lanes(f, &a, out),
+                        Op::Pow => pow_lanes(&a, &b, out),
+                        _ => atan2_lanes(&a, &b, out),
                     }
                 }
-                Op::Add => (0..L).for_each(|l| r[l] = a[l] + b[l]),
-                Op::Sub => (0..L).for_each(|l| r[l] = a[l] - b[l]),
-                Op::Mul => (0..L).for_each(|l| r[l] = a[l] * b[l]),
-                Op::Neg => (0..L).for_each(|l| r[l] = -a[l]),
-                Op::Div => (0..L).for_each(|l| r[l] = a[l] / b[l]),
-                Op::Powi(2) => (0..L).for_each(|l| r[l] = a[l] * a[l]),
-                Op::Powi(n) => (0..L).for_each(|l| r[l] = a[l].powi(n)),
-                Op::Fun(f) => fun_lanes(f, &a, &mut r),
-                op => (0..L).for_each(|l| r[l] = apply(op, a[l], b[l], 0.0, 0.0)),
             }
-            regs[ins.dst as usize] = r;
+        }
+    }
+
+    /// `out = f(a, b)` lane by lane, each operand read where it is: a register of `below`, or
+    /// one constant or shared value for every lane.
+    #[inline(always)]
+    fn binary<const L: usize>(
+        &self,
+        a: Arg,
+        b: Arg,
+        s: &SharedValues,
+        below: &[[f64; L]],
+        out: &mut [f64; L],
+        f: impl Fn(f64, f64) -> f64,
+    ) {
+        match (a, b) {
+            (Arg::L(i), Arg::L(j)) => {
+                let (x, y) = (&below[i as usize], &below[j as usize]);
+                (0..L).for_each(|l| out[l] = f(x[l], y[l]));
+            }
+            (Arg::L(i), k) => {
+                let (x, k) = (&below[i as usize], self.scalar(k, s));
+                (0..L).for_each(|l| out[l] = f(x[l], k));
+            }
+            (k, Arg::L(j)) => {
+                let (k, y) = (self.scalar(k, s), &below[j as usize]);
+                (0..L).for_each(|l| out[l] = f(k, y[l]));
+            }
+            (k, m) => *out = [f(self.scalar(k, s), self.scalar(m, s)); L],
         }
     }
 
@@ -294,8 +334,21 @@ impl Tape {
     }
 }
 
-/// `f` on every lane, the function chosen once for all of them.
-#[inline(always)]
+/// `a^b` on every lane, out of line.
+#[inline(never)]
+fn pow_lanes<const L: usize>(a: &[f64; L], b: &[f64; L], r: &mut [f64; L]) {
+    (0..L).for_each(|l| r[l] = a[l].powf(b[l]));
+}
+
+/// `atan2(a, b)` on every lane, out of line.
+#[inline(never)]
+fn atan2_lanes<const L: usize>(a: &[f64; L], b: &[f64; L], r: &mut [f64; L]) {
+    (0..L).for_each(|l| r[l] = crate::graph::atan2(a[l], b[l]));
+}
+
+/// `f` on every lane, the function chosen once for all of them (out of line, as `libm`'s
+/// bodies are: the interpreter's loop stays small).
+#[inline(never)]
 fn fun_lanes<const L: usize>(f: Fun, a: &[f64; L], r: &mut [f64; L]) {
     macro_rules! each {
         ($m:path) => {
@@ -330,7 +383,7 @@ fn apply(op: Op, a: f64, b: f64, c: f64, d: f64) -> f64 {
         Op::Fun(f) => f.apply(a),
         Op::Min => a.min(b),
         Op::Max => a.max(b),
-        Op::Atan2 => libm::atan2(a, b),
+        Op::Atan2 => crate::graph::atan2(a, b),
         Op::Select(cmp) => {
             if cmp.holds(a, b) {
                 c

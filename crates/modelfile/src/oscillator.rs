@@ -1,6 +1,7 @@
 //! [`FileOscillator`]: a model file's oscillator for every experiment of `roadchaos-escape`,
 //! its batches evaluating the tapes for [`LANES`] lanes at once (the shared phase — the
-//! forcing's terms of time — once per call), its registers in a per-thread scratch.
+//! forcing's terms of time — once per call) in registers of their own, one trajectory's in a
+//! per-thread scratch.
 
 use std::cell::RefCell;
 use std::sync::Arc;
@@ -14,8 +15,6 @@ use crate::error::ModelFileError;
 use crate::spec::ModelFile;
 
 thread_local! {
-    /// The lane registers of the calls on this thread (grown once to the largest tape).
-    static LANE_REGISTERS: RefCell<Vec<[f64; LANES]>> = const { RefCell::new(Vec::new()) };
     /// The registers of one-trajectory calls.
     static ONE_REGISTERS: RefCell<Vec<[f64; 1]>> = const { RefCell::new(Vec::new()) };
 }
@@ -147,12 +146,52 @@ impl<const N: usize, const M: usize> FileOscillator<N, M> {
     }
 }
 
-/// [`LANES`] lanes of a [`FileOscillator`] at one frequency.
-#[derive(Debug, Clone)]
+/// [`LANES`] lanes of a [`FileOscillator`] at one frequency, with the lane registers of its
+/// calls (a batch is integrated by one thread at a time: the lock is never contended, and the
+/// tape's loop is compiled into the integrator's own, vectorised, loop).
+#[derive(Debug)]
 pub struct FileBatch<const N: usize> {
     compiled: Arc<Compiled>,
     omega: f64,
     a: [f64; LANES],
+    registers: std::sync::Mutex<Vec<[f64; LANES]>>,
+}
+
+impl<const N: usize> Clone for FileBatch<N> {
+    fn clone(&self) -> Self {
+        Self::new(Arc::clone(&self.compiled), self.omega, self.a)
+    }
+}
+
+impl<const N: usize> FileBatch<N> {
+    fn new(compiled: Arc<Compiled>, omega: f64, a: [f64; LANES]) -> Self {
+        let size = compiled.rhs.registers().max(compiled.tangent.registers());
+        Self {
+            compiled,
+            omega,
+            a,
+            registers: std::sync::Mutex::new(vec![[0.0; LANES]; size]),
+        }
+    }
+
+    /// `tape` on the lanes: the amplitude and `y` in, `dy` out.
+    #[inline(always)]
+    fn eval<const K: usize>(
+        &self,
+        tape: &Tape,
+        s: &SharedValues,
+        y: &[[f64; LANES]; K],
+        dy: &mut [[f64; LANES]; K],
+    ) {
+        let mut regs = self
+            .registers
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        regs[0] = self.a;
+        regs[1..1 + K].copy_from_slice(y);
+        tape.lanes(s, &mut regs);
+        (0..K).for_each(|k| dy[k] = tape.output(k, s, &regs));
+    }
 }
 
 /// [`FileBatch`] with a tangent vector per lane.
@@ -175,17 +214,7 @@ impl<const N: usize> BatchSystem<N, LANES> for FileBatch<N> {
     }
     #[inline(always)]
     fn rhs(&self, s: &SharedValues, y: &[[f64; LANES]; N], dy: &mut [[f64; LANES]; N]) {
-        let tape = &self.compiled.rhs;
-        run(
-            &LANE_REGISTERS,
-            tape,
-            s,
-            |r| {
-                r[0] = self.a;
-                r[1..1 + N].copy_from_slice(y);
-            },
-            |t, r| (0..N).for_each(|k| dy[k] = t.output(k, s, r)),
-        );
+        self.eval(&self.compiled.rhs, s, y, dy);
     }
 }
 
@@ -197,17 +226,7 @@ impl<const N: usize, const M: usize> BatchSystem<M, LANES> for FileTangentBatch<
     }
     #[inline(always)]
     fn rhs(&self, s: &SharedValues, z: &[[f64; LANES]; M], dz: &mut [[f64; LANES]; M]) {
-        let tape = &self.0.compiled.tangent;
-        run(
-            &LANE_REGISTERS,
-            tape,
-            s,
-            |r| {
-                r[0] = self.0.a;
-                r[1..1 + M].copy_from_slice(z);
-            },
-            |t, r| (0..M).for_each(|k| dz[k] = t.output(k, s, r)),
-        );
+        self.0.eval(&self.0.compiled.tangent, s, z, dz);
     }
 }
 
@@ -261,11 +280,7 @@ impl<const N: usize, const M: usize> Oscillator<N, M> for FileOscillator<N, M> {
     type Single = FileSingle<N>;
 
     fn batch(&self, omega: f64, a: [f64; LANES]) -> FileBatch<N> {
-        FileBatch {
-            compiled: Arc::clone(&self.compiled),
-            omega,
-            a,
-        }
+        FileBatch::new(Arc::clone(&self.compiled), omega, a)
     }
     fn tangent_batch(&self, omega: f64, a: [f64; LANES]) -> FileTangentBatch<N> {
         FileTangentBatch(self.batch(omega, a))

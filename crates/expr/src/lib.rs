@@ -25,6 +25,6 @@ mod tape;
 
 pub use diff::derivative;
 pub use error::{ParseError, line_column};
-pub use graph::{Cmp, Fun, Graph, Node, NodeId};
+pub use graph::{Cmp, Fun, Graph, Node, NodeId, children};
 pub use parse::{CALLS, MAX_DEPTH, MAX_TEXT, is_reserved, parse};
 pub use tape::{Input, SHARED, SharedValues, Tape, TapeError};

@@ -136,6 +136,24 @@ impl ModelFile {
         }
         self.check_rest(&g, f, &jac, margins)?;
         self.check_basin(&g, basin)?;
+        if let Some(jump) = crate::continuity::first_jump(&g, margins[0], &self.rest) {
+            let at: Vec<String> = self
+                .states
+                .iter()
+                .zip(&jump.state)
+                .map(|(s, v)| format!("{} = {v:.6}", s.name))
+                .collect();
+            return Err(ModelFileError::at(
+                &self.text,
+                self.escape.offset,
+                format!(
+                    "the escape margin is not continuous: it jumps from {} to {} where an if's condition switches (near {}); write it with min, max or abs, or let both branches agree there",
+                    jump.below,
+                    jump.above,
+                    at.join(", ")
+                ),
+            ));
+        }
         let inputs = inputs(n);
         let tape =
             |outs: &[NodeId]| Tape::new(&g, outs, &inputs).expect("every variable has an input");

@@ -40,7 +40,7 @@
 //! - [`ModelFile::parse`]: the text read and checked, every error a [`ModelFileError`] at the
 //!   file's line and column: TOML syntax, unknown fields and names (with the closest one), a
 //!   state without a rate, a name taken twice, non-finite defaults, margins of what they may not
-//!   read, a non-finite rate or Jacobian, an escaped or out-of-well rest state.
+//!   read, an escape margin that jumps where an `if` switches, a non-finite rate or Jacobian, an escaped or out-of-well rest state.
 //! - [`FileOscillator`]: the oscillator at the defaults with some parameters changed, an
 //!   [`Oscillator`](roadchaos_escape::Oscillator): the parameters folded into the equations, the
 //!   Jacobian and the tangent equations `δ' = J δ` derived symbolically, all evaluated by tapes
@@ -49,6 +49,7 @@
 //!   reduction (`potential` of the well coordinate, `damping`, `forcing` per unit `a`).
 
 mod compile;
+mod continuity;
 mod error;
 mod melnikov;
 mod oscillator;

@@ -149,6 +149,12 @@ fn every_fault_is_named_at_its_place() {
             "unknown field `dampng`",
         ),
         (
+            "margin = \"-x - 0.5\"",
+            "margin = \"if(x < 0.2, 1 - x, -x - 0.5)\"",
+            (12, 11),
+            "the escape margin is not continuous: it jumps from",
+        ),
+        (
             "damping = \"delta\"",
             "damping = \"delta\"\n[basin]\nstate = [\"1\"]",
             (19, 9),
@@ -239,4 +245,14 @@ fn the_basins_start_reads_what_it_may() {
             .contains("the basin's start of z is inf at the rest state"),
         "{e}"
     );
+}
+
+#[test]
+fn a_continuous_piecewise_margin_reads() {
+    // both branches agree where the condition switches (x = -0.5): continuous, accepted
+    let piecewise = GOOD.replace(
+        "margin = \"-x - 0.5\"",
+        "margin = \"if(x < -0.5, (-x - 0.5)^2, -x - 0.5)\"",
+    );
+    ModelFile::parse(&piecewise).unwrap();
 }

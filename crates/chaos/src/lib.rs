@@ -13,10 +13,13 @@
 //!   function with censoring, the exponential escape rate with a confidence interval).
 //! - [`integrity`]: global and local integrity measures and the integrity factor of a safe
 //!   basin on a grid.
+//! - [`basin_fractions`] and [`basin_entropy`]: a label grid's shares with their standard
+//!   errors, and its basin entropy `S_b` and boundary basin entropy `S_bb` (Daza et al. 2016).
 //!
 //! Errors are values: [`ChaosError`].
 #![deny(missing_docs)]
 
+mod basin_measures;
 mod error;
 mod escape;
 mod integrity;
@@ -26,6 +29,7 @@ mod section;
 mod spectrum;
 mod zero_one;
 
+pub use basin_measures::{BasinEntropy, Fraction, basin_entropy, basin_fractions};
 pub use error::ChaosError;
 pub use escape::{EscapeRate, escape_rate, survival};
 pub use integrity::{Integrity, integrity};

@@ -17,6 +17,9 @@
 //! - [`escape_times`] and [`basin`]: escape times of many initial states, the safe basin on a
 //!   grid and its integrity ([`Basin`]); a fixed step beyond RK4's stability limit at rest is
 //!   refused.
+//! - [`attractor_basin`]: the basins of every attractor at one forcing, found on the
+//!   stroboscopic map ([`Mapping`]): each cell's [`Label`] (an [`Attractor`] or escape) and how
+//!   long it took to settle ([`AttractorBasin`]).
 //! - [`ensemble_escape`]: escape under random excitation — an ensemble of systems (one
 //!   realisation of the excitation each) from one state to a horizon ([`EnsembleEscape`]: the
 //!   probability of escape with its Wilson interval, [`Proportion`], and the mean time to
@@ -45,6 +48,7 @@
 //! ```
 #![deny(missing_docs)]
 
+mod attractors;
 mod basin;
 mod classify;
 mod ensemble;
@@ -58,6 +62,7 @@ mod simulate;
 mod stability;
 mod sweep;
 
+pub use attractors::{Attractor, AttractorBasin, AttractorKind, Label, Mapping, attractor_basin};
 pub use basin::{Basin, basin, basin_memory, escape_times};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
 pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape, ensemble_escape_from};

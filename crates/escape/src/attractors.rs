@@ -1,0 +1,418 @@
+//! Basins with every attractor: each initial state of a grid integrated on the stroboscopic
+//! map (one forcing period at a time, batched RK4 in [`LANES`] lanes, lanes refilled as they
+//! finish) until it escapes, repeats (a period-k orbit) or runs out of periods (an aperiodic
+//! set: an invariant curve or a chaotic attractor, its last strobe points kept); then the end
+//! states are grouped into attractors in the grid's order, so that the labels do not depend
+//! on the thread count.
+//!
+//! The labels are ordered by a documented rule: the attractor with the largest basin first,
+//! ties by the first grid cell that reached it.
+
+use std::collections::VecDeque;
+
+use roadchaos_ode::rk4_batch;
+use roadchaos_parallel::{Progress, map_in_order};
+
+use crate::classify::rk4_step;
+use crate::error::{check_run, positive};
+use crate::stability::check_rk4_step;
+use crate::{ExperimentError, LANES, Oscillator};
+
+/// How the stroboscopic map is followed and end states are grouped.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mapping {
+    /// Forcing periods before repetitions are looked for.
+    pub transient: u32,
+    /// The most forcing periods a state is followed (then it is an aperiodic set's).
+    pub max_periods: u32,
+    /// Longest period of an orbit looked for, in forcing periods.
+    pub max_period: u32,
+    /// Consecutive periods a repetition must hold.
+    pub confirmations: u32,
+    /// Largest difference (max norm, state units) between strobe points `k` periods apart for
+    /// a repetition, and between the points of two end states of one attractor.
+    pub tolerance: f64,
+    /// Strobe points kept of an aperiodic end state (and at most 8× as many of its attractor).
+    pub record: u32,
+}
+
+impl Default for Mapping {
+    /// 50 transient periods, at most 2000, periods up to 8 confirmed for 8 periods to 1e-6;
+    /// 200 points of an aperiodic set.
+    fn default() -> Self {
+        Self {
+            transient: 50,
+            max_periods: 2000,
+            max_period: 8,
+            confirmations: 8,
+            tolerance: 1e-6,
+            record: 200,
+        }
+    }
+}
+
+/// What an attractor is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AttractorKind {
+    /// A periodic orbit of this many forcing periods.
+    Periodic(u32),
+    /// No repetition within [`Mapping::max_periods`]: an invariant curve or a chaotic set.
+    Aperiodic,
+}
+
+/// One attractor: its kind and its strobe points (the orbit's `k` points, or a sample of the
+/// set).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Attractor<const N: usize> {
+    /// What it is.
+    pub kind: AttractorKind,
+    /// Its points on the stroboscopic section `t = 0 (mod 2π/ω)`.
+    pub points: Vec<[f64; N]>,
+    /// How many grid cells reach it.
+    pub cells: usize,
+}
+
+/// Where one grid cell goes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Label {
+    /// To the attractor of this index in [`AttractorBasin::attractors`].
+    Attractor(u32),
+    /// Out of the well, at this time.
+    Escaped(f64),
+}
+
+/// The basins of every attractor on a grid of initial `(q, p)` (rows `q0`, columns `p0`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AttractorBasin<const N: usize> {
+    /// The well coordinates of the rows.
+    pub q0: Vec<f64>,
+    /// The rates of the columns.
+    pub p0: Vec<f64>,
+    /// Each cell's label, row by row.
+    pub labels: Vec<Label>,
+    /// The forcing periods each cell took to settle (to repeat, to escape, or the maximum).
+    pub settled_after: Vec<u32>,
+    /// The attractors, largest basin first.
+    pub attractors: Vec<Attractor<N>>,
+}
+
+impl<const N: usize> AttractorBasin<N> {
+    /// Each label as a code: the attractor's index, or the number of attractors for escape.
+    pub fn codes(&self) -> Vec<usize> {
+        let escaped = self.attractors.len();
+        self.labels
+            .iter()
+            .map(|l| match l {
+                Label::Attractor(k) => *k as usize,
+                Label::Escaped(_) => escaped,
+            })
+            .collect()
+    }
+}
+
+/// A cell's end state before the grouping.
+#[derive(Debug, Clone)]
+enum End<const N: usize> {
+    Escaped(f64),
+    Orbit(Vec<[f64; N]>),
+    Set(Vec<[f64; N]>),
+}
+
+/// The basins of every attractor at forcing `(omega, a)` on the grid `q0 × p0` (each cell
+/// started at [`Oscillator::basin_state`]), the map followed as [`Mapping`] says.
+///
+/// `progress` counts cells; [`Progress::cancel`] stops the run with
+/// [`ExperimentError::Cancelled`].
+pub fn attractor_basin<O, const N: usize, const M: usize>(
+    osc: &O,
+    omega: f64,
+    a: f64,
+    q0: &[f64],
+    p0: &[f64],
+    mapping: &Mapping,
+    progress: &Progress,
+) -> Result<AttractorBasin<N>, ExperimentError>
+where
+    O: Oscillator<N, M>,
+{
+    let (h, steps) = rk4_step(omega);
+    check_run(omega, a, h, std::f64::consts::TAU / omega)?;
+    check_rk4_step(osc, omega, a, h)?;
+    positive("tolerance", mapping.tolerance)?;
+    if mapping.max_period == 0
+        || mapping.max_period > 64
+        || mapping.record == 0
+        || mapping.record > 10_000
+        || mapping.max_periods <= mapping.transient
+    {
+        return Err(ExperimentError::DoesNotFit {
+            name: "mapping",
+            value: f64::from(mapping.max_periods),
+            why: "orbits of 1 to 64 periods are looked for after the transient and before the maximum, with 1 to 10000 points of a set recorded",
+        });
+    }
+    let initial: Vec<[f64; N]> = q0
+        .iter()
+        .flat_map(|&q| p0.iter().map(move |&p| osc.basin_state(omega, a, q, p)))
+        .collect();
+    let chunks: Vec<&[[f64; N]]> = initial.chunks(8 * LANES).collect();
+    progress.add_total(initial.len() as u64);
+    let ends = map_in_order(&chunks, |chunk| {
+        if progress.is_cancelled() {
+            return Vec::new();
+        }
+        let out = follow(osc, omega, a, chunk, h, steps, mapping);
+        progress.advance(chunk.len() as u64);
+        out
+    });
+    let ends: Vec<(End<N>, u32)> = progress.unless_cancelled(
+        ends.into_iter().flatten().collect(),
+        ExperimentError::Cancelled,
+    )?;
+    Ok(group(q0, p0, ends, mapping))
+}
+
+/// One lane's cell and its last strobe points.
+struct Lane<const N: usize> {
+    cell: usize,
+    periods: u32,
+    strobe: VecDeque<[f64; N]>,
+    held: Vec<u32>,
+}
+
+/// The end states of the cells `initial`, by lanes refilled from their queue.
+fn follow<O, const N: usize, const M: usize>(
+    osc: &O,
+    omega: f64,
+    a: f64,
+    initial: &[[f64; N]],
+    h: f64,
+    steps: u64,
+    mapping: &Mapping,
+) -> Vec<(End<N>, u32)>
+where
+    O: Oscillator<N, M>,
+{
+    let sys = osc.batch(omega, [a; LANES]);
+    let period = std::f64::consts::TAU / omega;
+    let keep = (mapping.record as usize).max(mapping.max_period as usize + 1);
+    let mut ends: Vec<Option<(End<N>, u32)>> = vec![None; initial.len()];
+    let mut y = [[0.0; LANES]; N];
+    let mut lanes: [Option<Lane<N>>; LANES] = std::array::from_fn(|_| None);
+    let mut next = 0;
+    loop {
+        for (l, lane) in lanes.iter_mut().enumerate() {
+            if lane.is_none() && next < initial.len() {
+                for i in 0..N {
+                    y[i][l] = initial[next][i];
+                }
+                *lane = Some(Lane {
+                    cell: next,
+                    periods: 0,
+                    strobe: VecDeque::with_capacity(keep + 1),
+                    held: vec![0; mapping.max_period as usize + 1],
+                });
+                next += 1;
+            }
+        }
+        if lanes.iter().all(Option::is_none) {
+            break;
+        }
+        // one period of the map from t = 0: the forcing is periodic, the map the same each time
+        let o = rk4_batch(&sys, 0.0, &mut y, h, steps, |_, s| osc.escaped(s));
+        for (l, slot) in lanes.iter_mut().enumerate() {
+            let Some(lane) = slot else { continue };
+            lane.periods += 1;
+            if let Some(t) = o.stopped_at[l] {
+                let time = f64::from(lane.periods - 1) * period + t;
+                ends[lane.cell] = Some((End::Escaped(time), lane.periods));
+                *slot = None;
+                continue;
+            }
+            let s: [f64; N] = std::array::from_fn(|i| y[i][l]);
+            if let Some(end) = step_lane(lane, s, mapping, keep) {
+                ends[lane.cell] = Some((end, lane.periods));
+                *slot = None;
+            }
+        }
+    }
+    ends.into_iter()
+        .map(|e| e.expect("every cell ends"))
+        .collect()
+}
+
+/// A lane's new strobe point `s`: its end state once it repeats or runs out of periods.
+fn step_lane<const N: usize>(
+    lane: &mut Lane<N>,
+    s: [f64; N],
+    mapping: &Mapping,
+    keep: usize,
+) -> Option<End<N>> {
+    lane.strobe.push_back(s);
+    if lane.strobe.len() > keep {
+        lane.strobe.pop_front();
+    }
+    if lane.periods > mapping.transient {
+        let n = lane.strobe.len();
+        for k in 1..=mapping.max_period as usize {
+            if n <= k {
+                break;
+            }
+            let d = distance(&lane.strobe[n - 1], &lane.strobe[n - 1 - k]);
+            lane.held[k] = if d <= mapping.tolerance {
+                lane.held[k] + 1
+            } else {
+                0
+            };
+            if lane.held[k] >= mapping.confirmations.max(2 * k as u32) {
+                return Some(End::Orbit(lane.strobe.range(n - k..).copied().collect()));
+            }
+        }
+    }
+    if lane.periods >= mapping.max_periods {
+        let n = lane.strobe.len();
+        let r = (mapping.record as usize).min(n);
+        return Some(End::Set(lane.strobe.range(n - r..).copied().collect()));
+    }
+    None
+}
+
+/// The max-norm distance of two states.
+fn distance<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+}
+
+/// The largest distance from a point of `from` to the nearest point of `to`.
+fn reach<const N: usize>(from: &[[f64; N]], to: &[[f64; N]]) -> f64 {
+    from.iter()
+        .map(|p| {
+            to.iter()
+                .map(|q| distance(p, q))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The largest distance from a point of `points` to its nearest other point (0 for one).
+fn spacing<const N: usize>(points: &[[f64; N]]) -> f64 {
+    (0..points.len())
+        .map(|i| {
+            (0..points.len())
+                .filter(|&j| j != i)
+                .map(|j| distance(&points[i], &points[j]))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .filter(|d| d.is_finite())
+        .fold(0.0, f64::max)
+}
+
+/// The end states grouped into attractors in the grid's order: an orbit joins an attractor
+/// of the same period whose points it meets (both ways) within the tolerance; an aperiodic
+/// set joins an aperiodic attractor it lies in, within the largest gap between the
+/// attractor's own neighbouring points. Then the attractors are sorted by basin size.
+fn group<const N: usize>(
+    q0: &[f64],
+    p0: &[f64],
+    ends: Vec<(End<N>, u32)>,
+    mapping: &Mapping,
+) -> AttractorBasin<N> {
+    let mut found: Vec<(Attractor<N>, usize, f64)> = Vec::new();
+    let mut raw: Vec<Option<usize>> = Vec::with_capacity(ends.len());
+    let mut labels_time = Vec::with_capacity(ends.len());
+    let mut settled_after = Vec::with_capacity(ends.len());
+    for (cell, (end, periods)) in ends.into_iter().enumerate() {
+        settled_after.push(periods);
+        let index = match end {
+            End::Escaped(t) => {
+                labels_time.push(t);
+                raw.push(None);
+                continue;
+            }
+            End::Orbit(points) => {
+                let k = points.len() as u32;
+                let tol = 10.0 * mapping.tolerance;
+                found
+                    .iter()
+                    .position(|(at, _, _)| {
+                        at.kind == AttractorKind::Periodic(k)
+                            && reach(&points, &at.points) <= tol
+                            && reach(&at.points, &points) <= tol
+                    })
+                    .unwrap_or_else(|| {
+                        found.push((
+                            Attractor {
+                                kind: AttractorKind::Periodic(k),
+                                points,
+                                cells: 0,
+                            },
+                            cell,
+                            0.0,
+                        ));
+                        found.len() - 1
+                    })
+            }
+            End::Set(points) => {
+                let hit = found.iter().position(|(at, _, gap)| {
+                    at.kind == AttractorKind::Aperiodic && reach(&points, &at.points) <= *gap
+                });
+                match hit {
+                    Some(i) => {
+                        let cap = 8 * mapping.record as usize;
+                        let at = &mut found[i].0;
+                        for p in points {
+                            if at.points.len() < cap {
+                                at.points.push(p);
+                            }
+                        }
+                        i
+                    }
+                    None => {
+                        let gap = 2.0 * spacing(&points) + 10.0 * mapping.tolerance;
+                        found.push((
+                            Attractor {
+                                kind: AttractorKind::Aperiodic,
+                                points,
+                                cells: 0,
+                            },
+                            cell,
+                            gap,
+                        ));
+                        found.len() - 1
+                    }
+                }
+            }
+        };
+        found[index].0.cells += 1;
+        labels_time.push(f64::NAN);
+        raw.push(Some(index));
+    }
+    // largest basin first, ties by the first cell that reached it
+    let mut order: Vec<usize> = (0..found.len()).collect();
+    order.sort_by_key(|&i| (std::cmp::Reverse(found[i].0.cells), found[i].1));
+    let mut rank = vec![0u32; found.len()];
+    for (r, &i) in order.iter().enumerate() {
+        rank[i] = r as u32;
+    }
+    let labels = raw
+        .iter()
+        .zip(&labels_time)
+        .map(|(r, t)| match r {
+            Some(i) => Label::Attractor(rank[*i]),
+            None => Label::Escaped(*t),
+        })
+        .collect();
+    let mut attractors: Vec<Option<Attractor<N>>> = found.into_iter().map(|f| Some(f.0)).collect();
+    let attractors = order
+        .iter()
+        .map(|&i| attractors[i].take().expect("each once"))
+        .collect();
+    AttractorBasin {
+        q0: q0.to_vec(),
+        p0: p0.to_vec(),
+        labels,
+        settled_after,
+        attractors,
+    }
+}

@@ -170,8 +170,18 @@ enum Command {
     /// origin) and the integrity factor (largest safe disc anywhere), both over the unforced
     /// well's (Soliman & Thompson).
     ///
-    /// Example:
+    /// With --attractors FILE every attractor gets its basin: each cell is followed on the
+    /// stroboscopic map until it repeats (a period-k orbit, k ≤ 8, to --tolerance), escapes, or
+    /// reaches --max-periods (an aperiodic set); the end states are grouped into attractors in
+    /// the grid's order (the same labels on any thread count), the largest basin first. The CSV
+    /// then has each cell's label (A0, A1, … or escaped), its code, escape time and the periods
+    /// it took to settle; FILE has the attractors' strobe points; stdout and the sidecar get the
+    /// basin fractions with standard errors and the basin entropy S_b, S_bb in boxes of
+    /// --entropy-box cells (Daza et al. 2016) with the ln 2 criterion for a fractal boundary.
+    ///
+    /// Examples:
     ///   roadchaos basin --omega 1.5 --a 0.08 --y0 -0.3:0.3:64 --v0 -0.3:0.3:64 --out basin.csv
+    ///   roadchaos basin --model twin.toml --omega 1.2 --a 0.12 --y0 -1.8:1.8:200 --v0 -1.2:1.2:200 --attractors att.csv --out labels.csv
     #[command(verbatim_doc_comment)]
     Basin(BasinArgs),
     /// Continue a branch of periodic orbits in one parameter (a or ω): amplitude, Floquet multipliers, stability, and special points located on it.

@@ -37,11 +37,11 @@ pub struct Mapping {
 }
 
 impl Default for Mapping {
-    /// 50 transient periods, at most 2000, periods up to 8 confirmed for 8 periods to 1e-6;
-    /// 200 points of an aperiodic set.
+    /// Repetitions looked for from the first period, at most 2000 periods, periods up to 8
+    /// confirmed for 8 periods to 1e-6; 200 points of an aperiodic set.
     fn default() -> Self {
         Self {
-            transient: 50,
+            transient: 0,
             max_periods: 2000,
             max_period: 8,
             confirmations: 8,

@@ -17,6 +17,7 @@
 //! Only the shells depend on this crate; the libraries do no I/O.
 #![deny(missing_docs)]
 
+mod attractor_tables;
 mod csv;
 mod data;
 mod digest;
@@ -27,6 +28,7 @@ mod png;
 mod read;
 mod tables;
 
+pub use attractor_tables::{attractor_label_table, attractor_name, attractor_table};
 pub use csv::{Cell, Csv};
 pub use data::read_data;
 pub use digest::sha256_hex;

@@ -24,12 +24,12 @@ pub struct BasinArgs {
     pub v0: String,
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Integration time per initial state.
-    #[arg(long, default_value_t = 200.0, allow_hyphen_values = true)]
-    pub time: f64,
-    /// RK4 step.
-    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
-    pub step: f64,
+    /// Integration time per initial state [default: 200].
+    #[arg(long, allow_hyphen_values = true)]
+    pub time: Option<f64>,
+    /// RK4 step [default: 0.01].
+    #[arg(long, allow_hyphen_values = true)]
+    pub step: Option<f64>,
     /// CSV file for the grid (initial state, escape time, in the well); a JSON sidecar is
     /// written beside it.
     #[arg(long)]
@@ -43,4 +43,33 @@ pub struct BasinArgs {
     /// slide.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
+    /// Label every cell by the attractor it settles on, found on the stroboscopic map (a
+    /// periodic orbit, or an aperiodic set), or by its escape; the attractors' strobe points
+    /// go to this table, the labels to --out, the basin fractions and entropy to the sidecar
+    /// (the map's RK4 step is a whole fraction of the forcing period; --time and --step do
+    /// not apply).
+    #[arg(long, value_name = "FILE.csv")]
+    pub attractors: Option<PathBuf>,
+    /// With --attractors: the most forcing periods a cell is followed [default: 2000].
+    #[arg(long)]
+    pub max_periods: Option<u32>,
+    /// With --attractors: the largest difference of strobe points that counts as a
+    /// repetition, in state units [default: 1e-6].
+    #[arg(long, allow_hyphen_values = true)]
+    pub tolerance: Option<f64>,
+    /// With --attractors: the side of the basin entropy's boxes, in cells [default: 5].
+    #[arg(long)]
+    pub entropy_box: Option<usize>,
+}
+
+impl BasinArgs {
+    /// The integration time per initial state.
+    pub fn time(&self) -> f64 {
+        self.time.unwrap_or(200.0)
+    }
+
+    /// The RK4 step.
+    pub fn step(&self) -> f64 {
+        self.step.unwrap_or(0.01)
+    }
 }

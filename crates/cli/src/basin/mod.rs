@@ -3,6 +3,7 @@
 //! `roadchaos_escape::basin` and file writes only.
 
 mod args;
+mod attractors;
 
 pub use args::BasinArgs;
 
@@ -25,10 +26,8 @@ fn basin_memory<O: Oscillator<N, M>, const N: usize, const M: usize>(
         .saturating_add(roadchaos_files::basin_table_memory(points))
 }
 
-/// Runs `roadchaos basin`: checks the arguments and the output paths, integrates the grid
-/// (with a progress bar on a terminal), writes the grid CSV and its sidecar, and prints the
-/// integrity measures as JSON.
-pub fn run(args: &BasinArgs) -> Result<(), CliError> {
+/// The grid's axes and size, and the forcing checked.
+fn grid(args: &BasinArgs) -> Result<(Axis, Axis, usize), CliError> {
     let ya: Axis = args
         .y0
         .parse()
@@ -37,25 +36,14 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         .v0
         .parse()
         .map_err(|e| CliError::usage(format!("--v0 {}: {e}", args.v0)))?;
-    for (flag, v) in [
-        ("--omega", args.omega),
-        ("--time", args.time),
-        ("--step", args.step),
-    ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(CliError::usage(format!(
-                "{flag} {v}: must be finite and > 0"
-            )));
-        }
+    if !(args.omega.is_finite() && args.omega > 0.0) {
+        return Err(CliError::usage(format!(
+            "--omega {}: must be finite and > 0",
+            args.omega
+        )));
     }
     if !args.a.is_finite() {
         return Err(CliError::usage(format!("--a {}: must be finite", args.a)));
-    }
-    if args.step > args.time {
-        return Err(CliError::usage(format!(
-            "--step {} is longer than --time {}: not one step would be taken",
-            args.step, args.time
-        )));
     }
     let points = ya.count.checked_mul(va.count).ok_or_else(|| {
         CliError::usage(format!(
@@ -63,6 +51,42 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
             args.y0, args.v0
         ))
     })?;
+    Ok((ya, va, points))
+}
+
+/// Runs `roadchaos basin`: checks the arguments and the output paths, integrates the grid
+/// (with a progress bar on a terminal), writes the grid CSV and its sidecar, and prints the
+/// integrity measures as JSON.
+pub fn run(args: &BasinArgs) -> Result<(), CliError> {
+    if args.attractors.is_some() {
+        return attractors::run(args);
+    }
+    for (flag, given) in [
+        ("--max-periods", args.max_periods.is_some()),
+        ("--tolerance", args.tolerance.is_some()),
+        ("--entropy-box", args.entropy_box.is_some()),
+    ] {
+        if given {
+            return Err(CliError::usage(format!(
+                "{flag}: an option of --attractors (the basins of every attractor)"
+            )));
+        }
+    }
+    let (ya, va, points) = grid(args)?;
+    for (flag, v) in [("--time", args.time()), ("--step", args.step())] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(CliError::usage(format!(
+                "{flag} {v}: must be finite and > 0"
+            )));
+        }
+    }
+    if args.step() > args.time() {
+        return Err(CliError::usage(format!(
+            "--step {} is longer than --time {}: not one step would be taken",
+            args.step(),
+            args.time()
+        )));
+    }
     let model = args.model.build()?;
     let need = with_model!(model, osc => basin_memory(osc, points));
     check_memory(
@@ -70,7 +94,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         need,
         args.max_memory,
     )?;
-    with_model!(model, osc => check_rk4_step(osc, args.omega, args.a, args.step))
+    with_model!(model, osc => check_rk4_step(osc, args.omega, args.a, args.step()))
         .map_err(|e| CliError::usage(format!("--step: {e}")))?;
     let mut outputs = Outputs::new();
     let csv_id = outputs.plan("--out", &args.out)?;
@@ -112,7 +136,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         let b = with_progress_bar(
             "basin",
             &progress,
-            || basin(osc, args.omega, args.a, &y0, &v0, args.step, args.time, &progress),
+            || basin(osc, args.omega, args.a, &y0, &v0, args.step(), args.time(), &progress),
         )??;
         let fixed: Vec<f64> = b.initial[0][2..].to_vec();
         let svg = match plot_id {
@@ -122,7 +146,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         (basin_table(&b, &qn, &pn), svg, json!({
             "omega": args.omega, "a": args.a, "model": args.model.describe(),
             "initial_other_components": fixed,
-            "grid": [ya.count, va.count], "horizon": args.time, "step": args.step,
+            "grid": [ya.count, va.count], "horizon": args.time(), "step": args.step(),
             "integrator": "RK4, fixed step, escape checked after every step",
             "GIM": b.gim(), "LIM": b.lim(), "IF": b.integrity_factor(),
             "escaped": b.escaped_points(), "well_points": b.well_points(),

@@ -346,6 +346,62 @@ fn the_spectrum_of_the_helmholtz_file_is_the_built_ins() {
     );
 }
 
+#[test]
+fn basin_attractors_writes_labels_attractors_and_measures() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let twin = "rest = [1, 0]\n[parameters]\ndelta = 0.25\n[[state]]\nname = \"x\"\nrate = \"v\"\n[[state]]\nname = \"v\"\nrate = \"-delta*v + x - x^3 + a*sin(omega*t)\"\n[escape]\nmargin = \"abs(x) - 10\"\n[well]\nmargin = \"abs(x) - 9\"\n";
+    std::fs::write(d.join("twin.toml"), twin).unwrap();
+    let o = roadchaos(
+        d,
+        &[
+            "basin",
+            "--model",
+            "twin.toml",
+            "--omega",
+            "1.2",
+            "--a",
+            "0.12",
+            "--y0",
+            "-1.8:1.8:20",
+            "--v0",
+            "-1.2:1.2:20",
+            "--attractors",
+            "att.csv",
+            "--out",
+            "lab.csv",
+        ],
+    );
+    let measures: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(measures["attractors"], 2);
+    let f = &measures["fractions"];
+    let total: f64 = ["A0", "A1", "escaped"]
+        .iter()
+        .map(|k| f[k]["fraction"].as_f64().unwrap())
+        .sum();
+    assert!((total - 1.0).abs() < 1e-12);
+    assert!(f["A0"]["fraction"].as_f64() >= f["A1"]["fraction"].as_f64());
+    let labels = std::fs::read_to_string(d.join("lab.csv")).unwrap();
+    assert_eq!(labels.lines().count(), 401);
+    assert!(labels.starts_with("x0 [initial],v0 [initial],label,label_code,escape_time [time],settled_after [forcing periods]\n"));
+    let a0 = labels.lines().filter(|l| l.contains(",A0,0,,")).count() as f64;
+    assert!((a0 / 400.0 - f["A0"]["fraction"].as_f64().unwrap()).abs() < 1e-12);
+    let table = std::fs::read_to_string(d.join("att.csv")).unwrap();
+    assert_eq!(
+        table.lines().next().unwrap(),
+        "attractor,kind,period [forcing periods],cells,point,x,v"
+    );
+    assert_eq!(
+        table.lines().count(),
+        3,
+        "two period-1 orbits, a point each"
+    );
+    let side: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(d.join("lab.json")).unwrap()).unwrap();
+    assert_eq!(side["measures"], measures);
+    assert!(side["measures"]["basin_entropy"]["S_b"].as_f64().unwrap() > 0.0);
+}
+
 const GOOD: &[u8] = b"[parameters]\nbeta = 0.1\n[[state]]\nname = \"x\"\nrate = \"v\"\n[[state]]\nname = \"v\"\nrate = \"-beta*v - x + x^2 + a*sin(omega*t)\"\n[escape]\nmargin = \"x - 2\"\n[well]\nmargin = \"max(x - 1, v^2/2 + x^2/2 - x^3/3 - 1/6)\"\n";
 
 /// Bad model files (exit 3, the line and column) and options (exit 2), leaving nothing.
@@ -415,6 +471,42 @@ const CASES: &[Case] = &[
         b"[[state]]\nname = \"x\"\nrate = \"v\"\n[[state]]\nname = \"v\"\nrate = \"-x/(x - 0)\"\n[escape]\nmargin = \"x - 2\"\n[well]\nmargin = \"x - 1\"\n",
         3,
         "line 6, column 9: the rate of v is NaN at the rest state",
+    ),
+    case(
+        &["basin", "--attractors", "{dir}/a.csv", "--step", "0.1", "--out", "{dir}/b.csv"],
+        b"",
+        2,
+        "--step: not an option of --attractors",
+    ),
+    case(
+        &["basin", "--attractors", "{dir}/a.csv", "--max-periods", "0", "--out", "{dir}/b.csv"],
+        b"",
+        2,
+        "--max-periods 0: must lie in (0, 1000000]",
+    ),
+    case(
+        &["basin", "--attractors", "{dir}/a.csv", "--tolerance", "nan", "--out", "{dir}/b.csv"],
+        b"",
+        2,
+        "--tolerance NaN: must be finite and > 0",
+    ),
+    case(
+        &["basin", "--attractors", "{dir}/a.csv", "--entropy-box", "100", "--out", "{dir}/b.csv"],
+        b"",
+        2,
+        "--entropy-box 100: must lie in [1, 64]",
+    ),
+    case(
+        &["basin", "--tolerance", "1e-6", "--out", "{dir}/b.csv"],
+        b"",
+        2,
+        "--tolerance: an option of --attractors",
+    ),
+    case(
+        &["basin", "--attractors", "{dir}/b.csv", "--out", "{dir}/b.csv"],
+        b"",
+        4,
+        "b.csv",
     ),
     case(
         &["simulate", "--spectrum", "--solver", "rk4", "--out", "{dir}/s.csv"],

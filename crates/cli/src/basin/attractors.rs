@@ -1,0 +1,157 @@
+//! `roadchaos basin --attractors`: the basins of every attractor at one forcing — the label
+//! grid, the attractors' strobe points, the basin fractions and entropy. Parsing, a call to
+//! `roadchaos_escape::attractor_basin` and file writes only.
+
+use roadchaos_chaos::{basin_entropy, basin_fractions};
+use roadchaos_escape::{AttractorKind, Mapping, Oscillator, attractor_basin};
+use roadchaos_files::{Outputs, attractor_label_table, attractor_name, attractor_table, json_text};
+use roadchaos_parallel::Progress;
+use serde_json::{Value, json};
+
+use super::BasinArgs;
+use crate::error::CliError;
+use crate::limits::{check_memory, with_progress_bar};
+use crate::models::with_model;
+
+/// Runs `roadchaos basin --attractors FILE`.
+pub fn run(args: &BasinArgs) -> Result<(), CliError> {
+    let (ya, va, points) = super::grid(args)?;
+    for (flag, given) in [
+        ("--time", args.time.is_some()),
+        ("--step", args.step.is_some()),
+        ("--plot", args.plot.is_some()),
+    ] {
+        if given {
+            return Err(CliError::usage(format!(
+                "{flag}: not an option of --attractors (the map's step is a whole fraction of the forcing period, each cell followed until it settles)"
+            )));
+        }
+    }
+    let defaults = Mapping::default();
+    let mapping = Mapping {
+        max_periods: args.max_periods.unwrap_or(defaults.max_periods),
+        tolerance: args.tolerance.unwrap_or(defaults.tolerance),
+        ..defaults
+    };
+    if mapping.max_periods <= mapping.transient || mapping.max_periods > 1_000_000 {
+        return Err(CliError::usage(format!(
+            "--max-periods {}: must lie in ({}, 1000000]",
+            mapping.max_periods, mapping.transient
+        )));
+    }
+    if !(mapping.tolerance.is_finite() && mapping.tolerance > 0.0) {
+        return Err(CliError::usage(format!(
+            "--tolerance {}: must be finite and > 0",
+            mapping.tolerance
+        )));
+    }
+    let side = args.entropy_box.unwrap_or(5);
+    if side == 0 || side > ya.count.min(va.count) {
+        return Err(CliError::usage(format!(
+            "--entropy-box {side}: must lie in [1, {}], the grid's shorter side",
+            ya.count.min(va.count)
+        )));
+    }
+    let model = args.model.build()?;
+    // the labels and their tables: about 200 bytes a cell, the end states while grouping
+    let need = (points as u64).saturating_mul(200 + 16 * u64::from(mapping.record.min(64)));
+    check_memory(
+        &format!(
+            "the attractors' basins of {} x {} = {points} cells",
+            ya.count, va.count
+        ),
+        need,
+        args.max_memory,
+    )?;
+    let mut outputs = Outputs::new();
+    let csv_id = outputs.plan("--out", &args.out)?;
+    let json_id = outputs.plan_sidecar("--out", &args.out)?;
+    let table = args.attractors.as_ref().expect("the --attractors mode");
+    let table_id = outputs.plan("--attractors", table)?;
+    eprintln!(
+        "basin --attractors: {} x {} = {points} cells",
+        ya.count, va.count
+    );
+    let (y0, v0) = (ya.values(), va.values());
+    let (qn, pn) = args.model.basin_names();
+    let progress = Progress::new();
+    let (labels, attractors, measures) = with_model!(model, osc => {
+        let b = with_progress_bar("attractors", &progress, || {
+            attractor_basin(osc, args.omega, args.a, &y0, &v0, &mapping, &progress)
+        })??;
+        let measures = measures(&b, ya.count, va.count, side)?;
+        (attractor_label_table(&b, &qn, &pn), attractor_table(&b, &osc.component_names()), measures)
+    });
+    let sidecar = json!({
+        "generated_by": "roadchaos basin --attractors",
+        "program": crate::provenance::program(),
+        "omega": args.omega, "a": args.a, "model": args.model.describe(),
+        "grid": [ya.count, va.count],
+        "mapping": {
+            "method": "the stroboscopic map t = 0 (mod 2 pi/omega) by RK4 in 8-lane batches; a cell repeats with period k <= 8 when strobe points k periods apart agree to the tolerance for max(8, 2k) periods after the transient; without repetition by max_periods its last points are an aperiodic set",
+            "transient_periods": mapping.transient, "max_periods": mapping.max_periods,
+            "max_period": mapping.max_period, "tolerance": mapping.tolerance,
+            "grouping": "in the grid's order: an orbit joins an attractor of its period whose points it meets both ways within 10 x tolerance; a set joins a set whose points hold its own within twice the set's own spacing; then the largest basin first, ties by the first cell",
+        },
+        "attractors_table": table.display().to_string(),
+        "measures": measures,
+        "columns": {
+            "label": "A0, A1, ... (the attractors, largest basin first) or escaped",
+            "label_code": "the attractor's index; the number of attractors for escaped",
+            "escape_time [time]": "empty unless escaped",
+            "settled_after [forcing periods]": "periods until the cell repeated, escaped, or max_periods",
+        },
+    });
+    outputs.write(csv_id, labels.text().as_bytes())?;
+    outputs.write(table_id, attractors.text().as_bytes())?;
+    if let Some(id) = json_id {
+        outputs.write(id, json_text(&sidecar).as_bytes())?;
+    }
+    crate::stdout::print(json_text(&measures).as_bytes())?;
+    outputs.commit()?;
+    Ok(())
+}
+
+/// The fractions with their standard errors, the basin entropy and what the attractors are.
+fn measures<const N: usize>(
+    b: &roadchaos_escape::AttractorBasin<N>,
+    rows: usize,
+    columns: usize,
+    side: usize,
+) -> Result<Value, CliError> {
+    let codes = b.codes();
+    let fractions = basin_fractions(&codes, b.attractors.len() + 1)
+        .map_err(|e| CliError::compute(e.to_string()))?;
+    let entropy =
+        basin_entropy(&codes, rows, columns, side).map_err(|e| CliError::compute(e.to_string()))?;
+    let mut by_label = serde_json::Map::new();
+    for (k, f) in fractions.iter().enumerate() {
+        let name = if k < b.attractors.len() {
+            attractor_name(k)
+        } else {
+            "escaped".to_owned()
+        };
+        let kind = b.attractors.get(k).map(|a| match a.kind {
+            AttractorKind::Periodic(n) => format!("periodic, {n} forcing period(s)"),
+            AttractorKind::Aperiodic => "aperiodic (invariant curve or chaotic set)".to_owned(),
+        });
+        by_label.insert(
+            name,
+            json!({ "fraction": f.fraction, "standard_error": f.standard_error, "kind": kind }),
+        );
+    }
+    Ok(json!({
+        "attractors": b.attractors.len(),
+        "fractions": by_label,
+        "basin_entropy": {
+            "S_b": entropy.entropy, "S_bb": entropy.boundary_entropy,
+            "box_side_cells": side, "boxes": entropy.boxes, "boundary_boxes": entropy.boundary_boxes,
+            "fractal_boundary_by_ln2_criterion": entropy.fractal_boundary(),
+            "reference": "Daza et al., Sci. Rep. 6, 31416 (2016)",
+        },
+        "settled_after_periods": {
+            "mean": b.settled_after.iter().map(|&p| f64::from(p)).sum::<f64>() / codes.len() as f64,
+            "max": b.settled_after.iter().max(),
+        },
+    }))
+}

@@ -1,0 +1,79 @@
+//! The tables of a basin with every attractor: the label grid and the attractors' strobe
+//! points.
+
+use roadchaos_escape::{AttractorBasin, AttractorKind, Label};
+
+use crate::{Cell, Csv};
+
+/// An attractor's label in the tables: `A0`, `A1`, … in the basin's order (largest first).
+pub fn attractor_name(k: usize) -> String {
+    format!("A{k}")
+}
+
+/// The label grid: per cell the initial well coordinate and rate (named `q` and `p`), the
+/// label (`A0`, `A1`, … or `escaped`) and its code (the attractor's index, the number of
+/// attractors for escape), the escape time (empty unless escaped) and the forcing periods the
+/// cell took to settle.
+pub fn attractor_label_table<const N: usize>(b: &AttractorBasin<N>, q: &str, p: &str) -> Csv {
+    let (qh, ph) = (format!("{q} [initial]"), format!("{p} [initial]"));
+    let mut csv = Csv::new(&[
+        &qh,
+        &ph,
+        "label",
+        "label_code",
+        "escape_time [time]",
+        "settled_after [forcing periods]",
+    ]);
+    let names: Vec<String> = (0..b.attractors.len()).map(attractor_name).collect();
+    let cols = b.p0.len();
+    let escaped = b.attractors.len() as i64;
+    for (k, (label, settled)) in b.labels.iter().zip(&b.settled_after).enumerate() {
+        let (name, code, time) = match label {
+            Label::Attractor(a) => (names[*a as usize].as_str(), i64::from(*a), Cell::Missing),
+            Label::Escaped(t) => ("escaped", escaped, Cell::Float(*t)),
+        };
+        csv.cells(&[
+            Cell::Float(b.q0[k / cols]),
+            Cell::Float(b.p0[k % cols]),
+            Cell::Label(name),
+            Cell::Int(code),
+            time,
+            Cell::Int(i64::from(*settled)),
+        ]);
+    }
+    csv
+}
+
+/// The attractors: one row per strobe point, with the attractor's label, kind (`periodic` or
+/// `aperiodic`), period (empty for an aperiodic set), its cells, the point's index and the
+/// state (`names`, with units).
+pub fn attractor_table<const N: usize>(b: &AttractorBasin<N>, names: &[&str; N]) -> Csv {
+    let mut header = vec![
+        "attractor",
+        "kind",
+        "period [forcing periods]",
+        "cells",
+        "point",
+    ];
+    header.extend(names.iter().copied());
+    let mut csv = Csv::new(&header);
+    for (k, at) in b.attractors.iter().enumerate() {
+        let name = attractor_name(k);
+        let (kind, period) = match at.kind {
+            AttractorKind::Periodic(n) => ("periodic", Cell::Int(i64::from(n))),
+            AttractorKind::Aperiodic => ("aperiodic", Cell::Missing),
+        };
+        for (i, point) in at.points.iter().enumerate() {
+            let mut row = vec![
+                Cell::Label(&name),
+                Cell::Label(kind),
+                period,
+                Cell::Int(at.cells as i64),
+                Cell::Int(i as i64),
+            ];
+            row.extend(point.iter().map(|v| Cell::Float(*v)));
+            csv.cells(&row);
+        }
+    }
+    csv
+}

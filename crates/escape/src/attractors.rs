@@ -32,7 +32,7 @@ pub struct Mapping {
     /// Largest difference (max norm, state units) between strobe points `k` periods apart for
     /// a repetition, and between the points of two end states of one attractor.
     pub tolerance: f64,
-    /// Strobe points kept of an aperiodic end state (and at most 8× as many of its attractor).
+    /// Strobe points kept of an aperiodic end state (and at most 4× as many of its attractor).
     pub record: u32,
 }
 
@@ -109,6 +109,9 @@ impl<const N: usize> AttractorBasin<N> {
             .collect()
     }
 }
+
+/// The points of an aperiodic end state compared with an attractor's sample.
+const PROBE: usize = 16;
 
 /// A cell's end state before the grouping.
 #[derive(Debug, Clone)]
@@ -265,7 +268,8 @@ fn step_lane<const N: usize>(
                 0
             };
             if lane.held[k] >= mapping.confirmations.max(2 * k as u32) {
-                return Some(End::Orbit(lane.strobe.range(n - k..).copied().collect()));
+                let points: Vec<[f64; N]> = lane.strobe.range(n - k..).copied().collect();
+                return Some(End::Orbit(minimal_period(points, mapping.tolerance)));
             }
         }
     }
@@ -275,6 +279,19 @@ fn step_lane<const N: usize>(
         return Some(End::Set(lane.strobe.range(n - r..).copied().collect()));
     }
     None
+}
+
+/// The orbit's points cut to its least period: a repetition of `k` found first may be one of
+/// a divisor of `k` (a focus approached by half turns repeats every second period before every
+/// period).
+fn minimal_period<const N: usize>(points: Vec<[f64; N]>, tolerance: f64) -> Vec<[f64; N]> {
+    let k = points.len();
+    for d in (1..k).filter(|d| k % d == 0) {
+        if (0..k).all(|i| distance(&points[i], &points[(i + d) % k]) <= tolerance) {
+            return points[k - d..].to_vec();
+        }
+    }
+    points
 }
 
 /// The max-norm distance of two states.
@@ -310,8 +327,8 @@ fn spacing<const N: usize>(points: &[[f64; N]]) -> f64 {
 
 /// The end states grouped into attractors in the grid's order: an orbit joins an attractor
 /// of the same period whose points it meets (both ways) within the tolerance; an aperiodic
-/// set joins an aperiodic attractor it lies in, within the largest gap between the
-/// attractor's own neighbouring points. Then the attractors are sorted by basin size.
+/// set joins an aperiodic attractor whose sample holds the set's last 16 points within twice
+/// the largest gap between the first set's own neighbouring points. Then the attractors are sorted by basin size.
 fn group<const N: usize>(
     q0: &[f64],
     p0: &[f64],
@@ -354,12 +371,14 @@ fn group<const N: usize>(
                     })
             }
             End::Set(points) => {
+                // the set's last points (at most PROBE) against the attractor's sample
+                let probe = &points[points.len().saturating_sub(PROBE)..];
                 let hit = found.iter().position(|(at, _, gap)| {
-                    at.kind == AttractorKind::Aperiodic && reach(&points, &at.points) <= *gap
+                    at.kind == AttractorKind::Aperiodic && reach(probe, &at.points) <= *gap
                 });
                 match hit {
                     Some(i) => {
-                        let cap = 8 * mapping.record as usize;
+                        let cap = 4 * mapping.record as usize;
                         let at = &mut found[i].0;
                         for p in points {
                             if at.points.len() < cap {

@@ -53,8 +53,9 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         )));
     }
     let model = args.model.build()?;
-    // the labels and their tables: about 200 bytes a cell, the end states while grouping
-    let need = (points as u64).saturating_mul(200 + 16 * u64::from(mapping.record.min(64)));
+    // the labels and their tables, about 200 bytes a cell, and at worst every cell's end state
+    // an aperiodic set of `record` points of at most 4 components while grouping
+    let need = (points as u64).saturating_mul(200 + 32 * u64::from(mapping.record));
     check_memory(
         &format!(
             "the attractors' basins of {} x {} = {points} cells",
@@ -91,7 +92,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
             "method": "the stroboscopic map t = 0 (mod 2 pi/omega) by RK4 in 8-lane batches; a cell repeats with period k <= 8 when strobe points k periods apart agree to the tolerance for max(8, 2k) periods after the transient; without repetition by max_periods its last points are an aperiodic set",
             "transient_periods": mapping.transient, "max_periods": mapping.max_periods,
             "max_period": mapping.max_period, "tolerance": mapping.tolerance,
-            "grouping": "in the grid's order: an orbit joins an attractor of its period whose points it meets both ways within 10 x tolerance; a set joins a set whose points hold its own within twice the set's own spacing; then the largest basin first, ties by the first cell",
+            "grouping": "in the grid's order: an orbit joins an attractor of its period whose points it meets both ways within 10 x tolerance; a set joins an aperiodic attractor whose sample (up to 4 x 200 points) holds the set's last 16 points within twice the largest nearest-neighbour spacing of the attractor's first set; then the largest basin first, ties by the first cell",
         },
         "attractors_table": table.display().to_string(),
         "measures": measures,

@@ -286,7 +286,7 @@ fn step_lane<const N: usize>(
 /// period).
 fn minimal_period<const N: usize>(points: Vec<[f64; N]>, tolerance: f64) -> Vec<[f64; N]> {
     let k = points.len();
-    for d in (1..k).filter(|d| k % d == 0) {
+    for d in (1..k).filter(|d| k.is_multiple_of(*d)) {
         if (0..k).all(|i| distance(&points[i], &points[(i + d) % k]) <= tolerance) {
             return points[k - d..].to_vec();
         }

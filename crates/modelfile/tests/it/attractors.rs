@@ -159,3 +159,36 @@ fn forced_labels_agree_with_an_adaptive_integration_and_any_thread_count() {
     let s = basin_entropy(&b.codes(), q0.len(), p0.len(), 5).unwrap();
     assert!(s.entropy > 0.0 && s.boundary_boxes > 0);
 }
+
+#[test]
+fn the_file_and_the_native_twin_well_label_alike() {
+    use roadchaos_escape::problems::DuffingTwinWell;
+    let native = DuffingTwinWell {
+        damping: 0.25,
+        bound: 10.0,
+    };
+    let q0: Vec<f64> = (0..24).map(|k| -1.8 + 3.6 * k as f64 / 23.0).collect();
+    let p0: Vec<f64> = (0..24).map(|k| -1.2 + 2.4 * k as f64 / 23.0).collect();
+    let m = Mapping::default();
+    let (f, n) = (
+        attractor_basin(&twin(), 1.2, 0.12, &q0, &p0, &m, &Progress::new()).unwrap(),
+        attractor_basin(&native, 1.2, 0.12, &q0, &p0, &m, &Progress::new()).unwrap(),
+    );
+    assert_eq!(f.attractors.len(), n.attractors.len());
+    for (a, b) in f.attractors.iter().zip(&n.attractors) {
+        assert_eq!(a.kind, b.kind);
+        assert!((a.points[0][0] - b.points[0][0]).abs() < 1e-5);
+    }
+    // std's sin against libm's: a boundary cell may go the other way
+    let same = f
+        .labels
+        .iter()
+        .zip(&n.labels)
+        .filter(|(a, b)| a == b)
+        .count();
+    assert!(
+        same as f64 >= 0.995 * f.labels.len() as f64,
+        "{same} of {}",
+        f.labels.len()
+    );
+}

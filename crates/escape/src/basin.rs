@@ -38,7 +38,6 @@ where
 {
     check_run(omega, a, h, horizon)?;
     check_rk4_step(osc, omega, a, h)?;
-    let sys = osc.batch(omega, [a; LANES]);
     let steps = (horizon / h).round() as u64;
     let chunks: Vec<&[[f64; N]]> = initial.chunks(LANES).collect();
     progress.add_total(initial.len() as u64);
@@ -46,6 +45,9 @@ where
         if progress.is_cancelled() {
             return Vec::new();
         }
+        // a batch per chunk: a batch with state of its own (a model file's registers) is
+        // then never shared between threads
+        let sys = osc.batch(omega, [a; LANES]);
         let mut y = [[0.0; LANES]; N];
         for (l, s) in chunk.iter().enumerate() {
             for i in 0..N {

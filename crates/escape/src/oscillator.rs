@@ -32,7 +32,9 @@ pub trait Oscillator<const N: usize, const M: usize>: Sync {
     /// One trajectory, for adaptive solvers and the variational equations.
     type Single: System<N> + Jacobian<N> + Sync;
 
-    /// The lanes at frequency `omega` with amplitudes `a`.
+    /// The lanes at frequency `omega` with amplitudes `a`. The experiments make a batch for
+    /// each piece of work a thread takes, never sharing one between threads at once: a batch
+    /// may keep scratch of its own (behind a lock, as `Sync` asks) without contention.
     fn batch(&self, omega: f64, a: [f64; LANES]) -> Self::Batch;
     /// The lanes with their tangent dynamics.
     fn tangent_batch(&self, omega: f64, a: [f64; LANES]) -> Self::TangentBatch;

@@ -177,7 +177,9 @@ enum Command {
     /// then has each cell's label (A0, A1, … or escaped), its code, escape time and the periods
     /// it took to settle; FILE has the attractors' strobe points; stdout and the sidecar get the
     /// basin fractions with standard errors and the basin entropy S_b, S_bb in boxes of
-    /// --entropy-box cells (Daza et al. 2016) with the ln 2 criterion for a fractal boundary.
+    /// --entropy-box cells (Daza et al. 2016) with the ln 2 criterion for a fractal boundary;
+    /// --check-step maps the grid again with half the step and marks the cells whose label
+    /// changes (final-state sensitivity), with their share.
     ///
     /// Examples:
     ///   roadchaos basin --omega 1.5 --a 0.08 --y0 -0.3:0.3:64 --v0 -0.3:0.3:64 --out basin.csv

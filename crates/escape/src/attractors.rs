@@ -34,6 +34,9 @@ pub struct Mapping {
     pub tolerance: f64,
     /// Strobe points kept of an aperiodic end state (and at most 4× as many of its attractor).
     pub record: u32,
+    /// The RK4 step is the forcing period's largest whole fraction of at most 0.025 divided by
+    /// this (1 to 16): 2 for the second run of [`step_sensitive`].
+    pub refine: u32,
 }
 
 impl Default for Mapping {
@@ -47,6 +50,7 @@ impl Default for Mapping {
             confirmations: 8,
             tolerance: 1e-6,
             record: 200,
+            refine: 1,
         }
     }
 }
@@ -113,6 +117,52 @@ impl<const N: usize> AttractorBasin<N> {
 /// The points of an aperiodic end state compared with an attractor's sample.
 const PROBE: usize = 16;
 
+/// The cells whose label changes when the same grid is mapped again with a finer step
+/// (`second`, e.g. [`Mapping::refine`] = 2): final-state sensitivity, where a cell that takes
+/// long to settle near a fractal boundary is decided by rounding. The second run's attractors
+/// are matched to the first's (same kind; an orbit's points meeting both ways within
+/// `tolerance`, a set's last points within twice the first's spacing); a cell is sensitive
+/// where its labels do not correspond (an escape against an attractor included).
+pub fn step_sensitive<const N: usize>(
+    first: &AttractorBasin<N>,
+    second: &AttractorBasin<N>,
+    tolerance: f64,
+) -> Vec<bool> {
+    let matched: Vec<Option<u32>> = second
+        .attractors
+        .iter()
+        .map(|b| {
+            first
+                .attractors
+                .iter()
+                .position(|a| {
+                    a.kind == b.kind
+                        && match a.kind {
+                            AttractorKind::Periodic(_) => {
+                                reach(&a.points, &b.points) <= tolerance
+                                    && reach(&b.points, &a.points) <= tolerance
+                            }
+                            AttractorKind::Aperiodic => {
+                                let probe = &b.points[b.points.len().saturating_sub(PROBE)..];
+                                reach(probe, &a.points) <= 2.0 * spacing(&a.points) + tolerance
+                            }
+                        }
+                })
+                .map(|i| i as u32)
+        })
+        .collect();
+    first
+        .labels
+        .iter()
+        .zip(&second.labels)
+        .map(|(l1, l2)| match (l1, l2) {
+            (Label::Escaped(_), Label::Escaped(_)) => false,
+            (Label::Attractor(i), Label::Attractor(j)) => matched[*j as usize] != Some(*i),
+            _ => true,
+        })
+        .collect()
+}
+
 /// A cell's end state before the grouping.
 #[derive(Debug, Clone)]
 enum End<const N: usize> {
@@ -138,7 +188,18 @@ pub fn attractor_basin<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
+    if mapping.refine == 0 || mapping.refine > 16 {
+        return Err(ExperimentError::DoesNotFit {
+            name: "refine",
+            value: f64::from(mapping.refine),
+            why: "the step is divided by 1 to 16",
+        });
+    }
     let (h, steps) = rk4_step(omega);
+    let (h, steps) = (
+        h / f64::from(mapping.refine),
+        steps * u64::from(mapping.refine),
+    );
     check_run(omega, a, h, std::f64::consts::TAU / omega)?;
     check_rk4_step(osc, omega, a, h)?;
     positive("tolerance", mapping.tolerance)?;

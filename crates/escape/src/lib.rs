@@ -62,7 +62,9 @@ mod simulate;
 mod stability;
 mod sweep;
 
-pub use attractors::{Attractor, AttractorBasin, AttractorKind, Label, Mapping, attractor_basin};
+pub use attractors::{
+    Attractor, AttractorBasin, AttractorKind, Label, Mapping, attractor_basin, step_sensitive,
+};
 pub use basin::{Basin, basin, basin_memory, escape_times};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
 pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape, ensemble_escape_from};

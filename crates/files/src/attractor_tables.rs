@@ -12,9 +12,15 @@ pub fn attractor_name(k: usize) -> String {
 
 /// The label grid: per cell the initial well coordinate and rate (named `q` and `p`), the
 /// label (`A0`, `A1`, … or `escaped`) and its code (the attractor's index, the number of
-/// attractors for escape), the escape time (empty unless escaped) and the forcing periods the
-/// cell took to settle.
-pub fn attractor_label_table<const N: usize>(b: &AttractorBasin<N>, q: &str, p: &str) -> Csv {
+/// attractors for escape), the escape time (empty unless escaped), the forcing periods the
+/// cell took to settle, and whether its label changed with a finer step (`true`/`false`;
+/// empty where `sensitive` was not computed).
+pub fn attractor_label_table<const N: usize>(
+    b: &AttractorBasin<N>,
+    q: &str,
+    p: &str,
+    sensitive: Option<&[bool]>,
+) -> Csv {
     let (qh, ph) = (format!("{q} [initial]"), format!("{p} [initial]"));
     let mut csv = Csv::new(&[
         &qh,
@@ -23,6 +29,7 @@ pub fn attractor_label_table<const N: usize>(b: &AttractorBasin<N>, q: &str, p: 
         "label_code",
         "escape_time [time]",
         "settled_after [forcing periods]",
+        "step_sensitive",
     ]);
     let names: Vec<String> = (0..b.attractors.len()).map(attractor_name).collect();
     let cols = b.p0.len();
@@ -39,6 +46,11 @@ pub fn attractor_label_table<const N: usize>(b: &AttractorBasin<N>, q: &str, p: 
             Cell::Int(code),
             time,
             Cell::Int(i64::from(*settled)),
+            match sensitive {
+                Some(s) if s[k] => Cell::Label("true"),
+                Some(_) => Cell::Label("false"),
+                None => Cell::Missing,
+            },
         ]);
     }
     csv

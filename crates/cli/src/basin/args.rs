@@ -57,6 +57,11 @@ pub struct BasinArgs {
     /// repetition, in state units [default: 1e-6].
     #[arg(long, allow_hyphen_values = true)]
     pub tolerance: Option<f64>,
+    /// With --attractors: map the grid a second time with half the RK4 step and mark the
+    /// cells whose label changes (final-state sensitivity near fractal boundaries); their
+    /// share goes to the sidecar (three times the work).
+    #[arg(long)]
+    pub check_step: bool,
     /// With --attractors: the side of the basin entropy's boxes, in cells [default: 5].
     #[arg(long)]
     pub entropy_box: Option<usize>,

@@ -3,7 +3,7 @@
 //! `roadchaos_escape::attractor_basin` and file writes only.
 
 use roadchaos_chaos::{basin_entropy, basin_fractions};
-use roadchaos_escape::{AttractorKind, Mapping, Oscillator, attractor_basin};
+use roadchaos_escape::{AttractorKind, Mapping, Oscillator, attractor_basin, step_sensitive};
 use roadchaos_files::{Outputs, attractor_label_table, attractor_name, attractor_table, json_text};
 use roadchaos_parallel::Progress;
 use serde_json::{Value, json};
@@ -55,7 +55,9 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     let model = args.model.build()?;
     // the labels and their tables, about 200 bytes a cell, and at worst every cell's end state
     // an aperiodic set of `record` points of at most 4 components while grouping
-    let need = (points as u64).saturating_mul(200 + 32 * u64::from(mapping.record));
+    let need = (points as u64)
+        .saturating_mul(200 + 32 * u64::from(mapping.record))
+        .saturating_mul(if args.check_step { 2 } else { 1 });
     check_memory(
         &format!(
             "the attractors' basins of {} x {} = {points} cells",
@@ -80,8 +82,25 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         let b = with_progress_bar("attractors", &progress, || {
             attractor_basin(osc, args.omega, args.a, &y0, &v0, &mapping, &progress)
         })??;
-        let measures = measures(&b, ya.count, va.count, side)?;
-        (attractor_label_table(&b, &qn, &pn), attractor_table(&b, &osc.component_names()), measures)
+        let sensitive = match args.check_step {
+            false => None,
+            true => {
+                let finer = Mapping { refine: 2, ..mapping };
+                let c = with_progress_bar("half step", &progress, || {
+                    attractor_basin(osc, args.omega, args.a, &y0, &v0, &finer, &progress)
+                })??;
+                Some(step_sensitive(&b, &c, 100.0 * mapping.tolerance))
+            }
+        };
+        let mut measures = measures(&b, ya.count, va.count, side)?;
+        if let Some(s) = &sensitive {
+            let k = s.iter().filter(|&&x| x).count();
+            measures["step_sensitive"] = json!({
+                "cells": k, "share": k as f64 / s.len() as f64,
+                "method": "the grid mapped again with half the RK4 step; attractors matched (orbits within 100 x tolerance both ways); a cell is sensitive where its labels do not correspond",
+            });
+        }
+        (attractor_label_table(&b, &qn, &pn, sensitive.as_deref()), attractor_table(&b, &osc.component_names()), measures)
     });
     let sidecar = json!({
         "generated_by": "roadchaos basin --attractors",
@@ -101,6 +120,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
             "label_code": "the attractor's index; the number of attractors for escaped",
             "escape_time [time]": "empty unless escaped",
             "settled_after [forcing periods]": "periods until the cell repeated, escaped, or max_periods",
+            "step_sensitive": "true where the label changes with half the RK4 step (--check-step); empty without it",
         },
     });
     outputs.write(csv_id, labels.text().as_bytes())?;

@@ -65,6 +65,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         ("--max-periods", args.max_periods.is_some()),
         ("--tolerance", args.tolerance.is_some()),
         ("--entropy-box", args.entropy_box.is_some()),
+        ("--check-step", args.check_step),
     ] {
         if given {
             return Err(CliError::usage(format!(

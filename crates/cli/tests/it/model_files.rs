@@ -383,7 +383,11 @@ fn basin_attractors_writes_labels_attractors_and_measures() {
     assert!(f["A0"]["fraction"].as_f64() >= f["A1"]["fraction"].as_f64());
     let labels = std::fs::read_to_string(d.join("lab.csv")).unwrap();
     assert_eq!(labels.lines().count(), 401);
-    assert!(labels.starts_with("x0 [initial],v0 [initial],label,label_code,escape_time [time],settled_after [forcing periods]\n"));
+    assert!(labels.starts_with("x0 [initial],v0 [initial],label,label_code,escape_time [time],settled_after [forcing periods],step_sensitive\n"));
+    assert!(
+        labels.lines().nth(1).unwrap().ends_with(','),
+        "no check, an empty cell"
+    );
     let a0 = labels.lines().filter(|l| l.contains(",A0,0,,")).count() as f64;
     assert!((a0 / 400.0 - f["A0"]["fraction"].as_f64().unwrap()).abs() < 1e-12);
     let table = std::fs::read_to_string(d.join("att.csv")).unwrap();
@@ -400,6 +404,44 @@ fn basin_attractors_writes_labels_attractors_and_measures() {
         serde_json::from_slice(&std::fs::read(d.join("lab.json")).unwrap()).unwrap();
     assert_eq!(side["measures"], measures);
     assert!(side["measures"]["basin_entropy"]["S_b"].as_f64().unwrap() > 0.0);
+    let o = roadchaos(
+        d,
+        &[
+            "basin",
+            "--model",
+            "twin.toml",
+            "--omega",
+            "1.2",
+            "--a",
+            "0.12",
+            "--y0",
+            "-1.8:1.8:20",
+            "--v0",
+            "-1.2:1.2:20",
+            "--attractors",
+            "att2.csv",
+            "--check-step",
+            "--out",
+            "lab2.csv",
+        ],
+    );
+    let checked: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let share = checked["step_sensitive"]["share"].as_f64().unwrap();
+    assert!(share < 0.05, "{share}");
+    let labels2 = std::fs::read_to_string(d.join("lab2.csv")).unwrap();
+    let marked = labels2
+        .lines()
+        .skip(1)
+        .filter(|l| l.ends_with(",true"))
+        .count();
+    assert_eq!(
+        marked,
+        checked["step_sensitive"]["cells"].as_u64().unwrap() as usize
+    );
+    assert_eq!(
+        marked + labels2.lines().filter(|l| l.ends_with(",false")).count(),
+        400
+    );
 }
 
 const GOOD: &[u8] = b"[parameters]\nbeta = 0.1\n[[state]]\nname = \"x\"\nrate = \"v\"\n[[state]]\nname = \"v\"\nrate = \"-beta*v - x + x^2 + a*sin(omega*t)\"\n[escape]\nmargin = \"x - 2\"\n[well]\nmargin = \"max(x - 1, v^2/2 + x^2/2 - x^3/3 - 1/6)\"\n";
@@ -495,6 +537,12 @@ const CASES: &[Case] = &[
         b"",
         2,
         "--entropy-box 100: must lie in [1, 64]",
+    ),
+    case(
+        &["basin", "--check-step", "--out", "{dir}/b.csv"],
+        b"",
+        2,
+        "--check-step: an option of --attractors",
     ),
     case(
         &["basin", "--tolerance", "1e-6", "--out", "{dir}/b.csv"],

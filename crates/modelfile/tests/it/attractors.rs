@@ -192,3 +192,72 @@ fn the_file_and_the_native_twin_well_label_alike() {
         f.labels.len()
     );
 }
+
+#[test]
+fn step_sensitive_cells_lie_on_the_boundaries() {
+    use roadchaos_escape::step_sensitive;
+    let osc = twin();
+    let n = 40;
+    let q0: Vec<f64> = (0..n)
+        .map(|k| -1.8 + 3.6 * k as f64 / (n - 1) as f64)
+        .collect();
+    let p0: Vec<f64> = (0..n)
+        .map(|k| -1.2 + 2.4 * k as f64 / (n - 1) as f64)
+        .collect();
+    let run = |refine| {
+        let m = Mapping {
+            refine,
+            ..Mapping::default()
+        };
+        attractor_basin(&osc, 1.2, 0.12, &q0, &p0, &m, &Progress::new()).unwrap()
+    };
+    let (first, second) = (run(1), run(2));
+    let same = step_sensitive(&first, &first, 1e-4);
+    assert!(same.iter().all(|s| !s), "a run against itself");
+    let sensitive = step_sensitive(&first, &second, 1e-4);
+    let count = sensitive.iter().filter(|&&s| s).count();
+    assert!(
+        count < n * n / 20,
+        "{count} of {} cells change with the step",
+        n * n
+    );
+    // a sensitive cell has a neighbour of another label: final-state sensitivity lives on the
+    // boundaries
+    let at = |i: usize, j: usize| first.labels[i * n + j];
+    for c in (0..n * n).filter(|&c| sensitive[c]) {
+        let (i, j) = (c / n, c % n);
+        let mut near = vec![];
+        for (di, dj) in [
+            (0i64, 1i64),
+            (0, -1),
+            (1, 0),
+            (-1, 0),
+            (1, 1),
+            (-1, -1),
+            (1, -1),
+            (-1, 1),
+        ] {
+            let (a, b) = (i as i64 + di, j as i64 + dj);
+            if a >= 0 && b >= 0 && (a as usize) < n && (b as usize) < n {
+                near.push(at(a as usize, b as usize));
+            }
+        }
+        assert!(
+            near.iter().any(|l| *l != at(i, j)),
+            "cell ({i}, {j}) changes inside a basin"
+        );
+    }
+    // breaking the match (every second-run label read as the first attractor) is seen
+    let mut wrong = second.clone();
+    wrong
+        .labels
+        .iter_mut()
+        .for_each(|l| *l = Label::Attractor(0));
+    assert!(
+        step_sensitive(&first, &wrong, 1e-4)
+            .iter()
+            .filter(|&&s| s)
+            .count()
+            > n * n / 4
+    );
+}

@@ -30,12 +30,12 @@ pub struct Mapping {
     /// Consecutive periods a repetition must hold.
     pub confirmations: u32,
     /// Largest difference (max norm, state units) between strobe points `k` periods apart for
-    /// a repetition, and between the points of two end states of one attractor.
+    /// a repetition; two orbits are one attractor where their points meet within 10× this.
     pub tolerance: f64,
     /// Strobe points kept of an aperiodic end state (and at most 4× as many of its attractor).
     pub record: u32,
-    /// The RK4 step is the forcing period's largest whole fraction of at most 0.025 divided by
-    /// this (1 to 16): 2 for the second run of [`step_sensitive`].
+    /// The RK4 step ([`rk4_step`](crate::rk4_step): the period over the fewest whole steps of at
+    /// most 0.025) is divided by this (1 to 16): 2 for the second run of [`step_sensitive`].
     pub refine: u32,
 }
 
@@ -397,15 +397,14 @@ fn group<const N: usize>(
     mapping: &Mapping,
 ) -> AttractorBasin<N> {
     let mut found: Vec<(Attractor<N>, usize, f64)> = Vec::new();
-    let mut raw: Vec<Option<usize>> = Vec::with_capacity(ends.len());
-    let mut labels_time = Vec::with_capacity(ends.len());
+    // labels by the order of discovery, renumbered once the attractors are sorted
+    let mut labels: Vec<Label> = Vec::with_capacity(ends.len());
     let mut settled_after = Vec::with_capacity(ends.len());
     for (cell, (end, periods)) in ends.into_iter().enumerate() {
         settled_after.push(periods);
         let index = match end {
             End::Escaped(t) => {
-                labels_time.push(t);
-                raw.push(None);
+                labels.push(Label::Escaped(t));
                 continue;
             }
             End::Orbit(points) => {
@@ -465,8 +464,7 @@ fn group<const N: usize>(
             }
         };
         found[index].0.cells += 1;
-        labels_time.push(f64::NAN);
-        raw.push(Some(index));
+        labels.push(Label::Attractor(index as u32));
     }
     // largest basin first, ties by the first cell that reached it
     let mut order: Vec<usize> = (0..found.len()).collect();
@@ -475,14 +473,11 @@ fn group<const N: usize>(
     for (r, &i) in order.iter().enumerate() {
         rank[i] = r as u32;
     }
-    let labels = raw
-        .iter()
-        .zip(&labels_time)
-        .map(|(r, t)| match r {
-            Some(i) => Label::Attractor(rank[*i]),
-            None => Label::Escaped(*t),
-        })
-        .collect();
+    for l in &mut labels {
+        if let Label::Attractor(i) = l {
+            *i = rank[*i as usize];
+        }
+    }
     let mut attractors: Vec<Option<Attractor<N>>> = found.into_iter().map(|f| Some(f.0)).collect();
     let attractors = order
         .iter()

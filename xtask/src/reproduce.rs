@@ -131,6 +131,12 @@ pub const ITEMS: &[Item] = &[
         run: crate::bifurcation::bifurcation,
     },
     Item {
+        name: "attractors",
+        extended: true,
+        what: "beyond: the basins of every attractor at omega = 1.5 (point '1' and a = 0.1208), every basin's share along a, and the route from rest to escape told by its attractors",
+        run: crate::bifurcation::route::attractors,
+    },
+    Item {
         name: "significance",
         extended: true,
         what: "beyond: Table 1's RR, DET, LAM, L_ENTR of '1' and '2' against IAAFT and twin surrogates (rank p-values, z-scores)",

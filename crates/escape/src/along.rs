@@ -6,8 +6,9 @@
 
 use roadchaos_parallel::Progress;
 
-use crate::attractors::{mapped_basin, set_distance};
-use crate::{AttractorKind, ExperimentError, Mapping, Oscillator};
+use crate::attractors::mapped_basin;
+use crate::strobe_sets::set_distance;
+use crate::{AttractorKind, ExperimentError, Label, Mapping, Oscillator};
 
 /// One attractor followed along the path.
 #[derive(Debug, Clone, PartialEq)]
@@ -41,6 +42,8 @@ pub struct FractionsAlong<const N: usize> {
     pub tracks: Vec<Track<N>>,
     /// The share of escaping cells at each forcing.
     pub escaped: Vec<f64>,
+    /// At each forcing, the track the model's rest state goes to (`None`: it escapes).
+    pub from_rest: Vec<Option<usize>>,
     /// The grid's cells.
     pub cells: usize,
 }
@@ -75,13 +78,18 @@ where
         });
     }
     let cells = q0.len() * p0.len();
-    progress.add_total((cells * forcings.len()) as u64);
+    progress.add_total(((cells + 1) * forcings.len()) as u64);
     let mut tracks: Vec<Track<N>> = Vec::new();
     let mut escaped = Vec::with_capacity(forcings.len());
+    let mut from_rest = Vec::with_capacity(forcings.len());
     for (i, &(omega, a)) in forcings.iter().enumerate() {
         let b = mapped_basin(osc, (omega, a), q0, p0, mapping, progress)?;
         let outside = b.labels.len() - b.attractors.iter().map(|at| at.cells).sum::<usize>();
         escaped.push(outside as f64 / cells as f64);
+        let rest = match b.from_rest {
+            Label::Attractor(k) => Some(k as usize),
+            Label::Escaped(_) => None,
+        };
         let states: Vec<TrackState<N>> = b
             .attractors
             .into_iter()
@@ -99,8 +107,11 @@ where
             t.states.push(None);
         }
         let mut taken = vec![false; states.len()];
+        // each attractor's track: a continued one, or one born below in the attractors' order
+        let mut track_of = vec![0; states.len()];
         for &(t, s) in &pairs {
             taken[s] = true;
+            track_of[s] = t;
             tracks[t].states[i] = Some(states[s].clone());
         }
         for &t in &alive {
@@ -108,7 +119,8 @@ where
                 tracks[t].died = Some(i);
             }
         }
-        for (_, state) in states.into_iter().enumerate().filter(|(s, _)| !taken[*s]) {
+        for (s, state) in states.into_iter().enumerate().filter(|(s, _)| !taken[*s]) {
+            track_of[s] = tracks.len();
             let mut along = vec![None; i + 1];
             along[i] = Some(state);
             tracks.push(Track {
@@ -117,11 +129,13 @@ where
                 states: along,
             });
         }
+        from_rest.push(rest.map(|s| track_of[s]));
     }
     Ok(FractionsAlong {
         forcings: forcings.to_vec(),
         tracks,
         escaped,
+        from_rest,
         cells,
     })
 }

@@ -17,6 +17,7 @@ use crate::attractor_lyapunov::characterise;
 use crate::classify::rk4_step;
 use crate::error::{check_run, positive};
 use crate::stability::check_rk4_step;
+use crate::strobe_sets::{distance, reach, set_distance, spacing, tail};
 use crate::{ExperimentError, LANES, Oscillator};
 
 /// How the stroboscopic map is followed and end states are grouped.
@@ -112,6 +113,11 @@ pub struct AttractorBasin<const N: usize> {
     pub labels: Vec<Label>,
     /// The forcing periods each cell took to settle (to repeat, to escape, or the maximum).
     pub settled_after: Vec<u32>,
+    /// Where the model's [`rest`](Oscillator::rest) state goes (mapped after the grid: an
+    /// attractor that no cell reaches is listed with no cells).
+    pub from_rest: Label,
+    /// The forcing periods the rest state took to settle.
+    pub from_rest_settled_after: u32,
     /// The attractors, largest basin first.
     pub attractors: Vec<Attractor<N>>,
 }
@@ -129,9 +135,6 @@ impl<const N: usize> AttractorBasin<N> {
             .collect()
     }
 }
-
-/// The points of an aperiodic end state compared with an attractor's sample.
-const PROBE: usize = 16;
 
 /// The cells whose label changes when the same grid is mapped again with a finer step
 /// (`second`, e.g. [`Mapping::refine`] = 2): final-state sensitivity, where a cell that takes
@@ -187,9 +190,10 @@ pub(crate) enum End<const N: usize> {
 }
 
 /// The basins of every attractor at forcing `(omega, a)` on the grid `q0 × p0` (each cell
-/// started at [`Oscillator::basin_state`]), the map followed as [`Mapping`] says.
+/// started at [`Oscillator::basin_state`]) and where the rest state goes, the map followed as
+/// [`Mapping`] says.
 ///
-/// `progress` counts cells; [`Progress::cancel`] stops the run with
+/// `progress` counts cells (the rest state one more); [`Progress::cancel`] stops the run with
 /// [`ExperimentError::Cancelled`].
 pub fn attractor_basin<O, const N: usize, const M: usize>(
     osc: &O,
@@ -203,7 +207,7 @@ pub fn attractor_basin<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
-    progress.add_total((q0.len() * p0.len()) as u64);
+    progress.add_total((q0.len() * p0.len() + 1) as u64);
     mapped_basin(osc, (omega, a), q0, p0, mapping, progress)
 }
 
@@ -223,9 +227,10 @@ where
     let initial: Vec<[f64; N]> = q0
         .iter()
         .flat_map(|&q| p0.iter().map(move |&p| osc.basin_state(omega, a, q, p)))
+        .chain(std::iter::once(osc.rest()))
         .collect();
     let ends = follow_all(osc, omega, a, &initial, (h, steps), mapping, progress)?;
-    let mut basin = group((omega, a), q0, p0, ends, mapping);
+    let mut basin = group((omega, a), (q0, p0), ends, mapping);
     let starts: Vec<([f64; N], bool)> = basin
         .attractors
         .iter()
@@ -399,18 +404,48 @@ fn step_lane<const N: usize>(
             } else {
                 0
             };
-            if lane.held[k] >= mapping.confirmations.max(2 * k as u32) {
+            if repeats(lane.held[k], k, mapping) {
                 let points: Vec<[f64; N]> = lane.strobe.range(n - k..).copied().collect();
-                return Some(End::Orbit(minimal_period(points, mapping.tolerance)));
+                if !converging_focus(&points, mapping.tolerance) {
+                    return Some(End::Orbit(minimal_period(points, mapping.tolerance)));
+                }
             }
         }
     }
     if lane.periods >= mapping.max_periods {
         let n = lane.strobe.len();
+        // a repetition held but put off as a focus's: the orbit it repeats after all
+        let confirmed =
+            (1..=mapping.max_period as usize).find(|&k| n > k && repeats(lane.held[k], k, mapping));
+        if let Some(k) = confirmed {
+            let points: Vec<[f64; N]> = lane.strobe.range(n - k..).copied().collect();
+            return Some(End::Orbit(minimal_period(points, mapping.tolerance)));
+        }
         let r = (mapping.record as usize).min(n);
         return Some(End::Set(lane.strobe.range(n - r..).copied().collect()));
     }
     None
+}
+
+/// Whether a repetition every `k` periods has held for `held` periods in a row: long enough to
+/// be an orbit's (`max(confirmations, 2k)`).
+fn repeats(held: u32, k: usize, mapping: &Mapping) -> bool {
+    held >= mapping.confirmations.max(2 * k as u32)
+}
+
+/// How far apart, in tolerances, the points of a genuine period-`k` orbit lie at least for
+/// some shift by a divisor of `k`.
+const SEPARATION: f64 = 1000.0;
+
+/// Whether the `k` points of a repetition every `k` periods are a focus still being approached
+/// (a fixed point or an orbit of a divisor `d` of `k` circled at a rotation number near `j/k`:
+/// every `k`-th point repeats to the tolerance before each `d`-th does) rather than a
+/// period-`k` orbit: for some `d`, the points `d` apart lie within [`SEPARATION`] tolerances.
+fn converging_focus<const N: usize>(points: &[[f64; N]], tolerance: f64) -> bool {
+    let k = points.len();
+    (1..k).filter(|d| k.is_multiple_of(*d)).any(|d| {
+        (0..k).all(|i| distance(&points[i], &points[(i + d) % k]) <= SEPARATION * tolerance)
+    })
 }
 
 /// The orbit's points cut to its least period: a repetition of `k` found first may be one of
@@ -426,132 +461,33 @@ fn minimal_period<const N: usize>(points: Vec<[f64; N]>, tolerance: f64) -> Vec<
     points
 }
 
-/// The max-norm distance of two states.
-fn distance<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
-    a.iter()
-        .zip(b)
-        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
-}
-
-/// The Hausdorff distance of two point sets (max norm): the larger one-sided [`reach`].
-pub(crate) fn set_distance<const N: usize>(a: &[[f64; N]], b: &[[f64; N]]) -> f64 {
-    reach(a, b).max(reach(b, a))
-}
-
-/// The last points of an aperiodic end state (at most [`PROBE`]), compared with an
-/// attractor's sample.
-pub(crate) fn tail<const N: usize>(points: &[[f64; N]]) -> &[[f64; N]] {
-    &points[points.len().saturating_sub(PROBE)..]
-}
-
-/// The largest distance from a point of `from` to the nearest point of `to`.
-pub(crate) fn reach<const N: usize>(from: &[[f64; N]], to: &[[f64; N]]) -> f64 {
-    from.iter()
-        .map(|p| {
-            to.iter()
-                .map(|q| distance(p, q))
-                .fold(f64::INFINITY, f64::min)
-        })
-        .fold(0.0, f64::max)
-}
-
-/// The largest distance from a point of `points` to its nearest other point (0 for one).
-pub(crate) fn spacing<const N: usize>(points: &[[f64; N]]) -> f64 {
-    (0..points.len())
-        .map(|i| {
-            (0..points.len())
-                .filter(|&j| j != i)
-                .map(|j| distance(&points[i], &points[j]))
-                .fold(f64::INFINITY, f64::min)
-        })
-        .filter(|d| d.is_finite())
-        .fold(0.0, f64::max)
-}
-
-/// The end states grouped into attractors in the grid's order: an orbit joins an attractor
-/// of the same period whose points it meets (both ways) within the tolerance; an aperiodic
-/// set joins an aperiodic attractor whose sample holds the set's last 16 points within twice
-/// the largest gap between the first set's own neighbouring points. Then the attractors are sorted by basin size.
+/// The end states grouped into attractors in the grid's order, the rest state's last (it adds
+/// an attractor of no cells where no cell reaches its own): an orbit joins an attractor of the
+/// same period whose points it meets (both ways) within 10× the tolerance; an aperiodic set
+/// joins an aperiodic attractor whose sample holds the set's last 16 points within twice the
+/// largest gap between the first set's own neighbouring points. Then the attractors are sorted
+/// by basin size.
 fn group<const N: usize>(
     (omega, a): (f64, f64),
-    q0: &[f64],
-    p0: &[f64],
-    ends: Vec<(End<N>, u32)>,
+    (q0, p0): (&[f64], &[f64]),
+    mut ends: Vec<(End<N>, u32)>,
     mapping: &Mapping,
 ) -> AttractorBasin<N> {
-    let mut found: Vec<(Attractor<N>, usize, f64)> = Vec::new();
+    let (rest_end, rest_periods) = ends.pop().expect("the rest state is mapped last");
+    let mut found: Vec<Found<N>> = Vec::new();
     // labels by the order of discovery, renumbered once the attractors are sorted
     let mut labels: Vec<Label> = Vec::with_capacity(ends.len());
     let mut settled_after = Vec::with_capacity(ends.len());
+    let cells = ends.len();
     for (cell, (end, periods)) in ends.into_iter().enumerate() {
         settled_after.push(periods);
-        let index = match end {
-            End::Escaped(t) => {
-                labels.push(Label::Escaped(t));
-                continue;
-            }
-            End::Orbit(points) => {
-                let k = points.len() as u32;
-                let tol = 10.0 * mapping.tolerance;
-                found
-                    .iter()
-                    .position(|(at, _, _)| {
-                        at.kind == AttractorKind::Periodic(k)
-                            && set_distance(&points, &at.points) <= tol
-                    })
-                    .unwrap_or_else(|| {
-                        found.push((
-                            Attractor {
-                                kind: AttractorKind::Periodic(k),
-                                points,
-                                cells: 0,
-                                lyapunov: None,
-                                rotation: None,
-                            },
-                            cell,
-                            0.0,
-                        ));
-                        found.len() - 1
-                    })
-            }
-            End::Set(points) => {
-                // the set's last points against the attractor's sample
-                let probe = tail(&points);
-                let hit = found.iter().position(|(at, _, gap)| {
-                    at.kind == AttractorKind::Aperiodic && reach(probe, &at.points) <= *gap
-                });
-                match hit {
-                    Some(i) => {
-                        let cap = 4 * mapping.record as usize;
-                        let at = &mut found[i].0;
-                        for p in points {
-                            if at.points.len() < cap {
-                                at.points.push(p);
-                            }
-                        }
-                        i
-                    }
-                    None => {
-                        let gap = 2.0 * spacing(&points) + 10.0 * mapping.tolerance;
-                        found.push((
-                            Attractor {
-                                kind: AttractorKind::Aperiodic,
-                                points,
-                                cells: 0,
-                                lyapunov: None,
-                                rotation: None,
-                            },
-                            cell,
-                            gap,
-                        ));
-                        found.len() - 1
-                    }
-                }
-            }
-        };
-        found[index].0.cells += 1;
-        labels.push(Label::Attractor(index as u32));
+        let label = assign(&mut found, end, cell, mapping);
+        if let Label::Attractor(i) = label {
+            found[i as usize].0.cells += 1;
+        }
+        labels.push(label);
     }
+    let mut from_rest = assign(&mut found, rest_end, cells, mapping);
     // largest basin first, ties by the first cell that reached it
     let mut order: Vec<usize> = (0..found.len()).collect();
     order.sort_by_key(|&i| (std::cmp::Reverse(found[i].0.cells), found[i].1));
@@ -559,7 +495,7 @@ fn group<const N: usize>(
     for (r, &i) in order.iter().enumerate() {
         rank[i] = r as u32;
     }
-    for l in &mut labels {
+    for l in labels.iter_mut().chain(std::iter::once(&mut from_rest)) {
         if let Label::Attractor(i) = l {
             *i = rank[*i as usize];
         }
@@ -577,6 +513,67 @@ fn group<const N: usize>(
         p0: p0.to_vec(),
         labels,
         settled_after,
+        from_rest,
+        from_rest_settled_after: rest_periods,
         attractors,
     }
+}
+
+/// An attractor found, the cell that first reached it and, for a set, how near another set's
+/// last points must come to its sample to join it.
+type Found<const N: usize> = (Attractor<N>, usize, f64);
+
+/// The label of one end state, first reached at `cell`: the attractor it joins, or a new one
+/// (its gap for later sets beside it in `found`), or its escape.
+fn assign<const N: usize>(
+    found: &mut Vec<Found<N>>,
+    end: End<N>,
+    cell: usize,
+    mapping: &Mapping,
+) -> Label {
+    let (kind, points) = match end {
+        End::Escaped(t) => return Label::Escaped(t),
+        End::Orbit(points) => (AttractorKind::Periodic(points.len() as u32), points),
+        End::Set(points) => (AttractorKind::Aperiodic, points),
+    };
+    let hit = found.iter().position(|(at, _, gap)| {
+        at.kind == kind
+            && match kind {
+                AttractorKind::Periodic(_) => {
+                    set_distance(&points, &at.points) <= 10.0 * mapping.tolerance
+                }
+                // the set's last points against the attractor's sample
+                AttractorKind::Aperiodic => reach(tail(&points), &at.points) <= *gap,
+            }
+    });
+    let index = match hit {
+        Some(i) => {
+            if kind == AttractorKind::Aperiodic {
+                let cap = 4 * mapping.record as usize;
+                let at = &mut found[i].0;
+                let room = cap.saturating_sub(at.points.len());
+                at.points.extend(points.into_iter().take(room));
+            }
+            i
+        }
+        None => {
+            let gap = match kind {
+                AttractorKind::Periodic(_) => 0.0,
+                AttractorKind::Aperiodic => 2.0 * spacing(&points) + 10.0 * mapping.tolerance,
+            };
+            found.push((
+                Attractor {
+                    kind,
+                    points,
+                    cells: 0,
+                    lyapunov: None,
+                    rotation: None,
+                },
+                cell,
+                gap,
+            ));
+            found.len() - 1
+        }
+    };
+    Label::Attractor(index as u32)
 }

@@ -66,6 +66,7 @@ mod settle;
 mod shock;
 mod simulate;
 mod stability;
+mod strobe_sets;
 mod sweep;
 
 pub use along::{FractionsAlong, Track, TrackState, fractions_along};

@@ -5,8 +5,9 @@
 
 use roadchaos_parallel::Progress;
 
-use crate::attractors::{End, follow_all, map_step, reach, set_distance, spacing, tail};
+use crate::attractors::{End, follow_all, map_step};
 use crate::error::positive;
+use crate::strobe_sets::{reach, set_distance, spacing, tail};
 use crate::{AttractorBasin, AttractorKind, ExperimentError, Label, Oscillator};
 
 /// How the kicks are searched.

@@ -46,14 +46,17 @@ fn the_linear_orbit_dies_where_its_amplitude_reaches_the_bound() {
         &progress,
     )
     .unwrap();
-    // the whole path's cells counted from the start, every one done
-    assert_eq!(progress.get(), (8 * 144, 8 * 144));
+    // the whole path's cells and rest states counted from the start, every one done
+    assert_eq!(progress.get(), (8 * 145, 8 * 145));
     let dies = path
         .iter()
         .position(|&(w, a)| osc.response_amplitude(w, a) > osc.bound)
         .unwrap();
     assert_eq!(f.tracks.len(), 1, "{:?}", f.tracks);
     assert_eq!((f.tracks[0].born, f.tracks[0].died), (0, Some(dies)));
+    // the rest state reaches the orbit while there is one, then escapes
+    let rest: Vec<Option<usize>> = (0..8).map(|i| (i < dies).then_some(0)).collect();
+    assert_eq!(f.from_rest, rest);
     for (i, &(w, a)) in path.iter().enumerate().take(dies) {
         let s = f.tracks[0].states[i].as_ref().unwrap();
         let r = s.points[0][0].hypot(s.points[0][1] / w);

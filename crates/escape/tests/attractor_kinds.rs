@@ -3,7 +3,9 @@
 //! a positive exponent for the twin well's chaotic attractor at a = 0.3.
 
 use roadchaos_escape::problems::{DuffingTwinWell, ForcedLinear};
-use roadchaos_escape::{AttractorKind, CHAOTIC_LYAPUNOV, Mapping, Progress, attractor_basin};
+use roadchaos_escape::{
+    AttractorKind, CHAOTIC_LYAPUNOV, Label, Mapping, Progress, attractor_basin,
+};
 
 fn axis(from: f64, to: f64, n: usize) -> Vec<f64> {
     (0..n)
@@ -86,4 +88,31 @@ fn the_chaotic_twin_well_has_a_positive_exponent() {
     let l = at.lyapunov.unwrap();
     assert!(l > CHAOTIC_LYAPUNOV, "{l}");
     assert_eq!(at.rotation, None, "a chaotic set has no rotation number");
+}
+
+/// A focus approached at a rotation number near 2/5 repeats every fifth period to the
+/// tolerance long before every period: still one period-1 orbit, not a period-5 one.
+#[test]
+fn a_focus_near_a_resonance_is_its_fixed_point() {
+    let damping: f64 = 0.002;
+    let free = (1.0 - damping * damping / 4.0).sqrt();
+    // the free oscillation turns 2.3953 times per forcing period: 0.3953 off 2/5 by 0.0047
+    let omega = free / 2.3953;
+    let linear = ForcedLinear {
+        damping,
+        bound: 1.0,
+    };
+    let b = attractor_basin(
+        &linear,
+        omega,
+        0.1,
+        &axis(-0.4, 0.4, 8),
+        &axis(-0.4, 0.4, 8),
+        &Mapping::default(),
+        &Progress::new(),
+    )
+    .unwrap();
+    let kinds: Vec<AttractorKind> = b.attractors.iter().map(|at| at.kind).collect();
+    assert_eq!(kinds, [AttractorKind::Periodic(1)], "{kinds:?}");
+    assert_eq!(b.from_rest, Label::Attractor(0));
 }

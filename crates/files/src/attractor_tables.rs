@@ -115,10 +115,12 @@ pub fn fractions_along_table<const N: usize>(f: &FractionsAlong<N>) -> Csv {
         "attractor",
         "kind",
         "period [forcing periods]",
-        "fraction",
-        "standard_error",
+        "fraction [share of cells]",
+        "standard_error [share of cells]",
+        "reached_from_rest",
     ]);
     let names: Vec<String> = (0..f.tracks.len()).map(track_name).collect();
+    let flag = |yes: bool| Cell::Label(if yes { "true" } else { "false" });
     let se = |p: f64| (p * (1.0 - p) / f.cells as f64).sqrt();
     for (i, &(omega, a)) in f.forcings.iter().enumerate() {
         for (t, track) in f.tracks.iter().enumerate() {
@@ -132,6 +134,7 @@ pub fn fractions_along_table<const N: usize>(f: &FractionsAlong<N>) -> Csv {
                     period,
                     Cell::Float(s.fraction),
                     Cell::Float(se(s.fraction)),
+                    flag(f.from_rest[i] == Some(t)),
                 ]);
             }
         }
@@ -143,6 +146,7 @@ pub fn fractions_along_table<const N: usize>(f: &FractionsAlong<N>) -> Csv {
             Cell::Missing,
             Cell::Float(f.escaped[i]),
             Cell::Float(se(f.escaped[i])),
+            flag(f.from_rest[i].is_none()),
         ]);
     }
     csv

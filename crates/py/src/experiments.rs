@@ -18,7 +18,7 @@ use crate::run::{Failure, bad, interruptible};
 const MAX_SAMPLES: f64 = 2e7;
 
 /// A built oscillator, one arm per model (a model file's by its number of states).
-enum Model {
+pub(crate) enum Model {
     QuarterCar(QuarterCarOscillator),
     Helmholtz(HelmholtzThompson),
     File(SizedOscillator),
@@ -30,17 +30,18 @@ macro_rules! with_model {
         match $model {
             Model::QuarterCar(ref $osc) => $body,
             Model::Helmholtz(ref $osc) => $body,
-            Model::File(SizedOscillator::Two(ref $osc)) => $body,
-            Model::File(SizedOscillator::Three(ref $osc)) => $body,
-            Model::File(SizedOscillator::Four(ref $osc)) => $body,
+            Model::File(roadchaos_modelfile::SizedOscillator::Two(ref $osc)) => $body,
+            Model::File(roadchaos_modelfile::SizedOscillator::Three(ref $osc)) => $body,
+            Model::File(roadchaos_modelfile::SizedOscillator::Four(ref $osc)) => $body,
         }
     };
 }
+pub(crate) use with_model;
 
 /// `model=` (`quarter-car`, `helmholtz`, or the path of a model file), `model_text=` (a model
 /// file's text), `parameters=` (a model file's parameters by name, as `--set`), `variant=`
 /// (`printed`, `derived`: which Eq. 8) and `beta=` (Helmholtz-Thompson's damping).
-fn model(o: &mut Options<'_>) -> PyResult<Model> {
+pub(crate) fn model(o: &mut Options<'_>) -> PyResult<Model> {
     let path: Option<std::path::PathBuf> = o.get(
         "model",
         "\"quarter-car\", \"helmholtz\" or the path of a model file",
@@ -128,7 +129,7 @@ fn model(o: &mut Options<'_>) -> PyResult<Model> {
 }
 
 /// A number option that must be finite and > 0.
-fn positive(o: &mut Options<'_>, key: &'static str, default: f64) -> PyResult<f64> {
+pub(crate) fn positive(o: &mut Options<'_>, key: &'static str, default: f64) -> PyResult<f64> {
     let v = o.or(key, "a number", default)?;
     if !(v.is_finite() && v > 0.0) {
         return Err(bad(key, v, "must be finite and > 0"));
@@ -339,180 +340,6 @@ pub(crate) fn basin<'py>(
         d.set_item("GIM", b.gim())?;
         d.set_item("LIM", b.lim())?;
         d.set_item("IF", b.integrity_factor())?;
-        Ok::<(), PyErr>(())
-    })?;
-    Ok(d)
-}
-
-/// The stroboscopic map's `max_periods=` (2000) and `tolerance=` (1e-6), as `basin
-/// --attractors`.
-fn mapping(o: &mut Options<'_>) -> PyResult<roadchaos_escape::Mapping> {
-    let defaults = roadchaos_escape::Mapping::default();
-    let max_periods: u32 = o.or(
-        "max_periods",
-        "a whole number of forcing periods",
-        defaults.max_periods,
-    )?;
-    if max_periods == 0 || max_periods > 1_000_000 {
-        return Err(bad(
-            "max_periods",
-            u64::from(max_periods),
-            "must lie in (0, 1000000]",
-        ));
-    }
-    Ok(roadchaos_escape::Mapping {
-        max_periods,
-        tolerance: positive(o, "tolerance", defaults.tolerance)?,
-        ..defaults
-    })
-}
-
-/// The basins of every attractor at forcing `(omega, a)` on the grid `q0 × p0`
-/// (`roadchaos_escape::attractor_basin`): each cell's `label` (the attractor's index, the
-/// number of attractors where it escapes) as a `len(q0) × len(p0)` array, its `escape_time`
-/// (NaN unless it escaped) and `settled_after` (forcing periods), the `attractors` (kind,
-/// period, cells, strobe points, λ₁, rotation number), the basin `fractions` with their
-/// `standard_errors` (escape last), the basin entropy `S_b`, `S_bb` in boxes of `entropy_box`
-/// cells (Daza et al. 2016), the `uncertainty_exponent` α and the Wada test at `wada_radius`
-/// cells (`None` where they do not apply). Options as `basin --attractors`: `max_periods`,
-/// `tolerance`, `entropy_box`, `wada_radius`, the model's, `threads`.
-#[pyfunction]
-#[pyo3(signature = (omega, a, q0, p0, **options))]
-pub(crate) fn attractor_basin<'py>(
-    py: Python<'py>,
-    omega: f64,
-    a: f64,
-    q0: Vec<f64>,
-    p0: Vec<f64>,
-    options: Option<&Bound<'py, PyDict>>,
-) -> PyResult<Bound<'py, PyDict>> {
-    let mut o = Options::new("attractor_basin", options);
-    let m = model(&mut o)?;
-    let mapping = mapping(&mut o)?;
-    let (rows, cols) = (q0.len(), p0.len());
-    let side = o.count("entropy_box")?.unwrap_or(rows.min(cols).min(5));
-    let wada_radius: f64 = o.or("wada_radius", "a distance in cells", 5.0)?;
-    if !(wada_radius.is_finite() && wada_radius >= 0.0) {
-        return Err(bad(
-            "wada_radius",
-            wada_radius,
-            "must be finite and >= 0 (cells)",
-        ));
-    }
-    let threads = o.count("threads")?;
-    o.finish()?;
-    let d = PyDict::new(py);
-    with_model!(m, osc => {
-        let b = interruptible(py, threads, |progress| {
-            roadchaos_escape::attractor_basin(osc, omega, a, &q0, &p0, &mapping, progress).map_err(Failure::from)
-        })?;
-        let grid = |v: Vec<f64>| numpy::ndarray::Array2::from_shape_vec((rows, cols), v).map_err(|e| bad("q0, p0", (rows, cols), e));
-        let codes = b.codes();
-        let labels: Vec<i64> = codes.iter().map(|&c| c as i64).collect();
-        let labels = numpy::ndarray::Array2::from_shape_vec((rows, cols), labels).map_err(|e| bad("q0, p0", (rows, cols), e))?;
-        d.set_item("label", labels.into_pyarray(py))?;
-        let escape: Vec<f64> = b.labels.iter().map(|l| match l {
-            roadchaos_escape::Label::Escaped(t) => *t,
-            roadchaos_escape::Label::Attractor(_) => f64::NAN,
-        }).collect();
-        d.set_item("escape_time", grid(escape)?.into_pyarray(py))?;
-        let settled: Vec<f64> = b.settled_after.iter().map(|&s| f64::from(s)).collect();
-        d.set_item("settled_after", grid(settled)?.into_pyarray(py))?;
-        let attractors = pyo3::types::PyList::empty(py);
-        for at in &b.attractors {
-            let a = PyDict::new(py);
-            let (kind, period) = match at.kind {
-                roadchaos_escape::AttractorKind::Periodic(n) => ("periodic", Some(n)),
-                roadchaos_escape::AttractorKind::Aperiodic => ("aperiodic", None),
-            };
-            a.set_item("kind", kind)?;
-            a.set_item("period", period)?;
-            a.set_item("cells", at.cells)?;
-            let flat: Vec<f64> = at.points.iter().flatten().copied().collect();
-            let points = numpy::ndarray::Array2::from_shape_vec((at.points.len(), at.points[0].len()), flat)
-                .map_err(|e| bad("points", at.points.len(), e))?;
-            a.set_item("points", points.into_pyarray(py))?;
-            a.set_item("lyapunov", at.lyapunov)?;
-            a.set_item("rotation", at.rotation)?;
-            attractors.append(a)?;
-        }
-        d.set_item("attractors", attractors)?;
-        let fractions = roadchaos_chaos::basin_fractions(&codes, b.attractors.len() + 1)
-            .map_err(|e| bad("q0, p0", (rows, cols), e))?;
-        d.set_item("fractions", fractions.iter().map(|f| f.fraction).collect::<Vec<_>>().into_pyarray(py))?;
-        d.set_item("standard_errors", fractions.iter().map(|f| f.standard_error).collect::<Vec<_>>().into_pyarray(py))?;
-        let s = roadchaos_chaos::basin_entropy(&codes, rows, cols, side)
-            .map_err(|e| bad("entropy_box", side, e))?;
-        d.set_item("S_b", s.entropy)?;
-        d.set_item("S_bb", s.boundary_entropy)?;
-        let radii = roadchaos_chaos::uncertainty_radii(rows, cols);
-        let u = roadchaos_chaos::uncertainty_exponent(&codes, rows, cols, &radii).ok();
-        d.set_item("uncertainty_exponent", u.map(|u| u.alpha))?;
-        let w = roadchaos_chaos::wada_merge(&codes, rows, cols, wada_radius).ok();
-        d.set_item("wada", w.map(|w| w.wada()))?;
-        d.set_item("q0", b.q0.clone().into_pyarray(py))?;
-        d.set_item("p0", b.p0.clone().into_pyarray(py))?;
-        Ok::<(), PyErr>(())
-    })?;
-    Ok(d)
-}
-
-/// Every basin's share along a path of forcings `(omegas[i], amplitudes[i])`
-/// (`roadchaos_escape::fractions_along`): per track (attractors matched from one forcing to the
-/// next by the distance of their strobe sets, within `match_distance`, any by default) its
-/// `born` and `died` index (`None`: there to the end), its `fraction` at each forcing (NaN
-/// where it is not there) and `period` (None where aperiodic or absent); the `escaped` share.
-#[pyfunction]
-#[pyo3(signature = (omegas, amplitudes, q0, p0, **options))]
-pub(crate) fn fractions_along<'py>(
-    py: Python<'py>,
-    omegas: Vec<f64>,
-    amplitudes: Vec<f64>,
-    q0: Vec<f64>,
-    p0: Vec<f64>,
-    options: Option<&Bound<'py, PyDict>>,
-) -> PyResult<Bound<'py, PyDict>> {
-    let mut o = Options::new("fractions_along", options);
-    let m = model(&mut o)?;
-    let mapping = mapping(&mut o)?;
-    let distance: f64 = o.or("match_distance", "a distance in state units", f64::INFINITY)?;
-    let threads = o.count("threads")?;
-    o.finish()?;
-    if omegas.len() != amplitudes.len() || omegas.is_empty() {
-        return Err(bad(
-            "omegas, amplitudes",
-            (omegas.len(), amplitudes.len()),
-            "one forcing each, at least one",
-        ));
-    }
-    let path: Vec<(f64, f64)> = omegas
-        .iter()
-        .copied()
-        .zip(amplitudes.iter().copied())
-        .collect();
-    let d = PyDict::new(py);
-    with_model!(m, osc => {
-        let f = interruptible(py, threads, |progress| {
-            roadchaos_escape::fractions_along(osc, &path, &q0, &p0, &mapping, distance, progress).map_err(Failure::from)
-        })?;
-        let tracks = pyo3::types::PyList::empty(py);
-        for t in &f.tracks {
-            let td = PyDict::new(py);
-            td.set_item("born", t.born)?;
-            td.set_item("died", t.died)?;
-            let fraction: Vec<f64> = t.states.iter().map(|s| s.as_ref().map_or(f64::NAN, |s| s.fraction)).collect();
-            td.set_item("fraction", fraction.into_pyarray(py))?;
-            let period: Vec<Option<u32>> = t.states.iter().map(|s| match s.as_ref().map(|s| s.kind) {
-                Some(roadchaos_escape::AttractorKind::Periodic(n)) => Some(n),
-                _ => None,
-            }).collect();
-            td.set_item("period", period)?;
-            tracks.append(td)?;
-        }
-        d.set_item("tracks", tracks)?;
-        d.set_item("escaped", f.escaped.clone().into_pyarray(py))?;
-        d.set_item("omega", omegas.clone().into_pyarray(py))?;
-        d.set_item("a", amplitudes.clone().into_pyarray(py))?;
         Ok::<(), PyErr>(())
     })?;
     Ok(d)

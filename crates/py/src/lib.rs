@@ -5,12 +5,13 @@
 //! - [`analysis`] holds `rqa`, `cross_rqa`, `joint_rqa`, `windowed_rqa`, `recurrence_rates`,
 //!   `epsilon_for_recurrence_rate`, `recurrence_matrix`;
 //! - [`significance`] holds `surrogate_test`;
-//! - [`experiments`] holds `simulate`, `sweep`, `basin`, `attractor_basin`, `fractions_along`,
-//!   `melnikov_critical`.
+//! - [`experiments`] holds `simulate`, `sweep`, `basin`, `melnikov_critical`;
+//! - [`attractors`] holds `attractor_basin` and `fractions_along`.
 //! - [`input`]: NumPy arrays to the engine's points; [`options`]: keyword options, checked by
 //!   name; [`run`]: long calls without the GIL, interrupted by Ctrl-C, on `threads` threads.
 
 mod analysis;
+mod attractors;
 mod experiments;
 mod input;
 mod options;
@@ -33,8 +34,8 @@ fn _roadchaos(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(experiments::simulate_py, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::basin, m)?)?;
-    m.add_function(wrap_pyfunction!(experiments::attractor_basin, m)?)?;
-    m.add_function(wrap_pyfunction!(experiments::fractions_along, m)?)?;
+    m.add_function(wrap_pyfunction!(attractors::attractor_basin, m)?)?;
+    m.add_function(wrap_pyfunction!(attractors::fractions_along, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::melnikov_critical, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -208,3 +208,24 @@ def test_fractions_along_keeps_both_wells_and_adds_up():
     b = rc.attractor_basin(1.2, 0.12, half(1.8), half(1.2), model_text=TWIN)
     assert b["wada"] is None, "two basins: no Wada test"
     assert b["uncertainty_exponent"] is None or b["uncertainty_exponent"] > 0.0
+
+
+def test_attractor_basin_from_rest_shocks_and_step_sensitivity():
+    q, p = np.linspace(-1.75, 1.75, 12), np.linspace(-1.1, 1.1, 12)
+    b = rc.attractor_basin(1.2, 0.0, q, p, model_text=TWIN, shocks=True)
+    # the file's rest state (1, 0) is the right well's bottom
+    assert b["attractors"][b["from_rest"]]["points"][0, 0] == pytest.approx(1.0, abs=1e-5)
+    sizes = [at["fatal_shock"]["size"] for at in b["attractors"]]
+    # mirror images: the same size; a kick must carry at least the barrier's energy (sqrt 2 - 1)
+    assert sizes[0] == pytest.approx(sizes[1], abs=1e-6) and sizes[0] > np.sqrt(2) - 1
+    for k, at in enumerate(b["attractors"]):
+        assert at["fatal_shock"]["to"] == 1 - k, "from one well's bottom into the other's basin"
+    assert "step_sensitive" not in b
+    f = rc.attractor_basin(1.2, 0.12, np.linspace(-1.8, 1.8, 20), np.linspace(-1.2, 1.2, 20),
+                           model_text=TWIN, check_step=True)
+    s = f["step_sensitive"]
+    assert s.shape == (20, 20) and s.dtype == np.bool_
+    assert f["step_sensitive_share"] == s.mean() and f["step_sensitive_share"] < 0.05
+    along = rc.fractions_along(1.2, [0.0, 0.05], q, p, model_text=TWIN)
+    right = [k for k, t in enumerate(along["tracks"]) if t["fraction"][0] == 0.5]
+    assert along["from_rest"][0] in right

@@ -9,6 +9,7 @@ pub(crate) mod attractor;
 pub(crate) mod boundary;
 pub(crate) mod curves;
 pub(crate) mod quasi_periodic;
+pub(crate) mod route;
 
 use std::path::PathBuf;
 use std::time::Instant;

@@ -102,6 +102,22 @@ fn escape(dir: &Path) -> Option<String> {
     } else {
         text.push('.');
     }
+    if let Some(r) = read(dir, "attractors/route_to_escape.json") {
+        let r = &r["details"];
+        let lost = num(&r["lost"]["first_lost_a"]);
+        let apart = (lost - num(&r["escape_threshold_from_rest"]["a"])).abs();
+        text.push_str(&format!(
+            " The state from rest does not stay on that orbit: from a = {} it settles on another attractor, {} around the orbit with a basin of its own (born at a ≈ {:.6}), lost at a = {lost:.9}{}.",
+            r["from_rest_reaches_it_from_a"],
+            super::attractors::kind_words(num(&r["largest_lambda_1"])),
+            num(&r["born"]["followed_down_last_kept_a"]),
+            if apart <= super::attractors::SAME_A {
+                ": escape from rest is its loss"
+            } else {
+                ", not where the state from rest escapes"
+            },
+        ));
+    }
     if let Some(at) = at {
         text.push(' ');
         text.push_str(&at);

@@ -5,6 +5,7 @@
 //! The parts import downward: `read` (the files), `figures` (each figure's commentary), `html`
 //! (the page), and one module per group of sections.
 
+mod attractors;
 mod beyond;
 mod bifurcations;
 mod figures;
@@ -38,6 +39,7 @@ pub fn write(dir: &Path, files: &[String]) -> Result<Vec<std::path::PathBuf>> {
     r.push_str(&beyond::helmholtz(dir));
     r.push_str(&beyond::significance(dir));
     r.push_str(&bifurcations::section(dir));
+    r.push_str(&attractors::section(dir));
     r.push_str(&beyond::quasi_periodic(dir));
     r.push_str(&roads::section(dir));
     r.push_str(&html::figures(dir, files));

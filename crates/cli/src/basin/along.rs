@@ -100,7 +100,8 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
             "attractor": "T0, T1, ... (tracks, in the order they are born) or escaped",
             "kind": "periodic or aperiodic; empty for escaped",
             "period [forcing periods]": "empty unless periodic",
-            "standard_error": "sqrt(f (1 - f) / cells), the cells as a random sample",
+            "standard_error [share of cells]": "sqrt(f (1 - f) / cells), the cells as a random sample",
+            "reached_from_rest": "whether the model's rest state goes there (mapped as one more cell, not counted in the fractions)",
         },
     });
     outputs.write(csv_id, fractions.text().as_bytes())?;

@@ -3,9 +3,7 @@
 //! `roadchaos_escape::attractor_basin` and file writes only.
 
 use roadchaos_escape::{Mapping, Oscillator, attractor_basin, step_sensitive};
-use roadchaos_files::plot::{
-    Axes, attractor_classes, attractor_points, attractor_raster, svg_layers,
-};
+use roadchaos_files::plot::{Axes, attractor_map_svg};
 use roadchaos_files::{Outputs, attractor_label_table, attractor_table, json_text};
 use roadchaos_parallel::Progress;
 use serde_json::{Value, json};
@@ -129,23 +127,13 @@ fn map_svg<const N: usize>(
         log_x: false,
         log_y: false,
     };
-    let classes = attractor_classes(b);
-    let borrowed: Vec<(&str, _)> = classes.iter().map(|(l, c)| (l.as_str(), *c)).collect();
-    let names: Vec<String> = (0..b.attractors.len())
-        .map(|k| format!("strobe points of A{k}"))
-        .collect();
-    svg_layers(
-        &axes,
-        Some(&attractor_raster(b, &borrowed)),
-        &attractor_points(b, &names),
-    )
-    .map_err(CliError::compute)
+    attractor_map_svg(&axes, b).map_err(CliError::compute)
 }
 
 /// How the map was followed, for a sidecar.
 pub(super) fn mapping_json(mapping: &Mapping) -> Value {
     json!({
-        "method": "the stroboscopic map t = 0 (mod 2 pi/omega) by RK4 in 8-lane batches; a cell repeats with period k <= 8 when strobe points k periods apart agree to the tolerance for max(8, 2k) periods after the transient; without repetition by max_periods its last points are an aperiodic set",
+        "method": "the stroboscopic map t = 0 (mod 2 pi/omega) by RK4 in 8-lane batches; a cell repeats with period k <= 8 when strobe points k periods apart agree to the tolerance for max(8, 2k) periods after the transient, unless the points d apart (d a divisor of k) lie within 1000 x tolerance (a focus still approached: the cell goes on, and such a repetition counts only at max_periods); without repetition by max_periods its last points are an aperiodic set; the model's rest state is mapped as one more cell",
         "transient_periods": mapping.transient, "max_periods": mapping.max_periods,
         "max_period": mapping.max_period, "tolerance": mapping.tolerance,
         "grouping": "in the grid's order: an orbit joins an attractor of its period whose points it meets both ways within 10 x tolerance; a set joins an aperiodic attractor whose sample (up to 4 x 200 points) holds the set's last 16 points within twice the largest nearest-neighbour spacing of the attractor's first set; then the largest basin first, ties by the first cell",

@@ -91,6 +91,18 @@ pub fn measures<const N: usize>(
             "mean": b.settled_after.iter().map(|&p| f64::from(p)).sum::<f64>() / codes.len() as f64,
             "max": b.settled_after.iter().max(),
         },
+        "from_rest": {
+            "label": match b.from_rest {
+                Label::Attractor(k) => attractor_name(k as usize),
+                Label::Escaped(_) => "escaped".to_owned(),
+            },
+            "escape_time": match b.from_rest {
+                Label::Escaped(t) => Some(t),
+                Label::Attractor(_) => None,
+            },
+            "settled_after_periods": b.from_rest_settled_after,
+            "method": "the model's rest state mapped as one more cell, grouped with the grid's (an attractor only it reaches has no cells)",
+        },
     }))
 }
 

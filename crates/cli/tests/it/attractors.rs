@@ -65,6 +65,12 @@ fn basin_attractors_writes_labels_attractors_and_measures() {
     );
     let u = &measures["uncertainty_exponent"];
     assert!(u["not_computed"].is_string() || u["alpha"].is_f64(), "{u}");
+    assert!(
+        ["A0", "A1"].contains(&measures["from_rest"]["label"].as_str().unwrap())
+            && measures["from_rest"]["escape_time"].is_null(),
+        "{}",
+        measures["from_rest"]
+    );
     let f = &measures["fractions"];
     let total: f64 = ["A0", "A1", "escaped"]
         .iter()
@@ -174,11 +180,20 @@ fn basin_along_a_tracks_both_wells() {
         .skip(1)
         .map(|l| l.split(',').collect())
         .collect();
+    assert!(shares.starts_with("omega [rad/time],a [forcing amplitude],attractor,kind,period [forcing periods],fraction [share of cells],standard_error [share of cells],reached_from_rest\n"));
     assert_eq!(rows.len(), 9, "three forcings, two tracks and escape each");
     for forcing in rows.chunks(3) {
         let total: f64 = forcing.iter().map(|r| r[5].parse::<f64>().unwrap()).sum();
         assert!((total - 1.0).abs() < 1e-9, "{forcing:?}");
         assert_eq!(forcing[2][2], "escaped");
+        // the rest state (1, 0) stays in the right well: one track's, never escape
+        let reached: Vec<&str> = forcing.iter().map(|r| r[7]).collect();
+        assert_eq!(
+            reached.iter().filter(|&&x| x == "true").count(),
+            1,
+            "{forcing:?}"
+        );
+        assert_eq!(reached[2], "false");
     }
     assert_eq!(
         (rows[0][5], rows[1][5]),

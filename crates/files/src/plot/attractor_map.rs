@@ -3,7 +3,7 @@
 
 use roadchaos_escape::{AttractorBasin, AttractorKind, CHAOTIC_LYAPUNOV, Label};
 
-use super::{RGBColor, Raster, Series};
+use super::{Axes, PlotError, RGBColor, Raster, Series, svg_layers};
 
 /// The basins' shades: the light versions of the chart's series colours in their order, so that
 /// attractor `k`'s points (series `k`) sit in the hue of its basin; past eight they repeat.
@@ -79,4 +79,22 @@ pub fn attractor_points<'a, const N: usize>(
             dots: true,
         })
         .collect()
+}
+
+/// The whole map as SVG: every basin in its shade, escape in grey, the attractors' strobe
+/// points on it ("strobe points of A0", …), on `axes`.
+pub fn attractor_map_svg<const N: usize>(
+    axes: &Axes,
+    b: &AttractorBasin<N>,
+) -> Result<String, PlotError> {
+    let classes = attractor_classes(b);
+    let borrowed: Vec<(&str, RGBColor)> = classes.iter().map(|(l, c)| (l.as_str(), *c)).collect();
+    let names: Vec<String> = (0..b.attractors.len())
+        .map(|k| format!("strobe points of A{k}"))
+        .collect();
+    svg_layers(
+        axes,
+        Some(&attractor_raster(b, &borrowed)),
+        &attractor_points(b, &names),
+    )
 }

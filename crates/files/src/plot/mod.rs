@@ -21,7 +21,7 @@ mod raster;
 mod recurrence;
 mod scale;
 
-pub use attractor_map::{attractor_classes, attractor_points, attractor_raster};
+pub use attractor_map::{attractor_classes, attractor_map_svg, attractor_points, attractor_raster};
 pub use chart::{svg, svg_layers, svg_marked};
 pub use classes::{
     BASIN_KINDS, ESCAPE_PROBABILITY_BANDS, SWEEP_CLASSES, basin_kind, basin_raster, class_raster,

@@ -267,9 +267,16 @@ def attractor_basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **opti
     escape last), the basin entropy ``S_b`` and ``S_bb`` (boxes of ``entropy_box`` cells,
     default 5), the ``uncertainty_exponent`` (None without enough boundary), ``wada`` (the
     Wada test by merging at ``wada_radius`` cells, default 5; None with fewer than three
-    basins), ``q0`` and ``p0``. Options: ``max_periods`` (2000), ``tolerance`` (1e-6),
-    ``entropy_box``, ``wada_radius``, ``model=`` / ``model_text=`` / ``parameters=``,
-    ``threads``.
+    basins), ``from_rest`` (where the model's rest state goes, coded as ``label``; an attractor
+    only it reaches has no cells) and ``from_rest_settled_after``, ``q0`` and ``p0``. With
+    ``check_step=True`` the grid is mapped again at half the step: ``step_sensitive`` (a
+    boolean grid, the cells whose label changes) and ``step_sensitive_share``. With
+    ``shocks=True`` each attractor gets ``fatal_shock``: its minimal fatal shock (Halekotte &
+    Feudel 2020) as a dict of ``size``, ``kick`` (dq, dp), ``from`` (the strobe point kicked)
+    and ``to`` (coded as ``label``; None for an attractor the grid did not find), or None where
+    every kick up to half the grid's larger span returns. Options: ``max_periods`` (2000),
+    ``tolerance`` (1e-6), ``entropy_box``, ``wada_radius``, ``check_step``, ``shocks``,
+    ``model=`` / ``model_text=`` / ``parameters=``, ``threads``.
 
     Examples
     --------
@@ -281,6 +288,8 @@ def attractor_basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **opti
     >>> b = rc.attractor_basin(1.2, 0.0, np.linspace(-1.75, 1.75, 8), np.linspace(-1.05, 1.05, 8), model_text=twin)
     >>> [at["kind"] for at in b["attractors"]], b["fractions"].tolist()
     (['periodic', 'periodic'], [0.5, 0.5, 0.0])
+    >>> bool(b["from_rest"] == b["label"][-1, -1])  # the rest state (1, 0): the right well
+    True
     """
     return _rs.attractor_basin(
         float(omega), float(a), [float(q) for q in np.ravel(q0)], [float(p) for p in np.ravel(p0)],
@@ -298,7 +307,8 @@ def fractions_along(omega: ArrayLike, a: ArrayLike, q0: ArrayLike, p0: ArrayLike
     forcing) and ``tracks``, a list of dicts in the order they are born: ``born`` and ``died``
     (indices into the path; ``died`` None if it lasts to the end), ``fraction`` (its share at
     each forcing, NaN where it is not there) and ``period`` (per forcing, None where aperiodic
-    or absent). Options: ``match_distance`` (state units; any by default), ``max_periods``,
+    or absent); ``from_rest`` (per forcing, the track the model's rest state goes to, None
+    where it escapes). Options: ``match_distance`` (state units; any by default), ``max_periods``,
     ``tolerance``, ``model=`` / ``model_text=`` / ``parameters=``, ``threads``.
     """
     w, amp = np.broadcast_arrays(np.asarray(omega, dtype=float), np.asarray(a, dtype=float))

@@ -18,6 +18,8 @@ Run from the repository root (installs the tools into a throwaway virtualenv unl
     python3 benches/compare/compare_attractors.py --quick    # 60 x 60, 200 cells sampled
     python3 benches/compare/compare_attractors.py --side 1000   # times at 1000 x 1000 too
     python3 benches/compare/compare_attractors.py --system quarter-car   # 100 x 100, 200 cells
+    python3 benches/compare/compare_attractors.py --a 0.25 --check-runs 8 --no-timing
+        # a fractal boundary: step-sensitive cells marked by eight runs at finer steps
 
 Exits non-zero if fewer than 99.5 % of the sampled cells that are not step-sensitive get the
 same attractor from SciPy, if a fraction is off by more than three standard errors, or if S_b or
@@ -110,14 +112,14 @@ def axis(lo, hi, n):
     return [lo + (k / (n - 1)) * (hi - lo) for k in range(n)]
 
 
-def ours(binary, tmp, system, side, check_step):
+def ours(binary, tmp, system, side, check_step, runs=1):
     sy = SYSTEMS[system]
     labels, table = os.path.join(tmp, "labels.csv"), os.path.join(tmp, "att.csv")
     cmd = [binary, "basin", "--model", sy["model"], "--omega", str(sy["omega"]), "--a", str(sy["a"]),
            "--y0", f"{sy['x'][0]!r}:{sy['x'][1]!r}:{side}", "--v0", f"{sy['v'][0]!r}:{sy['v'][1]!r}:{side}",
            "--attractors", table, "--out", labels]
     if check_step:
-        cmd.append("--check-step")
+        cmd += ["--check-step", "--check-runs", str(runs)]
     t = time.perf_counter()
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     seconds = time.perf_counter() - t
@@ -208,7 +210,13 @@ def main():
     p.add_argument("--sample", type=int, default=400, help="cells integrated by SciPy")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--system", choices=sorted(SYSTEMS), default="twin-well")
+    p.add_argument("--a", type=float, default=None, help="the forcing amplitude (the system's by default)")
+    p.add_argument("--check-runs", type=int, default=1,
+                   help="runs at finer steps that mark step-sensitive cells (roadchaos basin --check-runs)")
+    p.add_argument("--no-timing", action="store_true", help="skip the timing against pynamicalsys")
     a = p.parse_args()
+    if a.a is not None:
+        SYSTEMS[a.system]["a"] = a.a
     ensure_tools()
     import numpy as np
     from pynamicalsys.common.basin_analysis import basin_entropy as pyn_entropy
@@ -218,7 +226,7 @@ def main():
     sample = 200 if a.quick or system == "quarter-car" else a.sample
     failed = []
     with tempfile.TemporaryDirectory() as tmp:
-        measures, cells, attractors, _ = ours(binary, tmp, system, side, check_step=True)
+        measures, cells, attractors, _ = ours(binary, tmp, system, side, check_step=True, runs=a.check_runs)
         sensitive = measures["step_sensitive"]["share"]
         agree = agreement(system, cells, attractors, side, sample, a.seed)
         share = agree["same_not_sensitive"] / max(agree["not_sensitive"], 1)
@@ -243,7 +251,8 @@ def main():
         print(f"S_b {ent['S_b']:.12f} (pynamicalsys {sb:.12f}), S_bb {ent['S_bb']:.12f} (pynamicalsys {sbb:.12f})")
         if abs(sb - ent["S_b"]) > 1e-12 or abs(sbb - ent["S_bb"]) > 1e-12:
             failed.append("basin entropy differs from pynamicalsys's")
-        sides = sorted({side} | ({a.side} if a.side else set())) if system == "twin-well" else []
+        timed = system == "twin-well" and not a.no_timing
+        sides = sorted({side} | ({a.side} if a.side else set())) if timed else []
         for s in sides:
             m, cells_s, _, ours_s = ours(binary, tmp, system, s, check_step=False)
             periods = max(int(c["settled_after [forcing periods]"]) for c in cells_s)

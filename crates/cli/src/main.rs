@@ -181,8 +181,9 @@ enum Command {
     /// the uncertainty exponent α with the boundary's dimension 2 − α (Grebogi et al. 1983),
     /// the Wada test by merging at --wada-radius cells (Daza et al. 2018) and each attractor's
     /// integrity; --shocks adds each attractor's minimal fatal shock (Halekotte & Feudel 2020);
-    /// --check-step maps the grid again with half the step and marks the cells whose label
-    /// changes (final-state sensitivity), with their share. With --along-a FROM:TO:COUNT (or
+    /// --check-step maps the grid again with half the step (--check-runs N: N times, the step
+    /// divided by 2 to N + 1) and marks the cells whose label changes (final-state
+    /// sensitivity), with their share. With --along-a FROM:TO:COUNT (or
     /// --along-omega) the grid is mapped at each forcing of the path and the attractors are
     /// tracked from one to the next by the distance of their strobe sets (--match-distance):
     /// --out gets every basin's share at every forcing, FILE the tracks' points, the sidecar

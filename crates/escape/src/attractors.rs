@@ -37,7 +37,8 @@ pub struct Mapping {
     /// Strobe points kept of an aperiodic end state (and at most 4× as many of its attractor).
     pub record: u32,
     /// The RK4 step ([`rk4_step`](crate::rk4_step): the period over the fewest whole steps of at
-    /// most 0.025) is divided by this (1 to 16): 2 for the second run of [`step_sensitive`].
+    /// most 0.025) is divided by this (1 to 16): 2 to 16 for the runs of
+    /// [`final_state_sensitive`](crate::final_state_sensitive).
     pub refine: u32,
 }
 
@@ -134,51 +135,6 @@ impl<const N: usize> AttractorBasin<N> {
             })
             .collect()
     }
-}
-
-/// The cells whose label changes when the same grid is mapped again with a finer step
-/// (`second`, e.g. [`Mapping::refine`] = 2): final-state sensitivity, where a cell that takes
-/// long to settle near a fractal boundary is decided by rounding. The second run's attractors
-/// are matched to the first's (same kind; an orbit's points meeting both ways within
-/// `tolerance`, a set's last points within twice the first's spacing); a cell is sensitive
-/// where its labels do not correspond (an escape against an attractor included).
-pub fn step_sensitive<const N: usize>(
-    first: &AttractorBasin<N>,
-    second: &AttractorBasin<N>,
-    tolerance: f64,
-) -> Vec<bool> {
-    let matched: Vec<Option<u32>> = second
-        .attractors
-        .iter()
-        .map(|b| {
-            first
-                .attractors
-                .iter()
-                .position(|a| {
-                    a.kind == b.kind
-                        && match a.kind {
-                            AttractorKind::Periodic(_) => {
-                                set_distance(&a.points, &b.points) <= tolerance
-                            }
-                            AttractorKind::Aperiodic => {
-                                reach(tail(&b.points), &a.points)
-                                    <= 2.0 * spacing(&a.points) + tolerance
-                            }
-                        }
-                })
-                .map(|i| i as u32)
-        })
-        .collect();
-    first
-        .labels
-        .iter()
-        .zip(&second.labels)
-        .map(|(l1, l2)| match (l1, l2) {
-            (Label::Escaped(_), Label::Escaped(_)) => false,
-            (Label::Attractor(i), Label::Attractor(j)) => matched[*j as usize] != Some(*i),
-            _ => true,
-        })
-        .collect()
 }
 
 /// A cell's end state before the grouping.

@@ -62,6 +62,7 @@ mod grid;
 mod oscillator;
 mod outcome;
 pub mod problems;
+mod sensitivity;
 mod settle;
 mod shock;
 mod simulate;
@@ -71,9 +72,7 @@ mod sweep;
 
 pub use along::{FractionsAlong, Track, TrackState, fractions_along};
 pub use attractor_lyapunov::EXPONENT_PERIODS;
-pub use attractors::{
-    Attractor, AttractorBasin, AttractorKind, Label, Mapping, attractor_basin, step_sensitive,
-};
+pub use attractors::{Attractor, AttractorBasin, AttractorKind, Label, Mapping, attractor_basin};
 pub use basin::{Basin, basin, basin_memory, escape_times};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
 pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape, ensemble_escape_from};
@@ -82,6 +81,7 @@ pub use grid::{Axis, MAX_AXIS_POINTS, Spacing};
 pub use oscillator::{LANES, Oscillator};
 pub use outcome::{CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV};
 pub use roadchaos_parallel::Progress;
+pub use sensitivity::{MAX_CHECK_RUNS, final_state_sensitive, step_sensitive};
 pub use settle::{Settling, classify_row_settling};
 pub use shock::{FatalShock, ShockSearch, minimal_fatal_shock};
 pub use simulate::{MAX_TOLERANCE, MIN_RTOL, Sampling, Simulation, Solver, simulate};

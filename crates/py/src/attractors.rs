@@ -43,7 +43,7 @@ fn mapping(o: &mut Options<'_>) -> PyResult<roadchaos_escape::Mapping> {
 /// cells (`None` where they do not apply), where the rest state goes (`from_rest`); with
 /// `check_step` the step-sensitive cells, with `shocks` each attractor's minimal fatal shock.
 /// Options as `basin --attractors`: `max_periods`, `tolerance`, `entropy_box`, `wada_radius`,
-/// `check_step`, `shocks`, the model's, `threads`.
+/// `check_step`, `check_runs`, `shocks`, the model's, `threads`.
 #[pyfunction]
 #[pyo3(signature = (omega, a, q0, p0, **options))]
 pub(crate) fn attractor_basin<'py>(
@@ -68,6 +68,24 @@ pub(crate) fn attractor_basin<'py>(
         ));
     }
     let check_step = o.flag("check_step")?;
+    let runs = o.count("check_runs")?;
+    if runs.is_some() && !check_step {
+        return Err(bad(
+            "check_runs",
+            runs.unwrap_or(0),
+            "an option of check_step=True",
+        ));
+    }
+    let runs = runs.unwrap_or(1);
+    let max = roadchaos_escape::MAX_CHECK_RUNS as usize;
+    if runs == 0 || runs > max {
+        return Err(bad(
+            "check_runs",
+            runs,
+            format!("must lie in [1, {max}] (the step divided by 2 to 16)"),
+        ));
+    }
+    let runs = runs as u32;
     let shocks = o.flag("shocks")?;
     let threads = o.count("threads")?;
     o.finish()?;
@@ -77,11 +95,7 @@ pub(crate) fn attractor_basin<'py>(
             let b = roadchaos_escape::attractor_basin(osc, omega, a, &q0, &p0, &mapping, progress)?;
             let sensitive = match check_step {
                 false => None,
-                true => {
-                    let finer = roadchaos_escape::Mapping { refine: 2, ..mapping };
-                    let c = roadchaos_escape::attractor_basin(osc, omega, a, &q0, &p0, &finer, progress)?;
-                    Some(roadchaos_escape::step_sensitive(&b, &c, 100.0 * mapping.tolerance))
-                }
+                true => Some(roadchaos_escape::final_state_sensitive(osc, &b, runs, progress)?),
             };
             let shocks = match shocks {
                 false => None,

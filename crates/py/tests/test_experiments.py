@@ -226,6 +226,14 @@ def test_attractor_basin_from_rest_shocks_and_step_sensitivity():
     s = f["step_sensitive"]
     assert s.shape == (20, 20) and s.dtype == np.bool_
     assert f["step_sensitive_share"] == s.mean() and f["step_sensitive_share"] < 0.05
+    # more runs at finer steps mark every cell the first one did, and maybe more
+    more = rc.attractor_basin(1.2, 0.12, np.linspace(-1.8, 1.8, 20), np.linspace(-1.2, 1.2, 20),
+                              model_text=TWIN, check_step=True, check_runs=3)
+    assert np.all(more["step_sensitive"][s]) and more["step_sensitive_share"] >= f["step_sensitive_share"]
+    with pytest.raises(ValueError, match="check_runs=3: an option of check_step=True"):
+        rc.attractor_basin(1.2, 0.12, q, p, model_text=TWIN, check_runs=3)
+    with pytest.raises(ValueError, match=r"check_runs=16: must lie in \[1, 15\]"):
+        rc.attractor_basin(1.2, 0.12, q, p, model_text=TWIN, check_step=True, check_runs=16)
     along = rc.fractions_along(1.2, [0.0, 0.05], q, p, model_text=TWIN)
     right = [k for k, t in enumerate(along["tracks"]) if t["fraction"][0] == 0.5]
     assert along["from_rest"][0] in right

@@ -19,6 +19,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     let (mapping, _) = options(args, ya.count.min(va.count))?;
     for (flag, given) in [
         ("--check-step", args.check_step),
+        ("--check-runs", args.check_runs.is_some()),
         ("--shocks", args.shocks),
         ("--entropy-box", args.entropy_box.is_some()),
         ("--wada-radius", args.wada_radius.is_some()),

@@ -58,11 +58,15 @@ pub struct BasinArgs {
     /// repetition, in state units [default: 1e-6].
     #[arg(long, allow_hyphen_values = true)]
     pub tolerance: Option<f64>,
-    /// With --attractors: map the grid a second time with half the RK4 step and mark the
-    /// cells whose label changes (final-state sensitivity near fractal boundaries); their
-    /// share goes to the sidecar (three times the work).
+    /// With --attractors: map the grid again with half the RK4 step and mark the cells whose
+    /// label changes (final-state sensitivity near fractal boundaries); their share goes to
+    /// the sidecar (three times the work).
     #[arg(long)]
     pub check_step: bool,
+    /// With --check-step: how many more runs, with the step divided by 2, 3, …, 16 (1 to
+    /// 15): each finds about half the cells that rounding decides [default: 1].
+    #[arg(long)]
+    pub check_runs: Option<u32>,
     /// With --attractors: the side of the basin entropy's boxes, in cells [default: 5, or the
     /// grid's shorter side if smaller].
     #[arg(long)]

@@ -2,7 +2,9 @@
 //! grid, the attractors' strobe points, the basin fractions and entropy. Parsing, a call to
 //! `roadchaos_escape::attractor_basin` and file writes only.
 
-use roadchaos_escape::{Mapping, Oscillator, attractor_basin, step_sensitive};
+use roadchaos_escape::{
+    MAX_CHECK_RUNS, Mapping, Oscillator, attractor_basin, final_state_sensitive,
+};
 use roadchaos_files::plot::{Axes, attractor_map_svg};
 use roadchaos_files::{Outputs, attractor_label_table, attractor_table, json_text};
 use roadchaos_parallel::Progress;
@@ -24,6 +26,15 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     let need = (points as u64)
         .saturating_mul(200 + 32 * u64::from(mapping.record))
         .saturating_mul(if args.check_step { 2 } else { 1 });
+    let runs = args.check_runs.unwrap_or(1);
+    if args.check_runs.is_some() && !args.check_step {
+        return Err(CliError::usage("--check-runs: an option of --check-step"));
+    }
+    if runs == 0 || runs > MAX_CHECK_RUNS {
+        return Err(CliError::usage(format!(
+            "--check-runs {runs}: must lie in [1, {MAX_CHECK_RUNS}] (the step divided by 2 to 16)"
+        )));
+    }
     check_memory(
         &format!(
             "the attractors' basins of {} x {} = {points} cells",
@@ -55,13 +66,9 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         })??;
         let sensitive = match args.check_step {
             false => None,
-            true => {
-                let finer = Mapping { refine: 2, ..mapping };
-                let c = with_progress_bar("half step", &progress, || {
-                    attractor_basin(osc, args.omega, args.a, &y0, &v0, &finer, &progress)
-                })??;
-                Some(step_sensitive(&b, &c, 100.0 * mapping.tolerance))
-            }
+            true => Some(with_progress_bar("finer steps", &progress, || {
+                final_state_sensitive(osc, &b, runs, &progress)
+            })??),
         };
         let mut measures = measures(&b, &settings)?;
         if args.shocks {
@@ -73,7 +80,8 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
             let k = s.iter().filter(|&&x| x).count();
             measures["step_sensitive"] = json!({
                 "cells": k, "share": k as f64 / s.len() as f64,
-                "method": "the grid mapped again with half the RK4 step; attractors matched (orbits within 100 x tolerance both ways); a cell is sensitive where its labels do not correspond",
+                "runs": runs,
+                "method": format!("the grid mapped {runs} more time(s) with the RK4 step divided by 2 to {}; attractors matched (orbits within 100 x tolerance both ways); a cell is sensitive where its labels do not correspond in any run (each run finds about half the cells that rounding decides)", runs + 1),
             });
         }
         let svg = plot_id.map(|_| map_svg(args, &b)).transpose()?;
@@ -92,7 +100,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
             "label_code": "the attractor's index; the number of attractors for escaped",
             "escape_time [time]": "empty unless escaped",
             "settled_after [forcing periods]": "periods until the cell repeated, escaped, or max_periods",
-            "step_sensitive": "true where the label changes with half the RK4 step (--check-step); empty without it",
+            "step_sensitive": "true where the label changes with a finer RK4 step (--check-step, --check-runs); empty without it",
         },
     });
     outputs.write(csv_id, labels.text().as_bytes())?;

@@ -76,6 +76,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         ("--tolerance", args.tolerance.is_some()),
         ("--entropy-box", args.entropy_box.is_some()),
         ("--check-step", args.check_step),
+        ("--check-runs", args.check_runs.is_some()),
         ("--wada-radius", args.wada_radius.is_some()),
         ("--shocks", args.shocks),
     ] {

@@ -118,6 +118,8 @@ fn basin_attractors_writes_labels_attractors_and_measures() {
             "--attractors",
             "att2.csv",
             "--check-step",
+            "--check-runs",
+            "3",
             "--out",
             "lab2.csv",
         ],
@@ -125,6 +127,7 @@ fn basin_attractors_writes_labels_attractors_and_measures() {
     let checked: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let share = checked["step_sensitive"]["share"].as_f64().unwrap();
     assert!(share < 0.05, "{share}");
+    assert_eq!(checked["step_sensitive"]["runs"], 3);
     let labels2 = std::fs::read_to_string(d.join("lab2.csv")).unwrap();
     let marked = labels2
         .lines()

@@ -483,6 +483,30 @@ const CASES: &[Case] = &[
         "--check-step: an option of --attractors",
     ),
     case(
+        &["basin", "--check-runs", "2", "--out", "{dir}/b.csv"],
+        b"",
+        2,
+        "--check-runs: an option of --attractors",
+    ),
+    case(
+        &[
+            "basin", "--model", "helmholtz", "--attractors", "{dir}/a.csv", "--check-runs", "2",
+            "--out", "{dir}/b.csv",
+        ],
+        b"",
+        2,
+        "--check-runs: an option of --check-step",
+    ),
+    case(
+        &[
+            "basin", "--model", "helmholtz", "--attractors", "{dir}/a.csv", "--check-step",
+            "--check-runs", "16", "--out", "{dir}/b.csv",
+        ],
+        b"",
+        2,
+        "--check-runs 16: must lie in [1, 15]",
+    ),
+    case(
         &["basin", "--tolerance", "1e-6", "--out", "{dir}/b.csv"],
         b"",
         2,

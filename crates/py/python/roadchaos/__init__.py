@@ -269,13 +269,15 @@ def attractor_basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **opti
     Wada test by merging at ``wada_radius`` cells, default 5; None with fewer than three
     basins), ``from_rest`` (where the model's rest state goes, coded as ``label``; an attractor
     only it reaches has no cells) and ``from_rest_settled_after``, ``q0`` and ``p0``. With
-    ``check_step=True`` the grid is mapped again at half the step: ``step_sensitive`` (a
-    boolean grid, the cells whose label changes) and ``step_sensitive_share``. With
+    ``check_step=True`` the grid is mapped again at half the step (``check_runs=k``: k times,
+    the step divided by 2 to k + 1): ``step_sensitive`` (a boolean grid, the cells whose label
+    changes in any run) and ``step_sensitive_share``. With
     ``shocks=True`` each attractor gets ``fatal_shock``: its minimal fatal shock (Halekotte &
     Feudel 2020) as a dict of ``size``, ``kick`` (dq, dp), ``from`` (the strobe point kicked)
     and ``to`` (coded as ``label``; None for an attractor the grid did not find), or None where
     every kick up to half the grid's larger span returns. Options: ``max_periods`` (2000),
-    ``tolerance`` (1e-6), ``entropy_box``, ``wada_radius``, ``check_step``, ``shocks``,
+    ``tolerance`` (1e-6), ``entropy_box``, ``wada_radius``, ``check_step``, ``check_runs``,
+    ``shocks``,
     ``model=`` / ``model_text=`` / ``parameters=``, ``threads``.
 
     Examples

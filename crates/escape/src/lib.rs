@@ -18,8 +18,10 @@
 //!   grid and its integrity ([`Basin`]); a fixed step beyond RK4's stability limit at rest is
 //!   refused.
 //! - [`attractor_basin`]: the basins of every attractor at one forcing, found on the
-//!   stroboscopic map ([`Mapping`]): each cell's [`Label`] (an [`Attractor`] or escape) and how
-//!   long it took to settle ([`AttractorBasin`]); [`minimal_fatal_shock`]: the smallest kick
+//!   stroboscopic map ([`Mapping`]): each cell's [`Label`] (an [`Attractor`] or escape), how
+//!   long it took to settle and where the rest state goes ([`AttractorBasin`]);
+//!   [`final_state_sensitive`]: the cells whose label changes at finer steps (decided by
+//!   rounding near a fractal boundary); [`minimal_fatal_shock`]: the smallest kick
 //!   that takes a state on one of them into another basin or out of the well ([`FatalShock`]);
 //!   [`fractions_along`]: every basin's share along a path of forcings, attractors tracked by
 //!   the distance of their strobe sets, with births and deaths ([`FractionsAlong`]).

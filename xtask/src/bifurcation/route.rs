@@ -312,6 +312,7 @@ fn route(ctx: &Context, f: &FractionsAlong<4>, fine: f64, t: Instant) -> Result<
             "escape_threshold_from_rest": threshold,
             "born": birth, "lost": loss,
             "largest_lambda_1": largest_lambda,
+            "spectrum_time": spectrum_time,
             "method": format!("the attractor the state from rest settles on at the last a of the path where it stays (the basins along a, tracks_along_a); at each a where it is there: its share of the grid, the resonant orbit's, its rotation number about its centroid (aperiodic) and its Lyapunov spectrum from its last strobe point over {spectrum_time} time units (DOP853 {SPECTRUM_TOLERANCE:e}). Born: followed down a in steps of {} from where the grid first finds it ({} transient periods, {} section points, RK4 {} steps per period) until its section's spread in y over the last quarter falls below {SHRINKING} of the first quarter's (a spiral onto the resonant orbit). Lost: followed up a from the last forcing where the grid finds it, bisection to {LOSS_TOLERANCE:e}. The escape threshold from rest: bisection between the path's last bounded and first escaping a within the horizon", fine / 20.0, ds.transient_periods, ds.strobe_points, ds.steps_per_period),
             "columns": {
                 "rotation_number [turns per period]": "empty for a periodic orbit",

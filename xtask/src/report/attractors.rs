@@ -19,21 +19,23 @@ pub(super) fn section(dir: &Path) -> String {
     r
 }
 
-/// A largest Lyapunov exponent above this (1/time) is a chaotic set's, below it an invariant
-/// curve's (the item `bifurcation`'s threshold: the finite-time error of a zero exponent over
-/// the spectrum's time is 4/T = 1e-3).
+/// A largest Lyapunov exponent above this (1/time), and above 4/T for the spectrum's time T
+/// (the finite-time error of a zero exponent), is a chaotic set's, below it an invariant
+/// curve's (the item `bifurcation`'s threshold).
 const CHAOTIC_LAMBDA: f64 = 2e-3;
 
 /// Two forcing amplitudes this close are one within the bisections' tolerances (the escape
 /// threshold from rest is found to 1e-7).
 pub(super) const SAME_A: f64 = 2e-7;
 
-/// What an aperiodic attractor with largest λ₁ `lambda` is, in words.
-pub(super) fn kind_words(lambda: f64) -> String {
-    if lambda < CHAOTIC_LAMBDA {
-        format!("an invariant curve (λ₁ at most {lambda:.1e} /time, below {CHAOTIC_LAMBDA:e})")
+/// What an aperiodic attractor with largest λ₁ `lambda` over a spectrum of `time` time units
+/// is, in words.
+pub(super) fn kind_words(lambda: f64, time: f64) -> String {
+    let chaotic = CHAOTIC_LAMBDA.max(4.0 / time);
+    if lambda < chaotic {
+        format!("an invariant curve (λ₁ at most {lambda:.1e} /time, below {chaotic:.0e})")
     } else {
-        format!("a chaotic set (λ₁ up to {lambda:.1e} /time)")
+        format!("a chaotic set (λ₁ up to {lambda:.1e} /time, above {chaotic:.0e})")
     }
 }
 
@@ -186,7 +188,10 @@ fn route_text(dir: &Path, d: &Value) -> String {
         d["resonant_orbit"].as_str().unwrap_or("?"),
         d["attractor_from_rest"].as_str().unwrap_or("?"),
         d["from_rest_reaches_it_from_a"],
-        kind_words(d["largest_lambda_1"].as_f64().unwrap_or(f64::NAN)),
+        kind_words(
+            d["largest_lambda_1"].as_f64().unwrap_or(f64::NAN),
+            d["spectrum_time"].as_f64().unwrap_or(f64::NAN),
+        ),
         range(&col(10)),
         range(&col(5)),
         range(&lambda),

@@ -109,7 +109,7 @@ fn escape(dir: &Path) -> Option<String> {
         text.push_str(&format!(
             " The state from rest does not stay on that orbit: from a = {} it settles on another attractor, {} around the orbit with a basin of its own (born at a ≈ {:.6}), lost at a = {lost:.9}{}.",
             r["from_rest_reaches_it_from_a"],
-            super::attractors::kind_words(num(&r["largest_lambda_1"])),
+            super::attractors::kind_words(num(&r["largest_lambda_1"]), num(&r["spectrum_time"])),
             num(&r["born"]["followed_down_last_kept_a"]),
             if apart <= super::attractors::SAME_A {
                 ": escape from rest is its loss"

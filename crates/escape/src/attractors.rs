@@ -2,8 +2,9 @@
 //! map (one forcing period at a time, batched RK4 in [`LANES`] lanes, lanes refilled as they
 //! finish) until it escapes, repeats (a period-k orbit) or runs out of periods (an aperiodic
 //! set: an invariant curve or a chaotic attractor, its last strobe points kept); then the end
-//! states are grouped into attractors in the grid's order, so that the labels do not depend
-//! on the thread count.
+//! states are grouped into attractors row by row and the rows merged in order
+//! (the grouping module), so that the labels depend neither on the thread count nor
+//! on a split of the grid into tiles of rows ([`attractor_rows`], [`assemble_basin`]).
 //!
 //! The labels are ordered by a documented rule: the attractor with the largest basin first,
 //! ties by the first grid cell that reached it.
@@ -16,8 +17,9 @@ use roadchaos_parallel::{Progress, map_in_order};
 use crate::attractor_lyapunov::characterise;
 use crate::classify::rk4_step;
 use crate::error::{check_run, positive};
+use crate::grouping::{BasinRow, group_row, merge_rows};
 use crate::stability::check_rk4_step;
-use crate::strobe_sets::{distance, reach, set_distance, spacing, tail};
+use crate::strobe_sets::distance;
 use crate::{ExperimentError, LANES, Oscillator};
 
 /// How the stroboscopic map is followed and end states are grouped.
@@ -170,7 +172,7 @@ where
 /// [`attractor_basin`] with its cells already counted in `progress`'s total.
 pub(crate) fn mapped_basin<O, const N: usize, const M: usize>(
     osc: &O,
-    (omega, a): (f64, f64),
+    forcing: (f64, f64),
     q0: &[f64],
     p0: &[f64],
     mapping: &Mapping,
@@ -179,20 +181,122 @@ pub(crate) fn mapped_basin<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
-    let (h, steps) = map_step(osc, omega, a, mapping)?;
+    let rows = mapped_rows(osc, forcing, q0, p0, mapping, progress)?;
+    assembled(osc, forcing, (q0, p0), rows, mapping, progress)
+}
+
+/// The rows `q0` of a grid (columns `p0`) mapped as [`attractor_basin`] maps them, each row's
+/// cells grouped into the row's own attractors ([`BasinRow`]): a tile of a grid, to be
+/// merged with the other rows by [`assemble_basin`], which gives exactly what
+/// [`attractor_basin`] gives for the whole grid.
+///
+/// `progress` counts cells; [`Progress::cancel`] stops the run with
+/// [`ExperimentError::Cancelled`].
+pub fn attractor_rows<O, const N: usize, const M: usize>(
+    osc: &O,
+    omega: f64,
+    a: f64,
+    q0: &[f64],
+    p0: &[f64],
+    mapping: &Mapping,
+    progress: &Progress,
+) -> Result<Vec<BasinRow<N>>, ExperimentError>
+where
+    O: Oscillator<N, M>,
+{
+    progress.add_total((q0.len() * p0.len()) as u64);
+    mapped_rows(osc, (omega, a), q0, p0, mapping, progress)
+}
+
+/// The basins of the grid `q0 × p0` from all its rows (each `p0.len()` cells, in the order of
+/// `q0`) as [`attractor_rows`] gave them at the same forcing and `mapping`: the rows'
+/// attractors merged, the rest state mapped, each attractor's λ₁ and rotation number found.
+///
+/// `progress` counts the rest state; rows of another grid are refused
+/// ([`ExperimentError::DoesNotFit`]).
+pub fn assemble_basin<O, const N: usize, const M: usize>(
+    osc: &O,
+    omega: f64,
+    a: f64,
+    (q0, p0): (&[f64], &[f64]),
+    rows: Vec<BasinRow<N>>,
+    mapping: &Mapping,
+    progress: &Progress,
+) -> Result<AttractorBasin<N>, ExperimentError>
+where
+    O: Oscillator<N, M>,
+{
+    let fits = rows.len() == q0.len()
+        && rows.iter().all(|r| {
+            r.labels.len() == p0.len()
+                && r.settled_after.len() == p0.len()
+                && r.labels.iter().all(|l| match l {
+                    Label::Attractor(k) => (*k as usize) < r.attractors.len(),
+                    Label::Escaped(t) => t.is_finite(),
+                })
+                && r.attractors.iter().all(|at| {
+                    (1..=at.points.len()).contains(&at.first_points) && at.first_cell < p0.len()
+                })
+        });
+    if !fits {
+        return Err(ExperimentError::DoesNotFit {
+            name: "rows",
+            value: rows.len() as f64,
+            why: "one row of p0.len() labels per q0, each label an attractor of its row",
+        });
+    }
+    progress.add_total(1);
+    assembled(osc, (omega, a), (q0, p0), rows, mapping, progress)
+}
+
+/// The rows of the grid mapped and grouped, the rest state's total already counted.
+fn mapped_rows<O, const N: usize, const M: usize>(
+    osc: &O,
+    (omega, a): (f64, f64),
+    q0: &[f64],
+    p0: &[f64],
+    mapping: &Mapping,
+    progress: &Progress,
+) -> Result<Vec<BasinRow<N>>, ExperimentError>
+where
+    O: Oscillator<N, M>,
+{
+    let step = map_step(osc, omega, a, mapping)?;
     let initial: Vec<[f64; N]> = q0
         .iter()
         .flat_map(|&q| p0.iter().map(move |&p| osc.basin_state(omega, a, q, p)))
-        .chain(std::iter::once(osc.rest()))
         .collect();
-    let ends = follow_all(osc, omega, a, &initial, (h, steps), mapping, progress)?;
-    let mut basin = group((omega, a), (q0, p0), ends, mapping);
+    let mut ends = follow_all(osc, omega, a, &initial, step, mapping, progress)?.into_iter();
+    Ok(q0
+        .iter()
+        .map(|_| group_row(ends.by_ref().take(p0.len()).collect(), mapping))
+        .collect())
+}
+
+/// The grouped rows merged, the rest state mapped (its total counted) and the attractors
+/// characterised.
+fn assembled<O, const N: usize, const M: usize>(
+    osc: &O,
+    (omega, a): (f64, f64),
+    (q0, p0): (&[f64], &[f64]),
+    rows: Vec<BasinRow<N>>,
+    mapping: &Mapping,
+    progress: &Progress,
+) -> Result<AttractorBasin<N>, ExperimentError>
+where
+    O: Oscillator<N, M>,
+{
+    let step = map_step(osc, omega, a, mapping)?;
+    let rest = follow_all(osc, omega, a, &[osc.rest()], step, mapping, progress)?
+        .pop()
+        .expect("one state, one end");
+    let mut basin = merge_rows((omega, a), (q0, p0), rows, rest, mapping);
     let starts: Vec<([f64; N], bool)> = basin
         .attractors
         .iter()
         .map(|at| (at.points[0], at.kind == AttractorKind::Aperiodic))
         .collect();
-    let found = characterise(osc, omega, a, &starts, (h, steps));
+    let found = characterise(osc, omega, a, &starts, step);
     for (at, (lyapunov, rotation)) in basin.attractors.iter_mut().zip(found) {
         (at.lyapunov, at.rotation) = (lyapunov, rotation);
     }
@@ -415,121 +519,4 @@ fn minimal_period<const N: usize>(points: Vec<[f64; N]>, tolerance: f64) -> Vec<
         }
     }
     points
-}
-
-/// The end states grouped into attractors in the grid's order, the rest state's last (it adds
-/// an attractor of no cells where no cell reaches its own): an orbit joins an attractor of the
-/// same period whose points it meets (both ways) within 10× the tolerance; an aperiodic set
-/// joins an aperiodic attractor whose sample holds the set's last 16 points within twice the
-/// largest gap between the first set's own neighbouring points. Then the attractors are sorted
-/// by basin size.
-fn group<const N: usize>(
-    (omega, a): (f64, f64),
-    (q0, p0): (&[f64], &[f64]),
-    mut ends: Vec<(End<N>, u32)>,
-    mapping: &Mapping,
-) -> AttractorBasin<N> {
-    let (rest_end, rest_periods) = ends.pop().expect("the rest state is mapped last");
-    let mut found: Vec<Found<N>> = Vec::new();
-    // labels by the order of discovery, renumbered once the attractors are sorted
-    let mut labels: Vec<Label> = Vec::with_capacity(ends.len());
-    let mut settled_after = Vec::with_capacity(ends.len());
-    let cells = ends.len();
-    for (cell, (end, periods)) in ends.into_iter().enumerate() {
-        settled_after.push(periods);
-        let label = assign(&mut found, end, cell, mapping);
-        if let Label::Attractor(i) = label {
-            found[i as usize].0.cells += 1;
-        }
-        labels.push(label);
-    }
-    let mut from_rest = assign(&mut found, rest_end, cells, mapping);
-    // largest basin first, ties by the first cell that reached it
-    let mut order: Vec<usize> = (0..found.len()).collect();
-    order.sort_by_key(|&i| (std::cmp::Reverse(found[i].0.cells), found[i].1));
-    let mut rank = vec![0u32; found.len()];
-    for (r, &i) in order.iter().enumerate() {
-        rank[i] = r as u32;
-    }
-    for l in labels.iter_mut().chain(std::iter::once(&mut from_rest)) {
-        if let Label::Attractor(i) = l {
-            *i = rank[*i as usize];
-        }
-    }
-    let mut attractors: Vec<Option<Attractor<N>>> = found.into_iter().map(|f| Some(f.0)).collect();
-    let attractors = order
-        .iter()
-        .map(|&i| attractors[i].take().expect("each once"))
-        .collect();
-    AttractorBasin {
-        omega,
-        a,
-        mapping: *mapping,
-        q0: q0.to_vec(),
-        p0: p0.to_vec(),
-        labels,
-        settled_after,
-        from_rest,
-        from_rest_settled_after: rest_periods,
-        attractors,
-    }
-}
-
-/// An attractor found, the cell that first reached it and, for a set, how near another set's
-/// last points must come to its sample to join it.
-type Found<const N: usize> = (Attractor<N>, usize, f64);
-
-/// The label of one end state, first reached at `cell`: the attractor it joins, or a new one
-/// (its gap for later sets beside it in `found`), or its escape.
-fn assign<const N: usize>(
-    found: &mut Vec<Found<N>>,
-    end: End<N>,
-    cell: usize,
-    mapping: &Mapping,
-) -> Label {
-    let (kind, points) = match end {
-        End::Escaped(t) => return Label::Escaped(t),
-        End::Orbit(points) => (AttractorKind::Periodic(points.len() as u32), points),
-        End::Set(points) => (AttractorKind::Aperiodic, points),
-    };
-    let hit = found.iter().position(|(at, _, gap)| {
-        at.kind == kind
-            && match kind {
-                AttractorKind::Periodic(_) => {
-                    set_distance(&points, &at.points) <= 10.0 * mapping.tolerance
-                }
-                // the set's last points against the attractor's sample
-                AttractorKind::Aperiodic => reach(tail(&points), &at.points) <= *gap,
-            }
-    });
-    let index = match hit {
-        Some(i) => {
-            if kind == AttractorKind::Aperiodic {
-                let cap = 4 * mapping.record as usize;
-                let at = &mut found[i].0;
-                let room = cap.saturating_sub(at.points.len());
-                at.points.extend(points.into_iter().take(room));
-            }
-            i
-        }
-        None => {
-            let gap = match kind {
-                AttractorKind::Periodic(_) => 0.0,
-                AttractorKind::Aperiodic => 2.0 * spacing(&points) + 10.0 * mapping.tolerance,
-            };
-            found.push((
-                Attractor {
-                    kind,
-                    points,
-                    cells: 0,
-                    lyapunov: None,
-                    rotation: None,
-                },
-                cell,
-                gap,
-            ));
-            found.len() - 1
-        }
-    };
-    Label::Attractor(index as u32)
 }

@@ -19,7 +19,8 @@
 //!   refused.
 //! - [`attractor_basin`]: the basins of every attractor at one forcing, found on the
 //!   stroboscopic map ([`Mapping`]): each cell's [`Label`] (an [`Attractor`] or escape), how
-//!   long it took to settle and where the rest state goes ([`AttractorBasin`]);
+//!   long it took to settle and where the rest state goes ([`AttractorBasin`]); the same in
+//!   tiles of rows, [`attractor_rows`] ([`BasinRow`]s) merged by [`assemble_basin`];
 //!   [`final_state_sensitive`]: the cells whose label changes at finer steps (decided by
 //!   rounding near a fractal boundary); [`minimal_fatal_shock`]: the smallest kick
 //!   that takes a state on one of them into another basin or out of the well ([`FatalShock`]);
@@ -61,6 +62,7 @@ mod classify;
 mod ensemble;
 mod error;
 mod grid;
+mod grouping;
 mod oscillator;
 mod outcome;
 pub mod problems;
@@ -74,12 +76,16 @@ mod sweep;
 
 pub use along::{FractionsAlong, Track, TrackState, fractions_along};
 pub use attractor_lyapunov::EXPONENT_PERIODS;
-pub use attractors::{Attractor, AttractorBasin, AttractorKind, Label, Mapping, attractor_basin};
+pub use attractors::{
+    Attractor, AttractorBasin, AttractorKind, Label, Mapping, assemble_basin, attractor_basin,
+    attractor_rows,
+};
 pub use basin::{Basin, basin, basin_memory, escape_times};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
 pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape, ensemble_escape_from};
 pub use error::{ExperimentError, MAX_RUN_STEPS};
 pub use grid::{Axis, MAX_AXIS_POINTS, Spacing};
+pub use grouping::{BasinRow, RowAttractor};
 pub use oscillator::{LANES, Oscillator};
 pub use outcome::{CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV};
 pub use roadchaos_parallel::Progress;

@@ -193,8 +193,22 @@ enum Command {
     ///   roadchaos basin --omega 1.5 --a 0.08 --y0 -0.3:0.3:64 --v0 -0.3:0.3:64 --out basin.csv
     ///   roadchaos basin --model models/duffing-two-wells.toml --omega 1.2 --a 0.12 --y0 -1.8:1.8:200 --v0 -1.2:1.2:200 --attractors att.csv --out labels.csv
     ///   roadchaos basin --model models/duffing-two-wells.toml --omega 1.2 --along-a 0:0.4:17 --y0 -1.8:1.8:40 --v0 -1.2:1.2:40 --attractors tracks.csv --out shares.csv
+    ///
+    /// With --attractors and --tile i/n (no FILE) only the tile's rows of initial well
+    /// coordinates are mapped, into --out DIR (resumable and locked as the sweep's tiles), and
+    /// `roadchaos basin-merge DIR n` writes the basins, exactly those of one run:
+    ///   for i in 0 1 2 3; do roadchaos basin --model models/duffing-two-wells.toml --omega 1.2 --a 0.12 --y0 -1.8:1.8:200 --v0 -1.2:1.2:200 --attractors --tile $i/4 --out tiles; done
+    ///   roadchaos basin-merge tiles 4 --plot basins.svg
     #[command(verbatim_doc_comment)]
     Basin(BasinArgs),
+    /// Merge the tiles of `basin --attractors --tile i/n`: `roadchaos basin-merge DIR N`.
+    ///
+    /// Checks every tile 0..N as sweep-merge does, rebuilds the model from the description the
+    /// tiles record (a model file from its text, its SHA-256 checked), merges the rows'
+    /// attractors in row order, maps the rest state, and writes DIR/basin.csv (the label
+    /// grid), DIR/basin.json and DIR/attractors.csv, byte for byte as one run over the whole
+    /// grid writes them; --plot, --shocks, --entropy-box and --wada-radius as in basin.
+    BasinMerge(basin::BasinMergeArgs),
     /// Continue a branch of periodic orbits in one parameter (a or ω): amplitude, Floquet multipliers, stability, and special points located on it.
     ///
     /// The orbit through the state one forcing period after rest at --from is corrected by
@@ -338,6 +352,7 @@ fn run(cli: &Cli) -> Result<(), error::CliError> {
         Command::Melnikov(args) => melnikov::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Basin(args) => basin::run(args),
+        Command::BasinMerge(args) => basin::merge(args),
         Command::Ride(args) => ride::run(args),
         Command::EscapeMap(args) => escape_map::run(args),
         Command::EscapeMapMerge { dir, tiles, plot } => {

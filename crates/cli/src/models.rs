@@ -249,6 +249,70 @@ impl ModelArgs {
             })
     }
 
+    /// The model that a sidecar's [`describe`](Self::describe) names, rebuilt: a built-in's
+    /// options, or a model file from the text it records (its SHA-256 checked) with its
+    /// parameters; refused (exit 3, naming `what`) unless it describes itself the same way.
+    pub fn from_description(v: &Value, what: &str) -> Result<Self, CliError> {
+        let bad = |why: String| CliError::input(format!("{what}: its model {why}"));
+        let mut m = ModelArgs {
+            model: ModelArg::QuarterCar,
+            set: Vec::new(),
+            loaded: OnceLock::new(),
+            variant: None,
+            beta: None,
+        };
+        match v["model"].as_str() {
+            Some("quarter-car") => {
+                m.variant = Some(match v["variant"].as_str() {
+                    Some("AsPrinted") => VariantArg::Printed,
+                    Some("Derived") => VariantArg::Derived,
+                    other => return Err(bad(format!("names no Eq. 8 ({other:?})"))),
+                });
+            }
+            Some("helmholtz") => {
+                m.model = ModelArg::Helmholtz;
+                m.beta = Some(
+                    v["beta"]
+                        .as_f64()
+                        .ok_or_else(|| bad("has no beta".into()))?,
+                );
+            }
+            Some("file") => {
+                let text = v["text"]
+                    .as_str()
+                    .ok_or_else(|| bad("records no text".into()))?;
+                let sha256 = roadchaos_files::sha256_hex(text.as_bytes());
+                if v["sha256"].as_str() != Some(sha256.as_str()) {
+                    return Err(bad("file's text does not match its SHA-256".into()));
+                }
+                let file =
+                    ModelFile::parse(text).map_err(|e| bad(format!("file does not parse: {e}")))?;
+                let recorded = v["parameters"].as_object();
+                let refs: Vec<(&str, f64)> = recorded
+                    .into_iter()
+                    .flatten()
+                    .filter_map(|(n, x)| Some((n.as_str(), x.as_f64()?)))
+                    .collect();
+                let values = file
+                    .values(&refs)
+                    .map_err(|e| bad(format!("parameters: {e}")))?;
+                let names = file.parameters().iter().map(|p| p.0.clone());
+                let values = names.zip(values).collect();
+                m.model = ModelArg::File(PathBuf::from(v["path"].as_str().unwrap_or_default()));
+                let _ = m.loaded.set(Loaded {
+                    file,
+                    sha256,
+                    values,
+                });
+            }
+            other => return Err(bad(format!("is not one this program runs ({other:?})"))),
+        }
+        if m.describe() != *v {
+            return Err(bad("is not described as it rebuilds (edited?)".into()));
+        }
+        Ok(m)
+    }
+
     /// The model's description for a JSON sidecar.
     pub fn describe(&self) -> Value {
         match &self.model {

@@ -3,7 +3,7 @@
 //! grid mapped in tiles of rows groups exactly as one mapped whole; then the attractors are
 //! sorted by basin size.
 
-use crate::attractors::{Attractor, AttractorBasin, AttractorKind, End, Label, Mapping};
+use crate::attractor_types::{Attractor, AttractorBasin, AttractorKind, End, Label, Mapping};
 use crate::strobe_sets::{reach, set_distance, spacing, tail};
 
 /// One attractor as the grouping holds it: found on one row of the grid (or, once the rows

@@ -56,6 +56,7 @@
 
 mod along;
 mod attractor_lyapunov;
+mod attractor_types;
 mod attractors;
 mod basin;
 mod classify;
@@ -76,10 +77,8 @@ mod sweep;
 
 pub use along::{FractionsAlong, Track, TrackState, fractions_along};
 pub use attractor_lyapunov::EXPONENT_PERIODS;
-pub use attractors::{
-    Attractor, AttractorBasin, AttractorKind, Label, Mapping, assemble_basin, attractor_basin,
-    attractor_rows,
-};
+pub use attractor_types::{Attractor, AttractorBasin, AttractorKind, Label, Mapping};
+pub use attractors::{assemble_basin, attractor_basin, attractor_rows};
 pub use basin::{Basin, basin, basin_memory, escape_times};
 pub use classify::{MAX_STEP, MIN_PERIODS, classify, classify_row, periods_for, rk4_step};
 pub use ensemble::{EnsembleEscape, MeanTime, Proportion, ensemble_escape, ensemble_escape_from};

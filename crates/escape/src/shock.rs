@@ -5,7 +5,8 @@
 
 use roadchaos_parallel::Progress;
 
-use crate::attractors::{End, follow_all, map_step};
+use crate::attractor_types::End;
+use crate::attractors::{follow_all, map_step};
 use crate::error::positive;
 use crate::strobe_sets::{reach, set_distance, spacing, tail};
 use crate::{AttractorBasin, AttractorKind, ExperimentError, Label, Oscillator};

@@ -16,6 +16,10 @@ pub enum Cell<'a> {
     /// A real number, written as `{:.10e}`; it must be finite for the table to be written
     /// ([`Cell::Missing`] where it does not exist).
     Float(f64),
+    /// A real number written in the shortest form that reads back to the same bits (`{:e}`):
+    /// for the intermediate files whose numbers a later step computes with (a tile's escape
+    /// times); it must be finite too.
+    Exact(f64),
     /// An integer.
     Int(i64),
     /// A category's label (no commas, quotes or line breaks).
@@ -91,8 +95,11 @@ impl Csv {
                 self.text.push(',');
             }
             match *c {
-                Cell::Float(v) => {
-                    let _ = write!(self.text, "{v:.10e}");
+                Cell::Float(v) | Cell::Exact(v) => {
+                    let _ = match *c {
+                        Cell::Exact(_) => write!(self.text, "{v:e}"),
+                        _ => write!(self.text, "{v:.10e}"),
+                    };
                     if !v.is_finite() && self.non_finite.is_none() {
                         self.non_finite = Some((self.rows + 2, i, v));
                     }

@@ -68,7 +68,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     let mut outputs = Outputs::new();
     let csv_id = outputs.plan("--out", &args.out)?;
     let json_id = outputs.plan_sidecar("--out", &args.out)?;
-    let table = args.attractors.as_ref().expect("the --attractors mode");
+    let table = args.attractor_table()?;
     let table_id = outputs.plan("--attractors", table)?;
     eprintln!(
         "basin --attractors {flag}: {} forcings of {} x {} = {points} cells",

@@ -48,9 +48,19 @@ pub struct BasinArgs {
     /// periodic orbit, or an aperiodic set), or by its escape; the attractors' strobe points
     /// go to this table, the labels to --out, the basin fractions and entropy to the sidecar
     /// (the map's RK4 step is a whole fraction of the forcing period; --time and --step do
-    /// not apply).
-    #[arg(long, value_name = "FILE.csv")]
-    pub attractors: Option<PathBuf>,
+    /// not apply). With --tile, no FILE: the tiles hold the rows' attractors until
+    /// `roadchaos basin-merge` writes the table.
+    #[arg(long, value_name = "FILE.csv", num_args = 0..=1)]
+    pub attractors: Option<Option<PathBuf>>,
+    /// With --attractors: map only tile i/n of the grid's rows of initial well coordinates,
+    /// for a cluster (e.g. a Slurm array over i); --out is then the tiles' folder, each tile
+    /// resumable and locked as the sweep's are, and `roadchaos basin-merge DIR n` writes the
+    /// basins, exactly those of one run over the whole grid.
+    #[arg(long, value_name = "i/n")]
+    pub tile: Option<String>,
+    /// With --tile: recompute a tile that the folder holds made with other settings.
+    #[arg(long)]
+    pub overwrite: bool,
     /// With --attractors: the most forcing periods a cell is followed [default: 2000].
     #[arg(long)]
     pub max_periods: Option<u32>,
@@ -101,6 +111,16 @@ pub struct BasinArgs {
 }
 
 impl BasinArgs {
+    /// The attractors' table of `--attractors FILE.csv`; refused without its file.
+    pub fn attractor_table(&self) -> Result<&std::path::Path, crate::error::CliError> {
+        match &self.attractors {
+            Some(Some(file)) => Ok(file),
+            _ => Err(crate::error::CliError::usage(
+                "--attractors: give the attractors' table, --attractors FILE.csv (only a --tile run takes none)",
+            )),
+        }
+    }
+
     /// The integration time per initial state.
     pub fn time(&self) -> f64 {
         self.time.unwrap_or(200.0)

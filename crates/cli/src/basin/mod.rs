@@ -6,8 +6,10 @@ mod along;
 mod args;
 mod attractors;
 mod measures;
+mod tiles;
 
 pub use args::BasinArgs;
+pub use tiles::{BasinMergeArgs, merge};
 
 use roadchaos_escape::{Axis, Oscillator, basin, check_rk4_step};
 use roadchaos_files::plot::{Axes, basin_raster, svg_layers};
@@ -60,6 +62,16 @@ fn grid(args: &BasinArgs) -> Result<(Axis, Axis, usize), CliError> {
 /// (with a progress bar on a terminal), writes the grid CSV and its sidecar, and prints the
 /// integrity measures as JSON.
 pub fn run(args: &BasinArgs) -> Result<(), CliError> {
+    match (&args.tile, args.attractors.is_some(), args.overwrite) {
+        (Some(_), true, _) => return tiles::run(args),
+        (Some(_), false, _) => {
+            return Err(CliError::usage(
+                "--tile: an option of --attractors (the basins of every attractor, merged by roadchaos basin-merge)",
+            ));
+        }
+        (None, _, true) => return Err(CliError::usage("--overwrite: an option of --tile")),
+        (None, _, false) => {}
+    }
     if args.attractors.is_some() && (args.along_a.is_some() || args.along_omega.is_some()) {
         return along::run(args);
     }

@@ -31,7 +31,7 @@ pub const ESCAPE_MAP: TileKind = TileKind {
     columns_doc: roadchaos_files::escape_map_columns_doc,
     grid: |s| Some((levels_of(s)?.len() * speeds_of(s)?.len(), 1)),
     check_rows,
-    plot: merged_plot,
+    plot: Some(merged_plot),
 };
 
 fn floats(v: &Value) -> Option<Vec<f64>> {

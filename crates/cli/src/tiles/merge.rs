@@ -12,13 +12,13 @@ use super::{FORMAT_VERSION, MAX_TILES, TileKind, differences, rows_of_tile, tile
 use crate::error::CliError;
 
 /// A tile's sidecar, checked against its kind and its place in the tiling:
-/// `(settings, rows, csv digest)`.
+/// `(settings, rows, csv digest, the sidecar)`.
 fn read_sidecar(
     kind: &TileKind,
     out: &Path,
     i: usize,
     n: usize,
-) -> Result<(Value, usize, String), CliError> {
+) -> Result<(Value, usize, String, Value), CliError> {
     let side = tile_path(out, i, n).with_extension("json");
     let what = || format!("tile {i} of {n} ({})", side.display());
     let text = fs::read_to_string(&side)
@@ -65,7 +65,7 @@ fn read_sidecar(
     }
     let rows = v["rows"].as_u64().unwrap_or(u64::MAX) as usize;
     let csv_sha = v["csv_sha256"].as_str().unwrap_or_default().to_owned();
-    Ok((settings, rows, csv_sha))
+    Ok((settings, rows, csv_sha, v))
 }
 
 /// Checks one tile's table: the kind's header, `rows` tiling rows of `per_row` table rows,
@@ -103,44 +103,49 @@ fn check_table(
     (kind.check_rows)(&records, rows, settings).map_err(damaged)
 }
 
-/// `roadchaos sweep-merge DIR N` (and `escape-map-merge`, by `kind`): checks that every tile
-/// `0..N` is present exactly once, whole (its CSV's digest and row count as its sidecar says),
-/// made with the same settings as tile 0, every row on its grid point in grid order; that no
-/// tile of another tiling is in the folder; then writes `NAME.csv` (rows in grid order) and
-/// `NAME.json`, and with `plot` the merged table's plot there.
-pub fn merge(
-    kind: &TileKind,
-    out: &Path,
-    n: usize,
-    plot: Option<&Path>,
-) -> Result<PathBuf, CliError> {
-    let command = format!("{}-merge", kind.name);
+/// The tiles `0..n` of a run, checked: the settings they share, and each tile's table (its
+/// lines after the header, in grid order) and sidecar.
+pub struct CheckedTiles {
+    /// The settings of every tile (the same).
+    pub settings: Value,
+    /// Each tile's table and sidecar, in tile order.
+    pub tiles: Vec<(String, Value)>,
+}
+
+/// `n` as a number of tiles for `command`.
+pub fn tile_count(command: &str, n: usize) -> Result<(), CliError> {
     if n == 0 || n > MAX_TILES {
         return Err(CliError::usage(format!(
             "{command}: the number of tiles must lie in [1, {MAX_TILES}], got {n}"
         )));
     }
-    let path = out.join(format!("{}.csv", kind.name));
-    let mut outputs = Outputs::new();
-    // the tiles and their sidecars are inputs: no output may replace one
+    Ok(())
+}
+
+/// Marks the tiles `0..n` in `out` and their sidecars as inputs of `outputs`: no output may
+/// replace one.
+pub fn tiles_as_inputs(outputs: &mut Outputs, out: &Path, n: usize) {
     for i in 0..n {
         let tile = tile_path(out, i, n);
         outputs.input(&tile);
         outputs.input(&tile.with_extension("json"));
     }
-    let csv_id = outputs.plan(&command, &path)?;
-    let json_id = outputs.plan(&command, &path.with_extension("json"))?;
-    let plot_id = plot.map(|p| outputs.plan_svg("--plot", p)).transpose()?;
-    let mut body = kind.columns.join(",");
-    body.push('\n');
+}
+
+/// Checks that every tile `0..n` of `kind` is present exactly once, whole (its CSV's digest
+/// and row count as its sidecar says), made with the same settings as tile 0, every row on its
+/// grid point in grid order, and that no tile of another tiling is in the folder.
+pub fn read_tiles(kind: &TileKind, out: &Path, n: usize) -> Result<CheckedTiles, CliError> {
+    let command = format!("{}-merge", kind.name);
     let mut first: Option<Value> = None;
+    let mut tiles = Vec::with_capacity(n);
     for i in 0..n {
         let p = tile_path(out, i, n);
         let what = format!("tile {i} of {n} ({})", p.display());
         let bytes = fs::read(&p).map_err(|e| {
             CliError::input(format!("tile {i} of {n} missing ({}): {e}", p.display()))
         })?;
-        let (settings, rows, csv_sha) = read_sidecar(kind, out, i, n)?;
+        let (settings, rows, csv_sha, sidecar) = read_sidecar(kind, out, i, n)?;
         match &first {
             Some(f) if *f != settings => {
                 return Err(CliError::input(format!(
@@ -176,11 +181,21 @@ pub fn merge(
         check_table(kind, &what, &bytes, range, per_row, &settings)?;
         let text =
             String::from_utf8(bytes).map_err(|_| CliError::input(format!("{what}: not UTF-8")))?;
-        for line in text.lines().skip(1) {
-            body.push_str(line);
-            body.push('\n');
-        }
+        let body = text
+            .split_once('\n')
+            .map_or("", |(_, rest)| rest)
+            .to_owned();
+        tiles.push((body, sidecar));
     }
+    no_other_tiling(out, n)?;
+    Ok(CheckedTiles {
+        settings: first.unwrap_or_default(),
+        tiles,
+    })
+}
+
+/// Refuses a folder that holds tiles of another tiling than `n`.
+fn no_other_tiling(out: &Path, n: usize) -> Result<(), CliError> {
     let others: Vec<String> = fs::read_dir(out)
         .map_err(|e| CliError::input(format!("{}: {e}", out.display())))?
         .filter_map(|e| e.ok())
@@ -204,10 +219,43 @@ pub fn merge(
             others.join(", ")
         )));
     }
+    Ok(())
+}
+
+/// `roadchaos sweep-merge DIR N` (and `escape-map-merge`, by `kind`): checks the tiles as
+/// [`read_tiles`] says, then writes `NAME.csv` (rows in grid order) and `NAME.json`, and with
+/// `plot` the merged table's plot there.
+pub fn merge(
+    kind: &TileKind,
+    out: &Path,
+    n: usize,
+    plot: Option<&Path>,
+) -> Result<PathBuf, CliError> {
+    let command = format!("{}-merge", kind.name);
+    tile_count(&command, n)?;
+    let path = out.join(format!("{}.csv", kind.name));
+    let mut outputs = Outputs::new();
+    tiles_as_inputs(&mut outputs, out, n);
+    let csv_id = outputs.plan(&command, &path)?;
+    let json_id = outputs.plan(&command, &path.with_extension("json"))?;
+    let plot_id = plot.map(|p| outputs.plan_svg("--plot", p)).transpose()?;
+    let draw = match (plot_id, kind.plot) {
+        (None, _) => None,
+        (Some(id), Some(draw)) => Some((id, draw)),
+        (Some(_), None) => {
+            return Err(CliError::usage(format!("--plot: {command} draws no map")));
+        }
+    };
+    let checked = read_tiles(kind, out, n)?;
+    let mut body = kind.columns.join(",");
+    body.push('\n');
+    for (lines, _) in &checked.tiles {
+        body.push_str(lines);
+    }
     let mut sidecar = json!({
         "generated_by": format!("roadchaos {command}"),
         "program": crate::provenance::program(),
-        "settings": first.unwrap_or_default(),
+        "settings": checked.settings,
         "tiles": n,
         "csv_sha256": sha256_hex(body.as_bytes()),
         "columns": (kind.columns_doc)(),
@@ -215,9 +263,9 @@ pub fn merge(
     sidecar["rows"] = json!(body.lines().count() - 1);
     outputs.write(csv_id, body.as_bytes())?;
     outputs.write(json_id, json_text(&sidecar).as_bytes())?;
-    if let Some(id) = plot_id {
+    if let Some((id, draw)) = draw {
         let settings = sidecar["settings"].clone();
-        outputs.write(id, (kind.plot)(&body, n, &settings)?.as_bytes())?;
+        outputs.write(id, draw(&body, n, &settings)?.as_bytes())?;
     }
     outputs.commit()?;
     Ok(path)

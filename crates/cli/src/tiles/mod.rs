@@ -1,7 +1,9 @@
-//! Tiles of a grid run (`roadchaos sweep`, `roadchaos escape-map`): what a tile records (the
+//! Tiles of a grid run (`roadchaos sweep`, `roadchaos escape-map`, `roadchaos basin
+//! --attractors`): what a tile records (the
 //! settings that made it, their SHA-256, the SHA-256 and row count of its CSV, a format
 //! version), the lock that keeps two processes off one tile, and the merge (`sweep-merge`,
-//! `escape-map-merge`), which checks every tile before it writes the merged table. What
+//! `escape-map-merge`; `basin-merge` checks its tiles here too), which checks every tile
+//! before it writes the merged table. What
 //! differs between the runs — the table's columns, how its rows lie on the grid, the plot —
 //! is a [`TileKind`].
 //!
@@ -23,11 +25,14 @@ mod merge;
 mod sweep;
 
 pub use lock::TileLock;
-pub use merge::merge;
+pub use merge::{merge, read_tiles, tile_count, tiles_as_inputs};
 pub use sweep::{SWEEP, sweep_settings};
 
 /// The version of the tile format: a tile of another version is never skipped or merged.
 pub const FORMAT_VERSION: u64 = 3;
+
+/// Draws a merged table (its text, the number of tiles, the settings) as an SVG plot.
+pub type MergedPlot = fn(&str, usize, &Value) -> Result<String, CliError>;
 
 /// What a kind of tiled run puts in its tiles: its name (the command, and the merged files'
 /// stem), its table's columns, where its rows lie on the grid, and its merged plot.
@@ -44,8 +49,8 @@ pub struct TileKind {
     /// Checks that a tile's table rows (`records`, its tiling rows `rows`) lie on the grid of
     /// `settings` in grid order, cell by cell; an error says which line and why.
     pub check_rows: fn(&Records, Range<usize>, &Value) -> Result<(), String>,
-    /// The merged table as an SVG plot.
-    pub plot: fn(&str, usize, &Value) -> Result<String, CliError>,
+    /// The merged table as an SVG plot (`None` for a kind whose merge draws its own).
+    pub plot: Option<MergedPlot>,
 }
 
 /// The rows of ω of tile `i` of `n`.

@@ -18,7 +18,7 @@ pub const SWEEP: TileKind = TileKind {
     columns_doc: roadchaos_files::sweep_columns_doc,
     grid: |s| Some((axis_of(s, "omega")?.count, axis_of(s, "a")?.count)),
     check_rows: check_sweep_rows,
-    plot: merged_map,
+    plot: Some(merged_map),
 };
 
 /// The settings of a sweep tile (without the tiling, which [`Tile::new`](super::Tile::new) adds).

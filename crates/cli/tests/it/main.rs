@@ -1,6 +1,7 @@
 //! The integration tests of `cli`, one binary (one link of the crate and its dependencies
 //! instead of one per file): each module is one file of tests.
 
+mod attractor_tiles;
 mod attractors;
 mod bifurcation;
 mod cli;

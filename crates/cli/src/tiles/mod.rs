@@ -1,11 +1,9 @@
 //! Tiles of a grid run (`roadchaos sweep`, `roadchaos escape-map`, `roadchaos basin
-//! --attractors`): what a tile records (the
-//! settings that made it, their SHA-256, the SHA-256 and row count of its CSV, a format
-//! version), the lock that keeps two processes off one tile, and the merge (`sweep-merge`,
-//! `escape-map-merge`; `basin-merge` checks its tiles here too), which checks every tile
-//! before it writes the merged table. What
-//! differs between the runs — the table's columns, how its rows lie on the grid, the plot —
-//! is a [`TileKind`].
+//! --attractors`): what a tile records (the settings that made it, their SHA-256, the SHA-256
+//! and row count of its CSV, a format version), the lock that keeps two processes off one
+//! tile, and the merge (`sweep-merge`, `escape-map-merge`; `basin-merge` checks its tiles here
+//! too), which checks every tile before it writes the merged table. What differs between the
+//! runs — the table's columns, how its rows lie on the grid, the plot — is a [`TileKind`].
 //!
 //! A tile is `tile-IIII-of-NNNN.csv` with its sidecar `tile-IIII-of-NNNN.json`. The CSV is made
 //! visible first and the sidecar last, so a sidecar whose digest matches its CSV marks a whole

@@ -79,3 +79,15 @@ def test_threads_bound_the_pool():
     assert {k: a[k] for k in rc.MEASURES} == {k: b[k] for k in rc.MEASURES}
     with pytest.raises(ValueError, match="threads=0"):
         rc.rqa(x, eps=0.1, threads=0)
+
+
+def test_the_package_offers_its_public_names_only():
+    names = dir(rc)
+    assert names == sorted(rc.__all__ + ["__version__"])
+    for private in ("np", "Any", "Optional", "Union", "annotations"):
+        assert private not in names
+    for name in rc.__all__:
+        assert getattr(rc, name) is not None, name
+    from importlib.metadata import version
+
+    assert rc.__version__ == version("roadchaos")

@@ -44,6 +44,13 @@ __all__ = [
     "PROFILES",
 ]
 
+
+
+def __dir__() -> list:
+    """The package's public names (``__all__`` and ``__version__``), not its imports."""
+    return sorted(__all__ + ["__version__"])
+
+
 #: The measures every analysis returns, in the order of the command line's output.
 MEASURES = (
     "RR", "DET", "L", "Lmax", "DIV", "ENTR", "TREND", "LAM", "TT", "Vmax", "VENTR", "DET/RR",

@@ -91,3 +91,13 @@ def test_the_package_offers_its_public_names_only():
     from importlib.metadata import version
 
     assert rc.__version__ == version("roadchaos")
+
+
+def test_every_function_has_a_numpy_docstring():
+    functions = [getattr(rc, n) for n in rc.__all__ if callable(getattr(rc, n))]
+    functions.append(rc.melnikov.critical)
+    for f in functions:
+        doc = f.__doc__ or ""
+        for section in ("Parameters", "Returns", "Raises", "Examples", "References"):
+            assert f"\n    {section}\n    {'-' * len(section)}\n" in doc, (f.__name__, section)
+        assert "{" + "options}" not in doc and "{" + "model}" not in doc, f.__name__

@@ -62,31 +62,65 @@ PROFILES = ("paper", "accrqa", "pyunicorn", "recurrenceanalysis", "pyrqa")
 
 ArrayLike = Any
 
-_RQA_OPTIONS = """
-    x: a 1-D series (embedded with ``dim`` and ``delay``) or a 2-D array of points, one per
-        row; float64 or float32 (others are converted), any memory order.
-    dim, delay: the time-delay embedding of a 1-D series (m, tau in samples).
-    eps, eps_std, eps_diameter, rr: the threshold rule, exactly one: a fixed epsilon, a
-        fraction of the data's standard deviation, a fraction of the phase-space diameter, or
-        the exact epsilon of this recurrence rate.
-    norm: ``"euclidean"``, ``"maximum"`` (``"max"``) or ``"manhattan"``.
-    profile: the conventions of a tool (``PROFILES``); the options below override them.
-    lmin, vmin, wmin: shortest diagonal, vertical and white vertical line counted.
-    theiler: Theiler window of RR, diagonal and vertical lines at once (``theiler_rr``,
-        ``theiler_diagonal``, ``theiler_vertical`` one by one); excludes ``|i - j| < w``.
-    trend_border: outermost diagonals left out of TREND (10).
-    strict: ``d < eps`` instead of ``d <= eps``.
-    entropy_all_lines, exclude_border_lines, exclude_border_white: the entropy and border
-        rules.
-    engine: ``"matrix-free"`` (default, ``O(N)`` memory) or ``"dense"`` (the reference; the
-        same numbers).
-    threads: worker threads for this call (default: every core).
+_RQA_OPTIONS = """    dim, delay : int, optional
+        The time-delay embedding of a 1-D series (m, and tau in samples).
+    eps, eps_std, eps_diameter, rr : float
+        The threshold rule, exactly one: a fixed epsilon, a fraction of the data's standard
+        deviation, a fraction of the phase-space diameter, or the exact epsilon of this
+        recurrence rate.
+    norm : {"euclidean", "maximum", "max", "manhattan"}, optional
+        The distance of two points.
+    profile : str, optional
+        The conventions of a tool (``PROFILES``); the options below override them.
+    lmin, vmin, wmin : int, optional
+        The shortest diagonal, vertical and white vertical line counted.
+    theiler : int, optional
+        The Theiler window of RR, diagonal and vertical lines at once (``theiler_rr``,
+        ``theiler_diagonal``, ``theiler_vertical`` one by one): excludes ``|i - j| < w``.
+    trend_border : int, optional
+        The outermost diagonals left out of TREND (10).
+    strict : bool, optional
+        ``d < eps`` instead of ``d <= eps``.
+    entropy_all_lines, exclude_border_lines, exclude_border_white : bool, optional
+        The entropy and border rules.
+    engine : {"matrix-free", "dense"}, optional
+        ``"matrix-free"`` (default, ``O(N)`` memory) or the dense reference (the same numbers).
+    threads : int, optional
+        Worker threads for this call (default: every core, or ``RAYON_NUM_THREADS``).
+"""
+
+_SERIES = """    x : array_like
+        A 1-D series (embedded with ``dim`` and ``delay``) or a 2-D array of points, one per
+        row: a list, a NumPy array (float64 or float32, others converted; any memory order)
+        or a pandas object.
+"""
+
+_RAISES = """    Raises
+    ------
+    ValueError
+        A bad value, named with the reason (``eps=-1.0: must be finite and > 0``).
+    TypeError
+        An unknown keyword.
+    KeyboardInterrupt
+        Ctrl-C during the call (it stops within a moment).
+
+"""
+
+_RQA_REFERENCES = """    References
+    ----------
+    N. Marwan, M. C. Romano, M. Thiel, J. Kurths, Recurrence plots for the analysis of complex
+    systems, Phys. Rep. 438, 237 (2007). The conventions of each profile: docs/rqa.md.
 """
 
 
-def _with_doc(extra: str):
+def _with_doc(**blocks: str):
+    """Fills the ``{name}`` lines of a docstring with the shared blocks above."""
+
     def wrap(f):
-        f.__doc__ = (f.__doc__ or "") + extra
+        doc = f.__doc__ or ""
+        for name, text in blocks.items():
+            doc = doc.replace("    {" + name + "}\n", text)
+        f.__doc__ = doc
         return f
 
     return wrap
@@ -105,120 +139,369 @@ def _frame(table: dict, attrs: Optional[dict] = None):
     return frame
 
 
-@_with_doc(_RQA_OPTIONS)
-def rqa(x: ArrayLike, **options: Any) -> dict:
-    """Every RQA measure of one series (auto-recurrence).
+_RQA_DOC = dict(series=_SERIES, options=_RQA_OPTIONS, raises=_RAISES, references=_RQA_REFERENCES)
 
-    Returns a dict: each measure by name (``MEASURES``; counts as ints), ``epsilon`` (the
-    threshold used), ``rows``, ``cols``, ``recurrences``, ``cells`` (the RR's numerator and
-    denominator) and ``histograms``: ``diagonal``, ``vertical``, ``white`` (uint64 arrays,
-    index = line length) and ``loi_line``.
+
+@_with_doc(**_RQA_DOC)
+def rqa(x: ArrayLike, **options: Any) -> dict:
+    """Every RQA measure of one series (auto-recurrence), without the ``N x N`` matrix.
+
+    Parameters
+    ----------
+    {series}
+    {options}
+
+    Returns
+    -------
+    dict
+        Each measure by name (``MEASURES``; counts as ints), ``epsilon`` (the threshold
+        used), ``rows``, ``cols``, ``recurrences``, ``cells`` (the RR's numerator and
+        denominator) and ``histograms``: ``diagonal``, ``vertical``, ``white`` (uint64
+        arrays, index = line length) and ``loi_line``.
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> x = np.sin(0.3 * np.arange(1000))
+    >>> m = rc.rqa(x, dim=2, delay=3, rr=0.05, profile="pyunicorn")
+    >>> round(m["RR"], 4), round(m["DET"], 4), m["rows"]
+    (0.05, 0.9912, 997)
+
+    {references}
     """
     return _rs.rqa(x, **options)
 
 
-@_with_doc(_RQA_OPTIONS)
+@_with_doc(**_RQA_DOC)
 def cross_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> dict:
-    """Cross-recurrence analysis ``R_ij = |x_i - y_j| <= eps`` (``x`` the rows, ``y`` the
-    columns, embedded alike; any lengths). A relative threshold is taken from ``x``. Set
-    ``theiler=0`` unless the two are time-aligned. Returns what ``rqa`` returns.
+    """Cross-recurrence analysis ``R_ij = |x_i - y_j| <= eps``.
+
+    ``x`` gives the rows, ``y`` the columns, embedded alike, of any lengths; a relative
+    threshold is taken from ``x``. Set ``theiler=0`` unless the two are time-aligned.
+
+    Parameters
+    ----------
+    {series}
+    y : array_like
+        The second series, as ``x``.
+    {options}
+
+    Returns
+    -------
+    dict
+        What ``rqa`` returns.
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> t = 0.3 * np.arange(1000)
+    >>> c = rc.cross_rqa(np.sin(t), np.cos(t), dim=2, delay=3, eps=0.1, theiler=0)
+    >>> round(c["RR"], 4), round(c["DET"], 4)
+    (0.0349, 0.9906)
+
+    {references}
     """
     return _rs.cross_rqa(x, y, **options)
 
 
-@_with_doc(_RQA_OPTIONS)
+@_with_doc(**_RQA_DOC)
 def joint_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> dict:
-    """Joint-recurrence analysis ``R^x_ij and R^y_ij`` of two equally long series, each with
-    its own epsilon by the same threshold rule (``epsilon`` is x's). Returns what ``rqa``
-    returns.
+    """Joint-recurrence analysis ``R^x_ij and R^y_ij`` of two equally long series.
+
+    Each series gets its own epsilon by the same threshold rule (``epsilon`` is x's).
+
+    Parameters
+    ----------
+    {series}
+    y : array_like
+        The second series, as long as ``x``.
+    {options}
+
+    Returns
+    -------
+    dict
+        What ``rqa`` returns.
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> t = 0.3 * np.arange(1000)
+    >>> j = rc.joint_rqa(np.sin(t), np.cos(t), dim=2, delay=3, rr=0.05)
+    >>> round(j["RR"], 4)
+    0.0391
+
+    {references}
     """
     return _rs.joint_rqa(x, y, **options)
 
 
-@_with_doc(_RQA_OPTIONS)
+@_with_doc(**_RQA_DOC)
 def windowed_rqa(x: ArrayLike, window: int, step: int, *, as_frame: bool = False, **options: Any):
-    """Every measure in windows of ``window`` points whose starts are ``step`` apart (a
-    relative threshold is resolved in each window).
+    """Every measure in windows of ``window`` points whose starts are ``step`` apart.
 
-    Returns a dict of columns, one row per window: ``start``, ``end`` (point indices),
-    ``epsilon``, ``recurrences``, ``cells`` and every measure; a ``pandas.DataFrame`` with
-    ``as_frame=True``.
+    A relative threshold is resolved in each window.
+
+    Parameters
+    ----------
+    {series}
+    window, step : int
+        The window's length and the distance of two windows' starts, in embedded points.
+    as_frame : bool, optional
+        Return a ``pandas.DataFrame`` (pandas is needed only then).
+    {options}
+
+    Returns
+    -------
+    dict or pandas.DataFrame
+        Columns, one row per window: ``start``, ``end`` (point indices), ``epsilon``,
+        ``recurrences``, ``cells`` and every measure.
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> w = rc.windowed_rqa(np.sin(0.3 * np.arange(1000)), 500, 250, dim=2, delay=3, eps=0.1)
+    >>> w["start"].tolist(), w["end"].tolist(), np.round(w["RR"], 4).tolist()
+    ([0, 250], [500, 750], [0.0355, 0.0355])
+
+    {references}
     """
     table = _rs.windowed_rqa(x, window, step, **options)
     return _frame(table) if as_frame else table
 
 
+@_with_doc(series=_SERIES, raises=_RAISES, references=_RQA_REFERENCES)
 def recurrence_rates(x: ArrayLike, eps: Sequence[float], **options: Any) -> np.ndarray:
-    """The recurrence rate at each threshold of ``eps`` in one pass over the pairs (RR(eps),
-    Fig. 10 of the paper). Options: ``dim``, ``delay``, ``norm``, ``profile``, ``theiler``
-    (``theiler_rr``), ``strict``, ``threads``, as for ``rqa``.
+    """The recurrence rate at each threshold of ``eps``, in one pass over the pairs.
+
+    RR(eps) is the curve of Fig. 10 of the paper.
+
+    Parameters
+    ----------
+    {series}
+    eps : array_like of float
+        The thresholds.
+    **options
+        ``dim``, ``delay``, ``norm``, ``profile``, ``theiler`` (``theiler_rr``), ``strict``,
+        ``threads``, as for ``rqa``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The recurrence rate at each threshold.
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> r = rc.recurrence_rates(np.sin(0.3 * np.arange(1000)), [0.05, 0.1, 0.2], dim=2, delay=3)
+    >>> np.round(r, 4).tolist()
+    [0.0177, 0.0348, 0.0696]
+
+    {references}
     """
     return _rs.recurrence_rates(x, [float(e) for e in np.ravel(eps)], **options)
 
 
+@_with_doc(series=_SERIES, raises=_RAISES, references=_RQA_REFERENCES)
 def epsilon_for_recurrence_rate(x: ArrayLike, rr: float, **options: Any) -> float:
-    """The smallest epsilon whose recurrence rate is at least ``rr``, found exactly (selection
-    over the pair distances, ``O(N)`` memory). Options as for ``recurrence_rates``.
+    """The smallest epsilon whose recurrence rate is at least ``rr``, found exactly.
+
+    A selection over the pair distances in ``O(N)`` memory.
+
+    Parameters
+    ----------
+    {series}
+    rr : float
+        The recurrence rate, in (0, 1].
+    **options
+        As for ``recurrence_rates``.
+
+    Returns
+    -------
+    float
+        The threshold.
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> x = np.sin(0.3 * np.arange(1000))
+    >>> e = rc.epsilon_for_recurrence_rate(x, 0.05, dim=2, delay=3)
+    >>> bool(rc.rqa(x, dim=2, delay=3, eps=e)["RR"] >= 0.05)
+    True
+
+    {references}
     """
     return _rs.epsilon_for_recurrence_rate(x, float(rr), **options)
 
 
-@_with_doc(_RQA_OPTIONS + """    y: a second series: the cross-recurrence matrix (``joint=True``: the joint one).
-    packed: return ``numpy.packbits(R, axis=1)``'s layout (uint8) instead of booleans.
-    max_bytes: refuse a larger matrix (default 2**30 bytes) with ``MemoryError``.
-""")
+@_with_doc(
+    series=_SERIES,
+    options=_RQA_OPTIONS
+    + """    packed : bool, optional
+        Return ``numpy.packbits(R, axis=1)``'s layout (uint8) instead of booleans.
+    max_bytes : int, optional
+        Refuse a larger matrix (default 2**30 bytes) with ``MemoryError``.
+""",
+    raises=_RAISES.rstrip("\n")
+    + """
+    MemoryError
+        The matrix would be larger than ``max_bytes``.
+
+""",
+    references=_RQA_REFERENCES,
+)
 def recurrence_matrix(x: ArrayLike, y: Optional[ArrayLike] = None, **options: Any):
-    """The recurrence matrix for plots and small N: ``(R, epsilon)``, ``R`` a boolean
-    ``rows x cols`` array (``R[i, j]``: point i recurs with point j; ``plt.imshow(R,
-    origin="lower")`` draws it as the paper does).
+    """The recurrence matrix, for plots and small N.
+
+    Parameters
+    ----------
+    {series}
+    y : array_like, optional
+        A second series: the cross-recurrence matrix (``joint=True``: the joint one).
+    {options}
+
+    Returns
+    -------
+    R : numpy.ndarray
+        A boolean ``rows x cols`` array: ``R[i, j]`` where point i recurs with point j
+        (``plt.imshow(R, origin="lower")`` draws it as the paper does).
+    epsilon : float
+        The threshold used.
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> R, eps = rc.recurrence_matrix(np.sin(0.3 * np.arange(200)), dim=2, delay=3, eps=0.1)
+    >>> R.shape, R.dtype.name, bool((R == R.T).all())
+    ((197, 197), 'bool', True)
+
+    {references}
     """
     return _rs.recurrence_matrix(x, y, **options)
 
 
-@_with_doc(_RQA_OPTIONS + """    n: the number of surrogates (199 resolve p-values to 0.005).
-    kind: ``"shuffle"``, ``"block-shuffle"`` (with ``block_len``), ``"phase"``, ``"aaft"``,
+@_with_doc(
+    series=_SERIES,
+    options=_RQA_OPTIONS
+    + """    kind : str, optional
+        ``"shuffle"``, ``"block-shuffle"`` (with ``block_len``), ``"phase"``, ``"aaft"``,
         ``"iaaft"`` (default; ``iaaft_tolerance``, ``iaaft_iterations``) or ``"twin"``
         (``twin_separation``). A 1-D series is surrogated as a series and then embedded; a
         2-D array's columns are surrogated together (twins: its points walked).
-    seed: surrogate i is drawn from a seed derived from (seed, i): the same on any machine and
+    seed : int, optional
+        Surrogate i is drawn from a seed derived from (seed, i): the same on any machine and
         thread count.
-""")
+""",
+    raises=_RAISES,
+    references="""    References
+    ----------
+    T. Schreiber, A. Schmitz, Surrogate time series, Physica D 142, 346 (2000); M. C. Romano
+    et al., Hypothesis test for synchronization: twin surrogates revisited, Chaos 19, 015108
+    (2009).
+""",
+)
 def surrogate_test(x: ArrayLike, n: int, **options: Any) -> dict:
-    """Every measure of ``x`` against its distribution over ``n`` surrogates, each analysed
-    with the same options (a relative threshold is resolved on each surrogate).
+    """Every measure of ``x`` against its distribution over ``n`` surrogates.
 
-    Returns a dict: ``observed`` (the measures of ``x`` and its ``epsilon``), ``measures``
-    (per measure: ``observed``, ``mean``, ``std``, ``quantiles`` at ``quantile_levels``, the rank
-    p-values ``p_greater``, ``p_less`` = (k + 1) / (n + 1) and ``p_two_sided``, and ``z``,
-    None where the surrogates all agree), ``surrogates`` (columns, one row per surrogate:
-    ``seed``, ``epsilon``, every measure, ``iterations``, ``spectral_error``) and
-    ``points_with_twins`` (twin surrogates, else None).
+    Each surrogate is analysed with the same options (a relative threshold is resolved on
+    each).
+
+    Parameters
+    ----------
+    {series}
+    n : int
+        The number of surrogates (199 resolve p-values to 0.005).
+    {options}
+
+    Returns
+    -------
+    dict
+        ``observed`` (the measures of ``x`` and its ``epsilon``), ``measures`` (per measure:
+        ``observed``, ``mean``, ``std``, ``quantiles`` at ``quantile_levels``, the rank
+        p-values ``p_greater``, ``p_less`` = (k + 1) / (n + 1) and ``p_two_sided``, and ``z``,
+        None where the surrogates all agree), ``surrogates`` (columns, one row per surrogate:
+        ``seed``, ``epsilon``, every measure, ``iterations``, ``spectral_error``) and
+        ``points_with_twins`` (twin surrogates, else None).
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> s = rc.surrogate_test(np.sin(0.3 * np.arange(400)), 19, dim=2, delay=3, eps=0.2,
+    ...                       kind="shuffle", seed=1)
+    >>> s["measures"]["DET"]["p_greater"]  # no shuffle is as deterministic: 1 / (19 + 1)
+    0.05
+
+    {references}
     """
     return _rs.surrogate_test(x, int(n), **options)
 
 
-_MODEL_OPTIONS = """
-    model: ``"quarter-car"`` (the paper's Eqs 7-8, state y, v, x2, dx2/dtau),
-        ``"helmholtz"`` (x'' + beta x' + x - x^2 = a sin(omega t), state x, v), or the path of
-        a model file of 2 to 4 states (TOML, docs/models.md; a ValueError names a bad file's
-        line and column).
-    model_text: a model file's text instead of its path.
-    parameters: a model file's parameters changed from their defaults, ``{"beta": 0.2}``.
-    variant: the quarter car's Eq. 8, ``"printed"`` or ``"derived"``.
-    beta: Helmholtz-Thompson's damping (0.1).
+_MODEL_OPTIONS = """    model : str, optional
+        ``"quarter-car"`` (the paper's Eqs 7-8, state y, v, x2, dx2/dtau), ``"helmholtz"``
+        (x'' + beta x' + x - x^2 = a sin(omega t), state x, v), or the path of a model file
+        of 2 to 4 states (TOML, docs/models.md; a ValueError names a bad file's line and
+        column).
+    model_text : str, optional
+        A model file's text instead of its path.
+    parameters : dict, optional
+        A model file's parameters changed from their defaults, ``{"beta": 0.2}``.
+    variant : {"printed", "derived"}, optional
+        The quarter car's Eq. 8.
+    beta : float, optional
+        Helmholtz-Thompson's damping (0.1).
 """
 
+_PAPER = """    References
+    ----------
+    M. Borowiec, G. Litak, Transition to chaos and escape phenomenon in two degrees of freedom
+    oscillator with a kinematic excitation (the paper this package reproduces; its errata in
+    docs/errata.md).
+"""
 
-@_with_doc(_MODEL_OPTIONS + """    initial: the initial state (default: rest); steady: start on the wheel's steady state.
-    solver: ``"dop853"`` (default), ``"dopri5"`` (``rtol``, ``atol``) or ``"rk4"`` (``step``).
-    dt, transient, duration: the sampling grid (0.00418, 0, 100).
-""")
+_MODEL_DOC = dict(model=_MODEL_OPTIONS, raises=_RAISES, references=_PAPER)
+
+
+@_with_doc(**_MODEL_DOC)
 def simulate(omega: float, a: float, *, as_frame: bool = False, **options: Any):
     """One trajectory at forcing ``(omega, a)``, stopped by the escape.
 
-    Returns a dict: ``t`` and each state component (arrays), ``escaped_at`` (None if it
-    stayed), ``steps``, ``initial``; with ``as_frame=True`` a DataFrame of the samples with
-    the rest in ``frame.attrs``.
+    Parameters
+    ----------
+    omega, a : float
+        The forcing's frequency and amplitude.
+    as_frame : bool, optional
+        Return a ``pandas.DataFrame`` of the samples, the rest in ``frame.attrs``.
+    {model}
+    initial : sequence of float, optional
+        The initial state (default: rest); ``steady=True`` starts on the wheel's steady state.
+    solver : {"dop853", "dopri5", "rk4"}, optional
+        ``"dop853"`` (default) or ``"dopri5"`` (``rtol``, ``atol``), or ``"rk4"`` (``step``).
+    dt, transient, duration : float, optional
+        The sampling grid (0.00418, 0, 100).
+
+    Returns
+    -------
+    dict or pandas.DataFrame
+        ``t`` and each state component (arrays, named with their units), ``escaped_at``
+        (None if it stayed), ``steps``, ``initial``.
+
+    {raises}
+    Examples
+    --------
+    >>> import roadchaos as rc
+    >>> rc.simulate(1.5, 0.08, duration=50)["escaped_at"] is None  # point '1': it stays
+    True
+    >>> round(rc.simulate(1.5, 0.2, duration=200)["escaped_at"], 6)
+    2.060318
+
+    {references}
     """
     run = _rs.simulate_py(float(omega), float(a), **options)
     if not as_frame:
@@ -227,18 +510,43 @@ def simulate(omega: float, a: float, *, as_frame: bool = False, **options: Any):
     return _frame(columns, {k: v for k, v in run.items() if k not in columns})
 
 
-@_with_doc(_MODEL_OPTIONS + """    time: integration time per point (1000).
-    full_length: integrate every point for the whole time instead of until it settles.
-    settle_tolerance: the settling test's tolerance.
-    threads: worker threads (default: every core).
-""")
+@_with_doc(**_MODEL_DOC)
 def sweep(omegas: ArrayLike, amplitudes: ArrayLike, *, as_frame: bool = False, **options: Any):
-    """Every ``(omega, a)`` of ``omegas x amplitudes`` (omega outer) classified from rest:
-    periodic, chaotic or escaped, with the escape time, the largest Lyapunov exponent, the 0-1
+    """Every ``(omega, a)`` of ``omegas x amplitudes`` (omega outer) classified from rest.
+
+    Periodic, chaotic or escaped, with the escape time, the largest Lyapunov exponent, the 0-1
     test's K, the period and the settling time (NaN where a class has none).
 
-    Returns a dict of columns (``class`` as labels, ``class_code`` as integers), or a
-    DataFrame (``class`` categorical) with ``as_frame=True``.
+    Parameters
+    ----------
+    omegas, amplitudes : array_like of float
+        The grid's axes.
+    as_frame : bool, optional
+        Return a ``pandas.DataFrame`` (``class`` categorical).
+    {model}
+    time : float, optional
+        The integration time per point (1000).
+    full_length : bool, optional
+        Integrate every point for the whole time instead of until it settles.
+    settle_tolerance : float, optional
+        The settling test's tolerance.
+    threads : int, optional
+        Worker threads (default: every core).
+
+    Returns
+    -------
+    dict or pandas.DataFrame
+        Columns ``omega``, ``a``, ``class`` (labels), ``class_code`` (integers),
+        ``escape_time``, ``lyapunov``, ``zero_one_K``, ``period``, ``settled_at``.
+
+    {raises}
+    Examples
+    --------
+    >>> import roadchaos as rc
+    >>> rc.sweep([1.5], [0.08, 0.2], time=500)["class"]
+    ['periodic', 'escaped']
+
+    {references}
     """
     table = _rs.sweep(
         [float(w) for w in np.ravel(omegas)], [float(a) for a in np.ravel(amplitudes)], **options
@@ -246,14 +554,40 @@ def sweep(omegas: ArrayLike, amplitudes: ArrayLike, *, as_frame: bool = False, *
     return _frame(table) if as_frame else table
 
 
-@_with_doc(_MODEL_OPTIONS + """    time: the horizon (200); step: RK4's step (0.01).
-    threads: worker threads (default: every core).
-""")
+@_with_doc(**_MODEL_DOC)
 def basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **options: Any) -> dict:
-    """The safe basin at forcing ``(omega, a)`` on the grid ``q0 x p0`` of initial well
-    coordinates and rates: ``escape_time`` (``len(q0) x len(p0)``, NaN where the state stayed
-    to the horizon), ``in_well`` (the unforced well), ``q0``, ``p0`` and the integrity
-    measures ``GIM``, ``LIM``, ``IF``.
+    """The safe basin at forcing ``(omega, a)`` on the grid ``q0 x p0``.
+
+    Parameters
+    ----------
+    omega, a : float
+        The forcing's frequency and amplitude.
+    q0, p0 : array_like of float
+        The initial well coordinates (rows) and rates (columns).
+    {model}
+    time : float, optional
+        The horizon (200).
+    step : float, optional
+        RK4's step (0.01).
+    threads : int, optional
+        Worker threads (default: every core).
+
+    Returns
+    -------
+    dict
+        ``escape_time`` (``len(q0) x len(p0)``, NaN where the state stayed to the horizon),
+        ``in_well`` (the unforced well), ``q0``, ``p0`` and the integrity measures ``GIM``,
+        ``LIM``, ``IF``.
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> b = rc.basin(1.5, 0.08, np.linspace(-0.2, 0.2, 5), np.linspace(-0.2, 0.2, 5))
+    >>> b["escape_time"].shape, int(np.isnan(b["escape_time"]).sum())  # 3 of 25 stay
+    ((5, 5), 3)
+
+    {references}
     """
     return _rs.basin(
         float(omega), float(a), [float(q) for q in np.ravel(q0)], [float(p) for p in np.ravel(p0)],
@@ -261,44 +595,90 @@ def basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **options: Any) 
     )
 
 
-def attractor_basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **options: Any) -> dict:
-    r"""The basins of every attractor at forcing ``(omega, a)`` on the grid ``q0 x p0``, found
-    on the stroboscopic map (as ``roadchaos basin --attractors``).
+_BASIN_REFERENCES = """    References
+    ----------
+    A. Daza, A. Wagemakers, B. Georgeot, D. Guéry-Odelin, M. A. F. Sanjuán, Basin entropy: a
+    new tool to analyze uncertainty in dynamical systems, Sci. Rep. 6, 31416 (2016);
+    A. Daza et al., Ascertaining when a basin is Wada: the merging method, Sci. Rep. 8, 9954
+    (2018); C. Grebogi, S. W. McDonald, E. Ott, J. A. Yorke, Final state sensitivity, Phys.
+    Lett. A 99, 415 (1983); L. Halekotte, U. Feudel, Minimal fatal shocks in multistable
+    complex networks, Sci. Rep. 10, 11783 (2020). The method: docs/basins.md.
+"""
 
-    Returns a dict: ``label`` (``len(q0) x len(p0)`` integers: the attractor's index, largest
-    basin first, or ``len(attractors)`` where the state escapes), ``escape_time`` (NaN unless it
-    escaped), ``settled_after`` (forcing periods), ``attractors`` (a list of dicts: ``kind``
-    ``"periodic"`` or ``"aperiodic"``, ``period``, ``cells``, ``points`` (strobe points, one row
-    each), ``lyapunov`` (the largest Lyapunov exponent, 1/time), ``rotation`` (an invariant
-    curve's rotation number, else None)), ``fractions`` and ``standard_errors`` (per attractor,
-    escape last), the basin entropy ``S_b`` and ``S_bb`` (boxes of ``entropy_box`` cells,
-    default 5), the ``uncertainty_exponent`` (None without enough boundary), ``wada`` (the
-    Wada test by merging at ``wada_radius`` cells, default 5; None with fewer than three
-    basins), ``from_rest`` (where the model's rest state goes, coded as ``label``; an attractor
-    only it reaches has no cells) and ``from_rest_settled_after``, ``q0`` and ``p0``. With
-    ``check_step=True`` the grid is mapped again at half the step (``check_runs=k``: k times,
-    the step divided by 2 to k + 1): ``step_sensitive`` (a boolean grid, the cells whose label
-    changes in any run) and ``step_sensitive_share``. With
-    ``shocks=True`` each attractor gets ``fatal_shock``: its minimal fatal shock (Halekotte &
-    Feudel 2020) as a dict of ``size``, ``kick`` (dq, dp), ``from`` (the strobe point kicked)
-    and ``to`` (coded as ``label``; None for an attractor the grid did not find), or None where
-    every kick up to half the grid's larger span returns. Options: ``max_periods`` (2000),
-    ``tolerance`` (1e-6), ``entropy_box``, ``wada_radius``, ``check_step``, ``check_runs``,
-    ``shocks``,
-    ``model=`` / ``model_text=`` / ``parameters=``, ``threads``.
-
-    Examples
-    --------
-    >>> import numpy as np, roadchaos as rc
-    >>> twin = (
+_TWIN = r"""    >>> twin = (
     ...     'rest = [1, 0]\n[parameters]\ndelta = 0.25\n[[state]]\nname = "x"\nrate = "v"\n'
     ...     '[[state]]\nname = "v"\nrate = "-delta*v + x - x^3 + a*sin(omega*t)"\n'
     ...     '[escape]\nmargin = "abs(x) - 10"\n[well]\nmargin = "abs(x) - 9"\n')
-    >>> b = rc.attractor_basin(1.2, 0.0, np.linspace(-1.75, 1.75, 8), np.linspace(-1.05, 1.05, 8), model_text=twin)
+"""
+
+
+@_with_doc(model=_MODEL_OPTIONS, raises=_RAISES, twin=_TWIN, references=_BASIN_REFERENCES)
+def attractor_basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **options: Any) -> dict:
+    """The basins of every attractor at forcing ``(omega, a)`` on the grid ``q0 x p0``.
+
+    The attractors are found on the stroboscopic map, as ``roadchaos basin --attractors``
+    finds them: each cell followed until it repeats (a periodic orbit), escapes, or runs out
+    of periods (an aperiodic set: an invariant curve or a chaotic attractor).
+
+    Parameters
+    ----------
+    omega, a : float
+        The forcing's frequency and amplitude.
+    q0, p0 : array_like of float
+        The initial well coordinates (rows) and rates (columns).
+    {model}
+    max_periods : int, optional
+        The most forcing periods a cell is followed (2000).
+    tolerance : float, optional
+        The largest difference of strobe points that counts as a repetition (1e-6).
+    entropy_box : int, optional
+        The side of the basin entropy's boxes, in cells (5).
+    wada_radius : float, optional
+        The distance, in cells, within which the Wada test by merging takes two boundaries
+        for one (5).
+    check_step : bool, optional
+        Map the grid again at half the step; ``check_runs=k``: k times, the step divided by 2
+        to k + 1.
+    shocks : bool, optional
+        Find each attractor's minimal fatal shock.
+    threads : int, optional
+        Worker threads (default: every core).
+
+    Returns
+    -------
+    dict
+        ``label`` (``len(q0) x len(p0)`` integers: the attractor's index, largest basin
+        first, or ``len(attractors)`` where the state escapes), ``escape_time`` (NaN unless it
+        escaped), ``settled_after`` (forcing periods), ``attractors`` (a list of dicts:
+        ``kind`` ``"periodic"`` or ``"aperiodic"``, ``period``, ``cells``, ``points`` (strobe
+        points, one row each), ``lyapunov`` (the largest Lyapunov exponent, 1/time),
+        ``rotation`` (an invariant curve's rotation number, else None)), ``fractions`` and
+        ``standard_errors`` (per attractor, escape last), the basin entropy ``S_b`` and
+        ``S_bb``, the ``uncertainty_exponent`` (None without enough boundary), ``wada`` (None
+        with fewer than three basins), ``from_rest`` (where the model's rest state goes, coded
+        as ``label``; an attractor only it reaches has no cells) and
+        ``from_rest_settled_after``, ``q0`` and ``p0``. With ``check_step=True``:
+        ``step_sensitive`` (a boolean grid, the cells whose label changes in any run) and
+        ``step_sensitive_share``. With ``shocks=True`` each attractor gets ``fatal_shock``: a
+        dict of ``size``, ``kick`` (dq, dp), ``from`` (the strobe point kicked) and ``to``
+        (coded as ``label``; None for an attractor the grid did not find), or None where every
+        kick up to half the grid's larger span returns.
+
+    {raises}
+    Examples
+    --------
+    The unforced twin well ``x'' + 0.25 x' - x + x^3 = 0``: two foci, half of the grid each.
+
+    >>> import numpy as np, roadchaos as rc
+    {twin}
+    >>> b = rc.attractor_basin(1.2, 0.0, np.linspace(-1.75, 1.75, 8), np.linspace(-1.05, 1.05, 8),
+    ...                        model_text=twin)
     >>> [at["kind"] for at in b["attractors"]], b["fractions"].tolist()
     (['periodic', 'periodic'], [0.5, 0.5, 0.0])
     >>> bool(b["from_rest"] == b["label"][-1, -1])  # the rest state (1, 0): the right well
     True
+
+    {references}
     """
     return _rs.attractor_basin(
         float(omega), float(a), [float(q) for q in np.ravel(q0)], [float(p) for p in np.ravel(p0)],
@@ -306,19 +686,50 @@ def attractor_basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **opti
     )
 
 
+@_with_doc(model=_MODEL_OPTIONS, raises=_RAISES, twin=_TWIN, references=_BASIN_REFERENCES)
 def fractions_along(omega: ArrayLike, a: ArrayLike, q0: ArrayLike, p0: ArrayLike, **options: Any) -> dict:
-    """Every basin's share along a path of forcings (``omega`` and ``a`` broadcast against each
-    other: one of them a number sweeps the other), the attractors tracked from one forcing to
-    the next by the distance of their strobe sets (as ``roadchaos basin --attractors
-    --along-a``).
+    """Every basin's share along a path of forcings, the attractors tracked along it.
 
-    Returns a dict: ``omega``, ``a`` (the path), ``escaped`` (the escaping share at each
-    forcing) and ``tracks``, a list of dicts in the order they are born: ``born`` and ``died``
-    (indices into the path; ``died`` None if it lasts to the end), ``fraction`` (its share at
-    each forcing, NaN where it is not there) and ``period`` (per forcing, None where aperiodic
-    or absent); ``from_rest`` (per forcing, the track the model's rest state goes to, None
-    where it escapes). Options: ``match_distance`` (state units; any by default), ``max_periods``,
-    ``tolerance``, ``model=`` / ``model_text=`` / ``parameters=``, ``threads``.
+    ``omega`` and ``a`` broadcast against each other (one of them a number sweeps the other);
+    the attractors are matched from one forcing to the next by the distance of their strobe
+    sets, as ``roadchaos basin --attractors --along-a`` matches them.
+
+    Parameters
+    ----------
+    omega, a : array_like of float
+        The path.
+    q0, p0 : array_like of float
+        The grid of initial well coordinates and rates, mapped at each forcing.
+    {model}
+    match_distance : float, optional
+        The largest distance of two strobe sets (max norm, state units) that continues a
+        track (default: any).
+    max_periods, tolerance, threads : optional
+        As for ``attractor_basin``.
+
+    Returns
+    -------
+    dict
+        ``omega``, ``a`` (the path), ``escaped`` (the escaping share at each forcing) and
+        ``tracks``, a list of dicts in the order they are born: ``born`` and ``died`` (indices
+        into the path; ``died`` None if it lasts to the end), ``fraction`` (its share at each
+        forcing, NaN where it is not there) and ``period`` (per forcing, None where aperiodic
+        or absent); ``from_rest`` (per forcing, the track the model's rest state goes to, None
+        where it escapes).
+
+    {raises}
+    Examples
+    --------
+    The twin well's two foci, both kept as the forcing grows a little:
+
+    >>> import numpy as np, roadchaos as rc
+    {twin}
+    >>> f = rc.fractions_along(1.2, [0.0, 0.02], np.linspace(-1.75, 1.75, 8),
+    ...                        np.linspace(-1.05, 1.05, 8), model_text=twin)
+    >>> [(t["born"], t["died"]) for t in f["tracks"]], f["escaped"].tolist()
+    ([(0, None), (0, None)], [0.0, 0.0])
+
+    {references}
     """
     w, amp = np.broadcast_arrays(np.asarray(omega, dtype=float), np.asarray(a, dtype=float))
     return _rs.fractions_along(

@@ -16,9 +16,10 @@ Tables (``windowed_rqa``, ``sweep``, ``simulate``) are dicts of NumPy columns, o
 
 from __future__ import annotations
 
-from typing import Any, Optional, Sequence, Union
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, TypeVar
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _roadchaos as _rs
 from . import melnikov
@@ -46,7 +47,7 @@ __all__ = [
 
 
 
-def __dir__() -> list:
+def __dir__() -> List[str]:
     """The package's public names (``__all__`` and ``__version__``), not its imports."""
     return sorted(__all__ + ["__version__"])
 
@@ -113,10 +114,13 @@ _RQA_REFERENCES = """    References
 """
 
 
-def _with_doc(**blocks: str):
+_F = TypeVar("_F", bound=Callable[..., Any])
+
+
+def _with_doc(**blocks: str) -> Callable[[_F], _F]:
     """Fills the ``{name}`` lines of a docstring with the shared blocks above."""
 
-    def wrap(f):
+    def wrap(f: _F) -> _F:
         doc = f.__doc__ or ""
         for name, text in blocks.items():
             doc = doc.replace("    {" + name + "}\n", text)
@@ -126,9 +130,9 @@ def _with_doc(**blocks: str):
     return wrap
 
 
-def _frame(table: dict, attrs: Optional[dict] = None):
+def _frame(table: Dict[str, Any], attrs: Optional[Dict[str, Any]] = None) -> Any:
     try:
-        import pandas as pd
+        import pandas as pd  # type: ignore[import-untyped]
     except ImportError as e:  # pragma: no cover - depends on the environment
         raise ImportError("as_frame=True needs pandas: pip install pandas") from e
     frame = pd.DataFrame(table)
@@ -143,7 +147,7 @@ _RQA_DOC = dict(series=_SERIES, options=_RQA_OPTIONS, raises=_RAISES, references
 
 
 @_with_doc(**_RQA_DOC)
-def rqa(x: ArrayLike, **options: Any) -> dict:
+def rqa(x: ArrayLike, **options: Any) -> Dict[str, Any]:
     """Every RQA measure of one series (auto-recurrence), without the ``N x N`` matrix.
 
     Parameters
@@ -174,7 +178,7 @@ def rqa(x: ArrayLike, **options: Any) -> dict:
 
 
 @_with_doc(**_RQA_DOC)
-def cross_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> dict:
+def cross_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> Dict[str, Any]:
     """Cross-recurrence analysis ``R_ij = |x_i - y_j| <= eps``.
 
     ``x`` gives the rows, ``y`` the columns, embedded alike, of any lengths; a relative
@@ -207,7 +211,7 @@ def cross_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> dict:
 
 
 @_with_doc(**_RQA_DOC)
-def joint_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> dict:
+def joint_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> Dict[str, Any]:
     """Joint-recurrence analysis ``R^x_ij and R^y_ij`` of two equally long series.
 
     Each series gets its own epsilon by the same threshold rule (``epsilon`` is x's).
@@ -239,7 +243,7 @@ def joint_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> dict:
 
 
 @_with_doc(**_RQA_DOC)
-def windowed_rqa(x: ArrayLike, window: int, step: int, *, as_frame: bool = False, **options: Any):
+def windowed_rqa(x: ArrayLike, window: int, step: int, *, as_frame: bool = False, **options: Any) -> Any:
     """Every measure in windows of ``window`` points whose starts are ``step`` apart.
 
     A relative threshold is resolved in each window.
@@ -274,7 +278,7 @@ def windowed_rqa(x: ArrayLike, window: int, step: int, *, as_frame: bool = False
 
 
 @_with_doc(series=_SERIES, raises=_RAISES, references=_RQA_REFERENCES)
-def recurrence_rates(x: ArrayLike, eps: Sequence[float], **options: Any) -> np.ndarray:
+def recurrence_rates(x: ArrayLike, eps: Sequence[float], **options: Any) -> npt.NDArray[np.float64]:
     """The recurrence rate at each threshold of ``eps``, in one pass over the pairs.
 
     RR(eps) is the curve of Fig. 10 of the paper.
@@ -355,7 +359,9 @@ def epsilon_for_recurrence_rate(x: ArrayLike, rr: float, **options: Any) -> floa
 """,
     references=_RQA_REFERENCES,
 )
-def recurrence_matrix(x: ArrayLike, y: Optional[ArrayLike] = None, **options: Any):
+def recurrence_matrix(
+    x: ArrayLike, y: Optional[ArrayLike] = None, **options: Any
+) -> Tuple[npt.NDArray[Any], float]:
     """The recurrence matrix, for plots and small N.
 
     Parameters
@@ -406,7 +412,7 @@ def recurrence_matrix(x: ArrayLike, y: Optional[ArrayLike] = None, **options: An
     (2009).
 """,
 )
-def surrogate_test(x: ArrayLike, n: int, **options: Any) -> dict:
+def surrogate_test(x: ArrayLike, n: int, **options: Any) -> Dict[str, Any]:
     """Every measure of ``x`` against its distribution over ``n`` surrogates.
 
     Each surrogate is analysed with the same options (a relative threshold is resolved on
@@ -469,7 +475,7 @@ _MODEL_DOC = dict(model=_MODEL_OPTIONS, raises=_RAISES, references=_PAPER)
 
 
 @_with_doc(**_MODEL_DOC)
-def simulate(omega: float, a: float, *, as_frame: bool = False, **options: Any):
+def simulate(omega: float, a: float, *, as_frame: bool = False, **options: Any) -> Any:
     """One trajectory at forcing ``(omega, a)``, stopped by the escape.
 
     Parameters
@@ -511,7 +517,7 @@ def simulate(omega: float, a: float, *, as_frame: bool = False, **options: Any):
 
 
 @_with_doc(**_MODEL_DOC)
-def sweep(omegas: ArrayLike, amplitudes: ArrayLike, *, as_frame: bool = False, **options: Any):
+def sweep(omegas: ArrayLike, amplitudes: ArrayLike, *, as_frame: bool = False, **options: Any) -> Any:
     """Every ``(omega, a)`` of ``omegas x amplitudes`` (omega outer) classified from rest.
 
     Periodic, chaotic or escaped, with the escape time, the largest Lyapunov exponent, the 0-1
@@ -555,7 +561,7 @@ def sweep(omegas: ArrayLike, amplitudes: ArrayLike, *, as_frame: bool = False, *
 
 
 @_with_doc(**_MODEL_DOC)
-def basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **options: Any) -> dict:
+def basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **options: Any) -> Dict[str, Any]:
     """The safe basin at forcing ``(omega, a)`` on the grid ``q0 x p0``.
 
     Parameters
@@ -613,7 +619,7 @@ _TWIN = r"""    >>> twin = (
 
 
 @_with_doc(model=_MODEL_OPTIONS, raises=_RAISES, twin=_TWIN, references=_BASIN_REFERENCES)
-def attractor_basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **options: Any) -> dict:
+def attractor_basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **options: Any) -> Dict[str, Any]:
     """The basins of every attractor at forcing ``(omega, a)`` on the grid ``q0 x p0``.
 
     The attractors are found on the stroboscopic map, as ``roadchaos basin --attractors``
@@ -687,7 +693,7 @@ def attractor_basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **opti
 
 
 @_with_doc(model=_MODEL_OPTIONS, raises=_RAISES, twin=_TWIN, references=_BASIN_REFERENCES)
-def fractions_along(omega: ArrayLike, a: ArrayLike, q0: ArrayLike, p0: ArrayLike, **options: Any) -> dict:
+def fractions_along(omega: ArrayLike, a: ArrayLike, q0: ArrayLike, p0: ArrayLike, **options: Any) -> Dict[str, Any]:
     """Every basin's share along a path of forcings, the attractors tracked along it.
 
     ``omega`` and ``a`` broadcast against each other (one of them a number sweeps the other);

@@ -8,6 +8,24 @@ import numpy.typing as npt
 
 __version__: str
 
+__all__ = [
+    "rqa",
+    "cross_rqa",
+    "joint_rqa",
+    "windowed_rqa",
+    "recurrence_rates",
+    "epsilon_for_recurrence_rate",
+    "recurrence_matrix",
+    "surrogate_test",
+    "simulate_py",
+    "sweep",
+    "basin",
+    "attractor_basin",
+    "fractions_along",
+    "melnikov_critical",
+    "__version__",
+]
+
 def rqa(x: npt.ArrayLike, **options: Any) -> dict[str, Any]: ...
 def cross_rqa(x: npt.ArrayLike, y: npt.ArrayLike, **options: Any) -> dict[str, Any]: ...
 def joint_rqa(x: npt.ArrayLike, y: npt.ArrayLike, **options: Any) -> dict[str, Any]: ...

@@ -5,11 +5,12 @@ from __future__ import annotations
 from typing import Any, Union
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _roadchaos as _rs
 
 
-def critical(omega: Union[float, Any], **options: Any):
+def critical(omega: Union[float, npt.ArrayLike], **options: Any) -> Union[float, npt.NDArray[np.float64]]:
     """The critical forcing amplitude at each ``omega``, by Melnikov's criterion.
 
     Above it the stable and unstable manifolds of the saddle cross: the transition to chaos

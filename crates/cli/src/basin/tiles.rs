@@ -9,7 +9,8 @@ use std::ops::Range;
 use std::path::PathBuf;
 
 use roadchaos_escape::{
-    AttractorKind, Axis, BasinRow, Label, Mapping, RowAttractor, assemble_basin, attractor_rows,
+    AttractorKind, Axis, BasinRow, ExperimentError, Label, Mapping, RowAttractor, assemble_basin,
+    attractor_rows,
 };
 use roadchaos_files::{Cell, Csv, Outputs, Records, json_text, sha256_hex};
 use roadchaos_parallel::Progress;
@@ -378,8 +379,15 @@ pub fn merge(args: &BasinMergeArgs) -> Result<(), CliError> {
     let progress = Progress::new();
     let written = with_model!(model, osc => {
         let rows = basin_rows(&checked.tiles, va.count)?;
-        let b = assemble_basin(osc, omega, a, (&q0, &p0), rows, &mapping, &progress)
-            .map_err(|e| bad(&format!("its rows do not assemble: {e}")))?;
+        let b = with_progress_bar("rest state, exponents", &progress, || {
+            assemble_basin(osc, omega, a, (&q0, &p0), rows, &mapping, &progress)
+        })?
+        .map_err(|e| match e {
+            ExperimentError::DoesNotFit { name: "rows", .. } => {
+                bad(&format!("its rows do not assemble: {e}"))
+            }
+            e => CliError::from(e),
+        })?;
         results(osc, &b, &report, None, &progress)?
     });
     let mut sidecar = json!({

@@ -157,7 +157,7 @@ enum Command {
     ///   roadchaos sweep --out sweep --omega 1:2:20 --a 0.01:0.2:20 --time 500 --tile 0/4
     ///   roadchaos sweep --model helmholtz --beta 0.1 --omega 0.5:1.2:30 --a 0.01:0.3:30 --out ht
     #[command(verbatim_doc_comment)]
-    Sweep(SweepArgs),
+    Sweep(Box<SweepArgs>),
     /// The safe basin at one forcing (ω, a) and its integrity measures (GIM, LIM, IF).
     ///
     /// A grid of initial well coordinates and rates (y0, v0 of the quarter car's sprung mass —
@@ -199,8 +199,12 @@ enum Command {
     /// `roadchaos basin-merge DIR n` writes the basins, exactly those of one run:
     ///   for i in 0 1 2 3; do roadchaos basin --model models/duffing-two-wells.toml --omega 1.2 --a 0.12 --y0 -1.8:1.8:200 --v0 -1.2:1.2:200 --attractors --tile $i/4 --out tiles; done
     ///   roadchaos basin-merge tiles 4 --plot basins.svg
+    ///
+    /// With --samples N (and --seed) the states are drawn at random from the rectangle of
+    /// --y0 from:to and --v0 from:to: fractions with binomial standard errors, no grid measures:
+    ///   roadchaos basin --model models/duffing-two-wells.toml --omega 1.2 --a 0.12 --y0 -1.8:1.8 --v0 -1.2:1.2 --samples 10000 --attractors att.csv --out states.csv
     #[command(verbatim_doc_comment)]
-    Basin(BasinArgs),
+    Basin(Box<BasinArgs>),
     /// Merge the tiles of `basin --attractors --tile i/n`: `roadchaos basin-merge DIR N`.
     ///
     /// Checks every tile 0..N as sweep-merge does, rebuilds the model from the description the

@@ -151,7 +151,7 @@ where
 
 /// The grouped rows merged, the rest state mapped (its total counted) and the attractors
 /// characterised.
-fn assembled<O, const N: usize, const M: usize>(
+pub(crate) fn assembled<O, const N: usize, const M: usize>(
     osc: &O,
     (omega, a): (f64, f64),
     (q0, p0): (&[f64], &[f64]),

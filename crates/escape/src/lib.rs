@@ -20,7 +20,8 @@
 //! - [`attractor_basin`]: the basins of every attractor at one forcing, found on the
 //!   stroboscopic map ([`Mapping`]): each cell's [`Label`] (an [`Attractor`] or escape), how
 //!   long it took to settle and where the rest state goes ([`AttractorBasin`]); the same in
-//!   tiles of rows, [`attractor_rows`] ([`BasinRow`]s) merged by [`assemble_basin`];
+//!   tiles of rows, [`attractor_rows`] ([`BasinRow`]s) merged by [`assemble_basin`]; from
+//!   random initial states, [`sampled_basin`] ([`RandomStates`], [`SampledBasin`]);
 //!   [`final_state_sensitive`]: the cells whose label changes at finer steps (decided by
 //!   rounding near a fractal boundary); [`minimal_fatal_shock`]: the smallest kick
 //!   that takes a state on one of them into another basin or out of the well ([`FatalShock`]);
@@ -67,6 +68,7 @@ mod grouping;
 mod oscillator;
 mod outcome;
 pub mod problems;
+mod sampled;
 mod sensitivity;
 mod settle;
 mod shock;
@@ -88,6 +90,7 @@ pub use grouping::{BasinRow, RowAttractor};
 pub use oscillator::{LANES, Oscillator};
 pub use outcome::{CHAOTIC_K, CHAOTIC_LYAPUNOV, Class, Outcome, PERIODIC_LYAPUNOV};
 pub use roadchaos_parallel::Progress;
+pub use sampled::{MAX_SAMPLES, RandomStates, SampledBasin, sampled_basin};
 pub use sensitivity::{MAX_CHECK_RUNS, final_state_sensitive, step_sensitive};
 pub use settle::{Settling, classify_row_settling};
 pub use shock::{FatalShock, ShockSearch, minimal_fatal_shock};

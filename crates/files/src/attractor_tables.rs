@@ -1,7 +1,9 @@
 //! The tables of a basin with every attractor: the label grid and the attractors' strobe
 //! points; along a path of forcings, every basin's share and the tracked attractors' points.
 
-use roadchaos_escape::{AttractorBasin, AttractorKind, FractionsAlong, Label};
+use roadchaos_escape::{
+    Attractor, AttractorBasin, AttractorKind, FractionsAlong, Label, SampledBasin,
+};
 
 use crate::{Cell, Csv};
 
@@ -56,10 +58,42 @@ pub fn attractor_label_table<const N: usize>(
     csv
 }
 
+/// The labels of random initial states: per state, in draw order, its initial well coordinate
+/// and rate (named `q` and `p`), the label (`A0`, `A1`, … or `escaped`) and its code, the
+/// escape time (empty unless escaped) and the forcing periods it took to settle.
+pub fn sampled_label_table<const N: usize>(s: &SampledBasin<N>, q: &str, p: &str) -> Csv {
+    let (qh, ph) = (format!("{q} [initial]"), format!("{p} [initial]"));
+    let mut csv = Csv::new(&[
+        &qh,
+        &ph,
+        "label",
+        "label_code",
+        "escape_time [time]",
+        "settled_after [forcing periods]",
+    ]);
+    let names: Vec<String> = (0..s.attractors.len()).map(attractor_name).collect();
+    let escaped = s.attractors.len() as i64;
+    for ((&(q0, p0), label), settled) in s.states.iter().zip(&s.labels).zip(&s.settled_after) {
+        let (name, code, time) = match label {
+            Label::Attractor(a) => (names[*a as usize].as_str(), i64::from(*a), Cell::Missing),
+            Label::Escaped(t) => ("escaped", escaped, Cell::Float(*t)),
+        };
+        csv.cells(&[
+            Cell::Float(q0),
+            Cell::Float(p0),
+            Cell::Label(name),
+            Cell::Int(code),
+            time,
+            Cell::Int(i64::from(*settled)),
+        ]);
+    }
+    csv
+}
+
 /// The attractors: one row per strobe point, with the attractor's label, kind (`periodic` or
 /// `aperiodic`), period (empty for an aperiodic set), its cells, the point's index and the
 /// state (`names`, with units).
-pub fn attractor_table<const N: usize>(b: &AttractorBasin<N>, names: &[&str; N]) -> Csv {
+pub fn attractor_table<const N: usize>(attractors: &[Attractor<N>], names: &[&str; N]) -> Csv {
     let mut header = vec![
         "attractor",
         "kind",
@@ -71,7 +105,7 @@ pub fn attractor_table<const N: usize>(b: &AttractorBasin<N>, names: &[&str; N])
     ];
     header.extend(names.iter().copied());
     let mut csv = Csv::new(&header);
-    for (k, at) in b.attractors.iter().enumerate() {
+    for (k, at) in attractors.iter().enumerate() {
         let name = attractor_name(k);
         let (kind, period) = kind_cells(at.kind);
         for (i, point) in at.points.iter().enumerate() {

@@ -29,8 +29,8 @@ mod read;
 mod tables;
 
 pub use attractor_tables::{
-    attractor_label_table, attractor_name, attractor_table, fractions_along_table, track_name,
-    tracks_table,
+    attractor_label_table, attractor_name, attractor_table, fractions_along_table,
+    sampled_label_table, track_name, tracks_table,
 };
 pub use csv::{Cell, Csv};
 pub use data::read_data;

@@ -141,7 +141,7 @@ fn basin_files(
     files.extend(ctx.write_table(
         "attractors",
         &format!("{name}_attractors"),
-        &attractor_table(b, &osc.component_names()),
+        &attractor_table(&b.attractors, &osc.component_names()),
         t,
         details,
     )?);

@@ -16,12 +16,13 @@ pub struct BasinArgs {
     #[arg(long, default_value_t = 0.08, allow_hyphen_values = true)]
     pub a: f64,
     /// Initial well coordinates (y0 of the quarter car, x0 of Helmholtz-Thompson):
-    /// `from:to:count`.
-    #[arg(long, default_value = "-0.3:0.3:64", allow_hyphen_values = true)]
-    pub y0: String,
-    /// Initial rates of the well coordinate: `from:to:count`.
-    #[arg(long, default_value = "-0.3:0.3:64", allow_hyphen_values = true)]
-    pub v0: String,
+    /// `from:to:count` [default: -0.3:0.3:64]; with --samples the range `from:to`.
+    #[arg(long, allow_hyphen_values = true)]
+    y0: Option<String>,
+    /// Initial rates of the well coordinate: `from:to:count` [default: -0.3:0.3:64]; with
+    /// --samples the range `from:to`.
+    #[arg(long, allow_hyphen_values = true)]
+    v0: Option<String>,
     #[command(flatten)]
     pub model: ModelArgs,
     /// Integration time per initial state [default: 200].
@@ -61,6 +62,14 @@ pub struct BasinArgs {
     /// With --tile: recompute a tile that the folder holds made with other settings.
     #[arg(long)]
     pub overwrite: bool,
+    /// With --attractors: draw this many initial states uniformly from the rectangle of --y0
+    /// and --v0 (`from:to` each) instead of a grid: --out gets each state's label, the sidecar
+    /// the basin fractions with their binomial standard errors (no grid measures, no --plot).
+    #[arg(long)]
+    pub samples: Option<usize>,
+    /// With --samples: the seed of the states' random stream (ChaCha8) [default: 1].
+    #[arg(long)]
+    pub seed: Option<u64>,
     /// With --attractors: the most forcing periods a cell is followed [default: 2000].
     #[arg(long)]
     pub max_periods: Option<u32>,
@@ -110,7 +119,43 @@ pub struct BasinArgs {
     pub match_distance: Option<f64>,
 }
 
+/// The grid's default axis of initial well coordinates and of their rates.
+const DEFAULT_AXIS: &str = "-0.3:0.3:64";
+
 impl BasinArgs {
+    /// `--y0` as given, or its default.
+    pub fn y0(&self) -> &str {
+        self.y0.as_deref().unwrap_or(DEFAULT_AXIS)
+    }
+
+    /// `--v0` as given, or its default.
+    pub fn v0(&self) -> &str {
+        self.v0.as_deref().unwrap_or(DEFAULT_AXIS)
+    }
+
+    /// The ranges of --y0 and --v0 for --samples: `from:to` each (the default axes' ranges
+    /// when not given).
+    pub fn sample_ranges(&self) -> Result<[(f64, f64); 2], crate::error::CliError> {
+        let range = |flag: &str, given: &Option<String>| {
+            let text = given.as_deref().unwrap_or("-0.3:0.3");
+            let bad = || {
+                crate::error::CliError::usage(format!(
+                    "{flag} {text}: with --samples the range from:to (finite, from <= to) the states are drawn from"
+                ))
+            };
+            let (from, to) = text.split_once(':').ok_or_else(bad)?;
+            let (from, to): (f64, f64) = (
+                from.trim().parse().map_err(|_| bad())?,
+                to.trim().parse().map_err(|_| bad())?,
+            );
+            if !(from.is_finite() && to.is_finite() && from <= to) {
+                return Err(bad());
+            }
+            Ok((from, to))
+        };
+        Ok([range("--y0", &self.y0)?, range("--v0", &self.v0)?])
+    }
+
     /// The attractors' table of `--attractors FILE.csv`; refused without its file.
     pub fn attractor_table(&self) -> Result<&std::path::Path, crate::error::CliError> {
         match &self.attractors {

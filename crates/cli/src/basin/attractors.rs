@@ -155,7 +155,7 @@ where
     let (qn, pn) = report.model.basin_names();
     Ok(Written {
         labels: attractor_label_table(b, &qn, &pn, sensitive.map(|s| s.0)),
-        attractors: attractor_table(b, &osc.component_names()),
+        attractors: attractor_table(&b.attractors, &osc.component_names()),
         measures,
         svg,
         forcing: (b.omega, b.a),

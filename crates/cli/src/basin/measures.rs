@@ -1,14 +1,14 @@
 //! The measures of `roadchaos basin --attractors`' label grid for its sidecar: fractions, basin
 //! entropy, the uncertainty exponent, the Wada test, integrity and the minimal fatal shock of
-//! each attractor. Calls to `roadchaos_chaos` and `roadchaos_escape` only.
+//! each attractor; a random sample's fractions. Calls to `roadchaos_chaos` and `roadchaos_escape` only.
 
 use roadchaos_chaos::{
     basin_entropy, basin_fractions, integrity_around, uncertainty_exponent, uncertainty_radii,
     wada_merge,
 };
 use roadchaos_escape::{
-    AttractorBasin, AttractorKind, CHAOTIC_LYAPUNOV, Label, Oscillator, Progress, ShockSearch,
-    minimal_fatal_shock,
+    Attractor, AttractorBasin, AttractorKind, CHAOTIC_LYAPUNOV, Label, Oscillator, Progress,
+    SampledBasin, ShockSearch, minimal_fatal_shock,
 };
 use roadchaos_files::attractor_name;
 use serde_json::{Value, json};
@@ -38,14 +38,7 @@ pub fn measures<const N: usize>(
         let mut entry = json!({ "fraction": f.fraction, "standard_error": f.standard_error });
         let name = match b.attractors.get(k) {
             Some(at) => {
-                let chaotic = at.lyapunov.is_some_and(|l| l >= CHAOTIC_LYAPUNOV);
-                entry["kind"] = json!(match (at.kind, chaotic) {
-                    (AttractorKind::Periodic(n), _) => format!("periodic, {n} forcing period(s)"),
-                    (AttractorKind::Aperiodic, true) => "aperiodic: a chaotic set".into(),
-                    (AttractorKind::Aperiodic, false) => "aperiodic: an invariant curve".into(),
-                });
-                entry["lyapunov"] = json!(at.lyapunov);
-                entry["rotation_number"] = json!(at.rotation);
+                describe(&mut entry, at);
                 entry["integrity"] = attractor_integrity(b, k)?;
                 attractor_name(k)
             }
@@ -91,18 +84,67 @@ pub fn measures<const N: usize>(
             "mean": b.settled_after.iter().map(|&p| f64::from(p)).sum::<f64>() / codes.len() as f64,
             "max": b.settled_after.iter().max(),
         },
-        "from_rest": {
-            "label": match b.from_rest {
-                Label::Attractor(k) => attractor_name(k as usize),
-                Label::Escaped(_) => "escaped".to_owned(),
-            },
-            "escape_time": match b.from_rest {
-                Label::Escaped(t) => Some(t),
-                Label::Attractor(_) => None,
-            },
-            "settled_after_periods": b.from_rest_settled_after,
-            "method": "the model's rest state mapped as one more cell, grouped with the grid's (an attractor only it reaches has no cells)",
+        "from_rest": from_rest(b.from_rest, b.from_rest_settled_after),
+    }))
+}
+
+/// An attractor's kind (periodic, a chaotic set or an invariant curve), λ₁ and rotation number
+/// in its entry of the fractions.
+fn describe<const N: usize>(entry: &mut Value, at: &Attractor<N>) {
+    let chaotic = at.lyapunov.is_some_and(|l| l >= CHAOTIC_LYAPUNOV);
+    entry["kind"] = json!(match (at.kind, chaotic) {
+        (AttractorKind::Periodic(n), _) => format!("periodic, {n} forcing period(s)"),
+        (AttractorKind::Aperiodic, true) => "aperiodic: a chaotic set".into(),
+        (AttractorKind::Aperiodic, false) => "aperiodic: an invariant curve".into(),
+    });
+    entry["lyapunov"] = json!(at.lyapunov);
+    entry["rotation_number"] = json!(at.rotation);
+}
+
+/// Where the rest state goes, for the measures.
+fn from_rest(label: Label, settled_after: u32) -> Value {
+    json!({
+        "label": match label {
+            Label::Attractor(k) => attractor_name(k as usize),
+            Label::Escaped(_) => "escaped".to_owned(),
         },
+        "escape_time": match label {
+            Label::Escaped(t) => Some(t),
+            Label::Attractor(_) => None,
+        },
+        "settled_after_periods": settled_after,
+        "method": "the model's rest state mapped as one more cell, grouped with the others (an attractor only it reaches has no cells)",
+    })
+}
+
+/// The fractions of a random sample's basins with their binomial standard errors, what the
+/// attractors are, and where the rest state goes.
+pub fn sampled_measures<const N: usize>(s: &SampledBasin<N>) -> Result<Value, CliError> {
+    let codes = s.codes();
+    let fractions = basin_fractions(&codes, s.attractors.len() + 1)
+        .map_err(|e| CliError::compute(e.to_string()))?;
+    let mut by_label = serde_json::Map::new();
+    for (k, f) in fractions.iter().enumerate() {
+        let mut entry = json!({ "fraction": f.fraction, "standard_error": f.standard_error });
+        let name = match s.attractors.get(k) {
+            Some(at) => {
+                describe(&mut entry, at);
+                attractor_name(k)
+            }
+            None => "escaped".to_owned(),
+        };
+        by_label.insert(name, entry);
+    }
+    Ok(json!({
+        "attractors": s.attractors.len(),
+        "samples": codes.len(),
+        "fractions": by_label,
+        "standard_error_method": "binomial, sqrt(f (1 - f) / n): the states are a uniform random sample of the rectangle",
+        "settled_after_periods": {
+            "mean": s.settled_after.iter().map(|&p| f64::from(p)).sum::<f64>() / codes.len() as f64,
+            "max": s.settled_after.iter().max(),
+        },
+        "from_rest": from_rest(s.from_rest, s.from_rest_settled_after),
     }))
 }
 

@@ -6,6 +6,7 @@ mod along;
 mod args;
 mod attractors;
 mod measures;
+mod sampled;
 mod tiles;
 
 pub use args::BasinArgs;
@@ -30,16 +31,8 @@ fn basin_memory<O: Oscillator<N, M>, const N: usize, const M: usize>(
         .saturating_add(roadchaos_files::basin_table_memory(points))
 }
 
-/// The grid's axes and size, and the forcing checked.
-fn grid(args: &BasinArgs) -> Result<(Axis, Axis, usize), CliError> {
-    let ya: Axis = args
-        .y0
-        .parse()
-        .map_err(|e| CliError::usage(format!("--y0 {}: {e}", args.y0)))?;
-    let va: Axis = args
-        .v0
-        .parse()
-        .map_err(|e| CliError::usage(format!("--v0 {}: {e}", args.v0)))?;
+/// The forcing checked: ω finite and positive, a finite.
+fn check_forcing(args: &BasinArgs) -> Result<(), CliError> {
     if !(args.omega.is_finite() && args.omega > 0.0) {
         return Err(CliError::usage(format!(
             "--omega {}: must be finite and > 0",
@@ -49,10 +42,25 @@ fn grid(args: &BasinArgs) -> Result<(Axis, Axis, usize), CliError> {
     if !args.a.is_finite() {
         return Err(CliError::usage(format!("--a {}: must be finite", args.a)));
     }
+    Ok(())
+}
+
+/// The grid's axes and size, and the forcing checked.
+fn grid(args: &BasinArgs) -> Result<(Axis, Axis, usize), CliError> {
+    let ya: Axis = args
+        .y0()
+        .parse()
+        .map_err(|e| CliError::usage(format!("--y0 {}: {e}", args.y0())))?;
+    let va: Axis = args
+        .v0()
+        .parse()
+        .map_err(|e| CliError::usage(format!("--v0 {}: {e}", args.v0())))?;
+    check_forcing(args)?;
     let points = ya.count.checked_mul(va.count).ok_or_else(|| {
         CliError::usage(format!(
             "--y0 {} --v0 {}: the grid's size overflows",
-            args.y0, args.v0
+            args.y0(),
+            args.v0()
         ))
     })?;
     Ok((ya, va, points))
@@ -72,6 +80,11 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         (None, _, true) => return Err(CliError::usage("--overwrite: an option of --tile")),
         (None, _, false) => {}
     }
+    if args.samples.is_some() && (args.along_a.is_some() || args.along_omega.is_some()) {
+        return Err(CliError::usage(
+            "--samples: not with --along-a or --along-omega (the path maps a grid at each forcing)",
+        ));
+    }
     if args.attractors.is_some() && (args.along_a.is_some() || args.along_omega.is_some()) {
         return along::run(args);
     }
@@ -80,8 +93,20 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
             "--match-distance: an option of --along-a and --along-omega".to_owned(),
         ));
     }
-    if args.attractors.is_some() {
-        return attractors::run(args);
+    match (
+        args.attractors.is_some(),
+        args.samples.is_some(),
+        args.seed.is_some(),
+    ) {
+        (true, true, _) => return sampled::run(args),
+        (true, false, false) => return attractors::run(args),
+        (_, false, true) => return Err(CliError::usage("--seed: an option of --samples")),
+        (false, true, _) => {
+            return Err(CliError::usage(
+                "--samples: an option of --attractors (the basins of every attractor from random states)",
+            ));
+        }
+        (false, false, false) => {}
     }
     for (flag, given) in [
         ("--max-periods", args.max_periods.is_some()),

@@ -107,6 +107,8 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         ("--along-a", args.along_a.is_some()),
         ("--along-omega", args.along_omega.is_some()),
         ("--match-distance", args.match_distance.is_some()),
+        ("--samples", args.samples.is_some()),
+        ("--seed", args.seed.is_some()),
     ] {
         if given {
             return Err(CliError::usage(format!(

@@ -211,3 +211,56 @@ fn basin_along_a_tracks_both_wells() {
     assert_eq!(side["tracks"], tracks);
     assert_eq!(side["along"], "a");
 }
+
+#[test]
+fn samples_give_binomial_fractions_the_same_for_a_seed() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("twin.toml"), TWIN).unwrap();
+    let run = |seed: &str, out: &str| {
+        let args = [
+            "basin",
+            "--model",
+            "twin.toml",
+            "--omega",
+            "1.2",
+            "--a",
+            "0.12",
+            "--y0",
+            "-1.8:1.8",
+            "--v0",
+            "-1.2:1.2",
+            "--attractors",
+            "att.csv",
+            "--samples",
+            "300",
+            "--seed",
+            seed,
+            "--out",
+            out,
+        ];
+        let o = roadchaos(d, &args);
+        let m: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        (m, std::fs::read(d.join(out)).unwrap())
+    };
+    let (m, first) = run("5", "a.csv");
+    let (_, again) = run("5", "b.csv");
+    let (_, other) = run("6", "c.csv");
+    assert_eq!(first, again, "a seed draws the same states");
+    assert_ne!(first, other);
+    assert_eq!(m["samples"], 300);
+    let mut total = 0.0;
+    for k in ["A0", "A1", "escaped"] {
+        let f = m["fractions"][k]["fraction"].as_f64().unwrap();
+        let se = m["fractions"][k]["standard_error"].as_f64().unwrap();
+        assert!((se - (f * (1.0 - f) / 300.0).sqrt()).abs() < 1e-15, "{k}");
+        total += f;
+    }
+    assert!((total - 1.0).abs() < 1e-12);
+    // the two wells share the rectangle about evenly (0.523 and 0.477 on a 1000 x 1000 grid)
+    let a0 = m["fractions"]["A0"]["fraction"].as_f64().unwrap();
+    assert!((a0 - 0.523).abs() < 3.0 * (0.25f64 / 300.0).sqrt(), "{a0}");
+    let text = String::from_utf8(first).unwrap();
+    assert_eq!(text.lines().count(), 301);
+    assert!(text.starts_with("x0 [initial],v0 [initial],label,label_code,"));
+}

@@ -108,15 +108,19 @@ pub struct AttractorBasin<const N: usize> {
 impl<const N: usize> AttractorBasin<N> {
     /// Each label as a code: the attractor's index, or the number of attractors for escape.
     pub fn codes(&self) -> Vec<usize> {
-        let escaped = self.attractors.len();
-        self.labels
-            .iter()
-            .map(|l| match l {
-                Label::Attractor(k) => *k as usize,
-                Label::Escaped(_) => escaped,
-            })
-            .collect()
+        label_codes(&self.labels, self.attractors.len())
     }
+}
+
+/// Each label as a code: the attractor's index, or `attractors` (their number) for escape.
+pub(crate) fn label_codes(labels: &[Label], attractors: usize) -> Vec<usize> {
+    labels
+        .iter()
+        .map(|l| match l {
+            Label::Attractor(k) => *k as usize,
+            Label::Escaped(_) => attractors,
+        })
+        .collect()
 }
 
 /// A cell's end state before the grouping.

@@ -57,8 +57,9 @@ pub(crate) fn mapped_basin<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
-    let rows = mapped_rows(osc, forcing, q0, p0, mapping, progress)?;
-    assembled(osc, forcing, (q0, p0), rows, mapping, progress)
+    let step = map_step(osc, forcing.0, forcing.1, mapping)?;
+    let rows = mapped_rows(osc, forcing, (q0, p0), step, mapping, progress)?;
+    assembled(osc, forcing, (q0, p0), rows, step, mapping, progress)
 }
 
 /// The rows `q0` of a grid (columns `p0`) mapped as [`attractor_basin`] maps them, each row's
@@ -80,8 +81,9 @@ pub fn attractor_rows<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
+    let step = map_step(osc, omega, a, mapping)?;
     progress.add_total((q0.len() * p0.len()) as u64);
-    mapped_rows(osc, (omega, a), q0, p0, mapping, progress)
+    mapped_rows(osc, (omega, a), (q0, p0), step, mapping, progress)
 }
 
 /// The basins of the grid `q0 × p0` from all its rows (each `p0.len()` cells, in the order of
@@ -121,23 +123,24 @@ where
             why: "one row of p0.len() labels per q0, each label an attractor of its row",
         });
     }
+    let step = map_step(osc, omega, a, mapping)?;
     progress.add_total(1);
-    assembled(osc, (omega, a), (q0, p0), rows, mapping, progress)
+    assembled(osc, (omega, a), (q0, p0), rows, step, mapping, progress)
 }
 
-/// The rows of the grid mapped and grouped, the rest state's total already counted.
+/// The rows of the grid mapped by the map's RK4 `step` ([`map_step`]) and grouped, their
+/// cells already counted in `progress`'s total.
 fn mapped_rows<O, const N: usize, const M: usize>(
     osc: &O,
     (omega, a): (f64, f64),
-    q0: &[f64],
-    p0: &[f64],
+    (q0, p0): (&[f64], &[f64]),
+    step: (f64, u64),
     mapping: &Mapping,
     progress: &Progress,
 ) -> Result<Vec<BasinRow<N>>, ExperimentError>
 where
     O: Oscillator<N, M>,
 {
-    let step = map_step(osc, omega, a, mapping)?;
     let initial: Vec<[f64; N]> = q0
         .iter()
         .flat_map(|&q| p0.iter().map(move |&p| osc.basin_state(omega, a, q, p)))
@@ -149,20 +152,20 @@ where
         .collect())
 }
 
-/// The grouped rows merged, the rest state mapped (its total counted) and the attractors
-/// characterised.
+/// The grouped rows merged, the rest state mapped by the map's RK4 `step` (its total counted)
+/// and the attractors characterised.
 pub(crate) fn assembled<O, const N: usize, const M: usize>(
     osc: &O,
     (omega, a): (f64, f64),
     (q0, p0): (&[f64], &[f64]),
     rows: Vec<BasinRow<N>>,
+    step: (f64, u64),
     mapping: &Mapping,
     progress: &Progress,
 ) -> Result<AttractorBasin<N>, ExperimentError>
 where
     O: Oscillator<N, M>,
 {
-    let step = map_step(osc, omega, a, mapping)?;
     let rest = follow_all(osc, omega, a, &[osc.rest()], step, mapping, progress)?
         .pop()
         .expect("one state, one end");

@@ -7,7 +7,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_core::{Rng, SeedableRng};
 use roadchaos_parallel::Progress;
 
-use crate::attractor_types::{Attractor, Label, Mapping};
+use crate::attractor_types::{Attractor, Label, Mapping, label_codes};
 use crate::attractors::{assembled, follow_all, map_step};
 use crate::grouping::group_row;
 use crate::{ExperimentError, Oscillator};
@@ -31,8 +31,9 @@ pub struct RandomStates {
 }
 
 impl RandomStates {
-    /// The states `(q, p)` in draw order, once the ranges and the count are checked.
-    pub fn draw(&self) -> Result<Vec<(f64, f64)>, ExperimentError> {
+    /// Checks the ranges (finite, `from <= to`) and the count (1 to [`MAX_SAMPLES`]) without
+    /// drawing.
+    pub fn check(&self) -> Result<(), ExperimentError> {
         for (name, (from, to)) in [("q range", self.q), ("p range", self.p)] {
             if !(from.is_finite() && to.is_finite() && from <= to) {
                 return Err(ExperimentError::DoesNotFit {
@@ -49,6 +50,12 @@ impl RandomStates {
                 why: "1 to 100000000 random states",
             });
         }
+        Ok(())
+    }
+
+    /// The states `(q, p)` in draw order, once [checked](Self::check).
+    pub fn draw(&self) -> Result<Vec<(f64, f64)>, ExperimentError> {
+        self.check()?;
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let mut uniform = move || (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
         let at = |(from, to): (f64, f64), u: f64| from + (to - from) * u;
@@ -85,14 +92,7 @@ pub struct SampledBasin<const N: usize> {
 impl<const N: usize> SampledBasin<N> {
     /// Each label as a code: the attractor's index, or the number of attractors for escape.
     pub fn codes(&self) -> Vec<usize> {
-        let escaped = self.attractors.len();
-        self.labels
-            .iter()
-            .map(|l| match l {
-                Label::Attractor(k) => *k as usize,
-                Label::Escaped(_) => escaped,
-            })
-            .collect()
+        label_codes(&self.labels, self.attractors.len())
     }
 }
 
@@ -129,6 +129,7 @@ where
         (omega, a),
         (&[0.0], &rates),
         vec![row],
+        step,
         mapping,
         progress,
     )?;

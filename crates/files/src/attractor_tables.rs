@@ -12,80 +12,72 @@ pub fn attractor_name(k: usize) -> String {
     format!("A{k}")
 }
 
-/// The label grid: per cell the initial well coordinate and rate (named `q` and `p`), the
-/// label (`A0`, `A1`, … or `escaped`) and its code (the attractor's index, the number of
-/// attractors for escape), the escape time (empty unless escaped), the forcing periods the
-/// cell took to settle, and whether its label changed with a finer step (`true`/`false`;
-/// empty where `sensitive` was not computed).
+/// The columns of a label table: the initial well coordinate and rate (named `q` and `p`),
+/// the label, its code, the escape time and the periods to settle, then `extra`.
+fn label_header(q: &str, p: &str, extra: &[&str]) -> Csv {
+    let (qh, ph) = (format!("{q} [initial]"), format!("{p} [initial]"));
+    let mut header = vec![
+        qh.as_str(),
+        ph.as_str(),
+        "label",
+        "label_code",
+        "escape_time [time]",
+        "settled_after [forcing periods]",
+    ];
+    header.extend_from_slice(extra);
+    Csv::new(&header)
+}
+
+/// A state's label cells: the label (`A0`, `A1`, … of `names`, or `escaped`), its code (the
+/// attractor's index, the number of attractors for escape), the escape time (empty unless
+/// escaped) and the periods it took to settle.
+fn label_cells<'a>(label: Label, settled: u32, names: &'a [String]) -> [Cell<'a>; 4] {
+    let (name, code, time) = match label {
+        Label::Attractor(a) => (names[a as usize].as_str(), i64::from(a), Cell::Missing),
+        Label::Escaped(t) => ("escaped", names.len() as i64, Cell::Float(t)),
+    };
+    [
+        Cell::Label(name),
+        Cell::Int(code),
+        time,
+        Cell::Int(i64::from(settled)),
+    ]
+}
+
+/// The label grid: per cell the initial well coordinate and rate, its label cells (the label,
+/// its code, the escape time, the periods to settle) and whether its label changed with a
+/// finer step (`step_sensitive`: `true`/`false`; empty where `sensitive` was not computed).
 pub fn attractor_label_table<const N: usize>(
     b: &AttractorBasin<N>,
     q: &str,
     p: &str,
     sensitive: Option<&[bool]>,
 ) -> Csv {
-    let (qh, ph) = (format!("{q} [initial]"), format!("{p} [initial]"));
-    let mut csv = Csv::new(&[
-        &qh,
-        &ph,
-        "label",
-        "label_code",
-        "escape_time [time]",
-        "settled_after [forcing periods]",
-        "step_sensitive",
-    ]);
+    let mut csv = label_header(q, p, &["step_sensitive"]);
     let names: Vec<String> = (0..b.attractors.len()).map(attractor_name).collect();
     let cols = b.p0.len();
-    let escaped = b.attractors.len() as i64;
     for (k, (label, settled)) in b.labels.iter().zip(&b.settled_after).enumerate() {
-        let (name, code, time) = match label {
-            Label::Attractor(a) => (names[*a as usize].as_str(), i64::from(*a), Cell::Missing),
-            Label::Escaped(t) => ("escaped", escaped, Cell::Float(*t)),
-        };
-        csv.cells(&[
-            Cell::Float(b.q0[k / cols]),
-            Cell::Float(b.p0[k % cols]),
-            Cell::Label(name),
-            Cell::Int(code),
-            time,
-            Cell::Int(i64::from(*settled)),
-            match sensitive {
-                Some(s) if s[k] => Cell::Label("true"),
-                Some(_) => Cell::Label("false"),
-                None => Cell::Missing,
-            },
-        ]);
+        let mut row = vec![Cell::Float(b.q0[k / cols]), Cell::Float(b.p0[k % cols])];
+        row.extend(label_cells(*label, *settled, &names));
+        row.push(match sensitive {
+            Some(s) if s[k] => Cell::Label("true"),
+            Some(_) => Cell::Label("false"),
+            None => Cell::Missing,
+        });
+        csv.cells(&row);
     }
     csv
 }
 
 /// The labels of random initial states: per state, in draw order, its initial well coordinate
-/// and rate (named `q` and `p`), the label (`A0`, `A1`, … or `escaped`) and its code, the
-/// escape time (empty unless escaped) and the forcing periods it took to settle.
+/// and rate and its label cells (the label, its code, the escape time, the periods to settle).
 pub fn sampled_label_table<const N: usize>(s: &SampledBasin<N>, q: &str, p: &str) -> Csv {
-    let (qh, ph) = (format!("{q} [initial]"), format!("{p} [initial]"));
-    let mut csv = Csv::new(&[
-        &qh,
-        &ph,
-        "label",
-        "label_code",
-        "escape_time [time]",
-        "settled_after [forcing periods]",
-    ]);
+    let mut csv = label_header(q, p, &[]);
     let names: Vec<String> = (0..s.attractors.len()).map(attractor_name).collect();
-    let escaped = s.attractors.len() as i64;
     for ((&(q0, p0), label), settled) in s.states.iter().zip(&s.labels).zip(&s.settled_after) {
-        let (name, code, time) = match label {
-            Label::Attractor(a) => (names[*a as usize].as_str(), i64::from(*a), Cell::Missing),
-            Label::Escaped(t) => ("escaped", escaped, Cell::Float(*t)),
-        };
-        csv.cells(&[
-            Cell::Float(q0),
-            Cell::Float(p0),
-            Cell::Label(name),
-            Cell::Int(code),
-            time,
-            Cell::Int(i64::from(*settled)),
-        ]);
+        let mut row = vec![Cell::Float(q0), Cell::Float(p0)];
+        row.extend(label_cells(*label, *settled, &names));
+        csv.cells(&row);
     }
     csv
 }

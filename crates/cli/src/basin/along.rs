@@ -17,20 +17,17 @@ use crate::models::with_model;
 pub fn run(args: &BasinArgs) -> Result<(), CliError> {
     let (ya, va, points) = super::grid(args)?;
     let (mapping, _) = options(args, ya.count.min(va.count))?;
-    for (flag, given) in [
-        ("--check-step", args.check_step),
-        ("--check-runs", args.check_runs.is_some()),
-        ("--shocks", args.shocks),
-        ("--entropy-box", args.entropy_box.is_some()),
-        ("--wada-radius", args.wada_radius.is_some()),
-        ("--plot", args.plot.is_some()),
-    ] {
-        if given {
-            return Err(CliError::usage(format!(
-                "{flag}: not an option of --along-a or --along-omega (it measures one forcing's grid: run basin --attractors there)"
-            )));
-        }
-    }
+    super::refuse_given(
+        &[
+            ("--check-step", args.check_step),
+            ("--check-runs", args.check_runs.is_some()),
+            ("--shocks", args.shocks),
+            ("--entropy-box", args.entropy_box.is_some()),
+            ("--wada-radius", args.wada_radius.is_some()),
+            ("--plot", args.plot.is_some()),
+        ],
+        "not an option of --along-a or --along-omega (it measures one forcing's grid: run basin --attractors there)",
+    )?;
     let (flag, text) = match (&args.along_a, &args.along_omega) {
         (Some(t), None) => ("--along-a", t),
         (None, Some(t)) => ("--along-omega", t),

@@ -247,16 +247,13 @@ pub(super) fn mapping_json(mapping: &Mapping) -> Value {
 /// The map's settings and the measures' from the options, checked; `shorter` is the grid's
 /// shorter side.
 pub(super) fn options(args: &BasinArgs, shorter: usize) -> Result<(Mapping, Settings), CliError> {
-    for (flag, given) in [
-        ("--time", args.time.is_some()),
-        ("--step", args.step.is_some()),
-    ] {
-        if given {
-            return Err(CliError::usage(format!(
-                "{flag}: not an option of --attractors (the map's step is a whole fraction of the forcing period, each cell followed until it settles)"
-            )));
-        }
-    }
+    super::refuse_given(
+        &[
+            ("--time", args.time.is_some()),
+            ("--step", args.step.is_some()),
+        ],
+        "not an option of --attractors (the map's step is a whole fraction of the forcing period, each cell followed until it settles)",
+    )?;
     let defaults = Mapping::default();
     let mapping = Mapping {
         max_periods: args.max_periods.unwrap_or(defaults.max_periods),

@@ -31,6 +31,15 @@ fn basin_memory<O: Oscillator<N, M>, const N: usize, const M: usize>(
         .saturating_add(roadchaos_files::basin_table_memory(points))
 }
 
+/// Refuses the first option of `given` (its flag, whether it was given) that was given, with
+/// why it does not apply.
+fn refuse_given(given: &[(&str, bool)], why: &str) -> Result<(), CliError> {
+    match given.iter().find(|(_, g)| *g) {
+        Some((flag, _)) => Err(CliError::usage(format!("{flag}: {why}"))),
+        None => Ok(()),
+    }
+}
+
 /// The forcing checked: ω finite and positive, a finite.
 fn check_forcing(args: &BasinArgs) -> Result<(), CliError> {
     if !(args.omega.is_finite() && args.omega > 0.0) {
@@ -108,21 +117,18 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         }
         (false, false, false) => {}
     }
-    for (flag, given) in [
-        ("--max-periods", args.max_periods.is_some()),
-        ("--tolerance", args.tolerance.is_some()),
-        ("--entropy-box", args.entropy_box.is_some()),
-        ("--check-step", args.check_step),
-        ("--check-runs", args.check_runs.is_some()),
-        ("--wada-radius", args.wada_radius.is_some()),
-        ("--shocks", args.shocks),
-    ] {
-        if given {
-            return Err(CliError::usage(format!(
-                "{flag}: an option of --attractors (the basins of every attractor)"
-            )));
-        }
-    }
+    refuse_given(
+        &[
+            ("--max-periods", args.max_periods.is_some()),
+            ("--tolerance", args.tolerance.is_some()),
+            ("--entropy-box", args.entropy_box.is_some()),
+            ("--check-step", args.check_step),
+            ("--check-runs", args.check_runs.is_some()),
+            ("--wada-radius", args.wada_radius.is_some()),
+            ("--shocks", args.shocks),
+        ],
+        "an option of --attractors (the basins of every attractor)",
+    )?;
     safe_basin(args)
 }
 

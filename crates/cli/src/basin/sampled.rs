@@ -17,20 +17,17 @@ use crate::models::with_model;
 
 /// Runs `roadchaos basin --attractors FILE --samples N [--seed S]`.
 pub fn run(args: &BasinArgs) -> Result<(), CliError> {
-    for (flag, given) in [
-        ("--plot", args.plot.is_some()),
-        ("--check-step", args.check_step),
-        ("--check-runs", args.check_runs.is_some()),
-        ("--shocks", args.shocks),
-        ("--entropy-box", args.entropy_box.is_some()),
-        ("--wada-radius", args.wada_radius.is_some()),
-    ] {
-        if given {
-            return Err(CliError::usage(format!(
-                "{flag}: not an option of --samples (random states make no grid for maps, boxes, boundaries or kicks)"
-            )));
-        }
-    }
+    super::refuse_given(
+        &[
+            ("--plot", args.plot.is_some()),
+            ("--check-step", args.check_step),
+            ("--check-runs", args.check_runs.is_some()),
+            ("--shocks", args.shocks),
+            ("--entropy-box", args.entropy_box.is_some()),
+            ("--wada-radius", args.wada_radius.is_some()),
+        ],
+        "not an option of --samples (random states make no grid for maps, boxes, boundaries or kicks)",
+    )?;
     super::check_forcing(args)?;
     let [q, p] = args.sample_ranges()?;
     let (mapping, _) = options(args, 1)?;
@@ -41,7 +38,7 @@ pub fn run(args: &BasinArgs) -> Result<(), CliError> {
         seed: args.seed.unwrap_or(1),
     };
     random
-        .draw()
+        .check()
         .map_err(|e| CliError::usage(format!("--samples: {e}")))?;
     let model = args.model.build()?;
     check_memory(

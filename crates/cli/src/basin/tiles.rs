@@ -93,29 +93,26 @@ fn mapping_of(v: &Value) -> Option<Mapping> {
 /// holds it whole and made with these settings, refused if it was made with others (unless
 /// `--overwrite`) or another process holds it.
 pub fn run(args: &BasinArgs) -> Result<(), CliError> {
-    for (flag, given) in [
-        (
-            "--attractors FILE",
-            matches!(args.attractors, Some(Some(_))),
-        ),
-        ("--plot", args.plot.is_some()),
-        ("--check-step", args.check_step),
-        ("--check-runs", args.check_runs.is_some()),
-        ("--shocks", args.shocks),
-        ("--entropy-box", args.entropy_box.is_some()),
-        ("--wada-radius", args.wada_radius.is_some()),
-        ("--along-a", args.along_a.is_some()),
-        ("--along-omega", args.along_omega.is_some()),
-        ("--match-distance", args.match_distance.is_some()),
-        ("--samples", args.samples.is_some()),
-        ("--seed", args.seed.is_some()),
-    ] {
-        if given {
-            return Err(CliError::usage(format!(
-                "{flag}: not an option of a --tile run (the merge writes the table, the map and the measures: roadchaos basin-merge DIR n --plot ... --shocks ...; --check-step maps the whole grid again and runs untiled)"
-            )));
-        }
-    }
+    super::refuse_given(
+        &[
+            (
+                "--attractors FILE",
+                matches!(args.attractors, Some(Some(_))),
+            ),
+            ("--plot", args.plot.is_some()),
+            ("--check-step", args.check_step),
+            ("--check-runs", args.check_runs.is_some()),
+            ("--shocks", args.shocks),
+            ("--entropy-box", args.entropy_box.is_some()),
+            ("--wada-radius", args.wada_radius.is_some()),
+            ("--along-a", args.along_a.is_some()),
+            ("--along-omega", args.along_omega.is_some()),
+            ("--match-distance", args.match_distance.is_some()),
+            ("--samples", args.samples.is_some()),
+            ("--seed", args.seed.is_some()),
+        ],
+        "not an option of a --tile run (the merge writes the table, the map and the measures: roadchaos basin-merge DIR n --plot ... --shocks ...; --check-step maps the whole grid again and runs untiled)",
+    )?;
     let spec = args.tile.as_deref().expect("the --tile mode");
     let (ya, va, _) = super::grid(args)?;
     let (mapping, _) = options(args, ya.count.min(va.count))?;

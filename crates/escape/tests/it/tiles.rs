@@ -9,11 +9,7 @@ use roadchaos_escape::{
     attractor_rows,
 };
 
-fn axis(from: f64, to: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|k| from + (to - from) * k as f64 / (n - 1) as f64)
-        .collect()
-}
+use crate::common::axis;
 
 /// The basins of `osc` on `q0 × p0` from `tiles` tiles of rows, each mapped alone.
 fn tiled(

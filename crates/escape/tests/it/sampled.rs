@@ -2,21 +2,11 @@
 //! sample as they share a fine grid of the same rectangle, within three binomial standard
 //! errors; a seed draws the same states every time; bad ranges and counts are refused.
 
-use roadchaos_escape::problems::DuffingTwinWell;
 use roadchaos_escape::{
     ExperimentError, Label, Mapping, Progress, RandomStates, attractor_basin, sampled_basin,
 };
 
-const TWIN: DuffingTwinWell = DuffingTwinWell {
-    damping: 0.25,
-    bound: 10.0,
-};
-
-fn axis(from: f64, to: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|k| from + (to - from) * (k as f64 + 0.5) / n as f64)
-        .collect()
-}
+use crate::common::{TWIN, cell_centres};
 
 #[test]
 fn random_states_share_the_basins_as_a_grid_does() {
@@ -32,8 +22,8 @@ fn random_states_share_the_basins_as_a_grid_does() {
         &TWIN,
         1.2,
         0.12,
-        &axis(-1.8, 1.8, 48),
-        &axis(-1.2, 1.2, 48),
+        &cell_centres(-1.8, 1.8, 48),
+        &cell_centres(-1.2, 1.2, 48),
         &m,
         &Progress::new(),
     )

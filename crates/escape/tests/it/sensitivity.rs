@@ -2,19 +2,9 @@
 //! boundaries (ω = 1.2, a = 0.25, two period-2 attractors) rounding decides many cells; more
 //! runs at finer steps mark every cell fewer runs did and more.
 
-use roadchaos_escape::problems::DuffingTwinWell;
 use roadchaos_escape::{Mapping, Progress, attractor_basin, final_state_sensitive};
 
-fn axis(from: f64, to: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|k| from + (to - from) * k as f64 / (n - 1) as f64)
-        .collect()
-}
-
-const TWIN: DuffingTwinWell = DuffingTwinWell {
-    damping: 0.25,
-    bound: 10.0,
-};
+use crate::common::{TWIN, axis};
 
 #[test]
 fn more_runs_find_more_sensitive_cells() {

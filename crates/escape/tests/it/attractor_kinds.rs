@@ -2,21 +2,12 @@
 //! forced linear oscillator (−c/2) and of the unforced twin well's bottoms (−δ/2, a focus), and
 //! a positive exponent for the twin well's chaotic attractor at a = 0.3.
 
-use roadchaos_escape::problems::{DuffingTwinWell, ForcedLinear};
+use roadchaos_escape::problems::ForcedLinear;
 use roadchaos_escape::{
     AttractorKind, CHAOTIC_LYAPUNOV, Label, Mapping, Progress, attractor_basin,
 };
 
-fn axis(from: f64, to: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|k| from + (to - from) * k as f64 / (n - 1) as f64)
-        .collect()
-}
-
-const TWIN: DuffingTwinWell = DuffingTwinWell {
-    damping: 0.25,
-    bound: 10.0,
-};
+use crate::common::{TWIN, axis};
 
 #[test]
 fn periodic_exponents_are_the_closed_forms() {

@@ -3,21 +3,11 @@
 //! kick found by rays and bisection against the nearest cell of another label, and, unforced,
 //! against the energy it must lift the state over the barrier with.
 
-use roadchaos_escape::problems::DuffingTwinWell;
 use roadchaos_escape::{
     AttractorBasin, Label, Mapping, Progress, ShockSearch, attractor_basin, minimal_fatal_shock,
 };
 
-const TWIN: DuffingTwinWell = DuffingTwinWell {
-    damping: 0.25,
-    bound: 10.0,
-};
-
-fn axis(from: f64, to: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|k| from + (to - from) * k as f64 / (n - 1) as f64)
-        .collect()
-}
+use crate::common::{TWIN, axis};
 
 /// The distance from the attractor's points to the nearest cell centre of another label.
 fn nearest_other_cell(b: &AttractorBasin<2>, k: usize) -> f64 {

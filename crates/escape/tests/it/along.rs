@@ -5,11 +5,7 @@
 use roadchaos_escape::problems::{DuffingTwinWell, ForcedLinear};
 use roadchaos_escape::{FractionsAlong, Mapping, Progress, fractions_along};
 
-fn axis(from: f64, to: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|k| from + (to - from) * k as f64 / (n - 1) as f64)
-        .collect()
-}
+use crate::common::axis;
 
 /// Every forcing's shares (its tracks' and the escaped cells') add up to one.
 fn shares_add_up<const N: usize>(f: &FractionsAlong<N>) {

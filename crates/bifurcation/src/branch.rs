@@ -100,3 +100,90 @@ pub struct Special {
     /// It lies between `points[after]` and `points[after + 1]` of its branch.
     pub after: usize,
 }
+
+impl Branch {
+    /// Cuts the branch to the parameter range `[lo, hi]`: a continuation that leaves the range
+    /// ends on a point past it, which is dropped with the special points past it. Returns
+    /// whether the branch had left the range (`false`: it stopped inside, short of its end —
+    /// by [`Settings::max_points`](crate::Settings::max_points), say).
+    pub fn clip_to(&mut self, lo: f64, hi: f64) -> bool {
+        let inside = |l: f64| (lo..=hi).contains(&l);
+        if self.points.len() > 1 && self.points.last().is_some_and(|p| !inside(p.lambda)) {
+            self.points.pop();
+            self.special.retain(|s| inside(s.point.lambda));
+            return true;
+        }
+        false
+    }
+
+    /// The `n`-th special point of `kind` along the branch, counted from 1, and how many of
+    /// that kind the branch has.
+    pub fn nth_special(&self, kind: Kind, n: usize) -> (Option<&Special>, usize) {
+        let mut of_kind = self.special.iter().filter(|s| s.kind == kind);
+        let count = of_kind.clone().count();
+        (n.checked_sub(1).and_then(|i| of_kind.nth(i)), count)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn point(lambda: f64) -> Point {
+        Point {
+            lambda,
+            x: vec![0.0],
+            multipliers: vec![],
+            stable: true,
+            arclength: lambda,
+            tangent: vec![0.0, 1.0],
+        }
+    }
+
+    fn branch(lambdas: &[f64], special: &[(Kind, f64, usize)]) -> Branch {
+        Branch {
+            points: lambdas.iter().map(|&l| point(l)).collect(),
+            special: special
+                .iter()
+                .map(|&(kind, l, after)| Special {
+                    kind,
+                    point: point(l),
+                    after,
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn clipping_drops_the_point_past_the_range_and_the_special_points_there() {
+        let special = [
+            (Kind::Fold, 0.3, 0),
+            (Kind::PeriodDoubling, 0.7, 1),
+            (Kind::PeriodDoubling, 1.1, 1),
+        ];
+        let mut b = branch(&[0.0, 0.5, 1.2], &special);
+        assert!(b.clip_to(0.0, 1.0));
+        assert_eq!(b.points.len(), 2);
+        assert_eq!(b.special.len(), 2);
+        let mut short = branch(&[0.0, 0.5, 0.9], &special);
+        assert!(!short.clip_to(0.0, 1.0));
+        assert_eq!(short, branch(&[0.0, 0.5, 0.9], &special));
+    }
+
+    #[test]
+    fn special_points_are_counted_from_one_by_kind() {
+        let b = branch(
+            &[0.0, 1.0],
+            &[
+                (Kind::PeriodDoubling, 0.2, 0),
+                (Kind::Fold, 0.3, 0),
+                (Kind::PeriodDoubling, 0.4, 0),
+            ],
+        );
+        let (second, count) = b.nth_special(Kind::PeriodDoubling, 2);
+        assert_eq!((second.map(|s| s.point.lambda), count), (Some(0.4), 2));
+        assert_eq!(b.nth_special(Kind::PeriodDoubling, 0).0, None);
+        assert_eq!(b.nth_special(Kind::PeriodDoubling, 3).0, None);
+        assert_eq!(b.nth_special(Kind::BranchPoint, 1), (None, 0));
+    }
+}

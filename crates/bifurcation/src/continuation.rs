@@ -9,8 +9,11 @@
 //! difference. The step grows after easy corrections and shrinks after hard ones; a failed
 //! correction halves it, down to `ds_min`.
 
+use std::ops::ControlFlow;
+
 use crate::BifurcationError;
 use crate::branch::{Branch, Point};
+
 use crate::detect::locate_between;
 use crate::newton::{correct, corrector, dot, first_tangent, normalise, point};
 use crate::problem::ZeroProblem;
@@ -31,18 +34,22 @@ pub fn continuation<P: ZeroProblem>(
     direction: f64,
     settings: &Settings,
 ) -> Result<Branch, BifurcationError> {
-    continuation_observed(p, x0, lambda0, direction, settings, &|_| {})
+    continuation_observed(p, x0, lambda0, direction, settings, &|_| {
+        ControlFlow::Continue(())
+    })
 }
 
 /// [`continuation`], calling `observe` with every point as it is added (for a progress bar:
-/// the observer may run on another thread than the one that reads what it records).
+/// the observer may run on another thread than the one that reads what it records). An
+/// observer that returns [`ControlFlow::Break`] stops the continuation, which then ends in
+/// [`BifurcationError::Cancelled`] (Ctrl-C in an interactive session).
 pub fn continuation_observed<P: ZeroProblem>(
     p: &P,
     x0: &[f64],
     lambda0: f64,
     direction: f64,
     settings: &Settings,
-    observe: &(dyn Fn(&Point) + Sync),
+    observe: &Observer<'_>,
 ) -> Result<Branch, BifurcationError> {
     settings.check()?;
     let x = correct(p, x0, lambda0, settings)?;
@@ -83,16 +90,21 @@ pub fn continuation_from<P: ZeroProblem>(
         t1
     };
     let start = point(p, z, t1, 0.0)?;
-    follow(p, start, settings, &|_| {})
+    follow(p, start, settings, &|_| ControlFlow::Continue(()))
 }
+
+/// What [`continuation_observed`] calls with each new point: `Break` stops the continuation.
+pub type Observer<'a> = dyn Fn(&Point) -> ControlFlow<()> + Sync + 'a;
 
 fn follow<P: ZeroProblem>(
     p: &P,
     start: Point,
     settings: &Settings,
-    observe: &(dyn Fn(&Point) + Sync),
+    observe: &Observer<'_>,
 ) -> Result<Branch, BifurcationError> {
-    observe(&start);
+    if observe(&start).is_break() {
+        return Err(BifurcationError::Cancelled);
+    }
     let w = p.weight();
     let mut branch = Branch {
         points: vec![start],
@@ -126,7 +138,9 @@ fn follow<P: ZeroProblem>(
                             branch.special.push(s);
                         }
                     }
-                    observe(&next);
+                    if observe(&next).is_break() {
+                        return Err(BifurcationError::Cancelled);
+                    }
                     branch.points.push(next);
                     if settings.stop_at_special && !branch.special.is_empty() {
                         break;

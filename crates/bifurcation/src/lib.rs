@@ -65,7 +65,7 @@ mod shooting;
 mod switch;
 
 pub use branch::{Branch, Kind, Point, Special};
-pub use continuation::{continuation, continuation_from, continuation_observed};
+pub use continuation::{Observer, continuation, continuation_from, continuation_observed};
 pub use curves::{Curve, curve_continuation};
 pub use diagram::{
     Diagram, DiagramSettings, Loss, MAX_STEPS_PER_PERIOD, MAX_VALUE_STEPS, Sweep, attractor_lost,

@@ -109,7 +109,10 @@ pub fn lyapunov_spectrum<S: Jacobian<N>, const N: usize, const A: usize>(
         z = var.with_matrix(&Variational::<S, N, A>::state(&z), &columns);
         t = t1;
     }
-    let exponents: Vec<f64> = sums.iter().map(|s| s / accumulated).collect();
+    let mut exponents: Vec<f64> = sums.iter().map(|s| s / accumulated).collect();
+    // the QR columns' order is the exponents' only in the limit: two close exponents (a
+    // focus's pair) may come out swapped over a finite time
+    exponents.sort_by(|p, q| q.total_cmp(p));
     Ok(Spectrum {
         kaplan_yorke: kaplan_yorke(&exponents),
         exponents,

@@ -27,6 +27,47 @@ impl Jacobian<3> for Lorenz {
     }
 }
 
+/// A stable focus `x'' + 0.2 x' + x = 0` beside a node `z' = -z`: exponents -0.1, -0.1 (the
+/// focus's pair, equal in the limit, apart over a finite time) and -1, reported largest first.
+struct FocusAndNode;
+
+impl System<3> for FocusAndNode {
+    fn rhs(&self, _t: f64, s: &[f64; 3], d: &mut [f64; 3]) {
+        d[0] = s[1];
+        d[1] = -s[0] - 0.2 * s[1];
+        d[2] = -s[2];
+    }
+}
+
+impl Jacobian<3> for FocusAndNode {
+    fn jacobian(&self, _t: f64, _s: &[f64; 3], j: &mut [[f64; 3]; 3]) {
+        *j = [[0.0, 1.0, 0.0], [-1.0, -0.2, 0.0], [0.0, 0.0, -1.0]];
+    }
+}
+
+#[test]
+fn spectrum_sorted_largest_first_where_the_columns_swap() {
+    // run lengths that end at different phases of the focus's rotation: over some of them the
+    // first QR column has stretched less than the second
+    for duration in [20.0, 31.7, 45.2, 58.9, 73.3] {
+        let s = LyapunovSettings {
+            transient: 0.0,
+            duration,
+            renormalise_every: 1.3,
+            tolerance: 1e-10,
+        };
+        let sp = lyapunov_spectrum::<_, 3, 12>(&FocusAndNode, 0.0, [1.0, 0.0, 1.0], &s).unwrap();
+        let l = &sp.exponents;
+        assert!(l.windows(2).all(|w| w[0] >= w[1]), "T = {duration}: {l:?}");
+        assert!(
+            (l[0] + 0.1).abs() < 0.05 && (l[1] + 0.1).abs() < 0.05,
+            "{l:?}"
+        );
+        assert!((l[2] + 1.0).abs() < 0.05, "{l:?}");
+        assert!((sp.sum() + 1.2).abs() < 1e-6, "{}", sp.sum());
+    }
+}
+
 /// The Lorenz system's largest exponent is 0.9056 (Sprott's tabulated value); within 2 %.
 #[test]
 fn lorenz_exponent() {

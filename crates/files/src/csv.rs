@@ -46,6 +46,18 @@ impl<'a> From<&'a str> for Cell<'a> {
     }
 }
 
+/// One column of a [`Csv`] typed as `pandas.read_csv` reads it ([`Csv::columns`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Column {
+    /// Every cell an integer.
+    Int(Vec<i64>),
+    /// Numbers with their full precision (not the text's ten decimals), NaN in an empty cell;
+    /// a column of integers with an empty cell is one too, as pandas reads it.
+    Float(Vec<f64>),
+    /// Labels (a category, a name), `None` in an empty cell.
+    Label(Vec<Option<String>>),
+}
+
 /// A CSV table: the header, then rows.
 #[derive(Debug, Clone)]
 pub struct Csv {
@@ -127,6 +139,43 @@ impl Csv {
         self.rows
     }
 
+    /// The column headers.
+    pub fn header(&self) -> &[String] {
+        &self.header
+    }
+
+    /// The table as columns, each typed as `pandas.read_csv` reads the text (integers, numbers,
+    /// labels) but with every number's full precision: the same table in memory as on disk,
+    /// for callers that hand tables on without a file (the Python package).
+    pub fn columns(&self) -> Vec<Column> {
+        let mut tokens: Vec<Vec<&str>> = vec![Vec::with_capacity(self.rows); self.header.len()];
+        for line in self.text.lines().skip(1) {
+            for (c, token) in line.split(',').enumerate() {
+                tokens[c].push(token);
+            }
+        }
+        tokens
+            .iter()
+            .enumerate()
+            .map(|(c, cells)| {
+                let given = cells.iter().filter(|t| !t.is_empty());
+                if given.clone().all(|t| t.parse::<i64>().is_ok()) {
+                    if cells.iter().all(|t| !t.is_empty()) {
+                        return Column::Int(cells.iter().map(|t| t.parse().unwrap_or(0)).collect());
+                    }
+                } else if !given.clone().all(|t| t.parse::<f64>().is_ok()) {
+                    return Column::Label(
+                        cells
+                            .iter()
+                            .map(|t| (!t.is_empty()).then(|| (*t).to_owned()))
+                            .collect(),
+                    );
+                }
+                Column::Float((0..cells.len()).map(|r| self.values[r][c]).collect())
+            })
+            .collect()
+    }
+
     /// The table's text.
     pub fn text(&self) -> &str {
         &self.text
@@ -173,6 +222,38 @@ mod tests {
         );
         assert_eq!(c.rows(), 2);
         assert!(c.values[0][2].is_nan() && c.values[0][1].to_bits() == 3.0f64.to_bits());
+    }
+
+    #[test]
+    fn columns_are_typed_as_pandas_reads_them_with_full_precision() {
+        let mut c = Csv::new(&["x [m]", "n", "class", "k", "t [s]"]);
+        let third = 1.0 / 3.0;
+        c.cells(&[
+            Cell::Float(third),
+            Cell::Int(3),
+            Cell::Label("periodic"),
+            Cell::Int(1),
+            Cell::Missing,
+        ]);
+        c.cells(&[
+            Cell::Float(2.0),
+            Cell::Int(-4),
+            Cell::Missing,
+            Cell::Missing,
+            Cell::Float(0.5),
+        ]);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let columns = c.columns();
+        assert_eq!(columns[0], Column::Float(vec![third, 2.0]));
+        assert_eq!(columns[1], Column::Int(vec![3, -4]));
+        assert_eq!(
+            columns[2],
+            Column::Label(vec![Some("periodic".into()), None])
+        );
+        // an integer column with an empty cell reads as numbers with NaN, as in pandas
+        assert!(matches!(&columns[3], Column::Float(v) if bits(v) == bits(&[1.0, f64::NAN])));
+        assert!(matches!(&columns[4], Column::Float(v) if bits(v) == bits(&[f64::NAN, 0.5])));
+        assert_eq!(c.header()[2], "class");
     }
 
     #[test]

@@ -6,10 +6,12 @@
 //! - [`read_table`] and [`read_records`]: the one table reader (on the `csv` crate), which
 //!   never guesses in silence and names the file's own line and column in every error;
 //!   [`read_data`] also reads NumPy `.npy` arrays and gzip-compressed input.
-//! - [`Csv`] and [`Cell`]: tables with typed cells in one fixed format.
+//! - [`Csv`] and [`Cell`]: tables with typed cells in one fixed format, read back as
+//!   [`Column`]s by the Python package.
 //! - [`sweep_table`], [`basin_table`], [`simulation_table`]: one formatter per kind of row of
 //!   the experiments of `roadchaos-escape`; [`branch_table`] and [`diagram_table`]: the
-//!   branches and diagrams of `roadchaos-bifurcation`.
+//!   branches and diagrams of `roadchaos-bifurcation`; [`NetworkResult`]: a recurrence
+//!   network's measures and nodes.
 //! - [`plot`]: SVG plots sized for a slide (series, rasters of classes, the experiments' maps).
 //! - [`write_json`]: the JSON sidecars; [`recurrence_png`]: recurrence plots; [`sha256_hex`]:
 //!   the digests of manifests and tiles.
@@ -22,6 +24,7 @@ mod csv;
 mod data;
 mod digest;
 mod json;
+mod network_record;
 mod output;
 pub mod plot;
 mod png;
@@ -32,10 +35,11 @@ pub use attractor_tables::{
     attractor_label_table, attractor_name, attractor_table, fractions_along_table,
     sampled_label_table, track_name, tracks_table,
 };
-pub use csv::{Cell, Csv};
+pub use csv::{Cell, Column, Csv};
 pub use data::read_data;
 pub use digest::sha256_hex;
 pub use json::{json_text, write_json};
+pub use network_record::NetworkResult;
 pub use output::{OutputError, OutputId, Outputs, remove_staged_copies, write_atomic};
 pub use png::recurrence_png;
 pub use read::{
@@ -45,6 +49,6 @@ pub use read::{
 pub use tables::{
     DRIVE_COLUMNS, ESCAPE_MAP_COLUMNS, ROAD_COLUMNS, SWEEP_COLUMNS, basin_table,
     basin_table_memory, branch_table, diagram_table, diagram_table_memory, drive_table,
-    escape_map_columns_doc, escape_map_row_statistics, escape_map_table, road_table,
+    escape_map_columns_doc, escape_map_row_statistics, escape_map_table, ride_summary, road_table,
     simulation_table, sweep_columns_doc, sweep_row_outcome, sweep_table, sweep_table_memory,
 };

@@ -2,7 +2,7 @@
 //! alike.
 
 use roadchaos_bifurcation::{Branch, Diagram, Point};
-use roadchaos_drive::{DriveResponse, EscapeMapCell};
+use roadchaos_drive::{DriveResponse, DriveSummary, EscapeMapCell};
 #[cfg(doc)]
 use roadchaos_escape::EnsembleEscape;
 use roadchaos_escape::{Basin, Outcome, Simulation, SweepPoint};
@@ -280,6 +280,26 @@ pub fn diagram_table<const N: usize>(
         }
     }
     csv
+}
+
+/// The ride numbers of a drive in SI units, keyed with their units: what `roadchaos ride`
+/// prints and records, and the Python package's `ride()` returns.
+pub fn ride_summary(s: &DriveSummary) -> Value {
+    json!({
+        "weighted_rms_acceleration [m/s^2]": s.comfort.rms,
+        "vibration_dose_value [m/s^1.75]": s.comfort.vdv,
+        "crest_factor [1]": s.comfort.crest_factor,
+        "duration [s]": s.comfort.duration,
+        "body_acceleration_rms [m/s^2]": s.body_acceleration_rms,
+        "suspension_travel_rms [m]": s.travel_rms,
+        "suspension_travel_peak [m]": s.travel_peak,
+        "relative_tyre_load_rms [1]": s.tyre_load_rms,
+        "relative_tyre_load_min [1]": s.tyre_load_min,
+        "unloaded_fraction [1]": s.unloaded_fraction,
+        "escaped": s.escape.is_some(),
+        "escape_time [s]": s.escape.map(|e| e.time),
+        "escape_distance [m]": s.escape.map(|e| e.distance),
+    })
 }
 
 /// The columns of a road table (see [`road_table`]).

@@ -6,7 +6,7 @@ use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
 
-use crate::experiments::{Model, model, positive, with_model};
+use crate::model::{Model, model, positive, with_model};
 use crate::options::Options;
 use crate::run::{Failure, bad, interruptible};
 

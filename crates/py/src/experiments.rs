@@ -7,135 +7,16 @@
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
+use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
 use roadchaos_escape::{Oscillator, RunLength, Sampling, Settling, Solver, SweepPoint, simulate};
-use roadchaos_model::{HelmholtzThompson, QuarterCarOscillator, Variant, presets};
-use roadchaos_modelfile::{ModelFile, SizedOscillator};
+use roadchaos_model::{Variant, presets};
 
+use crate::model::{Model, model, positive, with_model, with_sizes};
 use crate::options::Options;
 use crate::run::{Failure, bad, interruptible};
 
 /// The most samples `simulate` returns (as the command line: about 2 GB of CSV there).
 const MAX_SAMPLES: f64 = 2e7;
-
-/// A built oscillator, one arm per model (a model file's by its number of states).
-pub(crate) enum Model {
-    QuarterCar(QuarterCarOscillator),
-    Helmholtz(HelmholtzThompson),
-    File(SizedOscillator),
-}
-
-/// Runs `$body` with `$osc` bound to the model's oscillator, whatever its state size.
-macro_rules! with_model {
-    ($model:expr, $osc:ident => $body:expr) => {
-        match $model {
-            Model::QuarterCar(ref $osc) => $body,
-            Model::Helmholtz(ref $osc) => $body,
-            Model::File(roadchaos_modelfile::SizedOscillator::Two(ref $osc)) => $body,
-            Model::File(roadchaos_modelfile::SizedOscillator::Three(ref $osc)) => $body,
-            Model::File(roadchaos_modelfile::SizedOscillator::Four(ref $osc)) => $body,
-        }
-    };
-}
-pub(crate) use with_model;
-
-/// `model=` (`quarter-car`, `helmholtz`, or the path of a model file), `model_text=` (a model
-/// file's text), `parameters=` (a model file's parameters by name, as `--set`), `variant=`
-/// (`printed`, `derived`: which Eq. 8) and `beta=` (Helmholtz-Thompson's damping).
-pub(crate) fn model(o: &mut Options<'_>) -> PyResult<Model> {
-    let path: Option<std::path::PathBuf> = o.get(
-        "model",
-        "\"quarter-car\", \"helmholtz\" or the path of a model file",
-    )?;
-    let text: Option<String> = o.get("model_text", "the text of a model file (TOML)")?;
-    let parameters: Option<std::collections::BTreeMap<String, f64>> =
-        o.get("parameters", "a dict of parameter names and numbers")?;
-    let variant = match o.choice("variant", &["printed", "derived"], 0)? {
-        0 => Variant::AsPrinted,
-        _ => Variant::Derived,
-    };
-    let beta: Option<f64> = o.get("beta", "a number")?;
-    let builtin = path
-        .as_ref()
-        .and_then(|p| p.to_str())
-        .filter(|p| ["quarter-car", "helmholtz"].contains(p));
-    let file = match (&path, text, builtin) {
-        (Some(_), Some(_), _) => {
-            return Err(bad(
-                "model_text",
-                "...",
-                "give model= or model_text=, not both",
-            ));
-        }
-        (_, Some(t), _) => Some(("model_text", t)),
-        (Some(p), None, None) => {
-            let t =
-                std::fs::read_to_string(p).map_err(|e| bad("model", p.display().to_string(), e))?;
-            Some(("model", t))
-        }
-        _ => None,
-    };
-    let Some((key, text)) = file else {
-        if parameters.is_some() {
-            return Err(bad(
-                "parameters",
-                "{...}",
-                "a model file's; the built-in models take beta= or variant=",
-            ));
-        }
-        return match builtin {
-            Some("helmholtz") => {
-                let beta = beta.unwrap_or(0.1);
-                HelmholtzThompson::new(beta)
-                    .map(Model::Helmholtz)
-                    .map_err(|e| bad("beta", beta, e))
-            }
-            _ => QuarterCarOscillator::new(presets::PAPER, variant)
-                .map(Model::QuarterCar)
-                .map_err(|e| bad("model", "quarter-car", e)),
-        };
-    };
-    if let Some(b) = beta {
-        return Err(bad(
-            "beta",
-            b,
-            "Helmholtz-Thompson's damping; a model file's parameters are set with parameters=",
-        ));
-    }
-    let shown = path
-        .as_ref()
-        .map_or_else(|| "<text>".to_owned(), |p| p.display().to_string());
-    let file = ModelFile::parse(&text).map_err(|e| bad(key, &shown, e))?;
-    let overrides: Vec<(&str, f64)> = parameters
-        .iter()
-        .flatten()
-        .map(|(k, v)| (k.as_str(), *v))
-        .collect();
-    if !SizedOscillator::STATES.contains(&file.dimension()) {
-        return Err(bad(
-            key,
-            &shown,
-            format!(
-                "{} states; model files of {} to {} states run here",
-                file.dimension(),
-                SizedOscillator::STATES.start(),
-                SizedOscillator::STATES.end()
-            ),
-        ));
-    }
-    // the defaults passed the file's checks: what fails now is parameters='s
-    SizedOscillator::new(&file, &overrides)
-        .map(Model::File)
-        .map_err(|e| bad("parameters", "{...}", e.message))
-}
-
-/// A number option that must be finite and > 0.
-pub(crate) fn positive(o: &mut Options<'_>, key: &'static str, default: f64) -> PyResult<f64> {
-    let v = o.or(key, "a number", default)?;
-    if !(v.is_finite() && v > 0.0) {
-        return Err(bad(key, v, "must be finite and > 0"));
-    }
-    Ok(v)
-}
 
 /// A float column with NaN where the value does not exist.
 fn column<'py>(py: Python<'py>, v: impl Iterator<Item = Option<f64>>) -> Bound<'py, PyArray1<f64>> {
@@ -175,7 +56,19 @@ pub(crate) fn simulate_py<'py>(
     let dt = positive(&mut o, "dt", 0.00418)?;
     let duration = positive(&mut o, "duration", 100.0)?;
     let transient: f64 = o.or("transient", "a number", 0.0)?;
+    let spectrum = o.flag("spectrum")?;
     o.finish()?;
+    let rtol = match solver {
+        Solver::Dop853 { rtol, .. } | Solver::Dopri5 { rtol, .. } => Some(rtol),
+        Solver::Rk4 { .. } => None,
+    };
+    if spectrum && rtol.is_none() {
+        return Err(bad(
+            "spectrum",
+            true,
+            "the variational equations are integrated by DOP853 at rtol; give solver='dop853' or 'dopri5'",
+        ));
+    }
     if !(omega.is_finite() && omega > 0.0) {
         return Err(bad("omega", omega, "must be finite and > 0"));
     }
@@ -229,8 +122,69 @@ pub(crate) fn simulate_py<'py>(
         d.set_item("escaped_at", run.escaped_at)?;
         d.set_item("steps", run.steps)?;
         d.set_item("initial", start.to_vec())?;
+        Ok::<_, PyErr>((d, start.to_vec(), run.escaped_at.is_none()))
+    })
+    .and_then(|(d, start, stayed)| {
+        if let (true, Some(rtol)) = (spectrum, rtol) {
+            let at = Forcing {
+                omega,
+                a,
+                transient,
+                duration,
+                rtol,
+            };
+            let s = if stayed {
+                Some(with_sizes!(m, spectrum_of(py, &at, &start))?)
+            } else {
+                None
+            };
+            d.set_item("lyapunov_spectrum", s)?;
+        }
         Ok(d)
     })
+}
+
+/// Where and how long `simulate(spectrum=True)` averages the Lyapunov spectrum.
+struct Forcing {
+    omega: f64,
+    a: f64,
+    transient: f64,
+    duration: f64,
+    rtol: f64,
+}
+
+/// The Lyapunov spectrum of the orbit from `start` (as `roadchaos simulate --spectrum`): a
+/// dict of `exponents` (1/time, largest first), `kaplan_yorke_dimension`, `sum` and
+/// `averaged_over` (time).
+fn spectrum_of<'py, O, const N: usize, const M: usize, const A: usize>(
+    osc: &O,
+    py: Python<'py>,
+    at: &Forcing,
+    start: &[f64],
+) -> PyResult<Bound<'py, PyDict>>
+where
+    O: Oscillator<N, M>,
+{
+    let settings = LyapunovSettings {
+        transient: at.transient,
+        duration: at.duration,
+        renormalise_every: std::f64::consts::TAU / at.omega,
+        tolerance: at.rtol,
+    };
+    let initial: [f64; N] = start
+        .try_into()
+        .map_err(|_| bad("initial", start.len(), "components of the model's state"))?;
+    let single = osc.single(at.omega, at.a);
+    let s = interruptible(py, None, |_| {
+        lyapunov_spectrum::<_, N, A>(&single, 0.0, initial, &settings)
+            .map_err(|e| Failure::Computation(format!("spectrum=True at rtol={}: {e}", at.rtol)))
+    })?;
+    let d = PyDict::new(py);
+    d.set_item("exponents", s.exponents.to_vec())?;
+    d.set_item("kaplan_yorke_dimension", s.kaplan_yorke)?;
+    d.set_item("sum", s.sum())?;
+    d.set_item("averaged_over", s.time)?;
+    Ok(d)
 }
 
 /// Rows of ω per block of a sweep: signals are handled between blocks (a block's work units

@@ -5,11 +5,11 @@
 
 use numpy::ndarray::{ArrayViewD, Axis};
 use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::IntoPyDict;
 use roadchaos_rqa::Points;
 
+use crate::errors::{InvalidArgument, InvalidType};
 use crate::run::{Failure, bad};
 
 /// The embedding of a 1-D series.
@@ -43,7 +43,7 @@ pub(crate) fn as_float64<'py>(name: &str, x: &Bound<'py, PyAny>) -> PyResult<Bou
     PyModule::import(py, "numpy")?
         .getattr("asarray")?
         .call((x,), Some(&[("dtype", "float64")].into_py_dict(py)?))
-        .map_err(|err| PyTypeError::new_err(format!("{name}: not an array of numbers ({err})")))
+        .map_err(|err| InvalidType::new_err(format!("{name}: not an array of numbers ({err})")))
 }
 
 /// Points from an array view of any element type that widens to `f64`.
@@ -78,7 +78,7 @@ fn from_view<T: Copy + Into<f64>>(
             Points::from_columns(columns)
         }
         k => {
-            return Err(PyValueError::new_err(format!(
+            return Err(InvalidArgument::new_err(format!(
                 "{name}: an array of shape {:?} has {k} dimensions: give a 1-D series or a 2-D array of points, one per row",
                 view.shape()
             )));

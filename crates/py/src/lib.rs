@@ -4,19 +4,31 @@
 //!
 //! - [`analysis`] holds `rqa`, `cross_rqa`, `joint_rqa`, `windowed_rqa`, `recurrence_rates`,
 //!   `epsilon_for_recurrence_rate`, `recurrence_matrix`;
-//! - [`significance`] holds `surrogate_test`;
+//! - [`significance`] holds `surrogate_test`, [`embedding`] `embedding`, [`network`]
+//!   `recurrence_network`;
 //! - [`experiments`] holds `simulate`, `sweep`, `basin`, `melnikov_critical`;
-//! - [`attractors`] holds `attractor_basin` and `fractions_along`.
-//! - [`input`]: NumPy arrays to the engine's points; [`options`]: keyword options, checked by
+//! - [`attractors`] holds `attractor_basin` and `fractions_along`;
+//! - [`bifurcation`] holds `continuation`, [`diagram`] `bifurcation_diagram`;
+//! - [`roads`] holds `ride` and `escape_map`.
+//! - [`tables`]: the command line's tables as dicts of columns.
+//! - [`model`]: `model=` and the macros over the models' sizes; [`errors`]: the exceptions (`roadchaos.errors`) raised by name; [`input`]: NumPy arrays to the engine's points; [`options`]: keyword options, checked by
 //!   name; [`run`]: long calls without the GIL, interrupted by Ctrl-C, on `threads` threads.
 
 mod analysis;
 mod attractors;
+mod bifurcation;
+mod diagram;
+mod embedding;
+mod errors;
 mod experiments;
 mod input;
+mod model;
+mod network;
 mod options;
+mod roads;
 mod run;
 mod significance;
+mod tables;
 
 use pyo3::prelude::*;
 
@@ -31,12 +43,18 @@ fn _roadchaos(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analysis::epsilon_for_recurrence_rate, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::recurrence_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(significance::surrogate_test, m)?)?;
+    m.add_function(wrap_pyfunction!(embedding::embedding, m)?)?;
+    m.add_function(wrap_pyfunction!(network::recurrence_network, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::simulate_py, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::basin, m)?)?;
     m.add_function(wrap_pyfunction!(attractors::attractor_basin, m)?)?;
     m.add_function(wrap_pyfunction!(attractors::fractions_along, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::melnikov_critical, m)?)?;
+    m.add_function(wrap_pyfunction!(bifurcation::continuation, m)?)?;
+    m.add_function(wrap_pyfunction!(diagram::bifurcation_diagram, m)?)?;
+    m.add_function(wrap_pyfunction!(roads::ride, m)?)?;
+    m.add_function(wrap_pyfunction!(roads::escape_map, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

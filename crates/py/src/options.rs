@@ -4,11 +4,11 @@
 
 use std::collections::BTreeSet;
 
-use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
 use roadchaos_rqa::{Border, Comparison, EntropyLines, Norm, Profile, Settings, Threshold};
 
+use crate::errors::InvalidType;
 use crate::input::Embedding;
 use crate::run::bad;
 
@@ -102,7 +102,7 @@ impl<'py> Options<'py> {
             return Ok(());
         }
         let known: Vec<&str> = self.read.iter().copied().collect();
-        Err(PyTypeError::new_err(format!(
+        Err(InvalidType::new_err(format!(
             "{}() got unexpected keyword argument{} {}; its options are {}",
             self.function,
             if unknown.len() == 1 { "" } else { "s" },
@@ -165,7 +165,7 @@ pub(crate) fn threshold(o: &mut Options<'_>, keys: [&'static str; 4]) -> PyResul
     }
     let [(i, key, v)] = given[..] else {
         return Err(if given.is_empty() {
-            PyTypeError::new_err(format!(
+            InvalidType::new_err(format!(
                 "give a threshold: {}",
                 keys.iter()
                     .map(|k| format!("{k}="))
@@ -173,7 +173,7 @@ pub(crate) fn threshold(o: &mut Options<'_>, keys: [&'static str; 4]) -> PyResul
                     .join(", ")
             ))
         } else {
-            PyTypeError::new_err(format!(
+            InvalidType::new_err(format!(
                 "{}: give one threshold rule",
                 given
                     .iter()

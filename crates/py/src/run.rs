@@ -6,9 +6,10 @@
 use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::Duration;
 
-use pyo3::exceptions::{PyMemoryError, PyValueError};
 use pyo3::prelude::*;
 use roadchaos_rqa::{Progress, RqaError};
+
+use crate::errors::{ComputationFailed, InvalidArgument, TooMuchMemory};
 
 /// How often the waiting thread looks for a signal.
 const SIGNAL_POLL: Duration = Duration::from_millis(50);
@@ -20,6 +21,8 @@ pub(crate) enum Failure {
     Value(String),
     /// More memory than allowed (`MemoryError`).
     Memory(String),
+    /// Valid arguments, no answer (`RuntimeError`): a continuation that does not converge.
+    Computation(String),
     /// Stopped by [`Progress::cancel`]: the signal's own exception is raised instead.
     Cancelled,
 }
@@ -52,17 +55,18 @@ impl From<roadchaos_melnikov::MelnikovError> for Failure {
 impl From<Failure> for PyErr {
     fn from(f: Failure) -> Self {
         match f {
-            Failure::Value(m) => PyValueError::new_err(m),
-            Failure::Memory(m) => PyMemoryError::new_err(m),
+            Failure::Value(m) => InvalidArgument::new_err(m),
+            Failure::Memory(m) => TooMuchMemory::new_err(m),
+            Failure::Computation(m) => ComputationFailed::new_err(m),
             // only reached when the work cancelled itself, which no caller does
-            Failure::Cancelled => PyValueError::new_err("cancelled"),
+            Failure::Cancelled => ComputationFailed::new_err("cancelled"),
         }
     }
 }
 
-/// A `ValueError` naming the argument as Python would show it: `f"{name}={value!r}: {why}"`.
+/// An `InvalidArgument` (a `ValueError`) naming the argument as Python would show it: `f"{name}={value!r}: {why}"`.
 pub(crate) fn bad(name: &str, value: impl Shown, why: impl std::fmt::Display) -> PyErr {
-    PyValueError::new_err(format!("{name}={}: {why}", value.shown()))
+    InvalidArgument::new_err(format!("{name}={}: {why}", value.shown()))
 }
 
 /// A value as Python's `repr()` writes it (`nan`, `True`, `'text'`, `(1, 2)`), for messages.
@@ -124,7 +128,7 @@ impl<T: Shown> Shown for &T {
     }
 }
 
-impl Shown for Vec<f64> {
+impl<T: Shown> Shown for Vec<T> {
     fn shown(&self) -> String {
         let items: Vec<String> = self.iter().map(Shown::shown).collect();
         format!("[{}]", items.join(", "))
@@ -185,7 +189,7 @@ where
                 }
                 // the worker panicked: the scope re-raises its panic (a PanicException)
                 Err(RecvTimeoutError::Disconnected) => {
-                    return Err(PyValueError::new_err("the computation failed"));
+                    return Err(ComputationFailed::new_err("the computation failed"));
                 }
             }
         }

@@ -60,3 +60,45 @@ def ar1():
     for i in range(1, len(x)):
         x[i] = 0.9 * x[i - 1] + rng.standard_normal()
     return x.astype(np.float32).astype(np.float64)
+
+
+@pytest.fixture(scope="session")
+def cli():
+    """Runs the command line ``roadchaos`` (``ROADCHAOS_CLI``: its path; .ci/run sets it to the
+    binary its tests built) and returns its stdout; skips where it is not set."""
+    import os
+    import subprocess
+
+    path = os.environ.get("ROADCHAOS_CLI")
+    if not path:
+        pytest.skip("ROADCHAOS_CLI is not set: the comparison with the command line needs its binary")
+
+    def run(*args):
+        done = subprocess.run([path, *map(str, args)], capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        return done.stdout
+
+    return run
+
+
+def as_written(values):
+    """Numbers as the command line's CSV writes them (``{:.10e}``, read back), NaN kept."""
+    return np.array([float(f"{v:.10e}") for v in np.asarray(values, dtype=float)])
+
+
+def assert_table_as_cli(columns, path):
+    """A dict of columns equals the command line's CSV at ``path``: the same headers in the same
+    order, the same labels and integers, every number as the file writes it; and
+    ``pandas.DataFrame`` of it has the dtypes of ``pandas.read_csv`` of the file."""
+    import pandas as pd
+
+    written = pd.read_csv(path)
+    assert list(columns) == list(written.columns)
+    frame = pd.DataFrame(columns)
+    for name in written.columns:
+        ours, theirs = frame[name], written[name]
+        assert ours.dtype == theirs.dtype, (name, ours.dtype, theirs.dtype)
+        if theirs.dtype == np.float64:
+            np.testing.assert_array_equal(as_written(ours), theirs.to_numpy(), err_msg=name)
+        else:
+            assert ours.tolist() == theirs.tolist(), name

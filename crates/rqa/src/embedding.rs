@@ -439,3 +439,61 @@ pub fn choose_dimension(
         samples: used.len(),
     })
 }
+
+/// How a series' embedding is chosen when neither its delay nor its dimension is given:
+/// [`choose_delay`] on `bins` bins up to [`EmbeddingSearch::max_lag_for`], then
+/// [`choose_dimension`] at that delay. The defaults are the command line's `--dim auto --delay
+/// auto` and the Python package's `dim="auto"`, so that both choose alike.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EmbeddingSearch {
+    /// Bins of the mutual information (16, TISEAN's default).
+    pub bins: usize,
+    /// The largest lag searched (200; at most a tenth of the series).
+    pub max_lag: usize,
+    /// The largest dimension searched (10).
+    pub max_dim: usize,
+    /// The first dimension with at most this fraction of false neighbours is chosen (0.01).
+    pub false_fraction: f64,
+    /// Neighbours are searched among the first this many samples (4000: `O(n²)` per dimension).
+    pub search_samples: usize,
+    /// The false-nearest-neighbour test's criteria.
+    pub false_neighbours: FalseNeighbourSettings,
+}
+
+impl Default for EmbeddingSearch {
+    fn default() -> Self {
+        Self {
+            bins: 16,
+            max_lag: 200,
+            max_dim: 10,
+            false_fraction: 0.01,
+            search_samples: 4000,
+            false_neighbours: FalseNeighbourSettings::default(),
+        }
+    }
+}
+
+impl EmbeddingSearch {
+    /// The largest lag searched in a series of `n` samples: a tenth of it, between 2 and
+    /// [`EmbeddingSearch::max_lag`].
+    pub fn max_lag_for(&self, n: usize) -> usize {
+        (n / 10).clamp(2, self.max_lag.max(2))
+    }
+
+    /// [`choose_delay`] of `x` with these settings.
+    pub fn delay(&self, x: &[f64]) -> Result<DelayChoice, RqaError> {
+        choose_delay(x, self.max_lag_for(x.len()), self.bins)
+    }
+
+    /// [`choose_dimension`] of `x` at `delay` with these settings.
+    pub fn dimension(&self, x: &[f64], delay: usize) -> Result<DimensionChoice, RqaError> {
+        choose_dimension(
+            x,
+            delay,
+            self.max_dim,
+            self.false_fraction,
+            self.search_samples,
+            &self.false_neighbours,
+        )
+    }
+}

@@ -81,10 +81,10 @@ pub use confidence::{Band, LineBootstrap, line_bootstrap, line_bootstrap_memory}
 pub use correlation::{ScalingFit, correlation_dimension, correlation_sum};
 pub use distances::{diameter, epsilon_for_recurrence_rate, recurrence_rates};
 pub use embedding::{
-    Cao, DelayChoice, DelayRule, DimensionChoice, FalseNeighbourSettings, autocorrelation, cao,
-    choose_delay, choose_dimension, dimension_by_cao, dimension_by_false_neighbours,
-    false_nearest_neighbours, first_at_or_below, first_minimum, mutual_information,
-    mutual_information_floor,
+    Cao, DelayChoice, DelayRule, DimensionChoice, EmbeddingSearch, FalseNeighbourSettings,
+    autocorrelation, cao, choose_delay, choose_dimension, dimension_by_cao,
+    dimension_by_false_neighbours, false_nearest_neighbours, first_at_or_below, first_minimum,
+    mutual_information, mutual_information_floor,
 };
 pub use engine::{Engine, RecurrenceMatrix};
 pub use error::RqaError;

@@ -444,3 +444,34 @@ fn branch_point_located_and_switched() {
         assert!((pd.point.lambda - 2.0).abs() < 1e-8);
     }
 }
+
+#[test]
+fn an_observer_that_breaks_stops_the_continuation_as_cancelled() {
+    use std::ops::ControlFlow;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let settings = Settings {
+        lambda_max: 3.56,
+        ..Settings::default()
+    };
+    let fixed = PeriodicPoints::new(&Logistic, 1).unwrap();
+    let seen = AtomicUsize::new(0);
+    let stop_at_third = |_: &roadchaos_bifurcation::Point| {
+        if seen.fetch_add(1, Ordering::Relaxed) == 2 {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    };
+    let r = roadchaos_bifurcation::continuation_observed(
+        &fixed,
+        &[0.6],
+        2.5,
+        1.0,
+        &settings,
+        &stop_at_third,
+    );
+    assert_eq!(r, Err(BifurcationError::Cancelled));
+    assert_eq!(seen.load(Ordering::Relaxed), 3);
+    let full = continuation(&fixed, &[0.6], 2.5, 1.0, &settings).unwrap();
+    assert!(full.points.len() > 3);
+}

@@ -110,7 +110,8 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
         },
         || {
             continuation_observed(&orbits, &guess, args.from, direction, &settings, &|p| {
-                at.store(p.lambda.to_bits(), Ordering::Relaxed)
+                at.store(p.lambda.to_bits(), Ordering::Relaxed);
+                std::ops::ControlFlow::Continue(())
             })
         },
     )?
@@ -129,13 +130,13 @@ fn run_continue<O: Oscillator<N, M>, const N: usize, const M: usize, const A: us
     }
     if let (Some(switch), Some((csv_s, json_s))) = (args.switch, switch_ids) {
         let kind = switch.kind();
-        let found: Vec<_> = branch.special.iter().filter(|s| s.kind == kind).collect();
-        let Some(at) = found.get(args.switch_index - 1) else {
+        let (at, count) = branch.nth_special(kind, args.switch_index);
+        let Some(at) = at else {
             return Err(CliError::compute(format!(
                 "--switch {} --switch-index {}: the branch has {} {} point(s)",
                 kind.label(),
                 args.switch_index,
-                found.len(),
+                count,
                 kind.label()
             )));
         };
@@ -188,11 +189,7 @@ fn switch_failed(args: &ContinueArgs, at: f64, e: impl std::fmt::Display) -> Cli
 /// it and left out, as are special points past it) and why it ended: it reached `--to`, or
 /// `--max-points` stopped it short (said in stderr and the sidecar).
 fn within_range(mut branch: Branch, args: &ContinueArgs) -> (Branch, String) {
-    let (lo, hi) = (args.from.min(args.to), args.from.max(args.to));
-    let inside = |l: f64| (lo..=hi).contains(&l);
-    if branch.points.len() > 1 && branch.points.last().is_some_and(|p| !inside(p.lambda)) {
-        branch.points.pop();
-        branch.special.retain(|s| inside(s.point.lambda));
+    if branch.clip_to(args.from.min(args.to), args.from.max(args.to)) {
         return (
             branch,
             format!("passed --to {} (the point beyond it left out)", args.to),

@@ -6,9 +6,10 @@ mod args;
 use args::MAX_ROWS;
 pub use args::RideArgs;
 
-use roadchaos_drive::{DriveSummary, drive};
+use roadchaos_drive::drive;
 use roadchaos_files::{
-    DRIVE_COLUMNS, Outputs, ROAD_COLUMNS, drive_table, json_text, road_table, sha256_hex,
+    DRIVE_COLUMNS, Outputs, ROAD_COLUMNS, drive_table, json_text, ride_summary, road_table,
+    sha256_hex,
 };
 use roadchaos_model::RoadClass;
 use serde_json::{Value, json};
@@ -17,25 +18,6 @@ use crate::error::CliError;
 use crate::limits::{check_memory, with_progress_bar};
 use crate::roads::{check_car, describe_car, describe_road, drive_error, drive_of, road_spec};
 use roadchaos_parallel::Progress;
-
-/// The ride numbers for the sidecar and stdout, in SI units.
-fn summary_json(s: &DriveSummary) -> Value {
-    json!({
-        "weighted_rms_acceleration [m/s^2]": s.comfort.rms,
-        "vibration_dose_value [m/s^1.75]": s.comfort.vdv,
-        "crest_factor [1]": s.comfort.crest_factor,
-        "duration [s]": s.comfort.duration,
-        "body_acceleration_rms [m/s^2]": s.body_acceleration_rms,
-        "suspension_travel_rms [m]": s.travel_rms,
-        "suspension_travel_peak [m]": s.travel_peak,
-        "relative_tyre_load_rms [1]": s.tyre_load_rms,
-        "relative_tyre_load_min [1]": s.tyre_load_min,
-        "unloaded_fraction [1]": s.unloaded_fraction,
-        "escaped": s.escape.is_some(),
-        "escape_time [s]": s.escape.map(|e| e.time),
-        "escape_distance [m]": s.escape.map(|e| e.distance),
-    })
-}
 
 /// Runs `roadchaos ride`: checks every option and the output paths, draws the road, drives
 /// over it, writes both tables and their sidecars and prints the ride numbers as JSON.
@@ -83,7 +65,7 @@ pub fn run(args: &RideArgs) -> Result<(), CliError> {
     let progress = Progress::new();
     let response = with_progress_bar("ride", &progress, || drive(&road, &d, &progress))?
         .map_err(|e| drive_error(e, "--speed"))?;
-    let summary = summary_json(&response.summary().map_err(CliError::compute)?);
+    let summary = ride_summary(&response.summary().map_err(CliError::compute)?);
     let (road_table, response_table) = (road_table(&road), drive_table(&response));
     let road_side = json!({
         "generated_by": "roadchaos ride",

@@ -2,7 +2,7 @@
 //! mutual information, the dimension by false nearest neighbours (`roadchaos_rqa`'s
 //! `choose_delay`, `choose_dimension`), and what was chosen, for the JSON.
 
-use roadchaos_rqa::{DelayRule, FalseNeighbourSettings, choose_delay, choose_dimension};
+use roadchaos_rqa::{DelayRule, EmbeddingSearch};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
@@ -37,17 +37,6 @@ impl std::fmt::Display for Choice {
     }
 }
 
-/// Bins of the mutual information of `--delay auto` (TISEAN's default).
-pub const BINS: usize = 16;
-/// The largest lag `--delay auto` searches: a tenth of the series, at most this.
-pub const MAX_LAG: usize = 200;
-/// The largest dimension `--dim auto` searches.
-pub const MAX_DIM: usize = 10;
-/// `--dim auto` takes the first dimension with at most this fraction of false neighbours.
-pub const FALSE_FRACTION: f64 = 0.01;
-/// `--dim auto` searches neighbours among the first this many samples (`O(n²)` per dimension).
-pub const SEARCH_SAMPLES: usize = 4000;
-
 /// A scalar series and its embedding.
 pub struct Series {
     /// The samples.
@@ -68,14 +57,15 @@ pub fn embed(
     delay: Choice,
 ) -> Result<(Series, Value), CliError> {
     let mut record = json!({ "column": column });
+    let search = EmbeddingSearch::default();
     let delay = match delay {
         Choice::Value(t) => t,
         Choice::Auto => {
-            let max_lag = (values.len() / 10).clamp(2, MAX_LAG);
-            let c = choose_delay(&values, max_lag, BINS)?;
+            let (max_lag, bins) = (search.max_lag_for(values.len()), search.bins);
+            let c = search.delay(&values)?;
             record["delay_rule"] = json!(match c.rule {
                 DelayRule::MutualInformationMinimum => format!(
-                    "the first minimum of the mutual information above its noise floor ({BINS} bins, lags up to {max_lag})"
+                    "the first minimum of the mutual information above its noise floor ({bins} bins, lags up to {max_lag})"
                 ),
                 DelayRule::AutocorrelationOneOverE => format!(
                     "the first lag at which the autocorrelation falls to 1/e (the mutual information has no minimum above its noise floor up to lag {max_lag})"
@@ -89,18 +79,11 @@ pub fn embed(
     let dim = match dim {
         Choice::Value(m) => m,
         Choice::Auto => {
-            let fnn = FalseNeighbourSettings::default();
-            let c = choose_dimension(
-                &values,
-                delay,
-                MAX_DIM,
-                FALSE_FRACTION,
-                SEARCH_SAMPLES,
-                &fnn,
-            )?;
+            let c = search.dimension(&values, delay)?;
+            let fnn = search.false_neighbours;
             record["dim_rule"] = json!(format!(
-                "the first dimension with at most {FALSE_FRACTION} false nearest neighbours (Kennel et al. 1992: rtol {}, atol {}), searched on the first {} samples",
-                fnn.rtol, fnn.atol, c.samples
+                "the first dimension with at most {} false nearest neighbours (Kennel et al. 1992: rtol {}, atol {}), searched on the first {} samples",
+                search.false_fraction, fnn.rtol, fnn.atol, c.samples
             ));
             record["false_neighbours"] = json!(c.false_neighbours);
             c.dim

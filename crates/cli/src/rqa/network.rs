@@ -4,12 +4,8 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use roadchaos_rqa::network::{Clustering, Graph, ShortestPaths};
-use roadchaos_rqa::{
-    Points, Progress, RecurrenceNetwork, Settings, Threshold, recurrence_network,
-    transitivity_dimension,
-};
-use serde_json::{Value, json};
+use roadchaos_files::NetworkResult;
+use roadchaos_rqa::{Points, Progress, Settings, Threshold, recurrence_network};
 
 use crate::error::CliError;
 use crate::limits::with_progress_bar;
@@ -38,13 +34,6 @@ pub struct NetworkArgs {
     pub network_nodes: Option<PathBuf>,
 }
 
-/// A recurrence network and its measures.
-pub struct NetworkResult {
-    network: RecurrenceNetwork,
-    clustering: Clustering,
-    paths: Option<ShortestPaths>,
-}
-
 /// The network of `points` at the ε the analysis resolved (a `--rr` search is not repeated),
 /// its links limited to `max_bytes`.
 pub fn run(
@@ -67,97 +56,5 @@ pub fn run(
     let network = with_progress_bar("network", &progress, || {
         recurrence_network(points, &resolved, Some(max_bytes), &progress)
     })??;
-    let clustering = network.graph.clustering();
-    let paths = args.network_paths.then(|| network.graph.shortest_paths());
-    Ok(NetworkResult {
-        network,
-        clustering,
-        paths,
-    })
-}
-
-impl NetworkResult {
-    fn graph(&self) -> &Graph {
-        &self.network.graph
-    }
-
-    /// `(name, value)` of every scalar, in the order of the CSV columns (`None`: undefined).
-    fn scalars(&self) -> Vec<(&'static str, Value)> {
-        let g = self.graph();
-        let degrees = g.degrees();
-        let c = &self.clustering;
-        let mut v = vec![
-            ("network_theiler", json!(self.network.theiler)),
-            ("links", json!(g.link_count())),
-            ("link_density", json!(g.link_density())),
-            (
-                "mean_degree",
-                json!(2.0 * g.link_count() as f64 / g.len() as f64),
-            ),
-            ("max_degree", json!(degrees.iter().max())),
-            ("triangles", json!(c.triangles)),
-            ("transitivity", json!(c.transitivity)),
-            (
-                "transitivity_dimension",
-                json!(c.transitivity.and_then(transitivity_dimension)),
-            ),
-            ("global_clustering", json!(c.global)),
-            ("assortativity", json!(g.assortativity())),
-        ];
-        if let Some(p) = &self.paths {
-            v.push(("average_path_length", json!(p.average_path_length())));
-            v.push(("diameter", json!(p.diameter)));
-            v.push(("connected_pairs", json!(p.connected_pairs)));
-            v.push((
-                "max_betweenness",
-                json!(p.betweenness.iter().copied().reduce(f64::max)),
-            ));
-        }
-        v
-    }
-
-    /// The `network` section of the JSON.
-    pub fn to_json(&self) -> Value {
-        Value::Object(
-            self.scalars()
-                .into_iter()
-                .map(|(k, v)| (k.to_owned(), v))
-                .collect(),
-        )
-    }
-
-    /// `csv` (a header line and one row) with the network's columns appended (an undefined
-    /// value is an empty cell).
-    pub fn append_to_csv(&self, csv: &str) -> String {
-        let mut lines = csv.lines();
-        let (head, row) = (lines.next().unwrap_or(""), lines.next().unwrap_or(""));
-        let scalars = self.scalars();
-        let names: Vec<&str> = scalars.iter().map(|(k, _)| *k).collect();
-        let cells: Vec<String> = scalars
-            .iter()
-            .map(|(_, v)| match v {
-                Value::Null => String::new(),
-                v => v.to_string(),
-            })
-            .collect();
-        format!("{head},{}\n{row},{}\n", names.join(","), cells.join(","))
-    }
-
-    /// One row per point: its degree, local clustering and (with the paths) betweenness.
-    pub fn nodes_csv(&self) -> String {
-        let g = self.graph();
-        let mut out = String::from("point,degree,local_clustering");
-        if self.paths.is_some() {
-            out.push_str(",betweenness");
-        }
-        out.push('\n');
-        for i in 0..g.len() {
-            out.push_str(&format!("{i},{},{}", g.degree(i), self.clustering.local[i]));
-            if let Some(p) = &self.paths {
-                out.push_str(&format!(",{}", p.betweenness[i]));
-            }
-            out.push('\n');
-        }
-        out
-    }
+    Ok(NetworkResult::new(network, args.network_paths))
 }

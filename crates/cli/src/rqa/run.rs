@@ -2,7 +2,7 @@
 
 use std::io::Read as _;
 
-use roadchaos_files::{OutputId, Outputs, json_text};
+use roadchaos_files::{NetworkResult, OutputId, Outputs, json_text};
 use roadchaos_rqa::{
     Analysis, Engine, Points, Progress, Settings, cross_rqa, joint_rqa, memory_estimate,
     recurrence_rates, resolve_epsilon, rqa, surrogate_test_memory, windowed_rqa,
@@ -12,7 +12,7 @@ use serde_json::{Value, json};
 use super::args::{EngineArg, Format, Mode, RqaArgs, check_trend_border, check_windows};
 use super::confidence;
 use super::embedding::Series;
-use super::network::{self, NetworkResult};
+use super::network;
 use super::output::{
     Inputs, histograms_csv, rr_curve_csv, rr_curve_json, to_csv, to_json, windows_csv, windows_json,
 };

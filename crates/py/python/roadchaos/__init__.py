@@ -8,7 +8,8 @@ experiments integrate the paper's quarter car (or the Helmholtz-Thompson oscilla
 Every long call releases the GIL, stops on Ctrl-C (``KeyboardInterrupt``) and takes
 ``threads=`` (default: one per core, or ``RAYON_NUM_THREADS``); results do not depend on the
 thread count. Bad arguments raise ``ValueError`` naming the value (``TypeError`` for an
-unknown keyword), a matrix over ``max_bytes`` ``MemoryError``.
+unknown keyword), a matrix over ``max_bytes`` ``MemoryError``, a computation without an answer
+``RuntimeError``: each is also a ``roadchaos.errors.RoadchaosError`` (``errors``).
 
 Tables (``windowed_rqa``, ``sweep``, ``simulate``) are dicts of NumPy columns, or a
 ``pandas.DataFrame`` with ``as_frame=True`` (pandas is needed only then).
@@ -22,7 +23,23 @@ import numpy as np
 import numpy.typing as npt
 
 from . import _roadchaos as _rs
-from . import melnikov
+from . import errors, melnikov
+from ._docs import (
+    _MODEL_DOC,
+    _MODEL_OPTIONS,
+    _PAPER,
+    _RAISES,
+    _RQA_OPTIONS,
+    _RQA_REFERENCES,
+    _SERIES,
+    ArrayLike,
+    _frame,
+    _with_doc,
+)
+from ._dynamics import bifurcation_diagram, continuation
+from ._embedding import _resolve, embedding
+from ._network import recurrence_network
+from ._roads import escape_map, ride
 
 __version__ = _rs.__version__
 
@@ -35,12 +52,19 @@ __all__ = [
     "epsilon_for_recurrence_rate",
     "recurrence_matrix",
     "surrogate_test",
+    "embedding",
+    "recurrence_network",
     "simulate",
     "sweep",
     "basin",
     "attractor_basin",
     "fractions_along",
+    "continuation",
+    "bifurcation_diagram",
+    "ride",
+    "escape_map",
     "melnikov",
+    "errors",
     "MEASURES",
     "PROFILES",
 ]
@@ -60,88 +84,6 @@ MEASURES = (
 
 #: The named sets of conventions (``profile=``).
 PROFILES = ("paper", "accrqa", "pyunicorn", "recurrenceanalysis", "pyrqa")
-
-ArrayLike = Any
-
-_RQA_OPTIONS = """    dim, delay : int, optional
-        The time-delay embedding of a 1-D series (m, and tau in samples).
-    eps, eps_std, eps_diameter, rr : float
-        The threshold rule, exactly one: a fixed epsilon, a fraction of the data's standard
-        deviation, a fraction of the phase-space diameter, or the exact epsilon of this
-        recurrence rate.
-    norm : {"euclidean", "maximum", "max", "manhattan"}, optional
-        The distance of two points.
-    profile : str, optional
-        The conventions of a tool (``PROFILES``); the options below override them.
-    lmin, vmin, wmin : int, optional
-        The shortest diagonal, vertical and white vertical line counted.
-    theiler : int, optional
-        The Theiler window of RR, diagonal and vertical lines at once (``theiler_rr``,
-        ``theiler_diagonal``, ``theiler_vertical`` one by one): excludes ``|i - j| < w``.
-    trend_border : int, optional
-        The outermost diagonals left out of TREND (10).
-    strict : bool, optional
-        ``d < eps`` instead of ``d <= eps``.
-    entropy_all_lines, exclude_border_lines, exclude_border_white : bool, optional
-        The entropy and border rules.
-    engine : {"matrix-free", "dense"}, optional
-        ``"matrix-free"`` (default, ``O(N)`` memory) or the dense reference (the same numbers).
-    threads : int, optional
-        Worker threads for this call (default: every core, or ``RAYON_NUM_THREADS``).
-"""
-
-_SERIES = """    x : array_like
-        A 1-D series (embedded with ``dim`` and ``delay``) or a 2-D array of points, one per
-        row: a list, a NumPy array (float64 or float32, others converted; any memory order)
-        or a pandas object.
-"""
-
-_RAISES = """    Raises
-    ------
-    ValueError
-        A bad value, named with the reason (``eps=-1.0: must be finite and > 0``).
-    TypeError
-        An unknown keyword.
-    KeyboardInterrupt
-        Ctrl-C during the call (it stops within a moment).
-
-"""
-
-_RQA_REFERENCES = """    References
-    ----------
-    N. Marwan, M. C. Romano, M. Thiel, J. Kurths, Recurrence plots for the analysis of complex
-    systems, Phys. Rep. 438, 237 (2007). The conventions of each profile: docs/rqa.md.
-"""
-
-
-_F = TypeVar("_F", bound=Callable[..., Any])
-
-
-def _with_doc(**blocks: str) -> Callable[[_F], _F]:
-    """Fills the ``{name}`` lines of a docstring with the shared blocks above."""
-
-    def wrap(f: _F) -> _F:
-        doc = f.__doc__ or ""
-        for name, text in blocks.items():
-            doc = doc.replace("    {" + name + "}\n", text)
-        f.__doc__ = doc
-        return f
-
-    return wrap
-
-
-def _frame(table: Dict[str, Any], attrs: Optional[Dict[str, Any]] = None) -> Any:
-    try:
-        import pandas as pd  # type: ignore[import-untyped]
-    except ImportError as e:  # pragma: no cover - depends on the environment
-        raise ImportError("as_frame=True needs pandas: pip install pandas") from e
-    frame = pd.DataFrame(table)
-    if "class" in frame:
-        frame["class"] = frame["class"].astype("category")
-    if attrs:
-        frame.attrs.update(attrs)
-    return frame
-
 
 _RQA_DOC = dict(series=_SERIES, options=_RQA_OPTIONS, raises=_RAISES, references=_RQA_REFERENCES)
 
@@ -174,7 +116,11 @@ def rqa(x: ArrayLike, **options: Any) -> Dict[str, Any]:
 
     {references}
     """
-    return _rs.rqa(x, **options)
+    chosen = _resolve(x, options)
+    result = _rs.rqa(x, **options)
+    if chosen is not None:
+        result["embedding"] = chosen
+    return result
 
 
 @_with_doc(**_RQA_DOC)
@@ -207,7 +153,11 @@ def cross_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> Dict[str, Any]:
 
     {references}
     """
-    return _rs.cross_rqa(x, y, **options)
+    chosen = _resolve(x, options)
+    result = _rs.cross_rqa(x, y, **options)
+    if chosen is not None:
+        result["embedding"] = chosen
+    return result
 
 
 @_with_doc(**_RQA_DOC)
@@ -239,7 +189,11 @@ def joint_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> Dict[str, Any]:
 
     {references}
     """
-    return _rs.joint_rqa(x, y, **options)
+    chosen = _resolve(x, options)
+    result = _rs.joint_rqa(x, y, **options)
+    if chosen is not None:
+        result["embedding"] = chosen
+    return result
 
 
 @_with_doc(**_RQA_DOC)
@@ -273,6 +227,7 @@ def windowed_rqa(x: ArrayLike, window: int, step: int, *, as_frame: bool = False
 
     {references}
     """
+    _resolve(x, options)
     table = _rs.windowed_rqa(x, window, step, **options)
     return _frame(table) if as_frame else table
 
@@ -307,6 +262,7 @@ def recurrence_rates(x: ArrayLike, eps: Sequence[float], **options: Any) -> npt.
 
     {references}
     """
+    _resolve(x, options)
     return _rs.recurrence_rates(x, [float(e) for e in np.ravel(eps)], **options)
 
 
@@ -340,6 +296,7 @@ def epsilon_for_recurrence_rate(x: ArrayLike, rr: float, **options: Any) -> floa
 
     {references}
     """
+    _resolve(x, options)
     return _rs.epsilon_for_recurrence_rate(x, float(rr), **options)
 
 
@@ -389,6 +346,7 @@ def recurrence_matrix(
 
     {references}
     """
+    _resolve(x, options)
     return _rs.recurrence_matrix(x, y, **options)
 
 
@@ -446,32 +404,11 @@ def surrogate_test(x: ArrayLike, n: int, **options: Any) -> Dict[str, Any]:
 
     {references}
     """
-    return _rs.surrogate_test(x, int(n), **options)
-
-
-_MODEL_OPTIONS = """    model : str, optional
-        ``"quarter-car"`` (the paper's Eqs 7-8, state y, v, x2, dx2/dtau), ``"helmholtz"``
-        (x'' + beta x' + x - x^2 = a sin(omega t), state x, v), or the path of a model file
-        of 2 to 4 states (TOML, docs/models.md; a ValueError names a bad file's line and
-        column).
-    model_text : str, optional
-        A model file's text instead of its path.
-    parameters : dict, optional
-        A model file's parameters changed from their defaults, ``{"beta": 0.2}``.
-    variant : {"printed", "derived"}, optional
-        The quarter car's Eq. 8.
-    beta : float, optional
-        Helmholtz-Thompson's damping (0.1).
-"""
-
-_PAPER = """    References
-    ----------
-    M. Borowiec, G. Litak, Transition to chaos and escape phenomenon in two degrees of freedom
-    oscillator with a kinematic excitation (the paper this package reproduces; its errata in
-    docs/errata.md).
-"""
-
-_MODEL_DOC = dict(model=_MODEL_OPTIONS, raises=_RAISES, references=_PAPER)
+    chosen = _resolve(x, options)
+    result = _rs.surrogate_test(x, int(n), **options)
+    if chosen is not None:
+        result["embedding"] = chosen
+    return result
 
 
 @_with_doc(**_MODEL_DOC)
@@ -491,12 +428,19 @@ def simulate(omega: float, a: float, *, as_frame: bool = False, **options: Any) 
         ``"dop853"`` (default) or ``"dopri5"`` (``rtol``, ``atol``), or ``"rk4"`` (``step``).
     dt, transient, duration : float, optional
         The sampling grid (0.00418, 0, 100).
+    spectrum : bool, optional
+        Also the orbit's Lyapunov spectrum over ``duration`` after ``transient``
+        (Benettin/Shimada-Nagashima: the variational equations by DOP853 at ``rtol``, QR once
+        per forcing period), as ``roadchaos simulate --spectrum``.
 
     Returns
     -------
     dict or pandas.DataFrame
         ``t`` and each state component (arrays, named with their units), ``escaped_at``
-        (None if it stayed), ``steps``, ``initial``.
+        (None if it stayed), ``steps``, ``initial``; with ``spectrum=True``,
+        ``lyapunov_spectrum``: a dict of ``exponents`` (1/time, largest first),
+        ``kaplan_yorke_dimension``, ``sum`` and ``averaged_over`` (time), or None if the
+        orbit escaped.
 
     {raises}
     Examples

@@ -18,14 +18,17 @@ use crate::run::{Failure, bad, interruptible};
 const COUNTS: [&str; 4] = ["Lmax", "Vmax", "NMPRT", "Wmax"];
 
 /// The options every analysis reads, and its points.
-struct Call<'py> {
-    options: Options<'py>,
-    settings: Settings,
-    engine: Engine,
-    threads: Option<usize>,
+pub(crate) struct Call<'py> {
+    pub(crate) options: Options<'py>,
+    pub(crate) settings: Settings,
+    pub(crate) engine: Engine,
+    pub(crate) threads: Option<usize>,
 }
 
-fn call<'py>(function: &'static str, options: Option<&Bound<'py, PyDict>>) -> PyResult<Call<'py>> {
+pub(crate) fn call<'py>(
+    function: &'static str,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Call<'py>> {
     let mut o = Options::new(function, options);
     let settings = settings(&mut o, THRESHOLD)?;
     let engine = engine(&mut o)?;
@@ -40,7 +43,7 @@ fn call<'py>(function: &'static str, options: Option<&Bound<'py, PyDict>>) -> Py
 
 /// Theiler windows that leave no cell of an `n × n` matrix are refused (as `roadchaos rqa`
 /// does), not answered with zeros.
-fn check_windows(s: &Settings, n: usize) -> PyResult<()> {
+pub(crate) fn check_windows(s: &Settings, n: usize) -> PyResult<()> {
     let c = &s.conventions;
     for (key, w) in [
         ("theiler_rr", c.theiler_rr),
@@ -73,7 +76,7 @@ pub(crate) fn put_measures(d: &Bound<'_, PyDict>, m: &Measures) -> PyResult<()> 
 /// An analysis as a dict: every measure by name, `epsilon`, `rows`, `cols`, `recurrences`,
 /// `cells`, and `histograms` (`diagonal`, `vertical`, `white`: uint64 arrays indexed by line
 /// length; `loi_line`: whether `diagonal` counts the LOI as a line of length N).
-fn analysis_dict<'py>(py: Python<'py>, a: Analysis) -> PyResult<Bound<'py, PyDict>> {
+pub(crate) fn analysis_dict<'py>(py: Python<'py>, a: Analysis) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     put_measures(&d, &a.measures)?;
     d.set_item("epsilon", a.epsilon)?;

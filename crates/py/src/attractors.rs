@@ -6,13 +6,13 @@ use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
 
-use crate::model::{Model, model, positive, with_model};
+use crate::model::{model, positive, with_model};
 use crate::options::Options;
 use crate::run::{Failure, bad, interruptible};
 
 /// The stroboscopic map's `max_periods=` (2000) and `tolerance=` (1e-6), as `basin
 /// --attractors`.
-fn mapping(o: &mut Options<'_>) -> PyResult<roadchaos_escape::Mapping> {
+pub(crate) fn mapping(o: &mut Options<'_>) -> PyResult<roadchaos_escape::Mapping> {
     let defaults = roadchaos_escape::Mapping::default();
     let max_periods: u32 = o.or(
         "max_periods",
@@ -115,7 +115,7 @@ pub(crate) fn attractor_basin<'py>(
         d.set_item("escape_time", grid(escape)?.into_pyarray(py))?;
         let settled: Vec<f64> = b.settled_after.iter().map(|&s| f64::from(s)).collect();
         d.set_item("settled_after", grid(settled)?.into_pyarray(py))?;
-        d.set_item("attractors", attractor_dicts(py, &b, shocks.as_deref())?)?;
+        d.set_item("attractors", attractor_dicts(py, &b.attractors, shocks.as_deref())?)?;
         d.set_item("from_rest", match b.from_rest {
             roadchaos_escape::Label::Attractor(k) => k as usize,
             roadchaos_escape::Label::Escaped(_) => b.attractors.len(),
@@ -233,13 +233,13 @@ where
 
 /// The attractors as dicts (kind, period, cells, strobe points, λ₁, rotation number, and the
 /// minimal fatal shock where `shocks` has them).
-fn attractor_dicts<'py, const N: usize>(
+pub(crate) fn attractor_dicts<'py, const N: usize>(
     py: Python<'py>,
-    b: &roadchaos_escape::AttractorBasin<N>,
+    found: &[roadchaos_escape::Attractor<N>],
     shocks: Option<&[Option<roadchaos_escape::FatalShock<N>>]>,
 ) -> PyResult<Bound<'py, pyo3::types::PyList>> {
     let attractors = pyo3::types::PyList::empty(py);
-    for at in &b.attractors {
+    for at in found {
         let a = PyDict::new(py);
         let (kind, period) = match at.kind {
             roadchaos_escape::AttractorKind::Periodic(n) => ("periodic", Some(n)),
@@ -263,7 +263,7 @@ fn attractor_dicts<'py, const N: usize>(
                     Some(s) => {
                         let to = match s.to {
                             Some(roadchaos_escape::Label::Attractor(k)) => Some(k as usize),
-                            Some(roadchaos_escape::Label::Escaped(_)) => Some(b.attractors.len()),
+                            Some(roadchaos_escape::Label::Escaped(_)) => Some(found.len()),
                             None => None,
                         };
                         let shock = PyDict::new(py);

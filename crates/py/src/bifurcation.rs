@@ -14,7 +14,7 @@ use roadchaos_bifurcation::{
 use roadchaos_escape::Oscillator;
 use roadchaos_files::branch_table;
 
-use crate::model::{Model, model, with_sizes};
+use crate::model::{model, with_sizes};
 use crate::options::Options;
 use crate::run::{Failure, bad, interruptible};
 use crate::tables::table;

@@ -9,7 +9,7 @@ use roadchaos_files::{diagram_table, diagram_table_memory};
 
 use crate::bifurcation::Varied;
 use crate::errors::TooMuchMemory;
-use crate::model::{Model, model, with_sizes};
+use crate::model::{model, with_sizes};
 use crate::options::Options;
 use crate::run::{Failure, bad, interruptible};
 use crate::tables::table;

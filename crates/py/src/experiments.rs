@@ -11,7 +11,7 @@ use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
 use roadchaos_escape::{Oscillator, RunLength, Sampling, Settling, Solver, SweepPoint, simulate};
 use roadchaos_model::{Variant, presets};
 
-use crate::model::{Model, model, positive, with_model, with_sizes};
+use crate::model::{model, positive, with_model, with_sizes};
 use crate::options::Options;
 use crate::run::{Failure, bad, interruptible};
 

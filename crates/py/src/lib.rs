@@ -4,10 +4,11 @@
 //!
 //! - [`analysis`] holds `rqa`, `cross_rqa`, `joint_rqa`, `windowed_rqa`, `recurrence_rates`,
 //!   `epsilon_for_recurrence_rate`, `recurrence_matrix`;
+//! - [`parts`] holds `rqa_part` and `merge_rqa_parts` (split runs);
 //! - [`significance`] holds `surrogate_test`, [`embedding`] `embedding`, [`network`]
 //!   `recurrence_network`;
 //! - [`experiments`] holds `simulate`, `sweep`, `basin`, `melnikov_critical`;
-//! - [`attractors`] holds `attractor_basin` and `fractions_along`;
+//! - [`attractors`] holds `attractor_basin` and `fractions_along`, [`sampled`] `sampled_basin`;
 //! - [`bifurcation`] holds `continuation`, [`diagram`] `bifurcation_diagram`;
 //! - [`roads`] holds `ride` and `escape_map`.
 //! - [`tables`]: the command line's tables as dicts of columns.
@@ -25,8 +26,10 @@ mod input;
 mod model;
 mod network;
 mod options;
+mod parts;
 mod roads;
 mod run;
+mod sampled;
 mod significance;
 mod tables;
 
@@ -42,6 +45,8 @@ fn _roadchaos(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analysis::recurrence_rates, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::epsilon_for_recurrence_rate, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::recurrence_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(parts::rqa_part, m)?)?;
+    m.add_function(wrap_pyfunction!(parts::merge_rqa_parts, m)?)?;
     m.add_function(wrap_pyfunction!(significance::surrogate_test, m)?)?;
     m.add_function(wrap_pyfunction!(embedding::embedding, m)?)?;
     m.add_function(wrap_pyfunction!(network::recurrence_network, m)?)?;
@@ -50,6 +55,7 @@ fn _roadchaos(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(experiments::basin, m)?)?;
     m.add_function(wrap_pyfunction!(attractors::attractor_basin, m)?)?;
     m.add_function(wrap_pyfunction!(attractors::fractions_along, m)?)?;
+    m.add_function(wrap_pyfunction!(sampled::sampled_basin, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::melnikov_critical, m)?)?;
     m.add_function(wrap_pyfunction!(bifurcation::continuation, m)?)?;
     m.add_function(wrap_pyfunction!(diagram::bifurcation_diagram, m)?)?;

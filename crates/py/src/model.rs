@@ -20,11 +20,17 @@ pub(crate) enum Model {
 macro_rules! with_model {
     ($model:expr, $osc:ident => $body:expr) => {
         match $model {
-            Model::QuarterCar(ref $osc) => $body,
-            Model::Helmholtz(ref $osc) => $body,
-            Model::File(roadchaos_modelfile::SizedOscillator::Two(ref $osc)) => $body,
-            Model::File(roadchaos_modelfile::SizedOscillator::Three(ref $osc)) => $body,
-            Model::File(roadchaos_modelfile::SizedOscillator::Four(ref $osc)) => $body,
+            $crate::model::Model::QuarterCar(ref $osc) => $body,
+            $crate::model::Model::Helmholtz(ref $osc) => $body,
+            $crate::model::Model::File(roadchaos_modelfile::SizedOscillator::Two(ref $osc)) => {
+                $body
+            }
+            $crate::model::Model::File(roadchaos_modelfile::SizedOscillator::Three(ref $osc)) => {
+                $body
+            }
+            $crate::model::Model::File(roadchaos_modelfile::SizedOscillator::Four(ref $osc)) => {
+                $body
+            }
         }
     };
 }
@@ -134,15 +140,15 @@ pub(crate) fn positive(o: &mut Options<'_>, key: &'static str, default: f64) -> 
 macro_rules! with_sizes {
     ($model:expr, $run:ident ( $($arg:expr),* )) => {
         match $model {
-            Model::QuarterCar(ref osc) => $run::<_, 4, 8, 20>(osc, $($arg),*),
-            Model::Helmholtz(ref osc) => $run::<_, 2, 4, 6>(osc, $($arg),*),
-            Model::File(roadchaos_modelfile::SizedOscillator::Two(ref osc)) => {
+            $crate::model::Model::QuarterCar(ref osc) => $run::<_, 4, 8, 20>(osc, $($arg),*),
+            $crate::model::Model::Helmholtz(ref osc) => $run::<_, 2, 4, 6>(osc, $($arg),*),
+            $crate::model::Model::File(roadchaos_modelfile::SizedOscillator::Two(ref osc)) => {
                 $run::<_, 2, 4, 6>(osc, $($arg),*)
             }
-            Model::File(roadchaos_modelfile::SizedOscillator::Three(ref osc)) => {
+            $crate::model::Model::File(roadchaos_modelfile::SizedOscillator::Three(ref osc)) => {
                 $run::<_, 3, 6, 12>(osc, $($arg),*)
             }
-            Model::File(roadchaos_modelfile::SizedOscillator::Four(ref osc)) => {
+            $crate::model::Model::File(roadchaos_modelfile::SizedOscillator::Four(ref osc)) => {
                 $run::<_, 4, 8, 20>(osc, $($arg),*)
             }
         }

@@ -2,6 +2,8 @@
 against a second solver and the sampling grid, sweeps and basins against their definitions,
 and their argument errors."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -237,3 +239,32 @@ def test_attractor_basin_from_rest_shocks_and_step_sensitivity():
     along = rc.fractions_along(1.2, [0.0, 0.05], q, p, model_text=TWIN)
     right = [k for k, t in enumerate(along["tracks"]) if t["fraction"][0] == 0.5]
     assert along["from_rest"][0] in right
+
+
+TWIN_WELLS = __import__("pathlib").Path(__file__).resolve().parents[3] / "models" / "duffing-two-wells.toml"
+
+
+def test_sampled_basin_equals_the_command_line(cli, tmp_path):
+    from conftest import assert_table_as_cli
+
+    b = rc.sampled_basin(1.2, 0.12, (-1.8, 1.8), (-1.2, 1.2), 300, seed=5, model=str(TWIN_WELLS))
+    out, table = tmp_path / "labels.csv", tmp_path / "attractors.csv"
+    measures = json.loads(cli("basin", "--model", TWIN_WELLS, "--omega", 1.2, "--a", 0.12,
+                              "--attractors", table, "--samples", 300, "--seed", 5,
+                              "--y0", "-1.8:1.8", "--v0", "-1.2:1.2", "--out", out))
+    assert_table_as_cli(b["states"], out)
+    names = [f"A{k}" for k in range(len(b["attractors"]))] + ["escaped"]
+    for name, f, se in zip(names, b["fractions"], b["standard_errors"]):
+        assert measures["fractions"][name]["fraction"] == f
+        assert measures["fractions"][name]["standard_error"] == se
+    # the binomial standard error of each fraction
+    n = len(b["states"]["label"])
+    np.testing.assert_allclose(b["standard_errors"], np.sqrt(b["fractions"] * (1 - b["fractions"]) / n),
+                               rtol=1e-15)
+
+
+def test_sampled_basin_refusals():
+    with pytest.raises(ValueError, match="samples=0"):
+        rc.sampled_basin(1.2, 0.0, (-1.0, 1.0), (-1.0, 1.0), 0)
+    with pytest.raises(ValueError, match="samples=10"):
+        rc.sampled_basin(1.2, 0.0, (1.0, -1.0), (-1.0, 1.0), 10)

@@ -40,6 +40,7 @@ from ._dynamics import bifurcation_diagram, continuation
 from ._embedding import _resolve, embedding
 from ._network import recurrence_network
 from ._roads import escape_map, ride
+from ._split import merge_rqa_parts, rqa_part
 
 __version__ = _rs.__version__
 
@@ -51,6 +52,8 @@ __all__ = [
     "recurrence_rates",
     "epsilon_for_recurrence_rate",
     "recurrence_matrix",
+    "rqa_part",
+    "merge_rqa_parts",
     "surrogate_test",
     "embedding",
     "recurrence_network",
@@ -59,6 +62,7 @@ __all__ = [
     "basin",
     "attractor_basin",
     "fractions_along",
+    "sampled_basin",
     "continuation",
     "bifurcation_diagram",
     "ride",
@@ -633,6 +637,61 @@ def attractor_basin(omega: float, a: float, q0: ArrayLike, p0: ArrayLike, **opti
     return _rs.attractor_basin(
         float(omega), float(a), [float(q) for q in np.ravel(q0)], [float(p) for p in np.ravel(p0)],
         **options,
+    )
+
+
+@_with_doc(model=_MODEL_OPTIONS, raises=_RAISES, twin=_TWIN, references=_BASIN_REFERENCES)
+def sampled_basin(
+    omega: float, a: float, q_range: Tuple[float, float], p_range: Tuple[float, float], samples: int,
+    **options: Any,
+) -> Dict[str, Any]:
+    """The basins of every attractor from random initial states, with their fractions.
+
+    ``samples`` states uniform in the rectangle ``q_range x p_range`` (a ChaCha8 stream seeded
+    by ``seed``: state i takes draws 2i and 2i + 1, the same states on every machine and thread
+    count), mapped and grouped as ``attractor_basin`` maps a grid's cells; the fractions come
+    with their binomial standard errors. The same states, labels and table as
+    ``roadchaos basin --attractors --samples N --seed S``.
+
+    Parameters
+    ----------
+    omega, a : float
+        The forcing's frequency and amplitude.
+    q_range, p_range : (float, float)
+        The initial well coordinate's and rate's ranges.
+    samples : int
+        How many states (at most 10**8).
+    seed : int, optional
+        The stream's seed (1).
+    {model}
+    max_periods, tolerance, threads : optional
+        As for ``attractor_basin``.
+
+    Returns
+    -------
+    dict
+        ``states``: the command line's label table as columns (each state's coordinates,
+        ``label`` ``A0``, ``A1``, ... or ``escaped``, ``label_code``, ``escape_time [time]``,
+        ``settled_after [forcing periods]``); ``attractors`` (as ``attractor_basin``'s, without
+        cells' grids); ``fractions`` and ``standard_errors`` (sqrt(f (1 - f) / n); escape
+        last); ``from_rest`` (coded as ``label_code``) and ``from_rest_settled_after``.
+
+    {raises}
+    Examples
+    --------
+    The unforced twin well's two foci share the plane evenly, within the sampling error:
+
+    >>> import roadchaos as rc
+    {twin}
+    >>> b = rc.sampled_basin(1.2, 0.0, (-1.75, 1.75), (-1.05, 1.05), 400, seed=3, model_text=twin)
+    >>> len(b["attractors"]), bool(abs(b["fractions"][0] - 0.5) < 3 * b["standard_errors"][0])
+    (2, True)
+
+    {references}
+    """
+    return _rs.sampled_basin(
+        float(omega), float(a), (float(q_range[0]), float(q_range[1])),
+        (float(p_range[0]), float(p_range[1])), int(samples), **options,
     )
 
 

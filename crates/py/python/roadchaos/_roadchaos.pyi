@@ -29,6 +29,9 @@ __all__ = [
     "escape_map",
     "embedding",
     "recurrence_network",
+    "rqa_part",
+    "merge_rqa_parts",
+    "sampled_basin",
     "__version__",
 ]
 
@@ -70,3 +73,15 @@ def ride(**options: Any) -> dict[str, Any]: ...
 def escape_map(speeds: Sequence[float], **options: Any) -> dict[str, Any]: ...
 def embedding(x: Sequence[float], **options: Any) -> dict[str, Any]: ...
 def recurrence_network(x: npt.ArrayLike, **options: Any) -> dict[str, Any]: ...
+def rqa_part(
+    x: npt.ArrayLike, part: int, parts: int, y: Optional[npt.ArrayLike] = None, **options: Any
+) -> str: ...
+def merge_rqa_parts(parts: Sequence[str]) -> dict[str, Any]: ...
+def sampled_basin(
+    omega: float,
+    a: float,
+    q_range: Tuple[float, float],
+    p_range: Tuple[float, float],
+    samples: int,
+    **options: Any,
+) -> dict[str, Any]: ...

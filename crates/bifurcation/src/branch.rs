@@ -26,6 +26,22 @@ impl Point {
         self.multipliers.iter().filter(|m| m.norm() > 1.0).count()
     }
 
+    /// The multiplier that crosses the unit circle at a bifurcation of `kind`: the one nearest
+    /// `+1` (fold, branch point), `−1` (period doubling), or the circle in the upper half plane
+    /// (Neimark-Sacker). On a curve of bifurcations of `kind` it lies on the circle.
+    pub fn crossing_multiplier(&self, kind: Kind) -> Option<c64> {
+        let distance = |m: &c64| match kind {
+            Kind::Fold | Kind::BranchPoint => (*m - 1.0).norm(),
+            Kind::PeriodDoubling => (*m + 1.0).norm(),
+            Kind::NeimarkSacker if m.im > 0.0 => (m.norm() - 1.0).abs(),
+            Kind::NeimarkSacker => f64::INFINITY,
+        };
+        self.multipliers
+            .iter()
+            .copied()
+            .min_by(|a, b| distance(a).total_cmp(&distance(b)))
+    }
+
     /// The multiplier of largest modulus (of a complex pair, the one with `im ≥ 0`): the one
     /// that leaves the unit circle first. `None` when there are none.
     pub fn critical_multiplier(&self) -> Option<c64> {

@@ -230,6 +230,71 @@ where
     crate::continuation(curve, &z, lambda0, direction, &settings)
 }
 
+/// A curve continued both ways from its seed: its points in continuation order, and why a
+/// continuation ended early.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CurveStretch {
+    /// The points, from one end to the other, through the seed.
+    pub points: Vec<crate::Point>,
+    /// One line per direction that ended before its range did (a step underflow, an error).
+    pub notes: Vec<String>,
+}
+
+/// The curve through the seed `(λ0, μ0)` (the slice's solution near `x0`), continued both ways
+/// in `λ` ([`curve_continuation`]) and cut to its stretch through the seed on which `inside(μ)`
+/// holds (empty if the seed itself is outside). A continuation that stops early keeps its points
+/// so far and says why in the notes.
+pub fn curve_through<S, P>(
+    curve: &Curve<S>,
+    x0: &[f64],
+    lambda0: f64,
+    mu0: f64,
+    settings: &Settings,
+    inside: impl Fn(f64) -> bool,
+) -> CurveStretch
+where
+    S: Fn(f64) -> Result<P, BifurcationError> + Sync,
+    P: Stability,
+{
+    let mut notes = Vec::new();
+    let mut points_of = |r: Result<Branch, BifurcationError>| match r {
+        Ok(b) => b.points,
+        Err(BifurcationError::StepUnderflow { branch, .. }) => {
+            notes.push(format!(
+                "stopped by step underflow after {} points",
+                branch.points.len()
+            ));
+            branch.points
+        }
+        Err(e) => {
+            notes.push(e.to_string());
+            Vec::new()
+        }
+    };
+    let mut down = points_of(curve_continuation(curve, x0, lambda0, mu0, -1.0, settings));
+    let up = points_of(curve_continuation(curve, x0, lambda0, mu0, 1.0, settings));
+    down.reverse();
+    let seed = down.len().saturating_sub(1);
+    let skip = usize::from(!down.is_empty());
+    let mut points = down;
+    points.extend(up.into_iter().skip(skip));
+    let ok = |p: &crate::Point| inside(curve.second_parameter(p));
+    let points = match points.get(seed) {
+        Some(p) if ok(p) => {
+            let (mut lo, mut hi) = (seed, seed);
+            while lo > 0 && ok(&points[lo - 1]) {
+                lo -= 1;
+            }
+            while hi + 1 < points.len() && ok(&points[hi + 1]) {
+                hi += 1;
+            }
+            points[lo..=hi].to_vec()
+        }
+        _ => Vec::new(),
+    };
+    CurveStretch { points, notes }
+}
+
 #[cfg(test)]
 mod tests {
     use super::bialternate;

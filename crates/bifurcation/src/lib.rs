@@ -14,7 +14,8 @@
 //!   [`Special`] points ([`Kind`]: fold, period doubling, Neimark-Sacker, branch point)
 //!   detected and located by bisection; [`switch_at_period_doubling`] onto the doubled branch,
 //!   [`switch_at_branch_point`] onto the crossing one.
-//! - [`Curve`] and [`curve_continuation`]: curves of folds, period doublings and
+//! - [`Curve`] and [`curve_continuation`] ([`curve_through`]: both ways from a seed): curves
+//!   of folds, period doublings and
 //!   Neimark-Sacker points in two parameters, continued as one more zero problem whose last
 //!   equation is a test function of the [`Stability`] matrix.
 //! - [`stroboscopic`]: brute-force bifurcation diagrams, up and down the parameter (a
@@ -66,7 +67,7 @@ mod switch;
 
 pub use branch::{Branch, Kind, Point, Special};
 pub use continuation::{Observer, continuation, continuation_from, continuation_observed};
-pub use curves::{Curve, curve_continuation};
+pub use curves::{Curve, CurveStretch, curve_continuation, curve_through};
 pub use diagram::{
     Diagram, DiagramSettings, Loss, MAX_STEPS_PER_PERIOD, MAX_VALUE_STEPS, Sweep, attractor_lost,
     diagram_memory, follow, stroboscopic,

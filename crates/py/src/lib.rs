@@ -9,7 +9,8 @@
 //!   `recurrence_network`;
 //! - [`experiments`] holds `simulate`, `sweep`, `basin`, `melnikov_critical`;
 //! - [`attractors`] holds `attractor_basin` and `fractions_along`, [`sampled`] `sampled_basin`;
-//! - [`bifurcation`] holds `continuation`, [`diagram`] `bifurcation_diagram`;
+//! - [`bifurcation`] holds `continuation`, [`curves`] `bifurcation_curve`, [`diagram`]
+//!   `bifurcation_diagram`;
 //! - [`roads`] holds `ride` and `escape_map`.
 //! - [`tables`]: the command line's tables as dicts of columns.
 //! - [`model`]: `model=` and the macros over the models' sizes; [`errors`]: the exceptions (`roadchaos.errors`) raised by name; [`input`]: NumPy arrays to the engine's points; [`options`]: keyword options, checked by
@@ -18,6 +19,7 @@
 mod analysis;
 mod attractors;
 mod bifurcation;
+mod curves;
 mod diagram;
 mod embedding;
 mod errors;
@@ -59,6 +61,7 @@ fn _roadchaos(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(experiments::melnikov_critical, m)?)?;
     m.add_function(wrap_pyfunction!(bifurcation::continuation, m)?)?;
     m.add_function(wrap_pyfunction!(diagram::bifurcation_diagram, m)?)?;
+    m.add_function(wrap_pyfunction!(curves::bifurcation_curve, m)?)?;
     m.add_function(wrap_pyfunction!(roads::ride, m)?)?;
     m.add_function(wrap_pyfunction!(roads::escape_map, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

@@ -137,3 +137,33 @@ def test_every_error_class_is_the_builtin_one_too():
     assert issubclass(e.TooMuchMemory, MemoryError) and issubclass(e.ComputationFailed, RuntimeError)
     with pytest.raises(e.InvalidType, match="unexpected keyword argument 'epsilon'"):
         rc.rqa([1.0, 2.0, 3.0], eps=1.0, epsilon=2)
+
+
+def test_a_bifurcation_curve_meets_the_branches_at_other_frequencies():
+    c = rc.bifurcation_curve("period-doubling", 0.01, 0.11, (0.7, 0.9), omega=0.8, model="helmholtz")
+    curve = c["curve"]
+    w, a = curve["omega [rad/time]"], curve["a [forcing amplitude]"]
+    assert c["seed"]["kind"] == "period-doubling" and abs(c["seed"]["a"] - 0.0808) < 1e-4
+    assert w.min() >= 0.7 and w.max() <= 0.9 and len(w) > 10
+    np.testing.assert_allclose(curve["critical_multiplier_modulus [1]"], 1.0, atol=1e-8)
+    np.testing.assert_allclose(curve["critical_multiplier_angle [rad]"], np.pi, atol=1e-6)
+    # an independent check: the branch in a from rest at the frequency of a point near the seed
+    # (on the same, folded, resonance branch) doubles its period at that point's a
+    near = [k for k in range(len(w)) if 0.005 < abs(w[k] - 0.8) < 0.03]
+    assert len(near) >= 2
+    for k in near[:2]:
+        branch = rc.continuation(0.01, 0.13, model="helmholtz", omega=float(w[k]))
+        pd = [s["parameter"] for s in branch["special_points"] if s["kind"] == "period-doubling"]
+        assert min(abs(p - a[k]) for p in pd) < 1e-8, (w[k], a[k], pd)
+
+
+@pytest.mark.parametrize("call, kind, words", [
+    (lambda: rc.bifurcation_curve("cusp", 0.01, 0.1, (0.7, 0.9)), ValueError, "kind='cusp'"),
+    (lambda: rc.bifurcation_curve("fold", 0.01, 0.1, (0.9, 0.7), omega=0.8), ValueError, "omega_range=(0.9, 0.7)"),
+    (lambda: rc.bifurcation_curve("fold", 0.01, 0.1, (1.0, 2.0), omega=0.8), ValueError, "hold omega=0.8"),
+    (lambda: rc.bifurcation_curve("branch-point", 0.01, 0.05, (0.7, 0.9), omega=0.8, model="helmholtz"),
+     RuntimeError, "has 0 branch-point point(s)"),
+])
+def test_bifurcation_curve_refusals(call, kind, words):
+    with pytest.raises(kind, match=__import__("re").escape(words)):
+        call()

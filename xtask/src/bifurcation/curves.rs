@@ -7,8 +7,8 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use roadchaos_bifurcation::{
-    BifurcationError, Branch, Curve, ForcingParameter, Kind, PeriodicOrbits, Point, Settings,
-    correct, curve_continuation,
+    BifurcationError, Curve, ForcingParameter, Kind, PeriodicOrbits, Point, Settings, correct,
+    curve_through,
 };
 use roadchaos_escape::SweepPoint;
 use serde_json::{Value, json};
@@ -28,40 +28,6 @@ const CURVE_COLUMNS: [&str; 6] = [
     "critical_multiplier_modulus [1]",
     "critical_multiplier_angle [rad]",
 ];
-
-/// The multiplier that crosses the unit circle on a curve of `kind`: the one nearest `+1`
-/// (fold), `−1` (period doubling), or the circle in the upper half plane (Neimark-Sacker).
-fn critical(kind: Kind, point: &Point) -> Option<roadchaos_bifurcation::c64> {
-    let distance = |m: &roadchaos_bifurcation::c64| match kind {
-        Kind::Fold | Kind::BranchPoint => (*m - 1.0).norm(),
-        Kind::PeriodDoubling => (*m + 1.0).norm(),
-        Kind::NeimarkSacker if m.im > 0.0 => (m.norm() - 1.0).abs(),
-        Kind::NeimarkSacker => f64::INFINITY,
-    };
-    point
-        .multipliers
-        .iter()
-        .copied()
-        .min_by(|a, b| distance(a).total_cmp(&distance(b)))
-}
-
-/// The points of one continuation, also of one that stopped early (its branch so far).
-fn points_of(result: Result<Branch, BifurcationError>, notes: &mut Vec<String>) -> Vec<Point> {
-    match result {
-        Ok(b) => b.points,
-        Err(BifurcationError::StepUnderflow { branch, .. }) => {
-            notes.push(format!(
-                "stopped by step underflow after {} points",
-                branch.points.len()
-            ));
-            branch.points
-        }
-        Err(e) => {
-            notes.push(e.to_string());
-            Vec::new()
-        }
-    }
-}
 
 /// The curve's a at `omega` nearest `a`: Newton on the extended system at `omega` from each
 /// point of `points` after which the curve crosses `omega`; `None` if it never does there.
@@ -132,16 +98,17 @@ pub fn curves(ctx: &Context, frequencies: &[Frequency], t: Instant) -> Result<Ve
             summary.push(json!({ "kind": kind.label(), "seed_omega": seed.omega, "seed_a": a0, "on_curve": id + 1 }));
             continue;
         }
-        let mut notes = Vec::new();
-        let points = stretch_through_seed(&curve, &y0, seed.omega, a0, &settings, &mut notes);
-        let points = &points[..];
+        let stretch = curve_through(&curve, &y0, seed.omega, a0, &settings, |a| {
+            a > 0.0 && a <= A_MAX
+        });
+        let (points, notes) = (&stretch.points[..], stretch.notes);
         if points.is_empty() {
             summary.push(json!({ "kind": kind.label(), "seed_omega": seed.omega, "points": 0, "notes": notes }));
             continue;
         }
         let id = traced.len() as i64 + 1;
         for p in points {
-            let mu = critical(kind, p);
+            let mu = p.crossing_multiplier(kind);
             csv.cells(&[
                 Cell::Int(id),
                 Cell::Label(kind.label()),
@@ -196,54 +163,6 @@ pub fn curves(ctx: &Context, frequencies: &[Frequency], t: Instant) -> Result<Ve
         files.push(curves_over_classes(ctx, &traced, points)?);
     }
     Ok(files)
-}
-
-/// The curve continued both ways in ω from the seed `(omega, a0)` (state `y0`), clipped to its
-/// stretch through the seed with 0 < a ≤ `A_MAX`; empty where the seed lies outside. Why a
-/// continuation ended goes to `notes`.
-fn stretch_through_seed<S, P>(
-    curve: &Curve<S>,
-    y0: &[f64],
-    omega: f64,
-    a0: f64,
-    settings: &Settings,
-    notes: &mut Vec<String>,
-) -> Vec<Point>
-where
-    S: Fn(f64) -> Result<P, BifurcationError> + Sync,
-    P: roadchaos_bifurcation::Stability,
-{
-    let mut down = points_of(
-        curve_continuation(curve, y0, omega, a0, -1.0, settings),
-        notes,
-    );
-    let up = points_of(
-        curve_continuation(curve, y0, omega, a0, 1.0, settings),
-        notes,
-    );
-    down.reverse();
-    let seed_index = down.len().saturating_sub(1);
-    let skip = usize::from(!down.is_empty());
-    let mut points: Vec<Point> = down;
-    points.extend(up.into_iter().skip(skip));
-    // the stretch through the seed with 0 < a <= A_MAX
-    let inside = |p: &Point| {
-        let a = curve.second_parameter(p);
-        a > 0.0 && a <= A_MAX
-    };
-    match points.get(seed_index) {
-        Some(p) if inside(p) => {
-            let (mut lo, mut hi) = (seed_index, seed_index);
-            while lo > 0 && inside(&points[lo - 1]) {
-                lo -= 1;
-            }
-            while hi + 1 < points.len() && inside(&points[hi + 1]) {
-                hi += 1;
-            }
-            points[lo..=hi].to_vec()
-        }
-        _ => Vec::new(),
-    }
 }
 
 /// Every located point of `kind` within the curve's ω range against the curve there (one

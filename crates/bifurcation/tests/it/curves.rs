@@ -240,3 +240,44 @@ fn quarter_car_neimark_sacker_curve_crosses_each_branch_at_its_located_point() {
         located.point.lambda
     );
 }
+
+/// `curve_through` joins both directions through the seed in continuation order and cuts the
+/// curve to where `inside(b)` holds; its points lie on the closed form a = 3 (1 − b)² / 4 with
+/// the crossing multiplier on −1.
+#[test]
+fn curve_through_the_seed_both_ways_cut_to_the_inside() {
+    let curve = Curve::new(Kind::PeriodDoubling, henon_slices, 0.3).unwrap();
+    let settings = Settings {
+        lambda_min: 0.0,
+        lambda_max: 1.0,
+        tolerance: 1e-12,
+        ds: 0.01,
+        ds_max: 0.02,
+        ..Settings::default()
+    };
+    let (a0, b0) = (0.75 * 0.49, 0.3);
+    let seed = henon_fixed_point(a0, b0);
+    let inside = |b: f64| (0.1..=0.5).contains(&b);
+    let stretch = roadchaos_bifurcation::curve_through(&curve, &seed, a0, b0, &settings, inside);
+    let p = &stretch.points;
+    assert!(
+        p.len() > 10,
+        "{} points, notes {:?}",
+        p.len(),
+        stretch.notes
+    );
+    let b: Vec<f64> = p.iter().map(|q| curve.second_parameter(q)).collect();
+    assert!(b.iter().all(|&b| inside(b)), "{b:?}");
+    // through the seed, in one order: b runs monotonically from one end to the other
+    assert!(b.windows(2).all(|w| w[1] < w[0]) || b.windows(2).all(|w| w[1] > w[0]));
+    assert!(b.iter().any(|&v| v < 0.2) && b.iter().any(|&v| v > 0.4));
+    for q in p {
+        let b = curve.second_parameter(q);
+        assert!((q.lambda - 0.75 * (1.0 - b).powi(2)).abs() < 1e-9);
+        let m = q.crossing_multiplier(Kind::PeriodDoubling).unwrap();
+        assert!((m.re + 1.0).abs() < 1e-8 && m.im.abs() < 1e-8, "{m:?}");
+    }
+    // a seed outside gives nothing
+    let none = roadchaos_bifurcation::curve_through(&curve, &seed, a0, b0, &settings, |b| b > 0.9);
+    assert!(none.points.is_empty());
+}

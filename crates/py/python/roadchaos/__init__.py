@@ -36,7 +36,7 @@ from ._docs import (
     _frame,
     _with_doc,
 )
-from ._dynamics import bifurcation_diagram, continuation
+from ._dynamics import bifurcation_curve, bifurcation_diagram, continuation
 from ._embedding import _resolve, embedding
 from ._network import recurrence_network
 from ._roads import escape_map, ride
@@ -65,6 +65,7 @@ __all__ = [
     "sampled_basin",
     "continuation",
     "bifurcation_diagram",
+    "bifurcation_curve",
     "ride",
     "escape_map",
     "melnikov",

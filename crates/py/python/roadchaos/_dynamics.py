@@ -1,9 +1,10 @@
-"""Periodic orbits and their bifurcations: ``continuation`` (``roadchaos continue``) and
-``bifurcation_diagram`` (``roadchaos bifurcation``), with the command line's tables."""
+"""Periodic orbits and their bifurcations: ``continuation`` (``roadchaos continue``),
+``bifurcation_curve`` (in two parameters) and ``bifurcation_diagram`` (``roadchaos
+bifurcation``), with the command line's tables."""
 
 from __future__ import annotations
 
-from typing import Any, Dict
+from typing import Any, Dict, Tuple
 
 import numpy as np
 
@@ -162,3 +163,65 @@ def bifurcation_diagram(values: ArrayLike, *, as_frame: bool = False, **options:
         return table
     escaped = table.pop("escaped_values")
     return _frame(table, {"escaped_values": escaped})
+
+
+@_with_doc(model=_MODEL_OPTIONS, raises=_RAISES + _COMPUTATION, references=_CONTINUATION_REFERENCES)
+def bifurcation_curve(
+    kind: str, start: float, end: float, omega_range: Tuple[float, float], **options: Any
+) -> Dict[str, Any]:
+    """A curve of bifurcations in the forcing plane (omega, a).
+
+    The branch of periodic orbits in ``a`` from ``start`` to ``end`` at the fixed ``omega``
+    locates its special points; the ``index``-th one of ``kind`` seeds the curve, which is
+    continued both ways in omega as one more zero problem: the orbit with the test function
+    det(M - I) (fold, branch point), det(M + I) (period doubling) or det(M (.) M - I)
+    (Neimark-Sacker, the bialternate product) as its last equation, ``a`` an unknown. What
+    ``cargo xtask reproduce`` draws as the stability boundary.
+
+    Parameters
+    ----------
+    kind : {"fold", "period-doubling", "neimark-sacker", "branch-point"}
+        The bifurcation followed.
+    start, end : float
+        The amplitudes of the seeding branch at ``omega``.
+    omega_range : (float, float)
+        The curve's range in omega (it must hold ``omega``).
+    omega : float, optional
+        The seed's frequency (1.5).
+    index : int, optional
+        Which special point of ``kind`` along the branch, from 1 (1).
+    {model}
+    segments : int, optional
+        Shooting segments per forcing period (1: the curve's test functions cost one
+        monodromy matrix each).
+    a_max : float, optional
+        The curve is cut to its stretch through the seed with ``0 < a <= a_max`` (no bound).
+    ds, ds_max, max_points : optional
+        The curve's continuation steps (0.01, 0.05) and points per direction (300).
+    threads : int, optional
+        Worker threads.
+
+    Returns
+    -------
+    dict
+        ``seed`` (``kind``, ``omega``, ``a``), ``curve`` (columns ``omega [rad/time]``,
+        ``a [forcing amplitude]``, ``critical_multiplier_modulus [1]`` (1 on the curve),
+        ``critical_multiplier_angle [rad]`` (0 at a fold, pi at a period doubling, the torus's
+        rotation angle per period at a Neimark-Sacker point), in continuation order) and
+        ``notes`` (why a direction ended early).
+
+    {raises}
+    Examples
+    --------
+    The Helmholtz-Thompson oscillator's period doubling, followed from omega = 0.8:
+
+    >>> import numpy as np, roadchaos as rc
+    >>> c = rc.bifurcation_curve("period-doubling", 0.01, 0.11, (0.7, 0.9), omega=0.8,
+    ...                          model="helmholtz")
+    >>> round(c["seed"]["a"], 4), bool(np.allclose(c["curve"]["critical_multiplier_modulus [1]"], 1))
+    (0.0808, True)
+
+    {references}
+    """
+    w0, w1 = omega_range
+    return _rs.bifurcation_curve(str(kind), float(start), float(end), (float(w0), float(w1)), **options)

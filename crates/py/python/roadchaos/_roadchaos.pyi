@@ -32,6 +32,7 @@ __all__ = [
     "rqa_part",
     "merge_rqa_parts",
     "sampled_basin",
+    "bifurcation_curve",
     "__version__",
 ]
 
@@ -84,4 +85,7 @@ def sampled_basin(
     p_range: Tuple[float, float],
     samples: int,
     **options: Any,
+) -> dict[str, Any]: ...
+def bifurcation_curve(
+    kind: str, start: float, end: float, omega_range: Tuple[float, float], **options: Any
 ) -> dict[str, Any]: ...

@@ -13,7 +13,6 @@ use std::ops::ControlFlow;
 
 use crate::BifurcationError;
 use crate::branch::{Branch, Point};
-
 use crate::detect::locate_between;
 use crate::newton::{correct, corrector, dot, first_tangent, normalise, point};
 use crate::problem::ZeroProblem;

@@ -15,9 +15,8 @@
 //!   detected and located by bisection; [`switch_at_period_doubling`] onto the doubled branch,
 //!   [`switch_at_branch_point`] onto the crossing one.
 //! - [`Curve`] and [`curve_continuation`] ([`curve_through`]: both ways from a seed): curves
-//!   of folds, period doublings and
-//!   Neimark-Sacker points in two parameters, continued as one more zero problem whose last
-//!   equation is a test function of the [`Stability`] matrix.
+//!   of folds, period doublings and Neimark-Sacker points in two parameters, continued as one
+//!   more zero problem whose last equation is a test function of the [`Stability`] matrix.
 //! - [`stroboscopic`]: brute-force bifurcation diagrams, up and down the parameter (a
 //!   [`Progress`] counts the values and stops the run on request)
 //!   ([`Diagram`]); [`follow`] one way, and [`attractor_lost`]: where the attractor followed up

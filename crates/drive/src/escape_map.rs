@@ -8,6 +8,10 @@ use roadchaos_model::IsoRoadSpec;
 use crate::error::DriveError;
 use crate::{Drive, road_escape};
 
+/// The most drives an [`escape_map`] runs between two looks at its [`Progress`]: a cancelled
+/// map stops within this many (each drive an integration over the whole road).
+pub const CANCEL_EVERY: usize = 64;
+
 /// One cell of an [`escape_map`]: a road spectrum at a speed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EscapeMapCell {
@@ -26,9 +30,9 @@ pub struct EscapeMapCell {
 /// every cell with the seeds `road.seed + i`: cells of one spectrum drive the same roads at
 /// other speeds, and cells of one waviness and band the same roads scaled (common random
 /// numbers: the map's differences are the class's and the speed's, not the draws'). Every
-/// setting is checked before the first cell runs. `progress` counts cells (the total is
-/// `cells.len()`); [`Progress::cancel`] stops the run before the next cell with
-/// [`DriveError::Cancelled`].
+/// setting is checked before the first cell runs. `progress` counts drives (the total is
+/// `cells.len() × members`); [`Progress::cancel`] stops the run within [`CANCEL_EVERY`] drives
+/// with [`DriveError::Cancelled`].
 ///
 /// ```
 /// use roadchaos_drive::{Drive, Progress, escape_map};
@@ -49,20 +53,46 @@ pub fn escape_map(
     for (road, speed) in cells {
         road_escape(road, 0, &at(*speed))?;
     }
-    progress.add_total(cells.len() as u64);
+    for (road, _) in cells {
+        if road
+            .seed
+            .checked_add(members.saturating_sub(1) as u64)
+            .is_none()
+        {
+            return Err(DriveError::SeedOverflow {
+                seed: road.seed,
+                members,
+            });
+        }
+    }
+    progress.add_total((cells.len() as u64).saturating_mul(members as u64));
     let mut map = Vec::with_capacity(cells.len());
     for &(road, speed) in cells {
-        if progress.is_cancelled() {
-            return Err(DriveError::Cancelled);
+        let mut escape = EnsembleEscape {
+            times: Vec::with_capacity(members),
+            horizon: road.length / speed,
+        };
+        // the members in runs of CANCEL_EVERY seeds: the same drives as one run of them all
+        for first in (0..members).step_by(CANCEL_EVERY) {
+            if progress.is_cancelled() {
+                return Err(DriveError::Cancelled);
+            }
+            let run = CANCEL_EVERY.min(members - first);
+            let seeds = IsoRoadSpec {
+                seed: road.seed + first as u64,
+                ..road
+            };
+            let part = road_escape(&seeds, run, &at(speed))?;
+            escape.times.extend(part.times);
+            escape.horizon = part.horizon;
+            progress.advance(run as u64);
         }
-        let escape = road_escape(&road, members, &at(speed))?;
         map.push(EscapeMapCell {
             road,
             speed,
             road_velocity_rms: road.velocity_rms(speed),
             escape,
         });
-        progress.advance(1);
     }
     Ok(map)
 }

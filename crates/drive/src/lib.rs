@@ -35,7 +35,7 @@ pub use drive::{
     WEIGHTING_BAND_LIMIT, drive, road_escape,
 };
 pub use error::DriveError;
-pub use escape_map::{EscapeMapCell, escape_map};
+pub use escape_map::{CANCEL_EVERY, EscapeMapCell, escape_map};
 pub use roadchaos_escape::Progress;
 
 /// The README's example, compiled and run as a doctest.

@@ -255,11 +255,43 @@ fn progress_counts_samples_and_cells_and_cancel_stops_them() {
     let cells = [RoadClass::A, RoadClass::B].map(|c| (IsoRoadSpec::class(c, 50.0, 1), 20.0));
     let p = Progress::new();
     assert_eq!(escape_map(&cells, 2, &d, &p).unwrap().len(), 2);
-    assert_eq!(p.get(), (2, 2));
+    // drives, two cells of two
+    assert_eq!(p.get(), (4, 4));
     p.cancel();
     assert_eq!(drive(&road, &d, &p).unwrap_err(), DriveError::Cancelled);
     assert_eq!(
         escape_map(&cells, 2, &d, &p).unwrap_err(),
         DriveError::Cancelled
+    );
+}
+
+/// A cell's drives run in stretches of `CANCEL_EVERY` seeds (Ctrl-C is looked at between them)
+/// and give the drives of one `road_escape` of them all, bit for bit; a cancel from another
+/// thread stops a long map within a stretch.
+#[test]
+fn an_escape_map_is_its_cells_ensembles_and_stops_soon_when_cancelled() {
+    use roadchaos_drive::{CANCEL_EVERY, escape_map};
+    let spec = IsoRoadSpec::class(RoadClass::E, 20.0, 7);
+    let d = Drive::paper_car(20.0);
+    let members = 2 * CANCEL_EVERY + 5;
+    let map = escape_map(&[(spec, 20.0)], members, &d, &Progress::new()).unwrap();
+    let whole = road_escape(&spec, members, &d).unwrap();
+    assert_eq!(map[0].escape, whole);
+    assert_eq!(map[0].escape.times.len(), members);
+    let p = Progress::new();
+    let cells = [(IsoRoadSpec::class(RoadClass::C, 200.0, 1), 20.0)];
+    let r = std::thread::scope(|s| {
+        s.spawn(|| {
+            std::thread::sleep(std::time::Duration::from_millis(200));
+            p.cancel();
+        });
+        escape_map(&cells, 100_000, &d, &p)
+    });
+    assert_eq!(r.unwrap_err(), DriveError::Cancelled);
+    // it stopped after the stretch it was in, far short of the cell's 100 000 drives
+    let (done, total) = p.get();
+    assert!(
+        total == 100_000 && done < total && done % CANCEL_EVERY as u64 == 0,
+        "{done} of {total}"
     );
 }

@@ -32,7 +32,7 @@ impl NetworkResult {
         &self.network.graph
     }
 
-    /// Each node's local clustering coefficient (NaN where its degree is below 2).
+    /// Each node's local clustering coefficient (0 where its degree is below 2, as pyunicorn).
     pub fn local_clustering(&self) -> &[f64] {
         &self.clustering.local
     }

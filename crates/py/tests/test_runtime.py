@@ -81,6 +81,24 @@ def test_threads_bound_the_pool():
         rc.rqa(x, eps=0.1, threads=0)
 
 
+@pytest.mark.parametrize("long_call", [
+    # some 12 000 points of tiny steps, each a Newton correction by multiple shooting: minutes
+    lambda: rc.continuation(0.005, 0.125, omega=1.5, ds=1e-5, ds_max=1e-5, max_points=100_000),
+    # 80 000 drives: many minutes; Ctrl-C is looked at every 64 drives
+    lambda: rc.escape_map([10.0, 20.0], classes=["C", "D"], seeds=20_000, length=200.0, threads=1),
+    # 400 x 400 values of 300 periods each: minutes
+    lambda: rc.bifurcation_diagram(np.linspace(0.01, 0.1, 400), strobe_points=400, threads=1),
+], ids=["continuation", "escape_map", "bifurcation_diagram"])
+def test_ctrl_c_interrupts_the_experiments(long_call):
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    started = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        long_call()
+    timer.join()
+    assert time.perf_counter() - started < 10.0
+
+
 def test_the_package_offers_its_public_names_only():
     names = dir(rc)
     assert names == sorted(rc.__all__ + ["__version__"])

@@ -2,17 +2,25 @@
 
 The RQA engine is exact in each tool's conventions (``profile=``: ``"paper"``, ``"accrqa"``,
 ``"pyunicorn"``, ``"recurrenceanalysis"``, ``"pyrqa"``; docs/rqa.md of the repository has the
-table), never stores the ``N x N`` matrix (``O(N)`` memory) and runs on every core. The
-experiments integrate the paper's quarter car (or the Helmholtz-Thompson oscillator).
+table), never stores the ``N x N`` matrix (``O(N)`` memory), runs on every core and splits
+over machines (``rqa_part``, ``merge_rqa_parts``); ``embedding`` chooses the delay and the
+dimension, ``recurrence_network`` builds the network. The experiments integrate the paper's
+quarter car, the Helmholtz-Thompson oscillator or a model file (``model=``): ``simulate``
+(with the Lyapunov spectrum), ``sweep``, ``basin``, ``attractor_basin``, ``sampled_basin``,
+``fractions_along``, ``continuation``, ``bifurcation_curve``, ``bifurcation_diagram``; on
+random roads ``ride`` and ``escape_map``.
 
-Every long call releases the GIL, stops on Ctrl-C (``KeyboardInterrupt``) and takes
-``threads=`` (default: one per core, or ``RAYON_NUM_THREADS``); results do not depend on the
-thread count. Bad arguments raise ``ValueError`` naming the value (``TypeError`` for an
-unknown keyword), a matrix over ``max_bytes`` ``MemoryError``, a computation without an answer
-``RuntimeError``: each is also a ``roadchaos.errors.RoadchaosError`` (``errors``).
+Every long call releases the GIL and takes ``threads=`` where it runs in parallel (default:
+one per core, or ``RAYON_NUM_THREADS``); results do not depend on the thread count. Ctrl-C
+(``KeyboardInterrupt``) stops a call within a moment; ``simulate``, ``embedding``,
+``rqa_part``, ``bifurcation_curve`` and a branch switch run to their end first. Bad arguments
+raise ``ValueError`` naming the value (``TypeError`` for an unknown keyword), a matrix over
+``max_bytes`` ``MemoryError``, a computation without an answer ``RuntimeError``: each is also
+a ``roadchaos.errors.RoadchaosError`` (``errors``).
 
-Tables (``windowed_rqa``, ``sweep``, ``simulate``) are dicts of NumPy columns, or a
-``pandas.DataFrame`` with ``as_frame=True`` (pandas is needed only then).
+Tables are dicts of NumPy columns (``pandas.DataFrame(table)`` has the command line's columns
+and dtypes where it writes the same table), or a ``pandas.DataFrame`` with ``as_frame=True``
+(pandas is needed only then).
 """
 
 from __future__ import annotations

@@ -57,7 +57,8 @@ _RAISES = """    Raises
     TypeError
         ``errors.InvalidType``: an unknown keyword.
     KeyboardInterrupt
-        Ctrl-C during the call (it stops within a moment).
+        Ctrl-C during the call: most calls stop within a moment (the package's docstring
+        names the few that finish their integration first).
 
 """
 

@@ -43,7 +43,8 @@ def recurrence_network(x: ArrayLike, **options: Any) -> Dict[str, Any]:
         ``triangles``, ``transitivity``, ``transitivity_dimension`` (ln T / ln(3/4)),
         ``global_clustering``, ``assortativity`` (None where undefined); with ``paths=True``
         ``average_path_length``, ``diameter``, ``connected_pairs``, ``max_betweenness``; and
-        per node ``degree``, ``local_clustering`` (NaN below degree 2), ``betweenness``.
+        per node ``degree``, ``local_clustering`` (0 below degree 2, as pyunicorn),
+        ``betweenness``.
 
     {raises}
     Examples

@@ -9,7 +9,8 @@
 //! implementation in a hundred lines.
 //!
 //! - [`simulate`]: one trajectory from an initial state, sampled on a grid ([`Sampling`]),
-//!   any [`Solver`], stopped by the escape event ([`Simulation`]).
+//!   any [`Solver`], stopped by the escape event ([`Simulation`]); [`simulate_cancellable`]
+//!   also by a [`Progress`]'s cancel.
 //! - [`classify_row`] (full length), [`classify_row_settling`] (early stopping and lane refill,
 //!   [`Settling`]) and [`sweep`] (a whole plane, [`SweepPoint`]s): escape time, largest
 //!   Lyapunov exponent, 0-1 test and [`Class`] of the orbit from rest ([`Outcome`]);
@@ -94,7 +95,9 @@ pub use sampled::{MAX_SAMPLES, RandomStates, SampledBasin, sampled_basin};
 pub use sensitivity::{MAX_CHECK_RUNS, final_state_sensitive, step_sensitive};
 pub use settle::{Settling, classify_row_settling};
 pub use shock::{FatalShock, ShockSearch, minimal_fatal_shock};
-pub use simulate::{MAX_TOLERANCE, MIN_RTOL, Sampling, Simulation, Solver, simulate};
+pub use simulate::{
+    MAX_TOLERANCE, MIN_RTOL, Sampling, Simulation, Solver, simulate, simulate_cancellable,
+};
 pub use stability::check_rk4_step;
 pub use sweep::{
     RunLength, SETTLING_SEGMENT, SweepPoint, escape_threshold, escape_threshold_from_rest, sweep,

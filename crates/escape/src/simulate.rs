@@ -6,7 +6,7 @@ use roadchaos_ode::{
 
 use crate::error::{at_most_steps, finite, positive};
 use crate::stability::check_rk4_step;
-use crate::{ExperimentError, Oscillator};
+use crate::{ExperimentError, Oscillator, Progress};
 
 /// The integration method of [`simulate`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -121,6 +121,24 @@ pub fn simulate<O, const N: usize, const M: usize>(
 where
     O: Oscillator<N, M>,
 {
+    simulate_cancellable(osc, omega, a, initial, sampling, solver, &Progress::new())
+}
+
+/// [`simulate`], stopped by [`Progress::cancel`] (from another thread: Ctrl-C) within a step
+/// with [`ExperimentError::Cancelled`]; the same trajectory otherwise, bit for bit (the cancel
+/// is a second terminal event whose function is −1 until then, which moves no step).
+pub fn simulate_cancellable<O, const N: usize, const M: usize>(
+    osc: &O,
+    omega: f64,
+    a: f64,
+    initial: [f64; N],
+    sampling: &Sampling,
+    solver: Solver,
+    progress: &Progress,
+) -> Result<Simulation<N>, ExperimentError>
+where
+    O: Oscillator<N, M>,
+{
     positive("omega", omega)?;
     finite("a", a)?;
     for v in initial {
@@ -160,31 +178,48 @@ where
             (sampling.discard + sampling.record) / step,
         )?;
     }
+    // a cancel before the start has no crossing to fire on
+    if progress.is_cancelled() {
+        return Err(ExperimentError::Cancelled);
+    }
+    let at = (omega, a, initial);
     match solver {
-        Solver::Dop853 { .. } => run(osc, omega, a, initial, sampling, Dop853::new(), options),
-        Solver::Dopri5 { .. } => run(osc, omega, a, initial, sampling, Dopri5::new(), options),
-        Solver::Rk4 { .. } => run(osc, omega, a, initial, sampling, Rk4::new(), options),
+        Solver::Dop853 { .. } => run(osc, at, sampling, Dop853::new(), options, progress),
+        Solver::Dopri5 { .. } => run(osc, at, sampling, Dopri5::new(), options, progress),
+        Solver::Rk4 { .. } => run(osc, at, sampling, Rk4::new(), options, progress),
     }
 }
 
 fn run<O, S, const N: usize, const M: usize>(
     osc: &O,
-    omega: f64,
-    a: f64,
-    initial: [f64; N],
+    (omega, a, initial): (f64, f64, [f64; N]),
     sampling: &Sampling,
     method: S,
     options: Options<N>,
+    progress: &Progress,
 ) -> Result<Simulation<N>, ExperimentError>
 where
     O: Oscillator<N, M>,
     S: Method<N>,
 {
     let single = osc.single(omega, a);
-    let escape = [Event::terminal(
-        |_t: f64, s: &[f64; N]| osc.escape_margin(s),
-        Direction::Rising,
-    )];
+    // one closure type for both events (no dynamic dispatch per step): the escape margin, and
+    // the cancel, −1 until a cancel and +1 after it
+    let event = |escape: bool| {
+        move |_t: f64, s: &[f64; N]| {
+            if escape {
+                osc.escape_margin(s)
+            } else if progress.is_cancelled() {
+                1.0
+            } else {
+                -1.0
+            }
+        }
+    };
+    let events = [
+        Event::terminal(event(true), Direction::Rising),
+        Event::terminal(event(false), Direction::Rising),
+    ];
     let mut samples = Vec::new();
     let discard = sampling.discard;
     let sol = Integrator::new(method, options).solve_with_events(
@@ -193,16 +228,19 @@ where
         initial,
         sampling.discard + sampling.record,
         Output::Grid { dt: sampling.dt },
-        &escape,
+        &events,
         &mut |t: f64, s: &[f64; N]| {
             if t >= discard {
                 samples.push((t, *s));
             }
         },
     )?;
+    if sol.termination == (Termination::Event { index: 1 }) {
+        return Err(ExperimentError::Cancelled);
+    }
     Ok(Simulation {
         samples,
-        escaped_at: matches!(sol.termination, Termination::Event { .. }).then_some(sol.t),
+        escaped_at: matches!(sol.termination, Termination::Event { index: 0 }).then_some(sol.t),
         steps: sol.stats.accepted,
     })
 }

@@ -8,7 +8,9 @@ use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
 use roadchaos_chaos::{LyapunovSettings, lyapunov_spectrum};
-use roadchaos_escape::{Oscillator, RunLength, Sampling, Settling, Solver, SweepPoint, simulate};
+use roadchaos_escape::{
+    Oscillator, RunLength, Sampling, Settling, Solver, SweepPoint, simulate_cancellable,
+};
 use roadchaos_model::{Variant, presets};
 
 use crate::model::{model, positive, with_model, with_sizes};
@@ -109,8 +111,9 @@ pub(crate) fn simulate_py<'py>(
                 ))
             })?,
         };
-        let run = interruptible(py, None, |_| {
-            simulate(osc, omega, a, start, &sampling, solver).map_err(Failure::from)
+        let run = interruptible(py, None, |progress| {
+            simulate_cancellable(osc, omega, a, start, &sampling, solver, progress)
+                .map_err(Failure::from)
         })?;
         let d = PyDict::new(py);
         let t: Vec<f64> = run.samples.iter().map(|s| s.0).collect();

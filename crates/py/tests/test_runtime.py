@@ -88,7 +88,9 @@ def test_threads_bound_the_pool():
     lambda: rc.escape_map([10.0, 20.0], classes=["C", "D"], seeds=20_000, length=200.0, threads=1),
     # 400 x 400 values of 300 periods each: minutes
     lambda: rc.bifurcation_diagram(np.linspace(0.01, 0.1, 400), strobe_points=400, threads=1),
-], ids=["continuation", "escape_map", "bifurcation_diagram"])
+    # 10^7 time units of DOP853 at 1e-10: hours
+    lambda: rc.simulate(1.5, 0.08, duration=1e7, dt=1e5),
+], ids=["continuation", "escape_map", "bifurcation_diagram", "simulate"])
 def test_ctrl_c_interrupts_the_experiments(long_call):
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     started = time.perf_counter()

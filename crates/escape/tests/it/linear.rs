@@ -250,3 +250,56 @@ fn runs_that_would_fail_late_are_refused_up_front() {
         .is_ok()
     );
 }
+
+/// `simulate_cancellable` is `simulate` (every sample and the escape time, bit for bit) until
+/// its progress is cancelled; cancelled before or during a run it stops with `Cancelled`.
+#[test]
+fn a_simulation_is_the_same_until_cancelled_and_stops_when_it_is() {
+    use roadchaos_escape::{ExperimentError, Sampling, Solver, simulate, simulate_cancellable};
+    let solver = Solver::Dop853 {
+        rtol: 1e-10,
+        atol: 1e-12,
+    };
+    let escaping = ForcedLinear {
+        damping: 0.0,
+        bound: 3.0,
+    };
+    let sampling = Sampling {
+        discard: 0.0,
+        record: 400.0,
+        dt: 0.1,
+    };
+    for osc in [OSC, escaping] {
+        let a = simulate(&osc, 1.0, 0.2, [0.0; 2], &sampling, solver).unwrap();
+        let b = simulate_cancellable(
+            &osc,
+            1.0,
+            0.2,
+            [0.0; 2],
+            &sampling,
+            solver,
+            &Progress::new(),
+        )
+        .unwrap();
+        assert_eq!(a, b);
+    }
+    let cancelled = Progress::new();
+    cancelled.cancel();
+    let r = simulate_cancellable(&OSC, 1.0, 0.1, [0.0; 2], &sampling, solver, &cancelled);
+    assert_eq!(r.unwrap_err(), ExperimentError::Cancelled);
+    // a run of 10⁸ time units, cancelled from another thread after 50 ms
+    let long = Sampling {
+        discard: 1e8,
+        record: 1.0,
+        dt: 0.5,
+    };
+    let p = Progress::new();
+    let r = std::thread::scope(|s| {
+        s.spawn(|| {
+            std::thread::sleep(std::time::Duration::from_millis(50));
+            p.cancel();
+        });
+        simulate_cancellable(&OSC, 1.0, 0.1, [0.0; 2], &long, solver, &p)
+    });
+    assert_eq!(r.unwrap_err(), ExperimentError::Cancelled);
+}

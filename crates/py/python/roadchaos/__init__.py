@@ -12,8 +12,8 @@ random roads ``ride`` and ``escape_map``.
 
 Every long call releases the GIL and takes ``threads=`` where it runs in parallel (default:
 one per core, or ``RAYON_NUM_THREADS``); results do not depend on the thread count. Ctrl-C
-(``KeyboardInterrupt``) stops a call within a moment; ``simulate``, ``embedding``,
-``rqa_part``, ``bifurcation_curve`` and a branch switch run to their end first. Bad arguments
+(``KeyboardInterrupt``) stops a call within a moment; ``embedding``, ``rqa_part``,
+``bifurcation_curve`` and a branch switch run to their end first. Bad arguments
 raise ``ValueError`` naming the value (``TypeError`` for an unknown keyword), a matrix over
 ``max_bytes`` ``MemoryError``, a computation without an answer ``RuntimeError``: each is also
 a ``roadchaos.errors.RoadchaosError`` (``errors``).

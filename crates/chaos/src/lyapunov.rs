@@ -38,6 +38,18 @@ pub struct LyapunovSettings {
 }
 
 impl LyapunovSettings {
+    /// The settings of a forced oscillator's exponents: renormalised once per forcing period
+    /// `2π / omega` (the stroboscopic map's step), averaged over `duration` after `transient`,
+    /// DOP853 at `tolerance`.
+    pub fn per_forcing_period(transient: f64, duration: f64, omega: f64, tolerance: f64) -> Self {
+        Self {
+            transient,
+            duration,
+            renormalise_every: std::f64::consts::TAU / omega,
+            tolerance,
+        }
+    }
+
     /// Refuses a duration, interval or tolerance that is not finite and positive.
     pub(crate) fn check(&self) -> Result<(), ChaosError> {
         for (name, v) in [

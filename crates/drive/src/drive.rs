@@ -396,16 +396,7 @@ pub fn road_escape(
     d: &Drive,
 ) -> Result<EnsembleEscape, DriveError> {
     d.check(spec)?;
-    if spec
-        .seed
-        .checked_add(members.saturating_sub(1) as u64)
-        .is_none()
-    {
-        return Err(DriveError::SeedOverflow {
-            seed: spec.seed,
-            members,
-        });
-    }
+    check_seeds(spec, members)?;
     // a road's refusals depend on its length, band and grid, never on its seed: checked here,
     // once, for every member
     let first = spec.generate()?;
@@ -439,4 +430,15 @@ pub fn road_escape(
         times: e.times.iter().map(|t| t.map(|t| t / w)).collect(),
         horizon: spec.length / d.speed,
     })
+}
+
+/// Refuses `members` drives from `spec.seed` on whose seeds `seed + i` would pass `u64::MAX`.
+pub(crate) fn check_seeds(spec: &IsoRoadSpec, members: usize) -> Result<(), DriveError> {
+    match spec.seed.checked_add(members.saturating_sub(1) as u64) {
+        Some(_) => Ok(()),
+        None => Err(DriveError::SeedOverflow {
+            seed: spec.seed,
+            members,
+        }),
+    }
 }

@@ -5,6 +5,7 @@ use roadchaos_escape::{EnsembleEscape, Progress};
 
 use roadchaos_model::IsoRoadSpec;
 
+use crate::drive::check_seeds;
 use crate::error::DriveError;
 use crate::{Drive, road_escape};
 
@@ -54,16 +55,7 @@ pub fn escape_map(
         road_escape(road, 0, &at(*speed))?;
     }
     for (road, _) in cells {
-        if road
-            .seed
-            .checked_add(members.saturating_sub(1) as u64)
-            .is_none()
-        {
-            return Err(DriveError::SeedOverflow {
-                seed: road.seed,
-                members,
-            });
-        }
+        check_seeds(road, members)?;
     }
     progress.add_total((cells.len() as u64).saturating_mul(members as u64));
     let mut map = Vec::with_capacity(cells.len());

@@ -168,12 +168,8 @@ fn spectrum_of<'py, O, const N: usize, const M: usize, const A: usize>(
 where
     O: Oscillator<N, M>,
 {
-    let settings = LyapunovSettings {
-        transient: at.transient,
-        duration: at.duration,
-        renormalise_every: std::f64::consts::TAU / at.omega,
-        tolerance: at.rtol,
-    };
+    let settings =
+        LyapunovSettings::per_forcing_period(at.transient, at.duration, at.omega, at.rtol);
     let initial: [f64; N] = start
         .try_into()
         .map_err(|_| bad("initial", start.len(), "components of the model's state"))?;

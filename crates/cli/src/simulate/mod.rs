@@ -200,12 +200,12 @@ fn spectrum_of<O, const N: usize, const M: usize, const A: usize>(
 where
     O: Oscillator<N, M>,
 {
-    let settings = LyapunovSettings {
-        transient: args.transient,
-        duration: args.duration,
-        renormalise_every: std::f64::consts::TAU / args.omega,
-        tolerance: args.rtol(),
-    };
+    let settings = LyapunovSettings::per_forcing_period(
+        args.transient,
+        args.duration,
+        args.omega,
+        args.rtol(),
+    );
     let initial = initial_state(osc, args)?;
     lyapunov_spectrum::<_, N, A>(&osc.single(args.omega, args.a), 0.0, initial, &settings)
         .map_err(|e| CliError::compute(format!("--spectrum at --rtol {}: {e}", args.rtol())))

@@ -194,6 +194,51 @@ pub enum RqaError {
         /// Points with C(ε) > 0 inside.
         points: usize,
     },
+    /// Embedding dimensions that are not ascending and ≥ 1, or none.
+    #[error("embedding dimensions {dims:?}: give at least one, each >= 1, in ascending order")]
+    BadDimensions {
+        /// The dimensions given.
+        dims: Vec<usize>,
+    },
+    /// A grid of thresholds without points.
+    #[error("{per_decade} thresholds per decade over {decades} decades: both must be >= 1")]
+    BadGrid {
+        /// Thresholds per decade.
+        per_decade: usize,
+        /// Decades.
+        decades: usize,
+    },
+    /// A sampling interval that is not finite and positive.
+    #[error("sampling interval dt = {dt} must be finite and > 0")]
+    BadSamplingInterval {
+        /// The value given.
+        dt: f64,
+    },
+    /// A scaling rule whose tolerance is not finite and positive, that allows regions of
+    /// fewer than 3 points, or whose saturation level is outside (0, 1].
+    #[error(
+        "scaling rule: tolerance {tolerance} must be finite and > 0, min_points {min_points} >= 3 and saturation {saturation} in (0, 1]"
+    )]
+    BadScalingRule {
+        /// The tolerance given.
+        tolerance: f64,
+        /// The fewest points given.
+        min_points: usize,
+        /// The saturation level given.
+        saturation: f64,
+    },
+    /// No run of points whose local slopes agree: the curve has no scaling region by the rule.
+    #[error(
+        "no scaling region: no {min_points} consecutive points of the {points} admissible ones have positive local slopes within a factor 1 + {tolerance} of each other (a longer series, a wider range or a looser tolerance may find one)"
+    )]
+    NoScalingRegion {
+        /// Points the region could be chosen from.
+        points: usize,
+        /// The fewest points a region holds.
+        min_points: usize,
+        /// The tolerance of the local slopes.
+        tolerance: f64,
+    },
     /// A series too short for what was asked of it (lags, dimensions, a Theiler window).
     #[error("a series of {n} samples: this needs at least {needed}")]
     SeriesTooShortFor {

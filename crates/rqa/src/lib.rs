@@ -15,7 +15,12 @@
 //!   `rayon` feature).
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
 //!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and
-//!   [`correlation_dimension`] (Grassberger-Procaccia), [`windowed_rqa`].
+//!   [`correlation_dimension`] (on a region chosen by hand), [`windowed_rqa`].
+//! - Invariants of the attractor from a series: the largest Lyapunov exponent from the
+//!   divergence of neighbours ([`rosenstein_divergence`], [`kantz_divergence`],
+//!   [`Divergence::exponent`]; box-assisted neighbour search), the correlation dimension `D₂`
+//!   and entropy `K₂` ([`grassberger_procaccia`]), each read off its scaling region by one
+//!   stated rule ([`ScalingRule`], [`fit_slope`]); the Theiler window of [`mean_period`].
 //! - Choosing the embedding: [`autocorrelation`] and [`mutual_information`] (delay at
 //!   [`first_at_or_below`] a level, or at the [`first_minimum`]), [`false_nearest_neighbours`]
 //!   and [`cao`] (dimension by [`dimension_by_false_neighbours`], [`dimension_by_cao`]);
@@ -51,11 +56,13 @@
 #![deny(missing_docs)]
 
 mod analysis;
+mod boxes;
 mod columns;
 #[cfg(feature = "surrogates")]
 mod confidence;
 mod correlation;
 mod distances;
+mod divergence;
 mod embedding;
 mod engine;
 mod error;
@@ -65,6 +72,7 @@ mod measures;
 mod partial;
 mod points;
 mod recurrence_network;
+mod scaling;
 mod settings;
 #[cfg(feature = "surrogates")]
 mod significance;
@@ -78,8 +86,15 @@ pub use analysis::{
 };
 #[cfg(feature = "surrogates")]
 pub use confidence::{Band, LineBootstrap, line_bootstrap, line_bootstrap_memory};
-pub use correlation::{ScalingFit, correlation_dimension, correlation_sum};
+pub use correlation::{
+    CorrelationAnalysis, CorrelationSettings, correlation_dimension, correlation_sum,
+    grassberger_procaccia,
+};
 pub use distances::{diameter, epsilon_for_recurrence_rate, recurrence_rates};
+pub use divergence::{
+    Divergence, DivergenceSettings, LyapunovFromSeries, kantz_divergence, mean_period,
+    rosenstein_divergence,
+};
 pub use embedding::{
     Cao, DelayChoice, DelayRule, DimensionChoice, EmbeddingSearch, FalseNeighbourSettings,
     autocorrelation, cao, choose_delay, choose_dimension, dimension_by_cao,
@@ -106,6 +121,7 @@ pub use roadchaos_parallel::Progress;
 /// (feature `surrogates`): the crate `roadchaos-surrogates`, re-exported.
 #[cfg(feature = "surrogates")]
 pub use roadchaos_surrogates as surrogates;
+pub use scaling::{ScalingFit, ScalingRule, fit_line, fit_slope, fit_slope_within};
 pub use settings::{
     Border, Comparison, Conventions, EntropyLines, Norm, Profile, Settings, Threshold,
 };

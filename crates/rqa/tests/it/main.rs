@@ -5,6 +5,7 @@ mod cancel;
 #[cfg(feature = "surrogates")]
 mod confidence;
 mod embedding;
+mod invariants;
 mod naive;
 mod network;
 mod partial;

@@ -139,6 +139,10 @@ impl From<RqaError> for CliError {
             | RqaError::TheilerTooWide { .. }
             | RqaError::BadWindow { .. }
             | RqaError::BadScalingRegion { .. }
+            | RqaError::BadScalingRule { .. }
+            | RqaError::BadSamplingInterval { .. }
+            | RqaError::BadDimensions { .. }
+            | RqaError::BadGrid { .. }
             | RqaError::NetworkTooLarge { .. } => Self::usage(e),
             _ => Self::input(e),
         }

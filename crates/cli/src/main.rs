@@ -6,6 +6,7 @@ mod basin;
 mod bifurcation;
 mod error;
 mod escape_map;
+mod invariants;
 mod limits;
 mod melnikov;
 mod models;
@@ -13,6 +14,7 @@ mod provenance;
 mod ride;
 mod roads;
 mod rqa;
+mod series;
 mod simulate;
 mod stdout;
 mod sweep;
@@ -22,6 +24,7 @@ use basin::BasinArgs;
 use bifurcation::{ContinueArgs, DiagramArgs};
 use clap::{CommandFactory, Parser, Subcommand};
 use escape_map::EscapeMapArgs;
+use invariants::InvariantsArgs;
 use ride::RideArgs;
 use rqa::RqaArgs;
 use simulate::SimulateArgs;
@@ -93,6 +96,31 @@ enum Command {
     ///   roadchaos rqa x.csv --column 1 --dim auto --delay auto --rr 0.05
     #[command(verbatim_doc_comment)]
     Rqa(Box<RqaArgs>),
+    /// The largest Lyapunov exponent and the correlation dimension and entropy of a measured series (Rosenstein, Kantz, Grassberger-Procaccia), each with its scaling region.
+    ///
+    /// The input is read as `rqa` reads it: --columns form the points, or --column is embedded
+    /// with --dim and --delay (either `auto`). Rosenstein et al. (1993) follow each point and
+    /// its nearest neighbour, Kantz (1994) each point and its neighbours within ε, for
+    /// --horizon steps: the mean logarithm of their distance grows as λ1 t before it saturates.
+    /// Neighbours are at least --theiler samples apart in time (default: the mean period, so
+    /// that a neighbour is not the same stretch of trajectory); boxes on the first two
+    /// coordinates find them (Schreiber 1995). Grassberger & Procaccia (1983): the correlation
+    /// sum C_m(ε) on 10 thresholds per decade over 5 decades below the diameter, for each
+    /// embedding dimension of --dims; D2 is the slope of ln C against ln ε, K2 the mean of
+    /// ln(C_m / C_m+1) / (τ dt).
+    ///
+    /// Every slope is read off a scaling region chosen by one rule: before the curve reaches
+    /// --saturation of its rise, the longest run of at least --min-points points whose local
+    /// slopes agree within a factor 1 + --tolerance. The JSON records each estimate with its
+    /// fit (region, r², standard error), or why there is none; --curves and --sums write the
+    /// curves the slopes came from, to check by eye. The exponents are per time unit of --dt.
+    ///
+    /// Examples:
+    ///   roadchaos invariants henon.csv --column 1 --dim 2 --delay 1
+    ///   roadchaos invariants lorenz.csv --column 1 --dim 3 --delay 10 --dt 0.01 --curves div.csv --sums c.csv
+    ///   roadchaos invariants eeg.csv --column 2 --dim auto --delay auto --dt 0.004 --methods rosenstein
+    #[command(verbatim_doc_comment)]
+    Invariants(Box<InvariantsArgs>),
     /// One trajectory at a forcing (ω, a) from a chosen initial state, sampled every --dt.
     ///
     /// The oscillator (--model quarter-car with --variant, or helmholtz with --beta) starts at
@@ -352,6 +380,7 @@ fn run(cli: &Cli) -> Result<(), error::CliError> {
     match &cli.command {
         Command::Rqa(args) => rqa::run(args),
         Command::RqaMerge(args) => rqa::merge(args),
+        Command::Invariants(args) => invariants::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Melnikov(args) => melnikov::run(args),
         Command::Sweep(args) => sweep::run(args),

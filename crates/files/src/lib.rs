@@ -11,7 +11,8 @@
 //! - [`sweep_table`], [`basin_table`], [`simulation_table`]: one formatter per kind of row of
 //!   the experiments of `roadchaos-escape`; [`branch_table`] and [`diagram_table`]: the
 //!   branches and diagrams of `roadchaos-bifurcation`; [`NetworkResult`]: a recurrence
-//!   network's measures and nodes.
+//!   network's measures and nodes; [`invariants_json`], [`divergence_table`] and
+//!   [`correlation_table`]: the invariants of a series.
 //! - [`plot`]: SVG plots sized for a slide (series, rasters of classes, the experiments' maps).
 //! - [`write_json`]: the JSON sidecars; [`recurrence_png`]: recurrence plots; [`sha256_hex`]:
 //!   the digests of manifests and tiles.
@@ -23,6 +24,7 @@ mod attractor_tables;
 mod csv;
 mod data;
 mod digest;
+mod invariants_record;
 mod json;
 mod network_record;
 mod output;
@@ -38,6 +40,9 @@ pub use attractor_tables::{
 pub use csv::{Cell, Column, Csv};
 pub use data::read_data;
 pub use digest::sha256_hex;
+pub use invariants_record::{
+    DIVERGENCE_COLUMNS, correlation_table, divergence_table, invariants_json,
+};
 pub use json::{json_text, write_json};
 pub use network_record::NetworkResult;
 pub use output::{OutputError, OutputId, Outputs, remove_staged_copies, write_atomic};

@@ -115,7 +115,7 @@ pub struct CorrelationAnalysis {
     pub dimension: Vec<Option<ScalingFit>>,
     /// `K₂` between dimensions `dims[d]` and `dims[d + 1]` in 1 / (time unit of `dt`): the
     /// mean of `ln(C_m / C_{m+1}) / ((m' − m) τ Δt)` over the scaling region of `m + 1`; `None`
-    /// where that has none.
+    /// where that has none; empty for points analysed as they are.
     pub entropy: Vec<Option<f64>>,
 }
 
@@ -137,12 +137,7 @@ pub fn grassberger_procaccia(
     if !(dt.is_finite() && dt > 0.0) {
         return Err(RqaError::BadSamplingInterval { dt });
     }
-    if settings.per_decade == 0 || settings.decades == 0 {
-        return Err(RqaError::BadGrid {
-            per_decade: settings.per_decade,
-            decades: settings.decades,
-        });
-    }
+    check_grid(settings)?;
     let bad = || RqaError::BadDimensions {
         dims: dims.to_vec(),
     };
@@ -152,18 +147,65 @@ pub fn grassberger_procaccia(
     }
     let top = Points::delay_embedding(x, largest, delay)?;
     let count = top.len();
-    let theiler = settings.theiler.max(1);
-    if count < theiler + 2 {
+    if count < settings.theiler.max(1) + 2 {
         return Err(RqaError::SeriesTooShortFor {
             n: x.len(),
-            needed: (largest - 1) * delay + theiler + 2,
+            needed: (largest - 1) * delay + settings.theiler.max(1) + 2,
         });
     }
-    let points: Vec<Points> = dims
+    let sets: Vec<Points> = dims
         .iter()
         .map(|&m| Ok(Points::delay_embedding(x, m, delay)?.slice(0, count)))
         .collect::<Result<_, RqaError>>()?;
-    let reach = diameter(&points[points.len() - 1], settings.norm);
+    analyse(&sets, dims, Some(delay as f64 * dt), settings, progress)
+}
+
+/// The Grassberger-Procaccia analysis of points as they are (a multivariate series): their
+/// correlation sum and `D₂` (`dims` holds their dimension; no `K₂`).
+pub fn correlation_of_points(
+    x: &Points,
+    settings: &CorrelationSettings,
+    progress: &Progress,
+) -> Result<CorrelationAnalysis, RqaError> {
+    check_grid(settings)?;
+    if x.len() < settings.theiler.max(1) + 2 {
+        return Err(RqaError::SeriesTooShortFor {
+            n: x.len(),
+            needed: settings.theiler.max(1) + 2,
+        });
+    }
+    analyse(
+        std::slice::from_ref(x),
+        &[x.dims()],
+        None,
+        settings,
+        progress,
+    )
+}
+
+fn check_grid(settings: &CorrelationSettings) -> Result<(), RqaError> {
+    if settings.per_decade == 0 || settings.decades == 0 {
+        return Err(RqaError::BadGrid {
+            per_decade: settings.per_decade,
+            decades: settings.decades,
+        });
+    }
+    Ok(())
+}
+
+/// The sums of equally long point sets on one grid of ε down from the last set's diameter, each
+/// set's `D₂`, and with `step` (the time one more dimension adds: `τ Δt`) `K₂` between
+/// consecutive sets.
+fn analyse(
+    sets: &[Points],
+    dims: &[usize],
+    step: Option<f64>,
+    settings: &CorrelationSettings,
+    progress: &Progress,
+) -> Result<CorrelationAnalysis, RqaError> {
+    let count = sets[0].len();
+    let theiler = settings.theiler.max(1);
+    let reach = diameter(&sets[sets.len() - 1], settings.norm);
     if reach.is_nan() || reach <= 0.0 {
         return Err(RqaError::ConstantSeries);
     }
@@ -172,7 +214,7 @@ pub fn grassberger_procaccia(
         .rev()
         .map(|k| reach * 10f64.powf(-(k as f64) / settings.per_decade as f64))
         .collect();
-    let sums = points
+    let sums = sets
         .iter()
         .map(|p| correlation_sum_with(p, settings.norm, &eps, theiler, progress))
         .collect::<Result<Vec<_>, _>>()?;
@@ -182,16 +224,19 @@ pub fn grassberger_procaccia(
         .iter()
         .map(|c| scaling_of(&eps, c, pairs, settings))
         .collect();
-    let entropy = (1..dims.len())
-        .map(|d| {
-            let fit = dimension[d]?;
-            let span = ((dims[d] - dims[d - 1]) * delay) as f64 * dt;
-            let logs: Vec<f64> = (fit.first..=fit.last)
-                .map(|k| (sums[d - 1][k] / sums[d][k]).ln() / span)
-                .collect();
-            Some(logs.iter().sum::<f64>() / logs.len() as f64)
-        })
-        .collect();
+    let entropy = match step {
+        None => Vec::new(),
+        Some(step) => (1..dims.len())
+            .map(|d| {
+                let fit = dimension[d]?;
+                let span = (dims[d] - dims[d - 1]) as f64 * step;
+                let logs: Vec<f64> = (fit.first..=fit.last)
+                    .map(|k| (sums[d - 1][k] / sums[d][k]).ln() / span)
+                    .collect();
+                Some(logs.iter().sum::<f64>() / logs.len() as f64)
+            })
+            .collect(),
+    };
     Ok(CorrelationAnalysis {
         eps,
         dims: dims.to_vec(),

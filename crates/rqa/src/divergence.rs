@@ -15,7 +15,7 @@
 use crate::boxes::Boxes;
 use crate::kernel::{NormKernel, with_norm_kernel};
 use crate::scaling::{ScalingFit, ScalingRule, fit_slope};
-use crate::{Norm, Points, Progress, RqaError};
+use crate::{Conventions, Norm, Points, Profile, Progress, RqaError, epsilon_for_recurrence_rate};
 use roadchaos_parallel::map_init;
 
 /// References per task: fixed, so the sums do not depend on the thread count.
@@ -35,6 +35,53 @@ pub struct DivergenceSettings {
     pub horizon: usize,
 }
 
+impl DivergenceSettings {
+    /// What a series suggests, in `norm`: a Theiler window past its mean period (the largest
+    /// of its coordinates', [`mean_period`]: `⌊T⌋ + 1`), the pairs followed for ten mean
+    /// periods (at least 20 steps). `None` where every coordinate is constant or fewer than
+    /// 3 points are given.
+    pub fn for_points(x: &Points, norm: Norm) -> Option<Self> {
+        let period = (0..x.dims())
+            .filter_map(|d| mean_period(x.coord(d)))
+            .fold(None, |m: Option<f64>, t| Some(m.map_or(t, |m| m.max(t))))?;
+        Some(Self {
+            norm,
+            theiler: period as usize + 1,
+            horizon: ((10.0 * period).ceil() as usize).max(20),
+        })
+    }
+}
+
+/// Kantz's ε for about `neighbours` neighbours per reference on average: the exact ε at which
+/// the recurrence rate outside the Theiler window is `neighbours / N`
+/// ([`epsilon_for_recurrence_rate`](crate::epsilon_for_recurrence_rate)). An ε of 0 (that
+/// many copies of each point) is refused.
+pub fn kantz_epsilon(
+    x: &Points,
+    settings: &DivergenceSettings,
+    neighbours: f64,
+    progress: &Progress,
+) -> Result<f64, RqaError> {
+    let name = "Kantz epsilon (neighbours per reference)";
+    if !(neighbours.is_finite() && neighbours > 0.0) {
+        return Err(RqaError::BadThreshold {
+            name,
+            value: neighbours,
+        });
+    }
+    let conv = Conventions {
+        theiler_rr: settings.theiler.max(1),
+        ..Profile::Paper.conventions()
+    };
+    let rate = (neighbours / x.len() as f64).min(1.0);
+    let eps = epsilon_for_recurrence_rate(x, settings.norm, rate, &conv, progress)?;
+    if eps > 0.0 {
+        Ok(eps)
+    } else {
+        Err(RqaError::BadThreshold { name, value: eps })
+    }
+}
+
 /// A divergence curve: `curve[k]` at `k` steps, and how many references it averages.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -47,30 +94,37 @@ pub struct Divergence {
 }
 
 /// A largest Lyapunov exponent read from a divergence curve: its slope per time unit on the
-/// scaling region.
+/// scaling region, where the rule finds one.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct LyapunovFromSeries {
-    /// λ₁ in 1 / (time unit of `dt`).
-    pub exponent: f64,
+    /// λ₁ in 1 / (time unit of `dt`); `None` where the curve has no scaling region.
+    pub exponent: Option<f64>,
     /// The line fitted to `curve[k]` against `k dt` (slope = `exponent`).
-    pub fit: ScalingFit,
+    pub fit: Option<ScalingFit>,
+    /// The sampling interval the time axis has.
+    pub dt: f64,
     /// The curve the line was fitted to.
     pub divergence: Divergence,
 }
 
 impl Divergence {
     /// The exponent: the slope of the curve against time `k dt` on the scaling region `rule`
-    /// chooses. `dt` is the sampling interval (1 for a map).
+    /// chooses (none where it finds none). `dt` is the sampling interval (1 for a map).
     pub fn exponent(self, dt: f64, rule: &ScalingRule) -> Result<LyapunovFromSeries, RqaError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(RqaError::BadSamplingInterval { dt });
         }
         let time: Vec<f64> = (0..self.curve.len()).map(|k| k as f64 * dt).collect();
-        let fit = fit_slope(&time, &self.curve, rule)?;
+        let fit = match fit_slope(&time, &self.curve, rule) {
+            Ok(fit) => Some(fit),
+            Err(RqaError::NoScalingRegion { .. }) => None,
+            Err(e) => return Err(e),
+        };
         Ok(LyapunovFromSeries {
-            exponent: fit.slope,
+            exponent: fit.map(|f| f.slope),
             fit,
+            dt,
             divergence: self,
         })
     }

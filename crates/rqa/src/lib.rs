@@ -19,8 +19,9 @@
 //! - Invariants of the attractor from a series: the largest Lyapunov exponent from the
 //!   divergence of neighbours ([`rosenstein_divergence`], [`kantz_divergence`],
 //!   [`Divergence::exponent`]; box-assisted neighbour search), the correlation dimension `D₂`
-//!   and entropy `K₂` ([`grassberger_procaccia`]), each read off its scaling region by one
-//!   stated rule ([`ScalingRule`], [`fit_slope`]); the Theiler window of [`mean_period`].
+//!   and entropy `K₂` ([`grassberger_procaccia`], [`correlation_of_points`]), each read off its scaling region by one
+//!   stated rule ([`ScalingRule`], [`fit_slope`]); the defaults a series suggests
+//!   ([`DivergenceSettings::for_points`], [`kantz_epsilon`]); all of it at once: [`invariants`].
 //! - Choosing the embedding: [`autocorrelation`] and [`mutual_information`] (delay at
 //!   [`first_at_or_below`] a level, or at the [`first_minimum`]), [`false_nearest_neighbours`]
 //!   and [`cao`] (dimension by [`dimension_by_false_neighbours`], [`dimension_by_cao`]);
@@ -66,6 +67,7 @@ mod divergence;
 mod embedding;
 mod engine;
 mod error;
+mod invariants;
 mod kernel;
 mod lines;
 mod measures;
@@ -87,13 +89,13 @@ pub use analysis::{
 #[cfg(feature = "surrogates")]
 pub use confidence::{Band, LineBootstrap, line_bootstrap, line_bootstrap_memory};
 pub use correlation::{
-    CorrelationAnalysis, CorrelationSettings, correlation_dimension, correlation_sum,
-    grassberger_procaccia,
+    CorrelationAnalysis, CorrelationSettings, correlation_dimension, correlation_of_points,
+    correlation_sum, grassberger_procaccia,
 };
 pub use distances::{diameter, epsilon_for_recurrence_rate, recurrence_rates};
 pub use divergence::{
-    Divergence, DivergenceSettings, LyapunovFromSeries, kantz_divergence, mean_period,
-    rosenstein_divergence,
+    Divergence, DivergenceSettings, LyapunovFromSeries, kantz_divergence, kantz_epsilon,
+    mean_period, rosenstein_divergence,
 };
 pub use embedding::{
     Cao, DelayChoice, DelayRule, DimensionChoice, EmbeddingSearch, FalseNeighbourSettings,
@@ -103,6 +105,7 @@ pub use embedding::{
 };
 pub use engine::{Engine, RecurrenceMatrix};
 pub use error::RqaError;
+pub use invariants::{Embedded, InvariantSettings, Invariants, KantzRadius, invariants};
 pub use lines::Histograms;
 pub use measures::{Measures, trend};
 pub use partial::{

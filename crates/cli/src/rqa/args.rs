@@ -5,28 +5,14 @@
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use roadchaos_files::{Delimiter, ReadOptions, TableError, read_data};
 use roadchaos_rqa::{
-    Border, Comparison, Conventions, EntropyLines, Norm, Points, Profile, Settings, Threshold,
+    Border, Comparison, Conventions, EntropyLines, Points, Profile, Settings, Threshold,
 };
-use serde_json::Value;
 
-use super::embedding::{Choice, Series, embed};
 use super::network::NetworkArgs;
 use super::surrogates::SurrogateArgs;
-use crate::error::{CliError, table_error};
-
-/// Norms on the command line.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum NormArg {
-    /// √Σ d².
-    Euclidean,
-    /// max |d| (supremum; `max` is accepted too).
-    #[value(alias = "max")]
-    Maximum,
-    /// Σ |d| (taxicab).
-    Manhattan,
-}
+use crate::error::CliError;
+use crate::series::{Choice, NormArg, Series, SeriesArgs};
 
 /// Profiles on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -66,40 +52,9 @@ pub enum Format {
 /// The options of `roadchaos rqa` (the manual is on the subcommand in `main.rs`).
 #[derive(Debug, Args)]
 pub struct RqaArgs {
-    /// Input file ("-" reads standard input): a text table (CSV, semicolons, tabs or spaces), a
-    /// NumPy .npy array (1-D, or 2-D with one point per row), or either gzip-compressed;
-    /// recognised by its bytes, not its name.
-    pub input: PathBuf,
-    /// Columns (1-based, comma-separated) that form the phase-space points.
-    #[arg(long, value_delimiter = ',', conflicts_with = "column")]
-    pub columns: Option<Vec<usize>>,
-    /// One column (1-based) to embed with time-delay coordinates.
-    #[arg(long)]
-    pub column: Option<usize>,
-    /// Embedding dimension m (with --column), or `auto`: the first dimension with at most 1 %
-    /// false nearest neighbours (Kennel et al. 1992) up to 10, searched on the first 4000
-    /// samples. The JSON records the fractions.
-    #[arg(long, default_value_t = Choice::Value(1), requires = "column", conflicts_with = "columns")]
-    pub dim: Choice,
-    /// Embedding delay τ in samples (with --column), or `auto`: the first minimum of the auto
-    /// mutual information above its noise floor (16 bins, lags up to a tenth of the series, at
-    /// most 200), else the first lag where the autocorrelation falls to 1/e (a map's: 1). The
-    /// JSON records both curves and the rule that chose.
-    #[arg(long, default_value_t = Choice::Value(1), requires = "column", conflicts_with = "columns")]
-    pub delay: Choice,
-    /// Skip this many data rows (a transient).
-    #[arg(long, default_value_t = 0)]
-    pub skip: usize,
-    /// Use at most this many data rows after --skip.
-    #[arg(long)]
-    pub limit: Option<usize>,
-    /// Field delimiter: comma, semicolon, tab or whitespace (default: detected on the first
-    /// line: a tab, else a semicolon, else a comma, else runs of spaces).
-    #[arg(long)]
-    pub delimiter: Option<Delimiter>,
-    /// Numbers are written with a decimal comma (`0,5`); the delimiter is then not a comma.
-    #[arg(long)]
-    pub decimal_comma: bool,
+    /// The input and how it becomes points.
+    #[command(flatten)]
+    pub series: SeriesArgs,
 
     /// Fixed threshold ε.
     #[arg(long, group = "threshold", allow_hyphen_values = true)]
@@ -280,7 +235,7 @@ impl RqaArgs {
             }
             return Ok(Mode::Windows { len, step });
         }
-        let stdin = self.input.as_os_str() == "-";
+        let stdin = self.series.input.as_os_str() == "-";
         for (flag, second) in [("--cross", &self.cross), ("--joint", &self.joint)] {
             if let Some(p) = second {
                 if stdin && p.as_os_str() == "-" {
@@ -377,57 +332,17 @@ impl RqaArgs {
         if self.exclude_border_white {
             c.white_border = Border::Exclude;
         }
-        if self.decimal_comma && self.delimiter == Some(Delimiter::Comma) {
-            return Err(CliError::usage(
-                "--decimal-comma with --delimiter comma: the comma cannot be both",
-            ));
-        }
         if self.plot_size == 0 {
             return Err(CliError::usage(
                 "--plot-size 0: the plot needs at least one pixel",
             ));
         }
-        let given = |c: Choice| match c {
-            Choice::Value(v) => v,
-            Choice::Auto => 1,
-        };
-        let (dim, delay) = (given(self.dim), given(self.delay));
-        if self.column.is_some() && (dim == 0 || delay == 0) {
-            return Err(CliError::usage(format!(
-                "--dim {} --delay {}: both must be >= 1 (or auto)",
-                self.dim, self.delay
-            )));
-        }
-        if dim
-            .checked_sub(1)
-            .and_then(|m| m.checked_mul(delay))
-            .is_none()
-        {
-            return Err(CliError::usage(format!(
-                "--dim {} --delay {}: the embedding window (m - 1) tau overflows",
-                self.dim, self.delay
-            )));
-        }
-        let norm = match self.norm {
-            NormArg::Euclidean => Norm::Euclidean,
-            NormArg::Maximum => Norm::Maximum,
-            NormArg::Manhattan => Norm::Manhattan,
-        };
+        self.series.check()?;
         Ok(Settings {
-            norm,
+            norm: self.norm.norm(),
             threshold,
             conventions: c,
         })
-    }
-
-    /// The reader's options.
-    fn read_options(&self) -> ReadOptions {
-        ReadOptions {
-            delimiter: self.delimiter,
-            decimal_comma: self.decimal_comma,
-            skip: self.skip,
-            limit: self.limit,
-        }
     }
 
     /// The points of a second table (--cross, --joint), read with the same options and embedded
@@ -438,76 +353,12 @@ impl RqaArgs {
         bytes: &[u8],
         first: Option<&Series>,
     ) -> Result<Points, CliError> {
-        let (dim, delay) = match (self.column, first) {
-            (Some(_), Some(s)) => (Choice::Value(s.dim), Choice::Value(s.delay)),
-            _ => (self.dim, self.delay),
+        let s = &self.series;
+        let (dim, delay) = match (s.column, first) {
+            (Some(_), Some(f)) => (Choice::Value(f.dim), Choice::Value(f.delay)),
+            _ => (s.dim, s.delay),
         };
-        Ok(self.embedded(file, bytes, dim, delay)?.1)
-    }
-
-    /// The scalar series behind the points, where there is one (the --column embedded, or a
-    /// one-column input taken as it is: `m = 1`, `τ = 1`), the points, and for --column the
-    /// record of the embedding (chosen with `auto`).
-    pub fn series_and_points(
-        &self,
-        file: &str,
-        bytes: &[u8],
-    ) -> Result<(Option<Series>, Points, Option<Value>), CliError> {
-        self.embedded(file, bytes, self.dim, self.delay)
-    }
-
-    /// [`series_and_points`](Self::series_and_points) with this dimension and delay.
-    fn embedded(
-        &self,
-        file: &str,
-        bytes: &[u8],
-        dim: Choice,
-        delay: Choice,
-    ) -> Result<(Option<Series>, Points, Option<Value>), CliError> {
-        if self.limit == Some(0) {
-            return Err(CliError::usage(
-                "--limit 0: at least one data row is needed",
-            ));
-        }
-        let table = read_data(bytes, &self.read_options()).map_err(|e| match e {
-            TableError::NoData { .. } if self.skip > 0 => CliError::usage(format!(
-                "--skip {}: {file} has no data rows after the first {}",
-                self.skip, self.skip
-            )),
-            e => table_error(file, &e),
-        })?;
-        let width = table.columns.len();
-        let pick = |c: usize| -> Result<Vec<f64>, CliError> {
-            if c == 0 || c > width {
-                return Err(CliError::usage(format!(
-                    "column {c} does not exist ({file} has {width} column{}; columns count from 1)",
-                    if width == 1 { "" } else { "s" }
-                )));
-            }
-            Ok(table.columns[c - 1].clone())
-        };
-        let mut record = None;
-        let series = match (&self.columns, self.column) {
-            (None, Some(c)) => {
-                let (series, chosen) = embed(pick(c)?, c, dim, delay)?;
-                record = Some(chosen);
-                Some(series)
-            }
-            (None, None) if width == 1 => Some(Series {
-                values: pick(1)?,
-                dim: 1,
-                delay: 1,
-            }),
-            _ => None,
-        };
-        let points = match (&self.columns, &series) {
-            (Some(cols), _) => {
-                Points::from_columns(cols.iter().map(|&c| pick(c)).collect::<Result<_, _>>()?)
-            }
-            (None, Some(x)) => Points::delay_embedding(&x.values, x.dim, x.delay),
-            (None, None) => Points::from_columns((1..=width).map(pick).collect::<Result<_, _>>()?),
-        };
-        Ok((series, points?, record))
+        Ok(s.embedded(file, bytes, dim, delay)?.1)
     }
 }
 

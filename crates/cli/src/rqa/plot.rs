@@ -106,7 +106,7 @@ fn labels(
     joint_epsilon: Option<f64>,
     n: usize,
 ) -> (String, String, String) {
-    let name = short(&args.input);
+    let name = short(&args.series.input);
     match (mode, &joint_epsilon) {
         (Mode::Cross(p), _) => (
             format!(

@@ -1,17 +1,14 @@
 //! `roadchaos rqa`: recurrence quantification analysis of a user's own data.
 
-use std::io::Read as _;
-
 use roadchaos_files::{NetworkResult, OutputId, Outputs, json_text};
 use roadchaos_rqa::{
     Analysis, Engine, Points, Progress, Settings, cross_rqa, joint_rqa, memory_estimate,
     recurrence_rates, resolve_epsilon, rqa, surrogate_test_memory, windowed_rqa,
 };
-use serde_json::{Value, json};
+use serde_json::Value;
 
 use super::args::{EngineArg, Format, Mode, RqaArgs, check_trend_border, check_windows};
 use super::confidence;
-use super::embedding::Series;
 use super::network;
 use super::output::{
     Inputs, histograms_csv, rr_curve_csv, rr_curve_json, to_csv, to_json, windows_csv, windows_json,
@@ -19,29 +16,7 @@ use super::output::{
 use super::surrogates::{self, Plan};
 use crate::error::CliError;
 use crate::limits::{check_memory, memory_limit_bytes, with_progress_bar};
-
-/// The bytes of an input (`-`: standard input), and its name for messages.
-fn read_input(path: &std::path::Path) -> Result<(Vec<u8>, String), CliError> {
-    if path.as_os_str() == "-" {
-        let mut b = Vec::new();
-        std::io::stdin()
-            .read_to_end(&mut b)
-            .map_err(|e| CliError::input(format!("standard input: {e}")))?;
-        return Ok((b, "standard input".into()));
-    }
-    let file = path.display().to_string();
-    let b = std::fs::read(path).map_err(|e| CliError::input(format!("{file}: {e}")))?;
-    Ok((b, file))
-}
-
-/// What a result records of an input: its path, size and SHA-256.
-fn input_json(path: &std::path::Path, bytes: &[u8]) -> Value {
-    json!({
-        "path": path.display().to_string(),
-        "bytes": bytes.len(),
-        "sha256": roadchaos_files::sha256_hex(bytes),
-    })
-}
+use crate::series::{Series, input_json, read_input};
 
 /// Runs `roadchaos rqa`: checks the arguments and the output paths, reads the input (and a
 /// second one for cross and joint recurrence), refuses a run that would not fit in memory,
@@ -126,9 +101,13 @@ struct Planned {
 /// Plans every output of `args` in `outputs`, the inputs registered first (an output that is
 /// also an input is refused).
 fn plan_outputs(args: &RqaArgs, outputs: &mut Outputs) -> Result<Planned, CliError> {
-    for p in [Some(&args.input), args.cross.as_ref(), args.joint.as_ref()]
-        .into_iter()
-        .flatten()
+    for p in [
+        Some(&args.series.input),
+        args.cross.as_ref(),
+        args.joint.as_ref(),
+    ]
+    .into_iter()
+    .flatten()
     {
         if p.as_os_str() != "-" {
             outputs.input(p);
@@ -160,9 +139,9 @@ struct Read {
 }
 
 fn read_inputs(args: &RqaArgs, mode: &Mode) -> Result<Read, CliError> {
-    let (bytes, file) = read_input(&args.input)?;
-    let (series, points, embedding) = args.series_and_points(&file, &bytes)?;
-    let input = input_json(&args.input, &bytes);
+    let (bytes, file) = read_input(&args.series.input)?;
+    let (series, points, embedding) = args.series.series_and_points(&file, &bytes)?;
+    let input = input_json(&args.series.input, &bytes);
     drop(bytes);
     let second = match mode {
         Mode::Cross(p) | Mode::Joint(p) => {

@@ -11,10 +11,10 @@ use roadchaos_rqa::{
 };
 use serde_json::{Map, Value, json};
 
-use super::embedding::Series;
 use super::output::{measure_cells, measures_json};
 use crate::error::CliError;
 use crate::limits::with_progress_bar;
+use crate::series::Series;
 
 /// Surrogate kinds on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -9,6 +9,7 @@ mod common;
 mod corpus;
 mod corpus_runs;
 mod faults;
+mod invariants;
 mod model_files;
 mod option_values;
 mod plots;

@@ -2,9 +2,9 @@
 //! flows whose values are known.
 
 use roadchaos_rqa::{
-    Conventions, CorrelationSettings, Divergence, DivergenceSettings, Norm, Points, Profile,
-    Progress, RqaError, ScalingRule, epsilon_for_recurrence_rate, fit_slope, grassberger_procaccia,
-    kantz_divergence, mean_period, rosenstein_divergence,
+    CorrelationSettings, Divergence, DivergenceSettings, Norm, Points, Progress, RqaError,
+    ScalingRule, fit_slope, grassberger_procaccia, kantz_divergence, kantz_epsilon,
+    rosenstein_divergence,
 };
 
 /// The x coordinate of the Hénon map (a = 1.4, b = 0.3) after 1000 transient steps.
@@ -81,25 +81,15 @@ fn doubling(n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The settings a user gets by default: the Theiler window past the mean period, the pairs
-/// followed for ten mean periods.
+/// The settings a user gets by default.
 fn settings_for(x: &[f64]) -> DivergenceSettings {
-    let t = mean_period(x).unwrap();
-    DivergenceSettings {
-        norm: Norm::Euclidean,
-        theiler: t as usize + 1,
-        horizon: ((10.0 * t).ceil() as usize).max(20),
-    }
+    let p = Points::delay_embedding(x, 1, 1).unwrap();
+    DivergenceSettings::for_points(&p, Norm::Euclidean).unwrap()
 }
 
 /// Kantz's default ε: about ten neighbours per reference.
 fn ten_neighbours(p: &Points, s: &DivergenceSettings) -> f64 {
-    let c = Conventions {
-        theiler_rr: s.theiler,
-        ..Profile::Paper.conventions()
-    };
-    let target = 10.0 / p.len() as f64;
-    epsilon_for_recurrence_rate(p, s.norm, target, &c, &Progress::new()).unwrap()
+    kantz_epsilon(p, s, 10.0, &Progress::new()).unwrap()
 }
 
 /// Both exponents of a series: Rosenstein's and Kantz's, by the default rule.
@@ -109,8 +99,8 @@ fn exponents(p: &Points, series: &[f64], dt: f64) -> (f64, f64) {
     let r = rosenstein_divergence(p, &s, &Progress::new()).unwrap();
     let k = kantz_divergence(p, ten_neighbours(p, &s), &s, &Progress::new()).unwrap();
     (
-        r.exponent(dt, &rule).unwrap().exponent,
-        k.exponent(dt, &rule).unwrap().exponent,
+        r.exponent(dt, &rule).unwrap().exponent.unwrap(),
+        k.exponent(dt, &rule).unwrap().exponent.unwrap(),
     )
 }
 
@@ -154,8 +144,9 @@ fn rosenstein_exponent_of_lorenz() {
     let s = settings_for(x);
     let r = rosenstein_divergence(&p, &s, &Progress::new()).unwrap();
     let e = r.exponent(0.01, &ScalingRule::default()).unwrap();
-    assert!(within(e.exponent, 0.906, 0.05), "λ₁ = {}", e.exponent);
-    assert!(e.fit.r2 > 0.999 && e.fit.points >= 20, "{:?}", e.fit);
+    let (lambda, fit) = (e.exponent.unwrap(), e.fit.unwrap());
+    assert!(within(lambda, 0.906, 0.05), "λ₁ = {lambda}");
+    assert!(fit.r2 > 0.999 && fit.points >= 20, "{fit:?}");
 }
 
 /// The curves by brute force: every pair compared, the nearest neighbour the lowest index
@@ -230,7 +221,7 @@ fn boxes_find_what_brute_force_finds() {
                 theiler: 3,
                 horizon: 12,
             };
-            let eps = ten_neighbours(p, &s).max(0.5);
+            let eps = kantz_epsilon(p, &s, 10.0, &Progress::new()).unwrap_or(0.5);
             for (fast, slow) in [
                 (
                     rosenstein_divergence(p, &s, &Progress::new()).unwrap(),

@@ -6,7 +6,7 @@
 //!   `epsilon_for_recurrence_rate`, `recurrence_matrix`;
 //! - [`parts`] holds `rqa_part` and `merge_rqa_parts` (split runs);
 //! - [`significance`] holds `surrogate_test`, [`embedding`] `embedding`, [`network`]
-//!   `recurrence_network`;
+//!   `recurrence_network`, [`invariants`] `invariants`;
 //! - [`experiments`] holds `simulate`, `sweep`, `basin`, `melnikov_critical`;
 //! - [`attractors`] holds `attractor_basin` and `fractions_along`, [`sampled`] `sampled_basin`;
 //! - [`bifurcation`] holds `continuation`, [`curves`] `bifurcation_curve`, [`diagram`]
@@ -25,6 +25,7 @@ mod embedding;
 mod errors;
 mod experiments;
 mod input;
+mod invariants;
 mod model;
 mod network;
 mod options;
@@ -52,6 +53,7 @@ fn _roadchaos(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(significance::surrogate_test, m)?)?;
     m.add_function(wrap_pyfunction!(embedding::embedding, m)?)?;
     m.add_function(wrap_pyfunction!(network::recurrence_network, m)?)?;
+    m.add_function(wrap_pyfunction!(invariants::invariants, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::simulate_py, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::basin, m)?)?;

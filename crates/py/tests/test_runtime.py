@@ -90,7 +90,10 @@ def test_threads_bound_the_pool():
     lambda: rc.bifurcation_diagram(np.linspace(0.01, 0.1, 400), strobe_points=400, threads=1),
     # 10^7 time units of DOP853 at 1e-10: hours
     lambda: rc.simulate(1.5, 0.08, duration=1e7, dt=1e5),
-], ids=["continuation", "escape_map", "bifurcation_diagram", "simulate"])
+    # 10^6 points of noise in 3 dimensions: 5·10^11 pairs for each correlation sum, hours
+    lambda: rc.invariants(np.random.default_rng(1).standard_normal(1_000_000), dim=3,
+                          methods=["correlation"], threads=1),
+], ids=["continuation", "escape_map", "bifurcation_diagram", "simulate", "invariants"])
 def test_ctrl_c_interrupts_the_experiments(long_call):
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     started = time.perf_counter()

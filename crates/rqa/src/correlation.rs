@@ -3,10 +3,9 @@
 //! entropy `K₂` from how `C` falls as the embedding dimension grows,
 //! `C_m(ε) / C_{m+1}(ε) → e^{K₂ τ Δt}`.
 
+use crate::distances::diameter_with;
 use crate::scaling::{ScalingFit, ScalingRule, fit_line, fit_slope_within};
-use crate::{
-    Comparison, Conventions, Norm, Points, Profile, Progress, RqaError, diameter, recurrence_rates,
-};
+use crate::{Comparison, Conventions, Norm, Points, Profile, Progress, RqaError, recurrence_rates};
 
 /// The correlation sum `C(ε) = #{(i, j): |i − j| >= w, |x_i − x_j| ≤ ε} / #{(i, j): |i − j| >= w}`
 /// for every ε (Grassberger & Procaccia 1983), `w = max(theiler, 1)`: the recurrence rate with
@@ -205,7 +204,7 @@ fn analyse(
 ) -> Result<CorrelationAnalysis, RqaError> {
     let count = sets[0].len();
     let theiler = settings.theiler.max(1);
-    let reach = diameter(&sets[sets.len() - 1], settings.norm);
+    let reach = diameter_with(&sets[sets.len() - 1], settings.norm, progress)?;
     if reach.is_nan() || reach <= 0.0 {
         return Err(RqaError::ConstantSeries);
     }

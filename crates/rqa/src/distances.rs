@@ -70,15 +70,22 @@ fn pair_pass<S: Send>(
 
 /// The phase-space diameter: the largest distance between two points (0 for one point).
 pub fn diameter(x: &Points, norm: Norm) -> f64 {
-    pair_pass(
+    // a fresh progress is never cancelled
+    diameter_with(x, norm, &Progress::new()).unwrap_or_default()
+}
+
+/// [`diameter`] that stops with [`RqaError::Cancelled`] once `progress` is cancelled.
+pub(crate) fn diameter_with(x: &Points, norm: Norm, progress: &Progress) -> Result<f64, RqaError> {
+    let d = pair_pass(
         x,
         norm,
-        &Progress::new(),
+        progress,
         1,
         || 0.0f64,
         |m, d| *m = d.iter().fold(*m, |a, &b| a.max(b)),
         f64::max,
-    )
+    );
+    progress.unless_cancelled(d, RqaError::Cancelled)
 }
 
 /// A Theiler window that leaves no cell of an `N × N` matrix (`w ≥ N`, `w ≥ 1`): no ε reaches

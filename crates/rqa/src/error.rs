@@ -110,7 +110,7 @@ pub enum RqaError {
     /// A minimal line length of zero.
     #[error("{name} = {value} must be >= 1")]
     BadMinLength {
-        /// `l_min`, `v_min` or `w_min`.
+        /// `l_min`, `v_min`, `w_min` or the horizon of a divergence curve.
         name: &'static str,
         /// The value given.
         value: usize,

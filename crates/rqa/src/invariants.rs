@@ -34,12 +34,59 @@ pub struct InvariantSettings {
     pub rosenstein: bool,
     /// Kantz's exponent, with this radius.
     pub kantz: Option<KantzRadius>,
-    /// The correlation sums in these embedding dimensions (of a scalar series; the points as
-    /// they are otherwise): the grid, the pairs and the Theiler window from `correlation`
+    /// The correlation sums in these embedding dimensions (of a scalar series, empty: the
+    /// embedding's and the next two; the points as they are otherwise): the grid, the pairs and the Theiler window from `correlation`
     /// (whose norm and window are replaced by the ones above).
     pub correlation: Option<(Vec<usize>, CorrelationSettings)>,
     /// The rule that chooses every scaling region.
     pub rule: ScalingRule,
+}
+
+impl InvariantSettings {
+    /// Every value in its range, before any work: `dt`, the horizon, Kantz's radius, the
+    /// correlation dimensions and grid, the scaling rule.
+    pub fn check(&self) -> Result<(), RqaError> {
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(RqaError::BadSamplingInterval { dt: self.dt });
+        }
+        if self.horizon == Some(0) {
+            return Err(RqaError::BadMinLength {
+                name: "horizon",
+                value: 0,
+            });
+        }
+        let (name, value) = match self.kantz {
+            Some(KantzRadius::Fixed(e)) => ("epsilon", e),
+            Some(KantzRadius::Neighbours(k)) => ("Kantz epsilon (neighbours per reference)", k),
+            None => ("", 1.0),
+        };
+        if !(value.is_finite() && value > 0.0) {
+            return Err(RqaError::BadThreshold { name, value });
+        }
+        if let Some((dims, c)) = &self.correlation {
+            if dims.contains(&0) || dims.windows(2).any(|w| w[0] >= w[1]) {
+                return Err(RqaError::BadDimensions { dims: dims.clone() });
+            }
+            if c.per_decade == 0 || c.decades == 0 {
+                return Err(RqaError::BadGrid {
+                    per_decade: c.per_decade,
+                    decades: c.decades,
+                });
+            }
+        }
+        let r = &self.rule;
+        if !(r.tolerance.is_finite() && r.tolerance > 0.0)
+            || r.min_points < 3
+            || !(r.saturation > 0.0 && r.saturation <= 1.0)
+        {
+            return Err(RqaError::BadScalingRule {
+                tolerance: r.tolerance,
+                min_points: r.min_points,
+                saturation: r.saturation,
+            });
+        }
+        Ok(())
+    }
 }
 
 /// The invariants of a series and the settings that gave them.
@@ -65,8 +112,9 @@ pub struct Embedded<'a> {
 }
 
 /// The invariants of `points` (delay vectors of `embedded`, if given: then the correlation
-/// sums are those of the series embedded in each dimension asked for, with `K₂`).
-/// `progress` counts the references and pairs of every pass; cancelled, the run stops with
+/// sums are those of the series embedded in each dimension asked for, with `K₂`; no
+/// dimensions asked for: `m` and the next two). The settings are checked first
+/// ([`InvariantSettings::check`]). `progress` counts the references and pairs of every pass; cancelled, the run stops with
 /// [`RqaError::Cancelled`].
 pub fn invariants(
     points: &Points,
@@ -74,6 +122,7 @@ pub fn invariants(
     settings: &InvariantSettings,
     progress: &Progress,
 ) -> Result<Invariants, RqaError> {
+    settings.check()?;
     let suggested = DivergenceSettings::for_points(points, settings.norm);
     let theiler = settings
         .theiler
@@ -116,8 +165,14 @@ pub fn invariants(
                 rule: *rule,
                 ..*c
             };
+            let m = points.dims();
+            let dims = if dims.is_empty() {
+                (m..m + 3).collect()
+            } else {
+                dims.clone()
+            };
             match embedded {
-                Some(e) => grassberger_procaccia(e.series, e.delay, dims, dt, &c, progress),
+                Some(e) => grassberger_procaccia(e.series, e.delay, &dims, dt, &c, progress),
                 None => correlation_of_points(points, &c, progress),
             }
         })

@@ -17,7 +17,7 @@ use crate::series::{input_json, read_input};
 /// Runs `roadchaos invariants`: checks the options and the output paths, reads and embeds the
 /// input, estimates (with a progress bar on a terminal) and writes every output at the end.
 pub fn run(args: &InvariantsArgs) -> Result<(), CliError> {
-    let mut settings = args.settings()?;
+    let settings = args.settings()?;
     let mut outputs = Outputs::new();
     if args.series.input.as_os_str() != "-" {
         outputs.input(&args.series.input);
@@ -33,12 +33,6 @@ pub fn run(args: &InvariantsArgs) -> Result<(), CliError> {
     let (series, points, embedding) = args.series.series_and_points(&file, &bytes)?;
     let input = input_json(&args.series.input, &bytes);
     drop(bytes);
-    if let Some((dims, _)) = &mut settings.correlation
-        && dims.is_empty()
-        && let Some(s) = &series
-    {
-        *dims = (s.dim..s.dim + 3).collect();
-    }
     let embedded = series.as_ref().map(|s| Embedded {
         series: &s.values,
         delay: s.delay,

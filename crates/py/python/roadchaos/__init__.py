@@ -4,7 +4,8 @@ The RQA engine is exact in each tool's conventions (``profile=``: ``"paper"``, `
 ``"pyunicorn"``, ``"recurrenceanalysis"``, ``"pyrqa"``; docs/rqa.md of the repository has the
 table), never stores the ``N x N`` matrix (``O(N)`` memory), runs on every core and splits
 over machines (``rqa_part``, ``merge_rqa_parts``); ``embedding`` chooses the delay and the
-dimension, ``recurrence_network`` builds the network. The experiments integrate the paper's
+dimension, ``recurrence_network`` builds the network, ``invariants`` estimates the largest
+Lyapunov exponent (Rosenstein, Kantz) and the correlation dimension and entropy. The experiments integrate the paper's
 quarter car, the Helmholtz-Thompson oscillator or a model file (``model=``): ``simulate``
 (with the Lyapunov spectrum), ``sweep``, ``basin``, ``attractor_basin``, ``sampled_basin``,
 ``fractions_along``, ``continuation``, ``bifurcation_curve``, ``bifurcation_diagram``; on
@@ -46,6 +47,7 @@ from ._docs import (
 )
 from ._dynamics import bifurcation_curve, bifurcation_diagram, continuation
 from ._embedding import _resolve, embedding
+from ._invariants import invariants
 from ._network import recurrence_network
 from ._roads import escape_map, ride
 from ._split import merge_rqa_parts, rqa_part
@@ -65,6 +67,7 @@ __all__ = [
     "surrogate_test",
     "embedding",
     "recurrence_network",
+    "invariants",
     "simulate",
     "sweep",
     "basin",

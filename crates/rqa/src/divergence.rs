@@ -2,7 +2,7 @@
 //! its trajectory separate: the divergence curves of Rosenstein, Collins & De Luca (1993) and of
 //! Kantz (1994), and the exponent as the slope of their scaling region ([`crate::scaling`]).
 //!
-//! Both follow pairs of points `(i, j)`, close in phase space and more than a Theiler window
+//! Both follow pairs of points `(i, j)`, close in phase space and at least a Theiler window
 //! apart in time, for `k = 0 … K` steps:
 //!
 //! - Rosenstein: each reference `i` with its nearest neighbour `j`;
@@ -14,7 +14,7 @@
 
 use crate::boxes::Boxes;
 use crate::kernel::{NormKernel, with_norm_kernel};
-use crate::scaling::{ScalingFit, ScalingRule, fit_slope};
+use crate::scaling::{ScalingFit, ScalingRule, fit_slope_within};
 use crate::{Conventions, Norm, Points, Profile, Progress, RqaError, epsilon_for_recurrence_rate};
 use roadchaos_parallel::map_init;
 
@@ -37,17 +37,19 @@ pub struct DivergenceSettings {
 
 impl DivergenceSettings {
     /// What a series suggests, in `norm`: a Theiler window past its mean period (the largest
-    /// of its coordinates', [`mean_period`]: `⌊T⌋ + 1`), the pairs followed for ten mean
-    /// periods (at least 20 steps). `None` where every coordinate is constant or fewer than
-    /// 3 points are given.
+    /// of its coordinates', [`mean_period`]: `⌊T⌋ + 1`, at most `N / 4`), the pairs followed
+    /// for ten mean periods (at least 20 steps, at most `N / 2`: half the points remain
+    /// references). `None` where every coordinate is constant or fewer than 3 points are
+    /// given.
     pub fn for_points(x: &Points, norm: Norm) -> Option<Self> {
         let period = (0..x.dims())
             .filter_map(|d| mean_period(x.coord(d)))
             .fold(None, |m: Option<f64>, t| Some(m.map_or(t, |m| m.max(t))))?;
+        let n = x.len();
         Some(Self {
             norm,
-            theiler: period as usize + 1,
-            horizon: ((10.0 * period).ceil() as usize).max(20),
+            theiler: (period as usize).saturating_add(1).min(n / 4).max(1),
+            horizon: ((10.0 * period).ceil() as usize).max(20).min(n / 2),
         })
     }
 }
@@ -110,13 +112,16 @@ pub struct LyapunovFromSeries {
 
 impl Divergence {
     /// The exponent: the slope of the curve against time `k dt` on the scaling region `rule`
-    /// chooses (none where it finds none). `dt` is the sampling interval (1 for a map).
+    /// chooses (none where it finds none), among the steps up to the first without references.
+    /// `dt` is the sampling interval (1 for a map).
     pub fn exponent(self, dt: f64, rule: &ScalingRule) -> Result<LyapunovFromSeries, RqaError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(RqaError::BadSamplingInterval { dt });
         }
         let time: Vec<f64> = (0..self.curve.len()).map(|k| k as f64 * dt).collect();
-        let fit = match fit_slope(&time, &self.curve, rule) {
+        let counted = self.references.iter().position(|&r| r == 0);
+        let end = counted.unwrap_or(self.curve.len());
+        let fit = match fit_slope_within(&time, &self.curve, 0..end, rule) {
             Ok(fit) => Some(fit),
             Err(RqaError::NoScalingRegion { .. }) => None,
             Err(e) => return Err(e),

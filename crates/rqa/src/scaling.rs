@@ -9,6 +9,8 @@
 //! too few pairs) its local slopes leave the band, so a run ends there. The first of equally
 //! long runs is taken.
 
+use std::collections::VecDeque;
+
 use crate::RqaError;
 
 /// How the scaling region is chosen.
@@ -127,28 +129,40 @@ pub fn fit_slope_within(
     if hi < lo + rule.min_points {
         return Err(none);
     }
-    // local slope of point k (lo < k < hi − 1), central differences
+    // local slope of point k (lo < k < hi − 1), central differences; the longest window of
+    // them that agrees, by two pointers with the window's minima and maxima in deques: O(n)
     let local = |k: usize| (y[k + 1] - y[k - 1]) / (x[k + 1] - x[k - 1]);
+    let band = 1.0 + rule.tolerance;
+    let (mut mins, mut maxs) = (VecDeque::new(), VecDeque::new());
     let mut best: Option<(usize, usize)> = None;
-    for a in lo + 1..hi - 1 {
-        let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
-        let mut b = a;
-        while b < hi - 1 {
-            let s = local(b);
-            let (nmin, nmax) = (min.min(s), max.max(s));
-            if !(nmin > 0.0 && nmax <= nmin * (1.0 + rule.tolerance)) {
-                break;
-            }
-            (min, max) = (nmin, nmax);
-            b += 1;
+    let mut start = lo + 1;
+    for k in lo + 1..hi - 1 {
+        let s = local(k);
+        if s.is_nan() || s <= 0.0 {
+            (start, mins, maxs) = (k + 1, VecDeque::new(), VecDeque::new());
+            continue;
         }
-        // local slopes a .. b − 1 agree: the points a − 1 ..= b lie on the region
-        if b > a {
-            let (first, last) = (a - 1, b);
-            let long = last - first + 1;
-            if long >= rule.min_points && best.is_none_or(|(f, l)| long > l - f + 1) {
-                best = Some((first, last));
+        while mins.back().is_some_and(|&(_, v)| v >= s) {
+            mins.pop_back();
+        }
+        while maxs.back().is_some_and(|&(_, v)| v <= s) {
+            maxs.pop_back();
+        }
+        mins.push_back((k, s));
+        maxs.push_back((k, s));
+        while maxs[0].1 > mins[0].1 * band {
+            start += 1;
+            for q in [&mut mins, &mut maxs] {
+                if q[0].0 < start {
+                    q.pop_front();
+                }
             }
+        }
+        // local slopes start ..= k agree: the points start − 1 ..= k + 1 lie on the region
+        let (first, last) = (start - 1, k + 1);
+        let long = last - first + 1;
+        if long >= rule.min_points && best.is_none_or(|(f, l)| long > l - f + 1) {
+            best = Some((first, last));
         }
     }
     let (first, last) = best.ok_or(none)?;

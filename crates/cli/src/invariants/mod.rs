@@ -42,6 +42,7 @@ pub fn run(args: &InvariantsArgs) -> Result<(), CliError> {
         invariants(&points, embedded, &settings, &progress)
     })??;
     let mut summary = json!({
+        "program": crate::provenance::program(),
         "input": input,
         "points": points.len(),
         "dims": points.dims(),

@@ -1,6 +1,7 @@
 //! Exponents and dimensions from a series (Rosenstein, Kantz, Grassberger-Procaccia) on maps and
 //! flows whose values are known.
 
+use proptest::prelude::*;
 use roadchaos_rqa::{
     CorrelationSettings, Divergence, DivergenceSettings, Norm, Points, Progress, RqaError,
     ScalingRule, fit_slope, grassberger_procaccia, kantz_divergence, kantz_epsilon,
@@ -396,4 +397,62 @@ fn divergence_stops_when_cancelled() {
         kantz_divergence(&p, 0.01, &s, &progress),
         Err(RqaError::Cancelled)
     ));
+}
+
+/// The scaling region by brute force: every run of agreeing local slopes from every start, the
+/// longest (the first of equals), before the saturation cut.
+fn naive_region(x: &[f64], y: &[f64], rule: &ScalingRule) -> Option<(usize, usize)> {
+    let (low, high) = y
+        .iter()
+        .fold((y[0], y[0]), |(a, b), &v| (a.min(v), b.max(v)));
+    let level = low + rule.saturation * (high - low);
+    let hi = y
+        .iter()
+        .position(|&v| v >= level)
+        .map_or(y.len(), |p| p + 1);
+    let local = |k: usize| (y[k + 1] - y[k - 1]) / (x[k + 1] - x[k - 1]);
+    let mut best: Option<(usize, usize)> = None;
+    for a in 1..hi.saturating_sub(1) {
+        let mut b = a;
+        while b < hi - 1 {
+            let slopes: Vec<f64> = (a..=b).map(local).collect();
+            let min = slopes.iter().copied().fold(f64::INFINITY, f64::min);
+            let max = slopes.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            if !(min > 0.0 && max <= min * (1.0 + rule.tolerance)) {
+                break;
+            }
+            b += 1;
+        }
+        let (first, last) = (a - 1, b);
+        if b > a
+            && last - first + 1 >= rule.min_points
+            && best.is_none_or(|(f, l)| last - first > l - f)
+        {
+            best = Some((first, last));
+        }
+    }
+    best
+}
+
+proptest! {
+    /// The two-pointer search finds the region brute force finds, on random rising curves with
+    /// kinks, plateaus and noise.
+    #[test]
+    fn scaling_region_equals_brute_force(
+        steps in proptest::collection::vec((0.0f64..2.0, 1usize..12), 1..8),
+        noise in proptest::collection::vec(-0.05f64..0.05, 80),
+        tolerance in 0.05f64..0.5,
+    ) {
+        let mut y = vec![0.0];
+        for &(slope, len) in &steps {
+            for _ in 0..len {
+                let last = *y.last().unwrap();
+                y.push(last + slope * (1.0 + noise[y.len() % noise.len()]));
+            }
+        }
+        let x: Vec<f64> = (0..y.len()).map(|k| k as f64 * 0.5).collect();
+        let rule = ScalingRule { tolerance, ..ScalingRule::default() };
+        let fast = fit_slope(&x, &y, &rule).ok().map(|f| (f.first, f.last));
+        prop_assert_eq!(fast, naive_region(&x, &y, &rule));
+    }
 }

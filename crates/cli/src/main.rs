@@ -72,7 +72,8 @@ enum Command {
     /// relative to the standard deviation (--eps-std) or to the phase-space diameter
     /// (--eps-diameter), or chosen exactly for a recurrence rate (--rr). --cross FILE2 and --joint FILE2 analyse the cross and the
     /// joint recurrence with a second table read the same way; --window W --step S gives the
-    /// measures in sliding windows, one row each; --rr-curve EPS,... the recurrence rate at
+    /// measures in sliding windows, one row each (of the cross or joint recurrence too, both
+    /// tables' windows at the same times); --rr-curve EPS,... the recurrence rate at
     /// many thresholds from one pass over the pairs. --surrogates N tests every measure against
     /// N surrogates (--surrogate-kind iaaft, aaft, phase, shuffle, block-shuffle or twin; --seed):
     /// the surrogates' mean, std and quantiles, rank p-values (k + 1)/(N + 1) and the z-score.

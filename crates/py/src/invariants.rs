@@ -8,7 +8,7 @@ use roadchaos_files::{correlation_table, divergence_table, invariants_json, json
 use roadchaos_rqa::{CorrelationSettings, Embedded, InvariantSettings, KantzRadius, ScalingRule};
 
 use crate::input::points;
-use crate::options::{Options, embedding, norm_or, threads};
+use crate::options::{Options, embedding, norm, threads};
 use crate::run::{Failure, bad, interruptible};
 use crate::tables::table;
 
@@ -103,7 +103,7 @@ fn invariant_settings(o: &mut Options<'_>) -> PyResult<InvariantSettings> {
     };
     let rule = ScalingRule::default();
     let s = InvariantSettings {
-        norm: norm_or(o, "norm", roadchaos_rqa::Norm::Maximum)?,
+        norm: norm(o, "norm")?,
         dt: o.or("dt", "a float > 0", 1.0)?,
         theiler: o.count("theiler")?,
         horizon,

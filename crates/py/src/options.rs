@@ -147,17 +147,7 @@ pub(crate) fn embedding(o: &mut Options<'_>) -> PyResult<Embedding> {
 
 /// The norm of `norm=` (Euclidean by default).
 pub(crate) fn norm(o: &mut Options<'_>, key: &'static str) -> PyResult<Norm> {
-    norm_or(o, key, Norm::Euclidean)
-}
-
-/// The norm of `key`, `default` when absent.
-pub(crate) fn norm_or(o: &mut Options<'_>, key: &'static str, default: Norm) -> PyResult<Norm> {
-    let index = match default {
-        Norm::Euclidean => 0,
-        Norm::Maximum => 1,
-        Norm::Manhattan => 3,
-    };
-    Ok(match o.choice(key, &NORMS, index)? {
+    Ok(match o.choice(key, &NORMS, 0)? {
         0 => Norm::Euclidean,
         1 | 2 => Norm::Maximum,
         _ => Norm::Manhattan,

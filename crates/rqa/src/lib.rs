@@ -15,7 +15,8 @@
 //!   `rayon` feature).
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
 //!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and
-//!   [`correlation_dimension`] (on a region chosen by hand), [`windowed_rqa`].
+//!   [`correlation_dimension`] (on a region chosen by hand), [`windowed_rqa`] (and of cross
+//!   and joint recurrence, [`windowed_cross_rqa`], [`windowed_joint_rqa`]).
 //! - Invariants of the attractor from a series: the largest Lyapunov exponent from the
 //!   divergence of neighbours ([`rosenstein_divergence`], [`kantz_divergence`],
 //!   [`Divergence::exponent`]; box-assisted neighbour search), the correlation dimension `D₂`
@@ -133,7 +134,7 @@ pub use significance::{
     Statistics, SurrogateInput, SurrogateMethod, SurrogateRun, SurrogateTest, recurrence_twins,
     surrogate_test, surrogate_test_memory, surrogate_test_with,
 };
-pub use windowed::{Window, windowed_rqa};
+pub use windowed::{Window, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa};
 
 /// The README's example, compiled and run as a doctest.
 #[doc = include_str!("../README.md")]

@@ -4,8 +4,10 @@
 //!
 //! The rule ([`ScalingRule`]): before the curve first reaches 90 % of its rise (from its lowest
 //! to its highest value: past that it saturates), the longest run of consecutive points whose
-//! local slopes (central differences) are all positive and within a factor `1 + tolerance` of
-//! each other; a least-squares line through it. Where a curve bends (a transient, saturation,
+//! local slopes are all positive and within a factor `1 + tolerance` of each other; a
+//! least-squares line through it. A local slope is the central difference over `±h` points,
+//! `h = max(1, ⌊n / 100⌋)` for a curve of `n` points (a finely sampled curve's noise would
+//! otherwise break its runs). Where a curve bends (a transient, saturation,
 //! too few pairs) its local slopes leave the band, so a run ends there. The first of equally
 //! long runs is taken.
 
@@ -116,6 +118,9 @@ pub fn fit_slope_within(
     if hi < lo + rule.min_points {
         return Err(none);
     }
+    // the span of a local slope: a hundredth of the curve, so that a finely sampled curve's
+    // noise does not break its runs
+    let h = ((hi - lo) / 100).max(1);
     // saturation: the curve's first point at 90 % of its rise ends the admissible range
     let (low, high) = y[lo..hi]
         .iter()
@@ -126,17 +131,17 @@ pub fn fit_slope_within(
             .iter()
             .position(|&v| v >= level)
             .map_or(hi - lo, |p| p + 1);
-    if hi < lo + rule.min_points {
+    if hi < lo + rule.min_points.max(2 * h + 1) {
         return Err(none);
     }
-    // local slope of point k (lo < k < hi − 1), central differences; the longest window of
-    // them that agrees, by two pointers with the window's minima and maxima in deques: O(n)
-    let local = |k: usize| (y[k + 1] - y[k - 1]) / (x[k + 1] - x[k - 1]);
+    // local slope of point k (lo + h ≤ k < hi − h) over ±h points; the longest window of them
+    // that agrees, by two pointers with the window's minima and maxima in deques: O(n)
+    let local = |k: usize| (y[k + h] - y[k - h]) / (x[k + h] - x[k - h]);
     let band = 1.0 + rule.tolerance;
     let (mut mins, mut maxs) = (VecDeque::new(), VecDeque::new());
     let mut best: Option<(usize, usize)> = None;
-    let mut start = lo + 1;
-    for k in lo + 1..hi - 1 {
+    let mut start = lo + h;
+    for k in lo + h..hi - h {
         let s = local(k);
         if s.is_nan() || s <= 0.0 {
             (start, mins, maxs) = (k + 1, VecDeque::new(), VecDeque::new());
@@ -158,8 +163,8 @@ pub fn fit_slope_within(
                 }
             }
         }
-        // local slopes start ..= k agree: the points start − 1 ..= k + 1 lie on the region
-        let (first, last) = (start - 1, k + 1);
+        // local slopes start ..= k agree: the points start − h ..= k + h lie on the region
+        let (first, last) = (start - h, k + h);
         let long = last - first + 1;
         if long >= rule.min_points && best.is_none_or(|(f, l)| long > l - f + 1) {
             best = Some((first, last));

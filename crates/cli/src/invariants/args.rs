@@ -30,8 +30,9 @@ pub struct InvariantsArgs {
     /// (1 for a map: per iteration).
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub dt: f64,
-    /// The norm of every distance (the maximum norm, as TISEAN, makes K2 the ratio of the sums).
-    #[arg(long, value_enum, default_value_t = NormArg::Maximum)]
+    /// The norm of every distance (as `rqa`'s; Rosenstein et al. and nolds take the Euclidean,
+    /// TISEAN the maximum norm, under which K2 is the ratio of the sums in any dimension).
+    #[arg(long, value_enum, default_value_t = NormArg::Euclidean)]
     pub norm: NormArg,
     /// What to estimate (comma-separated).
     #[arg(long, value_enum, value_delimiter = ',',

@@ -141,14 +141,16 @@ pub struct RqaArgs {
     /// Cross recurrence of the input (x, rows i) against this second table (y, columns j), read
     /// with the same options: R_ij = [|x_i − y_j| ≤ ε]. A relative threshold is taken from the
     /// input. Set --theiler 0 unless the two are time-aligned.
-    #[arg(long, value_name = "FILE2", conflicts_with_all = ["joint", "window", "rr_curve"])]
+    #[arg(long, value_name = "FILE2", conflicts_with_all = ["joint", "rr_curve"])]
     pub cross: Option<PathBuf>,
     /// Joint recurrence of the input and this second table (as long, read with the same
     /// options): R_ij = R^x_ij ∧ R^y_ij, each series with its own ε by the same threshold rule.
-    #[arg(long, value_name = "FILE2", conflicts_with_all = ["window", "rr_curve"])]
+    #[arg(long, value_name = "FILE2", conflicts_with_all = ["rr_curve"])]
     pub joint: Option<PathBuf>,
     /// Windowed RQA: every measure in windows of W points, one row (CSV) or entry (JSON) per
-    /// window; a relative threshold is resolved in each window.
+    /// window; a relative threshold is resolved in each window. With --cross or --joint, the
+    /// windows of both tables at the same times (cross: up to the shorter one's end; the
+    /// epsilon written is the input's).
     #[arg(long, value_name = "W", requires = "step", conflicts_with_all = ["rr_curve", "plot", "histograms"])]
     pub window: Option<usize>,
     /// The step S between the starts of consecutive windows (with --window).
@@ -205,10 +207,36 @@ pub(crate) enum Mode {
     Cross(PathBuf),
     /// The measures of the joint recurrence with a second table.
     Joint(PathBuf),
-    /// The measures in windows of `len` points, `step` apart.
-    Windows { len: usize, step: usize },
+    /// The measures of `of` (auto, cross or joint recurrence) in windows of `len` points,
+    /// `step` apart.
+    Windows {
+        len: usize,
+        step: usize,
+        of: Box<Mode>,
+    },
     /// The recurrence rate at each threshold.
     RrCurve(Vec<f64>),
+}
+
+impl Mode {
+    /// The second table's path, for cross and joint recurrence (whole or in windows).
+    pub(crate) fn second(&self) -> Option<&PathBuf> {
+        match self {
+            Mode::Cross(p) | Mode::Joint(p) => Some(p),
+            Mode::Windows { of, .. } => of.second(),
+            Mode::Auto | Mode::RrCurve(_) => None,
+        }
+    }
+
+    /// The recurrence analysed, as the JSON names it.
+    pub(crate) fn recurrence(&self) -> &'static str {
+        match self {
+            Mode::Cross(_) => "cross",
+            Mode::Joint(_) => "joint",
+            Mode::Windows { of, .. } => of.recurrence(),
+            Mode::Auto | Mode::RrCurve(_) => "auto",
+        }
+    }
 }
 
 impl RqaArgs {
@@ -222,6 +250,7 @@ impl RqaArgs {
             }
             return Ok(Mode::RrCurve(eps.clone()));
         }
+        let whole = self.whole_mode()?;
         if let (Some(len), Some(step)) = (self.window, self.step) {
             if len < 2 || step == 0 {
                 return Err(CliError::usage(format!(
@@ -233,8 +262,17 @@ impl RqaArgs {
                     "--confidence 0: a band needs at least 1 bootstrap sample (999 resolve p-values to 0.002)",
                 ));
             }
-            return Ok(Mode::Windows { len, step });
+            return Ok(Mode::Windows {
+                len,
+                step,
+                of: Box::new(whole),
+            });
         }
+        Ok(whole)
+    }
+
+    /// Auto, cross or joint recurrence, as the options ask.
+    fn whole_mode(&self) -> Result<Mode, CliError> {
         let stdin = self.series.input.as_os_str() == "-";
         for (flag, second) in [("--cross", &self.cross), ("--joint", &self.joint)] {
             if let Some(p) = second {

@@ -3,7 +3,8 @@
 use roadchaos_files::{NetworkResult, OutputId, Outputs, json_text};
 use roadchaos_rqa::{
     Analysis, Engine, Points, Progress, Settings, cross_rqa, joint_rqa, memory_estimate,
-    recurrence_rates, resolve_epsilon, rqa, surrogate_test_memory, windowed_rqa,
+    recurrence_rates, resolve_epsilon, rqa, surrogate_test_memory, windowed_cross_rqa,
+    windowed_joint_rqa, windowed_rqa,
 };
 use serde_json::Value;
 
@@ -57,7 +58,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         }
         (Mode::Auto, None) => auto(&job)?,
         (Mode::Cross(_) | Mode::Joint(_), _) => cross_or_joint(&job)?,
-        (Mode::Windows { len, step }, _) => windows(&job, *len, *step)?,
+        (Mode::Windows { len, step, .. }, _) => windows(&job, *len, *step)?,
         (Mode::RrCurve(eps), _) => rr_curve(&job, eps)?,
     };
     match planned.result {
@@ -143,13 +144,13 @@ fn read_inputs(args: &RqaArgs, mode: &Mode) -> Result<Read, CliError> {
     let (series, points, embedding) = args.series.series_and_points(&file, &bytes)?;
     let input = input_json(&args.series.input, &bytes);
     drop(bytes);
-    let second = match mode {
-        Mode::Cross(p) | Mode::Joint(p) => {
+    let second = match mode.second() {
+        Some(p) => {
             let (bytes, file) = read_input(p)?;
             let y = args.second_points(&file, &bytes, series.as_ref())?;
             Some((y, input_json(p, &bytes)))
         }
-        _ => None,
+        None => None,
     };
     Ok(Read {
         series,
@@ -419,15 +420,16 @@ fn cross_or_joint(job: &Job) -> Result<Analysed, CliError> {
 /// The analysis of windows of `len` points every `step` (and their confidence band).
 fn windows(job: &Job, len: usize, step: usize) -> Result<Analysed, CliError> {
     let progress = Progress::new();
+    let (x, s, engine) = (&job.read.points, &job.settings, job.engine);
+    let second = job.read.second.as_ref();
     let w = with_progress_bar("windows", &progress, || {
-        windowed_rqa(
-            &job.read.points,
-            &job.settings,
-            len,
-            step,
-            job.engine,
-            &progress,
-        )
+        match (job.mode.recurrence(), second) {
+            ("cross", Some((y, _))) => windowed_cross_rqa(x, y, s, len, step, engine, &progress),
+            ("joint", Some((y, _))) => {
+                windowed_joint_rqa(x, y, (s, s), len, step, engine, &progress)
+            }
+            _ => windowed_rqa(x, s, len, step, engine, &progress),
+        }
     })??;
     let band = job
         .args
@@ -449,7 +451,10 @@ fn windows(job: &Job, len: usize, step: usize) -> Result<Analysed, CliError> {
             len,
             step,
             &job.settings,
-            job.inputs("auto", None),
+            job.inputs(
+                job.mode.recurrence(),
+                second.map(|(y, input)| (input.clone(), y.len(), None)),
+            ),
             band,
         )),
         Format::Csv => windows_csv(&w, len, band.map(|(b, _)| b)),

@@ -58,7 +58,7 @@ fn estimates_and_tables_are_the_librarys() {
     let j: Value = serde_json::from_str(&ok(&out)).unwrap();
     let p = Points::delay_embedding(&x, 2, 1).unwrap();
     let settings = InvariantSettings {
-        norm: Norm::Maximum,
+        norm: Norm::Euclidean,
         dt: 1.0,
         theiler: None,
         horizon: None,

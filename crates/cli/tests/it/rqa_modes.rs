@@ -7,7 +7,7 @@ use std::process::{Command, Output};
 use roadchaos_parallel::Progress;
 use roadchaos_rqa::{
     Engine, Norm, Points, Profile, Settings, cross_rqa, joint_rqa, recurrence_rates, rqa,
-    windowed_rqa,
+    windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
 };
 use serde_json::Value;
 
@@ -162,6 +162,72 @@ fn cross_and_joint_equal_the_library() {
     assert!(!bad.status.success());
     let msg = String::from_utf8_lossy(&bad.stderr);
     assert!(msg.contains("600") && msg.contains("450"), "{msg}");
+}
+
+/// `--window` with `--cross` and `--joint`: each window the library's windowed cross or joint
+/// analysis, bit for bit, the second input recorded.
+#[test]
+fn windows_of_cross_and_joint_recurrence_equal_the_library() {
+    let dir = tmp("wcj");
+    let (x_path, x) = table(&dir, "x.csv", 500, 0.07);
+    let (y_path, y) = table(&dir, "y.csv", 500, 0.09);
+    let lib_s = Settings {
+        threshold: roadchaos_rqa::Threshold::FractionOfStd(0.1),
+        ..settings(1.0)
+    };
+    let none = Progress::new();
+    for flag in ["--cross", "--joint"] {
+        let args = [
+            "rqa",
+            s(&x_path),
+            flag,
+            s(&y_path),
+            "--eps-std",
+            "0.1",
+            "--window",
+            "200",
+            "--step",
+            "100",
+            "--format",
+            "csv",
+        ];
+        let out = run(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8(out.stdout).unwrap();
+        let lib = if flag == "--cross" {
+            windowed_cross_rqa(&x, &y, &lib_s, 200, 100, Engine::MatrixFree, &none)
+        } else {
+            windowed_joint_rqa(
+                &x,
+                &y,
+                (&lib_s, &lib_s),
+                200,
+                100,
+                Engine::MatrixFree,
+                &none,
+            )
+        }
+        .unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 1 + lib.len());
+        assert_eq!(lib.len(), 4);
+        for (line, w) in lines[1..].iter().zip(&lib) {
+            let cells: Vec<&str> = line.split(',').collect();
+            assert_eq!(cells[0], w.start.to_string());
+            let bits = |k: usize| cells[k].parse::<f64>().unwrap().to_bits();
+            assert_eq!(bits(2), w.analysis.epsilon.to_bits());
+            assert_eq!(bits(3), w.analysis.measures.rr.to_bits());
+            assert_eq!(bits(4), w.analysis.measures.det.to_bits());
+        }
+        let j = json(&run(&args[..args.len() - 2]));
+        assert_eq!(j["recurrence"], &flag[2..]);
+        assert_eq!(j["second_points"], 500);
+        assert_eq!(j["windows"].as_array().unwrap().len(), 4);
+    }
 }
 
 #[test]

@@ -31,8 +31,9 @@ def invariants(x: ArrayLike, **options: Any) -> Dict[str, Any]:
         The sampling interval in your time unit (1: a map); the exponents are per that unit.
     methods : list of str, optional
         Any of ``"rosenstein"``, ``"kantz"``, ``"correlation"`` (default all three).
-    norm : {"maximum", "max", "euclidean", "manhattan"}, optional
-        The distance of two points (default maximum, as TISEAN).
+    norm : {"euclidean", "maximum", "max", "manhattan"}, optional
+        The distance of two points (default Euclidean, as Rosenstein et al. and nolds; TISEAN
+        takes the maximum norm).
     theiler : int, optional
         Points fewer than this many samples apart are not neighbours (default: the mean
         period plus one, from the variance of the series and of its differences).

@@ -399,9 +399,10 @@ fn divergence_stops_when_cancelled() {
     ));
 }
 
-/// The scaling region by brute force: every run of agreeing local slopes from every start, the
-/// longest (the first of equals), before the saturation cut.
+/// The scaling region by brute force: every run of agreeing local slopes (over ±h points) from
+/// every start, the longest (the first of equals), before the saturation cut.
 fn naive_region(x: &[f64], y: &[f64], rule: &ScalingRule) -> Option<(usize, usize)> {
+    let h = (y.len() / 100).max(1);
     let (low, high) = y
         .iter()
         .fold((y[0], y[0]), |(a, b), &v| (a.min(v), b.max(v)));
@@ -410,11 +411,11 @@ fn naive_region(x: &[f64], y: &[f64], rule: &ScalingRule) -> Option<(usize, usiz
         .iter()
         .position(|&v| v >= level)
         .map_or(y.len(), |p| p + 1);
-    let local = |k: usize| (y[k + 1] - y[k - 1]) / (x[k + 1] - x[k - 1]);
+    let local = |k: usize| (y[k + h] - y[k - h]) / (x[k + h] - x[k - h]);
     let mut best: Option<(usize, usize)> = None;
-    for a in 1..hi.saturating_sub(1) {
+    for a in h..hi.saturating_sub(h) {
         let mut b = a;
-        while b < hi - 1 {
+        while b < hi - h {
             let slopes: Vec<f64> = (a..=b).map(local).collect();
             let min = slopes.iter().copied().fold(f64::INFINITY, f64::min);
             let max = slopes.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -423,7 +424,7 @@ fn naive_region(x: &[f64], y: &[f64], rule: &ScalingRule) -> Option<(usize, usiz
             }
             b += 1;
         }
-        let (first, last) = (a - 1, b);
+        let (first, last) = (a - h, b - 1 + h);
         if b > a
             && last - first + 1 >= rule.min_points
             && best.is_none_or(|(f, l)| last - first > l - f)
@@ -439,7 +440,7 @@ proptest! {
     /// kinks, plateaus and noise.
     #[test]
     fn scaling_region_equals_brute_force(
-        steps in proptest::collection::vec((0.0f64..2.0, 1usize..12), 1..8),
+        steps in proptest::collection::vec((0.0f64..2.0, 1usize..60), 1..8),
         noise in proptest::collection::vec(-0.05f64..0.05, 80),
         tolerance in 0.05f64..0.5,
     ) {

@@ -3,8 +3,8 @@
 
 use roadchaos_rqa::{
     Comparison, Engine, Norm, Points, Profile, Progress, RqaError, Settings, Threshold,
-    correlation_dimension, correlation_sum, diameter, epsilon_for_recurrence_rate,
-    recurrence_rates, rqa, windowed_rqa,
+    correlation_dimension, correlation_sum, cross_rqa, diameter, epsilon_for_recurrence_rate,
+    joint_rqa, recurrence_rates, rqa, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
 };
 
 /// `n` iterates of the logistic map at r = 4 from `x0` (also the other test files' series).
@@ -229,6 +229,53 @@ fn windowed_equals_per_window() {
         })
     );
     assert!(windowed_rqa(&p, &s, 5000, 1, Engine::Dense, &Progress::new()).is_err());
+}
+
+/// Windowed cross and joint recurrence equal `cross_rqa` and `joint_rqa` of each window's two
+/// slices (a relative threshold resolved in each window: x's for cross, each its own for
+/// joint); cross windows run to the shorter series' end, joint needs equal lengths.
+#[test]
+fn windowed_cross_and_joint_equal_per_window() {
+    let x = Points::delay_embedding(&logistic(1300, 0.4), 2, 1).unwrap();
+    let y = Points::delay_embedding(&logistic(1100, 0.7), 2, 1).unwrap();
+    let fixed = Settings::new(Norm::Euclidean, 0.05, Profile::Paper);
+    let relative = Settings {
+        threshold: Threshold::FractionOfStd(0.1),
+        ..Settings::new(Norm::Maximum, 1.0, Profile::RecurrenceAnalysisJl)
+    };
+    let none = Progress::new();
+    for s in [fixed, relative] {
+        let w = windowed_cross_rqa(&x, &y, &s, 400, 250, Engine::MatrixFree, &none).unwrap();
+        let starts: Vec<usize> = w.iter().map(|w| w.start).collect();
+        assert_eq!(starts, vec![0, 250, 500]);
+        for win in &w {
+            let (a, b) = (x.slice(win.start, 400), y.slice(win.start, 400));
+            assert_eq!(
+                win.analysis,
+                cross_rqa(&a, &b, &s, Engine::Dense, &none).unwrap()
+            );
+        }
+        let y2 = Points::delay_embedding(&logistic(1300, 0.7), 2, 1).unwrap();
+        let w =
+            windowed_joint_rqa(&x, &y2, (&s, &fixed), 400, 300, Engine::MatrixFree, &none).unwrap();
+        assert_eq!(w.len(), 3);
+        for win in &w {
+            let (a, b) = (x.slice(win.start, 400), y2.slice(win.start, 400));
+            let direct = joint_rqa(&a, &s, &b, &fixed, Engine::Dense, &none).unwrap();
+            assert_eq!(win.analysis, direct);
+        }
+    }
+    assert_eq!(
+        windowed_joint_rqa(&x, &y, (&fixed, &fixed), 400, 300, Engine::Dense, &none),
+        Err(RqaError::LengthMismatch {
+            a: x.len(),
+            b: y.len()
+        })
+    );
+    assert!(matches!(
+        windowed_cross_rqa(&x, &y, &fixed, 1200, 1, Engine::Dense, &none),
+        Err(RqaError::BadWindow { n: 1099, .. })
+    ));
 }
 
 /// The logistic map at r = 4 is chaotic: its DET lies clearly below a periodic series' 1.

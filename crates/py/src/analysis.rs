@@ -153,8 +153,9 @@ pub(crate) fn joint_rqa<'py>(
     analysis_dict(py, a)
 }
 
-/// RQA in windows of `window` points, `step` apart: a dict of columns (`start`, `end`,
-/// `epsilon`, `recurrences`, `cells` and every measure), one entry per window.
+/// RQA in windows of `window` points, `step` apart (of the cross or joint recurrence with the
+/// series of `cross=` or `joint=`): a dict of columns (`start`, `end`, `epsilon`,
+/// `recurrences`, `cells` and every measure), one entry per window.
 #[pyfunction]
 #[pyo3(signature = (x, window, step, **options))]
 pub(crate) fn windowed_rqa<'py>(
@@ -166,6 +167,8 @@ pub(crate) fn windowed_rqa<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let mut c = call("windowed_rqa", options)?;
     let e = embedding(&mut c.options)?;
+    let cross: Option<Bound<'py, PyAny>> = c.options.get("cross", "an array")?;
+    let joint: Option<Bound<'py, PyAny>> = c.options.get("joint", "an array")?;
     c.options.finish()?;
     if window < 2 || step == 0 {
         return Err(bad(
@@ -175,10 +178,28 @@ pub(crate) fn windowed_rqa<'py>(
         ));
     }
     let p = points("x", x, e)?;
+    let second = match (&cross, &joint) {
+        (Some(_), Some(_)) => return Err(bad("cross, joint", "both", "give one of them")),
+        (Some(y), None) | (None, Some(y)) => Some(points(
+            if cross.is_some() { "cross" } else { "joint" },
+            y,
+            e,
+        )?),
+        (None, None) => None,
+    };
     check_windows(&c.settings, window)?;
+    let (s, engine, is_cross) = (&c.settings, c.engine, cross.is_some());
     let windows = interruptible(py, c.threads, |progress| {
-        roadchaos_rqa::windowed_rqa(&p, &c.settings, window, step, c.engine, progress)
-            .map_err(Failure::from)
+        match (&second, is_cross) {
+            (Some(y), true) => {
+                roadchaos_rqa::windowed_cross_rqa(&p, y, s, window, step, engine, progress)
+            }
+            (Some(y), false) => {
+                roadchaos_rqa::windowed_joint_rqa(&p, y, (s, s), window, step, engine, progress)
+            }
+            (None, _) => roadchaos_rqa::windowed_rqa(&p, s, window, step, engine, progress),
+        }
+        .map_err(Failure::from)
     })?;
     let d = PyDict::new(py);
     let column =

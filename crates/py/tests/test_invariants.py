@@ -86,3 +86,4 @@ def test_invariants_refusals():
         rc.invariants(x, saturation=2.0)
     with pytest.raises(TypeError, match="unexpected keyword argument 'window'"):
         rc.invariants(x, window=3)
+

@@ -201,3 +201,18 @@ def test_argument_errors_name_the_value(rossler, call, error, words):
     with pytest.raises(error) as e:
         call(rossler)
     assert words in str(e.value)
+
+
+def test_windowed_cross_and_joint_equal_each_window():
+    # the windows of cross and joint recurrence are cross_rqa and joint_rqa of the two slices
+    t = 0.07 * np.arange(900)
+    x, y = np.sin(t), np.cos(1.3 * t)
+    for key, whole in (("cross", rc.cross_rqa), ("joint", rc.joint_rqa)):
+        w = rc.windowed_rqa(x, 300, 200, eps=0.1, dim=2, delay=3, **{key: y})
+        assert w["start"].tolist() == [0, 200, 400]
+        for k, start in enumerate(w["start"]):
+            # a window of 300 embedded points holds 303 samples at m = 2, tau = 3
+            a = whole(x[start:start + 303], y[start:start + 303], eps=0.1, dim=2, delay=3)
+            assert w["DET"][k] == a["DET"] and w["epsilon"][k] == a["epsilon"], (key, k)
+    with pytest.raises(ValueError, match="give one of them"):
+        rc.windowed_rqa(x, 300, 200, eps=0.1, cross=y, joint=y)

@@ -216,13 +216,20 @@ def joint_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> Dict[str, Any]:
 def windowed_rqa(x: ArrayLike, window: int, step: int, *, as_frame: bool = False, **options: Any) -> Any:
     """Every measure in windows of ``window`` points whose starts are ``step`` apart.
 
-    A relative threshold is resolved in each window.
+    A relative threshold is resolved in each window. With ``cross=y`` or ``joint=y`` the
+    windows are those of the cross or joint recurrence of ``x`` and ``y`` at the same times,
+    each equal to ``cross_rqa`` or ``joint_rqa`` of the two slices (``roadchaos rqa --window``
+    with ``--cross`` or ``--joint``).
 
     Parameters
     ----------
     {series}
     window, step : int
         The window's length and the distance of two windows' starts, in embedded points.
+    cross, joint : array_like, optional
+        A second series, embedded as ``x``: the windows of the cross recurrence (up to the
+        shorter one's end; the threshold from ``x``'s window) or of the joint recurrence (as
+        long as ``x``; each its own threshold, ``epsilon`` is x's).
     as_frame : bool, optional
         Return a ``pandas.DataFrame`` (pandas is needed only then).
     {options}

@@ -52,8 +52,9 @@ pub use read::{
     read_written,
 };
 pub use tables::{
-    DRIVE_COLUMNS, ESCAPE_MAP_COLUMNS, ROAD_COLUMNS, SWEEP_COLUMNS, basin_table,
-    basin_table_memory, branch_table, diagram_table, diagram_table_memory, drive_table,
-    escape_map_columns_doc, escape_map_row_statistics, escape_map_table, ride_summary, road_table,
-    simulation_table, sweep_columns_doc, sweep_row_outcome, sweep_table, sweep_table_memory,
+    DRIVE_COLUMNS, ESCAPE_MAP_COLUMNS, ROAD_COLUMNS, SWEEP_COLUMNS, TAU_RECURRENCE_COLUMNS,
+    basin_table, basin_table_memory, branch_table, diagram_table, diagram_table_memory,
+    drive_table, escape_map_columns_doc, escape_map_row_statistics, escape_map_table, ride_summary,
+    road_table, simulation_table, sweep_columns_doc, sweep_row_outcome, sweep_table,
+    sweep_table_memory, tau_recurrence_table,
 };

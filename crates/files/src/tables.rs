@@ -7,6 +7,7 @@ use roadchaos_drive::{DriveResponse, DriveSummary, EscapeMapCell};
 use roadchaos_escape::EnsembleEscape;
 use roadchaos_escape::{Basin, Outcome, Simulation, SweepPoint};
 use roadchaos_model::{IsoRoad, RoadClass};
+use roadchaos_rqa::Analysis;
 
 use serde_json::{Value, json};
 
@@ -460,4 +461,31 @@ pub fn escape_map_table(cells: &[EscapeMapCell]) -> Csv {
         ]);
     }
     csv
+}
+
+/// The columns of [`tau_recurrence_table`].
+pub const TAU_RECURRENCE_COLUMNS: [&str; 4] =
+    ["tau [samples]", "RR_tau [1]", "recurrences", "pairs"];
+
+/// The τ-recurrence rate of an analysis, one row per diagonal `τ = j − i`: its rate, its
+/// recurrences and its cells; every diagonal with `all_diagonals` (cross and joint
+/// recurrence), else `τ ≥ 0` (an auto-recurrence matrix is symmetric).
+pub fn tau_recurrence_table(a: &Analysis, all_diagonals: bool) -> Csv {
+    let mut t = Csv::new(&TAU_RECURRENCE_COLUMNS);
+    let first = if all_diagonals {
+        1 - a.rows as isize
+    } else {
+        0
+    };
+    for tau in first..a.cols as isize {
+        if let Some((c, cells)) = a.diagonal(tau) {
+            t.cells(&[
+                Cell::Int(tau as i64),
+                Cell::Float(c as f64 / cells as f64),
+                Cell::Int(c as i64),
+                Cell::Int(cells as i64),
+            ]);
+        }
+    }
+    t
 }

@@ -10,9 +10,12 @@ use roadchaos_rqa::{
     memory_estimate, recurrence_matrix as matrix_of,
 };
 
+use roadchaos_files::tau_recurrence_table;
+
 use crate::input::points;
 use crate::options::{Options, THRESHOLD, embedding, engine, norm, profile, settings, threads};
 use crate::run::{Failure, bad, interruptible};
+use crate::tables::table;
 
 /// The measures that are counts (longest lines, NMPRT): Python ints, the rest floats.
 const COUNTS: [&str; 4] = ["Lmax", "Vmax", "NMPRT", "Wmax"];
@@ -74,10 +77,19 @@ pub(crate) fn put_measures(d: &Bound<'_, PyDict>, m: &Measures) -> PyResult<()> 
 }
 
 /// An analysis as a dict: every measure by name, `epsilon`, `rows`, `cols`, `recurrences`,
-/// `cells`, and `histograms` (`diagonal`, `vertical`, `white`: uint64 arrays indexed by line
-/// length; `loi_line`: whether `diagonal` counts the LOI as a line of length N).
-pub(crate) fn analysis_dict<'py>(py: Python<'py>, a: Analysis) -> PyResult<Bound<'py, PyDict>> {
+/// `cells`, `histograms` (`diagonal`, `vertical`, `white`: uint64 arrays indexed by line
+/// length; `loi_line`: whether `diagonal` counts the LOI as a line of length N), and `RR_tau`
+/// (the command line's `--rr-tau` table: every diagonal with `all_diagonals`, else τ ≥ 0).
+pub(crate) fn analysis_dict<'py>(
+    py: Python<'py>,
+    a: Analysis,
+    all_diagonals: bool,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
+    d.set_item(
+        "RR_tau",
+        table(py, &tau_recurrence_table(&a, all_diagonals))?,
+    )?;
     put_measures(&d, &a.measures)?;
     d.set_item("epsilon", a.epsilon)?;
     d.set_item("rows", a.rows)?;
@@ -109,7 +121,7 @@ pub(crate) fn rqa<'py>(
     let a = interruptible(py, c.threads, |progress| {
         roadchaos_rqa::rqa(&p, &c.settings, c.engine, progress).map_err(Failure::from)
     })?;
-    analysis_dict(py, a)
+    analysis_dict(py, a, false)
 }
 
 /// Cross-recurrence analysis of `x` (rows) against `y` (columns), embedded alike.
@@ -129,7 +141,7 @@ pub(crate) fn cross_rqa<'py>(
     let a = interruptible(py, c.threads, |progress| {
         roadchaos_rqa::cross_rqa(&px, &py_, &c.settings, c.engine, progress).map_err(Failure::from)
     })?;
-    analysis_dict(py, a)
+    analysis_dict(py, a, true)
 }
 
 /// Joint-recurrence analysis of two equally long series, each with its own ε by the same rule.
@@ -150,7 +162,7 @@ pub(crate) fn joint_rqa<'py>(
         roadchaos_rqa::joint_rqa(&px, &c.settings, &py_, &c.settings, c.engine, progress)
             .map_err(Failure::from)
     })?;
-    analysis_dict(py, a)
+    analysis_dict(py, a, true)
 }
 
 /// RQA in windows of `window` points, `step` apart (of the cross or joint recurrence with the

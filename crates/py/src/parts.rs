@@ -85,6 +85,7 @@ pub(crate) fn merge_rqa_parts<'py>(
                 .map_err(|e| bad("parts", format!("[{i}]"), format!("a damaged part: {e}")))
         })
         .collect::<PyResult<Vec<Partial>>>()?;
+    let symmetric = read.first().is_some_and(|p| p.symmetric);
     let a = interruptible(py, None, |_| merge_partials(&read).map_err(Failure::from))?;
-    analysis_dict(py, a)
+    analysis_dict(py, a, !symmetric)
 }

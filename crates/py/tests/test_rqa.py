@@ -94,16 +94,18 @@ def test_input_forms_give_the_same_analysis(rossler):
 
 
 class _same:
-    """Equality of two analyses, histograms compared as arrays."""
+    """Equality of two analyses, histograms and the RR_tau table compared as arrays."""
 
     def __init__(self, a):
         self.a = a
 
     def __eq__(self, b):
         ha, hb = self.a["histograms"], b["histograms"]
-        rest = lambda d: {k: v for k, v in d.items() if k != "histograms"}
+        ta, tb = self.a["RR_tau"], b["RR_tau"]
+        rest = lambda d: {k: v for k, v in d.items() if k not in ("histograms", "RR_tau")}
         return rest(self.a) == rest(b) and ha["loi_line"] == hb["loi_line"] and all(
-            np.array_equal(ha[k], hb[k]) for k in ("diagonal", "vertical", "white"))
+            np.array_equal(ha[k], hb[k]) for k in ("diagonal", "vertical", "white")) and all(
+            np.array_equal(ta[k], tb[k]) for k in ta)
 
 
 def test_thread_counts_give_identical_results(ar1):
@@ -216,3 +218,24 @@ def test_windowed_cross_and_joint_equal_each_window():
             assert w["DET"][k] == a["DET"] and w["epsilon"][k] == a["epsilon"], (key, k)
     with pytest.raises(ValueError, match="give one of them"):
         rc.windowed_rqa(x, 300, 200, eps=0.1, cross=y, joint=y)
+
+
+def test_rr_tau_equals_the_command_line(rossler, cli, tmp_path):
+    # the tau-recurrence rate: the command line's --rr-tau table, tau >= 0 for auto recurrence
+    # and every diagonal for cross recurrence; 1 at tau = 0
+    from conftest import assert_table_as_cli
+
+    x, y = rossler[:400], rossler[400:700]
+    px, py_ = tmp_path / "x.csv", tmp_path / "y.csv"
+    px.write_text("x\n" + "\n".join(repr(float(v)) for v in x) + "\n")
+    py_.write_text("y\n" + "\n".join(repr(float(v)) for v in y) + "\n")
+    out = tmp_path / "tau.csv"
+    cli("rqa", px, "--column", 1, "--dim", 3, "--delay", 6, "--eps", 1.0, "--rr-tau", out)
+    auto = rc.rqa(x, dim=3, delay=6, eps=1.0)["RR_tau"]
+    assert_table_as_cli(auto, out)
+    assert auto["tau [samples]"][0] == 0 and auto["RR_tau [1]"][0] == 1.0
+    cli("rqa", px, "--column", 1, "--dim", 3, "--delay", 6, "--eps", 1.0, "--cross", py_,
+        "--rr-tau", out)
+    cross = rc.cross_rqa(x, y, dim=3, delay=6, eps=1.0)["RR_tau"]
+    assert_table_as_cli(cross, out)
+    assert cross["tau [samples]"][0] == -(len(x) - 12) + 1

@@ -24,6 +24,35 @@ pub struct Analysis {
     pub histograms: Histograms,
     /// The measures.
     pub measures: Measures,
+    /// Recurrences on each diagonal `τ = j − i` of the matrix, at index `τ + rows − 1`
+    /// (`−rows < τ < cols`; the LOI included): what TREND and the τ-recurrence rate
+    /// ([`tau_recurrence_rate`](Self::tau_recurrence_rate)) are read from.
+    pub diagonal_recurrences: Vec<u64>,
+}
+
+impl Analysis {
+    /// The τ-recurrence rate `RR_τ = C_τ / (cells of diagonal τ)`, the fraction of the pairs
+    /// `(i, i + τ)` that recur (Marwan et al. 2007, Eq. 41; the diagonal-wise rate TREND is the
+    /// slope of), for `−rows < τ < cols`; the Theiler windows do not apply. `None` outside.
+    ///
+    /// ```
+    /// use roadchaos_rqa::{Engine, Norm, Points, Profile, Progress, Settings, rqa};
+    /// // period 4: x_i and x_{i+τ} recur exactly when 4 divides τ
+    /// let p = Points::from_columns(vec![(0..100).map(|i| (i % 4) as f64).collect()]).unwrap();
+    /// let a = rqa(&p, &Settings::new(Norm::Euclidean, 0.1, Profile::Paper), Engine::MatrixFree, &Progress::new()).unwrap();
+    /// assert_eq!((a.tau_recurrence_rate(8), a.tau_recurrence_rate(9)), (Some(1.0), Some(0.0)));
+    /// ```
+    pub fn tau_recurrence_rate(&self, tau: isize) -> Option<f64> {
+        let (c, cells) = self.diagonal(tau)?;
+        Some(c as f64 / cells as f64)
+    }
+
+    /// Diagonal `τ = j − i`: its recurrences and its cells (`None` outside the matrix).
+    pub fn diagonal(&self, tau: isize) -> Option<(u64, usize)> {
+        let idx = usize::try_from(tau + self.rows as isize - 1).ok()?;
+        let c = *self.diagonal_recurrences.get(idx)?;
+        Some((c, crate::lines::diagonal_len(tau, self.rows, self.cols)))
+    }
 }
 
 /// Cross recurrence compares points of two series in one space.
@@ -154,6 +183,7 @@ fn finish(
             conv,
         ),
         histograms,
+        diagonal_recurrences: counts.counts,
     }
 }
 

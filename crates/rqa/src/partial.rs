@@ -440,6 +440,7 @@ pub fn merge_partials(parts: &[Partial]) -> Result<Analysis, RqaError> {
         cells,
         measures: Measures::from_histograms(&h, recurrences, cells, counts.trend(&conv), &conv),
         histograms: h,
+        diagonal_recurrences: counts.counts,
     })
 }
 

@@ -129,6 +129,11 @@ pub struct RqaArgs {
     /// Write the line-length histograms P(l), P(v), P(w) as CSV here.
     #[arg(long)]
     pub histograms: Option<PathBuf>,
+    /// Write the τ-recurrence rate RR_τ (the share of the pairs (i, i + τ) that recur, each
+    /// diagonal τ = j − i) as CSV here: τ ≥ 0 of an auto-recurrence matrix, every diagonal of a
+    /// cross or joint one.
+    #[arg(long, value_name = "FILE")]
+    pub rr_tau: Option<PathBuf>,
     /// Write the recurrence plot here (needs the N×N matrix; N×M with --cross, the joint matrix
     /// with --joint): a file ending in .svg gets axes,
     /// a title and ε around the image; any other a bare PNG.
@@ -151,7 +156,7 @@ pub struct RqaArgs {
     /// window; a relative threshold is resolved in each window. With --cross or --joint, the
     /// windows of both tables at the same times (cross: up to the shorter one's end; the
     /// epsilon written is the input's).
-    #[arg(long, value_name = "W", requires = "step", conflicts_with_all = ["rr_curve", "plot", "histograms"])]
+    #[arg(long, value_name = "W", requires = "step", conflicts_with_all = ["rr_curve", "plot", "histograms", "rr_tau"])]
     pub window: Option<usize>,
     /// The step S between the starts of consecutive windows (with --window).
     #[arg(long, value_name = "S", requires = "window")]
@@ -168,7 +173,7 @@ pub struct RqaArgs {
     /// over the pairs (comma-separated; the norm, the comparison and the Theiler window of the
     /// RR apply).
     #[arg(long, value_name = "EPS,...", value_delimiter = ',', allow_hyphen_values = true,
-          conflicts_with_all = ["threshold", "plot", "histograms"])]
+          conflicts_with_all = ["threshold", "plot", "histograms", "rr_tau"])]
     pub rr_curve: Option<Vec<f64>>,
     /// Compute only part i of n (0-based: a band of the matrix's columns, n bands of whole
     /// 64-column tiles as equal as they allow) and write it to --partial DIR; `roadchaos
@@ -176,7 +181,7 @@ pub struct RqaArgs {
     /// a cluster (docs/cluster.md). Auto and cross recurrence. Each part resolves the
     /// threshold rule itself, unless --resolve-epsilon DIR resolved it once before.
     #[arg(long, value_name = "i/n", requires = "partial",
-          conflicts_with_all = ["joint", "window", "rr_curve", "plot", "histograms", "output", "format"])]
+          conflicts_with_all = ["joint", "window", "rr_curve", "plot", "histograms", "rr_tau", "output", "format"])]
     pub tile: Option<String>,
     /// The folder for the parts of --tile (created if missing; one rqa-part-IIII-of-NNNN.json
     /// per part).
@@ -188,7 +193,7 @@ pub struct RqaArgs {
     /// input and options) then compute with this ε instead of each searching again, and
     /// rqa-merge prints the single run's result, byte for byte.
     #[arg(long, value_name = "DIR",
-          conflicts_with_all = ["tile", "joint", "window", "rr_curve", "plot", "histograms", "output", "format"])]
+          conflicts_with_all = ["tile", "joint", "window", "rr_curve", "plot", "histograms", "rr_tau", "output", "format"])]
     pub resolve_epsilon: Option<PathBuf>,
     /// A surrogate test of every measure.
     #[command(flatten)]

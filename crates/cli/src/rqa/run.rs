@@ -1,6 +1,6 @@
 //! `roadchaos rqa`: recurrence quantification analysis of a user's own data.
 
-use roadchaos_files::{NetworkResult, OutputId, Outputs, json_text};
+use roadchaos_files::{NetworkResult, OutputId, Outputs, json_text, tau_recurrence_table};
 use roadchaos_rqa::{
     Analysis, Engine, Points, Progress, Settings, cross_rqa, joint_rqa, memory_estimate,
     recurrence_rates, resolve_epsilon, rqa, surrogate_test_memory, windowed_cross_rqa,
@@ -71,6 +71,10 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     if let (Some(id), Some(a)) = (planned.histograms, &analysed.analysis) {
         outputs.write(id, histograms_csv(a).as_bytes())?;
     }
+    if let (Some(id), Some(a)) = (planned.rr_tau, &analysed.analysis) {
+        let table = tau_recurrence_table(a, job.mode.recurrence() != "auto");
+        outputs.write(id, table.text().as_bytes())?;
+    }
     if let (Some(id), Some(a)) = (planned.plot, &analysed.analysis) {
         let second = job.read.second.as_ref().map(|(y, _)| y);
         let analysis = (a, analysed.joint_epsilon);
@@ -94,6 +98,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
 struct Planned {
     result: Option<OutputId>,
     histograms: Option<OutputId>,
+    rr_tau: Option<OutputId>,
     plot: Option<OutputId>,
     surrogate_values: Option<OutputId>,
     network_nodes: Option<OutputId>,
@@ -120,6 +125,7 @@ fn plan_outputs(args: &RqaArgs, outputs: &mut Outputs) -> Result<Planned, CliErr
     Ok(Planned {
         result: plan("--output", args.output.as_ref())?,
         histograms: plan("--histograms", args.histograms.as_ref())?,
+        rr_tau: plan("--rr-tau", args.rr_tau.as_ref())?,
         plot: plan("--plot", args.plot.as_ref())?,
         surrogate_values: plan(
             "--surrogate-values",

@@ -230,6 +230,50 @@ fn windows_of_cross_and_joint_recurrence_equal_the_library() {
     }
 }
 
+/// `--rr-tau`: the library's τ-recurrence rate, bit for bit: τ ≥ 0 of an auto-recurrence
+/// matrix, every diagonal of a cross-recurrence one.
+#[test]
+fn rr_tau_is_the_librarys() {
+    let dir = tmp("rrtau");
+    let (x_path, x) = table(&dir, "x.csv", 300, 0.07);
+    let (y_path, y) = table(&dir, "y.csv", 200, 0.09);
+    let out = dir.join("tau.csv");
+    let none = Progress::new();
+    for cross in [false, true] {
+        let mut args = vec!["rqa", s(&x_path), "--eps", "0.1", "--rr-tau", s(&out)];
+        if cross {
+            args.extend(["--cross", s(&y_path)]);
+        }
+        json(&run(&args));
+        let lib = if cross {
+            cross_rqa(&x, &y, &settings(0.1), Engine::MatrixFree, &none)
+        } else {
+            rqa(&x, &settings(0.1), Engine::MatrixFree, &none)
+        }
+        .unwrap();
+        let text = std::fs::read_to_string(&out).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(
+            lines.next(),
+            Some("tau [samples],RR_tau [1],recurrences,pairs")
+        );
+        let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+        let first: isize = if cross { -299 } else { 0 };
+        assert_eq!(rows.len() as isize, lib.cols as isize - first);
+        for (row, tau) in rows.iter().zip(first..) {
+            assert_eq!(row[0], tau.to_string());
+            let want = lib.tau_recurrence_rate(tau).unwrap();
+            let got: f64 = row[1].parse().unwrap();
+            assert!((got - want).abs() <= 1e-10 * want.max(1e-300), "τ = {tau}");
+            let (c, cells) = lib.diagonal(tau).unwrap();
+            assert_eq!(
+                (row[2], row[3]),
+                (c.to_string().as_str(), cells.to_string().as_str())
+            );
+        }
+    }
+}
+
 #[test]
 fn windows_and_rr_curve_equal_the_library() {
     let dir = tmp("wr");

@@ -118,8 +118,12 @@ def rqa(x: ArrayLike, **options: Any) -> Dict[str, Any]:
     dict
         Each measure by name (``MEASURES``; counts as ints), ``epsilon`` (the threshold
         used), ``rows``, ``cols``, ``recurrences``, ``cells`` (the RR's numerator and
-        denominator) and ``histograms``: ``diagonal``, ``vertical``, ``white`` (uint64
-        arrays, index = line length) and ``loi_line``.
+        denominator), ``histograms``: ``diagonal``, ``vertical``, ``white`` (uint64
+        arrays, index = line length) and ``loi_line``, and ``RR_tau``: the tau-recurrence
+        rate, the share of the pairs ``(i, i + tau)`` that recur, as the command line's
+        ``--rr-tau`` table (``tau [samples]`` from 0, ``RR_tau [1]``, ``recurrences``,
+        ``pairs``; ``cross_rqa`` and ``joint_rqa`` give every diagonal, tau from
+        ``1 - rows``).
 
     {raises}
     Examples

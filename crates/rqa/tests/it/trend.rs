@@ -85,3 +85,64 @@ fn trend_of_counts() {
         .collect();
     assert_eq!(trend(&full, rows, cols, &c).to_bits(), 0);
 }
+
+/// RR_τ from the diagonal counts: the same on both sides of an auto-recurrence matrix, the same
+/// counts from both engines, their sum outside the Theiler window the recurrences, TREND the
+/// library's of them; for noise flat at about RR, for a sine 1 at whole periods.
+#[test]
+fn tau_recurrence_rate_reads_the_diagonals() {
+    let mut s = 0x9E3779B97F4A7C15u64;
+    let noise: Vec<f64> = (0..1200)
+        .map(|_| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        })
+        .collect();
+    let sine: Vec<f64> = (0..1200)
+        .map(|i| (2.0 * std::f64::consts::PI * i as f64 / 50.0).sin())
+        .collect();
+    let settings = Settings::new(Norm::Euclidean, 0.05, Profile::RecurrenceAnalysisJl);
+    for (x, is_noise) in [(noise, true), (sine.clone(), false)] {
+        let p = Points::from_columns(vec![x]).unwrap();
+        let fast = rqa(&p, &settings, Engine::MatrixFree, &Progress::new()).unwrap();
+        if is_noise {
+            // at least 600 pairs on each: within 5 binomial deviations (0.012) of RR
+            for tau in 1..600 {
+                let r = fast.tau_recurrence_rate(tau).unwrap();
+                assert!((r - fast.measures.rr).abs() < 0.06, "RR_{tau} = {r}");
+            }
+        }
+        let dense = rqa(&p, &settings, Engine::Dense, &Progress::new()).unwrap();
+        assert_eq!(fast.diagonal_recurrences, dense.diagonal_recurrences);
+        let n = p.len() as isize;
+        assert_eq!(fast.diagonal_recurrences.len(), 2 * p.len() - 1);
+        for tau in 0..n {
+            assert_eq!(
+                fast.tau_recurrence_rate(tau),
+                fast.tau_recurrence_rate(-tau)
+            );
+        }
+        assert_eq!(fast.tau_recurrence_rate(0), Some(1.0));
+        assert_eq!(
+            (fast.tau_recurrence_rate(n), fast.tau_recurrence_rate(-n)),
+            (None, None)
+        );
+        let outside: u64 = (1..2 * p.len() - 1)
+            .filter(|&i| i != p.len() - 1)
+            .map(|i| fast.diagonal_recurrences[i])
+            .sum();
+        assert_eq!(outside, fast.recurrences);
+        let c = settings.conventions;
+        let t = trend(&fast.diagonal_recurrences, p.len(), p.len(), &c);
+        assert_eq!(t.to_bits(), fast.measures.trend.to_bits());
+    }
+    let p = Points::from_columns(vec![sine]).unwrap();
+    let a = rqa(&p, &settings, Engine::MatrixFree, &Progress::new()).unwrap();
+    for k in 1..20 {
+        assert_eq!(a.tau_recurrence_rate(50 * k), Some(1.0));
+    }
+    // a quarter period on, x and x_{i+τ} lie 0.05 apart only near the sine's two crossings
+    assert!(a.tau_recurrence_rate(12).unwrap() < 0.1);
+}

@@ -164,9 +164,9 @@ pub fn mean_period(x: &[f64]) -> Option<f64> {
 
 /// Rosenstein et al.'s divergence curve `y(k)` of `x`: each of the first `N − horizon` points
 /// with its nearest neighbour among them (at least `theiler` apart in time, at a distance > 0),
-/// followed `horizon` steps. Box-assisted search ([`crate::boxes`]; `O(N²)` at worst, about
-/// `O(N log N)` on an attractor), `O(N)` memory, in parallel with
-/// the `rayon` feature, the same sums at any thread count.
+/// followed `horizon` steps. Box-assisted search (boxes on the first two coordinates; `O(N²)`
+/// at worst, about `O(N log N)` on an attractor), `O(N)` memory, in parallel with the `rayon`
+/// feature, the same sums at any thread count.
 ///
 /// `progress` counts references; cancelled, the search stops with [`RqaError::Cancelled`].
 pub fn rosenstein_divergence(

@@ -45,7 +45,7 @@ pub fn run(args: &InvariantsArgs) -> Result<(), CliError> {
         "program": crate::provenance::program(),
         "input": input,
         "points": points.len(),
-        "dims": points.dims(),
+        "coordinates": points.dims(),
     });
     if let Some(e) = embedding {
         summary["embedding"] = e;

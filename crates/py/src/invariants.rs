@@ -7,6 +7,7 @@ use pyo3::types::{PyAnyMethods, PyDict, PyDictMethods};
 use roadchaos_files::{correlation_table, divergence_table, invariants_json, json_text};
 use roadchaos_rqa::{CorrelationSettings, Embedded, InvariantSettings, KantzRadius, ScalingRule};
 
+use crate::errors::InvalidArgument;
 use crate::input::points;
 use crate::options::{Options, embedding, norm, threads};
 use crate::run::{Failure, bad, interruptible};
@@ -76,16 +77,19 @@ fn invariant_settings(o: &mut Options<'_>) -> PyResult<InvariantSettings> {
         ("per_decade", per_decade.is_some(), "correlation"),
         ("decades", decades.is_some(), "correlation"),
         ("min_pairs", min_pairs.is_some(), "correlation"),
-        ("horizon", horizon.is_some() && !on("kantz"), "rosenstein"),
     ];
+    let refuse = |key: &str, method: &str| {
+        InvalidArgument::new_err(format!(
+            "{key}: applies to {method}, which methods= leaves out"
+        ))
+    };
     for (key, set, method) in given {
         if set && !on(method) {
-            return Err(bad(
-                key,
-                "given",
-                format!("applies to {method}, which methods= leaves out"),
-            ));
+            return Err(refuse(key, method));
         }
+    }
+    if horizon.is_some() && !on("rosenstein") && !on("kantz") {
+        return Err(refuse("horizon", "rosenstein or kantz"));
     }
     if kantz_eps.is_some() && kantz_neighbours.is_some() {
         return Err(bad(

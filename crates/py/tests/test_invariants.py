@@ -78,6 +78,8 @@ def test_invariants_refusals():
         rc.invariants(x, methods=["rosenstein"], kantz_eps=0.1)
     with pytest.raises(ValueError, match="methods"):
         rc.invariants(x, methods=["lyapunov"])
+    with pytest.raises(ValueError, match="horizon: applies to rosenstein or kantz"):
+        rc.invariants(x, methods=["correlation"], horizon=10)
     with pytest.raises(ValueError, match="dt = -1"):
         rc.invariants(x, dt=-1.0)
     with pytest.raises(ValueError, match=r"dimensions \[3, 2\]"):

@@ -6,8 +6,9 @@
 //!   diameter, or the exact ε of a target RR) and the [`Conventions`] — Theiler windows, `l_min`,
 //!   `v_min`, `≤` or `<`, entropy and border rules — with named [`Profile`]s reproducing AccRQA,
 //!   pyunicorn, RecurrenceAnalysis.jl/CRP, PyRQA, and the textbook `w = 0` definitions.
-//! - [`rqa`], [`cross_rqa`], [`joint_rqa`] return an [`Analysis`]: every [`Measures`] value and the
-//!   [`Histograms`] `P(l)`, `P(v)`, `P(w)`. Two [`Engine`]s give identical results: `Dense` (a
+//! - [`rqa`], [`cross_rqa`], [`joint_rqa`] return an [`Analysis`]: every [`Measures`] value, the
+//!   [`Histograms`] `P(l)`, `P(v)`, `P(w)` and each diagonal's recurrences (the τ-recurrence
+//!   rate, [`Analysis::tau_recurrence_rate`]). Two [`Engine`]s give identical results: `Dense` (a
 //!   bit-packed [`RecurrenceMatrix`], also for plots: [`recurrence_matrix`],
 //!   [`cross_recurrence_matrix`], [`joint_recurrence_matrix`]) and `MatrixFree` (each entry of the upper
 //!   triangle, or of a cross-recurrence matrix, computed once in 64 × 64 squares that feed
@@ -20,9 +21,10 @@
 //! - Invariants of the attractor from a series: the largest Lyapunov exponent from the
 //!   divergence of neighbours ([`rosenstein_divergence`], [`kantz_divergence`],
 //!   [`Divergence::exponent`]; box-assisted neighbour search), the correlation dimension `D₂`
-//!   and entropy `K₂` ([`grassberger_procaccia`], [`correlation_of_points`]), each read off its scaling region by one
-//!   stated rule ([`ScalingRule`], [`fit_slope`]); the defaults a series suggests
-//!   ([`DivergenceSettings::for_points`], [`kantz_epsilon`]); all of it at once: [`invariants`].
+//!   and entropy `K₂` ([`grassberger_procaccia`], [`correlation_of_points`]), each read off
+//!   its scaling region by one stated rule ([`ScalingRule`], [`fit_slope`]); the defaults a
+//!   series suggests ([`DivergenceSettings::for_points`], [`kantz_epsilon`]); all of it at
+//!   once: [`invariants`].
 //! - Choosing the embedding: [`autocorrelation`] and [`mutual_information`] (delay at
 //!   [`first_at_or_below`] a level, or at the [`first_minimum`]), [`false_nearest_neighbours`]
 //!   and [`cao`] (dimension by [`dimension_by_false_neighbours`], [`dimension_by_cao`]);

@@ -82,6 +82,19 @@ pub struct CorrelationSettings {
     pub rule: ScalingRule,
 }
 
+impl CorrelationSettings {
+    /// A grid of at least one threshold per decade and one decade, and a valid [`ScalingRule`].
+    pub fn check(&self) -> Result<(), RqaError> {
+        if self.per_decade == 0 || self.decades == 0 {
+            return Err(RqaError::BadGrid {
+                per_decade: self.per_decade,
+                decades: self.decades,
+            });
+        }
+        self.rule.check()
+    }
+}
+
 impl Default for CorrelationSettings {
     /// The maximum norm, Theiler window 1, 10 thresholds per decade over 5 decades, at least
     /// 1000 pairs, the default [`ScalingRule`].
@@ -136,14 +149,11 @@ pub fn grassberger_procaccia(
     if !(dt.is_finite() && dt > 0.0) {
         return Err(RqaError::BadSamplingInterval { dt });
     }
-    check_grid(settings)?;
-    let bad = || RqaError::BadDimensions {
+    settings.check()?;
+    check_dimensions(dims)?;
+    let &largest = dims.last().ok_or_else(|| RqaError::BadDimensions {
         dims: dims.to_vec(),
-    };
-    let &largest = dims.last().ok_or_else(bad)?;
-    if dims.contains(&0) || dims.windows(2).any(|w| w[0] >= w[1]) {
-        return Err(bad());
-    }
+    })?;
     let top = Points::delay_embedding(x, largest, delay)?;
     let count = top.len();
     if count < settings.theiler.max(1) + 2 {
@@ -166,7 +176,7 @@ pub fn correlation_of_points(
     settings: &CorrelationSettings,
     progress: &Progress,
 ) -> Result<CorrelationAnalysis, RqaError> {
-    check_grid(settings)?;
+    settings.check()?;
     if x.len() < settings.theiler.max(1) + 2 {
         return Err(RqaError::SeriesTooShortFor {
             n: x.len(),
@@ -182,11 +192,12 @@ pub fn correlation_of_points(
     )
 }
 
-fn check_grid(settings: &CorrelationSettings) -> Result<(), RqaError> {
-    if settings.per_decade == 0 || settings.decades == 0 {
-        return Err(RqaError::BadGrid {
-            per_decade: settings.per_decade,
-            decades: settings.decades,
+/// Embedding dimensions ascending, each ≥ 1 (an empty list passes: the caller decides what
+/// it means).
+pub(crate) fn check_dimensions(dims: &[usize]) -> Result<(), RqaError> {
+    if dims.contains(&0) || dims.windows(2).any(|w| w[0] >= w[1]) {
+        return Err(RqaError::BadDimensions {
+            dims: dims.to_vec(),
         });
     }
     Ok(())

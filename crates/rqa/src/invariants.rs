@@ -2,7 +2,7 @@
 //! Lyapunov exponent by Rosenstein's and Kantz's methods and the correlation dimension and
 //! entropy — what `roadchaos invariants` and the Python package's `invariants` compute.
 
-use crate::correlation::{CorrelationAnalysis, CorrelationSettings};
+use crate::correlation::{CorrelationAnalysis, CorrelationSettings, check_dimensions};
 use crate::divergence::{DivergenceSettings, LyapunovFromSeries};
 use crate::{
     Norm, Points, Progress, RqaError, ScalingRule, correlation_of_points, grassberger_procaccia,
@@ -64,28 +64,10 @@ impl InvariantSettings {
             return Err(RqaError::BadThreshold { name, value });
         }
         if let Some((dims, c)) = &self.correlation {
-            if dims.contains(&0) || dims.windows(2).any(|w| w[0] >= w[1]) {
-                return Err(RqaError::BadDimensions { dims: dims.clone() });
-            }
-            if c.per_decade == 0 || c.decades == 0 {
-                return Err(RqaError::BadGrid {
-                    per_decade: c.per_decade,
-                    decades: c.decades,
-                });
-            }
+            check_dimensions(dims)?;
+            c.check()?;
         }
-        let r = &self.rule;
-        if !(r.tolerance.is_finite() && r.tolerance > 0.0)
-            || r.min_points < 3
-            || !(r.saturation > 0.0 && r.saturation <= 1.0)
-        {
-            return Err(RqaError::BadScalingRule {
-                tolerance: r.tolerance,
-                min_points: r.min_points,
-                saturation: r.saturation,
-            });
-        }
-        Ok(())
+        self.rule.check()
     }
 }
 

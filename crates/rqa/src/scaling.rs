@@ -39,6 +39,23 @@ impl Default for ScalingRule {
     }
 }
 
+impl ScalingRule {
+    /// The tolerance finite and positive, at least 3 points, the saturation in (0, 1].
+    pub fn check(&self) -> Result<(), RqaError> {
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0)
+            || self.min_points < 3
+            || !(self.saturation > 0.0 && self.saturation <= 1.0)
+        {
+            return Err(RqaError::BadScalingRule {
+                tolerance: self.tolerance,
+                min_points: self.min_points,
+                saturation: self.saturation,
+            });
+        }
+        Ok(())
+    }
+}
+
 /// A least-squares line `y = slope x + intercept` on the scaling region `first ..= last` (indices
 /// into the curve).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -99,16 +116,7 @@ pub fn fit_slope_within(
     admissible: std::ops::Range<usize>,
     rule: &ScalingRule,
 ) -> Result<ScalingFit, RqaError> {
-    if !(rule.tolerance.is_finite() && rule.tolerance > 0.0)
-        || rule.min_points < 3
-        || !(rule.saturation > 0.0 && rule.saturation <= 1.0)
-    {
-        return Err(RqaError::BadScalingRule {
-            tolerance: rule.tolerance,
-            min_points: rule.min_points,
-            saturation: rule.saturation,
-        });
-    }
+    rule.check()?;
     let (lo, hi) = (admissible.start, admissible.end.min(x.len()).min(y.len()));
     let none = RqaError::NoScalingRegion {
         points: hi.saturating_sub(lo),

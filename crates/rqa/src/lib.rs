@@ -32,7 +32,8 @@
 //! - Split runs: [`partial_rqa`] and [`partial_cross_rqa`] compute one band of columns of the
 //!   matrix ([`part_columns`]; of an auto-recurrence matrix its upper triangle's cells) as a
 //!   [`Partial`] with the open ends of its lines ([`Segment`], [`ColumnSegment`]; array tasks on
-//!   a cluster); [`merge_partials`] joins them into the single run's [`Analysis`], bit for bit.
+//!   a cluster); [`merge_partials`] joins them into the single run's [`Analysis`], bit for bit
+//!   ([`PartMerger`]: one part at a time in band order, `O(N)` memory).
 //! - Recurrence networks: [`recurrence_network`] links recurrent points (from neighbour lists
 //!   built column by column, `O(links)` memory, checked against a limit before they are stored)
 //!   into a [`network::Graph`] with its clustering, transitivity, assortativity, path lengths and
@@ -74,6 +75,7 @@ mod invariants;
 mod kernel;
 mod lines;
 mod measures;
+mod merge;
 mod partial;
 mod points;
 mod recurrence_network;
@@ -111,9 +113,8 @@ pub use error::RqaError;
 pub use invariants::{Embedded, InvariantSettings, Invariants, KantzRadius, invariants};
 pub use lines::Histograms;
 pub use measures::{Measures, trend};
-pub use partial::{
-    ColumnSegment, Partial, Segment, merge_partials, part_columns, partial_cross_rqa, partial_rqa,
-};
+pub use merge::{PartMerger, merge_partials};
+pub use partial::{ColumnSegment, Partial, Segment, part_columns, partial_cross_rqa, partial_rqa};
 pub use points::{MAX_POINTS, Points};
 pub use recurrence_network::{
     NETWORK_STATISTICS, RecurrenceNetwork, network_bytes, network_statistics, recurrence_network,

@@ -14,18 +14,18 @@
 //! a band's columns are whole). A part records the runs that lie wholly inside a stretch in
 //! its histograms and hands on the runs that touch the stretch's ends — the open segments — as
 //! [`Segment`]s (diagonal lines) and [`ColumnSegment`]s (vertical and white lines).
-//! [`merge_partials`] joins each line's segments in order, applies the border rules to the
-//! joined runs, adds the histograms and the per-diagonal counts (mirrored, with the LOI, for
+//! [`merge_partials`](crate::merge_partials) (a [`PartMerger`](crate::PartMerger), streamed in
+//! band order) joins each line's segments in order, applies the border rules to the joined
+//! runs, adds the histograms and the per-diagonal counts (mirrored, with the LOI, for
 //! auto-recurrence), and computes the measures as a single run does. Every count is an
-//! integer, so the merged [`Analysis`] equals [`rqa`](crate::rqa)'s (`cross_rqa`'s for two
-//! series) exactly.
+//! integer, so the merged [`Analysis`](crate::Analysis) equals [`rqa`](crate::rqa)'s
+//! (`cross_rqa`'s for two series) exactly.
 
-use crate::engine::{DiagonalCounts, diagonal_at};
+use crate::engine::diagonal_at;
 use crate::kernel::{Source, with_source};
-use crate::lines::{Ends, Histograms, diagonal_len};
-use crate::measures::Measures;
+use crate::lines::{Ends, Histograms};
 use crate::squares::sweep;
-use crate::{Analysis, Border, Conventions, Norm, Points, RqaError, Settings, resolve_epsilon};
+use crate::{Conventions, Norm, Points, RqaError, Settings, resolve_epsilon};
 use roadchaos_parallel::Progress;
 
 /// A run of recurrences that touches an end of a part's stretch of one diagonal: the part
@@ -305,195 +305,6 @@ fn band(src: &dyn Source, conv: &Conventions, (c0, c1): (usize, usize)) -> Band 
         segments,
         column_segments,
     )
-}
-
-/// The parts' histograms and diagonal counts summed, each list checked for its length, every
-/// sum for overflow and every diagonal's count for its number of cells: a part that was
-/// edited cannot wrap a sum or put more recurrences on a diagonal than it holds.
-fn summed(parts: &[Partial], rows: usize, cols: usize) -> Result<(Histograms, Vec<u64>), RqaError> {
-    let mut h = Histograms::new(rows.max(cols));
-    let mut counts = vec![0u64; rows + cols - 1];
-    for p in parts {
-        let damaged = |why| RqaError::DamagedPart { part: p.part, why };
-        for (a, b) in [
-            (&mut h.diagonal, &p.histograms.diagonal),
-            (&mut h.vertical, &p.histograms.vertical),
-            (&mut h.white, &p.histograms.white),
-        ] {
-            if b.len() != a.len() {
-                return Err(damaged("a histogram of the wrong length"));
-            }
-            for (x, y) in a.iter_mut().zip(b) {
-                *x = x
-                    .checked_add(*y)
-                    .ok_or(damaged("a histogram's sum overflows"))?;
-            }
-        }
-        if p.diagonal_counts.len() != counts.len() {
-            return Err(damaged("diagonal counts of the wrong length"));
-        }
-        for (k, (x, y)) in counts.iter_mut().zip(&p.diagonal_counts).enumerate() {
-            let cells = diagonal_len(k as isize - rows as isize + 1, rows, cols) as u64;
-            match x.checked_add(*y) {
-                Some(sum) if sum <= cells => *x = sum,
-                _ => return Err(damaged("more recurrences on a diagonal than it has cells")),
-            }
-        }
-    }
-    Ok((h, counts))
-}
-
-/// Joins the parts of one split analysis ([`partial_rqa`] or [`partial_cross_rqa`], every
-/// index `0..parts` once, with the same matrix and settings) into the [`Analysis`] the single
-/// run gives, bit for bit.
-pub fn merge_partials(parts: &[Partial]) -> Result<Analysis, RqaError> {
-    let Some(first) = parts.first() else {
-        return Err(RqaError::MissingPart { part: 0, parts: 0 });
-    };
-    let n = first.parts;
-    let mut seen = vec![false; n];
-    for p in parts {
-        let same = p.parts == n
-            && p.rows == first.rows
-            && p.cols == first.cols
-            && p.symmetric == first.symmetric
-            && p.norm == first.norm
-            && p.epsilon.to_bits() == first.epsilon.to_bits()
-            && p.conventions == first.conventions
-            && p.columns == part_columns(first.cols, first.symmetric, p.part, n);
-        if !same {
-            return Err(RqaError::PartsDiffer { part: p.part });
-        }
-        if p.part >= n || std::mem::replace(&mut seen[p.part], true) {
-            return Err(RqaError::DuplicatePart { part: p.part });
-        }
-    }
-    if let Some(missing) = seen.iter().position(|s| !s) {
-        return Err(RqaError::MissingPart {
-            part: missing,
-            parts: n,
-        });
-    }
-    let (rows, cols, conv) = (first.rows, first.cols, first.conventions);
-    let (mut h, mut counts) = summed(parts, rows, cols)?;
-    let mut segments: Vec<&Segment> = parts.iter().flat_map(|p| &p.segments).collect();
-    segments.sort_unstable_by_key(|s| (s.diagonal, s.start));
-    let record = |hist: &mut Vec<u64>, len: usize, touches: bool| {
-        if len > 0 && !(touches && conv.border == Border::Exclude) {
-            hist[len] += 1;
-        }
-    };
-    for diagonal in segments.chunk_by(|a, b| a.diagonal == b.diagonal) {
-        let (_, _, _, diagonal_len) = diagonal_at(diagonal[0].diagonal, rows, cols);
-        // the run being joined: its start and end positions along the diagonal
-        let mut run: Option<(usize, usize)> = None;
-        for s in diagonal {
-            let end = s.start + s.len;
-            match run {
-                Some((a, b)) if b == s.start && s.head > 0 => {
-                    if s.head == s.len {
-                        run = Some((a, end));
-                        continue;
-                    }
-                    record(&mut h.diagonal, b + s.head - a, a == 0);
-                }
-                _ => {
-                    if let Some((a, b)) = run {
-                        record(&mut h.diagonal, b - a, a == 0 || b == diagonal_len);
-                    }
-                    if s.head == s.len {
-                        run = Some((s.start, end));
-                        continue;
-                    }
-                    if s.head > 0 {
-                        record(&mut h.diagonal, s.head, s.start == 0);
-                    }
-                }
-            }
-            run = (s.tail > 0).then(|| (end - s.tail, end));
-        }
-        if let Some((a, b)) = run {
-            record(&mut h.diagonal, b - a, a == 0 || b == diagonal_len);
-        }
-    }
-    join_columns(parts, &conv, &mut h);
-    if first.symmetric {
-        // the upper triangle's diagonal lines, mirrored, then the LOI
-        for x in h.diagonal.iter_mut() {
-            *x *= 2;
-        }
-        counts[rows - 1] = rows as u64;
-        if conv.theiler_diagonal == 0 {
-            if conv.border == Border::Include {
-                h.diagonal[rows] += 1;
-            }
-            h.loi_line = true;
-        }
-    }
-    let counts = DiagonalCounts { rows, cols, counts };
-    let (recurrences, cells) = counts.outside(conv.theiler_rr);
-    Ok(Analysis {
-        epsilon: first.epsilon,
-        rows,
-        cols,
-        recurrences,
-        cells,
-        measures: Measures::from_histograms(&h, recurrences, cells, counts.trend(&conv), &conv),
-        histograms: h,
-        diagonal_recurrences: counts.counts,
-    })
-}
-
-/// Joins the parts' column stretches, column by column in order of rows, into vertical and
-/// white lines recorded in `h` with the conventions' border rules.
-fn join_columns(parts: &[Partial], conv: &Conventions, h: &mut Histograms) {
-    let mut stretches: Vec<&ColumnSegment> =
-        parts.iter().flat_map(|p| &p.column_segments).collect();
-    stretches.sort_unstable_by_key(|s| (s.column, s.start));
-    let mut record = |black: bool, len: usize, touches: bool| {
-        let (hist, rule) = if black {
-            (&mut h.vertical, conv.border)
-        } else {
-            (&mut h.white, conv.white_border)
-        };
-        if !(touches && rule == Border::Exclude) {
-            hist[len] += 1;
-        }
-    };
-    for column in stretches.chunk_by(|a, b| a.column == b.column) {
-        // the run being joined: black or white, and its first row
-        let mut run: Option<(bool, usize)> = None;
-        let mut end = 0;
-        for s in column {
-            end = s.start + s.len;
-            let (black, len) = if s.head > 0 {
-                (true, s.head)
-            } else {
-                (false, s.lead)
-            };
-            let from = match run {
-                Some((colour, a)) if colour == black => a,
-                Some((colour, a)) => {
-                    record(colour, s.start - a, a == 0);
-                    s.start
-                }
-                None => s.start,
-            };
-            if len == s.len {
-                run = Some((black, from));
-                continue;
-            }
-            record(black, s.start + len - from, from == 0);
-            run = Some(if s.tail > 0 {
-                (true, end - s.tail)
-            } else {
-                (false, end - s.trail)
-            });
-        }
-        if let Some((colour, a)) = run {
-            record(colour, end - a, true);
-        }
-    }
 }
 
 #[cfg(test)]

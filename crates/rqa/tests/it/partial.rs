@@ -3,8 +3,8 @@
 //! any order; and merges of parts that do not fit together are refused.
 
 use roadchaos_rqa::{
-    Border, Engine, Norm, Points, Profile, Progress, RqaError, Settings, cross_rqa, merge_partials,
-    partial_cross_rqa, partial_rqa, rqa,
+    Border, Engine, Norm, PartMerger, Points, Profile, Progress, RqaError, Settings, cross_rqa,
+    merge_partials, partial_cross_rqa, partial_rqa, rqa,
 };
 
 use super::passes::logistic;
@@ -167,10 +167,39 @@ fn merges_that_do_not_fit_are_refused() {
         RqaError::DamagedPart { part: 1, .. }
     ));
     let mut wraps = [parts[0].clone(), parts[1].clone(), parts[2].clone()];
-    wraps[0].histograms.vertical[1] = u64::MAX;
-    wraps[1].histograms.vertical[1] = 1;
+    wraps[0].histograms.vertical[1] = u64::MAX - 1;
+    wraps[1].histograms.vertical[1] = 2;
     assert!(matches!(
         merge_partials(&wraps).unwrap_err(),
+        RqaError::DamagedPart { part: 0, .. }
+    ));
+    // lines that would cover more cells than the matrix's 299²
+    assert!(matches!(
+        damaged(&|p| p.histograms.vertical[299] += 300),
+        RqaError::DamagedPart { part: 1, .. }
+    ));
+    // segments that are not the band's: a stretch moved, a column left out, runs longer than
+    // their stretch, a diagonal beyond the matrix
+    assert!(matches!(
+        damaged(&|p| p.segments[0].start += 1),
+        RqaError::DamagedPart { part: 1, .. }
+    ));
+    assert!(matches!(
+        damaged(&|p| p.segments[0].head = p.segments[0].len + 1),
+        RqaError::DamagedPart { part: 1, .. }
+    ));
+    assert!(matches!(
+        damaged(&|p| p.segments.last_mut().unwrap().diagonal = 10_000),
+        RqaError::DamagedPart { part: 1, .. }
+    ));
+    assert!(matches!(
+        damaged(&|p| {
+            p.column_segments.remove(3);
+        }),
+        RqaError::DamagedPart { part: 1, .. }
+    ));
+    assert!(matches!(
+        damaged(&|p| p.column_segments[3].tail = p.column_segments[3].len + 1),
         RqaError::DamagedPart { part: 1, .. }
     ));
     // a part whose columns are not its band's
@@ -197,4 +226,35 @@ fn merges_that_do_not_fit_are_refused() {
         Err(RqaError::BadPart { .. })
     ));
     assert!(merge_partials(&[]).is_err());
+}
+
+#[test]
+fn a_streamed_merge_takes_the_parts_in_band_order_only() {
+    let x = Points::delay_embedding(&logistic(400, 0.3), 2, 1).unwrap();
+    let s = Settings::new(Norm::Euclidean, 0.1, Profile::Paper);
+    let parts: Vec<_> = (0..4).map(|p| partial_rqa(&x, &s, p, 4).unwrap()).collect();
+    assert_eq!(
+        PartMerger::new(&parts[1]).unwrap_err(),
+        RqaError::MissingPart { part: 0, parts: 4 }
+    );
+    let mut merger = PartMerger::new(&parts[0]).unwrap();
+    assert_eq!(
+        merger.add(&parts[0]).unwrap_err(),
+        RqaError::DuplicatePart { part: 0 }
+    );
+    assert_eq!(
+        merger.add(&parts[2]).unwrap_err(),
+        RqaError::MissingPart { part: 1, parts: 4 }
+    );
+    merger.add(&parts[1]).unwrap();
+    assert_eq!(
+        merger.clone().finish().unwrap_err(),
+        RqaError::MissingPart { part: 2, parts: 4 }
+    );
+    merger.add(&parts[2]).unwrap();
+    merger.add(&parts[3]).unwrap();
+    assert_eq!(
+        merger.finish().unwrap(),
+        rqa(&x, &s, Engine::MatrixFree, &Progress::new()).unwrap()
+    );
 }

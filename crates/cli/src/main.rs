@@ -337,7 +337,7 @@ enum Command {
     },
     /// Merge the parts of a split RQA: `roadchaos rqa-merge DIR`.
     ///
-    /// Reads every rqa-part-IIII-of-NNNN.json that `roadchaos rqa … --tile i/n --partial DIR`
+    /// Reads every rqa-part-IIII-of-NNNN.part that `roadchaos rqa … --tile i/n --partial DIR`
     /// wrote, checks that they are the parts 0..n of one analysis (the same settings, the same
     /// inputs by path, size and SHA-256, each part once), joins the diagonal lines that cross
     /// the parts' borders, and prints the JSON (or CSV) of the single run, byte for byte.

@@ -12,7 +12,8 @@
 //!   the experiments of `roadchaos-escape`; [`branch_table`] and [`diagram_table`]: the
 //!   branches and diagrams of `roadchaos-bifurcation`; [`NetworkResult`]: a recurrence
 //!   network's measures and nodes; [`invariants_json`], [`divergence_table`] and
-//!   [`correlation_table`]: the invariants of a series.
+//!   [`correlation_table`]: the invariants of a series; [`rqa_part_bytes`] and
+//!   [`read_rqa_part`]: the compact, sealed part files of a split RQA.
 //! - [`plot`]: SVG plots sized for a slide (series, rasters of classes, the experiments' maps).
 //! - [`write_json`]: the JSON sidecars; [`recurrence_png`]: recurrence plots; [`sha256_hex`]:
 //!   the digests of manifests and tiles.
@@ -31,6 +32,7 @@ mod output;
 pub mod plot;
 mod png;
 mod read;
+mod rqa_part;
 mod tables;
 
 pub use attractor_tables::{
@@ -50,6 +52,10 @@ pub use png::recurrence_png;
 pub use read::{
     Delimiter, ReadOptions, Record, Records, Table, TableError, read_records, read_table,
     read_written,
+};
+pub use rqa_part::{
+    PartFileError, RQA_PART_FORMAT, read_rqa_part, read_rqa_part_header, rqa_part_bytes,
+    rqa_part_memory,
 };
 pub use tables::{
     DRIVE_COLUMNS, ESCAPE_MAP_COLUMNS, ROAD_COLUMNS, SWEEP_COLUMNS, TAU_RECURRENCE_COLUMNS,

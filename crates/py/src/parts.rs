@@ -1,23 +1,24 @@
 //! Split runs of an exact RQA: `rqa_part` computes one part of the matrix (a task of a job
-//! array, on any machine) as text, `merge_rqa_parts` joins every part into what `rqa` or
-//! `cross_rqa` returns for the whole, bit for bit (`roadchaos_rqa::partial_rqa`,
-//! `merge_partials`).
+//! array, on any machine) as the bytes of a part file (`roadchaos_files::rqa_part_bytes`: the
+//! CLI's compact, sealed format), `merge_rqa_parts` streams every part through one
+//! `PartMerger` into what `rqa` or `cross_rqa` returns for the whole, bit for bit.
 
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
-use roadchaos_rqa::{Partial, merge_partials, partial_cross_rqa, partial_rqa};
-use serde_json::{Value, json};
+use pyo3::types::{PyBytes, PyDict};
+use roadchaos_files::{PartFileError, read_rqa_part, read_rqa_part_header, rqa_part_bytes};
+use roadchaos_rqa::{PartMerger, partial_cross_rqa, partial_rqa};
+use serde_json::{Map, json};
 
 use crate::analysis::{analysis_dict, call, check_windows};
 use crate::input::points;
 use crate::options::embedding;
 use crate::run::{Failure, bad, interruptible};
 
-/// What a part's text says it is, checked before anything else is read from it.
-const FORMAT: &str = "roadchaos-python-rqa-part 1";
+/// Who made a part, in its header.
+const MADE_BY: &str = "roadchaos Python rqa_part";
 
-/// Part `part` of `parts` of the analysis of `x` (against `y` for a cross-recurrence), as a
-/// JSON text that `merge_rqa_parts` reads.
+/// Part `part` of `parts` of the analysis of `x` (against `y` for a cross-recurrence), as the
+/// bytes of a part file that `merge_rqa_parts` reads.
 #[pyfunction]
 #[pyo3(signature = (x, part, parts, y = None, **options))]
 pub(crate) fn rqa_part<'py>(
@@ -27,7 +28,7 @@ pub(crate) fn rqa_part<'py>(
     parts: usize,
     y: Option<&Bound<'py, PyAny>>,
     options: Option<&Bound<'py, PyDict>>,
-) -> PyResult<String> {
+) -> PyResult<Bound<'py, PyBytes>> {
     let mut c = call("rqa_part", options)?;
     let e = embedding(&mut c.options)?;
     c.options.finish()?;
@@ -57,35 +58,42 @@ pub(crate) fn rqa_part<'py>(
         }
         .map_err(Failure::from)
     })?;
-    serde_json::to_string(&json!({ "format": FORMAT, "part": p }))
-        .map_err(|e| PyErr::from(Failure::Computation(e.to_string())))
+    let mut header = Map::new();
+    header.insert("made_by".into(), json!(MADE_BY));
+    Ok(PyBytes::new(py, &rqa_part_bytes(header, &p)))
 }
 
-/// The analysis of the whole matrix from the texts of all its parts (in any order): what
-/// `rqa` (or `cross_rqa`) returns.
+/// The analysis of the whole matrix from the bytes of all its parts (in any order): what
+/// `rqa` (or `cross_rqa`) returns. The parts are decoded one at a time, in band order, with
+/// the GIL released.
 #[pyfunction]
 pub(crate) fn merge_rqa_parts<'py>(
     py: Python<'py>,
-    parts: Vec<String>,
+    parts: Vec<Vec<u8>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let read = parts
-        .iter()
-        .enumerate()
-        .map(|(i, text)| {
-            let mut v: Value = serde_json::from_str(text)
-                .map_err(|e| bad("parts", format!("[{i}]"), format!("not a part's text: {e}")))?;
-            if v["format"] != FORMAT {
-                return Err(bad(
-                    "parts",
-                    format!("[{i}]"),
-                    format!("says it is {}, not {FORMAT:?}", v["format"]),
-                ));
-            }
-            serde_json::from_value::<Partial>(v["part"].take())
-                .map_err(|e| bad("parts", format!("[{i}]"), format!("a damaged part: {e}")))
-        })
-        .collect::<PyResult<Vec<Partial>>>()?;
-    let symmetric = read.first().is_some_and(|p| p.symmetric);
-    let a = interruptible(py, None, |_| merge_partials(&read).map_err(Failure::from))?;
+    let damaged = |i: usize, e: PartFileError| Failure::Value(format!("parts=[{i}]: {e}"));
+    // band order from the headers' layouts (an unreadable index sorts last, to be refused)
+    let mut order = Vec::with_capacity(parts.len());
+    for (i, bytes) in parts.iter().enumerate() {
+        let head = read_rqa_part_header(&bytes[..]).map_err(|e| damaged(i, e))?;
+        order.push((head["layout"]["part"].as_u64().unwrap_or(u64::MAX), i));
+    }
+    order.sort_unstable();
+    let Some(&(_, first)) = order.first() else {
+        return Err(bad("parts", "[]", "at least one part"));
+    };
+    let (a, symmetric) = interruptible(py, None, |_| {
+        let read = |i: usize| {
+            read_rqa_part(&parts[i])
+                .map(|(_, p)| p)
+                .map_err(|e| damaged(i, e))
+        };
+        let first = read(first)?;
+        let mut merger = PartMerger::new(&first)?;
+        for &(_, i) in &order[1..] {
+            merger.add(&read(i)?)?;
+        }
+        Ok((merger.finish()?, first.symmetric))
+    })?;
     analysis_dict(py, a, !symmetric)
 }

@@ -1,8 +1,6 @@
 """rqa_part and merge_rqa_parts: the merged parts equal the single run bit for bit (every
-measure and histogram) in every profile, for auto and cross recurrence, in any order; a part
-missing, twice, damaged or of another analysis is refused."""
-
-import json
+measure and histogram) in every profile, for auto and cross recurrence, in any order; the
+parts are compact; a part missing, twice, damaged or of another analysis is refused."""
 
 import numpy as np
 import pytest
@@ -34,14 +32,16 @@ def test_merged_cross_parts_are_the_single_cross_run(rossler, noise):
 def test_bad_parts_are_refused(rossler):
     texts = [rc.rqa_part(rossler, i, 3, dim=2, delay=3, eps=1.0) for i in range(3)]
     other = rc.rqa_part(rossler, 2, 3, dim=2, delay=3, eps=0.9)
-    damaged = json.loads(texts[0])
-    damaged["part"]["rows"] = "many"
+    edited = bytearray(texts[0])
+    edited[-40] ^= 1
     for given, words in [
         (texts[:2], "part 2 of 3 is missing"),
         (texts + texts[:1], "twice"),
         (texts[:2] + [other], "part 2 belongs to another analysis"),
-        ([json.dumps(damaged)] + texts[1:], "a damaged part"),
-        (["not json"] + texts[1:], "not a part's text"),
+        ([bytes(edited)] + texts[1:], "does not match its digest"),
+        ([texts[0][:-1]] + texts[1:], "does not match its digest"),
+        ([b"not a part"] + texts[1:], "not a part of roadchaos rqa"),
+        ([], "at least one part"),
     ]:
         with pytest.raises(ValueError, match=words):
             rc.merge_rqa_parts(given)
@@ -49,3 +49,10 @@ def test_bad_parts_are_refused(rossler):
         rc.rqa_part(rossler, 3, 3, eps=1.0)
     with pytest.raises(ValueError, match="engine='dense': a split run is matrix-free"):
         rc.rqa_part(rossler, 0, 3, eps=1.0, engine="dense")
+
+
+def test_parts_are_compact(rossler):
+    """A few bytes per open segment: the 7 parts of 1200 points in about 10 kB."""
+    parts = [rc.rqa_part(rossler, i, 7, dim=3, delay=6, eps=1.2) for i in range(7)]
+    assert all(p.startswith(b"roadchaos-rqa-part 4\n") for p in parts)
+    assert sum(len(p) for p in parts) < 20_000, sum(len(p) for p in parts)

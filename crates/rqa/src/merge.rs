@@ -105,6 +105,16 @@ impl PartMerger {
         Ok(merger)
     }
 
+    /// The bytes of a merge's state for a matrix of `rows × cols` (auto-recurrence:
+    /// `symmetric`): the histograms, the per-diagonal counts and open runs, the columns' open
+    /// runs. The parts, read one at a time, come on top.
+    pub fn memory(rows: usize, cols: usize, symmetric: bool) -> u64 {
+        let (rows, cols) = (rows as u64, cols as u64);
+        let diagonals = (rows + cols).saturating_sub(1);
+        let columns = if symmetric { cols } else { 0 };
+        3 * 8 * (rows.max(cols) + 1) + diagonals * (8 + 16) + columns * 24
+    }
+
     /// Adds the next part in band order: refused if it is not the next
     /// ([`RqaError::DuplicatePart`] for one seen, [`RqaError::MissingPart`] for one beyond),
     /// belongs to another analysis ([`RqaError::PartsDiffer`]) or is damaged

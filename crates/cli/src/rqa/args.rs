@@ -183,7 +183,7 @@ pub struct RqaArgs {
     #[arg(long, value_name = "i/n", requires = "partial",
           conflicts_with_all = ["joint", "window", "rr_curve", "plot", "histograms", "rr_tau", "output", "format"])]
     pub tile: Option<String>,
-    /// The folder for the parts of --tile (created if missing; one rqa-part-IIII-of-NNNN.json
+    /// The folder for the parts of --tile (created if missing; one rqa-part-IIII-of-NNNN.part
     /// per part).
     #[arg(long, value_name = "DIR", requires = "tile")]
     pub partial: Option<PathBuf>,

@@ -7,24 +7,27 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use roadchaos_files::{Outputs, json_text};
-use roadchaos_rqa::{
-    Partial, Points, Settings, Threshold, merge_partials, partial_cross_rqa, partial_rqa,
-    resolve_epsilon,
+use roadchaos_files::{
+    Outputs, PartFileError, json_text, read_rqa_part, read_rqa_part_header, rqa_part_bytes,
 };
-use serde_json::{Value, json};
+use roadchaos_rqa::{
+    PartMerger, Points, Settings, Threshold, partial_cross_rqa, partial_rqa, resolve_epsilon,
+};
+use serde_json::{Map, Value, json};
 
 use super::args::Format;
 use super::output::{Inputs, to_csv, to_json};
 use crate::error::CliError;
 use roadchaos_parallel::Progress;
 
-/// What a part file says it is, checked before anything else is read from it.
-const FORMAT: &str = "roadchaos-rqa-part 3";
-
-/// The name of part `i` of `n` in its folder.
+/// The name of part `i` of `n` in its folder (the format: `roadchaos_files::RQA_PART_FORMAT`).
 fn part_name(i: usize, n: usize) -> String {
-    format!("rqa-part-{i:04}-of-{n:04}.json")
+    format!("rqa-part-{i:04}-of-{n:04}.part")
+}
+
+/// Whether a file name is a part's.
+fn is_part_name(name: &str) -> bool {
+    name.starts_with("rqa-part-") && name.ends_with(".part")
 }
 
 /// What an ε file says it is.
@@ -135,24 +138,19 @@ pub(crate) fn write_part(
         Some(y) => partial_cross_rqa(x, y, &with, part, parts)?,
         None => partial_rqa(x, &with, part, parts)?,
     };
-    let partial = serde_json::to_value(&partial)
-        .map_err(|e| CliError::compute(format!("part {part} of {parts}: {e}")))?;
-    let text = json_text(&json!({
-        "format": FORMAT,
-        "part": part,
-        "parts": parts,
-        "program": crate::provenance::program(),
-        "settings": settings,
-        "inputs": inputs_json(inputs),
-        "partial_sha256": content_digest(&partial),
-        "partial": partial,
-    }));
-    outputs.write(id, text.as_bytes())?;
+    let mut header = Map::new();
+    header.insert("part".into(), json!(part));
+    header.insert("parts".into(), json!(parts));
+    header.insert("program".into(), crate::provenance::program());
+    header.insert("settings".into(), json!(settings));
+    header.insert("inputs".into(), inputs_json(inputs));
+    let bytes = rqa_part_bytes(header, &partial);
+    outputs.write(id, &bytes)?;
     outputs.commit()?;
     Ok(path)
 }
 
-/// The SHA-256 of a value's compact JSON text: what a part and an ε file carry of their own
+/// The SHA-256 of a value's compact JSON text: what an ε file carries of their own
 /// content, so that an edit that does not recompute it is caught (the text of a value read
 /// back is the text written: keys in order, floats round-tripped).
 fn content_digest(v: &Value) -> String {
@@ -168,12 +166,12 @@ fn refuse_other_analyses(dir: &Path, settings: &Settings, inputs: &Inputs) -> Re
     let (settings, inputs) = (json!(settings), without_paths(&inputs_json(inputs)));
     for path in entries.filter_map(Result::ok).map(|e| e.path()) {
         let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
-        if !(name.starts_with("rqa-part-") && name.ends_with(".json")) {
+        if !is_part_name(name) {
             continue;
         }
-        let Some(v) = std::fs::read_to_string(&path)
+        let Some(v) = std::fs::File::open(&path)
             .ok()
-            .and_then(|t| serde_json::from_str::<Value>(&t).ok())
+            .and_then(|f| read_rqa_part_header(std::io::BufReader::new(f)).ok())
         else {
             continue;
         };
@@ -258,28 +256,39 @@ pub struct RqaMergeArgs {
     /// Write the result here instead of standard output.
     #[arg(long)]
     pub output: Option<PathBuf>,
+    /// Refuse to merge if the merge would need more than this many MB (default: half of the
+    /// memory available).
+    #[arg(long)]
+    pub max_memory: Option<u64>,
 }
 
-/// Reads every part in `args.dir`, checks that they are the parts `0..n` of one analysis (the
-/// same settings, inputs and digests, each part once), merges them, and prints what the single
-/// run prints.
+/// A part file's header and where it is.
+struct PartHead {
+    path: PathBuf,
+    file: String,
+    head: Value,
+}
+
+/// Reads the header of every part in `args.dir`, checks that they belong to one analysis (the
+/// same settings and inputs, each file under its part's name) and that the merge fits in
+/// memory, then streams the parts in band order through one [`PartMerger`] (one part in
+/// memory at a time) and prints what the single run prints.
 pub fn merge(args: &RqaMergeArgs) -> Result<(), CliError> {
     let dir = &args.dir;
     let entries =
         std::fs::read_dir(dir).map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
-    let mut files: Vec<PathBuf> = entries
+    let files: Vec<PathBuf> = entries
         .filter_map(Result::ok)
         .map(|e| e.path())
         .filter(|p| {
             p.file_name()
                 .and_then(|n| n.to_str())
-                .is_some_and(|n| n.starts_with("rqa-part-") && n.ends_with(".json"))
+                .is_some_and(is_part_name)
         })
         .collect();
-    files.sort();
     if files.is_empty() {
         return Err(CliError::input(format!(
-            "{}: no parts (rqa-part-IIII-of-NNNN.json) in this folder",
+            "{}: no parts (rqa-part-IIII-of-NNNN.part) in this folder",
             dir.display()
         )));
     }
@@ -293,59 +302,40 @@ pub fn merge(args: &RqaMergeArgs) -> Result<(), CliError> {
         .as_ref()
         .map(|p| outputs.plan("--output", p))
         .transpose()?;
-    let mut first: Option<(String, Value, Value)> = None;
-    let mut partials: Vec<Partial> = Vec::with_capacity(files.len());
-    for path in &files {
-        let file = path.display().to_string();
-        let text =
-            std::fs::read_to_string(path).map_err(|e| CliError::input(format!("{file}: {e}")))?;
-        let v: Value = serde_json::from_str(&text)
-            .map_err(|e| CliError::input(format!("{file}: not a part file: {e}")))?;
-        if v["format"] != FORMAT {
+    let heads = part_heads(files)?;
+    let need = heads
+        .iter()
+        .map(|h| roadchaos_files::rqa_part_memory(&h.head))
+        .max()
+        .unwrap_or(0)
+        .saturating_add(merger_memory(&heads[0])?);
+    crate::limits::check_memory("the merge", need, args.max_memory)?;
+    let mut merger: Option<PartMerger> = None;
+    for h in &heads {
+        let bytes =
+            std::fs::read(&h.path).map_err(|e| CliError::input(format!("{}: {e}", h.file)))?;
+        let (head, partial) = read_rqa_part(&bytes).map_err(|e| part_error(&h.file, e))?;
+        if head != h.head {
             return Err(CliError::input(format!(
-                "{file}: not a part of roadchaos rqa ({FORMAT})"
+                "{}: changed while the parts were merged",
+                h.file
             )));
         }
-        if v["partial_sha256"].as_str() != Some(content_digest(&v["partial"]).as_str()) {
-            return Err(CliError::input(format!(
-                "{file}: its content does not match its digest (edited or damaged): compute the part again"
-            )));
+        match &mut merger {
+            None => merger = Some(PartMerger::new(&partial)?),
+            Some(m) => m.add(&partial)?,
         }
-        let partial: Partial = serde_json::from_value(v["partial"].clone())
-            .map_err(|e| CliError::input(format!("{file}: its part is not readable: {e}")))?;
-        let name = part_name(partial.part, partial.parts);
-        if path.file_name().and_then(|n| n.to_str()) != Some(name.as_str()) {
-            return Err(CliError::input(format!(
-                "{file}: holds part {} of {}, which belongs in {name}",
-                partial.part, partial.parts
-            )));
-        }
-        match &first {
-            None => first = Some((file, v["settings"].clone(), v["inputs"].clone())),
-            Some((first_file, settings, inputs)) => {
-                for (what, mine, theirs) in [
-                    ("settings", v["settings"].clone(), settings.clone()),
-                    (
-                        "inputs (sizes or SHA-256 digests)",
-                        without_paths(&v["inputs"]),
-                        without_paths(inputs),
-                    ),
-                ] {
-                    if mine != theirs {
-                        return Err(CliError::input(format!(
-                            "{file}: its {what} differ from those of {first_file}: the parts belong to different analyses"
-                        )));
-                    }
-                }
-            }
-        }
-        partials.push(partial);
     }
-    let (file, settings, inputs) = first.expect("at least one part");
-    let settings: Settings = serde_json::from_value(settings)
-        .map_err(|e| CliError::input(format!("{file}: its settings are not readable: {e}")))?;
-    let inputs = inputs_of(&inputs, &file)?;
-    let analysis = merge_partials(&partials)?;
+    let analysis = merger.expect("at least one part").finish()?;
+    let first = &heads[0];
+    let settings: Settings =
+        serde_json::from_value(first.head["settings"].clone()).map_err(|e| {
+            CliError::input(format!(
+                "{}: its settings are not readable: {e}",
+                first.file
+            ))
+        })?;
+    let inputs = inputs_of(&first.head["inputs"], &first.file)?;
     let body = match args.format {
         Format::Json => json_text(&to_json(&analysis, &settings, inputs)),
         Format::Csv => to_csv(&analysis),
@@ -356,4 +346,76 @@ pub fn merge(args: &RqaMergeArgs) -> Result<(), CliError> {
     }
     outputs.commit()?;
     Ok(())
+}
+
+fn part_error(file: &str, e: PartFileError) -> CliError {
+    CliError::input(format!("{file}: {e}"))
+}
+
+/// The headers of the part files, in band order: each file under its part's name, every
+/// part's settings and inputs those of the first.
+fn part_heads(files: Vec<PathBuf>) -> Result<Vec<PartHead>, CliError> {
+    let mut heads = Vec::with_capacity(files.len());
+    for path in files {
+        let file = path.display().to_string();
+        let reader = std::fs::File::open(&path)
+            .map(std::io::BufReader::new)
+            .map_err(|e| CliError::input(format!("{file}: {e}")))?;
+        let head = read_rqa_part_header(reader).map_err(|e| part_error(&file, e))?;
+        let index = |key: &str| head[key].as_u64().map(|v| v as usize);
+        let (Some(part), Some(parts)) = (index("part"), index("parts")) else {
+            return Err(CliError::input(format!(
+                "{file}: its part's index is not readable"
+            )));
+        };
+        let name = part_name(part, parts);
+        if path.file_name().and_then(|n| n.to_str()) != Some(name.as_str()) {
+            return Err(CliError::input(format!(
+                "{file}: holds part {part} of {parts}, which belongs in {name}"
+            )));
+        }
+        if let Some(first) = heads.first() {
+            same_analysis(&file, &head, first)?;
+        }
+        heads.push(PartHead { path, file, head });
+    }
+    heads.sort_by_key(|h| (h.head["parts"].as_u64(), h.head["part"].as_u64()));
+    Ok(heads)
+}
+
+/// Refuses a part whose settings or inputs are not those of `first`.
+fn same_analysis(file: &str, head: &Value, first: &PartHead) -> Result<(), CliError> {
+    for (what, mine, theirs) in [
+        (
+            "settings",
+            head["settings"].clone(),
+            first.head["settings"].clone(),
+        ),
+        (
+            "inputs (sizes or SHA-256 digests)",
+            without_paths(&head["inputs"]),
+            without_paths(&first.head["inputs"]),
+        ),
+    ] {
+        if mine != theirs {
+            return Err(CliError::input(format!(
+                "{file}: its {what} differ from those of {}: the parts belong to different analyses",
+                first.file
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The memory of the merge's state for the matrix the first part's layout gives.
+fn merger_memory(first: &PartHead) -> Result<u64, CliError> {
+    let layout = &first.head["layout"];
+    let size = |key: &str| layout[key].as_u64().map(|v| v as usize);
+    match (size("rows"), size("cols"), layout["symmetric"].as_bool()) {
+        (Some(rows), Some(cols), Some(symmetric)) => Ok(PartMerger::memory(rows, cols, symmetric)),
+        _ => Err(CliError::input(format!(
+            "{}: its layout is not readable",
+            first.file
+        ))),
+    }
 }

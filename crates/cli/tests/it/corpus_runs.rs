@@ -1315,7 +1315,7 @@ const LINES: &[Line] = &[
     line(
         "rqa {in} --eps 0.3 --tile 0/2 --partial /dev/null",
         4,
-        "--partial /dev/null/rqa-part-0000-of-0002.json: cannot write into",
+        "--partial /dev/null/rqa-part-0000-of-0002.part: cannot write into",
     ),
     line(
         "rqa {in} --eps 0.3 --tile 0/2 --partial {dir}/p --plot {dir}/x.png",
@@ -1400,7 +1400,7 @@ const LINES: &[Line] = &[
     line(
         "rqa-merge {dir}",
         3,
-        "no parts (rqa-part-IIII-of-NNNN.json) in this folder",
+        "no parts (rqa-part-IIII-of-NNNN.part) in this folder",
     ),
     line(
         "rqa-merge {dir}/nope",
@@ -1527,12 +1527,12 @@ fn merges_refuse_to_overwrite_their_inputs() {
         );
         assert!(o.status.success(), "{o:?}");
     }
-    let part = std::fs::read(d.join("p/rqa-part-0000-of-0002.json")).unwrap();
+    let part = std::fs::read(d.join("p/rqa-part-0000-of-0002.part")).unwrap();
     let tile = std::fs::read(d.join("s/tile-0000-of-0002.csv")).unwrap();
     for (args, what) in [
         (
-            vec!["rqa-merge", "p", "--output", "p/rqa-part-0000-of-0002.json"],
-            "--output p/rqa-part-0000-of-0002.json: is an input",
+            vec!["rqa-merge", "p", "--output", "p/rqa-part-0000-of-0002.part"],
+            "--output p/rqa-part-0000-of-0002.part: is an input",
         ),
         (
             vec!["sweep-merge", "s", "2", "--plot", "s/tile-0000-of-0002.csv"],
@@ -1557,7 +1557,7 @@ fn merges_refuse_to_overwrite_their_inputs() {
         );
     }
     assert_eq!(
-        std::fs::read(d.join("p/rqa-part-0000-of-0002.json")).unwrap(),
+        std::fs::read(d.join("p/rqa-part-0000-of-0002.part")).unwrap(),
         part
     );
     assert_eq!(
@@ -1702,7 +1702,7 @@ fn reruns_of_parts_and_tiles_keep_the_contract() {
     std::fs::write(d.join("s.csv"), SERIES40).unwrap();
     let part = |eps: &str, tile: &str| rqa_part(d, "s.csv", tile, eps);
     assert!(part("0.3", "0/2").status.success());
-    let first = std::fs::read(d.join("p/rqa-part-0000-of-0002.json")).unwrap();
+    let first = std::fs::read(d.join("p/rqa-part-0000-of-0002.part")).unwrap();
     assert!(part("0.3", "0/2").status.success());
     for tile in ["0/2", "1/2"] {
         let o = part("0.4", tile);
@@ -1713,12 +1713,12 @@ fn reruns_of_parts_and_tiles_keep_the_contract() {
             "{o:?}"
         );
     }
-    assert!(!d.join("p/rqa-part-0001-of-0002.json").exists());
-    let again = std::fs::read(d.join("p/rqa-part-0000-of-0002.json")).unwrap();
+    assert!(!d.join("p/rqa-part-0001-of-0002.part").exists());
+    let again = std::fs::read(d.join("p/rqa-part-0000-of-0002.part")).unwrap();
     let strip = |b: &[u8]| {
-        let mut v: serde_json::Value = serde_json::from_slice(b).unwrap();
-        v["program"] = serde_json::Value::Null;
-        v
+        let (mut head, part) = roadchaos_files::read_rqa_part(b).unwrap();
+        head["program"] = serde_json::Value::Null;
+        (head, part)
     };
     assert_eq!(strip(&first), strip(&again));
     let sweep = |extra: &[&str]| {
@@ -1755,9 +1755,9 @@ fn reruns_of_parts_and_tiles_keep_the_contract() {
     );
 }
 
-/// E: a merge takes no damaged or forged part: an edited histogram (its digest no longer its
-/// content's) and a count of 2⁶⁴−1 with the digest recomputed (more recurrences on a diagonal
-/// than it has cells, and a sum that would wrap) are refused with exit 3, nothing printed.
+/// E: a merge takes no damaged or forged part: an edited byte or a cut file (the digest no
+/// longer the content's), another format, and a count of 2⁶⁴−1 resealed with a fresh digest
+/// (more recurrences on a diagonal than it has cells) are refused with exit 3, nothing printed.
 #[test]
 fn merges_refuse_damaged_and_forged_parts() {
     let dir = tempfile::tempdir().unwrap();
@@ -1767,27 +1767,29 @@ fn merges_refuse_damaged_and_forged_parts() {
         let o = rqa_part(d, "s.csv", tile, "0.3");
         assert!(o.status.success(), "{o:?}");
     }
-    let path = d.join("p/rqa-part-0000-of-0002.json");
-    let good: serde_json::Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
-    let refused = |v: &serde_json::Value, text: &str| {
-        std::fs::write(&path, v.to_string()).unwrap();
+    let path = d.join("p/rqa-part-0000-of-0002.part");
+    let good = std::fs::read(&path).unwrap();
+    let refused = |bytes: &[u8], text: &str| {
+        std::fs::write(&path, bytes).unwrap();
         let o = roadchaos(d, &["rqa-merge", "p"]);
         assert_eq!(o.status.code(), Some(3), "{o:?}");
         assert!(String::from_utf8_lossy(&o.stderr).contains(text), "{o:?}");
         assert!(o.stdout.is_empty());
     };
     let mut edited = good.clone();
-    edited["partial"]["histograms"]["vertical"][2] = serde_json::json!(7);
+    let at = good.len() - 40;
+    edited[at] ^= 0x10;
     refused(&edited, "does not match its digest");
-    let mut forged = good.clone();
-    forged["partial"]["diagonal_counts"][3] = serde_json::json!(u64::MAX);
-    let digest = roadchaos_files::sha256_hex(forged["partial"].to_string().as_bytes());
-    forged["partial_sha256"] = serde_json::json!(digest);
+    refused(&good[..good.len() - 1], "does not match its digest");
+    refused(b"roadchaos-rqa-part 3\n{}", "not a part of roadchaos rqa");
+    // resealed by a forger: the content is checked against the part's band
+    let (head, mut partial) = roadchaos_files::read_rqa_part(&good).unwrap();
+    partial.diagonal_counts[3] = u64::MAX;
     refused(
-        &forged,
+        &roadchaos_files::rqa_part_bytes(head.as_object().unwrap().clone(), &partial),
         "part 0 is damaged: more recurrences on a diagonal than it has cells",
     );
-    std::fs::write(&path, good.to_string()).unwrap();
+    std::fs::write(&path, &good).unwrap();
     assert!(roadchaos(d, &["rqa-merge", "p"]).status.success());
 }
 

@@ -64,7 +64,7 @@ fn merged_parts_print_the_single_run() {
                     ));
                     assert!(
                         out.trim_end()
-                            .ends_with(&format!("rqa-part-{i:04}-of-{parts:04}.json"))
+                            .ends_with(&format!("rqa-part-{i:04}-of-{parts:04}.part"))
                     );
                 }
                 let merged = ok(&run(&dir, &["rqa-merge", &folder, "--format", format]));
@@ -114,16 +114,16 @@ fn an_rr_target_resolved_once_serves_every_part() {
         err.contains("its epsilon does not match its digest"),
         "{err}"
     );
-    assert!(!dir.join("g/rqa-part-0000-of-0003.json").exists());
+    assert!(!dir.join("g/rqa-part-0000-of-0003.part").exists());
     // other options than the resolving run's
     let out = part(0, "f", &["--profile", "pyunicorn"]);
     let err = String::from_utf8_lossy(&out.stderr).to_string();
     assert_eq!(out.status.code(), Some(5), "{err}");
     assert!(err.contains("was resolved for other settings"), "{err}");
-    std::fs::remove_file(dir.join("f/rqa-part-0000-of-0003.json")).unwrap();
+    std::fs::remove_file(dir.join("f/rqa-part-0000-of-0003.part")).unwrap();
     let out = part(0, "f", &["--profile", "pyunicorn"]);
     assert_eq!(out.status.code(), Some(5));
-    assert!(!dir.join("f/rqa-part-0000-of-0003.json").exists());
+    assert!(!dir.join("f/rqa-part-0000-of-0003.part").exists());
 }
 
 #[test]
@@ -155,15 +155,21 @@ fn parts_of_different_analyses_are_refused() {
         assert!(out.stdout.is_empty());
     };
     refusal(run(&dir, &["rqa-merge", "p"]), 3, "part 2 of 4 is missing");
+    // the merge's memory is checked before a part is read whole
+    refusal(
+        run(&dir, &["rqa-merge", "p", "--max-memory", "0"]),
+        2,
+        "the merge needs about 1 MB, over the limit of 0 MB",
+    );
     // another ε in the folder
     ok(&part(2, 4, "q", "0.2"));
     std::fs::copy(
-        dir.join("q/rqa-part-0002-of-0004.json"),
-        dir.join("p/rqa-part-0002-of-0004.json"),
+        dir.join("q/rqa-part-0002-of-0004.part"),
+        dir.join("p/rqa-part-0002-of-0004.part"),
     )
     .unwrap();
     refusal(run(&dir, &["rqa-merge", "p"]), 3, "settings differ");
-    std::fs::remove_file(dir.join("p/rqa-part-0002-of-0004.json")).unwrap();
+    std::fs::remove_file(dir.join("p/rqa-part-0002-of-0004.part")).unwrap();
     // the same path with other contents: the digests differ; a part of it into the folder is
     // refused (exit 5, the old parts kept), and one made elsewhere does not merge
     write_series(&dir, "x.csv", 300, 0.31);
@@ -172,11 +178,11 @@ fn parts_of_different_analyses_are_refused() {
         5,
         "a part of an analysis with other inputs",
     );
-    assert!(!dir.join("p/rqa-part-0002-of-0004.json").exists());
+    assert!(!dir.join("p/rqa-part-0002-of-0004.part").exists());
     ok(&part(2, 4, "r", "0.1"));
     std::fs::copy(
-        dir.join("r/rqa-part-0002-of-0004.json"),
-        dir.join("p/rqa-part-0002-of-0004.json"),
+        dir.join("r/rqa-part-0002-of-0004.part"),
+        dir.join("p/rqa-part-0002-of-0004.part"),
     )
     .unwrap();
     refusal(
@@ -184,19 +190,19 @@ fn parts_of_different_analyses_are_refused() {
         3,
         "inputs (sizes or SHA-256 digests) differ",
     );
-    std::fs::remove_file(dir.join("p/rqa-part-0002-of-0004.json")).unwrap();
+    std::fs::remove_file(dir.join("p/rqa-part-0002-of-0004.part")).unwrap();
     // a part under another part's name
     write_series(&dir, "x.csv", 300, 0.3);
     ok(&part(2, 4, "p", "0.1"));
     std::fs::copy(
-        dir.join("p/rqa-part-0001-of-0004.json"),
-        dir.join("p/rqa-part-0003-of-0004.json"),
+        dir.join("p/rqa-part-0001-of-0004.part"),
+        dir.join("p/rqa-part-0003-of-0004.part"),
     )
     .unwrap();
     refusal(
         run(&dir, &["rqa-merge", "p"]),
         3,
-        "which belongs in rqa-part-0001-of-0004.json",
+        "which belongs in rqa-part-0001-of-0004.part",
     );
     refusal(
         run(&dir, &["rqa-merge", "empty-folder-missing"]),

@@ -11,7 +11,7 @@ from ._embedding import _resolve
 
 
 @_with_doc(series=_SERIES, options=_RQA_OPTIONS, raises=_RAISES, references=_RQA_REFERENCES)
-def rqa_part(x: ArrayLike, part: int, parts: int, y: Optional[ArrayLike] = None, **options: Any) -> str:
+def rqa_part(x: ArrayLike, part: int, parts: int, y: Optional[ArrayLike] = None, **options: Any) -> bytes:
     """One part of an exact RQA split over processes or machines.
 
     The matrix is cut into ``parts`` bands of columns of nearly equal work; each part holds
@@ -33,16 +33,19 @@ def rqa_part(x: ArrayLike, part: int, parts: int, y: Optional[ArrayLike] = None,
 
     Returns
     -------
-    str
-        The part as JSON text (its format named inside it): write it anywhere, merge it later.
+    bytes
+        The part in the command line's part file format (``roadchaos-rqa-part 4``: a line
+        naming the format, a line of JSON with the part's layout, the deflated numbers, a
+        SHA-256 of all of it; a few bytes per line that crosses the part's borders): write it
+        anywhere, merge it later.
 
     {raises}
     Examples
     --------
     >>> import numpy as np, roadchaos as rc
     >>> x = np.sin(0.3 * np.arange(1500))
-    >>> texts = [rc.rqa_part(x, i, 3, dim=2, delay=3, eps=0.1) for i in range(3)]
-    >>> merged, whole = rc.merge_rqa_parts(texts), rc.rqa(x, dim=2, delay=3, eps=0.1)
+    >>> parts = [rc.rqa_part(x, i, 3, dim=2, delay=3, eps=0.1) for i in range(3)]
+    >>> merged, whole = rc.merge_rqa_parts(parts), rc.rqa(x, dim=2, delay=3, eps=0.1)
     >>> all(merged[k] == whole[k] for k in rc.MEASURES)
     True
 
@@ -52,13 +55,15 @@ def rqa_part(x: ArrayLike, part: int, parts: int, y: Optional[ArrayLike] = None,
     return _rs.rqa_part(x, int(part), int(parts), y, **options)
 
 
-def merge_rqa_parts(parts: Sequence[str]) -> Dict[str, Any]:
+def merge_rqa_parts(parts: Sequence[bytes]) -> Dict[str, Any]:
     """The analysis of the whole matrix from every part of a split run.
 
     Parameters
     ----------
-    parts : sequence of str
-        The texts ``rqa_part`` returned, every index once, in any order.
+    parts : sequence of bytes
+        The parts ``rqa_part`` returned (or the files ``roadchaos rqa --tile i/n --partial
+        DIR`` wrote, read as bytes), every index once, in any order. They are decoded one at
+        a time, in band order.
 
     Returns
     -------
@@ -68,8 +73,8 @@ def merge_rqa_parts(parts: Sequence[str]) -> Dict[str, Any]:
     Raises
     ------
     ValueError
-        ``errors.InvalidArgument``: a text that is not a part, a part missing or given twice,
-        parts of different analyses.
+        ``errors.InvalidArgument``: bytes that are not a part or do not match their digest, a
+        part missing or given twice, parts of different analyses, a damaged part.
 
     Examples
     --------
@@ -83,4 +88,4 @@ def merge_rqa_parts(parts: Sequence[str]) -> Dict[str, Any]:
     ----------
     The method: docs/cluster.md ("An exact RQA as a job array").
     """
-    return _rs.merge_rqa_parts([str(p) for p in parts])
+    return _rs.merge_rqa_parts([bytes(p) for p in parts])

@@ -143,7 +143,8 @@ impl From<RqaError> for CliError {
             | RqaError::BadSamplingInterval { .. }
             | RqaError::BadDimensions { .. }
             | RqaError::BadGrid { .. }
-            | RqaError::NetworkTooLarge { .. } => Self::usage(e),
+            | RqaError::NetworkTooLarge { .. }
+            | RqaError::TooManyLines { .. } => Self::usage(e),
             _ => Self::input(e),
         }
     }

@@ -115,11 +115,20 @@ pub(crate) fn rqa<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let mut c = call("rqa", options)?;
     let e = embedding(&mut c.options)?;
+    let skeleton = c.options.flag("skeleton")?;
+    let max_bytes: Option<u64> = match skeleton {
+        true => Some(c.options.or("max_bytes", "an integer >= 0", 1 << 31)?),
+        false => None,
+    };
     c.options.finish()?;
     let p = points("x", x, e)?;
     check_windows(&c.settings, p.len())?;
     let a = interruptible(py, c.threads, |progress| {
-        roadchaos_rqa::rqa(&p, &c.settings, c.engine, progress).map_err(Failure::from)
+        match skeleton {
+            true => roadchaos_rqa::skeleton_rqa(&p, &c.settings, max_bytes, progress),
+            false => roadchaos_rqa::rqa(&p, &c.settings, c.engine, progress),
+        }
+        .map_err(Failure::from)
     })?;
     analysis_dict(py, a, false)
 }

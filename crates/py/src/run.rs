@@ -31,7 +31,9 @@ impl From<RqaError> for Failure {
     fn from(e: RqaError) -> Self {
         match e {
             RqaError::Cancelled => Failure::Cancelled,
-            RqaError::NetworkTooLarge { .. } => Failure::Memory(e.to_string()),
+            RqaError::NetworkTooLarge { .. } | RqaError::TooManyLines { .. } => {
+                Failure::Memory(e.to_string())
+            }
             e => Failure::Value(e.to_string()),
         }
     }

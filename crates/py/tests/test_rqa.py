@@ -239,3 +239,31 @@ def test_rr_tau_equals_the_command_line(rossler, cli, tmp_path):
     cross = rc.cross_rqa(x, y, dim=3, delay=6, eps=1.0)["RR_tau"]
     assert_table_as_cli(cross, out)
     assert cross["tau [samples]"][0] == -(len(x) - 12) + 1
+
+
+def test_skeleton_equals_the_command_line(rossler, cli, tmp_path):
+    # the skeleton's measures: the command line's --skeleton, bit for bit (read from its CSV)
+    import io
+
+    x = rossler[:500]
+    px = tmp_path / "x.csv"
+    px.write_text("x\n" + "\n".join(repr(float(v)) for v in x) + "\n")
+    text = cli("rqa", px, "--column", 1, "--dim", 3, "--delay", 6, "--eps", 1.0, "--skeleton",
+               "--format", "csv")
+    header, row = io.StringIO(text).read().splitlines()[:2]
+    theirs = dict(zip(header.split(","), row.split(",")))
+    ours = rc.rqa(x, dim=3, delay=6, eps=1.0, skeleton=True)
+    whole = rc.rqa(x, dim=3, delay=6, eps=1.0)
+    for k in rc.MEASURES:
+        assert float(theirs[k]) == ours[k], k
+    assert ours["recurrences"] < whole["recurrences"] and ours["L"] > whole["L"]
+
+
+def test_skeleton_refusals(rossler):
+    with pytest.raises(MemoryError, match="diagonal lines"):
+        rc.rqa(rossler[:300], dim=3, delay=6, eps=1.0, skeleton=True, max_bytes=10)
+    # options that do not apply: unexpected keywords
+    with pytest.raises(TypeError, match="max_bytes"):
+        rc.rqa(rossler[:300], dim=3, delay=6, eps=1.0, max_bytes=10)
+    with pytest.raises(TypeError, match="skeleton"):
+        rc.cross_rqa(rossler[:300], rossler[300:600], dim=3, delay=6, eps=1.0, skeleton=True)

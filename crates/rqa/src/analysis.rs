@@ -168,11 +168,21 @@ fn finish(
         Engine::MatrixFree => crate::squares::by_squares(src, conv, progress),
         Engine::Dense => RecurrenceMatrix::build(src, progress).statistics(conv, src.symmetric()),
     };
+    from_statistics(histograms, counts, eps, conv)
+}
+
+/// The analysis of a matrix's lines and per-diagonal counts.
+pub(crate) fn from_statistics(
+    histograms: Histograms,
+    counts: DiagonalCounts,
+    eps: f64,
+    conv: &Conventions,
+) -> Analysis {
     let (recurrences, cells) = counts.outside(conv.theiler_rr);
     Analysis {
         epsilon: eps,
-        rows: src.rows(),
-        cols: src.cols(),
+        rows: counts.rows,
+        cols: counts.cols,
         recurrences,
         cells,
         measures: Measures::from_histograms(

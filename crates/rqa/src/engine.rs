@@ -105,6 +105,28 @@ impl RecurrenceMatrix {
         }
     }
 
+    /// A matrix without recurrences.
+    pub(crate) fn zeros(rows: usize, cols: usize) -> Self {
+        let words_per_col = rows.div_ceil(64);
+        Self {
+            rows,
+            cols,
+            words_per_col,
+            bits: vec![0; words_per_col * cols],
+        }
+    }
+
+    /// Sets `R_ij`.
+    pub(crate) fn set(&mut self, i: usize, j: usize) {
+        self.bits[j * self.words_per_col + i / 64] |= 1 << (i % 64);
+    }
+
+    /// Whether the matrix is square and `R_ij = R_ji` everywhere.
+    pub fn is_symmetric(&self) -> bool {
+        self.rows == self.cols
+            && (0..self.cols).all(|j| (0..j).all(|i| self.get(i, j) == self.get(j, i)))
+    }
+
     /// Rows.
     pub fn rows(&self) -> usize {
         self.rows

@@ -294,6 +294,28 @@ pub enum RqaError {
         /// Bytes allowed.
         max_bytes: u64,
     },
+    /// A skeleton asked of a matrix that is not square and symmetric.
+    #[error(
+        "a {rows} x {cols} matrix that is not symmetric: the skeleton is defined for auto and joint recurrence"
+    )]
+    NotSymmetric {
+        /// Rows.
+        rows: usize,
+        /// Columns.
+        cols: usize,
+    },
+    /// More diagonal lines than the skeleton may store.
+    #[error(
+        "the recurrence matrix has {lines} diagonal lines: finding its skeleton needs {bytes} bytes, more than the {max_bytes} allowed (lower the threshold or raise the limit)"
+    )]
+    TooManyLines {
+        /// Lines counted in the first pass.
+        lines: u64,
+        /// Bytes they need.
+        bytes: u64,
+        /// Bytes allowed.
+        max_bytes: u64,
+    },
     /// A network that could not be built.
     #[error(transparent)]
     Network(#[from] roadchaos_network::NetworkError),

@@ -13,7 +13,9 @@
 //!   [`cross_recurrence_matrix`], [`joint_recurrence_matrix`]) and `MatrixFree` (each entry of the upper
 //!   triangle, or of a cross-recurrence matrix, computed once in 64 × 64 squares that feed
 //!   diagonal, vertical and white lines at once; `O(N)` memory; parallel with the
-//!   `rayon` feature).
+//!   `rayon` feature). [`skeletonize`] and [`skeleton_rqa`]: the skeleton of a symmetric
+//!   matrix, of every cluster of touching diagonal lines only the longest (Kraemer & Marwan
+//!   2019).
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
 //!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and
 //!   [`correlation_dimension`] (on a region chosen by hand), [`windowed_rqa`] (and of cross
@@ -83,6 +85,7 @@ mod scaling;
 mod settings;
 #[cfg(feature = "surrogates")]
 mod significance;
+mod skeleton;
 mod squares;
 mod transpose;
 mod windowed;
@@ -137,6 +140,7 @@ pub use significance::{
     Statistics, SurrogateInput, SurrogateMethod, SurrogateRun, SurrogateTest, recurrence_twins,
     surrogate_test, surrogate_test_memory, surrogate_test_with,
 };
+pub use skeleton::{SKELETON_BYTES_PER_LINE, skeleton_rqa, skeletonize};
 pub use windowed::{Window, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa};
 
 /// The README's example, compiled and run as a doctest.

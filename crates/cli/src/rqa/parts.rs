@@ -150,7 +150,7 @@ pub(crate) fn write_part(
     Ok(path)
 }
 
-/// The SHA-256 of a value's compact JSON text: what an ε file carries of their own
+/// The SHA-256 of a value's compact JSON text: what an ε file carries of its own
 /// content, so that an edit that does not recompute it is caught (the text of a value read
 /// back is the text written: keys in order, floats round-tripped).
 fn content_digest(v: &Value) -> String {

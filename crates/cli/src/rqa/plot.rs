@@ -26,7 +26,10 @@ pub(super) fn write(
     outputs: &mut Outputs,
     id: OutputId,
 ) -> Result<(), CliError> {
-    let (matrix, epsilon) = matrix(mode, settings, points, second, analysis, joint_epsilon)?;
+    let (mut matrix, epsilon) = matrix(mode, settings, points, second, analysis, joint_epsilon)?;
+    if args.skeleton {
+        matrix = roadchaos_rqa::skeletonize(&matrix, None)?;
+    }
     let svg = args
         .plot
         .as_ref()

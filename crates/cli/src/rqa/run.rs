@@ -3,10 +3,10 @@
 use roadchaos_files::{NetworkResult, OutputId, Outputs, json_text, tau_recurrence_table};
 use roadchaos_rqa::{
     Analysis, Engine, Points, Progress, Settings, cross_rqa, joint_rqa, memory_estimate,
-    recurrence_rates, resolve_epsilon, rqa, surrogate_test_memory, windowed_cross_rqa,
-    windowed_joint_rqa, windowed_rqa,
+    recurrence_rates, resolve_epsilon, rqa, skeleton_rqa, surrogate_test_memory,
+    windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
 };
-use serde_json::Value;
+use serde_json::{Value, json};
 
 use super::args::{EngineArg, Format, Mode, RqaArgs, check_trend_border, check_windows};
 use super::confidence;
@@ -36,8 +36,8 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     let read = read_inputs(args, &mode)?;
     check_windows(args, &settings.conventions, read.points.len())?;
     let engine = match args.engine {
-        EngineArg::MatrixFree => Engine::MatrixFree,
-        EngineArg::Dense => Engine::Dense,
+        EngineArg::MatrixFree if !args.skeleton => Engine::MatrixFree,
+        _ => Engine::Dense,
     };
     let need = check_size(args, &mode, &settings, &read, engine)?;
     let job = Job {
@@ -47,7 +47,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         engine,
         read,
         // the links may use what the analysis and the measures leave
-        network_room: memory_limit_bytes(args.max_memory).saturating_sub(need),
+        room: memory_limit_bytes(args.max_memory).saturating_sub(need),
     };
     if args.resolve_epsilon.is_some() || args.partial.is_some() {
         return split_step(&job, tile);
@@ -192,6 +192,9 @@ fn check_size(
             advice.push("fewer --surrogates");
             surrogate_test_memory(n, read.points.dims(), engine, workers, count)
         }
+        // the skeleton: the matrix and its skeleton, and the lines (counted, then refused
+        // beyond what the limit leaves)
+        None if args.skeleton => 2 * memory_estimate(rows.max(columns), engine),
         None => memory_estimate(rows.max(columns), engine),
     };
     if engine == Engine::Dense {
@@ -244,8 +247,9 @@ struct Job<'a> {
     settings: Settings,
     engine: Engine,
     read: Read,
-    /// The memory a recurrence network may use (what the analysis and the measures leave).
-    network_room: u64,
+    /// The memory a recurrence network's links or a skeleton's lines may use (what the
+    /// analysis and the measures leave).
+    room: u64,
 }
 
 impl Job<'_> {
@@ -268,15 +272,7 @@ impl Job<'_> {
     fn network_of(&self, epsilon: f64) -> Result<Option<NetworkResult>, CliError> {
         let a = &self.args.network;
         a.network
-            .then(|| {
-                network::run(
-                    a,
-                    &self.read.points,
-                    &self.settings,
-                    epsilon,
-                    self.network_room,
-                )
-            })
+            .then(|| network::run(a, &self.read.points, &self.settings, epsilon, self.room))
             .transpose()
     }
 }
@@ -318,11 +314,7 @@ fn auto_with_surrogates(
     // the surrogates' networks are built side by side, one per thread, beside the
     // original's
     let threads = rayon::current_num_threads() as u64;
-    let network_bytes = job
-        .args
-        .network
-        .network
-        .then(|| job.network_room / (threads + 1));
+    let network_bytes = job.args.network.network.then(|| job.room / (threads + 1));
     let t = surrogates::run(
         plan,
         job.read.series.as_ref(),
@@ -362,15 +354,20 @@ fn auto_with_surrogates(
 /// The auto-recurrence analysis (and its network).
 fn auto(job: &Job) -> Result<Analysed, CliError> {
     let progress = Progress::new();
-    let a = with_progress_bar("RQA", &progress, || {
-        rqa(&job.read.points, &job.settings, job.engine, &progress)
+    let a = with_progress_bar("RQA", &progress, || match job.args.skeleton {
+        true => skeleton_rqa(&job.read.points, &job.settings, Some(job.room), &progress),
+        false => rqa(&job.read.points, &job.settings, job.engine, &progress),
     })??;
     let network = job.network_of(a.epsilon)?;
     let body = match (job.args.format, &network) {
-        (Format::Json, None) => json_text(&to_json(&a, &job.settings, job.inputs("auto", None))),
-        (Format::Json, Some(net)) => {
+        (Format::Json, net) => {
             let mut v = to_json(&a, &job.settings, job.inputs("auto", None));
-            v["network"] = net.to_json();
+            if job.args.skeleton {
+                v["settings"]["skeleton"] = json!(true);
+            }
+            if let Some(net) = net {
+                v["network"] = net.to_json();
+            }
             json_text(&v)
         }
         (Format::Csv, None) => to_csv(&a),

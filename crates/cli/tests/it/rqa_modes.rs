@@ -1,5 +1,6 @@
-//! `roadchaos rqa --cross`, `--joint`, `--window --step` and `--rr-curve` end to end: each equal
-//! to the library call it wraps, bit for bit, and their refusals.
+//! `roadchaos rqa --cross`, `--joint`, `--window --step`, `--rr-curve`, `--rr-tau` and
+//! `--skeleton` end to end: each equal to the library call it wraps, bit for bit, and their
+//! refusals.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -7,7 +8,7 @@ use std::process::{Command, Output};
 use roadchaos_parallel::Progress;
 use roadchaos_rqa::{
     Engine, Norm, Points, Profile, Settings, cross_rqa, joint_rqa, recurrence_rates, rqa,
-    windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
+    skeleton_rqa, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
 };
 use serde_json::Value;
 
@@ -447,4 +448,71 @@ fn refusals_name_the_values() {
     let out = run(&["rqa", x, "--eps", "0.1", "--window", "101", "--step", "1"]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("101"));
+}
+
+/// `--skeleton`: the library's `skeleton_rqa` of the same points, said in the settings; the
+/// plot draws the skeleton; refused where it does not apply.
+#[test]
+fn skeleton_is_the_librarys() {
+    let dir = tmp("skeleton");
+    let (x_path, x) = table(&dir, "x.csv", 400, 0.07);
+    let out = json(&run(&["rqa", s(&x_path), "--eps", "0.1", "--skeleton"]));
+    let lib = skeleton_rqa(&x, &settings(0.1), None, &Progress::new()).unwrap();
+    let whole = rqa(&x, &settings(0.1), Engine::MatrixFree, &Progress::new()).unwrap();
+    assert_eq!(out["settings"]["skeleton"], true);
+    assert_eq!(out["recurrences"].as_u64().unwrap(), lib.recurrences);
+    assert!(lib.recurrences < whole.recurrences);
+    same(&out["measures"]["DET"], lib.measures.det);
+    same(&out["measures"]["L"], lib.measures.l);
+    same(&out["measures"]["LAM"], lib.measures.lam);
+    let plain = json(&run(&["rqa", s(&x_path), "--eps", "0.1"]));
+    assert!(plain["settings"].get("skeleton").is_none());
+    let png = dir.join("skeleton.png");
+    json(&run(&[
+        "rqa",
+        s(&x_path),
+        "--eps",
+        "0.1",
+        "--skeleton",
+        "--plot",
+        s(&png),
+    ]));
+    assert!(std::fs::metadata(&png).unwrap().len() > 0);
+    for other in [
+        ["--cross", s(&x_path)],
+        ["--window", "100"],
+        ["--surrogates", "5"],
+    ] {
+        let mut args = vec!["rqa", s(&x_path), "--eps", "0.1", "--skeleton"];
+        args.extend(other);
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains("'--skeleton' cannot be used with"),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    // the lines' memory is checked before they are stored: chaos at a wide ε, 3000 points,
+    // some 10⁵ lines in the 4 MB allowed beside the two matrices
+    let chaos: String = std::iter::successors(Some(0.3f64), |x| Some(4.0 * x * (1.0 - x)))
+        .take(3000)
+        .map(|x| format!("{x}\n"))
+        .collect();
+    let chaos_path = dir.join("chaos.csv");
+    std::fs::write(&chaos_path, format!("x\n{chaos}")).unwrap();
+    let o = run(&[
+        "rqa",
+        s(&chaos_path),
+        "--eps",
+        "0.1",
+        "--skeleton",
+        "--max-memory",
+        "4",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{o:?}");
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("diagonal lines"),
+        "{o:?}"
+    );
 }

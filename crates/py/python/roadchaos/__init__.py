@@ -112,6 +112,12 @@ def rqa(x: ArrayLike, **options: Any) -> Dict[str, Any]:
     ----------
     {series}
     {options}
+    skeleton : bool, optional
+        Analyse the skeleton of the recurrence matrix instead (Kraemer & Marwan 2019, as the
+        command line's ``--skeleton``): of every cluster of touching diagonal lines (tangential
+        motion thickens a line into a band) only the longest is kept, mirrored. Needs the dense
+        matrix (``N^2/8`` bytes, twice) and 20 bytes per diagonal line, at most ``max_bytes``
+        (default 2**31) for the lines.
 
     Returns
     -------
@@ -133,6 +139,9 @@ def rqa(x: ArrayLike, **options: Any) -> Dict[str, Any]:
     >>> m = rc.rqa(x, dim=2, delay=3, rr=0.05, profile="pyunicorn")
     >>> round(m["RR"], 4), round(m["DET"], 4), m["rows"]
     (0.05, 0.9912, 997)
+    >>> s = rc.rqa(x, dim=2, delay=3, rr=0.05, profile="pyunicorn", skeleton=True)
+    >>> s["recurrences"] < m["recurrences"], s["L"] > m["L"]
+    (True, True)
 
     {references}
     """

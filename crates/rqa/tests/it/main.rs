@@ -14,4 +14,5 @@ mod serde;
 mod series;
 #[cfg(feature = "surrogates")]
 mod significance;
+mod skeleton;
 mod trend;

@@ -44,6 +44,32 @@ pub(crate) fn call<'py>(
     })
 }
 
+/// [`call`] with `skeleton=` (and its `max_bytes=`, by default 2³¹): `Some(max_bytes)` for a
+/// skeleton, where `engine=` does not apply.
+fn skeleton_call<'py>(
+    function: &'static str,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<(Call<'py>, Option<Option<u64>>)> {
+    let engine_given = match options {
+        Some(d) => d.contains("engine")?,
+        None => false,
+    };
+    let mut c = call(function, options)?;
+    if !c.options.flag("skeleton")? {
+        return Ok((c, None));
+    }
+    if engine_given {
+        let engine = match c.engine {
+            Engine::Dense => "dense",
+            Engine::MatrixFree => "matrix-free",
+        };
+        let why = "does not apply with skeleton=True (the skeleton is found on the dense matrix)";
+        return Err(bad("engine", engine, why));
+    }
+    let max_bytes = c.options.or("max_bytes", "an integer >= 0", 1 << 31)?;
+    Ok((c, Some(Some(max_bytes))))
+}
+
 /// Theiler windows that leave no cell of an `n × n` matrix are refused (as `roadchaos rqa`
 /// does), not answered with zeros.
 pub(crate) fn check_windows(s: &Settings, n: usize) -> PyResult<()> {
@@ -113,20 +139,15 @@ pub(crate) fn rqa<'py>(
     x: &Bound<'py, PyAny>,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let mut c = call("rqa", options)?;
+    let (mut c, skeleton) = skeleton_call("rqa", options)?;
     let e = embedding(&mut c.options)?;
-    let skeleton = c.options.flag("skeleton")?;
-    let max_bytes: Option<u64> = match skeleton {
-        true => Some(c.options.or("max_bytes", "an integer >= 0", 1 << 31)?),
-        false => None,
-    };
     c.options.finish()?;
     let p = points("x", x, e)?;
     check_windows(&c.settings, p.len())?;
     let a = interruptible(py, c.threads, |progress| {
         match skeleton {
-            true => roadchaos_rqa::skeleton_rqa(&p, &c.settings, max_bytes, progress),
-            false => roadchaos_rqa::rqa(&p, &c.settings, c.engine, progress),
+            Some(max) => roadchaos_rqa::skeleton_rqa(&p, &c.settings, max, progress),
+            None => roadchaos_rqa::rqa(&p, &c.settings, c.engine, progress),
         }
         .map_err(Failure::from)
     })?;
@@ -162,14 +183,18 @@ pub(crate) fn joint_rqa<'py>(
     y: &Bound<'py, PyAny>,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let mut c = call("joint_rqa", options)?;
+    let (mut c, skeleton) = skeleton_call("joint_rqa", options)?;
     let e = embedding(&mut c.options)?;
     c.options.finish()?;
     let (px, py_) = (points("x", x, e)?, points("y", y, e)?);
     check_windows(&c.settings, px.len())?;
+    let s = &c.settings;
     let a = interruptible(py, c.threads, |progress| {
-        roadchaos_rqa::joint_rqa(&px, &c.settings, &py_, &c.settings, c.engine, progress)
-            .map_err(Failure::from)
+        match skeleton {
+            Some(max) => roadchaos_rqa::skeleton_joint_rqa(&px, s, &py_, s, max, progress),
+            None => roadchaos_rqa::joint_rqa(&px, s, &py_, s, c.engine, progress),
+        }
+        .map_err(Failure::from)
     })?;
     analysis_dict(py, a, true)
 }

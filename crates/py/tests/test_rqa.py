@@ -257,11 +257,23 @@ def test_skeleton_equals_the_command_line(rossler, cli, tmp_path):
     for k in rc.MEASURES:
         assert float(theirs[k]) == ours[k], k
     assert ours["recurrences"] < whole["recurrences"] and ours["L"] > whole["L"]
+    py_ = tmp_path / "y.csv"
+    y = np.cos(0.1 * np.arange(500))
+    py_.write_text("y\n" + "\n".join(repr(float(v)) for v in y) + "\n")
+    text = cli("rqa", px, "--column", 1, "--dim", 3, "--delay", 6, "--eps", 1.0, "--joint", py_,
+               "--skeleton", "--format", "csv")
+    header, row = io.StringIO(text).read().splitlines()[:2]
+    theirs = dict(zip(header.split(","), row.split(",")))
+    ours = rc.joint_rqa(x, y, dim=3, delay=6, eps=1.0, skeleton=True)
+    for k in rc.MEASURES:
+        assert float(theirs[k]) == ours[k], k
 
 
 def test_skeleton_refusals(rossler):
     with pytest.raises(MemoryError, match="diagonal lines"):
         rc.rqa(rossler[:300], dim=3, delay=6, eps=1.0, skeleton=True, max_bytes=10)
+    with pytest.raises(ValueError, match="does not apply with skeleton=True"):
+        rc.rqa(rossler[:300], dim=3, delay=6, eps=1.0, skeleton=True, engine="dense")
     # options that do not apply: unexpected keywords
     with pytest.raises(TypeError, match="max_bytes"):
         rc.rqa(rossler[:300], dim=3, delay=6, eps=1.0, max_bytes=10)

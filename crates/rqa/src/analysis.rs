@@ -68,7 +68,7 @@ pub(crate) fn same_dims(x: &Points, y: &Points) -> Result<(), RqaError> {
 }
 
 /// Joint recurrence pairs the points of two series one by one.
-fn same_len(x: &Points, y: &Points) -> Result<(), RqaError> {
+pub(crate) fn same_len(x: &Points, y: &Points) -> Result<(), RqaError> {
     if x.len() == y.len() {
         Ok(())
     } else {

@@ -13,8 +13,8 @@
 //!   [`cross_recurrence_matrix`], [`joint_recurrence_matrix`]) and `MatrixFree` (each entry of the upper
 //!   triangle, or of a cross-recurrence matrix, computed once in 64 × 64 squares that feed
 //!   diagonal, vertical and white lines at once; `O(N)` memory; parallel with the
-//!   `rayon` feature). [`skeletonize`] and [`skeleton_rqa`]: the skeleton of a symmetric
-//!   matrix, of every cluster of touching diagonal lines only the longest (Kraemer & Marwan
+//!   `rayon` feature). [`skeletonize`], [`skeleton_rqa`] and [`skeleton_joint_rqa`]: the
+//!   skeleton of a symmetric matrix, of every cluster of touching diagonal lines only the longest (Kraemer & Marwan
 //!   2019).
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
 //!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and
@@ -140,7 +140,7 @@ pub use significance::{
     Statistics, SurrogateInput, SurrogateMethod, SurrogateRun, SurrogateTest, recurrence_twins,
     surrogate_test, surrogate_test_memory, surrogate_test_with,
 };
-pub use skeleton::{SKELETON_BYTES_PER_LINE, skeleton_rqa, skeletonize};
+pub use skeleton::{SKELETON_BYTES_PER_LINE, skeleton_joint_rqa, skeleton_rqa, skeletonize};
 pub use windowed::{Window, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa};
 
 /// The README's example, compiled and run as a doctest.

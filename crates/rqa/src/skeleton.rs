@@ -21,8 +21,8 @@
 //! line connected to it.
 
 use crate::engine::RecurrenceMatrix;
-use crate::kernel::with_source;
-use crate::{Analysis, Points, Progress, RqaError, Settings, resolve_epsilon};
+use crate::kernel::{JointSource, with_source};
+use crate::{Analysis, Conventions, Points, Progress, RqaError, Settings, resolve_epsilon};
 
 /// A diagonal line of the upper triangle: its first row and length, on the diagonal its list
 /// belongs to.
@@ -116,15 +116,51 @@ pub fn skeleton_rqa(
     let m = with_source(x, None, settings.norm, eps, c.comparison, |src| {
         RecurrenceMatrix::build(src, progress)
     });
+    analyse(m, eps, &c, max_bytes, progress)
+}
+
+/// [`skeleton_rqa`] of the joint recurrence of `x` and `y` (as
+/// [`joint_rqa`](crate::joint_rqa): each with its own norm and threshold, the conventions of
+/// `sx`; `epsilon` in the result is `x`'s).
+pub fn skeleton_joint_rqa(
+    x: &Points,
+    sx: &Settings,
+    y: &Points,
+    sy: &Settings,
+    max_bytes: Option<u64>,
+    progress: &Progress,
+) -> Result<Analysis, RqaError> {
+    crate::analysis::check_conventions(&sx.conventions)?;
+    crate::analysis::same_len(x, y)?;
+    let (ex, ey) = (
+        resolve_epsilon(x, sx, progress)?,
+        resolve_epsilon(y, sy, progress)?,
+    );
+    let c = sx.conventions;
+    let m = with_source(x, None, sx.norm, ex, c.comparison, |a| {
+        with_source(y, None, sy.norm, ey, c.comparison, |b| {
+            RecurrenceMatrix::build(&JointSource { a, b }, progress)
+        })
+    });
+    analyse(m, ex, &c, max_bytes, progress)
+}
+
+/// The analysis of the skeleton of `m` (built under `progress`, which a cancel leaves
+/// unfinished).
+fn analyse(
+    m: RecurrenceMatrix,
+    eps: f64,
+    c: &Conventions,
+    max_bytes: Option<u64>,
+    progress: &Progress,
+) -> Result<Analysis, RqaError> {
     if progress.is_cancelled() {
         return Err(RqaError::Cancelled);
     }
     let skeleton = skeletonize(&m, max_bytes)?;
     drop(m);
-    let (histograms, counts) = skeleton.statistics(&c, true);
-    Ok(crate::analysis::from_statistics(
-        histograms, counts, eps, &c,
-    ))
+    let (histograms, counts) = skeleton.statistics(c, true);
+    Ok(crate::analysis::from_statistics(histograms, counts, eps, c))
 }
 
 /// The diagonal lines of the upper triangle, diagonal by diagonal (`k = 0, 1, …`), each

@@ -119,9 +119,9 @@ pub struct RqaArgs {
     /// Skeletonize the recurrence matrix before the measures (Kraemer & Marwan 2019): of every
     /// cluster of touching diagonal lines (tangential motion thickens a line into a band) only
     /// the longest is kept, mirrored; every measure, histogram and the plot are then the
-    /// skeleton's. Auto-recurrence; needs the dense matrix (N²/8 bytes, twice) whatever
-    /// --engine says.
-    #[arg(long, conflicts_with_all = ["cross", "joint", "window", "rr_curve", "tile", "resolve_epsilon", "surrogates", "network"])]
+    /// skeleton's. Auto and joint recurrence; the dense matrix (N²/8 bytes, twice), so
+    /// --engine does not apply.
+    #[arg(long, conflicts_with_all = ["engine", "cross", "window", "rr_curve", "tile", "resolve_epsilon", "surrogates", "network"])]
     pub skeleton: bool,
     /// Refuse to start if the run would need more memory than this, in MB (default: half of
     /// the memory available).

@@ -3,8 +3,8 @@
 use roadchaos_files::{NetworkResult, OutputId, Outputs, json_text, tau_recurrence_table};
 use roadchaos_rqa::{
     Analysis, Engine, Points, Progress, Settings, cross_rqa, joint_rqa, memory_estimate,
-    recurrence_rates, resolve_epsilon, rqa, skeleton_rqa, surrogate_test_memory,
-    windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
+    recurrence_rates, resolve_epsilon, rqa, skeleton_joint_rqa, skeleton_rqa,
+    surrogate_test_memory, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
 };
 use serde_json::{Value, json};
 
@@ -392,24 +392,22 @@ fn cross_or_joint(job: &Job) -> Result<Analysed, CliError> {
         (a, "cross", None)
     } else {
         let ey = resolve_epsilon(y, &job.settings, &Progress::new())?;
-        let a = with_progress_bar("joint RQA", &progress, || {
-            joint_rqa(
-                &job.read.points,
-                &job.settings,
-                y,
-                &job.settings,
-                job.engine,
-                &progress,
-            )
+        let (x, s) = (&job.read.points, &job.settings);
+        let a = with_progress_bar("joint RQA", &progress, || match job.args.skeleton {
+            true => skeleton_joint_rqa(x, s, y, s, Some(job.room), &progress),
+            false => joint_rqa(x, s, y, s, job.engine, &progress),
         })??;
         (a, "joint", Some(ey))
     };
     let body = match job.args.format {
-        Format::Json => json_text(&to_json(
-            &a,
-            &job.settings,
-            job.inputs(kind, Some((second_input.clone(), y.len(), second_epsilon))),
-        )),
+        Format::Json => {
+            let second = Some((second_input.clone(), y.len(), second_epsilon));
+            let mut v = to_json(&a, &job.settings, job.inputs(kind, second));
+            if job.args.skeleton {
+                v["settings"]["skeleton"] = json!(true);
+            }
+            json_text(&v)
+        }
         Format::Csv => to_csv(&a),
     };
     Ok(Analysed {

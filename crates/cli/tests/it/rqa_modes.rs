@@ -8,7 +8,7 @@ use std::process::{Command, Output};
 use roadchaos_parallel::Progress;
 use roadchaos_rqa::{
     Engine, Norm, Points, Profile, Settings, cross_rqa, joint_rqa, recurrence_rates, rqa,
-    skeleton_rqa, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
+    skeleton_joint_rqa, skeleton_rqa, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
 };
 use serde_json::Value;
 
@@ -450,8 +450,9 @@ fn refusals_name_the_values() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("101"));
 }
 
-/// `--skeleton`: the library's `skeleton_rqa` of the same points, said in the settings; the
-/// plot draws the skeleton; refused where it does not apply.
+/// `--skeleton`: the library's `skeleton_rqa` (with `--joint`, `skeleton_joint_rqa`) of the
+/// same points, said in the settings; the plot draws the skeleton; refused where it does not
+/// apply.
 #[test]
 fn skeleton_is_the_librarys() {
     let dir = tmp("skeleton");
@@ -465,6 +466,22 @@ fn skeleton_is_the_librarys() {
     same(&out["measures"]["DET"], lib.measures.det);
     same(&out["measures"]["L"], lib.measures.l);
     same(&out["measures"]["LAM"], lib.measures.lam);
+    let (y_path, y) = table(&dir, "y.csv", 400, 0.071);
+    let joint = json(&run(&[
+        "rqa",
+        s(&x_path),
+        "--eps",
+        "0.1",
+        "--joint",
+        s(&y_path),
+        "--skeleton",
+    ]));
+    let s01 = settings(0.1);
+    let lib = skeleton_joint_rqa(&x, &s01, &y, &s01, None, &Progress::new()).unwrap();
+    assert_eq!(joint["settings"]["skeleton"], true);
+    assert_eq!(joint["recurrences"].as_u64().unwrap(), lib.recurrences);
+    same(&joint["measures"]["DET"], lib.measures.det);
+    same(&joint["measures"]["ENTR"], lib.measures.entr);
     let plain = json(&run(&["rqa", s(&x_path), "--eps", "0.1"]));
     assert!(plain["settings"].get("skeleton").is_none());
     let png = dir.join("skeleton.png");
@@ -482,6 +499,7 @@ fn skeleton_is_the_librarys() {
         ["--cross", s(&x_path)],
         ["--window", "100"],
         ["--surrogates", "5"],
+        ["--engine", "dense"],
     ] {
         let mut args = vec!["rqa", s(&x_path), "--eps", "0.1", "--skeleton"];
         args.extend(other);

@@ -116,8 +116,8 @@ def rqa(x: ArrayLike, **options: Any) -> Dict[str, Any]:
         Analyse the skeleton of the recurrence matrix instead (Kraemer & Marwan 2019, as the
         command line's ``--skeleton``): of every cluster of touching diagonal lines (tangential
         motion thickens a line into a band) only the longest is kept, mirrored. Needs the dense
-        matrix (``N^2/8`` bytes, twice) and 20 bytes per diagonal line, at most ``max_bytes``
-        (default 2**31) for the lines.
+        matrix (``N^2/8`` bytes, twice; so ``engine`` does not apply) and 20 bytes per diagonal
+        line, at most ``max_bytes`` (default 2**31) for the lines.
 
     Returns
     -------
@@ -201,6 +201,9 @@ def joint_rqa(x: ArrayLike, y: ArrayLike, **options: Any) -> Dict[str, Any]:
     y : array_like
         The second series, as long as ``x``.
     {options}
+    skeleton : bool, optional
+        Analyse the skeleton of the joint recurrence matrix instead (as ``rqa``'s
+        ``skeleton``; ``max_bytes`` for its lines, ``engine`` does not apply).
 
     Returns
     -------

@@ -6,7 +6,8 @@
 use proptest::prelude::*;
 use roadchaos_rqa::{
     Engine, Norm, Points, Profile, Progress, RecurrenceMatrix, RqaError, Settings,
-    cross_recurrence_matrix, recurrence_matrix, rqa, skeleton_rqa, skeletonize,
+    cross_recurrence_matrix, joint_recurrence_matrix, joint_rqa, recurrence_matrix, rqa,
+    skeleton_joint_rqa, skeleton_rqa, skeletonize,
 };
 
 use super::passes::logistic;
@@ -139,6 +140,30 @@ fn a_skeletons_rqa_is_the_rqa_of_the_skeleton() {
     let lines = |a: &roadchaos_rqa::Analysis| a.histograms.diagonal.iter().sum::<u64>();
     assert!(lines(&skeleton) < lines(&whole));
     assert!(skeleton.measures.l > whole.measures.l);
+}
+
+/// Joint recurrence: the skeleton of the joint matrix, which follows the definition too.
+#[test]
+fn a_joint_skeleton_is_the_skeleton_of_the_joint_matrix() {
+    let a: Vec<f64> = (0..300).map(|i| (0.07 * i as f64).sin()).collect();
+    let b: Vec<f64> = (0..300).map(|i| 0.5 * (0.07 * i as f64 + 0.4).cos()).collect();
+    let (x, y) = (
+        Points::delay_embedding(&a, 2, 10).unwrap(),
+        Points::delay_embedding(&b, 2, 10).unwrap(),
+    );
+    let s = Settings::new(Norm::Euclidean, 0.15, Profile::RecurrenceAnalysisJl);
+    let joint = joint_recurrence_matrix(&x, &s, &y, &s).unwrap().0;
+    check(&joint);
+    let skeleton = skeletonize(&joint, None).unwrap();
+    assert!(skeleton.count() > x.len() as u64, "more than the LOI's cluster");
+    let a = skeleton_joint_rqa(&x, &s, &y, &s, None, &Progress::new()).unwrap();
+    let whole = joint_rqa(&x, &s, &y, &s, Engine::Dense, &Progress::new()).unwrap();
+    assert_eq!(a.recurrences, skeleton.count() - x.len() as u64);
+    assert!(a.recurrences < whole.recurrences);
+    assert_eq!(
+        skeleton_joint_rqa(&x, &s, &y.slice(0, 200), &s, None, &Progress::new()).unwrap_err(),
+        RqaError::LengthMismatch { a: 290, b: 200 }
+    );
 }
 
 #[test]

@@ -17,8 +17,9 @@
 use crate::engine::{DiagonalCounts, diagonal_at};
 use crate::lines::{Histograms, diagonal_len};
 use crate::measures::Measures;
-use crate::{Analysis, Border, ColumnSegment, Conventions, Partial, RqaError, Segment};
-use crate::{Norm, part_columns};
+use crate::{
+    Analysis, Border, ColumnSegment, Conventions, Norm, Partial, RqaError, Segment, part_columns,
+};
 
 /// What every part of one split analysis shares.
 #[derive(Debug, Clone, Copy, PartialEq)]

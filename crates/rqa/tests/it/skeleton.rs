@@ -146,7 +146,9 @@ fn a_skeletons_rqa_is_the_rqa_of_the_skeleton() {
 #[test]
 fn a_joint_skeleton_is_the_skeleton_of_the_joint_matrix() {
     let a: Vec<f64> = (0..300).map(|i| (0.07 * i as f64).sin()).collect();
-    let b: Vec<f64> = (0..300).map(|i| 0.5 * (0.07 * i as f64 + 0.4).cos()).collect();
+    let b: Vec<f64> = (0..300)
+        .map(|i| 0.5 * (0.07 * i as f64 + 0.4).cos())
+        .collect();
     let (x, y) = (
         Points::delay_embedding(&a, 2, 10).unwrap(),
         Points::delay_embedding(&b, 2, 10).unwrap(),
@@ -155,7 +157,10 @@ fn a_joint_skeleton_is_the_skeleton_of_the_joint_matrix() {
     let joint = joint_recurrence_matrix(&x, &s, &y, &s).unwrap().0;
     check(&joint);
     let skeleton = skeletonize(&joint, None).unwrap();
-    assert!(skeleton.count() > x.len() as u64, "more than the LOI's cluster");
+    assert!(
+        skeleton.count() > x.len() as u64,
+        "more than the LOI's cluster"
+    );
     let a = skeleton_joint_rqa(&x, &s, &y, &s, None, &Progress::new()).unwrap();
     let whole = joint_rqa(&x, &s, &y, &s, Engine::Dense, &Progress::new()).unwrap();
     assert_eq!(a.recurrences, skeleton.count() - x.len() as u64);

@@ -29,6 +29,7 @@ struct Layout {
     cols: usize,
     symmetric: bool,
     norm: Norm,
+    /// ε as its bits: the parts agree on it bit for bit.
     epsilon: u64,
     conventions: Conventions,
 }
@@ -68,7 +69,6 @@ const NONE: usize = usize::MAX;
 #[derive(Debug, Clone)]
 pub struct PartMerger {
     layout: Layout,
-    epsilon: f64,
     /// The next part expected.
     next: usize,
     histograms: Histograms,
@@ -95,7 +95,6 @@ impl PartMerger {
         }
         let mut merger = Self {
             layout,
-            epsilon: first.epsilon,
             next: 0,
             histograms: Histograms::new(rows.max(cols)),
             counts: vec![0; rows + cols - 1],
@@ -180,7 +179,7 @@ impl PartMerger {
         let counts = DiagonalCounts { rows, cols, counts };
         let (recurrences, cells) = counts.outside(conv.theiler_rr);
         Ok(Analysis {
-            epsilon: self.epsilon,
+            epsilon: f64::from_bits(l.epsilon),
             rows,
             cols,
             recurrences,

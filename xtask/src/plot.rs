@@ -147,6 +147,20 @@ pub const SPECS: &[Spec] = &[
         group: None,
     },
     Spec {
+        prefix: "fig10_measures_vs_eps",
+        title: "Table 1's DET and LAM against the threshold ε",
+        x: "threshold ε [units of a]",
+        y: "fraction [1]",
+        log: (true, false),
+        series: &[
+            (0, 2, "DET, point '1'", false),
+            (0, 6, "DET, point '2'", false),
+            (0, 3, "LAM, point '1'", false),
+            (0, 7, "LAM, point '2'", false),
+        ],
+        group: None,
+    },
+    Spec {
         prefix: "escape_survival",
         title: "Escape of point '2': survival function",
         x: "time t (τ units)",

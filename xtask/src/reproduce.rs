@@ -361,7 +361,8 @@ mod tests {
                 csvs += 1;
             }
         }
-        assert_eq!(csvs, 8 + 3 + 4 + 3 + 2 + 1 + 2 + 1 + 3);
+        // fig5 and fig6, fig2, fig3, fig4, fig7, fig8, fig9, fig10, table1
+        assert_eq!(csvs, 8 + 3 + 4 + 3 + 2 + 1 + 2 + 2 + 3);
         for d in [a, b] {
             let _ = std::fs::remove_dir_all(d);
         }
@@ -383,17 +384,28 @@ mod tests {
             quick: false,
             full_length: false,
             out: out.clone(),
-            only: Some(vec!["fig4".into()]),
+            only: Some(vec!["fig4".into(), "fig10".into()]),
             extended: false,
         })
         .unwrap();
-        let fresh = std::fs::read(out.join("fig4/fig4a_critical_curves.svg")).unwrap();
-        let committed = std::fs::read(root.join("docs/figures/fig4a_critical_curves.svg")).unwrap();
-        assert!(
-            fresh == committed,
-            "docs/figures/fig4a_critical_curves.svg is stale: copy it from {}",
-            out.display()
-        );
+        for (made, committed) in [
+            (
+                "fig4/fig4a_critical_curves.svg",
+                "fig4a_critical_curves.svg",
+            ),
+            (
+                "fig10/fig10_measures_vs_eps.svg",
+                "table1_measures_vs_eps.svg",
+            ),
+        ] {
+            let fresh = std::fs::read(out.join(made)).unwrap();
+            let kept = std::fs::read(root.join("docs/figures").join(committed)).unwrap();
+            assert!(
+                fresh == kept,
+                "docs/figures/{committed} is stale: copy it from {}",
+                out.join(made).display()
+            );
+        }
         let _ = std::fs::remove_dir_all(out);
     }
 

@@ -74,7 +74,9 @@ enum Command {
     /// joint recurrence with a second table read the same way; --window W --step S gives the
     /// measures in sliding windows, one row each (of the cross or joint recurrence too, both
     /// tables' windows at the same times); --rr-curve EPS,... the recurrence rate at
-    /// many thresholds from one pass over the pairs. --surrogates N tests every measure against
+    /// many thresholds from one pass over the pairs; several thresholds (--eps 0.1,0.2 or
+    /// --eps 0.05:0.5:16, as for --eps-std, --eps-diameter, --rr) every measure at each from
+    /// one sweep, a row each. --surrogates N tests every measure against
     /// N surrogates (--surrogate-kind iaaft, aaft, phase, shuffle, block-shuffle or twin; --seed):
     /// the surrogates' mean, std and quantiles, rank p-values (k + 1)/(N + 1) and the z-score.
     ///
@@ -93,6 +95,7 @@ enum Command {
     ///   roadchaos rqa x.csv --cross y.csv --eps 0.05 --theiler 0
     ///   roadchaos rqa x.csv --eps-std 0.1 --window 1000 --step 250 --format csv
     ///   roadchaos rqa x.csv --rr-curve 0.001,0.003,0.01,0.03 --format csv
+    ///   roadchaos rqa x.csv --column 1 --dim 3 --delay 6 --eps 0.3:2.55:16 --format csv --plot eps.svg
     ///   roadchaos rqa x.csv --column 1 --dim 3 --delay 6 --eps-std 0.2 --surrogates 199 --seed 1
     ///   roadchaos rqa x.csv --column 1 --dim auto --delay auto --rr 0.05
     #[command(verbatim_doc_comment)]

@@ -18,7 +18,7 @@ use crate::run::{Failure, bad, interruptible};
 use crate::tables::table;
 
 /// The measures that are counts (longest lines, NMPRT): Python ints, the rest floats.
-const COUNTS: [&str; 4] = ["Lmax", "Vmax", "NMPRT", "Wmax"];
+pub(crate) const COUNTS: [&str; 4] = ["Lmax", "Vmax", "NMPRT", "Wmax"];
 
 /// The options every analysis reads, and its points.
 pub(crate) struct Call<'py> {

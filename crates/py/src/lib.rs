@@ -4,6 +4,7 @@
 //!
 //! - [`analysis`] holds `rqa`, `cross_rqa`, `joint_rqa`, `windowed_rqa`, `recurrence_rates`,
 //!   `epsilon_for_recurrence_rate`, `recurrence_matrix`;
+//! - [`thresholds`] holds `rqa_thresholds` (every measure at many ε in one sweep);
 //! - [`parts`] holds `rqa_part` and `merge_rqa_parts` (split runs);
 //! - [`significance`] holds `surrogate_test`, [`embedding`] `embedding`, [`network`]
 //!   `recurrence_network`, [`invariants`] `invariants`;
@@ -35,6 +36,7 @@ mod run;
 mod sampled;
 mod significance;
 mod tables;
+mod thresholds;
 
 use pyo3::prelude::*;
 
@@ -45,6 +47,7 @@ fn _roadchaos(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analysis::cross_rqa, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::joint_rqa, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::windowed_rqa, m)?)?;
+    m.add_function(wrap_pyfunction!(thresholds::rqa_thresholds, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::recurrence_rates, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::epsilon_for_recurrence_rate, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::recurrence_matrix, m)?)?;

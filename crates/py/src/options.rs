@@ -207,6 +207,53 @@ pub(crate) const THRESHOLD: [&str; 4] = ["eps", "eps_std", "eps_diameter", "rr"]
 pub(crate) fn settings(o: &mut Options<'_>, keys: [&'static str; 4]) -> PyResult<Settings> {
     let norm = norm(o, "norm")?;
     let threshold = threshold(o, keys)?;
+    settings_of(o, norm, threshold)
+}
+
+/// Several thresholds by one rule: exactly one of the options `keys` names, as a sequence of
+/// numbers, each checked as [`threshold`] checks one.
+pub(crate) fn thresholds(o: &mut Options<'_>, keys: [&'static str; 4]) -> PyResult<Vec<Threshold>> {
+    let mut given = Vec::new();
+    for (i, key) in keys.iter().enumerate() {
+        if let Some(v) = o.get::<Vec<f64>>(key, "a sequence of numbers")? {
+            given.push((i, *key, v));
+        }
+    }
+    let [(i, key, ref values)] = given[..] else {
+        let names: Vec<&str> = given.iter().map(|(_, k, _)| *k).collect();
+        return Err(InvalidType::new_err(match names.is_empty() {
+            true => format!(
+                "give the thresholds as a sequence: one of {}",
+                quoted(&keys)
+            ),
+            false => format!("{}: give one threshold rule", quoted(&names)),
+        }));
+    };
+    if values.is_empty() {
+        return Err(bad(key, Vec::<f64>::new(), "give at least one threshold"));
+    }
+    values
+        .iter()
+        .map(|&v| match i {
+            3 if v > 0.0 && v <= 1.0 => Ok(Threshold::RecurrenceRate(v)),
+            3 => Err(bad(key, v, "every target must be in (0, 1]")),
+            _ if !(v.is_finite() && v > 0.0) => {
+                Err(bad(key, v, "every threshold must be finite and > 0"))
+            }
+            0 => Ok(Threshold::Fixed(v)),
+            1 => Ok(Threshold::FractionOfStd(v)),
+            _ => Ok(Threshold::FractionOfDiameter(v)),
+        })
+        .collect()
+}
+
+/// [`settings`] with the norm and the threshold read already: `profile` and each convention
+/// that overrides it.
+pub(crate) fn settings_of(
+    o: &mut Options<'_>,
+    norm: Norm,
+    threshold: Threshold,
+) -> PyResult<Settings> {
     let mut c = profile(o)?.conventions();
     if let Some(w) = o.count("theiler")? {
         c.theiler_rr = w;

@@ -279,3 +279,52 @@ def test_skeleton_refusals(rossler):
         rc.rqa(rossler[:300], dim=3, delay=6, eps=1.0, max_bytes=10)
     with pytest.raises(TypeError, match="skeleton"):
         rc.cross_rqa(rossler[:300], rossler[300:600], dim=3, delay=6, eps=1.0, skeleton=True)
+
+
+def test_thresholds_equal_their_single_calls_and_the_command_line(rossler, cli, tmp_path):
+    # every row is rqa (cross_rqa) at its threshold bit for bit, and the command line's row of
+    # --eps a,b,... read from its CSV
+    import io
+
+    x, y = rossler[:600], rossler[600:900]
+    eps = [1.5, 0.4, 0.8]
+    t = rc.rqa_thresholds(x, eps=eps, dim=3, delay=6, profile="recurrenceanalysis")
+    assert list(t)[:4] == ["epsilon", "recurrences", "cells", "RR"]
+    for k, e in enumerate(eps):
+        one = rc.rqa(x, eps=e, dim=3, delay=6, profile="recurrenceanalysis")
+        for m in rc.MEASURES + ("epsilon", "recurrences", "cells"):
+            assert t[m][k] == one[m], (e, m)
+    c = rc.rqa_thresholds(x, eps_std=[0.1, 0.3], cross=y, dim=3, delay=6, theiler=0)
+    np.testing.assert_array_equal(c["fraction_of_std"], [0.1, 0.3])
+    for k, f in enumerate([0.1, 0.3]):
+        one = rc.cross_rqa(x, y, eps_std=f, dim=3, delay=6, theiler=0)
+        assert all(c[m][k] == one[m] for m in rc.MEASURES), f
+    assert t["Lmax"].dtype == np.uint64 and t["RR"].dtype == np.float64
+    px = tmp_path / "x.csv"
+    px.write_text("x\n" + "\n".join(repr(float(v)) for v in x) + "\n")
+    text = cli("rqa", px, "--column", 1, "--dim", 3, "--delay", 6, "--eps", "1.5,0.4,0.8",
+               "--profile", "recurrenceanalysis", "--format", "csv")
+    lines = io.StringIO(text).read().splitlines()
+    header = lines[0].split(",")
+    for k, row in enumerate(lines[1:]):
+        theirs = dict(zip(header, row.split(",")))
+        for m in rc.MEASURES:
+            assert float(theirs[m]) == t[m][k], (k, m)
+
+
+def test_threshold_grid_refusals(rossler):
+    x = rossler[:300]
+    with pytest.raises(ValueError, match="give at least one threshold"):
+        rc.rqa_thresholds(x, eps=[], dim=3, delay=6)
+    with pytest.raises(ValueError, match="must be a sequence of numbers"):
+        rc.rqa_thresholds(x, eps=0.1, dim=3, delay=6)
+    with pytest.raises(ValueError, match="finite and > 0"):
+        rc.rqa_thresholds(x, eps=[0.1, float("nan")], dim=3, delay=6)
+    with pytest.raises(ValueError, match=r"\(0, 1\]"):
+        rc.rqa_thresholds(x, rr=[0.1, 1.5], dim=3, delay=6)
+    with pytest.raises(TypeError, match="give one threshold rule"):
+        rc.rqa_thresholds(x, eps=[0.1], rr=[0.1], dim=3, delay=6)
+    with pytest.raises(TypeError, match="'engine'"):
+        rc.rqa_thresholds(x, eps=[0.1], dim=3, delay=6, engine="dense")
+    with pytest.raises(MemoryError, match="max_bytes"):
+        rc.rqa_thresholds(x, eps=[0.1, 0.2], dim=3, delay=6, max_bytes=1000)

@@ -165,7 +165,10 @@ fn finish(
     progress: &Progress,
 ) -> Analysis {
     let (histograms, counts): (Histograms, DiagonalCounts) = match engine {
-        Engine::MatrixFree => crate::squares::by_squares(src, conv, progress),
+        Engine::MatrixFree => {
+            let mut layers = crate::statistics::by_squares(src, conv, progress);
+            layers.pop().expect("one layer")
+        }
         Engine::Dense => RecurrenceMatrix::build(src, progress).statistics(conv, src.symmetric()),
     };
     from_statistics(histograms, counts, eps, conv)

@@ -278,6 +278,9 @@ pub enum RqaError {
         /// The fraction asked for.
         threshold: f64,
     },
+    /// An analysis over thresholds given none.
+    #[error("no thresholds: give at least one")]
+    NoThresholds,
     /// A surrogate test asked for no surrogates.
     #[error("a surrogate test needs at least 1 surrogate")]
     NoSurrogates,

@@ -16,6 +16,9 @@
 //!   `rayon` feature). [`skeletonize`], [`skeleton_rqa`] and [`skeleton_joint_rqa`]: the
 //!   skeleton of a symmetric matrix, of every cluster of touching diagonal lines only the longest (Kraemer & Marwan
 //!   2019).
+//! - Many thresholds: [`rqa_thresholds`] and [`cross_rqa_thresholds`], every measure at each
+//!   ε from one sweep over the pairs (each distance computed once), bit for bit the separate
+//!   runs.
 //! - Without the matrix: [`recurrence_rates`] (RR for many ε in one pass),
 //!   [`epsilon_for_recurrence_rate`] (exact selection), [`diameter`], [`correlation_sum`] and
 //!   [`correlation_dimension`] (on a region chosen by hand), [`windowed_rqa`] (and of cross
@@ -87,6 +90,8 @@ mod settings;
 mod significance;
 mod skeleton;
 mod squares;
+mod statistics;
+mod thresholds;
 mod transpose;
 mod windowed;
 
@@ -141,6 +146,7 @@ pub use significance::{
     surrogate_test, surrogate_test_memory, surrogate_test_with,
 };
 pub use skeleton::{SKELETON_BYTES_PER_LINE, skeleton_joint_rqa, skeleton_rqa, skeletonize};
+pub use thresholds::{cross_rqa_thresholds, rqa_thresholds, thresholds_memory_estimate};
 pub use windowed::{Window, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa};
 
 /// The README's example, compiled and run as a doctest.

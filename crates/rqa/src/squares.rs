@@ -14,6 +14,9 @@
 //! column blocks and disjoint diagonal blocks, so they run in parallel; the locks below are
 //! never contended and only make the disjointness checkable by the compiler.
 //!
+//! A source of several layers (thresholds, [`Source::layers`]) gives each square once for all of
+//! them; each layer has its own trackers and histograms, fed in the same order.
+//!
 //! A part of a split analysis ([`crate::partial`]) sweeps the same squares over one band of
 //! columns: of an auto-recurrence matrix the upper triangle's squares of the band (the band's rows
 //! mirrored into the columns above it, whose stretches inside the band the part hands on), of a
@@ -24,9 +27,8 @@ use std::ops::Range;
 use std::sync::Mutex;
 
 use crate::columns::{ColumnBlock, PendingLines, Simd};
-use crate::engine::DiagonalCounts;
 use crate::kernel::Source;
-use crate::lines::{Histograms, Rules, Tracker, nonzero};
+use crate::lines::{Rules, Tracker, nonzero};
 use crate::transpose::Transposer;
 use crate::{Border, Conventions};
 use roadchaos_parallel::{Progress, for_each_in, worker_count, worker_index};
@@ -39,15 +41,19 @@ pub(crate) struct TrackerBlock {
     pub(crate) rules: Rules,
 }
 
-/// Histograms of one worker thread.
+/// Histograms of one worker thread, of one layer.
 pub(crate) struct WorkerHistograms {
     pub(crate) diagonal: Vec<u64>,
     pub(crate) vertical: Vec<u64>,
     pub(crate) white: Vec<u64>,
     /// The white histogram of diagonal trackers, which record none.
     pub(crate) unused: Vec<u64>,
-    /// The column feeds' buffers.
-    pub(crate) pending: PendingLines,
+}
+
+/// What one worker thread keeps: its histograms of every layer and the column feeds' buffers.
+struct Worker {
+    layers: Vec<WorkerHistograms>,
+    pending: PendingLines,
 }
 
 impl WorkerHistograms {
@@ -57,7 +63,6 @@ impl WorkerHistograms {
             vertical: vec![0; n + 1],
             white: vec![0; n + 1],
             unused: Vec::new(),
-            pending: PendingLines::new(),
         }
     }
 
@@ -74,8 +79,8 @@ impl WorkerHistograms {
     }
 }
 
-/// What [`sweep`] leaves: the trackers, open where their lines reach the swept columns' end,
-/// and the histograms of the lines that ended inside.
+/// What [`sweep`] leaves of one layer: the trackers, open where their lines reach the swept
+/// columns' end, and the histograms of the lines that ended inside.
 pub(crate) struct Swept {
     /// Column `column_first + 64 b + c` in slot `c` of block `b`.
     pub(crate) columns: Vec<ColumnBlock>,
@@ -95,73 +100,6 @@ impl Swept {
     }
 }
 
-/// The statistics of `src` (see the module documentation): auto-recurrence (symmetric) from the
-/// squares of the upper triangle, cross-recurrence from every square.
-pub(crate) fn by_squares(
-    src: &dyn Source,
-    conv: &Conventions,
-    progress: &Progress,
-) -> (Histograms, DiagonalCounts) {
-    let (rows, cols) = (src.rows(), src.cols());
-    let symmetric = src.symmetric();
-    let mut swept = sweep(src, conv, progress, 0..cols, symmetric, false);
-    // every line ends at the matrix border
-    let h = &mut swept.histograms;
-    for (b, col) in swept.columns.iter_mut().enumerate() {
-        for c in 0..64.min(cols - 64 * b) {
-            col.finish(c, rows, &mut h.vertical, &mut h.white);
-        }
-    }
-    let mut counts = vec![0u64; rows + cols - 1];
-    for b in 0..swept.diagonals.len() {
-        for c in 0..64 {
-            let k = swept.diagonal_of(b, c, 0);
-            let exists = if symmetric {
-                k >= 1 && k < cols as isize
-            } else {
-                k > -(rows as isize) && k < cols as isize
-            };
-            if exists {
-                let diag = &mut swept.diagonals[b];
-                counts[(k + rows as isize - 1) as usize] = diag.counts[c];
-                if symmetric {
-                    counts[(rows as isize - 1 - k) as usize] = diag.counts[c];
-                }
-                if k.unsigned_abs() >= conv.theiler_diagonal {
-                    // diagonal k holds the columns [max(k, 0), min(cols, rows + k))
-                    let end = (rows as isize + k).min(cols as isize) as usize;
-                    let h = &mut swept.histograms;
-                    diag.trackers[c].finish(end, diag.rules, &mut h.diagonal, &mut h.unused);
-                }
-            }
-        }
-    }
-    let mut h = swept.histograms;
-    let mut loi_line = false;
-    if symmetric {
-        counts[rows - 1] = rows as u64;
-        // the upper triangle's diagonal lines, mirrored, then the LOI
-        for x in h.diagonal.iter_mut() {
-            *x *= 2;
-        }
-        if conv.theiler_diagonal == 0 {
-            if conv.border == Border::Include {
-                h.diagonal[rows] += 1;
-            }
-            loi_line = true;
-        }
-    }
-    (
-        Histograms {
-            diagonal: h.diagonal,
-            vertical: h.vertical,
-            white: h.white,
-            loi_line,
-        },
-        DiagonalCounts { rows, cols, counts },
-    )
-}
-
 /// Feeds the squares of the columns `band` of `src` to the trackers: with `mirror` (a symmetric
 /// `src`, a band that begins at a square border) only the upper triangle's squares, their rows
 /// mirrored into the columns (the band's own, whole above its end, and the stretch inside the
@@ -171,7 +109,8 @@ pub(crate) fn by_squares(
 /// record their inner runs as lines that touch no border (the merge applies the border rules
 /// to the joined runs); without it the trackers apply the conventions' border rules.
 ///
-/// Trackers take positions: a column's are rows `i`, a diagonal's are columns `j`.
+/// Trackers take positions: a column's are rows `i`, a diagonal's are columns `j`. One layer
+/// (the source's last).
 pub(crate) fn sweep(
     src: &dyn Source,
     conv: &Conventions,
@@ -180,7 +119,23 @@ pub(crate) fn sweep(
     mirror: bool,
     open_ends: bool,
 ) -> Swept {
+    debug_assert_eq!(src.layers(), 1, "a part sweeps one threshold");
+    let mut swept = sweep_layers(src, conv, progress, band, mirror, open_ends);
+    swept.pop().expect("one layer")
+}
+
+/// [`sweep`] of every layer of `src` at once: each square produced once for all of them, each
+/// layer with its own trackers and histograms.
+pub(crate) fn sweep_layers(
+    src: &dyn Source,
+    conv: &Conventions,
+    progress: &Progress,
+    band: Range<usize>,
+    mirror: bool,
+    open_ends: bool,
+) -> Vec<Swept> {
     let rows = src.rows();
+    let layers = src.layers();
     debug_assert!(rows >= 1 && !band.is_empty(), "points are never empty");
     debug_assert!(!mirror || (band.start.is_multiple_of(64) && src.symmetric()));
     let width = band.len();
@@ -209,11 +164,12 @@ pub(crate) fn sweep(
         keep_head: open_ends && !whole,
     };
     let block = |rules: Rules, origin: &dyn Fn(usize) -> usize| {
-        Mutex::new(TrackerBlock {
+        let one = || TrackerBlock {
             trackers: (0..64).map(|c| Tracker::new(origin(c))).collect(),
             counts: vec![0; 64],
             rules,
-        })
+        };
+        Mutex::new((0..layers).map(|_| one()).collect::<Vec<_>>())
     };
     // column blocks by (j − column_first) / 64; diagonal blocks by (k − first + 64 shift) / 64,
     // k = j − i, where the upper triangle of a symmetric matrix lands diagonal k in block
@@ -221,18 +177,19 @@ pub(crate) fn sweep(
     // lands in block 0
     let shift = if mirror { col_base } else { row_squares };
     let column_first = if mirror { 0 } else { band.start };
-    let columns: Vec<Mutex<ColumnBlock>> = (0..col_base + col_squares)
+    let columns: Vec<Mutex<Vec<ColumnBlock>>> = (0..col_base + col_squares)
         .map(|b| {
             // mirrored: a column before the band has the band's rows, the band's own columns
             // every row above the band's end; else the band's columns have every row
             let own = b >= col_base;
             let whole = !mirror || (own && band.end == rows);
             let origin = if own { 0 } else { band.start };
-            Mutex::new(ColumnBlock::new(origin, rules_v(whole)))
+            let one = || ColumnBlock::new(origin, rules_v(whole));
+            Mutex::new((0..layers).map(|_| one()).collect())
         })
         .collect();
     // diagonal k's stretch in the band begins at column max(k, first)
-    let diagonals: Vec<Mutex<TrackerBlock>> = (0..col_squares + shift)
+    let diagonals: Vec<Mutex<Vec<TrackerBlock>>> = (0..col_squares + shift)
         .map(|b| {
             block(rules_d, &|c| {
                 let k = (64 * b + c) as isize - (64 * shift) as isize + band.start as isize;
@@ -242,8 +199,15 @@ pub(crate) fn sweep(
         .collect();
     let longest = rows.max(src.cols());
     let workers = worker_count();
-    let hists: Vec<Mutex<WorkerHistograms>> = (0..workers)
-        .map(|_| Mutex::new(WorkerHistograms::new(longest)))
+    let hists: Vec<Mutex<Worker>> = (0..workers)
+        .map(|_| {
+            Mutex::new(Worker {
+                layers: (0..layers)
+                    .map(|_| WorkerHistograms::new(longest))
+                    .collect(),
+                pending: PendingLines::new(),
+            })
+        })
         .collect();
     // wavefronts of super-squares (S × S squares, row by row inside): the same order constraints,
     // and the coordinates and trackers of a super-square stay in cache while it is processed
@@ -269,20 +233,61 @@ pub(crate) fn sweep(
         progress,
     };
     wavefronts(&run);
+    let trackers = Trackers {
+        columns,
+        diagonals,
+        workers: hists,
+    };
+    into_layers(trackers, layers, (column_first, shift), longest)
+}
+
+/// A sweep's trackers: per block of 64 columns and per block of 64 diagonals those of every
+/// layer, and the workers' histograms.
+struct Trackers {
+    columns: Vec<Mutex<Vec<ColumnBlock>>>,
+    diagonals: Vec<Mutex<Vec<TrackerBlock>>>,
+    workers: Vec<Mutex<Worker>>,
+}
+
+/// The trackers and the workers' histograms of a sweep, layer by layer.
+fn into_layers(
+    Trackers {
+        columns,
+        diagonals,
+        workers,
+    }: Trackers,
+    layers: usize,
+    (column_first, shift): (usize, usize),
+    longest: usize,
+) -> Vec<Swept> {
     fn inner<T>(m: Mutex<T>) -> T {
         m.into_inner().expect("no panics while locked")
     }
-    let mut histograms = WorkerHistograms::new(longest);
-    for w in hists {
-        histograms.add(&w.into_inner().expect("no panics while locked"));
+    let mut swept: Vec<Swept> = (0..layers)
+        .map(|_| Swept {
+            columns: Vec::with_capacity(columns.len()),
+            column_first,
+            diagonals: Vec::with_capacity(diagonals.len()),
+            shift,
+            histograms: WorkerHistograms::new(longest),
+        })
+        .collect();
+    for w in workers {
+        for (s, h) in swept.iter_mut().zip(&inner(w).layers) {
+            s.histograms.add(h);
+        }
     }
-    Swept {
-        columns: columns.into_iter().map(inner).collect(),
-        column_first,
-        diagonals: diagonals.into_iter().map(inner).collect(),
-        shift,
-        histograms,
+    for block in columns {
+        for (s, b) in swept.iter_mut().zip(inner(block)) {
+            s.columns.push(b);
+        }
     }
+    for block in diagonals {
+        for (s, b) in swept.iter_mut().zip(inner(block)) {
+            s.diagonals.push(b);
+        }
+    }
+    swept
 }
 
 /// The super-squares of `run` in wavefronts: super-square `(P, Q)` after `(P − 1, Q)` and
@@ -309,8 +314,22 @@ fn wavefronts(run: &SquareRun) {
     }
 }
 
-/// Squares per side below which [`by_squares`] runs on the calling thread only.
+/// Squares per side below which a sweep runs on the calling thread only.
 const SERIAL_BELOW_SQUARES: usize = 32;
+
+/// The most layers (thresholds) one sweep carries.
+pub(crate) const MAX_LAYERS: usize = 16;
+
+/// Where a square lies: its first row and column, its size, its row and column square.
+#[derive(Clone, Copy)]
+struct Square {
+    i0: usize,
+    j0: usize,
+    rows: usize,
+    cols: usize,
+    bi: usize,
+    bj: usize,
+}
 
 /// What every square task shares.
 struct SquareRun<'a> {
@@ -338,9 +357,10 @@ struct SquareRun<'a> {
     shift: usize,
     wd: usize,
     wv: usize,
-    columns: &'a [Mutex<ColumnBlock>],
-    diagonals: &'a [Mutex<TrackerBlock>],
-    hists: &'a [Mutex<WorkerHistograms>],
+    /// Per block, the trackers of every layer.
+    columns: &'a [Mutex<Vec<ColumnBlock>>],
+    diagonals: &'a [Mutex<Vec<TrackerBlock>>],
+    hists: &'a [Mutex<Worker>],
     progress: &'a Progress,
 }
 
@@ -368,9 +388,11 @@ fn super_square(run: &SquareRun, p: usize, q: usize) {
     if run.progress.is_cancelled() {
         return;
     }
-    let mut hist = run.hists[worker_index() % run.hists.len()]
+    let mut worker = run.hists[worker_index() % run.hists.len()]
         .lock()
         .expect("no panics while locked");
+    let mut squares = [[0u64; 64]; MAX_LAYERS];
+    let squares = &mut squares[..worker.layers.len()];
     let sup = run.sup;
     let mut cells = 0;
     for bi in p * sup..((p + 1) * sup).min(run.row_squares) {
@@ -380,7 +402,7 @@ fn super_square(run: &SquareRun, p: usize, q: usize) {
             q * sup
         };
         for bj in first..((q + 1) * sup).min(run.col_squares) {
-            cells += run.square_body(bi, bj, &mut hist);
+            cells += run.square_body(bi, bj, squares, &mut worker);
         }
     }
     run.progress.advance(cells);
@@ -388,61 +410,128 @@ fn super_square(run: &SquareRun, p: usize, q: usize) {
 
 impl SquareRun<'_> {
     /// Square `(bi, bj)` (`bi <= col_base + bj` when mirrored): rows `64 bi…`, columns
-    /// `first + 64 bj…`. Returns the cells it counts for the progress.
+    /// `first + 64 bj…`, of every layer (`squares`: one buffer per layer). Returns the cells it
+    /// counts for the progress.
     #[inline(always)]
-    fn square_body(&self, bi: usize, bj: usize, h: &mut WorkerHistograms) -> u64 {
+    fn square_body(
+        &self,
+        bi: usize,
+        bj: usize,
+        squares: &mut [[u64; 64]],
+        worker: &mut Worker,
+    ) -> u64 {
         let (i0, j0) = (64 * bi, self.first + 64 * bj);
         // the column block of the square's columns
         let cb = self.col_base + bj;
         let rows = (self.rows - i0).min(64);
         let cols = (self.end - j0).min(64);
-        let mut c = [0u64; 64];
-        self.src.square(i0, j0, rows, cols, &mut c);
-
+        let at = Square {
+            i0,
+            j0,
+            rows,
+            cols,
+            bi,
+            bj,
+        };
+        self.src.squares(i0, j0, rows, cols, squares);
         // a square without recurrences feeds nothing: the trackers see the gap later
-        if c.iter().all(|&w| w == 0) {
+        let empty = |c: &[u64; 64]| c.iter().all(|&w| w == 0);
+        // the layers' recurrences are nested: the empty ones come first
+        let Some(from) = squares.iter().position(|c| !empty(c)) else {
             return self.cells(bi, cb, rows, cols);
+        };
+        {
+            // k − first + 64 shift = 64 q + δ: δ >= 0 in diagonal block q, δ < 0 in block q − 1
+            let q = bj + self.shift - bi;
+            let mut here = lock(&self.diagonals[q]);
+            let mut below = (q >= 1).then(|| lock(&self.diagonals[q - 1]));
+            for l in from..squares.len() {
+                let below = below.as_mut().map(|b| &mut b[l]);
+                self.diagonals_of(&squares[l], &at, &mut here[l], below, &mut worker.layers[l]);
+            }
         }
-        // diagonals: skew (rotate column c by c), transpose: word p holds δ = −p in its low
-        // 64 − p bits and δ = 64 − p in its high p bits (δ = column − row within the square)
+        let mut column = lock(&self.columns[cb]);
+        let mut mirrored = (self.mirror && bi < cb).then(|| lock(&self.columns[bi]));
+        for l in from..squares.len() {
+            let (h, pending) = (&mut worker.layers[l], &mut worker.pending);
+            let mirrored = mirrored.as_mut().map(|m| &mut m[l]);
+            self.columns_of(&mut squares[l], &at, &mut column[l], mirrored, h, pending);
+        }
+        self.cells(bi, cb, rows, cols)
+    }
+
+    /// The diagonal segments of square `c`: skewed and transposed, the blocks of its
+    /// diagonals `here` (`δ >= 0`) and `below` (`δ < 0`) fed.
+    #[inline(always)]
+    fn diagonals_of(
+        &self,
+        c: &[u64; 64],
+        at: &Square,
+        here: &mut TrackerBlock,
+        mut below: Option<&mut TrackerBlock>,
+        h: &mut WorkerHistograms,
+    ) {
+        let Square {
+            j0,
+            rows,
+            cols,
+            bi,
+            bj,
+            ..
+        } = *at;
+        // skew (rotate column c by c), transpose: word p holds δ = −p in its low 64 − p bits
+        // and δ = 64 − p in its high p bits (δ = column − row within the square)
         let mut skew = [0u64; 64];
         for (jj, w) in c.iter().enumerate() {
             skew[jj] = w.rotate_right(jj as u32);
         }
         self.transposer.transpose(&mut skew);
-        // k − first + 64 shift = 64 q + δ: δ >= 0 in diagonal block q, δ < 0 in block q − 1
-        // (none in the diagonal square when mirrored, its lower triangle its upper one's mirror)
+        // (none in the diagonal square when mirrored below δ = 0, its lower triangle its upper
+        // one's mirror)
         let q = bj + self.shift - bi;
         let k_of = |index: usize| index as isize - (64 * self.shift) as isize + self.first as isize;
-        {
-            let mut here = lock(&self.diagonals[q]);
-            let mut below = (q >= 1).then(|| lock(&self.diagonals[q - 1]));
-            let mut words = nonzero(&skew);
-            while words != 0 {
-                let p = words.trailing_zeros() as usize;
-                words &= words - 1;
-                let w = skew[p];
-                // δ = d = 64 − p (d = 0 for p = 0) >= 0: cells (r, r + d), r < rows, r + d < cols
-                let d = (64 - p) % 64;
-                let high = if p == 0 { w } else { w >> d };
-                if high != 0 && d < cols && !(self.mirror && q == 0 && d == 0) {
-                    let word = high & low(rows.min(cols - d));
-                    self.feed_diagonal(&mut here, d, k_of(64 * q + d), word, j0 + d, h);
-                }
-                // δ = −p: cells (p + jj, jj), jj < cols, p + jj < rows
-                if let Some(below) = below.as_mut()
-                    && p >= 1
-                    && p < rows
-                {
-                    let word = w & low(cols.min(rows - p));
-                    if word != 0 {
-                        self.feed_diagonal(below, 64 - p, k_of(64 * q - p), word, j0, h);
-                    }
+        let mut words = nonzero(&skew);
+        while words != 0 {
+            let p = words.trailing_zeros() as usize;
+            words &= words - 1;
+            let w = skew[p];
+            // δ = d = 64 − p (d = 0 for p = 0) >= 0: cells (r, r + d), r < rows, r + d < cols
+            let d = (64 - p) % 64;
+            let high = if p == 0 { w } else { w >> d };
+            if high != 0 && d < cols && !(self.mirror && q == 0 && d == 0) {
+                let word = high & low(rows.min(cols - d));
+                self.feed_diagonal(here, d, k_of(64 * q + d), word, j0 + d, h);
+            }
+            // δ = −p: cells (p + jj, jj), jj < cols, p + jj < rows
+            if let Some(below) = below.as_deref_mut()
+                && p >= 1
+                && p < rows
+            {
+                let word = w & low(cols.min(rows - p));
+                if word != 0 {
+                    self.feed_diagonal(below, 64 - p, k_of(64 * q - p), word, j0, h);
                 }
             }
         }
+    }
 
-        // columns: Theiler band |i − j| < wv removed for vertical lines
+    /// The column words of square `c` (the vertical Theiler band cleared in place) to its
+    /// columns' block, and, mirrored, its rows to the block of the columns `i0…` below the
+    /// diagonal.
+    #[inline(always)]
+    fn columns_of(
+        &self,
+        c: &mut [u64; 64],
+        at: &Square,
+        column: &mut ColumnBlock,
+        mirrored: Option<&mut ColumnBlock>,
+        h: &mut WorkerHistograms,
+        pending: &mut PendingLines,
+    ) {
+        let Square {
+            i0, j0, rows, cols, ..
+        } = *at;
+        // Theiler band |i − j| < wv removed for vertical lines
         if self.wv > 0 && i0 < j0 + cols + self.wv && j0 < i0 + rows + self.wv {
             for (jj, w) in c.iter_mut().enumerate().take(cols) {
                 let j = j0 + jj;
@@ -453,14 +542,13 @@ impl SquareRun<'_> {
                 }
             }
         }
-        let (vertical, white, pending) = (&mut h.vertical, &mut h.white, &mut h.pending);
-        lock(&self.columns[cb]).feed(&c, i0, self.simd, vertical, white, pending);
-        if self.mirror && bi < cb {
+        let (vertical, white) = (&mut h.vertical, &mut h.white);
+        column.feed(c, i0, self.simd, vertical, white, pending);
+        if let Some(mirrored) = mirrored {
             // rows of this square continue the mirrored columns i = i0 + r below the diagonal
-            self.transposer.transpose(&mut c);
-            lock(&self.columns[bi]).feed(&c, j0, self.simd, vertical, white, pending);
+            self.transposer.transpose(c);
+            mirrored.feed(c, j0, self.simd, vertical, white, pending);
         }
-        self.cells(bi, cb, rows, cols)
     }
 
     /// The cells of the square of row block `bi` and column block `cb` (`rows × cols` entries)

@@ -7,7 +7,8 @@ use roadchaos_files::plot::recurrence_svg;
 use roadchaos_files::recurrence_png;
 use roadchaos_model::{Variant, presets, sprung_mass};
 use roadchaos_rqa::{
-    Engine, Norm, Points, Profile, Settings, recurrence_matrix, recurrence_rates, rqa,
+    Engine, Norm, Points, Profile, Settings, Threshold, recurrence_matrix, recurrence_rates, rqa,
+    rqa_thresholds,
 };
 use serde_json::json;
 
@@ -432,5 +433,43 @@ pub fn fig10(ctx: &Context) -> Result<Vec<PathBuf>> {
     for (i, e) in eps.iter().enumerate() {
         csv.row(&[*e, curves[0][i], curves[1][i]]);
     }
-    ctx.write_table("fig10", "fig10_rr_vs_eps", &csv, t, json!({ "samples": h.n, "transient": HEADLINE_SAMPLING.transient, "stride": HEADLINE_SAMPLING.stride, "norm": format!("{:?}", h.norm), "profile": "paper", "eps_range": [1e-4, 1e-2] }))
+    let mut files = ctx.write_table("fig10", "fig10_rr_vs_eps", &csv, t, json!({ "samples": h.n, "transient": HEADLINE_SAMPLING.transient, "stride": HEADLINE_SAMPLING.stride, "norm": format!("{:?}", h.norm), "profile": "paper", "eps_range": [1e-4, 1e-2] }))?;
+    files.extend(measures_vs_eps(ctx, &h)?);
+    Ok(files)
+}
+
+/// Table 1's measures of '1' and '2' at 16 thresholds `ε = 10^(k/10) · 0.01`, `k = −7, …, 8`
+/// (the paper's ε the eighth), from one sweep over the pairs per point.
+fn measures_vs_eps(ctx: &Context, h: &Headline) -> Result<Vec<PathBuf>> {
+    let t = Instant::now();
+    let eps: Vec<f64> = (-7..=8)
+        .map(|k| 10f64.powf(f64::from(k) / 10.0) * EPS)
+        .collect();
+    let grid: Vec<Threshold> = eps.iter().map(|&e| Threshold::Fixed(e)).collect();
+    let mut per_point = Vec::new();
+    for (_, road) in POINTS {
+        let p = series(road, h.variant, [0.0; 4], h.n)?;
+        let conv = Profile::Paper.conventions();
+        per_point.push(rqa_thresholds(&p, h.norm, &conv, &grid, &Progress::new())?);
+    }
+    let mut csv = Csv::new(&[
+        "epsilon [units of a]",
+        "RR_point1 [1]",
+        "DET_point1 [1]",
+        "LAM_point1 [1]",
+        "L_ENTR_point1 [1]",
+        "RR_point2 [1]",
+        "DET_point2 [1]",
+        "LAM_point2 [1]",
+        "L_ENTR_point2 [1]",
+    ]);
+    for (k, &e) in eps.iter().enumerate() {
+        let mut row = vec![e];
+        for analyses in &per_point {
+            let m = &analyses[k].measures;
+            row.extend([m.rr, m.det, m.lam, m.entr]);
+        }
+        csv.row(&row);
+    }
+    ctx.write_table("fig10", "fig10_measures_vs_eps", &csv, t, json!({ "samples": h.n, "transient": HEADLINE_SAMPLING.transient, "stride": HEADLINE_SAMPLING.stride, "norm": format!("{:?}", h.norm), "profile": "paper", "thresholds": eps.len(), "eps_range": [eps[0], eps[eps.len() - 1]], "one_sweep_per_point": true }))
 }

@@ -23,6 +23,7 @@ pub fn commentary(dir: &Path, rel: &str) -> Option<String> {
         "fig7/fig7_escape_series" => escape_interval(dir),
         "fig9/fig9_point1" | "fig9/fig9_point2" => diagonals(dir, stem),
         "fig10/fig10_rr_vs_eps" => recurrence_rate(dir),
+        "fig10/fig10_measures_vs_eps" => measures_against_eps(dir),
         _ => {
             let rest = stem
                 .strip_prefix("fig5/fig5_")
@@ -341,6 +342,42 @@ fn recurrence_rate(dir: &Path) -> Option<String> {
     ]);
     Some(format!(
         "**Paper:** RR grows with ε, that of the regular point '1' above that of '2'. **Ours** (the Table 1 series):\n\n{}",
+        table(&out)
+    ))
+}
+
+/// Table 1's measures at 16 thresholds: the paper's values beside the row at ε = 0.01, the
+/// ranges over the grid, and at how many thresholds the regular point '1' stays the more
+/// deterministic and laminar, as the paper reads Table 1.
+fn measures_against_eps(dir: &Path) -> Option<String> {
+    let t = rows(dir, "fig10/fig10_measures_vs_eps.csv")?;
+    let at = t
+        .iter()
+        .min_by(|p, q| (p[0] - EPS).abs().total_cmp(&(q[0] - EPS).abs()))?;
+    let mut out = Vec::new();
+    for (k, label) in ["'1'", "'2'"].iter().enumerate() {
+        for (name, column, paper) in [("DET", 2, 1), ("LAM", 3, 2)] {
+            let (value, printed) = (at[4 * k + column], PAPER_TABLE1[k][paper]);
+            let range = t.iter().map(|r| r[4 * k + column]);
+            let (lo, hi) = range.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+            out.push([
+                format!("{name} of {label} at ε = {} (range over the grid)", at[0]),
+                format!("{printed}"),
+                format!("{value:.4} ({}); {lo:.4} to {hi:.4}", rel(value, printed)),
+            ]);
+        }
+    }
+    let above = |column: usize| t.iter().filter(|r| r[column] > r[4 + column]).count();
+    out.push([
+        "thresholds with DET('1') > DET('2'), LAM('1') > LAM('2')".into(),
+        "at ε = 0.01".into(),
+        format!("{} and {} of {}", above(2), above(3), t.len()),
+    ]);
+    Some(format!(
+        "**Paper:** Table 1 at the one threshold ε = 0.01. **Ours** (the Table 1 series, every measure at {} thresholds from one sweep per point, each equal to its separate run):\n\n{}",
+        t.len(),
         table(&out)
     ))
 }

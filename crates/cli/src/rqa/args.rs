@@ -56,18 +56,22 @@ pub struct RqaArgs {
     #[command(flatten)]
     pub series: SeriesArgs,
 
-    /// Fixed threshold ε.
-    #[arg(long, group = "threshold", allow_hyphen_values = true)]
-    pub eps: Option<f64>,
+    /// Fixed threshold ε. Each threshold option also takes several values, comma-separated or
+    /// FROM:TO:COUNT (COUNT evenly spaced, both ends included; the two forms mix): every
+    /// measure at each threshold from one sweep over the pairs, one row (CSV) or entry (JSON)
+    /// per threshold in the order given, each equal to its separate run; auto and cross
+    /// recurrence, the matrix-free engine; --plot FILE.svg draws the measures against ε.
+    #[arg(long, group = "threshold", allow_hyphen_values = true, value_name = "EPS[,...]", value_parser = parse_values)]
+    pub eps: Option<Values>,
     /// ε as this fraction of the data's standard deviation.
-    #[arg(long, group = "threshold", allow_hyphen_values = true)]
-    pub eps_std: Option<f64>,
+    #[arg(long, group = "threshold", allow_hyphen_values = true, value_name = "F[,...]", value_parser = parse_values)]
+    pub eps_std: Option<Values>,
     /// ε as this fraction of the phase-space diameter.
-    #[arg(long, group = "threshold", allow_hyphen_values = true)]
-    pub eps_diameter: Option<f64>,
+    #[arg(long, group = "threshold", allow_hyphen_values = true, value_name = "F[,...]", value_parser = parse_values)]
+    pub eps_diameter: Option<Values>,
     /// ε chosen exactly for this recurrence rate.
-    #[arg(long, group = "threshold", allow_hyphen_values = true)]
-    pub rr: Option<f64>,
+    #[arg(long, group = "threshold", allow_hyphen_values = true, value_name = "RR[,...]", value_parser = parse_values)]
+    pub rr: Option<Values>,
     /// Norm of the distances.
     #[arg(long, value_enum, default_value_t = NormArg::Euclidean)]
     pub norm: NormArg,
@@ -210,6 +214,52 @@ pub struct RqaArgs {
     pub network: NetworkArgs,
 }
 
+/// The values of a threshold option: one or several (`a,b,c`, `FROM:TO:COUNT`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Values(pub Vec<f64>);
+
+/// The most values a threshold option takes.
+const MAX_VALUES: usize = 100_000;
+
+/// A threshold option's text as its values: comma-separated numbers and `FROM:TO:COUNT`
+/// ranges (`COUNT >= 2` evenly spaced values from `FROM` to `TO`, both included, each rounded
+/// to 15 significant digits).
+fn parse_values(text: &str) -> Result<Values, String> {
+    let number = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("'{t}' is not a number"))
+    };
+    let mut values = Vec::new();
+    for item in text.split(',') {
+        match item.split(':').collect::<Vec<_>>()[..] {
+            [v] => values.push(number(v)?),
+            [from, to, count] => {
+                let (from, to) = (number(from)?, number(to)?);
+                let count: usize = count
+                    .trim()
+                    .parse()
+                    .ok()
+                    .filter(|&c| (2..=MAX_VALUES).contains(&c))
+                    .ok_or_else(|| {
+                        format!("'{item}': COUNT must be a whole number from 2 to {MAX_VALUES}")
+                    })?;
+                // rounded to 15 significant digits: 0.1:0.2:3 gives 0.15, not 0.15000000000000002
+                let step = (to - from) / (count - 1) as f64;
+                values.extend((0..count).map(|k| {
+                    let v = from + step * k as f64;
+                    format!("{v:.14e}").parse::<f64>().unwrap_or(v)
+                }));
+            }
+            _ => return Err(format!("'{item}': give a number or FROM:TO:COUNT")),
+        }
+        if values.len() > MAX_VALUES {
+            return Err(format!("more than {MAX_VALUES} values"));
+        }
+    }
+    Ok(Values(values))
+}
+
 /// What one run of `rqa` computes.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Mode {
@@ -228,6 +278,11 @@ pub(crate) enum Mode {
     },
     /// The recurrence rate at each threshold.
     RrCurve(Vec<f64>),
+    /// Every measure of `of` (auto or cross recurrence) at each of several thresholds.
+    Thresholds {
+        thresholds: Vec<Threshold>,
+        of: Box<Mode>,
+    },
 }
 
 impl Mode {
@@ -235,7 +290,7 @@ impl Mode {
     pub(crate) fn second(&self) -> Option<&PathBuf> {
         match self {
             Mode::Cross(p) | Mode::Joint(p) => Some(p),
-            Mode::Windows { of, .. } => of.second(),
+            Mode::Windows { of, .. } | Mode::Thresholds { of, .. } => of.second(),
             Mode::Auto | Mode::RrCurve(_) => None,
         }
     }
@@ -245,7 +300,7 @@ impl Mode {
         match self {
             Mode::Cross(_) => "cross",
             Mode::Joint(_) => "joint",
-            Mode::Windows { of, .. } => of.recurrence(),
+            Mode::Windows { of, .. } | Mode::Thresholds { of, .. } => of.recurrence(),
             Mode::Auto | Mode::RrCurve(_) => "auto",
         }
     }
@@ -263,6 +318,14 @@ impl RqaArgs {
             return Ok(Mode::RrCurve(eps.clone()));
         }
         let whole = self.whole_mode()?;
+        let thresholds = self.thresholds();
+        if thresholds.len() > 1 {
+            self.check_thresholds_mode(&whole)?;
+            return Ok(Mode::Thresholds {
+                thresholds,
+                of: Box::new(whole),
+            });
+        }
         if let (Some(len), Some(step)) = (self.window, self.step) {
             if len < 2 || step == 0 {
                 return Err(CliError::usage(format!(
@@ -281,6 +344,50 @@ impl RqaArgs {
             });
         }
         Ok(whole)
+    }
+
+    /// Every value of the threshold option given (none for an RR(ε) curve).
+    pub(crate) fn thresholds(&self) -> Vec<Threshold> {
+        type Rule = fn(f64) -> Threshold;
+        let rules: [(&Option<Values>, Rule); 4] = [
+            (&self.eps, Threshold::Fixed),
+            (&self.eps_std, Threshold::FractionOfStd),
+            (&self.eps_diameter, Threshold::FractionOfDiameter),
+            (&self.rr, Threshold::RecurrenceRate),
+        ];
+        rules
+            .into_iter()
+            .find_map(|(values, rule)| Some(values.as_ref()?.0.iter().map(|&v| rule(v)).collect()))
+            .unwrap_or_default()
+    }
+
+    /// Several thresholds are analysed in one matrix-free sweep of auto or cross recurrence:
+    /// the options that do not apply are refused by name.
+    fn check_thresholds_mode(&self, whole: &Mode) -> Result<(), CliError> {
+        let refused = [
+            ("--joint", matches!(whole, Mode::Joint(_))),
+            ("--window", self.window.is_some()),
+            ("--tile", self.tile.is_some()),
+            ("--resolve-epsilon", self.resolve_epsilon.is_some()),
+            ("--skeleton", self.skeleton),
+            ("--surrogates", self.surrogate.surrogates.is_some()),
+            ("--network", self.network.network),
+            ("--histograms", self.histograms.is_some()),
+            ("--rr-tau", self.rr_tau.is_some()),
+            ("--engine dense", matches!(self.engine, EngineArg::Dense)),
+        ];
+        if let Some((flag, _)) = refused.iter().find(|(_, given)| *given) {
+            return Err(CliError::usage(format!(
+                "{flag} does not apply to several thresholds (one matrix-free sweep of auto or cross recurrence); give one threshold"
+            )));
+        }
+        match &self.plot {
+            Some(p) if p.extension().is_none_or(|e| e != "svg") => Err(CliError::usage(format!(
+                "--plot {}: with several thresholds the plot is the measures against ε, an .svg file",
+                p.display()
+            ))),
+            _ => Ok(()),
+        }
     }
 
     /// Auto, cross or joint recurrence, as the options ask.
@@ -307,37 +414,18 @@ impl RqaArgs {
     /// RR(ε) curve has its thresholds in `--rr-curve`, and these settings the first of them.
     pub fn settings(&self) -> Result<Settings, CliError> {
         let curve = self.rr_curve.as_ref().and_then(|e| e.first().copied());
-        let threshold = match (self.eps, self.eps_std, self.eps_diameter, self.rr, curve) {
-            (Some(e), ..) => Threshold::Fixed(e),
-            (_, Some(f), ..) => Threshold::FractionOfStd(f),
-            (_, _, Some(f), ..) => Threshold::FractionOfDiameter(f),
-            (_, _, _, Some(r), _) => Threshold::RecurrenceRate(r),
-            (.., Some(e)) => Threshold::Fixed(e),
-            _ => {
+        let thresholds = self.thresholds();
+        let threshold = match (thresholds.first(), curve) {
+            (Some(&t), _) => t,
+            (None, Some(e)) => Threshold::Fixed(e),
+            (None, None) => {
                 return Err(CliError::usage(
                     "give a threshold: --eps, --eps-std, --eps-diameter or --rr (or the thresholds of an --rr-curve)",
                 ));
             }
         };
-        let (name, value) = match threshold {
-            Threshold::Fixed(e) => ("--eps", e),
-            Threshold::FractionOfStd(f) => ("--eps-std", f),
-            Threshold::FractionOfDiameter(f) => ("--eps-diameter", f),
-            Threshold::RecurrenceRate(r) => ("--rr", r),
-        };
-        let ok = match threshold {
-            Threshold::RecurrenceRate(r) => r > 0.0 && r <= 1.0,
-            _ => value.is_finite() && value > 0.0,
-        };
-        if !ok {
-            return Err(CliError::usage(format!(
-                "{name} {value}: must be {}",
-                if name == "--rr" {
-                    "in (0, 1]"
-                } else {
-                    "finite and > 0"
-                }
-            )));
+        for t in thresholds {
+            check_threshold(t)?;
         }
         let profile = match self.profile {
             ProfileArg::Paper => Profile::Paper,
@@ -410,6 +498,31 @@ impl RqaArgs {
         };
         Ok(s.embedded(file, bytes, dim, delay)?.1)
     }
+}
+
+/// A threshold outside its rule's range is refused, naming the option.
+fn check_threshold(threshold: Threshold) -> Result<(), CliError> {
+    let (name, value) = match threshold {
+        Threshold::Fixed(e) => ("--eps", e),
+        Threshold::FractionOfStd(f) => ("--eps-std", f),
+        Threshold::FractionOfDiameter(f) => ("--eps-diameter", f),
+        Threshold::RecurrenceRate(r) => ("--rr", r),
+    };
+    let ok = match threshold {
+        Threshold::RecurrenceRate(r) => r > 0.0 && r <= 1.0,
+        _ => value.is_finite() && value > 0.0,
+    };
+    if ok {
+        return Ok(());
+    }
+    Err(CliError::usage(format!(
+        "{name} {value}: must be {}",
+        if name == "--rr" {
+            "in (0, 1]"
+        } else {
+            "finite and > 0"
+        }
+    )))
 }
 
 /// Theiler windows that leave no cell of the matrix are refused, naming the option.

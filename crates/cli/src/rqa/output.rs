@@ -268,6 +268,59 @@ pub(crate) fn windows_csv(w: &[Window], len: usize, band: Option<&LineBootstrap>
     out
 }
 
+/// Every measure at several thresholds as JSON: per threshold (in the order given) the rule
+/// with its resolved ε, the counts and the measures; the norm and conventions once.
+pub(crate) fn thresholds_json(
+    analyses: &[Analysis],
+    thresholds: &[Threshold],
+    s: &Settings,
+    inputs: Inputs,
+) -> Value {
+    let entries: Vec<Value> = analyses
+        .iter()
+        .zip(thresholds)
+        .map(|(a, &t)| {
+            json!({
+                "threshold": threshold_json(t, Some(a.epsilon)),
+                "epsilon": a.epsilon,
+                "recurrences": a.recurrences,
+                "cells": a.cells,
+                "measures": measures_json(a),
+            })
+        })
+        .collect();
+    let loi_line = analyses.first().map(|a| a.histograms.loi_line);
+    inputs.into_json(json!({
+        "thresholds": entries,
+        "settings": settings_json(s, None, loi_line),
+    }))
+}
+
+/// Every measure at several thresholds as CSV: one row per threshold in the order given, the
+/// rule's value first where ε is relative to the data (`fraction_of_std`,
+/// `fraction_of_diameter`, `target_rr`), then ε and the measures.
+pub(crate) fn thresholds_csv(analyses: &[Analysis], thresholds: &[Threshold]) -> String {
+    let lead = match thresholds.first() {
+        Some(Threshold::FractionOfStd(_)) => Some("fraction_of_std"),
+        Some(Threshold::FractionOfDiameter(_)) => Some("fraction_of_diameter"),
+        Some(Threshold::RecurrenceRate(_)) => Some("target_rr"),
+        Some(Threshold::Fixed(_)) | None => None,
+    };
+    let mut out = header(lead.as_slice());
+    out.push('\n');
+    for (a, &t) in analyses.iter().zip(thresholds) {
+        let value = match t {
+            Threshold::FractionOfStd(v)
+            | Threshold::FractionOfDiameter(v)
+            | Threshold::RecurrenceRate(v) => Some(format!("{v}")),
+            Threshold::Fixed(_) => None,
+        };
+        out.push_str(&row(value.as_slice(), a));
+        out.push('\n');
+    }
+    out
+}
+
 /// An RR(ε) curve as JSON: the rates, the norm and the conventions that count them.
 pub(crate) fn rr_curve_json(eps: &[f64], rr: &[f64], s: &Settings, inputs: Inputs) -> Value {
     let curve: Vec<Value> = eps

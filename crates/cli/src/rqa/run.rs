@@ -2,7 +2,7 @@
 
 use roadchaos_files::{NetworkResult, OutputId, Outputs, json_text, tau_recurrence_table};
 use roadchaos_rqa::{
-    Analysis, Engine, Points, Progress, Settings, cross_rqa, joint_rqa, memory_estimate,
+    Analysis, Engine, Points, Progress, Settings, Threshold, cross_rqa, joint_rqa, memory_estimate,
     recurrence_rates, resolve_epsilon, rqa, skeleton_joint_rqa, skeleton_rqa,
     surrogate_test_memory, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
 };
@@ -60,6 +60,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         (Mode::Cross(_) | Mode::Joint(_), _) => cross_or_joint(&job)?,
         (Mode::Windows { len, step, .. }, _) => windows(&job, *len, *step)?,
         (Mode::RrCurve(eps), _) => rr_curve(&job, eps)?,
+        (Mode::Thresholds { thresholds, .. }, _) => over_thresholds(&job, thresholds)?,
     };
     match planned.result {
         Some(id) => outputs.write(id, analysed.body.as_bytes())?,
@@ -75,7 +76,9 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         let table = tau_recurrence_table(a, job.mode.recurrence() != "auto");
         outputs.write(id, table.text().as_bytes())?;
     }
-    if let (Some(id), Some(a)) = (planned.plot, &analysed.analysis) {
+    if let (Some(id), Some(figure)) = (planned.plot, &analysed.figure) {
+        outputs.write(id, figure.as_bytes())?;
+    } else if let (Some(id), Some(a)) = (planned.plot, &analysed.analysis) {
         let second = job.read.second.as_ref().map(|(y, _)| y);
         let analysis = (a, analysed.joint_epsilon);
         let (points, settings) = (&job.read.points, job.settings);
@@ -195,12 +198,17 @@ fn check_size(
         // the skeleton: the matrix and its skeleton, and the lines (counted, then refused
         // beyond what the limit leaves)
         None if args.skeleton => 2 * memory_estimate(rows.max(columns), engine),
+        None if let Mode::Thresholds { thresholds, .. } = mode => {
+            advice.push("fewer thresholds");
+            super::thresholds::memory(rows, columns, thresholds.len())
+        }
         None => memory_estimate(rows.max(columns), engine),
     };
     if engine == Engine::Dense {
         advice.push("--engine matrix-free");
     }
-    if args.plot.is_some() {
+    // several thresholds draw curves, not the matrix
+    if args.plot.is_some() && !matches!(mode, Mode::Thresholds { .. }) {
         advice.push("no --plot");
         need += memory_estimate(rows.max(columns), Engine::Dense);
     }
@@ -302,6 +310,21 @@ struct Analysed {
     analysis: Option<Analysis>,
     network: Option<NetworkResult>,
     joint_epsilon: Option<f64>,
+    /// A figure drawn with the analyses (the measures against ε) instead of the plot of one.
+    figure: Option<String>,
+}
+
+impl Analysed {
+    /// A result with its text only.
+    fn text(body: String) -> Self {
+        Self {
+            body,
+            analysis: None,
+            network: None,
+            joint_epsilon: None,
+            figure: None,
+        }
+    }
 }
 
 /// The analysis of the points against `plan`'s surrogates.
@@ -344,10 +367,9 @@ fn auto_with_surrogates(
         outputs.write(id, surrogates::values_csv(plan, &t).as_bytes())?;
     }
     Ok(Analysed {
-        body,
         analysis: Some(t.observed),
         network,
-        joint_epsilon: None,
+        ..Analysed::text(body)
     })
 }
 
@@ -374,10 +396,9 @@ fn auto(job: &Job) -> Result<Analysed, CliError> {
         (Format::Csv, Some(net)) => net.append_to_csv(&to_csv(&a)),
     };
     Ok(Analysed {
-        body,
         analysis: Some(a),
         network,
-        joint_epsilon: None,
+        ..Analysed::text(body)
     })
 }
 
@@ -411,10 +432,9 @@ fn cross_or_joint(job: &Job) -> Result<Analysed, CliError> {
         Format::Csv => to_csv(&a),
     };
     Ok(Analysed {
-        body,
         analysis: Some(a),
-        network: None,
         joint_epsilon: second_epsilon,
+        ..Analysed::text(body)
     })
 }
 
@@ -460,12 +480,7 @@ fn windows(job: &Job, len: usize, step: usize) -> Result<Analysed, CliError> {
         )),
         Format::Csv => windows_csv(&w, len, band.map(|(b, _)| b)),
     };
-    Ok(Analysed {
-        body,
-        analysis: None,
-        network: None,
-        joint_epsilon: None,
-    })
+    Ok(Analysed::text(body))
 }
 
 /// RR(ε) for every ε of `eps`.
@@ -486,11 +501,22 @@ fn rr_curve(job: &Job, eps: &[f64]) -> Result<Analysed, CliError> {
         )),
         Format::Csv => rr_curve_csv(eps, &rr),
     };
+    Ok(Analysed::text(body))
+}
+
+/// Every measure at each of `thresholds`, of auto or cross recurrence, in one sweep.
+fn over_thresholds(job: &Job, thresholds: &[Threshold]) -> Result<Analysed, CliError> {
+    let second = job.read.second.as_ref();
+    let inputs = match second {
+        Some((y, input)) => job.inputs("cross", Some((input.clone(), y.len(), None))),
+        None => job.inputs("auto", None),
+    };
+    let (x, y) = (&job.read.points, second.map(|(y, _)| y));
+    let asked = (job.args.format, job.args.plot.is_some());
+    let curves = super::thresholds::run(x, y, &job.settings, thresholds, asked, inputs)?;
     Ok(Analysed {
-        body,
-        analysis: None,
-        network: None,
-        joint_epsilon: None,
+        figure: curves.figure,
+        ..Analysed::text(curves.body)
     })
 }
 

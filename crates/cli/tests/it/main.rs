@@ -20,6 +20,7 @@ mod rqa_modes;
 mod rqa_network;
 mod rqa_parts;
 mod rqa_surrogates;
+mod rqa_thresholds;
 mod shell;
 mod slurm;
 mod sweep;

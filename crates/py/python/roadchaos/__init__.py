@@ -59,6 +59,7 @@ __all__ = [
     "cross_rqa",
     "joint_rqa",
     "windowed_rqa",
+    "rqa_thresholds",
     "recurrence_rates",
     "epsilon_for_recurrence_rate",
     "recurrence_matrix",
@@ -268,6 +269,61 @@ def windowed_rqa(x: ArrayLike, window: int, step: int, *, as_frame: bool = False
     """
     _resolve(x, options)
     table = _rs.windowed_rqa(x, window, step, **options)
+    return _frame(table) if as_frame else table
+
+
+@_with_doc(series=_SERIES, raises=_RAISES, references=_RQA_REFERENCES)
+def rqa_thresholds(x: ArrayLike, *, as_frame: bool = False, **options: Any) -> Any:
+    """Every measure at each of several thresholds, from one sweep over the pairs.
+
+    Each distance is computed once and tested against every threshold; each threshold's
+    matrix has its own line statistics, so each row equals ``rqa`` (with ``cross=y``,
+    ``cross_rqa``) at that threshold bit for bit, in the order given (``roadchaos rqa
+    --eps a,b,...``). Faster than separate calls by about the share of the time the
+    distances take (docs/benchmarks.md).
+
+    Parameters
+    ----------
+    {series}
+    eps, eps_std, eps_diameter, rr : sequence of float
+        The thresholds by one rule, exactly one given (as ``rqa`` takes one of them): fixed
+        epsilons, fractions of the standard deviation or of the diameter, or target
+        recurrence rates (each resolved exactly, a pass over the pairs each).
+    cross : array_like, optional
+        A second series, embedded as ``x``: the cross recurrence (``x`` the rows; a relative
+        threshold from ``x``).
+    as_frame : bool, optional
+        Return a ``pandas.DataFrame`` (pandas is needed only then).
+    max_bytes : int, optional
+        The most working memory allowed (default 2**31): the sweep keeps each threshold's
+        run trackers and histograms, ``O(N)`` each.
+    **options
+        ``dim``, ``delay``, ``norm``, ``profile``, ``lmin``, ``vmin``, ``wmin``, the Theiler
+        windows, ``trend_border``, ``strict``, the entropy and border rules and ``threads``,
+        as for ``rqa`` (``engine`` does not apply: the sweep is matrix-free).
+
+    Returns
+    -------
+    dict or pandas.DataFrame
+        Columns, one row per threshold: the rule's value where epsilon is relative to the
+        data (``fraction_of_std``, ``fraction_of_diameter``, ``target_rr``), ``epsilon``,
+        ``recurrences``, ``cells`` and every measure (``MEASURES``).
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> x = np.sin(0.3 * np.arange(1000))
+    >>> t = rc.rqa_thresholds(x, eps=[0.05, 0.1, 0.2], dim=2, delay=3)
+    >>> np.round(t["RR"], 4).tolist()
+    [0.0177, 0.0348, 0.0696]
+    >>> bool(t["DET"][1] == rc.rqa(x, eps=0.1, dim=2, delay=3)["DET"])
+    True
+
+    {references}
+    """
+    _resolve(x, options)
+    table = _rs.rqa_thresholds(x, **options)
     return _frame(table) if as_frame else table
 
 

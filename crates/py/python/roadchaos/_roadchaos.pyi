@@ -13,6 +13,7 @@ __all__ = [
     "cross_rqa",
     "joint_rqa",
     "windowed_rqa",
+    "rqa_thresholds",
     "recurrence_rates",
     "epsilon_for_recurrence_rate",
     "recurrence_matrix",
@@ -43,6 +44,7 @@ def joint_rqa(x: npt.ArrayLike, y: npt.ArrayLike, **options: Any) -> dict[str, A
 def windowed_rqa(
     x: npt.ArrayLike, window: int, step: int, **options: Any
 ) -> dict[str, np.ndarray]: ...
+def rqa_thresholds(x: npt.ArrayLike, **options: Any) -> dict[str, np.ndarray]: ...
 def recurrence_rates(
     x: npt.ArrayLike, eps: Sequence[float], **options: Any
 ) -> npt.NDArray[np.float64]: ...

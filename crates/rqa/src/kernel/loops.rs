@@ -159,10 +159,7 @@ pub(super) const COMPACT_DIMS: usize = 16;
 /// A whole 64 × 64 square (rows `i0..i0 + 64`, columns `j0..j0 + 64`) as column words: the eight
 /// row windows' balls screen each column point (8 columns × 8 groups per 64-lane pass), then
 /// the groups that may recur are computed eight at a time, as in [`fill_words`].
-#[multiversion::multiversion(targets(
-    "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
-    "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
-))]
+#[inline(always)]
 pub(super) fn fill_square<N: NormKernel>(
     s: &PairSides,
     test: RecurrenceTest,
@@ -170,11 +167,38 @@ pub(super) fn fill_square<N: NormKernel>(
     j0: usize,
     out: &mut [u64; 64],
 ) {
+    fill_squares::<N>(
+        s,
+        std::slice::from_ref(&test),
+        i0,
+        j0,
+        std::slice::from_mut(out),
+    );
+}
+
+/// [`fill_square`] for several thresholds at once, `tests` in ascending order of ε: the balls
+/// screen with the largest, each group that may recur is computed once and tested against
+/// every threshold (from the largest down, stopping at the first it fails: the recurrences of
+/// a smaller ε are a subset), square `l` of `out` for `tests[l]`.
+#[multiversion::multiversion(targets(
+    "x86_64+avx512f+avx512bw+avx512vl+avx512dq+avx2+fma+popcnt+bmi1+bmi2+lzcnt",
+    "x86_64+avx2+fma+popcnt+bmi1+bmi2+lzcnt"
+))]
+pub(super) fn fill_squares<N: NormKernel>(
+    s: &PairSides,
+    tests: &[RecurrenceTest],
+    i0: usize,
+    j0: usize,
+    out: &mut [[u64; 64]],
+) {
     let (x, y) = (s.x, s.y);
     let dims = x.dims();
-    let eps = test.eps * (1.0 + MARGIN);
+    let largest = tests.len() - 1;
+    let eps = tests[largest].eps * (1.0 + MARGIN);
     let radii = s.xb.radii8(i0);
-    *out = [0; 64];
+    for square in out.iter_mut() {
+        *square = [0; 64];
+    }
     for cb in 0..8 {
         // lane 8c + q: row window q against column point j0 + 8 cb + c
         let mut acc = [0.0f64; 64];
@@ -215,10 +239,17 @@ pub(super) fn fill_square<N: NormKernel>(
                 }
                 N::accumulate(&mut acc, &a, &b);
             }
-            let bits = test.pack::<N>(&acc);
-            for (k, &g) in slots[..n].iter().enumerate() {
-                let (c, q) = (g / 8, g % 8);
-                out[8 * cb + c] |= ((bits >> (8 * k)) & 0xff) << (8 * q);
+            // the lanes past the groups taken hold zero distances
+            let taken = if n == 8 { !0 } else { (1u64 << (8 * n)) - 1 };
+            for l in (0..tests.len()).rev() {
+                let bits = tests[l].pack::<N>(&acc) & taken;
+                if bits == 0 {
+                    break;
+                }
+                for (k, &g) in slots[..n].iter().enumerate() {
+                    let (c, q) = (g / 8, g % 8);
+                    out[l][8 * cb + c] |= ((bits >> (8 * k)) & 0xff) << (8 * q);
+                }
             }
         }
     }

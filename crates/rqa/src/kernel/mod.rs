@@ -22,4 +22,4 @@ pub(crate) use norms::RecurrenceTest;
 #[cfg(feature = "surrogates")]
 pub(crate) use norms::distance;
 pub(crate) use norms::{Euclidean, Manhattan, Maximum, NormKernel, with_norm_kernel};
-pub(crate) use source::{BLOCK_WORDS, JointSource, Source, with_source};
+pub(crate) use source::{BLOCK_WORDS, JointSource, Source, with_layers, with_source};

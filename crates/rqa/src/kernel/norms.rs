@@ -303,19 +303,14 @@ impl RecurrenceTest {
     }
 }
 
-/// Bit `t` set where `acc[t] <= bound`: the comparisons are made into bytes (a vectorisable
-/// loop), then eight bytes at a time are gathered into bits by one multiplication.
+/// Bit `t` set where `acc[t] <= bound`: one comparison per lane shifted into place, which the
+/// AVX2 and AVX-512 builds compile to vector comparisons and mask moves (gathering bytes by a
+/// 64-bit multiplication, once faster in the SSE2 build, has no vector form in AVX2).
 #[inline(always)]
 pub(super) fn mask_le(acc: &[f64; 64], bound: f64) -> u64 {
-    let mut bytes = [0u8; 64];
-    for t in 0..64 {
-        bytes[t] = u8::from(acc[t] <= bound);
-    }
     let mut mask = 0u64;
-    for (g, chunk) in bytes.chunks_exact(8).enumerate() {
-        let v = u64::from_le_bytes(chunk.try_into().expect("8 bytes"));
-        // bytes 0/1 → bit i of byte i collected into the top byte
-        mask |= (v.wrapping_mul(0x0102_0408_1020_4080) >> 56) << (8 * g);
+    for t in 0..64 {
+        mask |= u64::from(acc[t] <= bound) << t;
     }
     mask
 }

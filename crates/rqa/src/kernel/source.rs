@@ -2,7 +2,9 @@
 //! (auto and cross) and joint implementations, and the one dispatch on the norm.
 
 use super::balls::Balls;
-use super::loops::{COMPACT_DIMS, PairSides, fill_square, fill_words, single_precision_slack};
+use super::loops::{
+    COMPACT_DIMS, PairSides, fill_square, fill_squares, fill_words, single_precision_slack,
+};
 use super::norms::{NormKernel, RecurrenceTest, with_norm_kernel};
 use crate::{Comparison, Norm, Points};
 
@@ -20,9 +22,20 @@ pub(crate) trait Source: Sync {
     /// A square of at most 64 × 64 entries as column words: bit `r` of `out[c]` is entry
     /// `(i0 + r, j0 + c)` for `r < rows`, `c < cols` (all other bits and words zero).
     fn square(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]);
+    /// The matrices the source produces side by side (one per threshold, ascending, each
+    /// matrix's recurrences a subset of the next one's); [`Source::column`] and
+    /// [`Source::square`] produce the last.
+    fn layers(&self) -> usize {
+        1
+    }
+    /// [`Source::square`] of every layer, `out[l]` for layer `l` (`out.len() == layers()`).
+    fn squares(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [[u64; 64]]) {
+        self.square(i0, j0, rows, cols, &mut out[0]);
+    }
 }
 
-/// `R_ij = [|x_i − y_j| ≤ ε]` for two point sets in the same space (`y = x`: auto-recurrence).
+/// `R_ij = [|x_i − y_j| ≤ ε]` for two point sets in the same space (`y = x`: auto-recurrence),
+/// for one ε or several (the layers).
 pub(crate) struct Pairwise<'a, N> {
     x: &'a Points,
     y: &'a Points,
@@ -30,7 +43,8 @@ pub(crate) struct Pairwise<'a, N> {
     xb: Balls,
     /// The single-precision screen's allowance for rounding.
     slack: Option<f64>,
-    test: RecurrenceTest,
+    /// The tests of the layers, ascending in ε; the last is the test of the single-layer calls.
+    tests: Vec<RecurrenceTest>,
     auto: bool,
     /// AVX-512, where the CPU has it: the square kernel of [`super::v4`].
     #[cfg(target_arch = "x86_64")]
@@ -39,13 +53,19 @@ pub(crate) struct Pairwise<'a, N> {
 }
 
 impl<'a, N: NormKernel> Pairwise<'a, N> {
-    pub(crate) fn new(x: &'a Points, y: &'a Points, test: RecurrenceTest, auto: bool) -> Self {
+    pub(crate) fn new(
+        x: &'a Points,
+        y: &'a Points,
+        tests: Vec<RecurrenceTest>,
+        auto: bool,
+    ) -> Self {
+        debug_assert!(!tests.is_empty() && tests.is_sorted_by(|a, b| a.eps <= b.eps));
         Self {
             x,
             y,
             xb: Balls::new::<N>(x),
             slack: single_precision_slack(x, y),
-            test,
+            tests,
             auto,
             #[cfg(target_arch = "x86_64")]
             v4: pulp::x86::V4::try_new(),
@@ -63,9 +83,28 @@ impl<'a, N: NormKernel> Pairwise<'a, N> {
         }
     }
 
+    /// The test of the single-layer calls: the largest ε.
     #[inline(always)]
-    fn words(&self, i0: usize, j: usize, len: usize, out: &mut [u64]) {
-        fill_words::<N>(&self.sides(), self.test, i0, j, len, out);
+    fn test(&self) -> RecurrenceTest {
+        self.tests[self.tests.len() - 1]
+    }
+
+    #[inline(always)]
+    fn words(&self, test: RecurrenceTest, i0: usize, j: usize, len: usize, out: &mut [u64]) {
+        fill_words::<N>(&self.sides(), test, i0, j, len, out);
+    }
+
+    /// A square of `test` column by column (at the matrix's edges and in many dimensions).
+    fn square_by_columns(
+        &self,
+        test: RecurrenceTest,
+        (i0, j0, rows, cols): (usize, usize, usize, usize),
+        out: &mut [u64; 64],
+    ) {
+        *out = [0; 64];
+        for (c, word) in out.iter_mut().enumerate().take(cols) {
+            self.words(test, i0, j0 + c, rows, std::slice::from_mut(word));
+        }
     }
 }
 
@@ -81,21 +120,35 @@ impl<N: NormKernel> Source for Pairwise<'_, N> {
     }
     #[inline]
     fn column(&self, i0: usize, j: usize, len: usize, out: &mut [u64]) {
-        self.words(i0, j, len, out)
+        self.words(self.test(), i0, j, len, out)
     }
     fn square(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [u64; 64]) {
+        let test = self.test();
         if rows == 64 && cols == 64 && self.x.dims() <= COMPACT_DIMS {
             #[cfg(target_arch = "x86_64")]
             if let Some(simd) = self.v4
-                && super::v4::fill_square::<N>(simd, &self.sides(), self.test, i0, j0, out)
+                && super::v4::fill_square::<N>(simd, &self.sides(), test, i0, j0, out)
             {
                 return;
             }
-            fill_square::<N>(&self.sides(), self.test, i0, j0, out);
+            fill_square::<N>(&self.sides(), test, i0, j0, out);
         } else {
-            *out = [0; 64];
-            for (c, word) in out.iter_mut().enumerate().take(cols) {
-                self.words(i0, j0 + c, rows, std::slice::from_mut(word));
+            self.square_by_columns(test, (i0, j0, rows, cols), out);
+        }
+    }
+    fn layers(&self) -> usize {
+        self.tests.len()
+    }
+    /// Several layers: the portable kernel (the AVX-512 one tests one threshold), each
+    /// distance computed once.
+    fn squares(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [[u64; 64]]) {
+        if self.tests.len() == 1 {
+            self.square(i0, j0, rows, cols, &mut out[0]);
+        } else if rows == 64 && cols == 64 && self.x.dims() <= COMPACT_DIMS {
+            fill_squares::<N>(&self.sides(), &self.tests, i0, j0, out);
+        } else {
+            for (test, square) in self.tests.iter().zip(out) {
+                self.square_by_columns(*test, (i0, j0, rows, cols), square);
             }
         }
     }
@@ -156,10 +209,25 @@ pub(crate) fn with_source<R>(
     cmp: Comparison,
     f: impl FnOnce(&dyn Source) -> R,
 ) -> R {
-    let test = RecurrenceTest::new(norm, eps, cmp);
+    with_layers(x, y, norm, &[eps], cmp, f)
+}
+
+/// [`with_source`] for several thresholds, `eps` ascending: a [`Source`] of one layer per ε.
+pub(crate) fn with_layers<R>(
+    x: &Points,
+    y: Option<&Points>,
+    norm: Norm,
+    eps: &[f64],
+    cmp: Comparison,
+    f: impl FnOnce(&dyn Source) -> R,
+) -> R {
+    let tests = eps
+        .iter()
+        .map(|&e| RecurrenceTest::new(norm, e, cmp))
+        .collect();
     let (yy, auto) = match y {
         Some(y) => (y, false),
         None => (x, true),
     };
-    with_norm_kernel!(norm, K => f(&Pairwise::<K>::new(x, yy, test, auto)))
+    with_norm_kernel!(norm, K => f(&Pairwise::<K>::new(x, yy, tests, auto)))
 }

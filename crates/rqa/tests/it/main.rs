@@ -15,4 +15,5 @@ mod series;
 #[cfg(feature = "surrogates")]
 mod significance;
 mod skeleton;
+mod thresholds;
 mod trend;

@@ -76,7 +76,8 @@ enum Command {
     /// tables' windows at the same times); --rr-curve EPS,... the recurrence rate at
     /// many thresholds from one pass over the pairs; several thresholds (--eps 0.1,0.2 or
     /// --eps 0.05:0.5:16, as for --eps-std, --eps-diameter, --rr) every measure at each from
-    /// one sweep, a row each. --surrogates N tests every measure against
+    /// one sweep, a row each; --neighbours K a fixed amount of nearest neighbours instead of
+    /// one ε (each column the K points nearest to its own). --surrogates N tests every measure against
     /// N surrogates (--surrogate-kind iaaft, aaft, phase, shuffle, block-shuffle or twin; --seed):
     /// the surrogates' mean, std and quantiles, rank p-values (k + 1)/(N + 1) and the z-score.
     ///
@@ -96,6 +97,7 @@ enum Command {
     ///   roadchaos rqa x.csv --eps-std 0.1 --window 1000 --step 250 --format csv
     ///   roadchaos rqa x.csv --rr-curve 0.001,0.003,0.01,0.03 --format csv
     ///   roadchaos rqa x.csv --column 1 --dim 3 --delay 6 --eps 0.3:2.55:16 --format csv --plot eps.svg
+    ///   roadchaos rqa x.csv --column 1 --dim 3 --delay 6 --neighbours 50 --profile pyunicorn --strict
     ///   roadchaos rqa x.csv --column 1 --dim 3 --delay 6 --eps-std 0.2 --surrogates 199 --seed 1
     ///   roadchaos rqa x.csv --column 1 --dim auto --delay auto --rr 0.05
     #[command(verbatim_doc_comment)]

@@ -4,7 +4,8 @@
 //!
 //! - [`analysis`] holds `rqa`, `cross_rqa`, `joint_rqa`, `windowed_rqa`, `recurrence_rates`,
 //!   `epsilon_for_recurrence_rate`, `recurrence_matrix`;
-//! - [`thresholds`] holds `rqa_thresholds` (every measure at many ε in one sweep);
+//! - [`thresholds`] holds `rqa_thresholds` (every measure at many ε in one sweep),
+//!   [`neighbours`] `fan_rqa` (a fixed amount of nearest neighbours);
 //! - [`parts`] holds `rqa_part` and `merge_rqa_parts` (split runs);
 //! - [`significance`] holds `surrogate_test`, [`embedding`] `embedding`, [`network`]
 //!   `recurrence_network`, [`invariants`] `invariants`;
@@ -28,6 +29,7 @@ mod experiments;
 mod input;
 mod invariants;
 mod model;
+mod neighbours;
 mod network;
 mod options;
 mod parts;
@@ -48,6 +50,7 @@ fn _roadchaos(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analysis::joint_rqa, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::windowed_rqa, m)?)?;
     m.add_function(wrap_pyfunction!(thresholds::rqa_thresholds, m)?)?;
+    m.add_function(wrap_pyfunction!(neighbours::fan_rqa, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::recurrence_rates, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::epsilon_for_recurrence_rate, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::recurrence_matrix, m)?)?;

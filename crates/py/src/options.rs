@@ -6,7 +6,9 @@ use std::collections::BTreeSet;
 
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
-use roadchaos_rqa::{Border, Comparison, EntropyLines, Norm, Profile, Settings, Threshold};
+use roadchaos_rqa::{
+    Border, Comparison, Conventions, EntropyLines, Norm, Profile, Settings, Threshold,
+};
 
 use crate::errors::InvalidType;
 use crate::input::Embedding;
@@ -254,6 +256,15 @@ pub(crate) fn settings_of(
     norm: Norm,
     threshold: Threshold,
 ) -> PyResult<Settings> {
+    Ok(Settings {
+        norm,
+        threshold,
+        conventions: conventions(o)?,
+    })
+}
+
+/// `profile` and each convention that overrides it.
+pub(crate) fn conventions(o: &mut Options<'_>) -> PyResult<Conventions> {
     let mut c = profile(o)?.conventions();
     if let Some(w) = o.count("theiler")? {
         c.theiler_rr = w;
@@ -288,11 +299,7 @@ pub(crate) fn settings_of(
     if o.flag("exclude_border_white")? {
         c.white_border = Border::Exclude;
     }
-    Ok(Settings {
-        norm,
-        threshold,
-        conventions: c,
-    })
+    Ok(c)
 }
 
 /// The profile of `profile=` (`paper` by default), by [`Profile::name`].

@@ -67,3 +67,59 @@ def test_other_profiles_differ_from_pyunicorn(rossler):
     for profile in ("accrqa", "recurrenceanalysis"):
         ours = rc.rqa(rossler, dim=3, delay=6, eps=1.2, profile=profile)
         assert abs(ours["DET"] - rp.determinism(2)) > 1e-6 or abs(ours["RR"] - rp.recurrence_rate()) > 1e-6
+
+
+def _fan_cases():
+    import json
+    import os
+
+    path = os.path.join(os.path.dirname(__file__), "data", "fan_pyunicorn.json")
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def _fan_series(stored):
+    # the inputs of benches/compare/compare_fan.py (float32 values: pyunicorn computes in float32)
+    from conftest import rossler_x
+
+    return {"rossler": rossler_x(1500).astype(np.float32).astype(float),
+            "sunspots": np.array(stored["sunspots"])}
+
+
+def test_fan_equals_pyunicorn_stored_values():
+    # a fixed amount of nearest neighbours (pyunicorn's local_recurrence_rate): every measure
+    # equals the values pyunicorn 1.0.0 gave on the same inputs (benches/compare/compare_fan.py),
+    # to its 1e-8 denominators
+    stored = _fan_cases()
+    data = _fan_series(stored)
+    assert len(data["sunspots"]) == 309
+    for case in stored["cases"]:
+        x = data[case["series"]]
+        ours = rc.fan_rqa(x, local_rr=case["local_rr"], dim=case["dim"], delay=case["delay"],
+                          profile="pyunicorn")
+        for k, v in case["pyunicorn"].items():
+            assert ours[k] == pytest.approx(v, rel=1e-9, abs=1e-14), (case["series"], k)
+        both = rc.fan_rqa(x, local_rr=case["local_rr"], dim=case["dim"], delay=case["delay"],
+                          profile="pyunicorn", diagonals="both")
+        assert both["RR"] == ours["RR"] and both["LAM"] == ours["LAM"]
+
+
+def test_fan_equals_pyunicorn_live(rossler):
+    pyunicorn = pytest.importorskip("pyunicorn", reason="pyunicorn is not installed (pip install pyunicorn==1.0.0)")
+    sm = pytest.importorskip("statsmodels.api", reason="statsmodels is not installed")
+    from pyunicorn.timeseries import RecurrencePlot
+
+    sun = sm.datasets.sunspots.load_pandas().data["SUNACTIVITY"].to_numpy()
+    stored = _fan_cases()
+    np.testing.assert_array_equal(sun.astype(np.float32).astype(float), stored["sunspots"])
+    x = rossler[:800].astype(np.float32).astype(float)
+    for data, m, tau, f in [(x, 3, 6, 0.07), (np.array(stored["sunspots"]), 2, 2, 0.08)]:
+        rp = RecurrencePlot(data, dim=m, tau=tau, metric="euclidean", normalize=False,
+                            local_recurrence_rate=f, silence_level=3)
+        theirs = {"RR": rp.recurrence_rate(), "DET": rp.determinism(2), "LAM": rp.laminarity(2),
+                  "L": rp.average_diaglength(2), "TT": rp.trapping_time(2),
+                  "Lmax": rp.max_diaglength(), "Vmax": rp.max_vertlength()}
+        ours = rc.fan_rqa(data, local_rr=f, dim=m, delay=tau, profile="pyunicorn")
+        for k, v in theirs.items():
+            assert ours[k] == pytest.approx(v, rel=1e-9, abs=1e-14), k
+    assert pyunicorn.__version__

@@ -278,6 +278,14 @@ pub enum RqaError {
         /// The fraction asked for.
         threshold: f64,
     },
+    /// A fixed amount of nearest neighbours outside `1 ≤ k < N`.
+    #[error("{k} nearest neighbours of each of {n} points: need 1 <= k < {n}")]
+    BadNeighbours {
+        /// Neighbours asked for.
+        k: usize,
+        /// Points.
+        n: usize,
+    },
     /// An analysis over thresholds given none.
     #[error("no thresholds: give at least one")]
     NoThresholds,

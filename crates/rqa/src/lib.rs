@@ -16,6 +16,9 @@
 //!   `rayon` feature). [`skeletonize`], [`skeleton_rqa`] and [`skeleton_joint_rqa`]: the
 //!   skeleton of a symmetric matrix, of every cluster of touching diagonal lines only the longest (Kraemer & Marwan
 //!   2019).
+//! - Thresholds by neighbours: [`fan_rqa`], each column the `k` nearest points of its own
+//!   (a fixed amount of nearest neighbours; not symmetric, its [`Diagonals`] counted as
+//!   pyunicorn does or on both triangles).
 //! - Many thresholds: [`rqa_thresholds`] and [`cross_rqa_thresholds`], every measure at each
 //!   ε from one sweep over the pairs (each distance computed once), bit for bit the separate
 //!   runs.
@@ -81,6 +84,7 @@ mod kernel;
 mod lines;
 mod measures;
 mod merge;
+mod neighbours;
 mod partial;
 mod points;
 mod recurrence_network;
@@ -122,6 +126,7 @@ pub use invariants::{Embedded, InvariantSettings, Invariants, KantzRadius, invar
 pub use lines::Histograms;
 pub use measures::{Measures, trend};
 pub use merge::{PartMerger, merge_partials};
+pub use neighbours::{Diagonals, fan_rqa};
 pub use partial::{ColumnSegment, Partial, Segment, part_columns, partial_cross_rqa, partial_rqa};
 pub use points::{MAX_POINTS, Points};
 pub use recurrence_network::{

@@ -226,6 +226,7 @@ pub(crate) fn sweep_layers(
         col_base,
         shift,
         wd: conv.theiler_diagonal,
+        upper: src.upper_diagonals_only(),
         wv: conv.theiler_vertical,
         columns: &columns,
         diagonals: &diagonals,
@@ -356,6 +357,8 @@ struct SquareRun<'a> {
     /// `(k − first + 64 shift) / 64`.
     shift: usize,
     wd: usize,
+    /// Diagonal lines of the upper triangle only (`k >= 1`).
+    upper: bool,
     wv: usize,
     /// Per block, the trackers of every layer.
     columns: &'a [Mutex<Vec<ColumnBlock>>],
@@ -574,7 +577,7 @@ impl SquareRun<'_> {
         h: &mut WorkerHistograms,
     ) {
         block.counts[slot] += u64::from(word.count_ones());
-        if k.unsigned_abs() >= self.wd {
+        if k.unsigned_abs() >= self.wd && !(self.upper && k < 1) {
             block.trackers[slot].feed(word, at, block.rules, &mut h.diagonal, &mut h.unused);
         }
     }

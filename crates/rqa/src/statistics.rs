@@ -31,6 +31,7 @@ fn finish_layer(
     conv: &Conventions,
 ) -> (Histograms, DiagonalCounts) {
     let (rows, cols, symmetric) = (src.rows(), src.cols(), src.symmetric());
+    let upper = src.upper_diagonals_only();
     // every line ends at the matrix border
     let h = &mut swept.histograms;
     for (b, col) in swept.columns.iter_mut().enumerate() {
@@ -53,7 +54,7 @@ fn finish_layer(
                 if symmetric {
                     counts[(rows as isize - 1 - k) as usize] = diag.counts[c];
                 }
-                if k.unsigned_abs() >= conv.theiler_diagonal {
+                if k.unsigned_abs() >= conv.theiler_diagonal && !(upper && k < 1) {
                     // diagonal k holds the columns [max(k, 0), min(cols, rows + k))
                     let end = (rows as isize + k).min(cols as isize) as usize;
                     let h = &mut swept.histograms;
@@ -75,6 +76,11 @@ fn finish_layer(
                 h.diagonal[rows] += 1;
             }
             loi_line = true;
+        }
+    } else if upper {
+        // the upper triangle's diagonal lines stand for both triangles' (the LOI is left out)
+        for x in h.diagonal.iter_mut() {
+            *x *= 2;
         }
     }
     (

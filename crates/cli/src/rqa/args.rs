@@ -6,10 +6,11 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use roadchaos_rqa::{
-    Border, Comparison, Conventions, EntropyLines, Points, Profile, Settings, Threshold,
+    Border, Comparison, Conventions, Diagonals, EntropyLines, Points, Profile, Settings, Threshold,
 };
 
 use super::network::NetworkArgs;
+use super::rules::{Values, check_threshold, parse_values};
 use super::surrogates::SurrogateArgs;
 use crate::error::CliError;
 use crate::series::{Choice, NormArg, Series, SeriesArgs};
@@ -38,6 +39,15 @@ pub enum EngineArg {
     MatrixFree,
     /// Builds the bit-packed N×N matrix (N²/8 bytes).
     Dense,
+}
+
+/// How the diagonal lines of a matrix that is not symmetric count (`--diagonals`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DiagonalsArg {
+    /// Every diagonal of both triangles.
+    Both,
+    /// The upper triangle's, each line twice, the LOI left out (pyunicorn).
+    UpperDoubled,
 }
 
 /// Output formats.
@@ -72,6 +82,20 @@ pub struct RqaArgs {
     /// ε chosen exactly for this recurrence rate.
     #[arg(long, group = "threshold", allow_hyphen_values = true, value_name = "RR[,...]", value_parser = parse_values)]
     pub rr: Option<Values>,
+    /// Instead of one ε, a fixed amount of nearest neighbours (FAN): column j of the matrix
+    /// holds the K points nearest to point j, itself among them (each column its own ε, the
+    /// distance to its K-th nearest point; with --strict the (K + 1)-th, pyunicorn's
+    /// local_recurrence_rate = K / (N - 1)); RR = K/N. The matrix is not symmetric: vertical
+    /// lines run down the columns and --diagonals says how its diagonal lines count. Auto
+    /// recurrence, the matrix-free engine.
+    #[arg(long, group = "threshold", value_name = "K",
+          conflicts_with_all = ["cross", "joint", "window", "tile", "resolve_epsilon", "skeleton", "plot", "histograms"])]
+    pub neighbours: Option<usize>,
+    /// With --neighbours: the diagonal lines of both triangles, or of the upper one counted
+    /// twice with the LOI left out, as pyunicorn reads every matrix (default: upper-doubled
+    /// with --profile pyunicorn, else both).
+    #[arg(long, value_enum)]
+    pub diagonals: Option<DiagonalsArg>,
     /// Norm of the distances.
     #[arg(long, value_enum, default_value_t = NormArg::Euclidean)]
     pub norm: NormArg,
@@ -214,52 +238,6 @@ pub struct RqaArgs {
     pub network: NetworkArgs,
 }
 
-/// The values of a threshold option: one or several (`a,b,c`, `FROM:TO:COUNT`).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Values(pub Vec<f64>);
-
-/// The most values a threshold option takes.
-const MAX_VALUES: usize = 100_000;
-
-/// A threshold option's text as its values: comma-separated numbers and `FROM:TO:COUNT`
-/// ranges (`COUNT >= 2` evenly spaced values from `FROM` to `TO`, both included, each rounded
-/// to 15 significant digits).
-fn parse_values(text: &str) -> Result<Values, String> {
-    let number = |t: &str| {
-        t.trim()
-            .parse::<f64>()
-            .map_err(|_| format!("'{t}' is not a number"))
-    };
-    let mut values = Vec::new();
-    for item in text.split(',') {
-        match item.split(':').collect::<Vec<_>>()[..] {
-            [v] => values.push(number(v)?),
-            [from, to, count] => {
-                let (from, to) = (number(from)?, number(to)?);
-                let count: usize = count
-                    .trim()
-                    .parse()
-                    .ok()
-                    .filter(|&c| (2..=MAX_VALUES).contains(&c))
-                    .ok_or_else(|| {
-                        format!("'{item}': COUNT must be a whole number from 2 to {MAX_VALUES}")
-                    })?;
-                // rounded to 15 significant digits: 0.1:0.2:3 gives 0.15, not 0.15000000000000002
-                let step = (to - from) / (count - 1) as f64;
-                values.extend((0..count).map(|k| {
-                    let v = from + step * k as f64;
-                    format!("{v:.14e}").parse::<f64>().unwrap_or(v)
-                }));
-            }
-            _ => return Err(format!("'{item}': give a number or FROM:TO:COUNT")),
-        }
-        if values.len() > MAX_VALUES {
-            return Err(format!("more than {MAX_VALUES} values"));
-        }
-    }
-    Ok(Values(values))
-}
-
 /// What one run of `rqa` computes.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Mode {
@@ -278,6 +256,8 @@ pub(crate) enum Mode {
     },
     /// The recurrence rate at each threshold.
     RrCurve(Vec<f64>),
+    /// Every measure with `k` nearest neighbours per column, the diagonals counted as given.
+    Neighbours(usize, Diagonals),
     /// Every measure of `of` (auto or cross recurrence) at each of several thresholds.
     Thresholds {
         thresholds: Vec<Threshold>,
@@ -291,7 +271,7 @@ impl Mode {
         match self {
             Mode::Cross(p) | Mode::Joint(p) => Some(p),
             Mode::Windows { of, .. } | Mode::Thresholds { of, .. } => of.second(),
-            Mode::Auto | Mode::RrCurve(_) => None,
+            Mode::Auto | Mode::RrCurve(_) | Mode::Neighbours(..) => None,
         }
     }
 
@@ -301,7 +281,7 @@ impl Mode {
             Mode::Cross(_) => "cross",
             Mode::Joint(_) => "joint",
             Mode::Windows { of, .. } | Mode::Thresholds { of, .. } => of.recurrence(),
-            Mode::Auto | Mode::RrCurve(_) => "auto",
+            Mode::Auto | Mode::RrCurve(_) | Mode::Neighbours(..) => "auto",
         }
     }
 }
@@ -316,6 +296,12 @@ impl RqaArgs {
                 )));
             }
             return Ok(Mode::RrCurve(eps.clone()));
+        }
+        if let Some(k) = self.neighbours {
+            return self.neighbours_mode(k);
+        }
+        if self.diagonals.is_some() {
+            return Err(CliError::usage("--diagonals applies to --neighbours only"));
         }
         let whole = self.whole_mode()?;
         let thresholds = self.thresholds();
@@ -390,6 +376,33 @@ impl RqaArgs {
         }
     }
 
+    /// A fixed amount of nearest neighbours: what does not apply refused by name.
+    fn neighbours_mode(&self, k: usize) -> Result<Mode, CliError> {
+        let refused = [
+            ("--surrogates", self.surrogate.surrogates.is_some()),
+            ("--network", self.network.network),
+            ("--engine dense", matches!(self.engine, EngineArg::Dense)),
+        ];
+        if let Some((flag, _)) = refused.iter().find(|(_, given)| *given) {
+            return Err(CliError::usage(format!(
+                "{flag} does not apply to --neighbours (one matrix-free sweep with a threshold per column)"
+            )));
+        }
+        if k == 0 {
+            return Err(CliError::usage(
+                "--neighbours 0: each column holds at least 1 point",
+            ));
+        }
+        let pyunicorn = matches!(self.profile, ProfileArg::Pyunicorn);
+        let diagonals = match self.diagonals {
+            Some(DiagonalsArg::Both) => Diagonals::BothTriangles,
+            Some(DiagonalsArg::UpperDoubled) => Diagonals::UpperDoubled,
+            None if pyunicorn => Diagonals::UpperDoubled,
+            None => Diagonals::BothTriangles,
+        };
+        Ok(Mode::Neighbours(k, diagonals))
+    }
+
     /// Auto, cross or joint recurrence, as the options ask.
     fn whole_mode(&self) -> Result<Mode, CliError> {
         let stdin = self.series.input.as_os_str() == "-";
@@ -418,6 +431,8 @@ impl RqaArgs {
         let threshold = match (thresholds.first(), curve) {
             (Some(&t), _) => t,
             (None, Some(e)) => Threshold::Fixed(e),
+            // each column's own ε (the output records the neighbours instead)
+            (None, None) if self.neighbours.is_some() => Threshold::Fixed(1.0),
             (None, None) => {
                 return Err(CliError::usage(
                     "give a threshold: --eps, --eps-std, --eps-diameter or --rr (or the thresholds of an --rr-curve)",
@@ -498,31 +513,6 @@ impl RqaArgs {
         };
         Ok(s.embedded(file, bytes, dim, delay)?.1)
     }
-}
-
-/// A threshold outside its rule's range is refused, naming the option.
-fn check_threshold(threshold: Threshold) -> Result<(), CliError> {
-    let (name, value) = match threshold {
-        Threshold::Fixed(e) => ("--eps", e),
-        Threshold::FractionOfStd(f) => ("--eps-std", f),
-        Threshold::FractionOfDiameter(f) => ("--eps-diameter", f),
-        Threshold::RecurrenceRate(r) => ("--rr", r),
-    };
-    let ok = match threshold {
-        Threshold::RecurrenceRate(r) => r > 0.0 && r <= 1.0,
-        _ => value.is_finite() && value > 0.0,
-    };
-    if ok {
-        return Ok(());
-    }
-    Err(CliError::usage(format!(
-        "{name} {value}: must be {}",
-        if name == "--rr" {
-            "in (0, 1]"
-        } else {
-            "finite and > 0"
-        }
-    )))
 }
 
 /// Theiler windows that leave no cell of the matrix are refused, naming the option.

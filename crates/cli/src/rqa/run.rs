@@ -2,9 +2,9 @@
 
 use roadchaos_files::{NetworkResult, OutputId, Outputs, json_text, tau_recurrence_table};
 use roadchaos_rqa::{
-    Analysis, Engine, Points, Progress, Settings, Threshold, cross_rqa, joint_rqa, memory_estimate,
-    recurrence_rates, resolve_epsilon, rqa, skeleton_joint_rqa, skeleton_rqa,
-    surrogate_test_memory, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
+    Analysis, Diagonals, Engine, Points, Progress, Settings, Threshold, cross_rqa, fan_rqa,
+    joint_rqa, memory_estimate, recurrence_rates, resolve_epsilon, rqa, skeleton_joint_rqa,
+    skeleton_rqa, surrogate_test_memory, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
 };
 use serde_json::{Value, json};
 
@@ -61,6 +61,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         (Mode::Windows { len, step, .. }, _) => windows(&job, *len, *step)?,
         (Mode::RrCurve(eps), _) => rr_curve(&job, eps)?,
         (Mode::Thresholds { thresholds, .. }, _) => over_thresholds(&job, thresholds)?,
+        (Mode::Neighbours(k, diagonals), _) => neighbours(&job, *k, *diagonals)?,
     };
     match planned.result {
         Some(id) => outputs.write(id, analysed.body.as_bytes())?,
@@ -73,7 +74,9 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         outputs.write(id, histograms_csv(a).as_bytes())?;
     }
     if let (Some(id), Some(a)) = (planned.rr_tau, &analysed.analysis) {
-        let table = tau_recurrence_table(a, job.mode.recurrence() != "auto");
+        // a matrix that is not symmetric: every diagonal
+        let all = job.mode.recurrence() != "auto" || matches!(job.mode, Mode::Neighbours(..));
+        let table = tau_recurrence_table(a, all);
         outputs.write(id, table.text().as_bytes())?;
     }
     if let (Some(id), Some(figure)) = (planned.plot, &analysed.figure) {
@@ -502,6 +505,36 @@ fn rr_curve(job: &Job, eps: &[f64]) -> Result<Analysed, CliError> {
         Format::Csv => rr_curve_csv(eps, &rr),
     };
     Ok(Analysed::text(body))
+}
+
+/// Every measure with `k` nearest neighbours per column; the JSON's threshold records them.
+fn neighbours(job: &Job, k: usize, diagonals: Diagonals) -> Result<Analysed, CliError> {
+    let progress = Progress::new();
+    let (x, s) = (&job.read.points, &job.settings);
+    let a = with_progress_bar("RQA, nearest neighbours", &progress, || {
+        fan_rqa(x, s.norm, k, &s.conventions, diagonals, &progress)
+    })??;
+    let body = match job.args.format {
+        Format::Json => {
+            let mut v = to_json(&a, s, job.inputs("auto", None));
+            let diagonals = match diagonals {
+                Diagonals::BothTriangles => "both",
+                Diagonals::UpperDoubled => "upper-doubled",
+            };
+            v["settings"]["threshold"] = json!({
+                "kind": "neighbours",
+                "neighbours": k,
+                "diagonals": diagonals,
+                "mean_epsilon": a.epsilon,
+            });
+            json_text(&v)
+        }
+        Format::Csv => to_csv(&a),
+    };
+    Ok(Analysed {
+        analysis: Some(a),
+        ..Analysed::text(body)
+    })
 }
 
 /// Every measure at each of `thresholds`, of auto or cross recurrence, in one sweep.

@@ -17,6 +17,7 @@ mod ride;
 mod rqa_confidence;
 mod rqa_inputs;
 mod rqa_modes;
+mod rqa_neighbours;
 mod rqa_network;
 mod rqa_parts;
 mod rqa_surrogates;

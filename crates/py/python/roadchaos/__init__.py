@@ -60,6 +60,7 @@ __all__ = [
     "joint_rqa",
     "windowed_rqa",
     "rqa_thresholds",
+    "fan_rqa",
     "recurrence_rates",
     "epsilon_for_recurrence_rate",
     "recurrence_matrix",
@@ -270,6 +271,51 @@ def windowed_rqa(x: ArrayLike, window: int, step: int, *, as_frame: bool = False
     _resolve(x, options)
     table = _rs.windowed_rqa(x, window, step, **options)
     return _frame(table) if as_frame else table
+
+
+@_with_doc(series=_SERIES, raises=_RAISES, references=_RQA_REFERENCES)
+def fan_rqa(x: ArrayLike, **options: Any) -> Dict[str, Any]:
+    """Every measure with a fixed amount of nearest neighbours (FAN) instead of one epsilon.
+
+    Column ``j`` of the matrix holds the ``k`` points nearest to ``x_j`` (itself among them):
+    ``R_ij = d(x_i, x_j) <= delta_j`` with ``delta_j`` the distance to its ``k``-th nearest
+    point (``strict``: ``< delta_j`` with the ``(k + 1)``-th, pyunicorn's form), so every
+    column holds ``k`` recurrences where distances do not tie and RR is ``k / N``. The matrix
+    is not symmetric; vertical lines run down the columns (pyunicorn's rows).
+
+    Parameters
+    ----------
+    {series}
+    neighbours : int
+        ``k``, the recurrences per column (``1 <= k < N``), or
+    local_rr : float
+        pyunicorn's ``local_recurrence_rate``: ``k = floor(local_rr * (N - 1))``.
+    diagonals : {{"both", "upper-doubled"}}, optional
+        The diagonal lines of both triangles, or of the upper one counted twice with the LOI
+        left out, as pyunicorn reads every matrix (the default with ``profile="pyunicorn"``).
+    **options
+        ``dim``, ``delay``, ``norm``, ``profile`` and the conventions, ``threads``, as for
+        ``rqa`` (no threshold rule, no ``engine``).
+
+    Returns
+    -------
+    dict
+        What ``rqa`` returns; ``epsilon`` is the mean of the columns' ``delta_j``, ``RR_tau``
+        every diagonal.
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> x = np.sin(0.1 * np.arange(500)) + 0.01 * (np.arange(500) % 7)
+    >>> a = rc.fan_rqa(x, neighbours=10, dim=2, delay=5)
+    >>> a["recurrences"], round(a["RR"], 4)
+    (4950, 0.0202)
+
+    {references}
+    """
+    _resolve(x, options)
+    return _rs.fan_rqa(x, **options)
 
 
 @_with_doc(series=_SERIES, raises=_RAISES, references=_RQA_REFERENCES)

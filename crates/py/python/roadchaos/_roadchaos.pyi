@@ -14,6 +14,7 @@ __all__ = [
     "joint_rqa",
     "windowed_rqa",
     "rqa_thresholds",
+    "fan_rqa",
     "recurrence_rates",
     "epsilon_for_recurrence_rate",
     "recurrence_matrix",
@@ -45,6 +46,7 @@ def windowed_rqa(
     x: npt.ArrayLike, window: int, step: int, **options: Any
 ) -> dict[str, np.ndarray]: ...
 def rqa_thresholds(x: npt.ArrayLike, **options: Any) -> dict[str, np.ndarray]: ...
+def fan_rqa(x: npt.ArrayLike, **options: Any) -> dict[str, Any]: ...
 def recurrence_rates(
     x: npt.ArrayLike, eps: Sequence[float], **options: Any
 ) -> npt.NDArray[np.float64]: ...

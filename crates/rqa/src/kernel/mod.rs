@@ -9,14 +9,17 @@
 //! - `v4`: the square kernel with explicit AVX-512 vectors and mask registers (x86-64 only),
 //!   chosen at run time where the CPU has them.
 //! - `source`: the [`Source`] trait (auto, cross and joint recurrence) and [`with_source`].
+//! - `local`: a threshold per column (the fixed amount of nearest neighbours).
 
 mod balls;
+mod local;
 mod loops;
 mod norms;
 mod source;
 #[cfg(target_arch = "x86_64")]
 mod v4;
 
+pub(crate) use local::{kth_neighbour_distances, with_thresholds_per_column};
 #[cfg(feature = "surrogates")]
 pub(crate) use norms::RecurrenceTest;
 #[cfg(feature = "surrogates")]

@@ -28,6 +28,12 @@ pub(crate) trait Source: Sync {
     fn layers(&self) -> usize {
         1
     }
+    /// Whether the diagonal lines are counted on the upper triangle only and doubled (as
+    /// pyunicorn reads a matrix that is not symmetric); the recurrences of every diagonal
+    /// are counted all the same.
+    fn upper_diagonals_only(&self) -> bool {
+        false
+    }
     /// [`Source::square`] of every layer, `out[l]` for layer `l` (`out.len() == layers()`).
     fn squares(&self, i0: usize, j0: usize, rows: usize, cols: usize, out: &mut [[u64; 64]]) {
         self.square(i0, j0, rows, cols, &mut out[0]);

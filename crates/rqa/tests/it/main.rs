@@ -7,6 +7,7 @@ mod confidence;
 mod embedding;
 mod invariants;
 mod naive;
+mod neighbours;
 mod network;
 mod partial;
 mod passes;

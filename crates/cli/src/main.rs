@@ -77,7 +77,8 @@ enum Command {
     /// many thresholds from one pass over the pairs; several thresholds (--eps 0.1,0.2 or
     /// --eps 0.05:0.5:16, as for --eps-std, --eps-diameter, --rr) every measure at each from
     /// one sweep, a row each; --neighbours K a fixed amount of nearest neighbours instead of
-    /// one ε (each column the K points nearest to its own). --surrogates N tests every measure against
+    /// one ε (each column the K points nearest to its own), --adaptive-neighbours K the adaptive
+    /// neighbourhood size. --surrogates N tests every measure against
     /// N surrogates (--surrogate-kind iaaft, aaft, phase, shuffle, block-shuffle or twin; --seed):
     /// the surrogates' mean, std and quantiles, rank p-values (k + 1)/(N + 1) and the z-score.
     ///

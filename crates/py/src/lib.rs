@@ -5,7 +5,7 @@
 //! - [`analysis`] holds `rqa`, `cross_rqa`, `joint_rqa`, `windowed_rqa`, `recurrence_rates`,
 //!   `epsilon_for_recurrence_rate`, `recurrence_matrix`;
 //! - [`thresholds`] holds `rqa_thresholds` (every measure at many ε in one sweep),
-//!   [`neighbours`] `fan_rqa` (a fixed amount of nearest neighbours);
+//!   [`neighbours`] `fan_rqa` and `adaptive_rqa` (thresholds by neighbours);
 //! - [`parts`] holds `rqa_part` and `merge_rqa_parts` (split runs);
 //! - [`significance`] holds `surrogate_test`, [`embedding`] `embedding`, [`network`]
 //!   `recurrence_network`, [`invariants`] `invariants`;
@@ -51,6 +51,7 @@ fn _roadchaos(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analysis::windowed_rqa, m)?)?;
     m.add_function(wrap_pyfunction!(thresholds::rqa_thresholds, m)?)?;
     m.add_function(wrap_pyfunction!(neighbours::fan_rqa, m)?)?;
+    m.add_function(wrap_pyfunction!(neighbours::adaptive_rqa, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::recurrence_rates, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::epsilon_for_recurrence_rate, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::recurrence_matrix, m)?)?;

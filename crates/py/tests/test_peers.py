@@ -102,6 +102,14 @@ def test_fan_equals_pyunicorn_stored_values():
         both = rc.fan_rqa(x, local_rr=case["local_rr"], dim=case["dim"], delay=case["delay"],
                           profile="pyunicorn", diagonals="both")
         assert both["RR"] == ours["RR"] and both["LAM"] == ours["LAM"]
+    # the adaptive neighbourhood size (pyunicorn's adaptive_neighborhood_size)
+    for case in stored["adaptive"]:
+        x = data[case["series"]]
+        ours = rc.adaptive_rqa(x, neighbours=case["neighbours"], dim=case["dim"],
+                               delay=case["delay"], profile="pyunicorn")
+        for k, v in case["pyunicorn"].items():
+            assert ours[k] == pytest.approx(v, rel=1e-9, abs=1e-14), (case["series"], k)
+        assert ours["RR_tau"]["recurrences"][ours["rows"] - 1] == 0  # the LOI: no recurrence
 
 
 def test_fan_equals_pyunicorn_live(rossler):

@@ -328,3 +328,28 @@ def test_threshold_grid_refusals(rossler):
         rc.rqa_thresholds(x, eps=[0.1], dim=3, delay=6, engine="dense")
     with pytest.raises(MemoryError, match="max_bytes"):
         rc.rqa_thresholds(x, eps=[0.1, 0.2], dim=3, delay=6, max_bytes=1000)
+
+
+def test_neighbour_rules_and_their_refusals(rossler):
+    # exactly k recurrences per column with a fixed amount of nearest neighbours; pyunicorn's
+    # local_rr is k = floor(f (N - 1)); the adaptive size links each point to >= k others
+    x = rossler[:400]
+    a = rc.fan_rqa(x, neighbours=12, dim=3, delay=6)
+    n = a["rows"]
+    assert a["recurrences"] == 12 * n and a["RR"] == 12 / n
+    b = rc.fan_rqa(x, local_rr=12.5 / (n - 1), dim=3, delay=6)
+    assert b["recurrences"] == a["recurrences"] and b["DET"] == a["DET"]
+    c = rc.adaptive_rqa(x, neighbours=12, dim=3, delay=6)
+    assert c["recurrences"] >= 12 * n and c["recurrences"] % 2 == 0
+    with pytest.raises(ValueError, match="give one"):
+        rc.fan_rqa(x, neighbours=3, local_rr=0.1, dim=3, delay=6)
+    with pytest.raises(ValueError, match=r"\(0, 1\)"):
+        rc.fan_rqa(x, local_rr=1.5, dim=3, delay=6)
+    with pytest.raises(ValueError, match="need 1 <= k"):
+        rc.adaptive_rqa(x, neighbours=n, dim=3, delay=6)
+    with pytest.raises(TypeError, match="'local_rr'"):
+        rc.adaptive_rqa(x, local_rr=0.1, dim=3, delay=6)
+    with pytest.raises(TypeError, match="'eps'"):
+        rc.fan_rqa(x, neighbours=3, eps=0.1, dim=3, delay=6)
+    with pytest.raises(ValueError, match="diagonals"):
+        rc.fan_rqa(x, neighbours=3, dim=3, delay=6, diagonals="lower")

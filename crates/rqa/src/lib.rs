@@ -18,7 +18,8 @@
 //!   2019).
 //! - Thresholds by neighbours: [`fan_rqa`], each column the `k` nearest points of its own
 //!   (a fixed amount of nearest neighbours; not symmetric, its [`Diagonals`] counted as
-//!   pyunicorn does or on both triangles).
+//!   pyunicorn does or on both triangles), and [`adaptive_rqa`] (the adaptive neighbourhood
+//!   size: `k` rounds of symmetric links to each point's nearest point not linked yet).
 //! - Many thresholds: [`rqa_thresholds`] and [`cross_rqa_thresholds`], every measure at each
 //!   ε from one sweep over the pairs (each distance computed once), bit for bit the separate
 //!   runs.
@@ -126,7 +127,7 @@ pub use invariants::{Embedded, InvariantSettings, Invariants, KantzRadius, invar
 pub use lines::Histograms;
 pub use measures::{Measures, trend};
 pub use merge::{PartMerger, merge_partials};
-pub use neighbours::{Diagonals, fan_rqa};
+pub use neighbours::{Diagonals, adaptive_memory_estimate, adaptive_rqa, fan_rqa};
 pub use partial::{ColumnSegment, Partial, Segment, part_columns, partial_cross_rqa, partial_rqa};
 pub use points::{MAX_POINTS, Points};
 pub use recurrence_network::{

@@ -1,9 +1,13 @@
 //! Thresholds by neighbours: a fixed amount of nearest neighbours (FAN; pyunicorn's
 //! `local_recurrence_rate`, the CRP Toolbox's `fan`, RecurrenceAnalysis.jl's
-//! `LocalRecurrenceRate`), each column of the matrix its point's `k` nearest points.
+//! `LocalRecurrenceRate`), each column of the matrix its point's `k` nearest points, and the
+//! adaptive neighbourhood size (pyunicorn's `adaptive_neighborhood_size`), `k` rounds of
+//! symmetric links to each point's nearest point not linked yet.
 
 use crate::analysis::{check_conventions, from_statistics};
-use crate::kernel::{kth_neighbour_distances, with_thresholds_per_column};
+use crate::kernel::{
+    Linked, kth_neighbour_distances, nearest_neighbours, with_thresholds_per_column,
+};
 use crate::statistics::by_squares;
 use crate::{Analysis, Comparison, Conventions, Norm, Points, RqaError};
 use roadchaos_parallel::Progress;
@@ -39,8 +43,8 @@ pub enum Diagonals {
 /// let p = Points::delay_embedding(&x, 2, 5).unwrap();
 /// let conv = Profile::Paper.conventions();
 /// let a = fan_rqa(&p, Norm::Euclidean, 10, &conv, Diagonals::BothTriangles, &Progress::new()).unwrap();
-/// assert_eq!(a.recurrences, 10 * 495);
-/// assert!(a.measures.det > 0.9);
+/// // ten recurrences in each of the 495 columns
+/// assert_eq!((a.recurrences, a.measures.rr), (10 * 495, 10.0 / 495.0));
 /// ```
 ///
 /// `progress` counts the pairs of both passes; [`Progress::cancel`] stops the run with
@@ -71,4 +75,102 @@ pub fn fan_rqa(
     let (histograms, counts) = layers.pop().expect("one layer");
     let mean = deltas.iter().sum::<f64>() / n as f64;
     Ok(from_statistics(histograms, counts, mean, conventions))
+}
+
+/// RQA with the adaptive neighbourhood size (Xu, Zhang, Small & Judd 2008, as pyunicorn's
+/// `adaptive_neighborhood_size` builds it): in each of `k` rounds every point, in order, is
+/// linked both ways to its nearest point it is not linked to yet (its `r`-th nearest on in
+/// round `r`, the first `r` being linked already). So each point is linked to at least its `k`
+/// nearest points, the matrix is symmetric, and the LOI is not recurrent. Swept whole like
+/// [`fan_rqa`] (with [`Diagonals::UpperDoubled`], pyunicorn's reading, the same lines as both
+/// triangles but for the LOI). `epsilon` in the result is the mean distance to the `k`-th
+/// nearest point.
+///
+/// Memory: each point's nearest points in order, `4 k` at first (deeper where a round needs
+/// them), and its links: [`adaptive_memory_estimate`].
+///
+/// ```
+/// use roadchaos_rqa::{Diagonals, Norm, Points, Profile, Progress, adaptive_rqa};
+/// let x: Vec<f64> = (0..400).map(|i| (0.1 * i as f64).sin() + 0.01 * (i % 7) as f64).collect();
+/// let p = Points::delay_embedding(&x, 2, 5).unwrap();
+/// let conv = Profile::Pyunicorn.conventions();
+/// let a = adaptive_rqa(&p, Norm::Euclidean, 5, &conv, Diagonals::UpperDoubled, &Progress::new()).unwrap();
+/// assert!(a.recurrences >= 5 * 395 && a.recurrences % 2 == 0);
+/// ```
+///
+/// `progress` counts the pairs of both passes; [`Progress::cancel`] stops the run with
+/// [`RqaError::Cancelled`].
+pub fn adaptive_rqa(
+    x: &Points,
+    norm: Norm,
+    k: usize,
+    conventions: &Conventions,
+    diagonals: Diagonals,
+    progress: &Progress,
+) -> Result<Analysis, RqaError> {
+    check_conventions(conventions)?;
+    let n = x.len();
+    if k == 0 || k >= n {
+        return Err(RqaError::BadNeighbours { k, n });
+    }
+    let (links, mean) = adaptive_links(x, norm, k, progress);
+    progress.unless_cancelled((), RqaError::Cancelled)?;
+    let src = Linked {
+        rows: &links,
+        upper: diagonals == Diagonals::UpperDoubled,
+    };
+    let mut layers = by_squares(&src, conventions, progress);
+    progress.unless_cancelled((), RqaError::Cancelled)?;
+    let (histograms, counts) = layers.pop().expect("one layer");
+    Ok(from_statistics(histograms, counts, mean, conventions))
+}
+
+/// Bytes [`adaptive_rqa`] needs for `n` points and `k` neighbours (besides the sweep's `O(N)`):
+/// each point's `4 k` nearest points and about `2 k` links, 4 bytes each.
+pub fn adaptive_memory_estimate(n: usize, k: usize) -> u64 {
+    (n as u64) * (6 * k as u64 + 8) * 4
+}
+
+/// The links of the adaptive neighbourhood size, each point's sorted, and the mean distance
+/// to the `k`-th nearest point.
+fn adaptive_links(x: &Points, norm: Norm, k: usize, progress: &Progress) -> (Vec<Vec<u32>>, f64) {
+    let n = x.len();
+    progress.add_total((n as u64) * (n as u64));
+    let depth = (4 * k).min(n - 1);
+    let mut nearest: Vec<(Vec<u32>, f64)> = roadchaos_parallel::map_init(
+        n,
+        || (),
+        |_, j| {
+            if progress.is_cancelled() {
+                return (Vec::new(), 0.0);
+            }
+            progress.advance(n as u64);
+            nearest_neighbours(x, norm, j, (depth, k))
+        },
+    );
+    let kth = nearest.iter().map(|(_, d)| d).sum::<f64>() / n as f64;
+    let mut links: Vec<Vec<u32>> = vec![Vec::new(); n];
+    for round in 0..k {
+        if progress.is_cancelled() {
+            break;
+        }
+        for l in 0..n {
+            let mut at = round;
+            while at < n - 1 {
+                if at >= nearest[l].0.len() {
+                    let deeper = (2 * nearest[l].0.len()).clamp(at + 1, n - 1);
+                    nearest[l] = nearest_neighbours(x, norm, l, (deeper, k));
+                }
+                let m = nearest[l].0[at];
+                if let Err(slot) = links[l].binary_search(&m) {
+                    links[l].insert(slot, m);
+                    let back = links[m as usize].binary_search(&(l as u32)).unwrap_err();
+                    links[m as usize].insert(back, l as u32);
+                    break;
+                }
+                at += 1;
+            }
+        }
+    }
+    (links, kth)
 }

@@ -91,7 +91,14 @@ pub struct RqaArgs {
     #[arg(long, group = "threshold", value_name = "K",
           conflicts_with_all = ["cross", "joint", "window", "tile", "resolve_epsilon", "skeleton", "plot", "histograms"])]
     pub neighbours: Option<usize>,
-    /// With --neighbours: the diagonal lines of both triangles, or of the upper one counted
+    /// Instead of one ε, the adaptive neighbourhood size (Xu et al. 2008, as pyunicorn's
+    /// adaptive_neighborhood_size): in each of K rounds every point, in order, is linked both
+    /// ways to its nearest point it is not linked to yet, so each point gets at least its K
+    /// nearest points; the matrix is symmetric, its LOI not recurrent. Auto recurrence.
+    #[arg(long, group = "threshold", value_name = "K",
+          conflicts_with_all = ["cross", "joint", "window", "tile", "resolve_epsilon", "skeleton", "plot", "histograms"])]
+    pub adaptive_neighbours: Option<usize>,
+    /// With --neighbours or --adaptive-neighbours: the diagonal lines of both triangles, or of the upper one counted
     /// twice with the LOI left out, as pyunicorn reads every matrix (default: upper-doubled
     /// with --profile pyunicorn, else both).
     #[arg(long, value_enum)]
@@ -256,8 +263,13 @@ pub(crate) enum Mode {
     },
     /// The recurrence rate at each threshold.
     RrCurve(Vec<f64>),
-    /// Every measure with `k` nearest neighbours per column, the diagonals counted as given.
-    Neighbours(usize, Diagonals),
+    /// Every measure with `k` nearest neighbours per column (`adaptive`: the adaptive
+    /// neighbourhood size `k`), the diagonals counted as given.
+    Neighbours {
+        k: usize,
+        adaptive: bool,
+        diagonals: Diagonals,
+    },
     /// Every measure of `of` (auto or cross recurrence) at each of several thresholds.
     Thresholds {
         thresholds: Vec<Threshold>,
@@ -271,7 +283,7 @@ impl Mode {
         match self {
             Mode::Cross(p) | Mode::Joint(p) => Some(p),
             Mode::Windows { of, .. } | Mode::Thresholds { of, .. } => of.second(),
-            Mode::Auto | Mode::RrCurve(_) | Mode::Neighbours(..) => None,
+            Mode::Auto | Mode::RrCurve(_) | Mode::Neighbours { .. } => None,
         }
     }
 
@@ -281,7 +293,7 @@ impl Mode {
             Mode::Cross(_) => "cross",
             Mode::Joint(_) => "joint",
             Mode::Windows { of, .. } | Mode::Thresholds { of, .. } => of.recurrence(),
-            Mode::Auto | Mode::RrCurve(_) | Mode::Neighbours(..) => "auto",
+            Mode::Auto | Mode::RrCurve(_) | Mode::Neighbours { .. } => "auto",
         }
     }
 }
@@ -298,7 +310,10 @@ impl RqaArgs {
             return Ok(Mode::RrCurve(eps.clone()));
         }
         if let Some(k) = self.neighbours {
-            return self.neighbours_mode(k);
+            return self.neighbours_mode(k, false);
+        }
+        if let Some(k) = self.adaptive_neighbours {
+            return self.neighbours_mode(k, true);
         }
         if self.diagonals.is_some() {
             return Err(CliError::usage("--diagonals applies to --neighbours only"));
@@ -376,8 +391,13 @@ impl RqaArgs {
         }
     }
 
-    /// A fixed amount of nearest neighbours: what does not apply refused by name.
-    fn neighbours_mode(&self, k: usize) -> Result<Mode, CliError> {
+    /// A fixed amount of nearest neighbours (`adaptive`: the adaptive neighbourhood size): what
+    /// does not apply refused by name.
+    fn neighbours_mode(&self, k: usize, adaptive: bool) -> Result<Mode, CliError> {
+        let rule = match adaptive {
+            true => "--adaptive-neighbours",
+            false => "--neighbours",
+        };
         let refused = [
             ("--surrogates", self.surrogate.surrogates.is_some()),
             ("--network", self.network.network),
@@ -385,13 +405,13 @@ impl RqaArgs {
         ];
         if let Some((flag, _)) = refused.iter().find(|(_, given)| *given) {
             return Err(CliError::usage(format!(
-                "{flag} does not apply to --neighbours (one matrix-free sweep with a threshold per column)"
+                "{flag} does not apply to {rule} (one matrix-free sweep of a matrix by neighbours)"
             )));
         }
         if k == 0 {
-            return Err(CliError::usage(
-                "--neighbours 0: each column holds at least 1 point",
-            ));
+            return Err(CliError::usage(format!(
+                "{rule} 0: each point needs at least 1 neighbour"
+            )));
         }
         let pyunicorn = matches!(self.profile, ProfileArg::Pyunicorn);
         let diagonals = match self.diagonals {
@@ -400,7 +420,11 @@ impl RqaArgs {
             None if pyunicorn => Diagonals::UpperDoubled,
             None => Diagonals::BothTriangles,
         };
-        Ok(Mode::Neighbours(k, diagonals))
+        Ok(Mode::Neighbours {
+            k,
+            adaptive,
+            diagonals,
+        })
     }
 
     /// Auto, cross or joint recurrence, as the options ask.
@@ -432,7 +456,9 @@ impl RqaArgs {
             (Some(&t), _) => t,
             (None, Some(e)) => Threshold::Fixed(e),
             // each column's own ε (the output records the neighbours instead)
-            (None, None) if self.neighbours.is_some() => Threshold::Fixed(1.0),
+            (None, None) if self.neighbours.or(self.adaptive_neighbours).is_some() => {
+                Threshold::Fixed(1.0)
+            }
             (None, None) => {
                 return Err(CliError::usage(
                     "give a threshold: --eps, --eps-std, --eps-diameter or --rr (or the thresholds of an --rr-curve)",

@@ -2,9 +2,10 @@
 
 use roadchaos_files::{NetworkResult, OutputId, Outputs, json_text, tau_recurrence_table};
 use roadchaos_rqa::{
-    Analysis, Diagonals, Engine, Points, Progress, Settings, Threshold, cross_rqa, fan_rqa,
-    joint_rqa, memory_estimate, recurrence_rates, resolve_epsilon, rqa, skeleton_joint_rqa,
-    skeleton_rqa, surrogate_test_memory, windowed_cross_rqa, windowed_joint_rqa, windowed_rqa,
+    Analysis, Diagonals, Engine, Points, Progress, Settings, Threshold, adaptive_rqa, cross_rqa,
+    fan_rqa, joint_rqa, memory_estimate, recurrence_rates, resolve_epsilon, rqa,
+    skeleton_joint_rqa, skeleton_rqa, surrogate_test_memory, windowed_cross_rqa,
+    windowed_joint_rqa, windowed_rqa,
 };
 use serde_json::{Value, json};
 
@@ -61,7 +62,14 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
         (Mode::Windows { len, step, .. }, _) => windows(&job, *len, *step)?,
         (Mode::RrCurve(eps), _) => rr_curve(&job, eps)?,
         (Mode::Thresholds { thresholds, .. }, _) => over_thresholds(&job, thresholds)?,
-        (Mode::Neighbours(k, diagonals), _) => neighbours(&job, *k, *diagonals)?,
+        (
+            Mode::Neighbours {
+                k,
+                adaptive,
+                diagonals,
+            },
+            _,
+        ) => neighbours(&job, *k, *adaptive, *diagonals)?,
     };
     match planned.result {
         Some(id) => outputs.write(id, analysed.body.as_bytes())?,
@@ -75,7 +83,7 @@ pub fn run(args: &RqaArgs) -> Result<(), CliError> {
     }
     if let (Some(id), Some(a)) = (planned.rr_tau, &analysed.analysis) {
         // a matrix that is not symmetric: every diagonal
-        let all = job.mode.recurrence() != "auto" || matches!(job.mode, Mode::Neighbours(..));
+        let all = job.mode.recurrence() != "auto" || matches!(job.mode, Mode::Neighbours { .. });
         let table = tau_recurrence_table(a, all);
         outputs.write(id, table.text().as_bytes())?;
     }
@@ -201,6 +209,13 @@ fn check_size(
         // the skeleton: the matrix and its skeleton, and the lines (counted, then refused
         // beyond what the limit leaves)
         None if args.skeleton => 2 * memory_estimate(rows.max(columns), engine),
+        None if let Mode::Neighbours {
+            k, adaptive: true, ..
+        } = mode =>
+        {
+            advice.push("fewer --adaptive-neighbours");
+            memory_estimate(n, engine) + roadchaos_rqa::adaptive_memory_estimate(n, *k)
+        }
         None if let Mode::Thresholds { thresholds, .. } = mode => {
             advice.push("fewer thresholds");
             super::thresholds::memory(rows, columns, thresholds.len())
@@ -507,12 +522,19 @@ fn rr_curve(job: &Job, eps: &[f64]) -> Result<Analysed, CliError> {
     Ok(Analysed::text(body))
 }
 
-/// Every measure with `k` nearest neighbours per column; the JSON's threshold records them.
-fn neighbours(job: &Job, k: usize, diagonals: Diagonals) -> Result<Analysed, CliError> {
+/// Every measure with `k` nearest neighbours per column (`adaptive`: the adaptive
+/// neighbourhood size `k`); the JSON's threshold records the rule.
+fn neighbours(
+    job: &Job,
+    k: usize,
+    adaptive: bool,
+    diagonals: Diagonals,
+) -> Result<Analysed, CliError> {
     let progress = Progress::new();
     let (x, s) = (&job.read.points, &job.settings);
-    let a = with_progress_bar("RQA, nearest neighbours", &progress, || {
-        fan_rqa(x, s.norm, k, &s.conventions, diagonals, &progress)
+    let a = with_progress_bar("RQA, nearest neighbours", &progress, || match adaptive {
+        true => adaptive_rqa(x, s.norm, k, &s.conventions, diagonals, &progress),
+        false => fan_rqa(x, s.norm, k, &s.conventions, diagonals, &progress),
     })??;
     let body = match job.args.format {
         Format::Json => {
@@ -522,7 +544,7 @@ fn neighbours(job: &Job, k: usize, diagonals: Diagonals) -> Result<Analysed, Cli
                 Diagonals::UpperDoubled => "upper-doubled",
             };
             v["settings"]["threshold"] = json!({
-                "kind": "neighbours",
+                "kind": if adaptive { "adaptive-neighbours" } else { "neighbours" },
                 "neighbours": k,
                 "diagonals": diagonals,
                 "mean_epsilon": a.epsilon,

@@ -1,4 +1,5 @@
-//! `roadchaos rqa --neighbours K`: the library's `fan_rqa` on the same points, bit for bit (the
+//! `roadchaos rqa --neighbours K` and `--adaptive-neighbours K`: the library's `fan_rqa` and
+//! `adaptive_rqa` on the same points, bit for bit (the
 //! CSV's numbers read back), pyunicorn's reading of the diagonals by default with its profile,
 //! the JSON's record of the rule, and the refusals.
 
@@ -105,6 +106,45 @@ fn neighbours_are_the_library_s() {
         (Some("neighbours"), Some(25))
     );
     assert_eq!(t["diagonals"], "both");
+    // the adaptive neighbourhood size
+    let mut args = vec![
+        "rqa",
+        s(&input),
+        "--column",
+        "1",
+        "--dim",
+        "2",
+        "--delay",
+        "3",
+    ];
+    args.extend([
+        "--adaptive-neighbours",
+        "6",
+        "--profile",
+        "pyunicorn",
+        "--format",
+        "csv",
+    ]);
+    let csv = ok(&run(&args));
+    let row: Vec<f64> = csv
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let c = Profile::Pyunicorn.conventions();
+    let a = roadchaos_rqa::adaptive_rqa(
+        &p,
+        roadchaos_rqa::Norm::Euclidean,
+        6,
+        &c,
+        Diagonals::UpperDoubled,
+        &Progress::new(),
+    )
+    .unwrap();
+    assert_eq!(row[1..], a.measures.values()[..Measures::NAMES.len()]);
+    assert!(a.recurrences >= 6 * p.len() as u64);
 }
 
 #[test]

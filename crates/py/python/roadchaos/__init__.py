@@ -61,6 +61,7 @@ __all__ = [
     "windowed_rqa",
     "rqa_thresholds",
     "fan_rqa",
+    "adaptive_rqa",
     "recurrence_rates",
     "epsilon_for_recurrence_rate",
     "recurrence_matrix",
@@ -316,6 +317,45 @@ def fan_rqa(x: ArrayLike, **options: Any) -> Dict[str, Any]:
     """
     _resolve(x, options)
     return _rs.fan_rqa(x, **options)
+
+
+@_with_doc(series=_SERIES, raises=_RAISES, references=_RQA_REFERENCES)
+def adaptive_rqa(x: ArrayLike, **options: Any) -> Dict[str, Any]:
+    """Every measure with the adaptive neighbourhood size (Xu et al. 2008, as pyunicorn).
+
+    In each of ``k`` rounds every point, in order, is linked both ways to its nearest point
+    it is not linked to yet: each point gets at least its ``k`` nearest points, the matrix is
+    symmetric and the LOI is not recurrent (pyunicorn's ``adaptive_neighborhood_size``).
+
+    Parameters
+    ----------
+    {series}
+    neighbours : int
+        ``k``, the rounds (``1 <= k < N``).
+    diagonals : {{"both", "upper-doubled"}}, optional
+        As for ``fan_rqa`` (the same lines but for the LOI: the matrix is symmetric).
+    **options
+        ``dim``, ``delay``, ``norm``, ``profile`` and the conventions, ``threads``, as for
+        ``rqa`` (no threshold rule, no ``engine``).
+
+    Returns
+    -------
+    dict
+        What ``rqa`` returns; ``epsilon`` is the mean distance to the ``k``-th nearest point.
+
+    {raises}
+    Examples
+    --------
+    >>> import numpy as np, roadchaos as rc
+    >>> x = np.sin(0.1 * np.arange(400)) + 0.01 * (np.arange(400) % 7)
+    >>> a = rc.adaptive_rqa(x, neighbours=5, dim=2, delay=5, profile="pyunicorn")
+    >>> a["recurrences"] >= 5 * 395, a["recurrences"] % 2
+    (True, 0)
+
+    {references}
+    """
+    _resolve(x, options)
+    return _rs.adaptive_rqa(x, **options)
 
 
 @_with_doc(series=_SERIES, raises=_RAISES, references=_RQA_REFERENCES)

@@ -108,3 +108,39 @@ fn kth<N: NormKernel>(x: &Points, k: usize, progress: &Progress) -> Vec<f64> {
         *all.select_nth_unstable_by(k - 1, f64::total_cmp).1
     })
 }
+
+/// The `depth` nearest points of point `j` (itself left out), nearest first, ties by index,
+/// and the distance to the `rank`-th of them (`1 <= rank <= depth`): by selection among all
+/// `N` distances, as the engines compute them.
+pub(crate) fn nearest_neighbours(
+    x: &Points,
+    norm: Norm,
+    j: usize,
+    (depth, rank): (usize, usize),
+) -> (Vec<u32>, f64) {
+    with_norm_kernel!(norm, K => nearest::<K>(x, j, depth, rank))
+}
+
+fn nearest<N: NormKernel>(x: &Points, j: usize, depth: usize, rank: usize) -> (Vec<u32>, f64) {
+    let (n, dims) = (x.len(), x.dims());
+    let a: Vec<f64> = (0..dims).map(|d| x.coord(d)[j]).collect();
+    let mut b = vec![0.0f64; dims];
+    let mut all: Vec<(f64, u32)> = (0..n)
+        .filter(|&i| i != j)
+        .map(|i| {
+            for (d, v) in b.iter_mut().enumerate() {
+                *v = x.coord(d)[i];
+            }
+            (distance::<N>(&b, &a), i as u32)
+        })
+        .collect();
+    let order = |p: &(f64, u32), q: &(f64, u32)| p.0.total_cmp(&q.0).then(p.1.cmp(&q.1));
+    let take = depth.min(all.len());
+    if take < all.len() {
+        all.select_nth_unstable_by(take, order);
+        all.truncate(take);
+    }
+    all.sort_unstable_by(order);
+    let at = all.get(rank.max(1) - 1).map_or(0.0, |p| p.0);
+    (all.into_iter().map(|(_, i)| i).collect(), at)
+}

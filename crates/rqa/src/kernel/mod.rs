@@ -9,9 +9,11 @@
 //! - `v4`: the square kernel with explicit AVX-512 vectors and mask registers (x86-64 only),
 //!   chosen at run time where the CPU has them.
 //! - `source`: the [`Source`] trait (auto, cross and joint recurrence) and [`with_source`].
-//! - `local`: a threshold per column (the fixed amount of nearest neighbours).
+//! - `local`: a threshold per column (the fixed amount of nearest neighbours), the nearest
+//!   neighbours of every point; `linked`: a matrix given by its recurrent pairs.
 
 mod balls;
+mod linked;
 mod local;
 mod loops;
 mod norms;
@@ -19,7 +21,8 @@ mod source;
 #[cfg(target_arch = "x86_64")]
 mod v4;
 
-pub(crate) use local::{kth_neighbour_distances, with_thresholds_per_column};
+pub(crate) use linked::Linked;
+pub(crate) use local::{kth_neighbour_distances, nearest_neighbours, with_thresholds_per_column};
 #[cfg(feature = "surrogates")]
 pub(crate) use norms::RecurrenceTest;
 #[cfg(feature = "surrogates")]

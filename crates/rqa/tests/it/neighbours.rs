@@ -167,3 +167,106 @@ fn bad_neighbour_counts_are_refused() {
         .is_ok()
     );
 }
+
+/// The adaptive neighbourhood size by its definition: the full distance matrix, each point's
+/// others sorted (ties by index), `k` rounds of linking each point in order to its nearest
+/// point not linked yet, the lines counted cell by cell.
+fn adaptive_by_definition(p: &Points, k: usize, c: &Conventions) -> (u64, Vec<u64>, Vec<u64>) {
+    let n = p.len();
+    let pts: Vec<Vec<f64>> = (0..n).map(|i| p.point(i)).collect();
+    let order: Vec<Vec<usize>> = (0..n)
+        .map(|l| {
+            let mut o: Vec<usize> = (0..n).filter(|&i| i != l).collect();
+            o.sort_by(|&a, &b| {
+                let (da, db) = (
+                    dist(&pts[a], &pts[l], Norm::Euclidean),
+                    dist(&pts[b], &pts[l], Norm::Euclidean),
+                );
+                da.total_cmp(&db).then(a.cmp(&b))
+            });
+            o
+        })
+        .collect();
+    let mut m = vec![vec![false; n]; n];
+    for round in 0..k {
+        for l in 0..n {
+            if let Some(&j) = order[l][round..].iter().find(|&&j| !m[l][j]) {
+                m[l][j] = true;
+                m[j][l] = true;
+            }
+        }
+    }
+    let recurrences = m.iter().flatten().filter(|&&b| b).count() as u64;
+    let mut diag = vec![0u64; n + 1];
+    for kk in -(n as isize - 1)..n as isize {
+        if kk.unsigned_abs() < c.theiler_diagonal {
+            continue;
+        }
+        let cells: Vec<bool> = (0..n)
+            .filter_map(|i| {
+                let j = i as isize + kk;
+                (j >= 0 && (j as usize) < n).then(|| m[i][j as usize])
+            })
+            .collect();
+        runs(&cells, &mut diag, None);
+    }
+    let mut vert = vec![0u64; n + 1];
+    for j in 0..n {
+        let col: Vec<bool> = (0..n)
+            .map(|i| m[i][j] && i.abs_diff(j) >= c.theiler_vertical)
+            .collect();
+        runs(&col, &mut vert, None);
+    }
+    (recurrences, diag, vert)
+}
+
+#[test]
+fn the_adaptive_neighbourhood_is_its_definition() {
+    let p = Points::delay_embedding(&lorenz_x(500), 3, 2).unwrap();
+    for profile in [Profile::Pyunicorn, Profile::Paper] {
+        let c = profile.conventions();
+        for k in [1, 4, 15] {
+            let a = roadchaos_rqa::adaptive_rqa(
+                &p,
+                Norm::Euclidean,
+                k,
+                &c,
+                Diagonals::BothTriangles,
+                &Progress::new(),
+            )
+            .unwrap();
+            let (rec, diag, vert) = adaptive_by_definition(&p, k, &c);
+            assert_eq!(a.recurrences, rec, "{profile:?} k = {k}");
+            assert_eq!(a.histograms.diagonal, diag, "{profile:?} k = {k}");
+            assert_eq!(a.histograms.vertical, vert, "{profile:?} k = {k}");
+            // each point linked to at least k others, symmetric, no LOI
+            assert!(rec >= (k * p.len()) as u64 && rec % 2 == 0);
+            let upper = roadchaos_rqa::adaptive_rqa(
+                &p,
+                Norm::Euclidean,
+                k,
+                &c,
+                Diagonals::UpperDoubled,
+                &Progress::new(),
+            )
+            .unwrap();
+            if c.theiler_diagonal >= 1 {
+                assert_eq!(
+                    upper.histograms.diagonal, a.histograms.diagonal,
+                    "symmetric"
+                );
+            }
+        }
+    }
+    assert!(matches!(
+        roadchaos_rqa::adaptive_rqa(
+            &p,
+            Norm::Euclidean,
+            p.len(),
+            &Profile::Paper.conventions(),
+            Diagonals::BothTriangles,
+            &Progress::new()
+        ),
+        Err(RqaError::BadNeighbours { .. })
+    ));
+}

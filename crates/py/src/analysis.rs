@@ -18,7 +18,7 @@ use crate::run::{Failure, bad, interruptible};
 use crate::tables::table;
 
 /// The measures that are counts (longest lines, NMPRT): Python ints, the rest floats.
-pub(crate) const COUNTS: [&str; 4] = ["Lmax", "Vmax", "NMPRT", "Wmax"];
+const COUNTS: [&str; 4] = ["Lmax", "Vmax", "NMPRT", "Wmax"];
 
 /// The options every analysis reads, and its points.
 pub(crate) struct Call<'py> {
@@ -262,8 +262,19 @@ pub(crate) fn windowed_rqa<'py>(
         column(&|w| w.analysis.recurrences).into_pyarray(py),
     )?;
     d.set_item("cells", column(&|w| w.analysis.cells).into_pyarray(py))?;
+    let analyses: Vec<&Analysis> = windows.iter().map(|w| &w.analysis).collect();
+    put_measure_columns(py, &d, &analyses)?;
+    Ok(d)
+}
+
+/// Every measure of `analyses` as a column into `d` (the counts as uint64).
+pub(crate) fn put_measure_columns(
+    py: Python<'_>,
+    d: &Bound<'_, PyDict>,
+    analyses: &[&Analysis],
+) -> PyResult<()> {
     for (k, name) in Measures::NAMES.iter().enumerate() {
-        let values = windows.iter().map(|w| w.analysis.measures.values()[k]);
+        let values = analyses.iter().map(|a| a.measures.values()[k]);
         if COUNTS.contains(name) {
             let v: Vec<u64> = values.map(|v| v as u64).collect();
             d.set_item(*name, v.into_pyarray(py))?;
@@ -272,7 +283,7 @@ pub(crate) fn windowed_rqa<'py>(
             d.set_item(*name, v.into_pyarray(py))?;
         }
     }
-    Ok(d)
+    Ok(())
 }
 
 /// The recurrence rate at each threshold of `eps`, in one pass over the pairs (the norm, the

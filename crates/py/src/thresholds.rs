@@ -4,9 +4,9 @@
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
-use roadchaos_rqa::{Analysis, Measures, Threshold, thresholds_memory_estimate};
+use roadchaos_rqa::{Analysis, Threshold, thresholds_memory_estimate};
 
-use crate::analysis::{COUNTS, check_windows};
+use crate::analysis::{check_windows, put_measure_columns};
 use crate::input::points;
 use crate::options::{Options, THRESHOLD, embedding, norm, settings_of, threads, thresholds};
 use crate::run::{Failure, interruptible};
@@ -88,15 +88,6 @@ fn table<'py>(
     d.set_item("epsilon", eps.into_pyarray(py))?;
     d.set_item("recurrences", column(&|a| a.recurrences).into_pyarray(py))?;
     d.set_item("cells", column(&|a| a.cells).into_pyarray(py))?;
-    for (k, name) in Measures::NAMES.iter().enumerate() {
-        let values = analyses.iter().map(|a| a.measures.values()[k]);
-        if COUNTS.contains(name) {
-            let v: Vec<u64> = values.map(|v| v as u64).collect();
-            d.set_item(*name, v.into_pyarray(py))?;
-        } else {
-            let v: Vec<f64> = values.collect();
-            d.set_item(*name, v.into_pyarray(py))?;
-        }
-    }
+    put_measure_columns(py, &d, &analyses.iter().collect::<Vec<_>>())?;
     Ok(d)
 }

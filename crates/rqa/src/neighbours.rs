@@ -57,11 +57,7 @@ pub fn fan_rqa(
     diagonals: Diagonals,
     progress: &Progress,
 ) -> Result<Analysis, RqaError> {
-    check_conventions(conventions)?;
-    let n = x.len();
-    if k == 0 || k >= n {
-        return Err(RqaError::BadNeighbours { k, n });
-    }
+    let n = check_neighbours(x, k, conventions)?;
     let cmp = conventions.comparison;
     let rank = if cmp == Comparison::Less { k + 1 } else { k };
     let deltas = kth_neighbour_distances(x, norm, rank, progress);
@@ -108,11 +104,7 @@ pub fn adaptive_rqa(
     diagonals: Diagonals,
     progress: &Progress,
 ) -> Result<Analysis, RqaError> {
-    check_conventions(conventions)?;
-    let n = x.len();
-    if k == 0 || k >= n {
-        return Err(RqaError::BadNeighbours { k, n });
-    }
+    check_neighbours(x, k, conventions)?;
     let (links, mean) = adaptive_links(x, norm, k, progress);
     progress.unless_cancelled((), RqaError::Cancelled)?;
     let src = Linked {
@@ -123,6 +115,16 @@ pub fn adaptive_rqa(
     progress.unless_cancelled((), RqaError::Cancelled)?;
     let (histograms, counts) = layers.pop().expect("one layer");
     Ok(from_statistics(histograms, counts, mean, conventions))
+}
+
+/// The conventions and `1 ≤ k < N` checked; `N`.
+fn check_neighbours(x: &Points, k: usize, conventions: &Conventions) -> Result<usize, RqaError> {
+    check_conventions(conventions)?;
+    let n = x.len();
+    if k == 0 || k >= n {
+        return Err(RqaError::BadNeighbours { k, n });
+    }
+    Ok(n)
 }
 
 /// Bytes [`adaptive_rqa`] needs for `n` points and `k` neighbours (besides the sweep's `O(N)`):

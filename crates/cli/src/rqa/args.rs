@@ -86,8 +86,9 @@ pub struct RqaArgs {
     /// holds the K points nearest to point j, itself among them (each column its own ε, the
     /// distance to its K-th nearest point; with --strict the (K + 1)-th, pyunicorn's
     /// local_recurrence_rate = K / (N - 1)); RR = K/N. The matrix is not symmetric: vertical
-    /// lines run down the columns and --diagonals says how its diagonal lines count. Auto
-    /// recurrence, the matrix-free engine.
+    /// lines run down the columns and --diagonals says how its diagonal lines count; the
+    /// output's epsilon is the mean of the columns' thresholds. Auto recurrence, the
+    /// matrix-free engine.
     #[arg(long, group = "threshold", value_name = "K",
           conflicts_with_all = ["cross", "joint", "window", "tile", "resolve_epsilon", "skeleton", "plot", "histograms"])]
     pub neighbours: Option<usize>,
